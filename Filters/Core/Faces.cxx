@@ -1,0 +1,527 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "Faces.h"
+
+#include "InputError.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/box_intersection_d.h>
+#include <CGAL/Polygon_2_algorithms.h>
+
+#include <boost/iterator/transform_iterator.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <sstream>
+#include <string>
+
+namespace ags
+{
+namespace
+{
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using CgalPoint = Kernel::Point_2;
+using IndexBox = CGAL::Box_intersection_d::Box_with_info_d<double, 2, std::size_t>;
+
+// Relative tolerances, as fractions of a loop's bounding-box diagonal.
+constexpr double DuplicateTolerance = 1e-12;
+constexpr double PlanarityTolerance = 1e-6;
+constexpr double ZeroAreaTolerance = 1e-10; // of the squared diagonal
+constexpr double ParallelTolerance = 1e-6;  // sine of the angle between plane normals
+
+std::string Describe(const Vec3& p)
+{
+  std::ostringstream s;
+  s.precision(10);
+  s << "(" << p.x << ", " << p.y << ", " << p.z << ")";
+  return s.str();
+}
+
+std::string LoopName(const std::vector<InputLoop>& loops, std::size_t i)
+{
+  std::ostringstream s;
+  s << "loop " << i;
+  if (loops[i].sourceCell >= 0)
+  {
+    s << " (input cell " << loops[i].sourceCell << ")";
+  }
+  return s.str();
+}
+
+/// What BuildFaces learns about one loop before grouping.
+struct LoopShape
+{
+  Vec3 unitNormal;
+  Vec3 centroid;
+  double area = 0.0;
+  double diagonal = 0.0;
+};
+
+LoopShape CheckLoop(const std::vector<InputLoop>& loops, std::size_t index)
+{
+  const std::vector<Vec3>& pts = loops[index].points;
+  const std::string name = LoopName(loops, index);
+  if (pts.size() < 3)
+  {
+    throw InputError(name + " has " + std::to_string(pts.size()) +
+      " points; a closed loop needs at least 3");
+  }
+  Vec3 low = pts[0];
+  Vec3 high = pts[0];
+  Vec3 sum;
+  for (std::size_t i = 0; i < pts.size(); ++i)
+  {
+    const Vec3& p = pts[i];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+    {
+      throw InputError(name + ", point " + std::to_string(i) + " has a non-finite coordinate " +
+        Describe(p));
+    }
+    low = { std::min(low.x, p.x), std::min(low.y, p.y), std::min(low.z, p.z) };
+    high = { std::max(high.x, p.x), std::max(high.y, p.y), std::max(high.z, p.z) };
+    sum = sum + p;
+  }
+  LoopShape shape;
+  shape.diagonal = Length(high - low);
+  shape.centroid = (1.0 / static_cast<double>(pts.size())) * sum;
+
+  Vec3 newell;
+  for (std::size_t i = 0; i < pts.size(); ++i)
+  {
+    const std::size_t next = (i + 1) % pts.size();
+    if (Length(pts[next] - pts[i]) <= DuplicateTolerance * shape.diagonal)
+    {
+      throw InputError(name + " has duplicate consecutive points " + std::to_string(i) + " and " +
+        std::to_string(next) + " at " + Describe(pts[i]));
+    }
+    // Newell's method, relative to the centroid for accuracy far from the origin.
+    newell = newell + Cross(pts[i] - shape.centroid, pts[next] - shape.centroid);
+  }
+  shape.area = 0.5 * Length(newell);
+  if (shape.area <= ZeroAreaTolerance * shape.diagonal * shape.diagonal)
+  {
+    throw InputError(name + " encloses zero area: its points are collinear or it folds back "
+                            "on itself");
+  }
+  shape.unitNormal = (1.0 / Length(newell)) * newell;
+  for (std::size_t i = 0; i < pts.size(); ++i)
+  {
+    const double offset = std::fabs(Dot(pts[i] - shape.centroid, shape.unitNormal));
+    if (offset > PlanarityTolerance * shape.diagonal)
+    {
+      std::ostringstream s;
+      s << name << " is not planar: point " << i << " " << Describe(pts[i]) << " is " << offset
+        << " off the loop's plane";
+      throw InputError(s.str());
+    }
+  }
+  return shape;
+}
+
+PlaneFrame MakeFrame(const LoopShape& reference)
+{
+  PlaneFrame frame;
+  frame.normal = reference.unitNormal;
+  // The foot of the world origin on the plane: for axis-aligned planes the round trip
+  // 3D -> 2D -> 3D is then exact.
+  frame.origin = Dot(reference.centroid, frame.normal) * frame.normal;
+  // u: the world axis least aligned with the normal, projected into the plane, so that a
+  // face in the xy-plane keeps x and y as its 2D axes.
+  const double ax = std::fabs(frame.normal.x);
+  const double ay = std::fabs(frame.normal.y);
+  const double az = std::fabs(frame.normal.z);
+  Vec3 axis{ 1, 0, 0 };
+  if (ay < ax && ay <= az)
+  {
+    axis = { 0, 1, 0 };
+  }
+  else if (az < ax && az < ay)
+  {
+    axis = { 0, 0, 1 };
+  }
+  const Vec3 inPlane = axis - Dot(axis, frame.normal) * frame.normal;
+  frame.u = (1.0 / Length(inPlane)) * inPlane;
+  frame.v = Cross(frame.normal, frame.u);
+  return frame;
+}
+
+/// Loops that share one 2D frame: a plane (containment grouping) or a face id.
+struct Cluster
+{
+  std::vector<std::size_t> members; ///< input loop indices, largest area first
+  PlaneFrame frame;
+};
+
+bool SharesPlane(const LoopShape& reference, const LoopShape& other)
+{
+  const double sine = Length(Cross(reference.unitNormal, other.unitNormal));
+  const double offset = std::fabs(Dot(other.centroid - reference.centroid, reference.unitNormal));
+  return sine <= ParallelTolerance &&
+    offset <= PlanarityTolerance * std::max(reference.diagonal, other.diagonal);
+}
+
+CgalPoint ToCgal(const Point2& p)
+{
+  return { p.x, p.y };
+}
+
+auto CgalBegin(const std::vector<Point2>& points)
+{
+  return boost::make_transform_iterator(points.begin(), &ToCgal);
+}
+
+auto CgalEnd(const std::vector<Point2>& points)
+{
+  return boost::make_transform_iterator(points.end(), &ToCgal);
+}
+
+CGAL::Bbox_2 BoundingBox(const std::vector<Point2>& points)
+{
+  return CGAL::bbox_2(CgalBegin(points), CgalEnd(points));
+}
+
+/// Finds two touching segments among the given loops and throws InputError naming them.
+/// Consecutive segments of one loop share a vertex: there only a fold-back counts. With
+/// `acrossLoopsOnly`, pairs within one loop are skipped (those loops are known simple).
+void ReportCrossing(const std::vector<InputLoop>& loops, const std::vector<std::size_t>& members,
+  const std::vector<const std::vector<Point2>*>& polygons, bool acrossLoopsOnly)
+{
+  // A box's info is a segment's global index; `firstSegment` maps it back to its loop.
+  std::vector<std::size_t> firstSegment{ 0 };
+  for (const std::vector<Point2>* poly : polygons)
+  {
+    firstSegment.push_back(firstSegment.back() + poly->size());
+  }
+  struct SegmentRef
+  {
+    std::size_t member;
+    std::size_t start;
+  };
+  auto segmentRef = [&](std::size_t global) {
+    const auto next = std::upper_bound(firstSegment.begin(), firstSegment.end(), global);
+    const std::size_t member = static_cast<std::size_t>(next - firstSegment.begin()) - 1;
+    return SegmentRef{ member, global - firstSegment[member] };
+  };
+  auto vertex = [&](std::size_t member, std::size_t index) {
+    const std::vector<Point2>& poly = *polygons[member];
+    return ToCgal(poly[index % poly.size()]);
+  };
+  std::vector<IndexBox> boxes;
+  boxes.reserve(firstSegment.back());
+  for (std::size_t m = 0; m < polygons.size(); ++m)
+  {
+    for (std::size_t i = 0; i < polygons[m]->size(); ++i)
+    {
+      boxes.emplace_back(vertex(m, i).bbox() + vertex(m, i + 1).bbox(), firstSegment[m] + i);
+    }
+  }
+
+  auto report = [&](const SegmentRef& s, const SegmentRef& t) {
+    const CgalPoint at = vertex(s.member, s.start);
+    const std::string where = "near (" + std::to_string(at.x()) + ", " + std::to_string(at.y()) +
+      ") in the face's plane";
+    const std::string first = LoopName(loops, members[s.member]);
+    if (s.member == t.member)
+    {
+      throw InputError(first + " intersects itself: its edges " + std::to_string(s.start) +
+        " and " + std::to_string(t.start) + " touch or cross " + where);
+    }
+    throw InputError(first + " and " + LoopName(loops, members[t.member]) +
+      " touch or cross (edge " + std::to_string(s.start) + " and edge " + std::to_string(t.start) +
+      ") " + where);
+  };
+  auto check = [&](const IndexBox& boxA, const IndexBox& boxB) {
+    SegmentRef s = segmentRef(boxA.info());
+    SegmentRef t = segmentRef(boxB.info());
+    if (s.member == t.member)
+    {
+      if (acrossLoopsOnly)
+      {
+        return;
+      }
+      const std::size_t n = polygons[s.member]->size();
+      if (t.start < s.start)
+      {
+        std::swap(s, t);
+      }
+      const bool consecutive = t.start == s.start + 1;
+      const bool wrapping = s.start == 0 && t.start == n - 1;
+      if (consecutive || wrapping)
+      {
+        // Consecutive edges p-q, q-r share q: an error only when r folds back onto p-q.
+        const std::size_t pi = wrapping ? n - 1 : s.start;
+        const CgalPoint p = vertex(s.member, pi);
+        const CgalPoint q = vertex(s.member, pi + 1);
+        const CgalPoint r = vertex(s.member, pi + 2);
+        if (CGAL::collinear(p, q, r) && !CGAL::collinear_are_ordered_along_line(p, q, r))
+        {
+          report(s, t);
+        }
+        return;
+      }
+    }
+    const Kernel::Segment_2 a(vertex(s.member, s.start), vertex(s.member, s.start + 1));
+    const Kernel::Segment_2 b(vertex(t.member, t.start), vertex(t.member, t.start + 1));
+    if (CGAL::do_intersect(a, b))
+    {
+      report(s, t);
+    }
+  };
+  CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), check);
+}
+
+/// Throws when a loop of the cluster is not simple or two of its loops touch or cross.
+void CheckCrossings(const std::vector<InputLoop>& loops, const std::vector<std::size_t>& members,
+  const std::vector<std::vector<Point2>>& planar, const std::vector<CGAL::Bbox_2>& bounds)
+{
+  // CGAL's sweep decides simplicity with little memory; the box search that names the
+  // offending edges runs only when a loop is not simple.
+  for (std::size_t m = 0; m < members.size(); ++m)
+  {
+    const std::vector<Point2>& poly = planar[members[m]];
+    if (!CGAL::is_simple_2(CgalBegin(poly), CgalEnd(poly), Kernel()))
+    {
+      ReportCrossing(loops, { members[m] }, { &poly }, false);
+      throw InputError(LoopName(loops, members[m]) + " is not a simple polygon");
+    }
+  }
+  // Across loops: only loops whose bounding boxes overlap another's can touch.
+  std::vector<IndexBox> loopBoxes;
+  loopBoxes.reserve(members.size());
+  for (std::size_t m = 0; m < members.size(); ++m)
+  {
+    loopBoxes.emplace_back(bounds[m], m);
+  }
+  std::vector<bool> involved(members.size(), false);
+  CGAL::box_self_intersection_d(
+    loopBoxes.begin(), loopBoxes.end(), [&](const IndexBox& a, const IndexBox& b) {
+      involved[a.info()] = true;
+      involved[b.info()] = true;
+    });
+  std::vector<std::size_t> candidates;
+  std::vector<const std::vector<Point2>*> polygons;
+  for (std::size_t m = 0; m < members.size(); ++m)
+  {
+    if (involved[m])
+    {
+      candidates.push_back(members[m]);
+      polygons.push_back(&planar[members[m]]);
+    }
+  }
+  if (!candidates.empty())
+  {
+    ReportCrossing(loops, candidates, polygons, true);
+  }
+}
+
+} // namespace
+
+double TwiceSignedArea(const std::vector<Point2>& points)
+{
+  double twiceArea = 0.0;
+  const Point2 reference = points.front();
+  for (std::size_t i = 1; i + 1 < points.size(); ++i)
+  {
+    twiceArea += Cross(points[i] - reference, points[i + 1] - reference);
+  }
+  return twiceArea;
+}
+
+std::vector<Face> BuildFaces(
+  const std::vector<InputLoop>& loops, bool groupByFaceId, const ProgressCallback& progress)
+{
+  if (loops.empty())
+  {
+    throw InputError("the input has no loops: give closed polylines or polygon cells");
+  }
+  std::vector<LoopShape> shapes(loops.size());
+  for (std::size_t i = 0; i < loops.size(); ++i)
+  {
+    shapes[i] = CheckLoop(loops, i);
+  }
+  ReportProgress(progress, 0.2);
+
+  std::vector<std::size_t> bySize(loops.size());
+  std::iota(bySize.begin(), bySize.end(), 0);
+  std::stable_sort(bySize.begin(), bySize.end(),
+    [&](std::size_t a, std::size_t b) { return shapes[a].area > shapes[b].area; });
+
+  std::vector<Cluster> clusters;
+  if (groupByFaceId)
+  {
+    std::map<long long, std::size_t> clusterOfFace;
+    for (std::size_t i : bySize)
+    {
+      auto inserted = clusterOfFace.emplace(loops[i].faceId, clusters.size());
+      if (inserted.second)
+      {
+        clusters.push_back({ { i }, MakeFrame(shapes[i]) });
+        continue;
+      }
+      Cluster& cluster = clusters[inserted.first->second];
+      const std::size_t outer = cluster.members.front();
+      if (!SharesPlane(shapes[outer], shapes[i]))
+      {
+        throw InputError(LoopName(loops, i) + " of face " + std::to_string(loops[i].faceId) +
+          " does not lie in the plane of the face's outer " + LoopName(loops, outer));
+      }
+      cluster.members.push_back(i);
+    }
+  }
+  else
+  {
+    for (std::size_t i : bySize)
+    {
+      auto home = std::find_if(clusters.begin(), clusters.end(),
+        [&](const Cluster& c) { return SharesPlane(shapes[c.members.front()], shapes[i]); });
+      if (home == clusters.end())
+      {
+        clusters.push_back({ { i }, MakeFrame(shapes[i]) });
+      }
+      else
+      {
+        home->members.push_back(i);
+      }
+    }
+  }
+
+  struct FaceDraft
+  {
+    std::size_t outer;
+    std::vector<std::size_t> holes;
+    const PlaneFrame* frame;
+  };
+  std::vector<FaceDraft> drafts;
+  std::vector<std::vector<Point2>> planar(loops.size());
+
+  for (std::size_t c = 0; c < clusters.size(); ++c)
+  {
+    const Cluster& cluster = clusters[c];
+    const std::vector<std::size_t>& members = cluster.members;
+    std::vector<CGAL::Bbox_2> bounds(members.size());
+    for (std::size_t m = 0; m < members.size(); ++m)
+    {
+      std::vector<Point2>& pts = planar[members[m]];
+      pts.reserve(loops[members[m]].points.size());
+      for (const Vec3& p : loops[members[m]].points)
+      {
+        pts.push_back(cluster.frame.ToPlane(p));
+      }
+      bounds[m] = BoundingBox(pts);
+    }
+    CheckCrossings(loops, members, planar, bounds);
+
+    // Containment: loops do not touch, so one vertex decides whether a loop lies inside.
+    auto inside = [&](std::size_t inner, std::size_t outer) {
+      const CGAL::Bbox_2& a = bounds[inner];
+      const CGAL::Bbox_2& b = bounds[outer];
+      if (a.xmin() < b.xmin() || a.xmax() > b.xmax() || a.ymin() < b.ymin() || a.ymax() > b.ymax())
+      {
+        return false;
+      }
+      const std::vector<Point2>& container = planar[members[outer]];
+      return CGAL::bounded_side_2(CgalBegin(container), CgalEnd(container),
+               ToCgal(planar[members[inner]].front()), Kernel()) == CGAL::ON_BOUNDED_SIDE;
+    };
+    std::vector<std::vector<std::size_t>> containers(members.size());
+    std::vector<IndexBox> loopBoxes;
+    loopBoxes.reserve(members.size());
+    for (std::size_t m = 0; m < members.size(); ++m)
+    {
+      loopBoxes.emplace_back(bounds[m], m);
+    }
+    CGAL::box_self_intersection_d(
+      loopBoxes.begin(), loopBoxes.end(), [&](const IndexBox& a, const IndexBox& b) {
+        if (inside(a.info(), b.info()))
+        {
+          containers[a.info()].push_back(b.info());
+        }
+        else if (inside(b.info(), a.info()))
+        {
+          containers[b.info()].push_back(a.info());
+        }
+      });
+
+    if (groupByFaceId)
+    {
+      // members[0] is the largest loop: the outer loop; all others must be its holes.
+      FaceDraft draft{ members[0], {}, &cluster.frame };
+      for (std::size_t m = 1; m < members.size(); ++m)
+      {
+        const std::string face = " of face " + std::to_string(loops[members[m]].faceId);
+        const auto& around = containers[m];
+        if (std::find(around.begin(), around.end(), std::size_t{ 0 }) == around.end())
+        {
+          throw InputError(LoopName(loops, members[m]) + face +
+            " is a hole outside every outer loop: it lies outside the face's outer " +
+            LoopName(loops, members[0]));
+        }
+        if (around.size() > 1)
+        {
+          const std::size_t hole = *std::find_if(
+            around.begin(), around.end(), [](std::size_t x) { return x != 0; });
+          throw InputError(LoopName(loops, members[m]) + face + " lies inside the hole " +
+            LoopName(loops, members[hole]) + ": an island needs a FaceId of its own");
+        }
+        draft.holes.push_back(members[m]);
+      }
+      drafts.push_back(draft);
+    }
+    else
+    {
+      // Even nesting depth: an outer loop; odd: a hole of its innermost container.
+      std::vector<std::size_t> draftOf(members.size(), 0);
+      std::vector<std::size_t> order(members.size());
+      std::iota(order.begin(), order.end(), 0);
+      std::stable_sort(order.begin(), order.end(),
+        [&](std::size_t a, std::size_t b) { return containers[a].size() < containers[b].size(); });
+      for (std::size_t m : order)
+      {
+        const std::size_t depth = containers[m].size();
+        if (depth % 2 == 0)
+        {
+          draftOf[m] = drafts.size();
+          drafts.push_back({ members[m], {}, &cluster.frame });
+          continue;
+        }
+        const auto parent = std::find_if(containers[m].begin(), containers[m].end(),
+          [&](std::size_t x) { return containers[x].size() == depth - 1; });
+        drafts[draftOf[*parent]].holes.push_back(members[m]);
+      }
+    }
+    ReportProgress(progress, 0.2 + 0.8 * static_cast<double>(c + 1) / clusters.size());
+  }
+
+  // Faces in the order of their outer loops in the input, holes in input order.
+  std::stable_sort(drafts.begin(), drafts.end(),
+    [](const FaceDraft& a, const FaceDraft& b) { return a.outer < b.outer; });
+  std::vector<Face> faces;
+  faces.reserve(drafts.size());
+  for (FaceDraft& draft : drafts)
+  {
+    std::sort(draft.holes.begin(), draft.holes.end());
+    Face face;
+    face.faceId = groupByFaceId ? loops[draft.outer].faceId : static_cast<long long>(faces.size());
+    face.frame = *draft.frame;
+    auto addLoop = [&](std::size_t index, bool isHole) {
+      FaceLoop loop{ index, isHole, std::move(planar[index]) };
+      const bool counterClockwise = TwiceSignedArea(loop.points) > 0.0;
+      if (counterClockwise == isHole)
+      {
+        // Reverse but keep the first point first.
+        std::reverse(loop.points.begin() + 1, loop.points.end());
+      }
+      face.loops.push_back(std::move(loop));
+    };
+    addLoop(draft.outer, false);
+    for (std::size_t hole : draft.holes)
+    {
+      addLoop(hole, true);
+    }
+    faces.push_back(std::move(face));
+  }
+  return faces;
+}
+
+} // namespace ags

@@ -1,0 +1,72 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @file Faces.h
+ * @brief Turns raw 3D loops into validated planar faces: outer loop plus holes, each in a
+ * local 2D frame, outer loops counter-clockwise and holes clockwise.
+ *
+ * Loops are grouped into faces by containment (even nesting depth = outer loop, odd = hole
+ * of the nearest enclosing outer loop), or by a face id when the caller gives one. Every
+ * violation of the input contract throws InputError naming the loop.
+ */
+#ifndef ags_Faces_h
+#define ags_Faces_h
+
+#include "Geometry.h"
+#include "Progress.h"
+
+#include <cstddef>
+#include <vector>
+
+namespace ags
+{
+
+/// A closed loop as read from the input: the closing point is not repeated.
+struct InputLoop
+{
+  std::vector<Vec3> points;
+  long long sourceCell = -1; ///< input cell id, for messages
+  long long faceId = -1;     ///< used only when BuildFaces is told to group by face id
+};
+
+/// An orthonormal frame of a face's plane; the face is counter-clockwise around `normal`.
+struct PlaneFrame
+{
+  Vec3 origin;
+  Vec3 u{ 1, 0, 0 };
+  Vec3 v{ 0, 1, 0 };
+  Vec3 normal{ 0, 0, 1 };
+
+  Point2 ToPlane(const Vec3& p) const
+  {
+    const Vec3 d = p - origin;
+    return { Dot(d, u), Dot(d, v) };
+  }
+  Vec3 ToSpace(const Point2& p) const { return origin + p.x * u + p.y * v; }
+};
+
+struct FaceLoop
+{
+  std::size_t inputLoop = 0;  ///< index into the InputLoop list (the output LoopId)
+  bool isHole = false;
+  std::vector<Point2> points; ///< outer loops counter-clockwise, holes clockwise
+};
+
+struct Face
+{
+  long long faceId = 0;        ///< the input FaceId when grouping by id, else 0, 1, 2, ...
+  PlaneFrame frame;
+  std::vector<FaceLoop> loops; ///< loops[0] is the outer loop
+};
+
+/// Validates the loops and groups them into faces. When `groupByFaceId` is set, each
+/// InputLoop::faceId names its face (the largest loop of a face is its outer loop);
+/// otherwise faces follow from containment among coplanar loops.
+std::vector<Face> BuildFaces(const std::vector<InputLoop>& loops, bool groupByFaceId,
+  const ProgressCallback& progress = {});
+
+/// Twice the signed area of a 2D loop (positive when counter-clockwise).
+double TwiceSignedArea(const std::vector<Point2>& points);
+
+} // namespace ags
+
+#endif

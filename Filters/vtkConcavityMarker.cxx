@@ -1,0 +1,260 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "vtkConcavityMarker.h"
+
+#include "Core/Concavity.h"
+#include "Core/Faces.h"
+#include "Core/InputError.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <sstream>
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkConcavityMarker);
+
+namespace
+{
+
+ags::Vec3 PointOf(vtkPoints* points, vtkIdType id)
+{
+  double p[3];
+  points->GetPoint(id, p);
+  return { p[0], p[1], p[2] };
+}
+
+bool SamePoint(const ags::Vec3& a, const ags::Vec3& b)
+{
+  return a.x == b.x && a.y == b.y && a.z == b.z;
+}
+
+std::string Describe(const ags::Vec3& p)
+{
+  std::ostringstream s;
+  s << "(" << p.x << ", " << p.y << ", " << p.z << ")";
+  return s.str();
+}
+
+/// Reads the loops of the input: closed polylines and polygons, in cell order.
+std::vector<ags::InputLoop> ReadLoops(vtkPolyData* input, vtkDataArray* faceIds)
+{
+  if (input->GetNumberOfStrips() > 0)
+  {
+    throw ags::InputError("the input has triangle strips: give face boundaries as closed "
+                          "polylines or polygon cells");
+  }
+  std::vector<ags::InputLoop> loops;
+  vtkPoints* points = input->GetPoints();
+  auto read = [&](vtkCellArray* cells, vtkIdType firstCellId, bool polylines) {
+    auto it = vtk::TakeSmartPointer(cells->NewIterator());
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+    {
+      const vtkIdType cellId = firstCellId + it->GetCurrentCellId();
+      vtkIdType size;
+      const vtkIdType* ids;
+      it->GetCurrentCell(size, ids);
+      ags::InputLoop loop;
+      loop.sourceCell = cellId;
+      loop.faceId = faceIds ? static_cast<long long>(faceIds->GetTuple1(cellId)) : -1;
+      loop.points.reserve(static_cast<std::size_t>(size));
+      for (vtkIdType i = 0; i < size; ++i)
+      {
+        loop.points.push_back(PointOf(points, ids[i]));
+      }
+      // A closing point (the first id repeated, or the same coordinates) is dropped.
+      const bool closed = size > 1 &&
+        (ids[0] == ids[size - 1] || SamePoint(loop.points.front(), loop.points.back()));
+      if (closed)
+      {
+        loop.points.pop_back();
+      }
+      else if (polylines)
+      {
+        throw ags::InputError("input cell " + std::to_string(cellId) +
+          " is an open polyline: its ends " +
+          (size > 0 ? Describe(loop.points.front()) + " and " + Describe(loop.points.back())
+                    : std::string("(none)")) +
+          " do not meet; a face boundary must be a closed loop");
+      }
+      loops.push_back(std::move(loop));
+    }
+  };
+  const vtkIdType vertCount = input->GetNumberOfVerts();
+  read(input->GetLines(), vertCount, true);
+  read(input->GetPolys(), vertCount + input->GetNumberOfLines(), false);
+  return loops;
+}
+
+template <typename ArrayType>
+vtkNew<ArrayType> NamedArray(const char* name, vtkIdType capacity)
+{
+  vtkNew<ArrayType> array;
+  array->SetName(name);
+  array->Allocate(capacity);
+  return array;
+}
+
+void AddFieldValue(vtkFieldData* fieldData, const char* name, double value)
+{
+  vtkNew<vtkDoubleArray> array;
+  array->SetName(name);
+  array->InsertNextValue(value);
+  fieldData->AddArray(array);
+}
+
+} // namespace
+
+int vtkConcavityMarker::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  if (!input || !input->GetPoints() || input->GetNumberOfCells() == 0)
+  {
+    vtkErrorMacro("The input is empty: give faces as closed polylines or polygon cells.");
+    return 1;
+  }
+
+  ags::ConcavityOptions options;
+  options.elementSize = this->ElementSize;
+  options.detectionSizeFactor = this->DetectionSizeFactor;
+  options.angleTolerance = this->AngleTolerance;
+  options.featureAngle = this->FeatureAngle;
+  options.maximumNodeCount = static_cast<std::size_t>(this->MaximumNodeCount);
+  auto progress = [this](double fraction) {
+    this->UpdateProgress(fraction);
+    return !this->CheckAbort();
+  };
+
+  ags::ConcavityResult result;
+  try
+  {
+    ags::CheckOptions(options);
+    vtkDataArray* faceIds = input->GetCellData()->GetArray("FaceId");
+    const std::vector<ags::InputLoop> loops = ReadLoops(input, faceIds);
+    const std::vector<ags::Face> faces = ags::BuildFaces(
+      loops, faceIds != nullptr, [&](double f) { return progress(0.5 * f); });
+    result =
+      ags::MarkConcavity(faces, options, [&](double f) { return progress(0.5 + 0.5 * f); });
+  }
+  catch (const ags::InputError& error)
+  {
+    vtkErrorMacro("" << error.what() << ".");
+    return 1;
+  }
+  catch (const ags::Aborted&)
+  {
+    return 1;
+  }
+
+  vtkIdType nodeCount = 0;
+  vtkIdType loopCount = 0;
+  for (const ags::MarkedFace& face : result.faces)
+  {
+    for (const ags::MarkedLoop& loop : face.loops)
+    {
+      nodeCount += static_cast<vtkIdType>(loop.nodes.size());
+      ++loopCount;
+    }
+  }
+
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->Allocate(nodeCount);
+  vtkNew<vtkCellArray> lines;
+  lines->AllocateEstimate(loopCount, nodeCount / std::max<vtkIdType>(loopCount, 1) + 1);
+  vtkNew<vtkCellArray> verts;
+  auto kind = NamedArray<vtkUnsignedCharArray>("VertexKind", nodeCount);
+  auto angle = NamedArray<vtkDoubleArray>("InteriorAngle", nodeCount);
+  auto pointLoopId = NamedArray<vtkIdTypeArray>("LoopId", nodeCount);
+  auto pointFaceId = NamedArray<vtkIdTypeArray>("FaceId", nodeCount);
+  auto vertLoopId = NamedArray<vtkIdTypeArray>("LoopId", 0);
+  auto vertFaceId = NamedArray<vtkIdTypeArray>("FaceId", 0);
+  auto lineLoopId = NamedArray<vtkIdTypeArray>("LoopId", loopCount);
+  auto lineFaceId = NamedArray<vtkIdTypeArray>("FaceId", loopCount);
+
+  std::vector<vtkIdType> ids;
+  for (const ags::MarkedFace& face : result.faces)
+  {
+    for (const ags::MarkedLoop& loop : face.loops)
+    {
+      ids.clear();
+      for (const ags::BoundaryNode& node : loop.nodes)
+      {
+        const ags::Vec3 p = face.frame.ToSpace(node.position);
+        const vtkIdType id = points->InsertNextPoint(p.x, p.y, p.z);
+        ids.push_back(id);
+        kind->InsertNextValue(static_cast<unsigned char>(node.kind));
+        angle->InsertNextValue(node.interiorAngle);
+        pointLoopId->InsertNextValue(static_cast<vtkIdType>(loop.inputLoop));
+        pointFaceId->InsertNextValue(face.faceId);
+        if (node.kind != ags::VertexKind::Boundary)
+        {
+          // Vertex cells make corners and reflex vertices visible as points.
+          verts->InsertNextCell(1, &id);
+          vertLoopId->InsertNextValue(static_cast<vtkIdType>(loop.inputLoop));
+          vertFaceId->InsertNextValue(face.faceId);
+        }
+      }
+      ids.push_back(ids.front());
+      lines->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+      lineLoopId->InsertNextValue(static_cast<vtkIdType>(loop.inputLoop));
+      lineFaceId->InsertNextValue(face.faceId);
+    }
+    this->UpdateProgress(1.0);
+  }
+
+  output->SetPoints(points);
+  output->SetVerts(verts);
+  output->SetLines(lines);
+  output->GetPointData()->SetScalars(kind);
+  output->GetPointData()->AddArray(angle);
+  output->GetPointData()->AddArray(pointLoopId);
+  output->GetPointData()->AddArray(pointFaceId);
+  // Cell data follows VTK's cell order: vertex cells first, then the loop polylines.
+  for (auto& pair : { std::make_pair(vertLoopId.Get(), lineLoopId.Get()),
+         std::make_pair(vertFaceId.Get(), lineFaceId.Get()) })
+  {
+    for (vtkIdType i = 0; i < pair.second->GetNumberOfTuples(); ++i)
+    {
+      pair.first->InsertNextValue(pair.second->GetValue(i));
+    }
+    output->GetCellData()->AddArray(pair.first);
+  }
+
+  vtkFieldData* fieldData = output->GetFieldData();
+  AddFieldValue(fieldData, "ElementSize", this->ElementSize);
+  AddFieldValue(fieldData, "AngleTolerance", this->AngleTolerance);
+  AddFieldValue(fieldData, "DetectionSizeFactor", this->DetectionSizeFactor);
+  AddFieldValue(fieldData, "FeatureAngle", this->FeatureAngle);
+  AddFieldValue(fieldData, "ReflexCount", static_cast<double>(result.ReflexCount()));
+  AddFieldValue(fieldData, "ReflexCornerCount", static_cast<double>(result.reflexCornerCount));
+  AddFieldValue(fieldData, "VirtualReflexCount", static_cast<double>(result.virtualReflexCount));
+  AddFieldValue(fieldData, "CornerCount", static_cast<double>(result.cornerCount));
+  AddFieldValue(fieldData, "FaceCount", static_cast<double>(result.faces.size()));
+  return 1;
+}
+
+void vtkConcavityMarker::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "ElementSize: " << this->ElementSize << "\n";
+  os << indent << "DetectionSizeFactor: " << this->DetectionSizeFactor << "\n";
+  os << indent << "AngleTolerance: " << this->AngleTolerance << "\n";
+  os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
+  os << indent << "MaximumNodeCount: " << this->MaximumNodeCount << "\n";
+}

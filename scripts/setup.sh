@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Idempotent set-up for a Debian 12 machine: installs only the packages that are missing.
+# Usage: bash scripts/setup.sh
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build
+  paraview-dev python3-paraview
+  libcgal-dev
+  xvfb xauth
+  libopenmpi-dev libx11-dev libglew-dev
+  libgtest-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "Installing: ${missing[*]}"
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -q
+  $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi

@@ -1,0 +1,15 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# GoogleTest unit tests of the VTK-free core (Filters/Core): no VTK, no ParaView.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(CoreTests
+  CoreTestShapes.cxx
+  TestConcavityMarking.cxx
+  TestFaceBuilding.cxx
+  TestInputErrors.cxx
+  TestInvariance.cxx
+  TestProgress.cxx)
+target_link_libraries(CoreTests PRIVATE ArtGallerySubmapCore GTest::gtest GTest::gtest_main)
+
+gtest_discover_tests(CoreTests)

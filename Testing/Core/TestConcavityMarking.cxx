@@ -1,0 +1,261 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Stage 1 (paper 5.1, 5.2): reflex corners by eqn (3) and virtual reflex vertices on bends.
+#include "CoreTestShapes.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <utility>
+
+namespace
+{
+using namespace agstest;
+using ags::BoundaryNode;
+using ags::MarkedFace;
+using ags::MarkedLoop;
+using ags::VertexKind;
+
+constexpr double AngleTolerance = 1e-9; // degrees, for angles between straight edges
+constexpr double PositionTolerance = 1e-9;
+
+/// Largest and smallest interior angle over the loop's nodes.
+std::pair<double, double> AngleRange(const MarkedLoop& loop)
+{
+  const auto range = std::minmax_element(loop.nodes.begin(), loop.nodes.end(),
+    [](const BoundaryNode& a, const BoundaryNode& b) { return a.interiorAngle < b.interiorAngle; });
+  return { range.first->interiorAngle, range.second->interiorAngle };
+}
+
+/// A plate [0,100] x [0,60] with a circular hole of the given radius at (50,30).
+std::vector<ags::InputLoop> PlateWithCircularHole(double radius)
+{
+  return Loops({ Rectangle(0, 0, 100, 60), Circle({ 50, 30 }, radius, 48) });
+}
+
+/// (0,0),(40,0),(40,30),(20,10),(0,10): one reflex corner of 225 degrees at (20,10).
+Outline ShapeWithA225DegreeCorner()
+{
+  return { { 0, 0 }, { 40, 0 }, { 40, 30 }, { 20, 10 }, { 0, 10 } };
+}
+
+/// A disc of radius 30 (360 samples, no corners) with a smooth concave dent 12 deep whose
+/// bottom (18, 0) is the outline's point `start`.
+Outline DentedDisc(int start)
+{
+  constexpr int Samples = 360;
+  Outline outline;
+  for (int i = 0; i < Samples; ++i)
+  {
+    const double fromDent = 2.0 * ags::Pi * ((i + Samples - start) % Samples) / Samples;
+    const double signedFromDent = fromDent > ags::Pi ? fromDent - 2.0 * ags::Pi : fromDent;
+    const double radius = 30.0 - 12.0 * std::exp(-std::pow(signedFromDent / 0.35, 2));
+    outline.push_back({ radius * std::cos(fromDent), radius * std::sin(fromDent) });
+  }
+  return outline;
+}
+
+TEST(LShapeConcavity, HasOneReflexCornerOf270DegreesAtTheInnerCorner)
+{
+  const ags::ConcavityResult result = Mark({ Loop(LShape()) }, 5.0);
+  ASSERT_EQ(result.faces.size(), 1u);
+  const MarkedFace& face = result.faces[0];
+
+  const std::vector<BoundaryNode> reflex = NodesOfKind(face, VertexKind::Reflex);
+  ASSERT_EQ(reflex.size(), 1u);
+  EXPECT_LT(Distance(InSpace(face, reflex[0]), { 20, 20, 0 }), PositionTolerance);
+  EXPECT_NEAR(reflex[0].interiorAngle, 270.0, AngleTolerance);
+
+  EXPECT_EQ(result.reflexCornerCount, 1u);
+  EXPECT_EQ(result.virtualReflexCount, 0u);
+  EXPECT_EQ(result.ReflexCount(), 1u);
+}
+
+TEST(LShapeConcavity, HasFiveConvexCornersOf90Degrees)
+{
+  const ags::ConcavityResult result = Mark({ Loop(LShape()) }, 5.0);
+  ASSERT_EQ(result.faces.size(), 1u);
+  const std::vector<BoundaryNode> corners = NodesOfKind(result.faces[0], VertexKind::Corner);
+  ASSERT_EQ(corners.size(), 5u);
+  for (const BoundaryNode& corner : corners)
+  {
+    EXPECT_NEAR(corner.interiorAngle, 90.0, AngleTolerance);
+  }
+  EXPECT_EQ(result.cornerCount, 6u);
+}
+
+TEST(LShapeConcavity, PlainBoundaryNodesAreStraightAndTheLoopStartsAtACorner)
+{
+  const ags::ConcavityResult result = Mark({ Loop(LShape()) }, 5.0);
+  const MarkedLoop& loop = result.faces.at(0).loops.at(0);
+  ASSERT_FALSE(loop.nodes.empty());
+  EXPECT_NE(loop.nodes.front().kind, VertexKind::Boundary);
+  for (const BoundaryNode& node : loop.nodes)
+  {
+    if (node.kind == VertexKind::Boundary)
+    {
+      EXPECT_NEAR(node.interiorAngle, 180.0, AngleTolerance);
+    }
+  }
+}
+
+TEST(LShapeConcavity, OuterLoopOfTheFaceIsCounterClockwise)
+{
+  const std::vector<ags::Face> faces = ags::BuildFaces({ Loop(LShape()) }, false);
+  ASSERT_EQ(faces.size(), 1u);
+  ASSERT_EQ(faces[0].loops.size(), 1u);
+  EXPECT_FALSE(faces[0].loops[0].isHole);
+  EXPECT_GT(ags::TwiceSignedArea(faces[0].loops[0].points), 0.0);
+}
+
+TEST(PlateWithSlotsConcavity, SlotCornersAreReflexFromTheFaceSideAndOuterCornersConvex)
+{
+  const ags::ConcavityResult result = Mark(Loops(PlateWithSlots()), 5.0);
+  ASSERT_EQ(result.faces.size(), 1u);
+  const MarkedFace& face = result.faces[0];
+  ASSERT_EQ(face.loops.size(), 3u);
+
+  const MarkedLoop& outer = face.loops[0];
+  EXPECT_FALSE(outer.isHole);
+  EXPECT_EQ(CountKind(outer, VertexKind::Corner), 4u);
+  EXPECT_EQ(CountKind(outer, VertexKind::Reflex), 0u);
+  for (std::size_t slot = 1; slot < 3; ++slot)
+  {
+    const MarkedLoop& hole = face.loops[slot];
+    EXPECT_TRUE(hole.isHole);
+    EXPECT_EQ(CountKind(hole, VertexKind::Reflex), 4u) << "slot " << slot;
+    EXPECT_EQ(CountKind(hole, VertexKind::Corner), 0u) << "slot " << slot;
+  }
+  for (const BoundaryNode& node : NodesOfKind(face, VertexKind::Reflex))
+  {
+    EXPECT_NEAR(node.interiorAngle, 270.0, AngleTolerance);
+  }
+  EXPECT_EQ(result.reflexCornerCount, 8u);
+  EXPECT_EQ(result.cornerCount, 12u);
+  EXPECT_EQ(result.virtualReflexCount, 0u);
+}
+
+TEST(FilletConcavity, CoarseElementSizeGivesOneVirtualReflexVertexOnTheFillet)
+{
+  const ags::ConcavityResult result = Mark({ Loop(LWithFillet()) }, 12.0);
+  ASSERT_EQ(result.faces.size(), 1u);
+  const MarkedFace& face = result.faces[0];
+
+  EXPECT_EQ(result.reflexCornerCount, 0u);
+  EXPECT_EQ(CountKind(result, VertexKind::Reflex), 0u);
+  EXPECT_EQ(result.cornerCount, 5u);
+  EXPECT_EQ(result.virtualReflexCount, 1u);
+  const std::vector<BoundaryNode> virtuals = NodesOfKind(face, VertexKind::VirtualReflex);
+  ASSERT_EQ(virtuals.size(), 1u);
+
+  // On the boundary: on the arc's circle within the chord tolerance of the 10-degree samples.
+  const ags::Vec3 centre{ LFilletCentre.x, LFilletCentre.y, 0 };
+  EXPECT_LT(std::fabs(Distance(InSpace(face, virtuals[0]), centre) - LFilletRadius), 0.2);
+  // And concave by the rule that flagged it.
+  EXPECT_TRUE(ags::IsReflex(virtuals[0].interiorAngle, 60.0)) << virtuals[0].interiorAngle;
+}
+
+TEST(FilletConcavity, FineElementSizeSeesNoConcavity)
+{
+  const ags::ConcavityResult result = Mark({ Loop(LWithFillet()) }, 1.0);
+  EXPECT_EQ(result.ReflexCount(), 0u);
+  EXPECT_EQ(CountKind(result, VertexKind::VirtualReflex), 0u);
+  EXPECT_EQ(CountKind(result, VertexKind::Reflex), 0u);
+}
+
+TEST(BendConcavity, RunAcrossTheLoopStartGivesOneVirtualVertexAtTheRunMiddle)
+{
+  // Dent bottom at point 0: the flagged run wraps round the loop's start; at point 180 it
+  // does not. Both give one virtual vertex at the dent bottom.
+  for (const int start : { 0, 180 })
+  {
+    SCOPED_TRACE("dent bottom at point " + std::to_string(start));
+    const ags::ConcavityResult result = Mark({ Loop(DentedDisc(start)) }, 5.0);
+    ASSERT_EQ(result.faces.size(), 1u);
+    EXPECT_EQ(result.cornerCount, 0u);
+    EXPECT_EQ(result.virtualReflexCount, 1u);
+    const std::vector<BoundaryNode> virtuals =
+      NodesOfKind(result.faces[0], VertexKind::VirtualReflex);
+    ASSERT_EQ(virtuals.size(), 1u);
+    EXPECT_LT(Distance(InSpace(result.faces[0], virtuals[0]), { 18, 0, 0 }), 1e-6);
+  }
+}
+
+TEST(ReflexRule, IsStrictlyAboveTheThreshold)
+{
+  EXPECT_FALSE(ags::IsReflex(210.0, 60.0));
+  EXPECT_TRUE(ags::IsReflex(210.0 + 1e-9, 60.0));
+  EXPECT_FALSE(ags::IsReflex(193.0, 60.0));
+}
+
+TEST(ReflexRule, AngleToleranceDecidesWhetherA225DegreeCornerIsReflex)
+{
+  const std::vector<ags::Face> faces =
+    ags::BuildFaces({ Loop(ShapeWithA225DegreeCorner()) }, false);
+  for (const double theta : { 60.0, 46.0, 44.0, 0.0 })
+  {
+    SCOPED_TRACE("theta " + std::to_string(theta));
+    ags::ConcavityOptions options = WithElementSize(5.0);
+    options.angleTolerance = theta;
+    const ags::ConcavityResult result = ags::MarkConcavity(faces, options);
+    const std::size_t expected = 225.0 > 270.0 - theta ? 1 : 0;
+    EXPECT_EQ(result.reflexCornerCount, expected);
+    EXPECT_EQ(result.cornerCount, 5u);
+    const std::vector<BoundaryNode> reflex = NodesOfKind(result.faces.at(0), VertexKind::Reflex);
+    ASSERT_EQ(reflex.size(), expected);
+    if (expected == 1)
+    {
+      EXPECT_NEAR(reflex[0].interiorAngle, 225.0, AngleTolerance);
+      EXPECT_LT(Distance(InSpace(result.faces[0], reflex[0]), { 20, 10, 0 }), PositionTolerance);
+    }
+  }
+}
+
+TEST(CircularHoleConcavity, LargeHoleIsABendNotACorner)
+{
+  const ags::ConcavityResult result = Mark(PlateWithCircularHole(15.0), 5.0);
+  ASSERT_EQ(result.faces.size(), 1u);
+  ASSERT_EQ(result.faces[0].loops.size(), 2u);
+  EXPECT_EQ(result.ReflexCount(), 0u);
+  EXPECT_EQ(CountKind(result, VertexKind::Reflex), 0u);
+  EXPECT_EQ(CountKind(result, VertexKind::VirtualReflex), 0u);
+
+  // 27 detection segments round a 94 long circle: phi ~ 180 + 360/27 ~ 193 < 210 everywhere.
+  const MarkedLoop& hole = result.faces[0].loops[1];
+  EXPECT_EQ(CountKind(hole, VertexKind::Corner), 0u);
+  const std::pair<double, double> range = AngleRange(hole);
+  EXPECT_GT(range.first, 190.0);
+  EXPECT_LT(range.second, 197.0);
+}
+
+TEST(CircularHoleConcavity, TinyHoleIsConcaveAllRoundAndGetsFourVirtualVerticesAtQuarterPoints)
+{
+  const double radius = 2.0;
+  const ags::ConcavityResult result = Mark(PlateWithCircularHole(radius), 5.0);
+  ASSERT_EQ(result.faces.size(), 1u);
+  const MarkedFace& face = result.faces[0];
+  ASSERT_EQ(face.loops.size(), 2u);
+  EXPECT_EQ(result.reflexCornerCount, 0u);
+  EXPECT_EQ(result.virtualReflexCount, 4u);
+
+  const MarkedLoop& hole = face.loops[1];
+  std::vector<ags::Vec3> quarters;
+  for (const BoundaryNode& node : hole.nodes)
+  {
+    if (node.kind == VertexKind::VirtualReflex)
+    {
+      quarters.push_back(InSpace(face, node));
+    }
+  }
+  ASSERT_EQ(quarters.size(), 4u);
+  // Quarter points of a circle: on it, and neighbours an inscribed square's side sqrt(2) r apart.
+  const ags::Vec3 centre{ 50, 30, 0 };
+  for (std::size_t i = 0; i < 4; ++i)
+  {
+    EXPECT_NEAR(Distance(quarters[i], centre), radius, 1e-9);
+    EXPECT_NEAR(Distance(quarters[i], quarters[(i + 1) % 4]), std::sqrt(2.0) * radius, 1e-9);
+  }
+}
+
+} // namespace

@@ -1,0 +1,194 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// BuildFaces: orientation normalisation, holes, and grouping by containment or face id.
+#include "CoreTestShapes.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+namespace
+{
+using namespace agstest;
+using ags::Face;
+using ags::FaceLoop;
+
+/// Expects `loop` to come from input loop `inputLoop`, as an outer loop
+/// (counter-clockwise) or a hole (clockwise).
+void ExpectLoop(const FaceLoop& loop, std::size_t inputLoop, bool isHole)
+{
+  EXPECT_EQ(loop.inputLoop, inputLoop);
+  EXPECT_EQ(loop.isHole, isHole) << "input loop " << inputLoop;
+  if (isHole)
+  {
+    EXPECT_LT(ags::TwiceSignedArea(loop.points), 0.0) << "hole, input loop " << inputLoop;
+  }
+  else
+  {
+    EXPECT_GT(ags::TwiceSignedArea(loop.points), 0.0) << "outer, input loop " << inputLoop;
+  }
+}
+
+TEST(Orientation, ClockwiseInputGivesTheSameCountsAsCounterClockwise)
+{
+  const ags::ConcavityResult counterClockwise = Mark({ Loop(LShape()) }, 5.0);
+  const ags::ConcavityResult clockwise = Mark({ Loop(Reversed(LShape())) }, 5.0);
+  EXPECT_EQ(clockwise.cornerCount, counterClockwise.cornerCount);
+  EXPECT_EQ(clockwise.reflexCornerCount, 1u);
+  EXPECT_EQ(clockwise.virtualReflexCount, 0u);
+
+  ASSERT_EQ(clockwise.faces.size(), 1u);
+  const std::vector<ags::BoundaryNode> reflex =
+    NodesOfKind(clockwise.faces[0], ags::VertexKind::Reflex);
+  ASSERT_EQ(reflex.size(), 1u);
+  EXPECT_LT(Distance(InSpace(clockwise.faces[0], reflex[0]), { 20, 20, 0 }), 1e-9);
+}
+
+TEST(Orientation, ClockwiseOuterLoopIsCounterClockwiseInTheFacePlane)
+{
+  const std::vector<Face> faces = ags::BuildFaces({ Loop(Reversed(LShape())) }, false);
+  ASSERT_EQ(faces.size(), 1u);
+  ExpectLoop(faces[0].loops.at(0), 0, false);
+}
+
+/// Orientations of the outer loop and the hole as given in the input.
+struct OrientationCase
+{
+  std::string name;
+  bool outerClockwise;
+  bool holeClockwise;
+};
+
+class HoleOrientation : public ::testing::TestWithParam<OrientationCase>
+{
+};
+
+TEST_P(HoleOrientation, OuterLoopEndsCounterClockwiseAndHoleClockwise)
+{
+  const Outline outer = Rectangle(0, 0, 100, 60);
+  const Outline hole = Rectangle(20, 15, 50, 45);
+  const std::vector<ags::InputLoop> loops{
+    Loop(GetParam().outerClockwise ? Reversed(outer) : outer),
+    Loop(GetParam().holeClockwise ? Reversed(hole) : hole),
+  };
+  const std::vector<Face> faces = ags::BuildFaces(loops, false);
+  ASSERT_EQ(faces.size(), 1u);
+  ASSERT_EQ(faces[0].loops.size(), 2u);
+  ExpectLoop(faces[0].loops[0], 0, false);
+  ExpectLoop(faces[0].loops[1], 1, true);
+  // Reorienting keeps the first point first.
+  const ags::Vec3 holeStart = faces[0].frame.ToSpace(faces[0].loops[1].points.front());
+  EXPECT_LT(Distance(holeStart, { 20, 15, 0 }), 1e-9);
+
+  const ags::ConcavityResult result = ags::MarkConcavity(faces, WithElementSize(5.0));
+  EXPECT_EQ(result.reflexCornerCount, 4u);
+  EXPECT_EQ(result.cornerCount, 8u);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllInputOrientations, HoleOrientation,
+  ::testing::Values(OrientationCase{ "OuterCcwHoleCcw", false, false },
+    OrientationCase{ "OuterCcwHoleCw", false, true },
+    OrientationCase{ "OuterCwHoleCcw", true, false },
+    OrientationCase{ "OuterCwHoleCw", true, true }),
+  [](const ::testing::TestParamInfo<OrientationCase>& test) { return test.param.name; });
+
+TEST(FaceGrouping, PlateWithTwoSlotsIsOneFaceWithTwoHoles)
+{
+  const std::vector<Face> faces = ags::BuildFaces(Loops(PlateWithSlots()), false);
+  ASSERT_EQ(faces.size(), 1u);
+  ASSERT_EQ(faces[0].loops.size(), 3u);
+  ExpectLoop(faces[0].loops[0], 0, false);
+  ExpectLoop(faces[0].loops[1], 1, true);
+  ExpectLoop(faces[0].loops[2], 2, true);
+}
+
+TEST(FaceGrouping, IslandInsideAHoleIsAFaceOfItsOwn)
+{
+  const std::vector<Face> faces = ags::BuildFaces(
+    Loops({ Rectangle(0, 0, 100, 100), Rectangle(20, 20, 80, 80), Rectangle(40, 40, 60, 60) }),
+    false);
+  ASSERT_EQ(faces.size(), 2u);
+  ASSERT_EQ(faces[0].loops.size(), 2u);
+  ExpectLoop(faces[0].loops[0], 0, false);
+  ExpectLoop(faces[0].loops[1], 1, true);
+  ASSERT_EQ(faces[1].loops.size(), 1u);
+  ExpectLoop(faces[1].loops[0], 2, false);
+  EXPECT_EQ(faces[0].faceId, 0);
+  EXPECT_EQ(faces[1].faceId, 1);
+}
+
+TEST(FaceGrouping, IslandListedFirstStillNestsByContainment)
+{
+  const std::vector<Face> faces = ags::BuildFaces(
+    Loops({ Rectangle(40, 40, 60, 60), Rectangle(20, 20, 80, 80), Rectangle(0, 0, 100, 100) }),
+    false);
+  // Faces follow the input order of their outer loops: the island's face comes first.
+  ASSERT_EQ(faces.size(), 2u);
+  ASSERT_EQ(faces[0].loops.size(), 1u);
+  ExpectLoop(faces[0].loops[0], 0, false);
+  ASSERT_EQ(faces[1].loops.size(), 2u);
+  ExpectLoop(faces[1].loops[0], 2, false);
+  ExpectLoop(faces[1].loops[1], 1, true);
+}
+
+TEST(FaceGrouping, TwoSquaresSideBySideAreTwoFaces)
+{
+  const std::vector<Face> faces =
+    ags::BuildFaces(Loops({ Rectangle(0, 0, 10, 10), Rectangle(20, 0, 30, 10) }), false);
+  ASSERT_EQ(faces.size(), 2u);
+  for (std::size_t f = 0; f < 2; ++f)
+  {
+    ASSERT_EQ(faces[f].loops.size(), 1u);
+    ExpectLoop(faces[f].loops[0], f, false);
+  }
+}
+
+TEST(FaceGrouping, LoopsInDifferentPlanesAreDifferentFaces)
+{
+  const std::vector<Face> faces = ags::BuildFaces(
+    { Loop(Rectangle(0, 0, 10, 10)), Loop(Rectangle(0, 0, 10, 10), InPlaneX(5.0)) }, false);
+  ASSERT_EQ(faces.size(), 2u);
+  EXPECT_NEAR(std::fabs(faces[0].frame.normal.z), 1.0, 1e-12);
+  EXPECT_NEAR(std::fabs(faces[1].frame.normal.x), 1.0, 1e-12);
+}
+
+TEST(FaceGrouping, GroupingByFaceIdCarriesTheIdToFaceAndMarkedFace)
+{
+  const std::vector<ags::InputLoop> loops{
+    Loop(Rectangle(0, 0, 10, 10), InXyPlane(), 7),
+    Loop(Rectangle(20, 0, 30, 10), InXyPlane(), 3),
+    Loop(Rectangle(2, 2, 5, 5), InXyPlane(), 7),
+  };
+  const std::vector<Face> faces = ags::BuildFaces(loops, true);
+  ASSERT_EQ(faces.size(), 2u);
+  EXPECT_EQ(faces[0].faceId, 7);
+  ASSERT_EQ(faces[0].loops.size(), 2u);
+  ExpectLoop(faces[0].loops[0], 0, false);
+  ExpectLoop(faces[0].loops[1], 2, true);
+  EXPECT_EQ(faces[1].faceId, 3);
+  ASSERT_EQ(faces[1].loops.size(), 1u);
+  ExpectLoop(faces[1].loops[0], 1, false);
+
+  const ags::ConcavityResult result = ags::MarkConcavity(faces, WithElementSize(1.0));
+  ASSERT_EQ(result.faces.size(), 2u);
+  EXPECT_EQ(result.faces[0].faceId, 7);
+  EXPECT_EQ(result.faces[1].faceId, 3);
+}
+
+TEST(FaceGrouping, FaceIdsKeepNestedOuterLoopsApart)
+{
+  // Containment would make the inner square a hole; its own face id makes it a face.
+  const std::vector<ags::InputLoop> loops{
+    Loop(Rectangle(0, 0, 100, 100), InXyPlane(), 1),
+    Loop(Rectangle(20, 20, 80, 80), InXyPlane(), 1),
+    Loop(Rectangle(40, 40, 60, 60), InXyPlane(), 2),
+  };
+  const std::vector<Face> faces = ags::BuildFaces(loops, true);
+  ASSERT_EQ(faces.size(), 2u);
+  EXPECT_EQ(faces[0].faceId, 1);
+  EXPECT_EQ(faces[0].loops.size(), 2u);
+  EXPECT_EQ(faces[1].faceId, 2);
+  EXPECT_EQ(faces[1].loops.size(), 1u);
+}
+
+} // namespace

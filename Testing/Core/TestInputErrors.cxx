@@ -1,0 +1,232 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Every violation of the input contract throws ags::InputError with a message that says
+// what is wrong and names the loop.
+#include "CoreTestShapes.h"
+
+#include "InputError.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <limits>
+#include <string>
+
+namespace
+{
+using namespace agstest;
+using ags::InputLoop;
+
+constexpr double NaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double Infinity = std::numeric_limits<double>::infinity();
+
+::testing::AssertionResult Contains(const std::string& text, const std::string& part)
+{
+  if (text.find(part) != std::string::npos)
+  {
+    return ::testing::AssertionSuccess();
+  }
+  return ::testing::AssertionFailure() << "\"" << text << "\" does not contain \"" << part << "\"";
+}
+
+/// The message of the InputError that BuildFaces throws; a test failure when it accepts the
+/// input. Any other exception escapes and fails the test.
+std::string BuildFacesError(const std::vector<InputLoop>& loops, bool groupByFaceId = false)
+{
+  try
+  {
+    ags::BuildFaces(loops, groupByFaceId);
+  }
+  catch (const ags::InputError& error)
+  {
+    return error.what();
+  }
+  ADD_FAILURE() << "BuildFaces accepted the input";
+  return {};
+}
+
+/// The same for MarkConcavity on valid faces.
+std::string MarkConcavityError(const std::vector<ags::Face>& faces,
+  const ags::ConcavityOptions& options)
+{
+  try
+  {
+    ags::MarkConcavity(faces, options);
+  }
+  catch (const ags::InputError& error)
+  {
+    return error.what();
+  }
+  ADD_FAILURE() << "MarkConcavity accepted the options";
+  return {};
+}
+
+/// A valid square, far from the loops under test, so that the bad loop is "loop 1".
+InputLoop ValidSquare()
+{
+  return Loop(Rectangle(-100, -100, -90, -90));
+}
+
+InputLoop LoopWithPoint(Outline outline, std::size_t index, ags::Vec3 point)
+{
+  InputLoop loop = Loop(outline);
+  loop.points.at(index) = point;
+  return loop;
+}
+
+// ---- One bad loop after a valid one --------------------------------------------------------
+
+struct BadLoopCase
+{
+  std::string name;
+  InputLoop loop;
+  std::string telling; ///< a word the message must contain
+};
+
+class BadLoop : public ::testing::TestWithParam<BadLoopCase>
+{
+};
+
+TEST_P(BadLoop, ThrowsInputErrorThatSaysWhatAndNamesTheLoop)
+{
+  const std::string message = BuildFacesError({ ValidSquare(), GetParam().loop });
+  EXPECT_TRUE(Contains(message, GetParam().telling));
+  EXPECT_TRUE(Contains(message, "loop 1"));
+}
+
+INSTANTIATE_TEST_SUITE_P(InputContract, BadLoop,
+  ::testing::Values(
+    BadLoopCase{ "TwoPoints", Loop({ { 0, 0 }, { 10, 0 } }), "at least 3" },
+    BadLoopCase{ "NoPoints", InputLoop{}, "at least 3" },
+    BadLoopCase{ "NaNCoordinate", LoopWithPoint(Rectangle(0, 0, 10, 10), 2, { 10, NaN, 0 }),
+      "non-finite" },
+    BadLoopCase{ "InfiniteCoordinate",
+      LoopWithPoint(Rectangle(0, 0, 10, 10), 1, { Infinity, 0, 0 }), "non-finite" },
+    BadLoopCase{ "DuplicateConsecutivePoints",
+      Loop({ { 0, 0 }, { 10, 0 }, { 10, 0 }, { 10, 10 }, { 0, 10 } }), "duplicate" },
+    BadLoopCase{ "ClosingPointRepeated",
+      Loop({ { 0, 0 }, { 10, 0 }, { 10, 10 }, { 0, 10 }, { 0, 0 } }), "duplicate" },
+    BadLoopCase{ "CollinearPoints", Loop({ { 0, 0 }, { 5, 0 }, { 10, 0 } }), "zero area" },
+    // An asymmetric bow-tie: its lobes do not cancel, so the area check lets it through.
+    BadLoopCase{ "BowTie", Loop({ { 0, 0 }, { 10, 10 }, { 10, 0 }, { 0, 20 } }),
+      "intersects itself" },
+    BadLoopCase{ "NonPlanar", LoopWithPoint(Rectangle(0, 0, 10, 10), 2, { 10, 10, 1 }),
+      "not planar" }),
+  [](const ::testing::TestParamInfo<BadLoopCase>& test) { return test.param.name; });
+
+TEST(BadLoopMessage, NamesTheInputCellWhenKnown)
+{
+  InputLoop twoPoints = Loop({ { 0, 0 }, { 10, 0 } });
+  twoPoints.sourceCell = 42;
+  EXPECT_TRUE(Contains(BuildFacesError({ twoPoints }), "input cell 42"));
+}
+
+// ---- Loops against each other --------------------------------------------------------------
+
+TEST(BadLoops, TwoCrossingLoopsAreRejectedNamingBoth)
+{
+  const std::string message = BuildFacesError(
+    { ValidSquare(), Loop(Rectangle(0, 0, 10, 10)), Loop(Rectangle(5, 5, 15, 15)) });
+  EXPECT_TRUE(Contains(message, "cross"));
+  EXPECT_TRUE(Contains(message, "loop 1"));
+  EXPECT_TRUE(Contains(message, "loop 2"));
+}
+
+TEST(BadLoops, LoopsTouchingAtAVertexAreRejected)
+{
+  const std::string message = BuildFacesError(
+    { ValidSquare(), Loop(Rectangle(0, 0, 10, 10)), Loop(Rectangle(10, 10, 20, 20)) });
+  EXPECT_TRUE(Contains(message, "touch"));
+  EXPECT_TRUE(Contains(message, "loop 1"));
+}
+
+TEST(BadLoops, HoleTouchingTheOuterLoopAtAVertexIsRejected)
+{
+  const std::string message = BuildFacesError(
+    { Loop(Rectangle(0, 0, 10, 10)), Loop({ { 0, 0 }, { 5, 2 }, { 2, 5 } }) });
+  EXPECT_TRUE(Contains(message, "touch"));
+  EXPECT_TRUE(Contains(message, "loop 1"));
+}
+
+TEST(BadLoops, HoleFarOutsideItsFacesOuterLoopIsRejected)
+{
+  const std::string message = BuildFacesError({ Loop(Rectangle(0, 0, 10, 10), InXyPlane(), 1),
+                                                Loop(Rectangle(20, 0, 25, 5), InXyPlane(), 1) },
+    true);
+  EXPECT_TRUE(Contains(message, "outside"));
+  EXPECT_TRUE(Contains(message, "loop 1"));
+}
+
+TEST(BadLoops, HoleInTheNotchOfAnLShapedOuterLoopIsRejected)
+{
+  // Inside the outer loop's bounding box, yet outside the outer loop.
+  const std::string message = BuildFacesError(
+    { Loop(LShape(), InXyPlane(), 1), Loop(Rectangle(30, 30, 40, 40), InXyPlane(), 1) }, true);
+  EXPECT_TRUE(Contains(message, "outside"));
+  EXPECT_TRUE(Contains(message, "loop 1"));
+}
+
+TEST(BadLoops, IslandSharingTheFaceIdOfItsHoleIsRejected)
+{
+  const std::string message = BuildFacesError({ Loop(Rectangle(0, 0, 100, 100), InXyPlane(), 1),
+                                                Loop(Rectangle(20, 20, 80, 80), InXyPlane(), 1),
+                                                Loop(Rectangle(40, 40, 60, 60), InXyPlane(), 1) },
+    true);
+  EXPECT_TRUE(Contains(message, "inside the hole"));
+  EXPECT_TRUE(Contains(message, "loop 2"));
+}
+
+TEST(BadLoops, LoopOfAFaceIdOutOfThePlaneOfItsOuterLoopIsRejected)
+{
+  const std::string message = BuildFacesError({ Loop(Rectangle(0, 0, 10, 10), InXyPlane(), 1),
+                                                Loop(Rectangle(2, 2, 5, 5), InPlaneX(5.0), 1) },
+    true);
+  EXPECT_TRUE(Contains(message, "plane"));
+  EXPECT_TRUE(Contains(message, "loop 1"));
+}
+
+TEST(BadLoops, EmptyLoopListIsRejected)
+{
+  EXPECT_TRUE(Contains(BuildFacesError({}), "no loops"));
+}
+
+// ---- Options ---------------------------------------------------------------------------------
+
+class BadElementSize : public ::testing::TestWithParam<double>
+{
+};
+
+TEST_P(BadElementSize, IsRejectedNamingElementSize)
+{
+  const std::vector<ags::Face> faces = ags::BuildFaces({ Loop(LShape()) }, false);
+  EXPECT_TRUE(Contains(MarkConcavityError(faces, WithElementSize(GetParam())), "ElementSize"));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+  NotPositiveOrNotFinite, BadElementSize, ::testing::Values(0.0, -1.0, NaN, Infinity));
+
+TEST(NodeBudget, TinyElementSizeIsRejectedQuicklyWithoutAllocatingTheNodes)
+{
+  const std::vector<ags::Face> faces = ags::BuildFaces(Loops(PlateWithSlots()), false);
+  const auto start = std::chrono::steady_clock::now();
+  // ~8e11 nodes would be needed: allocating them would take terabytes.
+  const std::string message = MarkConcavityError(faces, WithElementSize(1e-9));
+  const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
+  EXPECT_TRUE(Contains(message, "MaximumNodeCount"));
+  EXPECT_TRUE(Contains(message, "loop 0")); // the plate's outer loop is the largest
+  EXPECT_LT(elapsed.count(), 1.0);
+}
+
+TEST(NodeBudget, LimitIsInclusive)
+{
+  const std::vector<ags::Face> faces = ags::BuildFaces({ Loop(LShape()) }, false);
+  const ags::ConcavityResult unlimited = ags::MarkConcavity(faces, WithElementSize(5.0));
+  const std::size_t needed = unlimited.faces.at(0).loops.at(0).nodes.size(); // no virtuals
+
+  ags::ConcavityOptions options = WithElementSize(5.0);
+  options.maximumNodeCount = needed;
+  EXPECT_NO_THROW(ags::MarkConcavity(faces, options));
+  options.maximumNodeCount = needed - 1;
+  EXPECT_TRUE(Contains(MarkConcavityError(faces, options), "MaximumNodeCount"));
+}
+
+} // namespace

@@ -1,0 +1,164 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @file AgsTestUtilities.h
+ * @brief Helpers shared by the C++ VTK tests: reading faces, counting errors, comparing
+ * outputs with baseline .vtp files.
+ */
+#ifndef AgsTestUtilities_h
+#define AgsTestUtilities_h
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdList.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkXMLPolyDataReader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace agstest
+{
+
+inline vtkSmartPointer<vtkPolyData> ReadPolyData(const std::string& path)
+{
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkSmartPointer<vtkPolyData> data = reader->GetOutput();
+  return data;
+}
+
+/// Records every error and warning an algorithm emits, so that expected errors do not
+/// reach the test log (where "ERROR:" fails the test) and can be counted.
+class ErrorCounter : public vtkCommand
+{
+public:
+  static ErrorCounter* New() { return new ErrorCounter; }
+  void Execute(vtkObject*, unsigned long event, void* callData) override
+  {
+    const std::string message = callData ? static_cast<const char*>(callData) : "";
+    (event == vtkCommand::ErrorEvent ? this->Errors : this->Warnings).push_back(message);
+  }
+  std::vector<std::string> Errors;
+  std::vector<std::string> Warnings;
+};
+
+/// Compares two data arrays value by value; tolerance is absolute.
+inline bool SameArray(vtkDataArray* a, vtkDataArray* b, double tolerance, std::string& why)
+{
+  if (!a || !b)
+  {
+    why = std::string("array ") + (a ? a->GetName() : b->GetName()) + " is missing on one side";
+    return false;
+  }
+  if (a->GetNumberOfTuples() != b->GetNumberOfTuples() ||
+    a->GetNumberOfComponents() != b->GetNumberOfComponents())
+  {
+    why = std::string("array ") + a->GetName() + " has a different size";
+    return false;
+  }
+  for (vtkIdType t = 0; t < a->GetNumberOfTuples(); ++t)
+  {
+    for (int c = 0; c < a->GetNumberOfComponents(); ++c)
+    {
+      const double x = a->GetComponent(t, c);
+      const double y = b->GetComponent(t, c);
+      if (!(std::fabs(x - y) <= tolerance))
+      {
+        std::ostringstream s;
+        s << "array " << a->GetName() << " differs at tuple " << t << ": " << x << " vs " << y;
+        why = s.str();
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+inline bool SameArrays(vtkFieldData* a, vtkFieldData* b, double tolerance, std::string& why)
+{
+  if (a->GetNumberOfArrays() != b->GetNumberOfArrays())
+  {
+    why = "different numbers of arrays";
+    return false;
+  }
+  for (int i = 0; i < a->GetNumberOfArrays(); ++i)
+  {
+    vtkDataArray* array = a->GetArray(i);
+    if (array && !SameArray(array, b->GetArray(array->GetName()), tolerance, why))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+inline bool SameCells(vtkCellArray* a, vtkCellArray* b, const char* kind, std::string& why)
+{
+  if (a->GetNumberOfCells() != b->GetNumberOfCells() ||
+    a->GetNumberOfConnectivityIds() != b->GetNumberOfConnectivityIds())
+  {
+    why = std::string("different numbers of ") + kind;
+    return false;
+  }
+  vtkNew<vtkIdList> ca;
+  vtkNew<vtkIdList> cb;
+  for (vtkIdType c = 0; c < a->GetNumberOfCells(); ++c)
+  {
+    a->GetCellAtId(c, ca);
+    b->GetCellAtId(c, cb);
+    if (ca->GetNumberOfIds() != cb->GetNumberOfIds() ||
+      !std::equal(ca->begin(), ca->end(), cb->begin()))
+    {
+      why = std::string(kind) + " cell " + std::to_string(c) + " differs";
+      return false;
+    }
+  }
+  return true;
+}
+
+/// Points (relative to the baseline's size), cells, and point, cell and field arrays.
+inline bool SamePolyData(vtkPolyData* output, vtkPolyData* baseline, double relativeTolerance,
+  std::string& why)
+{
+  if (output->GetNumberOfPoints() != baseline->GetNumberOfPoints())
+  {
+    why = "point counts differ: " + std::to_string(output->GetNumberOfPoints()) + " vs " +
+      std::to_string(baseline->GetNumberOfPoints());
+    return false;
+  }
+  const double tolerance = relativeTolerance * std::max(baseline->GetLength(), 1e-300);
+  for (vtkIdType i = 0; i < output->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    double q[3];
+    output->GetPoint(i, p);
+    baseline->GetPoint(i, q);
+    for (int k = 0; k < 3; ++k)
+    {
+      if (!(std::fabs(p[k] - q[k]) <= tolerance))
+      {
+        why = "point " + std::to_string(i) + " moved";
+        return false;
+      }
+    }
+  }
+  return SameCells(output->GetVerts(), baseline->GetVerts(), "vertex", why) &&
+    SameCells(output->GetLines(), baseline->GetLines(), "line", why) &&
+    SameCells(output->GetPolys(), baseline->GetPolys(), "polygon", why) &&
+    SameArrays(output->GetPointData(), baseline->GetPointData(), 1e-6, why) &&
+    SameArrays(output->GetCellData(), baseline->GetCellData(), 1e-6, why) &&
+    SameArrays(output->GetFieldData(), baseline->GetFieldData(), 1e-9, why);
+}
+
+} // namespace agstest
+
+#endif

@@ -1,0 +1,46 @@
+# C++ VTK tests: image regression, data regression against baseline .vtp, bad input.
+set(ags_data "${PROJECT_SOURCE_DIR}/Data")
+set(ags_baseline "${PROJECT_SOURCE_DIR}/Data/Baseline")
+set(ags_temp "${PROJECT_BINARY_DIR}/Testing/Temporary")
+file(MAKE_DIRECTORY "${ags_temp}")
+
+foreach (test_name IN ITEMS TestConcavityMarkerImage TestConcavityMarkerBaseline TestConcavityMarkerErrors)
+  add_executable(${test_name} ${test_name}.cxx)
+  target_link_libraries(${test_name} PRIVATE
+    ArtGallerySubmap::Filters
+    VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML
+    VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::TestingRendering)
+  vtk_module_autoinit(TARGETS ${test_name} MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+endforeach ()
+
+# An unexpected "ERROR:" from VTK fails a test even when it exits 0.
+set(ags_vtk_error_regex "ERROR: ;vtkDebugLeaks has found")
+
+add_test(NAME ConcavityMarker.Errors COMMAND TestConcavityMarkerErrors)
+set_tests_properties(ConcavityMarker.Errors PROPERTIES FAIL_REGULAR_EXPRESSION "${ags_vtk_error_regex}")
+
+# Images: a face with a fillet and a slanted edge, one with holes, one virtual vertex.
+foreach (face_size IN ITEMS "bracket_fillet:4" "plate_two_slots:5" "l_fillet:12")
+  string(REPLACE ":" ";" pair "${face_size}")
+  list(GET pair 0 face)
+  list(GET pair 1 size)
+  add_test(NAME ConcavityMarker.Image.${face}
+    COMMAND TestConcavityMarkerImage "${ags_data}/${face}.vtp" ${size}
+            -T "${ags_temp}" -V "${ags_baseline}/ConcavityMarker_${face}.png")
+  set_tests_properties(ConcavityMarker.Image.${face} PROPERTIES FAIL_REGULAR_EXPRESSION "${ags_vtk_error_regex}" LABELS render)
+endforeach ()
+
+# Data regression on every bundled face, at faces.json's element size.
+foreach (face_size IN ITEMS
+    "l_shape:5" "t_shape:5" "u_shape:5" "plus:5" "h_shape:5" "staircase_5:5" "ortho_mixed:5"
+    "comb_6:5" "bracket_fillet:4" "l_fillet:12" "plate_circle_hole:5" "plate_two_slots:5"
+    "v_notch:5" "arrow:5" "near_mirror:5" "skyline_200:10" "real_building_earcut:4"
+    "real_rooms_star_cgal:1" "real_gmsh_t4_face:0.01")
+  string(REPLACE ":" ";" pair "${face_size}")
+  list(GET pair 0 face)
+  list(GET pair 1 size)
+  add_test(NAME ConcavityMarker.Baseline.${face}
+    COMMAND TestConcavityMarkerBaseline "${ags_data}/${face}.vtp" ${size}
+            "${ags_baseline}/ConcavityMarker_${face}.vtp" "${ags_temp}")
+  set_tests_properties(ConcavityMarker.Baseline.${face} PROPERTIES FAIL_REGULAR_EXPRESSION "${ags_vtk_error_regex}")
+endforeach ()

@@ -1,0 +1,100 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""The built plugin in paraview.simple: load it, apply "Concavity Marker" to a bundled face,
+check the arrays with servermanager.Fetch and compare a screenshot with a baseline.
+
+Environment: AGS_PLUGIN (the plugin .so), AGS_DATA (Data/), AGS_BASELINE (Data/Baseline/),
+AGS_TEMP (a writable folder). Needs an X display (run under xvfb-run).
+"""
+import os
+import shutil
+import sys
+
+from paraview import servermanager
+from paraview.simple import (ColorBy, Delete, GetActiveViewOrCreate, GetDisplayProperties, LoadPlugin,
+                             Render, ResetCamera, SaveScreenshot, Show, XMLPolyDataReader)
+from vtkmodules.vtkImagingCore import vtkImageDifference
+from vtkmodules.vtkIOImage import vtkPNGReader
+
+PLUGIN = os.environ["AGS_PLUGIN"]
+DATA = os.environ["AGS_DATA"]
+BASELINE = os.path.join(os.environ["AGS_BASELINE"], "paraview_ConcavityMarker_plate_two_slots.png")
+TEMP = os.environ["AGS_TEMP"]
+passes = []
+failures = []
+
+
+def check(condition, message):
+    print(("ok   " if condition else "FAIL ") + message)
+    (passes if condition else failures).append(message)
+
+
+LoadPlugin(PLUGIN, remote=False, ns=globals())
+check("ConcavityMarker" in globals(), "the plugin defines ConcavityMarker()")
+
+prototype = servermanager.ProxyManager().GetPrototypeProxy("filters", "ConcavityMarker")
+menu = prototype.GetHints().FindNestedElementByName("ShowInMenu")
+check(menu is not None and menu.GetAttribute("category") == "Art Gallery Submap",
+      'the filter is in the "Art Gallery Submap" menu category')
+
+face = XMLPolyDataReader(FileName=[os.path.join(DATA, "plate_two_slots.vtp")])
+marker = ConcavityMarker(Input=face)  # noqa: F821 (defined by LoadPlugin)
+marker.ElementSize = 5.0
+check(abs(marker.DetectionSizeFactor - 0.7) < 1e-12 and abs(marker.AngleTolerance - 60) < 1e-12,
+      "defaults DetectionSizeFactor 0.7 and AngleTolerance 60")
+marker.UpdatePipeline()
+
+data = servermanager.Fetch(marker)
+points = data.GetPointData()
+for name in ("VertexKind", "InteriorAngle", "LoopId", "FaceId"):
+    check(points.GetArray(name) is not None, "point array " + name)
+kinds = points.GetArray("VertexKind")
+reflex = sum(1 for i in range(kinds.GetNumberOfTuples()) if kinds.GetValue(i) == 2)
+check(reflex == 8, "8 reflex vertices on plate_two_slots (got %d)" % reflex)
+check(data.GetFieldData().GetArray("ReflexCount").GetValue(0) == 8, "field data ReflexCount = 8")
+check(data.GetFieldData().GetArray("ElementSize").GetValue(0) == 5.0, "field data ElementSize = 5")
+check(data.GetNumberOfLines() == 3, "three closed loops")
+
+view = GetActiveViewOrCreate("RenderView")
+view.ViewSize = [600, 400]
+view.OrientationAxesVisibility = 0
+view.Background = [1, 1, 1]
+try:
+    view.UseColorPaletteForBackground = 0
+except AttributeError:
+    pass
+display = Show(marker, view)
+check(display.ColorArrayName[1] == "VertexKind", "the default display colours by VertexKind")
+ColorBy(display, ("POINTS", "VertexKind"))
+display.PointSize = 9
+display.RenderPointsAsSpheres = 1
+display.LineWidth = 2
+view.CameraParallelProjection = 1
+ResetCamera(view)
+Render(view)
+screenshot = os.path.join(TEMP, "paraview_ConcavityMarker_plate_two_slots.png")
+SaveScreenshot(screenshot, view, ImageResolution=[600, 400])
+
+if not os.path.exists(BASELINE):
+    check(False, "no baseline %s: inspect %s, then copy it there" % (BASELINE, screenshot))
+else:
+    images = []
+    for path in (screenshot, BASELINE):
+        reader = vtkPNGReader()
+        reader.SetFileName(path)
+        reader.Update()
+        images.append(reader.GetOutput())
+    difference = vtkImageDifference()
+    difference.SetInputData(images[0])
+    difference.SetImageData(images[1])
+    difference.Update()
+    error = difference.GetThresholdedError()
+    check(error < 10.0, "screenshot matches the baseline (thresholded error %.2f)" % error)
+    if error >= 10.0:
+        shutil.copy(screenshot, os.path.join(TEMP, "paraview_ConcavityMarker_plate_two_slots.failed.png"))
+
+# Release the view's OpenGL context before the interpreter exits: tearing it down at exit
+# fails under Xvfb (GLXBadContext) and turns the exit code into 1.
+Delete(view)
+del view, display
+print("%d passed, %d failed" % (len(passes), len(failures)))
+sys.exit(1 if failures else 0)

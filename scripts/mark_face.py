@@ -1,0 +1,43 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Runs the Concavity Marker on a face through the plugin and writes <name>_marked.vtp and
+<name>_marked.png. Usage: pvpython mark_face.py PLUGIN.so FACE.vtp ELEMENT_SIZE OUTPUT_DIR"""
+import os
+import sys
+
+from paraview.simple import (ColorBy, Delete, GetActiveViewOrCreate, GetColorTransferFunction, LoadPlugin,
+                             Render, ResetCamera, SaveData, SaveScreenshot, Show, XMLPolyDataReader)
+
+plugin, face_file, element_size, out_dir = sys.argv[1], sys.argv[2], float(sys.argv[3]), sys.argv[4]
+LoadPlugin(plugin, remote=False, ns=globals())
+name = os.path.splitext(os.path.basename(face_file))[0]
+
+face = XMLPolyDataReader(FileName=[face_file])
+marker = ConcavityMarker(Input=face, ElementSize=element_size)  # noqa: F821 (from LoadPlugin)
+marker.UpdatePipeline()
+counts = {n: marker.FieldData[n].GetRange()[0]
+          for n in ("ReflexCount", "ReflexCornerCount", "VirtualReflexCount", "CornerCount", "FaceCount")}
+print("%s at ElementSize %g: %s" % (name, element_size, ", ".join("%s %d" % kv for kv in counts.items())))
+
+vtp = os.path.join(out_dir, name + "_marked.vtp")
+SaveData(vtp, proxy=marker)
+
+view = GetActiveViewOrCreate("RenderView")
+view.ViewSize = [900, 600]
+view.OrientationAxesVisibility = 0
+display = Show(marker, view)
+ColorBy(display, ("POINTS", "VertexKind"))
+lut = GetColorTransferFunction("VertexKind")
+lut.InterpretValuesAsCategories = 1
+lut.Annotations = ["0", "boundary node", "1", "corner", "2", "reflex", "3", "virtual reflex"]
+lut.IndexedColors = [0.6, 0.6, 0.6, 0.2, 0.4, 0.9, 0.9, 0.1, 0.1, 1.0, 0.6, 0.0]
+display.SetScalarBarVisibility(view, True)
+display.PointSize = 10
+display.RenderPointsAsSpheres = 1
+display.LineWidth = 2
+view.CameraParallelProjection = 1
+ResetCamera(view)
+Render(view)
+png = os.path.join(out_dir, name + "_marked.png")
+SaveScreenshot(png, view, ImageResolution=[900, 600])
+print("wrote %s and %s" % (vtp, png))
+Delete(view)  # before exit: a late teardown of the GL context fails under Xvfb

@@ -21,6 +21,7 @@
 #include "vtkPolyData.h"
 #include "vtkUnsignedCharArray.h"
 
+#include <algorithm>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -100,11 +101,11 @@ std::vector<ags::InputLoop> ReadLoops(vtkPolyData* input, vtkDataArray* faceIds)
 }
 
 template <typename ArrayType>
-vtkNew<ArrayType> NamedArray(const char* name, vtkIdType capacity)
+vtkNew<ArrayType> NamedArray(const char* name, vtkIdType size)
 {
   vtkNew<ArrayType> array;
   array->SetName(name);
-  array->Allocate(capacity);
+  array->SetNumberOfValues(size);
   return array;
 }
 
@@ -162,61 +163,83 @@ int vtkConcavityMarker::RequestData(
   }
 
   vtkIdType nodeCount = 0;
+  vtkIdType markedCount = 0;
   vtkIdType loopCount = 0;
   for (const ags::MarkedFace& face : result.faces)
   {
     for (const ags::MarkedLoop& loop : face.loops)
     {
       nodeCount += static_cast<vtkIdType>(loop.nodes.size());
+      markedCount += std::count_if(loop.nodes.begin(), loop.nodes.end(),
+        [](const ags::BoundaryNode& node) { return node.kind != ags::VertexKind::Boundary; });
       ++loopCount;
     }
   }
 
+  // Everything is sized up front and filled in place: on large faces, growing arrays
+  // step by step costs more than the algorithm.
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
-  points->Allocate(nodeCount);
-  vtkNew<vtkCellArray> lines;
-  lines->AllocateEstimate(loopCount, nodeCount / std::max<vtkIdType>(loopCount, 1) + 1);
-  vtkNew<vtkCellArray> verts;
+  points->SetNumberOfPoints(nodeCount);
   auto kind = NamedArray<vtkUnsignedCharArray>("VertexKind", nodeCount);
   auto angle = NamedArray<vtkDoubleArray>("InteriorAngle", nodeCount);
   auto pointLoopId = NamedArray<vtkIdTypeArray>("LoopId", nodeCount);
   auto pointFaceId = NamedArray<vtkIdTypeArray>("FaceId", nodeCount);
-  auto vertLoopId = NamedArray<vtkIdTypeArray>("LoopId", 0);
-  auto vertFaceId = NamedArray<vtkIdTypeArray>("FaceId", 0);
-  auto lineLoopId = NamedArray<vtkIdTypeArray>("LoopId", loopCount);
-  auto lineFaceId = NamedArray<vtkIdTypeArray>("FaceId", loopCount);
+  // Vertex cells (making corners and reflex vertices visible as points) come first in
+  // VTK's cell order, then one closed polyline per loop.
+  const vtkIdType cellCount = markedCount + loopCount;
+  auto cellLoopId = NamedArray<vtkIdTypeArray>("LoopId", cellCount);
+  auto cellFaceId = NamedArray<vtkIdTypeArray>("FaceId", cellCount);
+  vtkNew<vtkIdTypeArray> vertOffsets;
+  vtkNew<vtkIdTypeArray> vertConnectivity;
+  vertOffsets->SetNumberOfValues(markedCount + 1);
+  vertConnectivity->SetNumberOfValues(markedCount);
+  vtkNew<vtkIdTypeArray> lineOffsets;
+  vtkNew<vtkIdTypeArray> lineConnectivity;
+  lineOffsets->SetNumberOfValues(loopCount + 1);
+  lineConnectivity->SetNumberOfValues(nodeCount + loopCount);
 
-  std::vector<vtkIdType> ids;
+  vtkIdType id = 0;
+  vtkIdType vert = 0;
+  vtkIdType line = 0;
+  vtkIdType connectivity = 0;
+  vertOffsets->SetValue(0, 0);
+  lineOffsets->SetValue(0, 0);
   for (const ags::MarkedFace& face : result.faces)
   {
     for (const ags::MarkedLoop& loop : face.loops)
     {
-      ids.clear();
+      const vtkIdType first = id;
+      const auto loopId = static_cast<vtkIdType>(loop.inputLoop);
       for (const ags::BoundaryNode& node : loop.nodes)
       {
         const ags::Vec3 p = face.frame.ToSpace(node.position);
-        const vtkIdType id = points->InsertNextPoint(p.x, p.y, p.z);
-        ids.push_back(id);
-        kind->InsertNextValue(static_cast<unsigned char>(node.kind));
-        angle->InsertNextValue(node.interiorAngle);
-        pointLoopId->InsertNextValue(static_cast<vtkIdType>(loop.inputLoop));
-        pointFaceId->InsertNextValue(face.faceId);
+        points->SetPoint(id, p.x, p.y, p.z);
+        kind->SetValue(id, static_cast<unsigned char>(node.kind));
+        angle->SetValue(id, node.interiorAngle);
+        pointLoopId->SetValue(id, loopId);
+        pointFaceId->SetValue(id, face.faceId);
         if (node.kind != ags::VertexKind::Boundary)
         {
-          // Vertex cells make corners and reflex vertices visible as points.
-          verts->InsertNextCell(1, &id);
-          vertLoopId->InsertNextValue(static_cast<vtkIdType>(loop.inputLoop));
-          vertFaceId->InsertNextValue(face.faceId);
+          vertConnectivity->SetValue(vert, id);
+          cellLoopId->SetValue(vert, loopId);
+          cellFaceId->SetValue(vert, face.faceId);
+          ++vert;
+          vertOffsets->SetValue(vert, vert);
         }
+        lineConnectivity->SetValue(connectivity++, id++);
       }
-      ids.push_back(ids.front());
-      lines->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
-      lineLoopId->InsertNextValue(static_cast<vtkIdType>(loop.inputLoop));
-      lineFaceId->InsertNextValue(face.faceId);
+      lineConnectivity->SetValue(connectivity++, first);
+      lineOffsets->SetValue(++line, connectivity);
+      cellLoopId->SetValue(markedCount + line - 1, loopId);
+      cellFaceId->SetValue(markedCount + line - 1, face.faceId);
     }
     this->UpdateProgress(1.0);
   }
+  vtkNew<vtkCellArray> verts;
+  verts->SetData(vertOffsets, vertConnectivity);
+  vtkNew<vtkCellArray> lines;
+  lines->SetData(lineOffsets, lineConnectivity);
 
   output->SetPoints(points);
   output->SetVerts(verts);
@@ -225,16 +248,8 @@ int vtkConcavityMarker::RequestData(
   output->GetPointData()->AddArray(angle);
   output->GetPointData()->AddArray(pointLoopId);
   output->GetPointData()->AddArray(pointFaceId);
-  // Cell data follows VTK's cell order: vertex cells first, then the loop polylines.
-  for (auto& pair : { std::make_pair(vertLoopId.Get(), lineLoopId.Get()),
-         std::make_pair(vertFaceId.Get(), lineFaceId.Get()) })
-  {
-    for (vtkIdType i = 0; i < pair.second->GetNumberOfTuples(); ++i)
-    {
-      pair.first->InsertNextValue(pair.second->GetValue(i));
-    }
-    output->GetCellData()->AddArray(pair.first);
-  }
+  output->GetCellData()->AddArray(cellLoopId);
+  output->GetCellData()->AddArray(cellFaceId);
 
   vtkFieldData* fieldData = output->GetFieldData();
   AddFieldValue(fieldData, "ElementSize", this->ElementSize);

@@ -13,132 +13,125 @@ namespace ags
 namespace
 {
 
-/// Pieces of a loop between consecutive corners (or the whole loop when it has none).
-struct CurvePiece
+/// A loop as a closed curve parametrized by arclength, starting at its first corner. It
+/// refers to the face's points rather than copying them: memory, not arithmetic, is what
+/// costs on large faces.
+class LoopCurve
 {
-  std::size_t first; ///< point index where the piece starts
-  std::size_t last;  ///< point index where it ends
-  double length;
-  double segments;   ///< number of detection segments (a double: it is checked before use)
-};
+public:
+  LoopCurve(const std::vector<Point2>& loop, double featureAngle, double spacing)
+    : Loop(loop)
+  {
+    const std::size_t m = loop.size();
+    for (std::size_t i = 0; i < m; ++i)
+    {
+      const Point2& previous = loop[(i + m - 1) % m];
+      const Point2& next = loop[(i + 1) % m];
+      if (TurnAngle(loop[i] - previous, next - loop[i]) > featureAngle)
+      {
+        this->Corners.push_back(i);
+      }
+    }
+    this->Start = this->Corners.empty() ? 0 : this->Corners.front();
+    for (std::size_t& corner : this->Corners)
+    {
+      corner -= this->Start;
+    }
+    this->Arclength.resize(m + 1, 0.0);
+    for (std::size_t k = 1; k <= m; ++k)
+    {
+      this->Arclength[k] = this->Arclength[k - 1] + ags::Length(this->Point(k) - this->Point(k - 1));
+    }
+    this->ForEachPiece(spacing, [this](std::size_t, std::size_t, double, std::size_t segments) {
+      this->NodeCount += static_cast<double>(segments);
+    });
+  }
 
-/// A loop as a closed curve parametrized by arclength, starting at its first corner.
-struct LoopCurve
-{
-  std::vector<Point2> points;       ///< closed: points.back() repeats points.front()
-  std::vector<double> arclength;    ///< cumulative, one per point
-  std::vector<std::size_t> corners; ///< indices into points; corners[0] == 0 when any
-  std::vector<CurvePiece> pieces;   ///< the loop cut at its corners
-  double nodeCount = 0.0;           ///< detection nodes: the sum of the pieces' segments
-
-  double Length() const { return arclength.back(); }
+  /// The k-th point from the start, k in [0, m] (k = m is the start again).
+  const Point2& Point(std::size_t k) const { return this->Loop[(this->Start + k) % this->Loop.size()]; }
+  double ArclengthAt(std::size_t k) const { return this->Arclength[k]; }
+  double Length() const { return this->Arclength.back(); }
+  bool HasCorners() const { return !this->Corners.empty(); }
+  double DetectionNodeCount() const { return this->NodeCount; }
 
   /// The boundary point at arclength s (taken modulo the length).
   Point2 PointAt(double s) const
   {
-    const double length = Length();
-    s = std::fmod(s, length);
+    s = std::fmod(s, this->Length());
     if (s < 0.0)
     {
-      s += length;
+      s += this->Length();
     }
-    const auto next = std::upper_bound(arclength.begin(), arclength.end(), s);
+    const auto next = std::upper_bound(this->Arclength.begin(), this->Arclength.end(), s);
     const std::size_t k = std::min<std::size_t>(
-      static_cast<std::size_t>(next - arclength.begin()), points.size() - 1);
-    const double span = arclength[k] - arclength[k - 1];
-    const double t = span > 0.0 ? (s - arclength[k - 1]) / span : 0.0;
-    return points[k - 1] + t * (points[k] - points[k - 1]);
+      static_cast<std::size_t>(next - this->Arclength.begin()), this->Arclength.size() - 1);
+    const double span = this->Arclength[k] - this->Arclength[k - 1];
+    const double t = span > 0.0 ? (s - this->Arclength[k - 1]) / span : 0.0;
+    return this->Point(k - 1) + t * (this->Point(k) - this->Point(k - 1));
   }
-};
 
-void CutIntoPieces(LoopCurve& curve, double spacing)
-{
-  std::vector<std::size_t> ends = curve.corners;
-  if (ends.empty())
+  /// Calls visit(first, last, length, segments) for each piece between consecutive corners
+  /// (the whole loop when it has none), with its number of detection segments.
+  template <typename Visit>
+  void ForEachPiece(double spacing, Visit visit) const
   {
-    ends.push_back(0);
-  }
-  ends.push_back(curve.points.size() - 1);
-  const bool closedCurve = curve.corners.empty();
-  curve.pieces.reserve(ends.size() - 1);
-  for (std::size_t k = 0; k + 1 < ends.size(); ++k)
-  {
-    const double length = curve.arclength[ends[k + 1]] - curve.arclength[ends[k]];
-    // A smooth closed loop needs three segments to stay a loop.
-    const double segments = std::max(closedCurve ? 3.0 : 1.0, std::ceil(length / spacing - 1e-9));
-    curve.pieces.push_back({ ends[k], ends[k + 1], length, segments });
-    curve.nodeCount += segments;
-  }
-}
-
-LoopCurve MakeLoopCurve(const std::vector<Point2>& loop, double featureAngle, double spacing)
-{
-  const std::size_t m = loop.size();
-  std::vector<std::size_t> cornerIndices;
-  for (std::size_t i = 0; i < m; ++i)
-  {
-    const Point2& previous = loop[(i + m - 1) % m];
-    const Point2& next = loop[(i + 1) % m];
-    if (TurnAngle(loop[i] - previous, next - loop[i]) > featureAngle)
+    const std::size_t m = this->Loop.size();
+    const std::size_t pieces = this->Corners.empty() ? 1 : this->Corners.size();
+    for (std::size_t p = 0; p < pieces; ++p)
     {
-      cornerIndices.push_back(i);
+      const std::size_t first = this->Corners.empty() ? 0 : this->Corners[p];
+      const std::size_t last = p + 1 < this->Corners.size() ? this->Corners[p + 1] : m;
+      const double length = this->Arclength[last] - this->Arclength[first];
+      // A smooth closed loop needs three segments to stay a loop. The count is checked
+      // against the node budget as a double before anything is allocated.
+      const double segments =
+        std::max(this->Corners.empty() ? 3.0 : 1.0, std::ceil(length / spacing - 1e-9));
+      visit(first, last, length, static_cast<std::size_t>(std::min(segments, 1e18)));
     }
   }
-  const std::size_t start = cornerIndices.empty() ? 0 : cornerIndices.front();
-  LoopCurve curve;
-  curve.points.reserve(m + 1);
-  curve.arclength.reserve(m + 1);
-  for (std::size_t k = 0; k <= m; ++k)
-  {
-    curve.points.push_back(loop[(start + k) % m]);
-    curve.arclength.push_back(
-      k == 0 ? 0.0 : curve.arclength.back() + Length(curve.points[k] - curve.points[k - 1]));
-  }
-  curve.corners.reserve(cornerIndices.size());
-  for (std::size_t c : cornerIndices)
-  {
-    curve.corners.push_back(c - start);
-  }
-  CutIntoPieces(curve, spacing);
-  return curve;
-}
 
-/// A detection node before classification.
-struct DetectionNode
-{
-  BoundaryNode node;
-  double parameter; ///< arclength along the loop
-  double spacing;   ///< detection spacing of its piece
-  bool corner;
+private:
+  const std::vector<Point2>& Loop;
+  std::size_t Start = 0;
+  std::vector<std::size_t> Corners; ///< point indices from the start; Corners[0] == 0
+  std::vector<double> Arclength;    ///< cumulative, one per point from the start, m + 1
+  double NodeCount = 0.0;
 };
 
-std::vector<DetectionNode> Discretize(const LoopCurve& curve)
+/// Detection nodes of one loop: output nodes plus their arclength parameters.
+struct Discretization
 {
-  std::vector<DetectionNode> nodes;
-  nodes.reserve(static_cast<std::size_t>(curve.nodeCount));
-  const bool hasCorners = !curve.corners.empty();
-  for (const CurvePiece& piece : curve.pieces)
-  {
-    const std::size_t segments = static_cast<std::size_t>(piece.segments);
-    const double step = piece.length / static_cast<double>(segments);
-    std::size_t k = piece.first;
-    for (std::size_t j = 0; j < segments; ++j)
-    {
-      DetectionNode detection;
-      detection.parameter = curve.arclength[piece.first] + static_cast<double>(j) * step;
-      detection.spacing = step;
-      detection.corner = hasCorners && j == 0;
-      while (k + 1 < piece.last && curve.arclength[k + 1] <= detection.parameter)
+  std::vector<BoundaryNode> nodes;
+  std::vector<double> parameters;
+};
+
+Discretization Discretize(const LoopCurve& curve, double spacing)
+{
+  Discretization result;
+  const auto count = static_cast<std::size_t>(curve.DetectionNodeCount());
+  result.nodes.reserve(count);
+  result.parameters.reserve(count);
+  curve.ForEachPiece(
+    spacing, [&](std::size_t first, std::size_t last, double length, std::size_t segments) {
+      const double step = length / static_cast<double>(segments);
+      std::size_t k = first;
+      for (std::size_t j = 0; j < segments; ++j)
       {
-        ++k;
+        const double parameter = curve.ArclengthAt(first) + static_cast<double>(j) * step;
+        while (k + 1 < last && curve.ArclengthAt(k + 1) <= parameter)
+        {
+          ++k;
+        }
+        BoundaryNode node;
+        const double span = curve.ArclengthAt(k + 1) - curve.ArclengthAt(k);
+        const double t = j == 0 ? 0.0 : (parameter - curve.ArclengthAt(k)) / span;
+        node.position = curve.Point(k) + t * (curve.Point(k + 1) - curve.Point(k));
+        node.kind = curve.HasCorners() && j == 0 ? VertexKind::Corner : VertexKind::Boundary;
+        result.nodes.push_back(node);
+        result.parameters.push_back(parameter);
       }
-      const double span = curve.arclength[k + 1] - curve.arclength[k];
-      const double t = j == 0 ? 0.0 : (detection.parameter - curve.arclength[k]) / span;
-      detection.node.position = curve.points[k] + t * (curve.points[k + 1] - curve.points[k]);
-      nodes.push_back(detection);
-    }
-  }
-  return nodes;
+    });
+  return result;
 }
 
 double InteriorAngle(Point2 previous, Point2 here, Point2 next)
@@ -148,22 +141,32 @@ double InteriorAngle(Point2 previous, Point2 here, Point2 next)
   return CounterClockwiseAngle(next - here, previous - here);
 }
 
-/// One virtual reflex vertex per run of consecutive flagged non-corner nodes.
-std::vector<DetectionNode> VirtualVertices(
-  const LoopCurve& curve, const std::vector<DetectionNode>& nodes, const std::vector<bool>& flagged)
+/// A virtual reflex vertex and where it goes along the loop.
+struct VirtualVertex
 {
-  const std::size_t n = nodes.size();
+  BoundaryNode node;
+  double parameter;
+};
+
+/// One virtual reflex vertex per run of consecutive flagged non-corner nodes, at the run's
+/// average arclength, its angle measured at the detection spacing.
+std::vector<VirtualVertex> VirtualVertices(
+  const LoopCurve& curve, const Discretization& detection, const std::vector<bool>& flagged)
+{
+  const std::size_t n = detection.nodes.size();
   const double length = curve.Length();
-  std::vector<DetectionNode> result;
+  // The spacing after node i (its piece's step).
+  auto spacingAfter = [&](std::size_t i) {
+    return (i + 1 < n ? detection.parameters[i + 1] : length) - detection.parameters[i];
+  };
+  std::vector<VirtualVertex> result;
   auto place = [&](double parameter, double spacing) {
-    DetectionNode vertex;
+    VirtualVertex vertex;
     vertex.parameter = std::fmod(parameter, length);
-    vertex.spacing = spacing;
-    vertex.corner = false;
     vertex.node.kind = VertexKind::VirtualReflex;
     vertex.node.position = curve.PointAt(parameter);
-    vertex.node.interiorAngle = InteriorAngle(curve.PointAt(parameter - spacing),
-      vertex.node.position, curve.PointAt(parameter + spacing));
+    vertex.node.interiorAngle = InteriorAngle(
+      curve.PointAt(parameter - spacing), vertex.node.position, curve.PointAt(parameter + spacing));
     result.push_back(vertex);
   };
 
@@ -174,7 +177,7 @@ std::vector<DetectionNode> VirtualVertices(
     // paper does for circular inner loops.
     for (int quarter = 0; quarter < 4; ++quarter)
     {
-      place(quarter * length / 4.0, nodes.front().spacing);
+      place(quarter * length / 4.0, spacingAfter(0));
     }
     return result;
   }
@@ -188,14 +191,13 @@ std::vector<DetectionNode> VirtualVertices(
     if (flagged[i])
     {
       // Unwrap parameters past the loop's start so that the average stays inside the run.
-      const double unwrapped = nodes[i].parameter + (i < start ? length : 0.0);
-      parameterSum += unwrapped;
+      parameterSum += detection.parameters[i] + (i < start ? length : 0.0);
       ++runLength;
       continue;
     }
     if (runLength > 0)
     {
-      place(parameterSum / static_cast<double>(runLength), nodes[(i + n - 1) % n].spacing);
+      place(parameterSum / static_cast<double>(runLength), spacingAfter((i + n - 1) % n));
       parameterSum = 0.0;
       runLength = 0;
     }
@@ -206,37 +208,36 @@ std::vector<DetectionNode> VirtualVertices(
 /// Adds the virtual vertices to the loop's nodes in arclength order; a virtual vertex that
 /// lands on a node (within `coincident`) relabels that node instead.
 std::vector<BoundaryNode> Merge(
-  std::vector<DetectionNode> nodes, std::vector<DetectionNode> virtuals, double coincident)
+  Discretization detection, std::vector<VirtualVertex> virtuals, double coincident)
 {
-  auto byParameter = [](const DetectionNode& a, const DetectionNode& b) {
-    return a.parameter < b.parameter;
-  };
-  std::sort(virtuals.begin(), virtuals.end(), byParameter);
-  std::vector<DetectionNode> inserted;
-  for (const DetectionNode& vertex : virtuals)
+  std::sort(virtuals.begin(), virtuals.end(),
+    [](const VirtualVertex& a, const VirtualVertex& b) { return a.parameter < b.parameter; });
+  const std::vector<double>& parameters = detection.parameters;
+  std::vector<BoundaryNode> merged;
+  merged.reserve(detection.nodes.size() + virtuals.size());
+  std::size_t next = 0;
+  for (const VirtualVertex& vertex : virtuals)
   {
-    const auto at = std::lower_bound(nodes.begin(), nodes.end(), vertex.parameter - coincident,
-      [](const DetectionNode& a, double p) { return a.parameter < p; });
-    if (at != nodes.end() && std::fabs(at->parameter - vertex.parameter) <= coincident)
+    const std::size_t at = static_cast<std::size_t>(
+      std::lower_bound(parameters.begin(), parameters.end(), vertex.parameter - coincident) -
+      parameters.begin());
+    std::copy(detection.nodes.begin() + static_cast<std::ptrdiff_t>(next),
+      detection.nodes.begin() + static_cast<std::ptrdiff_t>(at), std::back_inserter(merged));
+    next = at;
+    if (at < parameters.size() && std::fabs(parameters[at] - vertex.parameter) <= coincident)
     {
-      at->node.kind = VertexKind::VirtualReflex;
+      merged.push_back(detection.nodes[at]);
+      merged.back().kind = VertexKind::VirtualReflex;
+      ++next;
     }
     else
     {
-      inserted.push_back(vertex);
+      merged.push_back(vertex.node);
     }
   }
-  std::vector<DetectionNode> merged;
-  merged.reserve(nodes.size() + inserted.size());
-  std::merge(nodes.begin(), nodes.end(), inserted.begin(), inserted.end(),
-    std::back_inserter(merged), byParameter);
-  std::vector<BoundaryNode> result;
-  result.reserve(merged.size());
-  for (const DetectionNode& detection : merged)
-  {
-    result.push_back(detection.node);
-  }
-  return result;
+  std::copy(detection.nodes.begin() + static_cast<std::ptrdiff_t>(next), detection.nodes.end(),
+    std::back_inserter(merged));
+  return merged;
 }
 
 std::string Quote(double value)
@@ -285,10 +286,11 @@ ConcavityResult MarkConcavity(
   std::size_t loopCount = 0;
   for (std::size_t f = 0; f < faces.size(); ++f)
   {
+    curves[f].reserve(faces[f].loops.size());
     for (const FaceLoop& loop : faces[f].loops)
     {
-      curves[f].push_back(MakeLoopCurve(loop.points, options.featureAngle, spacing));
-      const double count = curves[f].back().nodeCount;
+      curves[f].emplace_back(loop.points, options.featureAngle, spacing);
+      const double count = curves[f].back().DetectionNodeCount();
       total += count;
       if (count > largest)
       {
@@ -317,41 +319,43 @@ ConcavityResult MarkConcavity(
     for (std::size_t l = 0; l < face.loops.size(); ++l)
     {
       const LoopCurve& curve = curves[f][l];
-      std::vector<DetectionNode> nodes = Discretize(curve);
+      Discretization detection = Discretize(curve, spacing);
+      std::vector<BoundaryNode>& nodes = detection.nodes;
       const std::size_t n = nodes.size();
       std::vector<bool> flagged(n, false);
+      bool anyFlagged = false;
       for (std::size_t i = 0; i < n; ++i)
       {
-        BoundaryNode& node = nodes[i].node;
-        node.interiorAngle = InteriorAngle(
-          nodes[(i + n - 1) % n].node.position, node.position, nodes[(i + 1) % n].node.position);
+        BoundaryNode& node = nodes[i];
+        node.interiorAngle =
+          InteriorAngle(nodes[(i + n - 1) % n].position, node.position, nodes[(i + 1) % n].position);
         const bool reflex = IsReflex(node.interiorAngle, options.angleTolerance);
-        if (nodes[i].corner)
+        if (node.kind == VertexKind::Corner)
         {
-          node.kind = reflex ? VertexKind::Reflex : VertexKind::Corner;
           ++result.cornerCount;
-          result.reflexCornerCount += reflex ? 1 : 0;
+          if (reflex)
+          {
+            node.kind = VertexKind::Reflex;
+            ++result.reflexCornerCount;
+          }
         }
-        else
+        else if (reflex)
         {
-          flagged[i] = reflex;
+          flagged[i] = true;
+          anyFlagged = true;
         }
       }
 
       MarkedLoop markedLoop{ face.loops[l].inputLoop, face.loops[l].isHole, {} };
-      markedLoop.nodes.reserve(n);
-      if (std::find(flagged.begin(), flagged.end(), true) == flagged.end())
+      if (anyFlagged)
       {
-        for (const DetectionNode& detection : nodes)
-        {
-          markedLoop.nodes.push_back(detection.node);
-        }
+        std::vector<VirtualVertex> virtuals = VirtualVertices(curve, detection, flagged);
+        result.virtualReflexCount += virtuals.size();
+        markedLoop.nodes = Merge(std::move(detection), std::move(virtuals), 1e-9 * curve.Length());
       }
       else
       {
-        const std::vector<DetectionNode> virtuals = VirtualVertices(curve, nodes, flagged);
-        result.virtualReflexCount += virtuals.size();
-        markedLoop.nodes = Merge(std::move(nodes), virtuals, 1e-9 * curve.Length());
+        markedLoop.nodes = std::move(nodes);
       }
       marked.loops.push_back(std::move(markedLoop));
       ReportProgress(progress, static_cast<double>(++loopsDone) / static_cast<double>(loopCount));

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <map>
 #include <numeric>
 #include <sstream>
@@ -280,7 +281,12 @@ void CheckCrossings(const std::vector<InputLoop>& loops, const std::vector<std::
   for (std::size_t m = 0; m < members.size(); ++m)
   {
     const std::vector<Point2>& poly = planar[members[m]];
-    if (!CGAL::is_simple_2(CgalBegin(poly), CgalEnd(poly), Kernel()))
+    // A random-access copy made in one allocation: is_simple_2 copies its input, and would
+    // grow that copy step by step from a transforming iterator.
+    std::vector<CgalPoint> points;
+    points.reserve(poly.size());
+    std::transform(poly.begin(), poly.end(), std::back_inserter(points), &ToCgal);
+    if (!CGAL::is_simple_2(points.begin(), points.end(), Kernel()))
     {
       ReportCrossing(loops, { members[m] }, { &poly }, false);
       throw InputError(LoopName(loops, members[m]) + " is not a simple polygon");

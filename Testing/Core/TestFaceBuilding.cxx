@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <ostream>
 #include <string>
 
 namespace
@@ -58,6 +59,12 @@ struct OrientationCase
   bool outerClockwise;
   bool holeClockwise;
 };
+
+/// Lets GoogleTest print the case by its name.
+void PrintTo(const OrientationCase& testCase, std::ostream* os)
+{
+  *os << testCase.name;
+}
 
 class HoleOrientation : public ::testing::TestWithParam<OrientationCase>
 {

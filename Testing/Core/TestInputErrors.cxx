@@ -9,6 +9,7 @@
 
 #include <chrono>
 #include <limits>
+#include <ostream>
 #include <string>
 
 namespace
@@ -81,6 +82,12 @@ struct BadLoopCase
   InputLoop loop;
   std::string telling; ///< a word the message must contain
 };
+
+/// Lets GoogleTest print the case by its name.
+void PrintTo(const BadLoopCase& testCase, std::ostream* os)
+{
+  *os << testCase.name;
+}
 
 class BadLoop : public ::testing::TestWithParam<BadLoopCase>
 {

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <ostream>
 #include <string>
 
 namespace
@@ -36,6 +37,12 @@ struct PlacementCase
   std::string name;
   Placement placement;
 };
+
+/// Lets GoogleTest print the case by its name.
+void PrintTo(const PlacementCase& testCase, std::ostream* os)
+{
+  *os << testCase.name;
+}
 
 class PlacedShapes : public ::testing::TestWithParam<PlacementCase>
 {
@@ -87,7 +94,8 @@ TEST_P(PlacedShapes, PutTheNodesWhereThePlacementTakesTheReferenceNodes)
         {
           const ags::Vec3 where = InSpace(reference.faces[f], expected[i]);
           const ags::Vec3 placedWhere = placement.Apply({ where.x, where.y });
-          EXPECT_LT(Distance(InSpace(placed.faces[f], actual[i]), placedWhere), 1e-9 * placement.scale)
+          const double tolerance = 1e-9 * placement.scale;
+          EXPECT_LT(Distance(InSpace(placed.faces[f], actual[i]), placedWhere), tolerance)
             << "face " << f << ", loop " << l << ", node " << i;
           EXPECT_NEAR(actual[i].interiorAngle, expected[i].interiorAngle, 1e-6);
         }

@@ -5,7 +5,7 @@
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 face="${1:-$here/Data/bracket_fillet.vtp}"
-size="${2:-4}"
+size="${2:-8}"
 out="${3:-$here/build/output}"
 bash "$here/scripts/build.sh" "$here/build"
 mkdir -p "$out"

@@ -22,6 +22,7 @@
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -58,8 +59,15 @@ std::vector<ags::InputLoop> ReadLoops(vtkPolyData* input, vtkDataArray* faceIds)
     throw ags::InputError("the input has triangle strips: give face boundaries as closed "
                           "polylines or polygon cells");
   }
+  if (faceIds && faceIds->GetNumberOfTuples() != input->GetNumberOfCells())
+  {
+    throw ags::InputError("the FaceId cell array has " +
+      std::to_string(faceIds->GetNumberOfTuples()) + " values for " +
+      std::to_string(input->GetNumberOfCells()) + " cells");
+  }
   std::vector<ags::InputLoop> loops;
   vtkPoints* points = input->GetPoints();
+  const vtkIdType pointCount = points->GetNumberOfPoints();
   auto read = [&](vtkCellArray* cells, vtkIdType firstCellId, bool polylines) {
     auto it = vtk::TakeSmartPointer(cells->NewIterator());
     for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
@@ -70,10 +78,25 @@ std::vector<ags::InputLoop> ReadLoops(vtkPolyData* input, vtkDataArray* faceIds)
       it->GetCurrentCell(size, ids);
       ags::InputLoop loop;
       loop.sourceCell = cellId;
-      loop.faceId = faceIds ? static_cast<long long>(faceIds->GetTuple1(cellId)) : -1;
+      if (faceIds)
+      {
+        const double faceId = faceIds->GetTuple1(cellId);
+        if (!std::isfinite(faceId) || faceId != std::floor(faceId) || std::fabs(faceId) > 1e15)
+        {
+          throw ags::InputError("input cell " + std::to_string(cellId) +
+            " has a FaceId that is not an integer: " + std::to_string(faceId));
+        }
+        loop.faceId = static_cast<long long>(faceId);
+      }
       loop.points.reserve(static_cast<std::size_t>(size));
       for (vtkIdType i = 0; i < size; ++i)
       {
+        if (ids[i] < 0 || ids[i] >= pointCount)
+        {
+          throw ags::InputError("input cell " + std::to_string(cellId) + " refers to point " +
+            std::to_string(ids[i]) + ", but the input has " + std::to_string(pointCount) +
+            " points");
+        }
         loop.points.push_back(PointOf(points, ids[i]));
       }
       // A closing point (the first id repeated, or the same coordinates) is dropped.

@@ -7,6 +7,7 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
+#include "vtkDoubleArray.h"
 #include "vtkExecutive.h"
 #include "vtkIntArray.h"
 #include "vtkMath.h"
@@ -185,7 +186,20 @@ int main()
   auto strips = MakeInput({ Square(0, 0, 10) }, CellKind::ClosedPolyline);
   strips->SetStrips(strips->GetLines());
 
+  auto badPointId = MakeInput({ Square(0, 0, 10) }, CellKind::Polygon);
+  const vtkIdType outOfRange[] = { 0, 1, 2, 99 };
+  badPointId->GetPolys()->ReplaceCellAtId(0, 4, outOfRange);
+  auto shortFaceIds = MakeInput({ Square(0, 0, 10), Square(20, 0, 10) }, CellKind::Polygon, { 3 });
+  auto fractionalFaceId = MakeInput({ Square(0, 0, 10) }, CellKind::Polygon);
+  vtkNew<vtkDoubleArray> fractional;
+  fractional->SetName("FaceId");
+  fractional->InsertNextValue(0.5);
+  fractionalFaceId->GetCellData()->AddArray(fractional);
+
   const std::vector<Case> cases{
+    { "point id out of range", badPointId, { "refers to point 99", "cell 0" } },
+    { "FaceId array too short", shortFaceIds, { "FaceId", "1 values for 2 cells" } },
+    { "FaceId not an integer", fractionalFaceId, { "FaceId", "not an integer", "cell 0" } },
     { "empty input", empty, { "empty" } },
     { "open polyline", MakeInput({ Square(0, 0, 10) }, CellKind::OpenPolyline),
       { "open polyline", "cell 0" } },

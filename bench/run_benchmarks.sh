@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Prints the benchmark tables: stage 1 on skylines of 10^3 .. 10^6 vertices, once with the
+# default allocator and once with glibc keeping freed memory (no fresh pages per run).
+# Usage: bash bench/run_benchmarks.sh [build dir]
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${1:-$here/build}"
+[ -x "$build/bin/BenchConcavity" ] || bash "$here/scripts/build.sh" "$build"
+echo "## Default allocator"
+echo
+"$build/bin/BenchConcavity" 1000000 5
+echo
+echo "## glibc keeping freed memory (mmap and trim thresholds at 4 GiB)"
+echo
+GLIBC_TUNABLES=glibc.malloc.mmap_threshold=4294967296:glibc.malloc.trim_threshold=4294967296 \
+  "$build/bin/BenchConcavity" 1000000 5

@@ -44,14 +44,8 @@ bool SamePoint(const ags::Vec3& a, const ags::Vec3& b)
   return a.x == b.x && a.y == b.y && a.z == b.z;
 }
 
-std::string Describe(const ags::Vec3& p)
-{
-  std::ostringstream s;
-  s << "(" << p.x << ", " << p.y << ", " << p.z << ")";
-  return s.str();
-}
-
-/// Reads the loops of the input: closed polylines and polygons, in cell order.
+/// Reads the loops of the input: closed polylines and polygons in cell order, then the
+/// loops that open polylines form end to end.
 std::vector<ags::InputLoop> ReadLoops(vtkPolyData* input, vtkDataArray* faceIds)
 {
   if (input->GetNumberOfStrips() > 0)
@@ -66,6 +60,7 @@ std::vector<ags::InputLoop> ReadLoops(vtkPolyData* input, vtkDataArray* faceIds)
       std::to_string(input->GetNumberOfCells()) + " cells");
   }
   std::vector<ags::InputLoop> loops;
+  std::vector<ags::InputChain> chains; // open polylines, to be joined into loops
   vtkPoints* points = input->GetPoints();
   const vtkIdType pointCount = points->GetNumberOfPoints();
   auto read = [&](vtkCellArray* cells, vtkIdType firstCellId, bool polylines) {
@@ -108,11 +103,8 @@ std::vector<ags::InputLoop> ReadLoops(vtkPolyData* input, vtkDataArray* faceIds)
       }
       else if (polylines)
       {
-        throw ags::InputError("input cell " + std::to_string(cellId) +
-          " is an open polyline: its ends " +
-          (size > 0 ? Describe(loop.points.front()) + " and " + Describe(loop.points.back())
-                    : std::string("(none)")) +
-          " do not meet; a face boundary must be a closed loop");
+        chains.push_back({ std::move(loop.points), loop.sourceCell, loop.faceId });
+        continue;
       }
       loops.push_back(std::move(loop));
     }
@@ -120,6 +112,10 @@ std::vector<ags::InputLoop> ReadLoops(vtkPolyData* input, vtkDataArray* faceIds)
   const vtkIdType vertCount = input->GetNumberOfVerts();
   read(input->GetLines(), vertCount, true);
   read(input->GetPolys(), vertCount + input->GetNumberOfLines(), false);
+  for (ags::InputLoop& joined : ags::JoinChains(chains))
+  {
+    loops.push_back(std::move(joined));
+  }
   return loops;
 }
 

@@ -10,6 +10,7 @@
 #include <boost/iterator/transform_iterator.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <iterator>
 #include <map>
@@ -322,6 +323,82 @@ void CheckCrossings(const std::vector<InputLoop>& loops, const std::vector<std::
 }
 
 } // namespace
+
+std::vector<InputLoop> JoinChains(const std::vector<InputChain>& chains)
+{
+  using Key = std::array<double, 3>;
+  auto key = [](const Vec3& p) { return Key{ p.x, p.y, p.z }; };
+  auto cellName = [&](std::size_t c) { return "input cell " + std::to_string(chains[c].sourceCell); };
+  // Each end point, with the chain ends that meet there (chain index, whether its back end).
+  std::map<Key, std::vector<std::pair<std::size_t, bool>>> ends;
+  for (std::size_t c = 0; c < chains.size(); ++c)
+  {
+    if (chains[c].points.size() < 2)
+    {
+      throw InputError(cellName(c) + " is a polyline of fewer than 2 points");
+    }
+    ends[key(chains[c].points.front())].emplace_back(c, false);
+    ends[key(chains[c].points.back())].emplace_back(c, true);
+  }
+  for (const auto& meeting : ends)
+  {
+    if (meeting.second.size() > 2)
+    {
+      const Vec3 at{ meeting.first[0], meeting.first[1], meeting.first[2] };
+      throw InputError(std::to_string(meeting.second.size()) + " open polylines (" +
+        cellName(meeting.second[0].first) + ", " + cellName(meeting.second[1].first) +
+        ", ...) meet at " + Describe(at) + ": a face boundary cannot branch");
+    }
+  }
+
+  std::vector<bool> used(chains.size(), false);
+  std::vector<InputLoop> loops;
+  for (std::size_t first = 0; first < chains.size(); ++first)
+  {
+    if (used[first])
+    {
+      continue;
+    }
+    used[first] = true;
+    InputLoop loop;
+    loop.sourceCell = chains[first].sourceCell;
+    loop.faceId = chains[first].faceId;
+    loop.points = chains[first].points;
+    std::size_t current = first;
+    while (!(loop.points.size() > 2 && key(loop.points.back()) == key(loop.points.front())))
+    {
+      const auto& meeting = ends.at(key(loop.points.back()));
+      const auto next = std::find_if(meeting.begin(), meeting.end(),
+        [&](const std::pair<std::size_t, bool>& end) { return !used[end.first]; });
+      if (next == meeting.end())
+      {
+        throw InputError(cellName(current) + " is an open polyline: its end " +
+          Describe(loop.points.back()) + " meets no other polyline, so the loop it starts at " +
+          Describe(loop.points.front()) + " does not close");
+      }
+      current = next->first;
+      used[current] = true;
+      if (chains[current].faceId != loop.faceId)
+      {
+        throw InputError(cellName(current) + " and " + cellName(first) +
+          " join into one loop but have different FaceId values");
+      }
+      const std::vector<Vec3>& piece = chains[current].points;
+      // Skip the shared end point; walk the chain backwards when its back end meets ours.
+      if (next->second)
+      {
+        loop.points.insert(loop.points.end(), piece.rbegin() + 1, piece.rend());
+      }
+      else
+      {
+        loop.points.insert(loop.points.end(), piece.begin() + 1, piece.end());
+      }
+    }
+    loop.points.pop_back(); // the closing point repeats the first
+    loops.push_back(std::move(loop));
+  }
+  return loops;
+}
 
 double TwiceSignedArea(const std::vector<Point2>& points)
 {

@@ -28,6 +28,19 @@ struct InputLoop
   long long faceId = -1;     ///< used only when BuildFaces is told to group by face id
 };
 
+/// An open polyline as read from the input: a piece of a loop whose ends do not meet.
+struct InputChain
+{
+  std::vector<Vec3> points;
+  long long sourceCell = -1;
+  long long faceId = -1;
+};
+
+/// Joins open chains end to end into closed loops, where their end points coincide exactly
+/// (as the segments of vtkFeatureEdges or a CAD edge list do). Throws InputError naming a
+/// chain whose end meets no other chain, or where three or more chain ends meet.
+std::vector<InputLoop> JoinChains(const std::vector<InputChain>& chains);
+
 /// An orthonormal frame of a face's plane; the face is counter-clockwise around `normal`.
 struct PlaneFrame
 {

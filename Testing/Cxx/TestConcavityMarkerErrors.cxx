@@ -198,6 +198,11 @@ int main()
 
   const std::vector<Case> cases{
     { "point id out of range", badPointId, { "refers to point 99", "cell 0" } },
+    { "branching open polylines",
+      MakeInput({ { { 0, 0, 0 }, { 10, 0, 0 } }, { { 10, 0, 0 }, { 10, 10, 0 } },
+                  { { 10, 0, 0 }, { 20, 0, 0 } } },
+        CellKind::OpenPolyline),
+      { "3 open polylines", "branch" } },
     { "FaceId array too short", shortFaceIds, { "FaceId", "1 values for 2 cells" } },
     { "FaceId not an integer", fractionalFaceId, { "FaceId", "not an integer", "cell 0" } },
     { "empty input", empty, { "empty" } },

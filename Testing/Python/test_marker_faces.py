@@ -9,6 +9,8 @@ import os
 import sys
 import unittest
 
+from vtkmodules.vtkCommonCore import vtkIdList
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 from vtkmodules.vtkCommonTransforms import vtkTransform
 from vtkmodules.vtkFiltersGeneral import vtkTransformPolyDataFilter
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
@@ -113,6 +115,34 @@ class Holes(unittest.TestCase):
             self.assertTrue(all(k == REFLEX and abs(a - 270) < 1e-6 for k, a in by_loop[hole]))
         self.assertEqual(field(out, "ReflexCount"), 8)
         self.assertEqual(field(out, "FaceCount"), 1)
+
+
+class OpenPolylines(unittest.TestCase):
+    def test_segments_in_any_order_and_direction_join_into_the_loop(self):
+        # As vtkFeatureEdges or a CAD edge list gives a boundary: one 2-point line per edge.
+        face = read("plate_two_slots")
+        segments = vtkCellArray()
+        loops = face.GetLines()
+        loops.InitTraversal()
+        cell = vtkIdList()
+        while loops.GetNextCell(cell):
+            ids = [cell.GetId(i) for i in range(cell.GetNumberOfIds())]
+            for k, (a, b) in enumerate(zip(ids, ids[1:])):
+                segments.InsertNextCell(2, (b, a) if k % 2 else (a, b))
+        shuffled = vtkCellArray()
+        count = segments.GetNumberOfCells()
+        for c in [(7 * i) % count for i in range(count)]:  # 7 is coprime with the 12 edges
+            segments.GetCellAtId(c, cell)
+            shuffled.InsertNextCell(2, (cell.GetId(0), cell.GetId(1)))
+        pieces = vtkPolyData()
+        pieces.SetPoints(face.GetPoints())
+        pieces.SetLines(shuffled)
+        joined = mark(pieces, 5)
+        reference = mark(face, 5)
+        self.assertEqual(joined.GetNumberOfLines(), 3)
+        for counter in ("ReflexCount", "CornerCount", "FaceCount"):
+            self.assertEqual(field(joined, counter), field(reference, counter))
+        self.assertEqual(sorted(kinds(joined)), sorted(kinds(reference)))
 
 
 class Invariance(unittest.TestCase):

@@ -1,7 +1,9 @@
 set(classes
-  vtkConcavityMarker)
+  vtkConcavityMarker
+  vtkNotchDiagramBuilder)
 
 vtk_module_add_module(ArtGallerySubmap::Filters
-  CLASSES ${classes})
+  CLASSES ${classes}
+  PRIVATE_HEADERS AgsVtkHelpers.h)
 vtk_module_link(ArtGallerySubmap::Filters
   PRIVATE ArtGallerySubmapCore)

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "vtkConcavityMarker.h"
 
+#include "AgsVtkHelpers.h"
+
 #include "Core/Concavity.h"
 #include "Core/Faces.h"
 #include "Core/InputError.h"
@@ -31,13 +33,6 @@ vtkStandardNewMacro(vtkConcavityMarker);
 
 namespace
 {
-
-ags::Vec3 PointOf(vtkPoints* points, vtkIdType id)
-{
-  double p[3];
-  points->GetPoint(id, p);
-  return { p[0], p[1], p[2] };
-}
 
 bool SamePoint(const ags::Vec3& a, const ags::Vec3& b)
 {
@@ -92,7 +87,7 @@ std::vector<ags::InputLoop> ReadLoops(vtkPolyData* input, vtkDataArray* faceIds)
             std::to_string(ids[i]) + ", but the input has " + std::to_string(pointCount) +
             " points");
         }
-        loop.points.push_back(PointOf(points, ids[i]));
+        loop.points.push_back(agsvtk::PointOf(points, ids[i]));
       }
       // A closing point (the first id repeated, or the same coordinates) is dropped.
       const bool closed = size > 1 &&
@@ -117,23 +112,6 @@ std::vector<ags::InputLoop> ReadLoops(vtkPolyData* input, vtkDataArray* faceIds)
     loops.push_back(std::move(joined));
   }
   return loops;
-}
-
-template <typename ArrayType>
-vtkNew<ArrayType> NamedArray(const char* name, vtkIdType size)
-{
-  vtkNew<ArrayType> array;
-  array->SetName(name);
-  array->SetNumberOfValues(size);
-  return array;
-}
-
-void AddFieldValue(vtkFieldData* fieldData, const char* name, double value)
-{
-  vtkNew<vtkDoubleArray> array;
-  array->SetName(name);
-  array->InsertNextValue(value);
-  fieldData->AddArray(array);
 }
 
 } // namespace
@@ -200,15 +178,15 @@ int vtkConcavityMarker::RequestData(
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(nodeCount);
-  auto kind = NamedArray<vtkUnsignedCharArray>("VertexKind", nodeCount);
-  auto angle = NamedArray<vtkDoubleArray>("InteriorAngle", nodeCount);
-  auto pointLoopId = NamedArray<vtkIdTypeArray>("LoopId", nodeCount);
-  auto pointFaceId = NamedArray<vtkIdTypeArray>("FaceId", nodeCount);
+  auto kind = agsvtk::NamedArray<vtkUnsignedCharArray>("VertexKind", nodeCount);
+  auto angle = agsvtk::NamedArray<vtkDoubleArray>("InteriorAngle", nodeCount);
+  auto pointLoopId = agsvtk::NamedArray<vtkIdTypeArray>("LoopId", nodeCount);
+  auto pointFaceId = agsvtk::NamedArray<vtkIdTypeArray>("FaceId", nodeCount);
   // Vertex cells (making corners and reflex vertices visible as points) come first in
   // VTK's cell order, then one closed polyline per loop.
   const vtkIdType cellCount = markedCount + loopCount;
-  auto cellLoopId = NamedArray<vtkIdTypeArray>("LoopId", cellCount);
-  auto cellFaceId = NamedArray<vtkIdTypeArray>("FaceId", cellCount);
+  auto cellLoopId = agsvtk::NamedArray<vtkIdTypeArray>("LoopId", cellCount);
+  auto cellFaceId = agsvtk::NamedArray<vtkIdTypeArray>("FaceId", cellCount);
   vtkNew<vtkIdTypeArray> vertOffsets;
   vtkNew<vtkIdTypeArray> vertConnectivity;
   vertOffsets->SetNumberOfValues(markedCount + 1);
@@ -271,15 +249,15 @@ int vtkConcavityMarker::RequestData(
   output->GetCellData()->AddArray(cellFaceId);
 
   vtkFieldData* fieldData = output->GetFieldData();
-  AddFieldValue(fieldData, "ElementSize", this->ElementSize);
-  AddFieldValue(fieldData, "AngleTolerance", this->AngleTolerance);
-  AddFieldValue(fieldData, "DetectionSizeFactor", this->DetectionSizeFactor);
-  AddFieldValue(fieldData, "FeatureAngle", this->FeatureAngle);
-  AddFieldValue(fieldData, "ReflexCount", static_cast<double>(result.ReflexCount()));
-  AddFieldValue(fieldData, "ReflexCornerCount", static_cast<double>(result.reflexCornerCount));
-  AddFieldValue(fieldData, "VirtualReflexCount", static_cast<double>(result.virtualReflexCount));
-  AddFieldValue(fieldData, "CornerCount", static_cast<double>(result.cornerCount));
-  AddFieldValue(fieldData, "FaceCount", static_cast<double>(result.faces.size()));
+  agsvtk::AddFieldValue(fieldData, "ElementSize", this->ElementSize);
+  agsvtk::AddFieldValue(fieldData, "AngleTolerance", this->AngleTolerance);
+  agsvtk::AddFieldValue(fieldData, "DetectionSizeFactor", this->DetectionSizeFactor);
+  agsvtk::AddFieldValue(fieldData, "FeatureAngle", this->FeatureAngle);
+  agsvtk::AddFieldValue(fieldData, "ReflexCount", static_cast<double>(result.ReflexCount()));
+  agsvtk::AddFieldValue(fieldData, "ReflexCornerCount", static_cast<double>(result.reflexCornerCount));
+  agsvtk::AddFieldValue(fieldData, "VirtualReflexCount", static_cast<double>(result.virtualReflexCount));
+  agsvtk::AddFieldValue(fieldData, "CornerCount", static_cast<double>(result.cornerCount));
+  agsvtk::AddFieldValue(fieldData, "FaceCount", static_cast<double>(result.faces.size()));
   return 1;
 }
 

@@ -1,7 +1,9 @@
 # The VTK-free core: plain C++17 and CGAL. CGAL headers are included only in .cxx files.
 add_library(ArtGallerySubmapCore STATIC
   Concavity.cxx
-  Faces.cxx)
+  Faces.cxx
+  NotchDiagram.cxx
+  SegmentGrid.cxx)
 target_include_directories(ArtGallerySubmapCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(ArtGallerySubmapCore PRIVATE CGAL::CGAL)
 set_target_properties(ArtGallerySubmapCore PROPERTIES POSITION_INDEPENDENT_CODE ON)

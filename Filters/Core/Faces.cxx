@@ -324,6 +324,11 @@ void CheckCrossings(const std::vector<InputLoop>& loops, const std::vector<std::
 
 } // namespace
 
+PlaneFrame FrameOfLoop(const InputLoop& loop)
+{
+  return MakeFrame(CheckLoop({ loop }, 0));
+}
+
 std::vector<InputLoop> JoinChains(const std::vector<InputChain>& chains)
 {
   using Key = std::array<double, 3>;

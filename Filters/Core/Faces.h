@@ -77,6 +77,10 @@ struct Face
 std::vector<Face> BuildFaces(const std::vector<InputLoop>& loops, bool groupByFaceId,
   const ProgressCallback& progress = {});
 
+/// The frame of one validated loop's plane: the loop runs counter-clockwise around its
+/// normal. Throws InputError as BuildFaces does for a bad loop.
+PlaneFrame FrameOfLoop(const InputLoop& loop);
+
 /// Twice the signed area of a 2D loop (positive when counter-clockwise).
 double TwiceSignedArea(const std::vector<Point2>& points);
 

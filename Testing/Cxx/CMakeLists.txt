@@ -4,7 +4,8 @@ set(ags_baseline "${PROJECT_SOURCE_DIR}/Data/Baseline")
 set(ags_temp "${PROJECT_BINARY_DIR}/Testing/Temporary")
 file(MAKE_DIRECTORY "${ags_temp}")
 
-foreach (test_name IN ITEMS TestConcavityMarkerImage TestConcavityMarkerBaseline TestConcavityMarkerErrors)
+foreach (test_name IN ITEMS TestConcavityMarkerImage TestConcavityMarkerBaseline TestConcavityMarkerErrors
+    TestNotchDiagramImage)
   add_executable(${test_name} ${test_name}.cxx)
   target_link_libraries(${test_name} PRIVATE
     ArtGallerySubmap::Filters
@@ -43,4 +44,18 @@ foreach (face_size IN ITEMS
     COMMAND TestConcavityMarkerBaseline "${ags_data}/${face}.vtp" ${size}
             "${ags_baseline}/ConcavityMarker_${face}.vtp" "${ags_temp}")
   set_tests_properties(ConcavityMarker.Baseline.${face} PROPERTIES FAIL_REGULAR_EXPRESSION "${ags_vtk_error_regex}")
+endforeach ()
+
+# Notch diagrams of three faces and one dent diagram, for the paper's comparison.
+foreach (case IN ITEMS "near_mirror:5:notch" "comb_6:5:notch" "plate_two_slots:5:notch"
+    "bracket_fillet:8:notch" "staircase_5:5:dent")
+  string(REPLACE ":" ";" fields "${case}")
+  list(GET fields 0 face)
+  list(GET fields 1 size)
+  list(GET fields 2 type)
+  add_test(NAME NotchDiagram.Image.${face}.${type}
+    COMMAND TestNotchDiagramImage "${ags_data}/${face}.vtp" ${size} ${type}
+            -T "${ags_temp}" -V "${ags_baseline}/NotchDiagram_${face}_${type}.png")
+  set_tests_properties(NotchDiagram.Image.${face}.${type} PROPERTIES
+    FAIL_REGULAR_EXPRESSION "${ags_vtk_error_regex}" LABELS render)
 endforeach ()

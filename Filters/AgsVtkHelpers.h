@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @file AgsVtkHelpers.h
+ * @brief Small vtkPolyData helpers shared by the filters' adapters (not wrapped).
+ */
+#ifndef AgsVtkHelpers_h
+#define AgsVtkHelpers_h
+
+#include "Core/Geometry.h"
+
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkNew.h"
+#include "vtkPoints.h"
+
+namespace agsvtk
+{
+
+inline ags::Vec3 PointOf(vtkPoints* points, vtkIdType id)
+{
+  double p[3];
+  points->GetPoint(id, p);
+  return { p[0], p[1], p[2] };
+}
+
+/// A named array of `size` values, to be filled with SetValue.
+template <typename ArrayType>
+vtkNew<ArrayType> NamedArray(const char* name, vtkIdType size)
+{
+  vtkNew<ArrayType> array;
+  array->SetName(name);
+  array->SetNumberOfValues(size);
+  return array;
+}
+
+/// A one-value field data array.
+inline void AddFieldValue(vtkFieldData* fieldData, const char* name, double value)
+{
+  vtkNew<vtkDoubleArray> array;
+  array->SetName(name);
+  array->InsertNextValue(value);
+  fieldData->AddArray(array);
+}
+
+/// The first value of a field data array, or `fallback` when there is none.
+inline double FieldValue(vtkFieldData* fieldData, const char* name, double fallback)
+{
+  vtkDataArray* array = fieldData ? fieldData->GetArray(name) : nullptr;
+  return array && array->GetNumberOfTuples() > 0 ? array->GetTuple1(0) : fallback;
+}
+
+} // namespace agsvtk
+
+#endif

@@ -1,0 +1,737 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "NotchDiagram.h"
+
+#include "InputError.h"
+#include "SegmentGrid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <memory>
+#include <numeric>
+#include <set>
+#include <sstream>
+#include <string>
+#include <tuple>
+
+namespace ags
+{
+namespace
+{
+
+bool IsVertexKind(VertexKind kind)
+{
+  return kind == VertexKind::Corner || kind == VertexKind::Reflex ||
+    kind == VertexKind::VirtualReflex || kind == VertexKind::Bridge;
+}
+
+bool IsReflexKind(VertexKind kind)
+{
+  return kind == VertexKind::Reflex || kind == VertexKind::VirtualReflex;
+}
+
+Point2 Unit(Point2 v)
+{
+  const double length = Length(v);
+  return length > 0.0 ? (1.0 / length) * v : v;
+}
+
+/// |cos| of the angle between two directions.
+double AbsCos(Point2 u, Point2 v)
+{
+  return std::fabs(Dot(Unit(u), Unit(v)));
+}
+
+/// The face's boundary as flat arrays: node g is node `node` of loop `loop`, and segment
+/// g runs from node g to the next node of its loop.
+class Boundary
+{
+public:
+  Boundary(const MarkedFace& face, const std::vector<bool>& frozenLoops,
+    const std::vector<FrozenEdge>& frozenEdges)
+    : Face(face)
+  {
+    Point2 low{ HUGE_VAL, HUGE_VAL };
+    Point2 high{ -HUGE_VAL, -HUGE_VAL };
+    for (std::size_t l = 0; l < face.loops.size(); ++l)
+    {
+      const std::vector<BoundaryNode>& nodes = face.loops[l].nodes;
+      this->LoopStart.push_back(this->Loop.size());
+      // Edges run between vertex nodes; a loop without any is one closed edge.
+      const auto firstVertex = std::find_if(nodes.begin(), nodes.end(),
+        [](const BoundaryNode& n) { return IsVertexKind(n.kind); });
+      const std::size_t start =
+        firstVertex == nodes.end() ? 0 : static_cast<std::size_t>(firstVertex - nodes.begin());
+      std::vector<std::size_t> edgeOf(nodes.size());
+      std::vector<double> along(nodes.size());
+      std::size_t edge = 0;
+      double arclength = 0.0;
+      const std::size_t edgeBase = this->EdgeLength.size();
+      for (std::size_t k = 0; k < nodes.size(); ++k)
+      {
+        const std::size_t i = (start + k) % nodes.size();
+        if (k > 0 && IsVertexKind(nodes[i].kind))
+        {
+          this->EdgeLength.push_back(arclength);
+          ++edge;
+          arclength = 0.0;
+        }
+        edgeOf[i] = edgeBase + edge;
+        along[i] = arclength;
+        arclength += Length(nodes[(i + 1) % nodes.size()].position - nodes[i].position);
+      }
+      this->EdgeLength.push_back(arclength);
+      this->EdgeHasEnds.resize(this->EdgeLength.size(), firstVertex != nodes.end());
+      this->EdgeFrozen.resize(this->EdgeLength.size(), l < frozenLoops.size() && frozenLoops[l]);
+      for (const FrozenEdge& frozen : frozenEdges)
+      {
+        if (frozen.loop == l && edgeBase + frozen.edge < this->EdgeLength.size())
+        {
+          this->EdgeFrozen[edgeBase + frozen.edge] = true;
+        }
+      }
+      for (std::size_t i = 0; i < nodes.size(); ++i)
+      {
+        this->Loop.push_back(l);
+        this->Edge.push_back(edgeOf[i]);
+        this->Along.push_back(along[i]);
+        const Point2 p = nodes[i].position;
+        low = { std::min(low.x, p.x), std::min(low.y, p.y) };
+        high = { std::max(high.x, p.x), std::max(high.y, p.y) };
+      }
+    }
+    this->LoopStart.push_back(this->Loop.size());
+    this->CharacteristicLength = Length(high - low);
+
+    std::vector<Segment2> segments;
+    segments.reserve(this->Loop.size());
+    for (std::size_t g = 0; g < this->Loop.size(); ++g)
+    {
+      segments.push_back({ this->Position(g), this->Position(this->Next(g)) });
+    }
+    this->Grid = std::make_unique<SegmentGrid>(std::move(segments));
+  }
+
+  std::size_t NodeCount() const { return this->Loop.size(); }
+  std::size_t LoopOf(std::size_t g) const { return this->Loop[g]; }
+  std::size_t LocalIndex(std::size_t g) const { return g - this->LoopStart[this->Loop[g]]; }
+  const BoundaryNode& Node(std::size_t g) const
+  {
+    return this->Face.loops[this->Loop[g]].nodes[this->LocalIndex(g)];
+  }
+  Point2 Position(std::size_t g) const { return this->Node(g).position; }
+  std::size_t Next(std::size_t g) const
+  {
+    return g + 1 < this->LoopStart[this->Loop[g] + 1] ? g + 1 : this->LoopStart[this->Loop[g]];
+  }
+  std::size_t Previous(std::size_t g) const
+  {
+    return g > this->LoopStart[this->Loop[g]] ? g - 1 : this->LoopStart[this->Loop[g] + 1] - 1;
+  }
+  /// The directions of the two boundary edges leaving node g: to its previous and next node.
+  std::pair<Point2, Point2> EdgesAt(std::size_t g) const
+  {
+    return { this->Position(this->Previous(g)) - this->Position(g),
+      this->Position(this->Next(g)) - this->Position(g) };
+  }
+  /// Interior angle at node g from its neighbours, counter-clockwise from next to previous.
+  double AngleAt(std::size_t g) const
+  {
+    const auto edges = this->EdgesAt(g);
+    return CounterClockwiseAngle(edges.second, edges.first);
+  }
+  /// How far along its geometric edge, and that edge's length and state.
+  double AlongEdge(std::size_t g, double t) const
+  {
+    return this->Along[g] + t * Length(this->Position(this->Next(g)) - this->Position(g));
+  }
+  double EdgeLengthOf(std::size_t g) const { return this->EdgeLength[this->Edge[g]]; }
+  bool EdgeHasEndsAt(std::size_t g) const { return this->EdgeHasEnds[this->Edge[g]]; }
+  bool EdgeFrozenAt(std::size_t g) const { return this->EdgeFrozen[this->Edge[g]]; }
+  std::size_t EdgeOf(std::size_t g) const { return this->Edge[g]; }
+  std::size_t Global(const LoopPlace& place) const { return this->LoopStart[place.loop] + place.node; }
+  LoopPlace Place(std::size_t g, double t) const { return { this->Loop[g], this->LocalIndex(g), t }; }
+  Point2 PositionAt(std::size_t g, double t) const
+  {
+    return this->Position(g) + t * (this->Position(this->Next(g)) - this->Position(g));
+  }
+  /// The segment and fraction at arclength `along` of segment s's edge, walking from s;
+  /// NoSegment when that is off the edge.
+  std::pair<std::size_t, double> Locate(std::size_t s, double along) const
+  {
+    const std::size_t edge = this->Edge[s];
+    for (std::size_t guard = 0; guard < this->NodeCount(); ++guard)
+    {
+      const double length = Length(this->Position(this->Next(s)) - this->Position(s));
+      if (along < this->Along[s] || along > this->Along[s] + length)
+      {
+        s = along < this->Along[s] ? this->Previous(s) : this->Next(s);
+        if (this->Edge[s] != edge)
+        {
+          break;
+        }
+        continue;
+      }
+      return { s, length > 0.0 ? (along - this->Along[s]) / length : 0.0 };
+    }
+    return { NoSegment, 0.0 };
+  }
+  static constexpr std::size_t NoSegment = std::numeric_limits<std::size_t>::max();
+
+  const SegmentGrid& Segments() const { return *this->Grid; }
+  double CharacteristicLength = 0.0;
+  std::size_t LoopCount() const { return this->Face.loops.size(); }
+
+private:
+  const MarkedFace& Face;
+  std::vector<std::size_t> LoopStart;
+  std::vector<std::size_t> Loop;
+  std::vector<std::size_t> Edge;
+  std::vector<double> Along;
+  std::vector<double> EdgeLength;
+  std::vector<bool> EdgeHasEnds;
+  std::vector<bool> EdgeFrozen;
+  std::unique_ptr<SegmentGrid> Grid;
+};
+
+/// A far end under evaluation: a node (t == 0) or a point inside segment `segment`.
+struct FarEnd
+{
+  std::size_t segment;
+  double t;
+  bool IsNode() const { return t == 0.0; }
+};
+
+class DiagramBuilder
+{
+public:
+  DiagramBuilder(const MarkedFace& face, const NotchDiagramOptions& options,
+    const std::vector<bool>& frozenLoops, const std::vector<FrozenEdge>& frozenEdges)
+    : Options(options)
+    , Edges(face, frozenLoops, frozenEdges)
+    , MaxResolvedAngle(270.0 - options.angleTolerance)
+    , MinEndDistance(options.minEdgeEndDistance < 0 ? options.elementSize : options.minEdgeEndDistance)
+  {
+    for (std::size_t g = 0; g < this->Edges.NodeCount(); ++g)
+    {
+      if (IsReflexKind(this->Edges.Node(g).kind))
+      {
+        this->Reflex.push_back(g);
+      }
+    }
+  }
+
+  NotchDiagram Notch();
+  NotchDiagram Dent();
+
+private:
+  /// The two angles a line leaving node g in direction u leaves there: counter-clockwise
+  /// from the next edge to u, and from u to the previous edge.
+  std::pair<double, double> SplitAngles(std::size_t g, Point2 u) const
+  {
+    const auto edges = this->Edges.EdgesAt(g);
+    const double phi = CounterClockwiseAngle(edges.second, edges.first);
+    const double first = CounterClockwiseAngle(edges.second, u);
+    return { first, phi - first };
+  }
+  bool EntersFace(std::size_t g, Point2 u) const
+  {
+    const auto angles = this->SplitAngles(g, u);
+    return angles.first > 0.0 && angles.second > 0.0;
+  }
+  bool Resolves(std::size_t g, Point2 u) const
+  {
+    const auto angles = this->SplitAngles(g, u);
+    return angles.first > 0.0 && angles.second > 0.0 && angles.first <= this->MaxResolvedAngle &&
+      angles.second <= this->MaxResolvedAngle;
+  }
+  /// The smallest angle part of eqn (5) at node g over the directions that resolve it:
+  /// a lower bound that stops the nearest-candidate search early.
+  double MinimumAngleTerm(std::size_t g) const;
+  std::pair<Point2, Point2> EdgesAtEnd(const FarEnd& end) const
+  {
+    if (end.IsNode())
+    {
+      return this->Edges.EdgesAt(end.segment);
+    }
+    const Point2 along = this->Edges.Position(this->Edges.Next(end.segment)) -
+      this->Edges.Position(end.segment);
+    return { -1.0 * along, along };
+  }
+  double Factor(std::size_t from, const FarEnd& end) const
+  {
+    return SplitLineFactor(this->Edges.Position(from), this->Edges.PositionAt(end.segment, end.t),
+      this->Edges.EdgesAt(from), this->EdgesAtEnd(end), this->Options.angleWeight,
+      this->Options.lengthWeight, this->Edges.CharacteristicLength);
+  }
+  /// Whether the line from node `from` to `end` stays inside the face: it enters the face
+  /// at both ends and touches no boundary segment but those at its ends.
+  bool Visible(std::size_t from, const FarEnd& end) const;
+  SplitLine MakeLine(std::size_t from, const FarEnd& end, double factor, bool both) const
+  {
+    SplitLine line;
+    line.from = this->Edges.Place(from, 0.0);
+    line.to = this->Edges.Place(end.segment, end.t);
+    line.start = this->Edges.Position(from);
+    line.end = this->Edges.PositionAt(end.segment, end.t);
+    line.factor = factor;
+    line.resolvesBoth = both;
+    return line;
+  }
+  /// Candidates of reflex vertex g within distance `radius`, each with its W.
+  void Candidates(std::size_t g, double radius, std::vector<std::pair<FarEnd, double>>& out) const;
+  /// A pair vertex inside an edge keeps its distance from the edge's ends, off frozen edges.
+  bool PairVertexAllowed(std::size_t segment, double t) const
+  {
+    if (this->Edges.EdgeFrozenAt(segment))
+    {
+      return false;
+    }
+    if (!this->Edges.EdgeHasEndsAt(segment))
+    {
+      return true;
+    }
+    const double along = this->Edges.AlongEdge(segment, t);
+    return along >= this->MinEndDistance &&
+      this->Edges.EdgeLengthOf(segment) - along >= this->MinEndDistance;
+  }
+  void CountParts(NotchDiagram& diagram) const;
+
+  const NotchDiagramOptions& Options;
+  Boundary Edges;
+  double MaxResolvedAngle;
+  double MinEndDistance;
+  std::vector<std::size_t> Reflex;
+};
+
+double DiagramBuilder::MinimumAngleTerm(std::size_t g) const
+{
+  const auto edges = this->Edges.EdgesAt(g);
+  const double phi = CounterClockwiseAngle(edges.second, edges.first);
+  const double low = std::max(0.0, phi - this->MaxResolvedAngle);
+  const double high = std::min(phi, this->MaxResolvedAngle);
+  const double base = Degrees(std::atan2(edges.second.y, edges.second.x));
+  // |cos| sums are concave between their zeros: the minimum is at the ends of the range or
+  // where one term vanishes.
+  std::vector<double> angles{ low, high };
+  for (const Point2& edge : { edges.first, edges.second })
+  {
+    const double toEdge = CounterClockwiseAngle(edges.second, edge);
+    for (double offset : { 90.0, 270.0, -90.0 })
+    {
+      const double a = toEdge + offset;
+      if (a > low && a < high)
+      {
+        angles.push_back(a);
+      }
+    }
+  }
+  double minimum = HUGE_VAL;
+  for (double a : angles)
+  {
+    const double r = (base + a) * Pi / 180.0;
+    const Point2 u{ std::cos(r), std::sin(r) };
+    minimum = std::min(minimum, AbsCos(u, edges.first) + AbsCos(u, edges.second));
+  }
+  return low < high ? minimum : HUGE_VAL;
+}
+
+bool DiagramBuilder::Visible(std::size_t from, const FarEnd& end) const
+{
+  const Point2 start = this->Edges.Position(from);
+  const Point2 stop = this->Edges.PositionAt(end.segment, end.t);
+  if (!this->EntersFace(from, stop - start))
+  {
+    return false;
+  }
+  if (end.IsNode() && !this->EntersFace(end.segment, start - stop))
+  {
+    return false;
+  }
+  const std::size_t before = this->Edges.Previous(from);
+  const std::size_t endBefore = end.IsNode() ? this->Edges.Previous(end.segment) : end.segment;
+  return !this->Edges.Segments().Touches(start, stop, [&](std::size_t s) {
+    return s == from || s == before || s == end.segment || s == endBefore;
+  });
+}
+
+void DiagramBuilder::Candidates(
+  std::size_t g, double radius, std::vector<std::pair<FarEnd, double>>& out) const
+{
+  const Point2 v = this->Edges.Position(g);
+  std::set<std::pair<std::size_t, double>> seen;
+  auto consider = [&](FarEnd end) {
+    if (end.t >= 1.0)
+    {
+      end = { this->Edges.Next(end.segment), 0.0 };
+    }
+    if (end.IsNode() && end.segment == g)
+    {
+      return;
+    }
+    if (!seen.emplace(end.segment, end.t).second)
+    {
+      return;
+    }
+    const Point2 stop = this->Edges.PositionAt(end.segment, end.t);
+    if (Length(stop - v) > radius || !this->Resolves(g, stop - v) || !this->Visible(g, end))
+    {
+      return;
+    }
+    out.emplace_back(end, this->Factor(g, end));
+  };
+
+  const double elementSize = this->Options.elementSize;
+  this->Edges.Segments().VisitBox({ v.x - radius, v.y - radius }, { v.x + radius, v.y + radius },
+    [&](std::size_t s) {
+      if (s == g || s == this->Edges.Previous(g))
+      {
+        return;
+      }
+      // Edge end vertices: the next best choice when the edge itself is constrained.
+      for (std::size_t node : { s, this->Edges.Next(s) })
+      {
+        if (IsVertexKind(this->Edges.Node(node).kind))
+        {
+          consider({ node, 0.0 });
+        }
+      }
+      // The orthogonal projection, and boundary nodes an element size or two beside it.
+      const Point2 p = this->Edges.Position(s);
+      const Point2 d = this->Edges.Position(this->Edges.Next(s)) - p;
+      double t = Dot(v - p, d) / Dot(d, d);
+      if (t < 0.0 || t > 1.0)
+      {
+        return;
+      }
+      t = t < 1e-9 ? 0.0 : (t > 1.0 - 1e-9 ? 1.0 : t);
+      const FarEnd foot{ s, t };
+      const bool footOnVertex = (t == 0.0 && IsVertexKind(this->Edges.Node(s).kind)) ||
+        (t == 1.0 && IsVertexKind(this->Edges.Node(this->Edges.Next(s)).kind));
+      if (footOnVertex)
+      {
+        consider(foot);
+        return;
+      }
+      if (!this->PairVertexAllowed(s, t))
+      {
+        return;
+      }
+      consider(foot);
+      const double along = this->Edges.AlongEdge(s, t);
+      for (double offset : { -2.0, -1.0, 1.0, 2.0 })
+      {
+        const auto located = this->Edges.Locate(s, along + offset * elementSize);
+        if (located.first != Boundary::NoSegment &&
+          this->PairVertexAllowed(located.first, located.second))
+        {
+          consider({ located.first, located.second });
+        }
+      }
+    });
+}
+
+NotchDiagram DiagramBuilder::Notch()
+{
+  NotchDiagram diagram;
+  diagram.reflexCount = this->Reflex.size();
+  const double lc = this->Edges.CharacteristicLength;
+  const double lengthWeight = std::max(this->Options.lengthWeight, 1e-12);
+
+  // Each reflex vertex's best single split line, by eqn (5); ties go to the candidate
+  // first in loop order, so that the choice does not depend on the face's placement.
+  struct Best
+  {
+    FarEnd end{ 0, 0.0 };
+    double factor = HUGE_VAL;
+    double length = 0.0;
+  };
+  auto better = [](const std::pair<FarEnd, double>& a, const std::pair<FarEnd, double>& b) {
+    const double tolerance = 1e-9 * std::max(std::fabs(a.second), std::fabs(b.second));
+    if (std::fabs(a.second - b.second) > tolerance)
+    {
+      return a.second < b.second;
+    }
+    return std::tie(a.first.segment, a.first.t) < std::tie(b.first.segment, b.first.t);
+  };
+  std::vector<Best> best(this->Reflex.size());
+  std::vector<std::vector<std::pair<FarEnd, double>>> allCandidates(this->Reflex.size());
+  for (std::size_t r = 0; r < this->Reflex.size(); ++r)
+  {
+    const std::size_t g = this->Reflex[r];
+    const double angleFloor = this->Options.angleWeight * this->MinimumAngleTerm(g);
+    std::vector<std::pair<FarEnd, double>> candidates;
+    // Grow the search until no farther candidate could have a smaller W.
+    for (double radius = this->Options.elementSize; radius < 4.0 * lc + this->Options.elementSize;
+         radius *= 2.0)
+    {
+      candidates.clear();
+      this->Candidates(g, radius, candidates);
+      if (candidates.empty())
+      {
+        continue;
+      }
+      const auto winner = std::min_element(candidates.begin(), candidates.end(), better);
+      const double reach = (winner->second - angleFloor) * lc / lengthWeight;
+      if (radius >= reach || radius >= 2.0 * lc)
+      {
+        break;
+      }
+    }
+    if (candidates.empty())
+    {
+      const Point2 p = this->Edges.Position(g);
+      std::ostringstream s;
+      s << "reflex vertex " << this->Edges.LocalIndex(g) << " of loop "
+        << this->Edges.LoopOf(g) << " at (" << p.x << ", " << p.y
+        << ") in the face's plane has no admissible split line (every line that would "
+           "resolve it leaves the face, crosses the boundary or ends on a constrained edge)";
+      throw InputError(s.str());
+    }
+    const auto winner = std::min_element(candidates.begin(), candidates.end(), better);
+    best[r] = { winner->first, winner->second,
+      Length(this->Edges.PositionAt(winner->first.segment, winner->first.t) - this->Edges.Position(g)) };
+    if (this->Options.keepCandidates)
+    {
+      allCandidates[r] = candidates;
+    }
+  }
+
+  // Lines between two reflex vertices that resolve both (eqn 6), where one line is cheaper
+  // than the two it replaces; matched greedily by the W they save.
+  std::map<std::size_t, std::size_t> reflexIndex;
+  for (std::size_t r = 0; r < this->Reflex.size(); ++r)
+  {
+    reflexIndex[this->Reflex[r]] = r;
+  }
+  std::vector<Segment2> reflexPoints;
+  for (std::size_t g : this->Reflex)
+  {
+    reflexPoints.push_back({ this->Edges.Position(g), this->Edges.Position(g) });
+  }
+  const SegmentGrid reflexGrid(reflexPoints);
+  struct Pair
+  {
+    std::size_t a;
+    std::size_t b;
+    double factor;
+    double saving;
+  };
+  std::vector<Pair> pairs;
+  for (std::size_t r = 0; r < this->Reflex.size(); ++r)
+  {
+    const std::size_t g = this->Reflex[r];
+    const Point2 v = this->Edges.Position(g);
+    const double radius = 2.0 * best[r].length + this->Options.elementSize;
+    reflexGrid.VisitBox({ v.x - radius, v.y - radius }, { v.x + radius, v.y + radius },
+      [&](std::size_t q) {
+        if (q <= r && 2.0 * best[q].length + this->Options.elementSize >= Length(reflexPoints[q].a - v))
+        {
+          return; // evaluated from q's side
+        }
+        const std::size_t h = this->Reflex[q];
+        const Point2 w = this->Edges.Position(h);
+        const FarEnd end{ h, 0.0 };
+        if (q == r || !this->Resolves(g, w - v) || !this->Resolves(h, v - w) ||
+          !this->Visible(g, end))
+        {
+          return;
+        }
+        const double factor = this->Factor(g, end);
+        // Where one line only ties with two, two lines it is: the tie must not depend on
+        // rounding, so the saving must be clear.
+        const double saving = best[r].factor + best[q].factor - factor;
+        if (saving > 1e-9 * (best[r].factor + best[q].factor))
+        {
+          pairs.push_back({ std::min(r, q), std::max(r, q), factor, saving });
+        }
+      });
+  }
+  std::sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) {
+    const double tolerance = 1e-9 * std::max(std::fabs(x.saving), std::fabs(y.saving));
+    if (std::fabs(x.saving - y.saving) > tolerance)
+    {
+      return x.saving > y.saving;
+    }
+    return std::tie(x.a, x.b) < std::tie(y.a, y.b);
+  });
+  pairs.erase(std::unique(pairs.begin(), pairs.end(),
+                [](const Pair& x, const Pair& y) { return x.a == y.a && x.b == y.b; }),
+    pairs.end());
+  std::vector<bool> resolved(this->Reflex.size(), false);
+  for (const Pair& pair : pairs)
+  {
+    if (resolved[pair.a] || resolved[pair.b])
+    {
+      if (this->Options.keepCandidates)
+      {
+        diagram.candidates.push_back(
+          this->MakeLine(this->Reflex[pair.a], { this->Reflex[pair.b], 0.0 }, pair.factor, true));
+      }
+      continue;
+    }
+    resolved[pair.a] = resolved[pair.b] = true;
+    diagram.splitLines.push_back(
+      this->MakeLine(this->Reflex[pair.a], { this->Reflex[pair.b], 0.0 }, pair.factor, true));
+  }
+  for (std::size_t r = 0; r < this->Reflex.size(); ++r)
+  {
+    if (!resolved[r])
+    {
+      diagram.splitLines.push_back(this->MakeLine(this->Reflex[r], best[r].end, best[r].factor, false));
+    }
+    if (this->Options.keepCandidates)
+    {
+      for (const auto& candidate : allCandidates[r])
+      {
+        if (resolved[r] || !(candidate.first.segment == best[r].end.segment &&
+                              candidate.first.t == best[r].end.t))
+        {
+          diagram.candidates.push_back(
+            this->MakeLine(this->Reflex[r], candidate.first, candidate.second, false));
+        }
+      }
+    }
+  }
+  this->CountParts(diagram);
+  return diagram;
+}
+
+NotchDiagram DiagramBuilder::Dent()
+{
+  NotchDiagram diagram;
+  diagram.reflexCount = this->Reflex.size();
+  const double reach = 4.0 * this->Edges.CharacteristicLength;
+  std::set<std::pair<std::tuple<std::size_t, double>, std::tuple<std::size_t, double>>> placed;
+  for (std::size_t g : this->Reflex)
+  {
+    const Point2 v = this->Edges.Position(g);
+    const auto edges = this->Edges.EdgesAt(g);
+    // Extend both edges at the reflex vertex into the face, to the first boundary point.
+    for (const Point2& edge : { edges.first, edges.second })
+    {
+      const Point2 direction = Unit(-1.0 * edge);
+      const Point2 far = v + reach * direction;
+      double nearest = HUGE_VAL;
+      FarEnd hit{ 0, 0.0 };
+      this->Edges.Segments().VisitBox({ std::min(v.x, far.x), std::min(v.y, far.y) },
+        { std::max(v.x, far.x), std::max(v.y, far.y) }, [&](std::size_t s) {
+          if (s == g || s == this->Edges.Previous(g))
+          {
+            return;
+          }
+          const Point2 p = this->Edges.Position(s);
+          const Point2 d = this->Edges.Position(this->Edges.Next(s)) - p;
+          const double denominator = Cross(direction, d);
+          if (std::fabs(denominator) < 1e-15 * Length(d))
+          {
+            return;
+          }
+          const double along = Cross(p - v, d) / denominator;
+          double t = Cross(p - v, direction) / denominator;
+          if (along <= 0.0 || t < -1e-9 || t > 1.0 + 1e-9 || along >= nearest)
+          {
+            return;
+          }
+          t = std::clamp(t, 0.0, 1.0);
+          nearest = along;
+          hit = t > 1.0 - 1e-9 ? FarEnd{ this->Edges.Next(s), 0.0 } : FarEnd{ s, t < 1e-9 ? 0.0 : t };
+        });
+      if (nearest == HUGE_VAL || !this->EntersFace(g, direction))
+      {
+        continue;
+      }
+      const auto from = std::make_tuple(g, 0.0);
+      const auto to = std::make_tuple(hit.segment, hit.t);
+      if (placed.insert(from < to ? std::make_pair(from, to) : std::make_pair(to, from)).second)
+      {
+        diagram.splitLines.push_back(this->MakeLine(g, hit, this->Factor(g, hit), false));
+      }
+    }
+  }
+  this->CountParts(diagram);
+  return diagram;
+}
+
+void DiagramBuilder::CountParts(NotchDiagram& diagram) const
+{
+  // Each line adds a part, each crossing of two lines another, and each line that joins
+  // two boundary components (a hole to the rest) adds none.
+  const std::size_t loops = this->Edges.LoopCount();
+  const std::size_t lines = diagram.splitLines.size();
+  std::vector<std::size_t> parent(loops + lines);
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](std::size_t x) {
+    while (parent[x] != x)
+    {
+      x = parent[x] = parent[parent[x]];
+    }
+    return x;
+  };
+  auto join = [&](std::size_t a, std::size_t b) { parent[find(a)] = find(b); };
+  std::vector<Segment2> segments;
+  for (std::size_t i = 0; i < lines; ++i)
+  {
+    const SplitLine& line = diagram.splitLines[i];
+    join(loops + i, line.from.loop);
+    join(loops + i, line.to.loop);
+    segments.push_back({ line.start, line.end });
+  }
+  std::size_t crossings = 0;
+  const SegmentGrid grid(segments);
+  for (std::size_t i = 0; i < lines; ++i)
+  {
+    const Segment2& s = segments[i];
+    grid.VisitBox({ std::min(s.a.x, s.b.x), std::min(s.a.y, s.b.y) },
+      { std::max(s.a.x, s.b.x), std::max(s.a.y, s.b.y) }, [&](std::size_t j) {
+        if (j <= i)
+        {
+          return;
+        }
+        const Segment2& t = segments[j];
+        const double d1 = Cross(s.b - s.a, t.a - s.a);
+        const double d2 = Cross(s.b - s.a, t.b - s.a);
+        const double d3 = Cross(t.b - t.a, s.a - t.a);
+        const double d4 = Cross(t.b - t.a, s.b - t.a);
+        // Proper crossings only: lines sharing an end vertex do not add a part.
+        if (d1 * d2 < 0.0 && d3 * d4 < 0.0)
+        {
+          ++crossings;
+          join(loops + i, loops + j);
+        }
+      });
+  }
+  std::set<std::size_t> components;
+  for (std::size_t l = 0; l < loops; ++l)
+  {
+    components.insert(find(l));
+  }
+  const std::size_t joins = loops - components.size();
+  diagram.partCount = 1 + lines + crossings - joins;
+}
+
+} // namespace
+
+double SplitLineFactor(Point2 start, Point2 end, const std::pair<Point2, Point2>& startEdges,
+  const std::pair<Point2, Point2>& endEdges, double angleWeight, double lengthWeight,
+  double characteristicLength)
+{
+  const Point2 u = end - start;
+  const double angles = AbsCos(u, startEdges.first) + AbsCos(u, startEdges.second) +
+    AbsCos(u, endEdges.first) + AbsCos(u, endEdges.second);
+  return angleWeight * angles + lengthWeight * Length(u) / characteristicLength;
+}
+
+NotchDiagram BuildNotchDiagram(const MarkedFace& face, const NotchDiagramOptions& options,
+  const std::vector<bool>& frozenLoops, const std::vector<FrozenEdge>& frozenEdges)
+{
+  if (!(options.elementSize > 0.0) || !std::isfinite(options.elementSize))
+  {
+    throw InputError("ElementSize must be a positive number");
+  }
+  DiagramBuilder builder(face, options, frozenLoops, frozenEdges);
+  return options.type == DiagramType::Dent ? builder.Dent() : builder.Notch();
+}
+
+} // namespace ags

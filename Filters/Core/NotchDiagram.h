@@ -1,0 +1,91 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @file NotchDiagram.h
+ * @brief Stage 2 of the method (paper 4.2, 5.3, 5.4): links every reflex vertex to the far
+ * end of its split line, by orthogonal projection to the closest admissible edge refined by
+ * the split-line factor of eqn (5), with one line serving two reflex vertices where that is
+ * cheaper (eqn 6). The dent diagram of Reckhow and Culberson is built for comparison.
+ */
+#ifndef ags_NotchDiagram_h
+#define ags_NotchDiagram_h
+
+#include "Concavity.h"
+
+#include <cstddef>
+#include <utility>
+#include <vector>
+
+namespace ags
+{
+
+enum class DiagramType
+{
+  Notch = 0, ///< orthogonal projections from each notch, refined by eqn (5) (default)
+  Dent = 1   ///< both edges at each reflex vertex extended until they meet the boundary
+};
+
+struct NotchDiagramOptions
+{
+  double elementSize = 1.0;
+  double angleTolerance = 60.0;   ///< θ: a split leaves no angle above 270° − θ at its ends
+  double angleWeight = 0.25;      ///< W_a of eqn (5), the same for the four angles
+  double lengthWeight = 2.0;      ///< W_l of eqn (5)
+  double minEdgeEndDistance = -1; ///< pair vertices keep this distance from edge ends; < 0: ElementSize
+  DiagramType type = DiagramType::Notch;
+  bool keepCandidates = false;    ///< also return the candidates that lost, with their W
+};
+
+/// A place on a loop: a node of the stage-1 loop, or a point inside its segment
+/// [node, node + 1] at fraction `t`.
+struct LoopPlace
+{
+  std::size_t loop = 0; ///< index into MarkedFace::loops
+  std::size_t node = 0;
+  double t = 0.0;       ///< 0 on the node itself
+  bool operator==(const LoopPlace& o) const { return loop == o.loop && node == o.node && t == o.t; }
+};
+
+/// One link of the diagram: a split line from a reflex vertex to its far end.
+struct SplitLine
+{
+  LoopPlace from;          ///< the reflex vertex (a node)
+  LoopPlace to;            ///< a pair vertex inside a segment, or another vertex node
+  Point2 start;
+  Point2 end;
+  double factor = 0.0;     ///< W_IJ of eqn (5)
+  bool resolvesBoth = false; ///< `to` is a reflex vertex this line resolves too (eqn 6)
+};
+
+/// A line frozen against receiving pair vertices: geometric edge `edge` of loop `loop`
+/// (edges are counted from the loop's first vertex node, in loop order).
+struct FrozenEdge
+{
+  std::size_t loop = 0;
+  std::size_t edge = 0;
+};
+
+struct NotchDiagram
+{
+  std::vector<SplitLine> splitLines;
+  std::vector<SplitLine> candidates; ///< with keepCandidates: candidates not chosen
+  std::size_t reflexCount = 0;
+  /// Parts the diagram cuts the face into: 1 + lines + crossings − holes, for lines that
+  /// end on the boundary (a planar-graph count; stage 3 builds the parts themselves).
+  std::size_t partCount = 0;
+};
+
+/// Builds the diagram of one stage-1 face. `frozenLoops[i]` freezes every edge of loop i.
+/// Throws InputError when a reflex vertex has no admissible split line.
+NotchDiagram BuildNotchDiagram(const MarkedFace& face, const NotchDiagramOptions& options,
+  const std::vector<bool>& frozenLoops = {}, const std::vector<FrozenEdge>& frozenEdges = {});
+
+/// The split-line factor of eqn (5) for a line from `start` to `end`, given the directions
+/// of the two boundary edges leaving each end (for an end inside an edge: the edge's two
+/// directions). `characteristicLength` is l_c, the diagonal of the face's 2D bounding box.
+double SplitLineFactor(Point2 start, Point2 end, const std::pair<Point2, Point2>& startEdges,
+  const std::pair<Point2, Point2>& endEdges, double angleWeight, double lengthWeight,
+  double characteristicLength);
+
+} // namespace ags
+
+#endif

@@ -1,0 +1,63 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @file SegmentGrid.h
+ * @brief A uniform grid over a face's boundary segments in its 2D frame, for the nearest-
+ * edge and visibility queries of stages 2 and 3 (the Cartesian grid of paper 5.5): cost per
+ * query grows with the segments near the query, not with the face.
+ */
+#ifndef ags_SegmentGrid_h
+#define ags_SegmentGrid_h
+
+#include "Geometry.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace ags
+{
+
+struct Segment2
+{
+  Point2 a;
+  Point2 b;
+};
+
+class SegmentGrid
+{
+public:
+  /// Segments may be degenerate (a == b): a grid of points.
+  explicit SegmentGrid(std::vector<Segment2> segments);
+
+  const Segment2& operator[](std::size_t i) const { return this->Segments[i]; }
+  std::size_t size() const { return this->Segments.size(); }
+
+  /// Calls visit(i) once for each segment whose bounding box meets the box [low, high].
+  void VisitBox(Point2 low, Point2 high, const std::function<void(std::size_t)>& visit) const;
+
+  /// Whether the closed segment [a, b] touches a segment for which `ignore(i)` is false,
+  /// decided by CGAL's exact predicates. Walks only the cells the segment crosses.
+  bool Touches(Point2 a, Point2 b, const std::function<bool(std::size_t)>& ignore) const;
+
+private:
+  std::size_t CellIndex(std::size_t ix, std::size_t iy) const { return iy * this->NX + ix; }
+  std::size_t Column(double x) const;
+  std::size_t Row(double y) const;
+  /// Each segment visited once per query.
+  bool FirstVisit(std::size_t i) const;
+
+  std::vector<Segment2> Segments;
+  Point2 Low;
+  double CellSize = 1.0;
+  std::size_t NX = 1;
+  std::size_t NY = 1;
+  std::vector<std::size_t> CellStart; ///< CSR layout: cell c holds Entries[CellStart[c] ..]
+  std::vector<std::size_t> Entries;
+  mutable std::vector<std::uint32_t> Stamp;
+  mutable std::uint32_t Query = 0;
+};
+
+} // namespace ags
+
+#endif

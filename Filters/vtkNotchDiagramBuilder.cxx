@@ -1,0 +1,420 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "vtkNotchDiagramBuilder.h"
+
+#include "AgsVtkHelpers.h"
+#include "Core/Faces.h"
+#include "Core/InputError.h"
+#include "Core/NotchDiagram.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkNotchDiagramBuilder);
+
+namespace
+{
+
+constexpr unsigned char BoundaryEdge = 0;
+constexpr unsigned char SplitLineEdge = 1;
+constexpr unsigned char CandidateEdge = 3;
+
+/// A stage-1 face read back: the core's MarkedFace plus what the output needs.
+struct InputFace
+{
+  ags::MarkedFace face;
+  std::vector<vtkIdType> loopIds; ///< LoopId of each of face.loops
+  std::vector<bool> frozen;       ///< per loop, from the `Frozen` cell data
+};
+
+vtkDataArray* RequiredPointArray(vtkPolyData* input, const char* name)
+{
+  vtkDataArray* array = input->GetPointData()->GetArray(name);
+  if (!array)
+  {
+    throw ags::InputError(std::string("the input has no point array ") + name +
+      ": give the output of the Concavity Marker (vtkConcavityMarker)");
+  }
+  return array;
+}
+
+template <typename Container>
+void MoveToFront(Container& items, std::size_t index)
+{
+  std::rotate(items.begin(), items.begin() + static_cast<std::ptrdiff_t>(index),
+    items.begin() + static_cast<std::ptrdiff_t>(index) + 1);
+}
+
+/// Reads the closed polylines of a stage-1 output back into faces.
+std::vector<InputFace> ReadFaces(vtkPolyData* input)
+{
+  vtkDataArray* kinds = RequiredPointArray(input, "VertexKind");
+  vtkDataArray* angles = RequiredPointArray(input, "InteriorAngle");
+  vtkDataArray* loopIds = RequiredPointArray(input, "LoopId");
+  vtkDataArray* faceIds = RequiredPointArray(input, "FaceId");
+  vtkDataArray* frozen = input->GetCellData()->GetArray("Frozen");
+  if (input->GetNumberOfLines() == 0)
+  {
+    throw ags::InputError("the input has no loops (line cells): give the output of the "
+                          "Concavity Marker (vtkConcavityMarker)");
+  }
+  vtkPoints* points = input->GetPoints();
+  std::map<long long, std::size_t> faceIndex;
+  std::vector<InputFace> faces;
+  std::vector<std::vector<std::vector<ags::Vec3>>> spacePoints;
+
+  auto it = vtk::TakeSmartPointer(input->GetLines()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    const vtkIdType cellId = input->GetNumberOfVerts() + it->GetCurrentCellId();
+    vtkIdType size;
+    const vtkIdType* ids;
+    it->GetCurrentCell(size, ids);
+    if (size < 4 || ids[0] != ids[size - 1])
+    {
+      throw ags::InputError("input cell " + std::to_string(cellId) +
+        " is not a closed loop of the Concavity Marker's output (its last point must repeat "
+        "its first)");
+    }
+    const long long faceId = static_cast<long long>(faceIds->GetTuple1(ids[0]));
+    auto inserted = faceIndex.emplace(faceId, faces.size());
+    if (inserted.second)
+    {
+      faces.emplace_back();
+      faces.back().face.faceId = faceId;
+      spacePoints.emplace_back();
+    }
+    InputFace& face = faces[inserted.first->second];
+    ags::MarkedLoop loop;
+    loop.inputLoop = static_cast<std::size_t>(loopIds->GetTuple1(ids[0]));
+    std::vector<ags::Vec3> loopPoints;
+    for (vtkIdType i = 0; i + 1 < size; ++i)
+    {
+      const double kind = kinds->GetTuple1(ids[i]);
+      if (!(kind >= 0 && kind <= 6))
+      {
+        throw ags::InputError("point " + std::to_string(ids[i]) + " has VertexKind " +
+          std::to_string(kind) + ", not one of 0..6");
+      }
+      ags::BoundaryNode node;
+      node.kind = static_cast<ags::VertexKind>(static_cast<int>(kind));
+      node.interiorAngle = angles->GetTuple1(ids[i]);
+      loop.nodes.push_back(node);
+      loopPoints.push_back(agsvtk::PointOf(points, ids[i]));
+    }
+    face.face.loops.push_back(std::move(loop));
+    face.loopIds.push_back(static_cast<vtkIdType>(loopIds->GetTuple1(ids[0])));
+    face.frozen.push_back(frozen && frozen->GetTuple1(cellId) != 0.0);
+    spacePoints[inserted.first->second].push_back(std::move(loopPoints));
+  }
+
+  // The frame comes from the face's largest loop, its outer loop; holes must run clockwise.
+  for (std::size_t f = 0; f < faces.size(); ++f)
+  {
+    InputFace& face = faces[f];
+    std::vector<double> areas;
+    std::size_t outer = 0;
+    for (std::size_t l = 0; l < spacePoints[f].size(); ++l)
+    {
+      ags::InputLoop probe{ spacePoints[f][l], -1, -1 };
+      const ags::PlaneFrame frame = ags::FrameOfLoop(probe);
+      std::vector<ags::Point2> planar;
+      for (const ags::Vec3& p : spacePoints[f][l])
+      {
+        planar.push_back(frame.ToPlane(p));
+      }
+      areas.push_back(std::fabs(ags::TwiceSignedArea(planar)));
+      if (areas[l] > areas[outer])
+      {
+        outer = l;
+      }
+    }
+    face.face.frame = ags::FrameOfLoop({ spacePoints[f][outer], -1, -1 });
+    MoveToFront(face.face.loops, outer);
+    MoveToFront(face.loopIds, outer);
+    MoveToFront(face.frozen, outer);
+    MoveToFront(spacePoints[f], outer);
+    for (std::size_t l = 0; l < face.face.loops.size(); ++l)
+    {
+      ags::MarkedLoop& loop = face.face.loops[l];
+      std::vector<ags::Point2> planar;
+      for (std::size_t i = 0; i < loop.nodes.size(); ++i)
+      {
+        loop.nodes[i].position = face.face.frame.ToPlane(spacePoints[f][l][i]);
+        planar.push_back(loop.nodes[i].position);
+      }
+      loop.isHole = l > 0;
+      if ((ags::TwiceSignedArea(planar) > 0.0) == loop.isHole)
+      {
+        throw ags::InputError("loop " + std::to_string(face.loopIds[l]) + " of face " +
+          std::to_string(face.face.faceId) + (loop.isHole ? " is a hole but runs counter-clockwise"
+                                                          : " runs clockwise") +
+          ": the input does not look like the Concavity Marker's output");
+      }
+    }
+  }
+  return faces;
+}
+
+} // namespace
+
+void vtkNotchDiagramBuilder::AddFrozenEdge(vtkIdType loopId, vtkIdType edge)
+{
+  this->FrozenEdges.emplace_back(loopId, edge);
+  this->Modified();
+}
+
+void vtkNotchDiagramBuilder::RemoveAllFrozenEdges()
+{
+  if (!this->FrozenEdges.empty())
+  {
+    this->FrozenEdges.clear();
+    this->Modified();
+  }
+}
+
+int vtkNotchDiagramBuilder::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  if (!input || !input->GetPoints() || input->GetNumberOfPoints() == 0)
+  {
+    vtkErrorMacro("The input is empty: give the output of the Concavity Marker.");
+    return 1;
+  }
+  vtkFieldData* inputFields = input->GetFieldData();
+  ags::NotchDiagramOptions options;
+  options.elementSize = agsvtk::FieldValue(inputFields, "ElementSize", -1.0);
+  options.angleTolerance = agsvtk::FieldValue(inputFields, "AngleTolerance", 60.0);
+  options.angleWeight = this->AngleWeight;
+  options.lengthWeight = this->LengthWeight;
+  options.minEdgeEndDistance = this->MinEdgeEndDistance;
+  options.type = this->DiagramType == DENT ? ags::DiagramType::Dent : ags::DiagramType::Notch;
+  options.keepCandidates = this->ShowCandidates;
+
+  std::vector<InputFace> faces;
+  std::vector<ags::NotchDiagram> diagrams;
+  try
+  {
+    if (!(options.elementSize > 0.0))
+    {
+      throw ags::InputError("the input has no positive ElementSize field value: give the output "
+                            "of the Concavity Marker");
+    }
+    faces = ReadFaces(input);
+    for (std::size_t f = 0; f < faces.size(); ++f)
+    {
+      std::vector<ags::FrozenEdge> frozenEdges;
+      for (const auto& frozen : this->FrozenEdges)
+      {
+        const auto& ids = faces[f].loopIds;
+        const auto at = std::find(ids.begin(), ids.end(), frozen.first);
+        if (at != ids.end())
+        {
+          frozenEdges.push_back({ static_cast<std::size_t>(at - ids.begin()),
+            static_cast<std::size_t>(frozen.second) });
+        }
+      }
+      diagrams.push_back(
+        ags::BuildNotchDiagram(faces[f].face, options, faces[f].frozen, frozenEdges));
+      this->UpdateProgress(static_cast<double>(f + 1) / static_cast<double>(faces.size()));
+      if (this->CheckAbort())
+      {
+        return 1;
+      }
+    }
+  }
+  catch (const ags::InputError& error)
+  {
+    vtkErrorMacro("" << error.what() << ".");
+    return 1;
+  }
+
+  // Points: every loop's nodes with the pair vertices inserted in order.
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkUnsignedCharArray> kind;
+  kind->SetName("VertexKind");
+  vtkNew<vtkDoubleArray> angle;
+  angle->SetName("InteriorAngle");
+  vtkNew<vtkIdTypeArray> pointLoopId;
+  pointLoopId->SetName("LoopId");
+  vtkNew<vtkIdTypeArray> pointFaceId;
+  pointFaceId->SetName("FaceId");
+  vtkNew<vtkCellArray> verts;
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkUnsignedCharArray> edgeKind;
+  edgeKind->SetName("EdgeKind");
+  vtkNew<vtkDoubleArray> factor;
+  factor->SetName("SplitLineFactor");
+  vtkNew<vtkIdTypeArray> cellLoopId;
+  cellLoopId->SetName("LoopId");
+  vtkNew<vtkIdTypeArray> cellFaceId;
+  cellFaceId->SetName("FaceId");
+  std::vector<unsigned char> vertKinds;
+  struct LineCell
+  {
+    std::vector<vtkIdType> ids;
+    unsigned char kind;
+    double factor;
+    vtkIdType loopId;
+    vtkIdType faceId;
+  };
+  std::vector<LineCell> lineCells;
+  std::size_t splitLineCount = 0;
+  std::size_t partCount = 0;
+  std::size_t reflexCount = 0;
+
+  auto addPoint = [&](const ags::PlaneFrame& frame, ags::Point2 p, ags::VertexKind k,
+                    double a, vtkIdType loopId, vtkIdType faceId) {
+    const ags::Vec3 q = frame.ToSpace(p);
+    const vtkIdType id = points->InsertNextPoint(q.x, q.y, q.z);
+    kind->InsertNextValue(static_cast<unsigned char>(k));
+    angle->InsertNextValue(a);
+    pointLoopId->InsertNextValue(loopId);
+    pointFaceId->InsertNextValue(faceId);
+    return id;
+  };
+
+  for (std::size_t f = 0; f < faces.size(); ++f)
+  {
+    const ags::MarkedFace& face = faces[f].face;
+    const ags::NotchDiagram& diagram = diagrams[f];
+    splitLineCount += diagram.splitLines.size();
+    partCount += diagram.partCount;
+    reflexCount += diagram.reflexCount;
+    // Pair vertices by loop and node: inside a segment (t > 0) they become new points.
+    std::vector<std::map<std::pair<std::size_t, double>, vtkIdType>> placeIds(face.loops.size());
+    std::vector<std::vector<vtkIdType>> nodeIds(face.loops.size());
+    for (const ags::SplitLine& line : diagram.splitLines)
+    {
+      placeIds[line.to.loop].emplace(std::make_pair(line.to.node, line.to.t), -1);
+    }
+    for (std::size_t l = 0; l < face.loops.size(); ++l)
+    {
+      const ags::MarkedLoop& loop = face.loops[l];
+      const vtkIdType loopId = faces[f].loopIds[l];
+      LineCell cell{ {}, BoundaryEdge, 0.0, loopId, face.faceId };
+      auto place = placeIds[l].begin();
+      for (std::size_t i = 0; i < loop.nodes.size(); ++i)
+      {
+        const ags::BoundaryNode& node = loop.nodes[i];
+        ags::VertexKind nodeKind = node.kind;
+        if (place != placeIds[l].end() && place->first == std::make_pair(i, 0.0))
+        {
+          if (nodeKind == ags::VertexKind::Boundary)
+          {
+            nodeKind = ags::VertexKind::Pair;
+          }
+          ++place;
+        }
+        cell.ids.push_back(
+          addPoint(face.frame, node.position, nodeKind, node.interiorAngle, loopId, face.faceId));
+        nodeIds[l].push_back(cell.ids.back());
+        for (; place != placeIds[l].end() && place->first.first == i; ++place)
+        {
+          const ags::Point2 a = node.position;
+          const ags::Point2 b = loop.nodes[(i + 1) % loop.nodes.size()].position;
+          place->second = addPoint(face.frame, a + place->first.second * (b - a),
+            ags::VertexKind::Pair, 180.0, loopId, face.faceId);
+          cell.ids.push_back(place->second);
+        }
+      }
+      cell.ids.push_back(cell.ids.front());
+      lineCells.push_back(std::move(cell));
+    }
+    auto idOf = [&](const ags::LoopPlace& p) {
+      return p.t > 0.0 ? placeIds[p.loop].at({ p.node, p.t }) : nodeIds[p.loop][p.node];
+    };
+    for (const ags::SplitLine& line : diagram.splitLines)
+    {
+      lineCells.push_back(
+        { { idOf(line.from), idOf(line.to) }, SplitLineEdge, line.factor, -1, face.faceId });
+    }
+    for (const ags::SplitLine& candidate : diagram.candidates)
+    {
+      const vtkIdType to = addPoint(face.frame, candidate.end, ags::VertexKind::Boundary, 180.0,
+        faces[f].loopIds[candidate.to.loop], face.faceId);
+      lineCells.push_back(
+        { { idOf(candidate.from), to }, CandidateEdge, candidate.factor, -1, face.faceId });
+    }
+  }
+
+  for (vtkIdType id = 0; id < points->GetNumberOfPoints(); ++id)
+  {
+    if (kind->GetValue(id) != static_cast<unsigned char>(ags::VertexKind::Boundary))
+    {
+      verts->InsertNextCell(1, &id);
+      edgeKind->InsertNextValue(BoundaryEdge);
+      factor->InsertNextValue(0.0);
+      cellLoopId->InsertNextValue(pointLoopId->GetValue(id));
+      cellFaceId->InsertNextValue(pointFaceId->GetValue(id));
+    }
+  }
+  for (const LineCell& cell : lineCells)
+  {
+    lines->InsertNextCell(static_cast<vtkIdType>(cell.ids.size()), cell.ids.data());
+    edgeKind->InsertNextValue(cell.kind);
+    factor->InsertNextValue(cell.factor);
+    cellLoopId->InsertNextValue(cell.loopId);
+    cellFaceId->InsertNextValue(cell.faceId);
+  }
+
+  output->SetPoints(points);
+  output->SetVerts(verts);
+  output->SetLines(lines);
+  output->GetPointData()->AddArray(kind);
+  output->GetPointData()->AddArray(angle);
+  output->GetPointData()->AddArray(pointLoopId);
+  output->GetPointData()->AddArray(pointFaceId);
+  output->GetCellData()->SetScalars(edgeKind);
+  output->GetCellData()->AddArray(factor);
+  output->GetCellData()->AddArray(cellLoopId);
+  output->GetCellData()->AddArray(cellFaceId);
+  vtkFieldData* fieldData = output->GetFieldData();
+  agsvtk::AddFieldValue(fieldData, "ElementSize", options.elementSize);
+  agsvtk::AddFieldValue(fieldData, "AngleTolerance", options.angleTolerance);
+  agsvtk::AddFieldValue(fieldData, "AngleWeight", this->AngleWeight);
+  agsvtk::AddFieldValue(fieldData, "LengthWeight", this->LengthWeight);
+  agsvtk::AddFieldValue(fieldData, "MinEdgeEndDistance",
+    this->MinEdgeEndDistance < 0 ? options.elementSize : this->MinEdgeEndDistance);
+  agsvtk::AddFieldValue(fieldData, "DiagramType", this->DiagramType);
+  agsvtk::AddFieldValue(fieldData, "ReflexCount", static_cast<double>(reflexCount));
+  agsvtk::AddFieldValue(fieldData, "SplitLineCount", static_cast<double>(splitLineCount));
+  agsvtk::AddFieldValue(fieldData, "PartCount", static_cast<double>(partCount));
+  return 1;
+}
+
+void vtkNotchDiagramBuilder::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "AngleWeight: " << this->AngleWeight << "\n";
+  os << indent << "LengthWeight: " << this->LengthWeight << "\n";
+  os << indent << "MinEdgeEndDistance: " << this->MinEdgeEndDistance << "\n";
+  os << indent << "DiagramType: " << (this->DiagramType == DENT ? "Dent" : "Notch") << "\n";
+  os << indent << "ShowCandidates: " << (this->ShowCandidates ? "On" : "Off") << "\n";
+  os << indent << "FrozenEdges:";
+  for (const auto& frozen : this->FrozenEdges)
+  {
+    os << " (" << frozen.first << ", " << frozen.second << ")";
+  }
+  os << "\n";
+}

@@ -1,0 +1,122 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @class   vtkNotchDiagramBuilder
+ * @brief   Stage 2 of Art Gallery submap meshing: links every reflex vertex to the far end
+ *          of a split line (the notch diagram), or builds the dent diagram for comparison.
+ *
+ * The input is the output of vtkConcavityMarker. For every reflex vertex, real or
+ * virtual, the filter looks for split lines that stay inside the face, cross no boundary
+ * and resolve the notch (neither angle left at the reflex vertex is above
+ * 270° − AngleTolerance): orthogonal projections to boundary edges, lines to edge end
+ * vertices and to boundary nodes an element size or two beside a projection, and lines to
+ * other reflex vertices. Each candidate is scored by the split-line factor of eqn (5),
+ * W = AngleWeight · Σ|cos α_i| + LengthWeight · l / l_c, with l_c the diagonal of the
+ * face's 2D bounding box; for orthogonal projections from an orthogonal notch this is the
+ * length, so the closest admissible edge wins. A pair vertex never falls closer than
+ * MinEdgeEndDistance to an end of its edge, nor on a frozen edge (cell data `Frozen` on
+ * the loops, or FrozenEdges). A line between two reflex vertices that resolves both
+ * replaces their two lines when its W is below the sum of theirs (eqn 6).
+ *
+ * With DiagramType Dent, both edges at each reflex vertex are extended into the face until
+ * they meet the boundary (paper 4.2), so that the two diagrams can be compared.
+ *
+ * Output: the stage-1 loops with the pair vertices inserted (VertexKind 4), one line cell
+ * per split line, and with ShowCandidates the candidates that lost; cell data `EdgeKind`
+ * (0 boundary, 1 split line, 3 candidate) and `SplitLineFactor`; field data `ReflexCount`,
+ * `SplitLineCount`, `PartCount` (the parts the lines cut the faces into) and the
+ * parameters used.
+ *
+ * @sa vtkConcavityMarker vtkVirtualFacePartitioner
+ */
+#ifndef vtkNotchDiagramBuilder_h
+#define vtkNotchDiagramBuilder_h
+
+#include "ArtGallerySubmapFiltersModule.h"
+#include "vtkPolyDataAlgorithm.h"
+
+#include <utility>
+#include <vector>
+
+class ARTGALLERYSUBMAPFILTERS_EXPORT vtkNotchDiagramBuilder : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkNotchDiagramBuilder* New();
+  vtkTypeMacro(vtkNotchDiagramBuilder, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum DiagramTypes
+  {
+    NOTCH = 0,
+    DENT = 1
+  };
+
+  ///@{
+  /**
+   * W_a of eqn (5), the weight of each |cos α_i| (default 0.25; the paper uses 0.1-0.9).
+   */
+  vtkSetClampMacro(AngleWeight, double, 0.0, 10.0);
+  vtkGetMacro(AngleWeight, double);
+  ///@}
+
+  ///@{
+  /**
+   * W_l of eqn (5), the weight of the relative length (default 2; the paper uses 1-5).
+   */
+  vtkSetClampMacro(LengthWeight, double, 0.0, 100.0);
+  vtkGetMacro(LengthWeight, double);
+  ///@}
+
+  ///@{
+  /**
+   * The smallest distance of a pair vertex to an end of its edge, in model units; a
+   * negative value (the default) means the input's ElementSize.
+   */
+  vtkSetClampMacro(MinEdgeEndDistance, double, -1.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MinEdgeEndDistance, double);
+  ///@}
+
+  ///@{
+  /**
+   * NOTCH (default) or DENT.
+   */
+  vtkSetClampMacro(DiagramType, int, NOTCH, DENT);
+  vtkGetMacro(DiagramType, int);
+  ///@}
+
+  ///@{
+  /**
+   * Also output the admissible candidates that lost (EdgeKind 3), with their W.
+   */
+  vtkSetMacro(ShowCandidates, bool);
+  vtkGetMacro(ShowCandidates, bool);
+  vtkBooleanMacro(ShowCandidates, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Edges that must receive no pair vertex, as (LoopId, edge) pairs; edges are counted from
+   * the loop's first vertex in the stage-1 output, in loop order.
+   */
+  void AddFrozenEdge(vtkIdType loopId, vtkIdType edge);
+  void RemoveAllFrozenEdges();
+  ///@}
+
+protected:
+  vtkNotchDiagramBuilder() = default;
+  ~vtkNotchDiagramBuilder() override = default;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double AngleWeight = 0.25;
+  double LengthWeight = 2.0;
+  double MinEdgeEndDistance = -1.0;
+  int DiagramType = NOTCH;
+  bool ShowCandidates = false;
+  std::vector<std::pair<vtkIdType, vtkIdType>> FrozenEdges;
+
+private:
+  vtkNotchDiagramBuilder(const vtkNotchDiagramBuilder&) = delete;
+  void operator=(const vtkNotchDiagramBuilder&) = delete;
+};
+
+#endif

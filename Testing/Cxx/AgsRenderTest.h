@@ -1,0 +1,64 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @file AgsRenderTest.h
+ * @brief The image-regression part shared by the C++ image tests: lookup tables for the
+ * project's categorical arrays and a render-and-compare against the `-V` baseline.
+ */
+#ifndef AgsRenderTest_h
+#define AgsRenderTest_h
+
+#include "vtkCamera.h"
+#include "vtkLookupTable.h"
+#include "vtkNew.h"
+#include "vtkRegressionTestImage.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
+
+#include <array>
+#include <cstdlib>
+#include <vector>
+
+namespace agstest
+{
+
+/// A lookup table giving value i the colour colors[i].
+inline vtkSmartPointer<vtkLookupTable> Categories(const std::vector<std::array<double, 3>>& colors)
+{
+  auto table = vtkSmartPointer<vtkLookupTable>::New();
+  table->SetNumberOfTableValues(static_cast<vtkIdType>(colors.size()));
+  table->SetTableRange(0, static_cast<double>(colors.size() - 1));
+  for (std::size_t i = 0; i < colors.size(); ++i)
+  {
+    table->SetTableValue(static_cast<vtkIdType>(i), colors[i][0], colors[i][1], colors[i][2]);
+  }
+  table->Build();
+  return table;
+}
+
+/// VertexKind 0..6: boundary grey, corner blue, reflex red, virtual reflex orange, pair
+/// violet, interior green, bridge brown.
+inline vtkSmartPointer<vtkLookupTable> VertexKindColors()
+{
+  return Categories({ { 0.55, 0.55, 0.55 }, { 0.15, 0.35, 0.85 }, { 0.85, 0.1, 0.1 },
+    { 1.0, 0.6, 0.0 }, { 0.55, 0.2, 0.75 }, { 0.1, 0.6, 0.2 }, { 0.5, 0.3, 0.1 } });
+}
+
+/// Renders on white with a parallel camera and compares with the baseline named by -V.
+inline int RenderAndCompare(vtkRenderer* renderer, int argc, char* argv[])
+{
+  renderer->SetBackground(1, 1, 1);
+  vtkNew<vtkRenderWindow> window;
+  window->SetSize(400, 300);
+  window->SetMultiSamples(0);
+  window->AddRenderer(renderer);
+  renderer->GetActiveCamera()->ParallelProjectionOn();
+  renderer->ResetCamera();
+  window->Render();
+  const int result = vtkRegressionTestImage(window);
+  return result == vtkRegressionTester::PASSED ? EXIT_SUCCESS : EXIT_FAILURE;
+}
+
+} // namespace agstest
+
+#endif

@@ -48,11 +48,15 @@ std::vector<ags::InputLoop> ReadLoops(vtkPolyData* input, vtkDataArray* faceIds)
     throw ags::InputError("the input has triangle strips: give face boundaries as closed "
                           "polylines or polygon cells");
   }
-  if (faceIds && faceIds->GetNumberOfTuples() != input->GetNumberOfCells())
+  for (const char* name : { "FaceId", "Frozen" })
   {
-    throw ags::InputError("the FaceId cell array has " +
-      std::to_string(faceIds->GetNumberOfTuples()) + " values for " +
-      std::to_string(input->GetNumberOfCells()) + " cells");
+    vtkDataArray* array = input->GetCellData()->GetArray(name);
+    if (array && array->GetNumberOfTuples() != input->GetNumberOfCells())
+    {
+      throw ags::InputError(std::string("the ") + name + " cell array has " +
+        std::to_string(array->GetNumberOfTuples()) + " values for " +
+        std::to_string(input->GetNumberOfCells()) + " cells");
+    }
   }
   std::vector<ags::InputLoop> loops;
   std::vector<ags::InputChain> chains; // open polylines, to be joined into loops
@@ -139,11 +143,12 @@ int vtkConcavityMarker::RequestData(
   };
 
   ags::ConcavityResult result;
+  std::vector<ags::InputLoop> loops;
   try
   {
     ags::CheckOptions(options);
     vtkDataArray* faceIds = input->GetCellData()->GetArray("FaceId");
-    const std::vector<ags::InputLoop> loops = ReadLoops(input, faceIds);
+    loops = ReadLoops(input, faceIds);
     const std::vector<ags::Face> faces = ags::BuildFaces(
       loops, faceIds != nullptr, [&](double f) { return progress(0.5 * f); });
     result =
@@ -187,6 +192,11 @@ int vtkConcavityMarker::RequestData(
   const vtkIdType cellCount = markedCount + loopCount;
   auto cellLoopId = agsvtk::NamedArray<vtkIdTypeArray>("LoopId", cellCount);
   auto cellFaceId = agsvtk::NamedArray<vtkIdTypeArray>("FaceId", cellCount);
+  // A `Frozen` cell array on the input loops goes on to the loops of the output, where the
+  // notch diagram reads it; vertex cells are 0.
+  vtkDataArray* inputFrozen = input->GetCellData()->GetArray("Frozen");
+  auto cellFrozen = agsvtk::NamedArray<vtkUnsignedCharArray>("Frozen", inputFrozen ? cellCount : 0);
+  cellFrozen->Fill(0);
   vtkNew<vtkIdTypeArray> vertOffsets;
   vtkNew<vtkIdTypeArray> vertConnectivity;
   vertOffsets->SetNumberOfValues(markedCount + 1);
@@ -230,6 +240,11 @@ int vtkConcavityMarker::RequestData(
       lineOffsets->SetValue(++line, connectivity);
       cellLoopId->SetValue(markedCount + line - 1, loopId);
       cellFaceId->SetValue(markedCount + line - 1, face.faceId);
+      if (inputFrozen)
+      {
+        const double frozen = inputFrozen->GetTuple1(loops[loop.inputLoop].sourceCell);
+        cellFrozen->SetValue(markedCount + line - 1, frozen != 0.0 ? 1 : 0);
+      }
     }
     this->UpdateProgress(1.0);
   }
@@ -247,6 +262,10 @@ int vtkConcavityMarker::RequestData(
   output->GetPointData()->AddArray(pointFaceId);
   output->GetCellData()->AddArray(cellLoopId);
   output->GetCellData()->AddArray(cellFaceId);
+  if (inputFrozen)
+  {
+    output->GetCellData()->AddArray(cellFrozen);
+  }
 
   vtkFieldData* fieldData = output->GetFieldData();
   agsvtk::AddFieldValue(fieldData, "ElementSize", this->ElementSize);

@@ -203,7 +203,7 @@ int vtkNotchDiagramBuilder::RequestData(
   vtkFieldData* inputFields = input->GetFieldData();
   ags::NotchDiagramOptions options;
   options.elementSize = agsvtk::FieldValue(inputFields, "ElementSize", -1.0);
-  options.angleTolerance = agsvtk::FieldValue(inputFields, "AngleTolerance", 60.0);
+  options.splitAngleTolerance = this->SplitAngleTolerance;
   options.angleWeight = this->AngleWeight;
   options.lengthWeight = this->LengthWeight;
   options.minEdgeEndDistance = this->MinEdgeEndDistance;
@@ -391,7 +391,9 @@ int vtkNotchDiagramBuilder::RequestData(
   output->GetCellData()->AddArray(cellFaceId);
   vtkFieldData* fieldData = output->GetFieldData();
   agsvtk::AddFieldValue(fieldData, "ElementSize", options.elementSize);
-  agsvtk::AddFieldValue(fieldData, "AngleTolerance", options.angleTolerance);
+  agsvtk::AddFieldValue(
+    fieldData, "AngleTolerance", agsvtk::FieldValue(inputFields, "AngleTolerance", 60.0));
+  agsvtk::AddFieldValue(fieldData, "SplitAngleTolerance", this->SplitAngleTolerance);
   agsvtk::AddFieldValue(fieldData, "AngleWeight", this->AngleWeight);
   agsvtk::AddFieldValue(fieldData, "LengthWeight", this->LengthWeight);
   agsvtk::AddFieldValue(fieldData, "MinEdgeEndDistance",
@@ -406,6 +408,7 @@ int vtkNotchDiagramBuilder::RequestData(
 void vtkNotchDiagramBuilder::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "SplitAngleTolerance: " << this->SplitAngleTolerance << "\n";
   os << indent << "AngleWeight: " << this->AngleWeight << "\n";
   os << indent << "LengthWeight: " << this->LengthWeight << "\n";
   os << indent << "MinEdgeEndDistance: " << this->MinEdgeEndDistance << "\n";

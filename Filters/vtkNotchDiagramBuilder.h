@@ -7,7 +7,7 @@
  * The input is the output of vtkConcavityMarker. For every reflex vertex, real or
  * virtual, the filter looks for split lines that stay inside the face, cross no boundary
  * and resolve the notch (neither angle left at the reflex vertex is above
- * 270° − AngleTolerance): orthogonal projections to boundary edges, lines to edge end
+ * 180° + SplitAngleTolerance): orthogonal projections to boundary edges, lines to edge end
  * vertices and to boundary nodes an element size or two beside a projection, and lines to
  * other reflex vertices. Each candidate is scored by the split-line factor of eqn (5),
  * W = AngleWeight · Σ|cos α_i| + LengthWeight · l / l_c, with l_c the diagonal of the
@@ -49,6 +49,16 @@ public:
     NOTCH = 0,
     DENT = 1
   };
+
+  ///@{
+  /**
+   * A split line resolves a reflex vertex when both angles it leaves there are at most
+   * 180° + SplitAngleTolerance (degrees, default 10), so that the parts are convex within
+   * it. (AngleTolerance, the θ of eqn 3, only decides which vertices are reflex.)
+   */
+  vtkSetClampMacro(SplitAngleTolerance, double, 0.0, 89.0);
+  vtkGetMacro(SplitAngleTolerance, double);
+  ///@}
 
   ///@{
   /**
@@ -107,6 +117,7 @@ protected:
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
+  double SplitAngleTolerance = 10.0;
   double AngleWeight = 0.25;
   double LengthWeight = 2.0;
   double MinEdgeEndDistance = -1.0;

@@ -70,5 +70,97 @@
         <RepresentationType view="RenderView" type="Surface"/>
       </Hints>
     </SourceProxy>
+    <SourceProxy name="NotchDiagramBuilder" class="vtkNotchDiagramBuilder" label="Notch Diagram Builder">
+      <Documentation
+        long_help="Links every reflex vertex to the far end of its split line (Art Gallery submap meshing, stage 2), or builds the dent diagram for comparison."
+        short_help="Build the notch diagram of marked faces.">
+        Input: the output of the Concavity Marker. For every reflex vertex, real or virtual,
+        candidate split lines are the orthogonal projections to boundary edges, lines to edge
+        end vertices and to boundary nodes near a projection, and lines to other reflex
+        vertices; a candidate is admissible when it stays inside the face, crosses no
+        boundary and leaves no angle above 180 + SplitAngleTolerance degrees at the reflex
+        vertex. The smallest split-line factor W = AngleWeight * sum |cos a_i| + LengthWeight
+        * l / l_c (paper eqn 5) wins; one line between two reflex vertices replaces their two
+        lines when it is cheaper (eqn 6). Pair vertices keep MinEdgeEndDistance from edge ends
+        and stay off frozen edges (cell data Frozen on the loops). Output: the loops with the
+        pair vertices (VertexKind 4), split lines as line cells with EdgeKind 1 and their
+        SplitLineFactor, and field data ReflexCount, SplitLineCount and PartCount.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The output of the Concavity Marker.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="DiagramType" command="SetDiagramType"
+                         number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Notch"/>
+          <Entry value="1" text="Dent"/>
+        </EnumerationDomain>
+        <Documentation>
+          Notch: orthogonal projections refined by the split-line factor (the method).
+          Dent: both edges at each reflex vertex extended to the boundary, for comparison
+          (paper 4.2).
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="SplitAngleTolerance" command="SetSplitAngleTolerance"
+                            number_of_elements="1" default_values="10.0">
+        <DoubleRangeDomain name="range" min="0.0" max="89.0"/>
+        <Documentation>
+          A split line resolves a reflex vertex when both angles it leaves there are at most
+          180 + this many degrees, so that the parts are convex within it.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="AngleWeight" command="SetAngleWeight"
+                            number_of_elements="1" default_values="0.25">
+        <DoubleRangeDomain name="range" min="0.0" max="10.0"/>
+        <Documentation>
+          W_a of eqn 5: the weight of each |cos| of the four angles a split line makes with
+          the boundary edges at its ends (the paper uses 0.1 to 0.9, 0.25 in its examples).
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="LengthWeight" command="SetLengthWeight"
+                            number_of_elements="1" default_values="2.0">
+        <DoubleRangeDomain name="range" min="0.0" max="100.0"/>
+        <Documentation>
+          W_l of eqn 5: the weight of the split line's length relative to the diagonal of the
+          face's bounding box (the paper uses 1 to 5, 2 in its examples).
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MinEdgeEndDistance" command="SetMinEdgeEndDistance"
+                            number_of_elements="1" default_values="-1.0">
+        <DoubleRangeDomain name="range" min="-1.0"/>
+        <Documentation>
+          Smallest distance of a pair vertex to an end of its edge, in model units; a
+          negative value means the input's ElementSize (paper Fig. 13).
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ShowCandidates" command="SetShowCandidates"
+                         number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Also output the admissible candidates that lost, as line cells with EdgeKind 3 and
+          their split-line factor.
+        </Documentation>
+      </IntVectorProperty>
+      <IdTypeVectorProperty name="FrozenEdges" command="AddFrozenEdge"
+                            clean_command="RemoveAllFrozenEdges" repeat_command="1"
+                            number_of_elements_per_command="2" use_index="0"
+                            number_of_elements="0" panel_visibility="advanced">
+        <Documentation>
+          Edges that must receive no pair vertex, as pairs (LoopId, edge), edges counted from
+          the loop's first vertex in the Concavity Marker's output, in loop order.
+        </Documentation>
+      </IdTypeVectorProperty>
+      <Hints>
+        <ShowInMenu category="Art Gallery Submap"/>
+        <RepresentationType view="RenderView" type="Surface"/>
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -210,7 +210,7 @@ public:
     const std::vector<bool>& frozenLoops, const std::vector<FrozenEdge>& frozenEdges)
     : Options(options)
     , Edges(face, frozenLoops, frozenEdges)
-    , MaxResolvedAngle(270.0 - options.angleTolerance)
+    , MaxResolvedAngle(180.0 + options.splitAngleTolerance)
     , MinEndDistance(options.minEdgeEndDistance < 0 ? options.elementSize : options.minEdgeEndDistance)
   {
     for (std::size_t g = 0; g < this->Edges.NodeCount(); ++g)

@@ -27,7 +27,9 @@ enum class DiagramType
 struct NotchDiagramOptions
 {
   double elementSize = 1.0;
-  double angleTolerance = 60.0;   ///< θ: a split leaves no angle above 270° − θ at its ends
+  /// A split line resolves a reflex vertex when both angles it leaves there are at most
+  /// 180° + this (degrees): parts stay convex within it.
+  double splitAngleTolerance = 10.0;
   double angleWeight = 0.25;      ///< W_a of eqn (5), the same for the four angles
   double lengthWeight = 2.0;      ///< W_l of eqn (5)
   double minEdgeEndDistance = -1; ///< pair vertices keep this distance from edge ends; < 0: ElementSize

@@ -8,6 +8,9 @@
 #include "vtkNotchDiagramBuilder.h"
 
 #include "vtkActor.h"
+#include "vtkCellData.h"
+#include "vtkPointData.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkNew.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
@@ -35,9 +38,18 @@ int main(int argc, char* argv[])
   vtkPolyData* output = diagram->GetOutput();
 
   // Lines coloured by EdgeKind, vertices (the vertex cells) by VertexKind.
+  // The line cells alone, with their EdgeKind (cell data lists the vertex cells first).
   vtkNew<vtkPolyData> lines;
-  lines->ShallowCopy(output);
-  lines->SetVerts(nullptr);
+  lines->SetPoints(output->GetPoints());
+  lines->SetLines(output->GetLines());
+  vtkNew<vtkUnsignedCharArray> edgeKind;
+  edgeKind->SetName("EdgeKind");
+  vtkDataArray* allKinds = output->GetCellData()->GetArray("EdgeKind");
+  for (vtkIdType c = output->GetNumberOfVerts(); c < output->GetNumberOfCells(); ++c)
+  {
+    edgeKind->InsertNextValue(static_cast<unsigned char>(allKinds->GetTuple1(c)));
+  }
+  lines->GetCellData()->AddArray(edgeKind);
   vtkNew<vtkPolyDataMapper> lineMapper;
   lineMapper->SetInputData(lines);
   lineMapper->SetLookupTable(agstest::Categories(

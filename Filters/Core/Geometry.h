@@ -29,7 +29,8 @@ inline Point2 operator-(Point2 a, Point2 b) { return { a.x - b.x, a.y - b.y }; }
 inline Point2 operator*(double s, Point2 a) { return { s * a.x, s * a.y }; }
 inline double Dot(Point2 a, Point2 b) { return a.x * b.x + a.y * b.y; }
 inline double Cross(Point2 a, Point2 b) { return a.x * b.y - a.y * b.x; }
-inline double Length(Point2 a) { return std::hypot(a.x, a.y); }
+// sqrt rather than std::hypot: hypot's overflow guard costs more than it is worth here.
+inline double Length(Point2 a) { return std::sqrt(a.x * a.x + a.y * a.y); }
 
 inline Vec3 operator+(Vec3 a, Vec3 b) { return { a.x + b.x, a.y + b.y, a.z + b.z }; }
 inline Vec3 operator-(Vec3 a, Vec3 b) { return { a.x - b.x, a.y - b.y, a.z - b.z }; }

@@ -10,6 +10,7 @@
 #include <map>
 #include <memory>
 #include <numeric>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
@@ -35,6 +36,13 @@ Point2 Unit(Point2 v)
 {
   const double length = Length(v);
   return length > 0.0 ? (1.0 / length) * v : v;
+}
+
+/// W values compared at 1e-9: nearly equal lines are told apart by their place on the
+/// boundary, not by rounding, so that the choice does not depend on the face's placement.
+long long Quantized(double factor)
+{
+  return std::llround(factor * 1e9);
 }
 
 /// |cos| of the angle between two directions.
@@ -68,6 +76,7 @@ public:
       std::size_t edge = 0;
       double arclength = 0.0;
       const std::size_t edgeBase = this->EdgeLength.size();
+      std::vector<std::size_t> edgeStartNode; // local index of each edge's first node
       for (std::size_t k = 0; k < nodes.size(); ++k)
       {
         const std::size_t i = (start + k) % nodes.size();
@@ -77,11 +86,21 @@ public:
           ++edge;
           arclength = 0.0;
         }
+        if (k == 0 || IsVertexKind(nodes[i].kind))
+        {
+          edgeStartNode.push_back(i);
+        }
         edgeOf[i] = edgeBase + edge;
         along[i] = arclength;
         arclength += Length(nodes[(i + 1) % nodes.size()].position - nodes[i].position);
       }
       this->EdgeLength.push_back(arclength);
+      for (std::size_t e = edgeBase; e < this->EdgeLength.size(); ++e)
+      {
+        const std::size_t next = e + 1 < this->EdgeLength.size() ? e + 1 : edgeBase;
+        this->EdgeFirst.push_back(this->Loop.size() + edgeStartNode[e - edgeBase]);
+        this->EdgeLast.push_back(this->Loop.size() + edgeStartNode[next - edgeBase]);
+      }
       this->EdgeHasEnds.resize(this->EdgeLength.size(), firstVertex != nodes.end());
       this->EdgeFrozen.resize(this->EdgeLength.size(), l < frozenLoops.size() && frozenLoops[l]);
       for (const FrozenEdge& frozen : frozenEdges)
@@ -109,6 +128,9 @@ public:
     for (std::size_t g = 0; g < this->Loop.size(); ++g)
     {
       segments.push_back({ this->Position(g), this->Position(this->Next(g)) });
+      this->SegmentLength.push_back(Length(segments.back().b - segments.back().a));
+      const auto edges = this->EdgesAt(g);
+      this->Angle.push_back(CounterClockwiseAngle(edges.second, edges.first));
     }
     this->Grid = std::make_unique<SegmentGrid>(std::move(segments));
   }
@@ -136,18 +158,17 @@ public:
       this->Position(this->Next(g)) - this->Position(g) };
   }
   /// Interior angle at node g from its neighbours, counter-clockwise from next to previous.
-  double AngleAt(std::size_t g) const
-  {
-    const auto edges = this->EdgesAt(g);
-    return CounterClockwiseAngle(edges.second, edges.first);
-  }
+  double AngleAt(std::size_t g) const { return this->Angle[g]; }
   /// How far along its geometric edge, and that edge's length and state.
   double AlongEdge(std::size_t g, double t) const
   {
-    return this->Along[g] + t * Length(this->Position(this->Next(g)) - this->Position(g));
+    return this->Along[g] + t * this->SegmentLength[g];
   }
   double EdgeLengthOf(std::size_t g) const { return this->EdgeLength[this->Edge[g]]; }
   bool EdgeHasEndsAt(std::size_t g) const { return this->EdgeHasEnds[this->Edge[g]]; }
+  /// The vertex nodes at the two ends of node g's edge.
+  std::size_t EdgeFirstNode(std::size_t g) const { return this->EdgeFirst[this->Edge[g]]; }
+  std::size_t EdgeLastNode(std::size_t g) const { return this->EdgeLast[this->Edge[g]]; }
   bool EdgeFrozenAt(std::size_t g) const { return this->EdgeFrozen[this->Edge[g]]; }
   std::size_t EdgeOf(std::size_t g) const { return this->Edge[g]; }
   std::size_t Global(const LoopPlace& place) const { return this->LoopStart[place.loop] + place.node; }
@@ -163,7 +184,7 @@ public:
     const std::size_t edge = this->Edge[s];
     for (std::size_t guard = 0; guard < this->NodeCount(); ++guard)
     {
-      const double length = Length(this->Position(this->Next(s)) - this->Position(s));
+      const double length = this->SegmentLength[s];
       if (along < this->Along[s] || along > this->Along[s] + length)
       {
         s = along < this->Along[s] ? this->Previous(s) : this->Next(s);
@@ -189,7 +210,11 @@ private:
   std::vector<std::size_t> Loop;
   std::vector<std::size_t> Edge;
   std::vector<double> Along;
+  std::vector<double> SegmentLength;
+  std::vector<double> Angle; ///< interior angle at each node
   std::vector<double> EdgeLength;
+  std::vector<std::size_t> EdgeFirst;
+  std::vector<std::size_t> EdgeLast;
   std::vector<bool> EdgeHasEnds;
   std::vector<bool> EdgeFrozen;
   std::unique_ptr<SegmentGrid> Grid;
@@ -201,6 +226,8 @@ struct FarEnd
   std::size_t segment;
   double t;
   bool IsNode() const { return t == 0.0; }
+  bool operator<(const FarEnd& o) const { return std::tie(segment, t) < std::tie(o.segment, o.t); }
+  bool operator==(const FarEnd& o) const { return segment == o.segment && t == o.t; }
 };
 
 class DiagramBuilder
@@ -230,10 +257,8 @@ private:
   /// from the next edge to u, and from u to the previous edge.
   std::pair<double, double> SplitAngles(std::size_t g, Point2 u) const
   {
-    const auto edges = this->Edges.EdgesAt(g);
-    const double phi = CounterClockwiseAngle(edges.second, edges.first);
-    const double first = CounterClockwiseAngle(edges.second, u);
-    return { first, phi - first };
+    const double first = CounterClockwiseAngle(this->Edges.EdgesAt(g).second, u);
+    return { first, this->Edges.AngleAt(g) - first };
   }
   bool EntersFace(std::size_t g, Point2 u) const
   {
@@ -246,6 +271,9 @@ private:
     return angles.first > 0.0 && angles.second > 0.0 && angles.first <= this->MaxResolvedAngle &&
       angles.second <= this->MaxResolvedAngle;
   }
+  /// The bounding box of the directions that resolve node g, out to `radius`: candidates
+  /// lie in that sector, a quarter of the square around an orthogonal notch.
+  std::pair<Point2, Point2> SectorBox(std::size_t g, double radius) const;
   /// The smallest angle part of eqn (5) at node g over the directions that resolve it:
   /// a lower bound that stops the nearest-candidate search early.
   double MinimumAngleTerm(std::size_t g) const;
@@ -279,8 +307,11 @@ private:
     line.resolvesBoth = both;
     return line;
   }
-  /// Candidates of reflex vertex g within distance `radius`, each with its W.
-  void Candidates(std::size_t g, double radius, std::vector<std::pair<FarEnd, double>>& out) const;
+  /// Far ends of the candidate lines of reflex vertex g within distance `radius`, sorted.
+  void Candidates(std::size_t g, double radius, std::vector<FarEnd>& out) const;
+  /// The W of the line from g to `end` when that line is admissible and its W is below
+  /// `below` (with keepCandidates, every admissible line counts).
+  std::optional<double> Evaluate(std::size_t g, const FarEnd& end, double below) const;
   /// A pair vertex inside an edge keeps its distance from the edge's ends, off frozen edges.
   bool PairVertexAllowed(std::size_t segment, double t) const
   {
@@ -304,6 +335,34 @@ private:
   double MinEndDistance;
   std::vector<std::size_t> Reflex;
 };
+
+std::pair<Point2, Point2> DiagramBuilder::SectorBox(std::size_t g, double radius) const
+{
+  const Point2 v = this->Edges.Position(g);
+  const double phi = this->Edges.AngleAt(g);
+  const double low = std::max(0.0, phi - this->MaxResolvedAngle);
+  const double high = std::min(phi, this->MaxResolvedAngle);
+  const Point2 next = this->Edges.EdgesAt(g).second;
+  const double base = std::atan2(next.y, next.x) * 180.0 / Pi;
+  Point2 boxLow = v;
+  Point2 boxHigh = v;
+  auto include = [&](double degrees) {
+    const double r = degrees * Pi / 180.0;
+    const Point2 p = v + radius * Point2{ std::cos(r), std::sin(r) };
+    boxLow = { std::min(boxLow.x, p.x), std::min(boxLow.y, p.y) };
+    boxHigh = { std::max(boxHigh.x, p.x), std::max(boxHigh.y, p.y) };
+  };
+  include(base + low);
+  include(base + high);
+  // The axis directions inside the sector reach farthest.
+  for (double axis = std::ceil((base + low) / 90.0) * 90.0; axis < base + high; axis += 90.0)
+  {
+    include(axis);
+  }
+  // Widen by a rounding margin so that lines along an axis are not cut off.
+  const double margin = 1e-9 * (radius + Length(v));
+  return { { boxLow.x - margin, boxLow.y - margin }, { boxHigh.x + margin, boxHigh.y + margin } };
+}
 
 double DiagramBuilder::MinimumAngleTerm(std::size_t g) const
 {
@@ -356,48 +415,29 @@ bool DiagramBuilder::Visible(std::size_t from, const FarEnd& end) const
   });
 }
 
-void DiagramBuilder::Candidates(
-  std::size_t g, double radius, std::vector<std::pair<FarEnd, double>>& out) const
+void DiagramBuilder::Candidates(std::size_t g, double radius, std::vector<FarEnd>& out) const
 {
   const Point2 v = this->Edges.Position(g);
-  std::set<std::pair<std::size_t, double>> seen;
+  out.clear();
   auto consider = [&](FarEnd end) {
     if (end.t >= 1.0)
     {
       end = { this->Edges.Next(end.segment), 0.0 };
     }
-    if (end.IsNode() && end.segment == g)
+    if (!(end.IsNode() && end.segment == g) &&
+      Length(this->Edges.PositionAt(end.segment, end.t) - v) <= radius)
     {
-      return;
+      out.push_back(end);
     }
-    if (!seen.emplace(end.segment, end.t).second)
-    {
-      return;
-    }
-    const Point2 stop = this->Edges.PositionAt(end.segment, end.t);
-    if (Length(stop - v) > radius || !this->Resolves(g, stop - v) || !this->Visible(g, end))
-    {
-      return;
-    }
-    out.emplace_back(end, this->Factor(g, end));
   };
 
-  const double elementSize = this->Options.elementSize;
-  this->Edges.Segments().VisitBox({ v.x - radius, v.y - radius }, { v.x + radius, v.y + radius },
-    [&](std::size_t s) {
+  const auto sector = this->SectorBox(g, radius);
+  this->Edges.Segments().VisitBox(sector.first, sector.second, [&](std::size_t s) {
       if (s == g || s == this->Edges.Previous(g))
       {
         return;
       }
-      // Edge end vertices: the next best choice when the edge itself is constrained.
-      for (std::size_t node : { s, this->Edges.Next(s) })
-      {
-        if (IsVertexKind(this->Edges.Node(node).kind))
-        {
-          consider({ node, 0.0 });
-        }
-      }
-      // The orthogonal projection, and boundary nodes an element size or two beside it.
+      // The orthogonal projection.
       const Point2 p = this->Edges.Position(s);
       const Point2 d = this->Edges.Position(this->Edges.Next(s)) - p;
       double t = Dot(v - p, d) / Dot(d, d);
@@ -416,20 +456,35 @@ void DiagramBuilder::Candidates(
       }
       if (!this->PairVertexAllowed(s, t))
       {
+        // The edge is constrained here: the next best choice may be its end vertices.
+        if (this->Edges.EdgeHasEndsAt(s))
+        {
+          consider({ this->Edges.EdgeFirstNode(s), 0.0 });
+          consider({ this->Edges.EdgeLastNode(s), 0.0 });
+        }
         return;
       }
       consider(foot);
-      const double along = this->Edges.AlongEdge(s, t);
-      for (double offset : { -2.0, -1.0, 1.0, 2.0 })
-      {
-        const auto located = this->Edges.Locate(s, along + offset * elementSize);
-        if (located.first != Boundary::NoSegment &&
-          this->PairVertexAllowed(located.first, located.second))
-        {
-          consider({ located.first, located.second });
-        }
-      }
     });
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+}
+
+std::optional<double> DiagramBuilder::Evaluate(std::size_t g, const FarEnd& end, double below) const
+{
+  const Point2 v = this->Edges.Position(g);
+  const Point2 stop = this->Edges.PositionAt(end.segment, end.t);
+  if (!this->Resolves(g, stop - v))
+  {
+    return std::nullopt;
+  }
+  // W first: the visibility test is the costly part.
+  const double factor = this->Factor(g, end);
+  if (!(factor < below) || !this->Visible(g, end))
+  {
+    return std::nullopt;
+  }
+  return factor;
 }
 
 NotchDiagram DiagramBuilder::Notch()
@@ -440,7 +495,7 @@ NotchDiagram DiagramBuilder::Notch()
   const double lengthWeight = std::max(this->Options.lengthWeight, 1e-12);
 
   // Each reflex vertex's best single split line, by eqn (5); ties go to the candidate
-  // first in loop order, so that the choice does not depend on the face's placement.
+  // first in loop order.
   struct Best
   {
     FarEnd end{ 0, 0.0 };
@@ -448,32 +503,64 @@ NotchDiagram DiagramBuilder::Notch()
     double length = 0.0;
   };
   auto better = [](const std::pair<FarEnd, double>& a, const std::pair<FarEnd, double>& b) {
-    const double tolerance = 1e-9 * std::max(std::fabs(a.second), std::fabs(b.second));
-    if (std::fabs(a.second - b.second) > tolerance)
-    {
-      return a.second < b.second;
-    }
-    return std::tie(a.first.segment, a.first.t) < std::tie(b.first.segment, b.first.t);
+    return std::make_tuple(Quantized(a.second), a.first.segment, a.first.t) <
+      std::make_tuple(Quantized(b.second), b.first.segment, b.first.t);
   };
+  std::vector<Segment2> reflexPoints;
+  for (std::size_t g : this->Reflex)
+  {
+    reflexPoints.push_back({ this->Edges.Position(g), this->Edges.Position(g) });
+  }
+  const SegmentGrid reflexGrid(reflexPoints);
   std::vector<Best> best(this->Reflex.size());
   std::vector<std::vector<std::pair<FarEnd, double>>> allCandidates(this->Reflex.size());
   for (std::size_t r = 0; r < this->Reflex.size(); ++r)
   {
     const std::size_t g = this->Reflex[r];
     const double angleFloor = this->Options.angleWeight * this->MinimumAngleTerm(g);
+    const Point2 v = this->Edges.Position(g);
     std::vector<std::pair<FarEnd, double>> candidates;
-    // Grow the search until no farther candidate could have a smaller W.
+    std::vector<FarEnd> ends;
+    std::vector<std::pair<double, FarEnd>> ordered;
+    // Grow the search until no farther candidate could have a smaller W. Within one radius,
+    // candidates are tried by a lower bound of their W (the angle term's minimum at g plus
+    // the length term), so that the costly visibility test runs on few of them.
     for (double radius = this->Options.elementSize; radius < 4.0 * lc + this->Options.elementSize;
          radius *= 2.0)
     {
       candidates.clear();
-      this->Candidates(g, radius, candidates);
+      this->Candidates(g, radius, ends);
+      // W needs no visibility test: rank the resolving candidates by it, then test
+      // visibility in that order, stopping at the first visible one.
+      ordered.clear();
+      for (const FarEnd& end : ends)
+      {
+        const Point2 stop = this->Edges.PositionAt(end.segment, end.t);
+        if (this->Resolves(g, stop - v))
+        {
+          ordered.emplace_back(this->Factor(g, end), end);
+        }
+      }
+      std::sort(ordered.begin(), ordered.end(),
+        [&](const auto& a, const auto& b) { return better({ a.second, a.first }, { b.second, b.first }); });
+      double bestFactor = HUGE_VAL;
+      for (const auto& entry : ordered)
+      {
+        if (this->Visible(g, entry.second))
+        {
+          candidates.emplace_back(entry.second, entry.first);
+          bestFactor = std::min(bestFactor, entry.first);
+          if (!this->Options.keepCandidates)
+          {
+            break;
+          }
+        }
+      }
       if (candidates.empty())
       {
         continue;
       }
-      const auto winner = std::min_element(candidates.begin(), candidates.end(), better);
-      const double reach = (winner->second - angleFloor) * lc / lengthWeight;
+      const double reach = (bestFactor - angleFloor) * lc / lengthWeight;
       if (radius >= reach || radius >= 2.0 * lc)
       {
         break;
@@ -489,6 +576,44 @@ NotchDiagram DiagramBuilder::Notch()
            "resolve it leaves the face, crosses the boundary or ends on a constrained edge)";
       throw InputError(s.str());
     }
+    // Boundary nodes an element size or two beside a winning projection (paper 5.4: the
+    // boundary rediscretized at ElementSize) may make a better line.
+    const auto projected = std::min_element(candidates.begin(), candidates.end(), better);
+    const FarEnd projection = projected->first;
+    const double bound = this->Options.keepCandidates ? HUGE_VAL : projected->second;
+    if (projection.t > 0.0 || !IsVertexKind(this->Edges.Node(projection.segment).kind))
+    {
+      // A reflex vertex within an element size of the projection (Fig. 7a) may take the
+      // line instead, so that no sliver remains between the two.
+      const Point2 foot = this->Edges.PositionAt(projection.segment, projection.t);
+      const double near = this->Options.elementSize;
+      reflexGrid.VisitBox({ foot.x - near, foot.y - near }, { foot.x + near, foot.y + near },
+        [&](std::size_t q) {
+          const FarEnd other{ this->Reflex[q], 0.0 };
+          if (q != r && Length(reflexPoints[q].a - foot) <= near)
+          {
+            if (const auto factor = this->Evaluate(g, other, bound))
+            {
+              candidates.emplace_back(other, *factor);
+            }
+          }
+        });
+      const double along = this->Edges.AlongEdge(projection.segment, projection.t);
+      for (double offset : { -2.0, -1.0, 1.0, 2.0 })
+      {
+        const auto located =
+          this->Edges.Locate(projection.segment, along + offset * this->Options.elementSize);
+        const FarEnd beside{ located.first, located.second };
+        if (located.first != Boundary::NoSegment &&
+          this->PairVertexAllowed(located.first, located.second))
+        {
+          if (const auto factor = this->Evaluate(g, beside, bound))
+          {
+            candidates.emplace_back(beside, *factor);
+          }
+        }
+      }
+    }
     const auto winner = std::min_element(candidates.begin(), candidates.end(), better);
     best[r] = { winner->first, winner->second,
       Length(this->Edges.PositionAt(winner->first.segment, winner->first.t) - this->Edges.Position(g)) };
@@ -500,17 +625,6 @@ NotchDiagram DiagramBuilder::Notch()
 
   // Lines between two reflex vertices that resolve both (eqn 6), where one line is cheaper
   // than the two it replaces; matched greedily by the W they save.
-  std::map<std::size_t, std::size_t> reflexIndex;
-  for (std::size_t r = 0; r < this->Reflex.size(); ++r)
-  {
-    reflexIndex[this->Reflex[r]] = r;
-  }
-  std::vector<Segment2> reflexPoints;
-  for (std::size_t g : this->Reflex)
-  {
-    reflexPoints.push_back({ this->Edges.Position(g), this->Edges.Position(g) });
-  }
-  const SegmentGrid reflexGrid(reflexPoints);
   struct Pair
   {
     std::size_t a;
@@ -524,8 +638,8 @@ NotchDiagram DiagramBuilder::Notch()
     const std::size_t g = this->Reflex[r];
     const Point2 v = this->Edges.Position(g);
     const double radius = 2.0 * best[r].length + this->Options.elementSize;
-    reflexGrid.VisitBox({ v.x - radius, v.y - radius }, { v.x + radius, v.y + radius },
-      [&](std::size_t q) {
+    const auto sector = this->SectorBox(g, radius);
+    reflexGrid.VisitBox(sector.first, sector.second, [&](std::size_t q) {
         if (q <= r && 2.0 * best[q].length + this->Options.elementSize >= Length(reflexPoints[q].a - v))
         {
           return; // evaluated from q's side
@@ -533,8 +647,7 @@ NotchDiagram DiagramBuilder::Notch()
         const std::size_t h = this->Reflex[q];
         const Point2 w = this->Edges.Position(h);
         const FarEnd end{ h, 0.0 };
-        if (q == r || !this->Resolves(g, w - v) || !this->Resolves(h, v - w) ||
-          !this->Visible(g, end))
+        if (q == r || !this->Resolves(g, w - v) || !this->Resolves(h, v - w))
         {
           return;
         }
@@ -542,19 +655,15 @@ NotchDiagram DiagramBuilder::Notch()
         // Where one line only ties with two, two lines it is: the tie must not depend on
         // rounding, so the saving must be clear.
         const double saving = best[r].factor + best[q].factor - factor;
-        if (saving > 1e-9 * (best[r].factor + best[q].factor))
+        if (saving > 1e-9 * (best[r].factor + best[q].factor) && this->Visible(g, end))
         {
           pairs.push_back({ std::min(r, q), std::max(r, q), factor, saving });
         }
       });
   }
   std::sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) {
-    const double tolerance = 1e-9 * std::max(std::fabs(x.saving), std::fabs(y.saving));
-    if (std::fabs(x.saving - y.saving) > tolerance)
-    {
-      return x.saving > y.saving;
-    }
-    return std::tie(x.a, x.b) < std::tie(y.a, y.b);
+    return std::make_tuple(-Quantized(x.saving), x.a, x.b) <
+      std::make_tuple(-Quantized(y.saving), y.a, y.b);
   });
   pairs.erase(std::unique(pairs.begin(), pairs.end(),
                 [](const Pair& x, const Pair& y) { return x.a == y.a && x.b == y.b; }),
@@ -612,32 +721,38 @@ NotchDiagram DiagramBuilder::Dent()
     for (const Point2& edge : { edges.first, edges.second })
     {
       const Point2 direction = Unit(-1.0 * edge);
-      const Point2 far = v + reach * direction;
       double nearest = HUGE_VAL;
       FarEnd hit{ 0, 0.0 };
-      this->Edges.Segments().VisitBox({ std::min(v.x, far.x), std::min(v.y, far.y) },
-        { std::max(v.x, far.x), std::max(v.y, far.y) }, [&](std::size_t s) {
-          if (s == g || s == this->Edges.Previous(g))
-          {
-            return;
-          }
-          const Point2 p = this->Edges.Position(s);
-          const Point2 d = this->Edges.Position(this->Edges.Next(s)) - p;
-          const double denominator = Cross(direction, d);
-          if (std::fabs(denominator) < 1e-15 * Length(d))
-          {
-            return;
-          }
-          const double along = Cross(p - v, d) / denominator;
-          double t = Cross(p - v, direction) / denominator;
-          if (along <= 0.0 || t < -1e-9 || t > 1.0 + 1e-9 || along >= nearest)
-          {
-            return;
-          }
-          t = std::clamp(t, 0.0, 1.0);
-          nearest = along;
-          hit = t > 1.0 - 1e-9 ? FarEnd{ this->Edges.Next(s), 0.0 } : FarEnd{ s, t < 1e-9 ? 0.0 : t };
-        });
+      // March out in boxes of doubling length, so that a short extension costs little.
+      for (double length = this->Options.elementSize; nearest == HUGE_VAL && length < 2.0 * reach;
+           length *= 2.0)
+      {
+        const Point2 far = v + length * direction;
+        this->Edges.Segments().VisitBox({ std::min(v.x, far.x), std::min(v.y, far.y) },
+          { std::max(v.x, far.x), std::max(v.y, far.y) }, [&](std::size_t s) {
+            if (s == g || s == this->Edges.Previous(g))
+            {
+              return;
+            }
+            const Point2 p = this->Edges.Position(s);
+            const Point2 d = this->Edges.Position(this->Edges.Next(s)) - p;
+            const double denominator = Cross(direction, d);
+            if (std::fabs(denominator) < 1e-15 * Length(d))
+            {
+              return;
+            }
+            const double along = Cross(p - v, d) / denominator;
+            double t = Cross(p - v, direction) / denominator;
+            if (along <= 0.0 || along > length || t < -1e-9 || t > 1.0 + 1e-9 || along >= nearest)
+            {
+              return;
+            }
+            t = std::clamp(t, 0.0, 1.0);
+            nearest = along;
+            hit = t > 1.0 - 1e-9 ? FarEnd{ this->Edges.Next(s), 0.0 }
+                                 : FarEnd{ s, t < 1e-9 ? 0.0 : t };
+          });
+      }
       if (nearest == HUGE_VAL || !this->EntersFace(g, direction))
       {
         continue;

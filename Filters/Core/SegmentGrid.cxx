@@ -125,9 +125,12 @@ void SegmentGrid::VisitBox(
   }
   // Collect first, then visit: `visit` may query this grid again.
   std::vector<std::size_t> found;
-  for (std::size_t y = this->Row(low.y); y <= this->Row(high.y); ++y)
+  const std::size_t x0 = this->Column(low.x);
+  const std::size_t x1 = this->Column(high.x);
+  const std::size_t y1 = this->Row(high.y);
+  for (std::size_t y = this->Row(low.y); y <= y1; ++y)
   {
-    for (std::size_t x = this->Column(low.x); x <= this->Column(high.x); ++x)
+    for (std::size_t x = x0; x <= x1; ++x)
     {
       const std::size_t c = this->CellIndex(x, y);
       for (std::size_t e = this->CellStart[c]; e < this->CellStart[c + 1]; ++e)

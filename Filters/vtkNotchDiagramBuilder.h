@@ -11,8 +11,9 @@
  * vertices and to boundary nodes an element size or two beside a projection, and lines to
  * other reflex vertices. Each candidate is scored by the split-line factor of eqn (5),
  * W = AngleWeight · Σ|cos α_i| + LengthWeight · l / l_c, with l_c the diagonal of the
- * face's 2D bounding box; for orthogonal projections from an orthogonal notch this is the
- * length, so the closest admissible edge wins. A pair vertex never falls closer than
+ * face's smallest enclosing rectangle (its bounding box in its own axes); for orthogonal
+ * projections from an orthogonal notch this is the length, so the closest admissible edge
+ * wins. A pair vertex never falls closer than
  * MinEdgeEndDistance to an end of its edge, nor on a frozen edge (cell data `Frozen` on
  * the loops, or FrozenEdges). A line between two reflex vertices that resolves both
  * replaces their two lines when its W is below the sum of theirs (eqn 6).
@@ -53,7 +54,7 @@ public:
   ///@{
   /**
    * A split line resolves a reflex vertex when both angles it leaves there are at most
-   * 180° + SplitAngleTolerance (degrees, default 10), so that the parts are convex within
+   * 180° + SplitAngleTolerance (degrees, default 5), so that the parts are convex within
    * it. (AngleTolerance, the θ of eqn 3, only decides which vertices are reflex.)
    */
   vtkSetClampMacro(SplitAngleTolerance, double, 0.0, 89.0);
@@ -117,7 +118,7 @@ protected:
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  double SplitAngleTolerance = 10.0;
+  double SplitAngleTolerance = 5.0;
   double AngleWeight = 0.25;
   double LengthWeight = 2.0;
   double MinEdgeEndDistance = -1.0;

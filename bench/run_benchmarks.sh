@@ -6,11 +6,15 @@ set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${1:-$here/build}"
 [ -x "$build/bin/BenchStages" ] || bash "$here/scripts/build.sh" "$build"
+echo "## Parts per bundled face: notch against dent diagram"
+echo
+PYTHONPATH="$build/python" pvpython "$here/bench/parts_per_face.py" "$here/Data"
+echo
 echo "## Default allocator"
 echo
-"$build/bin/BenchStages" 1000000 5
+"$build/bin/BenchStages" 1000000 5 100000
 echo
 echo "## glibc keeping freed memory (mmap and trim thresholds at 4 GiB)"
 echo
 GLIBC_TUNABLES=glibc.malloc.mmap_threshold=4294967296:glibc.malloc.trim_threshold=4294967296 \
-  "$build/bin/BenchStages" 1000000 5
+  "$build/bin/BenchStages" 1000000 5 100000

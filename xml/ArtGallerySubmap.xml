@@ -109,7 +109,7 @@
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="SplitAngleTolerance" command="SetSplitAngleTolerance"
-                            number_of_elements="1" default_values="10.0">
+                            number_of_elements="1" default_values="5.0">
         <DoubleRangeDomain name="range" min="0.0" max="89.0"/>
         <Documentation>
           A split line resolves a reflex vertex when both angles it leaves there are at most

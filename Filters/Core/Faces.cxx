@@ -6,6 +6,8 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/box_intersection_d.h>
 #include <CGAL/Polygon_2_algorithms.h>
+#include <CGAL/convex_hull_2.h>
+#include <CGAL/min_quadrilateral_2.h>
 
 #include <boost/iterator/transform_iterator.hpp>
 
@@ -403,6 +405,23 @@ std::vector<InputLoop> JoinChains(const std::vector<InputChain>& chains)
     loops.push_back(std::move(loop));
   }
   return loops;
+}
+
+double CharacteristicLength(const std::vector<Point2>& points)
+{
+  std::vector<CgalPoint> cgalPoints;
+  cgalPoints.reserve(points.size());
+  std::transform(points.begin(), points.end(), std::back_inserter(cgalPoints), &ToCgal);
+  std::vector<CgalPoint> hull;
+  CGAL::convex_hull_2(cgalPoints.begin(), cgalPoints.end(), std::back_inserter(hull));
+  if (hull.size() < 3)
+  {
+    const auto extremes = std::minmax_element(cgalPoints.begin(), cgalPoints.end());
+    return cgalPoints.empty() ? 0.0 : std::sqrt(CGAL::squared_distance(*extremes.first, *extremes.second));
+  }
+  std::vector<Kernel::Point_2> rectangle;
+  CGAL::min_rectangle_2(hull.begin(), hull.end(), std::back_inserter(rectangle));
+  return std::sqrt(CGAL::squared_distance(rectangle[0], rectangle[2]));
 }
 
 double TwiceSignedArea(const std::vector<Point2>& points)

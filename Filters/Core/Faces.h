@@ -81,6 +81,11 @@ std::vector<Face> BuildFaces(const std::vector<InputLoop>& loops, bool groupByFa
 /// normal. Throws InputError as BuildFaces does for a bad loop.
 PlaneFrame FrameOfLoop(const InputLoop& loop);
 
+/// l_c of eqn (5): the diagonal of the smallest rectangle enclosing the points (CGAL's
+/// min_rectangle_2 on their convex hull). It is the 2D bounding box's diagonal in the face's
+/// own axes, and does not change when the face is rotated in its plane.
+double CharacteristicLength(const std::vector<Point2>& points);
+
 /// Twice the signed area of a 2D loop (positive when counter-clockwise).
 double TwiceSignedArea(const std::vector<Point2>& points);
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "NotchDiagram.h"
 
+#include "Faces.h"
 #include "InputError.h"
 #include "SegmentGrid.h"
 
@@ -60,8 +61,6 @@ public:
     const std::vector<FrozenEdge>& frozenEdges)
     : Face(face)
   {
-    Point2 low{ HUGE_VAL, HUGE_VAL };
-    Point2 high{ -HUGE_VAL, -HUGE_VAL };
     for (std::size_t l = 0; l < face.loops.size(); ++l)
     {
       const std::vector<BoundaryNode>& nodes = face.loops[l].nodes;
@@ -115,13 +114,15 @@ public:
         this->Loop.push_back(l);
         this->Edge.push_back(edgeOf[i]);
         this->Along.push_back(along[i]);
-        const Point2 p = nodes[i].position;
-        low = { std::min(low.x, p.x), std::min(low.y, p.y) };
-        high = { std::max(high.x, p.x), std::max(high.y, p.y) };
       }
     }
     this->LoopStart.push_back(this->Loop.size());
-    this->CharacteristicLength = Length(high - low);
+    std::vector<Point2> outer;
+    for (const BoundaryNode& node : face.loops.front().nodes)
+    {
+      outer.push_back(node.position);
+    }
+    this->CharacteristicLength = ags::CharacteristicLength(outer);
 
     std::vector<Segment2> segments;
     segments.reserve(this->Loop.size());
@@ -323,9 +324,11 @@ private:
     {
       return true;
     }
+    // With a rounding slack, so that a foot exactly at the distance is allowed wherever
+    // the face lies.
     const double along = this->Edges.AlongEdge(segment, t);
-    return along >= this->MinEndDistance &&
-      this->Edges.EdgeLengthOf(segment) - along >= this->MinEndDistance;
+    const double least = this->MinEndDistance - 1e-9 * this->Options.elementSize;
+    return along >= least && this->Edges.EdgeLengthOf(segment) - along >= least;
   }
   void CountParts(NotchDiagram& diagram) const;
 
@@ -441,7 +444,8 @@ void DiagramBuilder::Candidates(std::size_t g, double radius, std::vector<FarEnd
       const Point2 p = this->Edges.Position(s);
       const Point2 d = this->Edges.Position(this->Edges.Next(s)) - p;
       double t = Dot(v - p, d) / Dot(d, d);
-      if (t < 0.0 || t > 1.0)
+      // A foot on a node may fall just outside both of its segments by rounding.
+      if (t < -1e-9 || t > 1.0 + 1e-9)
       {
         return;
       }

@@ -29,7 +29,7 @@ struct NotchDiagramOptions
   double elementSize = 1.0;
   /// A split line resolves a reflex vertex when both angles it leaves there are at most
   /// 180° + this (degrees): parts stay convex within it.
-  double splitAngleTolerance = 10.0;
+  double splitAngleTolerance = 5.0;
   double angleWeight = 0.25;      ///< W_a of eqn (5), the same for the four angles
   double lengthWeight = 2.0;      ///< W_l of eqn (5)
   double minEdgeEndDistance = -1; ///< pair vertices keep this distance from edge ends; < 0: ElementSize
@@ -83,7 +83,7 @@ NotchDiagram BuildNotchDiagram(const MarkedFace& face, const NotchDiagramOptions
 
 /// The split-line factor of eqn (5) for a line from `start` to `end`, given the directions
 /// of the two boundary edges leaving each end (for an end inside an edge: the edge's two
-/// directions). `characteristicLength` is l_c, the diagonal of the face's 2D bounding box.
+/// directions). `characteristicLength` is l_c (see CharacteristicLength in Faces.h).
 double SplitLineFactor(Point2 start, Point2 end, const std::pair<Point2, Point2>& startEdges,
   const std::pair<Point2, Point2>& endEdges, double angleWeight, double lengthWeight,
   double characteristicLength);

@@ -9,6 +9,7 @@ add_executable(CoreTests
   TestFaceBuilding.cxx
   TestInputErrors.cxx
   TestInvariance.cxx
+  TestNotchDiagram.cxx
   TestProgress.cxx)
 target_link_libraries(CoreTests PRIVATE ArtGallerySubmapCore GTest::gtest GTest::gtest_main)
 

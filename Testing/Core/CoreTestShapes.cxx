@@ -76,6 +76,12 @@ Outline LShape()
   return { { 0, 0 }, { 60, 0 }, { 60, 20 }, { 20, 20 }, { 20, 50 }, { 0, 50 } };
 }
 
+Outline TShape()
+{
+  return { { 20, 0 }, { 40, 0 }, { 40, 40 }, { 60, 40 }, { 60, 60 }, { 0, 60 }, { 0, 40 },
+    { 20, 40 } };
+}
+
 Outline LWithFillet()
 {
   // The arc starts at (30,20) (angle 270 about the centre) and ends at (20,30) (angle 180).

@@ -43,6 +43,10 @@ Outline Join(const std::vector<Outline>& pieces);
 /// The L (0,0),(60,0),(60,20),(20,20),(20,50),(0,50): one reflex corner at (20,20).
 Outline LShape();
 
+/// The T (20,0),(40,0),(40,40),(60,40),(60,60),(0,60),(0,40),(20,40): two reflex corners,
+/// (40,40) and (20,40), facing each other across the stem's top.
+Outline TShape();
+
 /// The L (0,0),(60,0),(60,20), concave quarter-circle fillet of radius 10 around
 /// LFilletCentre() from (30,20) to (20,30) sampled every 10 degrees, then (20,60),(0,60).
 Outline LWithFillet();

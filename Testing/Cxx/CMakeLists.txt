@@ -59,3 +59,13 @@ foreach (case IN ITEMS "near_mirror:5:notch" "comb_6:5:notch" "plate_two_slots:5
   set_tests_properties(NotchDiagram.Image.${face}.${type} PROPERTIES
     FAIL_REGULAR_EXPRESSION "${ags_vtk_error_regex}" LABELS render)
 endforeach ()
+
+# Bad input to vtkNotchDiagramBuilder, and its parameters' ranges and PrintSelf.
+add_executable(TestNotchDiagramErrors TestNotchDiagramErrors.cxx)
+target_link_libraries(TestNotchDiagramErrors PRIVATE
+  ArtGallerySubmap::Filters
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersSources VTK::IOXML)
+vtk_module_autoinit(TARGETS TestNotchDiagramErrors
+  MODULES VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersSources VTK::IOXML)
+add_test(NAME NotchDiagram.Errors COMMAND TestNotchDiagramErrors)
+set_tests_properties(NotchDiagram.Errors PROPERTIES FAIL_REGULAR_EXPRESSION "${ags_vtk_error_regex}")

@@ -16,3 +16,11 @@ set_tests_properties(Python.MarkerFaces Python.ParaViewSimple PROPERTIES
   FAIL_REGULAR_EXPRESSION "ERROR: ;Traceback"
   TIMEOUT 300)
 set_tests_properties(Python.ParaViewSimple PROPERTIES LABELS render)
+
+# vtkNotchDiagramBuilder (stage 2) on every bundled face.
+add_test(NAME Python.NotchDiagramFaces
+  COMMAND ${AGS_PVPYTHON} "${CMAKE_CURRENT_SOURCE_DIR}/test_notch_diagram.py")
+set_tests_properties(Python.NotchDiagramFaces PROPERTIES
+  ENVIRONMENT "${ags_python_env}"
+  FAIL_REGULAR_EXPRESSION "ERROR: ;Traceback"
+  TIMEOUT 300)

@@ -52,6 +52,27 @@ inline double CounterClockwiseAngle(Point2 from, Point2 to)
   return angle < 0.0 ? angle + 360.0 : angle;
 }
 
+/// A cheap stand-in for CounterClockwiseAngle: in [0, 4), one per quarter turn, and
+/// monotone in the true angle, so that it compares the same way without a trigonometric call.
+inline double PseudoAngle(Point2 from, Point2 to)
+{
+  const double x = Dot(from, to);
+  const double y = Cross(from, to);
+  const double sum = std::fabs(x) + std::fabs(y);
+  if (sum == 0.0)
+  {
+    return 0.0;
+  }
+  return y >= 0.0 ? 1.0 - x / sum : 3.0 + x / sum;
+}
+
+/// The PseudoAngle of an angle given in degrees.
+inline double PseudoAngleOfDegrees(double degrees)
+{
+  const double radians = degrees * Pi / 180.0;
+  return PseudoAngle({ 1.0, 0.0 }, { std::cos(radians), std::sin(radians) });
+}
+
 /// Unsigned angle in degrees, in [0, 180], between two directions.
 inline double TurnAngle(Point2 from, Point2 to)
 {

@@ -247,6 +247,13 @@ public:
       {
         this->Reflex.push_back(g);
       }
+      // Turns from the next edge, as pseudo-angles: to the previous edge, and the range
+      // that leaves both angles at most MaxResolvedAngle.
+      const double phi = this->Edges.AngleAt(g);
+      const auto edges = this->Edges.EdgesAt(g);
+      this->Wedges.push_back({ PseudoAngle(edges.second, edges.first),
+        phi > this->MaxResolvedAngle ? PseudoAngleOfDegrees(phi - this->MaxResolvedAngle) : 0.0,
+        PseudoAngleOfDegrees(std::min(phi, this->MaxResolvedAngle)) });
     }
   }
 
@@ -254,23 +261,19 @@ public:
   NotchDiagram Dent();
 
 private:
-  /// The two angles a line leaving node g in direction u leaves there: counter-clockwise
-  /// from the next edge to u, and from u to the previous edge.
-  std::pair<double, double> SplitAngles(std::size_t g, Point2 u) const
-  {
-    const double first = CounterClockwiseAngle(this->Edges.EdgesAt(g).second, u);
-    return { first, this->Edges.AngleAt(g) - first };
-  }
+  /// Whether a line leaving node g in direction u starts into the face, strictly between
+  /// the node's two edges.
   bool EntersFace(std::size_t g, Point2 u) const
   {
-    const auto angles = this->SplitAngles(g, u);
-    return angles.first > 0.0 && angles.second > 0.0;
+    const double turn = PseudoAngle(this->Edges.EdgesAt(g).second, u);
+    return turn > 0.0 && turn < this->Wedges[g].face;
   }
+  /// Whether it also leaves no angle above MaxResolvedAngle on either side.
   bool Resolves(std::size_t g, Point2 u) const
   {
-    const auto angles = this->SplitAngles(g, u);
-    return angles.first > 0.0 && angles.second > 0.0 && angles.first <= this->MaxResolvedAngle &&
-      angles.second <= this->MaxResolvedAngle;
+    const double turn = PseudoAngle(this->Edges.EdgesAt(g).second, u);
+    const Wedge& wedge = this->Wedges[g];
+    return turn > 0.0 && turn < wedge.face && turn >= wedge.resolvedLow && turn <= wedge.resolvedHigh;
   }
   /// The bounding box of the directions that resolve node g, out to `radius`: candidates
   /// lie in that sector, a quarter of the square around an orthogonal notch.
@@ -332,11 +335,19 @@ private:
   }
   void CountParts(NotchDiagram& diagram) const;
 
+  struct Wedge
+  {
+    double face;         ///< the interior angle
+    double resolvedLow;  ///< the turns that resolve the node
+    double resolvedHigh;
+  };
+
   const NotchDiagramOptions& Options;
   Boundary Edges;
   double MaxResolvedAngle;
   double MinEndDistance;
   std::vector<std::size_t> Reflex;
+  std::vector<Wedge> Wedges; ///< per node
 };
 
 std::pair<Point2, Point2> DiagramBuilder::SectorBox(std::size_t g, double radius) const
@@ -637,14 +648,19 @@ NotchDiagram DiagramBuilder::Notch()
     double saving;
   };
   std::vector<Pair> pairs;
+  // A line replacing two must be shorter than about the two together: search twice a
+  // vertex's own line, and let the partner with the longer line find the pair.
+  auto pairRadius = [&](std::size_t r) {
+    return std::max(2.0 * best[r].length, 0.5 * this->Options.elementSize);
+  };
   for (std::size_t r = 0; r < this->Reflex.size(); ++r)
   {
     const std::size_t g = this->Reflex[r];
     const Point2 v = this->Edges.Position(g);
-    const double radius = 2.0 * best[r].length + this->Options.elementSize;
+    const double radius = pairRadius(r);
     const auto sector = this->SectorBox(g, radius);
     reflexGrid.VisitBox(sector.first, sector.second, [&](std::size_t q) {
-        if (q <= r && 2.0 * best[q].length + this->Options.elementSize >= Length(reflexPoints[q].a - v))
+        if (q <= r && pairRadius(q) >= Length(reflexPoints[q].a - v))
         {
           return; // evaluated from q's side
         }

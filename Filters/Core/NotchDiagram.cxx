@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <memory>
 #include <numeric>
 #include <optional>
@@ -171,8 +170,6 @@ public:
   std::size_t EdgeFirstNode(std::size_t g) const { return this->EdgeFirst[this->Edge[g]]; }
   std::size_t EdgeLastNode(std::size_t g) const { return this->EdgeLast[this->Edge[g]]; }
   bool EdgeFrozenAt(std::size_t g) const { return this->EdgeFrozen[this->Edge[g]]; }
-  std::size_t EdgeOf(std::size_t g) const { return this->Edge[g]; }
-  std::size_t Global(const LoopPlace& place) const { return this->LoopStart[place.loop] + place.node; }
   LoopPlace Place(std::size_t g, double t) const { return { this->Loop[g], this->LocalIndex(g), t }; }
   Point2 PositionAt(std::size_t g, double t) const
   {

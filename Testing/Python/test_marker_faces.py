@@ -3,30 +3,20 @@
 
 Run with pvpython, the build's python folder on PYTHONPATH and AGS_DATA naming Data/.
 """
-import json
 import math
-import os
 import sys
 import unittest
 
 from vtkmodules.vtkCommonCore import vtkIdList
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 from vtkmodules.vtkCommonTransforms import vtkTransform
-from vtkmodules.vtkFiltersGeneral import vtkTransformPolyDataFilter
-from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
+from agstest import FACES, read, transformed
 from artgallerysubmap import vtkConcavityMarker
 
-DATA = os.environ["AGS_DATA"]
-FACES = json.load(open(os.path.join(DATA, "faces.json")))
 REFLEX, CORNER, VIRTUAL = 2, 1, 3
 
 
-def read(name):
-    reader = vtkXMLPolyDataReader()
-    reader.SetFileName(os.path.join(DATA, name + ".vtp"))
-    reader.Update()
-    return reader.GetOutput()
 
 
 def mark(polydata, element_size):
@@ -46,12 +36,6 @@ def kinds(output):
     return [array.GetValue(i) for i in range(array.GetNumberOfTuples())]
 
 
-def transformed(polydata, transform):
-    flt = vtkTransformPolyDataFilter()
-    flt.SetInputData(polydata)
-    flt.SetTransform(transform)
-    flt.Update()
-    return flt.GetOutput()
 
 
 def is_polygonal(face):

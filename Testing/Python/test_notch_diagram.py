@@ -9,24 +9,19 @@ than the dent diagram (paper 4.2).
 Run with pvpython, the build's python folder on PYTHONPATH and AGS_DATA naming Data/.
 """
 import functools
-import json
 import math
-import os
 import sys
 import unittest
 
 from vtkmodules.vtkCommonCore import vtkIdList, vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 from vtkmodules.vtkCommonTransforms import vtkTransform
-from vtkmodules.vtkFiltersGeneral import vtkTransformPolyDataFilter
-from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 from vtkmodules.util.misc import calldata_type
 from vtkmodules.util.vtkConstants import VTK_STRING
 
+from agstest import FACES, read, transformed
 from artgallerysubmap import vtkConcavityMarker, vtkNotchDiagramBuilder
 
-DATA = os.environ["AGS_DATA"]
-FACES = json.load(open(os.path.join(DATA, "faces.json")))
 ELEMENT_SIZE = {face["name"]: face["element_size"] for face in FACES}
 ORTHOGONAL_FACES = ("l_shape", "t_shape", "u_shape", "plus", "h_shape", "staircase_5", "ortho_mixed",
                     "comb_6", "skyline_200", "plate_two_slots", "real_rooms_star_cgal")
@@ -40,11 +35,6 @@ SIDE_BY_SIDE_DEGREES = 10.0
 
 # ---- Running the filters -------------------------------------------------------------------
 
-def read(name):
-    reader = vtkXMLPolyDataReader()
-    reader.SetFileName(os.path.join(DATA, name + ".vtp"))
-    reader.Update()
-    return reader.GetOutput()
 
 
 class ErrorLog:
@@ -86,12 +76,6 @@ def face_diagram(name, diagram_type=NOTCH):
     return build_diagram(read(name), ELEMENT_SIZE[name], diagram_type)
 
 
-def transformed(polydata, transform):
-    flt = vtkTransformPolyDataFilter()
-    flt.SetInputData(polydata)
-    flt.SetTransform(transform)
-    flt.Update()
-    return flt.GetOutput()
 
 
 def closed_polyline(points):

@@ -306,7 +306,10 @@ int vtkNotchDiagramBuilder::RequestData(
     std::vector<std::vector<vtkIdType>> nodeIds(face.loops.size());
     for (const ags::SplitLine& line : diagram.splitLines)
     {
-      placeIds[line.to.loop].emplace(std::make_pair(line.to.node, line.to.t), -1);
+      if (line.endsOnLine == ags::SplitLine::NoLine)
+      {
+        placeIds[line.to.loop].emplace(std::make_pair(line.to.node, line.to.t), -1);
+      }
     }
     for (std::size_t l = 0; l < face.loops.size(); ++l)
     {
@@ -344,10 +347,33 @@ int vtkNotchDiagramBuilder::RequestData(
     auto idOf = [&](const ags::LoopPlace& p) {
       return p.t > 0.0 ? placeIds[p.loop].at({ p.node, p.t }) : nodeIds[p.loop][p.node];
     };
+    // Dent lines may end on an earlier line: an interior vertex (VertexKind 5) that the
+    // earlier line passes through, in order from its start.
+    const std::size_t firstLine = lineCells.size();
+    std::vector<std::vector<std::pair<double, vtkIdType>>> interior(diagram.splitLines.size());
     for (const ags::SplitLine& line : diagram.splitLines)
     {
-      lineCells.push_back(
-        { { idOf(line.from), idOf(line.to) }, SplitLineEdge, line.factor, -1, face.faceId });
+      vtkIdType to = -1;
+      if (line.endsOnLine != ags::SplitLine::NoLine)
+      {
+        const ags::SplitLine& hit = diagram.splitLines[line.endsOnLine];
+        to = addPoint(face.frame, line.end, ags::VertexKind::Interior, 360.0, -1, face.faceId);
+        interior[line.endsOnLine].emplace_back(ags::Length(line.end - hit.start), to);
+      }
+      else
+      {
+        to = idOf(line.to);
+      }
+      lineCells.push_back({ { idOf(line.from), to }, SplitLineEdge, line.factor, -1, face.faceId });
+    }
+    for (std::size_t i = 0; i < interior.size(); ++i)
+    {
+      std::sort(interior[i].begin(), interior[i].end());
+      std::vector<vtkIdType>& ids = lineCells[firstLine + i].ids;
+      for (const auto& along : interior[i])
+      {
+        ids.insert(ids.end() - 1, along.second);
+      }
     }
     for (const ags::SplitLine& candidate : diagram.candidates)
     {

@@ -19,7 +19,8 @@
  * replaces their two lines when its W is below the sum of theirs (eqn 6).
  *
  * With DiagramType Dent, both edges at each reflex vertex are extended into the face until
- * they meet the boundary (paper 4.2), so that the two diagrams can be compared.
+ * they meet the boundary or an earlier extension (paper 4.2), where they end in an interior
+ * vertex (VertexKind 5), so that the two diagrams can be compared.
  *
  * Output: the stage-1 loops with the pair vertices inserted (VertexKind 4), one line cell
  * per split line, and with ShowCandidates the candidates that lost; cell data `EdgeKind`

@@ -104,8 +104,8 @@
         </EnumerationDomain>
         <Documentation>
           Notch: orthogonal projections refined by the split-line factor (the method).
-          Dent: both edges at each reflex vertex extended to the boundary, for comparison
-          (paper 4.2).
+          Dent: both edges at each reflex vertex extended until they meet the boundary or an
+          earlier extension, for comparison (paper 4.2).
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="SplitAngleTolerance" command="SetSplitAngleTolerance"

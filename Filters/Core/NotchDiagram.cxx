@@ -201,6 +201,7 @@ public:
   const SegmentGrid& Segments() const { return *this->Grid; }
   double CharacteristicLength = 0.0;
   std::size_t LoopCount() const { return this->Face.loops.size(); }
+  std::size_t Global(const LoopPlace& place) const { return this->LoopStart[place.loop] + place.node; }
 
 private:
   const MarkedFace& Face;
@@ -331,6 +332,9 @@ private:
     return along >= least && this->Edges.EdgeLengthOf(segment) - along >= least;
   }
   void CountParts(NotchDiagram& diagram) const;
+  /// Cuts each dent line at the first earlier line it crosses (paper 4.2: extensions stop
+  /// where they meet the boundary or each other).
+  void StopAtEarlierLines(std::vector<SplitLine>& lines);
 
   struct Wedge
   {
@@ -782,8 +786,57 @@ NotchDiagram DiagramBuilder::Dent()
       }
     }
   }
+  StopAtEarlierLines(diagram.splitLines);
   this->CountParts(diagram);
   return diagram;
+}
+
+void DiagramBuilder::StopAtEarlierLines(std::vector<SplitLine>& lines)
+{
+  // Lines only get shorter, so a grid of the full extensions finds every candidate.
+  std::vector<Segment2> full;
+  for (const SplitLine& line : lines)
+  {
+    full.push_back({ line.start, line.end });
+  }
+  const SegmentGrid grid(full);
+  for (std::size_t i = 0; i < lines.size(); ++i)
+  {
+    SplitLine& line = lines[i];
+    const Point2 d = line.end - line.start;
+    double nearest = 1.0;
+    std::size_t hitLine = SplitLine::NoLine;
+    grid.VisitBox({ std::min(line.start.x, line.end.x), std::min(line.start.y, line.end.y) },
+      { std::max(line.start.x, line.end.x), std::max(line.start.y, line.end.y) },
+      [&](std::size_t j) {
+        if (j >= i || lines[j].from == line.from)
+        {
+          return; // only earlier lines, and not the other extension of the same vertex
+        }
+        const Point2 e = lines[j].end - lines[j].start;
+        const double denominator = Cross(d, e);
+        if (std::fabs(denominator) < 1e-12 * Length(d) * Length(e))
+        {
+          return;
+        }
+        const double along = Cross(lines[j].start - line.start, e) / denominator;
+        const double across = Cross(lines[j].start - line.start, d) / denominator;
+        // Strictly inside both: lines that merely share an end do not stop each other.
+        if (along > 1e-9 && along < nearest - 1e-9 && across > 1e-9 && across < 1.0 - 1e-9)
+        {
+          nearest = along;
+          hitLine = j;
+        }
+      });
+    if (hitLine != SplitLine::NoLine)
+    {
+      line.end = line.start + nearest * d;
+      line.endsOnLine = hitLine;
+      line.factor = SplitLineFactor(line.start, line.end, this->Edges.EdgesAt(this->Edges.Global(line.from)),
+        { lines[hitLine].start - line.end, lines[hitLine].end - line.end }, this->Options.angleWeight,
+        this->Options.lengthWeight, this->Edges.CharacteristicLength);
+    }
+  }
 }
 
 void DiagramBuilder::CountParts(NotchDiagram& diagram) const
@@ -807,7 +860,7 @@ void DiagramBuilder::CountParts(NotchDiagram& diagram) const
   {
     const SplitLine& line = diagram.splitLines[i];
     join(loops + i, line.from.loop);
-    join(loops + i, line.to.loop);
+    join(loops + i, line.endsOnLine == SplitLine::NoLine ? line.to.loop : loops + line.endsOnLine);
     segments.push_back({ line.start, line.end });
   }
   std::size_t crossings = 0;
@@ -817,9 +870,10 @@ void DiagramBuilder::CountParts(NotchDiagram& diagram) const
     const Segment2& s = segments[i];
     grid.VisitBox({ std::min(s.a.x, s.b.x), std::min(s.a.y, s.b.y) },
       { std::max(s.a.x, s.b.x), std::max(s.a.y, s.b.y) }, [&](std::size_t j) {
-        if (j <= i)
+        const auto& lines = diagram.splitLines;
+        if (j <= i || lines[i].endsOnLine == j || lines[j].endsOnLine == i)
         {
-          return;
+          return; // a line ending on another is no crossing
         }
         const Segment2& t = segments[j];
         const double d1 = Cross(s.b - s.a, t.a - s.a);

@@ -21,7 +21,8 @@ namespace ags
 enum class DiagramType
 {
   Notch = 0, ///< orthogonal projections from each notch, refined by eqn (5) (default)
-  Dent = 1   ///< both edges at each reflex vertex extended until they meet the boundary
+  Dent = 1   ///< both edges at each reflex vertex extended until they meet the boundary or
+             ///< an earlier extension
 };
 
 struct NotchDiagramOptions
@@ -56,6 +57,10 @@ struct SplitLine
   Point2 end;
   double factor = 0.0;     ///< W_IJ of eqn (5)
   bool resolvesBoth = false; ///< `to` is a reflex vertex this line resolves too (eqn 6)
+  /// In the dent diagram, a line may end on an earlier line instead of the boundary: its
+  /// index in NotchDiagram::splitLines (`to` is then meaningless), else NoLine.
+  std::size_t endsOnLine = NoLine;
+  static constexpr std::size_t NoLine = static_cast<std::size_t>(-1);
 };
 
 /// A line frozen against receiving pair vertices: geometric edge `edge` of loop `loop`

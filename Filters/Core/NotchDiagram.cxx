@@ -529,15 +529,15 @@ NotchDiagram DiagramBuilder::Notch()
   }
   const SegmentGrid reflexGrid(reflexPoints);
   std::vector<Best> best(this->Reflex.size());
+  std::vector<std::pair<FarEnd, double>> candidates; // buffers reused for every vertex
+  std::vector<FarEnd> ends;
+  std::vector<std::pair<double, FarEnd>> ordered;
   std::vector<std::vector<std::pair<FarEnd, double>>> allCandidates(this->Reflex.size());
   for (std::size_t r = 0; r < this->Reflex.size(); ++r)
   {
     const std::size_t g = this->Reflex[r];
     const double angleFloor = this->Options.angleWeight * this->MinimumAngleTerm(g);
     const Point2 v = this->Edges.Position(g);
-    std::vector<std::pair<FarEnd, double>> candidates;
-    std::vector<FarEnd> ends;
-    std::vector<std::pair<double, FarEnd>> ordered;
     // Grow the search until no farther candidate could have a smaller W. Within one radius,
     // candidates are tried by a lower bound of their W (the angle term's minimum at g plus
     // the length term), so that the costly visibility test runs on few of them.

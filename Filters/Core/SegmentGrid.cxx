@@ -123,8 +123,14 @@ void SegmentGrid::VisitBox(
     std::fill(this->Stamp.begin(), this->Stamp.end(), 0);
     this->Query = 1;
   }
-  // Collect first, then visit: `visit` may query this grid again.
-  std::vector<std::size_t> found;
+  // Collect first, then visit: `visit` may query this grid again, so each nesting depth
+  // has a buffer of its own (kept between queries to save allocations).
+  if (this->Depth == this->Found.size())
+  {
+    this->Found.emplace_back();
+  }
+  std::vector<std::size_t>& found = this->Found[this->Depth];
+  found.clear();
   const std::size_t x0 = this->Column(low.x);
   const std::size_t x1 = this->Column(high.x);
   const std::size_t y1 = this->Row(high.y);
@@ -146,10 +152,12 @@ void SegmentGrid::VisitBox(
       }
     }
   }
+  ++this->Depth;
   for (std::size_t i : found)
   {
     visit(i);
   }
+  --this->Depth;
 }
 
 bool SegmentGrid::Touches(

@@ -56,6 +56,8 @@ private:
   std::vector<std::size_t> Entries;
   mutable std::vector<std::uint32_t> Stamp;
   mutable std::uint32_t Query = 0;
+  mutable std::vector<std::vector<std::size_t>> Found; ///< VisitBox's buffers, per depth
+  mutable std::size_t Depth = 0;
 };
 
 } // namespace ags

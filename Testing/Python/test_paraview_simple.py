@@ -92,9 +92,24 @@ else:
     if error >= 10.0:
         shutil.copy(screenshot, os.path.join(TEMP, "paraview_ConcavityMarker_plate_two_slots.failed.png"))
 
+# Stage 2 on the same face: the menu, the diagram's counts, the default colouring.
+prototype = servermanager.ProxyManager().GetPrototypeProxy("filters", "NotchDiagramBuilder")
+menu = prototype.GetHints().FindNestedElementByName("ShowInMenu")
+check(menu is not None and menu.GetAttribute("category") == "Art Gallery Submap",
+      'the Notch Diagram Builder is in the "Art Gallery Submap" menu category')
+diagram = NotchDiagramBuilder(Input=marker)  # noqa: F821 (defined by LoadPlugin)
+diagram.UpdatePipeline()
+lines = diagram.FieldData["SplitLineCount"].GetRange()[0]
+check(lines >= 4, "split lines from the 8 reflex vertices of plate_two_slots (got %d)" % lines)
+diagram_display = Show(diagram, view)
+check(diagram_display.ColorArrayName[1] == "EdgeKind", "the diagram's default display colours by EdgeKind")
+diagram.DiagramType = "Dent"
+diagram.UpdatePipeline()
+check(diagram.FieldData["PartCount"].GetRange()[0] > 1, "the dent diagram through paraview.simple")
+
 # Release the view's OpenGL context before the interpreter exits: tearing it down at exit
 # fails under Xvfb (GLXBadContext) and turns the exit code into 1.
 Delete(view)
-del view, display
+del view, display, diagram_display
 print("%d passed, %d failed" % (len(passes), len(failures)))
 sys.exit(1 if failures else 0)

@@ -1,6 +1,7 @@
 # The VTK-free core: plain C++17 and CGAL. CGAL headers are included only in .cxx files.
 add_library(ArtGallerySubmapCore STATIC
   Concavity.cxx
+  FaceBoundary.cxx
   Faces.cxx
   NotchDiagram.cxx
   SegmentGrid.cxx)

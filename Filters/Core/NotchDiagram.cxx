@@ -3,6 +3,7 @@
 
 #include "Faces.h"
 #include "InputError.h"
+#include "FaceBoundary.h"
 #include "SegmentGrid.h"
 
 #include <algorithm>
@@ -20,17 +21,6 @@ namespace ags
 {
 namespace
 {
-
-bool IsVertexKind(VertexKind kind)
-{
-  return kind == VertexKind::Corner || kind == VertexKind::Reflex ||
-    kind == VertexKind::VirtualReflex || kind == VertexKind::Bridge;
-}
-
-bool IsReflexKind(VertexKind kind)
-{
-  return kind == VertexKind::Reflex || kind == VertexKind::VirtualReflex;
-}
 
 Point2 Unit(Point2 v)
 {
@@ -50,174 +40,6 @@ double AbsCos(Point2 u, Point2 v)
 {
   return std::fabs(Dot(Unit(u), Unit(v)));
 }
-
-/// The face's boundary as flat arrays: node g is node `node` of loop `loop`, and segment
-/// g runs from node g to the next node of its loop.
-class Boundary
-{
-public:
-  Boundary(const MarkedFace& face, const std::vector<bool>& frozenLoops,
-    const std::vector<FrozenEdge>& frozenEdges)
-    : Face(face)
-  {
-    for (std::size_t l = 0; l < face.loops.size(); ++l)
-    {
-      const std::vector<BoundaryNode>& nodes = face.loops[l].nodes;
-      this->LoopStart.push_back(this->Loop.size());
-      // Edges run between vertex nodes; a loop without any is one closed edge.
-      const auto firstVertex = std::find_if(nodes.begin(), nodes.end(),
-        [](const BoundaryNode& n) { return IsVertexKind(n.kind); });
-      const std::size_t start =
-        firstVertex == nodes.end() ? 0 : static_cast<std::size_t>(firstVertex - nodes.begin());
-      std::vector<std::size_t> edgeOf(nodes.size());
-      std::vector<double> along(nodes.size());
-      std::size_t edge = 0;
-      double arclength = 0.0;
-      const std::size_t edgeBase = this->EdgeLength.size();
-      std::vector<std::size_t> edgeStartNode; // local index of each edge's first node
-      for (std::size_t k = 0; k < nodes.size(); ++k)
-      {
-        const std::size_t i = (start + k) % nodes.size();
-        if (k > 0 && IsVertexKind(nodes[i].kind))
-        {
-          this->EdgeLength.push_back(arclength);
-          ++edge;
-          arclength = 0.0;
-        }
-        if (k == 0 || IsVertexKind(nodes[i].kind))
-        {
-          edgeStartNode.push_back(i);
-        }
-        edgeOf[i] = edgeBase + edge;
-        along[i] = arclength;
-        arclength += Length(nodes[(i + 1) % nodes.size()].position - nodes[i].position);
-      }
-      this->EdgeLength.push_back(arclength);
-      for (std::size_t e = edgeBase; e < this->EdgeLength.size(); ++e)
-      {
-        const std::size_t next = e + 1 < this->EdgeLength.size() ? e + 1 : edgeBase;
-        this->EdgeFirst.push_back(this->Loop.size() + edgeStartNode[e - edgeBase]);
-        this->EdgeLast.push_back(this->Loop.size() + edgeStartNode[next - edgeBase]);
-      }
-      this->EdgeHasEnds.resize(this->EdgeLength.size(), firstVertex != nodes.end());
-      this->EdgeFrozen.resize(this->EdgeLength.size(), l < frozenLoops.size() && frozenLoops[l]);
-      for (const FrozenEdge& frozen : frozenEdges)
-      {
-        if (frozen.loop == l && edgeBase + frozen.edge < this->EdgeLength.size())
-        {
-          this->EdgeFrozen[edgeBase + frozen.edge] = true;
-        }
-      }
-      for (std::size_t i = 0; i < nodes.size(); ++i)
-      {
-        this->Loop.push_back(l);
-        this->Edge.push_back(edgeOf[i]);
-        this->Along.push_back(along[i]);
-      }
-    }
-    this->LoopStart.push_back(this->Loop.size());
-    std::vector<Point2> outer;
-    for (const BoundaryNode& node : face.loops.front().nodes)
-    {
-      outer.push_back(node.position);
-    }
-    this->CharacteristicLength = ags::CharacteristicLength(outer);
-
-    std::vector<Segment2> segments;
-    segments.reserve(this->Loop.size());
-    for (std::size_t g = 0; g < this->Loop.size(); ++g)
-    {
-      segments.push_back({ this->Position(g), this->Position(this->Next(g)) });
-      this->SegmentLength.push_back(Length(segments.back().b - segments.back().a));
-      const auto edges = this->EdgesAt(g);
-      this->Angle.push_back(CounterClockwiseAngle(edges.second, edges.first));
-    }
-    this->Grid = std::make_unique<SegmentGrid>(std::move(segments));
-  }
-
-  std::size_t NodeCount() const { return this->Loop.size(); }
-  std::size_t LoopOf(std::size_t g) const { return this->Loop[g]; }
-  std::size_t LocalIndex(std::size_t g) const { return g - this->LoopStart[this->Loop[g]]; }
-  const BoundaryNode& Node(std::size_t g) const
-  {
-    return this->Face.loops[this->Loop[g]].nodes[this->LocalIndex(g)];
-  }
-  Point2 Position(std::size_t g) const { return this->Node(g).position; }
-  std::size_t Next(std::size_t g) const
-  {
-    return g + 1 < this->LoopStart[this->Loop[g] + 1] ? g + 1 : this->LoopStart[this->Loop[g]];
-  }
-  std::size_t Previous(std::size_t g) const
-  {
-    return g > this->LoopStart[this->Loop[g]] ? g - 1 : this->LoopStart[this->Loop[g] + 1] - 1;
-  }
-  /// The directions of the two boundary edges leaving node g: to its previous and next node.
-  std::pair<Point2, Point2> EdgesAt(std::size_t g) const
-  {
-    return { this->Position(this->Previous(g)) - this->Position(g),
-      this->Position(this->Next(g)) - this->Position(g) };
-  }
-  /// Interior angle at node g from its neighbours, counter-clockwise from next to previous.
-  double AngleAt(std::size_t g) const { return this->Angle[g]; }
-  /// How far along its geometric edge, and that edge's length and state.
-  double AlongEdge(std::size_t g, double t) const
-  {
-    return this->Along[g] + t * this->SegmentLength[g];
-  }
-  double EdgeLengthOf(std::size_t g) const { return this->EdgeLength[this->Edge[g]]; }
-  bool EdgeHasEndsAt(std::size_t g) const { return this->EdgeHasEnds[this->Edge[g]]; }
-  /// The vertex nodes at the two ends of node g's edge.
-  std::size_t EdgeFirstNode(std::size_t g) const { return this->EdgeFirst[this->Edge[g]]; }
-  std::size_t EdgeLastNode(std::size_t g) const { return this->EdgeLast[this->Edge[g]]; }
-  bool EdgeFrozenAt(std::size_t g) const { return this->EdgeFrozen[this->Edge[g]]; }
-  LoopPlace Place(std::size_t g, double t) const { return { this->Loop[g], this->LocalIndex(g), t }; }
-  Point2 PositionAt(std::size_t g, double t) const
-  {
-    return this->Position(g) + t * (this->Position(this->Next(g)) - this->Position(g));
-  }
-  /// The segment and fraction at arclength `along` of segment s's edge, walking from s;
-  /// NoSegment when that is off the edge.
-  std::pair<std::size_t, double> Locate(std::size_t s, double along) const
-  {
-    const std::size_t edge = this->Edge[s];
-    for (std::size_t guard = 0; guard < this->NodeCount(); ++guard)
-    {
-      const double length = this->SegmentLength[s];
-      if (along < this->Along[s] || along > this->Along[s] + length)
-      {
-        s = along < this->Along[s] ? this->Previous(s) : this->Next(s);
-        if (this->Edge[s] != edge)
-        {
-          break;
-        }
-        continue;
-      }
-      return { s, length > 0.0 ? (along - this->Along[s]) / length : 0.0 };
-    }
-    return { NoSegment, 0.0 };
-  }
-  static constexpr std::size_t NoSegment = std::numeric_limits<std::size_t>::max();
-
-  const SegmentGrid& Segments() const { return *this->Grid; }
-  double CharacteristicLength = 0.0;
-  std::size_t LoopCount() const { return this->Face.loops.size(); }
-  std::size_t Global(const LoopPlace& place) const { return this->LoopStart[place.loop] + place.node; }
-
-private:
-  const MarkedFace& Face;
-  std::vector<std::size_t> LoopStart;
-  std::vector<std::size_t> Loop;
-  std::vector<std::size_t> Edge;
-  std::vector<double> Along;
-  std::vector<double> SegmentLength;
-  std::vector<double> Angle; ///< interior angle at each node
-  std::vector<double> EdgeLength;
-  std::vector<std::size_t> EdgeFirst;
-  std::vector<std::size_t> EdgeLast;
-  std::vector<bool> EdgeHasEnds;
-  std::vector<bool> EdgeFrozen;
-  std::unique_ptr<SegmentGrid> Grid;
-};
 
 /// A far end under evaluation: a node (t == 0) or a point inside segment `segment`.
 struct FarEnd
@@ -344,7 +166,7 @@ private:
   };
 
   const NotchDiagramOptions& Options;
-  Boundary Edges;
+  FaceBoundary Edges;
   double MaxResolvedAngle;
   double MinEndDistance;
   std::vector<std::size_t> Reflex;
@@ -620,7 +442,7 @@ NotchDiagram DiagramBuilder::Notch()
         const auto located =
           this->Edges.Locate(projection.segment, along + offset * this->Options.elementSize);
         const FarEnd beside{ located.first, located.second };
-        if (located.first != Boundary::NoSegment &&
+        if (located.first != FaceBoundary::NoSegment &&
           this->PairVertexAllowed(located.first, located.second))
         {
           if (const auto factor = this->Evaluate(g, beside, bound))

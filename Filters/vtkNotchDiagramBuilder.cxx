@@ -34,6 +34,7 @@ namespace
 
 constexpr unsigned char BoundaryEdge = 0;
 constexpr unsigned char SplitLineEdge = 1;
+constexpr unsigned char BridgeEdge = 2;
 constexpr unsigned char CandidateEdge = 3;
 
 /// A stage-1 face read back: the core's MarkedFace plus what the output needs.
@@ -209,6 +210,7 @@ int vtkNotchDiagramBuilder::RequestData(
   options.minEdgeEndDistance = this->MinEdgeEndDistance;
   options.type = this->DiagramType == DENT ? ags::DiagramType::Dent : ags::DiagramType::Notch;
   options.keepCandidates = this->ShowCandidates;
+  options.smoothHoleSplits = this->SmoothHoleSplits;
 
   std::vector<InputFace> faces;
   std::vector<ags::NotchDiagram> diagrams;
@@ -280,6 +282,7 @@ int vtkNotchDiagramBuilder::RequestData(
   };
   std::vector<LineCell> lineCells;
   std::size_t splitLineCount = 0;
+  std::size_t bridgeCount = 0;
   std::size_t partCount = 0;
   std::size_t reflexCount = 0;
 
@@ -296,9 +299,20 @@ int vtkNotchDiagramBuilder::RequestData(
 
   for (std::size_t f = 0; f < faces.size(); ++f)
   {
-    const ags::MarkedFace& face = faces[f].face;
     const ags::NotchDiagram& diagram = diagrams[f];
+    const ags::MarkedFace& face = diagram.face; // with its smooth holes split
     splitLineCount += diagram.splitLines.size();
+    bridgeCount += diagram.bridges.size();
+    std::vector<std::vector<bool>> bridgeEnd(face.loops.size());
+    for (std::size_t l = 0; l < face.loops.size(); ++l)
+    {
+      bridgeEnd[l].assign(face.loops[l].nodes.size(), false);
+    }
+    for (const ags::SplitLine& bridge : diagram.bridges)
+    {
+      bridgeEnd[bridge.from.loop][bridge.from.node] = true;
+      bridgeEnd[bridge.to.loop][bridge.to.node] = true;
+    }
     partCount += diagram.partCount;
     reflexCount += diagram.reflexCount;
     // Pair vertices by loop and node: inside a segment (t > 0) they become new points.
@@ -320,7 +334,7 @@ int vtkNotchDiagramBuilder::RequestData(
       for (std::size_t i = 0; i < loop.nodes.size(); ++i)
       {
         const ags::BoundaryNode& node = loop.nodes[i];
-        ags::VertexKind nodeKind = node.kind;
+        ags::VertexKind nodeKind = bridgeEnd[l][i] ? ags::VertexKind::Bridge : node.kind;
         if (place != placeIds[l].end() && place->first == std::make_pair(i, 0.0))
         {
           if (nodeKind == ags::VertexKind::Boundary)
@@ -375,6 +389,11 @@ int vtkNotchDiagramBuilder::RequestData(
         ids.insert(ids.end() - 1, along.second);
       }
     }
+    for (const ags::SplitLine& bridge : diagram.bridges)
+    {
+      lineCells.push_back(
+        { { idOf(bridge.from), idOf(bridge.to) }, BridgeEdge, bridge.factor, -1, face.faceId });
+    }
     for (const ags::SplitLine& candidate : diagram.candidates)
     {
       const vtkIdType to = addPoint(face.frame, candidate.end, ags::VertexKind::Boundary, 180.0,
@@ -427,6 +446,8 @@ int vtkNotchDiagramBuilder::RequestData(
   agsvtk::AddFieldValue(fieldData, "DiagramType", this->DiagramType);
   agsvtk::AddFieldValue(fieldData, "ReflexCount", static_cast<double>(reflexCount));
   agsvtk::AddFieldValue(fieldData, "SplitLineCount", static_cast<double>(splitLineCount));
+  agsvtk::AddFieldValue(fieldData, "BridgeCount", static_cast<double>(bridgeCount));
+  agsvtk::AddFieldValue(fieldData, "SmoothHoleSplits", this->SmoothHoleSplits);
   agsvtk::AddFieldValue(fieldData, "PartCount", static_cast<double>(partCount));
   return 1;
 }
@@ -440,6 +461,7 @@ void vtkNotchDiagramBuilder::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MinEdgeEndDistance: " << this->MinEdgeEndDistance << "\n";
   os << indent << "DiagramType: " << (this->DiagramType == DENT ? "Dent" : "Notch") << "\n";
   os << indent << "ShowCandidates: " << (this->ShowCandidates ? "On" : "Off") << "\n";
+  os << indent << "SmoothHoleSplits: " << this->SmoothHoleSplits << "\n";
   os << indent << "FrozenEdges:";
   for (const auto& frozen : this->FrozenEdges)
   {

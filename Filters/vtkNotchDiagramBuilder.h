@@ -22,11 +22,17 @@
  * they meet the boundary or an earlier extension (paper 4.2), where they end in an interior
  * vertex (VertexKind 5), so that the two diagrams can be compared.
  *
- * Output: the stage-1 loops with the pair vertices inserted (VertexKind 4), one line cell
- * per split line, and with ShowCandidates the candidates that lost; cell data `EdgeKind`
- * (0 boundary, 1 split line, 3 candidate) and `SplitLineFactor`; field data `ReflexCount`,
- * `SplitLineCount`, `PartCount` (the parts the lines cut the faces into) and the
- * parameters used.
+ * Faces with holes are first reduced to one joined loop (paper 5.5): each smooth hole
+ * gets SmoothHoleSplits virtual reflex vertices along the face's principal directions, and
+ * straight bridges, chosen by eqn (5), join every hole to the outer loop; split lines treat
+ * bridges as boundary.
+ *
+ * Output: the stage-1 loops with the pair vertices inserted (VertexKind 4) and the bridge
+ * ends marked (VertexKind 6), one line cell per split line and per bridge, and with
+ * ShowCandidates the candidates that lost; cell data `EdgeKind` (0 boundary, 1 split line,
+ * 2 bridge, 3 candidate) and `SplitLineFactor`; field data `ReflexCount`, `SplitLineCount`,
+ * `BridgeCount`, `PartCount` (the parts the lines cut the faces into) and the parameters
+ * used.
  *
  * @sa vtkConcavityMarker vtkVirtualFacePartitioner
  */
@@ -106,6 +112,15 @@ public:
 
   ///@{
   /**
+   * How many virtual reflex vertices split each smooth (corner-free) hole, along the face's
+   * principal directions (default 4, as the paper splits circular holes; 0 leaves them).
+   */
+  vtkSetClampMacro(SmoothHoleSplits, int, 0, 16);
+  vtkGetMacro(SmoothHoleSplits, int);
+  ///@}
+
+  ///@{
+  /**
    * Edges that must receive no pair vertex, as (LoopId, edge) pairs; edges are counted from
    * the loop's first vertex in the stage-1 output, in loop order.
    */
@@ -125,6 +140,7 @@ protected:
   double MinEdgeEndDistance = -1.0;
   int DiagramType = NOTCH;
   bool ShowCandidates = false;
+  int SmoothHoleSplits = 4;
   std::vector<std::pair<vtkIdType, vtkIdType>> FrozenEdges;
 
 private:

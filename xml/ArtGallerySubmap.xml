@@ -148,6 +148,15 @@
           their split-line factor.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="SmoothHoleSplits" command="SetSmoothHoleSplits"
+                         number_of_elements="1" default_values="4">
+        <IntRangeDomain name="range" min="0" max="16"/>
+        <Documentation>
+          Virtual reflex vertices put on each smooth (corner-free) hole, along the face's
+          principal directions, so that its split lines run along them (the paper splits
+          circular holes in four); 0 leaves smooth holes as they are.
+        </Documentation>
+      </IntVectorProperty>
       <IdTypeVectorProperty name="FrozenEdges" command="AddFrozenEdge"
                             clean_command="RemoveAllFrozenEdges" repeat_command="1"
                             number_of_elements_per_command="2" use_index="0"

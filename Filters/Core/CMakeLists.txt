@@ -3,6 +3,7 @@ add_library(ArtGallerySubmapCore STATIC
   Concavity.cxx
   FaceBoundary.cxx
   Faces.cxx
+  LoopBridging.cxx
   NotchDiagram.cxx
   SegmentGrid.cxx)
 target_include_directories(ArtGallerySubmapCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

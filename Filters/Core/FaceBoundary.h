@@ -44,6 +44,11 @@ public:
     const std::vector<FrozenEdge>& frozenEdges);
 
   std::size_t NodeCount() const { return this->Loop.size(); }
+  /// The nodes of loop l are [first, second).
+  std::pair<std::size_t, std::size_t> LoopRange(std::size_t l) const
+  {
+    return { this->LoopStart[l], this->LoopStart[l + 1] };
+  }
   std::size_t LoopOf(std::size_t g) const { return this->Loop[g]; }
   std::size_t LocalIndex(std::size_t g) const { return g - this->LoopStart[this->Loop[g]]; }
   const BoundaryNode& Node(std::size_t g) const

@@ -3,6 +3,7 @@
 
 #include "Faces.h"
 #include "InputError.h"
+#include "LoopBridging.h"
 #include "FaceBoundary.h"
 #include "SegmentGrid.h"
 
@@ -355,6 +356,7 @@ NotchDiagram DiagramBuilder::Notch()
   std::vector<FarEnd> ends;
   std::vector<std::pair<double, FarEnd>> ordered;
   std::vector<std::vector<std::pair<FarEnd, double>>> allCandidates(this->Reflex.size());
+  std::vector<bool> resolved(this->Reflex.size(), false);
   for (std::size_t r = 0; r < this->Reflex.size(); ++r)
   {
     const std::size_t g = this->Reflex[r];
@@ -511,7 +513,6 @@ NotchDiagram DiagramBuilder::Notch()
   pairs.erase(std::unique(pairs.begin(), pairs.end(),
                 [](const Pair& x, const Pair& y) { return x.a == y.a && x.b == y.b; }),
     pairs.end());
-  std::vector<bool> resolved(this->Reflex.size(), false);
   for (const Pair& pair : pairs)
   {
     if (resolved[pair.a] || resolved[pair.b])
@@ -546,6 +547,9 @@ NotchDiagram DiagramBuilder::Notch()
       }
     }
   }
+  // Multiloop faces (paper 5.5): a split line between two loops joins them; holes that no
+  // split line reaches get bridges of their own, which cross no split line.
+  diagram.bridges = JoinLoops(this->Edges, this->Options, diagram.splitLines);
   this->CountParts(diagram);
   return diagram;
 }
@@ -667,7 +671,7 @@ void DiagramBuilder::CountParts(NotchDiagram& diagram) const
   // two boundary components (a hole to the rest) adds none.
   const std::size_t loops = this->Edges.LoopCount();
   const std::size_t lines = diagram.splitLines.size();
-  std::vector<std::size_t> parent(loops + lines);
+  std::vector<std::size_t> parent(loops + lines + diagram.bridges.size());
   std::iota(parent.begin(), parent.end(), 0);
   auto find = [&](std::size_t x) {
     while (parent[x] != x)
@@ -684,6 +688,11 @@ void DiagramBuilder::CountParts(NotchDiagram& diagram) const
     join(loops + i, line.from.loop);
     join(loops + i, line.endsOnLine == SplitLine::NoLine ? line.to.loop : loops + line.endsOnLine);
     segments.push_back({ line.start, line.end });
+  }
+  for (std::size_t i = 0; i < diagram.bridges.size(); ++i)
+  {
+    join(loops + lines + i, diagram.bridges[i].from.loop);
+    join(loops + lines + i, diagram.bridges[i].to.loop);
   }
   std::size_t crossings = 0;
   const SegmentGrid grid(segments);
@@ -716,7 +725,7 @@ void DiagramBuilder::CountParts(NotchDiagram& diagram) const
     components.insert(find(l));
   }
   const std::size_t joins = loops - components.size();
-  diagram.partCount = 1 + lines + crossings - joins;
+  diagram.partCount = 1 + lines + diagram.bridges.size() + crossings - joins;
 }
 
 } // namespace
@@ -738,8 +747,12 @@ NotchDiagram BuildNotchDiagram(const MarkedFace& face, const NotchDiagramOptions
   {
     throw InputError("ElementSize must be a positive number");
   }
-  DiagramBuilder builder(face, options, frozenLoops, frozenEdges);
-  return options.type == DiagramType::Dent ? builder.Dent() : builder.Notch();
+  MarkedFace split = face;
+  SplitSmoothHoles(split, options.smoothHoleSplits);
+  DiagramBuilder builder(split, options, frozenLoops, frozenEdges);
+  NotchDiagram diagram = options.type == DiagramType::Dent ? builder.Dent() : builder.Notch();
+  diagram.face = std::move(split);
+  return diagram;
 }
 
 } // namespace ags

@@ -36,6 +36,9 @@ struct NotchDiagramOptions
   double minEdgeEndDistance = -1; ///< pair vertices keep this distance from edge ends; < 0: ElementSize
   DiagramType type = DiagramType::Notch;
   bool keepCandidates = false;    ///< also return the candidates that lost, with their W
+  /// Virtual reflex vertices put on each smooth hole (paper 5.5: circular holes are split in
+  /// four); 0 leaves smooth holes as they are.
+  int smoothHoleSplits = 4;
 };
 
 /// A place on a loop: a node of the stage-1 loop, or a point inside its segment
@@ -73,11 +76,15 @@ struct FrozenEdge
 
 struct NotchDiagram
 {
+  /// The face the diagram refers to: the input face with its smooth holes split.
+  MarkedFace face;
+  /// Bridges joining the holes to the outer loop (notch diagram only), hole node first.
+  std::vector<SplitLine> bridges;
   std::vector<SplitLine> splitLines;
   std::vector<SplitLine> candidates; ///< with keepCandidates: candidates not chosen
   std::size_t reflexCount = 0;
-  /// Parts the diagram cuts the face into: 1 + lines + crossings − holes, for lines that
-  /// end on the boundary (a planar-graph count; stage 3 builds the parts themselves).
+  /// Parts the diagram cuts the face into: 1 + lines + crossings − lines that join a hole
+  /// to the rest, bridges included (a planar-graph count; stage 3 builds the parts).
   std::size_t partCount = 0;
 };
 

@@ -468,7 +468,12 @@ class EveryFace(unittest.TestCase):
                            PLACEMENT_TOLERANCE * shown.output.GetLength())
 
     def test_dent_diagram_has_at_least_as_many_parts(self):
+        # Dents and staircases start at reflex corners: on faces whose concavity is all bends
+        # (virtual reflex vertices only, e.g. a circular hole) the dent diagram has nothing
+        # to extend, and the comparison says nothing.
         for face in FACES:
+            if face["reflex_corners"] == 0:
+                continue
             with self.subTest(face=face["name"]):
                 self.assertGreaterEqual(face_diagram(face["name"], DENT).part_count,
                                         face_diagram(face["name"]).part_count)

@@ -1,0 +1,354 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "LoopBridging.h"
+
+#include "Faces.h"
+#include "InputError.h"
+#include "SegmentGrid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+#include <tuple>
+
+namespace ags
+{
+namespace
+{
+
+constexpr std::size_t CandidatesPerHole = 8;
+
+bool EntersFaceAt(const FaceBoundary& boundary, std::size_t g, Point2 u)
+{
+  const double turn = CounterClockwiseAngle(boundary.EdgesAt(g).second, u);
+  return turn > 0.0 && turn < boundary.AngleAt(g);
+}
+
+/// A bridge under consideration, between node `hole` of a hole and node `other` of another
+/// loop.
+struct Candidate
+{
+  double factor;
+  std::size_t hole;
+  std::size_t other;
+  bool operator<(const Candidate& o) const
+  {
+    return std::make_tuple(std::llround(factor * 1e9), hole, other) <
+      std::make_tuple(std::llround(o.factor * 1e9), o.hole, o.other);
+  }
+};
+
+class Bridger
+{
+public:
+  Bridger(const FaceBoundary& boundary, const NotchDiagramOptions& options)
+    : Boundary(boundary)
+    , Options(options)
+    , Nodes(NodePoints(boundary))
+  {
+  }
+
+  std::vector<SplitLine> Join(const std::vector<SplitLine>& splitLines);
+
+private:
+  static std::vector<Segment2> NodePoints(const FaceBoundary& boundary)
+  {
+    std::vector<Segment2> points;
+    for (std::size_t g = 0; g < boundary.NodeCount(); ++g)
+    {
+      points.push_back({ boundary.Position(g), boundary.Position(g) });
+    }
+    return points;
+  }
+
+  /// Whether the straight line between two nodes of different loops can be a bridge.
+  bool Admissible(std::size_t a, std::size_t b) const
+  {
+    const Point2 p = this->Boundary.Position(a);
+    const Point2 q = this->Boundary.Position(b);
+    if (!EntersFaceAt(this->Boundary, a, q - p) || !EntersFaceAt(this->Boundary, b, p - q))
+    {
+      return false;
+    }
+    const std::size_t aBefore = this->Boundary.Previous(a);
+    const std::size_t bBefore = this->Boundary.Previous(b);
+    return !this->Boundary.Segments().Touches(p, q,
+      [&](std::size_t s) { return s == a || s == aBefore || s == b || s == bBefore; });
+  }
+
+  /// The best admissible bridges from one hole to other loops, searching out from the hole
+  /// in boxes of doubling size until some are found.
+  void HoleCandidates(std::size_t loop, double startRadius, std::vector<Candidate>& out) const;
+
+  const FaceBoundary& Boundary;
+  const NotchDiagramOptions& Options;
+  SegmentGrid Nodes;
+};
+
+void Bridger::HoleCandidates(std::size_t loop, double startRadius, std::vector<Candidate>& out) const
+{
+  const auto members = this->Boundary.LoopRange(loop);
+  const double lc = this->Boundary.CharacteristicLength;
+  std::vector<Candidate> found;
+  for (double radius = startRadius; radius < 4.0 * lc + startRadius; radius *= 2.0)
+  {
+    found.clear();
+    for (std::size_t a = members.first; a < members.second; ++a)
+    {
+      const Point2 p = this->Boundary.Position(a);
+      this->Nodes.VisitBox({ p.x - radius, p.y - radius }, { p.x + radius, p.y + radius },
+        [&](std::size_t b) {
+          if (this->Boundary.LoopOf(b) == loop)
+          {
+            return;
+          }
+          const Point2 q = this->Boundary.Position(b);
+          found.push_back({ SplitLineFactor(p, q, this->Boundary.EdgesAt(a), this->Boundary.EdgesAt(b),
+                              this->Options.angleWeight, this->Options.lengthWeight, lc),
+            a, b });
+        });
+    }
+    std::sort(found.begin(), found.end());
+    std::size_t kept = 0;
+    for (const Candidate& candidate : found)
+    {
+      if (kept == CandidatesPerHole)
+      {
+        break;
+      }
+      if (this->Admissible(candidate.hole, candidate.other))
+      {
+        out.push_back(candidate);
+        ++kept;
+      }
+    }
+    if (kept > 0)
+    {
+      return;
+    }
+  }
+}
+
+std::vector<SplitLine> Bridger::Join(const std::vector<SplitLine>& splitLines)
+{
+  const std::size_t loops = this->Boundary.LoopCount();
+  std::vector<SplitLine> bridges;
+  if (loops < 2)
+  {
+    return bridges;
+  }
+  std::vector<std::size_t> parent(loops);
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](std::size_t x) {
+    while (parent[x] != x)
+    {
+      x = parent[x] = parent[parent[x]];
+    }
+    return x;
+  };
+  std::vector<bool> nodeUsed(this->Boundary.NodeCount(), false);
+  // Split lines are obstacles; those between two loops already join them.
+  std::vector<Segment2> placed;
+  for (const SplitLine& line : splitLines)
+  {
+    placed.push_back({ line.start, line.end });
+    if (line.endsOnLine == SplitLine::NoLine)
+    {
+      parent[find(line.from.loop)] = find(line.to.loop);
+    }
+  }
+
+  // Kruskal over the candidates of all holes: the cheapest bridges that join two groups of
+  // loops, cross no bridge already placed and share no node with one. Holes left apart
+  // search again, farther.
+  double radius = this->Options.elementSize;
+  for (int round = 0; round < 4; ++round, radius *= 8.0)
+  {
+    std::vector<Candidate> candidates;
+    for (std::size_t l = 1; l < loops; ++l)
+    {
+      if (find(l) != find(0))
+      {
+        this->HoleCandidates(l, radius, candidates);
+      }
+    }
+    std::sort(candidates.begin(), candidates.end());
+    const SegmentGrid existing(placed);
+    std::vector<Segment2> added;
+    for (const Candidate& candidate : candidates)
+    {
+      const std::size_t a = this->Boundary.LoopOf(candidate.hole);
+      const std::size_t b = this->Boundary.LoopOf(candidate.other);
+      if (find(a) == find(b) || nodeUsed[candidate.hole] || nodeUsed[candidate.other])
+      {
+        continue;
+      }
+      const Segment2 line{ this->Boundary.Position(candidate.hole),
+        this->Boundary.Position(candidate.other) };
+      const auto crosses = [&](const Segment2& s) {
+        const double d1 = Cross(line.b - line.a, s.a - line.a);
+        const double d2 = Cross(line.b - line.a, s.b - line.a);
+        const double d3 = Cross(s.b - s.a, line.a - s.a);
+        const double d4 = Cross(s.b - s.a, line.b - s.a);
+        return d1 * d2 <= 0.0 && d3 * d4 <= 0.0;
+      };
+      bool blocked = std::any_of(added.begin(), added.end(), crosses);
+      existing.VisitBox({ std::min(line.a.x, line.b.x), std::min(line.a.y, line.b.y) },
+        { std::max(line.a.x, line.b.x), std::max(line.a.y, line.b.y) },
+        [&](std::size_t s) { blocked = blocked || crosses(existing[s]); });
+      if (blocked)
+      {
+        continue;
+      }
+      parent[find(a)] = find(b);
+      nodeUsed[candidate.hole] = nodeUsed[candidate.other] = true;
+      added.push_back(line);
+      SplitLine bridge;
+      bridge.from = this->Boundary.Place(candidate.hole, 0.0);
+      bridge.to = this->Boundary.Place(candidate.other, 0.0);
+      bridge.start = line.a;
+      bridge.end = line.b;
+      bridge.factor = candidate.factor;
+      bridges.push_back(bridge);
+    }
+    placed.insert(placed.end(), added.begin(), added.end());
+    bool joined = true;
+    for (std::size_t l = 1; l < loops; ++l)
+    {
+      joined = joined && find(l) == find(0);
+    }
+    if (joined)
+    {
+      return bridges;
+    }
+  }
+  for (std::size_t l = 1; l < loops; ++l)
+  {
+    if (find(l) != find(0))
+    {
+      throw InputError("hole loop " + std::to_string(l) +
+        " of the face cannot be joined to the outer loop by a bridge that stays inside the "
+        "face and crosses nothing");
+    }
+  }
+  return bridges;
+}
+
+/// Where the ray from `origin` along `direction` first leaves through the loop: the segment
+/// index and the fraction along it.
+std::pair<std::size_t, double> RayExit(const std::vector<BoundaryNode>& nodes, Point2 origin, Point2 direction)
+{
+  double nearest = HUGE_VAL;
+  std::pair<std::size_t, double> exit{ 0, 0.0 };
+  for (std::size_t i = 0; i < nodes.size(); ++i)
+  {
+    const Point2 p = nodes[i].position;
+    const Point2 d = nodes[(i + 1) % nodes.size()].position - p;
+    const double denominator = Cross(direction, d);
+    if (denominator == 0.0)
+    {
+      continue;
+    }
+    const double along = Cross(p - origin, d) / denominator;
+    const double t = Cross(p - origin, direction) / denominator;
+    if (along > 0.0 && t >= 0.0 && t < 1.0 && along < nearest)
+    {
+      nearest = along;
+      exit = { i, t };
+    }
+  }
+  return exit;
+}
+
+} // namespace
+
+Point2 PrincipalDirection(const MarkedLoop& outer)
+{
+  // Directions modulo 90°: average 4θ, weighted by length.
+  double c = 0.0;
+  double s = 0.0;
+  for (std::size_t i = 0; i < outer.nodes.size(); ++i)
+  {
+    const Point2 d = outer.nodes[(i + 1) % outer.nodes.size()].position - outer.nodes[i].position;
+    const double angle = std::atan2(d.y, d.x);
+    c += Length(d) * std::cos(4.0 * angle);
+    s += Length(d) * std::sin(4.0 * angle);
+  }
+  const double angle = (c == 0.0 && s == 0.0) ? 0.0 : std::atan2(s, c) / 4.0;
+  return { std::cos(angle), std::sin(angle) };
+}
+
+void SplitSmoothHoles(MarkedFace& face, int splits)
+{
+  if (splits <= 0 || face.loops.empty())
+  {
+    return;
+  }
+  const Point2 principal = PrincipalDirection(face.loops.front());
+  for (std::size_t l = 1; l < face.loops.size(); ++l)
+  {
+    std::vector<BoundaryNode>& nodes = face.loops[l].nodes;
+    const bool smooth = std::none_of(nodes.begin(), nodes.end(), [](const BoundaryNode& n) {
+      return n.kind == VertexKind::Corner || n.kind == VertexKind::Reflex;
+    });
+    if (!smooth)
+    {
+      continue;
+    }
+    for (BoundaryNode& node : nodes)
+    {
+      node.kind = VertexKind::Boundary;
+    }
+    std::vector<Point2> points;
+    for (const BoundaryNode& node : nodes)
+    {
+      points.push_back(node.position);
+    }
+    // The area centroid: the hole's centre for a circle however it is sampled.
+    Point2 centroid;
+    double twiceArea = 0.0;
+    for (std::size_t i = 0; i < points.size(); ++i)
+    {
+      const Point2 a = points[i];
+      const Point2 b = points[(i + 1) % points.size()];
+      const double w = Cross(a, b);
+      twiceArea += w;
+      centroid = centroid + w * (a + b);
+    }
+    centroid = (1.0 / (3.0 * twiceArea)) * centroid;
+
+    std::vector<std::pair<std::size_t, double>> exits;
+    for (int k = 0; k < splits; ++k)
+    {
+      const double turn = 2.0 * Pi * k / splits;
+      const Point2 direction{ principal.x * std::cos(turn) - principal.y * std::sin(turn),
+        principal.x * std::sin(turn) + principal.y * std::cos(turn) };
+      exits.push_back(RayExit(nodes, centroid, direction));
+    }
+    // Insert from the back so that earlier indices stay valid; a split on a node marks it.
+    std::sort(exits.rbegin(), exits.rend());
+    for (const auto& exit : exits)
+    {
+      if (exit.second < 1e-9)
+      {
+        nodes[exit.first].kind = VertexKind::VirtualReflex;
+        continue;
+      }
+      const Point2 a = nodes[exit.first].position;
+      const Point2 b = nodes[(exit.first + 1) % nodes.size()].position;
+      BoundaryNode split;
+      split.position = a + exit.second * (b - a);
+      split.kind = VertexKind::VirtualReflex;
+      split.interiorAngle = CounterClockwiseAngle(b - split.position, a - split.position);
+      nodes.insert(nodes.begin() + static_cast<std::ptrdiff_t>(exit.first) + 1, split);
+    }
+  }
+}
+
+std::vector<SplitLine> JoinLoops(const FaceBoundary& boundary, const NotchDiagramOptions& options,
+  const std::vector<SplitLine>& splitLines)
+{
+  return Bridger(boundary, options).Join(splitLines);
+}
+
+} // namespace ags

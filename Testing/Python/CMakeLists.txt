@@ -24,3 +24,10 @@ set_tests_properties(Python.NotchDiagramFaces PROPERTIES
   ENVIRONMENT "${ags_python_env}"
   FAIL_REGULAR_EXPRESSION "ERROR: ;Traceback"
   TIMEOUT 300)
+
+add_test(NAME Python.MultiloopFaces
+  COMMAND ${AGS_PVPYTHON} "${CMAKE_CURRENT_SOURCE_DIR}/test_multiloop.py")
+set_tests_properties(Python.MultiloopFaces PROPERTIES
+  ENVIRONMENT "${ags_python_env}"
+  FAIL_REGULAR_EXPRESSION "ERROR: ;Traceback"
+  TIMEOUT 300)

@@ -1,0 +1,153 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Multiloop faces in the Notch Diagram Builder (paper 5.5): smooth holes split in four along
+the face's principal directions, every hole joined to the outer loop by split lines and
+bridges that cross nothing, on the bundled plates and on a plate with a 10 x 10 grid of holes.
+
+Run with pvpython, the build's python folder on PYTHONPATH and AGS_DATA naming Data/.
+"""
+import math
+import sys
+import unittest
+
+from vtkmodules.vtkCommonCore import vtkIdList, vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+
+from agstest import read
+from test_notch_diagram import Face, boundary_problem, build_diagram, cross, sub
+
+SPLIT_LINE, BRIDGE = 1, 2  # EdgeKind
+VIRTUAL_REFLEX = 3  # VertexKind
+
+
+def plate_with_hole_grid(count, pitch, hole):
+    """A square plate with count x count square holes of side `hole`, `pitch` apart."""
+    points = vtkPoints()
+    cells = vtkCellArray()
+
+    def add_loop(corners):
+        ids = [points.InsertNextPoint(x, y, 0.0) for x, y in corners]
+        cells.InsertNextCell(len(ids) + 1, ids + ids[:1])
+
+    side = count * pitch + pitch
+    add_loop([(0, 0), (side, 0), (side, side), (0, side)])
+    for i in range(count):
+        for j in range(count):
+            x, y = pitch * (i + 1) - hole / 2, pitch * (j + 1) - hole / 2
+            add_loop([(x, y), (x, y + hole), (x + hole, y + hole), (x + hole, y)])  # clockwise
+    plate = vtkPolyData()
+    plate.SetPoints(points)
+    plate.SetLines(cells)
+    return plate
+
+
+class Joined:
+    """The loops, split lines and bridges of a one-face diagram output."""
+
+    def __init__(self, output):
+        self.output = output
+        data = output.GetCellData()
+        kinds, loop_ids = data.GetArray("EdgeKind"), output.GetPointData().GetArray("LoopId")
+        self.loop_of = lambda i: loop_ids.GetValue(i)
+        self.loops, self.lines = [], []  # lines: (start id, end id, EdgeKind)
+        cells, ids = output.GetLines(), vtkIdList()
+        cells.InitTraversal()
+        cell = output.GetNumberOfVerts()
+        while cells.GetNextCell(ids):
+            points = [ids.GetId(k) for k in range(ids.GetNumberOfIds())]
+            kind = kinds.GetValue(cell)
+            if kind == 0:
+                self.loops.append(points[:-1])
+            elif kind in (SPLIT_LINE, BRIDGE):
+                self.lines.append((points[0], points[-1], kind))
+            cell += 1
+        self.face = Face(output, self.loops, [(a, b, 0.0) for a, b, _ in self.lines])
+        self.fields = output.GetFieldData()
+
+    def field(self, name):
+        return self.fields.GetArray(name).GetValue(0)
+
+    def loop_groups(self):
+        """How many groups of loops the lines leave: 1 when every hole is reached."""
+        parent = {self.loop_of(ids[0]): self.loop_of(ids[0]) for ids in self.loops}
+
+        def find(x):
+            while parent[x] != x:
+                x = parent[x]
+            return x
+        for a, b, _ in self.lines:
+            la, lb = self.loop_of(a), self.loop_of(b)
+            if la >= 0 and lb >= 0:
+                parent[find(la)] = find(lb)
+        return len({find(x) for x in parent})
+
+    def crossing_lines(self):
+        """Pairs of lines that properly cross, one of them a bridge."""
+        found = []
+        for i, (a, b, kind) in enumerate(self.lines):
+            for c, d, other in self.lines[i + 1:]:
+                if BRIDGE not in (kind, other) or {a, b} & {c, d}:
+                    continue
+                p, q, r, s = (self.face.position(x) for x in (a, b, c, d))
+                if (cross(sub(q, p), sub(r, p)) * cross(sub(q, p), sub(s, p)) < 0 and
+                        cross(sub(s, r), sub(p, r)) * cross(sub(s, r), sub(q, r)) < 0):
+                    found.append(((a, b), (c, d)))
+        return found
+
+
+def joined(polydata, element_size):
+    return Joined(build_diagram(polydata, element_size).output)
+
+
+class MultiloopFaces(unittest.TestCase):
+    CASES = {
+        "plate_circle_hole": lambda: (read("plate_circle_hole"), 5.0),
+        "plate_two_slots": lambda: (read("plate_two_slots"), 5.0),
+        "plate with a 10 x 10 grid of holes": lambda: (plate_with_hole_grid(10, 10.0, 4.0), 2.0),
+    }
+
+    def test_every_hole_is_joined_by_lines_that_cross_nothing(self):
+        for name, case in self.CASES.items():
+            with self.subTest(face=name):
+                diagram = joined(*case())
+                self.assertEqual(diagram.loop_groups(), 1)
+                for a, b, kind in diagram.lines:
+                    self.assertIsNone(boundary_problem(diagram.face, a, b),
+                                      "line %d-%d (EdgeKind %d)" % (a, b, kind))
+                self.assertEqual(diagram.crossing_lines(), [])
+
+    def test_circular_hole_gets_four_virtual_reflex_vertices_on_the_axes(self):
+        diagram = joined(read("plate_circle_hole"), 5.0)
+        kinds = diagram.output.GetPointData().GetArray("VertexKind")
+        hole = [diagram.output.GetPoint(i) for i in range(diagram.output.GetNumberOfPoints())
+                if kinds.GetValue(i) == VIRTUAL_REFLEX]
+        self.assertEqual(len(hole), 4)
+        # In (-45, 315], so that 0 degrees sorts first whichever side of it rounding puts it.
+        angles = sorted((math.degrees(math.atan2(y - 30.0, x - 50.0)) + 45.0) % 360.0 - 45.0
+                        for x, y, _ in hole)
+        for angle, expected in zip(angles, (0.0, 90.0, 180.0, 270.0)):
+            self.assertAlmostEqual(angle, expected, delta=0.5)
+        # On the loop as stage 1 discretized it: within the chords' sag (about 0.1) of the circle.
+        for x, y, _ in hole:
+            self.assertAlmostEqual(math.hypot(x - 50.0, y - 30.0), 15.0, delta=0.2)
+        # Fig. 12: the plate with its hole in four parts.
+        self.assertEqual(diagram.field("PartCount"), 4)
+
+    def test_no_split_leaves_smooth_holes_alone(self):
+        from artgallerysubmap import vtkConcavityMarker, vtkNotchDiagramBuilder
+        marker = vtkConcavityMarker()
+        marker.SetInputData(read("plate_circle_hole"))
+        marker.SetElementSize(5.0)
+        builder = vtkNotchDiagramBuilder()
+        builder.SetInputConnection(marker.GetOutputPort())
+        builder.SetSmoothHoleSplits(0)
+        builder.Update()
+        diagram = Joined(builder.GetOutput())
+        self.assertEqual(diagram.field("ReflexCount"), 0)
+        self.assertEqual(diagram.field("BridgeCount"), 1)
+        self.assertEqual(diagram.loop_groups(), 1)
+        self.assertEqual(diagram.field("PartCount"), 1)
+
+
+if __name__ == "__main__":
+    result = unittest.main(exit=False, verbosity=2).result
+    sys.exit(0 if result.wasSuccessful() else 1)

@@ -2,7 +2,8 @@
 // Stages 1 and 2 on rectilinear skylines: the concavity marker on 10^3 .. 10^6 vertices and
 // the notch diagram on 10^3 .. 10^5. Prints Markdown tables: the core's steps, the whole VTK
 // filter, time per vertex and the process's peak memory.
-// Usage: BenchStages [max_vertices_stage_1] [repetitions] [max_vertices_stage_2]
+// and plates with 10^2 .. 10^4 holes.
+// Usage: BenchStages [max_vertices_stage_1] [repetitions] [max_vertices_stage_2] [max_holes]
 #include "Concavity.h"
 #include "Faces.h"
 #include "NotchDiagram.h"
@@ -21,6 +22,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
@@ -118,11 +120,72 @@ void BenchNotchDiagram(std::size_t maxVertices, int repetitions)
   }
 }
 
+/// A square plate with k x k holes, `pitch` apart: squares of side 4, or 24-gons of
+/// radius 2 (smooth: no corners at the default feature angle).
+std::vector<ags::InputLoop> PlateWithHoles(std::size_t k, bool round)
+{
+  const double pitch = 10.0;
+  const double side = pitch * static_cast<double>(k + 1);
+  std::vector<ags::InputLoop> loops(1);
+  loops[0].points = { { 0, 0, 0 }, { side, 0, 0 }, { side, side, 0 }, { 0, side, 0 } };
+  for (std::size_t i = 0; i < k; ++i)
+  {
+    for (std::size_t j = 0; j < k; ++j)
+    {
+      const double cx = pitch * static_cast<double>(i + 1);
+      const double cy = pitch * static_cast<double>(j + 1);
+      ags::InputLoop hole;
+      const int corners = round ? 24 : 4;
+      for (int c = 0; c < corners; ++c)
+      {
+        const double angle = 2.0 * ags::Pi * (c + 0.5) / corners;
+        const double radius = round ? 2.0 : 2.0 * std::sqrt(2.0);
+        hole.points.push_back({ cx + radius * std::cos(angle), cy + radius * std::sin(angle), 0 });
+      }
+      loops.push_back(std::move(hole));
+    }
+  }
+  return loops;
+}
+
+void BenchHoles(std::size_t maxHoles, int repetitions)
+{
+  std::printf("\nMultiloop plates (stage 1 and 2 cores), median of %d runs, one core\n\n", repetitions);
+  std::printf("| holes | kind | ElementSize | reflex | split lines | bridges | parts | stage 1 ms | stage 2 ms |\n");
+  std::printf("|---:|---|---:|---:|---:|---:|---:|---:|---:|\n");
+  for (std::size_t k = 10; k * k <= maxHoles; k = k < 30 ? k * 3 + 2 : k * 3 + 4)
+  {
+    for (const bool round : { false, true })
+    {
+      const std::vector<ags::InputLoop> loops = PlateWithHoles(k, round);
+      // Round holes at a size fine enough for them to be smooth bends, not concave.
+      const double elementSize = round ? 0.5 : 2.0;
+      ags::ConcavityOptions marking;
+      marking.elementSize = elementSize;
+      ags::ConcavityResult marked;
+      const double stage1 = MedianSeconds(repetitions,
+        [&] { marked = ags::MarkConcavity(ags::BuildFaces(loops, false), marking); });
+      ags::NotchDiagramOptions options;
+      options.elementSize = elementSize;
+      // Round holes are left unsplit, so that every one needs a bridge of its own.
+      options.smoothHoleSplits = round ? 0 : 4;
+      ags::NotchDiagram diagram;
+      const double stage2 = MedianSeconds(
+        repetitions, [&] { diagram = ags::BuildNotchDiagram(marked.faces.front(), options); });
+      std::printf("| %zu | %s | %g | %zu | %zu | %zu | %zu | %.1f | %.1f |\n", k * k,
+        round ? "round, unsplit" : "square", elementSize, diagram.reflexCount, diagram.splitLines.size(),
+        diagram.bridges.size(), diagram.partCount, 1e3 * stage1, 1e3 * stage2);
+      std::fflush(stdout);
+    }
+  }
+}
+
 int main(int argc, char* argv[])
 {
   const std::size_t maxVertices = argc > 1 ? std::strtoull(argv[1], nullptr, 10) : 1000000;
   const int repetitions = argc > 2 ? std::atoi(argv[2]) : 3;
   const std::size_t maxVerticesStage2 = argc > 3 ? std::strtoull(argv[3], nullptr, 10) : 100000;
+  const std::size_t maxHoles = argc > 4 ? std::strtoull(argv[4], nullptr, 10) : 10000;
 
   std::printf("Stage 1 (vtkConcavityMarker) on skylines, ElementSize %g, median of %d runs, one core\n\n",
     ElementSize, repetitions);
@@ -161,5 +224,6 @@ int main(int argc, char* argv[])
     std::fflush(stdout);
   }
   BenchNotchDiagram(maxVerticesStage2, repetitions);
+  BenchHoles(maxHoles, repetitions);
   return 0;
 }

@@ -10,6 +10,7 @@
 #include <numeric>
 #include <sstream>
 #include <tuple>
+#include <unordered_map>
 
 namespace ags
 {
@@ -31,10 +32,10 @@ struct Candidate
   double factor;
   std::size_t hole;
   std::size_t other;
+  long long key; ///< the factor at 1e-9, so that near ties go by place, not rounding
   bool operator<(const Candidate& o) const
   {
-    return std::make_tuple(std::llround(factor * 1e9), hole, other) <
-      std::make_tuple(std::llround(o.factor * 1e9), o.hole, o.other);
+    return std::tie(key, hole, other) < std::tie(o.key, o.hole, o.other);
   }
 };
 
@@ -90,23 +91,80 @@ void Bridger::HoleCandidates(std::size_t loop, double startRadius, std::vector<C
   const auto members = this->Boundary.LoopRange(loop);
   const double lc = this->Boundary.CharacteristicLength;
   std::vector<Candidate> found;
+  std::vector<std::pair<std::size_t, std::size_t>> nearest; // (node of the hole, node elsewhere)
+  // Bridges start at the hole's vertices and at its extreme nodes in eight directions:
+  // where orthogonal bridges leave a hole, without trying every node of a fine one.
+  std::vector<std::size_t> starts;
+  for (std::size_t a = members.first; a < members.second; ++a)
+  {
+    if (IsVertexKind(this->Boundary.Node(a).kind))
+    {
+      starts.push_back(a);
+    }
+  }
+  for (int k = 0; k < 8; ++k)
+  {
+    const Point2 direction{ std::cos(k * Pi / 4.0), std::sin(k * Pi / 4.0) };
+    std::size_t extreme = members.first;
+    for (std::size_t a = members.first; a < members.second; ++a)
+    {
+      if (Dot(this->Boundary.Position(a), direction) > Dot(this->Boundary.Position(extreme), direction))
+      {
+        extreme = a;
+      }
+    }
+    starts.push_back(extreme);
+  }
+  std::sort(starts.begin(), starts.end());
+  starts.erase(std::unique(starts.begin(), starts.end()), starts.end());
+  // Start where the nearest node of another loop is, found from one node of the hole.
+  const Point2 probe = this->Boundary.Position(members.first);
+  for (double reach = startRadius; reach < 4.0 * lc + startRadius; reach *= 2.0)
+  {
+    bool any = false;
+    this->Nodes.VisitBox({ probe.x - reach, probe.y - reach }, { probe.x + reach, probe.y + reach },
+      [&](std::size_t b) { any = any || this->Boundary.LoopOf(b) != loop; });
+    if (any)
+    {
+      startRadius = std::max(startRadius, 0.5 * reach);
+      break;
+    }
+  }
   for (double radius = startRadius; radius < 4.0 * lc + startRadius; radius *= 2.0)
   {
     found.clear();
-    for (std::size_t a = members.first; a < members.second; ++a)
+    for (std::size_t a : starts)
     {
+      // The nearest node of each other loop in reach: a bridge from a to a farther node of
+      // the same loop is longer and rarely better.
       const Point2 p = this->Boundary.Position(a);
+      nearest.clear();
       this->Nodes.VisitBox({ p.x - radius, p.y - radius }, { p.x + radius, p.y + radius },
         [&](std::size_t b) {
-          if (this->Boundary.LoopOf(b) == loop)
+          const std::size_t other = this->Boundary.LoopOf(b);
+          const double distance = Length(this->Boundary.Position(b) - p);
+          if (other == loop || distance > radius)
           {
             return;
           }
-          const Point2 q = this->Boundary.Position(b);
-          found.push_back({ SplitLineFactor(p, q, this->Boundary.EdgesAt(a), this->Boundary.EdgesAt(b),
-                              this->Options.angleWeight, this->Options.lengthWeight, lc),
-            a, b });
+          const auto at = std::find_if(nearest.begin(), nearest.end(),
+            [&](const std::pair<std::size_t, std::size_t>& n) { return this->Boundary.LoopOf(n.second) == other; });
+          if (at == nearest.end())
+          {
+            nearest.emplace_back(a, b);
+          }
+          else if (distance < Length(this->Boundary.Position(at->second) - p))
+          {
+            at->second = b;
+          }
         });
+      for (const auto& pair : nearest)
+      {
+        const Point2 q = this->Boundary.Position(pair.second);
+        const double factor = SplitLineFactor(p, q, this->Boundary.EdgesAt(a),
+          this->Boundary.EdgesAt(pair.second), this->Options.angleWeight, this->Options.lengthWeight, lc);
+        found.push_back({ factor, a, pair.second, std::llround(factor * 1e9) });
+      }
     }
     std::sort(found.begin(), found.end());
     std::size_t kept = 0;
@@ -174,7 +232,23 @@ std::vector<SplitLine> Bridger::Join(const std::vector<SplitLine>& splitLines)
     }
     std::sort(candidates.begin(), candidates.end());
     const SegmentGrid existing(placed);
+    // Bridges placed in this round, bucketed by cell so that each test looks at few.
+    const double cell = 4.0 * this->Options.elementSize;
+    std::unordered_map<long long, std::vector<std::size_t>> addedCells;
     std::vector<Segment2> added;
+    auto forCells = [&](const Segment2& s, auto&& visit) {
+      const auto lowX = static_cast<long long>(std::floor(std::min(s.a.x, s.b.x) / cell));
+      const auto highX = static_cast<long long>(std::floor(std::max(s.a.x, s.b.x) / cell));
+      const auto lowY = static_cast<long long>(std::floor(std::min(s.a.y, s.b.y) / cell));
+      const auto highY = static_cast<long long>(std::floor(std::max(s.a.y, s.b.y) / cell));
+      for (long long x = lowX; x <= highX; ++x)
+      {
+        for (long long y = lowY; y <= highY; ++y)
+        {
+          visit(x * 73856093LL ^ y * 19349663LL);
+        }
+      }
+    };
     for (const Candidate& candidate : candidates)
     {
       const std::size_t a = this->Boundary.LoopOf(candidate.hole);
@@ -192,7 +266,17 @@ std::vector<SplitLine> Bridger::Join(const std::vector<SplitLine>& splitLines)
         const double d4 = Cross(s.b - s.a, line.b - s.a);
         return d1 * d2 <= 0.0 && d3 * d4 <= 0.0;
       };
-      bool blocked = std::any_of(added.begin(), added.end(), crosses);
+      bool blocked = false;
+      forCells(line, [&](long long key) {
+        const auto bucket = addedCells.find(key);
+        if (bucket != addedCells.end())
+        {
+          for (std::size_t i : bucket->second)
+          {
+            blocked = blocked || crosses(added[i]);
+          }
+        }
+      });
       existing.VisitBox({ std::min(line.a.x, line.b.x), std::min(line.a.y, line.b.y) },
         { std::max(line.a.x, line.b.x), std::max(line.a.y, line.b.y) },
         [&](std::size_t s) { blocked = blocked || crosses(existing[s]); });
@@ -202,6 +286,7 @@ std::vector<SplitLine> Bridger::Join(const std::vector<SplitLine>& splitLines)
       }
       parent[find(a)] = find(b);
       nodeUsed[candidate.hole] = nodeUsed[candidate.other] = true;
+      forCells(line, [&](long long key) { addedCells[key].push_back(added.size()); });
       added.push_back(line);
       SplitLine bridge;
       bridge.from = this->Boundary.Place(candidate.hole, 0.0);

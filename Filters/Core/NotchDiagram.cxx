@@ -370,6 +370,15 @@ NotchDiagram DiagramBuilder::Notch()
     {
       candidates.clear();
       this->Candidates(g, radius, ends);
+      // Other reflex vertices in reach are candidates too: a line that ends at one may be
+      // all that is admissible when the edges around are constrained.
+      const auto sector = this->SectorBox(g, radius);
+      reflexGrid.VisitBox(sector.first, sector.second, [&](std::size_t q) {
+        if (q != r && Length(reflexPoints[q].a - v) <= radius)
+        {
+          ends.push_back({ this->Reflex[q], 0.0 });
+        }
+      });
       // W needs no visibility test: rank the resolving candidates by it, then test
       // visibility in that order, stopping at the first visible one.
       ordered.clear();
@@ -400,11 +409,32 @@ NotchDiagram DiagramBuilder::Notch()
       {
         continue;
       }
+      // No farther line can beat the best within `reach`; lines more than four times as
+      // long as the best one are not sought (they could win only by their angles, and
+      // seeking them would make the search cover the face).
+      const auto winner = std::min_element(candidates.begin(), candidates.end(), better);
+      const double bestLength =
+        Length(this->Edges.PositionAt(winner->first.segment, winner->first.t) - v);
       const double reach = (bestFactor - angleFloor) * lc / lengthWeight;
-      if (radius >= reach || radius >= 2.0 * lc)
+      if (radius >= std::min(reach, 4.0 * bestLength) || radius >= 2.0 * lc)
       {
         break;
       }
+    }
+    if (candidates.empty() && this->MinEndDistance > 0.0)
+    {
+      // The next best choice, as a last resort: no distance from edge ends.
+      const double kept = this->MinEndDistance;
+      this->MinEndDistance = 0.0;
+      this->Candidates(g, 4.0 * lc + this->Options.elementSize, ends);
+      for (const FarEnd& end : ends)
+      {
+        if (const auto factor = this->Evaluate(g, end, HUGE_VAL))
+        {
+          candidates.emplace_back(end, *factor);
+        }
+      }
+      this->MinEndDistance = kept;
     }
     if (candidates.empty())
     {

@@ -48,6 +48,7 @@ endforeach ()
 
 # Notch diagrams of three faces and one dent diagram, for the paper's comparison.
 foreach (case IN ITEMS "near_mirror:5:notch" "comb_6:5:notch" "plate_two_slots:5:notch"
+    "plate_circle_hole:5:notch"
     "bracket_fillet:8:notch" "staircase_5:5:dent")
   string(REPLACE ":" ";" fields "${case}")
   list(GET fields 0 face)

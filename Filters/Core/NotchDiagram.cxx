@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "NotchDiagram.h"
 
+#include "FaceBoundary.h"
 #include "Faces.h"
 #include "InputError.h"
 #include "LoopBridging.h"
-#include "FaceBoundary.h"
 #include "SegmentGrid.h"
 
 #include <algorithm>
@@ -362,9 +362,8 @@ NotchDiagram DiagramBuilder::Notch()
     const std::size_t g = this->Reflex[r];
     const double angleFloor = this->Options.angleWeight * this->MinimumAngleTerm(g);
     const Point2 v = this->Edges.Position(g);
-    // Grow the search until no farther candidate could have a smaller W. Within one radius,
-    // candidates are tried by a lower bound of their W (the angle term's minimum at g plus
-    // the length term), so that the costly visibility test runs on few of them.
+    // Grow the search until no farther candidate could have a smaller W (the angle term's
+    // minimum at g plus the length term bounds W from below).
     for (double radius = this->Options.elementSize; radius < 4.0 * lc + this->Options.elementSize;
          radius *= 2.0)
     {
@@ -379,6 +378,8 @@ NotchDiagram DiagramBuilder::Notch()
           ends.push_back({ this->Reflex[q], 0.0 });
         }
       });
+      std::sort(ends.begin(), ends.end());
+      ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
       // W needs no visibility test: rank the resolving candidates by it, then test
       // visibility in that order, stopping at the first visible one.
       ordered.clear();
@@ -731,8 +732,8 @@ void DiagramBuilder::CountParts(NotchDiagram& diagram) const
     const Segment2& s = segments[i];
     grid.VisitBox({ std::min(s.a.x, s.b.x), std::min(s.a.y, s.b.y) },
       { std::max(s.a.x, s.b.x), std::max(s.a.y, s.b.y) }, [&](std::size_t j) {
-        const auto& lines = diagram.splitLines;
-        if (j <= i || lines[i].endsOnLine == j || lines[j].endsOnLine == i)
+        const auto& split = diagram.splitLines;
+        if (j <= i || split[i].endsOnLine == j || split[j].endsOnLine == i)
         {
           return; // a line ending on another is no crossing
         }

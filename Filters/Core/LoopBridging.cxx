@@ -126,7 +126,7 @@ void Bridger::HoleCandidates(std::size_t loop, double startRadius, std::vector<C
       [&](std::size_t b) { any = any || this->Boundary.LoopOf(b) != loop; });
     if (any)
     {
-      startRadius = std::max(startRadius, 0.5 * reach);
+      startRadius = std::max(startRadius, reach);
       break;
     }
   }

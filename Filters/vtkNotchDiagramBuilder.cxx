@@ -389,10 +389,21 @@ int vtkNotchDiagramBuilder::RequestData(
         ids.insert(ids.end() - 1, along.second);
       }
     }
+    // Bridges are discretized at ElementSize (paper 5.5): their inner nodes are plain
+    // boundary nodes of the joined loop.
     for (const ags::SplitLine& bridge : diagram.bridges)
     {
-      lineCells.push_back(
-        { { idOf(bridge.from), idOf(bridge.to) }, BridgeEdge, bridge.factor, -1, face.faceId });
+      LineCell cell{ { idOf(bridge.from) }, BridgeEdge, bridge.factor, -1, face.faceId };
+      const auto steps = static_cast<int>(
+        std::ceil(ags::Length(bridge.end - bridge.start) / options.elementSize - 1e-9));
+      for (int k = 1; k < steps; ++k)
+      {
+        const double t = static_cast<double>(k) / steps;
+        cell.ids.push_back(addPoint(face.frame, bridge.start + t * (bridge.end - bridge.start),
+          ags::VertexKind::Boundary, 180.0, -1, face.faceId));
+      }
+      cell.ids.push_back(idOf(bridge.to));
+      lineCells.push_back(std::move(cell));
     }
     for (const ags::SplitLine& candidate : diagram.candidates)
     {

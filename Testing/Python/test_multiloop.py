@@ -49,6 +49,7 @@ class Joined:
         kinds, loop_ids = data.GetArray("EdgeKind"), output.GetPointData().GetArray("LoopId")
         self.loop_of = lambda i: loop_ids.GetValue(i)
         self.loops, self.lines = [], []  # lines: (start id, end id, EdgeKind)
+        self.bridge_cells = []  # point ids of each bridge, end to end
         cells, ids = output.GetLines(), vtkIdList()
         cells.InitTraversal()
         cell = output.GetNumberOfVerts()
@@ -59,6 +60,8 @@ class Joined:
                 self.loops.append(points[:-1])
             elif kind in (SPLIT_LINE, BRIDGE):
                 self.lines.append((points[0], points[-1], kind))
+                if kind == BRIDGE:
+                    self.bridge_cells.append(points)
             cell += 1
         self.face = Face(output, self.loops, [(a, b, 0.0) for a, b, _ in self.lines])
         self.fields = output.GetFieldData()
@@ -144,6 +147,13 @@ class MultiloopFaces(unittest.TestCase):
         diagram = Joined(builder.GetOutput())
         self.assertEqual(diagram.field("ReflexCount"), 0)
         self.assertEqual(diagram.field("BridgeCount"), 1)
+        # The bridge is discretized at ElementSize.
+        bridge = [cell for cell in diagram.bridge_cells]
+        self.assertEqual(len(bridge), 1)
+        points = [diagram.output.GetPoint(i) for i in bridge[0]]
+        steps = [math.dist(p, q) for p, q in zip(points, points[1:])]
+        self.assertGreater(len(steps), 1)
+        self.assertLessEqual(max(steps), 5.0 * (1 + 1e-9))
         self.assertEqual(diagram.loop_groups(), 1)
         self.assertEqual(diagram.field("PartCount"), 1)
 

@@ -17,8 +17,6 @@ from artgallerysubmap import vtkConcavityMarker
 REFLEX, CORNER, VIRTUAL = 2, 1, 3
 
 
-
-
 def mark(polydata, element_size):
     marker = vtkConcavityMarker()
     marker.SetInputData(polydata)
@@ -34,8 +32,6 @@ def field(output, name):
 def kinds(output):
     array = output.GetPointData().GetArray("VertexKind")
     return [array.GetValue(i) for i in range(array.GetNumberOfTuples())]
-
-
 
 
 def is_polygonal(face):

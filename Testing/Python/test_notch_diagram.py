@@ -36,7 +36,6 @@ SIDE_BY_SIDE_DEGREES = 10.0
 # ---- Running the filters -------------------------------------------------------------------
 
 
-
 class ErrorLog:
     """Collects the error messages of the algorithms it observes."""
 
@@ -74,8 +73,6 @@ def build_diagram(polydata, element_size, diagram_type=NOTCH, show_candidates=Fa
 @functools.lru_cache(maxsize=None)
 def face_diagram(name, diagram_type=NOTCH):
     return build_diagram(read(name), ELEMENT_SIZE[name], diagram_type)
-
-
 
 
 def closed_polyline(points):

@@ -1,6 +1,7 @@
 set(classes
   vtkConcavityMarker
-  vtkNotchDiagramBuilder)
+  vtkNotchDiagramBuilder
+  vtkVirtualFacePartitioner)
 
 vtk_module_add_module(ArtGallerySubmap::Filters
   CLASSES ${classes}

@@ -450,6 +450,8 @@ int vtkNotchDiagramBuilder::RequestData(
   agsvtk::AddFieldValue(
     fieldData, "AngleTolerance", agsvtk::FieldValue(inputFields, "AngleTolerance", 60.0));
   agsvtk::AddFieldValue(fieldData, "SplitAngleTolerance", this->SplitAngleTolerance);
+  agsvtk::AddFieldValue(
+    fieldData, "FeatureAngle", agsvtk::FieldValue(inputFields, "FeatureAngle", 30.0));
   agsvtk::AddFieldValue(fieldData, "AngleWeight", this->AngleWeight);
   agsvtk::AddFieldValue(fieldData, "LengthWeight", this->LengthWeight);
   agsvtk::AddFieldValue(fieldData, "MinEdgeEndDistance",

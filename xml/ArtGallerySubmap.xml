@@ -171,5 +171,37 @@
         <RepresentationType view="RenderView" type="Surface"/>
       </Hints>
     </SourceProxy>
+    <SourceProxy name="VirtualFacePartitioner" class="vtkVirtualFacePartitioner" label="Virtual Face Partitioner">
+      <Documentation
+        long_help="Cuts faces into virtual faces along their notch diagram, by the edge walk of the paper's Algorithm II (Art Gallery submap meshing, stage 3)."
+        short_help="Partition faces into virtual faces.">
+        Input: the output of the Notch Diagram Builder. The virtual topology has the
+        boundary nodes and pair vertices as vertices, the boundary pieces as sub-edges (used
+        once, from the face side), the split lines and bridges as virtual edges (used once
+        from each side), and an interior vertex where two virtual edges cross. Output: one
+        polygon per virtual face, sharing points along virtual edges, with cell data
+        VirtualFaceId, LogicalSides, IsConvex, Area and FaceId, and field data
+        VirtualFaceCount, ReflexCount, LowerBound (r/2 + 1) and UpperBound (r + 1).
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The output of the Notch Diagram Builder.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="ShowVirtualEdges" command="SetShowVirtualEdges"
+                         number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Also output the split lines and bridges as line cells.</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="Art Gallery Submap"/>
+        <RepresentationType view="RenderView" type="Surface With Edges"/>
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

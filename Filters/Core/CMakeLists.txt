@@ -5,7 +5,8 @@ add_library(ArtGallerySubmapCore STATIC
   Faces.cxx
   LoopBridging.cxx
   NotchDiagram.cxx
-  SegmentGrid.cxx)
+  SegmentGrid.cxx
+  VirtualTopology.cxx)
 target_include_directories(ArtGallerySubmapCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(ArtGallerySubmapCore PRIVATE CGAL::CGAL)
 set_target_properties(ArtGallerySubmapCore PROPERTIES POSITION_INDEPENDENT_CODE ON)

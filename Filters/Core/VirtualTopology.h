@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @file VirtualTopology.h
+ * @brief Stage 3 of the method (paper 6, Algorithm II): the light virtual topology of a
+ * face cut by its notch diagram, walked into virtual faces.
+ *
+ * Vertices are the boundary nodes (with the pair vertices) and the interior vertices where
+ * virtual edges cross; sub-edges are the boundary pieces between consecutive nodes, used
+ * once, from the face side; virtual edges (split lines and bridges) are used once from each
+ * side. The walk leaves each vertex by the edge that turns least to the right of the way it
+ * came, so every virtual face is traced counter-clockwise with the face on its left.
+ */
+#ifndef ags_VirtualTopology_h
+#define ags_VirtualTopology_h
+
+#include "Geometry.h"
+
+#include <cstddef>
+#include <vector>
+
+namespace ags
+{
+
+struct VirtualFace
+{
+  std::vector<std::size_t> vertices; ///< counter-clockwise, into VirtualTopologyResult::points
+  double area = 0.0;
+  int logicalSides = 0; ///< corners turning by more than the side angle tolerance
+  bool convex = true;   ///< no interior angle above 180° + the tolerance
+  double maxInteriorAngle = 0.0;
+};
+
+struct VirtualTopologyResult
+{
+  std::vector<Point2> points; ///< the input points, then the interior vertices added
+  std::vector<VirtualFace> faces;
+  std::size_t interiorVertexCount = 0;
+};
+
+/// Walks the virtual faces of one face. `loops` lists each loop's point ids in loop order
+/// (outer counter-clockwise, holes clockwise, the closing id not repeated); `virtualEdges`
+/// lists each split line or bridge as a polyline of point ids. Crossing virtual edges are
+/// split where they cross. A face's corner is where its boundary turns by more than
+/// `cornerAngle` (degrees): the corners cut it into logical sides; it is convex when no
+/// interior angle exceeds 180° + `convexTolerance`. Throws InputError for a virtual edge
+/// that dangles (an end on neither a loop nor another virtual edge) or a walk that does not
+/// close into a face.
+VirtualTopologyResult BuildVirtualFaces(const std::vector<Point2>& points,
+  const std::vector<std::vector<std::size_t>>& loops,
+  const std::vector<std::vector<std::size_t>>& virtualEdges, double cornerAngle,
+  double convexTolerance);
+
+} // namespace ags
+
+#endif

@@ -1,0 +1,278 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "vtkVirtualFacePartitioner.h"
+
+#include "AgsVtkHelpers.h"
+#include "Core/Faces.h"
+#include "Core/InputError.h"
+#include "Core/VirtualTopology.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <cmath>
+#include <map>
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkVirtualFacePartitioner);
+
+namespace
+{
+
+constexpr int BoundaryEdge = 0;
+constexpr int SplitLineEdge = 1;
+constexpr int BridgeEdge = 2;
+
+/// One face of a stage-2 output: its loops and virtual edges as point ids of the input.
+struct DiagramFace
+{
+  long long faceId = 0;
+  std::vector<std::vector<vtkIdType>> loops;
+  std::vector<std::vector<vtkIdType>> virtualEdges;
+};
+
+std::vector<DiagramFace> ReadDiagram(vtkPolyData* input)
+{
+  vtkDataArray* edgeKind = input->GetCellData()->GetArray("EdgeKind");
+  vtkDataArray* faceIds = input->GetCellData()->GetArray("FaceId");
+  if (!edgeKind || !faceIds || !input->GetPointData()->GetArray("VertexKind"))
+  {
+    throw ags::InputError("the input has no EdgeKind and FaceId cell arrays or no VertexKind "
+                          "point array: give the output of the Notch Diagram Builder");
+  }
+  std::map<long long, std::size_t> faceIndex;
+  std::vector<DiagramFace> faces;
+  auto it = vtk::TakeSmartPointer(input->GetLines()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    const vtkIdType cellId = input->GetNumberOfVerts() + it->GetCurrentCellId();
+    const int kind = static_cast<int>(edgeKind->GetTuple1(cellId));
+    if (kind != BoundaryEdge && kind != SplitLineEdge && kind != BridgeEdge)
+    {
+      continue; // candidates (EdgeKind 3) are for inspection only
+    }
+    vtkIdType size;
+    const vtkIdType* ids;
+    it->GetCurrentCell(size, ids);
+    const long long faceId = static_cast<long long>(faceIds->GetTuple1(cellId));
+    const auto inserted = faceIndex.emplace(faceId, faces.size());
+    if (inserted.second)
+    {
+      faces.emplace_back();
+      faces.back().faceId = faceId;
+    }
+    DiagramFace& face = faces[inserted.first->second];
+    if (kind == BoundaryEdge)
+    {
+      if (size < 4 || ids[0] != ids[size - 1])
+      {
+        throw ags::InputError("input cell " + std::to_string(cellId) +
+          " is a boundary cell but not a closed loop: give the output of the Notch Diagram Builder");
+      }
+      face.loops.emplace_back(ids, ids + size - 1);
+    }
+    else
+    {
+      face.virtualEdges.emplace_back(ids, ids + size);
+    }
+  }
+  if (faces.empty())
+  {
+    throw ags::InputError("the input has no loops: give the output of the Notch Diagram Builder");
+  }
+  return faces;
+}
+
+} // namespace
+
+int vtkVirtualFacePartitioner::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  if (!input || !input->GetPoints() || input->GetNumberOfPoints() == 0)
+  {
+    vtkErrorMacro("The input is empty: give the output of the Notch Diagram Builder.");
+    return 1;
+  }
+  vtkFieldData* inputFields = input->GetFieldData();
+  const double cornerAngle = agsvtk::FieldValue(inputFields, "FeatureAngle", 30.0);
+  const double convexTolerance = agsvtk::FieldValue(inputFields, "SplitAngleTolerance", 5.0);
+  const double reflexCount = agsvtk::FieldValue(inputFields, "ReflexCount", 0.0);
+
+  vtkNew<vtkPoints> points;
+  points->DeepCopy(input->GetPoints());
+  vtkNew<vtkCellArray> polys;
+  vtkNew<vtkIdTypeArray> virtualFaceId;
+  virtualFaceId->SetName("VirtualFaceId");
+  vtkNew<vtkIdTypeArray> logicalSides;
+  logicalSides->SetName("LogicalSides");
+  vtkNew<vtkUnsignedCharArray> isConvex;
+  isConvex->SetName("IsConvex");
+  vtkNew<vtkDoubleArray> area;
+  area->SetName("Area");
+  vtkNew<vtkIdTypeArray> faceIdArray;
+  faceIdArray->SetName("FaceId");
+  try
+  {
+    const std::vector<DiagramFace> faces = ReadDiagram(input);
+    for (std::size_t f = 0; f < faces.size(); ++f)
+    {
+      const DiagramFace& face = faces[f];
+      // The face's 2D frame: from its largest loop, which runs counter-clockwise around it.
+      std::size_t outer = 0;
+      double largest = -1.0;
+      for (std::size_t l = 0; l < face.loops.size(); ++l)
+      {
+        ags::InputLoop loop;
+        for (vtkIdType id : face.loops[l])
+        {
+          loop.points.push_back(agsvtk::PointOf(input->GetPoints(), id));
+        }
+        const ags::PlaneFrame frame = ags::FrameOfLoop(loop);
+        std::vector<ags::Point2> planar;
+        for (const ags::Vec3& p : loop.points)
+        {
+          planar.push_back(frame.ToPlane(p));
+        }
+        const double size = std::fabs(ags::TwiceSignedArea(planar));
+        if (size > largest)
+        {
+          largest = size;
+          outer = l;
+        }
+      }
+      ags::InputLoop outerLoop;
+      for (vtkIdType id : face.loops[outer])
+      {
+        outerLoop.points.push_back(agsvtk::PointOf(input->GetPoints(), id));
+      }
+      const ags::PlaneFrame frame = ags::FrameOfLoop(outerLoop);
+
+      // Local indices for the core, in the order the ids first appear.
+      std::map<vtkIdType, std::size_t> local;
+      std::vector<vtkIdType> global;
+      std::vector<ags::Point2> planar;
+      auto index = [&](vtkIdType id) {
+        const auto inserted = local.emplace(id, global.size());
+        if (inserted.second)
+        {
+          global.push_back(id);
+          planar.push_back(frame.ToPlane(agsvtk::PointOf(input->GetPoints(), id)));
+        }
+        return inserted.first->second;
+      };
+      auto localLists = [&](const std::vector<std::vector<vtkIdType>>& lists) {
+        std::vector<std::vector<std::size_t>> result;
+        for (const auto& ids : lists)
+        {
+          result.emplace_back();
+          for (vtkIdType id : ids)
+          {
+            result.back().push_back(index(id));
+          }
+        }
+        return result;
+      };
+      const auto loops = localLists(face.loops);
+      const auto virtualEdges = localLists(face.virtualEdges);
+      const ags::VirtualTopologyResult topology =
+        ags::BuildVirtualFaces(planar, loops, virtualEdges, cornerAngle, convexTolerance);
+      for (std::size_t p = planar.size(); p < topology.points.size(); ++p)
+      {
+        const ags::Vec3 q = frame.ToSpace(topology.points[p]);
+        global.push_back(points->InsertNextPoint(q.x, q.y, q.z));
+      }
+      for (const ags::VirtualFace& virtualFace : topology.faces)
+      {
+        polys->InsertNextCell(static_cast<vtkIdType>(virtualFace.vertices.size()));
+        for (std::size_t v : virtualFace.vertices)
+        {
+          polys->InsertCellPoint(global[v]);
+        }
+        virtualFaceId->InsertNextValue(virtualFaceId->GetNumberOfTuples());
+        logicalSides->InsertNextValue(virtualFace.logicalSides);
+        isConvex->InsertNextValue(virtualFace.convex ? 1 : 0);
+        area->InsertNextValue(virtualFace.area);
+        faceIdArray->InsertNextValue(face.faceId);
+      }
+      this->UpdateProgress(static_cast<double>(f + 1) / static_cast<double>(faces.size()));
+    }
+  }
+  catch (const ags::InputError& error)
+  {
+    vtkErrorMacro("" << error.what() << ".");
+    return 1;
+  }
+
+  output->SetPoints(points);
+  output->SetPolys(polys);
+  output->GetCellData()->SetScalars(virtualFaceId);
+  output->GetCellData()->AddArray(logicalSides);
+  output->GetCellData()->AddArray(isConvex);
+  output->GetCellData()->AddArray(area);
+  output->GetCellData()->AddArray(faceIdArray);
+  if (this->ShowVirtualEdges)
+  {
+    // The input's split lines and bridges as lines; their cell data gets the same arrays.
+    vtkNew<vtkCellArray> lines;
+    vtkDataArray* edgeKind = input->GetCellData()->GetArray("EdgeKind");
+    auto it = vtk::TakeSmartPointer(input->GetLines()->NewIterator());
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+    {
+      const int kind = static_cast<int>(
+        edgeKind->GetTuple1(input->GetNumberOfVerts() + it->GetCurrentCellId()));
+      if (kind == SplitLineEdge || kind == BridgeEdge)
+      {
+        vtkIdType size;
+        const vtkIdType* ids;
+        it->GetCurrentCell(size, ids);
+        lines->InsertNextCell(size, ids);
+      }
+    }
+    // Cell data lists lines before polygons: the lines get -1 (none) in front.
+    output->SetLines(lines);
+    for (vtkDataArray* array : { static_cast<vtkDataArray*>(virtualFaceId.Get()),
+           static_cast<vtkDataArray*>(logicalSides.Get()), static_cast<vtkDataArray*>(isConvex.Get()),
+           static_cast<vtkDataArray*>(area.Get()), static_cast<vtkDataArray*>(faceIdArray.Get()) })
+    {
+      vtkSmartPointer<vtkDataArray> faceValues = vtk::TakeSmartPointer(array->NewInstance());
+      faceValues->DeepCopy(array);
+      array->SetNumberOfTuples(lines->GetNumberOfCells() + faceValues->GetNumberOfTuples());
+      for (vtkIdType i = 0; i < lines->GetNumberOfCells(); ++i)
+      {
+        array->SetTuple1(i, array == isConvex.Get() ? 0 : -1);
+      }
+      for (vtkIdType i = 0; i < faceValues->GetNumberOfTuples(); ++i)
+      {
+        array->SetTuple1(lines->GetNumberOfCells() + i, faceValues->GetTuple1(i));
+      }
+    }
+  }
+  vtkFieldData* fieldData = output->GetFieldData();
+  agsvtk::AddFieldValue(fieldData, "ElementSize", agsvtk::FieldValue(inputFields, "ElementSize", 0.0));
+  agsvtk::AddFieldValue(fieldData, "VirtualFaceCount", static_cast<double>(polys->GetNumberOfCells()));
+  agsvtk::AddFieldValue(fieldData, "ReflexCount", reflexCount);
+  agsvtk::AddFieldValue(fieldData, "LowerBound", reflexCount / 2.0 + 1.0);
+  agsvtk::AddFieldValue(fieldData, "UpperBound", reflexCount + 1.0);
+  return 1;
+}
+
+void vtkVirtualFacePartitioner::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "ShowVirtualEdges: " << (this->ShowVirtualEdges ? "On" : "Off") << "\n";
+}

@@ -1,0 +1,59 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @class   vtkVirtualFacePartitioner
+ * @brief   Stage 3 of Art Gallery submap meshing: the virtual faces the notch diagram cuts a
+ *          face into, by the edge walk of the paper's Algorithm II.
+ *
+ * The input is the output of vtkNotchDiagramBuilder. The light virtual topology has the
+ * boundary nodes and pair vertices as vertices, the boundary pieces between them as
+ * sub-edges (used once, from the face side), the split lines and bridges as virtual edges
+ * (used once from each side), and an interior vertex (VertexKind 5) wherever two virtual
+ * edges cross. Walking it counter-clockwise, leaving each vertex by the edge that turns
+ * least to the right, traces every virtual face once.
+ *
+ * Output: one polygon cell per virtual face, sharing points along virtual edges
+ * (conforming), with cell data `VirtualFaceId`, `LogicalSides` (the corners where the face's
+ * boundary turns by more than the input's FeatureAngle), `IsConvex` (no interior angle above
+ * 180° + the input's SplitAngleTolerance), `Area` and `FaceId`; with ShowVirtualEdges, the
+ * virtual edges as line cells too. Field data: `VirtualFaceCount`, `ReflexCount`,
+ * `LowerBound` (r/2 + 1) and `UpperBound` (r + 1) of eqn (2).
+ *
+ * @sa vtkNotchDiagramBuilder vtkConcavityMarker
+ */
+#ifndef vtkVirtualFacePartitioner_h
+#define vtkVirtualFacePartitioner_h
+
+#include "ArtGallerySubmapFiltersModule.h"
+#include "vtkPolyDataAlgorithm.h"
+
+class ARTGALLERYSUBMAPFILTERS_EXPORT vtkVirtualFacePartitioner : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkVirtualFacePartitioner* New();
+  vtkTypeMacro(vtkVirtualFacePartitioner, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Also output the virtual edges (split lines and bridges, split at their crossings) as
+   * line cells (default off).
+   */
+  vtkSetMacro(ShowVirtualEdges, bool);
+  vtkGetMacro(ShowVirtualEdges, bool);
+  vtkBooleanMacro(ShowVirtualEdges, bool);
+  ///@}
+
+protected:
+  vtkVirtualFacePartitioner() = default;
+  ~vtkVirtualFacePartitioner() override = default;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  bool ShowVirtualEdges = false;
+
+private:
+  vtkVirtualFacePartitioner(const vtkVirtualFacePartitioner&) = delete;
+  void operator=(const vtkVirtualFacePartitioner&) = delete;
+};
+
+#endif

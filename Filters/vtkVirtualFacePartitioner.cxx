@@ -115,6 +115,27 @@ int vtkVirtualFacePartitioner::RequestData(
 
   vtkNew<vtkPoints> points;
   points->DeepCopy(input->GetPoints());
+  // The input's point data goes on; interior vertices get VertexKind 5.
+  output->GetPointData()->DeepCopy(input->GetPointData());
+  vtkPointData* pointData = output->GetPointData();
+  auto addInteriorPoint = [&](const ags::Vec3& q, long long faceId) {
+    const vtkIdType id = points->InsertNextPoint(q.x, q.y, q.z);
+    for (int a = 0; a < pointData->GetNumberOfArrays(); ++a)
+    {
+      vtkDataArray* array = pointData->GetArray(a);
+      if (!array)
+      {
+        continue;
+      }
+      const std::string name = array->GetName() ? array->GetName() : "";
+      const double value = name == "VertexKind" ? 5.0
+        : name == "InteriorAngle"             ? 360.0
+        : name == "FaceId"                    ? static_cast<double>(faceId)
+                                              : -1.0;
+      array->InsertTuple1(id, value);
+    }
+    return id;
+  };
   vtkNew<vtkCellArray> polys;
   vtkNew<vtkIdTypeArray> virtualFaceId;
   virtualFaceId->SetName("VirtualFaceId");
@@ -193,8 +214,7 @@ int vtkVirtualFacePartitioner::RequestData(
         ags::BuildVirtualFaces(planar, loops, virtualEdges, cornerAngle, convexTolerance);
       for (std::size_t p = planar.size(); p < topology.points.size(); ++p)
       {
-        const ags::Vec3 q = frame.ToSpace(topology.points[p]);
-        global.push_back(points->InsertNextPoint(q.x, q.y, q.z));
+        global.push_back(addInteriorPoint(frame.ToSpace(topology.points[p]), face.faceId));
       }
       for (const ags::VirtualFace& virtualFace : topology.faces)
       {

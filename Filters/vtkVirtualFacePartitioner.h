@@ -11,8 +11,9 @@
  * edges cross. Walking it counter-clockwise, leaving each vertex by the edge that turns
  * least to the right, traces every virtual face once.
  *
- * Output: one polygon cell per virtual face, sharing points along virtual edges
- * (conforming), with cell data `VirtualFaceId`, `LogicalSides` (the corners where the face's
+ * Output: the input's points and point data, the interior vertices added (VertexKind 5),
+ * and one polygon cell per virtual face, sharing points along virtual edges (conforming),
+ * with cell data `VirtualFaceId`, `LogicalSides` (the corners where the face's
  * boundary turns by more than the input's FeatureAngle), `IsConvex` (no interior angle above
  * 180° + the input's SplitAngleTolerance), `Area` and `FaceId`; with ShowVirtualEdges, the
  * virtual edges as line cells too. Field data: `VirtualFaceCount`, `ReflexCount`,
@@ -35,8 +36,8 @@ public:
 
   ///@{
   /**
-   * Also output the virtual edges (split lines and bridges, split at their crossings) as
-   * line cells (default off).
+   * Also output the virtual edges (the input's split lines and bridges) as line cells
+   * (default off).
    */
   vtkSetMacro(ShowVirtualEdges, bool);
   vtkGetMacro(ShowVirtualEdges, bool);

@@ -38,3 +38,10 @@ set_tests_properties(Python.VirtualFaces PROPERTIES
   ENVIRONMENT "${ags_python_env}"
   FAIL_REGULAR_EXPRESSION "ERROR: ;Traceback"
   TIMEOUT 300)
+
+add_test(NAME Python.RandomFaces
+  COMMAND ${AGS_PVPYTHON} "${CMAKE_CURRENT_SOURCE_DIR}/test_random_faces.py")
+set_tests_properties(Python.RandomFaces PROPERTIES
+  ENVIRONMENT "${ags_python_env}"
+  FAIL_REGULAR_EXPRESSION "ERROR: ;Traceback"
+  TIMEOUT 300)

@@ -1,0 +1,86 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Stages 1 to 3 on 1,000 random rectilinear faces with and without holes (fixed seeds):
+no error, the virtual faces tile the face (areas sum to its area), every one is convex, and
+no edge is walked twice the same way (each sub-edge of the boundary belongs to one virtual
+face, each virtual edge to two). Parts need not have four logical sides here: between
+reflex vertices one cell apart, eqn (5) prefers one slanted line to two orthogonal ones.
+
+Run with pvpython, the build's python folder on PYTHONPATH."""
+import sys
+import unittest
+from collections import Counter
+
+from vtkmodules.vtkCommonCore import vtkIdList
+from vtkmodules.util.misc import calldata_type
+from vtkmodules.util.vtkConstants import VTK_STRING
+
+from artgallerysubmap import vtkConcavityMarker, vtkNotchDiagramBuilder, vtkVirtualFacePartitioner
+from random_rectilinear import random_face
+
+FACES_WITHOUT_HOLES = 700
+FACES_WITH_HOLES = 300
+
+
+def area(loop):
+    return 0.5 * sum(a[0] * b[1] - b[0] * a[1] for a, b in zip(loop, loop[1:] + loop[:1]))
+
+
+class Errors:
+    def __init__(self, *algorithms):
+        self.messages = []
+        for algorithm in algorithms:
+            algorithm.AddObserver("ErrorEvent", self.record)
+
+    @calldata_type(VTK_STRING)
+    def record(self, caller, event, message):
+        self.messages.append(message.split("): ", 1)[-1].strip())
+
+
+class RandomFaces(unittest.TestCase):
+    def setUp(self):
+        self.marker = vtkConcavityMarker()
+        self.marker.SetElementSize(0.5)
+        self.diagram = vtkNotchDiagramBuilder()
+        self.diagram.SetInputConnection(self.marker.GetOutputPort())
+        self.partition = vtkVirtualFacePartitioner()
+        self.partition.SetInputConnection(self.diagram.GetOutputPort())
+        self.errors = Errors(self.marker, self.diagram, self.partition)
+
+    def check(self, seed, holes, **shape):
+        face, loops = random_face(seed, holes=holes, **shape)
+        self.assertEqual(len(loops) > 1, holes > 0, "seed %d: holes as asked" % seed)
+        self.marker.SetInputData(face)
+        self.partition.Update()
+        self.assertEqual(self.errors.messages, [], "seed %d" % seed)
+        out = self.partition.GetOutput()
+        data = out.GetCellData()
+        polygons, cells, ids = [], out.GetPolys(), vtkIdList()
+        cells.InitTraversal()
+        while cells.GetNextCell(ids):
+            polygons.append([ids.GetId(k) for k in range(ids.GetNumberOfIds())])
+        first = out.GetNumberOfCells() - len(polygons)  # lines come before polygons
+        total = sum(data.GetArray("Area").GetValue(first + i) for i in range(len(polygons)))
+        self.assertAlmostEqual(total, sum(area(loop) for loop in loops), delta=1e-9 * total, msg="seed %d" % seed)
+        for i in range(len(polygons)):
+            self.assertEqual(data.GetArray("IsConvex").GetValue(first + i), 1, "seed %d" % seed)
+        # Every edge of the polygons is used once from each side, but the boundary's, once.
+        uses = Counter()
+        for polygon in polygons:
+            for a, b in zip(polygon, polygon[1:] + polygon[:1]):
+                uses[(a, b)] += 1
+        for (a, b), count in uses.items():
+            self.assertEqual(count, 1, "seed %d: edge %d-%d walked twice the same way" % (seed, a, b))
+
+    def test_faces_without_holes(self):
+        for seed in range(FACES_WITHOUT_HOLES):
+            self.check(seed, holes=0)
+
+    def test_faces_with_holes(self):
+        # Larger clusters, so that every face has one or two holes.
+        for seed in range(FACES_WITH_HOLES):
+            self.check(10000 + seed, holes=2, size=12, cells=90)
+
+
+if __name__ == "__main__":
+    result = unittest.main(exit=False, verbosity=2).result
+    sys.exit(0 if result.wasSuccessful() else 1)

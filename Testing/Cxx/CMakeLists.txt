@@ -70,3 +70,22 @@ vtk_module_autoinit(TARGETS TestNotchDiagramErrors
   MODULES VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersSources VTK::IOXML)
 add_test(NAME NotchDiagram.Errors COMMAND TestNotchDiagramErrors)
 set_tests_properties(NotchDiagram.Errors PROPERTIES FAIL_REGULAR_EXPRESSION "${ags_vtk_error_regex}")
+
+# Virtual faces of three faces, one with a hole.
+add_executable(TestVirtualFacesImage TestVirtualFacesImage.cxx)
+target_link_libraries(TestVirtualFacesImage PRIVATE
+  ArtGallerySubmap::Filters
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML
+  VTK::FiltersCore VTK::FiltersExtraction
+  VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::TestingRendering)
+vtk_module_autoinit(TARGETS TestVirtualFacesImage MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+foreach (face_size IN ITEMS "ortho_mixed:5" "comb_6:5" "plate_circle_hole:5" "plate_two_slots:5")
+  string(REPLACE ":" ";" pair "${face_size}")
+  list(GET pair 0 face)
+  list(GET pair 1 size)
+  add_test(NAME VirtualFaces.Image.${face}
+    COMMAND TestVirtualFacesImage "${ags_data}/${face}.vtp" ${size}
+            -T "${ags_temp}" -V "${ags_baseline}/VirtualFaces_${face}.png")
+  set_tests_properties(VirtualFaces.Image.${face} PROPERTIES
+    FAIL_REGULAR_EXPRESSION "${ags_vtk_error_regex}" LABELS render)
+endforeach ()

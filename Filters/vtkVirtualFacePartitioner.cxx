@@ -42,6 +42,7 @@ struct DiagramFace
   long long faceId = 0;
   std::vector<std::vector<vtkIdType>> loops;
   std::vector<std::vector<vtkIdType>> virtualEdges;
+  std::vector<std::string> virtualEdgeNames; ///< "input cell N", for messages
 };
 
 std::vector<DiagramFace> ReadDiagram(vtkPolyData* input)
@@ -87,6 +88,7 @@ std::vector<DiagramFace> ReadDiagram(vtkPolyData* input)
     else
     {
       face.virtualEdges.emplace_back(ids, ids + size);
+      face.virtualEdgeNames.push_back("the split line or bridge in input cell " + std::to_string(cellId));
     }
   }
   if (faces.empty())
@@ -211,7 +213,7 @@ int vtkVirtualFacePartitioner::RequestData(
       const auto loops = localLists(face.loops);
       const auto virtualEdges = localLists(face.virtualEdges);
       const ags::VirtualTopologyResult topology =
-        ags::BuildVirtualFaces(planar, loops, virtualEdges, cornerAngle, convexTolerance);
+        ags::BuildVirtualFaces(planar, loops, virtualEdges, cornerAngle, convexTolerance, face.virtualEdgeNames);
       for (std::size_t p = planar.size(); p < topology.points.size(); ++p)
       {
         global.push_back(addInteriorPoint(frame.ToSpace(topology.points[p]), face.faceId));

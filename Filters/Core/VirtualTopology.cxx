@@ -88,8 +88,11 @@ std::vector<std::pair<std::size_t, std::size_t>> SplitAtCrossings(std::vector<Po
 VirtualTopologyResult BuildVirtualFaces(const std::vector<Point2>& points,
   const std::vector<std::vector<std::size_t>>& loops,
   const std::vector<std::vector<std::size_t>>& virtualEdges, double cornerAngle,
-  double convexTolerance)
+  double convexTolerance, const std::vector<std::string>& edgeNames)
 {
+  auto edgeName = [&](std::size_t e) {
+    return e < edgeNames.size() ? edgeNames[e] : "virtual edge " + std::to_string(e);
+  };
   VirtualTopologyResult result;
   result.points = points;
   std::vector<HalfEdge> halfEdges;
@@ -126,15 +129,28 @@ VirtualTopologyResult BuildVirtualFaces(const std::vector<Point2>& points,
     leaving[halfEdges[h].from].push_back(h);
     arriving[halfEdges[h].to].push_back(h);
   }
-  for (std::size_t v = 0; v < at.size(); ++v)
+  // An end of a virtual edge that nothing else meets dangles.
+  std::vector<std::size_t> meetings(at.size(), 0);
+  for (const HalfEdge& h : halfEdges)
   {
-    // A vertex of one edge (not a lone unused point) is the end of a dangling edge.
-    const std::size_t edges = leaving[v].size() + arriving[v].size();
-    const bool onVirtualEdgeOnly = !leaving[v].empty() && leaving[v].front() >= boundaryHalfEdges;
-    if (edges == 2 && onVirtualEdgeOnly)
+    ++meetings[h.from];
+  }
+  for (const std::vector<std::size_t>& loop : loops)
+  {
+    for (std::size_t v : loop)
     {
-      throw InputError("a virtual edge dangles at (" + std::to_string(at[v].x) + ", " +
-        std::to_string(at[v].y) + "): its end is on neither a loop nor another virtual edge");
+      ++meetings[v];
+    }
+  }
+  for (std::size_t e = 0; e < virtualEdges.size(); ++e)
+  {
+    for (std::size_t v : { virtualEdges[e].front(), virtualEdges[e].back() })
+    {
+      if (meetings[v] < 2)
+      {
+        throw InputError(edgeName(e) + " dangles at (" + std::to_string(at[v].x) + ", " +
+          std::to_string(at[v].y) + "): its end is on neither a loop nor another virtual edge");
+      }
     }
   }
   // Directions at v: every incident edge once, leaving or (for sub-edges) arriving.

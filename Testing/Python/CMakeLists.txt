@@ -45,3 +45,10 @@ set_tests_properties(Python.RandomFaces PROPERTIES
   ENVIRONMENT "${ags_python_env}"
   FAIL_REGULAR_EXPRESSION "ERROR: ;Traceback"
   TIMEOUT 300)
+
+add_test(NAME Python.PartitionerErrors
+  COMMAND ${AGS_PVPYTHON} "${CMAKE_CURRENT_SOURCE_DIR}/test_partitioner_errors.py")
+set_tests_properties(Python.PartitionerErrors PROPERTIES
+  ENVIRONMENT "${ags_python_env}"
+  FAIL_REGULAR_EXPRESSION "ERROR: ;Traceback"
+  TIMEOUT 300)

@@ -1,0 +1,75 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Bad input to vtkVirtualFacePartitioner: each case gives exactly one clear error and an
+empty output, and the filter then works again on good input.
+
+Run with pvpython, the build's python folder on PYTHONPATH and AGS_DATA naming Data/."""
+import sys
+import unittest
+
+from vtkmodules.vtkCommonDataModel import vtkPolyData
+
+from agstest import read
+from artgallerysubmap import vtkConcavityMarker, vtkNotchDiagramBuilder, vtkVirtualFacePartitioner
+from test_notch_diagram import ErrorLog, closed_polyline
+
+
+def diagram_of(name, element_size):
+    marker = vtkConcavityMarker()
+    marker.SetInputData(read(name))
+    marker.SetElementSize(element_size)
+    builder = vtkNotchDiagramBuilder()
+    builder.SetInputConnection(marker.GetOutputPort())
+    builder.Update()
+    out = vtkPolyData()
+    out.DeepCopy(builder.GetOutput())
+    return out
+
+
+def with_extra_line(diagram, start, end_point):
+    """The diagram with one more split line, from point `start` to a new point."""
+    out = vtkPolyData()
+    out.DeepCopy(diagram)
+    end = out.GetPoints().InsertNextPoint(end_point)
+    for a in range(out.GetPointData().GetNumberOfArrays()):
+        out.GetPointData().GetArray(a).InsertNextTuple1(0)
+    out.GetLines().InsertNextCell(2, (start, end))
+    for a in range(out.GetCellData().GetNumberOfArrays()):
+        array = out.GetCellData().GetArray(a)
+        array.InsertNextTuple1(1 if array.GetName() == "EdgeKind" else 0)
+    return out
+
+
+class BadInput(unittest.TestCase):
+    def run_case(self, polydata, *words):
+        partition = vtkVirtualFacePartitioner()
+        errors = ErrorLog(partition)
+        partition.SetInputData(polydata)
+        partition.Update()
+        self.assertEqual(len(errors.messages), 1, errors.messages)
+        for word in words:
+            self.assertIn(word, errors.messages[0])
+        self.assertEqual(partition.GetOutput().GetNumberOfCells(), 0)
+        errors.messages.clear()
+        partition.SetInputData(diagram_of("l_shape", 5.0))
+        partition.Update()
+        self.assertEqual(errors.messages, [])
+        self.assertEqual(partition.GetOutput().GetNumberOfPolys(), 2)
+
+    def test_empty_input(self):
+        self.run_case(vtkPolyData(), "empty")
+
+    def test_arbitrary_polydata(self):
+        self.run_case(closed_polyline([(0, 0), (10, 0), (10, 10), (0, 10)]), "EdgeKind",
+                      "Notch Diagram Builder")
+
+    def test_dangling_link(self):
+        diagram = diagram_of("l_shape", 5.0)
+        # From the reflex corner (20, 20) to a point inside the face that nothing meets.
+        kinds = diagram.GetPointData().GetArray("VertexKind")
+        reflex = next(i for i in range(diagram.GetNumberOfPoints()) if kinds.GetValue(i) == 2)
+        self.run_case(with_extra_line(diagram, reflex, (40.0, 10.0, 0.0)), "dangles", "input cell")
+
+
+if __name__ == "__main__":
+    result = unittest.main(exit=False, verbosity=2).result
+    sys.exit(0 if result.wasSuccessful() else 1)

@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <map>
 #include <string>
 
 namespace ags
@@ -18,7 +20,6 @@ struct HalfEdge
 {
   std::size_t from;
   std::size_t to;
-  bool used = false;
 };
 
 /// Splits crossing virtual segments at their crossings; returns the pieces.
@@ -31,8 +32,15 @@ std::vector<std::pair<std::size_t, std::size_t>> SplitAtCrossings(std::vector<Po
     geometry.push_back({ points[s.first], points[s.second] });
   }
   const SegmentGrid grid(geometry);
-  // Split points along each segment, by parameter.
+  // Split points along each segment, by parameter; crossings found once by their place.
   std::vector<std::vector<std::pair<double, std::size_t>>> splits(segments.size());
+  std::map<std::pair<long long, long long>, std::size_t> crossings;
+  double extent = 0.0;
+  for (const Segment2& g : geometry)
+  {
+    extent = std::max({ extent, std::fabs(g.a.x), std::fabs(g.a.y), std::fabs(g.b.x), std::fabs(g.b.y) });
+  }
+  const double snap = 1e-10 * std::max(extent, 1e-300);
   for (std::size_t i = 0; i < segments.size(); ++i)
   {
     const Segment2& s = geometry[i];
@@ -58,14 +66,36 @@ std::vector<std::pair<std::size_t, std::size_t>> SplitAtCrossings(std::vector<Po
         }
         const double u = Cross(t.a - s.a, e) / denominator;
         const double v = Cross(t.a - s.a, d) / denominator;
-        if (u <= 0.0 || u >= 1.0 || v <= 0.0 || v >= 1.0)
+        constexpr double End = 1e-12;
+        if (u < -End || u > 1.0 + End || v < -End || v > 1.0 + End)
         {
           return;
         }
-        points.push_back(s.a + u * d);
-        ++added;
-        splits[i].emplace_back(u, points.size() - 1);
-        splits[j].emplace_back(v, points.size() - 1);
+        const bool uInside = u > End && u < 1.0 - End;
+        const bool vInside = v > End && v < 1.0 - End;
+        if (uInside && vInside)
+        {
+          // One interior vertex where lines cross, however many cross there.
+          const Point2 p = s.a + u * d;
+          const auto key = std::make_pair(std::llround(p.x / snap), std::llround(p.y / snap));
+          const auto known = crossings.emplace(key, points.size());
+          if (known.second)
+          {
+            points.push_back(p);
+            ++added;
+          }
+          splits[i].emplace_back(u, known.first->second);
+          splits[j].emplace_back(v, known.first->second);
+        }
+        else if (uInside)
+        {
+          // An end of segment j lies on segment i: segment i goes through that vertex.
+          splits[i].emplace_back(u, v < 0.5 ? b.first : b.second);
+        }
+        else if (vInside)
+        {
+          splits[j].emplace_back(v, u < 0.5 ? a.first : a.second);
+        }
       });
   }
   std::vector<std::pair<std::size_t, std::size_t>> pieces;
@@ -75,12 +105,145 @@ std::vector<std::pair<std::size_t, std::size_t>> SplitAtCrossings(std::vector<Po
     std::size_t from = segments[i].first;
     for (const auto& split : splits[i])
     {
-      pieces.emplace_back(from, split.second);
-      from = split.second;
+      if (split.second != from)
+      {
+        pieces.emplace_back(from, split.second);
+        from = split.second;
+      }
     }
     pieces.emplace_back(from, segments[i].second);
   }
   return pieces;
+}
+
+/// The faces of one walk, and for each half-edge its face, the face's interior angle at
+/// the half-edge's start, and the half-edge that follows it.
+struct Walk
+{
+  std::vector<std::vector<std::size_t>> faces;
+  std::vector<std::size_t> faceOf;
+  std::vector<double> angleAtStart;
+  std::vector<std::size_t> nextOf;
+};
+
+constexpr std::size_t None = static_cast<std::size_t>(-1);
+
+/// Whether two faces have exactly `count` vertices in common (the ends of their one shared
+/// piece: any other common vertex would pinch their union).
+bool MeetOnlyAt(std::vector<std::size_t> a, std::vector<std::size_t> b, std::size_t count)
+{
+  std::sort(a.begin(), a.end());
+  std::sort(b.begin(), b.end());
+  std::vector<std::size_t> common;
+  std::set_intersection(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(common));
+  return common.size() == count;
+}
+
+Walk WalkFaces(const std::vector<Point2>& at, const std::vector<HalfEdge>& halfEdges,
+  std::size_t boundaryHalfEdges, const std::vector<bool>& removed)
+{
+  // At each vertex, its edges by angle: every edge once, leaving or (sub-edges) arriving.
+  struct Direction
+  {
+    double angle;
+    std::size_t other;
+    std::size_t leave; ///< the half-edge from the vertex along it, or None for a sub-edge arriving
+  };
+  std::vector<std::vector<Direction>> around(at.size());
+  for (std::size_t h = 0; h < halfEdges.size(); ++h)
+  {
+    if (removed[h])
+    {
+      continue;
+    }
+    const HalfEdge& edge = halfEdges[h];
+    const Point2 d = at[edge.to] - at[edge.from];
+    around[edge.from].push_back({ std::atan2(d.y, d.x), edge.to, h });
+    if (h < boundaryHalfEdges)
+    {
+      around[edge.to].push_back({ std::atan2(-d.y, -d.x), edge.from, None });
+    }
+  }
+  for (std::vector<Direction>& list : around)
+  {
+    std::sort(list.begin(), list.end(),
+      [](const Direction& a, const Direction& b) { return a.angle < b.angle; });
+  }
+  // Arriving at v from u: leave by the first direction clockwise from the way back.
+  auto next = [&](std::size_t h) {
+    const std::size_t v = halfEdges[h].to;
+    const std::size_t u = halfEdges[h].from;
+    const std::vector<Direction>& list = around[v];
+    const auto back = std::find_if(list.begin(), list.end(), [&](const Direction& d) {
+      return d.other == u && (d.leave == None || halfEdges[d.leave].to == u);
+    });
+    std::size_t index = static_cast<std::size_t>(back - list.begin());
+    for (std::size_t step = 0; step < list.size(); ++step)
+    {
+      index = (index + list.size() - 1) % list.size();
+      if (list[index].leave != None)
+      {
+        return list[index].leave;
+      }
+    }
+    return None;
+  };
+
+  Walk walk;
+  walk.faceOf.assign(halfEdges.size(), None);
+  walk.angleAtStart.assign(halfEdges.size(), 0.0);
+  walk.nextOf.assign(halfEdges.size(), None);
+  for (std::size_t start = 0; start < halfEdges.size(); ++start)
+  {
+    if (removed[start] || walk.faceOf[start] != None)
+    {
+      continue;
+    }
+    const std::size_t face = walk.faces.size();
+    std::vector<std::size_t> cycle;
+    std::size_t h = start;
+    for (std::size_t guard = 0; guard <= halfEdges.size() && walk.faceOf[h] == None; ++guard)
+    {
+      walk.faceOf[h] = face;
+      cycle.push_back(h);
+      const std::size_t following = next(h);
+      if (following == None)
+      {
+        break;
+      }
+      walk.nextOf[h] = following;
+      h = following;
+    }
+    if (h != start || walk.nextOf[cycle.back()] != start)
+    {
+      const Point2 p = at[halfEdges[start].from];
+      throw InputError("the virtual edges do not close into faces near (" + std::to_string(p.x) +
+        ", " + std::to_string(p.y) + "): a split line crosses the boundary or leaves the face");
+    }
+    std::vector<Point2> polygon;
+    std::vector<std::size_t> vertices;
+    for (std::size_t e : cycle)
+    {
+      vertices.push_back(halfEdges[e].from);
+      polygon.push_back(at[halfEdges[e].from]);
+    }
+    if (!(TwiceSignedArea(polygon) > 0.0))
+    {
+      throw InputError("a walk of the virtual topology closes clockwise near (" +
+        std::to_string(polygon.front().x) + ", " + std::to_string(polygon.front().y) +
+        "): a hole is not joined to the outer loop, or a virtual edge leaves the face");
+    }
+    const std::size_t n = cycle.size();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const Point2 previous = polygon[(i + n - 1) % n];
+      const Point2 following = polygon[(i + 1) % n];
+      walk.angleAtStart[cycle[i]] =
+        CounterClockwiseAngle(following - polygon[i], previous - polygon[i]);
+    }
+    walk.faces.push_back(std::move(vertices));
+  }
+  return walk;
 }
 
 } // namespace
@@ -120,15 +283,7 @@ VirtualTopologyResult BuildVirtualFaces(const std::vector<Point2>& points,
     halfEdges.push_back({ piece.second, piece.first });
   }
 
-  // At each vertex, the edges leaving it by angle; each edge is one direction there.
   const std::vector<Point2>& at = result.points;
-  std::vector<std::vector<std::size_t>> leaving(at.size());
-  std::vector<std::vector<std::size_t>> arriving(at.size());
-  for (std::size_t h = 0; h < halfEdges.size(); ++h)
-  {
-    leaving[halfEdges[h].from].push_back(h);
-    arriving[halfEdges[h].to].push_back(h);
-  }
   // An end of a virtual edge that nothing else meets dangles.
   std::vector<std::size_t> meetings(at.size(), 0);
   for (const HalfEdge& h : halfEdges)
@@ -153,89 +308,71 @@ VirtualTopologyResult BuildVirtualFaces(const std::vector<Point2>& points,
       }
     }
   }
-  // Directions at v: every incident edge once, leaving or (for sub-edges) arriving.
-  struct Direction
-  {
-    double angle;
-    std::size_t other;
-    std::size_t leave; ///< the half-edge from v along it, or npos for a sub-edge arriving
-  };
-  constexpr std::size_t None = static_cast<std::size_t>(-1);
-  std::vector<std::vector<Direction>> around(at.size());
-  for (std::size_t v = 0; v < at.size(); ++v)
-  {
-    for (std::size_t h : leaving[v])
-    {
-      const Point2 d = at[halfEdges[h].to] - at[v];
-      around[v].push_back({ std::atan2(d.y, d.x), halfEdges[h].to, h });
-    }
-    for (std::size_t h : arriving[v])
-    {
-      if (h < boundaryHalfEdges)
-      {
-        const Point2 d = at[halfEdges[h].from] - at[v];
-        around[v].push_back({ std::atan2(d.y, d.x), halfEdges[h].from, None });
-      }
-    }
-    std::sort(around[v].begin(), around[v].end(),
-      [](const Direction& a, const Direction& b) { return a.angle < b.angle; });
-  }
-  auto next = [&](std::size_t h) {
-    // Arriving at v from u: leave by the first direction clockwise from the way back.
-    const std::size_t v = halfEdges[h].to;
-    const std::size_t u = halfEdges[h].from;
-    const std::vector<Direction>& list = around[v];
-    const auto back = std::find_if(list.begin(), list.end(), [&](const Direction& d) {
-      return d.other == u && (d.leave == None || halfEdges[d.leave].to == u);
-    });
-    std::size_t index = static_cast<std::size_t>(back - list.begin());
-    for (std::size_t step = 0; step < list.size(); ++step)
-    {
-      index = (index + list.size() - 1) % list.size();
-      if (list[index].leave != None)
-      {
-        return list[index].leave;
-      }
-    }
-    return None;
-  };
 
-  for (std::size_t start = 0; start < halfEdges.size(); ++start)
+  // Walk, then merge neighbours whose union is convex (maximality), and walk again, until
+  // no two merge. A merge removes the virtual edge piece between them.
+  std::vector<bool> removed(halfEdges.size(), false);
+  Walk walk;
+  for (;;)
   {
-    if (halfEdges[start].used)
+    walk = WalkFaces(at, halfEdges, boundaryHalfEdges, removed);
+    const double limit = 180.0 + convexTolerance;
+    // Only convex neighbours that share one piece merge: two pieces would leave a slit, and
+    // a face beside a concave bend is no better for growing.
+    std::vector<bool> convex(walk.faces.size(), true);
+    std::map<std::pair<std::size_t, std::size_t>, int> shared;
+    for (std::size_t h = 0; h < halfEdges.size(); ++h)
     {
-      continue;
+      if (!removed[h])
+      {
+        convex[walk.faceOf[h]] = convex[walk.faceOf[h]] && walk.angleAtStart[h] <= limit;
+      }
+      if (h >= boundaryHalfEdges && (h - boundaryHalfEdges) % 2 == 0 && !removed[h])
+      {
+        ++shared[std::minmax(walk.faceOf[h], walk.faceOf[h + 1])];
+      }
     }
+    std::vector<bool> merged(walk.faces.size(), false);
+    bool any = false;
+    for (std::size_t h = boundaryHalfEdges; h < halfEdges.size(); h += 2)
+    {
+      const std::size_t twin = h + 1;
+      if (removed[h])
+      {
+        continue;
+      }
+      const std::size_t p = walk.faceOf[h];
+      const std::size_t q = walk.faceOf[twin];
+      if (p == q || merged[p] || merged[q] || !convex[p] || !convex[q] ||
+        shared[std::minmax(p, q)] != 1 || !MeetOnlyAt(walk.faces[p], walk.faces[q], 2))
+      {
+        continue;
+      }
+      const bool convexUnion = walk.angleAtStart[h] + walk.angleAtStart[walk.nextOf[twin]] <= limit &&
+        walk.angleAtStart[twin] + walk.angleAtStart[walk.nextOf[h]] <= limit;
+      if (convexUnion)
+      {
+        removed[h] = removed[twin] = true;
+        merged[p] = merged[q] = true;
+        any = true;
+      }
+    }
+    if (!any)
+    {
+      break;
+    }
+  }
+
+  for (std::vector<std::size_t>& vertices : walk.faces)
+  {
     VirtualFace face;
-    std::size_t h = start;
-    for (std::size_t guard = 0; guard <= halfEdges.size(); ++guard)
-    {
-      if (h == None || (halfEdges[h].used && h != start))
-      {
-        throw InputError("the virtual edges do not close into faces near (" +
-          std::to_string(at[halfEdges[start].from].x) + ", " +
-          std::to_string(at[halfEdges[start].from].y) + "): a split line dangles or crosses the boundary");
-      }
-      if (halfEdges[h].used)
-      {
-        break; // back at the start
-      }
-      halfEdges[h].used = true;
-      face.vertices.push_back(halfEdges[h].from);
-      h = next(h);
-    }
+    face.vertices = std::move(vertices);
     std::vector<Point2> polygon;
     for (std::size_t v : face.vertices)
     {
       polygon.push_back(at[v]);
     }
     face.area = 0.5 * TwiceSignedArea(polygon);
-    if (!(face.area > 0.0))
-    {
-      throw InputError("a walk of the virtual topology closes clockwise near (" +
-        std::to_string(polygon.front().x) + ", " + std::to_string(polygon.front().y) +
-        "): a hole is not joined to the outer loop, or a virtual edge dangles");
-    }
     const std::size_t n = polygon.size();
     for (std::size_t i = 0; i < n; ++i)
     {

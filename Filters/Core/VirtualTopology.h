@@ -8,7 +8,8 @@
  * virtual edges cross; sub-edges are the boundary pieces between consecutive nodes, used
  * once, from the face side; virtual edges (split lines and bridges) are used once from each
  * side. The walk leaves each vertex by the edge that turns least to the right of the way it
- * came, so every virtual face is traced counter-clockwise with the face on its left.
+ * came, so every virtual face is traced counter-clockwise with the face on its left. Convex
+ * neighbours whose union is convex are then merged (maximality), and the walk repeated.
  */
 #ifndef ags_VirtualTopology_h
 #define ags_VirtualTopology_h

@@ -2,10 +2,11 @@
 """Stages 1 to 3 on 1,000 random rectilinear faces with and without holes (fixed seeds):
 no error, the virtual faces tile the face (areas sum to its area), every one is convex, and
 no edge is walked twice the same way (each sub-edge of the boundary belongs to one virtual
-face, each virtual edge to two). Parts need not have four logical sides here: between
+face, each virtual edge to two), and no two neighbours merge into one convex face. Parts need not have four logical sides here: between
 reflex vertices one cell apart, eqn (5) prefers one slanted line to two orthogonal ones.
 
 Run with pvpython, the build's python folder on PYTHONPATH."""
+import math
 import sys
 import unittest
 from collections import Counter
@@ -19,6 +20,13 @@ from random_rectilinear import random_face
 
 FACES_WITHOUT_HOLES = 700
 FACES_WITH_HOLES = 300
+
+
+def interior_angle(previous, here, following):
+    """Degrees, counter-clockwise from the next point round to the previous one."""
+    a = math.atan2(following[1] - here[1], following[0] - here[0])
+    b = math.atan2(previous[1] - here[1], previous[0] - here[0])
+    return math.degrees(b - a) % 360.0
 
 
 def area(loop):
@@ -70,6 +78,21 @@ class RandomFaces(unittest.TestCase):
                 uses[(a, b)] += 1
         for (a, b), count in uses.items():
             self.assertEqual(count, 1, "seed %d: edge %d-%d walked twice the same way" % (seed, a, b))
+        # Maximality: no two neighbours across a virtual edge merge into one convex face,
+        # that is, at one end or the other of their common edge their angles sum above 180.
+        angle_at, owner = {}, {}
+        for p, polygon in enumerate(polygons):
+            for k, v in enumerate(polygon):
+                angle_at[(p, v)] = interior_angle(out.GetPoint(polygon[k - 1]), out.GetPoint(v),
+                                                  out.GetPoint(polygon[(k + 1) % len(polygon)]))
+            for a, b in zip(polygon, polygon[1:] + polygon[:1]):
+                owner[(a, b)] = p
+        for (a, b), p in owner.items():
+            q = owner.get((b, a))
+            if q is None or q < p:
+                continue
+            mergeable = all(angle_at[(p, v)] + angle_at[(q, v)] <= 180.0 + 1e-6 for v in (a, b))
+            self.assertFalse(mergeable, "seed %d: virtual faces %d and %d merge into a convex face" % (seed, p, q))
 
     def test_faces_without_holes(self):
         for seed in range(FACES_WITHOUT_HOLES):

@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """vtkVirtualFacePartitioner (stage 3) on every bundled face: the virtual faces tile the face
-(their areas sum to the face's area), there are as many as the notch diagram's PartCount,
+(their areas sum to the face's area), there are at most as many as the notch diagram's
+PartCount,
 and on orthogonal faces every one is convex with four logical sides.
 
 Run with pvpython, the build's python folder on PYTHONPATH and AGS_DATA naming Data/.
@@ -42,7 +43,10 @@ class VirtualFaces(unittest.TestCase):
         for face in FACES:
             with self.subTest(face=face["name"]):
                 marked, diagram, partition = stages(face["name"], face["element_size"])
-                self.assertEqual(field(partition, "VirtualFaceCount"), field(diagram, "PartCount"))
+                # Neighbours that merge into one convex face are merged (maximality), so there
+                # may be fewer virtual faces than the diagram's PartCount.
+                self.assertLessEqual(field(partition, "VirtualFaceCount"), field(diagram, "PartCount"))
+                self.assertGreaterEqual(field(partition, "VirtualFaceCount"), 1)
                 # The face's area from the stage-1 loops (the bundled faces lie in z = 0):
                 # outer loops counter-clockwise, holes clockwise.
                 loops, ids = [], marked.GetLines()

@@ -12,6 +12,7 @@
 #include "vtkCellArray.h"
 #include "vtkConcavityMarker.h"
 #include "vtkNotchDiagramBuilder.h"
+#include "vtkVirtualFacePartitioner.h"
 #include "vtkFieldData.h"
 #include "vtkDataArray.h"
 #include "vtkNew.h"
@@ -83,10 +84,10 @@ std::vector<ags::InputLoop> SkylineLoops(const std::vector<ags::Point2>& outline
 
 void BenchNotchDiagram(std::size_t maxVertices, int repetitions)
 {
-  std::printf("\nStage 2 (vtkNotchDiagramBuilder) on the same skylines, median of %d runs, one core\n\n",
+  std::printf("\nStages 2 and 3 (vtkNotchDiagramBuilder, vtkVirtualFacePartitioner) on the same skylines, median of %d runs, one core\n\n",
     repetitions);
-  std::printf("| vertices | reflex | split lines | parts | dent parts | core ms | filter ms | ns/vertex (filter) | peak MiB |\n");
-  std::printf("|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  std::printf("| vertices | reflex | split lines | parts | dent parts | core ms | filter ms | ns/vertex (filter) | stage 3 filter ms | virtual faces | peak MiB |\n");
+  std::printf("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (std::size_t n = 1000; n <= maxVertices; n *= 10)
   {
     const std::vector<ags::Point2> outline = ags::bench::Skyline(n);
@@ -112,10 +113,18 @@ void BenchNotchDiagram(std::size_t maxVertices, int repetitions)
       builder->Modified();
       builder->Update();
     });
-    std::printf("| %zu | %zu | %zu | %zu | %zu | %.1f | %.1f | %.0f | %.0f |\n", outline.size(),
-      diagram.reflexCount, diagram.splitLines.size(), diagram.partCount, dent.partCount,
-      1e3 * core, 1e3 * filter, 1e9 * filter / static_cast<double>(outline.size()),
-      PeakMemoryMiB());
+    vtkNew<vtkVirtualFacePartitioner> partitioner;
+    partitioner->SetInputConnection(builder->GetOutputPort());
+    const double partition = MedianSeconds(repetitions, [&] {
+      partitioner->Modified();
+      partitioner->Update();
+    });
+    const double virtualFaces =
+      partitioner->GetOutput()->GetFieldData()->GetArray("VirtualFaceCount")->GetTuple1(0);
+    std::printf("| %zu | %zu | %zu | %zu | %zu | %.1f | %.1f | %.0f | %.1f | %.0f | %.0f |\n",
+      outline.size(), diagram.reflexCount, diagram.splitLines.size(), diagram.partCount,
+      dent.partCount, 1e3 * core, 1e3 * filter, 1e9 * filter / static_cast<double>(outline.size()),
+      1e3 * partition, virtualFaces, PeakMemoryMiB());
     std::fflush(stdout);
   }
 }

@@ -1,10 +1,12 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""What the pvpython tests share: the bundled faces and moving them around.
+"""What the pvpython tests share: the bundled faces, moving them around, catching errors.
 
 AGS_DATA names the project's Data/ folder."""
 import json
 import os
 
+from vtkmodules.util.misc import calldata_type
+from vtkmodules.util.vtkConstants import VTK_STRING
 from vtkmodules.vtkFiltersGeneral import vtkTransformPolyDataFilter
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
@@ -27,3 +29,17 @@ def transformed(polydata, transform):
     flt.SetTransform(transform)
     flt.Update()
     return flt.GetOutput()
+
+
+class ErrorLog:
+    """Collects the error messages of the algorithms it observes, without VTK's
+    "ERROR: In file, line" preamble (which would fail the test in ctest's log)."""
+
+    def __init__(self, *algorithms):
+        self.messages = []
+        for algorithm in algorithms:
+            algorithm.AddObserver("ErrorEvent", self.record)
+
+    @calldata_type(VTK_STRING)
+    def record(self, caller, event, message):
+        self.messages.append(message.split("): ", 1)[-1].strip())

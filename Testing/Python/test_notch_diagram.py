@@ -16,10 +16,8 @@ import unittest
 from vtkmodules.vtkCommonCore import vtkIdList, vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 from vtkmodules.vtkCommonTransforms import vtkTransform
-from vtkmodules.util.misc import calldata_type
-from vtkmodules.util.vtkConstants import VTK_STRING
 
-from agstest import FACES, read, transformed
+from agstest import FACES, ErrorLog, read, transformed
 from artgallerysubmap import vtkConcavityMarker, vtkNotchDiagramBuilder
 
 ELEMENT_SIZE = {face["name"]: face["element_size"] for face in FACES}
@@ -34,20 +32,6 @@ SIDE_BY_SIDE_DEGREES = 10.0
 
 
 # ---- Running the filters -------------------------------------------------------------------
-
-
-class ErrorLog:
-    """Collects the error messages of the algorithms it observes."""
-
-    def __init__(self, *algorithms):
-        self.messages = []
-        for algorithm in algorithms:
-            algorithm.AddObserver("ErrorEvent", self.record)
-
-    @calldata_type(VTK_STRING)
-    def record(self, caller, event, message):
-        # Without VTK's "ERROR: In file, line" preamble.
-        self.messages.append(message.split("): ", 1)[-1].strip())
 
 
 class FilterError(AssertionError):

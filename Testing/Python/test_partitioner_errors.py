@@ -8,9 +8,9 @@ import unittest
 
 from vtkmodules.vtkCommonDataModel import vtkPolyData
 
-from agstest import read
+from agstest import ErrorLog, read
 from artgallerysubmap import vtkConcavityMarker, vtkNotchDiagramBuilder, vtkVirtualFacePartitioner
-from test_notch_diagram import ErrorLog, closed_polyline
+from test_notch_diagram import closed_polyline
 
 
 def diagram_of(name, element_size):

@@ -12,9 +12,8 @@ import unittest
 from collections import Counter
 
 from vtkmodules.vtkCommonCore import vtkIdList
-from vtkmodules.util.misc import calldata_type
-from vtkmodules.util.vtkConstants import VTK_STRING
 
+from agstest import ErrorLog
 from artgallerysubmap import vtkConcavityMarker, vtkNotchDiagramBuilder, vtkVirtualFacePartitioner
 from random_rectilinear import random_face
 
@@ -33,17 +32,6 @@ def area(loop):
     return 0.5 * sum(a[0] * b[1] - b[0] * a[1] for a, b in zip(loop, loop[1:] + loop[:1]))
 
 
-class Errors:
-    def __init__(self, *algorithms):
-        self.messages = []
-        for algorithm in algorithms:
-            algorithm.AddObserver("ErrorEvent", self.record)
-
-    @calldata_type(VTK_STRING)
-    def record(self, caller, event, message):
-        self.messages.append(message.split("): ", 1)[-1].strip())
-
-
 class RandomFaces(unittest.TestCase):
     def setUp(self):
         self.marker = vtkConcavityMarker()
@@ -52,7 +40,7 @@ class RandomFaces(unittest.TestCase):
         self.diagram.SetInputConnection(self.marker.GetOutputPort())
         self.partition = vtkVirtualFacePartitioner()
         self.partition.SetInputConnection(self.diagram.GetOutputPort())
-        self.errors = Errors(self.marker, self.diagram, self.partition)
+        self.errors = ErrorLog(self.marker, self.diagram, self.partition)
 
     def check(self, seed, holes, **shape):
         face, loops = random_face(seed, holes=holes, **shape)

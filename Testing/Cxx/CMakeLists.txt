@@ -1,15 +1,16 @@
-# C++ VTK tests: image regression, data regression against baseline .vtp, bad input.
+# C++ VTK tests: image regressions, data regressions against baseline .vtp, bad input.
 set(ags_data "${PROJECT_SOURCE_DIR}/Data")
 set(ags_baseline "${PROJECT_SOURCE_DIR}/Data/Baseline")
 set(ags_temp "${PROJECT_BINARY_DIR}/Testing/Temporary")
 file(MAKE_DIRECTORY "${ags_temp}")
 
 foreach (test_name IN ITEMS TestConcavityMarkerImage TestConcavityMarkerBaseline TestConcavityMarkerErrors
-    TestNotchDiagramImage)
+    TestNotchDiagramImage TestNotchDiagramErrors TestVirtualFacesImage)
   add_executable(${test_name} ${test_name}.cxx)
   target_link_libraries(${test_name} PRIVATE
     ArtGallerySubmap::Filters
     VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML
+    VTK::FiltersCore VTK::FiltersExtraction VTK::FiltersSources
     VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::TestingRendering)
   vtk_module_autoinit(TARGETS ${test_name} MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
 endforeach ()
@@ -62,23 +63,10 @@ foreach (case IN ITEMS "near_mirror:5:notch" "comb_6:5:notch" "plate_two_slots:5
 endforeach ()
 
 # Bad input to vtkNotchDiagramBuilder, and its parameters' ranges and PrintSelf.
-add_executable(TestNotchDiagramErrors TestNotchDiagramErrors.cxx)
-target_link_libraries(TestNotchDiagramErrors PRIVATE
-  ArtGallerySubmap::Filters
-  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersSources VTK::IOXML)
-vtk_module_autoinit(TARGETS TestNotchDiagramErrors
-  MODULES VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersSources VTK::IOXML)
 add_test(NAME NotchDiagram.Errors COMMAND TestNotchDiagramErrors)
 set_tests_properties(NotchDiagram.Errors PROPERTIES FAIL_REGULAR_EXPRESSION "${ags_vtk_error_regex}")
 
-# Virtual faces of three faces, one with a hole.
-add_executable(TestVirtualFacesImage TestVirtualFacesImage.cxx)
-target_link_libraries(TestVirtualFacesImage PRIVATE
-  ArtGallerySubmap::Filters
-  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML
-  VTK::FiltersCore VTK::FiltersExtraction
-  VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::TestingRendering)
-vtk_module_autoinit(TARGETS TestVirtualFacesImage MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+# Virtual faces of four faces, two with holes.
 foreach (face_size IN ITEMS "ortho_mixed:5" "comb_6:5" "plate_circle_hole:5" "plate_two_slots:5")
   string(REPLACE ":" ";" pair "${face_size}")
   list(GET pair 0 face)

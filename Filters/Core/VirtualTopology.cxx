@@ -149,7 +149,25 @@ Walk WalkFaces(const std::vector<Point2>& at, const std::vector<HalfEdge>& halfE
     std::size_t other;
     std::size_t leave; ///< the half-edge from the vertex along it, or None for a sub-edge arriving
   };
-  std::vector<std::vector<Direction>> around(at.size());
+  // One flat array, vertex by vertex (counted, then filled): no allocation per vertex.
+  std::vector<std::size_t> first(at.size() + 1, 0);
+  for (std::size_t h = 0; h < halfEdges.size(); ++h)
+  {
+    if (!removed[h])
+    {
+      ++first[halfEdges[h].from + 1];
+      if (h < boundaryHalfEdges)
+      {
+        ++first[halfEdges[h].to + 1];
+      }
+    }
+  }
+  for (std::size_t v = 0; v < at.size(); ++v)
+  {
+    first[v + 1] += first[v];
+  }
+  std::vector<Direction> directions(first.back());
+  std::vector<std::size_t> fill(first.begin(), first.end() - 1);
   for (std::size_t h = 0; h < halfEdges.size(); ++h)
   {
     if (removed[h])
@@ -158,29 +176,33 @@ Walk WalkFaces(const std::vector<Point2>& at, const std::vector<HalfEdge>& halfE
     }
     const HalfEdge& edge = halfEdges[h];
     const Point2 d = at[edge.to] - at[edge.from];
-    around[edge.from].push_back({ std::atan2(d.y, d.x), edge.to, h });
+    directions[fill[edge.from]++] = { std::atan2(d.y, d.x), edge.to, h };
     if (h < boundaryHalfEdges)
     {
-      around[edge.to].push_back({ std::atan2(-d.y, -d.x), edge.from, None });
+      directions[fill[edge.to]++] = { std::atan2(-d.y, -d.x), edge.from, None };
     }
   }
-  for (std::vector<Direction>& list : around)
+  for (std::size_t v = 0; v < at.size(); ++v)
   {
-    std::sort(list.begin(), list.end(),
+    std::sort(directions.begin() + static_cast<std::ptrdiff_t>(first[v]),
+      directions.begin() + static_cast<std::ptrdiff_t>(first[v + 1]),
       [](const Direction& a, const Direction& b) { return a.angle < b.angle; });
   }
   // Arriving at v from u: leave by the first direction clockwise from the way back.
   auto next = [&](std::size_t h) {
     const std::size_t v = halfEdges[h].to;
     const std::size_t u = halfEdges[h].from;
-    const std::vector<Direction>& list = around[v];
-    const auto back = std::find_if(list.begin(), list.end(), [&](const Direction& d) {
-      return d.other == u && (d.leave == None || halfEdges[d.leave].to == u);
-    });
-    std::size_t index = static_cast<std::size_t>(back - list.begin());
-    for (std::size_t step = 0; step < list.size(); ++step)
+    const Direction* list = directions.data() + first[v];
+    const std::size_t count = first[v + 1] - first[v];
+    std::size_t index = 0;
+    while (index < count &&
+      !(list[index].other == u && (list[index].leave == None || halfEdges[list[index].leave].to == u)))
     {
-      index = (index + list.size() - 1) % list.size();
+      ++index;
+    }
+    for (std::size_t step = 0; step < count; ++step)
+    {
+      index = (index + count - 1) % count;
       if (list[index].leave != None)
       {
         return list[index].leave;

@@ -3,3 +3,10 @@ add_executable(BenchStages BenchStages.cxx)
 target_include_directories(BenchStages PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(BenchStages PRIVATE
   ArtGallerySubmapCore ArtGallerySubmap::Filters VTK::CommonCore VTK::CommonDataModel)
+
+# Against CGAL's convex partitions: BenchPartitions <Data dir> name:element_size ...
+add_executable(BenchPartitions BenchPartitions.cxx)
+target_include_directories(BenchPartitions PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(BenchPartitions PRIVATE
+  ArtGallerySubmapCore ArtGallerySubmap::Filters CGAL::CGAL
+  VTK::CommonCore VTK::CommonDataModel VTK::IOXML)

@@ -18,3 +18,9 @@ echo "## glibc keeping freed memory (mmap and trim thresholds at 4 GiB)"
 echo
 GLIBC_TUNABLES=glibc.malloc.mmap_threshold=4294967296:glibc.malloc.trim_threshold=4294967296 \
   "$build/bin/BenchStages" 1000000 5 100000 10000
+echo
+echo "## Against CGAL's convex partitions"
+echo
+faces=$(python3 -c "import json, sys; print(' '.join('%s:%s' % (f['name'], f['element_size']) for f in json.load(open(sys.argv[1]))))" "$here/Data/faces.json")
+# shellcheck disable=SC2086
+"$build/bin/BenchPartitions" "$here/Data" $faces

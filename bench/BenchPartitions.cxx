@@ -1,0 +1,184 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Parts per face and time against CGAL's convex partitions (issue 5's comparison): the
+// virtual faces of stages 1-3 beside CGAL optimal_convex_partition_2 (under 100 vertices),
+// approx_convex_partition_2 (Hertel-Mehlhorn) and greene_approx_convex_partition_2, on the
+// bundled single-loop faces and on skylines. Prints Markdown tables.
+// Usage: BenchPartitions <Data dir> name:element_size ...
+#include "Skyline.h"
+#include "vtkConcavityMarker.h"
+#include "vtkNotchDiagramBuilder.h"
+#include "vtkVirtualFacePartitioner.h"
+
+#include "vtkCellArray.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdList.h"
+#include "vtkNew.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkXMLPolyDataReader.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Partition_traits_2.h>
+#include <CGAL/partition_2.h>
+
+#include <chrono>
+#include <cstdio>
+#include <functional>
+#include <iterator>
+#include <list>
+#include <string>
+#include <vector>
+
+namespace
+{
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Traits = CGAL::Partition_traits_2<Kernel>;
+using CgalPolygon = Traits::Polygon_2;
+
+double Seconds(const std::function<void()>& work)
+{
+  const auto start = std::chrono::steady_clock::now();
+  work();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+/// Stages 1-3: the number of virtual faces.
+double VirtualFaces(vtkPolyData* face, double elementSize)
+{
+  vtkNew<vtkConcavityMarker> marker;
+  marker->SetInputData(face);
+  marker->SetElementSize(elementSize);
+  vtkNew<vtkNotchDiagramBuilder> diagram;
+  diagram->SetInputConnection(marker->GetOutputPort());
+  vtkNew<vtkVirtualFacePartitioner> partition;
+  partition->SetInputConnection(diagram->GetOutputPort());
+  partition->Update();
+  vtkDataArray* count = partition->GetOutput()->GetFieldData()->GetArray("VirtualFaceCount");
+  return count ? count->GetTuple1(0) : -1.0;
+}
+
+/// The face's single loop as a counter-clockwise CGAL polygon (empty for multiloop faces).
+CgalPolygon PolygonOf(vtkPolyData* face)
+{
+  CgalPolygon polygon;
+  if (face->GetNumberOfLines() + face->GetNumberOfPolys() != 1)
+  {
+    return polygon;
+  }
+  vtkNew<vtkIdList> ids;
+  vtkCellArray* cells = face->GetNumberOfLines() ? face->GetLines() : face->GetPolys();
+  cells->GetCellAtId(0, ids);
+  for (vtkIdType i = 0; i < ids->GetNumberOfIds(); ++i)
+  {
+    double p[3];
+    face->GetPoint(ids->GetId(i), p);
+    const Kernel::Point_2 q(p[0], p[1]);
+    if (polygon.is_empty() || (q != *std::prev(polygon.vertices_end()) && q != *polygon.vertices_begin()))
+    {
+      polygon.push_back(q);
+    }
+  }
+  if (polygon.is_clockwise_oriented())
+  {
+    polygon.reverse_orientation();
+  }
+  return polygon;
+}
+
+template <typename Partition>
+std::size_t Parts(const CgalPolygon& polygon, Partition partition)
+{
+  std::list<CgalPolygon> parts;
+  partition(polygon.vertices_begin(), polygon.vertices_end(), std::back_inserter(parts), Traits());
+  return parts.size();
+}
+
+vtkSmartPointer<vtkPolyData> SkylineFace(const std::vector<ags::Point2>& outline)
+{
+  auto face = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> lines;
+  std::vector<vtkIdType> ids;
+  for (const ags::Point2& p : outline)
+  {
+    ids.push_back(points->InsertNextPoint(p.x, p.y, 0.0));
+  }
+  ids.push_back(0);
+  lines->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+  face->SetPoints(points);
+  face->SetLines(lines);
+  return face;
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  if (argc < 2)
+  {
+    std::fprintf(stderr, "usage: %s DataDir name:element_size ...\n", argv[0]);
+    return 1;
+  }
+  std::printf("Parts per single-loop face: virtual faces (stages 1-3) against CGAL's convex partitions\n\n");
+  std::printf("| face | vertices | virtual faces | CGAL optimal | CGAL approx (Hertel-Mehlhorn) | CGAL Greene |\n");
+  std::printf("|---|---:|---:|---:|---:|---:|\n");
+  for (int a = 2; a < argc; ++a)
+  {
+    const std::string item = argv[a];
+    const std::string name = item.substr(0, item.find(':'));
+    const double elementSize = std::stod(item.substr(item.find(':') + 1));
+    vtkNew<vtkXMLPolyDataReader> reader;
+    reader->SetFileName((std::string(argv[1]) + "/" + name + ".vtp").c_str());
+    reader->Update();
+    const CgalPolygon polygon = PolygonOf(reader->GetOutput());
+    if (polygon.size() < 3 || !polygon.is_simple())
+    {
+      continue;
+    }
+    const std::string optimal = polygon.size() < 100
+      ? std::to_string(Parts(polygon, [](auto... args) { return CGAL::optimal_convex_partition_2(args...); }))
+      : "-";
+    std::printf("| %s | %zu | %.0f | %s | %zu | %zu |\n", name.c_str(), polygon.size(),
+      VirtualFaces(reader->GetOutput(), elementSize), optimal.c_str(),
+      Parts(polygon, [](auto... args) { return CGAL::approx_convex_partition_2(args...); }),
+      Parts(polygon, [](auto... args) { return CGAL::greene_approx_convex_partition_2(args...); }));
+  }
+
+  std::printf("\nSkylines: time of stages 1-3 against CGAL's approximations, one run, one core\n\n");
+  std::printf("| vertices | virtual faces | stages 1-3 ms | CGAL approx parts | approx ms | CGAL Greene parts | Greene ms |\n");
+  std::printf("|---:|---:|---:|---:|---:|---:|---:|\n");
+  for (std::size_t n = 1000; n <= 100000; n *= 10)
+  {
+    const std::vector<ags::Point2> outline = ags::bench::Skyline(n);
+    const auto face = SkylineFace(outline);
+    CgalPolygon polygon;
+    for (const ags::Point2& p : outline)
+    {
+      polygon.push_back(Kernel::Point_2(p.x, p.y));
+    }
+    double faces = 0.0;
+    std::size_t approx = 0;
+    std::size_t greene = 0;
+    const double ours = Seconds([&] { faces = VirtualFaces(face, 10.0); });
+    // Hertel-Mehlhorn here grows quadratically (186 s at 10^5 vertices): skipped there.
+    const double approxTime = n <= 10000 ? Seconds([&] {
+      approx = Parts(polygon, [](auto... args) { return CGAL::approx_convex_partition_2(args...); });
+    })
+                                         : -1.0;
+    const double greeneTime = Seconds([&] {
+      greene = Parts(polygon, [](auto... args) { return CGAL::greene_approx_convex_partition_2(args...); });
+    });
+    char approxText[64] = "-";
+    char approxMs[64] = "-";
+    if (approxTime >= 0.0)
+    {
+      std::snprintf(approxText, sizeof(approxText), "%zu", approx);
+      std::snprintf(approxMs, sizeof(approxMs), "%.1f", 1e3 * approxTime);
+    }
+    std::printf("| %zu | %.0f | %.1f | %s | %s | %zu | %.1f |\n", outline.size(), faces, 1e3 * ours,
+      approxText, approxMs, greene, 1e3 * greeneTime);
+    std::fflush(stdout);
+  }
+  return 0;
+}

@@ -5,6 +5,7 @@
 // bundled single-loop faces and on skylines. Prints Markdown tables.
 // Usage: BenchPartitions <Data dir> name:element_size ...
 #include "Skyline.h"
+#include "SkylinePolyData.h"
 #include "vtkConcavityMarker.h"
 #include "vtkNotchDiagramBuilder.h"
 #include "vtkVirtualFacePartitioner.h"
@@ -95,22 +96,6 @@ std::size_t Parts(const CgalPolygon& polygon, Partition partition)
   return parts.size();
 }
 
-vtkSmartPointer<vtkPolyData> SkylineFace(const std::vector<ags::Point2>& outline)
-{
-  auto face = vtkSmartPointer<vtkPolyData>::New();
-  vtkNew<vtkPoints> points;
-  vtkNew<vtkCellArray> lines;
-  std::vector<vtkIdType> ids;
-  for (const ags::Point2& p : outline)
-  {
-    ids.push_back(points->InsertNextPoint(p.x, p.y, 0.0));
-  }
-  ids.push_back(0);
-  lines->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
-  face->SetPoints(points);
-  face->SetLines(lines);
-  return face;
-}
 } // namespace
 
 int main(int argc, char* argv[])
@@ -151,7 +136,7 @@ int main(int argc, char* argv[])
   for (std::size_t n = 1000; n <= 100000; n *= 10)
   {
     const std::vector<ags::Point2> outline = ags::bench::Skyline(n);
-    const auto face = SkylineFace(outline);
+    const auto face = ags::bench::SkylinePolyData(outline);
     CgalPolygon polygon;
     for (const ags::Point2& p : outline)
     {

@@ -8,6 +8,7 @@
 #include "Faces.h"
 #include "NotchDiagram.h"
 #include "Skyline.h"
+#include "SkylinePolyData.h"
 
 #include "vtkCellArray.h"
 #include "vtkConcavityMarker.h"
@@ -54,24 +55,6 @@ double PeakMemoryMiB()
 }
 } // namespace
 
-/// A skyline as the filters' input: one closed polyline.
-vtkSmartPointer<vtkPolyData> SkylinePolyData(const std::vector<ags::Point2>& outline)
-{
-  auto input = vtkSmartPointer<vtkPolyData>::New();
-  vtkNew<vtkPoints> points;
-  vtkNew<vtkCellArray> lines;
-  std::vector<vtkIdType> ids;
-  for (const ags::Point2& p : outline)
-  {
-    ids.push_back(points->InsertNextPoint(p.x, p.y, 0.0));
-  }
-  ids.push_back(0);
-  lines->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
-  input->SetPoints(points);
-  input->SetLines(lines);
-  return input;
-}
-
 std::vector<ags::InputLoop> SkylineLoops(const std::vector<ags::Point2>& outline)
 {
   ags::InputLoop loop;
@@ -104,7 +87,7 @@ void BenchNotchDiagram(std::size_t maxVertices, int repetitions)
     const ags::NotchDiagram dent = ags::BuildNotchDiagram(marked.faces.front(), options);
 
     vtkNew<vtkConcavityMarker> marker;
-    marker->SetInputData(SkylinePolyData(outline));
+    marker->SetInputData(ags::bench::SkylinePolyData(outline));
     marker->SetElementSize(ElementSize);
     marker->Update();
     vtkNew<vtkNotchDiagramBuilder> builder;
@@ -219,7 +202,7 @@ int main(int argc, char* argv[])
     }
 
     vtkNew<vtkConcavityMarker> marker;
-    marker->SetInputData(SkylinePolyData(outline));
+    marker->SetInputData(ags::bench::SkylinePolyData(outline));
     marker->SetElementSize(ElementSize);
     const double filter = MedianSeconds(repetitions, [&] {
       marker->Modified();

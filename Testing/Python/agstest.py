@@ -10,6 +10,8 @@ from vtkmodules.util.vtkConstants import VTK_STRING
 from vtkmodules.vtkFiltersGeneral import vtkTransformPolyDataFilter
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
+from artgallerysubmap import vtkConcavityMarker, vtkNotchDiagramBuilder, vtkVirtualFacePartitioner
+
 DATA = os.environ["AGS_DATA"]
 FACES = json.load(open(os.path.join(DATA, "faces.json")))
 
@@ -29,6 +31,19 @@ def transformed(polydata, transform):
     flt.SetTransform(transform)
     flt.Update()
     return flt.GetOutput()
+
+
+def stages(polydata, element_size):
+    """Stages 1 to 3 on a face: the outputs of the marker, the diagram and the partition."""
+    marker = vtkConcavityMarker()
+    marker.SetInputData(polydata)
+    marker.SetElementSize(element_size)
+    diagram = vtkNotchDiagramBuilder()
+    diagram.SetInputConnection(marker.GetOutputPort())
+    partition = vtkVirtualFacePartitioner()
+    partition.SetInputConnection(diagram.GetOutputPort())
+    partition.Update()
+    return marker.GetOutput(), diagram.GetOutput(), partition.GetOutput()
 
 
 class ErrorLog:

@@ -8,20 +8,15 @@ import unittest
 
 from vtkmodules.vtkCommonDataModel import vtkPolyData
 
-from agstest import ErrorLog, read
-from artgallerysubmap import vtkConcavityMarker, vtkNotchDiagramBuilder, vtkVirtualFacePartitioner
+from agstest import ErrorLog, read, stages
+from artgallerysubmap import vtkVirtualFacePartitioner
 from test_notch_diagram import closed_polyline
 
 
 def diagram_of(name, element_size):
-    marker = vtkConcavityMarker()
-    marker.SetInputData(read(name))
-    marker.SetElementSize(element_size)
-    builder = vtkNotchDiagramBuilder()
-    builder.SetInputConnection(marker.GetOutputPort())
-    builder.Update()
+    """A copy of the face's notch diagram, to feed the partitioner by hand."""
     out = vtkPolyData()
-    out.DeepCopy(builder.GetOutput())
+    out.DeepCopy(stages(read(name), element_size)[1])
     return out
 
 

@@ -11,8 +11,7 @@ import unittest
 
 from vtkmodules.vtkCommonCore import vtkIdList
 
-from agstest import FACES, read
-from artgallerysubmap import vtkConcavityMarker, vtkNotchDiagramBuilder, vtkVirtualFacePartitioner
+from agstest import FACES, read, stages
 
 ORTHOGONAL_FACES = ("l_shape", "t_shape", "u_shape", "plus", "h_shape", "staircase_5", "ortho_mixed",
                     "comb_6", "skyline_200", "plate_two_slots", "real_rooms_star_cgal")
@@ -20,18 +19,6 @@ ORTHOGONAL_FACES = ("l_shape", "t_shape", "u_shape", "plus", "h_shape", "stairca
 
 def signed_area(points):
     return 0.5 * sum(a[0] * b[1] - b[0] * a[1] for a, b in zip(points, points[1:] + points[:1]))
-
-
-def stages(name, element_size):
-    marker = vtkConcavityMarker()
-    marker.SetInputData(read(name))
-    marker.SetElementSize(element_size)
-    diagram = vtkNotchDiagramBuilder()
-    diagram.SetInputConnection(marker.GetOutputPort())
-    partition = vtkVirtualFacePartitioner()
-    partition.SetInputConnection(diagram.GetOutputPort())
-    partition.Update()
-    return marker.GetOutput(), diagram.GetOutput(), partition.GetOutput()
 
 
 def field(data, name):
@@ -42,7 +29,7 @@ class VirtualFaces(unittest.TestCase):
     def test_virtual_faces_tile_every_face(self):
         for face in FACES:
             with self.subTest(face=face["name"]):
-                marked, diagram, partition = stages(face["name"], face["element_size"])
+                marked, diagram, partition = stages(read(face["name"]), face["element_size"])
                 # Neighbours that merge into one convex face are merged (maximality), so there
                 # may be fewer virtual faces than the diagram's PartCount.
                 self.assertLessEqual(field(partition, "VirtualFaceCount"), field(diagram, "PartCount"))
@@ -65,7 +52,7 @@ class VirtualFaces(unittest.TestCase):
             if face["name"] not in ORTHOGONAL_FACES:
                 continue
             with self.subTest(face=face["name"]):
-                _, _, partition = stages(face["name"], face["element_size"])
+                _, _, partition = stages(read(face["name"]), face["element_size"])
                 data = partition.GetCellData()
                 for i in range(partition.GetNumberOfPolys()):
                     self.assertEqual(data.GetArray("IsConvex").GetValue(i), 1)
@@ -74,7 +61,7 @@ class VirtualFaces(unittest.TestCase):
     def test_part_counts_within_the_bounds_of_eqn_2(self):
         for face in FACES:
             with self.subTest(face=face["name"]):
-                _, _, partition = stages(face["name"], face["element_size"])
+                _, _, partition = stages(read(face["name"]), face["element_size"])
                 count = field(partition, "VirtualFaceCount")
                 if field(partition, "ReflexCount") > 0 and face["loops"] == 1:
                     self.assertGreaterEqual(count, field(partition, "LowerBound"))

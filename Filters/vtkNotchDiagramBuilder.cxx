@@ -208,7 +208,7 @@ int vtkNotchDiagramBuilder::RequestData(
   options.angleWeight = this->AngleWeight;
   options.lengthWeight = this->LengthWeight;
   options.minEdgeEndDistance = this->MinEdgeEndDistance;
-  options.type = this->DiagramType == DENT ? ags::DiagramType::Dent : ags::DiagramType::Notch;
+  options.type = static_cast<ags::DiagramType>(this->DiagramType);
   options.keepCandidates = this->ShowCandidates;
   options.smoothHoleSplits = this->SmoothHoleSplits;
 
@@ -371,8 +371,21 @@ int vtkNotchDiagramBuilder::RequestData(
       if (line.endsOnLine != ags::SplitLine::NoLine)
       {
         const ags::SplitLine& hit = diagram.splitLines[line.endsOnLine];
-        to = addPoint(face.frame, line.end, ags::VertexKind::Interior, 360.0, -1, face.faceId);
-        interior[line.endsOnLine].emplace_back(ags::Length(line.end - hit.start), to);
+        const double along = ags::Length(line.end - hit.start);
+        // Lines that end on the same point of a line from either side share its vertex.
+        auto& onHit = interior[line.endsOnLine];
+        const auto same = std::find_if(onHit.begin(), onHit.end(), [&](const auto& other) {
+          return std::fabs(other.first - along) <= 1e-9 * options.elementSize;
+        });
+        if (same != onHit.end())
+        {
+          to = same->second;
+        }
+        else
+        {
+          to = addPoint(face.frame, line.end, ags::VertexKind::Interior, 360.0, -1, face.faceId);
+          onHit.emplace_back(along, to);
+        }
       }
       else
       {
@@ -472,7 +485,8 @@ void vtkNotchDiagramBuilder::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "AngleWeight: " << this->AngleWeight << "\n";
   os << indent << "LengthWeight: " << this->LengthWeight << "\n";
   os << indent << "MinEdgeEndDistance: " << this->MinEdgeEndDistance << "\n";
-  os << indent << "DiagramType: " << (this->DiagramType == DENT ? "Dent" : "Notch") << "\n";
+  static const char* const diagramTypeNames[] = { "Notch", "Dent", "MinimumRectangles" };
+  os << indent << "DiagramType: " << diagramTypeNames[this->DiagramType] << "\n";
   os << indent << "ShowCandidates: " << (this->ShowCandidates ? "On" : "Off") << "\n";
   os << indent << "SmoothHoleSplits: " << this->SmoothHoleSplits << "\n";
   os << indent << "FrozenEdges:";

@@ -22,6 +22,13 @@
  * they meet the boundary or an earlier extension (paper 4.2), where they end in an interior
  * vertex (VertexKind 5), so that the two diagrams can be compared.
  *
+ * With DiagramType MinimumRectangles, a rectilinear face (every boundary segment along or
+ * across its principal direction) is cut into the fewest rectangles there are: a largest
+ * set of chords between aligned reflex vertices that neither cross nor share a vertex
+ * (from a maximum matching of the bipartite graph of meeting chords), then one cut from
+ * each reflex vertex left, along its shorter edge extension, stopped at the first line it
+ * meets. It shows how far the notch diagram is from the optimum; other faces are refused.
+ *
  * Faces with holes are first reduced to one joined loop (paper 5.5): each smooth hole
  * gets SmoothHoleSplits virtual reflex vertices along the face's principal directions, and
  * straight bridges, chosen by eqn (5), join every hole to the outer loop; split lines treat
@@ -55,7 +62,8 @@ public:
   enum DiagramTypes
   {
     NOTCH = 0,
-    DENT = 1
+    DENT = 1,
+    MINIMUM_RECTANGLES = 2
   };
 
   ///@{
@@ -95,9 +103,9 @@ public:
 
   ///@{
   /**
-   * NOTCH (default) or DENT.
+   * NOTCH (default), DENT or MINIMUM_RECTANGLES.
    */
-  vtkSetClampMacro(DiagramType, int, NOTCH, DENT);
+  vtkSetClampMacro(DiagramType, int, NOTCH, MINIMUM_RECTANGLES);
   vtkGetMacro(DiagramType, int);
   ///@}
 

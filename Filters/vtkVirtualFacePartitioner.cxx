@@ -4,6 +4,7 @@
 #include "AgsVtkHelpers.h"
 #include "Core/Faces.h"
 #include "Core/InputError.h"
+#include "Core/PartitionCheck.h"
 #include "Core/VirtualTopology.h"
 
 #include "vtkCellArray.h"
@@ -214,6 +215,21 @@ int vtkVirtualFacePartitioner::RequestData(
       const auto virtualEdges = localLists(face.virtualEdges);
       const ags::VirtualTopologyResult topology =
         ags::BuildVirtualFaces(planar, loops, virtualEdges, cornerAngle, convexTolerance, face.virtualEdgeNames);
+      if (this->VerifyPartition)
+      {
+        std::vector<std::vector<std::size_t>> parts;
+        for (const ags::VirtualFace& virtualFace : topology.faces)
+        {
+          parts.push_back(virtualFace.vertices);
+        }
+        const std::string problem = ags::CheckPartition(topology.points, loops, parts);
+        if (!problem.empty())
+        {
+          throw ags::InputError("the virtual faces of face " + std::to_string(face.faceId) +
+            " fail the partition check (" + problem + "; numbered from VirtualFaceId " +
+            std::to_string(polys->GetNumberOfCells()) + "): please report this input");
+        }
+      }
       for (std::size_t p = planar.size(); p < topology.points.size(); ++p)
       {
         global.push_back(addInteriorPoint(frame.ToSpace(topology.points[p]), face.faceId));
@@ -297,4 +313,5 @@ void vtkVirtualFacePartitioner::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "ShowVirtualEdges: " << (this->ShowVirtualEdges ? "On" : "Off") << "\n";
+  os << indent << "VerifyPartition: " << (this->VerifyPartition ? "On" : "Off") << "\n";
 }

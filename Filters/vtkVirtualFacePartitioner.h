@@ -19,6 +19,11 @@
  * virtual edges as line cells too. Field data: `VirtualFaceCount`, `ReflexCount`,
  * `LowerBound` (r/2 + 1) and `UpperBound` (r + 1) of eqn (2).
  *
+ * With VerifyPartition (on by default), every face's virtual faces are checked by exact
+ * predicates before they are output: each simple and counter-clockwise, every boundary
+ * sub-edge in one of them and every virtual edge in two, their areas summing to the face's,
+ * no two overlapping. A partition that fails is an error, never output.
+ *
  * @sa vtkNotchDiagramBuilder vtkConcavityMarker
  */
 #ifndef vtkVirtualFacePartitioner_h
@@ -44,6 +49,16 @@ public:
   vtkBooleanMacro(ShowVirtualEdges, bool);
   ///@}
 
+  ///@{
+  /**
+   * Check the partition of every face by exact predicates before it is output (default
+   * on); a partition that fails gives an error naming the face and the virtual faces.
+   */
+  vtkSetMacro(VerifyPartition, bool);
+  vtkGetMacro(VerifyPartition, bool);
+  vtkBooleanMacro(VerifyPartition, bool);
+  ///@}
+
 protected:
   vtkVirtualFacePartitioner() = default;
   ~vtkVirtualFacePartitioner() override = default;
@@ -51,6 +66,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   bool ShowVirtualEdges = false;
+  bool VerifyPartition = true;
 
 private:
   vtkVirtualFacePartitioner(const vtkVirtualFacePartitioner&) = delete;

@@ -101,11 +101,16 @@
         <EnumerationDomain name="enum">
           <Entry value="0" text="Notch"/>
           <Entry value="1" text="Dent"/>
+          <Entry value="2" text="Minimum Rectangles"/>
         </EnumerationDomain>
         <Documentation>
           Notch: orthogonal projections refined by the split-line factor (the method).
           Dent: both edges at each reflex vertex extended until they meet the boundary or an
           earlier extension, for comparison (paper 4.2).
+          Minimum Rectangles: the fewest rectangles a rectilinear face can be cut into (a
+          largest set of non-meeting chords between aligned reflex vertices, by bipartite
+          matching, then one cut per reflex vertex left), as a reference; other faces are
+          refused with an error.
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="SplitAngleTolerance" command="SetSplitAngleTolerance"
@@ -197,6 +202,15 @@
                          number_of_elements="1" default_values="0">
         <BooleanDomain name="bool"/>
         <Documentation>Also output the split lines and bridges as line cells.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="VerifyPartition" command="SetVerifyPartition"
+                         number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Check every face's virtual faces by exact predicates before output: simple,
+          counter-clockwise, tiling the face with no overlap, every boundary sub-edge in one
+          and every virtual edge in two. A partition that fails is an error.
+        </Documentation>
       </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Art Gallery Submap"/>

@@ -1,10 +1,12 @@
 # The VTK-free core: plain C++17 and CGAL. CGAL headers are included only in .cxx files.
 add_library(ArtGallerySubmapCore STATIC
+  ChordSelection.cxx
   Concavity.cxx
   FaceBoundary.cxx
   Faces.cxx
   LoopBridging.cxx
   NotchDiagram.cxx
+  PartitionCheck.cxx
   SegmentGrid.cxx
   VirtualTopology.cxx)
 target_include_directories(ArtGallerySubmapCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "NotchDiagram.h"
 
+#include "ChordSelection.h"
 #include "FaceBoundary.h"
 #include "Faces.h"
 #include "InputError.h"
@@ -8,6 +9,7 @@
 #include "SegmentGrid.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -80,6 +82,7 @@ public:
 
   NotchDiagram Notch();
   NotchDiagram Dent();
+  NotchDiagram Rectangles();
 
 private:
   /// Whether a line leaving node g in direction u starts into the face, strictly between
@@ -155,6 +158,18 @@ private:
     return along >= least && this->Edges.EdgeLengthOf(segment) - along >= least;
   }
   void CountParts(NotchDiagram& diagram) const;
+  /// Where the extension of an edge from node g in `direction` (a unit vector) first meets
+  /// the boundary, within four characteristic lengths; none when it does not enter the face.
+  struct Extension
+  {
+    FarEnd end;
+    double length;
+  };
+  std::optional<Extension> Extend(std::size_t g, Point2 direction) const;
+  /// Throws InputError unless every boundary segment runs along the unit vector `axis` or
+  /// across it.
+  void CheckRectilinear(Point2 axis) const;
+  static constexpr std::size_t NoChord = std::numeric_limits<std::size_t>::max();
   /// Cuts each dent line at the first earlier line it crosses (paper 4.2: extensions stop
   /// where they meet the boundary or each other).
   void StopAtEarlierLines(std::vector<SplitLine>& lines);
@@ -585,56 +600,69 @@ NotchDiagram DiagramBuilder::Notch()
   return diagram;
 }
 
+std::optional<DiagramBuilder::Extension> DiagramBuilder::Extend(std::size_t g, Point2 direction) const
+{
+  if (!this->EntersFace(g, direction))
+  {
+    return std::nullopt;
+  }
+  const Point2 v = this->Edges.Position(g);
+  const double reach = 4.0 * this->Edges.CharacteristicLength;
+  Extension nearest{ { 0, 0.0 }, HUGE_VAL };
+  // March out in boxes of doubling length, so that a short extension costs little.
+  for (double length = this->Options.elementSize; nearest.length == HUGE_VAL && length < 2.0 * reach;
+       length *= 2.0)
+  {
+    const Point2 far = v + length * direction;
+    this->Edges.Segments().VisitBox({ std::min(v.x, far.x), std::min(v.y, far.y) },
+      { std::max(v.x, far.x), std::max(v.y, far.y) }, [&](std::size_t s) {
+        if (s == g || s == this->Edges.Previous(g))
+        {
+          return;
+        }
+        const Point2 p = this->Edges.Position(s);
+        const Point2 d = this->Edges.Position(this->Edges.Next(s)) - p;
+        const double denominator = Cross(direction, d);
+        if (std::fabs(denominator) < 1e-15 * Length(d))
+        {
+          return;
+        }
+        const double along = Cross(p - v, d) / denominator;
+        double t = Cross(p - v, direction) / denominator;
+        if (along <= 0.0 || along > length || t < -1e-9 || t > 1.0 + 1e-9 || along >= nearest.length)
+        {
+          return;
+        }
+        t = std::clamp(t, 0.0, 1.0);
+        nearest.length = along;
+        nearest.end = t > 1.0 - 1e-9 ? FarEnd{ this->Edges.Next(s), 0.0 }
+                                     : FarEnd{ s, t < 1e-9 ? 0.0 : t };
+      });
+  }
+  if (nearest.length == HUGE_VAL)
+  {
+    return std::nullopt;
+  }
+  return nearest;
+}
+
 NotchDiagram DiagramBuilder::Dent()
 {
   NotchDiagram diagram;
   diagram.reflexCount = this->Reflex.size();
-  const double reach = 4.0 * this->Edges.CharacteristicLength;
   std::set<std::pair<std::tuple<std::size_t, double>, std::tuple<std::size_t, double>>> placed;
   for (std::size_t g : this->Reflex)
   {
-    const Point2 v = this->Edges.Position(g);
     const auto edges = this->Edges.EdgesAt(g);
     // Extend both edges at the reflex vertex into the face, to the first boundary point.
     for (const Point2& edge : { edges.first, edges.second })
     {
-      const Point2 direction = Unit(-1.0 * edge);
-      double nearest = HUGE_VAL;
-      FarEnd hit{ 0, 0.0 };
-      // March out in boxes of doubling length, so that a short extension costs little.
-      for (double length = this->Options.elementSize; nearest == HUGE_VAL && length < 2.0 * reach;
-           length *= 2.0)
-      {
-        const Point2 far = v + length * direction;
-        this->Edges.Segments().VisitBox({ std::min(v.x, far.x), std::min(v.y, far.y) },
-          { std::max(v.x, far.x), std::max(v.y, far.y) }, [&](std::size_t s) {
-            if (s == g || s == this->Edges.Previous(g))
-            {
-              return;
-            }
-            const Point2 p = this->Edges.Position(s);
-            const Point2 d = this->Edges.Position(this->Edges.Next(s)) - p;
-            const double denominator = Cross(direction, d);
-            if (std::fabs(denominator) < 1e-15 * Length(d))
-            {
-              return;
-            }
-            const double along = Cross(p - v, d) / denominator;
-            double t = Cross(p - v, direction) / denominator;
-            if (along <= 0.0 || along > length || t < -1e-9 || t > 1.0 + 1e-9 || along >= nearest)
-            {
-              return;
-            }
-            t = std::clamp(t, 0.0, 1.0);
-            nearest = along;
-            hit = t > 1.0 - 1e-9 ? FarEnd{ this->Edges.Next(s), 0.0 }
-                                 : FarEnd{ s, t < 1e-9 ? 0.0 : t };
-          });
-      }
-      if (nearest == HUGE_VAL || !this->EntersFace(g, direction))
+      const auto extension = this->Extend(g, Unit(-1.0 * edge));
+      if (!extension)
       {
         continue;
       }
+      const FarEnd hit = extension->end;
       const auto from = std::make_tuple(g, 0.0);
       const auto to = std::make_tuple(hit.segment, hit.t);
       if (placed.insert(from < to ? std::make_pair(from, to) : std::make_pair(to, from)).second)
@@ -643,6 +671,175 @@ NotchDiagram DiagramBuilder::Dent()
       }
     }
   }
+  StopAtEarlierLines(diagram.splitLines);
+  this->CountParts(diagram);
+  return diagram;
+}
+
+void DiagramBuilder::CheckRectilinear(Point2 axis) const
+{
+  // CAD coordinates of an orthogonal face are exact to rounding: allow a millionth.
+  constexpr double tolerance = 1e-6;
+  for (std::size_t g = 0; g < this->Edges.NodeCount(); ++g)
+  {
+    const Point2 along = Unit(this->Edges.Position(this->Edges.Next(g)) - this->Edges.Position(g));
+    const double off = std::min(std::fabs(Cross(along, axis)), std::fabs(Dot(along, axis)));
+    if (off > tolerance)
+    {
+      const Point2 p = this->Edges.Position(g);
+      std::ostringstream s;
+      s << "DiagramType MinimumRectangles needs a rectilinear face, but the boundary of loop "
+        << this->Edges.LoopOf(g) << " leaving node " << this->Edges.LocalIndex(g) << " at ("
+        << p.x << ", " << p.y << ") in the face's plane runs at "
+        << Degrees(std::asin(std::min(off, 1.0)))
+        << " degrees to the axes of the outer loop's longest segment";
+      throw InputError(s.str());
+    }
+  }
+}
+
+NotchDiagram DiagramBuilder::Rectangles()
+{
+  // The axes: along and across the outer loop's longest segment, so that a slanted edge
+  // is the one named when the face is not rectilinear.
+  Point2 axis{ 1.0, 0.0 };
+  double longest = 0.0;
+  for (std::size_t g = this->Edges.LoopRange(0).first; g < this->Edges.LoopRange(0).second; ++g)
+  {
+    const Point2 along = this->Edges.Position(this->Edges.Next(g)) - this->Edges.Position(g);
+    if (Length(along) > longest)
+    {
+      longest = Length(along);
+      axis = Unit(along);
+    }
+  }
+  this->CheckRectilinear(axis);
+  NotchDiagram diagram;
+  diagram.reflexCount = this->Reflex.size();
+  const std::size_t reflexCount = this->Reflex.size();
+  std::vector<std::size_t> reflexIndex(this->Edges.NodeCount(), NoChord);
+  for (std::size_t r = 0; r < reflexCount; ++r)
+  {
+    reflexIndex[this->Reflex[r]] = r;
+  }
+
+  // A chord: an extension from a reflex vertex that ends at another reflex vertex, where
+  // it is an extension too (it resolves both).
+  struct Chord
+  {
+    std::size_t a; ///< reflex indices, a < b
+    std::size_t b;
+  };
+  std::vector<Chord> chords[2]; // horizontal, vertical
+  std::vector<std::array<std::optional<Extension>, 2>> extensions(reflexCount);
+  std::vector<std::array<std::size_t, 2>> chordAt(reflexCount, { NoChord, NoChord });
+  for (std::size_t r = 0; r < reflexCount; ++r)
+  {
+    const std::size_t g = this->Reflex[r];
+    const auto edges = this->Edges.EdgesAt(g);
+    for (const Point2& edge : { edges.first, edges.second })
+    {
+      const Point2 direction = Unit(-1.0 * edge);
+      const int orientation = std::fabs(Dot(direction, axis)) > 0.5 ? 0 : 1;
+      auto& extension = extensions[r][orientation];
+      extension = this->Extend(g, direction);
+      if (!extension || !extension->end.IsNode())
+      {
+        continue;
+      }
+      const std::size_t q = reflexIndex[extension->end.segment];
+      if (q != NoChord && q > r && this->Resolves(extension->end.segment, -1.0 * direction))
+      {
+        chordAt[r][orientation] = chordAt[q][orientation] = chords[orientation].size();
+        chords[orientation].push_back({ r, q });
+      }
+    }
+  }
+
+  // Chords meet where they share a reflex vertex or cross.
+  std::vector<std::pair<std::size_t, std::size_t>> meetings;
+  for (std::size_t r = 0; r < reflexCount; ++r)
+  {
+    if (chordAt[r][0] != NoChord && chordAt[r][1] != NoChord)
+    {
+      meetings.emplace_back(chordAt[r][0], chordAt[r][1]);
+    }
+  }
+  auto segment = [&](const Chord& chord) {
+    return Segment2{ this->Edges.Position(this->Reflex[chord.a]),
+      this->Edges.Position(this->Reflex[chord.b]) };
+  };
+  std::vector<Segment2> horizontal;
+  for (const Chord& chord : chords[0])
+  {
+    horizontal.push_back(segment(chord));
+  }
+  const SegmentGrid horizontalGrid(horizontal);
+  for (std::size_t v = 0; v < chords[1].size(); ++v)
+  {
+    const Segment2 s = segment(chords[1][v]);
+    horizontalGrid.VisitBox({ std::min(s.a.x, s.b.x), std::min(s.a.y, s.b.y) },
+      { std::max(s.a.x, s.b.x), std::max(s.a.y, s.b.y) }, [&](std::size_t h) {
+        const Segment2& t = horizontal[h];
+        // A chord's ends are boundary vertices, which lie on no other chord: meeting
+        // elsewhere is crossing.
+        if (Cross(s.b - s.a, t.a - s.a) * Cross(s.b - s.a, t.b - s.a) < 0.0 &&
+          Cross(t.b - t.a, s.a - t.a) * Cross(t.b - t.a, s.b - t.a) < 0.0)
+        {
+          meetings.emplace_back(h, v);
+        }
+      });
+  }
+  const std::vector<bool> chosen = LargestDisjointChords(chords[0].size(), chords[1].size(), meetings);
+
+  std::vector<bool> resolved(reflexCount, false);
+  for (int orientation : { 0, 1 })
+  {
+    const std::size_t offset = orientation == 0 ? 0 : chords[0].size();
+    for (std::size_t c = 0; c < chords[orientation].size(); ++c)
+    {
+      if (!chosen[offset + c])
+      {
+        continue;
+      }
+      const Chord& chord = chords[orientation][c];
+      resolved[chord.a] = resolved[chord.b] = true;
+      const FarEnd end{ this->Reflex[chord.b], 0.0 };
+      diagram.splitLines.push_back(
+        this->MakeLine(this->Reflex[chord.a], end, this->Factor(this->Reflex[chord.a], end), true));
+    }
+  }
+  // One cut from each reflex vertex left, along its shorter extension that may end where
+  // it does, stopped at the first line it meets.
+  for (std::size_t r = 0; r < reflexCount; ++r)
+  {
+    if (resolved[r])
+    {
+      continue;
+    }
+    const std::size_t g = this->Reflex[r];
+    const Extension* shorter = nullptr;
+    for (const auto& extension : extensions[r])
+    {
+      if (extension && !(extension->end.t > 0.0 && this->Edges.EdgeFrozenAt(extension->end.segment)) &&
+        (!shorter || extension->length < shorter->length))
+      {
+        shorter = &*extension;
+      }
+    }
+    if (!shorter)
+    {
+      const Point2 p = this->Edges.Position(g);
+      std::ostringstream s;
+      s << "reflex vertex " << this->Edges.LocalIndex(g) << " of loop " << this->Edges.LoopOf(g)
+        << " at (" << p.x << ", " << p.y
+        << ") in the face's plane has no cut into rectangles: both extensions of its edges "
+           "end inside frozen edges";
+      throw InputError(s.str());
+    }
+    diagram.splitLines.push_back(this->MakeLine(g, shorter->end, this->Factor(g, shorter->end), false));
+  }
+  // Every part is a rectangle now, so every hole is joined: no bridge is needed.
   StopAtEarlierLines(diagram.splitLines);
   this->CountParts(diagram);
   return diagram;
@@ -781,7 +978,9 @@ NotchDiagram BuildNotchDiagram(const MarkedFace& face, const NotchDiagramOptions
   MarkedFace split = face;
   SplitSmoothHoles(split, options.smoothHoleSplits);
   DiagramBuilder builder(split, options, frozenLoops, frozenEdges);
-  NotchDiagram diagram = options.type == DiagramType::Dent ? builder.Dent() : builder.Notch();
+  NotchDiagram diagram = options.type == DiagramType::Dent ? builder.Dent()
+    : options.type == DiagramType::MinimumRectangles      ? builder.Rectangles()
+                                                          : builder.Notch();
   diagram.face = std::move(split);
   return diagram;
 }

@@ -21,8 +21,12 @@ namespace ags
 enum class DiagramType
 {
   Notch = 0, ///< orthogonal projections from each notch, refined by eqn (5) (default)
-  Dent = 1   ///< both edges at each reflex vertex extended until they meet the boundary or
+  Dent = 1,  ///< both edges at each reflex vertex extended until they meet the boundary or
              ///< an earlier extension
+  /// The minimum partition of a rectilinear face into rectangles: a largest set of chords
+  /// between aligned reflex vertices that do not meet, then one cut from each reflex vertex
+  /// left. A reference for the notch diagram; other faces are refused.
+  MinimumRectangles = 2
 };
 
 struct NotchDiagramOptions

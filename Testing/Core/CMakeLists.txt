@@ -9,7 +9,9 @@ add_executable(CoreTests
   TestFaceBuilding.cxx
   TestInputErrors.cxx
   TestInvariance.cxx
+  TestMinimumRectangles.cxx
   TestNotchDiagram.cxx
+  TestPartitionCheck.cxx
   TestProgress.cxx)
 target_link_libraries(CoreTests PRIVATE ArtGallerySubmapCore GTest::gtest GTest::gtest_main)
 

@@ -138,6 +138,7 @@ struct Case
   std::string name;
   vtkSmartPointer<vtkPolyData> input;
   std::vector<std::string> expected; ///< all must appear in the one error message
+  int diagramType = vtkNotchDiagramBuilder::NOTCH;
 };
 
 /// Runs the builder on `input` with every error and warning recorded.
@@ -187,7 +188,9 @@ bool Run(const Case& c)
 {
   ObservedBuilder builder;
   bool ok = GoodRunGivesADiagram(builder, c.name + ", before");
+  builder.Builder->SetDiagramType(c.diagramType);
   vtkPolyData* output = builder.Run(c.input);
+  builder.Builder->SetDiagramType(vtkNotchDiagramBuilder::NOTCH);
   const std::vector<std::string> errors = builder.Errors->Errors;
   if (errors.size() != 1)
   {
@@ -274,7 +277,7 @@ bool ParametersAreClampedToTheirRanges()
   ok = Clamped("MinEdgeEndDistance", minEdgeEndDistance, -5.0, -1.0) && ok;
   ok = Clamped("MinEdgeEndDistance", minEdgeEndDistance, 2.5, 2.5) && ok;
   ok = Clamped("DiagramType", diagramType, -3, vtkNotchDiagramBuilder::NOTCH) && ok;
-  ok = Clamped("DiagramType", diagramType, 7, vtkNotchDiagramBuilder::DENT) && ok;
+  ok = Clamped("DiagramType", diagramType, 7, vtkNotchDiagramBuilder::MINIMUM_RECTANGLES) && ok;
   std::cout << (ok ? "ok   " : "FAIL ") << "ranged parameters are clamped by their set macros\n";
   return ok;
 }
@@ -337,6 +340,10 @@ int main()
     { "closed square polyline without arrays", Polylines({ Square }), { stageOne } },
     { "empty polydata", vtkSmartPointer<vtkPolyData>::New(), { "empty", stageOne } },
     { "vtkSphereSource output", SphereSurface(), { stageOne } },
+    { "minimum rectangles of a face with a slanted edge",
+      StageOne({ { { 0, 0 }, { 60, 0 }, { 60, 20 }, { 20, 20 }, { 10, 50 }, { 0, 50 } } }),
+      { "MinimumRectangles", "rectilinear", "loop 0", "(20, 20)" },
+      vtkNotchDiagramBuilder::MINIMUM_RECTANGLES },
   };
 
   bool ok = ParametersAreClampedToTheirRanges();

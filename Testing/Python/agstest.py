@@ -3,9 +3,11 @@
 
 AGS_DATA names the project's Data/ folder."""
 import json
+import math
 import os
 
 from vtkmodules.util.misc import calldata_type
+from vtkmodules.vtkCommonCore import vtkIdList
 from vtkmodules.util.vtkConstants import VTK_STRING
 from vtkmodules.vtkFiltersGeneral import vtkTransformPolyDataFilter
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
@@ -33,12 +35,13 @@ def transformed(polydata, transform):
     return flt.GetOutput()
 
 
-def stages(polydata, element_size):
+def stages(polydata, element_size, diagram_type=vtkNotchDiagramBuilder.NOTCH):
     """Stages 1 to 3 on a face: the outputs of the marker, the diagram and the partition."""
     marker = vtkConcavityMarker()
     marker.SetInputData(polydata)
     marker.SetElementSize(element_size)
     diagram = vtkNotchDiagramBuilder()
+    diagram.SetDiagramType(diagram_type)
     diagram.SetInputConnection(marker.GetOutputPort())
     partition = vtkVirtualFacePartitioner()
     partition.SetInputConnection(diagram.GetOutputPort())
@@ -58,3 +61,26 @@ class ErrorLog:
     @calldata_type(VTK_STRING)
     def record(self, caller, event, message):
         self.messages.append(message.split("): ", 1)[-1].strip())
+
+
+def interior_angle(previous, here, following):
+    """Degrees, counter-clockwise from the next point round to the previous one."""
+    a = math.atan2(following[1] - here[1], following[0] - here[0])
+    b = math.atan2(previous[1] - here[1], previous[0] - here[0])
+    return math.degrees(b - a) % 360.0
+
+
+def polygons(polydata):
+    """The point ids of each polygon cell."""
+    result, cells, ids = [], polydata.GetPolys(), vtkIdList()
+    cells.InitTraversal()
+    while cells.GetNextCell(ids):
+        result.append([ids.GetId(k) for k in range(ids.GetNumberOfIds())])
+    return result
+
+
+def is_rectangle(polydata, polygon, tolerance=1e-6):
+    """Whether every corner of the polygon (point ids) turns by 0 or 90 degrees."""
+    points = [polydata.GetPoint(i) for i in polygon]
+    angles = [interior_angle(points[k - 1], points[k], points[(k + 1) % len(points)]) for k in range(len(points))]
+    return all(min(abs(a - 90.0), abs(a - 180.0)) < tolerance for a in angles)

@@ -1,31 +1,25 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Stages 1 to 3 on 1,000 random rectilinear faces with and without holes (fixed seeds):
-no error, the virtual faces tile the face (areas sum to its area), every one is convex, and
-no edge is walked twice the same way (each sub-edge of the boundary belongs to one virtual
-face, each virtual edge to two), and no two neighbours merge into one convex face. Parts need not have four logical sides here: between
+no error, the virtual faces tile the face (areas sum to its area, and the partitioner's exact
+check passes: each simple, none overlapping, each boundary sub-edge in one and each virtual
+edge in two), every one is convex, no edge is walked twice the same way, and no two
+neighbours merge into one convex face. Parts need not have four logical sides here: between
 reflex vertices one cell apart, eqn (5) prefers one slanted line to two orthogonal ones.
+The minimum partition into rectangles (DiagramType MinimumRectangles) of every face gives
+rectangles that tile it, never more than the notch diagram's parts where those are
+rectangles too.
 
 Run with pvpython, the build's python folder on PYTHONPATH."""
-import math
 import sys
 import unittest
 from collections import Counter
 
-from vtkmodules.vtkCommonCore import vtkIdList
-
-from agstest import ErrorLog
+from agstest import ErrorLog, interior_angle, is_rectangle, polygons
 from artgallerysubmap import vtkConcavityMarker, vtkNotchDiagramBuilder, vtkVirtualFacePartitioner
 from random_rectilinear import random_face
 
 FACES_WITHOUT_HOLES = 700
 FACES_WITH_HOLES = 300
-
-
-def interior_angle(previous, here, following):
-    """Degrees, counter-clockwise from the next point round to the previous one."""
-    a = math.atan2(following[1] - here[1], following[0] - here[0])
-    b = math.atan2(previous[1] - here[1], previous[0] - here[0])
-    return math.degrees(b - a) % 360.0
 
 
 def area(loop):
@@ -40,28 +34,37 @@ class RandomFaces(unittest.TestCase):
         self.diagram.SetInputConnection(self.marker.GetOutputPort())
         self.partition = vtkVirtualFacePartitioner()
         self.partition.SetInputConnection(self.diagram.GetOutputPort())
-        self.errors = ErrorLog(self.marker, self.diagram, self.partition)
+        self.rectangles_diagram = vtkNotchDiagramBuilder()
+        self.rectangles_diagram.SetDiagramType(vtkNotchDiagramBuilder.MINIMUM_RECTANGLES)
+        self.rectangles_diagram.SetInputConnection(self.marker.GetOutputPort())
+        self.rectangles = vtkVirtualFacePartitioner()
+        self.rectangles.SetInputConnection(self.rectangles_diagram.GetOutputPort())
+        self.errors = ErrorLog(self.marker, self.diagram, self.partition, self.rectangles_diagram,
+                               self.rectangles)
 
     def check(self, seed, holes, **shape):
         face, loops = random_face(seed, holes=holes, **shape)
         self.assertEqual(len(loops) > 1, holes > 0, "seed %d: holes as asked" % seed)
         self.marker.SetInputData(face)
         self.partition.Update()
+        self.rectangles.Update()
         self.assertEqual(self.errors.messages, [], "seed %d" % seed)
+        self.assertTrue(self.partition.GetVerifyPartition())
         out = self.partition.GetOutput()
         data = out.GetCellData()
-        polygons, cells, ids = [], out.GetPolys(), vtkIdList()
-        cells.InitTraversal()
-        while cells.GetNextCell(ids):
-            polygons.append([ids.GetId(k) for k in range(ids.GetNumberOfIds())])
-        first = out.GetNumberOfCells() - len(polygons)  # lines come before polygons
-        total = sum(data.GetArray("Area").GetValue(first + i) for i in range(len(polygons)))
+        parts = polygons(out)
+        first = out.GetNumberOfCells() - len(parts)  # lines come before polygons
+        total = sum(data.GetArray("Area").GetValue(first + i) for i in range(len(parts)))
         self.assertAlmostEqual(total, sum(area(loop) for loop in loops), delta=1e-9 * total, msg="seed %d" % seed)
-        for i in range(len(polygons)):
+        for i in range(len(parts)):
             self.assertEqual(data.GetArray("IsConvex").GetValue(first + i), 1, "seed %d" % seed)
+        rectangles = self.rectangles.GetOutput()
+        self.assertTrue(all(is_rectangle(rectangles, p) for p in polygons(rectangles)), "seed %d" % seed)
+        if all(is_rectangle(out, p) for p in parts):
+            self.assertLessEqual(rectangles.GetNumberOfPolys(), len(parts), "seed %d" % seed)
         # Every edge of the polygons is used once from each side, but the boundary's, once.
         uses = Counter()
-        for polygon in polygons:
+        for polygon in parts:
             for a, b in zip(polygon, polygon[1:] + polygon[:1]):
                 uses[(a, b)] += 1
         for (a, b), count in uses.items():
@@ -69,7 +72,7 @@ class RandomFaces(unittest.TestCase):
         # Maximality: no two neighbours across a virtual edge merge into one convex face,
         # that is, at one end or the other of their common edge their angles sum above 180.
         angle_at, owner = {}, {}
-        for p, polygon in enumerate(polygons):
+        for p, polygon in enumerate(parts):
             for k, v in enumerate(polygon):
                 angle_at[(p, v)] = interior_angle(out.GetPoint(polygon[k - 1]), out.GetPoint(v),
                                                   out.GetPoint(polygon[(k + 1) % len(polygon)]))

@@ -1,8 +1,10 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """vtkVirtualFacePartitioner (stage 3) on every bundled face: the virtual faces tile the face
-(their areas sum to the face's area), there are at most as many as the notch diagram's
-PartCount,
-and on orthogonal faces every one is convex with four logical sides.
+(their areas sum to the face's area, and the partitioner's exact check passes), there are at
+most as many as the notch diagram's PartCount and as many as faces.json expects, and on
+orthogonal faces every one is convex with four logical sides. The minimum partition into
+rectangles (DiagramType MinimumRectangles) gives rectangles, never more than the notch
+diagram's parts.
 
 Run with pvpython, the build's python folder on PYTHONPATH and AGS_DATA naming Data/.
 """
@@ -11,10 +13,23 @@ import unittest
 
 from vtkmodules.vtkCommonCore import vtkIdList
 
-from agstest import FACES, read, stages
+from artgallerysubmap import vtkNotchDiagramBuilder
 
+from agstest import FACES, is_rectangle, polygons, read, stages
+
+# real_rooms_star_cgal has a 45-degree edge: orthogonal enough for four-sided parts, but not
+# rectilinear.
+RECTILINEAR_FACES = ("l_shape", "t_shape", "u_shape", "plus", "h_shape", "staircase_5", "ortho_mixed",
+                     "comb_6", "skyline_200", "plate_two_slots")
 ORTHOGONAL_FACES = ("l_shape", "t_shape", "u_shape", "plus", "h_shape", "staircase_5", "ortho_mixed",
                     "comb_6", "skyline_200", "plate_two_slots", "real_rooms_star_cgal")
+
+
+# faces.json expects 3 virtual faces on arrow; the method gives 2, which is eqn (2)'s lower
+# bound r/2 + 1 for its two reflex vertices: the line x = 60 joins them, resolves both
+# (eqn 6) and leaves a rectangle and a triangle, both convex. Three parts would come from
+# projecting each vertex on its own (see docs/BENCHMARKS.md).
+EXPECTED_PARTS_OVERRIDES = {"arrow": (2, 2)}
 
 
 def signed_area(points):
@@ -57,6 +72,32 @@ class VirtualFaces(unittest.TestCase):
                 for i in range(partition.GetNumberOfPolys()):
                     self.assertEqual(data.GetArray("IsConvex").GetValue(i), 1)
                     self.assertEqual(data.GetArray("LogicalSides").GetValue(i), 4)
+
+    def test_part_counts_as_faces_json_expects(self):
+        for face in FACES:
+            expected = EXPECTED_PARTS_OVERRIDES.get(face["name"], face.get("expected_virtual_faces"))
+            if expected is None:
+                continue
+            with self.subTest(face=face["name"]):
+                _, _, partition = stages(read(face["name"]), face["element_size"])
+                count = field(partition, "VirtualFaceCount")
+                self.assertGreaterEqual(count, expected[0])
+                self.assertLessEqual(count, expected[1])
+
+    def test_minimum_rectangles_are_rectangles_and_no_more_than_rectangular_notch_parts(self):
+        for face in FACES:
+            if face["name"] not in RECTILINEAR_FACES:
+                continue
+            with self.subTest(face=face["name"]):
+                _, _, notch = stages(read(face["name"]), face["element_size"])
+                _, _, rectangles = stages(read(face["name"]), face["element_size"],
+                                          vtkNotchDiagramBuilder.MINIMUM_RECTANGLES)
+                self.assertTrue(all(is_rectangle(rectangles, p) for p in polygons(rectangles)))
+                # Where the notch diagram's parts are rectangles too, they can only be as
+                # many or more (on ortho_mixed a slanted pair line makes 7 convex
+                # quadrilaterals where 8 rectangles are the least).
+                if all(is_rectangle(notch, p) for p in polygons(notch)):
+                    self.assertLessEqual(field(rectangles, "VirtualFaceCount"), field(notch, "VirtualFaceCount"))
 
     def test_part_counts_within_the_bounds_of_eqn_2(self):
         for face in FACES:

@@ -1,0 +1,263 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "PartitionCheck.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_2_algorithms.h>
+#include <CGAL/box_intersection_d.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <sstream>
+#include <utility>
+
+namespace ags
+{
+namespace
+{
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = Kernel::Point_2;
+using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 2, std::size_t>;
+
+double TwiceArea(const std::vector<Point2>& points, const std::vector<std::size_t>& ids)
+{
+  double sum = 0.0;
+  for (std::size_t k = 0; k < ids.size(); ++k)
+  {
+    sum += Cross(points[ids[k]], points[ids[(k + 1) % ids.size()]]);
+  }
+  return sum;
+}
+
+/// A part as CGAL points with its bounding box.
+struct Part
+{
+  std::vector<Point> points;
+  CGAL::Bbox_2 box;
+  std::size_t size() const { return this->points.size(); }
+  const Point& At(std::size_t k) const { return this->points[k % this->points.size()]; }
+  const Point& Before(std::size_t k) const { return this->At(k + this->points.size() - 1); }
+};
+
+bool SameRay(const Point& apex, const Point& a, const Point& b)
+{
+  return CGAL::collinear(apex, a, b) && CGAL::angle(a, apex, b) == CGAL::ACUTE;
+}
+
+/// Whether direction `d` (the ray from `apex` to point d) lies strictly inside the open
+/// wedge turning counter-clockwise from the ray to `from` to the ray to `to`.
+bool InsideWedge(const Point& apex, const Point& from, const Point& to, const Point& d)
+{
+  const CGAL::Orientation turn = CGAL::orientation(apex, from, to);
+  const bool afterFrom = CGAL::orientation(apex, from, d) == CGAL::LEFT_TURN;
+  const bool beforeTo = CGAL::orientation(apex, d, to) == CGAL::LEFT_TURN;
+  if (turn == CGAL::LEFT_TURN)
+  {
+    return afterFrom && beforeTo;
+  }
+  if (turn == CGAL::RIGHT_TURN)
+  {
+    return afterFrom || beforeTo;
+  }
+  // A straight angle (the half-plane left of the ray to `from`), or a spike back along
+  // that ray (everything but the ray).
+  return CGAL::angle(from, apex, to) == CGAL::OBTUSE ? afterFrom : !SameRay(apex, from, d);
+}
+
+/// Whether two open wedges at one apex, each from a ray counter-clockwise to another,
+/// overlap: one's first ray lies inside the other, or the first rays coincide.
+bool WedgesOverlap(const Point& apex, const Point& from1, const Point& to1, const Point& from2,
+  const Point& to2)
+{
+  return SameRay(apex, from1, from2) || InsideWedge(apex, from1, to1, from2) ||
+    InsideWedge(apex, from2, to2, from1);
+}
+
+/// Whether the interiors of two parts share a point. Where the boundaries meet, the parts
+/// overlap exactly when their interior wedges overlap at a vertex of either, or when two
+/// edges cross; where they do not meet, when one lies inside the other.
+bool Overlap(const Part& p, const Part& q)
+{
+  bool contact = false;
+  // The interior wedge of part `a` at its vertex k is from the next vertex round to the
+  // previous one; at a point inside its edge k, the half-plane left of it.
+  auto vertexOnOther = [&](const Part& a, const Part& b) {
+    for (std::size_t k = 0; k < a.size(); ++k)
+    {
+      const Point& v = a.At(k);
+      if (!CGAL::do_overlap(v.bbox(), b.box))
+      {
+        continue;
+      }
+      for (std::size_t j = 0; j < b.size(); ++j)
+      {
+        const Point& s = b.At(j);
+        const Point& t = b.At(j + 1);
+        if (v == s)
+        {
+          contact = true;
+          if (WedgesOverlap(v, a.At(k + 1), a.Before(k), t, b.Before(j)))
+          {
+            return true;
+          }
+        }
+        else if (v != t && CGAL::collinear(s, v, t) && CGAL::collinear_are_ordered_along_line(s, v, t))
+        {
+          contact = true;
+          if (WedgesOverlap(v, a.At(k + 1), a.Before(k), t, s))
+          {
+            return true;
+          }
+        }
+      }
+    }
+    return false;
+  };
+  if (vertexOnOther(p, q) || vertexOnOther(q, p))
+  {
+    return true;
+  }
+  for (std::size_t i = 0; i < p.size(); ++i)
+  {
+    const Point& a = p.At(i);
+    const Point& b = p.At(i + 1);
+    if (!CGAL::do_overlap(a.bbox() + b.bbox(), q.box))
+    {
+      continue;
+    }
+    for (std::size_t j = 0; j < q.size(); ++j)
+    {
+      const Point& c = q.At(j);
+      const Point& d = q.At(j + 1);
+      const auto o1 = CGAL::orientation(a, b, c);
+      const auto o2 = CGAL::orientation(a, b, d);
+      const auto o3 = CGAL::orientation(c, d, a);
+      const auto o4 = CGAL::orientation(c, d, b);
+      if (o1 != CGAL::COLLINEAR && o2 != CGAL::COLLINEAR && o1 != o2 && o3 != CGAL::COLLINEAR &&
+        o4 != CGAL::COLLINEAR && o3 != o4)
+      {
+        return true;
+      }
+    }
+  }
+  if (contact)
+  {
+    return false;
+  }
+  return CGAL::bounded_side_2(q.points.begin(), q.points.end(), p.points.front(), Kernel()) ==
+    CGAL::ON_BOUNDED_SIDE ||
+    CGAL::bounded_side_2(p.points.begin(), p.points.end(), q.points.front(), Kernel()) ==
+    CGAL::ON_BOUNDED_SIDE;
+}
+
+std::string Name(std::size_t part)
+{
+  return "virtual face " + std::to_string(part);
+}
+
+} // namespace
+
+std::string CheckPartition(const std::vector<Point2>& points,
+  const std::vector<std::vector<std::size_t>>& loops,
+  const std::vector<std::vector<std::size_t>>& polygons)
+{
+  // Each directed edge once; boundary sub-edges in the face's direction, others both ways.
+  std::map<std::pair<std::size_t, std::size_t>, std::size_t> owner;
+  double partsArea = 0.0;
+  for (std::size_t p = 0; p < polygons.size(); ++p)
+  {
+    const auto& ids = polygons[p];
+    const double area = TwiceArea(points, ids);
+    if (ids.size() < 3 || !(area > 0.0))
+    {
+      return Name(p) + " is not a counter-clockwise polygon of positive area";
+    }
+    partsArea += area;
+    std::vector<Point> corners;
+    std::set<std::size_t> seen;
+    bool repeats = false;
+    for (std::size_t k = 0; k < ids.size(); ++k)
+    {
+      corners.emplace_back(points[ids[k]].x, points[ids[k]].y);
+      repeats = !seen.insert(ids[k]).second || repeats;
+      if (!owner.emplace(std::make_pair(ids[k], ids[(k + 1) % ids.size()]), p).second)
+      {
+        return Name(p) + " walks its edge from point " + std::to_string(ids[k]) + " to point " +
+          std::to_string(ids[(k + 1) % ids.size()]) + " the same way as " +
+          Name(owner[{ ids[k], ids[(k + 1) % ids.size()] }]);
+      }
+    }
+    // A part that walks a bridge both ways repeats the bridge's ends; the overlap test
+    // below still finds any crossing of its edges with another part's.
+    if (!repeats && !CGAL::is_simple_2(corners.begin(), corners.end(), Kernel()))
+    {
+      return Name(p) + " is not a simple polygon";
+    }
+  }
+  std::set<std::pair<std::size_t, std::size_t>> boundary;
+  double faceArea = 0.0;
+  for (const auto& loop : loops)
+  {
+    faceArea += TwiceArea(points, loop);
+    for (std::size_t k = 0; k < loop.size(); ++k)
+    {
+      const auto edge = std::make_pair(loop[k], loop[(k + 1) % loop.size()]);
+      boundary.insert(edge);
+      if (owner.count(edge) == 0)
+      {
+        return "the boundary from point " + std::to_string(edge.first) + " to point " +
+          std::to_string(edge.second) + " belongs to no virtual face";
+      }
+    }
+  }
+  for (const auto& entry : owner)
+  {
+    const auto& edge = entry.first;
+    if (boundary.count(edge) == 0 && owner.count({ edge.second, edge.first }) == 0)
+    {
+      return Name(entry.second) + " has the edge from point " + std::to_string(edge.first) +
+        " to point " + std::to_string(edge.second) +
+        ", which is neither boundary nor shared with another virtual face";
+    }
+  }
+  if (std::fabs(partsArea - faceArea) > 1e-9 * std::fabs(faceArea))
+  {
+    std::ostringstream s;
+    s << "the virtual faces' areas sum to " << 0.5 * partsArea << ", not to the face's area "
+      << 0.5 * faceArea;
+    return s.str();
+  }
+
+  const auto overlap = FirstOverlap(points, polygons);
+  return overlap.first == NoPart ? std::string() : Name(overlap.first) + " and " + Name(overlap.second) + " overlap";
+}
+
+std::pair<std::size_t, std::size_t> FirstOverlap(const std::vector<Point2>& points,
+  const std::vector<std::vector<std::size_t>>& polygons)
+{
+  std::vector<Part> parts;
+  std::vector<Box> boxes;
+  for (std::size_t p = 0; p < polygons.size(); ++p)
+  {
+    Part part;
+    for (std::size_t id : polygons[p])
+    {
+      part.points.emplace_back(points[id].x, points[id].y);
+    }
+    part.box = CGAL::bbox_2(part.points.begin(), part.points.end());
+    boxes.emplace_back(part.box, p);
+    parts.push_back(std::move(part));
+  }
+  std::pair<std::size_t, std::size_t> first{ NoPart, NoPart };
+  CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), [&](const Box& a, const Box& b) {
+    const std::pair<std::size_t, std::size_t> pair = std::minmax(a.info(), b.info());
+    if (pair < first && Overlap(parts[pair.first], parts[pair.second]))
+    {
+      first = pair;
+    }
+  });
+  return first;
+}
+
+} // namespace ags

@@ -1,0 +1,125 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The exact partition check: good partitions pass (T-junctions, a part walking a bridge
+// both ways), and each kind of bad one is named: overlaps (crossing, nested, identical,
+// touching from the same side), gaps, edges walked twice, parts that are not simple.
+#include "PartitionCheck.h"
+
+#include <gtest/gtest.h>
+
+#include <cstddef>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace
+{
+using ags::Point2;
+using Ids = std::vector<std::size_t>;
+
+/// The square [0, 2] x [0, 2] with its edge midpoints and centre:
+///   6 5 4
+///   7 8 3
+///   0 1 2
+const std::vector<Point2> Grid{ { 0, 0 }, { 1, 0 }, { 2, 0 }, { 2, 1 }, { 2, 2 }, { 1, 2 }, { 0, 2 },
+  { 0, 1 }, { 1, 1 } };
+const std::vector<Ids> Square{ { 0, 1, 2, 3, 4, 5, 6, 7 } };
+
+std::string Check(const std::vector<Ids>& polygons, const std::vector<Ids>& loops = Square,
+  const std::vector<Point2>& points = Grid)
+{
+  return ags::CheckPartition(points, loops, polygons);
+}
+
+TEST(CheckPartition, PassesFourQuarters)
+{
+  EXPECT_EQ(Check({ { 0, 1, 8, 7 }, { 1, 2, 3, 8 }, { 8, 3, 4, 5 }, { 7, 8, 5, 6 } }), "");
+}
+
+TEST(CheckPartition, PassesATJunction)
+{
+  // The bottom half, and the top half cut in two: the cut ends on the middle line at 8.
+  EXPECT_EQ(Check({ { 0, 1, 2, 3, 8, 7 }, { 7, 8, 5, 6 }, { 8, 3, 4, 5 } }), "");
+}
+
+TEST(CheckPartition, PassesAPartThatWalksABridgeBothWays)
+{
+  // The square [0, 4]^2 with the hole [1, 3]^2 (clockwise), joined by the bridge 0-4.
+  const std::vector<Point2> points{ { 0, 0 }, { 4, 0 }, { 4, 4 }, { 0, 4 }, { 1, 1 }, { 1, 3 },
+    { 3, 3 }, { 3, 1 } };
+  const std::vector<Ids> loops{ { 0, 1, 2, 3 }, { 4, 5, 6, 7 } };
+  EXPECT_EQ(Check({ { 0, 1, 2, 3, 0, 4, 5, 6, 7, 4 } }, loops, points), "");
+}
+
+TEST(CheckPartition, FindsAnEdgeWalkedTwiceTheSameWay)
+{
+  // The bottom half, and the bottom-left quarter on top of it.
+  const std::string problem = Check({ { 0, 1, 2, 3, 8, 7 }, { 0, 1, 8, 7 }, { 7, 8, 5, 6 } });
+  EXPECT_NE(problem.find("the same way"), std::string::npos) << problem;
+}
+
+std::pair<std::size_t, std::size_t> Overlap(const std::vector<Ids>& polygons,
+  const std::vector<Point2>& points = Grid)
+{
+  return ags::FirstOverlap(points, polygons);
+}
+const std::pair<std::size_t, std::size_t> None{ ags::NoPart, ags::NoPart };
+std::pair<std::size_t, std::size_t> Parts(std::size_t a, std::size_t b)
+{
+  return { a, b };
+}
+
+TEST(FirstOverlap, NoneBetweenNeighboursSharingAnEdgeAVertexOrPartOfAnEdge)
+{
+  EXPECT_EQ(Overlap({ { 0, 1, 8, 7 }, { 1, 2, 3, 8 }, { 8, 3, 4, 5 }, { 7, 8, 5, 6 } }), None);
+  // The bottom half against the top-left quarter: they share the piece 7-8 of its edge.
+  EXPECT_EQ(Overlap({ { 0, 2, 3, 8, 7 }, { 7, 8, 5, 6 } }), None);
+  // The bottom-left and the top-right quarters touch at the centre only.
+  EXPECT_EQ(Overlap({ { 0, 1, 8, 7 }, { 8, 3, 4, 5 } }), None);
+}
+
+TEST(FirstOverlap, FindsCrossingIdenticalNestedAndSameSideParts)
+{
+  // Triangles on crossing diagonals.
+  EXPECT_EQ(Overlap({ { 0, 2, 4 }, { 2, 4, 6 }, { 0, 1, 8, 7 } }), Parts(0, 1));
+  // The same quarter twice.
+  EXPECT_EQ(Overlap({ { 8, 3, 4, 5 }, { 0, 1, 8, 7 }, { 0, 1, 8, 7 } }), Parts(1, 2));
+  // A quarter inside the whole square, touching it along two sides from the same side.
+  EXPECT_EQ(Overlap({ { 0, 2, 4, 6 }, { 0, 1, 8, 7 } }), Parts(0, 1));
+  // A square strictly inside another, no boundary shared.
+  const std::vector<Point2> nested{ { 0, 0 }, { 4, 0 }, { 4, 4 }, { 0, 4 }, { 1, 1 }, { 2, 1 },
+    { 2, 2 }, { 1, 2 } };
+  EXPECT_EQ(Overlap({ { 4, 5, 6, 7 }, { 0, 1, 2, 3 } }, nested), Parts(0, 1));
+  // The bottom half and the top half pushed down onto it by half a unit.
+  const std::vector<Point2> shifted{ { 0, 0 }, { 2, 0 }, { 2, 1 }, { 0, 1 }, { 0, 0.5 },
+    { 2, 0.5 }, { 2, 2 }, { 0, 2 } };
+  EXPECT_EQ(Overlap({ { 0, 1, 2, 3 }, { 4, 5, 6, 7 } }, shifted), Parts(0, 1));
+}
+
+TEST(FirstOverlap, SeesAcrossABridgeWalkedBothWays)
+{
+  // The square [0, 4]^2 with the hole [1, 3]^2 joined by the bridge 0-4: a part inside the
+  // hole does not overlap it, a part over its bridge does.
+  const std::vector<Point2> points{ { 0, 0 }, { 4, 0 }, { 4, 4 }, { 0, 4 }, { 1, 1 }, { 1, 3 },
+    { 3, 3 }, { 3, 1 }, { 0.2, 0.5 }, { 0.5, 0.2 }, { 0.5, 0.5 } };
+  const Ids bridged{ 0, 1, 2, 3, 0, 4, 5, 6, 7, 4 };
+  EXPECT_EQ(Overlap({ bridged, { 4, 7, 6, 5 } }, points), None);
+  EXPECT_EQ(Overlap({ bridged, { 8, 9, 10 } }, points).first, 0u);
+}
+
+TEST(CheckPartition, FindsAGap)
+{
+  // Three quarters: the boundary around the fourth belongs to no part.
+  const std::string problem = Check({ { 0, 1, 8, 7 }, { 1, 2, 3, 8 }, { 8, 3, 4, 5 } });
+  EXPECT_NE(problem.find("belongs to no virtual face"), std::string::npos) << problem;
+}
+
+TEST(CheckPartition, FindsAClockwiseOrSelfCrossingPart)
+{
+  EXPECT_NE(Check({ { 7, 8, 1, 0 } }).find("counter-clockwise"), std::string::npos);
+  // A bow tie of positive area.
+  const std::vector<Point2> points{ { 0, 0 }, { 3, 0 }, { 1, 1 }, { 1, -1 } };
+  EXPECT_NE(Check({ { 0, 1, 2, 3 } }, { { 0, 1, 2, 3 } }, points).find("simple"),
+    std::string::npos);
+}
+
+} // namespace

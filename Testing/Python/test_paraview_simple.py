@@ -107,9 +107,22 @@ diagram.DiagramType = "Dent"
 diagram.UpdatePipeline()
 check(diagram.FieldData["PartCount"].GetRange()[0] > 1, "the dent diagram through paraview.simple")
 
+# Stage 3: the partition is shown as surfaces with edges, coloured by VirtualFaceId with the
+# categorical colour map the plugin registers when it loads.
+diagram.DiagramType = "Notch"
+partition = VirtualFacePartitioner(Input=diagram)  # noqa: F821 (defined by LoadPlugin)
+partition_display = Show(partition, view)
+check(partition_display.Representation == "Surface With Edges", "the partition is shown with its edges")
+check(partition_display.ColorArrayName[1] == "VirtualFaceId", "the partition is coloured by VirtualFaceId")
+lut = partition_display.LookupTable
+check(lut.InterpretValuesAsCategories == 1, "the VirtualFaceId colour map is categorical")
+check(len(lut.Annotations) == 2 * 256 and len(lut.IndexedColors) == 3 * 256,
+      "the categorical colour map has a colour for each of the first 256 virtual faces")
+check(list(lut.IndexedColors[0:3]) != list(lut.IndexedColors[3:6]), "neighbouring ids get different colours")
+
 # Release the view's OpenGL context before the interpreter exits: tearing it down at exit
 # fails under Xvfb (GLXBadContext) and turns the exit code into 1.
 Delete(view)
-del view, display, diagram_display
+del view, display, diagram_display, partition_display
 print("%d passed, %d failed" % (len(passes), len(failures)))
 sys.exit(1 if failures else 0)

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Parts per face and time against CGAL's convex partitions (issue 5's comparison): the
-// virtual faces of stages 1-3 beside CGAL optimal_convex_partition_2 (under 100 vertices),
-// approx_convex_partition_2 (Hertel-Mehlhorn) and greene_approx_convex_partition_2, on the
-// bundled single-loop faces and on skylines. Prints Markdown tables.
+// virtual faces of stages 1-3 from the notch diagram, the dent diagram and the minimum
+// partition into rectangles (rectilinear faces), beside CGAL optimal_convex_partition_2
+// (under 100 vertices), approx_convex_partition_2 (Hertel-Mehlhorn) and
+// greene_approx_convex_partition_2 (single-loop faces), on the bundled faces and on
+// skylines. Prints Markdown tables.
 // Usage: BenchPartitions <Data dir> name:element_size ...
 #include "Skyline.h"
 #include "SkylinePolyData.h"
@@ -25,6 +27,7 @@
 #include <CGAL/partition_2.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <functional>
 #include <iterator>
@@ -45,13 +48,14 @@ double Seconds(const std::function<void()>& work)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-/// Stages 1-3: the number of virtual faces.
-double VirtualFaces(vtkPolyData* face, double elementSize)
+/// Stages 1-3: the number of virtual faces, or -1 when the diagram refuses the face.
+double VirtualFaces(vtkPolyData* face, double elementSize, int diagramType = vtkNotchDiagramBuilder::NOTCH)
 {
   vtkNew<vtkConcavityMarker> marker;
   marker->SetInputData(face);
   marker->SetElementSize(elementSize);
   vtkNew<vtkNotchDiagramBuilder> diagram;
+  diagram->SetDiagramType(diagramType);
   diagram->SetInputConnection(marker->GetOutputPort());
   vtkNew<vtkVirtualFacePartitioner> partition;
   partition->SetInputConnection(diagram->GetOutputPort());
@@ -105,9 +109,9 @@ int main(int argc, char* argv[])
     std::fprintf(stderr, "usage: %s DataDir name:element_size ...\n", argv[0]);
     return 1;
   }
-  std::printf("Parts per single-loop face: virtual faces (stages 1-3) against CGAL's convex partitions\n\n");
-  std::printf("| face | vertices | virtual faces | CGAL optimal | CGAL approx (Hertel-Mehlhorn) | CGAL Greene |\n");
-  std::printf("|---|---:|---:|---:|---:|---:|\n");
+  std::printf("Parts per face: virtual faces (stages 1-3) from three diagrams against CGAL's convex partitions\n\n");
+  std::printf("| face | input points | notch | dent | minimum rectangles | CGAL optimal | CGAL approx (Hertel-Mehlhorn) | CGAL Greene |\n");
+  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|\n");
   for (int a = 2; a < argc; ++a)
   {
     const std::string item = argv[a];
@@ -116,18 +120,30 @@ int main(int argc, char* argv[])
     vtkNew<vtkXMLPolyDataReader> reader;
     reader->SetFileName((std::string(argv[1]) + "/" + name + ".vtp").c_str());
     reader->Update();
-    const CgalPolygon polygon = PolygonOf(reader->GetOutput());
-    if (polygon.size() < 3 || !polygon.is_simple())
-    {
-      continue;
-    }
-    const std::string optimal = polygon.size() < 100
-      ? std::to_string(Parts(polygon, [](auto... args) { return CGAL::optimal_convex_partition_2(args...); }))
-      : "-";
-    std::printf("| %s | %zu | %.0f | %s | %zu | %zu |\n", name.c_str(), polygon.size(),
-      VirtualFaces(reader->GetOutput(), elementSize), optimal.c_str(),
-      Parts(polygon, [](auto... args) { return CGAL::approx_convex_partition_2(args...); }),
-      Parts(polygon, [](auto... args) { return CGAL::greene_approx_convex_partition_2(args...); }));
+    vtkPolyData* face = reader->GetOutput();
+    const CgalPolygon polygon = PolygonOf(face);
+    const bool singleLoop = polygon.size() >= 3 && polygon.is_simple();
+    auto count = [](double parts) { return parts < 0.0 ? std::string("-") : std::to_string(std::lround(parts)); };
+    auto cgal = [&](bool applies, const std::function<std::size_t()>& parts) {
+      return applies ? std::to_string(parts()) : std::string("-");
+    };
+    // Faces that are not rectilinear are refused with an error: not shown here.
+    vtkObject::GlobalWarningDisplayOff();
+    const double rectangles = VirtualFaces(face, elementSize, vtkNotchDiagramBuilder::MINIMUM_RECTANGLES);
+    vtkObject::GlobalWarningDisplayOn();
+    std::printf("| %s | %lld | %s | %s | %s | %s | %s | %s |\n", name.c_str(),
+      static_cast<long long>(face->GetNumberOfPoints()), count(VirtualFaces(face, elementSize)).c_str(),
+      count(VirtualFaces(face, elementSize, vtkNotchDiagramBuilder::DENT)).c_str(),
+      count(rectangles).c_str(),
+      cgal(singleLoop && polygon.size() < 100, [&] {
+        return Parts(polygon, [](auto... args) { return CGAL::optimal_convex_partition_2(args...); });
+      }).c_str(),
+      cgal(singleLoop, [&] {
+        return Parts(polygon, [](auto... args) { return CGAL::approx_convex_partition_2(args...); });
+      }).c_str(),
+      cgal(singleLoop, [&] {
+        return Parts(polygon, [](auto... args) { return CGAL::greene_approx_convex_partition_2(args...); });
+      }).c_str());
   }
 
   std::printf("\nSkylines: time of stages 1-3 against CGAL's approximations, one run, one core\n\n");

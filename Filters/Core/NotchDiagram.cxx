@@ -166,6 +166,19 @@ private:
     double length;
   };
   std::optional<Extension> Extend(std::size_t g, Point2 direction) const;
+  /// The unit directions in which the edges at reflex vertex g extend into the face. A
+  /// virtual reflex vertex (on a bend, or splitting a smooth hole) has no edges of its own
+  /// to extend: its one extension runs along the boundary's normal into the face.
+  std::vector<Point2> EdgeExtensions(std::size_t g) const
+  {
+    const auto edges = this->Edges.EdgesAt(g);
+    if (this->Edges.Node(g).kind != VertexKind::VirtualReflex)
+    {
+      return { Unit(-1.0 * edges.first), Unit(-1.0 * edges.second) };
+    }
+    const Point2 forward = Unit(edges.second - edges.first);
+    return { { -forward.y, forward.x } };
+  }
   /// Throws InputError unless every boundary segment runs along the unit vector `axis` or
   /// across it.
   void CheckRectilinear(Point2 axis) const;
@@ -653,11 +666,10 @@ NotchDiagram DiagramBuilder::Dent()
   std::set<std::pair<std::tuple<std::size_t, double>, std::tuple<std::size_t, double>>> placed;
   for (std::size_t g : this->Reflex)
   {
-    const auto edges = this->Edges.EdgesAt(g);
     // Extend both edges at the reflex vertex into the face, to the first boundary point.
-    for (const Point2& edge : { edges.first, edges.second })
+    for (const Point2& direction : this->EdgeExtensions(g))
     {
-      const auto extension = this->Extend(g, Unit(-1.0 * edge));
+      const auto extension = this->Extend(g, direction);
       if (!extension)
       {
         continue;
@@ -736,10 +748,8 @@ NotchDiagram DiagramBuilder::Rectangles()
   for (std::size_t r = 0; r < reflexCount; ++r)
   {
     const std::size_t g = this->Reflex[r];
-    const auto edges = this->Edges.EdgesAt(g);
-    for (const Point2& edge : { edges.first, edges.second })
+    for (const Point2& direction : this->EdgeExtensions(g))
     {
-      const Point2 direction = Unit(-1.0 * edge);
       const int orientation = std::fabs(Dot(direction, axis)) > 0.5 ? 0 : 1;
       auto& extension = extensions[r][orientation];
       extension = this->Extend(g, direction);

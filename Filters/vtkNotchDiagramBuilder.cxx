@@ -4,6 +4,7 @@
 #include "AgsVtkHelpers.h"
 #include "Core/Faces.h"
 #include "Core/InputError.h"
+#include "Core/JoinedLoop.h"
 #include "Core/NotchDiagram.h"
 
 #include "vtkCellArray.h"
@@ -36,6 +37,7 @@ constexpr unsigned char BoundaryEdge = 0;
 constexpr unsigned char SplitLineEdge = 1;
 constexpr unsigned char BridgeEdge = 2;
 constexpr unsigned char CandidateEdge = 3;
+constexpr unsigned char JoinedLoopEdge = 4;
 
 /// A stage-1 face read back: the core's MarkedFace plus what the output needs.
 struct InputFace
@@ -281,6 +283,35 @@ int vtkNotchDiagramBuilder::RequestData(
     vtkIdType faceId;
   };
   std::vector<LineCell> lineCells;
+  // The face's cells from `faceCells` on: its loops, split lines, then bridges.
+  auto joinedLoopCell = [&](const ags::NotchDiagram& diagram, std::size_t faceCells, vtkIdType faceId) {
+    const std::size_t loopCount = diagram.face.loops.size();
+    std::vector<std::vector<std::size_t>> loops;
+    for (std::size_t l = 0; l < loopCount; ++l)
+    {
+      const auto& ids = lineCells[faceCells + l].ids;
+      loops.emplace_back(ids.begin(), ids.end() - 1);
+    }
+    std::vector<ags::LoopJoin> joins;
+    auto join = [&](const ags::SplitLine& line, std::size_t cell) {
+      const auto& ids = lineCells[cell].ids;
+      joins.push_back({ line.from.loop, line.to.loop, { ids.begin(), ids.end() } });
+    };
+    for (std::size_t i = 0; i < diagram.splitLines.size(); ++i)
+    {
+      const ags::SplitLine& line = diagram.splitLines[i];
+      if (line.endsOnLine == ags::SplitLine::NoLine && line.from.loop != line.to.loop)
+      {
+        join(line, faceCells + loopCount + i);
+      }
+    }
+    for (std::size_t i = 0; i < diagram.bridges.size(); ++i)
+    {
+      join(diagram.bridges[i], faceCells + loopCount + diagram.splitLines.size() + i);
+    }
+    const std::vector<std::size_t> joined = ags::JoinedLoop(loops, joins);
+    return LineCell{ { joined.begin(), joined.end() }, JoinedLoopEdge, 0.0, -1, faceId };
+  };
   std::size_t splitLineCount = 0;
   std::size_t bridgeCount = 0;
   std::size_t partCount = 0;
@@ -297,8 +328,14 @@ int vtkNotchDiagramBuilder::RequestData(
     return id;
   };
 
+  if (this->ShowJoinedLoop && this->DiagramType != NOTCH)
+  {
+    vtkWarningMacro("ShowJoinedLoop applies to the notch diagram only: the dent and "
+                    "rectangle diagrams join holes through chains of lines.");
+  }
   for (std::size_t f = 0; f < faces.size(); ++f)
   {
+    const std::size_t faceCells = lineCells.size();
     const ags::NotchDiagram& diagram = diagrams[f];
     const ags::MarkedFace& face = diagram.face; // with its smooth holes split
     splitLineCount += diagram.splitLines.size();
@@ -425,6 +462,18 @@ int vtkNotchDiagramBuilder::RequestData(
       lineCells.push_back(
         { { idOf(candidate.from), to }, CandidateEdge, candidate.factor, -1, face.faceId });
     }
+    if (this->ShowJoinedLoop && this->DiagramType == NOTCH)
+    {
+      try
+      {
+        lineCells.push_back(joinedLoopCell(diagram, faceCells, face.faceId));
+      }
+      catch (const ags::InputError& error)
+      {
+        vtkErrorMacro("face " << face.faceId << ": " << error.what() << ".");
+        return 1;
+      }
+    }
   }
 
   for (vtkIdType id = 0; id < points->GetNumberOfPoints(); ++id)
@@ -488,6 +537,7 @@ void vtkNotchDiagramBuilder::PrintSelf(ostream& os, vtkIndent indent)
   static const char* const diagramTypeNames[] = { "Notch", "Dent", "MinimumRectangles" };
   os << indent << "DiagramType: " << diagramTypeNames[this->DiagramType] << "\n";
   os << indent << "ShowCandidates: " << (this->ShowCandidates ? "On" : "Off") << "\n";
+  os << indent << "ShowJoinedLoop: " << (this->ShowJoinedLoop ? "On" : "Off") << "\n";
   os << indent << "SmoothHoleSplits: " << this->SmoothHoleSplits << "\n";
   os << indent << "FrozenEdges:";
   for (const auto& frozen : this->FrozenEdges)

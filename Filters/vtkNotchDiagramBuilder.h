@@ -29,15 +29,18 @@
  * each reflex vertex left, along its shorter edge extension, stopped at the first line it
  * meets. It shows how far the notch diagram is from the optimum; other faces are refused.
  *
- * Faces with holes are first reduced to one joined loop (paper 5.5): each smooth hole
- * gets SmoothHoleSplits virtual reflex vertices along the face's principal directions, and
- * straight bridges, chosen by eqn (5), join every hole to the outer loop; split lines treat
- * bridges as boundary.
+ * Faces with holes are reduced to one joined loop (paper 5.5): each smooth hole gets
+ * SmoothHoleSplits virtual reflex vertices along the face's principal directions; a split
+ * line between two loops joins them, and straight bridges, chosen by eqn (5), join the
+ * holes no split line reaches, crossing no split line. (The paper bridges first; bridging
+ * only where no split line joins keeps the diagram free of virtual edges it does not need.)
+ * With ShowJoinedLoop, each face's joined loop is output too: the outer loop with a detour
+ * into every hole along a joining line, walked there and back.
  *
  * Output: the stage-1 loops with the pair vertices inserted (VertexKind 4) and the bridge
  * ends marked (VertexKind 6), one line cell per split line and per bridge, and with
  * ShowCandidates the candidates that lost; cell data `EdgeKind` (0 boundary, 1 split line,
- * 2 bridge, 3 candidate) and `SplitLineFactor`; field data `ReflexCount`, `SplitLineCount`,
+ * 2 bridge, 3 candidate, 4 joined loop) and `SplitLineFactor`; field data `ReflexCount`, `SplitLineCount`,
  * `BridgeCount`, `PartCount` (the parts the lines cut the faces into) and the parameters
  * used.
  *
@@ -120,6 +123,17 @@ public:
 
   ///@{
   /**
+   * Also output each face's joined loop as one closed polyline (EdgeKind 4): the outer
+   * loop with a detour into every hole along a bridge or a split line that joins it,
+   * walked there and back, so that the joining line's nodes appear twice.
+   */
+  vtkSetMacro(ShowJoinedLoop, bool);
+  vtkGetMacro(ShowJoinedLoop, bool);
+  vtkBooleanMacro(ShowJoinedLoop, bool);
+  ///@}
+
+  ///@{
+  /**
    * How many virtual reflex vertices split each smooth (corner-free) hole, along the face's
    * principal directions (default 4, as the paper splits circular holes; 0 leaves them).
    */
@@ -148,6 +162,7 @@ protected:
   double MinEdgeEndDistance = -1.0;
   int DiagramType = NOTCH;
   bool ShowCandidates = false;
+  bool ShowJoinedLoop = false;
   int SmoothHoleSplits = 4;
   std::vector<std::pair<vtkIdType, vtkIdType>> FrozenEdges;
 

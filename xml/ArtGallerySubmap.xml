@@ -153,6 +153,15 @@
           their split-line factor.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="ShowJoinedLoop" command="SetShowJoinedLoop"
+                         number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Also output each face's joined loop (EdgeKind 4, notch diagram only): the outer
+          loop with a detour into every hole along a bridge or split line that joins it,
+          walked there and back (paper 5.5).
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="SmoothHoleSplits" command="SetSmoothHoleSplits"
                          number_of_elements="1" default_values="4">
         <IntRangeDomain name="range" min="0" max="16"/>

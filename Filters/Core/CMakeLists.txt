@@ -4,6 +4,7 @@ add_library(ArtGallerySubmapCore STATIC
   Concavity.cxx
   FaceBoundary.cxx
   Faces.cxx
+  JoinedLoop.cxx
   LoopBridging.cxx
   NotchDiagram.cxx
   PartitionCheck.cxx

@@ -9,6 +9,7 @@ add_executable(CoreTests
   TestFaceBuilding.cxx
   TestInputErrors.cxx
   TestInvariance.cxx
+  TestJoinedLoop.cxx
   TestMinimumRectangles.cxx
   TestNotchDiagram.cxx
   TestPartitionCheck.cxx

@@ -291,6 +291,7 @@ bool PrintSelfPrintsEveryParameter()
   builder->SetMinEdgeEndDistance(1.25);
   builder->SetDiagramType(vtkNotchDiagramBuilder::DENT);
   builder->ShowCandidatesOn();
+  builder->ShowJoinedLoopOn();
   builder->AddFrozenEdge(2, 3);
   std::ostringstream printed;
   builder->Print(printed);
@@ -301,6 +302,7 @@ bool PrintSelfPrintsEveryParameter()
          "MinEdgeEndDistance: 1.25",
          "DiagramType: Dent",
          "ShowCandidates: On",
+         "ShowJoinedLoop: On",
          "FrozenEdges: (2, 3)" })
   {
     if (printed.str().find(parameter) == std::string::npos)

@@ -1,7 +1,10 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Multiloop faces in the Notch Diagram Builder (paper 5.5): smooth holes split in four along
 the face's principal directions, every hole joined to the outer loop by split lines and
-bridges that cross nothing, on the bundled plates and on a plate with a 10 x 10 grid of holes.
+bridges that cross nothing, on the bundled plates and on a plate with a 10 x 10 grid of holes;
+the joined loop (ShowJoinedLoop) visits every loop and walks each joining line there and
+back; the Virtual Face Partitioner cuts every such face into single-loop virtual faces that
+pass its exact partition check.
 
 Run with pvpython, the build's python folder on PYTHONPATH and AGS_DATA naming Data/.
 """
@@ -12,10 +15,11 @@ import unittest
 from vtkmodules.vtkCommonCore import vtkIdList, vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 
-from agstest import read
+from agstest import ErrorLog, polygons, read
+from artgallerysubmap import vtkConcavityMarker, vtkNotchDiagramBuilder, vtkVirtualFacePartitioner
 from test_notch_diagram import Face, boundary_problem, build_diagram, cross, sub
 
-SPLIT_LINE, BRIDGE = 1, 2  # EdgeKind
+SPLIT_LINE, BRIDGE, JOINED_LOOP = 1, 2, 4  # EdgeKind
 VIRTUAL_REFLEX = 3  # VertexKind
 
 
@@ -50,6 +54,8 @@ class Joined:
         self.loop_of = lambda i: loop_ids.GetValue(i)
         self.loops, self.lines = [], []  # lines: (start id, end id, EdgeKind)
         self.bridge_cells = []  # point ids of each bridge, end to end
+        self.joining_cells = []  # point ids of each line between two loops, end to end
+        self.joined_loops = []
         cells, ids = output.GetLines(), vtkIdList()
         cells.InitTraversal()
         cell = output.GetNumberOfVerts()
@@ -62,6 +68,10 @@ class Joined:
                 self.lines.append((points[0], points[-1], kind))
                 if kind == BRIDGE:
                     self.bridge_cells.append(points)
+                if loop_ids.GetValue(points[0]) != loop_ids.GetValue(points[-1]):
+                    self.joining_cells.append(points)
+            elif kind == JOINED_LOOP:
+                self.joined_loops.append(points)
             cell += 1
         self.face = Face(output, self.loops, [(a, b, 0.0) for a, b, _ in self.lines])
         self.fields = output.GetFieldData()
@@ -101,17 +111,81 @@ def joined(polydata, element_size):
     return Joined(build_diagram(polydata, element_size).output)
 
 
+class Pipeline:
+    """Stages 1 to 3 on a face, with the joined loop shown; errors are collected."""
+
+    def __init__(self, polydata, element_size, smooth_hole_splits=4):
+        self.marker = vtkConcavityMarker()
+        self.marker.SetInputData(polydata)
+        self.marker.SetElementSize(element_size)
+        self.builder = vtkNotchDiagramBuilder()
+        self.builder.SetInputConnection(self.marker.GetOutputPort())
+        self.builder.SetSmoothHoleSplits(smooth_hole_splits)
+        self.builder.SetShowJoinedLoop(True)
+        self.partition = vtkVirtualFacePartitioner()
+        self.partition.SetInputConnection(self.builder.GetOutputPort())
+        self.errors = ErrorLog(self.marker, self.builder, self.partition)
+        self.partition.Update()
+        self.diagram = Joined(self.builder.GetOutput())
+
+
 class MultiloopFaces(unittest.TestCase):
     CASES = {
         "plate_circle_hole": lambda: (read("plate_circle_hole"), 5.0),
         "plate_two_slots": lambda: (read("plate_two_slots"), 5.0),
         "plate with a 10 x 10 grid of holes": lambda: (plate_with_hole_grid(10, 10.0, 4.0), 2.0),
+        "plate_circle_hole, bridged (SmoothHoleSplits 0)": lambda: (read("plate_circle_hole"), 5.0, 0),
     }
+
+    def test_the_joined_loop_visits_every_loop_and_walks_each_join_there_and_back(self):
+        for name, case in self.CASES.items():
+            with self.subTest(face=name):
+                run = Pipeline(*case())
+                self.assertEqual(run.errors.messages, [])
+                diagram = run.diagram
+                self.assertEqual(len(diagram.joined_loops), 1)
+                walk = diagram.joined_loops[0]
+                self.assertEqual(walk[0], walk[-1], "the joined loop closes")
+                on_loops = {i for loop in diagram.loops for i in loop}
+                self.assertEqual(on_loops - set(walk), set(), "every loop's nodes are on it")
+                # Each step is a boundary edge or a piece of a joining line, and a joining
+                # line it takes is taken both ways: the hole is entered and left by it.
+                boundary = {(a, b) for loop in diagram.loops for a, b in zip(loop, loop[1:] + loop[:1])}
+                join_steps = {(a, b) for cell in diagram.joining_cells for a, b in zip(cell, cell[1:])}
+                join_steps |= {(b, a) for a, b in join_steps}
+                steps = list(zip(walk, walk[1:]))
+                for step in steps:
+                    self.assertTrue(step in boundary or step in join_steps, "step %d-%d" % step)
+                taken = [step for step in steps if step not in boundary]
+                self.assertEqual(sorted(taken), sorted((b, a) for a, b in taken))
+                # Walking a join there and back visits its nodes twice; the outer loop's and
+                # holes' own nodes once, but where a detour leaves or arrives.
+                holes = len(diagram.loops) - 1
+                self.assertEqual(len({frozenset(step) for step in taken}) > 0, holes > 0)
+                self.assertEqual(len(walk), len(on_loops) + 1 + len(taken))
+
+    def test_partitions_are_single_loop_virtual_faces_that_pass_the_exact_check(self):
+        for name, case in self.CASES.items():
+            with self.subTest(face=name):
+                run = Pipeline(*case())
+                self.assertEqual(run.errors.messages, [])
+                self.assertTrue(run.partition.GetVerifyPartition())
+                output = run.partition.GetOutput()
+                self.assertGreater(output.GetNumberOfPolys(), 0)
+                self.assertEqual(output.GetNumberOfCells(), output.GetNumberOfPolys(),
+                                 "one polygon cell, a single loop, per virtual face")
+                for polygon in polygons(output):
+                    # A point repeats only where a part walks a bridge both ways.
+                    repeated = [i for i in set(polygon) if polygon.count(i) > 1]
+                    bridged = {i for cell in run.diagram.bridge_cells for i in cell}
+                    self.assertEqual(set(repeated) - bridged, set())
 
     def test_every_hole_is_joined_by_lines_that_cross_nothing(self):
         for name, case in self.CASES.items():
             with self.subTest(face=name):
-                diagram = joined(*case())
+                run = Pipeline(*case())
+                self.assertEqual(run.errors.messages, [])
+                diagram = run.diagram
                 self.assertEqual(diagram.loop_groups(), 1)
                 for a, b, kind in diagram.lines:
                     self.assertIsNone(boundary_problem(diagram.face, a, b),
@@ -136,7 +210,6 @@ class MultiloopFaces(unittest.TestCase):
         self.assertEqual(diagram.field("PartCount"), 4)
 
     def test_no_split_leaves_smooth_holes_alone(self):
-        from artgallerysubmap import vtkConcavityMarker, vtkNotchDiagramBuilder
         marker = vtkConcavityMarker()
         marker.SetInputData(read("plate_circle_hole"))
         marker.SetElementSize(5.0)

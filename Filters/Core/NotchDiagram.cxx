@@ -572,6 +572,7 @@ NotchDiagram DiagramBuilder::Notch()
   pairs.erase(std::unique(pairs.begin(), pairs.end(),
                 [](const Pair& x, const Pair& y) { return x.a == y.a && x.b == y.b; }),
     pairs.end());
+  diagram.splitLines.reserve(this->Reflex.size());
   for (const Pair& pair : pairs)
   {
     if (resolved[pair.a] || resolved[pair.b])

@@ -115,16 +115,15 @@ bool SegmentGrid::FirstVisit(std::size_t i) const
   return true;
 }
 
-void SegmentGrid::VisitBox(
-  Point2 low, Point2 high, const std::function<void(std::size_t)>& visit) const
+const std::vector<std::size_t>& SegmentGrid::CollectBox(Point2 low, Point2 high) const
 {
   if (++this->Query == 0)
   {
     std::fill(this->Stamp.begin(), this->Stamp.end(), 0);
     this->Query = 1;
   }
-  // Collect first, then visit: `visit` may query this grid again, so each nesting depth
-  // has a buffer of its own (kept between queries to save allocations).
+  // `visit` may query this grid again, so each nesting depth has a buffer of its own (kept
+  // between queries to save allocations).
   if (this->Depth == this->Found.size())
   {
     this->Found.emplace_back();
@@ -152,12 +151,7 @@ void SegmentGrid::VisitBox(
       }
     }
   }
-  ++this->Depth;
-  for (std::size_t i : found)
-  {
-    visit(i);
-  }
-  --this->Depth;
+  return found;
 }
 
 bool SegmentGrid::Touches(

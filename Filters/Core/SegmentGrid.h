@@ -12,6 +12,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <vector>
 
@@ -33,14 +34,28 @@ public:
   const Segment2& operator[](std::size_t i) const { return this->Segments[i]; }
   std::size_t size() const { return this->Segments.size(); }
 
-  /// Calls visit(i) once for each segment whose bounding box meets the box [low, high].
-  void VisitBox(Point2 low, Point2 high, const std::function<void(std::size_t)>& visit) const;
+  /// Calls visit(i) once for each segment whose bounding box meets the box [low, high];
+  /// `visit` may query the grid again. (A template: the call is inlined, the hot loop of
+  /// stage 2.)
+  template <typename Visit>
+  void VisitBox(Point2 low, Point2 high, Visit&& visit) const
+  {
+    const std::vector<std::size_t>& found = this->CollectBox(low, high);
+    ++this->Depth;
+    for (std::size_t i : found)
+    {
+      visit(i);
+    }
+    --this->Depth;
+  }
 
   /// Whether the closed segment [a, b] touches a segment for which `ignore(i)` is false,
   /// decided by CGAL's exact predicates. Walks only the cells the segment crosses.
   bool Touches(Point2 a, Point2 b, const std::function<bool(std::size_t)>& ignore) const;
 
 private:
+  /// The segments VisitBox visits, collected first into this nesting depth's buffer.
+  const std::vector<std::size_t>& CollectBox(Point2 low, Point2 high) const;
   std::size_t CellIndex(std::size_t ix, std::size_t iy) const { return iy * this->NX + ix; }
   std::size_t Column(double x) const;
   std::size_t Row(double y) const;
@@ -56,7 +71,9 @@ private:
   std::vector<std::size_t> Entries;
   mutable std::vector<std::uint32_t> Stamp;
   mutable std::uint32_t Query = 0;
-  mutable std::vector<std::vector<std::size_t>> Found; ///< VisitBox's buffers, per depth
+  /// VisitBox's buffers, per nesting depth (a deque: a deeper query adding one leaves the
+  /// shallower ones in place).
+  mutable std::deque<std::vector<std::size_t>> Found;
   mutable std::size_t Depth = 0;
 };
 

@@ -5,6 +5,7 @@
 #include "Core/Faces.h"
 #include "Core/InputError.h"
 #include "Core/PartitionCheck.h"
+#include "Core/VirtualEdgeCheck.h"
 #include "Core/VirtualTopology.h"
 
 #include "vtkCellArray.h"
@@ -213,6 +214,7 @@ int vtkVirtualFacePartitioner::RequestData(
       };
       const auto loops = localLists(face.loops);
       const auto virtualEdges = localLists(face.virtualEdges);
+      ags::CheckVirtualEdgesInside(planar, loops, virtualEdges, face.virtualEdgeNames);
       const ags::VirtualTopologyResult topology =
         ags::BuildVirtualFaces(planar, loops, virtualEdges, cornerAngle, convexTolerance, face.virtualEdgeNames);
       if (this->VerifyPartition)

@@ -9,7 +9,9 @@ add_library(ArtGallerySubmapCore STATIC
   NotchDiagram.cxx
   PartitionCheck.cxx
   SegmentGrid.cxx
-  VirtualTopology.cxx)
+  VirtualEdgeCheck.cxx
+  VirtualTopology.cxx
+  Wedge.cxx)
 target_include_directories(ArtGallerySubmapCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(ArtGallerySubmapCore PRIVATE CGAL::CGAL)
 set_target_properties(ArtGallerySubmapCore PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -13,7 +13,8 @@ add_executable(CoreTests
   TestMinimumRectangles.cxx
   TestNotchDiagram.cxx
   TestPartitionCheck.cxx
-  TestProgress.cxx)
+  TestProgress.cxx
+  TestWedge.cxx)
 target_link_libraries(CoreTests PRIVATE ArtGallerySubmapCore GTest::gtest GTest::gtest_main)
 
 gtest_discover_tests(CoreTests)

@@ -3,6 +3,7 @@
 empty output, and the filter then works again on good input.
 
 Run with pvpython, the build's python folder on PYTHONPATH and AGS_DATA naming Data/."""
+import math
 import sys
 import unittest
 
@@ -27,6 +28,13 @@ def with_extra_line(diagram, start, end_point):
     end = out.GetPoints().InsertNextPoint(end_point)
     for a in range(out.GetPointData().GetNumberOfArrays()):
         out.GetPointData().GetArray(a).InsertNextTuple1(0)
+    return with_extra_link(out, start, end)
+
+
+def with_extra_link(diagram, start, end):
+    """The diagram with one more split line, between two of its points."""
+    out = vtkPolyData()
+    out.DeepCopy(diagram)
     out.GetLines().InsertNextCell(2, (start, end))
     for a in range(out.GetCellData().GetNumberOfArrays()):
         array = out.GetCellData().GetArray(a)
@@ -63,6 +71,30 @@ class BadInput(unittest.TestCase):
         kinds = diagram.GetPointData().GetArray("VertexKind")
         reflex = next(i for i in range(diagram.GetNumberOfPoints()) if kinds.GetValue(i) == 2)
         self.run_case(with_extra_line(diagram, reflex, (40.0, 10.0, 0.0)), "dangles", "input cell")
+
+    def point_near(self, diagram, x, y):
+        return min(range(diagram.GetNumberOfPoints()),
+                   key=lambda i: math.dist(diagram.GetPoint(i)[:2], (x, y)))
+
+    def test_link_crossing_the_boundary(self):
+        # From the bottom edge at (40, 0) to the top of the L's arm at (10, 50): it crosses
+        # the arm's side x = 20 at y = 33.3 and runs outside the face there.
+        diagram = diagram_of("l_shape", 5.0)
+        link = with_extra_link(diagram, self.point_near(diagram, 40, 0), self.point_near(diagram, 10, 50))
+        self.run_case(link, "input cell", "leaves the face", "crosses or touches the boundary")
+
+    def test_link_outside_the_face(self):
+        # From the corner (60, 20) to the corner (20, 50): across the L's missing square,
+        # touching the boundary only at its ends.
+        diagram = diagram_of("l_shape", 5.0)
+        link = with_extra_link(diagram, self.point_near(diagram, 60, 20), self.point_near(diagram, 20, 50))
+        self.run_case(link, "input cell", "leaves the face", "(60, 20)")
+
+    def test_link_along_the_boundary(self):
+        # From the corner (0, 0) along the bottom edge to (40, 0).
+        diagram = diagram_of("l_shape", 5.0)
+        link = with_extra_link(diagram, self.point_near(diagram, 0, 0), self.point_near(diagram, 40, 0))
+        self.run_case(link, "input cell", "leaves the face", "along its edge")
 
 
 if __name__ == "__main__":

@@ -1,0 +1,29 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @file Wedge.h
+ * @brief Exact tests on the open wedge at a polygon vertex (CGAL Epick predicates): the
+ * angle turning counter-clockwise from the ray to one point to the ray to another.
+ */
+#ifndef ags_Wedge_h
+#define ags_Wedge_h
+
+#include "Geometry.h"
+
+namespace ags
+{
+
+/// Whether the ray from `apex` through `d` lies strictly inside the open wedge turning
+/// counter-clockwise from the ray through `from` to the ray through `to` (a full turn, but
+/// for the ray itself, when the two rays coincide).
+bool InsideWedge(Point2 apex, Point2 from, Point2 to, Point2 d);
+
+/// Whether the rays from `apex` through `a` and through `b` coincide.
+bool SameRay(Point2 apex, Point2 a, Point2 b);
+
+/// Whether two open wedges at one apex overlap: one's first ray lies inside the other, or
+/// their first rays coincide.
+bool WedgesOverlap(Point2 apex, Point2 from1, Point2 to1, Point2 from2, Point2 to2);
+
+} // namespace ags
+
+#endif

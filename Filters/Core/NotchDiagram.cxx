@@ -200,34 +200,44 @@ private:
   double MinEndDistance;
   std::vector<std::size_t> Reflex;
   std::vector<Wedge> Wedges; ///< per node
+  mutable std::size_t SectorNode = std::numeric_limits<std::size_t>::max(); ///< UnitSector's node
+  mutable std::pair<Point2, Point2> UnitSector;
 };
 
 std::pair<Point2, Point2> DiagramBuilder::SectorBox(std::size_t g, double radius) const
 {
-  const Point2 v = this->Edges.Position(g);
-  const double phi = this->Edges.AngleAt(g);
-  const double low = std::max(0.0, phi - this->MaxResolvedAngle);
-  const double high = std::min(phi, this->MaxResolvedAngle);
-  const Point2 next = this->Edges.EdgesAt(g).second;
-  const double base = std::atan2(next.y, next.x) * 180.0 / Pi;
-  Point2 boxLow = v;
-  Point2 boxHigh = v;
-  auto include = [&](double degrees) {
-    const double r = degrees * Pi / 180.0;
-    const Point2 p = v + radius * Point2{ std::cos(r), std::sin(r) };
-    boxLow = { std::min(boxLow.x, p.x), std::min(boxLow.y, p.y) };
-    boxHigh = { std::max(boxHigh.x, p.x), std::max(boxHigh.y, p.y) };
-  };
-  include(base + low);
-  include(base + high);
-  // The axis directions inside the sector reach farthest.
-  for (double axis = std::ceil((base + low) / 90.0) * 90.0; axis < base + high; axis += 90.0)
+  // The box of the sector's unit directions, kept for the node's next queries: the search
+  // asks for one node at growing radii.
+  if (this->SectorNode != g)
   {
-    include(axis);
+    const double phi = this->Edges.AngleAt(g);
+    const double low = std::max(0.0, phi - this->MaxResolvedAngle);
+    const double high = std::min(phi, this->MaxResolvedAngle);
+    const Point2 next = this->Edges.EdgesAt(g).second;
+    const double base = Degrees(std::atan2(next.y, next.x));
+    Point2 boxLow{ 0.0, 0.0 };
+    Point2 boxHigh{ 0.0, 0.0 };
+    auto include = [&](double degrees) {
+      const double r = degrees * Pi / 180.0;
+      const Point2 p{ std::cos(r), std::sin(r) };
+      boxLow = { std::min(boxLow.x, p.x), std::min(boxLow.y, p.y) };
+      boxHigh = { std::max(boxHigh.x, p.x), std::max(boxHigh.y, p.y) };
+    };
+    include(base + low);
+    include(base + high);
+    // The axis directions inside the sector reach farthest.
+    for (double axis = std::ceil((base + low) / 90.0) * 90.0; axis < base + high; axis += 90.0)
+    {
+      include(axis);
+    }
+    this->SectorNode = g;
+    this->UnitSector = { boxLow, boxHigh };
   }
+  const Point2 v = this->Edges.Position(g);
   // Widen by a rounding margin so that lines along an axis are not cut off.
   const double margin = 1e-9 * (radius + Length(v));
-  return { { boxLow.x - margin, boxLow.y - margin }, { boxHigh.x + margin, boxHigh.y + margin } };
+  return { { v.x + radius * this->UnitSector.first.x - margin, v.y + radius * this->UnitSector.first.y - margin },
+    { v.x + radius * this->UnitSector.second.x + margin, v.y + radius * this->UnitSector.second.y + margin } };
 }
 
 double DiagramBuilder::MinimumAngleTerm(std::size_t g) const
@@ -239,7 +249,8 @@ double DiagramBuilder::MinimumAngleTerm(std::size_t g) const
   const double base = Degrees(std::atan2(edges.second.y, edges.second.x));
   // |cos| sums are concave between their zeros: the minimum is at the ends of the range or
   // where one term vanishes.
-  std::vector<double> angles{ low, high };
+  std::array<double, 8> angles{ low, high };
+  std::size_t count = 2;
   for (const Point2& edge : { edges.first, edges.second })
   {
     const double toEdge = CounterClockwiseAngle(edges.second, edge);
@@ -248,13 +259,14 @@ double DiagramBuilder::MinimumAngleTerm(std::size_t g) const
       const double a = toEdge + offset;
       if (a > low && a < high)
       {
-        angles.push_back(a);
+        angles[count++] = a;
       }
     }
   }
   double minimum = HUGE_VAL;
-  for (double a : angles)
+  for (std::size_t i = 0; i < count; ++i)
   {
+    const double a = angles[i];
     const double r = (base + a) * Pi / 180.0;
     const Point2 u{ std::cos(r), std::sin(r) };
     minimum = std::min(minimum, AbsCos(u, edges.first) + AbsCos(u, edges.second));

@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iterator>
 #include <map>
 #include <string>
 
@@ -22,11 +21,13 @@ struct HalfEdge
   std::size_t to;
 };
 
-/// Splits crossing virtual segments at their crossings; returns the pieces.
-std::vector<std::pair<std::size_t, std::size_t>> SplitAtCrossings(std::vector<Point2>& points,
-  const std::vector<std::pair<std::size_t, std::size_t>>& segments, std::size_t& added)
+/// Splits crossing virtual segments at their crossings; returns the pieces. The crossings
+/// are new points, numbered after `points`, and go into `crossingPoints`.
+std::vector<std::pair<std::size_t, std::size_t>> SplitAtCrossings(const std::vector<Point2>& points,
+  const std::vector<std::pair<std::size_t, std::size_t>>& segments, std::vector<Point2>& crossingPoints)
 {
   std::vector<Segment2> geometry;
+  geometry.reserve(segments.size());
   for (const auto& s : segments)
   {
     geometry.push_back({ points[s.first], points[s.second] });
@@ -78,11 +79,10 @@ std::vector<std::pair<std::size_t, std::size_t>> SplitAtCrossings(std::vector<Po
           // One interior vertex where lines cross, however many cross there.
           const Point2 p = s.a + u * d;
           const auto key = std::make_pair(std::llround(p.x / snap), std::llround(p.y / snap));
-          const auto known = crossings.emplace(key, points.size());
+          const auto known = crossings.emplace(key, points.size() + crossingPoints.size());
           if (known.second)
           {
-            points.push_back(p);
-            ++added;
+            crossingPoints.push_back(p);
           }
           splits[i].emplace_back(u, known.first->second);
           splits[j].emplace_back(v, known.first->second);
@@ -99,6 +99,7 @@ std::vector<std::pair<std::size_t, std::size_t>> SplitAtCrossings(std::vector<Po
       });
   }
   std::vector<std::pair<std::size_t, std::size_t>> pieces;
+  pieces.reserve(segments.size());
   for (std::size_t i = 0; i < segments.size(); ++i)
   {
     std::sort(splits[i].begin(), splits[i].end());
@@ -116,125 +117,151 @@ std::vector<std::pair<std::size_t, std::size_t>> SplitAtCrossings(std::vector<Po
   return pieces;
 }
 
-/// The faces of one walk, and for each half-edge its face, the face's interior angle at
-/// the half-edge's start, and the half-edge that follows it.
-struct Walk
-{
-  std::vector<std::vector<std::size_t>> faces;
-  std::vector<std::size_t> faceOf;
-  std::vector<double> angleAtStart;
-  std::vector<std::size_t> nextOf;
-};
-
 constexpr std::size_t None = static_cast<std::size_t>(-1);
 
-/// Whether two faces have exactly `count` vertices in common (the ends of their one shared
-/// piece: any other common vertex would pinch their union).
-bool MeetOnlyAt(std::vector<std::size_t> a, std::vector<std::size_t> b, std::size_t count)
+/// The other half of a virtual edge piece: pieces follow the sub-edges, two half-edges each.
+std::size_t TwinOf(std::size_t h, std::size_t boundaryHalfEdges)
 {
-  std::sort(a.begin(), a.end());
-  std::sort(b.begin(), b.end());
-  std::vector<std::size_t> common;
-  std::set_intersection(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(common));
-  return common.size() == count;
+  return (h - boundaryHalfEdges) % 2 == 0 ? h + 1 : h - 1;
 }
 
-Walk WalkFaces(const std::vector<Point2>& at, const std::vector<HalfEdge>& halfEdges,
-  std::size_t boundaryHalfEdges, const std::vector<bool>& removed)
+/// The face cycles of the walk: for each half-edge, the one that follows it, its face (by
+/// walk order), and that face's interior angle at its start; for each face, its first
+/// half-edge.
+struct Walk
 {
-  // At each vertex, its edges by angle: every edge once, leaving or (sub-edges) arriving.
+  std::vector<std::size_t> nextOf;
+  std::vector<std::size_t> faceOf;
+  std::vector<double> angleAtStart;
+  std::vector<std::size_t> faceStart;
+};
+
+/// The interior angle at the start of half-edge `h` of a face that arrives by `before`.
+double AngleAtStart(const std::vector<Point2>& at, const std::vector<HalfEdge>& halfEdges,
+  std::size_t before, std::size_t h)
+{
+  const Point2 apex = at[halfEdges[h].from];
+  return CounterClockwiseAngle(at[halfEdges[h].to] - apex, at[halfEdges[before].from] - apex);
+}
+
+/// For each half-edge, the one that follows it round its face, or None where no edge
+/// leaves. Arriving at v from u, the walk leaves by the first edge clockwise from the way
+/// back, among v's edges sorted by angle: every edge once, leaving or (sub-edges) arriving.
+std::vector<std::size_t> FollowingHalfEdges(
+  const std::vector<Point2>& at, const std::vector<HalfEdge>& halfEdges, std::size_t boundaryHalfEdges)
+{
+  // The half-edges at each vertex in one flat array, vertex by vertex, in half-edge order
+  // (counted, then filled from the back): no allocation per vertex.
+  const std::size_t vertexCount = at.size();
+  std::vector<std::size_t> first(vertexCount + 1, 0);
+  for (std::size_t h = 0; h < halfEdges.size(); ++h)
+  {
+    ++first[halfEdges[h].from];
+    if (h < boundaryHalfEdges)
+    {
+      ++first[halfEdges[h].to];
+    }
+  }
+  for (std::size_t v = 1; v < vertexCount; ++v)
+  {
+    first[v] += first[v - 1];
+  }
+  first[vertexCount] = vertexCount > 0 ? first[vertexCount - 1] : 0;
+  std::vector<std::size_t> incident(first[vertexCount]);
+  for (std::size_t h = halfEdges.size(); h-- > 0;)
+  {
+    incident[--first[halfEdges[h].from]] = h;
+    if (h < boundaryHalfEdges)
+    {
+      incident[--first[halfEdges[h].to]] = h;
+    }
+  }
+
   struct Direction
   {
     double angle;
     std::size_t other;
-    std::size_t leave; ///< the half-edge from the vertex along it, or None for a sub-edge arriving
+    std::size_t leave;  ///< the half-edge from the vertex along it, or None for a sub-edge arriving
+    std::size_t arrive; ///< the half-edge to the vertex along it, or None
   };
-  // One flat array, vertex by vertex (counted, then filled): no allocation per vertex.
-  std::vector<std::size_t> first(at.size() + 1, 0);
-  for (std::size_t h = 0; h < halfEdges.size(); ++h)
+  std::vector<Direction> around; // reused for every vertex
+  std::vector<std::size_t> following(halfEdges.size(), None);
+  for (std::size_t v = 0; v < vertexCount; ++v)
   {
-    if (!removed[h])
+    around.clear();
+    for (std::size_t i = first[v]; i < first[v + 1]; ++i)
     {
-      ++first[halfEdges[h].from + 1];
-      if (h < boundaryHalfEdges)
+      const std::size_t h = incident[i];
+      const HalfEdge& edge = halfEdges[h];
+      const Point2 d = at[edge.to] - at[edge.from];
+      if (edge.from == v)
       {
-        ++first[halfEdges[h].to + 1];
+        const std::size_t twin = h < boundaryHalfEdges ? None : TwinOf(h, boundaryHalfEdges);
+        around.push_back({ std::atan2(d.y, d.x), edge.to, h, twin });
+      }
+      else
+      {
+        around.push_back({ std::atan2(-d.y, -d.x), edge.from, None, h });
       }
     }
-  }
-  for (std::size_t v = 0; v < at.size(); ++v)
-  {
-    first[v + 1] += first[v];
-  }
-  std::vector<Direction> directions(first.back());
-  std::vector<std::size_t> fill(first.begin(), first.end() - 1);
-  for (std::size_t h = 0; h < halfEdges.size(); ++h)
-  {
-    if (removed[h])
-    {
-      continue;
-    }
-    const HalfEdge& edge = halfEdges[h];
-    const Point2 d = at[edge.to] - at[edge.from];
-    directions[fill[edge.from]++] = { std::atan2(d.y, d.x), edge.to, h };
-    if (h < boundaryHalfEdges)
-    {
-      directions[fill[edge.to]++] = { std::atan2(-d.y, -d.x), edge.from, None };
-    }
-  }
-  for (std::size_t v = 0; v < at.size(); ++v)
-  {
-    std::sort(directions.begin() + static_cast<std::ptrdiff_t>(first[v]),
-      directions.begin() + static_cast<std::ptrdiff_t>(first[v + 1]),
+    std::sort(around.begin(), around.end(),
       [](const Direction& a, const Direction& b) { return a.angle < b.angle; });
-  }
-  // Arriving at v from u: leave by the first direction clockwise from the way back.
-  auto next = [&](std::size_t h) {
-    const std::size_t v = halfEdges[h].to;
-    const std::size_t u = halfEdges[h].from;
-    const Direction* list = directions.data() + first[v];
-    const std::size_t count = first[v + 1] - first[v];
-    std::size_t index = 0;
-    while (index < count &&
-      !(list[index].other == u && (list[index].leave == None || halfEdges[list[index].leave].to == u)))
+    const std::size_t count = around.size();
+    for (const Direction& arrival : around)
     {
-      ++index;
-    }
-    for (std::size_t step = 0; step < count; ++step)
-    {
-      index = (index + count - 1) % count;
-      if (list[index].leave != None)
+      if (arrival.arrive == None)
       {
-        return list[index].leave;
+        continue;
+      }
+      const std::size_t u = halfEdges[arrival.arrive].from;
+      std::size_t index = 0;
+      while (index < count &&
+        !(around[index].other == u && (around[index].leave == None || halfEdges[around[index].leave].to == u)))
+      {
+        ++index;
+      }
+      for (std::size_t step = 0; step < count; ++step)
+      {
+        index = (index + count - 1) % count;
+        if (around[index].leave != None)
+        {
+          following[arrival.arrive] = around[index].leave;
+          break;
+        }
       }
     }
-    return None;
-  };
+  }
+  return following;
+}
 
+Walk WalkFaces(
+  const std::vector<Point2>& at, const std::vector<HalfEdge>& halfEdges, std::size_t boundaryHalfEdges)
+{
   Walk walk;
+  walk.nextOf = FollowingHalfEdges(at, halfEdges, boundaryHalfEdges);
   walk.faceOf.assign(halfEdges.size(), None);
   walk.angleAtStart.assign(halfEdges.size(), 0.0);
-  walk.nextOf.assign(halfEdges.size(), None);
+  // Reused for every face: allocation per face is what the walk would spend its time on.
+  std::vector<std::size_t> cycle;
+  std::vector<Point2> polygon;
   for (std::size_t start = 0; start < halfEdges.size(); ++start)
   {
-    if (removed[start] || walk.faceOf[start] != None)
+    if (walk.faceOf[start] != None)
     {
       continue;
     }
-    const std::size_t face = walk.faces.size();
-    std::vector<std::size_t> cycle;
+    const std::size_t face = walk.faceStart.size();
+    cycle.clear();
     std::size_t h = start;
     for (std::size_t guard = 0; guard <= halfEdges.size() && walk.faceOf[h] == None; ++guard)
     {
       walk.faceOf[h] = face;
       cycle.push_back(h);
-      const std::size_t following = next(h);
-      if (following == None)
+      if (walk.nextOf[h] == None)
       {
         break;
       }
-      walk.nextOf[h] = following;
-      h = following;
+      h = walk.nextOf[h];
     }
     if (h != start || walk.nextOf[cycle.back()] != start)
     {
@@ -242,11 +269,9 @@ Walk WalkFaces(const std::vector<Point2>& at, const std::vector<HalfEdge>& halfE
       throw InputError("the virtual edges do not close into faces near (" + std::to_string(p.x) +
         ", " + std::to_string(p.y) + "): a split line crosses the boundary or leaves the face");
     }
-    std::vector<Point2> polygon;
-    std::vector<std::size_t> vertices;
+    polygon.clear();
     for (std::size_t e : cycle)
     {
-      vertices.push_back(halfEdges[e].from);
       polygon.push_back(at[halfEdges[e].from]);
     }
     if (!(TwiceSignedArea(polygon) > 0.0))
@@ -255,17 +280,143 @@ Walk WalkFaces(const std::vector<Point2>& at, const std::vector<HalfEdge>& halfE
         std::to_string(polygon.front().x) + ", " + std::to_string(polygon.front().y) +
         "): a hole is not joined to the outer loop, or a virtual edge leaves the face");
     }
-    const std::size_t n = cycle.size();
-    for (std::size_t i = 0; i < n; ++i)
+    std::size_t before = cycle.back();
+    for (std::size_t e : cycle)
     {
-      const Point2 previous = polygon[(i + n - 1) % n];
-      const Point2 following = polygon[(i + 1) % n];
-      walk.angleAtStart[cycle[i]] =
-        CounterClockwiseAngle(following - polygon[i], previous - polygon[i]);
+      walk.angleAtStart[e] = AngleAtStart(at, halfEdges, before, e);
+      before = e;
     }
-    walk.faces.push_back(std::move(vertices));
+    walk.faceStart.push_back(start);
   }
   return walk;
+}
+
+/// Merges neighbours whose union is convex (maximality), in rounds, as if the faces were
+/// walked again after each round: in a round each face merges at most once, with faces as
+/// they were at the round's start. Only convex neighbours that share one piece merge: two
+/// pieces would leave a slit, and a face beside a concave bend is no better for growing.
+/// A merge unlinks the piece between them from the face cycles, which is what walking
+/// again would find; a round looks again only at pieces beside a face that merged in the
+/// round before, since nothing else has changed. Returns which half-edges are gone.
+std::vector<bool> MergeConvexNeighbours(const std::vector<Point2>& at,
+  const std::vector<HalfEdge>& halfEdges, std::size_t boundaryHalfEdges, double limit, Walk& walk)
+{
+  const std::size_t edgeCount = halfEdges.size();
+  std::vector<std::size_t>& nextOf = walk.nextOf;
+  std::vector<double>& angleAtStart = walk.angleAtStart;
+  std::vector<std::size_t> previousOf(edgeCount);
+  for (std::size_t h = 0; h < edgeCount; ++h)
+  {
+    previousOf[nextOf[h]] = h;
+  }
+  // Merged faces by union-find; each root knows a half-edge on its cycle.
+  const std::size_t faceCount = walk.faceStart.size();
+  std::vector<std::size_t> parent(faceCount);
+  for (std::size_t f = 0; f < faceCount; ++f)
+  {
+    parent[f] = f;
+  }
+  auto root = [&](std::size_t f) {
+    while (parent[f] != f)
+    {
+      parent[f] = parent[parent[f]];
+      f = parent[f];
+    }
+    return f;
+  };
+  std::vector<std::size_t>& startOf = walk.faceStart;
+  std::vector<bool> convex(faceCount, true);
+  for (std::size_t h = 0; h < edgeCount; ++h)
+  {
+    convex[walk.faceOf[h]] = convex[walk.faceOf[h]] && angleAtStart[h] <= limit;
+  }
+  // Whether faces p and q share exactly one piece and no vertex but its two ends (any
+  // other common vertex would pinch their union). Vertices count with multiplicity.
+  std::vector<unsigned> uses(at.size(), 0);
+  auto meetAtOnePiece = [&](std::size_t p, std::size_t q) {
+    std::size_t shared = 0;
+    std::size_t h = startOf[p];
+    do
+    {
+      ++uses[halfEdges[h].from];
+      shared += h >= boundaryHalfEdges && root(walk.faceOf[TwinOf(h, boundaryHalfEdges)]) == q ? 1 : 0;
+      h = nextOf[h];
+    } while (h != startOf[p]);
+    std::size_t common = 0;
+    h = startOf[q];
+    do
+    {
+      unsigned& count = uses[halfEdges[h].from];
+      common += count > 0 ? 1 : 0;
+      count -= count > 0 ? 1 : 0;
+      h = nextOf[h];
+    } while (h != startOf[q]);
+    h = startOf[p];
+    do
+    {
+      uses[halfEdges[h].from] = 0;
+      h = nextOf[h];
+    } while (h != startOf[p]);
+    return shared == 1 && common == 2;
+  };
+
+  std::vector<bool> removed(edgeCount, false);
+  std::vector<bool> merged(faceCount, false);
+  std::vector<std::size_t> mergedRoots;
+  std::vector<std::size_t> pieces; // to look at in this round, by their first half-edge
+  for (std::size_t h = boundaryHalfEdges; h < edgeCount; h += 2)
+  {
+    pieces.push_back(h);
+  }
+  while (!pieces.empty())
+  {
+    mergedRoots.clear();
+    for (std::size_t h : pieces)
+    {
+      const std::size_t twin = h + 1;
+      const std::size_t p = root(walk.faceOf[h]);
+      const std::size_t q = root(walk.faceOf[twin]);
+      if (p == q || merged[p] || merged[q] || !convex[p] || !convex[q] ||
+        !(angleAtStart[h] + angleAtStart[nextOf[twin]] <= limit &&
+          angleAtStart[twin] + angleAtStart[nextOf[h]] <= limit) ||
+        !meetAtOnePiece(p, q))
+      {
+        continue;
+      }
+      removed[h] = removed[twin] = true;
+      const std::size_t intoH = previousOf[h];
+      const std::size_t afterH = nextOf[h];
+      const std::size_t intoTwin = previousOf[twin];
+      const std::size_t afterTwin = nextOf[twin];
+      nextOf[intoH] = afterTwin;
+      previousOf[afterTwin] = intoH;
+      nextOf[intoTwin] = afterH;
+      previousOf[afterH] = intoTwin;
+      angleAtStart[afterTwin] = AngleAtStart(at, halfEdges, intoH, afterTwin);
+      angleAtStart[afterH] = AngleAtStart(at, halfEdges, intoTwin, afterH);
+      parent[q] = p;
+      startOf[p] = afterH;
+      merged[p] = true;
+      mergedRoots.push_back(p);
+    }
+    pieces.clear();
+    for (std::size_t p : mergedRoots)
+    {
+      merged[p] = false;
+      std::size_t h = startOf[p];
+      do
+      {
+        if (h >= boundaryHalfEdges)
+        {
+          pieces.push_back(std::min(h, TwinOf(h, boundaryHalfEdges)));
+        }
+        h = nextOf[h];
+      } while (h != startOf[p]);
+    }
+    std::sort(pieces.begin(), pieces.end());
+    pieces.erase(std::unique(pieces.begin(), pieces.end()), pieces.end());
+  }
+  return removed;
 }
 
 } // namespace
@@ -279,121 +430,111 @@ VirtualTopologyResult BuildVirtualFaces(const std::vector<Point2>& points,
     return e < edgeNames.size() ? edgeNames[e] : "virtual edge " + std::to_string(e);
   };
   VirtualTopologyResult result;
-  result.points = points;
-  std::vector<HalfEdge> halfEdges;
-  // Sub-edges: once, in loop order, which keeps the face on their left.
+  std::size_t boundaryHalfEdges = 0;
   for (const std::vector<std::size_t>& loop : loops)
   {
-    for (std::size_t k = 0; k < loop.size(); ++k)
-    {
-      halfEdges.push_back({ loop[k], loop[(k + 1) % loop.size()] });
-    }
+    boundaryHalfEdges += loop.size();
   }
-  const std::size_t boundaryHalfEdges = halfEdges.size();
-  std::vector<std::pair<std::size_t, std::size_t>> segments;
-  for (const std::vector<std::size_t>& edge : virtualEdges)
+  std::vector<HalfEdge> halfEdges;
   {
-    for (std::size_t k = 0; k + 1 < edge.size(); ++k)
+    // Scoped, as are the other large temporaries: memory freed early is memory reused,
+    // not fresh pages to fault in.
+    std::size_t segmentCount = 0;
+    for (const std::vector<std::size_t>& edge : virtualEdges)
     {
-      segments.emplace_back(edge[k], edge[k + 1]);
+      segmentCount += std::max<std::size_t>(edge.size(), 1) - 1;
     }
-  }
-  for (const auto& piece : SplitAtCrossings(result.points, segments, result.interiorVertexCount))
-  {
-    // Virtual edges: once from each side.
-    halfEdges.push_back({ piece.first, piece.second });
-    halfEdges.push_back({ piece.second, piece.first });
+    std::vector<std::pair<std::size_t, std::size_t>> segments;
+    segments.reserve(segmentCount);
+    for (const std::vector<std::size_t>& edge : virtualEdges)
+    {
+      for (std::size_t k = 0; k + 1 < edge.size(); ++k)
+      {
+        segments.emplace_back(edge[k], edge[k + 1]);
+      }
+    }
+    std::vector<Point2> crossingPoints;
+    const auto pieces = SplitAtCrossings(points, segments, crossingPoints);
+    result.points.reserve(points.size() + crossingPoints.size());
+    result.points.assign(points.begin(), points.end());
+    result.points.insert(result.points.end(), crossingPoints.begin(), crossingPoints.end());
+    result.interiorVertexCount = crossingPoints.size();
+    halfEdges.reserve(boundaryHalfEdges + 2 * pieces.size());
+    // Sub-edges: once, in loop order, which keeps the face on their left.
+    for (const std::vector<std::size_t>& loop : loops)
+    {
+      for (std::size_t k = 0; k < loop.size(); ++k)
+      {
+        halfEdges.push_back({ loop[k], loop[(k + 1) % loop.size()] });
+      }
+    }
+    for (const auto& piece : pieces)
+    {
+      // Virtual edges: once from each side.
+      halfEdges.push_back({ piece.first, piece.second });
+      halfEdges.push_back({ piece.second, piece.first });
+    }
   }
 
   const std::vector<Point2>& at = result.points;
   // An end of a virtual edge that nothing else meets dangles.
-  std::vector<std::size_t> meetings(at.size(), 0);
-  for (const HalfEdge& h : halfEdges)
   {
-    ++meetings[h.from];
-  }
-  for (const std::vector<std::size_t>& loop : loops)
-  {
-    for (std::size_t v : loop)
+    std::vector<std::size_t> meetings(at.size(), 0);
+    for (const HalfEdge& h : halfEdges)
     {
-      ++meetings[v];
+      ++meetings[h.from];
     }
-  }
-  for (std::size_t e = 0; e < virtualEdges.size(); ++e)
-  {
-    for (std::size_t v : { virtualEdges[e].front(), virtualEdges[e].back() })
+    for (const std::vector<std::size_t>& loop : loops)
     {
-      if (meetings[v] < 2)
+      for (std::size_t v : loop)
       {
-        throw InputError(edgeName(e) + " dangles at (" + std::to_string(at[v].x) + ", " +
-          std::to_string(at[v].y) + "): its end is on neither a loop nor another virtual edge");
+        ++meetings[v];
       }
     }
-  }
-
-  // Walk, then merge neighbours whose union is convex (maximality), and walk again, until
-  // no two merge. A merge removes the virtual edge piece between them.
-  std::vector<bool> removed(halfEdges.size(), false);
-  Walk walk;
-  for (;;)
-  {
-    walk = WalkFaces(at, halfEdges, boundaryHalfEdges, removed);
-    const double limit = 180.0 + convexTolerance;
-    // Only convex neighbours that share one piece merge: two pieces would leave a slit, and
-    // a face beside a concave bend is no better for growing.
-    std::vector<bool> convex(walk.faces.size(), true);
-    std::map<std::pair<std::size_t, std::size_t>, int> shared;
-    for (std::size_t h = 0; h < halfEdges.size(); ++h)
+    for (std::size_t e = 0; e < virtualEdges.size(); ++e)
     {
-      if (!removed[h])
+      for (std::size_t v : { virtualEdges[e].front(), virtualEdges[e].back() })
       {
-        convex[walk.faceOf[h]] = convex[walk.faceOf[h]] && walk.angleAtStart[h] <= limit;
+        if (meetings[v] < 2)
+        {
+          throw InputError(edgeName(e) + " dangles at (" + std::to_string(at[v].x) + ", " +
+            std::to_string(at[v].y) + "): its end is on neither a loop nor another virtual edge");
+        }
       }
-      if (h >= boundaryHalfEdges && (h - boundaryHalfEdges) % 2 == 0 && !removed[h])
-      {
-        ++shared[std::minmax(walk.faceOf[h], walk.faceOf[h + 1])];
-      }
-    }
-    std::vector<bool> merged(walk.faces.size(), false);
-    bool any = false;
-    for (std::size_t h = boundaryHalfEdges; h < halfEdges.size(); h += 2)
-    {
-      const std::size_t twin = h + 1;
-      if (removed[h])
-      {
-        continue;
-      }
-      const std::size_t p = walk.faceOf[h];
-      const std::size_t q = walk.faceOf[twin];
-      if (p == q || merged[p] || merged[q] || !convex[p] || !convex[q] ||
-        shared[std::minmax(p, q)] != 1 || !MeetOnlyAt(walk.faces[p], walk.faces[q], 2))
-      {
-        continue;
-      }
-      const bool convexUnion = walk.angleAtStart[h] + walk.angleAtStart[walk.nextOf[twin]] <= limit &&
-        walk.angleAtStart[twin] + walk.angleAtStart[walk.nextOf[h]] <= limit;
-      if (convexUnion)
-      {
-        removed[h] = removed[twin] = true;
-        merged[p] = merged[q] = true;
-        any = true;
-      }
-    }
-    if (!any)
-    {
-      break;
     }
   }
 
-  for (std::vector<std::size_t>& vertices : walk.faces)
+  Walk walk = WalkFaces(at, halfEdges, boundaryHalfEdges);
+  const std::vector<bool> removed =
+    MergeConvexNeighbours(at, halfEdges, boundaryHalfEdges, 180.0 + convexTolerance, walk);
+
+  // The merged faces in walk order: each from its first half-edge, as a walk would find them.
+  std::vector<bool> traced(halfEdges.size(), false);
+  std::vector<Point2> polygon;
+  result.faces.reserve(walk.faceStart.size());
+  for (std::size_t start = 0; start < halfEdges.size(); ++start)
   {
+    if (removed[start] || traced[start])
+    {
+      continue;
+    }
     VirtualFace face;
-    face.vertices = std::move(vertices);
-    std::vector<Point2> polygon;
-    for (std::size_t v : face.vertices)
+    std::size_t size = 0;
+    std::size_t h = start;
+    do
     {
-      polygon.push_back(at[v]);
-    }
+      ++size;
+      h = walk.nextOf[h];
+    } while (h != start);
+    face.vertices.reserve(size); // one allocation per face
+    polygon.clear();
+    do
+    {
+      traced[h] = true;
+      face.vertices.push_back(halfEdges[h].from);
+      polygon.push_back(at[halfEdges[h].from]);
+      h = walk.nextOf[h];
+    } while (h != start);
     face.area = 0.5 * TwiceSignedArea(polygon);
     const std::size_t n = polygon.size();
     for (std::size_t i = 0; i < n; ++i)

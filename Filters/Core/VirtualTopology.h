@@ -9,7 +9,8 @@
  * once, from the face side; virtual edges (split lines and bridges) are used once from each
  * side. The walk leaves each vertex by the edge that turns least to the right of the way it
  * came, so every virtual face is traced counter-clockwise with the face on its left. Convex
- * neighbours whose union is convex are then merged (maximality), and the walk repeated.
+ * neighbours whose union is convex are then merged (maximality), round by round, with the
+ * result of walking again after each round (the faces are walked once, and merged in place).
  */
 #ifndef ags_VirtualTopology_h
 #define ags_VirtualTopology_h

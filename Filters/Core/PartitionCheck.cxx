@@ -7,8 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
-#include <set>
 #include <sstream>
 #include <utility>
 
@@ -30,19 +28,27 @@ double TwiceArea(const std::vector<Point2>& points, const std::vector<std::size_
   return sum;
 }
 
-/// A part as CGAL points with its bounding box.
+/// A part as CGAL points (a range of one array for all parts) with its bounding box.
 struct Part
 {
-  std::vector<Point> points;
+  const Point* points;
+  std::size_t count;
   CGAL::Bbox_2 box;
-  std::size_t size() const { return this->points.size(); }
-  const Point& At(std::size_t k) const { return this->points[k % this->points.size()]; }
-  const Point& Before(std::size_t k) const { return this->At(k + this->points.size() - 1); }
+  std::size_t size() const { return this->count; }
+  const Point& At(std::size_t k) const { return this->points[k % this->count]; }
+  const Point& Before(std::size_t k) const { return this->At(k + this->count - 1); }
 };
+
+/// Whether three points are collinear: CGAL::collinear by the orientation predicate, which
+/// has a static (cheap) filter in this kernel where collinear has not.
+bool Collinear(const Point& a, const Point& b, const Point& c)
+{
+  return CGAL::orientation(a, b, c) == CGAL::COLLINEAR;
+}
 
 bool SameRay(const Point& apex, const Point& a, const Point& b)
 {
-  return CGAL::collinear(apex, a, b) && CGAL::angle(a, apex, b) == CGAL::ACUTE;
+  return Collinear(apex, a, b) && CGAL::angle(a, apex, b) == CGAL::ACUTE;
 }
 
 /// Whether direction `d` (the ray from `apex` to point d) lies strictly inside the open
@@ -102,7 +108,8 @@ bool Overlap(const Part& p, const Part& q)
             return true;
           }
         }
-        else if (v != t && CGAL::collinear(s, v, t) && CGAL::collinear_are_ordered_along_line(s, v, t))
+        else if (v != t && CGAL::do_overlap(v.bbox(), s.bbox() + t.bbox()) && Collinear(s, v, t) &&
+          CGAL::collinear_are_ordered_along_line(s, v, t))
         {
           contact = true;
           if (WedgesOverlap(v, a.At(k + 1), a.Before(k), t, s))
@@ -122,7 +129,8 @@ bool Overlap(const Part& p, const Part& q)
   {
     const Point& a = p.At(i);
     const Point& b = p.At(i + 1);
-    if (!CGAL::do_overlap(a.bbox() + b.bbox(), q.box))
+    const CGAL::Bbox_2 edgeBox = a.bbox() + b.bbox();
+    if (!CGAL::do_overlap(edgeBox, q.box))
     {
       continue;
     }
@@ -130,6 +138,10 @@ bool Overlap(const Part& p, const Part& q)
     {
       const Point& c = q.At(j);
       const Point& d = q.At(j + 1);
+      if (!CGAL::do_overlap(edgeBox, c.bbox() + d.bbox()))
+      {
+        continue; // edges that cross share a point of both boxes
+      }
       const auto o1 = CGAL::orientation(a, b, c);
       const auto o2 = CGAL::orientation(a, b, d);
       const auto o3 = CGAL::orientation(c, d, a);
@@ -145,9 +157,9 @@ bool Overlap(const Part& p, const Part& q)
   {
     return false;
   }
-  return CGAL::bounded_side_2(q.points.begin(), q.points.end(), p.points.front(), Kernel()) ==
+  return CGAL::bounded_side_2(q.points, q.points + q.count, p.points[0], Kernel()) ==
     CGAL::ON_BOUNDED_SIDE ||
-    CGAL::bounded_side_2(p.points.begin(), p.points.end(), q.points.front(), Kernel()) ==
+    CGAL::bounded_side_2(p.points, p.points + p.count, q.points[0], Kernel()) ==
     CGAL::ON_BOUNDED_SIDE;
 }
 
@@ -156,15 +168,49 @@ std::string Name(std::size_t part)
   return "virtual face " + std::to_string(part);
 }
 
-} // namespace
-
-std::string CheckPartition(const std::vector<Point2>& points,
+/// Every check but the overlap test. A function of its own, so that its memory is
+/// freed, and reused, before the overlap test allocates.
+std::string CheckPartsAndEdges(const std::vector<Point2>& points,
   const std::vector<std::vector<std::size_t>>& loops,
   const std::vector<std::vector<std::size_t>>& polygons)
 {
   // Each directed edge once; boundary sub-edges in the face's direction, others both ways.
-  std::map<std::pair<std::size_t, std::size_t>, std::size_t> owner;
+  // The edges are kept by their start point (counted, then filled), a few per point, so that
+  // finding one is a short scan and nothing is allocated per edge.
+  struct DirectedEdge
+  {
+    std::size_t to;
+    std::size_t owner;
+    bool boundary;
+  };
+  std::vector<std::size_t> first(points.size() + 1, 0);
+  for (const auto& ids : polygons)
+  {
+    for (std::size_t id : ids)
+    {
+      ++first[id + 1];
+    }
+  }
+  for (std::size_t v = 0; v < points.size(); ++v)
+  {
+    first[v + 1] += first[v];
+  }
+  std::vector<DirectedEdge> edges(first.back());
+  std::vector<std::size_t> filled(first.begin(), first.end() - 1);
+  auto find = [&](std::size_t from, std::size_t to) -> DirectedEdge* {
+    for (std::size_t e = first[from]; e < filled[from]; ++e)
+    {
+      if (edges[e].to == to)
+      {
+        return &edges[e];
+      }
+    }
+    return nullptr;
+  };
+
   double partsArea = 0.0;
+  std::vector<Point> corners;
+  std::vector<std::size_t> lastPartAt(points.size(), NoPart); // to see a part repeat a point
   for (std::size_t p = 0; p < polygons.size(); ++p)
   {
     const auto& ids = polygons[p];
@@ -174,19 +220,21 @@ std::string CheckPartition(const std::vector<Point2>& points,
       return Name(p) + " is not a counter-clockwise polygon of positive area";
     }
     partsArea += area;
-    std::vector<Point> corners;
-    std::set<std::size_t> seen;
+    corners.clear();
     bool repeats = false;
     for (std::size_t k = 0; k < ids.size(); ++k)
     {
-      corners.emplace_back(points[ids[k]].x, points[ids[k]].y);
-      repeats = !seen.insert(ids[k]).second || repeats;
-      if (!owner.emplace(std::make_pair(ids[k], ids[(k + 1) % ids.size()]), p).second)
+      const std::size_t from = ids[k];
+      const std::size_t to = ids[(k + 1) % ids.size()];
+      corners.emplace_back(points[from].x, points[from].y);
+      repeats = lastPartAt[from] == p || repeats;
+      lastPartAt[from] = p;
+      if (const DirectedEdge* known = find(from, to))
       {
-        return Name(p) + " walks its edge from point " + std::to_string(ids[k]) + " to point " +
-          std::to_string(ids[(k + 1) % ids.size()]) + " the same way as " +
-          Name(owner[{ ids[k], ids[(k + 1) % ids.size()] }]);
+        return Name(p) + " walks its edge from point " + std::to_string(from) + " to point " +
+          std::to_string(to) + " the same way as " + Name(known->owner);
       }
+      edges[filled[from]++] = { to, p, false };
     }
     // A part that walks a bridge both ways repeats the bridge's ends; the overlap test
     // below still finds any crossing of its edges with another part's.
@@ -195,29 +243,36 @@ std::string CheckPartition(const std::vector<Point2>& points,
       return Name(p) + " is not a simple polygon";
     }
   }
-  std::set<std::pair<std::size_t, std::size_t>> boundary;
   double faceArea = 0.0;
   for (const auto& loop : loops)
   {
     faceArea += TwiceArea(points, loop);
     for (std::size_t k = 0; k < loop.size(); ++k)
     {
-      const auto edge = std::make_pair(loop[k], loop[(k + 1) % loop.size()]);
-      boundary.insert(edge);
-      if (owner.count(edge) == 0)
+      DirectedEdge* owned = find(loop[k], loop[(k + 1) % loop.size()]);
+      if (!owned)
       {
-        return "the boundary from point " + std::to_string(edge.first) + " to point " +
-          std::to_string(edge.second) + " belongs to no virtual face";
+        return "the boundary from point " + std::to_string(loop[k]) + " to point " +
+          std::to_string(loop[(k + 1) % loop.size()]) + " belongs to no virtual face";
       }
+      owned->boundary = true;
     }
   }
-  for (const auto& entry : owner)
+  // The first unmatched edge in the order of (from, to).
+  for (std::size_t from = 0; from < points.size(); ++from)
   {
-    const auto& edge = entry.first;
-    if (boundary.count(edge) == 0 && owner.count({ edge.second, edge.first }) == 0)
+    const DirectedEdge* unmatched = nullptr;
+    for (std::size_t e = first[from]; e < filled[from]; ++e)
     {
-      return Name(entry.second) + " has the edge from point " + std::to_string(edge.first) +
-        " to point " + std::to_string(edge.second) +
+      if (!edges[e].boundary && !find(edges[e].to, from) && (!unmatched || edges[e].to < unmatched->to))
+      {
+        unmatched = &edges[e];
+      }
+    }
+    if (unmatched)
+    {
+      return Name(unmatched->owner) + " has the edge from point " + std::to_string(from) +
+        " to point " + std::to_string(unmatched->to) +
         ", which is neither boundary nor shared with another virtual face";
     }
   }
@@ -228,7 +283,20 @@ std::string CheckPartition(const std::vector<Point2>& points,
       << 0.5 * faceArea;
     return s.str();
   }
+  return std::string();
+}
 
+} // namespace
+
+std::string CheckPartition(const std::vector<Point2>& points,
+  const std::vector<std::vector<std::size_t>>& loops,
+  const std::vector<std::vector<std::size_t>>& polygons)
+{
+  std::string problem = CheckPartsAndEdges(points, loops, polygons);
+  if (!problem.empty())
+  {
+    return problem;
+  }
   const auto overlap = FirstOverlap(points, polygons);
   return overlap.first == NoPart ? std::string() : Name(overlap.first) + " and " + Name(overlap.second) + " overlap";
 }
@@ -236,18 +304,31 @@ std::string CheckPartition(const std::vector<Point2>& points,
 std::pair<std::size_t, std::size_t> FirstOverlap(const std::vector<Point2>& points,
   const std::vector<std::vector<std::size_t>>& polygons)
 {
+  std::size_t cornerCount = 0;
+  for (const auto& ids : polygons)
+  {
+    cornerCount += ids.size();
+  }
+  std::vector<Point> corners; // all parts' corners, filled before any part points into it
+  corners.reserve(cornerCount);
+  for (const auto& ids : polygons)
+  {
+    for (std::size_t id : ids)
+    {
+      corners.emplace_back(points[id].x, points[id].y);
+    }
+  }
   std::vector<Part> parts;
+  parts.reserve(polygons.size());
   std::vector<Box> boxes;
+  boxes.reserve(polygons.size());
+  const Point* begin = corners.data();
   for (std::size_t p = 0; p < polygons.size(); ++p)
   {
-    Part part;
-    for (std::size_t id : polygons[p])
-    {
-      part.points.emplace_back(points[id].x, points[id].y);
-    }
-    part.box = CGAL::bbox_2(part.points.begin(), part.points.end());
-    boxes.emplace_back(part.box, p);
-    parts.push_back(std::move(part));
+    const std::size_t count = polygons[p].size();
+    parts.push_back({ begin, count, CGAL::bbox_2(begin, begin + count) });
+    boxes.emplace_back(parts.back().box, p);
+    begin += count;
   }
   std::pair<std::size_t, std::size_t> first{ NoPart, NoPart };
   CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), [&](const Box& a, const Box& b) {

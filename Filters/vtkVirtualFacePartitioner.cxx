@@ -117,8 +117,15 @@ int vtkVirtualFacePartitioner::RequestData(
   const double convexTolerance = agsvtk::FieldValue(inputFields, "SplitAngleTolerance", 5.0);
   const double reflexCount = agsvtk::FieldValue(inputFields, "ReflexCount", 0.0);
 
+  // The output points keep vtkPoints' default (float) type. They are copied point by point:
+  // DeepCopy would convert each coordinate through the generic array interface, ten times
+  // slower.
   vtkNew<vtkPoints> points;
-  points->DeepCopy(input->GetPoints());
+  points->SetNumberOfPoints(input->GetNumberOfPoints());
+  for (vtkIdType id = 0; id < input->GetNumberOfPoints(); ++id)
+  {
+    points->SetPoint(id, input->GetPoint(id));
+  }
   // The input's point data goes on; interior vertices get VertexKind 5.
   output->GetPointData()->DeepCopy(input->GetPointData());
   vtkPointData* pointData = output->GetPointData();
@@ -154,76 +161,89 @@ int vtkVirtualFacePartitioner::RequestData(
   try
   {
     const std::vector<DiagramFace> faces = ReadDiagram(input);
+    // Input point id to the face's local index: the ids are dense, so a vector does.
+    constexpr std::size_t NoLocal = static_cast<std::size_t>(-1);
+    std::vector<std::size_t> localOf(static_cast<std::size_t>(input->GetNumberOfPoints()), NoLocal);
     for (std::size_t f = 0; f < faces.size(); ++f)
     {
       const DiagramFace& face = faces[f];
       // The face's 2D frame: from its largest loop, which runs counter-clockwise around it.
-      std::size_t outer = 0;
+      ags::PlaneFrame frame;
       double largest = -1.0;
-      for (std::size_t l = 0; l < face.loops.size(); ++l)
+      for (const std::vector<vtkIdType>& ids : face.loops)
       {
         ags::InputLoop loop;
-        for (vtkIdType id : face.loops[l])
+        loop.points.reserve(ids.size());
+        for (vtkIdType id : ids)
         {
           loop.points.push_back(agsvtk::PointOf(input->GetPoints(), id));
         }
-        const ags::PlaneFrame frame = ags::FrameOfLoop(loop);
+        const ags::PlaneFrame loopFrame = ags::FrameOfLoop(loop);
         std::vector<ags::Point2> planar;
+        planar.reserve(loop.points.size());
         for (const ags::Vec3& p : loop.points)
         {
-          planar.push_back(frame.ToPlane(p));
+          planar.push_back(loopFrame.ToPlane(p));
         }
         const double size = std::fabs(ags::TwiceSignedArea(planar));
         if (size > largest)
         {
           largest = size;
-          outer = l;
+          frame = loopFrame;
         }
       }
-      ags::InputLoop outerLoop;
-      for (vtkIdType id : face.loops[outer])
-      {
-        outerLoop.points.push_back(agsvtk::PointOf(input->GetPoints(), id));
-      }
-      const ags::PlaneFrame frame = ags::FrameOfLoop(outerLoop);
 
       // Local indices for the core, in the order the ids first appear.
-      std::map<vtkIdType, std::size_t> local;
-      std::vector<vtkIdType> global;
-      std::vector<ags::Point2> planar;
-      auto index = [&](vtkIdType id) {
-        const auto inserted = local.emplace(id, global.size());
-        if (inserted.second)
+      std::size_t idCount = 0; // an upper bound on the face's points, to reserve for
+      for (const auto* lists : { &face.loops, &face.virtualEdges })
+      {
+        for (const auto& ids : *lists)
         {
+          idCount += ids.size();
+        }
+      }
+      std::vector<vtkIdType> global;
+      global.reserve(idCount);
+      std::vector<ags::Point2> planar;
+      planar.reserve(idCount);
+      auto index = [&](vtkIdType id) {
+        std::size_t& known = localOf[id];
+        if (known == NoLocal)
+        {
+          known = global.size();
           global.push_back(id);
           planar.push_back(frame.ToPlane(agsvtk::PointOf(input->GetPoints(), id)));
         }
-        return inserted.first->second;
+        return known;
       };
       auto localLists = [&](const std::vector<std::vector<vtkIdType>>& lists) {
-        std::vector<std::vector<std::size_t>> result;
-        for (const auto& ids : lists)
+        std::vector<std::vector<std::size_t>> result(lists.size());
+        for (std::size_t l = 0; l < lists.size(); ++l)
         {
-          result.emplace_back();
-          for (vtkIdType id : ids)
+          result[l].reserve(lists[l].size());
+          for (vtkIdType id : lists[l])
           {
-            result.back().push_back(index(id));
+            result[l].push_back(index(id));
           }
         }
         return result;
       };
       const auto loops = localLists(face.loops);
       const auto virtualEdges = localLists(face.virtualEdges);
+      for (vtkIdType id : global)
+      {
+        localOf[id] = NoLocal; // for the next face
+      }
       ags::CheckVirtualEdgesInside(planar, loops, virtualEdges, face.virtualEdgeNames);
-      const ags::VirtualTopologyResult topology =
+      ags::VirtualTopologyResult topology =
         ags::BuildVirtualFaces(planar, loops, virtualEdges, cornerAngle, convexTolerance, face.virtualEdgeNames);
+      std::vector<std::vector<std::size_t>> parts(topology.faces.size());
+      for (std::size_t p = 0; p < parts.size(); ++p)
+      {
+        parts[p] = std::move(topology.faces[p].vertices);
+      }
       if (this->VerifyPartition)
       {
-        std::vector<std::vector<std::size_t>> parts;
-        for (const ags::VirtualFace& virtualFace : topology.faces)
-        {
-          parts.push_back(virtualFace.vertices);
-        }
         const std::string problem = ags::CheckPartition(topology.points, loops, parts);
         if (!problem.empty())
         {
@@ -236,10 +256,11 @@ int vtkVirtualFacePartitioner::RequestData(
       {
         global.push_back(addInteriorPoint(frame.ToSpace(topology.points[p]), face.faceId));
       }
-      for (const ags::VirtualFace& virtualFace : topology.faces)
+      for (std::size_t p = 0; p < parts.size(); ++p)
       {
-        polys->InsertNextCell(static_cast<vtkIdType>(virtualFace.vertices.size()));
-        for (std::size_t v : virtualFace.vertices)
+        const ags::VirtualFace& virtualFace = topology.faces[p];
+        polys->InsertNextCell(static_cast<vtkIdType>(parts[p].size()));
+        for (std::size_t v : parts[p])
         {
           polys->InsertCellPoint(global[v]);
         }

@@ -35,7 +35,8 @@ struct Part
   std::size_t count;
   CGAL::Bbox_2 box;
   std::size_t size() const { return this->count; }
-  const Point& At(std::size_t k) const { return this->points[k % this->count]; }
+  /// Vertex k, for k < 2 * count (indices go round at most once: no division).
+  const Point& At(std::size_t k) const { return this->points[k < this->count ? k : k - this->count]; }
   const Point& Before(std::size_t k) const { return this->At(k + this->count - 1); }
 };
 

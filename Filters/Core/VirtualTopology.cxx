@@ -533,19 +533,14 @@ VirtualTopologyResult BuildVirtualFaces(const std::vector<Point2>& points,
       traced[h] = true;
       face.vertices.push_back(halfEdges[h].from);
       polygon.push_back(at[halfEdges[h].from]);
-      h = walk.nextOf[h];
-    } while (h != start);
-    face.area = 0.5 * TwiceSignedArea(polygon);
-    const std::size_t n = polygon.size();
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      const Point2 previous = polygon[(i + n - 1) % n];
-      const Point2 following = polygon[(i + 1) % n];
-      const double phi = CounterClockwiseAngle(following - polygon[i], previous - polygon[i]);
+      // The interior angle, as the walk and the merges left it for this cycle.
+      const double phi = walk.angleAtStart[h];
       face.maxInteriorAngle = std::max(face.maxInteriorAngle, phi);
       face.convex = face.convex && phi <= 180.0 + convexTolerance;
       face.logicalSides += std::fabs(180.0 - phi) > cornerAngle ? 1 : 0;
-    }
+      h = walk.nextOf[h];
+    } while (h != start);
+    face.area = 0.5 * TwiceSignedArea(polygon);
     result.faces.push_back(std::move(face));
   }
   return result;

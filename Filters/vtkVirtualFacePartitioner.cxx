@@ -118,8 +118,8 @@ int vtkVirtualFacePartitioner::RequestData(
   const double reflexCount = agsvtk::FieldValue(inputFields, "ReflexCount", 0.0);
 
   // The output points keep vtkPoints' default (float) type. They are copied point by point:
-  // DeepCopy would convert each coordinate through the generic array interface, ten times
-  // slower.
+  // DeepCopy converts each coordinate through the generic array interface, which cost a
+  // tenth of the filter's time.
   vtkNew<vtkPoints> points;
   points->SetNumberOfPoints(input->GetNumberOfPoints());
   for (vtkIdType id = 0; id < input->GetNumberOfPoints(); ++id)

@@ -117,10 +117,11 @@ int vtkVirtualFacePartitioner::RequestData(
   const double convexTolerance = agsvtk::FieldValue(inputFields, "SplitAngleTolerance", 5.0);
   const double reflexCount = agsvtk::FieldValue(inputFields, "ReflexCount", 0.0);
 
-  // The output points keep vtkPoints' default (float) type. They are copied point by point:
-  // DeepCopy converts each coordinate through the generic array interface, which cost a
-  // tenth of the filter's time.
+  // Double precision, as stages 1 and 2 output, so that the virtual faces share the exact
+  // points the check and the next stage see. Copied point by point: DeepCopy converts each
+  // coordinate through the generic array interface, which cost a tenth of the filter's time.
   vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
   points->SetNumberOfPoints(input->GetNumberOfPoints());
   for (vtkIdType id = 0; id < input->GetNumberOfPoints(); ++id)
   {

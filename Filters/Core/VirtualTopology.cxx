@@ -4,6 +4,7 @@
 #include "Faces.h"
 #include "InputError.h"
 #include "SegmentGrid.h"
+#include "Wedge.h"
 
 #include <algorithm>
 #include <cmath>
@@ -179,7 +180,7 @@ std::vector<std::size_t> FollowingHalfEdges(
 
   struct Direction
   {
-    double angle;
+    Point2 toward; ///< the far end
     std::size_t other;
     std::size_t leave;  ///< the half-edge from the vertex along it, or None for a sub-edge arriving
     std::size_t arrive; ///< the half-edge to the vertex along it, or None
@@ -193,19 +194,21 @@ std::vector<std::size_t> FollowingHalfEdges(
     {
       const std::size_t h = incident[i];
       const HalfEdge& edge = halfEdges[h];
-      const Point2 d = at[edge.to] - at[edge.from];
       if (edge.from == v)
       {
         const std::size_t twin = h < boundaryHalfEdges ? None : TwinOf(h, boundaryHalfEdges);
-        around.push_back({ std::atan2(d.y, d.x), edge.to, h, twin });
+        around.push_back({ at[edge.to], edge.to, h, twin });
       }
       else
       {
-        around.push_back({ std::atan2(-d.y, -d.x), edge.from, None, h });
+        around.push_back({ at[edge.from], edge.from, None, h });
       }
     }
-    std::sort(around.begin(), around.end(),
-      [](const Direction& a, const Direction& b) { return a.angle < b.angle; });
+    // The order of the edges around the vertex decides every turn of the walk: by exact
+    // predicates, so that nearly parallel edges are never swapped by rounding.
+    std::sort(around.begin(), around.end(), [&](const Direction& a, const Direction& b) {
+      return CounterClockwiseBefore(at[v], a.toward, b.toward);
+    });
     const std::size_t count = around.size();
     for (const Direction& arrival : around)
     {

@@ -15,6 +15,24 @@ Kernel::Point_2 ToCgal(Point2 p)
 }
 }
 
+bool LeftTurn(Point2 a, Point2 b, Point2 c)
+{
+  return CGAL::orientation(ToCgal(a), ToCgal(b), ToCgal(c)) == CGAL::LEFT_TURN;
+}
+
+bool CounterClockwiseBefore(Point2 apex, Point2 a, Point2 b)
+{
+  // The half-turn [0°, 180°) first, then [180°, 360°); within one, by orientation.
+  auto lowerHalf = [&](Point2 p) { return p.y < apex.y || (p.y == apex.y && p.x < apex.x); };
+  const bool aLower = lowerHalf(a);
+  const bool bLower = lowerHalf(b);
+  if (aLower != bLower)
+  {
+    return bLower;
+  }
+  return LeftTurn(apex, a, b);
+}
+
 bool SameRay(Point2 apex, Point2 a, Point2 b)
 {
   const auto o = ToCgal(apex);

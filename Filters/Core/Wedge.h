@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * @file Wedge.h
- * @brief Exact tests on the open wedge at a polygon vertex (CGAL Epick predicates): the
- * angle turning counter-clockwise from the ray to one point to the ray to another.
+ * @brief Exact tests on directions around a point and on the open wedge at a polygon vertex
+ * (CGAL Epick predicates): the angle turning counter-clockwise from the ray to one point to
+ * the ray to another.
  */
 #ifndef ags_Wedge_h
 #define ags_Wedge_h
@@ -11,6 +12,14 @@
 
 namespace ags
 {
+
+/// Whether a, b, c turn left (counter-clockwise), exactly.
+bool LeftTurn(Point2 a, Point2 b, Point2 c);
+
+/// Whether the ray from `apex` through `a` comes before the ray through `b` counter-clockwise
+/// from the direction +x (included), exactly: a strict weak order of the directions around
+/// `apex`.
+bool CounterClockwiseBefore(Point2 apex, Point2 a, Point2 b);
 
 /// Whether the ray from `apex` through `d` lies strictly inside the open wedge turning
 /// counter-clockwise from the ray through `from` to the ray through `to` (a full turn, but

@@ -5,6 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
 namespace
 {
 using ags::InsideWedge;
@@ -50,6 +54,24 @@ TEST(WedgesOverlap, WhenTheyShareTheirFirstRayOrOneStartsInsideTheOther)
   EXPECT_TRUE(ags::WedgesOverlap(O, East, North, NorthEast, West));
   // Neighbours across the ray to North.
   EXPECT_FALSE(ags::WedgesOverlap(O, East, North, North, West));
+}
+
+TEST(CounterClockwiseBefore, OrdersDirectionsFromEastRoundExactly)
+{
+  const std::vector<Point2> ordered{ East, NorthEast, North, West, SouthWest, South, { 1, -1 } };
+  for (std::size_t i = 0; i < ordered.size(); ++i)
+  {
+    for (std::size_t j = 0; j < ordered.size(); ++j)
+    {
+      EXPECT_EQ(ags::CounterClockwiseBefore(O, ordered[i], ordered[j]), i < j) << i << " " << j;
+    }
+  }
+  // Two directions one rounding unit apart keep their order about a far apex.
+  const Point2 apex{ 1e8, 1e8 };
+  const Point2 a{ 1e8 + 1.0, std::nextafter(1e8, 2e8) };
+  const Point2 b{ 1e8 + 1.0, std::nextafter(a.y, 2e8) };
+  EXPECT_TRUE(ags::CounterClockwiseBefore(apex, a, b));
+  EXPECT_FALSE(ags::CounterClockwiseBefore(apex, b, a));
 }
 
 } // namespace

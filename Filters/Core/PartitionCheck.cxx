@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "PartitionCheck.h"
 
+#include "Wedge.h"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_2_algorithms.h>
 #include <CGAL/box_intersection_d.h>
@@ -47,38 +49,12 @@ bool Collinear(const Point& a, const Point& b, const Point& c)
   return CGAL::orientation(a, b, c) == CGAL::COLLINEAR;
 }
 
-bool SameRay(const Point& apex, const Point& a, const Point& b)
-{
-  return Collinear(apex, a, b) && CGAL::angle(a, apex, b) == CGAL::ACUTE;
-}
-
-/// Whether direction `d` (the ray from `apex` to point d) lies strictly inside the open
-/// wedge turning counter-clockwise from the ray to `from` to the ray to `to`.
-bool InsideWedge(const Point& apex, const Point& from, const Point& to, const Point& d)
-{
-  const CGAL::Orientation turn = CGAL::orientation(apex, from, to);
-  const bool afterFrom = CGAL::orientation(apex, from, d) == CGAL::LEFT_TURN;
-  const bool beforeTo = CGAL::orientation(apex, d, to) == CGAL::LEFT_TURN;
-  if (turn == CGAL::LEFT_TURN)
-  {
-    return afterFrom && beforeTo;
-  }
-  if (turn == CGAL::RIGHT_TURN)
-  {
-    return afterFrom || beforeTo;
-  }
-  // A straight angle (the half-plane left of the ray to `from`), or a spike back along
-  // that ray (everything but the ray).
-  return CGAL::angle(from, apex, to) == CGAL::OBTUSE ? afterFrom : !SameRay(apex, from, d);
-}
-
-/// Whether two open wedges at one apex, each from a ray counter-clockwise to another,
-/// overlap: one's first ray lies inside the other, or the first rays coincide.
+/// The exact wedge test of Wedge.h on CGAL points.
 bool WedgesOverlap(const Point& apex, const Point& from1, const Point& to1, const Point& from2,
   const Point& to2)
 {
-  return SameRay(apex, from1, from2) || InsideWedge(apex, from1, to1, from2) ||
-    InsideWedge(apex, from2, to2, from1);
+  auto plain = [](const Point& p) { return Point2{ p.x(), p.y() }; };
+  return ags::WedgesOverlap(plain(apex), plain(from1), plain(to1), plain(from2), plain(to2));
 }
 
 /// Whether the interiors of two parts share a point. Where the boundaries meet, the parts

@@ -38,7 +38,9 @@ bool SameRay(Point2 apex, Point2 a, Point2 b)
   const auto o = ToCgal(apex);
   const auto p = ToCgal(a);
   const auto q = ToCgal(b);
-  return CGAL::collinear(o, p, q) && CGAL::angle(p, o, q) == CGAL::ACUTE;
+  // Collinear by the orientation predicate, which has a static (cheap) filter in this
+  // kernel where CGAL::collinear has not.
+  return CGAL::orientation(o, p, q) == CGAL::COLLINEAR && CGAL::angle(p, o, q) == CGAL::ACUTE;
 }
 
 bool InsideWedge(Point2 apex, Point2 from, Point2 to, Point2 d)

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "PartitionCheck.h"
 
-#include "Wedge.h"
+#include "ExactWedge.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_2_algorithms.h>
@@ -49,14 +49,6 @@ bool Collinear(const Point& a, const Point& b, const Point& c)
   return CGAL::orientation(a, b, c) == CGAL::COLLINEAR;
 }
 
-/// The exact wedge test of Wedge.h on CGAL points.
-bool WedgesOverlap(const Point& apex, const Point& from1, const Point& to1, const Point& from2,
-  const Point& to2)
-{
-  auto plain = [](const Point& p) { return Point2{ p.x(), p.y() }; };
-  return ags::WedgesOverlap(plain(apex), plain(from1), plain(to1), plain(from2), plain(to2));
-}
-
 /// Whether the interiors of two parts share a point. Where the boundaries meet, the parts
 /// overlap exactly when their interior wedges overlap at a vertex of either, or when two
 /// edges cross; where they do not meet, when one lies inside the other.
@@ -80,7 +72,7 @@ bool Overlap(const Part& p, const Part& q)
         if (v == s)
         {
           contact = true;
-          if (WedgesOverlap(v, a.At(k + 1), a.Before(k), t, b.Before(j)))
+          if (exact::WedgesOverlap(v, a.At(k + 1), a.Before(k), t, b.Before(j)))
           {
             return true;
           }
@@ -89,7 +81,7 @@ bool Overlap(const Part& p, const Part& q)
           CGAL::collinear_are_ordered_along_line(s, v, t))
         {
           contact = true;
-          if (WedgesOverlap(v, a.At(k + 1), a.Before(k), t, s))
+          if (exact::WedgesOverlap(v, a.At(k + 1), a.Before(k), t, s))
           {
             return true;
           }

@@ -1,15 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "Wedge.h"
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include "ExactWedge.h"
 
 namespace ags
 {
 namespace
 {
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-
-Kernel::Point_2 ToCgal(Point2 p)
+exact::Point ToCgal(Point2 p)
 {
   return { p.x, p.y };
 }
@@ -35,40 +33,17 @@ bool CounterClockwiseBefore(Point2 apex, Point2 a, Point2 b)
 
 bool SameRay(Point2 apex, Point2 a, Point2 b)
 {
-  const auto o = ToCgal(apex);
-  const auto p = ToCgal(a);
-  const auto q = ToCgal(b);
-  // Collinear by the orientation predicate, which has a static (cheap) filter in this
-  // kernel where CGAL::collinear has not.
-  return CGAL::orientation(o, p, q) == CGAL::COLLINEAR && CGAL::angle(p, o, q) == CGAL::ACUTE;
+  return exact::SameRay(ToCgal(apex), ToCgal(a), ToCgal(b));
 }
 
 bool InsideWedge(Point2 apex, Point2 from, Point2 to, Point2 d)
 {
-  const auto o = ToCgal(apex);
-  const auto f = ToCgal(from);
-  const auto t = ToCgal(to);
-  const auto x = ToCgal(d);
-  const CGAL::Orientation turn = CGAL::orientation(o, f, t);
-  const bool afterFrom = CGAL::orientation(o, f, x) == CGAL::LEFT_TURN;
-  const bool beforeTo = CGAL::orientation(o, x, t) == CGAL::LEFT_TURN;
-  if (turn == CGAL::LEFT_TURN)
-  {
-    return afterFrom && beforeTo;
-  }
-  if (turn == CGAL::RIGHT_TURN)
-  {
-    return afterFrom || beforeTo;
-  }
-  // A straight angle (the half-plane left of the ray to `from`), or a spike back along
-  // that ray (everything but the ray).
-  return CGAL::angle(f, o, t) == CGAL::OBTUSE ? afterFrom : !SameRay(apex, from, d);
+  return exact::InsideWedge(ToCgal(apex), ToCgal(from), ToCgal(to), ToCgal(d));
 }
 
 bool WedgesOverlap(Point2 apex, Point2 from1, Point2 to1, Point2 from2, Point2 to2)
 {
-  return SameRay(apex, from1, from2) || InsideWedge(apex, from1, to1, from2) ||
-    InsideWedge(apex, from2, to2, from1);
+  return exact::WedgesOverlap(ToCgal(apex), ToCgal(from1), ToCgal(to1), ToCgal(from2), ToCgal(to2));
 }
 
 } // namespace ags

@@ -6,6 +6,7 @@
 // greene_approx_convex_partition_2 (single-loop faces), on the bundled faces and on
 // skylines. Prints Markdown tables.
 // Usage: BenchPartitions <Data dir> name:element_size ...
+#include "BenchTiming.h"
 #include "Skyline.h"
 #include "SkylinePolyData.h"
 #include "vtkConcavityMarker.h"
@@ -26,7 +27,6 @@
 #include <CGAL/Partition_traits_2.h>
 #include <CGAL/partition_2.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -40,13 +40,7 @@ namespace
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Traits = CGAL::Partition_traits_2<Kernel>;
 using CgalPolygon = Traits::Polygon_2;
-
-double Seconds(const std::function<void()>& work)
-{
-  const auto start = std::chrono::steady_clock::now();
-  work();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
+constexpr int Repetitions = 3; ///< timings are medians
 
 /// Stages 1-3: the number of virtual faces, or -1 when the diagram refuses the face.
 double VirtualFaces(vtkPolyData* face, double elementSize, int diagramType = vtkNotchDiagramBuilder::NOTCH)
@@ -146,7 +140,7 @@ int main(int argc, char* argv[])
       }).c_str());
   }
 
-  std::printf("\nSkylines: time of stages 1-3 against CGAL's approximations, one run, one core\n\n");
+  std::printf("\nSkylines: time of stages 1-3 against CGAL's approximations, median of 3 runs, one core\n\n");
   std::printf("| vertices | virtual faces | stages 1-3 ms | CGAL approx parts | approx ms | CGAL Greene parts | Greene ms |\n");
   std::printf("|---:|---:|---:|---:|---:|---:|---:|\n");
   for (std::size_t n = 1000; n <= 100000; n *= 10)
@@ -161,13 +155,13 @@ int main(int argc, char* argv[])
     double faces = 0.0;
     std::size_t approx = 0;
     std::size_t greene = 0;
-    const double ours = Seconds([&] { faces = VirtualFaces(face, 10.0); });
+    const double ours = ags::bench::MedianSeconds(Repetitions, [&] { faces = VirtualFaces(face, 10.0); });
     // Hertel-Mehlhorn here grows quadratically (186 s at 10^5 vertices): skipped there.
-    const double approxTime = n <= 10000 ? Seconds([&] {
+    const double approxTime = n <= 10000 ? ags::bench::MedianSeconds(Repetitions, [&] {
       approx = Parts(polygon, [](auto... args) { return CGAL::approx_convex_partition_2(args...); });
     })
                                          : -1.0;
-    const double greeneTime = Seconds([&] {
+    const double greeneTime = ags::bench::MedianSeconds(Repetitions, [&] {
       greene = Parts(polygon, [](auto... args) { return CGAL::greene_approx_convex_partition_2(args...); });
     });
     char approxText[64] = "-";

@@ -7,6 +7,7 @@
 #include "Concavity.h"
 #include "Faces.h"
 #include "NotchDiagram.h"
+#include "BenchTiming.h"
 #include "Skyline.h"
 #include "SkylinePolyData.h"
 
@@ -23,7 +24,6 @@
 #include <sys/resource.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -32,20 +32,9 @@
 
 namespace
 {
-constexpr double ElementSize = 10.0; // as faces.json gives for skyline_200
+using ags::bench::MedianSeconds;
 
-double MedianSeconds(int repetitions, const std::function<void()>& work)
-{
-  std::vector<double> times;
-  for (int r = 0; r < repetitions; ++r)
-  {
-    const auto start = std::chrono::steady_clock::now();
-    work();
-    times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-  }
-  std::sort(times.begin(), times.end());
-  return times[times.size() / 2];
-}
+constexpr double ElementSize = 10.0; // as faces.json gives for skyline_200
 
 double PeakMemoryMiB()
 {

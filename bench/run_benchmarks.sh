@@ -5,7 +5,8 @@
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${1:-$here/build}"
-[ -x "$build/bin/BenchStages" ] || bash "$here/scripts/build.sh" "$build"
+# Always (incrementally) built: a stale build would print stale numbers.
+bash "$here/scripts/build.sh" "$build" > /dev/null
 echo "## Parts per bundled face: notch against dent diagram"
 echo
 PYTHONPATH="$build/python" pvpython "$here/bench/parts_per_face.py" "$here/Data"

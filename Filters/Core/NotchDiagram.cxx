@@ -386,6 +386,7 @@ NotchDiagram DiagramBuilder::Notch()
       std::make_tuple(Quantized(b.second), b.first.segment, b.first.t);
   };
   std::vector<Segment2> reflexPoints;
+  reflexPoints.reserve(this->Reflex.size());
   for (std::size_t g : this->Reflex)
   {
     reflexPoints.push_back({ this->Edges.Position(g), this->Edges.Position(g) });
@@ -872,6 +873,7 @@ void DiagramBuilder::StopAtEarlierLines(std::vector<SplitLine>& lines)
 {
   // Lines only get shorter, so a grid of the full extensions finds every candidate.
   std::vector<Segment2> full;
+  full.reserve(lines.size());
   for (const SplitLine& line : lines)
   {
     full.push_back({ line.start, line.end });
@@ -933,6 +935,7 @@ void DiagramBuilder::CountParts(NotchDiagram& diagram) const
   };
   auto join = [&](std::size_t a, std::size_t b) { parent[find(a)] = find(b); };
   std::vector<Segment2> segments;
+  segments.reserve(lines);
   for (std::size_t i = 0; i < lines; ++i)
   {
     const SplitLine& line = diagram.splitLines[i];

@@ -93,18 +93,6 @@ SegmentGrid::SegmentGrid(std::vector<Segment2> segments)
   this->Stamp.assign(this->Segments.size(), 0);
 }
 
-std::size_t SegmentGrid::Column(double x) const
-{
-  const double cell = std::floor((x - this->Low.x) / this->CellSize);
-  return static_cast<std::size_t>(std::clamp(cell, 0.0, static_cast<double>(this->NX - 1)));
-}
-
-std::size_t SegmentGrid::Row(double y) const
-{
-  const double cell = std::floor((y - this->Low.y) / this->CellSize);
-  return static_cast<std::size_t>(std::clamp(cell, 0.0, static_cast<double>(this->NY - 1)));
-}
-
 bool SegmentGrid::FirstVisit(std::size_t i) const
 {
   if (this->Stamp[i] == this->Query)

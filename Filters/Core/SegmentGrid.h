@@ -10,6 +10,8 @@
 
 #include "Geometry.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <deque>
@@ -57,8 +59,16 @@ private:
   /// The segments VisitBox visits, collected first into this nesting depth's buffer.
   const std::vector<std::size_t>& CollectBox(Point2 low, Point2 high) const;
   std::size_t CellIndex(std::size_t ix, std::size_t iy) const { return iy * this->NX + ix; }
-  std::size_t Column(double x) const;
-  std::size_t Row(double y) const;
+  std::size_t Column(double x) const
+  {
+    const double cell = std::floor((x - this->Low.x) / this->CellSize);
+    return static_cast<std::size_t>(std::clamp(cell, 0.0, static_cast<double>(this->NX - 1)));
+  }
+  std::size_t Row(double y) const
+  {
+    const double cell = std::floor((y - this->Low.y) / this->CellSize);
+    return static_cast<std::size_t>(std::clamp(cell, 0.0, static_cast<double>(this->NY - 1)));
+  }
   /// Each segment visited once per query.
   bool FirstVisit(std::size_t i) const;
 

@@ -30,8 +30,15 @@ void CheckVirtualEdgesInside(const std::vector<Point2>& points,
 {
   // Each boundary node's neighbours along its loop: the face is on the loop's left.
   std::vector<std::pair<std::size_t, std::size_t>> around(points.size(), { NotOnBoundary, NotOnBoundary });
+  std::size_t boundarySize = 0;
+  for (const auto& loop : loops)
+  {
+    boundarySize += loop.size();
+  }
   std::vector<Segment2> segments;
+  segments.reserve(boundarySize);
   std::vector<std::pair<std::size_t, std::size_t>> segmentEnds;
+  segmentEnds.reserve(boundarySize);
   for (const auto& loop : loops)
   {
     for (std::size_t k = 0; k < loop.size(); ++k)

@@ -480,6 +480,26 @@ NotchDiagram DiagramBuilder::Notch()
     }
     if (candidates.empty())
     {
+      // Where no projection, node or vertex falls in a narrow resolving sector (a sharp
+      // reflex vertex of a general polygon): the line along the sector's middle to the
+      // boundary it meets first, which always resolves the vertex.
+      const double phi = this->Edges.AngleAt(g);
+      const double middle = 0.5 * (std::max(0.0, phi - this->MaxResolvedAngle) +
+        std::min(phi, this->MaxResolvedAngle)) * Pi / 180.0;
+      const Point2 next = Unit(this->Edges.EdgesAt(g).second);
+      const Point2 direction{ std::cos(middle) * next.x - std::sin(middle) * next.y,
+        std::sin(middle) * next.x + std::cos(middle) * next.y };
+      const auto hit = this->Extend(g, direction);
+      if (hit && !(hit->end.t > 0.0 && this->Edges.EdgeFrozenAt(hit->end.segment)))
+      {
+        if (const auto factor = this->Evaluate(g, hit->end, HUGE_VAL))
+        {
+          candidates.emplace_back(hit->end, *factor);
+        }
+      }
+    }
+    if (candidates.empty())
+    {
       const Point2 p = this->Edges.Position(g);
       std::ostringstream s;
       s << "reflex vertex " << this->Edges.LocalIndex(g) << " of loop "

@@ -9,10 +9,18 @@ The minimum partition into rectangles (DiagramType MinimumRectangles) of every f
 rectangles that tile it, never more than the notch diagram's parts where those are
 rectangles too.
 
+And 300 random star-shaped polygons (general, sharp reflex vertices, no right angles): no
+error, and no part keeps an angle the paper counts as reflex (above 270° − θ = 210°).
+
 Run with pvpython, the build's python folder on PYTHONPATH."""
+import math
+import random
 import sys
 import unittest
 from collections import Counter
+
+from vtkmodules.vtkCommonCore import vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 
 from agstest import ErrorLog, interior_angle, is_rectangle, polygons
 from artgallerysubmap import vtkConcavityMarker, vtkNotchDiagramBuilder, vtkVirtualFacePartitioner
@@ -93,6 +101,52 @@ class RandomFaces(unittest.TestCase):
         # Larger clusters, so that every face has one or two holes.
         for seed in range(FACES_WITH_HOLES):
             self.check(10000 + seed, holes=2, size=12, cells=90)
+
+
+STAR_FACES = 300
+
+
+def random_star(seed):
+    """A simple polygon of 5-40 vertices star-shaped about the origin: vertex angles sorted,
+    no gap between them of half a turn or more, radii 20-100."""
+    rng = random.Random(seed)
+    count = rng.randint(5, 40)
+    while True:
+        angles = sorted(rng.uniform(0.0, 2.0 * math.pi) for _ in range(count))
+        gaps = [b - a for a, b in zip(angles, angles[1:])] + [2.0 * math.pi - angles[-1] + angles[0]]
+        if max(gaps) < 0.9 * math.pi:
+            break
+    points, cells = vtkPoints(), vtkCellArray()
+    ids = [points.InsertNextPoint(math.cos(a) * r, math.sin(a) * r, 0.0)
+           for a in angles for r in [rng.uniform(20.0, 100.0)]]
+    cells.InsertNextCell(len(ids) + 1, ids + ids[:1])
+    face = vtkPolyData()
+    face.SetPoints(points)
+    face.SetLines(cells)
+    return face
+
+
+class RandomStarFaces(unittest.TestCase):
+    def test_every_reflex_vertex_is_resolved(self):
+        marker = vtkConcavityMarker()
+        marker.SetElementSize(5.0)
+        diagram = vtkNotchDiagramBuilder()
+        diagram.SetInputConnection(marker.GetOutputPort())
+        partition = vtkVirtualFacePartitioner()
+        partition.SetInputConnection(diagram.GetOutputPort())
+        errors = ErrorLog(marker, diagram, partition)
+        reflex_limit = 270.0 - marker.GetAngleTolerance()
+        for seed in range(STAR_FACES):
+            marker.SetInputData(random_star(seed))
+            partition.Update()
+            self.assertEqual(errors.messages, [], "seed %d" % seed)
+            out = partition.GetOutput()
+            self.assertGreater(out.GetNumberOfPolys(), 0, "seed %d" % seed)
+            for polygon in polygons(out):
+                corners = [out.GetPoint(i) for i in polygon]
+                for k, here in enumerate(corners):
+                    angle = interior_angle(corners[k - 1], here, corners[(k + 1) % len(corners)])
+                    self.assertLessEqual(angle, reflex_limit, "seed %d: a reflex angle left at %s" % (seed, here))
 
 
 if __name__ == "__main__":

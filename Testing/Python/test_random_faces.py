@@ -9,8 +9,10 @@ The minimum partition into rectangles (DiagramType MinimumRectangles) of every f
 rectangles that tile it, never more than the notch diagram's parts where those are
 rectangles too.
 
-And 300 random star-shaped polygons (general, sharp reflex vertices, no right angles): no
-error, and no part keeps an angle the paper counts as reflex (above 270° − θ = 210°).
+And 500 random star-shaped polygons (general, sharp reflex vertices, no right angles), 200
+of them with circular, rectangular and star-shaped holes: no error (but stage 1's, where a
+hole reaches the outer loop), and no part keeps an angle the paper counts as reflex (above
+270° − θ = 210°).
 
 Run with pvpython, the build's python folder on PYTHONPATH."""
 import math
@@ -104,22 +106,44 @@ class RandomFaces(unittest.TestCase):
 
 
 STAR_FACES = 300
+STAR_FACES_WITH_HOLES = 200
 
 
-def random_star(seed):
-    """A simple polygon of 5-40 vertices star-shaped about the origin: vertex angles sorted,
-    no gap between them of half a turn or more, radii 20-100."""
-    rng = random.Random(seed)
-    count = rng.randint(5, 40)
+def star_outline(rng, count, centre, radii):
+    """`count` points star-shaped about `centre`: angles sorted, no gap of 0.9 half-turns or
+    more between them (so the outline is simple), radii drawn from `radii`."""
     while True:
         angles = sorted(rng.uniform(0.0, 2.0 * math.pi) for _ in range(count))
         gaps = [b - a for a, b in zip(angles, angles[1:])] + [2.0 * math.pi - angles[-1] + angles[0]]
         if max(gaps) < 0.9 * math.pi:
             break
+    return [(centre[0] + math.cos(a) * r, centre[1] + math.sin(a) * r)
+            for a in angles for r in [rng.uniform(*radii)]]
+
+
+def random_star(seed, holes=False):
+    """A star-shaped polygon of 5-40 vertices, radii 20-100; with holes, radii 60-100 and one
+    to four holes near the middle: circles, rectangles or small stars."""
+    rng = random.Random(seed)
     points, cells = vtkPoints(), vtkCellArray()
-    ids = [points.InsertNextPoint(math.cos(a) * r, math.sin(a) * r, 0.0)
-           for a in angles for r in [rng.uniform(20.0, 100.0)]]
-    cells.InsertNextCell(len(ids) + 1, ids + ids[:1])
+
+    def add(outline):
+        ids = [points.InsertNextPoint(x, y, 0.0) for x, y in outline]
+        cells.InsertNextCell(len(ids) + 1, ids + ids[:1])
+    add(star_outline(rng, rng.randint(5, 40), (0.0, 0.0), (60.0, 100.0) if holes else (20.0, 100.0)))
+    centres = []
+    for _ in range(rng.randint(1, 4) if holes else 0):
+        x, y = rng.uniform(-30.0, 30.0), rng.uniform(-30.0, 30.0)
+        if any(math.dist((x, y), c) <= 20.0 for c in centres):
+            continue
+        centres.append((x, y))
+        kind = rng.random()
+        if kind < 0.3:
+            add([(x + 7.0 * math.cos(k * math.pi / 12.0), y + 7.0 * math.sin(k * math.pi / 12.0)) for k in range(24)])
+        elif kind < 0.6:
+            add([(x - 5.0, y - 4.0), (x + 5.0, y - 4.0), (x + 5.0, y + 4.0), (x - 5.0, y + 4.0)])
+        else:
+            add(star_outline(rng, rng.randint(4, 12), (x, y), (3.0, 8.0)))
     face = vtkPolyData()
     face.SetPoints(points)
     face.SetLines(cells)
@@ -127,26 +151,38 @@ def random_star(seed):
 
 
 class RandomStarFaces(unittest.TestCase):
-    def test_every_reflex_vertex_is_resolved(self):
-        marker = vtkConcavityMarker()
-        marker.SetElementSize(5.0)
+    def setUp(self):
+        self.marker = vtkConcavityMarker()
+        self.marker.SetElementSize(5.0)
         diagram = vtkNotchDiagramBuilder()
-        diagram.SetInputConnection(marker.GetOutputPort())
-        partition = vtkVirtualFacePartitioner()
-        partition.SetInputConnection(diagram.GetOutputPort())
-        errors = ErrorLog(marker, diagram, partition)
-        reflex_limit = 270.0 - marker.GetAngleTolerance()
+        diagram.SetInputConnection(self.marker.GetOutputPort())
+        self.partition = vtkVirtualFacePartitioner()
+        self.partition.SetInputConnection(diagram.GetOutputPort())
+        self.errors = ErrorLog(self.marker, diagram, self.partition)
+        self.reflex_limit = 270.0 - self.marker.GetAngleTolerance()
+
+    def check(self, seed, holes):
+        self.errors.messages.clear()
+        self.marker.SetInputData(random_star(seed, holes))
+        self.partition.Update()
+        if holes and self.errors.messages and "touch or cross" in self.errors.messages[0]:
+            return  # a hole that reaches the outer loop: stage 1 says so, as it should
+        self.assertEqual(self.errors.messages, [], "seed %d" % seed)
+        out = self.partition.GetOutput()
+        self.assertGreater(out.GetNumberOfPolys(), 0, "seed %d" % seed)
+        for polygon in polygons(out):
+            corners = [out.GetPoint(i) for i in polygon]
+            for k, here in enumerate(corners):
+                angle = interior_angle(corners[k - 1], here, corners[(k + 1) % len(corners)])
+                self.assertLessEqual(angle, self.reflex_limit, "seed %d: a reflex angle left at %s" % (seed, here))
+
+    def test_every_reflex_vertex_is_resolved(self):
         for seed in range(STAR_FACES):
-            marker.SetInputData(random_star(seed))
-            partition.Update()
-            self.assertEqual(errors.messages, [], "seed %d" % seed)
-            out = partition.GetOutput()
-            self.assertGreater(out.GetNumberOfPolys(), 0, "seed %d" % seed)
-            for polygon in polygons(out):
-                corners = [out.GetPoint(i) for i in polygon]
-                for k, here in enumerate(corners):
-                    angle = interior_angle(corners[k - 1], here, corners[(k + 1) % len(corners)])
-                    self.assertLessEqual(angle, reflex_limit, "seed %d: a reflex angle left at %s" % (seed, here))
+            self.check(seed, holes=False)
+
+    def test_every_reflex_vertex_is_resolved_with_holes(self):
+        for seed in range(STAR_FACES_WITH_HOLES):
+            self.check(20000 + seed, holes=True)
 
 
 if __name__ == "__main__":

@@ -389,18 +389,20 @@ void SplitSmoothHoles(MarkedFace& face, int splits)
     {
       points.push_back(node.position);
     }
-    // The area centroid: the hole's centre for a circle however it is sampled.
+    // The area centroid: the hole's centre for a circle however it is sampled. Taken from
+    // the first point: coordinates far from the frame's origin would cancel.
+    const Point2 reference = points.front();
     Point2 centroid;
     double twiceArea = 0.0;
     for (std::size_t i = 0; i < points.size(); ++i)
     {
-      const Point2 a = points[i];
-      const Point2 b = points[(i + 1) % points.size()];
+      const Point2 a = points[i] - reference;
+      const Point2 b = points[(i + 1) % points.size()] - reference;
       const double w = Cross(a, b);
       twiceArea += w;
       centroid = centroid + w * (a + b);
     }
-    centroid = (1.0 / (3.0 * twiceArea)) * centroid;
+    centroid = reference + (1.0 / (3.0 * twiceArea)) * centroid;
 
     std::vector<std::pair<std::size_t, double>> exits;
     for (int k = 0; k < splits; ++k)

@@ -20,12 +20,15 @@ using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = Kernel::Point_2;
 using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 2, std::size_t>;
 
+/// Twice the signed area, from the polygon's first point: coordinates far from the 2D
+/// frame's origin would otherwise cancel catastrophically.
 double TwiceArea(const std::vector<Point2>& points, const std::vector<std::size_t>& ids)
 {
   double sum = 0.0;
-  for (std::size_t k = 0; k < ids.size(); ++k)
+  const Point2 reference = points[ids.front()];
+  for (std::size_t k = 1; k + 1 < ids.size(); ++k)
   {
-    sum += Cross(points[ids[k]], points[ids[(k + 1) % ids.size()]]);
+    sum += Cross(points[ids[k]] - reference, points[ids[k + 1]] - reference);
   }
   return sum;
 }

@@ -31,6 +31,7 @@ def transformed(polydata, transform):
     flt = vtkTransformPolyDataFilter()
     flt.SetInputData(polydata)
     flt.SetTransform(transform)
+    flt.SetOutputPointsPrecision(1)  # double: far from the origin, floats are not planar
     flt.Update()
     return flt.GetOutput()
 

@@ -15,7 +15,7 @@ import unittest
 from vtkmodules.vtkCommonCore import vtkIdList, vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 
-from agstest import ErrorLog, polygons, read
+from agstest import ErrorLog, polygons, read, transformed
 from artgallerysubmap import vtkConcavityMarker, vtkNotchDiagramBuilder, vtkVirtualFacePartitioner
 from test_notch_diagram import Face, boundary_problem, build_diagram, cross, sub
 
@@ -208,6 +208,19 @@ class MultiloopFaces(unittest.TestCase):
             self.assertAlmostEqual(math.hypot(x - 50.0, y - 30.0), 15.0, delta=0.2)
         # Fig. 12: the plate with its hole in four parts.
         self.assertEqual(diagram.field("PartCount"), 4)
+
+    def test_a_small_face_far_from_the_origin_splits_its_hole_alike(self):
+        # A millimetre-sized plate 10^5 from the origin: its 2D coordinates are large
+        # against its size, where sums of cross products of positions would cancel.
+        from vtkmodules.vtkCommonTransforms import vtkTransform
+        transform = vtkTransform()
+        transform.PostMultiply()
+        transform.Scale(1e-3, 1e-3, 1e-3)
+        transform.Translate(1e5, -7e4, 0.0)
+        run = Pipeline(transformed(read("plate_circle_hole"), transform), 5e-3)
+        self.assertEqual(run.errors.messages, [])
+        self.assertEqual(run.diagram.field("ReflexCount"), 4)
+        self.assertEqual(run.partition.GetOutput().GetNumberOfPolys(), 4)
 
     def test_no_split_leaves_smooth_holes_alone(self):
         marker = vtkConcavityMarker()

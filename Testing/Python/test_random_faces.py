@@ -126,6 +126,7 @@ def random_star(seed, holes=False):
     to four holes near the middle: circles, rectangles or small stars."""
     rng = random.Random(seed)
     points, cells = vtkPoints(), vtkCellArray()
+    points.SetDataTypeToDouble()
 
     def add(outline):
         ids = [points.InsertNextPoint(x, y, 0.0) for x, y in outline]

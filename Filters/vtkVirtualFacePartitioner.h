@@ -9,7 +9,12 @@
  * sub-edges (used once, from the face side), the split lines and bridges as virtual edges
  * (used once from each side), and an interior vertex (VertexKind 5) wherever two virtual
  * edges cross. Walking it counter-clockwise, leaving each vertex by the edge that turns
- * least to the right, traces every virtual face once.
+ * least to the right (the edges around each vertex ordered by exact predicates), traces
+ * every virtual face once. Convex neighbours whose union is convex are merged (maximality).
+ *
+ * A diagram fed by hand is checked first: a split line or bridge that dangles, or that
+ * leaves the face (touches the boundary but at its ends, or leaves a boundary point outside
+ * the face's angle there), is an error naming its input cell.
  *
  * Output: the input's points and point data, the interior vertices added (VertexKind 5),
  * and one polygon cell per virtual face, sharing points along virtual edges (conforming),

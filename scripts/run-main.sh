@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Set-up, build, then the main job on a bundled face: the concavity marker through the
-# plugin in pvpython, writing the output .vtp and a PNG screenshot.
+# Set-up, build, then the main job on a bundled face: stages 1 to 3 through the plugin in
+# pvpython, writing each stage's output .vtp and PNG screenshots of stages 1 and 3.
 # Usage: bash scripts/run-main.sh [face.vtp] [element size] [output dir]
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -10,6 +10,6 @@ out="${3:-$here/build/output}"
 bash "$here/scripts/build.sh" "$here/build"
 mkdir -p "$out"
 xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" \
-  pvpython "$here/scripts/mark_face.py" \
+  pvpython "$here/scripts/run_face.py" \
     "$here/build/lib/paraview-5.11/plugins/ArtGallerySubmap/ArtGallerySubmap.so" \
     "$face" "$size" "$out"

@@ -1,10 +1,11 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Runs the Concavity Marker on a face through the plugin and writes <name>_marked.vtp and
-<name>_marked.png. Usage: pvpython mark_face.py PLUGIN.so FACE.vtp ELEMENT_SIZE OUTPUT_DIR"""
+"""Runs stages 1 to 3 on a face through the plugin (Concavity Marker, Notch Diagram Builder,
+Virtual Face Partitioner) and writes <name>_marked.vtp/.png, <name>_diagram.vtp and
+<name>_partition.vtp/.png. Usage: pvpython run_face.py PLUGIN.so FACE.vtp ELEMENT_SIZE OUTPUT_DIR"""
 import os
 import sys
 
-from paraview.simple import (ColorBy, Delete, GetActiveViewOrCreate, GetColorTransferFunction, LoadPlugin,
+from paraview.simple import (ColorBy, Delete, GetActiveViewOrCreate, GetColorTransferFunction, Hide, LoadPlugin,
                              Render, ResetCamera, SaveData, SaveScreenshot, Show, XMLPolyDataReader)
 
 plugin, face_file, element_size, out_dir = sys.argv[1], sys.argv[2], float(sys.argv[3]), sys.argv[4]
@@ -40,4 +41,21 @@ Render(view)
 png = os.path.join(out_dir, name + "_marked.png")
 SaveScreenshot(png, view, ImageResolution=[900, 600])
 print("wrote %s and %s" % (vtp, png))
+
+# Stages 2 and 3 with their defaults; the partition as ParaView shows it by default.
+diagram = NotchDiagramBuilder(Input=marker)  # noqa: F821 (from LoadPlugin)
+partition = VirtualFacePartitioner(Input=diagram)  # noqa: F821 (from LoadPlugin)
+partition.UpdatePipeline()
+print("%s: %d split lines, %d bridges, %d virtual faces (eqn 2 bounds %g .. %g)" % (
+    name, diagram.FieldData["SplitLineCount"].GetRange()[0], diagram.FieldData["BridgeCount"].GetRange()[0],
+    partition.FieldData["VirtualFaceCount"].GetRange()[0], partition.FieldData["LowerBound"].GetRange()[0],
+    partition.FieldData["UpperBound"].GetRange()[0]))
+outputs = [os.path.join(out_dir, name + suffix) for suffix in ("_diagram.vtp", "_partition.vtp", "_partition.png")]
+SaveData(outputs[0], proxy=diagram)
+SaveData(outputs[1], proxy=partition)
+Hide(marker, view)
+Show(partition, view)
+Render(view)
+SaveScreenshot(outputs[2], view, ImageResolution=[900, 600])
+print("wrote %s" % ", ".join(outputs))
 Delete(view)  # before exit: a late teardown of the GL context fails under Xvfb

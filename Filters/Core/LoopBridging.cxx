@@ -191,10 +191,6 @@ std::vector<SplitLine> Bridger::Join(const std::vector<SplitLine>& splitLines)
 {
   const std::size_t loops = this->Boundary.LoopCount();
   std::vector<SplitLine> bridges;
-  if (loops < 2)
-  {
-    return bridges;
-  }
   std::vector<std::size_t> parent(loops);
   std::iota(parent.begin(), parent.end(), 0);
   auto find = [&](std::size_t x) {
@@ -435,6 +431,11 @@ void SplitSmoothHoles(MarkedFace& face, int splits)
 std::vector<SplitLine> JoinLoops(const FaceBoundary& boundary, const NotchDiagramOptions& options,
   const std::vector<SplitLine>& splitLines)
 {
+  // A face without holes needs no bridge (nor the grid of its nodes).
+  if (boundary.LoopCount() < 2)
+  {
+    return {};
+  }
   return Bridger(boundary, options).Join(splitLines);
 }
 

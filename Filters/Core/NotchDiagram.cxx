@@ -44,6 +44,16 @@ double AbsCos(Point2 u, Point2 v)
   return std::fabs(Dot(Unit(u), Unit(v)));
 }
 
+/// Eqn (5) from the line's vector and the unit directions of the edges at its two ends.
+double FactorOfUnitEdges(Point2 line, const std::array<Point2, 4>& unitEdges, double angleWeight,
+  double lengthWeight, double characteristicLength)
+{
+  const Point2 unit = Unit(line);
+  const double angles = std::fabs(Dot(unit, unitEdges[0])) + std::fabs(Dot(unit, unitEdges[1])) +
+    std::fabs(Dot(unit, unitEdges[2])) + std::fabs(Dot(unit, unitEdges[3]));
+  return angleWeight * angles + lengthWeight * Length(line) / characteristicLength;
+}
+
 /// A far end under evaluation: a node (t == 0) or a point inside segment `segment`.
 struct FarEnd
 {
@@ -52,6 +62,25 @@ struct FarEnd
   bool IsNode() const { return t == 0.0; }
   bool operator<(const FarEnd& o) const { return std::tie(segment, t) < std::tie(o.segment, o.t); }
   bool operator==(const FarEnd& o) const { return segment == o.segment && t == o.t; }
+};
+
+/// A candidate far end with its W, ordered by W at 1e-9 and then by place on the boundary
+/// (the quantized W kept, not recomputed per comparison).
+struct Ranked
+{
+  Ranked(FarEnd end_, double factor_)
+    : key(Quantized(factor_))
+    , end(end_)
+    , factor(factor_)
+  {
+  }
+  long long key;
+  FarEnd end;
+  double factor;
+  bool operator<(const Ranked& o) const
+  {
+    return std::tie(key, end.segment, end.t) < std::tie(o.key, o.end.segment, o.end.t);
+  }
 };
 
 class DiagramBuilder
@@ -74,6 +103,7 @@ public:
       // that leaves both angles at most MaxResolvedAngle.
       const double phi = this->Edges.AngleAt(g);
       const auto edges = this->Edges.EdgesAt(g);
+      this->UnitEdges.emplace_back(Unit(edges.first), Unit(edges.second));
       this->Wedges.push_back({ PseudoAngle(edges.second, edges.first),
         phi > this->MaxResolvedAngle ? PseudoAngleOfDegrees(phi - this->MaxResolvedAngle) : 0.0,
         PseudoAngleOfDegrees(std::min(phi, this->MaxResolvedAngle)) });
@@ -105,21 +135,17 @@ private:
   /// The smallest angle part of eqn (5) at node g over the directions that resolve it:
   /// a lower bound that stops the nearest-candidate search early.
   double MinimumAngleTerm(std::size_t g) const;
-  std::pair<Point2, Point2> EdgesAtEnd(const FarEnd& end) const
-  {
-    if (end.IsNode())
-    {
-      return this->Edges.EdgesAt(end.segment);
-    }
-    const Point2 along = this->Edges.Position(this->Edges.Next(end.segment)) -
-      this->Edges.Position(end.segment);
-    return { -1.0 * along, along };
-  }
+  /// SplitLineFactor with the unit edge directions kept per node; inside a segment both
+  /// edges run along it.
   double Factor(std::size_t from, const FarEnd& end) const
   {
-    return SplitLineFactor(this->Edges.Position(from), this->Edges.PositionAt(end.segment, end.t),
-      this->Edges.EdgesAt(from), this->EdgesAtEnd(end), this->Options.angleWeight,
-      this->Options.lengthWeight, this->Edges.CharacteristicLength);
+    const auto& start = this->UnitEdges[from];
+    const auto& stop = this->UnitEdges[end.segment];
+    const std::array<Point2, 4> unitEdges{ start.first, start.second,
+      end.IsNode() ? stop.first : -1.0 * stop.second, stop.second };
+    return FactorOfUnitEdges(this->Edges.PositionAt(end.segment, end.t) - this->Edges.Position(from),
+      unitEdges, this->Options.angleWeight, this->Options.lengthWeight,
+      this->Edges.CharacteristicLength);
   }
   /// Whether the line from node `from` to `end` stays inside the face: it enters the face
   /// at both ends and touches no boundary segment but those at its ends.
@@ -200,6 +226,7 @@ private:
   double MinEndDistance;
   std::vector<std::size_t> Reflex;
   std::vector<Wedge> Wedges; ///< per node
+  std::vector<std::pair<Point2, Point2>> UnitEdges; ///< per node: EdgesAt, as unit vectors
   mutable std::size_t SectorNode = std::numeric_limits<std::size_t>::max(); ///< UnitSector's node
   mutable std::pair<Point2, Point2> UnitSector;
 };
@@ -381,10 +408,6 @@ NotchDiagram DiagramBuilder::Notch()
     double factor = HUGE_VAL;
     double length = 0.0;
   };
-  auto better = [](const std::pair<FarEnd, double>& a, const std::pair<FarEnd, double>& b) {
-    return std::make_tuple(Quantized(a.second), a.first.segment, a.first.t) <
-      std::make_tuple(Quantized(b.second), b.first.segment, b.first.t);
-  };
   std::vector<Segment2> reflexPoints;
   reflexPoints.reserve(this->Reflex.size());
   for (std::size_t g : this->Reflex)
@@ -393,10 +416,10 @@ NotchDiagram DiagramBuilder::Notch()
   }
   const SegmentGrid reflexGrid(reflexPoints);
   std::vector<Best> best(this->Reflex.size());
-  std::vector<std::pair<FarEnd, double>> candidates; // buffers reused for every vertex
+  std::vector<Ranked> candidates; // buffers reused for every vertex
   std::vector<FarEnd> ends;
-  std::vector<std::pair<double, FarEnd>> ordered;
-  std::vector<std::vector<std::pair<FarEnd, double>>> allCandidates(this->Reflex.size());
+  std::vector<Ranked> ordered;
+  std::vector<std::vector<Ranked>> allCandidates(this->Reflex.size());
   std::vector<bool> resolved(this->Reflex.size(), false);
   for (std::size_t r = 0; r < this->Reflex.size(); ++r)
   {
@@ -429,18 +452,17 @@ NotchDiagram DiagramBuilder::Notch()
         const Point2 stop = this->Edges.PositionAt(end.segment, end.t);
         if (this->Resolves(g, stop - v))
         {
-          ordered.emplace_back(this->Factor(g, end), end);
+          ordered.emplace_back(end, this->Factor(g, end));
         }
       }
-      std::sort(ordered.begin(), ordered.end(),
-        [&](const auto& a, const auto& b) { return better({ a.second, a.first }, { b.second, b.first }); });
+      std::sort(ordered.begin(), ordered.end());
       double bestFactor = HUGE_VAL;
-      for (const auto& entry : ordered)
+      for (const Ranked& entry : ordered)
       {
-        if (this->Visible(g, entry.second))
+        if (this->Visible(g, entry.end))
         {
-          candidates.emplace_back(entry.second, entry.first);
-          bestFactor = std::min(bestFactor, entry.first);
+          candidates.push_back(entry);
+          bestFactor = std::min(bestFactor, entry.factor);
           if (!this->Options.keepCandidates)
           {
             break;
@@ -454,9 +476,8 @@ NotchDiagram DiagramBuilder::Notch()
       // No farther line can beat the best within `reach`; lines more than four times as
       // long as the best one are not sought (they could win only by their angles, and
       // seeking them would make the search cover the face).
-      const auto winner = std::min_element(candidates.begin(), candidates.end(), better);
-      const double bestLength =
-        Length(this->Edges.PositionAt(winner->first.segment, winner->first.t) - v);
+      const auto winner = std::min_element(candidates.begin(), candidates.end());
+      const double bestLength = Length(this->Edges.PositionAt(winner->end.segment, winner->end.t) - v);
       const double reach = (bestFactor - angleFloor) * lc / lengthWeight;
       if (radius >= std::min(reach, 4.0 * bestLength) || radius >= 2.0 * lc)
       {
@@ -510,9 +531,9 @@ NotchDiagram DiagramBuilder::Notch()
     }
     // Boundary nodes an element size or two beside a winning projection (paper 5.4: the
     // boundary rediscretized at ElementSize) may make a better line.
-    const auto projected = std::min_element(candidates.begin(), candidates.end(), better);
-    const FarEnd projection = projected->first;
-    const double bound = this->Options.keepCandidates ? HUGE_VAL : projected->second;
+    const auto projected = std::min_element(candidates.begin(), candidates.end());
+    const FarEnd projection = projected->end;
+    const double bound = this->Options.keepCandidates ? HUGE_VAL : projected->factor;
     if (projection.t > 0.0 || !IsVertexKind(this->Edges.Node(projection.segment).kind))
     {
       // A reflex vertex within an element size of the projection (Fig. 7a) may take the
@@ -546,9 +567,9 @@ NotchDiagram DiagramBuilder::Notch()
         }
       }
     }
-    const auto winner = std::min_element(candidates.begin(), candidates.end(), better);
-    best[r] = { winner->first, winner->second,
-      Length(this->Edges.PositionAt(winner->first.segment, winner->first.t) - this->Edges.Position(g)) };
+    const auto winner = std::min_element(candidates.begin(), candidates.end());
+    best[r] = { winner->end, winner->factor,
+      Length(this->Edges.PositionAt(winner->end.segment, winner->end.t) - this->Edges.Position(g)) };
     if (this->Options.keepCandidates)
     {
       allCandidates[r] = candidates;
@@ -631,11 +652,10 @@ NotchDiagram DiagramBuilder::Notch()
     {
       for (const auto& candidate : allCandidates[r])
       {
-        if (resolved[r] || !(candidate.first.segment == best[r].end.segment &&
-                              candidate.first.t == best[r].end.t))
+        if (resolved[r] || !(candidate.end == best[r].end))
         {
           diagram.candidates.push_back(
-            this->MakeLine(this->Reflex[r], candidate.first, candidate.second, false));
+            this->MakeLine(this->Reflex[r], candidate.end, candidate.factor, false));
         }
       }
     }
@@ -1008,10 +1028,9 @@ double SplitLineFactor(Point2 start, Point2 end, const std::pair<Point2, Point2>
   const std::pair<Point2, Point2>& endEdges, double angleWeight, double lengthWeight,
   double characteristicLength)
 {
-  const Point2 u = end - start;
-  const double angles = AbsCos(u, startEdges.first) + AbsCos(u, startEdges.second) +
-    AbsCos(u, endEdges.first) + AbsCos(u, endEdges.second);
-  return angleWeight * angles + lengthWeight * Length(u) / characteristicLength;
+  return FactorOfUnitEdges(end - start,
+    { Unit(startEdges.first), Unit(startEdges.second), Unit(endEdges.first), Unit(endEdges.second) },
+    angleWeight, lengthWeight, characteristicLength);
 }
 
 NotchDiagram BuildNotchDiagram(const MarkedFace& face, const NotchDiagramOptions& options,

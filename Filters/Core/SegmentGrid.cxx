@@ -17,19 +17,6 @@ Kernel::Segment_2 ToCgal(const Segment2& s)
   return { Kernel::Point_2(s.a.x, s.a.y), Kernel::Point_2(s.b.x, s.b.y) };
 }
 
-bool Intersect(const Segment2& s, const Segment2& t)
-{
-  const bool pointS = s.a.x == s.b.x && s.a.y == s.b.y;
-  const bool pointT = t.a.x == t.b.x && t.a.y == t.b.y;
-  if (pointS || pointT)
-  {
-    const Segment2& line = pointS ? t : s;
-    const Point2 p = pointS ? s.a : t.a;
-    return (pointS && pointT) ? (p.x == line.a.x && p.y == line.a.y)
-                              : ToCgal(line).has_on(Kernel::Point_2(p.x, p.y));
-  }
-  return CGAL::do_intersect(ToCgal(s), ToCgal(t));
-}
 } // namespace
 
 SegmentGrid::SegmentGrid(std::vector<Segment2> segments)
@@ -91,25 +78,17 @@ SegmentGrid::SegmentGrid(std::vector<Segment2> segments)
     forCells(this->Segments[i], [&](std::size_t c) { this->Entries[counts[c]++] = i; });
   }
   this->Stamp.assign(this->Segments.size(), 0);
-}
-
-bool SegmentGrid::FirstVisit(std::size_t i) const
-{
-  if (this->Stamp[i] == this->Query)
+  this->Boxes.reserve(this->Segments.size());
+  for (const Segment2& s : this->Segments)
   {
-    return false;
+    this->Boxes.push_back({ { std::min(s.a.x, s.b.x), std::min(s.a.y, s.b.y) },
+      { std::max(s.a.x, s.b.x), std::max(s.a.y, s.b.y) } });
   }
-  this->Stamp[i] = this->Query;
-  return true;
 }
 
 const std::vector<std::size_t>& SegmentGrid::CollectBox(Point2 low, Point2 high) const
 {
-  if (++this->Query == 0)
-  {
-    std::fill(this->Stamp.begin(), this->Stamp.end(), 0);
-    this->Query = 1;
-  }
+  this->NextQuery();
   // `visit` may query this grid again, so each nesting depth has a buffer of its own (kept
   // between queries to save allocations).
   if (this->Depth == this->Found.size())
@@ -129,9 +108,8 @@ const std::vector<std::size_t>& SegmentGrid::CollectBox(Point2 low, Point2 high)
       for (std::size_t e = this->CellStart[c]; e < this->CellStart[c + 1]; ++e)
       {
         const std::size_t i = this->Entries[e];
-        const Segment2& s = this->Segments[i];
-        if (std::max(s.a.x, s.b.x) >= low.x && std::min(s.a.x, s.b.x) <= high.x &&
-          std::max(s.a.y, s.b.y) >= low.y && std::min(s.a.y, s.b.y) <= high.y &&
+        const Segment2& box = this->Boxes[i];
+        if (box.b.x >= low.x && box.a.x <= high.x && box.b.y >= low.y && box.a.y <= high.y &&
           this->FirstVisit(i))
         {
           found.push_back(i);
@@ -142,73 +120,18 @@ const std::vector<std::size_t>& SegmentGrid::CollectBox(Point2 low, Point2 high)
   return found;
 }
 
-bool SegmentGrid::Touches(
-  Point2 a, Point2 b, const std::function<bool(std::size_t)>& ignore) const
+bool SegmentGrid::Intersect(const Segment2& s, const Segment2& t)
 {
-  if (++this->Query == 0)
+  const bool pointS = s.a.x == s.b.x && s.a.y == s.b.y;
+  const bool pointT = t.a.x == t.b.x && t.a.y == t.b.y;
+  if (pointS || pointT)
   {
-    std::fill(this->Stamp.begin(), this->Stamp.end(), 0);
-    this->Query = 1;
+    const Segment2& line = pointS ? t : s;
+    const Point2 p = pointS ? s.a : t.a;
+    return (pointS && pointT) ? (p.x == line.a.x && p.y == line.a.y)
+                              : ToCgal(line).has_on(Kernel::Point_2(p.x, p.y));
   }
-  const Segment2 query{ a, b };
-  auto cellTouches = [&](std::size_t x, std::size_t y) {
-    const std::size_t c = this->CellIndex(x, y);
-    for (std::size_t e = this->CellStart[c]; e < this->CellStart[c + 1]; ++e)
-    {
-      const std::size_t i = this->Entries[e];
-      if (this->FirstVisit(i) && !ignore(i) && Intersect(query, this->Segments[i]))
-      {
-        return true;
-      }
-    }
-    return false;
-  };
-  // Walk the cells along the segment (Amanatides and Woo), widened by one cell on each
-  // side so that rounding at cell borders cannot skip a segment.
-  std::size_t x = this->Column(a.x);
-  std::size_t y = this->Row(a.y);
-  const std::size_t xEnd = this->Column(b.x);
-  const std::size_t yEnd = this->Row(b.y);
-  const Point2 d = b - a;
-  const int stepX = d.x > 0 ? 1 : (d.x < 0 ? -1 : 0);
-  const int stepY = d.y > 0 ? 1 : (d.y < 0 ? -1 : 0);
-  auto boundary = [this](std::size_t cell, int step, double low) {
-    return low + this->CellSize * static_cast<double>(cell + (step > 0 ? 1 : 0));
-  };
-  double tMaxX = stepX ? (boundary(x, stepX, this->Low.x) - a.x) / d.x : HUGE_VAL;
-  double tMaxY = stepY ? (boundary(y, stepY, this->Low.y) - a.y) / d.y : HUGE_VAL;
-  const double tDeltaX = stepX ? this->CellSize / std::fabs(d.x) : HUGE_VAL;
-  const double tDeltaY = stepY ? this->CellSize / std::fabs(d.y) : HUGE_VAL;
-  const std::size_t limit = this->NX + this->NY + 2;
-  for (std::size_t steps = 0; steps <= limit; ++steps)
-  {
-    for (std::size_t yy = y > 0 ? y - 1 : 0; yy <= std::min(y + 1, this->NY - 1); ++yy)
-    {
-      for (std::size_t xx = x > 0 ? x - 1 : 0; xx <= std::min(x + 1, this->NX - 1); ++xx)
-      {
-        if (cellTouches(xx, yy))
-        {
-          return true;
-        }
-      }
-    }
-    if (x == xEnd && y == yEnd)
-    {
-      break;
-    }
-    // Rounding may reach one end coordinate early: then only the other one moves.
-    if ((tMaxX < tMaxY && x != xEnd) || y == yEnd)
-    {
-      x = static_cast<std::size_t>(static_cast<long long>(x) + stepX);
-      tMaxX += tDeltaX;
-    }
-    else
-    {
-      y = static_cast<std::size_t>(static_cast<long long>(y) + stepY);
-      tMaxY += tDeltaY;
-    }
-  }
-  return false;
+  return CGAL::do_intersect(ToCgal(s), ToCgal(t));
 }
 
 } // namespace ags

@@ -15,7 +15,6 @@
 #include <cstddef>
 #include <cstdint>
 #include <deque>
-#include <functional>
 #include <vector>
 
 namespace ags
@@ -52,8 +51,10 @@ public:
   }
 
   /// Whether the closed segment [a, b] touches a segment for which `ignore(i)` is false,
-  /// decided by CGAL's exact predicates. Walks only the cells the segment crosses.
-  bool Touches(Point2 a, Point2 b, const std::function<bool(std::size_t)>& ignore) const;
+  /// decided by CGAL's exact predicates. Walks only the cells the segment crosses. (A
+  /// template: `ignore` is inlined, it runs for every segment near a visibility test.)
+  template <typename Ignore>
+  bool Touches(Point2 a, Point2 b, Ignore&& ignore) const;
 
 private:
   /// The segments VisitBox visits, collected first into this nesting depth's buffer.
@@ -69,10 +70,29 @@ private:
     const double cell = std::floor((y - this->Low.y) / this->CellSize);
     return static_cast<std::size_t>(std::clamp(cell, 0.0, static_cast<double>(this->NY - 1)));
   }
-  /// Each segment visited once per query.
-  bool FirstVisit(std::size_t i) const;
+  /// Starts a query: each segment is visited once per query.
+  void NextQuery() const
+  {
+    if (++this->Query == 0)
+    {
+      std::fill(this->Stamp.begin(), this->Stamp.end(), 0);
+      this->Query = 1;
+    }
+  }
+  bool FirstVisit(std::size_t i) const
+  {
+    if (this->Stamp[i] == this->Query)
+    {
+      return false;
+    }
+    this->Stamp[i] = this->Query;
+    return true;
+  }
+  /// Whether two closed segments (either may be a point) meet, by CGAL's exact predicates.
+  static bool Intersect(const Segment2& s, const Segment2& t);
 
   std::vector<Segment2> Segments;
+  std::vector<Segment2> Boxes; ///< each segment's bounding box, from corner a to corner b
   Point2 Low;
   double CellSize = 1.0;
   std::size_t NX = 1;
@@ -86,6 +106,72 @@ private:
   mutable std::deque<std::vector<std::size_t>> Found;
   mutable std::size_t Depth = 0;
 };
+
+/// The walk along the cells a segment crosses, with the cells beside them.
+template <typename Ignore>
+bool SegmentGrid::Touches(Point2 a, Point2 b, Ignore&& ignore) const
+{
+  this->NextQuery();
+  const Segment2 query{ a, b };
+  auto cellTouches = [&](std::size_t x, std::size_t y) {
+    const std::size_t c = this->CellIndex(x, y);
+    for (std::size_t e = this->CellStart[c]; e < this->CellStart[c + 1]; ++e)
+    {
+      const std::size_t i = this->Entries[e];
+      if (this->FirstVisit(i) && !ignore(i) && SegmentGrid::Intersect(query, this->Segments[i]))
+      {
+        return true;
+      }
+    }
+    return false;
+  };
+  // Walk the cells along the segment (Amanatides and Woo), widened by one cell on each
+  // side so that rounding at cell borders cannot skip a segment.
+  std::size_t x = this->Column(a.x);
+  std::size_t y = this->Row(a.y);
+  const std::size_t xEnd = this->Column(b.x);
+  const std::size_t yEnd = this->Row(b.y);
+  const Point2 d = b - a;
+  const int stepX = d.x > 0 ? 1 : (d.x < 0 ? -1 : 0);
+  const int stepY = d.y > 0 ? 1 : (d.y < 0 ? -1 : 0);
+  auto boundary = [this](std::size_t cell, int step, double low) {
+    return low + this->CellSize * static_cast<double>(cell + (step > 0 ? 1 : 0));
+  };
+  double tMaxX = stepX ? (boundary(x, stepX, this->Low.x) - a.x) / d.x : HUGE_VAL;
+  double tMaxY = stepY ? (boundary(y, stepY, this->Low.y) - a.y) / d.y : HUGE_VAL;
+  const double tDeltaX = stepX ? this->CellSize / std::fabs(d.x) : HUGE_VAL;
+  const double tDeltaY = stepY ? this->CellSize / std::fabs(d.y) : HUGE_VAL;
+  const std::size_t limit = this->NX + this->NY + 2;
+  for (std::size_t steps = 0; steps <= limit; ++steps)
+  {
+    for (std::size_t yy = y > 0 ? y - 1 : 0; yy <= std::min(y + 1, this->NY - 1); ++yy)
+    {
+      for (std::size_t xx = x > 0 ? x - 1 : 0; xx <= std::min(x + 1, this->NX - 1); ++xx)
+      {
+        if (cellTouches(xx, yy))
+        {
+          return true;
+        }
+      }
+    }
+    if (x == xEnd && y == yEnd)
+    {
+      break;
+    }
+    // Rounding may reach one end coordinate early: then only the other one moves.
+    if ((tMaxX < tMaxY && x != xEnd) || y == yEnd)
+    {
+      x = static_cast<std::size_t>(static_cast<long long>(x) + stepX);
+      tMaxX += tDeltaX;
+    }
+    else
+    {
+      y = static_cast<std::size_t>(static_cast<long long>(y) + stepY);
+      tMaxY += tDeltaY;
+    }
+  }
+  return false;
+}
 
 } // namespace ags
 

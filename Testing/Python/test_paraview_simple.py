@@ -10,7 +10,7 @@ import shutil
 import sys
 
 from paraview import servermanager
-from paraview.simple import (ColorBy, Delete, GetActiveViewOrCreate, GetDisplayProperties, LoadPlugin,
+from paraview.simple import (ColorBy, Delete, GetActiveViewOrCreate, LoadPlugin,
                              Render, ResetCamera, SaveScreenshot, Show, XMLPolyDataReader)
 from vtkmodules.vtkImagingCore import vtkImageDifference
 from vtkmodules.vtkIOImage import vtkPNGReader

@@ -14,6 +14,7 @@ add_executable(CoreTests
   TestNotchDiagram.cxx
   TestPartitionCheck.cxx
   TestProgress.cxx
+  TestVirtualEdgeCheck.cxx
   TestWedge.cxx)
 target_link_libraries(CoreTests PRIVATE ArtGallerySubmapCore GTest::gtest GTest::gtest_main)
 

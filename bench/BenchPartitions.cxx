@@ -103,9 +103,12 @@ int main(int argc, char* argv[])
     std::fprintf(stderr, "usage: %s DataDir name:element_size ...\n", argv[0]);
     return 1;
   }
-  std::printf("Parts per face: virtual faces (stages 1-3) from three diagrams against CGAL's convex partitions\n\n");
-  std::printf("| face | input points | notch | dent | minimum rectangles | CGAL optimal | CGAL approx (Hertel-Mehlhorn) | CGAL Greene |\n");
-  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|\n");
+  if (argc > 2)
+  {
+    std::printf("Parts per face: virtual faces (stages 1-3) from three diagrams against CGAL's convex partitions\n\n");
+    std::printf("| face | input points | notch | dent | minimum rectangles | CGAL optimal | CGAL approx (Hertel-Mehlhorn) | CGAL Greene |\n");
+    std::printf("|---|---:|---:|---:|---:|---:|---:|---:|\n");
+  }
   for (int a = 2; a < argc; ++a)
   {
     const std::string item = argv[a];

@@ -55,6 +55,12 @@ vtkDataArray* RequiredPointArray(vtkPolyData* input, const char* name)
     throw ags::InputError(std::string("the input has no point array ") + name +
       ": give the output of the Concavity Marker (vtkConcavityMarker)");
   }
+  if (array->GetNumberOfTuples() != input->GetNumberOfPoints())
+  {
+    throw ags::InputError(std::string("the point array ") + name + " has " +
+      std::to_string(array->GetNumberOfTuples()) + " values for " +
+      std::to_string(input->GetNumberOfPoints()) + " points");
+  }
   return array;
 }
 
@@ -73,6 +79,11 @@ std::vector<InputFace> ReadFaces(vtkPolyData* input)
   vtkDataArray* loopIds = RequiredPointArray(input, "LoopId");
   vtkDataArray* faceIds = RequiredPointArray(input, "FaceId");
   vtkDataArray* frozen = input->GetCellData()->GetArray("Frozen");
+  if (frozen && frozen->GetNumberOfTuples() != input->GetNumberOfCells())
+  {
+    throw ags::InputError("the cell array Frozen has " + std::to_string(frozen->GetNumberOfTuples()) +
+      " values for " + std::to_string(input->GetNumberOfCells()) + " cells");
+  }
   if (input->GetNumberOfLines() == 0)
   {
     throw ags::InputError("the input has no loops (line cells): give the output of the "
@@ -90,6 +101,15 @@ std::vector<InputFace> ReadFaces(vtkPolyData* input)
     vtkIdType size;
     const vtkIdType* ids;
     it->GetCurrentCell(size, ids);
+    for (vtkIdType k = 0; k < size; ++k)
+    {
+      if (ids[k] < 0 || ids[k] >= input->GetNumberOfPoints())
+      {
+        throw ags::InputError("input cell " + std::to_string(cellId) + " refers to point " +
+          std::to_string(ids[k]) + ", but the input has " +
+          std::to_string(input->GetNumberOfPoints()) + " points");
+      }
+    }
     if (size < 4 || ids[0] != ids[size - 1])
     {
       throw ags::InputError("input cell " + std::to_string(cellId) +

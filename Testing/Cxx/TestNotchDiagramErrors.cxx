@@ -11,6 +11,7 @@
 #include "vtkCellArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkExecutive.h"
+#include "vtkIdList.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkSphereSource.h"
@@ -123,6 +124,28 @@ vtkSmartPointer<vtkPolyData> LoopOpened()
   vtkNew<vtkCellArray> open;
   open->InsertNextCell(ids->GetNumberOfIds() - 1, ids->GetPointer(0));
   data->SetLines(open);
+  return data;
+}
+
+/// The L's stage-1 output with its loop pointing at a point past the last one.
+vtkSmartPointer<vtkPolyData> LoopPastThePoints()
+{
+  auto data = StageOne({ LShape });
+  vtkNew<vtkIdList> ids;
+  data->GetLines()->GetCellAtId(0, ids);
+  ids->SetId(1, data->GetNumberOfPoints() + 3);
+  vtkNew<vtkCellArray> lines;
+  lines->InsertNextCell(ids);
+  data->SetLines(lines);
+  return data;
+}
+
+/// The L's stage-1 output with a point array one value short.
+vtkSmartPointer<vtkPolyData> ShortPointArray(const char* name)
+{
+  auto data = StageOne({ LShape });
+  vtkDataArray* array = data->GetPointData()->GetArray(name);
+  array->SetNumberOfTuples(array->GetNumberOfTuples() - 1);
   return data;
 }
 
@@ -339,6 +362,9 @@ int main()
     { "stage-1 output with a VertexKind of 9", WithVertexKindOf(9), { "VertexKind", "9" } },
     { "stage-1 hole reversed", HoleReversed(), { "hole", "counter-clockwise", "loop 1" } },
     { "stage-1 loop not closed", LoopOpened(), { "not a closed loop" } },
+    { "stage-1 loop past the points", LoopPastThePoints(), { "input cell", "refers to point" } },
+    { "stage-1 output with a short InteriorAngle", ShortPointArray("InteriorAngle"),
+      { "InteriorAngle", "values for" } },
     { "closed square polyline without arrays", Polylines({ Square }), { stageOne } },
     { "empty polydata", vtkSmartPointer<vtkPolyData>::New(), { "empty", stageOne } },
     { "vtkSphereSource output", SphereSurface(), { stageOne } },

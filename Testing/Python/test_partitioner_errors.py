@@ -72,6 +72,11 @@ class BadInput(unittest.TestCase):
         reflex = next(i for i in range(diagram.GetNumberOfPoints()) if kinds.GetValue(i) == 2)
         self.run_case(with_extra_line(diagram, reflex, (40.0, 10.0, 0.0)), "dangles", "input cell")
 
+    def test_link_to_a_point_that_does_not_exist(self):
+        diagram = diagram_of("l_shape", 5.0)
+        link = with_extra_link(diagram, 0, diagram.GetNumberOfPoints() + 5)
+        self.run_case(link, "input cell", "refers to point")
+
     def point_near(self, diagram, x, y):
         return min(range(diagram.GetNumberOfPoints()),
                    key=lambda i: math.dist(diagram.GetPoint(i)[:2], (x, y)))

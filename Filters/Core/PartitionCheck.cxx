@@ -2,6 +2,7 @@
 #include "PartitionCheck.h"
 
 #include "ExactWedge.h"
+#include "SegmentGrid.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_2_algorithms.h>
@@ -9,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <sstream>
 #include <utility>
 
@@ -33,24 +35,38 @@ double TwiceArea(const std::vector<Point2>& points, const std::vector<std::size_
   return sum;
 }
 
-/// A part as CGAL points (a range of one array for all parts) with its bounding box.
+/// A part as CGAL points (a range of one array for all parts) with its bounding box, and
+/// for a large part a grid of its edges: a long part beside many small ones would otherwise
+/// make the pairwise test quadratic.
 struct Part
 {
   const Point* points;
   std::size_t count;
   CGAL::Bbox_2 box;
+  std::unique_ptr<SegmentGrid> edges; ///< edge k from vertex k to k + 1; parts over LargePart
   std::size_t size() const { return this->count; }
   /// Vertex k, for k < 2 * count (indices go round at most once: no division).
   const Point& At(std::size_t k) const { return this->points[k < this->count ? k : k - this->count]; }
   const Point& Before(std::size_t k) const { return this->At(k + this->count - 1); }
+  /// Calls visit(k) for each edge k whose bounding box meets `box` (and maybe a few more).
+  template <typename Visit>
+  void VisitEdgesNear(const CGAL::Bbox_2& box, Visit&& visit) const
+  {
+    if (this->edges)
+    {
+      this->edges->VisitBox({ box.xmin(), box.ymin() }, { box.xmax(), box.ymax() }, visit);
+      return;
+    }
+    for (std::size_t k = 0; k < this->count; ++k)
+    {
+      if (CGAL::do_overlap(this->At(k).bbox() + this->At(k + 1).bbox(), box))
+      {
+        visit(k);
+      }
+    }
+  }
 };
-
-/// Whether three points are collinear: CGAL::collinear by the orientation predicate, which
-/// has a static (cheap) filter in this kernel where collinear has not.
-bool Collinear(const Point& a, const Point& b, const Point& c)
-{
-  return CGAL::orientation(a, b, c) == CGAL::COLLINEAR;
-}
+constexpr std::size_t LargePart = 64;
 
 /// Whether the interiors of two parts share a point. Where the boundaries meet, the parts
 /// overlap exactly when their interior wedges overlap at a vertex of either, or when two
@@ -58,72 +74,65 @@ bool Collinear(const Point& a, const Point& b, const Point& c)
 bool Overlap(const Part& p, const Part& q)
 {
   bool contact = false;
+  bool overlap = false;
   // The interior wedge of part `a` at its vertex k is from the next vertex round to the
-  // previous one; at a point inside its edge k, the half-plane left of it.
+  // previous one; at a point inside its edge k, the half-plane left of it. A vertex of a
+  // inside b's box starts an edge of a that meets that box.
   auto vertexOnOther = [&](const Part& a, const Part& b) {
-    for (std::size_t k = 0; k < a.size(); ++k)
-    {
+    a.VisitEdgesNear(b.box, [&](std::size_t k) {
       const Point& v = a.At(k);
-      if (!CGAL::do_overlap(v.bbox(), b.box))
+      if (overlap || !CGAL::do_overlap(v.bbox(), b.box))
       {
-        continue;
+        return;
       }
-      for (std::size_t j = 0; j < b.size(); ++j)
-      {
+      b.VisitEdgesNear(v.bbox(), [&](std::size_t j) {
         const Point& s = b.At(j);
         const Point& t = b.At(j + 1);
+        if (overlap)
+        {
+          return;
+        }
         if (v == s)
         {
           contact = true;
-          if (exact::WedgesOverlap(v, a.At(k + 1), a.Before(k), t, b.Before(j)))
-          {
-            return true;
-          }
+          overlap = exact::WedgesOverlap(v, a.At(k + 1), a.Before(k), t, b.Before(j));
         }
-        else if (v != t && CGAL::do_overlap(v.bbox(), s.bbox() + t.bbox()) && Collinear(s, v, t) &&
-          CGAL::collinear_are_ordered_along_line(s, v, t))
+        else if (v != t && CGAL::do_overlap(v.bbox(), s.bbox() + t.bbox()) &&
+          CGAL::orientation(s, v, t) == CGAL::COLLINEAR && CGAL::collinear_are_ordered_along_line(s, v, t))
         {
           contact = true;
-          if (exact::WedgesOverlap(v, a.At(k + 1), a.Before(k), t, s))
-          {
-            return true;
-          }
+          overlap = exact::WedgesOverlap(v, a.At(k + 1), a.Before(k), t, s);
         }
-      }
-    }
-    return false;
+      });
+    });
+    return overlap;
   };
   if (vertexOnOther(p, q) || vertexOnOther(q, p))
   {
     return true;
   }
-  for (std::size_t i = 0; i < p.size(); ++i)
-  {
+  p.VisitEdgesNear(q.box, [&](std::size_t i) {
     const Point& a = p.At(i);
     const Point& b = p.At(i + 1);
     const CGAL::Bbox_2 edgeBox = a.bbox() + b.bbox();
-    if (!CGAL::do_overlap(edgeBox, q.box))
-    {
-      continue;
-    }
-    for (std::size_t j = 0; j < q.size(); ++j)
-    {
+    q.VisitEdgesNear(edgeBox, [&](std::size_t j) {
       const Point& c = q.At(j);
       const Point& d = q.At(j + 1);
-      if (!CGAL::do_overlap(edgeBox, c.bbox() + d.bbox()))
+      if (overlap || !CGAL::do_overlap(edgeBox, c.bbox() + d.bbox()))
       {
-        continue; // edges that cross share a point of both boxes
+        return; // edges that cross share a point of both boxes
       }
       const auto o1 = CGAL::orientation(a, b, c);
       const auto o2 = CGAL::orientation(a, b, d);
       const auto o3 = CGAL::orientation(c, d, a);
       const auto o4 = CGAL::orientation(c, d, b);
-      if (o1 != CGAL::COLLINEAR && o2 != CGAL::COLLINEAR && o1 != o2 && o3 != CGAL::COLLINEAR &&
-        o4 != CGAL::COLLINEAR && o3 != o4)
-      {
-        return true;
-      }
-    }
+      overlap = o1 != CGAL::COLLINEAR && o2 != CGAL::COLLINEAR && o1 != o2 &&
+        o3 != CGAL::COLLINEAR && o4 != CGAL::COLLINEAR && o3 != o4;
+    });
+  });
+  if (overlap)
+  {
+    return true;
   }
   if (contact)
   {
@@ -298,7 +307,19 @@ std::pair<std::size_t, std::size_t> FirstOverlap(const std::vector<Point2>& poin
   for (std::size_t p = 0; p < polygons.size(); ++p)
   {
     const std::size_t count = polygons[p].size();
-    parts.push_back({ begin, count, CGAL::bbox_2(begin, begin + count) });
+    parts.push_back({ begin, count, CGAL::bbox_2(begin, begin + count), nullptr });
+    if (count > LargePart)
+    {
+      std::vector<Segment2> edges;
+      edges.reserve(count);
+      for (std::size_t k = 0; k < count; ++k)
+      {
+        const Point& a = parts.back().At(k);
+        const Point& b = parts.back().At(k + 1);
+        edges.push_back({ { a.x(), a.y() }, { b.x(), b.y() } });
+      }
+      parts.back().edges = std::make_unique<SegmentGrid>(std::move(edges));
+    }
     boxes.emplace_back(parts.back().box, p);
     begin += count;
   }

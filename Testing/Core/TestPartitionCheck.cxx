@@ -95,6 +95,39 @@ TEST(FirstOverlap, FindsCrossingIdenticalNestedAndSameSideParts)
   EXPECT_EQ(Overlap({ { 0, 1, 2, 3 }, { 4, 5, 6, 7 } }, shifted), Parts(0, 1));
 }
 
+TEST(FirstOverlap, FindsOverlapsOfAPartTooLargeToScanWhole)
+{
+  // A strip [0, 100] x [0, 1] with a point every 0.5 along its top (a part with an edge
+  // grid), 100 unit squares on it sharing those points, and one more square that sinks
+  // into the strip.
+  std::vector<Point2> points{ { 0, 0 }, { 100, 0 } };
+  Ids strip{ 0, 1 };
+  for (int k = 200; k >= 0; --k)
+  {
+    strip.push_back(points.size());
+    points.push_back({ 0.5 * k, 1.0 });
+  }
+  const std::size_t topRow = points.size();
+  for (int k = 0; k <= 100; ++k)
+  {
+    points.push_back({ 1.0 * k, 2.0 });
+  }
+  std::vector<Ids> polygons{ strip };
+  for (std::size_t k = 0; k < 100; ++k)
+  {
+    // Square [k, k + 1] x [1, 2]: its bottom runs through the strip's points 2k .. 2k + 2.
+    const std::size_t bottomLeft = 2 + (200 - 2 * k);
+    polygons.push_back({ bottomLeft, bottomLeft - 1, bottomLeft - 2, topRow + k + 1, topRow + k });
+  }
+  EXPECT_EQ(Overlap(polygons, points), None);
+  const std::size_t sunk = points.size();
+  points.insert(points.end(), { { 40.25, 0.5 }, { 40.75, 0.5 }, { 40.75, 1.5 }, { 40.25, 1.5 } });
+  polygons.push_back({ sunk, sunk + 1, sunk + 2, sunk + 3 });
+  const auto found = Overlap(polygons, points);
+  EXPECT_EQ(found.first, 0u);
+  EXPECT_TRUE(found.second == polygons.size() - 1 || found.second == 41u) << found.second;
+}
+
 TEST(FirstOverlap, SeesAcrossABridgeWalkedBothWays)
 {
   // The square [0, 4]^2 with the hole [1, 3]^2 joined by the bridge 0-4: a part inside the

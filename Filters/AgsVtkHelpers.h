@@ -7,12 +7,15 @@
 #define AgsVtkHelpers_h
 
 #include "Core/Geometry.h"
+#include "Core/InputError.h"
 
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
+
+#include <string>
 
 namespace agsvtk
 {
@@ -22,6 +25,20 @@ inline ags::Vec3 PointOf(vtkPoints* points, vtkIdType id)
   double p[3];
   points->GetPoint(id, p);
   return { p[0], p[1], p[2] };
+}
+
+/// Throws InputError unless every point id of input cell `cellId` names one of the input's
+/// `pointCount` points: cell arrays are not checked by VTK, and a bad id would be read.
+inline void CheckPointIds(vtkIdType cellId, vtkIdType size, const vtkIdType* ids, vtkIdType pointCount)
+{
+  for (vtkIdType k = 0; k < size; ++k)
+  {
+    if (ids[k] < 0 || ids[k] >= pointCount)
+    {
+      throw ags::InputError("input cell " + std::to_string(cellId) + " refers to point " +
+        std::to_string(ids[k]) + ", but the input has " + std::to_string(pointCount) + " points");
+    }
+  }
 }
 
 /// A named array of `size` values, to be filled with SetValue.

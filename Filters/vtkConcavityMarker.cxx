@@ -82,15 +82,10 @@ std::vector<ags::InputLoop> ReadLoops(vtkPolyData* input, vtkDataArray* faceIds)
         }
         loop.faceId = static_cast<long long>(faceId);
       }
+      agsvtk::CheckPointIds(cellId, size, ids, pointCount);
       loop.points.reserve(static_cast<std::size_t>(size));
       for (vtkIdType i = 0; i < size; ++i)
       {
-        if (ids[i] < 0 || ids[i] >= pointCount)
-        {
-          throw ags::InputError("input cell " + std::to_string(cellId) + " refers to point " +
-            std::to_string(ids[i]) + ", but the input has " + std::to_string(pointCount) +
-            " points");
-        }
         loop.points.push_back(agsvtk::PointOf(points, ids[i]));
       }
       // A closing point (the first id repeated, or the same coordinates) is dropped.

@@ -101,15 +101,7 @@ std::vector<InputFace> ReadFaces(vtkPolyData* input)
     vtkIdType size;
     const vtkIdType* ids;
     it->GetCurrentCell(size, ids);
-    for (vtkIdType k = 0; k < size; ++k)
-    {
-      if (ids[k] < 0 || ids[k] >= input->GetNumberOfPoints())
-      {
-        throw ags::InputError("input cell " + std::to_string(cellId) + " refers to point " +
-          std::to_string(ids[k]) + ", but the input has " +
-          std::to_string(input->GetNumberOfPoints()) + " points");
-      }
-    }
+    agsvtk::CheckPointIds(cellId, size, ids, input->GetNumberOfPoints());
     if (size < 4 || ids[0] != ids[size - 1])
     {
       throw ags::InputError("input cell " + std::to_string(cellId) +

@@ -70,15 +70,7 @@ std::vector<DiagramFace> ReadDiagram(vtkPolyData* input)
     vtkIdType size;
     const vtkIdType* ids;
     it->GetCurrentCell(size, ids);
-    for (vtkIdType k = 0; k < size; ++k)
-    {
-      if (ids[k] < 0 || ids[k] >= input->GetNumberOfPoints())
-      {
-        throw ags::InputError("input cell " + std::to_string(cellId) + " refers to point " +
-          std::to_string(ids[k]) + ", but the input has " +
-          std::to_string(input->GetNumberOfPoints()) + " points");
-      }
-    }
+    agsvtk::CheckPointIds(cellId, size, ids, input->GetNumberOfPoints());
     const long long faceId = static_cast<long long>(faceIds->GetTuple1(cellId));
     const auto inserted = faceIndex.emplace(faceId, faces.size());
     if (inserted.second)

@@ -7,6 +7,10 @@
 #ifndef AgsRenderTest_h
 #define AgsRenderTest_h
 
+#include "AgsTestUtilities.h"
+#include "vtkConcavityMarker.h"
+#include "vtkNotchDiagramBuilder.h"
+
 #include "vtkCamera.h"
 #include "vtkLookupTable.h"
 #include "vtkNew.h"
@@ -17,6 +21,7 @@
 
 #include <array>
 #include <cstdlib>
+#include <string>
 #include <vector>
 
 namespace agstest
@@ -42,6 +47,19 @@ inline vtkSmartPointer<vtkLookupTable> VertexKindColors()
 {
   return Categories({ { 0.55, 0.55, 0.55 }, { 0.15, 0.35, 0.85 }, { 0.85, 0.1, 0.1 },
     { 1.0, 0.6, 0.0 }, { 0.55, 0.2, 0.75 }, { 0.1, 0.6, 0.2 }, { 0.5, 0.3, 0.1 } });
+}
+
+/// Stages 1 and 2 on the face file at the element size, not yet updated.
+inline vtkSmartPointer<vtkNotchDiagramBuilder> DiagramPipeline(
+  const std::string& face, double elementSize, int diagramType = vtkNotchDiagramBuilder::NOTCH)
+{
+  vtkNew<vtkConcavityMarker> marker;
+  marker->SetInputData(ReadPolyData(face));
+  marker->SetElementSize(elementSize);
+  auto diagram = vtkSmartPointer<vtkNotchDiagramBuilder>::New();
+  diagram->SetInputConnection(marker->GetOutputPort()); // keeps the marker alive
+  diagram->SetDiagramType(diagramType);
+  return diagram;
 }
 
 /// Renders on white with a parallel camera and compares with the baseline named by -V.

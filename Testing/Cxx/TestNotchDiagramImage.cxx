@@ -3,9 +3,6 @@
 // (candidates, when shown, in light grey), vertices coloured by VertexKind.
 // Usage: TestNotchDiagramImage <face.vtp> <element size> <notch|dent> -T <dir> -V <baseline.png>
 #include "AgsRenderTest.h"
-#include "AgsTestUtilities.h"
-#include "vtkConcavityMarker.h"
-#include "vtkNotchDiagramBuilder.h"
 
 #include "vtkActor.h"
 #include "vtkCellData.h"
@@ -27,13 +24,8 @@ int main(int argc, char* argv[])
     std::cerr << "usage: " << argv[0] << " face.vtp element_size notch|dent -T dir -V baseline.png\n";
     return EXIT_FAILURE;
   }
-  vtkNew<vtkConcavityMarker> marker;
-  marker->SetInputData(agstest::ReadPolyData(argv[1]));
-  marker->SetElementSize(std::atof(argv[2]));
-  vtkNew<vtkNotchDiagramBuilder> diagram;
-  diagram->SetInputConnection(marker->GetOutputPort());
-  diagram->SetDiagramType(std::strcmp(argv[3], "dent") == 0 ? vtkNotchDiagramBuilder::DENT
-                                                            : vtkNotchDiagramBuilder::NOTCH);
+  auto diagram = agstest::DiagramPipeline(argv[1], std::atof(argv[2]),
+    std::strcmp(argv[3], "dent") == 0 ? vtkNotchDiagramBuilder::DENT : vtkNotchDiagramBuilder::NOTCH);
   diagram->Update();
   vtkPolyData* output = diagram->GetOutput();
 

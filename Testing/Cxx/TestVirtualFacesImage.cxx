@@ -3,9 +3,6 @@
 // with their edges.
 // Usage: TestVirtualFacesImage <face.vtp> <element size> -T <dir> -V <baseline.png>
 #include "AgsRenderTest.h"
-#include "AgsTestUtilities.h"
-#include "vtkConcavityMarker.h"
-#include "vtkNotchDiagramBuilder.h"
 #include "vtkVirtualFacePartitioner.h"
 
 #include "vtkActor.h"
@@ -26,11 +23,7 @@ int main(int argc, char* argv[])
     std::cerr << "usage: " << argv[0] << " face.vtp element_size -T dir -V baseline.png\n";
     return EXIT_FAILURE;
   }
-  vtkNew<vtkConcavityMarker> marker;
-  marker->SetInputData(agstest::ReadPolyData(argv[1]));
-  marker->SetElementSize(std::atof(argv[2]));
-  vtkNew<vtkNotchDiagramBuilder> diagram;
-  diagram->SetInputConnection(marker->GetOutputPort());
+  auto diagram = agstest::DiagramPipeline(argv[1], std::atof(argv[2]));
   vtkNew<vtkVirtualFacePartitioner> partition;
   partition->SetInputConnection(diagram->GetOutputPort());
   partition->Update();

@@ -24,6 +24,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkUnsignedCharArray.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <string>
@@ -236,23 +237,51 @@ int vtkVirtualFacePartitioner::RequestData(
       {
         localOf[id] = NoLocal; // for the next face
       }
-      ags::CheckVirtualEdgesInside(planar, loops, virtualEdges, face.virtualEdgeNames);
-      ags::VirtualTopologyResult topology =
-        ags::BuildVirtualFaces(planar, loops, virtualEdges, cornerAngle, convexTolerance, face.virtualEdgeNames);
-      std::vector<std::vector<std::size_t>> parts(topology.faces.size());
-      for (std::size_t p = 0; p < parts.size(); ++p)
+      // A line that leaves the face fails the partition check, or makes a part that walks
+      // an edge both ways, so with the check the line check runs only then.
+      auto checkVirtualEdges = [&] {
+        ags::CheckVirtualEdgesInside(planar, loops, virtualEdges, face.virtualEdgeNames);
+      };
+      if (!this->VerifyPartition)
       {
-        parts[p] = std::move(topology.faces[p].vertices);
+        checkVirtualEdges();
       }
-      if (this->VerifyPartition)
+      ags::VirtualTopologyResult topology;
+      std::vector<std::vector<std::size_t>> parts;
+      std::string problem;
+      try
       {
-        const std::string problem = ags::CheckPartition(topology.points, loops, parts);
-        if (!problem.empty())
+        topology = ags::BuildVirtualFaces(
+          planar, loops, virtualEdges, cornerAngle, convexTolerance, face.virtualEdgeNames);
+        parts.resize(topology.faces.size());
+        for (std::size_t p = 0; p < parts.size(); ++p)
         {
-          throw ags::InputError("the virtual faces of face " + std::to_string(face.faceId) +
-            " fail the partition check (" + problem + "; numbered from VirtualFaceId " +
-            std::to_string(polys->GetNumberOfCells()) + "): please report this input");
+          parts[p] = std::move(topology.faces[p].vertices);
         }
+        if (this->VerifyPartition)
+        {
+          problem = ags::CheckPartition(topology.points, loops, parts,
+            this->VerifyEveryPair ? ags::OverlapTest::EveryPair : ags::OverlapTest::WhereUnproven);
+        }
+      }
+      catch (const ags::InputError&)
+      {
+        if (this->VerifyPartition)
+        {
+          checkVirtualEdges();
+        }
+        throw;
+      }
+      if (this->VerifyPartition &&
+        (!problem.empty() || std::any_of(parts.begin(), parts.end(), ags::WalksAnEdgeBothWays)))
+      {
+        checkVirtualEdges();
+      }
+      if (!problem.empty())
+      {
+        throw ags::InputError("the virtual faces of face " + std::to_string(face.faceId) +
+          " fail the partition check (" + problem + "; numbered from VirtualFaceId " +
+          std::to_string(polys->GetNumberOfCells()) + "): please report this input");
       }
       for (std::size_t p = planar.size(); p < topology.points.size(); ++p)
       {
@@ -339,4 +368,5 @@ void vtkVirtualFacePartitioner::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "ShowVirtualEdges: " << (this->ShowVirtualEdges ? "On" : "Off") << "\n";
   os << indent << "VerifyPartition: " << (this->VerifyPartition ? "On" : "Off") << "\n";
+  os << indent << "VerifyEveryPair: " << (this->VerifyEveryPair ? "On" : "Off") << "\n";
 }

@@ -12,9 +12,11 @@
  * least to the right (the edges around each vertex ordered by exact predicates), traces
  * every virtual face once. Convex neighbours whose union is convex are merged (maximality).
  *
- * A diagram fed by hand is checked first: a split line or bridge that dangles, or that
- * leaves the face (touches the boundary but at its ends, or leaves a boundary point outside
- * the face's angle there), is an error naming its input cell.
+ * A diagram fed by hand is checked: a split line or bridge that dangles, or that leaves
+ * the face (touches the boundary but at its ends, or leaves a boundary point outside the
+ * face's angle there), is an error naming its input cell. (With VerifyPartition, the
+ * partition check would fail on such a line, so the line check runs only then, to name the
+ * cause; without it, before the walk.)
  *
  * Output: the input's points and point data, the interior vertices added (VertexKind 5),
  * and one polygon cell per virtual face, sharing points along virtual edges (conforming),
@@ -27,7 +29,10 @@
  * With VerifyPartition (on by default), every face's virtual faces are checked by exact
  * predicates before they are output: each simple and counter-clockwise, every boundary
  * sub-edge in one of them and every virtual edge in two, their areas summing to the face's,
- * no two overlapping. A partition that fails is an error, never output.
+ * no two overlapping. A partition that fails is an error, never output. No two simple
+ * parts can overlap once the other checks pass (the parts' boundaries sum to the face's, so
+ * do their winding numbers), so the exact pairwise overlap test runs only for parts that
+ * walk a bridge both ways, or, with VerifyEveryPair, for every pair whose boxes meet.
  *
  * @sa vtkNotchDiagramBuilder vtkConcavityMarker
  */
@@ -64,6 +69,17 @@ public:
   vtkBooleanMacro(VerifyPartition, bool);
   ///@}
 
+  ///@{
+  /**
+   * With VerifyPartition, also run the exact overlap test on every pair of virtual faces
+   * whose bounding boxes meet (default off): the direct evidence of what the other checks
+   * prove, at about a third of the filter's time.
+   */
+  vtkSetMacro(VerifyEveryPair, bool);
+  vtkGetMacro(VerifyEveryPair, bool);
+  vtkBooleanMacro(VerifyEveryPair, bool);
+  ///@}
+
 protected:
   vtkVirtualFacePartitioner() = default;
   ~vtkVirtualFacePartitioner() override = default;
@@ -72,6 +88,7 @@ protected:
 
   bool ShowVirtualEdges = false;
   bool VerifyPartition = true;
+  bool VerifyEveryPair = false;
 
 private:
   vtkVirtualFacePartitioner(const vtkVirtualFacePartitioner&) = delete;

@@ -221,6 +221,20 @@
           and every virtual edge in two. A partition that fails is an error.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="VerifyEveryPair" command="SetVerifyEveryPair"
+                         number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state"
+                                   property="VerifyPartition" value="1"/>
+        </Hints>
+        <Documentation>
+          With Verify Partition, also run the exact overlap test on every pair of virtual
+          faces whose bounding boxes meet. The other checks already prove that no two simple
+          virtual faces overlap, so by default the test runs only for virtual faces that walk
+          a bridge both ways; this gives the direct evidence, at some cost in time.
+        </Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Art Gallery Submap"/>
         <RepresentationType view="RenderView" type="Surface With Edges"/>

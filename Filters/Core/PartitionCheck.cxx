@@ -144,16 +144,57 @@ bool Overlap(const Part& p, const Part& q)
     CGAL::ON_BOUNDED_SIDE;
 }
 
+/// Whether a polygon of a few corners is simple, by CGAL's predicates on each pair of edges:
+/// for the many small parts of a partition this costs a tenth of CGAL::is_simple_2's sweep,
+/// which allocates its event structures for every polygon.
+constexpr std::size_t SmallPart = 8;
+bool IsSimpleSmall(const std::vector<Point>& corners)
+{
+  const std::size_t n = corners.size();
+  auto at = [&](std::size_t k) -> const Point& { return corners[k % n]; };
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    // Edge i and the next one overlap beyond their shared corner where they fold back.
+    const Point& a = at(i);
+    const Point& b = at(i + 1);
+    const Point& c = at(i + 2);
+    if (a == b || (CGAL::orientation(a, b, c) == CGAL::COLLINEAR && !CGAL::collinear_are_ordered_along_line(a, b, c)))
+    {
+      return false;
+    }
+    // Edges that do not share a corner must not meet.
+    const CGAL::Bbox_2 box = a.bbox() + b.bbox();
+    for (std::size_t j = i + 2; j < n && !(i == 0 && j == n - 1); ++j)
+    {
+      const Point& d = at(j);
+      const Point& e = at(j + 1);
+      if (CGAL::do_overlap(box, d.bbox() + e.bbox()) &&
+        CGAL::do_intersect(Kernel::Segment_2(a, b), Kernel::Segment_2(d, e)))
+      {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+bool IsSimple(const std::vector<Point>& corners)
+{
+  return corners.size() <= SmallPart ? IsSimpleSmall(corners)
+                                     : CGAL::is_simple_2(corners.begin(), corners.end(), Kernel());
+}
+
 std::string Name(std::size_t part)
 {
   return "virtual face " + std::to_string(part);
 }
 
-/// Every check but the overlap test. A function of its own, so that its memory is
-/// freed, and reused, before the overlap test allocates.
+/// Every check but the overlap test; tells whether a part walks an edge both ways (repeats
+/// a point). A function of its own, so that its memory is freed, and reused, before the
+/// overlap test allocates.
 std::string CheckPartsAndEdges(const std::vector<Point2>& points,
   const std::vector<std::vector<std::size_t>>& loops,
-  const std::vector<std::vector<std::size_t>>& polygons)
+  const std::vector<std::vector<std::size_t>>& polygons, bool& anyWalksBothWays)
 {
   // Each directed edge once; boundary sub-edges in the face's direction, others both ways.
   // The edges are kept by their start point (counted, then filled), a few per point, so that
@@ -218,8 +259,9 @@ std::string CheckPartsAndEdges(const std::vector<Point2>& points,
       edges[filled[from]++] = { to, p, false };
     }
     // A part that walks a bridge both ways repeats the bridge's ends; the overlap test
-    // below still finds any crossing of its edges with another part's.
-    if (!repeats && !CGAL::is_simple_2(corners.begin(), corners.end(), Kernel()))
+    // still finds any crossing of its edges with another part's.
+    anyWalksBothWays = anyWalksBothWays || repeats;
+    if (!repeats && !IsSimple(corners))
     {
       return Name(p) + " is not a simple polygon";
     }
@@ -239,22 +281,26 @@ std::string CheckPartsAndEdges(const std::vector<Point2>& points,
       owned->boundary = true;
     }
   }
-  // The first unmatched edge in the order of (from, to).
+  // The first unmatched edge in the order of (from, to). An edge walked against a boundary
+  // sub-edge is unmatched too: the part lies outside the face there.
   for (std::size_t from = 0; from < points.size(); ++from)
   {
     const DirectedEdge* unmatched = nullptr;
     for (std::size_t e = first[from]; e < filled[from]; ++e)
     {
-      if (!edges[e].boundary && !find(edges[e].to, from) && (!unmatched || edges[e].to < unmatched->to))
+      const DirectedEdge* reverse = edges[e].boundary ? nullptr : find(edges[e].to, from);
+      if (!edges[e].boundary && (!reverse || reverse->boundary) && (!unmatched || edges[e].to < unmatched->to))
       {
         unmatched = &edges[e];
       }
     }
     if (unmatched)
     {
+      const DirectedEdge* reverse = find(unmatched->to, from);
       return Name(unmatched->owner) + " has the edge from point " + std::to_string(from) +
         " to point " + std::to_string(unmatched->to) +
-        ", which is neither boundary nor shared with another virtual face";
+        (reverse ? ", which runs against the boundary there"
+                 : ", which is neither boundary nor shared with another virtual face");
     }
   }
   if (std::fabs(partsArea - faceArea) > 1e-9 * std::fabs(faceArea))
@@ -268,19 +314,6 @@ std::string CheckPartsAndEdges(const std::vector<Point2>& points,
 }
 
 } // namespace
-
-std::string CheckPartition(const std::vector<Point2>& points,
-  const std::vector<std::vector<std::size_t>>& loops,
-  const std::vector<std::vector<std::size_t>>& polygons)
-{
-  std::string problem = CheckPartsAndEdges(points, loops, polygons);
-  if (!problem.empty())
-  {
-    return problem;
-  }
-  const auto overlap = FirstOverlap(points, polygons);
-  return overlap.first == NoPart ? std::string() : Name(overlap.first) + " and " + Name(overlap.second) + " overlap";
-}
 
 std::pair<std::size_t, std::size_t> FirstOverlap(const std::vector<Point2>& points,
   const std::vector<std::vector<std::size_t>>& polygons)
@@ -332,6 +365,39 @@ std::pair<std::size_t, std::size_t> FirstOverlap(const std::vector<Point2>& poin
     }
   });
   return first;
+}
+
+bool WalksAnEdgeBothWays(const std::vector<std::size_t>& polygon)
+{
+  if (polygon.size() <= SmallPart)
+  {
+    // No allocation for the many small parts.
+    for (std::size_t i = 0; i < polygon.size(); ++i)
+    {
+      if (std::find(polygon.begin() + i + 1, polygon.end(), polygon[i]) != polygon.end())
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+  std::vector<std::size_t> sorted(polygon);
+  std::sort(sorted.begin(), sorted.end());
+  return std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
+}
+
+std::string CheckPartition(const std::vector<Point2>& points,
+  const std::vector<std::vector<std::size_t>>& loops,
+  const std::vector<std::vector<std::size_t>>& polygons, OverlapTest overlapTest)
+{
+  bool anyWalksBothWays = false;
+  std::string problem = CheckPartsAndEdges(points, loops, polygons, anyWalksBothWays);
+  if (!problem.empty() || (overlapTest == OverlapTest::WhereUnproven && !anyWalksBothWays))
+  {
+    return problem;
+  }
+  const auto overlap = FirstOverlap(points, polygons);
+  return overlap.first == NoPart ? std::string() : Name(overlap.first) + " and " + Name(overlap.second) + " overlap";
 }
 
 } // namespace ags

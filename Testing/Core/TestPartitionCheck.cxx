@@ -1,12 +1,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The exact partition check: good partitions pass (T-junctions, a part walking a bridge
 // both ways), and each kind of bad one is named: overlaps (crossing, nested, identical,
-// touching from the same side), gaps, edges walked twice, parts that are not simple.
+// touching from the same side), gaps, edges walked twice or against the boundary, parts
+// that are not simple (small parts by their own test, compared with CGAL's on random ones).
 #include "PartitionCheck.h"
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_2_algorithms.h>
 #include <gtest/gtest.h>
 
 #include <cstddef>
+#include <random>
 #include <string>
 #include <utility>
 #include <vector>
@@ -25,9 +29,10 @@ const std::vector<Point2> Grid{ { 0, 0 }, { 1, 0 }, { 2, 0 }, { 2, 1 }, { 2, 2 }
 const std::vector<Ids> Square{ { 0, 1, 2, 3, 4, 5, 6, 7 } };
 
 std::string Check(const std::vector<Ids>& polygons, const std::vector<Ids>& loops = Square,
-  const std::vector<Point2>& points = Grid)
+  const std::vector<Point2>& points = Grid,
+  ags::OverlapTest overlapTest = ags::OverlapTest::WhereUnproven)
 {
-  return ags::CheckPartition(points, loops, polygons);
+  return ags::CheckPartition(points, loops, polygons, overlapTest);
 }
 
 TEST(CheckPartition, PassesFourQuarters)
@@ -153,6 +158,90 @@ TEST(CheckPartition, FindsAClockwiseOrSelfCrossingPart)
   const std::vector<Point2> points{ { 0, 0 }, { 3, 0 }, { 1, 1 }, { 1, -1 } };
   EXPECT_NE(Check({ { 0, 1, 2, 3 } }, { { 0, 1, 2, 3 } }, points).find("simple"),
     std::string::npos);
+}
+
+TEST(CheckPartition, FindsAPartRunningAgainstTheBoundary)
+{
+  // The square [0, 4]^2 with the hole [1, 3]^2, and a part filling the hole: it walks the
+  // hole's edges against the boundary (and the areas do not add up either).
+  const std::vector<Point2> points{ { 0, 0 }, { 4, 0 }, { 4, 4 }, { 0, 4 }, { 1, 1 }, { 1, 3 },
+    { 3, 3 }, { 3, 1 } };
+  const std::vector<Ids> loops{ { 0, 1, 2, 3 }, { 4, 5, 6, 7 } };
+  const std::string problem = Check({ { 0, 1, 2, 3, 0, 4, 5, 6, 7, 4 }, { 4, 7, 6, 5 } }, loops, points);
+  EXPECT_NE(problem.find("against the boundary"), std::string::npos) << problem;
+}
+
+TEST(CheckPartition, FindsSmallPartsThatFoldBackOrTouchThemselves)
+{
+  // (0, 0) -> (2, 0) -> (1, 0) folds back along the bottom; (2, 0) on the bottom edge of
+  // the second part touches it from its fourth corner.
+  for (const std::vector<Point2>& points : { std::vector<Point2>{ { 0, 0 }, { 2, 0 }, { 1, 0 }, { 1, 1 } },
+         std::vector<Point2>{ { 0, 0 }, { 4, 0 }, { 4, 2 }, { 2, 0 }, { 2, 3 }, { 0, 3 } } })
+  {
+    Ids part(points.size());
+    for (std::size_t k = 0; k < part.size(); ++k)
+    {
+      part[k] = k;
+    }
+    const std::string problem = Check({ part }, { part }, points);
+    EXPECT_NE(problem.find("not a simple polygon"), std::string::npos) << problem;
+  }
+}
+
+TEST(CheckPartition, JudgesSimplicityAsCgalDoes)
+{
+  // Random polygons of 3 to 12 corners on a 4 x 4 lattice, rich in collinear and repeated
+  // points: the check's own test (up to 8 corners) and CGAL::is_simple_2 (above) agree.
+  using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+  std::mt19937 random(7);
+  std::uniform_int_distribution<int> coordinate(0, 3);
+  std::uniform_int_distribution<std::size_t> corners(3, 12);
+  std::size_t simple = 0;
+  std::size_t tested = 0;
+  for (int trial = 0; trial < 20000; ++trial)
+  {
+    std::vector<Point2> points(corners(random));
+    std::vector<Kernel::Point_2> cgalPoints;
+    for (Point2& p : points)
+    {
+      p = { static_cast<double>(coordinate(random)), static_cast<double>(coordinate(random)) };
+      cgalPoints.emplace_back(p.x, p.y);
+    }
+    Ids part(points.size());
+    for (std::size_t k = 0; k < part.size(); ++k)
+    {
+      part[k] = k;
+    }
+    const std::string problem = Check({ part }, { part }, points);
+    if (problem.find("counter-clockwise") != std::string::npos)
+    {
+      continue; // the check stops before the simplicity test
+    }
+    const bool cgalSimple = CGAL::is_simple_2(cgalPoints.begin(), cgalPoints.end(), Kernel());
+    EXPECT_EQ(problem.find("not a simple polygon") == std::string::npos, cgalSimple)
+      << "trial " << trial << ": " << problem;
+    simple += cgalSimple ? 1 : 0;
+    ++tested;
+  }
+  EXPECT_GT(simple, 100u);
+  EXPECT_GT(tested - simple, 100u);
+}
+
+TEST(CheckPartition, PassesABridgedPartAroundASliverInBothModes)
+{
+  // The bridged square of the tests above, its bridge widened into a sliver that is a part
+  // of its own: the part around it walks no edge twice but repeats the sliver's ends.
+  EXPECT_TRUE(ags::WalksAnEdgeBothWays({ 0, 1, 2, 3, 0, 4, 5, 6, 7, 4 }));
+  EXPECT_FALSE(ags::WalksAnEdgeBothWays({ 0, 1, 8, 7 }));
+  const std::vector<Point2> points{ { 0, 0 }, { 4, 0 }, { 4, 4 }, { 0, 4 }, { 1, 1 }, { 1, 3 },
+    { 3, 3 }, { 3, 1 }, { 0.2, 0.5 }, { 0.5, 0.2 } };
+  const std::vector<Ids> loops{ { 0, 1, 2, 3 }, { 4, 5, 6, 7 } };
+  const std::vector<Ids> parts{ { 0, 1, 2, 3, 0, 8, 4, 5, 6, 7, 4, 9 }, { 0, 9, 4, 8 } };
+  EXPECT_TRUE(ags::WalksAnEdgeBothWays(parts[0]));
+  for (auto mode : { ags::OverlapTest::WhereUnproven, ags::OverlapTest::EveryPair })
+  {
+    EXPECT_EQ(Check(parts, loops, points, mode), "");
+  }
 }
 
 } // namespace

@@ -36,8 +36,9 @@ def transformed(polydata, transform):
     return flt.GetOutput()
 
 
-def stages(polydata, element_size, diagram_type=vtkNotchDiagramBuilder.NOTCH):
-    """Stages 1 to 3 on a face: the outputs of the marker, the diagram and the partition."""
+def stages(polydata, element_size, diagram_type=vtkNotchDiagramBuilder.NOTCH, verify_every_pair=False):
+    """Stages 1 to 3 on a face: the outputs of the marker, the diagram and the partition
+    (checked by the partitioner, with the pairwise overlap test on every pair if asked)."""
     marker = vtkConcavityMarker()
     marker.SetInputData(polydata)
     marker.SetElementSize(element_size)
@@ -46,6 +47,7 @@ def stages(polydata, element_size, diagram_type=vtkNotchDiagramBuilder.NOTCH):
     diagram.SetInputConnection(marker.GetOutputPort())
     partition = vtkVirtualFacePartitioner()
     partition.SetInputConnection(diagram.GetOutputPort())
+    partition.SetVerifyEveryPair(verify_every_pair)
     partition.Update()
     return marker.GetOutput(), diagram.GetOutput(), partition.GetOutput()
 

@@ -1,8 +1,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Stages 1 to 3 on 1,000 random rectilinear faces with and without holes (fixed seeds):
 no error, the virtual faces tile the face (areas sum to its area, and the partitioner's exact
-check passes: each simple, none overlapping, each boundary sub-edge in one and each virtual
-edge in two), every one is convex, no edge is walked twice the same way, and no two
+check passes: each simple, none overlapping by the pairwise test (VerifyEveryPair), each
+boundary sub-edge in one and each virtual edge in two), every one is convex, no edge is walked twice the same way, and no two
 neighbours merge into one convex face. Parts need not have four logical sides here: between
 reflex vertices one cell apart, eqn (5) prefers one slanted line to two orthogonal ones.
 The minimum partition into rectangles (DiagramType MinimumRectangles) of every face gives
@@ -44,11 +44,13 @@ class RandomFaces(unittest.TestCase):
         self.diagram.SetInputConnection(self.marker.GetOutputPort())
         self.partition = vtkVirtualFacePartitioner()
         self.partition.SetInputConnection(self.diagram.GetOutputPort())
+        self.partition.VerifyEveryPairOn()
         self.rectangles_diagram = vtkNotchDiagramBuilder()
         self.rectangles_diagram.SetDiagramType(vtkNotchDiagramBuilder.MINIMUM_RECTANGLES)
         self.rectangles_diagram.SetInputConnection(self.marker.GetOutputPort())
         self.rectangles = vtkVirtualFacePartitioner()
         self.rectangles.SetInputConnection(self.rectangles_diagram.GetOutputPort())
+        self.rectangles.VerifyEveryPairOn()
         self.errors = ErrorLog(self.marker, self.diagram, self.partition, self.rectangles_diagram,
                                self.rectangles)
 
@@ -59,7 +61,7 @@ class RandomFaces(unittest.TestCase):
         self.partition.Update()
         self.rectangles.Update()
         self.assertEqual(self.errors.messages, [], "seed %d" % seed)
-        self.assertTrue(self.partition.GetVerifyPartition())
+        self.assertTrue(self.partition.GetVerifyPartition() and self.partition.GetVerifyEveryPair())
         out = self.partition.GetOutput()
         data = out.GetCellData()
         parts = polygons(out)

@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """vtkVirtualFacePartitioner (stage 3) on every bundled face: the virtual faces tile the face
-(their areas sum to the face's area, and the partitioner's exact check passes), there are at
+(their areas sum to the face's area, and the partitioner's exact check passes, with the
+pairwise overlap test on every pair), there are at
 most as many as the notch diagram's PartCount and as many as faces.json expects, and on
 orthogonal faces every one is convex with four logical sides. The minimum partition into
 rectangles (DiagramType MinimumRectangles) gives rectangles, never more than the notch
@@ -44,7 +45,8 @@ class VirtualFaces(unittest.TestCase):
     def test_virtual_faces_tile_every_face(self):
         for face in FACES:
             with self.subTest(face=face["name"]):
-                marked, diagram, partition = stages(read(face["name"]), face["element_size"])
+                marked, diagram, partition = stages(read(face["name"]), face["element_size"],
+                                                    verify_every_pair=True)
                 # Neighbours that merge into one convex face are merged (maximality), so there
                 # may be fewer virtual faces than the diagram's PartCount.
                 self.assertLessEqual(field(partition, "VirtualFaceCount"), field(diagram, "PartCount"))

@@ -14,8 +14,12 @@
 #include "vtkFieldData.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
+#include "vtkSmartPointer.h"
 
+#include <algorithm>
+#include <cstddef>
 #include <string>
+#include <vector>
 
 namespace agsvtk
 {
@@ -48,6 +52,18 @@ vtkNew<ArrayType> NamedArray(const char* name, vtkIdType size)
   vtkNew<ArrayType> array;
   array->SetName(name);
   array->SetNumberOfValues(size);
+  return array;
+}
+
+/// A named array holding a copy of `values`, `components` per tuple (name may be null).
+template <typename ArrayType, typename Value>
+vtkSmartPointer<ArrayType> ArrayOf(const char* name, const std::vector<Value>& values, int components = 1)
+{
+  auto array = vtkSmartPointer<ArrayType>::New();
+  array->SetName(name);
+  array->SetNumberOfComponents(components);
+  array->SetNumberOfTuples(static_cast<vtkIdType>(values.size() / static_cast<std::size_t>(components)));
+  std::copy(values.begin(), values.end(), array->GetPointer(0));
   return array;
 }
 

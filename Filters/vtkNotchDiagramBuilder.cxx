@@ -25,6 +25,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numeric>
 #include <string>
 #include <vector>
 
@@ -92,7 +93,7 @@ std::vector<InputFace> ReadFaces(vtkPolyData* input)
   vtkPoints* points = input->GetPoints();
   std::map<long long, std::size_t> faceIndex;
   std::vector<InputFace> faces;
-  std::vector<std::vector<std::vector<ags::Vec3>>> spacePoints;
+  std::vector<std::vector<ags::InputLoop>> spacePoints; // per face, per loop
 
   auto it = vtk::TakeSmartPointer(input->GetLines()->NewIterator());
   for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
@@ -137,31 +138,32 @@ std::vector<InputFace> ReadFaces(vtkPolyData* input)
     face.face.loops.push_back(std::move(loop));
     face.loopIds.push_back(static_cast<vtkIdType>(loopIds->GetTuple1(ids[0])));
     face.frozen.push_back(frozen && frozen->GetTuple1(cellId) != 0.0);
-    spacePoints[inserted.first->second].push_back(std::move(loopPoints));
+    spacePoints[inserted.first->second].push_back({ std::move(loopPoints), -1, -1 });
   }
 
   // The frame comes from the face's largest loop, its outer loop; holes must run clockwise.
   for (std::size_t f = 0; f < faces.size(); ++f)
   {
     InputFace& face = faces[f];
-    std::vector<double> areas;
     std::size_t outer = 0;
+    double outerArea = -1.0;
+    std::vector<ags::Point2> planar;
     for (std::size_t l = 0; l < spacePoints[f].size(); ++l)
     {
-      ags::InputLoop probe{ spacePoints[f][l], -1, -1 };
-      const ags::PlaneFrame frame = ags::FrameOfLoop(probe);
-      std::vector<ags::Point2> planar;
-      for (const ags::Vec3& p : spacePoints[f][l])
+      const ags::PlaneFrame frame = ags::FrameOfLoop(spacePoints[f][l]);
+      planar.clear();
+      for (const ags::Vec3& p : spacePoints[f][l].points)
       {
         planar.push_back(frame.ToPlane(p));
       }
-      areas.push_back(std::fabs(ags::TwiceSignedArea(planar)));
-      if (areas[l] > areas[outer])
+      const double area = std::fabs(ags::TwiceSignedArea(planar));
+      if (area > outerArea)
       {
         outer = l;
+        outerArea = area;
+        face.face.frame = frame;
       }
     }
-    face.face.frame = ags::FrameOfLoop({ spacePoints[f][outer], -1, -1 });
     MoveToFront(face.face.loops, outer);
     MoveToFront(face.loopIds, outer);
     MoveToFront(face.frozen, outer);
@@ -172,7 +174,7 @@ std::vector<InputFace> ReadFaces(vtkPolyData* input)
       std::vector<ags::Point2> planar;
       for (std::size_t i = 0; i < loop.nodes.size(); ++i)
       {
-        loop.nodes[i].position = face.face.frame.ToPlane(spacePoints[f][l][i]);
+        loop.nodes[i].position = face.face.frame.ToPlane(spacePoints[f][l].points[i]);
         planar.push_back(loop.nodes[i].position);
       }
       loop.isHole = l > 0;
@@ -264,28 +266,14 @@ int vtkNotchDiagramBuilder::RequestData(
     return 1;
   }
 
-  // Points: every loop's nodes with the pair vertices inserted in order.
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  vtkNew<vtkUnsignedCharArray> kind;
-  kind->SetName("VertexKind");
-  vtkNew<vtkDoubleArray> angle;
-  angle->SetName("InteriorAngle");
-  vtkNew<vtkIdTypeArray> pointLoopId;
-  pointLoopId->SetName("LoopId");
-  vtkNew<vtkIdTypeArray> pointFaceId;
-  pointFaceId->SetName("FaceId");
-  vtkNew<vtkCellArray> verts;
-  vtkNew<vtkCellArray> lines;
-  vtkNew<vtkUnsignedCharArray> edgeKind;
-  edgeKind->SetName("EdgeKind");
-  vtkNew<vtkDoubleArray> factor;
-  factor->SetName("SplitLineFactor");
-  vtkNew<vtkIdTypeArray> cellLoopId;
-  cellLoopId->SetName("LoopId");
-  vtkNew<vtkIdTypeArray> cellFaceId;
-  cellFaceId->SetName("FaceId");
-  std::vector<unsigned char> vertKinds;
+  // Points: every loop's nodes with the pair vertices inserted in order. Points, cells and
+  // their data are gathered in vectors and copied into VTK arrays at the end: one
+  // InsertNext call per value cost as much as reading the input.
+  std::vector<double> coordinates;
+  std::vector<unsigned char> kinds;
+  std::vector<double> angles;
+  std::vector<vtkIdType> pointLoopIds;
+  std::vector<vtkIdType> pointFaceIds;
   struct LineCell
   {
     std::vector<vtkIdType> ids;
@@ -332,12 +320,12 @@ int vtkNotchDiagramBuilder::RequestData(
   auto addPoint = [&](const ags::PlaneFrame& frame, ags::Point2 p, ags::VertexKind k,
                     double a, vtkIdType loopId, vtkIdType faceId) {
     const ags::Vec3 q = frame.ToSpace(p);
-    const vtkIdType id = points->InsertNextPoint(q.x, q.y, q.z);
-    kind->InsertNextValue(static_cast<unsigned char>(k));
-    angle->InsertNextValue(a);
-    pointLoopId->InsertNextValue(loopId);
-    pointFaceId->InsertNextValue(faceId);
-    return id;
+    coordinates.insert(coordinates.end(), { q.x, q.y, q.z });
+    kinds.push_back(static_cast<unsigned char>(k));
+    angles.push_back(a);
+    pointLoopIds.push_back(loopId);
+    pointFaceIds.push_back(faceId);
+    return static_cast<vtkIdType>(kinds.size() - 1);
   };
 
   if (this->ShowJoinedLoop && this->DiagramType != NOTCH)
@@ -364,15 +352,24 @@ int vtkNotchDiagramBuilder::RequestData(
     }
     partCount += diagram.partCount;
     reflexCount += diagram.reflexCount;
-    // Pair vertices by loop and node: inside a segment (t > 0) they become new points.
-    std::vector<std::map<std::pair<std::size_t, double>, vtkIdType>> placeIds(face.loops.size());
+    // Pair vertices by loop, in loop order (node, then t): inside a segment (t > 0) they
+    // become new points.
+    using Place = std::pair<std::size_t, double>;
+    std::vector<std::vector<std::pair<Place, vtkIdType>>> placeIds(face.loops.size());
     std::vector<std::vector<vtkIdType>> nodeIds(face.loops.size());
     for (const ags::SplitLine& line : diagram.splitLines)
     {
       if (line.endsOnLine == ags::SplitLine::NoLine)
       {
-        placeIds[line.to.loop].emplace(std::make_pair(line.to.node, line.to.t), -1);
+        placeIds[line.to.loop].push_back({ { line.to.node, line.to.t }, -1 });
       }
+    }
+    for (auto& places : placeIds)
+    {
+      std::sort(places.begin(), places.end());
+      places.erase(std::unique(places.begin(), places.end(),
+                     [](const auto& a, const auto& b) { return a.first == b.first; }),
+        places.end());
     }
     for (std::size_t l = 0; l < face.loops.size(); ++l)
     {
@@ -408,7 +405,14 @@ int vtkNotchDiagramBuilder::RequestData(
       lineCells.push_back(std::move(cell));
     }
     auto idOf = [&](const ags::LoopPlace& p) {
-      return p.t > 0.0 ? placeIds[p.loop].at({ p.node, p.t }) : nodeIds[p.loop][p.node];
+      if (!(p.t > 0.0))
+      {
+        return nodeIds[p.loop][p.node];
+      }
+      const auto& places = placeIds[p.loop];
+      const Place key{ p.node, p.t };
+      return std::lower_bound(places.begin(), places.end(), key,
+        [](const auto& entry, const Place& k) { return entry.first < k; })->second;
     };
     // Dent lines may end on an earlier line: an interior vertex (VertexKind 5) that the
     // earlier line passes through, in order from its start.
@@ -488,37 +492,56 @@ int vtkNotchDiagramBuilder::RequestData(
     }
   }
 
-  for (vtkIdType id = 0; id < points->GetNumberOfPoints(); ++id)
+  // Vertex cells on the marked points, then the line cells.
+  std::vector<vtkIdType> vertIds;
+  std::vector<unsigned char> edgeKinds;
+  std::vector<double> factors;
+  std::vector<vtkIdType> cellLoopIds;
+  std::vector<vtkIdType> cellFaceIds;
+  for (std::size_t id = 0; id < kinds.size(); ++id)
   {
-    if (kind->GetValue(id) != static_cast<unsigned char>(ags::VertexKind::Boundary))
+    if (kinds[id] != static_cast<unsigned char>(ags::VertexKind::Boundary))
     {
-      verts->InsertNextCell(1, &id);
-      edgeKind->InsertNextValue(BoundaryEdge);
-      factor->InsertNextValue(0.0);
-      cellLoopId->InsertNextValue(pointLoopId->GetValue(id));
-      cellFaceId->InsertNextValue(pointFaceId->GetValue(id));
+      vertIds.push_back(static_cast<vtkIdType>(id));
+      edgeKinds.push_back(BoundaryEdge);
+      factors.push_back(0.0);
+      cellLoopIds.push_back(pointLoopIds[id]);
+      cellFaceIds.push_back(pointFaceIds[id]);
     }
   }
+  std::vector<vtkIdType> vertOffsets(vertIds.size() + 1);
+  std::iota(vertOffsets.begin(), vertOffsets.end(), vtkIdType{ 0 });
+  std::vector<vtkIdType> lineOffsets{ 0 };
+  std::vector<vtkIdType> lineIds;
   for (const LineCell& cell : lineCells)
   {
-    lines->InsertNextCell(static_cast<vtkIdType>(cell.ids.size()), cell.ids.data());
-    edgeKind->InsertNextValue(cell.kind);
-    factor->InsertNextValue(cell.factor);
-    cellLoopId->InsertNextValue(cell.loopId);
-    cellFaceId->InsertNextValue(cell.faceId);
+    lineIds.insert(lineIds.end(), cell.ids.begin(), cell.ids.end());
+    lineOffsets.push_back(static_cast<vtkIdType>(lineIds.size()));
+    edgeKinds.push_back(cell.kind);
+    factors.push_back(cell.factor);
+    cellLoopIds.push_back(cell.loopId);
+    cellFaceIds.push_back(cell.faceId);
   }
 
+  vtkNew<vtkPoints> points;
+  points->SetData(agsvtk::ArrayOf<vtkDoubleArray>(nullptr, coordinates, 3));
   output->SetPoints(points);
+  vtkNew<vtkCellArray> verts;
+  verts->SetData(agsvtk::ArrayOf<vtkIdTypeArray>(nullptr, vertOffsets),
+    agsvtk::ArrayOf<vtkIdTypeArray>(nullptr, vertIds));
   output->SetVerts(verts);
+  vtkNew<vtkCellArray> lines;
+  lines->SetData(agsvtk::ArrayOf<vtkIdTypeArray>(nullptr, lineOffsets),
+    agsvtk::ArrayOf<vtkIdTypeArray>(nullptr, lineIds));
   output->SetLines(lines);
-  output->GetPointData()->AddArray(kind);
-  output->GetPointData()->AddArray(angle);
-  output->GetPointData()->AddArray(pointLoopId);
-  output->GetPointData()->AddArray(pointFaceId);
-  output->GetCellData()->SetScalars(edgeKind);
-  output->GetCellData()->AddArray(factor);
-  output->GetCellData()->AddArray(cellLoopId);
-  output->GetCellData()->AddArray(cellFaceId);
+  output->GetPointData()->AddArray(agsvtk::ArrayOf<vtkUnsignedCharArray>("VertexKind", kinds));
+  output->GetPointData()->AddArray(agsvtk::ArrayOf<vtkDoubleArray>("InteriorAngle", angles));
+  output->GetPointData()->AddArray(agsvtk::ArrayOf<vtkIdTypeArray>("LoopId", pointLoopIds));
+  output->GetPointData()->AddArray(agsvtk::ArrayOf<vtkIdTypeArray>("FaceId", pointFaceIds));
+  output->GetCellData()->SetScalars(agsvtk::ArrayOf<vtkUnsignedCharArray>("EdgeKind", edgeKinds));
+  output->GetCellData()->AddArray(agsvtk::ArrayOf<vtkDoubleArray>("SplitLineFactor", factors));
+  output->GetCellData()->AddArray(agsvtk::ArrayOf<vtkIdTypeArray>("LoopId", cellLoopIds));
+  output->GetCellData()->AddArray(agsvtk::ArrayOf<vtkIdTypeArray>("FaceId", cellFaceIds));
   vtkFieldData* fieldData = output->GetFieldData();
   agsvtk::AddFieldValue(fieldData, "ElementSize", options.elementSize);
   agsvtk::AddFieldValue(

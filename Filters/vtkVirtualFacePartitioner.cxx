@@ -45,7 +45,7 @@ struct DiagramFace
   long long faceId = 0;
   std::vector<std::vector<vtkIdType>> loops;
   std::vector<std::vector<vtkIdType>> virtualEdges;
-  std::vector<std::string> virtualEdgeNames; ///< "input cell N", for messages
+  std::vector<vtkIdType> virtualEdgeCells; ///< each virtual edge's input cell, for messages
 };
 
 std::vector<DiagramFace> ReadDiagram(vtkPolyData* input)
@@ -92,7 +92,7 @@ std::vector<DiagramFace> ReadDiagram(vtkPolyData* input)
     else
     {
       face.virtualEdges.emplace_back(ids, ids + size);
-      face.virtualEdgeNames.push_back("the split line or bridge in input cell " + std::to_string(cellId));
+      face.virtualEdgeCells.push_back(cellId);
     }
   }
   if (faces.empty())
@@ -239,8 +239,11 @@ int vtkVirtualFacePartitioner::RequestData(
       }
       // A line that leaves the face fails the partition check, or makes a part that walks
       // an edge both ways, so with the check the line check runs only then.
+      const ags::ItemNamer edgeName = [&face](std::size_t e) {
+        return "the split line or bridge in input cell " + std::to_string(face.virtualEdgeCells[e]);
+      };
       auto checkVirtualEdges = [&] {
-        ags::CheckVirtualEdgesInside(planar, loops, virtualEdges, face.virtualEdgeNames);
+        ags::CheckVirtualEdgesInside(planar, loops, virtualEdges, edgeName);
       };
       if (!this->VerifyPartition)
       {
@@ -252,7 +255,7 @@ int vtkVirtualFacePartitioner::RequestData(
       try
       {
         topology = ags::BuildVirtualFaces(
-          planar, loops, virtualEdges, cornerAngle, convexTolerance, face.virtualEdgeNames);
+          planar, loops, virtualEdges, cornerAngle, convexTolerance, edgeName);
         parts.resize(topology.faces.size());
         for (std::size_t p = 0; p < parts.size(); ++p)
         {

@@ -42,15 +42,20 @@ std::string Describe(const Vec3& p)
   return s.str();
 }
 
-std::string LoopName(const std::vector<InputLoop>& loops, std::size_t i)
+std::string LoopName(const InputLoop& loop, std::size_t i)
 {
   std::ostringstream s;
   s << "loop " << i;
-  if (loops[i].sourceCell >= 0)
+  if (loop.sourceCell >= 0)
   {
-    s << " (input cell " << loops[i].sourceCell << ")";
+    s << " (input cell " << loop.sourceCell << ")";
   }
   return s.str();
+}
+
+std::string LoopName(const std::vector<InputLoop>& loops, std::size_t i)
+{
+  return LoopName(loops[i], i);
 }
 
 /// What BuildFaces learns about one loop before grouping.
@@ -62,10 +67,11 @@ struct LoopShape
   double diagonal = 0.0;
 };
 
-LoopShape CheckLoop(const std::vector<InputLoop>& loops, std::size_t index)
+/// Loop `index` of the input, `loop`, checked and measured.
+LoopShape CheckLoop(const InputLoop& loop, std::size_t index)
 {
-  const std::vector<Vec3>& pts = loops[index].points;
-  const std::string name = LoopName(loops, index);
+  const std::vector<Vec3>& pts = loop.points;
+  const std::string name = LoopName(loop, index);
   if (pts.size() < 3)
   {
     throw InputError(name + " has " + std::to_string(pts.size()) +
@@ -328,7 +334,7 @@ void CheckCrossings(const std::vector<InputLoop>& loops, const std::vector<std::
 
 PlaneFrame FrameOfLoop(const InputLoop& loop)
 {
-  return MakeFrame(CheckLoop({ loop }, 0));
+  return MakeFrame(CheckLoop(loop, 0));
 }
 
 std::vector<InputLoop> JoinChains(const std::vector<InputChain>& chains)
@@ -445,7 +451,7 @@ std::vector<Face> BuildFaces(
   std::vector<LoopShape> shapes(loops.size());
   for (std::size_t i = 0; i < loops.size(); ++i)
   {
-    shapes[i] = CheckLoop(loops, i);
+    shapes[i] = CheckLoop(loops[i], i);
   }
   ReportProgress(progress, 0.2);
 

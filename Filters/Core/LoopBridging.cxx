@@ -361,9 +361,9 @@ Point2 PrincipalDirection(const MarkedLoop& outer)
 
 void SplitSmoothHoles(MarkedFace& face, int splits)
 {
-  if (splits <= 0 || face.loops.empty())
+  if (splits <= 0 || face.loops.size() < 2)
   {
-    return;
+    return; // no holes
   }
   const Point2 principal = PrincipalDirection(face.loops.front());
   for (std::size_t l = 1; l < face.loops.size(); ++l)

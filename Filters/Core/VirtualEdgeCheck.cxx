@@ -25,8 +25,7 @@ std::string At(Point2 p)
 
 void CheckVirtualEdgesInside(const std::vector<Point2>& points,
   const std::vector<std::vector<std::size_t>>& loops,
-  const std::vector<std::vector<std::size_t>>& virtualEdges,
-  const std::vector<std::string>& edgeNames)
+  const std::vector<std::vector<std::size_t>>& virtualEdges, const ItemNamer& edgeName)
 {
   // Each boundary node's neighbours along its loop: the face is on the loop's left.
   std::vector<std::pair<std::size_t, std::size_t>> around(points.size(), { NotOnBoundary, NotOnBoundary });
@@ -55,8 +54,7 @@ void CheckVirtualEdgesInside(const std::vector<Point2>& points,
   {
     const auto& ids = virtualEdges[e];
     auto fail = [&](const std::string& what) {
-      throw InputError((e < edgeNames.size() ? edgeNames[e] : "virtual edge " + std::to_string(e)) +
-        " leaves the face: " + what);
+      throw InputError(NameOf(edgeName, "virtual edge", e) + " leaves the face: " + what);
     };
     for (std::size_t k = 0; k + 1 < ids.size(); ++k)
     {

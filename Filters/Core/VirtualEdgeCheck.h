@@ -8,6 +8,7 @@
 #define ags_VirtualEdgeCheck_h
 
 #include "Geometry.h"
+#include "InputError.h"
 
 #include <cstddef>
 #include <string>
@@ -19,11 +20,10 @@ namespace ags
 /// Throws InputError naming the first virtual edge that leaves the face: one whose piece
 /// touches the boundary anywhere but at its own ends, or that leaves a boundary node
 /// outside the face (not strictly inside the face's angle there). `loops` and
-/// `virtualEdges` are point ids as for BuildVirtualFaces; `edgeNames` names the edges.
+/// `virtualEdges` are point ids as for BuildVirtualFaces; `edgeName` names the edges.
 void CheckVirtualEdgesInside(const std::vector<Point2>& points,
   const std::vector<std::vector<std::size_t>>& loops,
-  const std::vector<std::vector<std::size_t>>& virtualEdges,
-  const std::vector<std::string>& edgeNames);
+  const std::vector<std::vector<std::size_t>>& virtualEdges, const ItemNamer& edgeName);
 
 } // namespace ags
 

@@ -427,11 +427,9 @@ std::vector<bool> MergeConvexNeighbours(const std::vector<Point2>& at,
 VirtualTopologyResult BuildVirtualFaces(const std::vector<Point2>& points,
   const std::vector<std::vector<std::size_t>>& loops,
   const std::vector<std::vector<std::size_t>>& virtualEdges, double cornerAngle,
-  double convexTolerance, const std::vector<std::string>& edgeNames)
+  double convexTolerance, const ItemNamer& namer)
 {
-  auto edgeName = [&](std::size_t e) {
-    return e < edgeNames.size() ? edgeNames[e] : "virtual edge " + std::to_string(e);
-  };
+  auto edgeName = [&](std::size_t e) { return NameOf(namer, "virtual edge", e); };
   VirtualTopologyResult result;
   std::size_t boundaryHalfEdges = 0;
   for (const std::vector<std::size_t>& loop : loops)

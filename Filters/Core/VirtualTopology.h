@@ -16,6 +16,7 @@
 #define ags_VirtualTopology_h
 
 #include "Geometry.h"
+#include "InputError.h"
 
 #include <cstddef>
 #include <string>
@@ -48,11 +49,11 @@ struct VirtualTopologyResult
 /// interior angle exceeds 180° + `convexTolerance`. Throws InputError for a virtual edge
 /// that dangles (an end on neither a loop nor another virtual edge) or a walk that does not
 /// close into a face.
-/// `edgeNames` (optional) names each virtual edge in messages, e.g. "input cell 12".
+/// `edgeName` (optional) names each virtual edge in messages, e.g. "input cell 12".
 VirtualTopologyResult BuildVirtualFaces(const std::vector<Point2>& points,
   const std::vector<std::vector<std::size_t>>& loops,
   const std::vector<std::vector<std::size_t>>& virtualEdges, double cornerAngle,
-  double convexTolerance, const std::vector<std::string>& edgeNames = {});
+  double convexTolerance, const ItemNamer& edgeName = {});
 
 } // namespace ags
 

@@ -25,7 +25,7 @@ std::string Problem(const Ids& edge)
 {
   try
   {
-    ags::CheckVirtualEdgesInside(Points, Loops, { edge }, { "the test line" });
+    ags::CheckVirtualEdgesInside(Points, Loops, { edge }, [](std::size_t) { return std::string("the test line"); });
   }
   catch (const ags::InputError& error)
   {

@@ -12,6 +12,7 @@
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkFloatArray.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkSmartPointer.h"
@@ -24,12 +25,47 @@
 namespace agsvtk
 {
 
-inline ags::Vec3 PointOf(vtkPoints* points, vtkIdType id)
+/// Reads points by id: straight from the coordinate array when it holds doubles or floats
+/// (as VTK's readers and filters give), through vtkPoints::GetPoint otherwise. Large faces
+/// are read point by point, and the virtual call cost more than the reading.
+class PointReader
 {
-  double p[3];
-  points->GetPoint(id, p);
-  return { p[0], p[1], p[2] };
-}
+public:
+  explicit PointReader(vtkPoints* points)
+    : Points(points)
+  {
+    vtkDataArray* data = points->GetData();
+    if (auto* doubles = vtkDoubleArray::FastDownCast(data))
+    {
+      this->Doubles = doubles->GetPointer(0);
+    }
+    else if (auto* floats = vtkFloatArray::FastDownCast(data))
+    {
+      this->Floats = floats->GetPointer(0);
+    }
+  }
+  ags::Vec3 operator()(vtkIdType id) const
+  {
+    if (this->Doubles)
+    {
+      const double* p = this->Doubles + 3 * id;
+      return { p[0], p[1], p[2] };
+    }
+    if (this->Floats)
+    {
+      const float* p = this->Floats + 3 * id;
+      return { p[0], p[1], p[2] };
+    }
+    double p[3];
+    this->Points->GetPoint(id, p);
+    return { p[0], p[1], p[2] };
+  }
+
+private:
+  vtkPoints* Points;
+  const double* Doubles = nullptr;
+  const float* Floats = nullptr;
+};
 
 /// Throws InputError unless every point id of input cell `cellId` names one of the input's
 /// `pointCount` points: cell arrays are not checked by VTK, and a bad id would be read.

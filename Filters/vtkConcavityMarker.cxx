@@ -61,6 +61,7 @@ std::vector<ags::InputLoop> ReadLoops(vtkPolyData* input, vtkDataArray* faceIds)
   std::vector<ags::InputLoop> loops;
   std::vector<ags::InputChain> chains; // open polylines, to be joined into loops
   vtkPoints* points = input->GetPoints();
+  const agsvtk::PointReader pointOf(points);
   const vtkIdType pointCount = points->GetNumberOfPoints();
   auto read = [&](vtkCellArray* cells, vtkIdType firstCellId, bool polylines) {
     auto it = vtk::TakeSmartPointer(cells->NewIterator());
@@ -86,7 +87,7 @@ std::vector<ags::InputLoop> ReadLoops(vtkPolyData* input, vtkDataArray* faceIds)
       loop.points.reserve(static_cast<std::size_t>(size));
       for (vtkIdType i = 0; i < size; ++i)
       {
-        loop.points.push_back(agsvtk::PointOf(points, ids[i]));
+        loop.points.push_back(pointOf(ids[i]));
       }
       // A closing point (the first id repeated, or the same coordinates) is dropped.
       const bool closed = size > 1 &&

@@ -90,7 +90,7 @@ std::vector<InputFace> ReadFaces(vtkPolyData* input)
     throw ags::InputError("the input has no loops (line cells): give the output of the "
                           "Concavity Marker (vtkConcavityMarker)");
   }
-  vtkPoints* points = input->GetPoints();
+  const agsvtk::PointReader pointOf(input->GetPoints());
   std::map<long long, std::size_t> faceIndex;
   std::vector<InputFace> faces;
   std::vector<std::vector<ags::InputLoop>> spacePoints; // per face, per loop
@@ -133,7 +133,7 @@ std::vector<InputFace> ReadFaces(vtkPolyData* input)
       node.kind = static_cast<ags::VertexKind>(static_cast<int>(kind));
       node.interiorAngle = angles->GetTuple1(ids[i]);
       loop.nodes.push_back(node);
-      loopPoints.push_back(agsvtk::PointOf(points, ids[i]));
+      loopPoints.push_back(pointOf(ids[i]));
     }
     face.face.loops.push_back(std::move(loop));
     face.loopIds.push_back(static_cast<vtkIdType>(loopIds->GetTuple1(ids[0])));

@@ -27,6 +27,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numeric>
 #include <string>
 #include <vector>
 
@@ -122,12 +123,17 @@ int vtkVirtualFacePartitioner::RequestData(
   // Double precision, as stages 1 and 2 output, so that the virtual faces share the exact
   // points the check and the next stage see. Copied point by point: DeepCopy converts each
   // coordinate through the generic array interface, which cost a tenth of the filter's time.
+  const agsvtk::PointReader pointOf(input->GetPoints());
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(input->GetNumberOfPoints());
+  double* coordinates = vtkDoubleArray::FastDownCast(points->GetData())->GetPointer(0);
   for (vtkIdType id = 0; id < input->GetNumberOfPoints(); ++id)
   {
-    points->SetPoint(id, input->GetPoint(id));
+    const ags::Vec3 p = pointOf(id);
+    coordinates[3 * id] = p.x;
+    coordinates[3 * id + 1] = p.y;
+    coordinates[3 * id + 2] = p.z;
   }
   // The input's point data goes on; interior vertices get VertexKind 5.
   output->GetPointData()->DeepCopy(input->GetPointData());
@@ -150,17 +156,14 @@ int vtkVirtualFacePartitioner::RequestData(
     }
     return id;
   };
-  vtkNew<vtkCellArray> polys;
-  vtkNew<vtkIdTypeArray> virtualFaceId;
-  virtualFaceId->SetName("VirtualFaceId");
-  vtkNew<vtkIdTypeArray> logicalSides;
-  logicalSides->SetName("LogicalSides");
-  vtkNew<vtkUnsignedCharArray> isConvex;
-  isConvex->SetName("IsConvex");
-  vtkNew<vtkDoubleArray> area;
-  area->SetName("Area");
-  vtkNew<vtkIdTypeArray> faceIdArray;
-  faceIdArray->SetName("FaceId");
+  // The polygons and their cell data, gathered in vectors and copied into VTK arrays at the
+  // end (after the virtual edges' lines, when they are shown).
+  std::vector<vtkIdType> polyOffsets{ 0 };
+  std::vector<vtkIdType> polyIds;
+  std::vector<vtkIdType> logicalSides;
+  std::vector<unsigned char> isConvex;
+  std::vector<double> area;
+  std::vector<vtkIdType> faceIdOfCell;
   try
   {
     const std::vector<DiagramFace> faces = ReadDiagram(input);
@@ -179,7 +182,7 @@ int vtkVirtualFacePartitioner::RequestData(
         loop.points.reserve(ids.size());
         for (vtkIdType id : ids)
         {
-          loop.points.push_back(agsvtk::PointOf(input->GetPoints(), id));
+          loop.points.push_back(pointOf(id));
         }
         const ags::PlaneFrame loopFrame = ags::FrameOfLoop(loop);
         std::vector<ags::Point2> planar;
@@ -215,7 +218,7 @@ int vtkVirtualFacePartitioner::RequestData(
         {
           known = global.size();
           global.push_back(id);
-          planar.push_back(frame.ToPlane(agsvtk::PointOf(input->GetPoints(), id)));
+          planar.push_back(frame.ToPlane(pointOf(id)));
         }
         return known;
       };
@@ -284,7 +287,7 @@ int vtkVirtualFacePartitioner::RequestData(
       {
         throw ags::InputError("the virtual faces of face " + std::to_string(face.faceId) +
           " fail the partition check (" + problem + "; numbered from VirtualFaceId " +
-          std::to_string(polys->GetNumberOfCells()) + "): please report this input");
+          std::to_string(isConvex.size()) + "): please report this input");
       }
       for (std::size_t p = planar.size(); p < topology.points.size(); ++p)
       {
@@ -293,16 +296,15 @@ int vtkVirtualFacePartitioner::RequestData(
       for (std::size_t p = 0; p < parts.size(); ++p)
       {
         const ags::VirtualFace& virtualFace = topology.faces[p];
-        polys->InsertNextCell(static_cast<vtkIdType>(parts[p].size()));
         for (std::size_t v : parts[p])
         {
-          polys->InsertCellPoint(global[v]);
+          polyIds.push_back(global[v]);
         }
-        virtualFaceId->InsertNextValue(virtualFaceId->GetNumberOfTuples());
-        logicalSides->InsertNextValue(virtualFace.logicalSides);
-        isConvex->InsertNextValue(virtualFace.convex ? 1 : 0);
-        area->InsertNextValue(virtualFace.area);
-        faceIdArray->InsertNextValue(face.faceId);
+        polyOffsets.push_back(static_cast<vtkIdType>(polyIds.size()));
+        logicalSides.push_back(virtualFace.logicalSides);
+        isConvex.push_back(virtualFace.convex ? 1 : 0);
+        area.push_back(virtualFace.area);
+        faceIdOfCell.push_back(face.faceId);
       }
       this->UpdateProgress(static_cast<double>(f + 1) / static_cast<double>(faces.size()));
     }
@@ -314,12 +316,9 @@ int vtkVirtualFacePartitioner::RequestData(
   }
 
   output->SetPoints(points);
-  output->SetPolys(polys);
-  output->GetCellData()->SetScalars(virtualFaceId);
-  output->GetCellData()->AddArray(logicalSides);
-  output->GetCellData()->AddArray(isConvex);
-  output->GetCellData()->AddArray(area);
-  output->GetCellData()->AddArray(faceIdArray);
+  const std::size_t virtualFaceCount = isConvex.size();
+  std::vector<vtkIdType> virtualFaceId(virtualFaceCount);
+  std::iota(virtualFaceId.begin(), virtualFaceId.end(), vtkIdType{ 0 });
   if (this->ShowVirtualEdges)
   {
     // The input's split lines and bridges as lines; their cell data gets the same arrays.
@@ -340,26 +339,27 @@ int vtkVirtualFacePartitioner::RequestData(
     }
     // Cell data lists lines before polygons: the lines get -1 (none) in front.
     output->SetLines(lines);
-    for (vtkDataArray* array : { static_cast<vtkDataArray*>(virtualFaceId.Get()),
-           static_cast<vtkDataArray*>(logicalSides.Get()), static_cast<vtkDataArray*>(isConvex.Get()),
-           static_cast<vtkDataArray*>(area.Get()), static_cast<vtkDataArray*>(faceIdArray.Get()) })
+    const auto lineCount = static_cast<std::size_t>(lines->GetNumberOfCells());
+    for (auto* values : { &virtualFaceId, &logicalSides, &faceIdOfCell })
     {
-      vtkSmartPointer<vtkDataArray> faceValues = vtk::TakeSmartPointer(array->NewInstance());
-      faceValues->DeepCopy(array);
-      array->SetNumberOfTuples(lines->GetNumberOfCells() + faceValues->GetNumberOfTuples());
-      for (vtkIdType i = 0; i < lines->GetNumberOfCells(); ++i)
-      {
-        array->SetTuple1(i, array == isConvex.Get() ? 0 : -1);
-      }
-      for (vtkIdType i = 0; i < faceValues->GetNumberOfTuples(); ++i)
-      {
-        array->SetTuple1(lines->GetNumberOfCells() + i, faceValues->GetTuple1(i));
-      }
+      values->insert(values->begin(), lineCount, -1);
     }
+    isConvex.insert(isConvex.begin(), lineCount, 0);
+    area.insert(area.begin(), lineCount, -1.0);
   }
+  vtkNew<vtkCellArray> polys;
+  polys->SetData(agsvtk::ArrayOf<vtkIdTypeArray>(nullptr, polyOffsets),
+    agsvtk::ArrayOf<vtkIdTypeArray>(nullptr, polyIds));
+  output->SetPolys(polys);
+  vtkCellData* cellData = output->GetCellData();
+  cellData->SetScalars(agsvtk::ArrayOf<vtkIdTypeArray>("VirtualFaceId", virtualFaceId));
+  cellData->AddArray(agsvtk::ArrayOf<vtkIdTypeArray>("LogicalSides", logicalSides));
+  cellData->AddArray(agsvtk::ArrayOf<vtkUnsignedCharArray>("IsConvex", isConvex));
+  cellData->AddArray(agsvtk::ArrayOf<vtkDoubleArray>("Area", area));
+  cellData->AddArray(agsvtk::ArrayOf<vtkIdTypeArray>("FaceId", faceIdOfCell));
   vtkFieldData* fieldData = output->GetFieldData();
   agsvtk::AddFieldValue(fieldData, "ElementSize", agsvtk::FieldValue(inputFields, "ElementSize", 0.0));
-  agsvtk::AddFieldValue(fieldData, "VirtualFaceCount", static_cast<double>(polys->GetNumberOfCells()));
+  agsvtk::AddFieldValue(fieldData, "VirtualFaceCount", static_cast<double>(virtualFaceCount));
   agsvtk::AddFieldValue(fieldData, "ReflexCount", reflexCount);
   agsvtk::AddFieldValue(fieldData, "LowerBound", reflexCount / 2.0 + 1.0);
   agsvtk::AddFieldValue(fieldData, "UpperBound", reflexCount + 1.0);

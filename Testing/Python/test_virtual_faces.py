@@ -14,7 +14,7 @@ import unittest
 
 from vtkmodules.vtkCommonCore import vtkIdList
 
-from artgallerysubmap import vtkNotchDiagramBuilder
+from artgallerysubmap import vtkNotchDiagramBuilder, vtkVirtualFacePartitioner
 
 from agstest import FACES, is_rectangle, polygons, read, stages
 
@@ -109,6 +109,32 @@ class VirtualFaces(unittest.TestCase):
                 if field(partition, "ReflexCount") > 0 and face["loops"] == 1:
                     self.assertGreaterEqual(count, field(partition, "LowerBound"))
                     self.assertLessEqual(count, field(partition, "UpperBound"))
+
+    def test_show_virtual_edges_adds_the_lines_in_front(self):
+        """With ShowVirtualEdges, the diagram's split lines and bridges come first as line
+        cells (cell data -1, IsConvex 0); the polygons and their data are unchanged."""
+        names = ("VirtualFaceId", "LogicalSides", "IsConvex", "Area", "FaceId")
+        for name in ("plate_two_slots", "plate_circle_hole", "comb_6"):
+            with self.subTest(face=name):
+                face = next(f for f in FACES if f["name"] == name)
+                _, diagram, plain = stages(read(name), face["element_size"])
+                shown = vtkVirtualFacePartitioner()
+                shown.SetInputData(diagram)
+                shown.ShowVirtualEdgesOn()
+                shown.Update()
+                out = shown.GetOutput()
+                lines = out.GetNumberOfLines()
+                self.assertEqual(lines, field(diagram, "SplitLineCount") + field(diagram, "BridgeCount"))
+                self.assertGreater(lines, 0)
+                self.assertEqual(polygons(out), polygons(plain))
+                for array in names:
+                    values = out.GetCellData().GetArray(array)
+                    expected = plain.GetCellData().GetArray(array)
+                    self.assertEqual(values.GetNumberOfTuples(), lines + plain.GetNumberOfPolys())
+                    line_value = 0 if array == "IsConvex" else -1
+                    self.assertTrue(all(values.GetValue(i) == line_value for i in range(lines)), array)
+                    self.assertEqual([values.GetValue(lines + i) for i in range(plain.GetNumberOfPolys())],
+                                     [expected.GetValue(i) for i in range(plain.GetNumberOfPolys())], array)
 
 
 if __name__ == "__main__":

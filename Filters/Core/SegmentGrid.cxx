@@ -21,6 +21,7 @@ Kernel::Segment_2 ToCgal(const Segment2& s)
 
 SegmentGrid::SegmentGrid(std::vector<Segment2> segments)
   : Segments(std::move(segments))
+  , OwnScratch(*this)
 {
   const std::size_t n = std::max<std::size_t>(this->Segments.size(), 1);
   Point2 high{ -HUGE_VAL, -HUGE_VAL };
@@ -59,13 +60,13 @@ SegmentGrid::SegmentGrid(std::vector<Segment2> segments)
     {
       for (std::size_t x = x0; x <= x1; ++x)
       {
-        visit(this->CellIndex(x, y));
+        visit(this->CellIndex(x, y), x == x0, y == y0);
       }
     }
   };
   for (const Segment2& s : this->Segments)
   {
-    forCells(s, [&](std::size_t c) { ++counts[c + 1]; });
+    forCells(s, [&](std::size_t c, bool, bool) { ++counts[c + 1]; });
   }
   for (std::size_t c = 1; c < counts.size(); ++c)
   {
@@ -75,49 +76,16 @@ SegmentGrid::SegmentGrid(std::vector<Segment2> segments)
   this->Entries.resize(counts.back());
   for (std::size_t i = 0; i < this->Segments.size(); ++i)
   {
-    forCells(this->Segments[i], [&](std::size_t c) { this->Entries[counts[c]++] = i; });
+    forCells(this->Segments[i], [&](std::size_t c, bool firstColumn, bool firstRow) {
+      this->Entries[counts[c]++] = { static_cast<std::uint32_t>(i), firstColumn, firstRow };
+    });
   }
-  this->Stamp.assign(this->Segments.size(), 0);
   this->Boxes.reserve(this->Segments.size());
   for (const Segment2& s : this->Segments)
   {
     this->Boxes.push_back({ { std::min(s.a.x, s.b.x), std::min(s.a.y, s.b.y) },
       { std::max(s.a.x, s.b.x), std::max(s.a.y, s.b.y) } });
   }
-}
-
-const std::vector<std::size_t>& SegmentGrid::CollectBox(Point2 low, Point2 high) const
-{
-  this->NextQuery();
-  // `visit` may query this grid again, so each nesting depth has a buffer of its own (kept
-  // between queries to save allocations).
-  if (this->Depth == this->Found.size())
-  {
-    this->Found.emplace_back();
-  }
-  std::vector<std::size_t>& found = this->Found[this->Depth];
-  found.clear();
-  const std::size_t x0 = this->Column(low.x);
-  const std::size_t x1 = this->Column(high.x);
-  const std::size_t y1 = this->Row(high.y);
-  for (std::size_t y = this->Row(low.y); y <= y1; ++y)
-  {
-    for (std::size_t x = x0; x <= x1; ++x)
-    {
-      const std::size_t c = this->CellIndex(x, y);
-      for (std::size_t e = this->CellStart[c]; e < this->CellStart[c + 1]; ++e)
-      {
-        const std::size_t i = this->Entries[e];
-        const Segment2& box = this->Boxes[i];
-        if (box.b.x >= low.x && box.a.x <= high.x && box.b.y >= low.y && box.a.y <= high.y &&
-          this->FirstVisit(i))
-        {
-          found.push_back(i);
-        }
-      }
-    }
-  }
-  return found;
 }
 
 bool SegmentGrid::Intersect(const Segment2& s, const Segment2& t)

@@ -14,7 +14,6 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <deque>
 #include <vector>
 
 namespace ags
@@ -29,36 +28,105 @@ struct Segment2
 class SegmentGrid
 {
 public:
+  /// The marks that let Touches test each segment once per query, for one grid. Threads
+  /// that query a grid at the same time pass a Scratch each.
+  class Scratch
+  {
+  public:
+    explicit Scratch(const SegmentGrid& grid)
+      : Stamp(grid.size(), 0)
+    {
+    }
+
+  private:
+    friend class SegmentGrid;
+    /// Starts a query: each segment is visited once per query.
+    void NextQuery()
+    {
+      if (++this->Query == 0)
+      {
+        std::fill(this->Stamp.begin(), this->Stamp.end(), 0);
+        this->Query = 1;
+      }
+    }
+    bool FirstVisit(std::size_t i)
+    {
+      if (this->Stamp[i] == this->Query)
+      {
+        return false;
+      }
+      this->Stamp[i] = this->Query;
+      return true;
+    }
+    std::vector<std::uint32_t> Stamp;
+    std::uint32_t Query = 0;
+  };
+
   /// Segments may be degenerate (a == b): a grid of points.
   explicit SegmentGrid(std::vector<Segment2> segments);
 
   const Segment2& operator[](std::size_t i) const { return this->Segments[i]; }
   std::size_t size() const { return this->Segments.size(); }
 
-  /// Calls visit(i) once for each segment whose bounding box meets the box [low, high];
-  /// `visit` may query the grid again. (A template: the call is inlined, the hot loop of
-  /// stage 2.)
+  /// Calls visit(i) once for each segment whose bounding box meets the box [low, high], in
+  /// the order of the cells (row by row) and of the segments in them; `visit` may query the
+  /// grid again. Safe to call from several threads at once. (A template: the call is
+  /// inlined, the hot loop of stage 2.)
   template <typename Visit>
   void VisitBox(Point2 low, Point2 high, Visit&& visit) const
   {
-    const std::vector<std::size_t>& found = this->CollectBox(low, high);
-    ++this->Depth;
-    for (std::size_t i : found)
+    // A segment spanning several cells is reported only from the first cell of the
+    // overlap of its cells with the query's: its own first column or row, or else the
+    // query's. That needs no marks per query, so queries keep no state (they may nest or
+    // run in parallel), and it is the cell where a marking walk would meet it first.
+    const std::size_t x0 = this->Column(low.x);
+    const std::size_t x1 = this->Column(high.x);
+    const std::size_t y0 = this->Row(low.y);
+    const std::size_t y1 = this->Row(high.y);
+    for (std::size_t y = y0; y <= y1; ++y)
     {
-      visit(i);
+      for (std::size_t x = x0; x <= x1; ++x)
+      {
+        const std::size_t c = this->CellIndex(x, y);
+        for (std::size_t e = this->CellStart[c]; e < this->CellStart[c + 1]; ++e)
+        {
+          const Entry& entry = this->Entries[e];
+          if (!(entry.firstColumn || x == x0) || !(entry.firstRow || y == y0))
+          {
+            continue;
+          }
+          const Segment2& box = this->Boxes[entry.segment];
+          if (box.b.x >= low.x && box.a.x <= high.x && box.b.y >= low.y && box.a.y <= high.y)
+          {
+            visit(static_cast<std::size_t>(entry.segment));
+          }
+        }
+      }
     }
-    --this->Depth;
   }
 
   /// Whether the closed segment [a, b] touches a segment for which `ignore(i)` is false,
   /// decided by CGAL's exact predicates. Walks only the cells the segment crosses. (A
   /// template: `ignore` is inlined, it runs for every segment near a visibility test.)
+  /// `scratch` belongs to the calling thread.
   template <typename Ignore>
-  bool Touches(Point2 a, Point2 b, Ignore&& ignore) const;
+  bool Touches(Point2 a, Point2 b, Scratch& scratch, Ignore&& ignore) const;
+  /// The same with the grid's own scratch: one thread at a time.
+  template <typename Ignore>
+  bool Touches(Point2 a, Point2 b, Ignore&& ignore) const
+  {
+    return this->Touches(a, b, this->OwnScratch, ignore);
+  }
 
 private:
-  /// The segments VisitBox visits, collected first into this nesting depth's buffer.
-  const std::vector<std::size_t>& CollectBox(Point2 low, Point2 high) const;
+  /// A segment listed in a cell, with whether the cell is in the segment's first column
+  /// and row (segments are counted in 32 bits: a face of 2^32 would not fit in memory).
+  struct Entry
+  {
+    std::uint32_t segment;
+    bool firstColumn;
+    bool firstRow;
+  };
   std::size_t CellIndex(std::size_t ix, std::size_t iy) const { return iy * this->NX + ix; }
   std::size_t Column(double x) const
   {
@@ -70,24 +138,6 @@ private:
     const double cell = std::floor((y - this->Low.y) / this->CellSize);
     return static_cast<std::size_t>(std::clamp(cell, 0.0, static_cast<double>(this->NY - 1)));
   }
-  /// Starts a query: each segment is visited once per query.
-  void NextQuery() const
-  {
-    if (++this->Query == 0)
-    {
-      std::fill(this->Stamp.begin(), this->Stamp.end(), 0);
-      this->Query = 1;
-    }
-  }
-  bool FirstVisit(std::size_t i) const
-  {
-    if (this->Stamp[i] == this->Query)
-    {
-      return false;
-    }
-    this->Stamp[i] = this->Query;
-    return true;
-  }
   /// Whether two closed segments (either may be a point) meet, by CGAL's exact predicates.
   static bool Intersect(const Segment2& s, const Segment2& t);
 
@@ -98,27 +148,22 @@ private:
   std::size_t NX = 1;
   std::size_t NY = 1;
   std::vector<std::size_t> CellStart; ///< CSR layout: cell c holds Entries[CellStart[c] ..]
-  std::vector<std::size_t> Entries;
-  mutable std::vector<std::uint32_t> Stamp;
-  mutable std::uint32_t Query = 0;
-  /// VisitBox's buffers, per nesting depth (a deque: a deeper query adding one leaves the
-  /// shallower ones in place).
-  mutable std::deque<std::vector<std::size_t>> Found;
-  mutable std::size_t Depth = 0;
+  std::vector<Entry> Entries;
+  mutable Scratch OwnScratch;
 };
 
 /// The walk along the cells a segment crosses, with the cells beside them.
 template <typename Ignore>
-bool SegmentGrid::Touches(Point2 a, Point2 b, Ignore&& ignore) const
+bool SegmentGrid::Touches(Point2 a, Point2 b, Scratch& scratch, Ignore&& ignore) const
 {
-  this->NextQuery();
+  scratch.NextQuery();
   const Segment2 query{ a, b };
   auto cellTouches = [&](std::size_t x, std::size_t y) {
     const std::size_t c = this->CellIndex(x, y);
     for (std::size_t e = this->CellStart[c]; e < this->CellStart[c + 1]; ++e)
     {
-      const std::size_t i = this->Entries[e];
-      if (this->FirstVisit(i) && !ignore(i) && SegmentGrid::Intersect(query, this->Segments[i]))
+      const std::size_t i = this->Entries[e].segment;
+      if (scratch.FirstVisit(i) && !ignore(i) && SegmentGrid::Intersect(query, this->Segments[i]))
       {
         return true;
       }

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <memory>
 #include <numeric>
@@ -18,6 +19,8 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <system_error>
+#include <thread>
 #include <tuple>
 
 namespace ags
@@ -52,6 +55,61 @@ double FactorOfUnitEdges(Point2 line, const std::array<Point2, 4>& unitEdges, do
   const double angles = std::fabs(Dot(unit, unitEdges[0])) + std::fabs(Dot(unit, unitEdges[1])) +
     std::fabs(Dot(unit, unitEdges[2])) + std::fabs(Dot(unit, unitEdges[3]));
   return angleWeight * angles + lengthWeight * Length(line) / characteristicLength;
+}
+
+/// The threads for `count` reflex vertices: `requested`, or all cores for 0, but one per a
+/// few hundred vertices at most, so that a small face does not wait for threads to start.
+std::size_t ThreadCount(unsigned requested, std::size_t count)
+{
+  constexpr std::size_t reflexPerThread = 256;
+  const std::size_t available =
+    requested > 0 ? requested : std::max(1u, std::thread::hardware_concurrency());
+  return std::clamp<std::size_t>(count / reflexPerThread, 1, available);
+}
+
+/// Calls work(chunk, first, last) on `threads` contiguous chunks [first, last) of
+/// [0, count), chunk 0 on the calling thread and the others on threads of their own, and
+/// waits for all. Rethrows the exception of the lowest chunk that threw: a chunk that
+/// stops at its first error then reports the error a single thread would have met first.
+template <typename Work>
+void ForEachChunk(std::size_t count, std::size_t threads, const Work& work)
+{
+  std::vector<std::exception_ptr> errors(threads);
+  auto run = [&](std::size_t chunk) {
+    try
+    {
+      work(chunk, count * chunk / threads, count * (chunk + 1) / threads);
+    }
+    catch (...)
+    {
+      errors[chunk] = std::current_exception();
+    }
+  };
+  std::vector<std::thread> workers;
+  workers.reserve(threads);
+  for (std::size_t chunk = 1; chunk < threads; ++chunk)
+  {
+    try
+    {
+      workers.emplace_back(run, chunk);
+    }
+    catch (const std::system_error&)
+    {
+      run(chunk); // no thread to be had: the chunk runs here instead
+    }
+  }
+  run(0);
+  for (std::thread& worker : workers)
+  {
+    worker.join();
+  }
+  for (const std::exception_ptr& error : errors)
+  {
+    if (error)
+    {
+      std::rethrow_exception(error);
+    }
+  }
 }
 
 /// A far end under evaluation: a node (t == 0) or a point inside segment `segment`.
@@ -95,10 +153,12 @@ public:
   {
     for (std::size_t g = 0; g < this->Edges.NodeCount(); ++g)
     {
-      if (IsReflexKind(this->Edges.Node(g).kind))
+      const bool reflex = IsReflexKind(this->Edges.Node(g).kind);
+      if (reflex)
       {
         this->Reflex.push_back(g);
       }
+      this->UnitSectors.push_back(reflex ? this->UnitSector(g) : std::pair<Point2, Point2>{});
       // Turns from the next edge, as pseudo-angles: to the previous edge, and the range
       // that leaves both angles at most MaxResolvedAngle.
       const double phi = this->Edges.AngleAt(g);
@@ -129,8 +189,10 @@ private:
     const Wedge& wedge = this->Wedges[g];
     return turn > 0.0 && turn < wedge.face && turn >= wedge.resolvedLow && turn <= wedge.resolvedHigh;
   }
-  /// The bounding box of the directions that resolve node g, out to `radius`: candidates
-  /// lie in that sector, a quarter of the square around an orthogonal notch.
+  /// The bounding box of the unit directions that resolve node g.
+  std::pair<Point2, Point2> UnitSector(std::size_t g) const;
+  /// The bounding box of the directions that resolve reflex node g, out to `radius`:
+  /// candidates lie in that sector, a quarter of the square around an orthogonal notch.
   std::pair<Point2, Point2> SectorBox(std::size_t g, double radius) const;
   /// The smallest angle part of eqn (5) at node g over the directions that resolve it:
   /// a lower bound that stops the nearest-candidate search early.
@@ -148,8 +210,9 @@ private:
       this->Edges.CharacteristicLength);
   }
   /// Whether the line from node `from` to `end` stays inside the face: it enters the face
-  /// at both ends and touches no boundary segment but those at its ends.
-  bool Visible(std::size_t from, const FarEnd& end) const;
+  /// at both ends and touches no boundary segment but those at its ends. `scratch`, for
+  /// the boundary's grid, belongs to the calling thread.
+  bool Visible(std::size_t from, const FarEnd& end, SegmentGrid::Scratch& scratch) const;
   SplitLine MakeLine(std::size_t from, const FarEnd& end, double factor, bool both) const
   {
     SplitLine line;
@@ -161,13 +224,16 @@ private:
     line.resolvesBoth = both;
     return line;
   }
-  /// Far ends of the candidate lines of reflex vertex g within distance `radius`, sorted.
-  void Candidates(std::size_t g, double radius, std::vector<FarEnd>& out) const;
+  /// Far ends of the candidate lines of reflex vertex g within distance `radius`, sorted;
+  /// pair vertices keep `minEndDistance` from edge ends.
+  void Candidates(std::size_t g, double radius, double minEndDistance, std::vector<FarEnd>& out) const;
   /// The W of the line from g to `end` when that line is admissible and its W is below
   /// `below` (with keepCandidates, every admissible line counts).
-  std::optional<double> Evaluate(std::size_t g, const FarEnd& end, double below) const;
-  /// A pair vertex inside an edge keeps its distance from the edge's ends, off frozen edges.
-  bool PairVertexAllowed(std::size_t segment, double t) const
+  std::optional<double> Evaluate(
+    std::size_t g, const FarEnd& end, double below, SegmentGrid::Scratch& scratch) const;
+  /// A pair vertex inside an edge keeps `minEndDistance` from the edge's ends, off frozen
+  /// edges.
+  bool PairVertexAllowed(std::size_t segment, double t, double minEndDistance) const
   {
     if (this->Edges.EdgeFrozenAt(segment))
     {
@@ -180,7 +246,7 @@ private:
     // With a rounding slack, so that a foot exactly at the distance is allowed wherever
     // the face lies.
     const double along = this->Edges.AlongEdge(segment, t);
-    const double least = this->MinEndDistance - 1e-9 * this->Options.elementSize;
+    const double least = minEndDistance - 1e-9 * this->Options.elementSize;
     return along >= least && this->Edges.EdgeLengthOf(segment) - along >= least;
   }
   void CountParts(NotchDiagram& diagram) const;
@@ -223,48 +289,48 @@ private:
   const NotchDiagramOptions& Options;
   FaceBoundary Edges;
   double MaxResolvedAngle;
-  double MinEndDistance;
+  const double MinEndDistance;
   std::vector<std::size_t> Reflex;
   std::vector<Wedge> Wedges; ///< per node
   std::vector<std::pair<Point2, Point2>> UnitEdges; ///< per node: EdgesAt, as unit vectors
-  mutable std::size_t SectorNode = std::numeric_limits<std::size_t>::max(); ///< UnitSector's node
-  mutable std::pair<Point2, Point2> UnitSector;
+  /// Per node, UnitSector for reflex nodes (empty boxes elsewhere): computed once, not per
+  /// query, and shared by the threads of the search.
+  std::vector<std::pair<Point2, Point2>> UnitSectors;
 };
+
+std::pair<Point2, Point2> DiagramBuilder::UnitSector(std::size_t g) const
+{
+  const double phi = this->Edges.AngleAt(g);
+  const double low = std::max(0.0, phi - this->MaxResolvedAngle);
+  const double high = std::min(phi, this->MaxResolvedAngle);
+  const Point2 next = this->Edges.EdgesAt(g).second;
+  const double base = Degrees(std::atan2(next.y, next.x));
+  Point2 boxLow{ 0.0, 0.0 };
+  Point2 boxHigh{ 0.0, 0.0 };
+  auto include = [&](double degrees) {
+    const double r = degrees * Pi / 180.0;
+    const Point2 p{ std::cos(r), std::sin(r) };
+    boxLow = { std::min(boxLow.x, p.x), std::min(boxLow.y, p.y) };
+    boxHigh = { std::max(boxHigh.x, p.x), std::max(boxHigh.y, p.y) };
+  };
+  include(base + low);
+  include(base + high);
+  // The axis directions inside the sector reach farthest.
+  for (double axis = std::ceil((base + low) / 90.0) * 90.0; axis < base + high; axis += 90.0)
+  {
+    include(axis);
+  }
+  return { boxLow, boxHigh };
+}
 
 std::pair<Point2, Point2> DiagramBuilder::SectorBox(std::size_t g, double radius) const
 {
-  // The box of the sector's unit directions, kept for the node's next queries: the search
-  // asks for one node at growing radii.
-  if (this->SectorNode != g)
-  {
-    const double phi = this->Edges.AngleAt(g);
-    const double low = std::max(0.0, phi - this->MaxResolvedAngle);
-    const double high = std::min(phi, this->MaxResolvedAngle);
-    const Point2 next = this->Edges.EdgesAt(g).second;
-    const double base = Degrees(std::atan2(next.y, next.x));
-    Point2 boxLow{ 0.0, 0.0 };
-    Point2 boxHigh{ 0.0, 0.0 };
-    auto include = [&](double degrees) {
-      const double r = degrees * Pi / 180.0;
-      const Point2 p{ std::cos(r), std::sin(r) };
-      boxLow = { std::min(boxLow.x, p.x), std::min(boxLow.y, p.y) };
-      boxHigh = { std::max(boxHigh.x, p.x), std::max(boxHigh.y, p.y) };
-    };
-    include(base + low);
-    include(base + high);
-    // The axis directions inside the sector reach farthest.
-    for (double axis = std::ceil((base + low) / 90.0) * 90.0; axis < base + high; axis += 90.0)
-    {
-      include(axis);
-    }
-    this->SectorNode = g;
-    this->UnitSector = { boxLow, boxHigh };
-  }
   const Point2 v = this->Edges.Position(g);
+  const auto& [unitLow, unitHigh] = this->UnitSectors[g];
   // Widen by a rounding margin so that lines along an axis are not cut off.
   const double margin = 1e-9 * (radius + Length(v));
-  return { { v.x + radius * this->UnitSector.first.x - margin, v.y + radius * this->UnitSector.first.y - margin },
-    { v.x + radius * this->UnitSector.second.x + margin, v.y + radius * this->UnitSector.second.y + margin } };
+  return { { v.x + radius * unitLow.x - margin, v.y + radius * unitLow.y - margin },
+    { v.x + radius * unitHigh.x + margin, v.y + radius * unitHigh.y + margin } };
 }
 
 double DiagramBuilder::MinimumAngleTerm(std::size_t g) const
@@ -301,7 +367,7 @@ double DiagramBuilder::MinimumAngleTerm(std::size_t g) const
   return low < high ? minimum : HUGE_VAL;
 }
 
-bool DiagramBuilder::Visible(std::size_t from, const FarEnd& end) const
+bool DiagramBuilder::Visible(std::size_t from, const FarEnd& end, SegmentGrid::Scratch& scratch) const
 {
   const Point2 start = this->Edges.Position(from);
   const Point2 stop = this->Edges.PositionAt(end.segment, end.t);
@@ -315,12 +381,13 @@ bool DiagramBuilder::Visible(std::size_t from, const FarEnd& end) const
   }
   const std::size_t before = this->Edges.Previous(from);
   const std::size_t endBefore = end.IsNode() ? this->Edges.Previous(end.segment) : end.segment;
-  return !this->Edges.Segments().Touches(start, stop, [&](std::size_t s) {
+  return !this->Edges.Segments().Touches(start, stop, scratch, [&](std::size_t s) {
     return s == from || s == before || s == end.segment || s == endBefore;
   });
 }
 
-void DiagramBuilder::Candidates(std::size_t g, double radius, std::vector<FarEnd>& out) const
+void DiagramBuilder::Candidates(
+  std::size_t g, double radius, double minEndDistance, std::vector<FarEnd>& out) const
 {
   const Point2 v = this->Edges.Position(g);
   out.clear();
@@ -360,7 +427,7 @@ void DiagramBuilder::Candidates(std::size_t g, double radius, std::vector<FarEnd
         consider(foot);
         return;
       }
-      if (!this->PairVertexAllowed(s, t))
+      if (!this->PairVertexAllowed(s, t, minEndDistance))
       {
         // The edge is constrained here: the next best choice may be its end vertices.
         if (this->Edges.EdgeHasEndsAt(s))
@@ -376,7 +443,8 @@ void DiagramBuilder::Candidates(std::size_t g, double radius, std::vector<FarEnd
   out.erase(std::unique(out.begin(), out.end()), out.end());
 }
 
-std::optional<double> DiagramBuilder::Evaluate(std::size_t g, const FarEnd& end, double below) const
+std::optional<double> DiagramBuilder::Evaluate(
+  std::size_t g, const FarEnd& end, double below, SegmentGrid::Scratch& scratch) const
 {
   const Point2 v = this->Edges.Position(g);
   const Point2 stop = this->Edges.PositionAt(end.segment, end.t);
@@ -386,7 +454,7 @@ std::optional<double> DiagramBuilder::Evaluate(std::size_t g, const FarEnd& end,
   }
   // W first: the visibility test is the costly part.
   const double factor = this->Factor(g, end);
-  if (!(factor < below) || !this->Visible(g, end))
+  if (!(factor < below) || !this->Visible(g, end, scratch))
   {
     return std::nullopt;
   }
@@ -416,165 +484,170 @@ NotchDiagram DiagramBuilder::Notch()
   }
   const SegmentGrid reflexGrid(reflexPoints);
   std::vector<Best> best(this->Reflex.size());
-  std::vector<Ranked> candidates; // buffers reused for every vertex
-  std::vector<FarEnd> ends;
-  std::vector<Ranked> ordered;
   std::vector<std::vector<Ranked>> allCandidates(this->Reflex.size());
   std::vector<bool> resolved(this->Reflex.size(), false);
-  for (std::size_t r = 0; r < this->Reflex.size(); ++r)
-  {
-    const std::size_t g = this->Reflex[r];
-    const double angleFloor = this->Options.angleWeight * this->MinimumAngleTerm(g);
-    const Point2 v = this->Edges.Position(g);
-    // Grow the search until no farther candidate could have a smaller W (the angle term's
-    // minimum at g plus the length term bounds W from below).
-    for (double radius = this->Options.elementSize; radius < 4.0 * lc + this->Options.elementSize;
-         radius *= 2.0)
+  // The search from each reflex vertex only reads the builder and writes its own entries:
+  // contiguous ranges of reflex vertices go to threads, each with a scratch of its own for
+  // the visibility tests.
+  const std::size_t threads = ThreadCount(this->Options.threads, this->Reflex.size());
+  std::vector<SegmentGrid::Scratch> scratches(threads, SegmentGrid::Scratch(this->Edges.Segments()));
+  ForEachChunk(this->Reflex.size(), threads, [&](std::size_t chunk, std::size_t first, std::size_t last) {
+    SegmentGrid::Scratch& scratch = scratches[chunk];
+    std::vector<Ranked> candidates; // buffers reused for every vertex
+    std::vector<FarEnd> ends;
+    std::vector<Ranked> ordered;
+    for (std::size_t r = first; r < last; ++r)
     {
-      candidates.clear();
-      this->Candidates(g, radius, ends);
-      // Other reflex vertices in reach are candidates too: a line that ends at one may be
-      // all that is admissible when the edges around are constrained.
-      const auto sector = this->SectorBox(g, radius);
-      reflexGrid.VisitBox(sector.first, sector.second, [&](std::size_t q) {
-        if (q != r && Length(reflexPoints[q].a - v) <= radius)
-        {
-          ends.push_back({ this->Reflex[q], 0.0 });
-        }
-      });
-      std::sort(ends.begin(), ends.end());
-      ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
-      // W needs no visibility test: rank the resolving candidates by it, then test
-      // visibility in that order, stopping at the first visible one.
-      ordered.clear();
-      for (const FarEnd& end : ends)
+      const std::size_t g = this->Reflex[r];
+      const double angleFloor = this->Options.angleWeight * this->MinimumAngleTerm(g);
+      const Point2 v = this->Edges.Position(g);
+      // Grow the search until no farther candidate could have a smaller W (the angle term's
+      // minimum at g plus the length term bounds W from below).
+      for (double radius = this->Options.elementSize; radius < 4.0 * lc + this->Options.elementSize;
+           radius *= 2.0)
       {
-        const Point2 stop = this->Edges.PositionAt(end.segment, end.t);
-        if (this->Resolves(g, stop - v))
+        candidates.clear();
+        this->Candidates(g, radius, this->MinEndDistance, ends);
+        // Other reflex vertices in reach are candidates too: a line that ends at one may be
+        // all that is admissible when the edges around are constrained.
+        const auto sector = this->SectorBox(g, radius);
+        reflexGrid.VisitBox(sector.first, sector.second, [&](std::size_t q) {
+          if (q != r && Length(reflexPoints[q].a - v) <= radius)
+          {
+            ends.push_back({ this->Reflex[q], 0.0 });
+          }
+        });
+        std::sort(ends.begin(), ends.end());
+        ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
+        // W needs no visibility test: rank the resolving candidates by it, then test
+        // visibility in that order, stopping at the first visible one.
+        ordered.clear();
+        for (const FarEnd& end : ends)
         {
-          ordered.emplace_back(end, this->Factor(g, end));
+          const Point2 stop = this->Edges.PositionAt(end.segment, end.t);
+          if (this->Resolves(g, stop - v))
+          {
+            ordered.emplace_back(end, this->Factor(g, end));
+          }
+        }
+        std::sort(ordered.begin(), ordered.end());
+        double bestFactor = HUGE_VAL;
+        for (const Ranked& entry : ordered)
+        {
+          if (this->Visible(g, entry.end, scratch))
+          {
+            candidates.push_back(entry);
+            bestFactor = std::min(bestFactor, entry.factor);
+            if (!this->Options.keepCandidates)
+            {
+              break;
+            }
+          }
+        }
+        if (candidates.empty())
+        {
+          continue;
+        }
+        // No farther line can beat the best within `reach`; lines more than four times as
+        // long as the best one are not sought (they could win only by their angles, and
+        // seeking them would make the search cover the face).
+        const auto winner = std::min_element(candidates.begin(), candidates.end());
+        const double bestLength = Length(this->Edges.PositionAt(winner->end.segment, winner->end.t) - v);
+        const double reach = (bestFactor - angleFloor) * lc / lengthWeight;
+        if (radius >= std::min(reach, 4.0 * bestLength) || radius >= 2.0 * lc)
+        {
+          break;
         }
       }
-      std::sort(ordered.begin(), ordered.end());
-      double bestFactor = HUGE_VAL;
-      for (const Ranked& entry : ordered)
+      if (candidates.empty() && this->MinEndDistance > 0.0)
       {
-        if (this->Visible(g, entry.end))
+        // The next best choice, as a last resort: no distance from edge ends.
+        this->Candidates(g, 4.0 * lc + this->Options.elementSize, 0.0, ends);
+        for (const FarEnd& end : ends)
         {
-          candidates.push_back(entry);
-          bestFactor = std::min(bestFactor, entry.factor);
-          if (!this->Options.keepCandidates)
+          if (const auto factor = this->Evaluate(g, end, HUGE_VAL, scratch))
           {
-            break;
+            candidates.emplace_back(end, *factor);
           }
         }
       }
       if (candidates.empty())
       {
-        continue;
-      }
-      // No farther line can beat the best within `reach`; lines more than four times as
-      // long as the best one are not sought (they could win only by their angles, and
-      // seeking them would make the search cover the face).
-      const auto winner = std::min_element(candidates.begin(), candidates.end());
-      const double bestLength = Length(this->Edges.PositionAt(winner->end.segment, winner->end.t) - v);
-      const double reach = (bestFactor - angleFloor) * lc / lengthWeight;
-      if (radius >= std::min(reach, 4.0 * bestLength) || radius >= 2.0 * lc)
-      {
-        break;
-      }
-    }
-    if (candidates.empty() && this->MinEndDistance > 0.0)
-    {
-      // The next best choice, as a last resort: no distance from edge ends.
-      const double kept = this->MinEndDistance;
-      this->MinEndDistance = 0.0;
-      this->Candidates(g, 4.0 * lc + this->Options.elementSize, ends);
-      for (const FarEnd& end : ends)
-      {
-        if (const auto factor = this->Evaluate(g, end, HUGE_VAL))
+        // Where no projection, node or vertex falls in a narrow resolving sector (a sharp
+        // reflex vertex of a general polygon): the line along the sector's middle to the
+        // boundary it meets first, which always resolves the vertex.
+        const double phi = this->Edges.AngleAt(g);
+        const double middle = 0.5 * (std::max(0.0, phi - this->MaxResolvedAngle) +
+          std::min(phi, this->MaxResolvedAngle)) * Pi / 180.0;
+        const Point2 next = Unit(this->Edges.EdgesAt(g).second);
+        const Point2 direction{ std::cos(middle) * next.x - std::sin(middle) * next.y,
+          std::sin(middle) * next.x + std::cos(middle) * next.y };
+        const auto hit = this->Extend(g, direction);
+        if (hit && !(hit->end.t > 0.0 && this->Edges.EdgeFrozenAt(hit->end.segment)))
         {
-          candidates.emplace_back(end, *factor);
-        }
-      }
-      this->MinEndDistance = kept;
-    }
-    if (candidates.empty())
-    {
-      // Where no projection, node or vertex falls in a narrow resolving sector (a sharp
-      // reflex vertex of a general polygon): the line along the sector's middle to the
-      // boundary it meets first, which always resolves the vertex.
-      const double phi = this->Edges.AngleAt(g);
-      const double middle = 0.5 * (std::max(0.0, phi - this->MaxResolvedAngle) +
-        std::min(phi, this->MaxResolvedAngle)) * Pi / 180.0;
-      const Point2 next = Unit(this->Edges.EdgesAt(g).second);
-      const Point2 direction{ std::cos(middle) * next.x - std::sin(middle) * next.y,
-        std::sin(middle) * next.x + std::cos(middle) * next.y };
-      const auto hit = this->Extend(g, direction);
-      if (hit && !(hit->end.t > 0.0 && this->Edges.EdgeFrozenAt(hit->end.segment)))
-      {
-        if (const auto factor = this->Evaluate(g, hit->end, HUGE_VAL))
-        {
-          candidates.emplace_back(hit->end, *factor);
-        }
-      }
-    }
-    if (candidates.empty())
-    {
-      const Point2 p = this->Edges.Position(g);
-      std::ostringstream s;
-      s << "reflex vertex " << this->Edges.LocalIndex(g) << " of loop "
-        << this->Edges.LoopOf(g) << " at (" << p.x << ", " << p.y
-        << ") in the face's plane has no admissible split line (every line that would "
-           "resolve it leaves the face, crosses the boundary or ends on a constrained edge)";
-      throw InputError(s.str());
-    }
-    // Boundary nodes an element size or two beside a winning projection (paper 5.4: the
-    // boundary rediscretized at ElementSize) may make a better line.
-    const auto projected = std::min_element(candidates.begin(), candidates.end());
-    const FarEnd projection = projected->end;
-    const double bound = this->Options.keepCandidates ? HUGE_VAL : projected->factor;
-    if (projection.t > 0.0 || !IsVertexKind(this->Edges.Node(projection.segment).kind))
-    {
-      // A reflex vertex within an element size of the projection (Fig. 7a) may take the
-      // line instead, so that no sliver remains between the two.
-      const Point2 foot = this->Edges.PositionAt(projection.segment, projection.t);
-      const double near = this->Options.elementSize;
-      reflexGrid.VisitBox({ foot.x - near, foot.y - near }, { foot.x + near, foot.y + near },
-        [&](std::size_t q) {
-          const FarEnd other{ this->Reflex[q], 0.0 };
-          if (q != r && Length(reflexPoints[q].a - foot) <= near)
+          if (const auto factor = this->Evaluate(g, hit->end, HUGE_VAL, scratch))
           {
-            if (const auto factor = this->Evaluate(g, other, bound))
+            candidates.emplace_back(hit->end, *factor);
+          }
+        }
+      }
+      if (candidates.empty())
+      {
+        const Point2 p = this->Edges.Position(g);
+        std::ostringstream s;
+        s << "reflex vertex " << this->Edges.LocalIndex(g) << " of loop "
+          << this->Edges.LoopOf(g) << " at (" << p.x << ", " << p.y
+          << ") in the face's plane has no admissible split line (every line that would "
+             "resolve it leaves the face, crosses the boundary or ends on a constrained edge)";
+        throw InputError(s.str());
+      }
+      // Boundary nodes an element size or two beside a winning projection (paper 5.4: the
+      // boundary rediscretized at ElementSize) may make a better line.
+      const auto projected = std::min_element(candidates.begin(), candidates.end());
+      const FarEnd projection = projected->end;
+      const double bound = this->Options.keepCandidates ? HUGE_VAL : projected->factor;
+      if (projection.t > 0.0 || !IsVertexKind(this->Edges.Node(projection.segment).kind))
+      {
+        // A reflex vertex within an element size of the projection (Fig. 7a) may take the
+        // line instead, so that no sliver remains between the two.
+        const Point2 foot = this->Edges.PositionAt(projection.segment, projection.t);
+        const double near = this->Options.elementSize;
+        reflexGrid.VisitBox({ foot.x - near, foot.y - near }, { foot.x + near, foot.y + near },
+          [&](std::size_t q) {
+            const FarEnd other{ this->Reflex[q], 0.0 };
+            if (q != r && Length(reflexPoints[q].a - foot) <= near)
             {
-              candidates.emplace_back(other, *factor);
+              if (const auto factor = this->Evaluate(g, other, bound, scratch))
+              {
+                candidates.emplace_back(other, *factor);
+              }
+            }
+          });
+        const double along = this->Edges.AlongEdge(projection.segment, projection.t);
+        for (double offset : { -2.0, -1.0, 1.0, 2.0 })
+        {
+          const auto located =
+            this->Edges.Locate(projection.segment, along + offset * this->Options.elementSize);
+          const FarEnd beside{ located.first, located.second };
+          if (located.first != FaceBoundary::NoSegment &&
+            this->PairVertexAllowed(located.first, located.second, this->MinEndDistance))
+          {
+            if (const auto factor = this->Evaluate(g, beside, bound, scratch))
+            {
+              candidates.emplace_back(beside, *factor);
             }
           }
-        });
-      const double along = this->Edges.AlongEdge(projection.segment, projection.t);
-      for (double offset : { -2.0, -1.0, 1.0, 2.0 })
-      {
-        const auto located =
-          this->Edges.Locate(projection.segment, along + offset * this->Options.elementSize);
-        const FarEnd beside{ located.first, located.second };
-        if (located.first != FaceBoundary::NoSegment &&
-          this->PairVertexAllowed(located.first, located.second))
-        {
-          if (const auto factor = this->Evaluate(g, beside, bound))
-          {
-            candidates.emplace_back(beside, *factor);
-          }
         }
       }
+      const auto winner = std::min_element(candidates.begin(), candidates.end());
+      best[r] = { winner->end, winner->factor,
+        Length(this->Edges.PositionAt(winner->end.segment, winner->end.t) - this->Edges.Position(g)) };
+      if (this->Options.keepCandidates)
+      {
+        allCandidates[r] = candidates;
+      }
     }
-    const auto winner = std::min_element(candidates.begin(), candidates.end());
-    best[r] = { winner->end, winner->factor,
-      Length(this->Edges.PositionAt(winner->end.segment, winner->end.t) - this->Edges.Position(g)) };
-    if (this->Options.keepCandidates)
-    {
-      allCandidates[r] = candidates;
-    }
-  }
+  });
 
   // Lines between two reflex vertices that resolve both (eqn 6), where one line is cheaper
   // than the two it replaces; matched greedily by the W they save.
@@ -585,19 +658,22 @@ NotchDiagram DiagramBuilder::Notch()
     double factor;
     double saving;
   };
-  std::vector<Pair> pairs;
   // A line replacing two must be shorter than about the two together: search twice a
   // vertex's own line, and let the partner with the longer line find the pair.
   auto pairRadius = [&](std::size_t r) {
     return std::max(2.0 * best[r].length, 0.5 * this->Options.elementSize);
   };
-  for (std::size_t r = 0; r < this->Reflex.size(); ++r)
-  {
-    const std::size_t g = this->Reflex[r];
-    const Point2 v = this->Edges.Position(g);
-    const double radius = pairRadius(r);
-    const auto sector = this->SectorBox(g, radius);
-    reflexGrid.VisitBox(sector.first, sector.second, [&](std::size_t q) {
+  // Found per thread, then joined in reflex order: the same list as one thread finds.
+  std::vector<std::vector<Pair>> pairsFound(threads);
+  ForEachChunk(this->Reflex.size(), threads, [&](std::size_t chunk, std::size_t first, std::size_t last) {
+    SegmentGrid::Scratch& scratch = scratches[chunk];
+    for (std::size_t r = first; r < last; ++r)
+    {
+      const std::size_t g = this->Reflex[r];
+      const Point2 v = this->Edges.Position(g);
+      const double radius = pairRadius(r);
+      const auto sector = this->SectorBox(g, radius);
+      reflexGrid.VisitBox(sector.first, sector.second, [&](std::size_t q) {
         if (q <= r && pairRadius(q) >= Length(reflexPoints[q].a - v))
         {
           return; // evaluated from q's side
@@ -613,11 +689,17 @@ NotchDiagram DiagramBuilder::Notch()
         // Where one line only ties with two, two lines it is: the tie must not depend on
         // rounding, so the saving must be clear.
         const double saving = best[r].factor + best[q].factor - factor;
-        if (saving > 1e-9 * (best[r].factor + best[q].factor) && this->Visible(g, end))
+        if (saving > 1e-9 * (best[r].factor + best[q].factor) && this->Visible(g, end, scratch))
         {
-          pairs.push_back({ std::min(r, q), std::max(r, q), factor, saving });
+          pairsFound[chunk].push_back({ std::min(r, q), std::max(r, q), factor, saving });
         }
       });
+    }
+  });
+  std::vector<Pair> pairs;
+  for (const std::vector<Pair>& found : pairsFound)
+  {
+    pairs.insert(pairs.end(), found.begin(), found.end());
   }
   std::sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) {
     return std::make_tuple(-Quantized(x.saving), x.a, x.b) <

@@ -43,6 +43,9 @@ struct NotchDiagramOptions
   /// Virtual reflex vertices put on each smooth hole (paper 5.5: circular holes are split in
   /// four); 0 leaves smooth holes as they are.
   int smoothHoleSplits = 4;
+  /// Threads for the search from the reflex vertices; 0: one per core. The diagram does not
+  /// depend on it; faces of fewer than a few hundred reflex vertices use one.
+  unsigned threads = 0;
 };
 
 /// A place on a loop: a node of the stage-1 loop, or a point inside its segment

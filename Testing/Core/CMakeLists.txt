@@ -12,10 +12,13 @@ add_executable(CoreTests
   TestJoinedLoop.cxx
   TestMinimumRectangles.cxx
   TestNotchDiagram.cxx
+  TestNotchDiagramThreads.cxx
   TestPartitionCheck.cxx
   TestProgress.cxx
   TestVirtualEdgeCheck.cxx
   TestWedge.cxx)
 target_link_libraries(CoreTests PRIVATE ArtGallerySubmapCore GTest::gtest GTest::gtest_main)
+# bench/Skyline.h: the benchmarks' skylines, for the thread tests.
+target_include_directories(CoreTests PRIVATE "${PROJECT_SOURCE_DIR}/bench")
 
 gtest_discover_tests(CoreTests)

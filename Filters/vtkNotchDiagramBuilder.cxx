@@ -225,6 +225,7 @@ int vtkNotchDiagramBuilder::RequestData(
   options.type = static_cast<ags::DiagramType>(this->DiagramType);
   options.keepCandidates = this->ShowCandidates;
   options.smoothHoleSplits = this->SmoothHoleSplits;
+  options.threads = static_cast<unsigned>(this->NumberOfThreads);
 
   std::vector<InputFace> faces;
   std::vector<ags::NotchDiagram> diagrams;
@@ -551,6 +552,7 @@ void vtkNotchDiagramBuilder::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ShowCandidates: " << (this->ShowCandidates ? "On" : "Off") << "\n";
   os << indent << "ShowJoinedLoop: " << (this->ShowJoinedLoop ? "On" : "Off") << "\n";
   os << indent << "SmoothHoleSplits: " << this->SmoothHoleSplits << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "FrozenEdges:";
   for (const auto& frozen : this->FrozenEdges)
   {

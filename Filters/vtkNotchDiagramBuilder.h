@@ -37,6 +37,10 @@
  * With ShowJoinedLoop, each face's joined loop is output too: the outer loop with a detour
  * into every hole along a joining line, walked there and back.
  *
+ * The search from the reflex vertices runs on NumberOfThreads threads (all cores by
+ * default; faces of fewer than a few hundred reflex vertices use one): the output is the
+ * same for any number.
+ *
  * Output: the stage-1 loops with the pair vertices inserted (VertexKind 4) and the bridge
  * ends marked (VertexKind 6), one line cell per split line and per bridge, and with
  * ShowCandidates the candidates that lost; cell data `EdgeKind` (0 boundary, 1 split line,
@@ -143,6 +147,15 @@ public:
 
   ///@{
   /**
+   * Threads for the search from the reflex vertices (default 0: one per core). The output
+   * does not depend on it.
+   */
+  vtkSetClampMacro(NumberOfThreads, int, 0, 256);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+  ///@{
+  /**
    * Edges that must receive no pair vertex, as (LoopId, edge) pairs; edges are counted from
    * the loop's first vertex in the stage-1 output, in loop order.
    */
@@ -164,6 +177,7 @@ protected:
   bool ShowCandidates = false;
   bool ShowJoinedLoop = false;
   int SmoothHoleSplits = 4;
+  int NumberOfThreads = 0;
   std::vector<std::pair<vtkIdType, vtkIdType>> FrozenEdges;
 
 private:

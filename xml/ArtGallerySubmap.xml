@@ -171,6 +171,16 @@
           circular holes in four); 0 leaves smooth holes as they are.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads"
+                         number_of_elements="1" default_values="0"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="256"/>
+        <Documentation>
+          Threads for the search from the reflex vertices; 0 (the default) uses one per
+          core. Faces of fewer than a few hundred reflex vertices use one. The output does
+          not depend on it.
+        </Documentation>
+      </IntVectorProperty>
       <IdTypeVectorProperty name="FrozenEdges" command="AddFrozenEdge"
                             clean_command="RemoveAllFrozenEdges" repeat_command="1"
                             number_of_elements_per_command="2" use_index="0"

@@ -288,6 +288,11 @@ bool ParametersAreClampedToTheirRanges()
     b->SetDiagramType(static_cast<int>(v));
     return static_cast<double>(b->GetDiagramType());
   };
+  const auto numberOfThreads = [](vtkNotchDiagramBuilder* b, double v)
+  {
+    b->SetNumberOfThreads(static_cast<int>(v));
+    return static_cast<double>(b->GetNumberOfThreads());
+  };
   bool ok = Clamped("SplitAngleTolerance", splitAngleTolerance, -1.0, 0.0);
   ok = Clamped("SplitAngleTolerance", splitAngleTolerance, 120.0, 89.0) && ok;
   ok = Clamped("SplitAngleTolerance", splitAngleTolerance, 15.0, 15.0) && ok;
@@ -301,6 +306,9 @@ bool ParametersAreClampedToTheirRanges()
   ok = Clamped("MinEdgeEndDistance", minEdgeEndDistance, 2.5, 2.5) && ok;
   ok = Clamped("DiagramType", diagramType, -3, vtkNotchDiagramBuilder::NOTCH) && ok;
   ok = Clamped("DiagramType", diagramType, 7, vtkNotchDiagramBuilder::MINIMUM_RECTANGLES) && ok;
+  ok = Clamped("NumberOfThreads", numberOfThreads, -2, 0) && ok;
+  ok = Clamped("NumberOfThreads", numberOfThreads, 1000, 256) && ok;
+  ok = Clamped("NumberOfThreads", numberOfThreads, 3, 3) && ok;
   std::cout << (ok ? "ok   " : "FAIL ") << "ranged parameters are clamped by their set macros\n";
   return ok;
 }
@@ -315,6 +323,7 @@ bool PrintSelfPrintsEveryParameter()
   builder->SetDiagramType(vtkNotchDiagramBuilder::DENT);
   builder->ShowCandidatesOn();
   builder->ShowJoinedLoopOn();
+  builder->SetNumberOfThreads(3);
   builder->AddFrozenEdge(2, 3);
   std::ostringstream printed;
   builder->Print(printed);
@@ -326,6 +335,7 @@ bool PrintSelfPrintsEveryParameter()
          "DiagramType: Dent",
          "ShowCandidates: On",
          "ShowJoinedLoop: On",
+         "NumberOfThreads: 3",
          "FrozenEdges: (2, 3)" })
   {
     if (printed.str().find(parameter) == std::string::npos)

@@ -143,7 +143,7 @@ int main(int argc, char* argv[])
       }).c_str());
   }
 
-  std::printf("\nSkylines: time of stages 1-3 against CGAL's approximations, median of 3 runs, one core\n\n");
+  std::printf("\nSkylines: time of stages 1-3 against CGAL's approximations, median of 3 runs, stage 2 on every core\n\n");
   std::printf("| vertices | virtual faces | stages 1-3 ms | CGAL approx parts | approx ms | CGAL Greene parts | Greene ms |\n");
   std::printf("|---:|---:|---:|---:|---:|---:|---:|\n");
   for (std::size_t n = 1000; n <= 100000; n *= 10)

@@ -56,10 +56,10 @@ std::vector<ags::InputLoop> SkylineLoops(const std::vector<ags::Point2>& outline
 
 void BenchNotchDiagram(std::size_t maxVertices, int repetitions)
 {
-  std::printf("\nStages 2 and 3 (vtkNotchDiagramBuilder, vtkVirtualFacePartitioner) on the same skylines, median of %d runs, one core\n\n",
+  std::printf("\nStages 2 and 3 (vtkNotchDiagramBuilder, vtkVirtualFacePartitioner) on the same skylines, median of %d runs; stage 2 on every core but in the 1-thread column, stage 3 on one\n\n",
     repetitions);
-  std::printf("| vertices | reflex | split lines | parts | dent parts | core ms | filter ms | ns/vertex (filter) | stage 3 filter ms | virtual faces | peak MiB |\n");
-  std::printf("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  std::printf("| vertices | reflex | split lines | parts | dent parts | core ms, 1 thread | core ms | filter ms | ns/vertex (filter) | stage 3 filter ms | virtual faces | peak MiB |\n");
+  std::printf("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (std::size_t n = 1000; n <= maxVertices; n *= 10)
   {
     const std::vector<ags::Point2> outline = ags::bench::Skyline(n);
@@ -70,6 +70,10 @@ void BenchNotchDiagram(std::size_t maxVertices, int repetitions)
     ags::NotchDiagramOptions options;
     options.elementSize = ElementSize;
     ags::NotchDiagram diagram;
+    options.threads = 1;
+    const double singleThread = MedianSeconds(
+      repetitions, [&] { diagram = ags::BuildNotchDiagram(marked.faces.front(), options); });
+    options.threads = 0;
     const double core = MedianSeconds(
       repetitions, [&] { diagram = ags::BuildNotchDiagram(marked.faces.front(), options); });
     options.type = ags::DiagramType::Dent;
@@ -93,9 +97,9 @@ void BenchNotchDiagram(std::size_t maxVertices, int repetitions)
     });
     const double virtualFaces =
       partitioner->GetOutput()->GetFieldData()->GetArray("VirtualFaceCount")->GetTuple1(0);
-    std::printf("| %zu | %zu | %zu | %zu | %zu | %.1f | %.1f | %.0f | %.1f | %.0f | %.0f |\n",
+    std::printf("| %zu | %zu | %zu | %zu | %zu | %.1f | %.1f | %.1f | %.0f | %.1f | %.0f | %.0f |\n",
       outline.size(), diagram.reflexCount, diagram.splitLines.size(), diagram.partCount,
-      dent.partCount, 1e3 * core, 1e3 * filter, 1e9 * filter / static_cast<double>(outline.size()),
+      dent.partCount, 1e3 * singleThread, 1e3 * core, 1e3 * filter, 1e9 * filter / static_cast<double>(outline.size()),
       1e3 * partition, virtualFaces, PeakMemoryMiB());
     std::fflush(stdout);
   }
@@ -131,7 +135,7 @@ std::vector<ags::InputLoop> PlateWithHoles(std::size_t k, bool round)
 
 void BenchHoles(std::size_t maxHoles, int repetitions)
 {
-  std::printf("\nMultiloop plates (stage 1 and 2 cores), median of %d runs, one core\n\n", repetitions);
+  std::printf("\nMultiloop plates (stage 1 and 2 cores), median of %d runs, stage 2 on every core\n\n", repetitions);
   std::printf("| holes | kind | ElementSize | reflex | split lines | bridges | parts | stage 1 ms | stage 2 ms |\n");
   std::printf("|---:|---|---:|---:|---:|---:|---:|---:|---:|\n");
   for (std::size_t k = 10; k * k <= maxHoles; k = k < 30 ? k * 3 + 2 : k * 3 + 4)

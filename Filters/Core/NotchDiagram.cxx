@@ -151,23 +151,36 @@ public:
     , MaxResolvedAngle(180.0 + options.splitAngleTolerance)
     , MinEndDistance(options.minEdgeEndDistance < 0 ? options.elementSize : options.minEdgeEndDistance)
   {
-    for (std::size_t g = 0; g < this->Edges.NodeCount(); ++g)
+    const std::size_t nodes = this->Edges.NodeCount();
+    for (std::size_t g = 0; g < nodes; ++g)
     {
-      const bool reflex = IsReflexKind(this->Edges.Node(g).kind);
-      if (reflex)
+      if (IsReflexKind(this->Edges.Node(g).kind))
       {
         this->Reflex.push_back(g);
       }
-      this->UnitSectors.push_back(reflex ? this->UnitSector(g) : std::pair<Point2, Point2>{});
-      // Turns from the next edge, as pseudo-angles: to the previous edge, and the range
-      // that leaves both angles at most MaxResolvedAngle.
-      const double phi = this->Edges.AngleAt(g);
-      const auto edges = this->Edges.EdgesAt(g);
-      this->UnitEdges.emplace_back(Unit(edges.first), Unit(edges.second));
-      this->Wedges.push_back({ PseudoAngle(edges.second, edges.first),
-        phi > this->MaxResolvedAngle ? PseudoAngleOfDegrees(phi - this->MaxResolvedAngle) : 0.0,
-        PseudoAngleOfDegrees(std::min(phi, this->MaxResolvedAngle)) });
     }
+    this->UnitSectors.resize(nodes);
+    this->UnitEdges.resize(nodes);
+    this->Wedges.resize(nodes);
+    // Each node on its own, on the threads the search will use (trigonometry per node).
+    ForEachChunk(nodes, ThreadCount(options.threads, this->Reflex.size()),
+      [this](std::size_t, std::size_t first, std::size_t last) {
+        for (std::size_t g = first; g < last; ++g)
+        {
+          if (IsReflexKind(this->Edges.Node(g).kind))
+          {
+            this->UnitSectors[g] = this->UnitSector(g);
+          }
+          // Turns from the next edge, as pseudo-angles: to the previous edge, and the range
+          // that leaves both angles at most MaxResolvedAngle.
+          const double phi = this->Edges.AngleAt(g);
+          const auto edges = this->Edges.EdgesAt(g);
+          this->UnitEdges[g] = { Unit(edges.first), Unit(edges.second) };
+          this->Wedges[g] = { PseudoAngle(edges.second, edges.first),
+            phi > this->MaxResolvedAngle ? PseudoAngleOfDegrees(phi - this->MaxResolvedAngle) : 0.0,
+            PseudoAngleOfDegrees(std::min(phi, this->MaxResolvedAngle)) };
+        }
+      });
   }
 
   NotchDiagram Notch();
@@ -488,11 +501,11 @@ NotchDiagram DiagramBuilder::Notch()
   std::vector<bool> resolved(this->Reflex.size(), false);
   // The search from each reflex vertex only reads the builder and writes its own entries:
   // contiguous ranges of reflex vertices go to threads, each with a scratch of its own for
-  // the visibility tests.
+  // the visibility tests (on its own stack: scratches side by side in memory would share
+  // cache lines that every query writes).
   const std::size_t threads = ThreadCount(this->Options.threads, this->Reflex.size());
-  std::vector<SegmentGrid::Scratch> scratches(threads, SegmentGrid::Scratch(this->Edges.Segments()));
-  ForEachChunk(this->Reflex.size(), threads, [&](std::size_t chunk, std::size_t first, std::size_t last) {
-    SegmentGrid::Scratch& scratch = scratches[chunk];
+  ForEachChunk(this->Reflex.size(), threads, [&](std::size_t, std::size_t first, std::size_t last) {
+    SegmentGrid::Scratch scratch(this->Edges.Segments());
     std::vector<Ranked> candidates; // buffers reused for every vertex
     std::vector<FarEnd> ends;
     std::vector<Ranked> ordered;
@@ -666,7 +679,8 @@ NotchDiagram DiagramBuilder::Notch()
   // Found per thread, then joined in reflex order: the same list as one thread finds.
   std::vector<std::vector<Pair>> pairsFound(threads);
   ForEachChunk(this->Reflex.size(), threads, [&](std::size_t chunk, std::size_t first, std::size_t last) {
-    SegmentGrid::Scratch& scratch = scratches[chunk];
+    SegmentGrid::Scratch scratch(this->Edges.Segments());
+    std::vector<Pair> found;
     for (std::size_t r = first; r < last; ++r)
     {
       const std::size_t g = this->Reflex[r];
@@ -691,10 +705,11 @@ NotchDiagram DiagramBuilder::Notch()
         const double saving = best[r].factor + best[q].factor - factor;
         if (saving > 1e-9 * (best[r].factor + best[q].factor) && this->Visible(g, end, scratch))
         {
-          pairsFound[chunk].push_back({ std::min(r, q), std::max(r, q), factor, saving });
+          found.push_back({ std::min(r, q), std::max(r, q), factor, saving });
         }
       });
     }
+    pairsFound[chunk] = std::move(found);
   });
   std::vector<Pair> pairs;
   for (const std::vector<Pair>& found : pairsFound)

@@ -619,6 +619,12 @@ NotchDiagram DiagramBuilder::Notch()
       const auto projected = std::min_element(candidates.begin(), candidates.end());
       const FarEnd projection = projected->end;
       const double bound = this->Options.keepCandidates ? HUGE_VAL : projected->factor;
+      // Only a line whose W may come below `bound` is evaluated: the angle floor plus the
+      // length term bound W from below (with a margin, so that rounding decides nothing).
+      auto mayBeat = [&](Point2 stop) {
+        return !(angleFloor + this->Options.lengthWeight * Length(stop - v) / lc >=
+          bound + 1e-9 * (1.0 + std::fabs(bound)));
+      };
       if (projection.t > 0.0 || !IsVertexKind(this->Edges.Node(projection.segment).kind))
       {
         // A reflex vertex within an element size of the projection (Fig. 7a) may take the
@@ -628,7 +634,7 @@ NotchDiagram DiagramBuilder::Notch()
         reflexGrid.VisitBox({ foot.x - near, foot.y - near }, { foot.x + near, foot.y + near },
           [&](std::size_t q) {
             const FarEnd other{ this->Reflex[q], 0.0 };
-            if (q != r && Length(reflexPoints[q].a - foot) <= near)
+            if (q != r && Length(reflexPoints[q].a - foot) <= near && mayBeat(reflexPoints[q].a))
             {
               if (const auto factor = this->Evaluate(g, other, bound, scratch))
               {
@@ -643,7 +649,8 @@ NotchDiagram DiagramBuilder::Notch()
             this->Edges.Locate(projection.segment, along + offset * this->Options.elementSize);
           const FarEnd beside{ located.first, located.second };
           if (located.first != FaceBoundary::NoSegment &&
-            this->PairVertexAllowed(located.first, located.second, this->MinEndDistance))
+            this->PairVertexAllowed(located.first, located.second, this->MinEndDistance) &&
+            mayBeat(this->Edges.PositionAt(located.first, located.second)))
           {
             if (const auto factor = this->Evaluate(g, beside, bound, scratch))
             {

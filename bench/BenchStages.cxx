@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Stages 1 and 2 on rectilinear skylines: the concavity marker on 10^3 .. 10^6 vertices and
-// the notch diagram on 10^3 .. 10^5. Prints Markdown tables: the core's steps, the whole VTK
-// filter, time per vertex and the process's peak memory.
-// and plates with 10^2 .. 10^4 holes.
+// Stages 1 to 3 on rectilinear skylines: the concavity marker on 10^3 .. 10^6 vertices, the
+// notch diagram and the virtual face partitioner on 10^3 .. 10^5; stages 1 and 2 on plates
+// with 10^2 .. 10^4 holes. Prints Markdown tables: the core's steps, the whole VTK filter,
+// time per vertex and the process's peak memory.
 // Usage: BenchStages [max_vertices_stage_1] [repetitions] [max_vertices_stage_2] [max_holes]
 #include "Concavity.h"
 #include "Faces.h"

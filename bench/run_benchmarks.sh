@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# Prints the benchmark tables: stage 1 on skylines of 10^3 .. 10^6 vertices, once with the
-# default allocator and once with glibc keeping freed memory (no fresh pages per run).
+# Prints the benchmark tables: parts per bundled face; stages 1 to 3 on skylines, once with
+# the default allocator and once with glibc keeping freed memory (no fresh pages per run);
+# parts and time against CGAL's convex partitions, and the skylines' times again with
+# transparent huge pages.
 # Usage: bash bench/run_benchmarks.sh [build dir]
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -25,3 +27,9 @@ echo
 faces=$(python3 -c "import json, sys; print(' '.join('%s:%s' % (f['name'], f['element_size']) for f in json.load(open(sys.argv[1]))))" "$here/Data/faces.json")
 # shellcheck disable=SC2086
 "$build/bin/BenchPartitions" "$here/Data" $faces
+echo
+echo "## Skylines again, malloc backed by transparent huge pages (glibc.malloc.hugetlb=1)"
+echo
+# A page fault costs microseconds on a virtual machine: fewer, larger pages show how much of
+# the time above is the kernel's. CGAL runs in the same process with the same allocator.
+GLIBC_TUNABLES=glibc.malloc.hugetlb=1 "$build/bin/BenchPartitions" "$here/Data"

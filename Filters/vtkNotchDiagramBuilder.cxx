@@ -334,6 +334,26 @@ int vtkNotchDiagramBuilder::RequestData(
     vtkWarningMacro("ShowJoinedLoop applies to the notch diagram only: the dent and "
                     "rectangle diagrams join holes through chains of lines.");
   }
+  // Reserved for the nodes and one new point per line: growing step by step would copy, and
+  // fresh pages are costly (page faults).
+  std::size_t pointEstimate = 0;
+  std::size_t lineEstimate = 0;
+  for (const ags::NotchDiagram& diagram : diagrams)
+  {
+    for (const ags::MarkedLoop& loop : diagram.face.loops)
+    {
+      pointEstimate += loop.nodes.size();
+    }
+    const std::size_t lines = diagram.splitLines.size() + diagram.bridges.size() + diagram.candidates.size();
+    pointEstimate += lines;
+    lineEstimate += diagram.face.loops.size() + lines;
+  }
+  coordinates.reserve(3 * pointEstimate);
+  kinds.reserve(pointEstimate);
+  angles.reserve(pointEstimate);
+  pointLoopIds.reserve(pointEstimate);
+  pointFaceIds.reserve(pointEstimate);
+  lineCells.reserve(lineEstimate + faces.size());
   for (std::size_t f = 0; f < faces.size(); ++f)
   {
     const std::size_t faceCells = lineCells.size();
@@ -494,11 +514,19 @@ int vtkNotchDiagramBuilder::RequestData(
   }
 
   // Vertex cells on the marked points, then the line cells.
+  const std::size_t vertCount = static_cast<std::size_t>(std::count_if(kinds.begin(), kinds.end(),
+    [](unsigned char k) { return k != static_cast<unsigned char>(ags::VertexKind::Boundary); }));
   std::vector<vtkIdType> vertIds;
+  vertIds.reserve(vertCount);
   std::vector<unsigned char> edgeKinds;
   std::vector<double> factors;
   std::vector<vtkIdType> cellLoopIds;
   std::vector<vtkIdType> cellFaceIds;
+  const std::size_t cellCount = vertCount + lineCells.size();
+  edgeKinds.reserve(cellCount);
+  factors.reserve(cellCount);
+  cellLoopIds.reserve(cellCount);
+  cellFaceIds.reserve(cellCount);
   for (std::size_t id = 0; id < kinds.size(); ++id)
   {
     if (kinds[id] != static_cast<unsigned char>(ags::VertexKind::Boundary))
@@ -513,7 +541,14 @@ int vtkNotchDiagramBuilder::RequestData(
   std::vector<vtkIdType> vertOffsets(vertIds.size() + 1);
   std::iota(vertOffsets.begin(), vertOffsets.end(), vtkIdType{ 0 });
   std::vector<vtkIdType> lineOffsets{ 0 };
+  lineOffsets.reserve(lineCells.size() + 1);
   std::vector<vtkIdType> lineIds;
+  std::size_t lineIdCount = 0;
+  for (const LineCell& cell : lineCells)
+  {
+    lineIdCount += cell.ids.size();
+  }
+  lineIds.reserve(lineIdCount);
   for (const LineCell& cell : lineCells)
   {
     lineIds.insert(lineIds.end(), cell.ids.begin(), cell.ids.end());

@@ -42,14 +42,17 @@ using Traits = CGAL::Partition_traits_2<Kernel>;
 using CgalPolygon = Traits::Polygon_2;
 constexpr int Repetitions = 3; ///< timings are medians
 
-/// Stages 1-3: the number of virtual faces, or -1 when the diagram refuses the face.
-double VirtualFaces(vtkPolyData* face, double elementSize, int diagramType = vtkNotchDiagramBuilder::NOTCH)
+/// Stages 1-3: the number of virtual faces, or -1 when the diagram refuses the face. Stage 2
+/// on `threads` threads (0: every core).
+double VirtualFaces(vtkPolyData* face, double elementSize,
+  int diagramType = vtkNotchDiagramBuilder::NOTCH, int threads = 0)
 {
   vtkNew<vtkConcavityMarker> marker;
   marker->SetInputData(face);
   marker->SetElementSize(elementSize);
   vtkNew<vtkNotchDiagramBuilder> diagram;
   diagram->SetDiagramType(diagramType);
+  diagram->SetNumberOfThreads(threads);
   diagram->SetInputConnection(marker->GetOutputPort());
   vtkNew<vtkVirtualFacePartitioner> partition;
   partition->SetInputConnection(diagram->GetOutputPort());
@@ -143,9 +146,10 @@ int main(int argc, char* argv[])
       }).c_str());
   }
 
-  std::printf("\nSkylines: time of stages 1-3 against CGAL's approximations, median of 3 runs, stage 2 on every core\n\n");
-  std::printf("| vertices | virtual faces | stages 1-3 ms | CGAL approx parts | approx ms | CGAL Greene parts | Greene ms |\n");
-  std::printf("|---:|---:|---:|---:|---:|---:|---:|\n");
+  std::printf("\nSkylines: time of stages 1-3 against CGAL's approximations, median of 3 runs; stage 2 on every core, "
+              "and on one in the 1-thread column; CGAL on one\n\n");
+  std::printf("| vertices | virtual faces | stages 1-3 ms | stages 1-3 ms, 1 thread | CGAL approx parts | approx ms | CGAL Greene parts | Greene ms |\n");
+  std::printf("|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (std::size_t n = 1000; n <= 100000; n *= 10)
   {
     const std::vector<ags::Point2> outline = ags::bench::Skyline(n);
@@ -159,6 +163,8 @@ int main(int argc, char* argv[])
     std::size_t approx = 0;
     std::size_t greene = 0;
     const double ours = ags::bench::MedianSeconds(Repetitions, [&] { faces = VirtualFaces(face, 10.0); });
+    const double oneThread = ags::bench::MedianSeconds(
+      Repetitions, [&] { VirtualFaces(face, 10.0, vtkNotchDiagramBuilder::NOTCH, 1); });
     // Hertel-Mehlhorn here grows quadratically (186 s at 10^5 vertices): skipped there.
     const double approxTime = n <= 10000 ? ags::bench::MedianSeconds(Repetitions, [&] {
       approx = Parts(polygon, [](auto... args) { return CGAL::approx_convex_partition_2(args...); });
@@ -174,8 +180,8 @@ int main(int argc, char* argv[])
       std::snprintf(approxText, sizeof(approxText), "%zu", approx);
       std::snprintf(approxMs, sizeof(approxMs), "%.1f", 1e3 * approxTime);
     }
-    std::printf("| %zu | %.0f | %.1f | %s | %s | %zu | %.1f |\n", outline.size(), faces, 1e3 * ours,
-      approxText, approxMs, greene, 1e3 * greeneTime);
+    std::printf("| %zu | %.0f | %.1f | %.1f | %s | %s | %zu | %.1f |\n", outline.size(), faces, 1e3 * ours,
+      1e3 * oneThread, approxText, approxMs, greene, 1e3 * greeneTime);
     std::fflush(stdout);
   }
   return 0;

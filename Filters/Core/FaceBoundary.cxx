@@ -12,6 +12,17 @@ FaceBoundary::FaceBoundary(const MarkedFace& face, const std::vector<bool>& froz
   const std::vector<FrozenEdge>& frozenEdges)
   : Face(face)
 {
+  std::size_t nodeCount = 0;
+  for (const MarkedLoop& loop : face.loops)
+  {
+    nodeCount += loop.nodes.size();
+  }
+  // Sized once: growing would copy, and fresh pages are costly (page faults).
+  this->Loop.reserve(nodeCount);
+  this->Edge.reserve(nodeCount);
+  this->Along.reserve(nodeCount);
+  this->SegmentLength.reserve(nodeCount);
+  this->Angle.reserve(nodeCount);
   for (std::size_t l = 0; l < face.loops.size(); ++l)
   {
     const std::vector<BoundaryNode>& nodes = face.loops[l].nodes;
@@ -69,6 +80,7 @@ FaceBoundary::FaceBoundary(const MarkedFace& face, const std::vector<bool>& froz
   }
   this->LoopStart.push_back(this->Loop.size());
   std::vector<Point2> outer;
+  outer.reserve(face.loops.front().nodes.size());
   for (const BoundaryNode& node : face.loops.front().nodes)
   {
     outer.push_back(node.position);

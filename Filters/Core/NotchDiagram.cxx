@@ -57,15 +57,21 @@ double FactorOfUnitEdges(Point2 line, const std::array<Point2, 4>& unitEdges, do
   return angleWeight * angles + lengthWeight * Length(line) / characteristicLength;
 }
 
-/// The threads for `count` reflex vertices: `requested`, or all cores for 0, but one per a
-/// few hundred vertices at most, so that a small face does not wait for threads to start.
-std::size_t ThreadCount(unsigned requested, std::size_t count)
+/// The threads for `count` items: `requested`, or all cores for 0, but at least `perThread`
+/// items each, so that a small face does not wait for threads to start (about 60 µs each on
+/// the project's machine).
+std::size_t ThreadCount(unsigned requested, std::size_t count, std::size_t perThread)
 {
-  constexpr std::size_t reflexPerThread = 256;
-  const std::size_t available =
-    requested > 0 ? requested : std::max(1u, std::thread::hardware_concurrency());
-  return std::clamp<std::size_t>(count / reflexPerThread, 1, available);
+  // Asked once: the count comes from a file read (several µs).
+  static const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t available = requested > 0 ? requested : cores;
+  return std::clamp<std::size_t>(count / perThread, 1, available);
 }
+// Items per thread at least: the search from a reflex vertex takes a few µs, its pair search
+// and a node's set-up far less.
+constexpr std::size_t SearchesPerThread = 256;
+constexpr std::size_t PairSearchesPerThread = 1024;
+constexpr std::size_t NodesPerThread = 4096;
 
 /// Calls work(chunk, first, last) on `threads` contiguous chunks [first, last) of
 /// [0, count), chunk 0 on the calling thread and the others on threads of their own, and
@@ -163,7 +169,7 @@ public:
     this->UnitEdges.resize(nodes);
     this->Wedges.resize(nodes);
     // Each node on its own, on the threads the search will use (trigonometry per node).
-    ForEachChunk(nodes, ThreadCount(options.threads, this->Reflex.size()),
+    ForEachChunk(nodes, ThreadCount(options.threads, nodes, NodesPerThread),
       [this](std::size_t, std::size_t first, std::size_t last) {
         for (std::size_t g = first; g < last; ++g)
         {
@@ -503,8 +509,9 @@ NotchDiagram DiagramBuilder::Notch()
   // contiguous ranges of reflex vertices go to threads, each with a scratch of its own for
   // the visibility tests (on its own stack: scratches side by side in memory would share
   // cache lines that every query writes).
-  const std::size_t threads = ThreadCount(this->Options.threads, this->Reflex.size());
-  ForEachChunk(this->Reflex.size(), threads, [&](std::size_t, std::size_t first, std::size_t last) {
+  const std::size_t searchThreads =
+    ThreadCount(this->Options.threads, this->Reflex.size(), SearchesPerThread);
+  ForEachChunk(this->Reflex.size(), searchThreads, [&](std::size_t, std::size_t first, std::size_t last) {
     SegmentGrid::Scratch scratch(this->Edges.Segments());
     std::vector<Ranked> candidates; // buffers reused for every vertex
     std::vector<FarEnd> ends;
@@ -684,6 +691,7 @@ NotchDiagram DiagramBuilder::Notch()
     return std::max(2.0 * best[r].length, 0.5 * this->Options.elementSize);
   };
   // Found per thread, then joined in reflex order: the same list as one thread finds.
+  const std::size_t threads = ThreadCount(this->Options.threads, this->Reflex.size(), PairSearchesPerThread);
   std::vector<std::vector<Pair>> pairsFound(threads);
   ForEachChunk(this->Reflex.size(), threads, [&](std::size_t chunk, std::size_t first, std::size_t last) {
     SegmentGrid::Scratch scratch(this->Edges.Segments());

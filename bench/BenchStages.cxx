@@ -135,7 +135,7 @@ std::vector<ags::InputLoop> PlateWithHoles(std::size_t k, bool round)
 
 void BenchHoles(std::size_t maxHoles, int repetitions)
 {
-  std::printf("\nMultiloop plates (stage 1 and 2 cores), median of %d runs, stage 2 on every core\n\n", repetitions);
+  std::printf("\nMultiloop plates (the cores of stages 1 and 2), median of %d runs, stage 2 on every core\n\n", repetitions);
   std::printf("| holes | kind | ElementSize | reflex | split lines | bridges | parts | stage 1 ms | stage 2 ms |\n");
   std::printf("|---:|---|---:|---:|---:|---:|---:|---:|---:|\n");
   for (std::size_t k = 10; k * k <= maxHoles; k = k < 30 ? k * 3 + 2 : k * 3 + 4)

@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Bad input to vtkVirtualFacePartitioner: each case gives exactly one clear error and an
-empty output, and the filter then works again on good input.
+empty output, and the filter then works again on good input. And PrintSelf prints every
+parameter.
 
 Run with pvpython, the build's python folder on PYTHONPATH and AGS_DATA naming Data/."""
 import math
@@ -100,6 +101,14 @@ class BadInput(unittest.TestCase):
         diagram = diagram_of("l_shape", 5.0)
         link = with_extra_link(diagram, self.point_near(diagram, 0, 0), self.point_near(diagram, 40, 0))
         self.run_case(link, "input cell", "leaves the face", "along its edge")
+
+    def test_print_self_prints_every_parameter(self):
+        partition = vtkVirtualFacePartitioner()
+        partition.ShowVirtualEdgesOn()
+        partition.VerifyEveryPairOn()
+        printed = str(partition)
+        for line in ("ShowVirtualEdges: On", "VerifyPartition: On", "VerifyEveryPair: On"):
+            self.assertIn(line, printed)
 
 
 if __name__ == "__main__":

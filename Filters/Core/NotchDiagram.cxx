@@ -703,9 +703,12 @@ NotchDiagram DiagramBuilder::Notch()
       const double radius = pairRadius(r);
       const auto sector = this->SectorBox(g, radius);
       reflexGrid.VisitBox(sector.first, sector.second, [&](std::size_t q) {
-        if (q <= r && pairRadius(q) >= Length(reflexPoints[q].a - v))
+        // Within the radius, not just within the sector's box: the box reaches farther in
+        // some directions than in others, and the pairs found would turn with the face.
+        const double distance = Length(reflexPoints[q].a - v);
+        if (distance > radius || (q <= r && pairRadius(q) >= distance))
         {
-          return; // evaluated from q's side
+          return; // out of reach, or evaluated from q's side
         }
         const std::size_t h = this->Reflex[q];
         const Point2 w = this->Edges.Position(h);

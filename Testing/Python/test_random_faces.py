@@ -12,7 +12,9 @@ rectangles too.
 And 500 random star-shaped polygons (general, sharp reflex vertices, no right angles), 200
 of them with circular, rectangular and star-shaped holes: no error (but stage 1's, where a
 hole reaches the outer loop), and no part keeps an angle the paper counts as reflex (above
-270° − θ = 210°).
+270° − θ = 210°). The first 300 of them, with and without holes, give as many virtual faces
+moved far away, turned about a random axis and scaled by up to 10^±3 (with ElementSize
+scaled alike).
 
 Run with pvpython, the build's python folder on PYTHONPATH."""
 import math
@@ -24,7 +26,9 @@ from collections import Counter
 from vtkmodules.vtkCommonCore import vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 
-from agstest import ErrorLog, interior_angle, is_rectangle, polygons
+from vtkmodules.vtkCommonTransforms import vtkTransform
+
+from agstest import ErrorLog, interior_angle, is_rectangle, polygons, transformed
 from artgallerysubmap import vtkConcavityMarker, vtkNotchDiagramBuilder, vtkVirtualFacePartitioner
 from random_rectilinear import random_face
 
@@ -186,6 +190,31 @@ class RandomStarFaces(unittest.TestCase):
     def test_every_reflex_vertex_is_resolved_with_holes(self):
         for seed in range(STAR_FACES_WITH_HOLES):
             self.check(20000 + seed, holes=True)
+
+    def virtual_faces(self, face, element_size):
+        self.marker.SetInputData(face)
+        self.marker.SetElementSize(element_size)
+        self.partition.Update()
+        count = self.partition.GetOutput().GetFieldData().GetArray("VirtualFaceCount")
+        return count.GetValue(0) if count else None
+
+    def test_placement_changes_no_part_count(self):
+        # The pair search once looked within its sector's bounding box rather than its
+        # radius, so pairs came and went as the face turned: 12 of these 600 changed.
+        for seed in range(300):
+            rng = random.Random(1000 + seed)
+            move = vtkTransform()
+            move.Translate(*[rng.uniform(-1e6, 1e6) for _ in range(3)])
+            move.RotateWXYZ(rng.uniform(0, 360), rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1))
+            scale = 10 ** rng.uniform(-3, 3)
+            move.Scale(scale, scale, scale)
+            for holes in (False, True):
+                face = random_star(seed, holes)
+                here = self.virtual_faces(face, 5.0)
+                if here is None:
+                    continue  # a hole that reaches the outer loop
+                self.assertEqual(self.virtual_faces(transformed(face, move), 5.0 * scale), here,
+                                 "seed %d, holes %s" % (seed, holes))
 
 
 if __name__ == "__main__":

@@ -448,8 +448,12 @@ void DiagramBuilder::Candidates(
       }
       if (!this->PairVertexAllowed(s, t, minEndDistance))
       {
-        // The edge is constrained here: the next best choice may be its end vertices.
-        if (this->Edges.EdgeHasEndsAt(s))
+        // The edge is constrained here: the next best choice may be its end vertices. Only
+        // where the foot is in reach (within the radius, resolving g): segments are found by
+        // their boxes, and which boxes meet the sector's box turns with the face.
+        const Point2 footPosition = this->Edges.PositionAt(s, t);
+        if (this->Edges.EdgeHasEndsAt(s) && Length(footPosition - v) <= radius &&
+          this->Resolves(g, footPosition - v))
         {
           consider({ this->Edges.EdgeFirstNode(s), 0.0 });
           consider({ this->Edges.EdgeLastNode(s), 0.0 });

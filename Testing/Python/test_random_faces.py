@@ -12,7 +12,7 @@ rectangles too.
 And 500 random star-shaped polygons (general, sharp reflex vertices, no right angles), 200
 of them with circular, rectangular and star-shaped holes: no error (but stage 1's, where a
 hole reaches the outer loop), and no part keeps an angle the paper counts as reflex (above
-270° − θ = 210°). The first 300 of them, with and without holes, give as many virtual faces
+270° − θ = 210°). And 1,000 of them, with and without holes, give as many virtual faces
 moved far away, turned about a random axis and scaled by up to 10^±3 (with ElementSize
 scaled alike).
 
@@ -113,6 +113,7 @@ class RandomFaces(unittest.TestCase):
 
 STAR_FACES = 300
 STAR_FACES_WITH_HOLES = 200
+PLACED_STAR_FACES = 1000
 
 
 def star_outline(rng, count, centre, radii):
@@ -199,9 +200,10 @@ class RandomStarFaces(unittest.TestCase):
         return count.GetValue(0) if count else None
 
     def test_placement_changes_no_part_count(self):
-        # The pair search once looked within its sector's bounding box rather than its
-        # radius, so pairs came and went as the face turned: 12 of these 600 changed.
-        for seed in range(300):
+        # Searches once reached by the sector's bounding box rather than its radius, so pairs
+        # and the corners of constrained edges came and went as the face turned: the pairs
+        # changed 12 of the first 600 counts, the corners 5 of the other 1,400.
+        for seed in range(PLACED_STAR_FACES):
             rng = random.Random(1000 + seed)
             move = vtkTransform()
             move.Translate(*[rng.uniform(-1e6, 1e6) for _ in range(3)])

@@ -12,9 +12,9 @@ rectangles too.
 And 500 random star-shaped polygons (general, sharp reflex vertices, no right angles), 200
 of them with circular, rectangular and star-shaped holes: no error (but stage 1's, where a
 hole reaches the outer loop), and no part keeps an angle the paper counts as reflex (above
-270° − θ = 210°). And 1,000 of them, with and without holes, give as many virtual faces
-moved far away, turned about a random axis and scaled by up to 10^±3 (with ElementSize
-scaled alike).
+270° − θ = 210°). And 1,000 of them, with and without holes, give the same split lines and
+as many virtual faces moved far away, turned about a random axis and scaled by up to 10^±3
+(with ElementSize scaled alike).
 
 Run with pvpython, the build's python folder on PYTHONPATH."""
 import math
@@ -31,6 +31,7 @@ from vtkmodules.vtkCommonTransforms import vtkTransform
 from agstest import ErrorLog, interior_angle, is_rectangle, polygons, transformed
 from artgallerysubmap import vtkConcavityMarker, vtkNotchDiagramBuilder, vtkVirtualFacePartitioner
 from random_rectilinear import random_face
+from test_notch_diagram import PLACEMENT_TOLERANCE, build_diagram, same_lines
 
 FACES_WITHOUT_HOLES = 700
 FACES_WITH_HOLES = 300
@@ -199,7 +200,7 @@ class RandomStarFaces(unittest.TestCase):
         count = self.partition.GetOutput().GetFieldData().GetArray("VirtualFaceCount")
         return count.GetValue(0) if count else None
 
-    def test_placement_changes_no_part_count(self):
+    def test_placement_changes_no_split_line_and_no_part_count(self):
         # Searches once reached by the sector's bounding box rather than its radius, so pairs
         # and the corners of constrained edges came and went as the face turned: the pairs
         # changed 12 of the first 600 counts, the corners 5 of the other 1,400.
@@ -215,8 +216,12 @@ class RandomStarFaces(unittest.TestCase):
                 here = self.virtual_faces(face, 5.0)
                 if here is None:
                     continue  # a hole that reaches the outer loop
-                self.assertEqual(self.virtual_faces(transformed(face, move), 5.0 * scale), here,
-                                 "seed %d, holes %s" % (seed, holes))
+                moved = transformed(face, move)
+                self.assertEqual(self.virtual_faces(moved, 5.0 * scale), here, "seed %d, holes %s" % (seed, holes))
+                with self.subTest(seed=seed, holes=holes):
+                    lines = build_diagram(moved, 5.0 * scale)
+                    same_lines(self, build_diagram(face, 5.0).end_points(), lines.end_points(), move,
+                               PLACEMENT_TOLERANCE * lines.output.GetLength())
 
 
 if __name__ == "__main__":

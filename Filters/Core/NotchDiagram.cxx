@@ -57,6 +57,14 @@ double FactorOfUnitEdges(Point2 line, const std::array<Point2, 4>& unitEdges, do
   return angleWeight * angles + lengthWeight * Length(line) / characteristicLength;
 }
 
+/// Whether `distance` is within `radius`, with a rounding margin: on a grid of whole numbers
+/// candidates often lie at exactly the radius, and the side rounding puts them on must not
+/// depend on the face's placement.
+bool WithinReach(double distance, double radius)
+{
+  return distance <= (1.0 + 1e-9) * radius;
+}
+
 /// The threads for `count` items: `requested`, or all cores for 0, but at least `perThread`
 /// items each, so that a small face does not wait for threads to start (about 60 µs each on
 /// the project's machine).
@@ -416,7 +424,7 @@ void DiagramBuilder::Candidates(
       end = { this->Edges.Next(end.segment), 0.0 };
     }
     if (!(end.IsNode() && end.segment == g) &&
-      Length(this->Edges.PositionAt(end.segment, end.t) - v) <= radius)
+      WithinReach(Length(this->Edges.PositionAt(end.segment, end.t) - v), radius))
     {
       out.push_back(end);
     }
@@ -452,7 +460,7 @@ void DiagramBuilder::Candidates(
         // where the foot is in reach (within the radius, resolving g): segments are found by
         // their boxes, and which boxes meet the sector's box turns with the face.
         const Point2 footPosition = this->Edges.PositionAt(s, t);
-        if (this->Edges.EdgeHasEndsAt(s) && Length(footPosition - v) <= radius &&
+        if (this->Edges.EdgeHasEndsAt(s) && WithinReach(Length(footPosition - v), radius) &&
           this->Resolves(g, footPosition - v))
         {
           consider({ this->Edges.EdgeFirstNode(s), 0.0 });
@@ -536,7 +544,7 @@ NotchDiagram DiagramBuilder::Notch()
         // all that is admissible when the edges around are constrained.
         const auto sector = this->SectorBox(g, radius);
         reflexGrid.VisitBox(sector.first, sector.second, [&](std::size_t q) {
-          if (q != r && Length(reflexPoints[q].a - v) <= radius)
+          if (q != r && WithinReach(Length(reflexPoints[q].a - v), radius))
           {
             ends.push_back({ this->Reflex[q], 0.0 });
           }
@@ -645,7 +653,7 @@ NotchDiagram DiagramBuilder::Notch()
         reflexGrid.VisitBox({ foot.x - near, foot.y - near }, { foot.x + near, foot.y + near },
           [&](std::size_t q) {
             const FarEnd other{ this->Reflex[q], 0.0 };
-            if (q != r && Length(reflexPoints[q].a - foot) <= near && mayBeat(reflexPoints[q].a))
+            if (q != r && WithinReach(Length(reflexPoints[q].a - foot), near) && mayBeat(reflexPoints[q].a))
             {
               if (const auto factor = this->Evaluate(g, other, bound, scratch))
               {
@@ -710,7 +718,7 @@ NotchDiagram DiagramBuilder::Notch()
         // Within the radius, not just within the sector's box: the box reaches farther in
         // some directions than in others, and the pairs found would turn with the face.
         const double distance = Length(reflexPoints[q].a - v);
-        if (distance > radius || (q <= r && pairRadius(q) >= distance))
+        if (!WithinReach(distance, radius) || (q <= r && WithinReach(distance, pairRadius(q))))
         {
           return; // out of reach, or evaluated from q's side
         }

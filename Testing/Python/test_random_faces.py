@@ -7,7 +7,8 @@ neighbours merge into one convex face. Parts need not have four logical sides he
 reflex vertices one cell apart, eqn (5) prefers one slanted line to two orthogonal ones.
 The minimum partition into rectangles (DiagramType MinimumRectangles) of every face gives
 rectangles that tile it, never more than the notch diagram's parts where those are
-rectangles too.
+rectangles too. 210 of them, with and without holes, give the same notch diagram moved by
+up to 10^6, turned about a random axis, or scaled by up to 10^±3.
 
 And 500 random star-shaped polygons (general, sharp reflex vertices, no right angles), 200
 of them with circular, rectangular and star-shaped holes: no error (but stage 1's, where a
@@ -35,6 +36,18 @@ from test_notch_diagram import PLACEMENT_TOLERANCE, build_diagram, same_lines
 
 FACES_WITHOUT_HOLES = 700
 FACES_WITH_HOLES = 300
+PLACED_FACES = 210
+
+
+def random_placements(rng):
+    """A translation by up to 10^6, a turn about a random axis and a scaling by up to
+    10^±3: (name, vtkTransform, scale) each."""
+    moved, turned, scaled = vtkTransform(), vtkTransform(), vtkTransform()
+    moved.Translate(*[rng.uniform(-1e6, 1e6) for _ in range(3)])
+    turned.RotateWXYZ(rng.uniform(0, 360), rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1))
+    scale = 10 ** rng.uniform(-3, 3)
+    scaled.Scale(scale, scale, scale)
+    return (("moved", moved, 1.0), ("turned", turned, 1.0), ("scaled", scaled, scale))
 
 
 def area(loop):
@@ -110,6 +123,21 @@ class RandomFaces(unittest.TestCase):
         # Larger clusters, so that every face has one or two holes.
         for seed in range(FACES_WITH_HOLES):
             self.check(10000 + seed, holes=2, size=12, cells=90)
+
+    def test_moving_turning_or_scaling_changes_no_split_line(self):
+        # Each alone, on the notch diagram. Radii met exactly (whole numbers here) once fell
+        # on either side by rounding: 10 of these 1,260 changed. All three together, a face
+        # 10^-3 the size at 10^6 from the origin keeps about ten significant digits, too few
+        # for the ties of eqn (5) on a grid of whole numbers.
+        for seed in range(PLACED_FACES):
+            for holes in (0, 2):
+                face, _ = random_face(seed, holes=holes)
+                reference = build_diagram(face, 0.5).end_points()
+                for name, transform, scale in random_placements(random.Random(5000 + seed)):
+                    with self.subTest(seed=seed, holes=holes, placement=name):
+                        moved = build_diagram(transformed(face, transform), 0.5 * scale)
+                        same_lines(self, reference, moved.end_points(), transform,
+                                   PLACEMENT_TOLERANCE * moved.output.GetLength())
 
 
 STAR_FACES = 300

@@ -816,8 +816,10 @@ std::optional<DiagramBuilder::Extension> DiagramBuilder::Extend(std::size_t g, P
         }
         const Point2 p = this->Edges.Position(s);
         const Point2 d = this->Edges.Position(this->Edges.Next(s)) - p;
+        // Segments along the extension are no hit; nearly along it (within rounding of the
+        // face's placement), their crossing would be noise.
         const double denominator = Cross(direction, d);
-        if (std::fabs(denominator) < 1e-15 * Length(d))
+        if (std::fabs(denominator) < 1e-9 * Length(d))
         {
           return;
         }
@@ -894,13 +896,15 @@ void DiagramBuilder::CheckRectilinear(Point2 axis) const
 NotchDiagram DiagramBuilder::Rectangles()
 {
   // The axes: along and across the outer loop's longest segment, so that a slanted edge
-  // is the one named when the face is not rectilinear.
+  // is the one named when the face is not rectilinear. Of segments equally long (common on
+  // grids), the first: which axis is "along" decides between equal optima below, and that
+  // must not depend on rounding.
   Point2 axis{ 1.0, 0.0 };
   double longest = 0.0;
   for (std::size_t g = this->Edges.LoopRange(0).first; g < this->Edges.LoopRange(0).second; ++g)
   {
     const Point2 along = this->Edges.Position(this->Edges.Next(g)) - this->Edges.Position(g);
-    if (Length(along) > longest)
+    if (Length(along) > (1.0 + 1e-9) * longest)
     {
       longest = Length(along);
       axis = Unit(along);
@@ -1001,7 +1005,8 @@ NotchDiagram DiagramBuilder::Rectangles()
     }
   }
   // One cut from each reflex vertex left, along its shorter extension that may end where
-  // it does, stopped at the first line it meets.
+  // it does, stopped at the first line it meets. Of extensions equally long (common on
+  // grids), the first, whatever rounding makes of them.
   for (std::size_t r = 0; r < reflexCount; ++r)
   {
     if (resolved[r])
@@ -1013,7 +1018,7 @@ NotchDiagram DiagramBuilder::Rectangles()
     for (const auto& extension : extensions[r])
     {
       if (extension && !(extension->end.t > 0.0 && this->Edges.EdgeFrozenAt(extension->end.segment)) &&
-        (!shorter || extension->length < shorter->length))
+        (!shorter || extension->length < (1.0 - 1e-9) * shorter->length))
       {
         shorter = &*extension;
       }

@@ -7,8 +7,8 @@ neighbours merge into one convex face. Parts need not have four logical sides he
 reflex vertices one cell apart, eqn (5) prefers one slanted line to two orthogonal ones.
 The minimum partition into rectangles (DiagramType MinimumRectangles) of every face gives
 rectangles that tile it, never more than the notch diagram's parts where those are
-rectangles too. 210 of them, with and without holes, give the same notch diagram moved by
-up to 10^6, turned about a random axis, or scaled by up to 10^±3.
+rectangles too. 210 of them, with and without holes, give the same diagrams, all three,
+moved by up to 10^6, turned about a random axis, or scaled by up to 10^±3.
 
 And 500 random star-shaped polygons (general, sharp reflex vertices, no right angles), 200
 of them with circular, rectangular and star-shaped holes: no error (but stage 1's, where a
@@ -125,19 +125,24 @@ class RandomFaces(unittest.TestCase):
             self.check(10000 + seed, holes=2, size=12, cells=90)
 
     def test_moving_turning_or_scaling_changes_no_split_line(self):
-        # Each alone, on the notch diagram. Radii met exactly (whole numbers here) once fell
-        # on either side by rounding: 10 of these 1,260 changed. All three together, a face
-        # 10^-3 the size at 10^6 from the origin keeps about ten significant digits, too few
-        # for the ties of eqn (5) on a grid of whole numbers.
+        # Each alone, with every diagram. Ties on this grid of whole numbers once went by
+        # rounding: candidates at exactly the search radius, extensions along a boundary
+        # edge (their crossing with it was noise), equally long segments and cuts for the
+        # minimum rectangles. Of these 3,780 diagrams, 10 notch, 2 dent and 387
+        # minimum-rectangle ones changed (the last with the same count). All three together,
+        # a face 10^-3 the size at 10^6 from the origin keeps about ten significant digits,
+        # too few for such ties.
         for seed in range(PLACED_FACES):
             for holes in (0, 2):
                 face, _ = random_face(seed, holes=holes)
-                reference = build_diagram(face, 0.5).end_points()
-                for name, transform, scale in random_placements(random.Random(5000 + seed)):
-                    with self.subTest(seed=seed, holes=holes, placement=name):
-                        moved = build_diagram(transformed(face, transform), 0.5 * scale)
-                        same_lines(self, reference, moved.end_points(), transform,
-                                   PLACEMENT_TOLERANCE * moved.output.GetLength())
+                for diagram_type in (vtkNotchDiagramBuilder.NOTCH, vtkNotchDiagramBuilder.DENT,
+                                     vtkNotchDiagramBuilder.MINIMUM_RECTANGLES):
+                    reference = build_diagram(face, 0.5, diagram_type).end_points()
+                    for name, transform, scale in random_placements(random.Random(5000 + seed)):
+                        with self.subTest(seed=seed, holes=holes, diagram_type=diagram_type, placement=name):
+                            moved = build_diagram(transformed(face, transform), 0.5 * scale, diagram_type)
+                            same_lines(self, reference, moved.end_points(), transform,
+                                       PLACEMENT_TOLERANCE * moved.output.GetLength())
 
 
 STAR_FACES = 300

@@ -653,7 +653,8 @@ NotchDiagram DiagramBuilder::Notch()
         reflexGrid.VisitBox({ foot.x - near, foot.y - near }, { foot.x + near, foot.y + near },
           [&](std::size_t q) {
             const FarEnd other{ this->Reflex[q], 0.0 };
-            if (q != r && WithinReach(Length(reflexPoints[q].a - foot), near) && mayBeat(reflexPoints[q].a))
+            if (q != r && WithinReach(Length(reflexPoints[q].a - foot), near) &&
+              mayBeat(reflexPoints[q].a))
             {
               if (const auto factor = this->Evaluate(g, other, bound, scratch))
               {
@@ -703,7 +704,8 @@ NotchDiagram DiagramBuilder::Notch()
     return std::max(2.0 * best[r].length, 0.5 * this->Options.elementSize);
   };
   // Found per thread, then joined in reflex order: the same list as one thread finds.
-  const std::size_t threads = ThreadCount(this->Options.threads, this->Reflex.size(), PairSearchesPerThread);
+  const std::size_t threads =
+    ThreadCount(this->Options.threads, this->Reflex.size(), PairSearchesPerThread);
   std::vector<std::vector<Pair>> pairsFound(threads);
   ForEachChunk(this->Reflex.size(), threads, [&](std::size_t chunk, std::size_t first, std::size_t last) {
     SegmentGrid::Scratch scratch(this->Edges.Segments());

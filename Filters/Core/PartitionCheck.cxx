@@ -158,7 +158,8 @@ bool IsSimpleSmall(const std::vector<Point>& corners)
     const Point& a = at(i);
     const Point& b = at(i + 1);
     const Point& c = at(i + 2);
-    if (a == b || (CGAL::orientation(a, b, c) == CGAL::COLLINEAR && !CGAL::collinear_are_ordered_along_line(a, b, c)))
+    if (a == b ||
+      (CGAL::orientation(a, b, c) == CGAL::COLLINEAR && !CGAL::collinear_are_ordered_along_line(a, b, c)))
     {
       return false;
     }
@@ -289,7 +290,8 @@ std::string CheckPartsAndEdges(const std::vector<Point2>& points,
     for (std::size_t e = first[from]; e < filled[from]; ++e)
     {
       const DirectedEdge* reverse = edges[e].boundary ? nullptr : find(edges[e].to, from);
-      if (!edges[e].boundary && (!reverse || reverse->boundary) && (!unmatched || edges[e].to < unmatched->to))
+      if (!edges[e].boundary && (!reverse || reverse->boundary) &&
+        (!unmatched || edges[e].to < unmatched->to))
       {
         unmatched = &edges[e];
       }

@@ -233,7 +233,6 @@ std::string CheckPartsAndEdges(const std::vector<Point2>& points,
 
   double partsArea = 0.0;
   std::vector<Point> corners;
-  std::vector<std::size_t> lastPartAt(points.size(), NoPart); // to see a part repeat a point
   for (std::size_t p = 0; p < polygons.size(); ++p)
   {
     const auto& ids = polygons[p];
@@ -244,14 +243,11 @@ std::string CheckPartsAndEdges(const std::vector<Point2>& points,
     }
     partsArea += area;
     corners.clear();
-    bool repeats = false;
     for (std::size_t k = 0; k < ids.size(); ++k)
     {
       const std::size_t from = ids[k];
       const std::size_t to = ids[(k + 1) % ids.size()];
       corners.emplace_back(points[from].x, points[from].y);
-      repeats = lastPartAt[from] == p || repeats;
-      lastPartAt[from] = p;
       if (const DirectedEdge* known = find(from, to))
       {
         return Name(p) + " walks its edge from point " + std::to_string(from) + " to point " +
@@ -261,6 +257,7 @@ std::string CheckPartsAndEdges(const std::vector<Point2>& points,
     }
     // A part that walks a bridge both ways repeats the bridge's ends; the overlap test
     // still finds any crossing of its edges with another part's.
+    const bool repeats = WalksAnEdgeBothWays(ids);
     anyWalksBothWays = anyWalksBothWays || repeats;
     if (!repeats && !IsSimple(corners))
     {

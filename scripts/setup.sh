@@ -10,6 +10,8 @@ packages=(
   xvfb xauth
   libopenmpi-dev libx11-dev libglew-dev
   libgtest-dev
+  libglpk-dev          # stage 4: the interval assignment MILP
+  gmsh python3-gmsh    # bench/: the quality and speed comparison with Gmsh
 )
 
 missing=()

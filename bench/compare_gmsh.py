@@ -179,8 +179,8 @@ def table_row(face, method, milliseconds, summary):
 
 def mesh_notes(name, method, summary, area_of_face, element_size):
     """What a mesh gets wrong beyond the table's columns: a boundary node off the input
-    boundary, an area that is not the face's, boundary edges that chain into no loop,
-    cells turned over."""
+    boundary, an area that is not the face's, cells with a negative Jacobian, boundary
+    edges that chain into no loop, cells turned over."""
     notes = []
     tolerance = 1e-6 * element_size
     if summary.get("max_boundary_distance") is not None and summary["max_boundary_distance"] > tolerance:
@@ -189,6 +189,9 @@ def mesh_notes(name, method, summary, area_of_face, element_size):
         notes.append("area %.9g, the face's %.9g" % (summary["area"], area_of_face))
     if summary["open_boundary_chains"]:
         notes.append("%d boundary chains that close no loop" % summary["open_boundary_chains"])
+    if summary["cells_with_negative_jacobian"]:
+        notes.append("%d cells with a negative scaled Jacobian against the face normal (Verdict's minimum: %.3f)"
+                     % (summary["cells_with_negative_jacobian"], summary["min_scaled_jacobian_vtk"]))
     if summary["misoriented_edges"]:
         notes.append("%d interior edges walked the same way by both cells" % summary["misoriented_edges"])
     if summary["other_cells"]:

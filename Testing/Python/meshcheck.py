@@ -393,6 +393,7 @@ def summary(mesh, face=None, relative_tolerance=RELATIVE_TOLERANCE):
         "max_angle_deviation": corners["max_deviation"],
         "min_scaled_jacobian": jacobians["min_face_normal"],
         "min_scaled_jacobian_vtk": jacobians["min_vtk"],
+        "cells_with_negative_jacobian": sum(1 for value in jacobians["face_normal"] if value < 0.0),
         "interior_nodes": irregular["interior"],
         "irregular_interior_nodes": irregular["count"],
         "percent_irregular_interior_nodes": irregular["percent"],

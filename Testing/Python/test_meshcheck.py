@@ -110,6 +110,7 @@ class StructuredGrid(unittest.TestCase):
         self.assertEqual(summary["points"], 12)
         self.assertEqual(summary["percent_quads_within_5_degrees"], 100.0)
         self.assertAlmostEqual(summary["min_scaled_jacobian"], 1.0, places=9)
+        self.assertEqual(summary["cells_with_negative_jacobian"], 0)
         self.assertEqual(summary["percent_irregular_interior_nodes"], 0.0)
         self.assertTrue(summary["conforming"])
         self.assertEqual(summary["boundary_loops"], 1)
@@ -221,7 +222,9 @@ class Folded(unittest.TestCase):
         for cell, (ours, verdict) in enumerate(zip(jacobians["face_normal"], jacobians["vtk"])):
             if cell != 4:
                 self.assertAlmostEqual(ours, verdict, places=12)
-        self.assertLess(meshcheck.summary(mesh)["min_scaled_jacobian"], 0.0)
+        summary = meshcheck.summary(mesh)
+        self.assertLess(summary["min_scaled_jacobian"], 0.0)
+        self.assertEqual(summary["cells_with_negative_jacobian"], 2)
         self.assertTrue(meshcheck.conformity(mesh)["conforming"])  # folded, but conforming
 
     def test_node_dragged_onto_an_edge_line(self):

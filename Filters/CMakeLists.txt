@@ -1,7 +1,8 @@
 set(classes
   vtkConcavityMarker
   vtkNotchDiagramBuilder
-  vtkVirtualFacePartitioner)
+  vtkVirtualFacePartitioner
+  vtkSubmapTFIMesher)
 
 vtk_module_add_module(ArtGallerySubmap::Filters
   CLASSES ${classes}

@@ -10,3 +10,9 @@ target_include_directories(BenchPartitions PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}"
 target_link_libraries(BenchPartitions PRIVATE
   ArtGallerySubmapCore ArtGallerySubmap::Filters CGAL::CGAL
   VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+
+# Stage 4: BenchMesher tfi <quads> | skylines <max vertices>
+add_executable(BenchMesher BenchMesher.cxx)
+target_include_directories(BenchMesher PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(BenchMesher PRIVATE
+  ArtGallerySubmapCore ArtGallerySubmap::Filters VTK::CommonCore VTK::CommonDataModel)

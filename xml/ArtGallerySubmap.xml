@@ -250,5 +250,63 @@
         <RepresentationType view="RenderView" type="Surface With Edges"/>
       </Hints>
     </SourceProxy>
+    <SourceProxy name="SubmapTFIMesher" class="vtkSubmapTFIMesher" label="Submap TFI Mesher">
+      <Documentation
+        long_help="Meshes the virtual faces with conforming quads: each a map (or a polygon primitive) filled by transfinite interpolation, with element counts that agree across every shared edge (Art Gallery submap meshing, stage 4)."
+        short_help="Quad-mesh the virtual faces by transfinite interpolation.">
+        Input: the output of the Virtual Face Partitioner. Each virtual face's corners are
+        picked by the cell angles they lead to: four make a map; a triangle, or a face that a
+        map would fold, becomes a polygon primitive (a centre node with one map per corner).
+        One integer interval assignment over all edges (opposite sides of each map equal,
+        every count at least 1, close to length over element size) is solved exactly with
+        GLPK. Output: quads sharing points across virtual faces, with cell data VirtualFaceId,
+        FaceId and Smoothed, point data OnBoundary and VertexKind, and field data with the
+        count of every edge and the quality summary (MinScaledJacobian, OrthogonalQuadPercent,
+        IrregularNodeCount) computed by vtkMeshQuality.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The output of the Virtual Face Partitioner.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="ElementSize" command="SetElementSize"
+                            number_of_elements="1" default_values="-1">
+        <Documentation>
+          The target element size; 0 or less uses the size the Concavity Marker ran with
+          (the input's ElementSize field value).
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SmoothingThreshold" command="SetSmoothingThreshold"
+                            number_of_elements="1" default_values="0.5" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>
+          A patch whose smallest scaled Jacobian after transfinite interpolation is below this
+          has its interior nodes smoothed (cells marked in Smoothed); 0 smooths only inverted
+          cells.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="SmoothingIterations" command="SetSmoothingIterations"
+                         number_of_elements="1" default_values="100" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="10000"/>
+        <Documentation>The most sweeps of the smoother over one patch.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ComputeQuality" command="SetComputeQuality"
+                         number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Compute the quality summary of the field data (MinScaledJacobian,
+          OrthogonalQuadPercent) with vtkMeshQuality.
+        </Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="Art Gallery Submap"/>
+        <RepresentationType view="RenderView" type="Surface With Edges"/>
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -4,15 +4,24 @@ add_library(ArtGallerySubmapCore STATIC
   Concavity.cxx
   FaceBoundary.cxx
   Faces.cxx
+  InputBoundary.cxx
+  IntervalAssignment.cxx
   JoinedLoop.cxx
   LoopBridging.cxx
   NotchDiagram.cxx
   PartitionCheck.cxx
   SegmentGrid.cxx
+  SubmapMesher.cxx
+  SubmapTopology.cxx
+  Transfinite.cxx
   VirtualEdgeCheck.cxx
   VirtualTopology.cxx
   Wedge.cxx)
 target_include_directories(ArtGallerySubmapCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 find_package(Threads REQUIRED)
-target_link_libraries(ArtGallerySubmapCore PRIVATE CGAL::CGAL Threads::Threads)
+# GLPK (Debian libglpk-dev) solves the interval assignment's mixed-integer programs.
+find_library(GLPK_LIBRARY glpk REQUIRED)
+find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
+target_include_directories(ArtGallerySubmapCore PRIVATE "${GLPK_INCLUDE_DIR}")
+target_link_libraries(ArtGallerySubmapCore PRIVATE CGAL::CGAL Threads::Threads "${GLPK_LIBRARY}")
 set_target_properties(ArtGallerySubmapCore PROPERTIES POSITION_INDEPENDENT_CODE ON)

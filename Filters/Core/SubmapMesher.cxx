@@ -1,0 +1,600 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "SubmapMesher.h"
+
+#include "IntervalAssignment.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <string>
+#include <unordered_map>
+
+namespace ags
+{
+namespace
+{
+
+/// A polyline with its arclengths, for placing nodes by arclength and projecting points.
+class Curve
+{
+public:
+  explicit Curve(std::vector<Point2> points)
+    : Points(std::move(points))
+    , At(Points.size(), 0.0)
+  {
+    for (std::size_t k = 1; k < this->Points.size(); ++k)
+    {
+      this->At[k] = this->At[k - 1] + ags::Length(this->Points[k] - this->Points[k - 1]);
+    }
+  }
+  double Length() const { return this->At.back(); }
+  Point2 Evaluate(double s) const
+  {
+    if (s <= 0.0)
+    {
+      return this->Points.front();
+    }
+    if (s >= this->Length())
+    {
+      return this->Points.back();
+    }
+    const std::size_t k = static_cast<std::size_t>(
+      std::upper_bound(this->At.begin(), this->At.end(), s) - this->At.begin());
+    const double span = this->At[k] - this->At[k - 1];
+    const double t = span > 0.0 ? (s - this->At[k - 1]) / span : 0.0;
+    return this->Points[k - 1] + t * (this->Points[k] - this->Points[k - 1]);
+  }
+  /// The arclength of the curve's point closest to p.
+  double Project(const Point2& p) const
+  {
+    double best = -1.0;
+    double bestDistance = 0.0;
+    for (std::size_t k = 1; k < this->Points.size(); ++k)
+    {
+      const Point2 d = this->Points[k] - this->Points[k - 1];
+      const double span = Dot(d, d);
+      const double t = span > 0.0 ? std::clamp(Dot(p - this->Points[k - 1], d) / span, 0.0, 1.0) : 0.0;
+      const double distance = ags::Length(this->Points[k - 1] + t * d - p);
+      if (best < 0.0 || distance < bestDistance)
+      {
+        bestDistance = distance;
+        best = this->At[k - 1] + t * (this->At[k] - this->At[k - 1]);
+      }
+    }
+    return best;
+  }
+
+private:
+  std::vector<Point2> Points;
+  std::vector<double> At;
+};
+
+class UnionFind
+{
+public:
+  explicit UnionFind(std::size_t size)
+    : Parent(size)
+  {
+    std::iota(this->Parent.begin(), this->Parent.end(), std::size_t{ 0 });
+  }
+  std::size_t Find(std::size_t a)
+  {
+    while (this->Parent[a] != a)
+    {
+      this->Parent[a] = this->Parent[this->Parent[a]];
+      a = this->Parent[a];
+    }
+    return a;
+  }
+  void Unite(std::size_t a, std::size_t b)
+  {
+    a = this->Find(a);
+    b = this->Find(b);
+    if (a != b)
+    {
+      this->Parent[std::max(a, b)] = std::min(a, b);
+    }
+  }
+
+private:
+  std::vector<std::size_t> Parent;
+};
+
+/// The number of cells of sizes varying linearly from startSize to endSize that fit.
+double TargetCount(double length, double startSize, double endSize)
+{
+  if (std::fabs(endSize - startSize) <= 1e-12 * startSize)
+  {
+    return length / startSize;
+  }
+  return length * std::log(endSize / startSize) / (endSize - startSize);
+}
+
+/// The uses of face side j: from corner j up to corner j + 1.
+std::vector<EdgeUse> SideUses(const TopologyFace& face, std::size_t j)
+{
+  const std::size_t m = face.uses.size();
+  const std::size_t k = face.corners.size();
+  const std::size_t begin = face.corners[j];
+  const std::size_t end = face.corners[(j + 1) % k];
+  std::vector<EdgeUse> uses;
+  for (std::size_t i = begin; uses.empty() || i != end; i = (i + 1) % m)
+  {
+    uses.push_back(face.uses[i]);
+  }
+  return uses;
+}
+
+/// Per edge, the ids of its nodes from its start vertex to its end vertex (slots before
+/// the nodes exist, mesh nodes after).
+using EdgeNodeIds = std::vector<std::vector<std::size_t>>;
+
+/// The ids along a side, each shared vertex once.
+std::vector<std::size_t> SideIds(const EdgeNodeIds& ids, const std::vector<EdgeUse>& uses)
+{
+  std::vector<std::size_t> side;
+  for (const EdgeUse& use : uses)
+  {
+    const std::vector<std::size_t>& edge = ids[use.edge];
+    const std::size_t skip = side.empty() ? 0 : 1;
+    if (use.forward)
+    {
+      side.insert(side.end(), edge.begin() + static_cast<std::ptrdiff_t>(skip), edge.end());
+    }
+    else
+    {
+      side.insert(side.end(), edge.rbegin() + static_cast<std::ptrdiff_t>(skip), edge.rend());
+    }
+  }
+  return side;
+}
+
+/// Adds coefficient * (the counts of the side's edges) to an equality.
+void AddSide(IntervalEquality& equality, const std::vector<EdgeUse>& uses, int coefficient)
+{
+  for (const EdgeUse& use : uses)
+  {
+    equality.terms.push_back({ use.edge, coefficient });
+  }
+}
+
+/// Merges the terms of one variable and drops those that cancel (an edge on two sides).
+void MergeTerms(IntervalEquality& equality)
+{
+  std::map<std::size_t, int> sum;
+  for (const IntervalTerm& term : equality.terms)
+  {
+    sum[term.variable] += term.coefficient;
+  }
+  equality.terms.clear();
+  for (const auto& [variable, coefficient] : sum)
+  {
+    if (coefficient != 0)
+    {
+      equality.terms.push_back({ variable, coefficient });
+    }
+  }
+}
+
+/// The interval problem of the topology: one variable per edge, then the spokes of the
+/// polygon primitives; `firstSpoke` gets each face's first spoke variable.
+struct IntervalSetup
+{
+  IntervalProblem problem;
+  std::vector<std::size_t> firstSpoke;
+  std::vector<std::string> equalityNames;
+};
+
+IntervalSetup SetUpIntervals(const SubmapTopology& topology,
+  const std::vector<EdgeDescription>& described, const ItemNamer& faceName)
+{
+  IntervalSetup setup;
+  IntervalProblem& problem = setup.problem;
+  std::map<long long, std::vector<std::size_t>> frozenGroups;
+  for (std::size_t e = 0; e < topology.edges.size(); ++e)
+  {
+    const EdgeDescription& edge = described[e];
+    IntervalVariable variable;
+    variable.target = std::max(TargetCount(Curve(edge.curve).Length(), edge.startSize, edge.endSize), 1e-3);
+    variable.weight = 1.0 / variable.target; // relative deviations: long edges give way
+    problem.variables.push_back(variable);
+    if (edge.frozenGroup >= 0)
+    {
+      frozenGroups[edge.frozenGroup].push_back(e);
+    }
+  }
+  for (const auto& [group, edges] : frozenGroups)
+  {
+    const int count = described[edges[0]].frozenCount;
+    if (edges.size() == 1)
+    {
+      problem.variables[edges[0]].lower = count;
+      problem.variables[edges[0]].upper = count;
+      continue;
+    }
+    IntervalEquality equality;
+    for (std::size_t e : edges)
+    {
+      equality.terms.push_back({ e, 1 });
+    }
+    equality.rhs = count;
+    problem.equalities.push_back(std::move(equality));
+    setup.equalityNames.push_back("the frozen count " + std::to_string(count) + " of input edge " + std::to_string(group));
+  }
+  setup.firstSpoke.assign(topology.faces.size(), 0);
+  for (std::size_t f = 0; f < topology.faces.size(); ++f)
+  {
+    const TopologyFace& face = topology.faces[f];
+    const std::string name = NameOf(faceName, "virtual face", f);
+    if (face.type == PatchType::Map)
+    {
+      for (std::size_t j = 0; j < 2; ++j)
+      {
+        IntervalEquality equality;
+        AddSide(equality, SideUses(face, j), 1);
+        AddSide(equality, SideUses(face, j + 2), -1);
+        MergeTerms(equality);
+        problem.equalities.push_back(std::move(equality));
+        setup.equalityNames.push_back("the opposite sides " + std::to_string(j) + " and " +
+          std::to_string(j + 2) + " of " + name);
+      }
+      continue;
+    }
+    // Side j of a primitive is cut where spokes j - 1 and j + 1 meet: n_j = s_(j-1) + s_(j+1).
+    const std::size_t k = face.corners.size();
+    setup.firstSpoke[f] = problem.variables.size();
+    for (std::size_t j = 0; j < k; ++j)
+    {
+      IntervalVariable spoke;
+      spoke.weight = 0.0;
+      problem.variables.push_back(spoke);
+    }
+    for (std::size_t j = 0; j < k; ++j)
+    {
+      IntervalEquality equality;
+      AddSide(equality, SideUses(face, j), 1);
+      equality.terms.push_back({ setup.firstSpoke[f] + (j + k - 1) % k, -1 });
+      equality.terms.push_back({ setup.firstSpoke[f] + (j + 1) % k, -1 });
+      MergeTerms(equality);
+      problem.equalities.push_back(std::move(equality));
+      setup.equalityNames.push_back("side " + std::to_string(j) + " of the " + std::to_string(k) +
+        "-sided primitive of " + name);
+    }
+  }
+  return setup;
+}
+
+/// Arclength positions of an edge's nodes: graded by its end sizes between anchors, the
+/// positions that line its grid lines up with vertices elsewhere in their chain of maps.
+std::vector<double> PlaceNodes(const Curve& curve, int count, const EdgeDescription& edge,
+  const std::vector<std::pair<int, double>>& anchors)
+{
+  const double length = curve.Length();
+  auto sizeAt = [&](double s) { return edge.startSize + (edge.endSize - edge.startSize) * s / length; };
+  // Anchors kept: strictly increasing and inside, with room for the cells between them.
+  std::vector<std::pair<int, double>> kept{ { 0, 0.0 } };
+  for (const auto& [index, s] : anchors)
+  {
+    const double room = 1e-3 * length / count;
+    if (index > kept.back().first && s > kept.back().second + room && s < length - room)
+    {
+      kept.emplace_back(index, s);
+    }
+  }
+  kept.emplace_back(count, length);
+  std::vector<double> positions(static_cast<std::size_t>(count) + 1, 0.0);
+  for (std::size_t a = 1; a < kept.size(); ++a)
+  {
+    const auto [from, start] = kept[a - 1];
+    const auto [to, end] = kept[a];
+    const std::vector<double> part = GradedPositions(end - start, to - from, sizeAt(start), sizeAt(end));
+    for (int k = 0; k <= to - from; ++k)
+    {
+      positions[static_cast<std::size_t>(from + k)] = start + part[static_cast<std::size_t>(k)];
+    }
+  }
+  positions.back() = length;
+  return positions;
+}
+
+} // namespace
+
+std::vector<double> GradedPositions(double length, int count, double startSize, double endSize)
+{
+  std::vector<double> positions(static_cast<std::size_t>(count) + 1, 0.0);
+  const double ratio =
+    count > 1 ? std::pow(endSize / startSize, 1.0 / static_cast<double>(count - 1)) : 1.0;
+  double step = std::fabs(ratio - 1.0) < 1e-12
+    ? length / count
+    : length * (ratio - 1.0) / (std::pow(ratio, count) - 1.0);
+  for (int k = 1; k <= count; ++k)
+  {
+    positions[static_cast<std::size_t>(k)] = positions[static_cast<std::size_t>(k - 1)] + step;
+    step *= ratio;
+  }
+  positions.back() = length;
+  return positions;
+}
+
+SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>& vertexHint,
+  const std::vector<std::vector<std::size_t>>& cycles, const SubmapOptions& options,
+  const EdgeDescriber& describe, const ItemNamer& faceName, const ItemNamer& pointName,
+  const ProgressCallback& progress)
+{
+  if (!(options.elementSize > 0.0) || !std::isfinite(options.elementSize))
+  {
+    throw InputError("the element size must be a positive number");
+  }
+  SubmapTopology topology = BuildSubmapTopology(points, vertexHint, cycles);
+  PickCorners(topology);
+  for (std::size_t f = 0; f < topology.faces.size(); ++f)
+  {
+    std::vector<std::size_t> edges;
+    for (const EdgeUse& use : topology.faces[f].uses)
+    {
+      edges.push_back(use.edge);
+    }
+    std::sort(edges.begin(), edges.end());
+    if (std::adjacent_find(edges.begin(), edges.end()) != edges.end())
+    {
+      throw InputError(NameOf(faceName, "virtual face", f) +
+        " walks an edge both ways (a bridge into a hole); the mesher needs virtual faces that "
+        "are simple polygons: split the hole with split lines instead (SmoothHoleSplits)");
+    }
+  }
+  ReportProgress(progress, 0.05);
+
+  const std::size_t edgeCount = topology.edges.size();
+  std::vector<EdgeDescription> described(edgeCount);
+  for (std::size_t e = 0; e < edgeCount; ++e)
+  {
+    const std::vector<std::size_t>& chain = topology.edges[e].points;
+    if (describe && chain.back() < points.size() && chain.front() < points.size())
+    {
+      described[e] = describe(chain, topology.edges[e].useCount == 1);
+    }
+    else
+    {
+      for (std::size_t p : chain)
+      {
+        described[e].curve.push_back(topology.points[p]);
+      }
+    }
+    EdgeDescription& edge = described[e];
+    for (double* size : { &edge.startSize, &edge.endSize })
+    {
+      if (!(*size > 0.0) || !std::isfinite(*size))
+      {
+        *size = options.elementSize;
+      }
+    }
+  }
+  auto edgeName = [&](std::size_t e) {
+    const std::vector<std::size_t>& chain = topology.edges[e].points;
+    return "the edge from " + NameOf(pointName, "point", chain.front()) + " to " +
+      NameOf(pointName, "point", chain.back());
+  };
+
+  const auto assignmentStart = std::chrono::steady_clock::now();
+  IntervalSetup setup = SetUpIntervals(topology, described, faceName);
+  const IntervalSolution solution = SolveIntervals(
+    setup.problem,
+    [&](std::size_t v) {
+      if (v < edgeCount)
+      {
+        const EdgeDescription& edge = described[v];
+        return edgeName(v) + (edge.frozenGroup >= 0 ? " (frozen)" : "");
+      }
+      return std::string("a spoke of a polygon primitive");
+    },
+    [&](std::size_t q) { return setup.equalityNames[q]; });
+  ReportProgress(progress, 0.2);
+
+  SubmapMesh mesh;
+  mesh.componentCount = solution.componentCount;
+  mesh.assignmentSeconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - assignmentStart).count();
+  // Slots: one per vertex, then one per interior node of each edge; slots on one grid
+  // line of a chain of maps are united.
+  constexpr std::size_t NoSlot = static_cast<std::size_t>(-1);
+  std::vector<std::size_t> vertexSlot(topology.points.size(), NoSlot);
+  std::vector<std::size_t> vertexOfSlot;
+  for (const TopologyEdge& edge : topology.edges)
+  {
+    for (std::size_t p : { edge.points.front(), edge.points.back() })
+    {
+      if (vertexSlot[p] == NoSlot)
+      {
+        vertexSlot[p] = vertexOfSlot.size();
+        vertexOfSlot.push_back(p);
+      }
+    }
+  }
+  EdgeNodeIds slots(edgeCount);
+  std::size_t slotCount = vertexOfSlot.size();
+  for (std::size_t e = 0; e < edgeCount; ++e)
+  {
+    const int count = solution.counts[e];
+    std::vector<std::size_t>& ids = slots[e];
+    ids.push_back(vertexSlot[topology.edges[e].points.front()]);
+    for (int k = 1; k < count; ++k)
+    {
+      ids.push_back(slotCount++);
+    }
+    ids.push_back(vertexSlot[topology.edges[e].points.back()]);
+  }
+  // Interior slots on one grid line are united; a vertex ends lines of both families, so
+  // it is not united but attached to the lines it meets, as their anchor.
+  UnionFind gridLines(slotCount);
+  std::vector<std::pair<std::size_t, std::size_t>> attached; // (interior slot, vertex point)
+  const std::size_t vertexSlots = vertexOfSlot.size();
+  for (const TopologyFace& face : topology.faces)
+  {
+    if (face.type != PatchType::Map)
+    {
+      continue;
+    }
+    for (std::size_t j = 0; j < 2; ++j)
+    {
+      const std::vector<std::size_t> side = SideIds(slots, SideUses(face, j));
+      const std::vector<std::size_t> opposite = SideIds(slots, SideUses(face, j + 2));
+      for (std::size_t k = 0; k < side.size(); ++k)
+      {
+        const std::size_t a = side[k];
+        const std::size_t b = opposite[opposite.size() - 1 - k];
+        if (a >= vertexSlots && b >= vertexSlots)
+        {
+          gridLines.Unite(a, b);
+        }
+        else if (a >= vertexSlots || b >= vertexSlots)
+        {
+          attached.emplace_back(std::max(a, b), vertexOfSlot[std::min(a, b)]);
+        }
+      }
+    }
+  }
+  std::unordered_map<std::size_t, std::vector<std::size_t>> verticesOnLine;
+  for (const auto& [slot, vertex] : attached)
+  {
+    std::vector<std::size_t>& vertices = verticesOnLine[gridLines.Find(slot)];
+    if (std::find(vertices.begin(), vertices.end(), vertex) == vertices.end())
+    {
+      vertices.push_back(vertex);
+    }
+  }
+
+  // Mesh nodes: the vertices, then each edge's interior nodes.
+  for (std::size_t p : vertexOfSlot)
+  {
+    mesh.nodes.push_back(topology.points[p]);
+    mesh.sourcePoint.push_back(p < points.size() ? static_cast<long long>(p) : -1);
+    mesh.onBoundary.push_back(0);
+  }
+  EdgeNodeIds edgeNodes(edgeCount);
+  for (std::size_t e = 0; e < edgeCount; ++e)
+  {
+    const Curve curve(described[e].curve);
+    const int count = solution.counts[e];
+    std::vector<std::pair<int, double>> anchors;
+    for (int k = 1; k < count; ++k)
+    {
+      const auto line = verticesOnLine.find(gridLines.Find(slots[e][static_cast<std::size_t>(k)]));
+      if (line == verticesOnLine.end())
+      {
+        continue;
+      }
+      double sum = 0.0;
+      for (std::size_t p : line->second)
+      {
+        sum += curve.Project(topology.points[p]);
+      }
+      anchors.emplace_back(k, sum / static_cast<double>(line->second.size()));
+    }
+    const std::vector<double> positions = PlaceNodes(curve, count, described[e], anchors);
+    const bool boundary = topology.edges[e].useCount == 1;
+    std::vector<std::size_t>& ids = edgeNodes[e];
+    ids.push_back(slots[e].front());
+    for (int k = 1; k < count; ++k)
+    {
+      ids.push_back(mesh.nodes.size());
+      mesh.nodes.push_back(curve.Evaluate(positions[static_cast<std::size_t>(k)]));
+      mesh.sourcePoint.push_back(-1);
+      mesh.onBoundary.push_back(boundary ? 1 : 0);
+    }
+    ids.push_back(slots[e].back());
+    if (boundary)
+    {
+      mesh.onBoundary[ids.front()] = 1;
+      mesh.onBoundary[ids.back()] = 1;
+    }
+    mesh.edges.push_back({ ids.front(), ids.back(), curve.Length(), setup.problem.variables[e].target, count });
+  }
+  ReportProgress(progress, 0.3);
+
+  for (std::size_t f = 0; f < topology.faces.size(); ++f)
+  {
+    const TopologyFace& face = topology.faces[f];
+    const std::size_t firstNode = mesh.nodes.size();
+    const std::size_t firstQuad = mesh.quads.size();
+    const std::size_t k = face.corners.size();
+    std::vector<std::vector<std::size_t>> sides(k);
+    for (std::size_t j = 0; j < k; ++j)
+    {
+      sides[j] = SideIds(edgeNodes, SideUses(face, j));
+    }
+    if (face.type == PatchType::Map)
+    {
+      FillPatch({ sides[0], sides[1], sides[2], sides[3] }, mesh.nodes, mesh.quads);
+    }
+    else
+    {
+      // Spoke j runs from the node that cuts side j (after s_(j-1) cells) to the centre.
+      std::vector<int> spoke(k);
+      std::vector<std::size_t> cut(k);
+      Point2 centre;
+      for (std::size_t j = 0; j < k; ++j)
+      {
+        spoke[j] = solution.counts[setup.firstSpoke[f] + j];
+      }
+      for (std::size_t j = 0; j < k; ++j)
+      {
+        cut[j] = sides[j][static_cast<std::size_t>(spoke[(j + k - 1) % k])];
+        centre = centre + mesh.nodes[cut[j]];
+      }
+      const std::size_t centreNode = mesh.nodes.size();
+      mesh.nodes.push_back((1.0 / static_cast<double>(k)) * centre);
+      std::vector<std::vector<std::size_t>> spokes(k);
+      for (std::size_t j = 0; j < k; ++j)
+      {
+        const Point2 from = mesh.nodes[cut[j]];
+        const Point2 to = mesh.nodes[centreNode];
+        spokes[j].push_back(cut[j]);
+        for (int i = 1; i < spoke[j]; ++i)
+        {
+          spokes[j].push_back(mesh.nodes.size());
+          mesh.nodes.push_back(from + (static_cast<double>(i) / spoke[j]) * (to - from));
+        }
+        spokes[j].push_back(centreNode);
+      }
+      for (std::size_t j = 0; j < k; ++j)
+      {
+        const std::vector<std::size_t>& before = sides[(j + k - 1) % k];
+        const std::size_t cutBefore = static_cast<std::size_t>(spoke[(j + k - 2) % k]);
+        const std::vector<std::size_t>& after = sides[j];
+        const std::size_t cutAfter = static_cast<std::size_t>(spoke[(j + k - 1) % k]);
+        const std::vector<std::size_t>& back = spokes[(j + k - 1) % k];
+        FillPatch({ std::vector<std::size_t>(before.begin() + static_cast<std::ptrdiff_t>(cutBefore), before.end()),
+                    std::vector<std::size_t>(after.begin(), after.begin() + static_cast<std::ptrdiff_t>(cutAfter) + 1),
+                    spokes[j], std::vector<std::size_t>(back.rbegin(), back.rend()) },
+          mesh.nodes, mesh.quads);
+      }
+    }
+    mesh.sourcePoint.resize(mesh.nodes.size(), -1);
+    mesh.onBoundary.resize(mesh.nodes.size(), 0);
+    mesh.quadFace.resize(mesh.quads.size(), f);
+    mesh.smoothed.resize(mesh.quads.size(), 0);
+    const std::vector<Quad> faceQuads(mesh.quads.begin() + static_cast<std::ptrdiff_t>(firstQuad), mesh.quads.end());
+    if (MinimumScaledJacobian(mesh.nodes, faceQuads) < options.smoothingThreshold)
+    {
+      const std::vector<bool> moved =
+        SmoothInterior(mesh.nodes, firstNode, faceQuads, options.smoothingIterations);
+      for (std::size_t q = 0; q < faceQuads.size(); ++q)
+      {
+        for (std::size_t node : faceQuads[q])
+        {
+          if (node >= firstNode && moved[node - firstNode])
+          {
+            mesh.smoothed[firstQuad + q] = 1;
+          }
+        }
+      }
+    }
+    mesh.faceTypes.push_back(face.type);
+    ReportProgress(progress, 0.3 + 0.7 * static_cast<double>(f + 1) / static_cast<double>(topology.faces.size()));
+  }
+  return mesh;
+}
+
+} // namespace ags

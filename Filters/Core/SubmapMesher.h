@@ -1,0 +1,100 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @file SubmapMesher.h
+ * @brief Stage 4 of the method (paper 7): an all-quad submap mesh of a face's virtual
+ * faces, conforming across their shared edges.
+ *
+ * The virtual faces become a SubmapTopology; each gets its logical corners (a map, or a
+ * polygon primitive around a centre node); one integer interval assignment over all edges
+ * (IntervalAssignment) makes opposite sides agree; nodes are placed along each edge by its
+ * target size, with the grid lines of every chain of maps lined up (a node whose grid line
+ * meets a vertex of the topology goes where that vertex projects onto its edge), so that
+ * the lines of rectilinear blocks are straight; each map is filled by transfinite
+ * interpolation (a linear Coons patch), each primitive by one patch per corner. Patches
+ * whose cells come out poor are improved by a constrained smoother that moves only their
+ * interior nodes.
+ */
+#ifndef ags_SubmapMesher_h
+#define ags_SubmapMesher_h
+
+#include "Geometry.h"
+#include "InputError.h"
+#include "Progress.h"
+#include "SubmapTopology.h"
+#include "Transfinite.h"
+
+#include <cstddef>
+#include <functional>
+#include <vector>
+
+namespace ags
+{
+
+/// What the caller knows of one topology edge beyond its chain of points: the curve its
+/// nodes go on, the target sizes at its two ends, and a frozen count.
+struct EdgeDescription
+{
+  std::vector<Point2> curve; ///< from its start vertex to its end vertex
+  double startSize = 0.0;    ///< target element sizes at its ends (> 0)
+  double endSize = 0.0;
+  /// Edges sharing a frozen group >= 0 together get exactly `frozenCount` segments.
+  long long frozenGroup = -1;
+  int frozenCount = 0;
+};
+
+/// Describes the edge with this chain of input points (start vertex first); `onBoundary`
+/// when one virtual face uses it (a piece of the face's boundary, walked in its loop's
+/// direction), not when two do (a split line or bridge).
+using EdgeDescriber =
+  std::function<EdgeDescription(const std::vector<std::size_t>& chain, bool onBoundary)>;
+
+struct SubmapOptions
+{
+  double elementSize = 1.0;
+  /// Patches whose smallest scaled Jacobian is below this are smoothed.
+  double smoothingThreshold = 0.5;
+  int smoothingIterations = 100;
+};
+
+struct SubmapEdgeCount
+{
+  std::size_t startNode = 0; ///< the mesh nodes at its end vertices
+  std::size_t endNode = 0;
+  double length = 0.0;
+  double target = 0.0;
+  int count = 0;
+};
+
+struct SubmapMesh
+{
+  std::vector<Point2> nodes;
+  std::vector<long long> sourcePoint;      ///< the input point a node is, or -1
+  std::vector<unsigned char> onBoundary;   ///< on an edge used by one virtual face
+  std::vector<Quad> quads;                 ///< counter-clockwise
+  std::vector<std::size_t> quadFace;       ///< the input cycle each quad is in
+  std::vector<unsigned char> smoothed;     ///< per quad: moved by the smoother
+  std::vector<SubmapEdgeCount> edges;
+  std::vector<PatchType> faceTypes;        ///< per input cycle
+  std::size_t componentCount = 0;          ///< independent interval-assignment components
+  double assignmentSeconds = 0.0;          ///< time spent in the interval assignment, for benchmarks
+};
+
+/// Meshes one face given by its virtual faces: `cycles` are counter-clockwise point-id
+/// cycles over `points` (in the face's 2D frame), `vertexHint` marks the stage 1–3
+/// vertices. `describe` may be empty: edges then follow their chains at elementSize.
+/// Throws InputError for a topology it cannot mesh or infeasible frozen counts, naming
+/// the virtual faces (by `faceName`, e.g. "virtual face 12") and the edges (by their end
+/// points, through `pointName`, e.g. "input point 40"); Aborted when `progress` asks to
+/// stop.
+SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>& vertexHint,
+  const std::vector<std::vector<std::size_t>>& cycles, const SubmapOptions& options,
+  const EdgeDescriber& describe = {}, const ItemNamer& faceName = {},
+  const ItemNamer& pointName = {}, const ProgressCallback& progress = {});
+
+/// Node positions (arclengths) of `count` segments over [0, length], sizes varying
+/// geometrically from startSize to endSize.
+std::vector<double> GradedPositions(double length, int count, double startSize, double endSize);
+
+} // namespace ags
+
+#endif

@@ -1,0 +1,321 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "SubmapTopology.h"
+
+#include "InputError.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <string>
+#include <unordered_map>
+
+namespace ags
+{
+namespace
+{
+
+/// Directed point pairs to the edge that starts with them, for matching the two uses of
+/// an edge.
+class EdgeIndex
+{
+public:
+  explicit EdgeIndex(std::size_t pointCount)
+    : PointCount(pointCount)
+  {
+  }
+  const EdgeUse* Find(std::size_t a, std::size_t b) const
+  {
+    const auto it = this->Uses.find(a * this->PointCount + b);
+    return it == this->Uses.end() ? nullptr : &it->second;
+  }
+  void Add(std::size_t a, std::size_t b, EdgeUse use) { this->Uses[a * this->PointCount + b] = use; }
+
+private:
+  std::size_t PointCount;
+  std::unordered_map<std::size_t, EdgeUse> Uses;
+};
+
+double ChainLength(const std::vector<Point2>& points, const std::vector<std::size_t>& chain)
+{
+  double length = 0.0;
+  for (std::size_t k = 1; k < chain.size(); ++k)
+  {
+    length += Length(points[chain[k]] - points[chain[k - 1]]);
+  }
+  return length;
+}
+
+/// Rotates `cycle` to start at a vertex, and cuts it into edge uses.
+std::vector<EdgeUse> CutIntoUses(SubmapTopology& topology, EdgeIndex& index,
+  const std::vector<std::size_t>& cycle, std::size_t cycleIndex)
+{
+  const std::size_t n = cycle.size();
+  std::size_t start = 0;
+  while (start < n && !topology.isVertex[cycle[start]])
+  {
+    ++start;
+  }
+  std::vector<EdgeUse> uses;
+  std::size_t k = 0;
+  while (k < n)
+  {
+    std::vector<std::size_t> chain{ cycle[(start + k) % n] };
+    do
+    {
+      ++k;
+      chain.push_back(cycle[(start + k) % n]);
+    } while (!topology.isVertex[chain.back()]);
+    if (const EdgeUse* known = index.Find(chain[0], chain[1]))
+    {
+      ++topology.edges[known->edge].useCount;
+      uses.push_back(*known);
+      continue;
+    }
+    const std::size_t edge = topology.edges.size();
+    const std::size_t last = chain.size() - 1;
+    index.Add(chain[0], chain[1], { edge, true });
+    index.Add(chain[last], chain[last - 1], { edge, false });
+    TopologyEdge created;
+    created.length = ChainLength(topology.points, chain);
+    created.points = std::move(chain);
+    created.useCount = 1;
+    if (created.length <= 0.0)
+    {
+      throw InputError("virtual face " + std::to_string(cycleIndex) +
+        " has an edge of zero length at point " + std::to_string(created.points[0]));
+    }
+    topology.edges.push_back(std::move(created));
+    uses.push_back({ edge, true });
+  }
+  return uses;
+}
+
+Point2 Direction(const SubmapTopology& topology, std::size_t from, std::size_t to)
+{
+  return topology.points[to] - topology.points[from];
+}
+
+void ComputeAngles(SubmapTopology& topology, TopologyFace& face)
+{
+  const std::size_t m = face.uses.size();
+  face.angles.assign(m, 180.0);
+  for (std::size_t i = 0; i < m; ++i)
+  {
+    const std::vector<std::size_t> in = PointsOfUse(topology, face.uses[(i + m - 1) % m]);
+    const std::vector<std::size_t> out = PointsOfUse(topology, face.uses[i]);
+    const std::size_t vertex = out[0];
+    face.angles[i] = CounterClockwiseAngle(
+      Direction(topology, vertex, out[1]), Direction(topology, vertex, in[in.size() - 2]));
+  }
+}
+
+/// Splits edge `e` at chain position `at` (a point of the chain, made a vertex), in the
+/// edge list and in every face that uses it.
+void SplitEdge(SubmapTopology& topology, std::size_t e, std::size_t at)
+{
+  TopologyEdge& edge = topology.edges[e];
+  TopologyEdge second;
+  second.points.assign(edge.points.begin() + static_cast<std::ptrdiff_t>(at), edge.points.end());
+  edge.points.resize(at + 1);
+  edge.length = ChainLength(topology.points, edge.points);
+  second.length = ChainLength(topology.points, second.points);
+  second.useCount = edge.useCount;
+  topology.isVertex[second.points[0]] = true;
+  const std::size_t added = topology.edges.size();
+  topology.edges.push_back(std::move(second));
+  for (TopologyFace& face : topology.faces)
+  {
+    for (std::size_t i = 0; i < face.uses.size(); ++i)
+    {
+      if (face.uses[i].edge != e)
+      {
+        continue;
+      }
+      const bool forward = face.uses[i].forward;
+      const EdgeUse first{ forward ? e : added, forward };
+      const EdgeUse then{ forward ? added : e, forward };
+      face.uses[i] = first;
+      face.uses.insert(face.uses.begin() + static_cast<std::ptrdiff_t>(i) + 1, then);
+      ++i;
+    }
+  }
+}
+
+/// Gives a face with fewer than three vertices one more, at the middle of its longest
+/// edge (a new point where that edge is a single segment).
+void AddVertex(SubmapTopology& topology, TopologyFace& face)
+{
+  std::size_t longest = face.uses[0].edge;
+  for (const EdgeUse& use : face.uses)
+  {
+    if (topology.edges[use.edge].length > topology.edges[longest].length)
+    {
+      longest = use.edge;
+    }
+  }
+  TopologyEdge& edge = topology.edges[longest];
+  if (edge.points.size() == 2)
+  {
+    const Point2 middle = 0.5 * (topology.points[edge.points[0]] + topology.points[edge.points[1]]);
+    topology.points.push_back(middle);
+    topology.isVertex.push_back(true);
+    edge.points.insert(edge.points.begin() + 1, topology.points.size() - 1);
+  }
+  // The chain point nearest half the length.
+  double walked = 0.0;
+  std::size_t at = 1;
+  double best = edge.length;
+  for (std::size_t k = 1; k + 1 < edge.points.size(); ++k)
+  {
+    walked += Length(topology.points[edge.points[k]] - topology.points[edge.points[k - 1]]);
+    if (std::fabs(walked - 0.5 * edge.length) < best)
+    {
+      best = std::fabs(walked - 0.5 * edge.length);
+      at = k;
+    }
+  }
+  SplitEdge(topology, longest, at);
+}
+
+} // namespace
+
+std::vector<std::size_t> PointsOfUse(const SubmapTopology& topology, const EdgeUse& use)
+{
+  std::vector<std::size_t> points = topology.edges[use.edge].points;
+  if (!use.forward)
+  {
+    std::reverse(points.begin(), points.end());
+  }
+  return points;
+}
+
+SubmapTopology BuildSubmapTopology(const std::vector<Point2>& points,
+  const std::vector<bool>& vertexHint, const std::vector<std::vector<std::size_t>>& cycles)
+{
+  SubmapTopology topology;
+  topology.points = points;
+  topology.isVertex = vertexHint;
+  topology.isVertex.resize(points.size(), false);
+  // Distinct neighbours per point: a point meeting other than two edges is a vertex.
+  std::vector<std::vector<std::size_t>> neighbours(points.size());
+  for (std::size_t c = 0; c < cycles.size(); ++c)
+  {
+    const std::vector<std::size_t>& cycle = cycles[c];
+    if (cycle.size() < 3)
+    {
+      throw InputError("virtual face " + std::to_string(c) + " has fewer than 3 points");
+    }
+    for (std::size_t k = 0; k < cycle.size(); ++k)
+    {
+      const std::size_t a = cycle[k];
+      const std::size_t b = cycle[(k + 1) % cycle.size()];
+      if (a >= points.size() || b >= points.size())
+      {
+        throw InputError("virtual face " + std::to_string(c) + " refers to point " +
+          std::to_string(std::max(a, b)) + ", past the " + std::to_string(points.size()) + " points");
+      }
+      if (a == b)
+      {
+        throw InputError("virtual face " + std::to_string(c) + " repeats point " +
+          std::to_string(a) + " consecutively");
+      }
+      for (auto [p, q] : { std::pair{ a, b }, std::pair{ b, a } })
+      {
+        if (std::find(neighbours[p].begin(), neighbours[p].end(), q) == neighbours[p].end())
+        {
+          neighbours[p].push_back(q);
+        }
+      }
+    }
+  }
+  for (std::size_t p = 0; p < points.size(); ++p)
+  {
+    if (!neighbours[p].empty() && neighbours[p].size() != 2)
+    {
+      topology.isVertex[p] = true;
+    }
+  }
+  for (const std::vector<std::size_t>& cycle : cycles)
+  {
+    if (std::none_of(cycle.begin(), cycle.end(), [&](std::size_t p) { return topology.isVertex[p]; }))
+    {
+      topology.isVertex[cycle[0]] = true; // a loop without corners: a circle, say
+    }
+  }
+  EdgeIndex index(points.size());
+  topology.faces.resize(cycles.size());
+  for (std::size_t c = 0; c < cycles.size(); ++c)
+  {
+    topology.faces[c].uses = CutIntoUses(topology, index, cycles[c], c);
+  }
+  for (TopologyFace& face : topology.faces)
+  {
+    while (face.uses.size() < 3)
+    {
+      AddVertex(topology, face);
+    }
+  }
+  for (TopologyFace& face : topology.faces)
+  {
+    ComputeAngles(topology, face);
+  }
+  return topology;
+}
+
+double CellAnglePenalty(double degrees)
+{
+  if (degrees <= 0.0)
+  {
+    return 2.0;
+  }
+  if (degrees >= 180.0)
+  {
+    return 1.0 + (degrees - 180.0) / 90.0; // a non-convex cell
+  }
+  return 1.0 - std::sin(degrees * Pi / 180.0);
+}
+
+void PickCorners(SubmapTopology& topology)
+{
+  for (TopologyFace& face : topology.faces)
+  {
+    ComputeAngles(topology, face);
+    const std::size_t m = face.uses.size();
+    // What making vertex i a corner instead of a side vertex saves.
+    std::vector<double> gain(m);
+    double allSides = 0.0;
+    for (std::size_t i = 0; i < m; ++i)
+    {
+      const double asSide = 2.0 * CellAnglePenalty(0.5 * face.angles[i]);
+      allSides += asSide;
+      gain[i] = asSide - CellAnglePenalty(face.angles[i]);
+    }
+    std::vector<std::size_t> order(m);
+    std::iota(order.begin(), order.end(), std::size_t{ 0 });
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return gain[a] > gain[b]; });
+    double bestCost = 0.0;
+    std::size_t bestCount = 0;
+    double gained = 0.0;
+    constexpr std::size_t MostPolygonSides = 12;
+    for (std::size_t k = 1; k <= std::min(m, MostPolygonSides); ++k)
+    {
+      gained += gain[order[k - 1]];
+      if (k < 3)
+      {
+        continue;
+      }
+      const double centre = k == 4 ? 0.0 : static_cast<double>(k) * CellAnglePenalty(360.0 / static_cast<double>(k));
+      const double cost = allSides - gained + centre;
+      if (bestCount == 0 || cost < bestCost - 1e-12)
+      {
+        bestCost = cost;
+        bestCount = k;
+      }
+    }
+    face.corners.assign(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(bestCount));
+    std::sort(face.corners.begin(), face.corners.end());
+    face.type = bestCount == 4 ? PatchType::Map : PatchType::Polygon;
+  }
+}
+
+} // namespace ags

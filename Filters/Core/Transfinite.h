@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @file Transfinite.h
+ * @brief Transfinite interpolation (a linear Coons patch) of a four-sided patch from its
+ * boundary nodes, and a constrained smoother for the interior nodes of poor patches.
+ */
+#ifndef ags_Transfinite_h
+#define ags_Transfinite_h
+
+#include "Geometry.h"
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+namespace ags
+{
+
+using Quad = std::array<std::size_t, 4>;
+
+/// Fills the patch bounded by four sides of node ids, each listed from its start corner to
+/// its end corner, counter-clockwise: sides[0] and sides[2] have the same number of nodes,
+/// and so have sides[1] and sides[3]; sides[k].back() == sides[k + 1].front(). Interior
+/// nodes are appended to `nodes`, cells to `quads` (counter-clockwise). Node (i, j) lies
+/// where the line joining the i-th nodes of sides 0 and 2 meets the line joining the j-th
+/// nodes of sides 3 and 1, in the patch's arclength parameters, blended by the Coons
+/// formula: on a rectangle whose opposite nodes line up the grid is exactly straight.
+/// Returns the index of the first interior node appended.
+std::size_t FillPatch(const std::array<std::vector<std::size_t>, 4>& sides,
+  std::vector<Point2>& nodes, std::vector<Quad>& quads);
+
+/// The scaled Jacobian of a 2D quad (Verdict's definition: the smallest corner cross
+/// product over the product of its edge lengths; 1 for a square, ≤ 0 when inverted).
+double QuadScaledJacobian(const Point2& a, const Point2& b, const Point2& c, const Point2& d);
+
+/// The smallest scaled Jacobian of the quads.
+double MinimumScaledJacobian(const std::vector<Point2>& nodes, const std::vector<Quad>& quads);
+
+/// Smart Laplacian smoothing of the nodes [firstMovable, nodes.size()) over the quads: a
+/// node moves to the centroid of its neighbours only where that raises (or keeps) the
+/// smallest scaled Jacobian of its cells, so inverted cells are untangled where the
+/// centroid does it and good cells are never made worse. Returns the nodes that moved.
+std::vector<bool> SmoothInterior(std::vector<Point2>& nodes, std::size_t firstMovable,
+  const std::vector<Quad>& quads, int iterations);
+
+} // namespace ags
+
+#endif

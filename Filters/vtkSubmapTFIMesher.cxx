@@ -1,0 +1,370 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "vtkSubmapTFIMesher.h"
+
+#include "AgsVtkHelpers.h"
+#include "Core/Faces.h"
+#include "Core/InputError.h"
+#include "Core/SubmapMesher.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMeshQuality.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkSubmapTFIMesher);
+
+namespace
+{
+
+/// One face of a stage-3 output: its virtual faces as point ids of the input.
+struct PartitionFace
+{
+  long long faceId = 0;
+  std::vector<std::vector<vtkIdType>> parts;
+  std::vector<vtkIdType> partCells;      ///< each part's input cell, for messages
+  std::vector<vtkIdType> virtualFaceIds; ///< each part's VirtualFaceId
+};
+
+vtkDataArray* RequiredArray(vtkFieldData* data, const char* name, const char* where)
+{
+  vtkDataArray* array = data->GetArray(name);
+  if (!array)
+  {
+    throw ags::InputError(std::string("the input has no ") + name + " " + where +
+      " array: give the output of the Virtual Face Partitioner");
+  }
+  return array;
+}
+
+std::vector<PartitionFace> ReadPartition(vtkPolyData* input)
+{
+  vtkDataArray* faceIds = RequiredArray(input->GetCellData(), "FaceId", "cell");
+  vtkDataArray* virtualFaceIds = RequiredArray(input->GetCellData(), "VirtualFaceId", "cell");
+  RequiredArray(input->GetPointData(), "VertexKind", "point");
+  for (vtkDataArray* array : { faceIds, virtualFaceIds })
+  {
+    if (array->GetNumberOfTuples() != input->GetNumberOfCells())
+    {
+      throw ags::InputError(std::string("the ") + array->GetName() + " cell array has " +
+        std::to_string(array->GetNumberOfTuples()) + " values for " +
+        std::to_string(input->GetNumberOfCells()) + " cells");
+    }
+  }
+  if (input->GetPointData()->GetArray("VertexKind")->GetNumberOfTuples() != input->GetNumberOfPoints())
+  {
+    throw ags::InputError("the VertexKind point array does not have one value per point");
+  }
+  std::map<long long, std::size_t> faceIndex;
+  std::vector<PartitionFace> faces;
+  const vtkIdType firstPolygon =
+    input->GetNumberOfVerts() + input->GetNumberOfLines();
+  auto it = vtk::TakeSmartPointer(input->GetPolys()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    const vtkIdType cellId = firstPolygon + it->GetCurrentCellId();
+    vtkIdType size;
+    const vtkIdType* ids;
+    it->GetCurrentCell(size, ids);
+    agsvtk::CheckPointIds(cellId, size, ids, input->GetNumberOfPoints());
+    const long long faceId = static_cast<long long>(faceIds->GetTuple1(cellId));
+    const auto inserted = faceIndex.emplace(faceId, faces.size());
+    if (inserted.second)
+    {
+      faces.emplace_back();
+      faces.back().faceId = faceId;
+    }
+    PartitionFace& face = faces[inserted.first->second];
+    face.parts.emplace_back(ids, ids + size);
+    face.partCells.push_back(cellId);
+    face.virtualFaceIds.push_back(static_cast<vtkIdType>(virtualFaceIds->GetTuple1(cellId)));
+  }
+  if (faces.empty())
+  {
+    throw ags::InputError("the input has no polygons: give the output of the Virtual Face Partitioner");
+  }
+  return faces;
+}
+
+/// The frame of a face's plane, from its largest virtual face (counter-clockwise around
+/// the face normal, as stage 3 outputs them).
+ags::PlaneFrame FrameOfFace(const PartitionFace& face, const agsvtk::PointReader& pointOf)
+{
+  ags::PlaneFrame frame;
+  double largest = -1.0;
+  for (const std::vector<vtkIdType>& part : face.parts)
+  {
+    ags::InputLoop loop;
+    for (vtkIdType id : part)
+    {
+      loop.points.push_back(pointOf(id));
+    }
+    const ags::PlaneFrame partFrame = ags::FrameOfLoop(loop);
+    std::vector<ags::Point2> planar;
+    for (const ags::Vec3& p : loop.points)
+    {
+      planar.push_back(partFrame.ToPlane(p));
+    }
+    const double area = std::fabs(ags::TwiceSignedArea(planar));
+    if (area > largest)
+    {
+      largest = area;
+      frame = partFrame;
+    }
+  }
+  return frame;
+}
+
+/// The output's quality summary: by vtkMeshQuality, the smallest scaled Jacobian and the
+/// share of quads whose angles are all within 5° of 90°.
+void AddQualitySummary(vtkPolyData* mesh, vtkFieldData* fieldData)
+{
+  auto measure = [mesh](void (vtkMeshQuality::*select)()) {
+    vtkNew<vtkPolyData> shallow;
+    shallow->ShallowCopy(mesh);
+    vtkNew<vtkMeshQuality> quality;
+    quality->SetInputData(shallow);
+    (quality.Get()->*select)();
+    quality->SaveCellQualityOn();
+    quality->Update();
+    return vtkSmartPointer<vtkDataArray>(
+      vtkDataSet::SafeDownCast(quality->GetOutput())->GetCellData()->GetArray("Quality"));
+  };
+  vtkSmartPointer<vtkDataArray> jacobian = measure(&vtkMeshQuality::SetQuadQualityMeasureToScaledJacobian);
+  vtkSmartPointer<vtkDataArray> smallest = measure(&vtkMeshQuality::SetQuadQualityMeasureToMinAngle);
+  vtkSmartPointer<vtkDataArray> largest = measure(&vtkMeshQuality::SetQuadQualityMeasureToMaxAngle);
+  const vtkIdType cells = mesh->GetNumberOfCells();
+  double minimum = cells > 0 ? 1.0 : 0.0;
+  vtkIdType orthogonal = 0;
+  for (vtkIdType c = 0; c < cells; ++c)
+  {
+    minimum = std::min(minimum, jacobian->GetTuple1(c));
+    if (smallest->GetTuple1(c) >= 85.0 && largest->GetTuple1(c) <= 95.0)
+    {
+      ++orthogonal;
+    }
+  }
+  agsvtk::AddFieldValue(fieldData, "MinScaledJacobian", minimum);
+  agsvtk::AddFieldValue(fieldData, "OrthogonalQuadPercent",
+    cells > 0 ? 100.0 * static_cast<double>(orthogonal) / static_cast<double>(cells) : 0.0);
+}
+
+} // namespace
+
+int vtkSubmapTFIMesher::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  if (!input || !input->GetPoints() || input->GetNumberOfPoints() == 0)
+  {
+    vtkErrorMacro("The input is empty: give the output of the Virtual Face Partitioner.");
+    return 1;
+  }
+  ags::SubmapOptions options;
+  options.elementSize = this->ElementSize > 0.0
+    ? this->ElementSize
+    : agsvtk::FieldValue(input->GetFieldData(), "ElementSize", 0.0);
+  options.smoothingThreshold = this->SmoothingThreshold;
+  options.smoothingIterations = this->SmoothingIterations;
+
+  const agsvtk::PointReader pointOf(input->GetPoints());
+  std::vector<double> coordinates;
+  std::vector<vtkIdType> quadIds;
+  std::vector<vtkIdType> cellVirtualFaceId;
+  std::vector<vtkIdType> cellFaceId;
+  std::vector<unsigned char> cellSmoothed;
+  std::vector<unsigned char> pointOnBoundary;
+  std::vector<unsigned char> pointKind;
+  std::vector<vtkIdType> edgeEnds;
+  std::vector<double> edgeLength;
+  std::vector<double> edgeTarget;
+  std::vector<vtkIdType> edgeCount;
+  std::size_t components = 0;
+  std::size_t mapFaces = 0;
+  std::size_t primitiveFaces = 0;
+  try
+  {
+    if (!(options.elementSize > 0.0) || !std::isfinite(options.elementSize))
+    {
+      throw ags::InputError("no element size: set ElementSize, or give an input with an "
+                            "ElementSize field value (the Virtual Face Partitioner's output)");
+    }
+    const std::vector<PartitionFace> faces = ReadPartition(input);
+    vtkDataArray* kinds = input->GetPointData()->GetArray("VertexKind");
+    constexpr std::size_t NoLocal = static_cast<std::size_t>(-1);
+    std::vector<std::size_t> localOf(static_cast<std::size_t>(input->GetNumberOfPoints()), NoLocal);
+    for (std::size_t f = 0; f < faces.size(); ++f)
+    {
+      const PartitionFace& face = faces[f];
+      const ags::PlaneFrame frame = FrameOfFace(face, pointOf);
+      std::vector<vtkIdType> global;
+      std::vector<ags::Point2> planar;
+      std::vector<bool> isVertex;
+      std::vector<std::vector<std::size_t>> cycles(face.parts.size());
+      for (std::size_t p = 0; p < face.parts.size(); ++p)
+      {
+        for (vtkIdType id : face.parts[p])
+        {
+          std::size_t& local = localOf[static_cast<std::size_t>(id)];
+          if (local == NoLocal)
+          {
+            local = global.size();
+            global.push_back(id);
+            planar.push_back(frame.ToPlane(pointOf(id)));
+            isVertex.push_back(kinds->GetTuple1(id) != 0.0);
+          }
+          cycles[p].push_back(local);
+        }
+      }
+      for (vtkIdType id : global)
+      {
+        localOf[static_cast<std::size_t>(id)] = NoLocal; // for the next face
+      }
+      const ags::ItemNamer faceName = [&face](std::size_t p) {
+        return "virtual face " + std::to_string(face.virtualFaceIds[p]) + " (input cell " +
+          std::to_string(face.partCells[p]) + ")";
+      };
+      const ags::ItemNamer pointName = [&global](std::size_t p) {
+        return "input point " + std::to_string(global[p]);
+      };
+      auto progress = [this, f, &faces](double fraction) {
+        this->UpdateProgress((static_cast<double>(f) + fraction) / static_cast<double>(faces.size()));
+        return !this->CheckAbort();
+      };
+      const ags::SubmapMesh mesh =
+        ags::MeshSubmap(planar, isVertex, cycles, options, {}, faceName, pointName, progress);
+
+      const vtkIdType firstPoint = static_cast<vtkIdType>(pointKind.size());
+      for (std::size_t n = 0; n < mesh.nodes.size(); ++n)
+      {
+        // Stage 1–3 vertices keep their input coordinates exactly.
+        const long long source = mesh.sourcePoint[n];
+        const ags::Vec3 p = source >= 0 ? pointOf(global[static_cast<std::size_t>(source)])
+                                        : frame.ToSpace(mesh.nodes[n]);
+        coordinates.insert(coordinates.end(), { p.x, p.y, p.z });
+        pointOnBoundary.push_back(mesh.onBoundary[n]);
+        pointKind.push_back(source >= 0
+            ? static_cast<unsigned char>(kinds->GetTuple1(global[static_cast<std::size_t>(source)]))
+            : 0);
+      }
+      for (std::size_t q = 0; q < mesh.quads.size(); ++q)
+      {
+        for (std::size_t node : mesh.quads[q])
+        {
+          quadIds.push_back(firstPoint + static_cast<vtkIdType>(node));
+        }
+        cellVirtualFaceId.push_back(face.virtualFaceIds[mesh.quadFace[q]]);
+        cellFaceId.push_back(face.faceId);
+        cellSmoothed.push_back(mesh.smoothed[q]);
+      }
+      for (const ags::SubmapEdgeCount& edge : mesh.edges)
+      {
+        edgeEnds.push_back(firstPoint + static_cast<vtkIdType>(edge.startNode));
+        edgeEnds.push_back(firstPoint + static_cast<vtkIdType>(edge.endNode));
+        edgeLength.push_back(edge.length);
+        edgeTarget.push_back(edge.target);
+        edgeCount.push_back(edge.count);
+      }
+      components += mesh.componentCount;
+      for (ags::PatchType type : mesh.faceTypes)
+      {
+        ++(type == ags::PatchType::Map ? mapFaces : primitiveFaces);
+      }
+    }
+  }
+  catch (const ags::InputError& error)
+  {
+    vtkErrorMacro("" << error.what() << ".");
+    return 1;
+  }
+  catch (const ags::Aborted&)
+  {
+    return 1;
+  }
+
+  vtkNew<vtkPoints> points;
+  points->SetData(agsvtk::ArrayOf<vtkDoubleArray>(nullptr, coordinates, 3));
+  output->SetPoints(points);
+  const std::size_t quadCount = cellFaceId.size();
+  std::vector<vtkIdType> offsets(quadCount + 1);
+  for (std::size_t q = 0; q <= quadCount; ++q)
+  {
+    offsets[q] = static_cast<vtkIdType>(4 * q);
+  }
+  vtkNew<vtkCellArray> polys;
+  polys->SetData(agsvtk::ArrayOf<vtkIdTypeArray>(nullptr, offsets),
+    agsvtk::ArrayOf<vtkIdTypeArray>(nullptr, quadIds));
+  output->SetPolys(polys);
+  vtkCellData* cellData = output->GetCellData();
+  cellData->SetScalars(agsvtk::ArrayOf<vtkIdTypeArray>("VirtualFaceId", cellVirtualFaceId));
+  cellData->AddArray(agsvtk::ArrayOf<vtkIdTypeArray>("FaceId", cellFaceId));
+  cellData->AddArray(agsvtk::ArrayOf<vtkUnsignedCharArray>("Smoothed", cellSmoothed));
+  vtkPointData* pointData = output->GetPointData();
+  pointData->AddArray(agsvtk::ArrayOf<vtkUnsignedCharArray>("OnBoundary", pointOnBoundary));
+  pointData->AddArray(agsvtk::ArrayOf<vtkUnsignedCharArray>("VertexKind", pointKind));
+
+  // Interior nodes with other than four cells: in a conforming quad mesh an interior
+  // node has as many edges as cells.
+  std::vector<int> cellsAtPoint(pointKind.size(), 0);
+  for (vtkIdType id : quadIds)
+  {
+    ++cellsAtPoint[static_cast<std::size_t>(id)];
+  }
+  std::size_t interior = 0;
+  std::size_t irregular = 0;
+  for (std::size_t p = 0; p < cellsAtPoint.size(); ++p)
+  {
+    if (!pointOnBoundary[p])
+    {
+      ++interior;
+      irregular += cellsAtPoint[p] != 4 ? 1 : 0;
+    }
+  }
+  vtkFieldData* fieldData = output->GetFieldData();
+  agsvtk::AddFieldValue(fieldData, "ElementSize", options.elementSize);
+  fieldData->AddArray(agsvtk::ArrayOf<vtkIdTypeArray>("IntervalEdgeEnds", edgeEnds, 2));
+  fieldData->AddArray(agsvtk::ArrayOf<vtkIdTypeArray>("IntervalCount", edgeCount));
+  fieldData->AddArray(agsvtk::ArrayOf<vtkDoubleArray>("IntervalTarget", edgeTarget));
+  fieldData->AddArray(agsvtk::ArrayOf<vtkDoubleArray>("IntervalEdgeLength", edgeLength));
+  agsvtk::AddFieldValue(fieldData, "IntervalComponentCount", static_cast<double>(components));
+  agsvtk::AddFieldValue(fieldData, "QuadCount", static_cast<double>(quadCount));
+  agsvtk::AddFieldValue(fieldData, "SmoothedCellCount",
+    static_cast<double>(std::count(cellSmoothed.begin(), cellSmoothed.end(), 1)));
+  agsvtk::AddFieldValue(fieldData, "MapFaceCount", static_cast<double>(mapFaces));
+  agsvtk::AddFieldValue(fieldData, "PrimitiveFaceCount", static_cast<double>(primitiveFaces));
+  agsvtk::AddFieldValue(fieldData, "IrregularNodeCount", static_cast<double>(irregular));
+  agsvtk::AddFieldValue(fieldData, "IrregularNodePercent",
+    interior > 0 ? 100.0 * static_cast<double>(irregular) / static_cast<double>(interior) : 0.0);
+  if (this->ComputeQuality)
+  {
+    AddQualitySummary(output, fieldData);
+  }
+  return 1;
+}
+
+void vtkSubmapTFIMesher::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "ElementSize: " << this->ElementSize << "\n";
+  os << indent << "SmoothingThreshold: " << this->SmoothingThreshold << "\n";
+  os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
+  os << indent << "ComputeQuality: " << (this->ComputeQuality ? "On" : "Off") << "\n";
+}

@@ -1,0 +1,98 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @class   vtkSubmapTFIMesher
+ * @brief   Stage 4 of Art Gallery submap meshing: a conforming all-quad mesh of the
+ *          virtual faces, each map-meshed by transfinite interpolation.
+ *
+ * The input is the output of vtkVirtualFacePartitioner. Each face's virtual faces become
+ * a light topology of vertices (the stage 1–3 vertices), edges (boundary sub-edges, split
+ * lines, bridges) and faces. Each virtual face's logical corners are picked by the cell
+ * angles they lead to: four corners make a map; a triangle, or a face with five corners
+ * that a map would fold, becomes a polygon primitive (a centre node, one spoke to the
+ * middle of each side, one map per corner). One integer interval assignment over all
+ * edges of a face — opposite sides of every map equal, each primitive side the sum of its
+ * two spokes, every count at least 1 — is solved exactly (GLPK), keeping each count close
+ * to its edge's length over the element size. Nodes go along each edge at the element
+ * size, with the grid lines of each chain of maps lined up with the vertices they meet, so
+ * that rectilinear blocks get straight lines and right angles. Maps and the primitives'
+ * corner patches are filled by transfinite interpolation; a patch whose smallest scaled
+ * Jacobian falls below SmoothingThreshold has its interior nodes smoothed.
+ *
+ * Output: quads sharing points across virtual faces, with cell data `VirtualFaceId`,
+ * `FaceId` and `Smoothed`, point data `OnBoundary` and `VertexKind` (the stage 1–3 kind
+ * where a node is such a vertex, 0 elsewhere), and field data: `ElementSize`, the counts
+ * per edge (`IntervalEdgeEnds`: output point ids of its two end vertices, `IntervalCount`,
+ * `IntervalTarget`, `IntervalEdgeLength`), `IntervalComponentCount`, and the quality
+ * summary computed by vtkMeshQuality: `MinScaledJacobian`, `OrthogonalQuadPercent`
+ * (quads whose angles are all within 5° of 90°), `IrregularNodeCount` and
+ * `IrregularNodePercent` (interior nodes with other than four edges), `QuadCount`,
+ * `SmoothedCellCount`, `MapFaceCount`, `PrimitiveFaceCount`.
+ *
+ * @sa vtkVirtualFacePartitioner vtkNotchDiagramBuilder vtkConcavityMarker vtkMeshQuality
+ */
+#ifndef vtkSubmapTFIMesher_h
+#define vtkSubmapTFIMesher_h
+
+#include "ArtGallerySubmapFiltersModule.h"
+#include "vtkPolyDataAlgorithm.h"
+
+class ARTGALLERYSUBMAPFILTERS_EXPORT vtkSubmapTFIMesher : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkSubmapTFIMesher* New();
+  vtkTypeMacro(vtkSubmapTFIMesher, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * The target element size s_g; 0 or less (the default, -1) uses the input's
+   * `ElementSize` field value, the size stage 1 was run with.
+   */
+  vtkSetMacro(ElementSize, double);
+  vtkGetMacro(ElementSize, double);
+  ///@}
+
+  ///@{
+  /**
+   * A patch (a map, or a corner patch of a primitive) whose smallest scaled Jacobian is
+   * below this after transfinite interpolation has its interior nodes smoothed (0–1,
+   * default 0.5; 0 never smooths but inverted cells).
+   */
+  vtkSetClampMacro(SmoothingThreshold, double, 0.0, 1.0);
+  vtkGetMacro(SmoothingThreshold, double);
+  ///@}
+
+  ///@{
+  /**
+   * The most sweeps of the smoother over a patch (0–10000, default 100).
+   */
+  vtkSetClampMacro(SmoothingIterations, int, 0, 10000);
+  vtkGetMacro(SmoothingIterations, int);
+  ///@}
+
+  ///@{
+  /**
+   * Compute the quality summary of the field data with vtkMeshQuality (default on).
+   */
+  vtkSetMacro(ComputeQuality, bool);
+  vtkGetMacro(ComputeQuality, bool);
+  vtkBooleanMacro(ComputeQuality, bool);
+  ///@}
+
+protected:
+  vtkSubmapTFIMesher() = default;
+  ~vtkSubmapTFIMesher() override = default;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double ElementSize = -1.0;
+  double SmoothingThreshold = 0.5;
+  int SmoothingIterations = 100;
+  bool ComputeQuality = true;
+
+private:
+  vtkSubmapTFIMesher(const vtkSubmapTFIMesher&) = delete;
+  void operator=(const vtkSubmapTFIMesher&) = delete;
+};
+
+#endif

@@ -1,0 +1,374 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Stage 4's core: corner picking, transfinite interpolation, primitives, interval
+// constraints, node alignment along chains of maps, frozen counts and smoothing.
+#include "SubmapMesher.h"
+#include "SubmapTopology.h"
+#include "Transfinite.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <map>
+#include <set>
+#include <utility>
+#include <vector>
+
+namespace
+{
+using ags::Point2;
+
+double Distance(Point2 a, Point2 b)
+{
+  return ags::Length(a - b);
+}
+
+/// Each cell angle of the mesh, in degrees.
+std::vector<double> CellAngles(const ags::SubmapMesh& mesh)
+{
+  std::vector<double> angles;
+  for (const ags::Quad& q : mesh.quads)
+  {
+    for (std::size_t k = 0; k < 4; ++k)
+    {
+      const Point2 corner = mesh.nodes[q[k]];
+      angles.push_back(ags::CounterClockwiseAngle(
+        mesh.nodes[q[(k + 1) % 4]] - corner, mesh.nodes[q[(k + 3) % 4]] - corner));
+    }
+  }
+  return angles;
+}
+
+/// Undirected cell edges and how many cells use each.
+std::map<std::pair<std::size_t, std::size_t>, int> EdgeUses(const ags::SubmapMesh& mesh)
+{
+  std::map<std::pair<std::size_t, std::size_t>, int> uses;
+  for (const ags::Quad& q : mesh.quads)
+  {
+    for (std::size_t k = 0; k < 4; ++k)
+    {
+      const std::size_t a = q[k];
+      const std::size_t b = q[(k + 1) % 4];
+      ++uses[{ std::min(a, b), std::max(a, b) }];
+    }
+  }
+  return uses;
+}
+
+double MeshArea(const ags::SubmapMesh& mesh)
+{
+  double area = 0.0;
+  for (const ags::Quad& q : mesh.quads)
+  {
+    std::vector<Point2> corners;
+    for (std::size_t node : q)
+    {
+      corners.push_back(mesh.nodes[node]);
+    }
+    for (std::size_t k = 0; k < 4; ++k)
+    {
+      area += 0.5 * ags::Cross(corners[k], corners[(k + 1) % 4]);
+    }
+  }
+  return area;
+}
+
+/// An L-shape 20 × 20 with the 10 × 10 notch cut away, as stage 3 gives it: two rectangles
+/// sharing the split line from the reflex corner (point 3) to its pair vertex (point 6).
+struct LShape
+{
+  std::vector<Point2> points{ { 0, 0 }, { 20, 0 }, { 20, 10 }, { 10, 10 }, { 10, 20 }, { 0, 20 }, { 0, 10 } };
+  std::vector<bool> vertices = std::vector<bool>(7, true);
+  std::vector<std::vector<std::size_t>> cycles{ { 0, 1, 2, 3, 6 }, { 6, 3, 4, 5 } };
+};
+
+TEST(FillPatch, ARectangleWithAlignedNodesGetsAStraightGrid)
+{
+  // Bottom nodes graded, top the same; left and right uniform.
+  std::vector<Point2> nodes;
+  std::array<std::vector<std::size_t>, 4> sides;
+  const std::vector<double> xs{ 0, 1, 3, 6, 10 };
+  const std::vector<double> ys{ 0, 2, 4 };
+  auto add = [&](Point2 p) {
+    nodes.push_back(p);
+    return nodes.size() - 1;
+  };
+  for (double x : xs)
+  {
+    sides[0].push_back(add({ x, 0 }));
+  }
+  sides[1].push_back(sides[0].back());
+  for (std::size_t j = 1; j < ys.size(); ++j)
+  {
+    sides[1].push_back(add({ 10, ys[j] }));
+  }
+  sides[2].push_back(sides[1].back());
+  for (std::size_t i = xs.size() - 1; i-- > 0;)
+  {
+    sides[2].push_back(add({ xs[i], 4 }));
+  }
+  sides[3].push_back(sides[2].back());
+  for (std::size_t j = ys.size() - 1; j-- > 1;)
+  {
+    sides[3].push_back(add({ 0, ys[j] }));
+  }
+  sides[3].push_back(sides[0].front());
+  std::vector<ags::Quad> quads;
+  const std::size_t first = ags::FillPatch(sides, nodes, quads);
+  ASSERT_EQ(quads.size(), 8u);
+  ASSERT_EQ(nodes.size() - first, 3u);
+  for (std::size_t i = 1; i + 1 < xs.size(); ++i)
+  {
+    EXPECT_NEAR(nodes[first + i - 1].x, xs[i], 1e-12);
+    EXPECT_NEAR(nodes[first + i - 1].y, 2.0, 1e-12);
+  }
+  EXPECT_NEAR(ags::MinimumScaledJacobian(nodes, quads), 1.0, 1e-12);
+}
+
+TEST(PickCorners, RectanglesAreMapsAndTrianglesAndQuarterHoleRegionsArePrimitives)
+{
+  auto typeOf = [](std::vector<Point2> polygon) {
+    std::vector<std::size_t> cycle(polygon.size());
+    for (std::size_t k = 0; k < cycle.size(); ++k)
+    {
+      cycle[k] = k;
+    }
+    ags::SubmapTopology topology =
+      ags::BuildSubmapTopology(polygon, std::vector<bool>(polygon.size(), true), { cycle });
+    ags::PickCorners(topology);
+    return std::make_pair(topology.faces[0].type, topology.faces[0].corners.size());
+  };
+  EXPECT_EQ(typeOf({ { 0, 0 }, { 4, 0 }, { 4, 1 }, { 0, 1 } }), std::make_pair(ags::PatchType::Map, std::size_t{ 4 }));
+  // A rectangle with a point on a side: that point is a side vertex.
+  EXPECT_EQ(typeOf({ { 0, 0 }, { 2, 0 }, { 4, 0 }, { 4, 1 }, { 0, 1 } }).second, 4u);
+  EXPECT_EQ(typeOf({ { 0, 0 }, { 4, 0 }, { 0, 4 } }), std::make_pair(ags::PatchType::Polygon, std::size_t{ 3 }));
+  // A chamfered rectangle (90, 90, 135, 135, 90): a map keeps better angles than a pentagon.
+  EXPECT_EQ(typeOf({ { 0, 0 }, { 4, 0 }, { 4, 3 }, { 3, 4 }, { 0, 4 } }).first, ags::PatchType::Map);
+  // The region between a plate's corner and a quarter of its hole: five right angles.
+  std::vector<Point2> region{ { 5, 0 }, { 10, 0 }, { 10, 10 }, { 0, 10 }, { 0, 5 } };
+  for (int k = 1; k < 8; ++k)
+  {
+    const double angle = ags::Pi / 2.0 * (1.0 - k / 8.0);
+    region.push_back({ 5 * std::cos(angle), 5 * std::sin(angle) });
+  }
+  std::rotate(region.begin(), region.begin() + 4, region.end()); // start at (0, 5)
+  std::vector<bool> vertices(region.size(), false);
+  std::vector<std::size_t> cycle(region.size());
+  for (std::size_t k = 0; k < region.size(); ++k)
+  {
+    cycle[k] = k;
+    const Point2 p = region[k];
+    vertices[k] = (p.x == 0 || p.x == 5 || p.x == 10) && (p.y == 0 || p.y == 5 || p.y == 10);
+  }
+  ags::SubmapTopology topology = ags::BuildSubmapTopology(region, vertices, { cycle });
+  ags::PickCorners(topology);
+  EXPECT_EQ(topology.faces[0].type, ags::PatchType::Polygon);
+  EXPECT_EQ(topology.faces[0].corners.size(), 5u);
+}
+
+TEST(MeshSubmap, AnLShapeGetsStraightRightAnglesAndConformingCells)
+{
+  const LShape shape;
+  ags::SubmapOptions options;
+  options.elementSize = 2.5;
+  const ags::SubmapMesh mesh = ags::MeshSubmap(shape.points, shape.vertices, shape.cycles, options);
+  EXPECT_EQ(mesh.quads.size(), 8u * 4u + 4u * 4u);
+  for (double angle : CellAngles(mesh))
+  {
+    EXPECT_NEAR(angle, 90.0, 1e-9);
+  }
+  std::size_t boundaryEdges = 0;
+  for (const auto& [edge, uses] : EdgeUses(mesh))
+  {
+    EXPECT_LE(uses, 2);
+    boundaryEdges += uses == 1 ? 1 : 0;
+  }
+  EXPECT_EQ(boundaryEdges, 32u); // perimeter 80 at 2.5
+  EXPECT_NEAR(MeshArea(mesh), 300.0, 1e-9);
+  for (std::size_t p = 0; p < shape.points.size(); ++p)
+  {
+    EXPECT_NE(std::find(mesh.sourcePoint.begin(), mesh.sourcePoint.end(), static_cast<long long>(p)),
+      mesh.sourcePoint.end());
+  }
+}
+
+TEST(MeshSubmap, NodesOnAChainOfMapsLineUpWithAVertexAcrossIt)
+{
+  // A 10 × 4 rectangle over a 10 × 4 rectangle whose top is cut at x = 6.3 by a vertex:
+  // the grid line from that vertex must run straight down through the lower block.
+  const std::vector<Point2> points{ { 0, 0 }, { 10, 0 }, { 10, 4 }, { 6.3, 4 }, { 0, 4 }, { 10, 8 }, { 0, 8 } };
+  std::vector<bool> vertices(points.size(), true);
+  const std::vector<std::vector<std::size_t>> cycles{ { 0, 1, 2, 3, 4 }, { 4, 3, 2, 5, 6 } };
+  ags::SubmapOptions options;
+  options.elementSize = 1.0;
+  const ags::SubmapMesh mesh = ags::MeshSubmap(points, vertices, cycles, options);
+  for (double angle : CellAngles(mesh))
+  {
+    EXPECT_NEAR(angle, 90.0, 1e-9);
+  }
+  bool lineBelow = false;
+  for (const Point2& node : mesh.nodes)
+  {
+    lineBelow = lineBelow || (std::fabs(node.x - 6.3) < 1e-12 && node.y == 0.0);
+  }
+  EXPECT_TRUE(lineBelow);
+}
+
+TEST(MeshSubmap, ATriangleIsThreeQuadsAroundACentre)
+{
+  const std::vector<Point2> points{ { 0, 0 }, { 6, 0 }, { 0, 6 } };
+  ags::SubmapOptions options;
+  options.elementSize = 1.0;
+  const ags::SubmapMesh mesh = ags::MeshSubmap(points, std::vector<bool>(3, true), { { 0, 1, 2 } }, options);
+  ASSERT_EQ(mesh.faceTypes[0], ags::PatchType::Polygon);
+  int sum = 0;
+  for (const ags::SubmapEdgeCount& edge : mesh.edges)
+  {
+    sum += edge.count;
+  }
+  EXPECT_EQ(sum % 2, 0); // the triangle primitive's parity
+  EXPECT_NEAR(MeshArea(mesh), 18.0, 1e-9);
+  EXPECT_GT(ags::MinimumScaledJacobian(mesh.nodes, mesh.quads), 0.5);
+  for (const auto& [edge, uses] : EdgeUses(mesh))
+  {
+    EXPECT_LE(uses, 2);
+  }
+}
+
+TEST(MeshSubmap, AFrozenEdgeKeepsItsCountAndOppositeSidesFollow)
+{
+  const LShape shape;
+  ags::SubmapOptions options;
+  options.elementSize = 2.5;
+  // The bottom edge (points 0 to 1) frozen at 7 segments.
+  auto describe = [&](const std::vector<std::size_t>& chain, bool) {
+    ags::EdgeDescription edge;
+    for (std::size_t p : chain)
+    {
+      edge.curve.push_back(shape.points[p]);
+    }
+    edge.startSize = edge.endSize = options.elementSize;
+    if (chain.front() == 0 && chain.back() == 1)
+    {
+      edge.frozenGroup = 0;
+      edge.frozenCount = 7;
+    }
+    return edge;
+  };
+  const ags::SubmapMesh mesh = ags::MeshSubmap(shape.points, shape.vertices, shape.cycles, options, describe);
+  for (const ags::SubmapEdgeCount& edge : mesh.edges)
+  {
+    if (mesh.sourcePoint[edge.startNode] == 0 && mesh.sourcePoint[edge.endNode] == 1)
+    {
+      EXPECT_EQ(edge.count, 7);
+    }
+  }
+  EXPECT_NEAR(MeshArea(mesh), 300.0, 1e-9);
+}
+
+TEST(MeshSubmap, ContradictingFrozenCountsAreAnErrorNamingTheEdges)
+{
+  const LShape shape;
+  ags::SubmapOptions options;
+  options.elementSize = 2.5;
+  // Bottom (0-1) at 7, the opposite side of the lower block (2-3 plus 3-6) can then not
+  // be at 3 + 3.
+  auto describe = [&](const std::vector<std::size_t>& chain, bool) {
+    ags::EdgeDescription edge;
+    for (std::size_t p : chain)
+    {
+      edge.curve.push_back(shape.points[p]);
+    }
+    edge.startSize = edge.endSize = options.elementSize;
+    if (chain.front() == 0 && chain.back() == 1)
+    {
+      edge.frozenGroup = 0;
+      edge.frozenCount = 7;
+    }
+    if (chain.front() == 2 && chain.back() == 3)
+    {
+      edge.frozenGroup = 1;
+      edge.frozenCount = 3;
+    }
+    if ((chain.front() == 3 && chain.back() == 6) || (chain.front() == 6 && chain.back() == 3))
+    {
+      edge.frozenGroup = 2;
+      edge.frozenCount = 3;
+    }
+    return edge;
+  };
+  try
+  {
+    ags::MeshSubmap(shape.points, shape.vertices, shape.cycles, options, describe, {},
+      [](std::size_t p) { return "input point " + std::to_string(p); });
+    FAIL() << "no error";
+  }
+  catch (const ags::InputError& error)
+  {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("input point 0 to input point 1"), std::string::npos) << message;
+    EXPECT_NE(message.find("input point 2 to input point 3"), std::string::npos) << message;
+  }
+}
+
+TEST(MeshSubmap, AnisotropicSizesGradeTheSpacing)
+{
+  // One 10 × 10 map whose bottom asks for 0.5 at its left end and 2 at its right.
+  const std::vector<Point2> points{ { 0, 0 }, { 10, 0 }, { 10, 10 }, { 0, 10 } };
+  ags::SubmapOptions options;
+  options.elementSize = 1.0;
+  auto describe = [&](const std::vector<std::size_t>& chain, bool) {
+    ags::EdgeDescription edge;
+    for (std::size_t p : chain)
+    {
+      edge.curve.push_back(points[p]);
+    }
+    edge.startSize = edge.endSize = 1.0;
+    if (chain.front() == 0 && chain.back() == 1)
+    {
+      edge.startSize = 0.5;
+      edge.endSize = 2.0;
+    }
+    return edge;
+  };
+  const ags::SubmapMesh mesh =
+    ags::MeshSubmap(points, std::vector<bool>(4, true), { { 0, 1, 2, 3 } }, options, describe);
+  std::vector<double> bottom;
+  for (const Point2& node : mesh.nodes)
+  {
+    if (node.y == 0.0)
+    {
+      bottom.push_back(node.x);
+    }
+  }
+  std::sort(bottom.begin(), bottom.end());
+  ASSERT_GE(bottom.size(), 4u);
+  EXPECT_LT(bottom[1] - bottom[0], 0.8);
+  EXPECT_GT(bottom[bottom.size() - 1] - bottom[bottom.size() - 2], 1.2);
+  EXPECT_GT(ags::MinimumScaledJacobian(mesh.nodes, mesh.quads), 0.0);
+}
+
+TEST(GradedPositions, SpanTheLengthWithSizesInGeometricProgression)
+{
+  const std::vector<double> positions = ags::GradedPositions(10.0, 5, 1.0, 3.0);
+  ASSERT_EQ(positions.size(), 6u);
+  EXPECT_EQ(positions.front(), 0.0);
+  EXPECT_EQ(positions.back(), 10.0);
+  const double ratio = (positions[2] - positions[1]) / (positions[1] - positions[0]);
+  EXPECT_NEAR((positions[5] - positions[4]) / (positions[4] - positions[3]), ratio, 1e-9);
+  EXPECT_NEAR(ratio, std::pow(3.0, 0.25), 1e-9);
+}
+
+TEST(SmoothInterior, UntanglesAnInvertedNodeAndLeavesGoodCellsAlone)
+{
+  // A 2 × 2 grid of the unit square whose centre node is thrown outside its cells.
+  std::vector<Point2> nodes{ { 0, 0 }, { 1, 0 }, { 2, 0 }, { 0, 1 }, { 2, 1 }, { 0, 2 }, { 1, 2 }, { 2, 2 }, { 1.9, 1.95 } };
+  const std::vector<ags::Quad> quads{ { 0, 1, 8, 3 }, { 1, 2, 4, 8 }, { 3, 8, 6, 5 }, { 8, 4, 7, 6 } };
+  ASSERT_LE(ags::MinimumScaledJacobian(nodes, quads), 0.0);
+  const std::vector<bool> moved = ags::SmoothInterior(nodes, 8, quads, 20);
+  EXPECT_TRUE(moved[0]);
+  EXPECT_NEAR(ags::MinimumScaledJacobian(nodes, quads), 1.0, 1e-6);
+}
+
+} // namespace

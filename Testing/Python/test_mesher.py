@@ -10,7 +10,7 @@ import unittest
 
 from vtkmodules.vtkCommonCore import vtkIdList
 
-from agstest import FACES, ErrorLog, read
+from agstest import FACES, ErrorLog, is_rectangle, polygons, read
 from artgallerysubmap import (vtkConcavityMarker, vtkNotchDiagramBuilder, vtkSubmapTFIMesher,
                               vtkVirtualFacePartitioner)
 import meshcheck
@@ -59,19 +59,29 @@ class Pipeline:
         self.mesher.SetInputConnection(self.partition.GetOutputPort())
         self.errors = ErrorLog(self.marker, self.diagram, self.partition, self.mesher)
 
-    def mesh(self, face, element_size):
+    def mesh(self, face, element_size, diagram_type=vtkNotchDiagramBuilder.NOTCH):
         self.marker.SetInputData(face)
         self.marker.SetElementSize(element_size)
+        self.diagram.SetDiagramType(diagram_type)
         self.mesher.Update()
         return self.mesher.GetOutput()
+
+    def all_rectangles(self):
+        """Whether every virtual face is a rectangle (the partition, not the mesher, decides
+        whether a rectilinear face's mesh can be all right angles)."""
+        partition = self.partition.GetOutput()
+        return all(is_rectangle(partition, p) for p in polygons(partition))
 
 
 class MesherTest(unittest.TestCase):
     def setUp(self):
         self.pipeline = Pipeline()
 
-    def check_mesh(self, face, element_size, label, rectilinear):
-        mesh = self.pipeline.mesh(face, element_size)
+    def check_mesh(self, face, element_size, label, rectilinear, diagram_type=vtkNotchDiagramBuilder.NOTCH):
+        mesh = self.pipeline.mesh(face, element_size, diagram_type)
+        # Right angles need rectangles: a stage-2 line may run slanted (eqn 5 and 6 weigh
+        # orthogonality against length), and a slanted side cannot have right angles.
+        rectilinear = rectilinear and self.pipeline.all_rectangles()
         self.assertEqual(self.pipeline.errors.messages, [], label)
         summary = meshcheck.summary(mesh, face)
         bounds = face.GetBounds()
@@ -136,16 +146,30 @@ class MesherTest(unittest.TestCase):
                     result.append(turn % 360.0)
         return result
 
-    def test_random_rectilinear_faces(self):
-        for seed in range(FACES_WITHOUT_HOLES):
-            face, _ = random_face(seed)
-            self.check_mesh(face, 0.5, "seed %d" % seed, rectilinear=True)
+    def check_random_faces(self, faces, diagram_type):
+        rectangles = 0
+        for label, face in faces:
+            self.check_mesh(face, 0.5, label, True, diagram_type)
+            rectangles += self.pipeline.all_rectangles()
+        return rectangles
 
-    def test_random_rectilinear_faces_with_holes(self):
-        for seed in range(FACES_WITH_HOLES):
-            face, loops = random_face(10000 + seed, holes=2, size=12, cells=90)
+    def random_faces(self):
+        for seed in range(FACES_WITHOUT_HOLES):
+            yield "seed %d" % seed, random_face(seed)[0]
+        for seed in range(10000, 10000 + FACES_WITH_HOLES):
+            face, loops = random_face(seed, holes=2, size=12, cells=90)
             self.assertGreater(len(loops), 1)
-            self.check_mesh(face, 0.5, "seed %d" % (10000 + seed), rectilinear=True)
+            yield "seed %d" % seed, face
+
+    def test_random_rectilinear_faces(self):
+        rectangles = self.check_random_faces(self.random_faces(), vtkNotchDiagramBuilder.NOTCH)
+        print("notch diagram: %d of %d random rectilinear faces cut into rectangles only"
+              % (rectangles, FACES_WITHOUT_HOLES + FACES_WITH_HOLES))
+
+    def test_random_rectilinear_faces_in_minimum_rectangles(self):
+        # Every part a rectangle: every mesh all right angles, without irregular nodes.
+        rectangles = self.check_random_faces(self.random_faces(), vtkNotchDiagramBuilder.MINIMUM_RECTANGLES)
+        self.assertEqual(rectangles, FACES_WITHOUT_HOLES + FACES_WITH_HOLES)
 
 
 if __name__ == "__main__":

@@ -1,6 +1,7 @@
 # The VTK-free core: plain C++17 (std::thread for stage 2) and CGAL. CGAL headers are included only in .cxx files.
 add_library(ArtGallerySubmapCore STATIC
   ChordSelection.cxx
+  ConcaveBends.cxx
   Concavity.cxx
   FaceBoundary.cxx
   Faces.cxx

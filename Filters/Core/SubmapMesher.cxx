@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "SubmapMesher.h"
 
+#include "ConcaveBends.h"
 #include "IntervalAssignment.h"
 
 #include <algorithm>
@@ -327,8 +328,11 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
   {
     throw InputError("the element size must be a positive number");
   }
-  SubmapTopology topology = BuildSubmapTopology(points, vertexHint, cycles);
+  const BendSplit split = SplitConcaveBends(
+    points, vertexHint, cycles, options.bendTurn, 0.3 * options.elementSize);
+  SubmapTopology topology = BuildSubmapTopology(split.points, split.vertexHint, split.cycles);
   PickCorners(topology);
+  auto nameOfFace = [&](std::size_t f) { return NameOf(faceName, "virtual face", split.origin[f]); };
   for (std::size_t f = 0; f < topology.faces.size(); ++f)
   {
     std::vector<std::size_t> edges;
@@ -339,7 +343,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
     std::sort(edges.begin(), edges.end());
     if (std::adjacent_find(edges.begin(), edges.end()) != edges.end())
     {
-      throw InputError(NameOf(faceName, "virtual face", f) +
+      throw InputError(nameOfFace(f) +
         " walks an edge both ways (a bridge into a hole); the mesher needs virtual faces that "
         "are simple polygons: split the hole with split lines instead (SmoothHoleSplits)");
     }
@@ -351,9 +355,14 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
   for (std::size_t e = 0; e < edgeCount; ++e)
   {
     const std::vector<std::size_t>& chain = topology.edges[e].points;
-    if (describe && chain.back() < points.size() && chain.front() < points.size())
+    if (describe)
     {
-      described[e] = describe(chain, topology.edges[e].useCount == 1);
+      std::vector<Point2> positions;
+      for (std::size_t p : chain)
+      {
+        positions.push_back(topology.points[p]);
+      }
+      described[e] = describe(chain, positions, topology.edges[e].useCount == 1);
     }
     else
     {
@@ -378,7 +387,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
   };
 
   const auto assignmentStart = std::chrono::steady_clock::now();
-  IntervalSetup setup = SetUpIntervals(topology, described, faceName);
+  IntervalSetup setup = SetUpIntervals(topology, described, nameOfFace);
   const IntervalSolution solution = SolveIntervals(
     setup.problem,
     [&](std::size_t v) {
@@ -573,7 +582,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
     }
     mesh.sourcePoint.resize(mesh.nodes.size(), -1);
     mesh.onBoundary.resize(mesh.nodes.size(), 0);
-    mesh.quadFace.resize(mesh.quads.size(), f);
+    mesh.quadFace.resize(mesh.quads.size(), split.origin[f]);
     mesh.smoothed.resize(mesh.quads.size(), 0);
     const std::vector<Quad> faceQuads(mesh.quads.begin() + static_cast<std::ptrdiff_t>(firstQuad), mesh.quads.end());
     if (MinimumScaledJacobian(mesh.nodes, faceQuads) < options.smoothingThreshold)

@@ -12,7 +12,7 @@
  * the lines of rectilinear blocks are straight; each map is filled by transfinite
  * interpolation (a linear Coons patch), each primitive by one patch per corner. Patches
  * whose cells come out poor are improved by a constrained smoother that moves only their
- * interior nodes.
+ * interior nodes. Virtual faces with a concave bend are split at it first (ConcaveBends).
  */
 #ifndef ags_SubmapMesher_h
 #define ags_SubmapMesher_h
@@ -42,11 +42,12 @@ struct EdgeDescription
   int frozenCount = 0;
 };
 
-/// Describes the edge with this chain of input points (start vertex first); `onBoundary`
+/// Describes the edge with this chain of points (start vertex first; ids past the input's
+/// points are points the mesher added, at `positions`, one per chain point); `onBoundary`
 /// when one virtual face uses it (a piece of the face's boundary, walked in its loop's
 /// direction), not when two do (a split line or bridge).
-using EdgeDescriber =
-  std::function<EdgeDescription(const std::vector<std::size_t>& chain, bool onBoundary)>;
+using EdgeDescriber = std::function<EdgeDescription(
+  const std::vector<std::size_t>& chain, const std::vector<Point2>& positions, bool onBoundary)>;
 
 struct SubmapOptions
 {
@@ -54,6 +55,8 @@ struct SubmapOptions
   /// Patches whose smallest scaled Jacobian is below this are smoothed.
   double smoothingThreshold = 0.5;
   int smoothingIterations = 100;
+  /// Concave bends turning by this many degrees or more are split (ConcaveBends.h).
+  double bendTurn = 60.0;
 };
 
 struct SubmapEdgeCount
@@ -74,7 +77,7 @@ struct SubmapMesh
   std::vector<std::size_t> quadFace;       ///< the input cycle each quad is in
   std::vector<unsigned char> smoothed;     ///< per quad: moved by the smoother
   std::vector<SubmapEdgeCount> edges;
-  std::vector<PatchType> faceTypes;        ///< per input cycle
+  std::vector<PatchType> faceTypes;        ///< per face meshed (input cycles split at bends)
   std::size_t componentCount = 0;          ///< independent interval-assignment components
   double assignmentSeconds = 0.0;          ///< time spent in the interval assignment, for benchmarks
 };

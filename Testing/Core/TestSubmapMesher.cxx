@@ -242,7 +242,7 @@ TEST(MeshSubmap, AFrozenEdgeKeepsItsCountAndOppositeSidesFollow)
   ags::SubmapOptions options;
   options.elementSize = 2.5;
   // The bottom edge (points 0 to 1) frozen at 7 segments.
-  auto describe = [&](const std::vector<std::size_t>& chain, bool) {
+  auto describe = [&](const std::vector<std::size_t>& chain, const std::vector<Point2>&, bool) {
     ags::EdgeDescription edge;
     for (std::size_t p : chain)
     {
@@ -274,7 +274,7 @@ TEST(MeshSubmap, ContradictingFrozenCountsAreAnErrorNamingTheEdges)
   options.elementSize = 2.5;
   // Bottom (0-1) at 7, the opposite side of the lower block (2-3 plus 3-6) can then not
   // be at 3 + 3.
-  auto describe = [&](const std::vector<std::size_t>& chain, bool) {
+  auto describe = [&](const std::vector<std::size_t>& chain, const std::vector<Point2>&, bool) {
     ags::EdgeDescription edge;
     for (std::size_t p : chain)
     {
@@ -318,7 +318,7 @@ TEST(MeshSubmap, AnisotropicSizesGradeTheSpacing)
   const std::vector<Point2> points{ { 0, 0 }, { 10, 0 }, { 10, 10 }, { 0, 10 } };
   ags::SubmapOptions options;
   options.elementSize = 1.0;
-  auto describe = [&](const std::vector<std::size_t>& chain, bool) {
+  auto describe = [&](const std::vector<std::size_t>& chain, const std::vector<Point2>&, bool) {
     ags::EdgeDescription edge;
     for (std::size_t p : chain)
     {

@@ -1,0 +1,267 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "ConcaveBends.h"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+namespace ags
+{
+namespace
+{
+
+constexpr double StraightTolerance = 0.5; ///< degrees: a point turning less runs straight on
+
+double InteriorAngle(const std::vector<Point2>& points, const std::vector<std::size_t>& cycle, std::size_t i)
+{
+  const std::size_t n = cycle.size();
+  const Point2 here = points[cycle[i]];
+  return CounterClockwiseAngle(points[cycle[(i + 1) % n]] - here, points[cycle[(i + n - 1) % n]] - here);
+}
+
+struct Bend
+{
+  std::size_t cycle = 0;
+  std::size_t middle = 0;  ///< position in the cycle of the point that becomes a vertex
+  Point2 before;           ///< direction of the boundary entering the bend
+  Point2 after;            ///< direction of the boundary leaving it
+};
+
+/// The first concave bend of the cycles that turns by at least `minimumTurn`.
+std::optional<Bend> FindBend(const BendSplit& split, double minimumTurn)
+{
+  for (std::size_t c = 0; c < split.cycles.size(); ++c)
+  {
+    const std::vector<std::size_t>& cycle = split.cycles[c];
+    const std::size_t n = cycle.size();
+    std::size_t start = 0;
+    while (start < n && !split.vertexHint[cycle[start]])
+    {
+      ++start;
+    }
+    if (start == n)
+    {
+      continue; // no vertex: a smooth loop, which the topology gives vertices of its own
+    }
+    // Runs of concave non-vertex points, walking from a vertex.
+    for (std::size_t k = 1; k <= n; ++k)
+    {
+      std::size_t first = (start + k) % n;
+      if (split.vertexHint[cycle[first]] || InteriorAngle(split.points, cycle, first) <= 180.0 + StraightTolerance)
+      {
+        continue;
+      }
+      double turn = 0.0;
+      std::size_t length = 0;
+      for (std::size_t i = first; !split.vertexHint[cycle[i]]; i = (i + 1) % n, ++length)
+      {
+        const double angle = InteriorAngle(split.points, cycle, i);
+        if (angle <= 180.0 + StraightTolerance)
+        {
+          break;
+        }
+        turn += angle - 180.0;
+      }
+      if (turn >= minimumTurn)
+      {
+        double walked = 0.0;
+        std::size_t middle = first;
+        for (std::size_t step = 0; step < length; ++step)
+        {
+          const std::size_t i = (first + step) % n;
+          walked += InteriorAngle(split.points, cycle, i) - 180.0;
+          middle = i;
+          if (walked >= 0.5 * turn)
+          {
+            break;
+          }
+        }
+        const std::size_t last = (first + length - 1) % n;
+        Bend bend;
+        bend.cycle = c;
+        bend.middle = middle;
+        bend.before = split.points[cycle[first]] - split.points[cycle[(first + n - 1) % n]];
+        bend.after = split.points[cycle[(last + 1) % n]] - split.points[cycle[last]];
+        return bend;
+      }
+      k += length; // past this run
+    }
+  }
+  return std::nullopt;
+}
+
+/// Where the ray from the cycle's point at `from` along `direction` first meets the
+/// cycle: the segment (its start's position) and the parameter along it.
+std::optional<std::pair<std::size_t, double>> FirstHit(
+  const BendSplit& split, const std::vector<std::size_t>& cycle, std::size_t from, Point2 direction)
+{
+  const std::size_t n = cycle.size();
+  const Point2 origin = split.points[cycle[from]];
+  std::optional<std::pair<std::size_t, double>> best;
+  double bestDistance = 0.0;
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    if (k == from || (k + 1) % n == from)
+    {
+      continue; // the segments at the ray's own start
+    }
+    const Point2 a = split.points[cycle[k]];
+    const Point2 b = split.points[cycle[(k + 1) % n]];
+    const Point2 along = b - a;
+    const double denominator = Cross(direction, along);
+    if (denominator == 0.0)
+    {
+      continue;
+    }
+    const double distance = Cross(a - origin, along) / denominator; // along the ray
+    const double t = Cross(a - origin, direction) / denominator;     // along the segment
+    if (distance > 0.0 && t >= 0.0 && t <= 1.0 && (!best || distance < bestDistance))
+    {
+      best = std::make_pair(k, t);
+      bestDistance = distance;
+    }
+  }
+  return best;
+}
+
+/// Whether direction d leaves the cycle's point at position i into the face.
+bool IntoFace(const BendSplit& split, const std::vector<std::size_t>& cycle, std::size_t i, Point2 d)
+{
+  const std::size_t n = cycle.size();
+  const Point2 here = split.points[cycle[i]];
+  const Point2 next = split.points[cycle[(i + 1) % n]] - here;
+  const Point2 previous = split.points[cycle[(i + n - 1) % n]] - here;
+  const double wedge = CounterClockwiseAngle(next, previous);
+  const double toRay = CounterClockwiseAngle(next, d);
+  return toRay > 1e-6 && toRay < wedge - 1e-6;
+}
+
+/// Puts point p into every cycle between a and b, where they are consecutive.
+void InsertBetween(BendSplit& split, std::size_t a, std::size_t b, std::size_t p)
+{
+  for (std::vector<std::size_t>& cycle : split.cycles)
+  {
+    const std::size_t n = cycle.size();
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      const std::size_t u = cycle[k];
+      const std::size_t v = cycle[(k + 1) % n];
+      if ((u == a && v == b) || (u == b && v == a))
+      {
+        cycle.insert(cycle.begin() + static_cast<std::ptrdiff_t>(k) + 1, p);
+        break;
+      }
+    }
+  }
+}
+
+/// Casts the ray from point `vertex` along `direction` in whichever cycle it enters, and
+/// cuts that cycle in two along it. Returns false where it meets no boundary far enough.
+bool Cut(BendSplit& split, std::size_t vertex, Point2 direction, double snapDistance)
+{
+  for (std::size_t c = 0; c < split.cycles.size(); ++c)
+  {
+    std::vector<std::size_t>& cycle = split.cycles[c];
+    const auto at = std::find(cycle.begin(), cycle.end(), vertex);
+    if (at == cycle.end())
+    {
+      continue;
+    }
+    const std::size_t from = static_cast<std::size_t>(at - cycle.begin());
+    if (!IntoFace(split, cycle, from, direction))
+    {
+      continue;
+    }
+    const auto hit = FirstHit(split, cycle, from, direction);
+    if (!hit)
+    {
+      return false;
+    }
+    const std::size_t n = cycle.size();
+    const std::size_t a = cycle[hit->first];
+    const std::size_t b = cycle[(hit->first + 1) % n];
+    const Point2 where = split.points[a] + hit->second * (split.points[b] - split.points[a]);
+    if (Length(where - split.points[vertex]) < 2.0 * snapDistance)
+    {
+      return false; // the bend's corner block would be a sliver
+    }
+    std::size_t target;
+    if (Length(where - split.points[a]) <= snapDistance)
+    {
+      target = a;
+    }
+    else if (Length(where - split.points[b]) <= snapDistance)
+    {
+      target = b;
+    }
+    else
+    {
+      target = split.points.size();
+      split.points.push_back(where);
+      split.vertexHint.push_back(true);
+      InsertBetween(split, a, b, target);
+    }
+    split.vertexHint[target] = true;
+    // Cut this cycle (it may have grown by the insertion) at the vertex and the target.
+    std::vector<std::size_t>& cut = split.cycles[c];
+    const std::size_t m = cut.size();
+    const std::size_t i = static_cast<std::size_t>(std::find(cut.begin(), cut.end(), vertex) - cut.begin());
+    const std::size_t j = static_cast<std::size_t>(std::find(cut.begin(), cut.end(), target) - cut.begin());
+    if (j == m || (i + 1) % m == j || (j + 1) % m == i)
+    {
+      return false; // the ray ran along a segment at the vertex
+    }
+    std::vector<std::size_t> first;
+    std::vector<std::size_t> second;
+    for (std::size_t k = i;; k = (k + 1) % m)
+    {
+      first.push_back(cut[k]);
+      if (k == j)
+      {
+        break;
+      }
+    }
+    for (std::size_t k = j;; k = (k + 1) % m)
+    {
+      second.push_back(cut[k]);
+      if (k == i)
+      {
+        break;
+      }
+    }
+    const std::size_t origin = split.origin[c];
+    split.cycles[c] = std::move(first);
+    split.cycles.push_back(std::move(second));
+    split.origin.push_back(origin);
+    return true;
+  }
+  return false;
+}
+
+} // namespace
+
+BendSplit SplitConcaveBends(std::vector<Point2> points, std::vector<bool> vertexHint,
+  std::vector<std::vector<std::size_t>> cycles, double minimumTurn, double snapDistance)
+{
+  BendSplit split;
+  split.points = std::move(points);
+  split.vertexHint = std::move(vertexHint);
+  split.vertexHint.resize(split.points.size(), false);
+  split.cycles = std::move(cycles);
+  split.origin.resize(split.cycles.size());
+  for (std::size_t c = 0; c < split.origin.size(); ++c)
+  {
+    split.origin[c] = c;
+  }
+  while (const std::optional<Bend> bend = FindBend(split, minimumTurn))
+  {
+    const std::size_t vertex = split.cycles[bend->cycle][bend->middle];
+    // The bend's middle is a vertex from now on, cut or not, so it is not found again.
+    split.vertexHint[vertex] = true;
+    Cut(split, vertex, bend->before, snapDistance);
+    Cut(split, vertex, -1.0 * bend->after, snapDistance);
+  }
+  return split;
+}
+
+} // namespace ags

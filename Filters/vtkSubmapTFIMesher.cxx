@@ -3,6 +3,7 @@
 
 #include "AgsVtkHelpers.h"
 #include "Core/Faces.h"
+#include "Core/InputBoundary.h"
 #include "Core/InputError.h"
 #include "Core/SubmapMesher.h"
 
@@ -20,12 +21,14 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkQuad.h"
 #include "vtkSmartPointer.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -132,31 +135,171 @@ ags::PlaneFrame FrameOfFace(const PartitionFace& face, const agsvtk::PointReader
   return frame;
 }
 
-/// The output's quality summary: by vtkMeshQuality, the smallest scaled Jacobian and the
-/// share of quads whose angles are all within 5° of 90°.
+/// Stage 1's record of the input loops, passed on by stages 2 and 3; null when the input
+/// carries none (boundary nodes then go on stage 1's chords).
+std::unique_ptr<ags::InputBoundary> ReadInputBoundary(vtkFieldData* fields)
+{
+  vtkDataArray* points = fields->GetArray("InputLoopPoints");
+  if (!points)
+  {
+    return nullptr;
+  }
+  vtkDataArray* offsets = RequiredArray(fields, "InputLoopOffsets", "field");
+  vtkDataArray* sizes = RequiredArray(fields, "InputSegmentTargetSize", "field");
+  vtkDataArray* edges = RequiredArray(fields, "InputSegmentEdgeId", "field");
+  vtkDataArray* frozen = RequiredArray(fields, "InputSegmentFrozenCount", "field");
+  const vtkIdType total = points->GetNumberOfTuples();
+  if (points->GetNumberOfComponents() != 3 || offsets->GetNumberOfTuples() < 1 ||
+    sizes->GetNumberOfTuples() != total || edges->GetNumberOfTuples() != total ||
+    frozen->GetNumberOfTuples() != total ||
+    static_cast<vtkIdType>(offsets->GetTuple1(offsets->GetNumberOfTuples() - 1)) != total)
+  {
+    throw ags::InputError("the InputLoop and InputSegment field arrays do not fit together: give "
+                          "the output of the Virtual Face Partitioner");
+  }
+  std::vector<ags::InputBoundaryLoop> loops(static_cast<std::size_t>(offsets->GetNumberOfTuples() - 1));
+  for (std::size_t l = 0; l < loops.size(); ++l)
+  {
+    const auto begin = static_cast<vtkIdType>(offsets->GetTuple1(static_cast<vtkIdType>(l)));
+    const auto end = static_cast<vtkIdType>(offsets->GetTuple1(static_cast<vtkIdType>(l) + 1));
+    if (begin < 0 || end > total || end - begin < 2)
+    {
+      throw ags::InputError("InputLoopOffsets gives loop " + std::to_string(l) + " fewer than 2 points");
+    }
+    for (vtkIdType k = begin; k < end; ++k)
+    {
+      const double* p = points->GetTuple3(k);
+      loops[l].points.push_back({ p[0], p[1], p[2] });
+      loops[l].targetSize.push_back(sizes->GetTuple1(k));
+      loops[l].edgeId.push_back(static_cast<long long>(edges->GetTuple1(k)));
+      loops[l].frozenCount.push_back(static_cast<int>(frozen->GetTuple1(k)));
+    }
+  }
+  return std::make_unique<ags::InputBoundary>(std::move(loops));
+}
+
+/// Where one face's points lie on the input boundary, and the edge descriptions that follow.
+class BoundaryPlacement
+{
+public:
+  BoundaryPlacement(const ags::InputBoundary* boundary, const ags::PlaneFrame& frame, double elementSize)
+    : Boundary(boundary)
+    , Frame(frame)
+    , ElementSize(elementSize)
+  {
+  }
+
+  /// Records point p's place on the boundary (loop < 0: none).
+  void Add(long long loop, double parameter)
+  {
+    const bool on = this->Boundary && loop >= 0 &&
+      static_cast<std::size_t>(loop) < this->Boundary->LoopCount() && parameter >= 0.0;
+    this->Loop.push_back(on ? loop : -1);
+    this->Parameter.push_back(on ? parameter : -1.0);
+  }
+  bool OnBoundary(std::size_t p) const { return p < this->Loop.size() && this->Loop[p] >= 0; }
+  /// The point of the input boundary a boundary point stands for.
+  ags::Vec3 Position(std::size_t p) const
+  {
+    return this->Boundary->PointAt(static_cast<std::size_t>(this->Loop[p]), this->Parameter[p]);
+  }
+
+  ags::EdgeDescription Describe(const std::vector<std::size_t>& chain,
+    const std::vector<ags::Point2>& positions, bool onBoundary, const ags::ItemNamer& pointName) const
+  {
+    ags::EdgeDescription edge;
+    edge.startSize = this->VertexSize(chain.front());
+    edge.endSize = this->VertexSize(chain.back());
+    const long long loop = this->LoopOf(chain);
+    if (!onBoundary || loop < 0)
+    {
+      edge.curve = positions;
+      return edge;
+    }
+    const auto l = static_cast<std::size_t>(loop);
+    const double from = this->ParameterOf(chain.front(), positions.front(), l);
+    const double to = this->ParameterOf(chain.back(), positions.back(), l);
+    for (const ags::Vec3& p : this->Boundary->Between(l, from, to))
+    {
+      edge.curve.push_back(this->Frame.ToPlane(p));
+    }
+    const ags::BoundarySpan span = this->Boundary->Span(l, from, to);
+    if (span.partlyFrozen)
+    {
+      throw ags::InputError("input cell " + std::to_string(span.frozenEdge) + " has a FrozenCount of " +
+        std::to_string(span.frozenCount) + ", but the boundary edge from " + pointName(chain.front()) +
+        " to " + pointName(chain.back()) + " runs on past its end: a frozen cell must end at corners of the face");
+    }
+    edge.frozenGroup = span.frozenEdge;
+    edge.frozenCount = span.frozenCount;
+    return edge;
+  }
+
+private:
+  /// The loop a boundary chain runs along: that of any of its points on the boundary.
+  long long LoopOf(const std::vector<std::size_t>& chain) const
+  {
+    for (std::size_t p : chain)
+    {
+      if (this->OnBoundary(p))
+      {
+        return this->Loop[p];
+      }
+    }
+    return -1;
+  }
+  /// A point's place on loop l: recorded, or, for a point the mesher added, projected.
+  double ParameterOf(std::size_t p, const ags::Point2& position, std::size_t l) const
+  {
+    return this->OnBoundary(p) ? this->Parameter[p] : this->Boundary->Project(l, this->Frame.ToSpace(position));
+  }
+  /// The target size at a vertex: the smallest of the input edges it joins, so that the
+  /// sizes of neighbouring edges grade into each other; the global size elsewhere.
+  double VertexSize(std::size_t p) const
+  {
+    if (!this->OnBoundary(p))
+    {
+      return this->ElementSize;
+    }
+    const auto l = static_cast<std::size_t>(this->Loop[p]);
+    double size = this->ElementSize;
+    for (const bool after : { false, true })
+    {
+      const double own = this->Boundary->SizeAt(l, this->Parameter[p], after);
+      size = std::min(size, own > 0.0 ? own : this->ElementSize);
+    }
+    return size;
+  }
+
+  const ags::InputBoundary* Boundary;
+  ags::PlaneFrame Frame;
+  double ElementSize;
+  std::vector<long long> Loop;
+  std::vector<double> Parameter;
+};
+
+/// The output's quality summary: by Verdict (vtkMeshQuality's per-cell functions, on one
+/// reused quad rather than three passes of the filter), the smallest scaled Jacobian and
+/// the share of quads whose angles are all within 5° of 90°.
 void AddQualitySummary(vtkPolyData* mesh, vtkFieldData* fieldData)
 {
-  auto measure = [mesh](void (vtkMeshQuality::*select)()) {
-    vtkNew<vtkPolyData> shallow;
-    shallow->ShallowCopy(mesh);
-    vtkNew<vtkMeshQuality> quality;
-    quality->SetInputData(shallow);
-    (quality.Get()->*select)();
-    quality->SaveCellQualityOn();
-    quality->Update();
-    return vtkSmartPointer<vtkDataArray>(
-      vtkDataSet::SafeDownCast(quality->GetOutput())->GetCellData()->GetArray("Quality"));
-  };
-  vtkSmartPointer<vtkDataArray> jacobian = measure(&vtkMeshQuality::SetQuadQualityMeasureToScaledJacobian);
-  vtkSmartPointer<vtkDataArray> smallest = measure(&vtkMeshQuality::SetQuadQualityMeasureToMinAngle);
-  vtkSmartPointer<vtkDataArray> largest = measure(&vtkMeshQuality::SetQuadQualityMeasureToMaxAngle);
-  const vtkIdType cells = mesh->GetNumberOfCells();
+  vtkNew<vtkQuad> quad;
+  vtkPoints* corners = quad->GetPoints();
+  const agsvtk::PointReader pointOf(mesh->GetPoints());
+  const vtkIdType* connectivity =
+    vtkIdTypeArray::FastDownCast(mesh->GetPolys()->GetConnectivityArray())->GetPointer(0);
+  const vtkIdType cells = mesh->GetNumberOfPolys();
   double minimum = cells > 0 ? 1.0 : 0.0;
   vtkIdType orthogonal = 0;
   for (vtkIdType c = 0; c < cells; ++c)
   {
-    minimum = std::min(minimum, jacobian->GetTuple1(c));
-    if (smallest->GetTuple1(c) >= 85.0 && largest->GetTuple1(c) <= 95.0)
+    for (vtkIdType k = 0; k < 4; ++k)
+    {
+      const ags::Vec3 p = pointOf(connectivity[4 * c + k]);
+      corners->SetPoint(k, p.x, p.y, p.z);
+    }
+    minimum = std::min(minimum, vtkMeshQuality::QuadScaledJacobian(quad));
+    if (vtkMeshQuality::QuadMinAngle(quad) >= 85.0 && vtkMeshQuality::QuadMaxAngle(quad) <= 95.0)
     {
       ++orthogonal;
     }
@@ -209,6 +352,19 @@ int vtkSubmapTFIMesher::RequestData(
     }
     const std::vector<PartitionFace> faces = ReadPartition(input);
     vtkDataArray* kinds = input->GetPointData()->GetArray("VertexKind");
+    const std::unique_ptr<ags::InputBoundary> boundary = ReadInputBoundary(input->GetFieldData());
+    vtkDataArray* parameters = input->GetPointData()->GetArray("BoundaryParameter");
+    vtkDataArray* loopIds = input->GetPointData()->GetArray("LoopId");
+    if (boundary && (!parameters || !loopIds))
+    {
+      throw ags::InputError("the input has InputLoopPoints but no BoundaryParameter and LoopId "
+                            "point arrays: give the output of the Virtual Face Partitioner");
+    }
+    if (!boundary)
+    {
+      vtkWarningMacro("The input carries no InputLoopPoints: boundary nodes are placed on the "
+                      "stage-1 chords, not on the input boundary.");
+    }
     constexpr std::size_t NoLocal = static_cast<std::size_t>(-1);
     std::vector<std::size_t> localOf(static_cast<std::size_t>(input->GetNumberOfPoints()), NoLocal);
     for (std::size_t f = 0; f < faces.size(); ++f)
@@ -218,6 +374,7 @@ int vtkSubmapTFIMesher::RequestData(
       std::vector<vtkIdType> global;
       std::vector<ags::Point2> planar;
       std::vector<bool> isVertex;
+      BoundaryPlacement onInput(boundary.get(), frame, options.elementSize);
       std::vector<std::vector<std::size_t>> cycles(face.parts.size());
       for (std::size_t p = 0; p < face.parts.size(); ++p)
       {
@@ -228,7 +385,9 @@ int vtkSubmapTFIMesher::RequestData(
           {
             local = global.size();
             global.push_back(id);
-            planar.push_back(frame.ToPlane(pointOf(id)));
+            onInput.Add(boundary ? static_cast<long long>(loopIds->GetTuple1(id)) : -1,
+              boundary ? parameters->GetTuple1(id) : -1.0);
+            planar.push_back(frame.ToPlane(onInput.OnBoundary(local) ? onInput.Position(local) : pointOf(id)));
             isVertex.push_back(kinds->GetTuple1(id) != 0.0);
           }
           cycles[p].push_back(local);
@@ -249,16 +408,25 @@ int vtkSubmapTFIMesher::RequestData(
         this->UpdateProgress((static_cast<double>(f) + fraction) / static_cast<double>(faces.size()));
         return !this->CheckAbort();
       };
+      ags::EdgeDescriber describe;
+      if (boundary)
+      {
+        describe = [&](const std::vector<std::size_t>& chain, const std::vector<ags::Point2>& positions,
+                     bool onBoundary) { return onInput.Describe(chain, positions, onBoundary, pointName); };
+      }
       const ags::SubmapMesh mesh =
-        ags::MeshSubmap(planar, isVertex, cycles, options, {}, faceName, pointName, progress);
+        ags::MeshSubmap(planar, isVertex, cycles, options, describe, faceName, pointName, progress);
 
       const vtkIdType firstPoint = static_cast<vtkIdType>(pointKind.size());
       for (std::size_t n = 0; n < mesh.nodes.size(); ++n)
       {
-        // Stage 1–3 vertices keep their input coordinates exactly.
+        // Stage 1–3 vertices keep their coordinates exactly (on the input boundary where
+        // they stand for a point of it).
         const long long source = mesh.sourcePoint[n];
-        const ags::Vec3 p = source >= 0 ? pointOf(global[static_cast<std::size_t>(source)])
-                                        : frame.ToSpace(mesh.nodes[n]);
+        const auto local = static_cast<std::size_t>(source);
+        const ags::Vec3 p = source < 0 ? frame.ToSpace(mesh.nodes[n])
+          : onInput.OnBoundary(local)   ? onInput.Position(local)
+                                        : pointOf(global[local]);
         coordinates.insert(coordinates.end(), { p.x, p.y, p.z });
         pointOnBoundary.push_back(mesh.onBoundary[n]);
         pointKind.push_back(source >= 0

@@ -106,6 +106,29 @@ double InputBoundary::SizeAt(std::size_t loop, double s, bool after) const
   return this->Loops[loop].targetSize[this->SegmentAt(loop, s, after)];
 }
 
+double InputBoundary::Project(std::size_t loop, const Vec3& p) const
+{
+  const InputBoundaryLoop& input = this->Loops[loop];
+  const std::size_t n = input.points.size();
+  const std::vector<double>& at = this->At[loop];
+  double best = 0.0;
+  double bestDistance = -1.0;
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    const Vec3 a = input.points[k];
+    const Vec3 d = input.points[(k + 1) % n] - a;
+    const double span = Dot(d, d);
+    const double t = span > 0.0 ? std::clamp(Dot(p - a, d) / span, 0.0, 1.0) : 0.0;
+    const double distance = Length(a + t * d - p);
+    if (bestDistance < 0.0 || distance < bestDistance)
+    {
+      bestDistance = distance;
+      best = at[k] + t * (at[k + 1] - at[k]);
+    }
+  }
+  return this->Wrap(loop, best);
+}
+
 BoundarySpan InputBoundary::Span(std::size_t loop, double from, double to) const
 {
   const InputBoundaryLoop& input = this->Loops[loop];

@@ -52,6 +52,8 @@ public:
   /// The target size of the segment just after (forward) or just before arclength s;
   /// 0 where the input gave none.
   double SizeAt(std::size_t loop, double s, bool after) const;
+  /// The arclength of the loop's point nearest p.
+  double Project(std::size_t loop, const Vec3& p) const;
   /// The input edges and frozen counts along [from, to] forward.
   BoundarySpan Span(std::size_t loop, double from, double to) const;
 

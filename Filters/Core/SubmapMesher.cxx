@@ -3,6 +3,7 @@
 
 #include "ConcaveBends.h"
 #include "IntervalAssignment.h"
+#include "PartitionCheck.h"
 
 #include <algorithm>
 #include <chrono>
@@ -300,6 +301,66 @@ std::vector<double> PlaceNodes(const Curve& curve, int count, const EdgeDescript
   return positions;
 }
 
+/// The face's loops: the edges that one cycle uses, chained. Throws InputError where they
+/// do not chain into loops (a T-junction, or cycles that do not fit together).
+std::vector<std::vector<std::size_t>> BoundaryLoops(
+  const std::vector<std::vector<std::size_t>>& cycles, const ItemNamer& pointName)
+{
+  std::map<std::pair<std::size_t, std::size_t>, int> uses;
+  for (const std::vector<std::size_t>& cycle : cycles)
+  {
+    for (std::size_t k = 0; k < cycle.size(); ++k)
+    {
+      const std::size_t a = cycle[k];
+      const std::size_t b = cycle[(k + 1) % cycle.size()];
+      ++uses[{ std::min(a, b), std::max(a, b) }];
+    }
+  }
+  std::map<std::size_t, std::size_t> next;
+  for (const std::vector<std::size_t>& cycle : cycles)
+  {
+    for (std::size_t k = 0; k < cycle.size(); ++k)
+    {
+      const std::size_t a = cycle[k];
+      const std::size_t b = cycle[(k + 1) % cycle.size()];
+      const int count = uses[{ std::min(a, b), std::max(a, b) }];
+      if (count > 2)
+      {
+        throw InputError("the edge from " + NameOf(pointName, "point", a) + " to " +
+          NameOf(pointName, "point", b) + " belongs to " + std::to_string(count) + " virtual faces");
+      }
+      if (count == 1 && !next.emplace(a, b).second)
+      {
+        throw InputError("the virtual faces do not conform: the face's boundary branches at " +
+          NameOf(pointName, "point", a) + " (a point on one virtual face's edge but not its neighbour's?)");
+      }
+    }
+  }
+  std::vector<std::vector<std::size_t>> loops;
+  while (!next.empty())
+  {
+    std::vector<std::size_t> loop{ next.begin()->first };
+    while (true)
+    {
+      const auto it = next.find(loop.back());
+      if (it == next.end())
+      {
+        throw InputError("the virtual faces do not conform: the face's boundary stops at " +
+          NameOf(pointName, "point", loop.back()));
+      }
+      const std::size_t following = it->second;
+      next.erase(it);
+      if (following == loop.front())
+      {
+        break;
+      }
+      loop.push_back(following);
+    }
+    loops.push_back(std::move(loop));
+  }
+  return loops;
+}
+
 } // namespace
 
 std::vector<double> GradedPositions(double length, int count, double startSize, double endSize)
@@ -327,6 +388,32 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
   if (!(options.elementSize > 0.0) || !std::isfinite(options.elementSize))
   {
     throw InputError("the element size must be a positive number");
+  }
+  if (options.verifyInput)
+  {
+    std::vector<std::vector<std::size_t>> loops = BoundaryLoops(cycles, pointName);
+    // CheckPartition wants the outer loop first.
+    std::stable_sort(loops.begin(), loops.end(), [&](const auto& a, const auto& b) {
+      auto area = [&](const std::vector<std::size_t>& loop) {
+        std::vector<Point2> corners;
+        for (std::size_t p : loop)
+        {
+          corners.push_back(points[p]);
+        }
+        double twice = 0.0;
+        for (std::size_t k = 0; k < corners.size(); ++k)
+        {
+          twice += Cross(corners[k], corners[(k + 1) % corners.size()]);
+        }
+        return twice;
+      };
+      return area(a) > area(b);
+    });
+    const std::string problem = CheckPartition(points, loops, cycles);
+    if (!problem.empty())
+    {
+      throw InputError("the virtual faces do not partition a face (" + problem + ")");
+    }
   }
   const BendSplit split = SplitConcaveBends(
     points, vertexHint, cycles, options.bendTurn, 0.3 * options.elementSize);

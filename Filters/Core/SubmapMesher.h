@@ -57,6 +57,9 @@ struct SubmapOptions
   int smoothingIterations = 100;
   /// Concave bends turning by this many degrees or more are split (ConcaveBends.h).
   double bendTurn = 60.0;
+  /// Check first that the cycles partition a face (PartitionCheck.h): given by hand, they
+  /// might not conform (a T-junction), overlap, or not be simple.
+  bool verifyInput = true;
 };
 
 struct SubmapEdgeCount

@@ -4,6 +4,7 @@
 #include "Faces.h"
 #include "InputError.h"
 #include "SegmentGrid.h"
+#include "Wedge.h"
 
 #include <algorithm>
 #include <cmath>
@@ -315,27 +316,59 @@ std::vector<SplitLine> Bridger::Join(const std::vector<SplitLine>& splitLines)
   return bridges;
 }
 
-/// Where the ray from `origin` along `direction` first leaves through the loop: the segment
-/// index and the fraction along it.
-std::pair<std::size_t, double> RayExit(const std::vector<BoundaryNode>& nodes, Point2 origin, Point2 direction)
+/// A split point closer than this fraction of the hole's node spacing (the detection spacing
+/// it was discretized at) to a node goes on that node: a split point inserted beside a node
+/// would leave a sliver of a segment (rounding put them 1e-15 apart where a ray met a hole
+/// through a node).
+constexpr double SplitSnapFraction = 0.01;
+
+/// Where the ray from `origin` along `direction` first leaves through the loop: a node
+/// (fraction 0), or the inside of a segment at a fraction along it. Which node or segment the
+/// ray meets is decided by exact predicates, so that a ray through a node meets that node,
+/// not both of its segments or neither; a point within `snap` of a node is that node.
+std::pair<std::size_t, double> RayExit(
+  const std::vector<BoundaryNode>& nodes, Point2 origin, Point2 direction, double snap)
 {
+  const std::size_t n = nodes.size();
+  const Point2 through = origin + direction;
+  std::vector<int> side(n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    side[i] = SideOfLine(origin, through, nodes[i].position);
+  }
   double nearest = HUGE_VAL;
   std::pair<std::size_t, double> exit{ 0, 0.0 };
-  for (std::size_t i = 0; i < nodes.size(); ++i)
+  for (std::size_t i = 0; i < n; ++i)
   {
-    const Point2 p = nodes[i].position;
-    const Point2 d = nodes[(i + 1) % nodes.size()].position - p;
-    const double denominator = Cross(direction, d);
-    if (denominator == 0.0)
+    const std::size_t next = (i + 1) % n;
+    const Point2 a = nodes[i].position;
+    const Point2 b = nodes[next].position;
+    if (side[i] == 0)
     {
+      // On the ray's line: the ray meets the node when the node lies ahead.
+      const double along = Dot(a - origin, direction);
+      if (along < nearest && SameRay(origin, through, a))
+      {
+        nearest = along;
+        exit = { i, 0.0 };
+      }
       continue;
     }
-    const double along = Cross(p - origin, d) / denominator;
-    const double t = Cross(p - origin, direction) / denominator;
-    if (along > 0.0 && t >= 0.0 && t < 1.0 && along < nearest)
+    if (side[i] * side[next] >= 0 || !RayMeetsSegment(origin, through, a, b))
+    {
+      continue; // a segment that ends on the line meets it at that node, found there
+    }
+    const Point2 d = b - a;
+    const double t = std::clamp(Cross(origin - a, direction) / Cross(d, direction), 0.0, 1.0);
+    const Point2 point = a + t * d;
+    const double along = Dot(point - origin, direction);
+    if (along < nearest)
     {
       nearest = along;
-      exit = { i, t };
+      const double length = Length(d);
+      exit = t * length < snap ? std::make_pair(i, 0.0)
+        : (1.0 - t) * length < snap ? std::make_pair(next, 0.0)
+                                    : std::make_pair(i, t);
     }
   }
   return exit;
@@ -381,10 +414,13 @@ void SplitSmoothHoles(MarkedFace& face, int splits)
       node.kind = VertexKind::Boundary;
     }
     std::vector<Point2> points;
-    for (const BoundaryNode& node : nodes)
+    double perimeter = 0.0;
+    for (std::size_t i = 0; i < nodes.size(); ++i)
     {
-      points.push_back(node.position);
+      points.push_back(nodes[i].position);
+      perimeter += Length(nodes[(i + 1) % nodes.size()].position - nodes[i].position);
     }
+    const double snap = SplitSnapFraction * perimeter / static_cast<double>(nodes.size());
     // The area centroid: the hole's centre for a circle however it is sampled. Taken from
     // the first point: coordinates far from the frame's origin would cancel.
     const Point2 reference = points.front();
@@ -406,13 +442,13 @@ void SplitSmoothHoles(MarkedFace& face, int splits)
       const double turn = 2.0 * Pi * k / splits;
       const Point2 direction{ principal.x * std::cos(turn) - principal.y * std::sin(turn),
         principal.x * std::sin(turn) + principal.y * std::cos(turn) };
-      exits.push_back(RayExit(nodes, centroid, direction));
+      exits.push_back(RayExit(nodes, centroid, direction, snap));
     }
     // Insert from the back so that earlier indices stay valid; a split on a node marks it.
     std::sort(exits.rbegin(), exits.rend());
     for (const auto& exit : exits)
     {
-      if (exit.second < 1e-9)
+      if (exit.second == 0.0)
       {
         nodes[exit.first].kind = VertexKind::VirtualReflex;
         continue;

@@ -18,6 +18,18 @@ bool LeftTurn(Point2 a, Point2 b, Point2 c)
   return CGAL::orientation(ToCgal(a), ToCgal(b), ToCgal(c)) == CGAL::LEFT_TURN;
 }
 
+int SideOfLine(Point2 a, Point2 b, Point2 c)
+{
+  return static_cast<int>(CGAL::orientation(ToCgal(a), ToCgal(b), ToCgal(c)));
+}
+
+bool RayMeetsSegment(Point2 origin, Point2 through, Point2 a, Point2 b)
+{
+  using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+  return CGAL::do_intersect(
+    Kernel::Ray_2(ToCgal(origin), ToCgal(through)), Kernel::Segment_2(ToCgal(a), ToCgal(b)));
+}
+
 bool CounterClockwiseBefore(Point2 apex, Point2 a, Point2 b)
 {
   // The half-turn [0°, 180°) first, then [180°, 360°); within one, by orientation.

@@ -15,6 +15,7 @@ add_executable(CoreTests
   TestNotchDiagramThreads.cxx
   TestPartitionCheck.cxx
   TestProgress.cxx
+  TestSmoothHoleSplits.cxx
   TestVirtualEdgeCheck.cxx
   TestWedge.cxx)
 target_link_libraries(CoreTests PRIVATE ArtGallerySubmapCore GTest::gtest GTest::gtest_main)

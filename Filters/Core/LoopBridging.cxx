@@ -256,13 +256,8 @@ std::vector<SplitLine> Bridger::Join(const std::vector<SplitLine>& splitLines)
       }
       const Segment2 line{ this->Boundary.Position(candidate.hole),
         this->Boundary.Position(candidate.other) };
-      const auto crosses = [&](const Segment2& s) {
-        const double d1 = Cross(line.b - line.a, s.a - line.a);
-        const double d2 = Cross(line.b - line.a, s.b - line.a);
-        const double d3 = Cross(s.b - s.a, line.a - s.a);
-        const double d4 = Cross(s.b - s.a, line.b - s.a);
-        return d1 * d2 <= 0.0 && d3 * d4 <= 0.0;
-      };
+      // Touching counts, exactly; a line merely collinear with the bridge elsewhere does not.
+      const auto crosses = [&](const Segment2& s) { return SegmentsMeet(line, s); };
       bool blocked = false;
       forCells(line, [&](long long key) {
         const auto bucket = addedCells.find(key);

@@ -88,7 +88,7 @@ SegmentGrid::SegmentGrid(std::vector<Segment2> segments)
   }
 }
 
-bool SegmentGrid::Intersect(const Segment2& s, const Segment2& t)
+bool SegmentsMeet(const Segment2& s, const Segment2& t)
 {
   const bool pointS = s.a.x == s.b.x && s.a.y == s.b.y;
   const bool pointT = t.a.x == t.b.x && t.a.y == t.b.y;

@@ -25,6 +25,10 @@ struct Segment2
   Point2 b;
 };
 
+/// Whether two closed segments (either may be a point) meet, by CGAL's exact predicates:
+/// collinear segments meet only where they overlap or touch.
+bool SegmentsMeet(const Segment2& s, const Segment2& t);
+
 class SegmentGrid
 {
 public:
@@ -138,9 +142,6 @@ private:
     const double cell = std::floor((y - this->Low.y) / this->CellSize);
     return static_cast<std::size_t>(std::clamp(cell, 0.0, static_cast<double>(this->NY - 1)));
   }
-  /// Whether two closed segments (either may be a point) meet, by CGAL's exact predicates.
-  static bool Intersect(const Segment2& s, const Segment2& t);
-
   std::vector<Segment2> Segments;
   std::vector<Segment2> Boxes; ///< each segment's bounding box, from corner a to corner b
   Point2 Low;
@@ -163,7 +164,7 @@ bool SegmentGrid::Touches(Point2 a, Point2 b, Scratch& scratch, Ignore&& ignore)
     for (std::size_t e = this->CellStart[c]; e < this->CellStart[c + 1]; ++e)
     {
       const std::size_t i = this->Entries[e].segment;
-      if (scratch.FirstVisit(i) && !ignore(i) && SegmentGrid::Intersect(query, this->Segments[i]))
+      if (scratch.FirstVisit(i) && !ignore(i) && SegmentsMeet(query, this->Segments[i]))
       {
         return true;
       }

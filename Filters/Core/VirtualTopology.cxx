@@ -37,12 +37,17 @@ std::vector<std::pair<std::size_t, std::size_t>> SplitAtCrossings(const std::vec
   // Split points along each segment, by parameter; crossings found once by their place.
   std::vector<std::vector<std::pair<double, std::size_t>>> splits(segments.size());
   std::map<std::pair<long long, long long>, std::size_t> crossings;
-  double extent = 0.0;
-  for (const Segment2& g : geometry)
+  // Crossings closer than a 1e-10th of the face's size are one. Measured from the face's own
+  // corner, so that neither the snap nor the rounding grows with the face's distance from
+  // the origin (a face 1e-3 across at 1e6 merged crossings a tenth of its size apart).
+  Point2 low{ HUGE_VAL, HUGE_VAL };
+  Point2 high{ -HUGE_VAL, -HUGE_VAL };
+  for (const Point2& p : points)
   {
-    extent = std::max({ extent, std::fabs(g.a.x), std::fabs(g.a.y), std::fabs(g.b.x), std::fabs(g.b.y) });
+    low = { std::min(low.x, p.x), std::min(low.y, p.y) };
+    high = { std::max(high.x, p.x), std::max(high.y, p.y) };
   }
-  const double snap = 1e-10 * std::max(extent, 1e-300);
+  const double snap = 1e-10 * std::max({ high.x - low.x, high.y - low.y, 1e-300 });
   for (std::size_t i = 0; i < segments.size(); ++i)
   {
     const Segment2& s = geometry[i];
@@ -78,12 +83,12 @@ std::vector<std::pair<std::size_t, std::size_t>> SplitAtCrossings(const std::vec
         if (uInside && vInside)
         {
           // One interior vertex where lines cross, however many cross there.
-          const Point2 p = s.a + u * d;
-          const auto key = std::make_pair(std::llround(p.x / snap), std::llround(p.y / snap));
+          const Point2 fromLow = (s.a - low) + u * d;
+          const auto key = std::make_pair(std::llround(fromLow.x / snap), std::llround(fromLow.y / snap));
           const auto known = crossings.emplace(key, points.size() + crossingPoints.size());
           if (known.second)
           {
-            crossingPoints.push_back(p);
+            crossingPoints.push_back(low + fromLow);
           }
           splits[i].emplace_back(u, known.first->second);
           splits[j].emplace_back(v, known.first->second);

@@ -10,6 +10,7 @@ add_executable(CoreTests
   TestInputErrors.cxx
   TestInvariance.cxx
   TestJoinedLoop.cxx
+  TestLoopBridging.cxx
   TestMinimumRectangles.cxx
   TestNotchDiagram.cxx
   TestNotchDiagramThreads.cxx
@@ -17,6 +18,7 @@ add_executable(CoreTests
   TestProgress.cxx
   TestSmoothHoleSplits.cxx
   TestVirtualEdgeCheck.cxx
+  TestVirtualTopology.cxx
   TestWedge.cxx)
 target_link_libraries(CoreTests PRIVATE ArtGallerySubmapCore GTest::gtest GTest::gtest_main)
 # bench/Skyline.h: the benchmarks' skylines, for the thread tests.

@@ -1,14 +1,17 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Stages 1 to 3 on rectilinear skylines: the concavity marker on 10^3 .. 10^6 vertices, the
 // notch diagram and the virtual face partitioner on 10^3 .. 10^5; stages 1 and 2 on plates
-// with 10^2 .. 10^4 holes. Prints Markdown tables: the core's steps, the whole VTK filter,
-// time per vertex and the process's peak memory.
+// with 10^2 .. 10^4 holes; stages 1 to 3 on staircases of 10^3 .. 1.6 10^4 steps. Prints
+// Markdown tables: the core's steps, the whole VTK filter, time per vertex and the process's
+// peak memory.
 // Usage: BenchStages [max_vertices_stage_1] [repetitions] [max_vertices_stage_2] [max_holes]
+//   [max_staircase_steps]
 #include "Concavity.h"
 #include "Faces.h"
 #include "NotchDiagram.h"
 #include "BenchTiming.h"
 #include "Skyline.h"
+#include "Staircase.h"
 #include "SkylinePolyData.h"
 
 #include "vtkCellArray.h"
@@ -28,6 +31,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
+#include <utility>
 #include <vector>
 
 namespace
@@ -165,6 +169,61 @@ void BenchHoles(std::size_t maxHoles, int repetitions)
   }
 }
 
+/// Stages 1 to 3 (the VTK filters) on staircases, with the growth of the time per vertex
+/// from a tenth of the size, where the table has it (linear cost: 1).
+void BenchStaircases(std::size_t maxSteps, int repetitions)
+{
+  std::printf("\nStages 1 to 3 (the filters) on staircases of steps of 20, ElementSize %g, median of %d runs; stage 2 on every core\n\n",
+    ElementSize, repetitions);
+  std::printf("| steps | vertices | reflex | split lines | stage 1 ms | stage 2 ms | stage 3 ms | stages 1-3 ms | ns/vertex | growth from a tenth |\n");
+  std::printf("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  std::vector<std::pair<std::size_t, double>> perVertex; // steps, ns per vertex
+  for (std::size_t steps : { 1000, 1600, 2000, 4000, 8000, 10000, 16000 })
+  {
+    if (steps > maxSteps)
+    {
+      break;
+    }
+    const std::vector<ags::Point2> outline = ags::bench::Staircase(steps);
+    vtkNew<vtkConcavityMarker> marker;
+    marker->SetInputData(ags::bench::SkylinePolyData(outline));
+    marker->SetElementSize(ElementSize);
+    vtkNew<vtkNotchDiagramBuilder> builder;
+    builder->SetInputConnection(marker->GetOutputPort());
+    vtkNew<vtkVirtualFacePartitioner> partitioner;
+    partitioner->SetInputConnection(builder->GetOutputPort());
+    const double stage1 = MedianSeconds(repetitions, [&] {
+      marker->Modified();
+      marker->Update();
+    });
+    const double stage2 = MedianSeconds(repetitions, [&] {
+      builder->Modified();
+      builder->Update();
+    });
+    const double stage3 = MedianSeconds(repetitions, [&] {
+      partitioner->Modified();
+      partitioner->Update();
+    });
+    const double total = stage1 + stage2 + stage3;
+    const double ns = 1e9 * total / static_cast<double>(outline.size());
+    const auto tenth = std::find_if(perVertex.begin(), perVertex.end(),
+      [&](const std::pair<std::size_t, double>& row) { return 10 * row.first == steps; });
+    char growth[32] = "-";
+    if (tenth != perVertex.end())
+    {
+      std::snprintf(growth, sizeof growth, "%.2f", ns / tenth->second);
+    }
+    perVertex.emplace_back(steps, ns);
+    const auto field = [&](vtkAlgorithm* algorithm, const char* name) {
+      return vtkPolyData::SafeDownCast(algorithm->GetOutputDataObject(0))->GetFieldData()->GetArray(name)->GetTuple1(0);
+    };
+    std::printf("| %zu | %zu | %.0f | %.0f | %.1f | %.1f | %.1f | %.1f | %.0f | %s |\n", steps,
+      outline.size(), field(marker, "ReflexCount"), field(builder, "SplitLineCount"), 1e3 * stage1,
+      1e3 * stage2, 1e3 * stage3, 1e3 * total, ns, growth);
+    std::fflush(stdout);
+  }
+}
+
 int main(int argc, char* argv[])
 {
   const std::size_t maxVertices = argc > 1 ? std::strtoull(argv[1], nullptr, 10) : 1000000;
@@ -210,5 +269,6 @@ int main(int argc, char* argv[])
   }
   BenchNotchDiagram(maxVerticesStage2, repetitions);
   BenchHoles(maxHoles, repetitions);
+  BenchStaircases(argc > 5 ? std::strtoull(argv[5], nullptr, 10) : 16000, repetitions);
   return 0;
 }

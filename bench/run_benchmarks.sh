@@ -15,12 +15,12 @@ PYTHONPATH="$build/python" pvpython "$here/bench/parts_per_face.py" "$here/Data"
 echo
 echo "## Default allocator"
 echo
-"$build/bin/BenchStages" 1000000 5 100000 10000
+"$build/bin/BenchStages" 1000000 5 100000 10000 16000
 echo
 echo "## glibc keeping freed memory (mmap and trim thresholds at 4 GiB)"
 echo
 GLIBC_TUNABLES=glibc.malloc.mmap_threshold=4294967296:glibc.malloc.trim_threshold=4294967296 \
-  "$build/bin/BenchStages" 1000000 5 100000 10000
+  "$build/bin/BenchStages" 1000000 5 100000 10000 16000
 echo
 echo "## Against CGAL's convex partitions"
 echo

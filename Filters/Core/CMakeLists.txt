@@ -9,6 +9,7 @@ add_library(ArtGallerySubmapCore STATIC
   NotchDiagram.cxx
   PartitionCheck.cxx
   SegmentGrid.cxx
+  SegmentTree.cxx
   VirtualEdgeCheck.cxx
   VirtualTopology.cxx
   Wedge.cxx)

@@ -7,6 +7,7 @@
 #include "InputError.h"
 #include "LoopBridging.h"
 #include "SegmentGrid.h"
+#include "SegmentTree.h"
 
 #include <algorithm>
 #include <array>
@@ -155,6 +156,24 @@ struct Ranked
   }
 };
 
+/// The segments a grid holds.
+std::vector<Segment2> SegmentsOf(const SegmentGrid& grid)
+{
+  std::vector<Segment2> segments;
+  segments.reserve(grid.size());
+  for (std::size_t i = 0; i < grid.size(); ++i)
+  {
+    segments.push_back(grid[i]);
+  }
+  return segments;
+}
+
+/// Whether two boxes, each from its low corner a to its high corner b, meet.
+bool BoxesMeet(const Segment2& box, Point2 low, Point2 high)
+{
+  return box.b.x >= low.x && box.a.x <= high.x && box.b.y >= low.y && box.a.y <= high.y;
+}
+
 class DiagramBuilder
 {
 public:
@@ -164,6 +183,7 @@ public:
     , Edges(face, frozenLoops, frozenEdges)
     , MaxResolvedAngle(180.0 + options.splitAngleTolerance)
     , MinEndDistance(options.minEdgeEndDistance < 0 ? options.elementSize : options.minEdgeEndDistance)
+    , Tree(SegmentsOf(this->Edges.Segments()))
   {
     const std::size_t nodes = this->Edges.NodeCount();
     for (std::size_t g = 0; g < nodes; ++g)
@@ -174,6 +194,7 @@ public:
       }
     }
     this->UnitSectors.resize(nodes);
+    this->Rays.resize(nodes);
     this->UnitEdges.resize(nodes);
     this->Wedges.resize(nodes);
     // Each node on its own, on the threads the search will use (trigonometry per node).
@@ -184,6 +205,7 @@ public:
           if (IsReflexKind(this->Edges.Node(g).kind))
           {
             this->UnitSectors[g] = this->UnitSector(g);
+            this->Rays[g] = this->RaysOfSector(g);
           }
           // Turns from the next edge, as pseudo-angles: to the previous edge, and the range
           // that leaves both angles at most MaxResolvedAngle.
@@ -218,6 +240,8 @@ private:
   }
   /// The bounding box of the unit directions that resolve node g.
   std::pair<Point2, Point2> UnitSector(std::size_t g) const;
+  struct SectorRays;
+  SectorRays RaysOfSector(std::size_t g) const;
   /// The bounding box of the directions that resolve reflex node g, out to `radius`:
   /// candidates lie in that sector, a quarter of the square around an orthogonal notch.
   std::pair<Point2, Point2> SectorBox(std::size_t g, double radius) const;
@@ -254,6 +278,29 @@ private:
   /// Far ends of the candidate lines of reflex vertex g within distance `radius`, sorted;
   /// pair vertices keep `minEndDistance` from edge ends.
   void Candidates(std::size_t g, double radius, double minEndDistance, std::vector<FarEnd>& out) const;
+  /// A far end found from a segment, with the distance within which it is a candidate and
+  /// the box that must meet the sector's (see Candidates): the search meets it once and
+  /// keeps it until its radius reaches it.
+  struct Found
+  {
+    FarEnd end;
+    double distance;
+    Segment2 box;
+  };
+  /// The far ends Candidates takes from segment s for reflex node g, at any radius, and
+  /// node s itself when it is another reflex vertex.
+  void CandidatesOfSegment(std::size_t g, std::size_t s, std::vector<Found>& out) const;
+  /// The search from reflex node g of Notch() without kept candidates: the best visible
+  /// candidate, in the order of Ranked, among those within the first radius (the element
+  /// size doubled) at which no farther candidate could win, as a search of whole boxes
+  /// finds it, but met nearest first and in the resolving sector only, and stopped where no
+  /// farther candidate could beat the best (the cost grows with what lies in reach, not with
+  /// the square of the reach).
+  std::optional<Ranked> NearestCandidate(std::size_t g, double angleFloor, SegmentTree::Cursor& cursor,
+    SegmentGrid::Scratch& scratch, std::vector<Found>& found, std::vector<Ranked>& ordered) const;
+  /// Whether a box may hold points in the directions that resolve reflex node g (a
+  /// conservative test: the two half-planes of a sector up to a half-turn, with a margin).
+  bool MayResolve(std::size_t g, Point2 low, Point2 high) const;
   /// The W of the line from g to `end` when that line is admissible and its W is below
   /// `below` (with keepCandidates, every admissible line counts).
   std::optional<double> Evaluate(
@@ -317,12 +364,24 @@ private:
   FaceBoundary Edges;
   double MaxResolvedAngle;
   const double MinEndDistance;
+  /// The boundary segments again, for the nearest-first search (the grid serves the box
+  /// and visibility queries).
+  SegmentTree Tree;
   std::vector<std::size_t> Reflex;
   std::vector<Wedge> Wedges; ///< per node
   std::vector<std::pair<Point2, Point2>> UnitEdges; ///< per node: EdgesAt, as unit vectors
   /// Per node, UnitSector for reflex nodes (empty boxes elsewhere): computed once, not per
   /// query, and shared by the threads of the search.
   std::vector<std::pair<Point2, Point2>> UnitSectors;
+  /// Per reflex node, the rays that bound its resolving directions, counter-clockwise, and
+  /// whether they are at most a half-turn apart (MayResolve prunes only then).
+  struct SectorRays
+  {
+    Point2 first;
+    Point2 last;
+    bool convex = false;
+  };
+  std::vector<SectorRays> Rays;
 };
 
 std::pair<Point2, Point2> DiagramBuilder::UnitSector(std::size_t g) const
@@ -348,6 +407,40 @@ std::pair<Point2, Point2> DiagramBuilder::UnitSector(std::size_t g) const
     include(axis);
   }
   return { boxLow, boxHigh };
+}
+
+DiagramBuilder::SectorRays DiagramBuilder::RaysOfSector(std::size_t g) const
+{
+  const double phi = this->Edges.AngleAt(g);
+  const double low = std::max(0.0, phi - this->MaxResolvedAngle);
+  const double high = std::min(phi, this->MaxResolvedAngle);
+  const Point2 next = this->Edges.EdgesAt(g).second;
+  const double base = std::atan2(next.y, next.x);
+  const double first = base + low * Pi / 180.0;
+  const double last = base + high * Pi / 180.0;
+  return { { std::cos(first), std::sin(first) }, { std::cos(last), std::sin(last) }, high - low <= 180.0 };
+}
+
+bool DiagramBuilder::MayResolve(std::size_t g, Point2 low, Point2 high) const
+{
+  const SectorRays& rays = this->Rays[g];
+  if (!rays.convex)
+  {
+    return true;
+  }
+  const Point2 v = this->Edges.Position(g);
+  // Outside when every corner is beyond one bounding ray's line, by more than a margin
+  // (a millionth of a radian, and rounding) that keeps every direction Resolves accepts.
+  bool insideFirst = false;
+  bool insideLast = false;
+  for (const Point2 corner : { low, high, Point2{ low.x, high.y }, Point2{ high.x, low.y } })
+  {
+    const Point2 d = corner - v;
+    const double margin = 1e-6 * (std::fabs(d.x) + std::fabs(d.y)) + 1e-12 * (std::fabs(v.x) + std::fabs(v.y));
+    insideFirst = insideFirst || Cross(rays.first, d) >= -margin;
+    insideLast = insideLast || Cross(d, rays.last) >= -margin;
+  }
+  return insideFirst && insideLast;
 }
 
 std::pair<Point2, Point2> DiagramBuilder::SectorBox(std::size_t g, double radius) const
@@ -474,6 +567,138 @@ void DiagramBuilder::Candidates(
   out.erase(std::unique(out.begin(), out.end()), out.end());
 }
 
+void DiagramBuilder::CandidatesOfSegment(std::size_t g, std::size_t s, std::vector<Found>& out) const
+{
+  const Point2 v = this->Edges.Position(g);
+  const Segment2& segment = this->Edges.Segments()[s];
+  const Segment2 box{ { std::min(segment.a.x, segment.b.x), std::min(segment.a.y, segment.b.y) },
+    { std::max(segment.a.x, segment.b.x), std::max(segment.a.y, segment.b.y) } };
+  // As Candidates does, but the radius left for later: each end with the distance it
+  // must be within.
+  auto consider = [&](FarEnd end, double beyond) {
+    if (end.t >= 1.0)
+    {
+      end = { this->Edges.Next(end.segment), 0.0 };
+    }
+    if (!(end.IsNode() && end.segment == g))
+    {
+      out.push_back({ end, std::max(beyond, Length(this->Edges.PositionAt(end.segment, end.t) - v)), box });
+    }
+  };
+  if (IsReflexKind(this->Edges.Node(s).kind) && s != g)
+  {
+    const Point2 p = this->Edges.Position(s);
+    out.push_back({ { s, 0.0 }, Length(p - v), { p, p } });
+  }
+  if (s == g || s == this->Edges.Previous(g))
+  {
+    return;
+  }
+  const Point2 p = this->Edges.Position(s);
+  const Point2 d = this->Edges.Position(this->Edges.Next(s)) - p;
+  double t = Dot(v - p, d) / Dot(d, d);
+  if (t < -1e-9 || t > 1.0 + 1e-9)
+  {
+    return;
+  }
+  t = t < 1e-9 ? 0.0 : (t > 1.0 - 1e-9 ? 1.0 : t);
+  const FarEnd foot{ s, t };
+  const bool footOnVertex = (t == 0.0 && IsVertexKind(this->Edges.Node(s).kind)) ||
+    (t == 1.0 && IsVertexKind(this->Edges.Node(this->Edges.Next(s)).kind));
+  if (footOnVertex || this->PairVertexAllowed(s, t, this->MinEndDistance))
+  {
+    consider(foot, 0.0);
+    return;
+  }
+  const Point2 footPosition = this->Edges.PositionAt(s, t);
+  if (this->Edges.EdgeHasEndsAt(s) && this->Resolves(g, footPosition - v))
+  {
+    const double footDistance = Length(footPosition - v);
+    consider({ this->Edges.EdgeFirstNode(s), 0.0 }, footDistance);
+    consider({ this->Edges.EdgeLastNode(s), 0.0 }, footDistance);
+  }
+}
+
+std::optional<Ranked> DiagramBuilder::NearestCandidate(std::size_t g, double angleFloor,
+  SegmentTree::Cursor& cursor, SegmentGrid::Scratch& scratch, std::vector<Found>& found,
+  std::vector<Ranked>& ordered) const
+{
+  const Point2 v = this->Edges.Position(g);
+  const double lc = this->Edges.CharacteristicLength;
+  const double lengthWeight = std::max(this->Options.lengthWeight, 1e-12);
+  const auto keep = [&](Point2 low, Point2 high) { return this->MayResolve(g, low, high); };
+  cursor.Reset(v);
+  found.clear();
+  std::optional<Ranked> best;
+  // Beyond this distance no candidate can beat the best (W is at least the angle floor
+  // plus the length term; with a margin over the 1e-9 at which W are compared).
+  double beatable = HUGE_VAL;
+  for (double radius = this->Options.elementSize; radius < 4.0 * lc + this->Options.elementSize;
+       radius *= 2.0)
+  {
+    // Segments nearer than the radius (with a margin over WithinReach's) give the
+    // candidates within it; farther ones wait in the cursor.
+    const double reach = (1.0 + 1e-8) * radius + 1e-12 * (std::fabs(v.x) + std::fabs(v.y));
+    const auto sector = this->SectorBox(g, radius);
+    // Candidates in reach and in the sector's box at this radius, the best first.
+    auto evaluate = [&] {
+      ordered.clear();
+      for (std::size_t i = 0; i < found.size();)
+      {
+        if (WithinReach(found[i].distance, radius) && BoxesMeet(found[i].box, sector.first, sector.second))
+        {
+          const FarEnd end = found[i].end;
+          const Point2 stop = this->Edges.PositionAt(end.segment, end.t);
+          if (this->Resolves(g, stop - v))
+          {
+            ordered.emplace_back(end, this->Factor(g, end));
+          }
+          found[i] = found.back();
+          found.pop_back();
+          continue;
+        }
+        ++i;
+      }
+      std::sort(ordered.begin(), ordered.end());
+      for (const Ranked& entry : ordered)
+      {
+        if (best && !(entry < *best))
+        {
+          break;
+        }
+        if (this->Visible(g, entry.end, scratch))
+        {
+          best = entry;
+          beatable = (1.0 + 1e-9) * (entry.factor + 1e-8 * (1.0 + std::fabs(entry.factor)) - angleFloor) * lc /
+            lengthWeight;
+          break;
+        }
+      }
+    };
+    for (std::size_t s; (s = cursor.Next(std::min(reach, beatable), keep)) != SegmentTree::NoSegment;)
+    {
+      const std::size_t before = found.size();
+      this->CandidatesOfSegment(g, s, found);
+      if (found.size() > before)
+      {
+        evaluate(); // a new best narrows what is left to search
+      }
+    }
+    evaluate();
+    if (!best)
+    {
+      continue;
+    }
+    const double bestLength = Length(this->Edges.PositionAt(best->end.segment, best->end.t) - v);
+    const double winnable = (best->factor - angleFloor) * lc / lengthWeight;
+    if (radius >= std::min(winnable, 4.0 * bestLength) || radius >= 2.0 * lc)
+    {
+      break;
+    }
+  }
+  return best;
+}
+
 std::optional<double> DiagramBuilder::Evaluate(
   std::size_t g, const FarEnd& end, double below, SegmentGrid::Scratch& scratch) const
 {
@@ -514,6 +739,7 @@ NotchDiagram DiagramBuilder::Notch()
     reflexPoints.push_back({ this->Edges.Position(g), this->Edges.Position(g) });
   }
   const SegmentGrid reflexGrid(reflexPoints);
+  const SegmentTree reflexTree(reflexPoints);
   std::vector<Best> best(this->Reflex.size());
   std::vector<std::vector<Ranked>> allCandidates(this->Reflex.size());
   std::vector<bool> resolved(this->Reflex.size(), false);
@@ -525,70 +751,85 @@ NotchDiagram DiagramBuilder::Notch()
     ThreadCount(this->Options.threads, this->Reflex.size(), SearchesPerThread);
   ForEachChunk(this->Reflex.size(), searchThreads, [&](std::size_t, std::size_t first, std::size_t last) {
     SegmentGrid::Scratch scratch(this->Edges.Segments());
+    SegmentTree::Cursor cursor(this->Tree);
     std::vector<Ranked> candidates; // buffers reused for every vertex
     std::vector<FarEnd> ends;
     std::vector<Ranked> ordered;
+    std::vector<Found> found;
     for (std::size_t r = first; r < last; ++r)
     {
       const std::size_t g = this->Reflex[r];
       const double angleFloor = this->Options.angleWeight * this->MinimumAngleTerm(g);
       const Point2 v = this->Edges.Position(g);
-      // Grow the search until no farther candidate could have a smaller W (the angle term's
-      // minimum at g plus the length term bounds W from below).
-      for (double radius = this->Options.elementSize; radius < 4.0 * lc + this->Options.elementSize;
-           radius *= 2.0)
+      candidates.clear();
+      if (!this->Options.keepCandidates)
       {
-        candidates.clear();
-        this->Candidates(g, radius, this->MinEndDistance, ends);
-        // Other reflex vertices in reach are candidates too: a line that ends at one may be
-        // all that is admissible when the edges around are constrained.
-        const auto sector = this->SectorBox(g, radius);
-        reflexGrid.VisitBox(sector.first, sector.second, [&](std::size_t q) {
-          if (q != r && WithinReach(Length(reflexPoints[q].a - v), radius))
-          {
-            ends.push_back({ this->Reflex[q], 0.0 });
-          }
-        });
-        std::sort(ends.begin(), ends.end());
-        ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
-        // W needs no visibility test: rank the resolving candidates by it, then test
-        // visibility in that order, stopping at the first visible one.
-        ordered.clear();
-        for (const FarEnd& end : ends)
+        if (const auto nearest = this->NearestCandidate(g, angleFloor, cursor, scratch, found, ordered))
         {
-          const Point2 stop = this->Edges.PositionAt(end.segment, end.t);
-          if (this->Resolves(g, stop - v))
-          {
-            ordered.emplace_back(end, this->Factor(g, end));
-          }
+          candidates.push_back(*nearest);
         }
-        std::sort(ordered.begin(), ordered.end());
-        double bestFactor = HUGE_VAL;
-        for (const Ranked& entry : ordered)
+      }
+      else
+      {
+        // Every admissible candidate within the final radius is kept: whole boxes, searched
+        // again at each radius.
+        // Grow the search until no farther candidate could have a smaller W (the angle term's
+        // minimum at g plus the length term bounds W from below).
+        for (double radius = this->Options.elementSize; radius < 4.0 * lc + this->Options.elementSize;
+             radius *= 2.0)
         {
-          if (this->Visible(g, entry.end, scratch))
-          {
-            candidates.push_back(entry);
-            bestFactor = std::min(bestFactor, entry.factor);
-            if (!this->Options.keepCandidates)
+          candidates.clear();
+          this->Candidates(g, radius, this->MinEndDistance, ends);
+          // Other reflex vertices in reach are candidates too: a line that ends at one may be
+          // all that is admissible when the edges around are constrained.
+          const auto sector = this->SectorBox(g, radius);
+          reflexGrid.VisitBox(sector.first, sector.second, [&](std::size_t q) {
+            if (q != r && WithinReach(Length(reflexPoints[q].a - v), radius))
             {
-              break;
+              ends.push_back({ this->Reflex[q], 0.0 });
+            }
+          });
+          std::sort(ends.begin(), ends.end());
+          ends.erase(std::unique(ends.begin(), ends.end()), ends.end());
+          // W needs no visibility test: rank the resolving candidates by it, then test
+          // visibility in that order, stopping at the first visible one.
+          ordered.clear();
+          for (const FarEnd& end : ends)
+          {
+            const Point2 stop = this->Edges.PositionAt(end.segment, end.t);
+            if (this->Resolves(g, stop - v))
+            {
+              ordered.emplace_back(end, this->Factor(g, end));
             }
           }
-        }
-        if (candidates.empty())
-        {
-          continue;
-        }
-        // No farther line can beat the best within `reach`; lines more than four times as
-        // long as the best one are not sought (they could win only by their angles, and
-        // seeking them would make the search cover the face).
-        const auto winner = std::min_element(candidates.begin(), candidates.end());
-        const double bestLength = Length(this->Edges.PositionAt(winner->end.segment, winner->end.t) - v);
-        const double reach = (bestFactor - angleFloor) * lc / lengthWeight;
-        if (radius >= std::min(reach, 4.0 * bestLength) || radius >= 2.0 * lc)
-        {
-          break;
+          std::sort(ordered.begin(), ordered.end());
+          double bestFactor = HUGE_VAL;
+          for (const Ranked& entry : ordered)
+          {
+            if (this->Visible(g, entry.end, scratch))
+            {
+              candidates.push_back(entry);
+              bestFactor = std::min(bestFactor, entry.factor);
+              if (!this->Options.keepCandidates)
+              {
+                break;
+              }
+            }
+          }
+          if (candidates.empty())
+          {
+            continue;
+          }
+          // No farther line can beat the best within `reach`; lines more than four times as
+          // long as the best one are not sought (they could win only by their angles, and
+          // seeking them would make the search cover the face).
+          const auto winner = std::min_element(candidates.begin(), candidates.end());
+          const double bestLength = Length(this->Edges.PositionAt(winner->end.segment, winner->end.t) - v);
+          const double reach = (bestFactor - angleFloor) * lc / lengthWeight;
+          if (radius >= std::min(reach, 4.0 * bestLength) || radius >= 2.0 * lc)
+          {
+            break;
+          }
         }
       }
       if (candidates.empty() && this->MinEndDistance > 0.0)
@@ -709,6 +950,7 @@ NotchDiagram DiagramBuilder::Notch()
   std::vector<std::vector<Pair>> pairsFound(threads);
   ForEachChunk(this->Reflex.size(), threads, [&](std::size_t chunk, std::size_t first, std::size_t last) {
     SegmentGrid::Scratch scratch(this->Edges.Segments());
+    SegmentTree::Cursor cursor(reflexTree);
     std::vector<Pair> found;
     for (std::size_t r = first; r < last; ++r)
     {
@@ -716,20 +958,28 @@ NotchDiagram DiagramBuilder::Notch()
       const Point2 v = this->Edges.Position(g);
       const double radius = pairRadius(r);
       const auto sector = this->SectorBox(g, radius);
-      reflexGrid.VisitBox(sector.first, sector.second, [&](std::size_t q) {
+      // The reflex vertices in the sector's box, met through the tree in the resolving
+      // directions only (the order does not matter: the pairs are sorted below).
+      const auto keep = [&](Point2 low, Point2 high) {
+        return BoxesMeet({ low, high }, sector.first, sector.second) && this->MayResolve(g, low, high);
+      };
+      const double reach = (1.0 + 1e-8) * radius + 1e-12 * (std::fabs(v.x) + std::fabs(v.y));
+      cursor.Reset(v);
+      for (std::size_t q; (q = cursor.Next(reach, keep)) != SegmentTree::NoSegment;)
+      {
         // Within the radius, not just within the sector's box: the box reaches farther in
         // some directions than in others, and the pairs found would turn with the face.
         const double distance = Length(reflexPoints[q].a - v);
         if (!WithinReach(distance, radius) || (q <= r && WithinReach(distance, pairRadius(q))))
         {
-          return; // out of reach, or evaluated from q's side
+          continue; // out of reach, or evaluated from q's side
         }
         const std::size_t h = this->Reflex[q];
         const Point2 w = this->Edges.Position(h);
         const FarEnd end{ h, 0.0 };
         if (q == r || !this->Resolves(g, w - v) || !this->Resolves(h, v - w))
         {
-          return;
+          continue;
         }
         const double factor = this->Factor(g, end);
         // Where one line only ties with two, two lines it is: the tie must not depend on
@@ -739,7 +989,7 @@ NotchDiagram DiagramBuilder::Notch()
         {
           found.push_back({ std::min(r, q), std::max(r, q), factor, saving });
         }
-      });
+      }
     }
     pairsFound[chunk] = std::move(found);
   });

@@ -12,6 +12,7 @@ add_library(ArtGallerySubmapCore STATIC
   NotchDiagram.cxx
   PartitionCheck.cxx
   SegmentGrid.cxx
+  SegmentTree.cxx
   SubmapMesher.cxx
   SubmapTopology.cxx
   Transfinite.cxx

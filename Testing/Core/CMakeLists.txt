@@ -10,13 +10,16 @@ add_executable(CoreTests
   TestInputErrors.cxx
   TestInvariance.cxx
   TestJoinedLoop.cxx
+  TestLoopBridging.cxx
   TestMinimumRectangles.cxx
   TestNotchDiagram.cxx
   TestNotchDiagramThreads.cxx
   TestPartitionCheck.cxx
   TestProgress.cxx
+  TestSmoothHoleSplits.cxx
   TestSubmapMesher.cxx
   TestVirtualEdgeCheck.cxx
+  TestVirtualTopology.cxx
   TestWedge.cxx)
 target_link_libraries(CoreTests PRIVATE ArtGallerySubmapCore GTest::gtest GTest::gtest_main)
 # bench/Skyline.h: the benchmarks' skylines, for the thread tests.

@@ -112,14 +112,23 @@ ags::PlaneFrame FrameOfFace(const PartitionFace& face, const agsvtk::PointReader
 {
   ags::PlaneFrame frame;
   double largest = -1.0;
-  for (const std::vector<vtkIdType>& part : face.parts)
+  for (std::size_t p = 0; p < face.parts.size(); ++p)
   {
     ags::InputLoop loop;
-    for (vtkIdType id : part)
+    for (vtkIdType id : face.parts[p])
     {
       loop.points.push_back(pointOf(id));
     }
-    const ags::PlaneFrame partFrame = ags::FrameOfLoop(loop);
+    ags::PlaneFrame partFrame;
+    try
+    {
+      partFrame = ags::FrameOfLoop(loop);
+    }
+    catch (const ags::InputError& error)
+    {
+      throw ags::InputError("virtual face " + std::to_string(face.virtualFaceIds[p]) + " (input cell " +
+        std::to_string(face.partCells[p]) + ") is not a simple polygon: " + error.what());
+    }
     std::vector<ags::Point2> planar;
     for (const ags::Vec3& p : loop.points)
     {
@@ -178,6 +187,9 @@ std::unique_ptr<ags::InputBoundary> ReadInputBoundary(vtkFieldData* fields)
   return std::make_unique<ags::InputBoundary>(std::move(loops));
 }
 
+/// How much more a count from a user's TargetSize weighs than one from the global size.
+constexpr double UserSizeImportance = 10.0;
+
 /// Where one face's points lie on the input boundary, and the edge descriptions that follow.
 class BoundaryPlacement
 {
@@ -232,6 +244,10 @@ public:
     }
     edge.frozenGroup = span.frozenEdge;
     edge.frozenCount = span.frozenCount;
+    if (this->Boundary->SizeAt(l, from, true) > 0.0)
+    {
+      edge.importance = UserSizeImportance;
+    }
     return edge;
   }
 

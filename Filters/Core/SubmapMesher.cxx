@@ -10,6 +10,7 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <set>
 #include <string>
 #include <unordered_map>
 
@@ -200,7 +201,8 @@ IntervalSetup SetUpIntervals(const SubmapTopology& topology,
     const EdgeDescription& edge = described[e];
     IntervalVariable variable;
     variable.target = std::max(TargetCount(Curve(edge.curve).Length(), edge.startSize, edge.endSize), 1e-3);
-    variable.weight = 1.0 / variable.target; // relative deviations: long edges give way
+    // Relative deviations, so that long edges give way.
+    variable.weight = edge.importance / variable.target;
     problem.variables.push_back(variable);
     if (edge.frozenGroup >= 0)
     {
@@ -301,6 +303,18 @@ std::vector<double> PlaceNodes(const Curve& curve, int count, const EdgeDescript
   return positions;
 }
 
+double TwiceArea(const std::vector<Point2>& points, const std::vector<std::size_t>& loop)
+{
+  // From the first point: faces far from their frame's origin keep their digits.
+  double twice = 0.0;
+  const Point2 origin = points[loop[0]];
+  for (std::size_t k = 1; k + 1 < loop.size(); ++k)
+  {
+    twice += Cross(points[loop[k]] - origin, points[loop[k + 1]] - origin);
+  }
+  return twice;
+}
+
 /// The face's loops: the edges that one cycle uses, chained. Throws InputError where they
 /// do not chain into loops (a T-junction, or cycles that do not fit together).
 std::vector<std::vector<std::size_t>> BoundaryLoops(
@@ -317,6 +331,7 @@ std::vector<std::vector<std::size_t>> BoundaryLoops(
     }
   }
   std::map<std::size_t, std::size_t> next;
+  std::set<std::pair<std::size_t, std::size_t>> walked; // edges used twice, as walked
   for (const std::vector<std::size_t>& cycle : cycles)
   {
     for (std::size_t k = 0; k < cycle.size(); ++k)
@@ -324,6 +339,12 @@ std::vector<std::vector<std::size_t>> BoundaryLoops(
       const std::size_t a = cycle[k];
       const std::size_t b = cycle[(k + 1) % cycle.size()];
       const int count = uses[{ std::min(a, b), std::max(a, b) }];
+      if (count == 2 && !walked.emplace(a, b).second)
+      {
+        throw InputError("two virtual faces walk the edge from " + NameOf(pointName, "point", a) +
+          " to " + NameOf(pointName, "point", b) + " the same way: one of them is turned over, so they do "
+          "not partition a face");
+      }
       if (count > 2)
       {
         throw InputError("the edge from " + NameOf(pointName, "point", a) + " to " +
@@ -393,22 +414,13 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
   {
     std::vector<std::vector<std::size_t>> loops = BoundaryLoops(cycles, pointName);
     // CheckPartition wants the outer loop first.
-    std::stable_sort(loops.begin(), loops.end(), [&](const auto& a, const auto& b) {
-      auto area = [&](const std::vector<std::size_t>& loop) {
-        std::vector<Point2> corners;
-        for (std::size_t p : loop)
-        {
-          corners.push_back(points[p]);
-        }
-        double twice = 0.0;
-        for (std::size_t k = 0; k < corners.size(); ++k)
-        {
-          twice += Cross(corners[k], corners[(k + 1) % corners.size()]);
-        }
-        return twice;
-      };
-      return area(a) > area(b);
-    });
+    std::stable_sort(loops.begin(), loops.end(),
+      [&](const auto& a, const auto& b) { return TwiceArea(points, a) > TwiceArea(points, b); });
+    if (std::count_if(loops.begin(), loops.end(), [&](const auto& loop) { return TwiceArea(points, loop) > 0.0; }) != 1)
+    {
+      throw InputError("the virtual faces do not partition a face: their boundary has " +
+        std::to_string(loops.size()) + " loops, but not one outer (counter-clockwise) loop with holes");
+    }
     const std::string problem = CheckPartition(points, loops, cycles);
     if (!problem.empty())
     {

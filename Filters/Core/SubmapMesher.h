@@ -37,6 +37,9 @@ struct EdgeDescription
   std::vector<Point2> curve; ///< from its start vertex to its end vertex
   double startSize = 0.0;    ///< target element sizes at its ends (> 0)
   double endSize = 0.0;
+  /// How much its count matters beside others': a size the user gave weighs more than the
+  /// global size, so that opposite sides take the user's count.
+  double importance = 1.0;
   /// Edges sharing a frozen group >= 0 together get exactly `frozenCount` segments.
   long long frozenGroup = -1;
   int frozenCount = 0;

@@ -5,7 +5,7 @@ set(ags_temp "${PROJECT_BINARY_DIR}/Testing/Temporary")
 file(MAKE_DIRECTORY "${ags_temp}")
 
 foreach (test_name IN ITEMS TestConcavityMarkerImage TestConcavityMarkerBaseline TestConcavityMarkerErrors
-    TestNotchDiagramImage TestNotchDiagramErrors TestVirtualFacesImage)
+    TestNotchDiagramImage TestNotchDiagramErrors TestVirtualFacesImage TestSubmapMeshImage)
   add_executable(${test_name} ${test_name}.cxx)
   target_link_libraries(${test_name} PRIVATE
     ArtGallerySubmap::Filters
@@ -75,5 +75,28 @@ foreach (face_size IN ITEMS "ortho_mixed:5" "comb_6:5" "plate_circle_hole:5" "pl
     COMMAND TestVirtualFacesImage "${ags_data}/${face}.vtp" ${size}
             -T "${ags_temp}" -V "${ags_baseline}/VirtualFaces_${face}.png")
   set_tests_properties(VirtualFaces.Image.${face} PROPERTIES
+    FAIL_REGULAR_EXPRESSION "${ags_vtk_error_regex}" LABELS render)
+endforeach ()
+
+# Meshes of four faces: one with a hole, one with a fillet, one anisotropic (TargetSize on
+# four segments of plus, each in a chain of maps of its own), and skyline_200.
+foreach (case IN ITEMS "plate_circle_hole:5:" "bracket_fillet:4:" "plus:5:0=2,2=4,8=2.5,9=1.25"
+    "skyline_200:10:")
+  string(REPLACE ":" ";" fields "${case}")
+  list(GET fields 0 face)
+  list(GET fields 1 size)
+  list(LENGTH fields count)
+  set(sizes "")
+  set(suffix "")
+  if (count GREATER 2)
+    list(GET fields 2 sizes)
+  endif ()
+  if (sizes)
+    set(suffix "_anisotropic")
+  endif ()
+  add_test(NAME SubmapMesh.Image.${face}${suffix}
+    COMMAND TestSubmapMeshImage "${ags_data}/${face}.vtp" ${size} ${sizes}
+            -T "${ags_temp}" -V "${ags_baseline}/SubmapMesh_${face}${suffix}.png")
+  set_tests_properties(SubmapMesh.Image.${face}${suffix} PROPERTIES
     FAIL_REGULAR_EXPRESSION "${ags_vtk_error_regex}" LABELS render)
 endforeach ()

@@ -1,0 +1,111 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Image regression of vtkSubmapTFIMesher after the three other stages: the quads coloured
+// by their virtual face, with their edges. With target sizes, the face's loop is first cut
+// into one input cell per segment, and the segments named get a TargetSize (anisotropy).
+// Usage: TestSubmapMeshImage <face.vtp> <element size> [segment=size,...] -T <dir> -V <baseline.png>
+#include "AgsRenderTest.h"
+#include "vtkSubmapTFIMesher.h"
+#include "vtkVirtualFacePartitioner.h"
+
+#include "vtkActor.h"
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDoubleArray.h"
+#include "vtkIdList.h"
+#include "vtkNew.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
+#include "vtkRenderer.h"
+
+#include <cstdlib>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <string>
+
+namespace
+{
+
+/// "3=0.5,7=2" as segment index to size.
+std::map<vtkIdType, double> ParseSizes(const std::string& text)
+{
+  std::map<vtkIdType, double> sizes;
+  std::stringstream stream(text);
+  std::string item;
+  while (std::getline(stream, item, ','))
+  {
+    const std::size_t equals = item.find('=');
+    sizes[std::stoll(item.substr(0, equals))] = std::stod(item.substr(equals + 1));
+  }
+  return sizes;
+}
+
+/// The face's first loop as one two-point line cell per segment, with a TargetSize.
+vtkSmartPointer<vtkPolyData> WithTargetSizes(vtkPolyData* face, const std::map<vtkIdType, double>& sizes)
+{
+  vtkNew<vtkIdList> loop;
+  face->GetLines()->GetCellAtId(0, loop);
+  auto cut = vtkSmartPointer<vtkPolyData>::New();
+  cut->SetPoints(face->GetPoints());
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkDoubleArray> targetSize;
+  targetSize->SetName("TargetSize");
+  const vtkIdType segments = loop->GetNumberOfIds() - 1; // the last id closes the loop
+  for (vtkIdType k = 0; k < segments; ++k)
+  {
+    const vtkIdType ids[] = { loop->GetId(k), loop->GetId(k + 1) };
+    lines->InsertNextCell(2, ids);
+    const auto size = sizes.find(k);
+    targetSize->InsertNextValue(size == sizes.end() ? 0.0 : size->second);
+  }
+  cut->SetLines(lines);
+  cut->GetCellData()->AddArray(targetSize);
+  return cut;
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  if (argc < 3)
+  {
+    std::cerr << "usage: " << argv[0] << " face.vtp element_size [segment=size,...] -T dir -V baseline.png\n";
+    return EXIT_FAILURE;
+  }
+  const double elementSize = std::atof(argv[2]);
+  vtkNew<vtkConcavityMarker> marker;
+  vtkSmartPointer<vtkPolyData> face = agstest::ReadPolyData(argv[1]);
+  if (argc > 3 && argv[3][0] != '-')
+  {
+    face = WithTargetSizes(face, ParseSizes(argv[3]));
+  }
+  marker->SetInputData(face);
+  marker->SetElementSize(elementSize);
+  vtkNew<vtkNotchDiagramBuilder> diagram;
+  diagram->SetInputConnection(marker->GetOutputPort());
+  vtkNew<vtkVirtualFacePartitioner> partition;
+  partition->SetInputConnection(diagram->GetOutputPort());
+  vtkNew<vtkSubmapTFIMesher> mesher;
+  mesher->SetInputConnection(partition->GetOutputPort());
+  mesher->Update();
+
+  auto colors = agstest::Categories({ { 0.65, 0.81, 0.89 }, { 0.70, 0.87, 0.54 },
+    { 0.98, 0.60, 0.60 }, { 0.99, 0.75, 0.44 }, { 0.79, 0.70, 0.84 }, { 1.0, 1.0, 0.6 },
+    { 0.69, 0.35, 0.16 }, { 0.12, 0.47, 0.71 } });
+  colors->SetIndexedLookup(false);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(mesher->GetOutputPort());
+  mapper->SetLookupTable(colors);
+  mapper->SetColorModeToMapScalars();
+  mapper->SetScalarRange(0, 7);
+  mapper->SetScalarModeToUseCellFieldData();
+  mapper->SelectColorArray("VirtualFaceId");
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  actor->GetProperty()->EdgeVisibilityOn();
+  actor->GetProperty()->SetEdgeColor(0.2, 0.2, 0.2);
+
+  vtkNew<vtkRenderer> renderer;
+  renderer->AddActor(actor);
+  return agstest::RenderAndCompare(renderer, argc, argv);
+}

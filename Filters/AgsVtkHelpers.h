@@ -9,6 +9,7 @@
 #include "Core/Geometry.h"
 #include "Core/InputError.h"
 
+#include "vtkAbstractArray.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -117,6 +118,37 @@ inline double FieldValue(vtkFieldData* fieldData, const char* name, double fallb
 {
   vtkDataArray* array = fieldData ? fieldData->GetArray(name) : nullptr;
   return array && array->GetNumberOfTuples() > 0 ? array->GetTuple1(0) : fallback;
+}
+
+/// The field data in which stage 1 records the input boundary for stage 4 (points, loop
+/// offsets and lengths, per-segment controls; docs/DATA_CONTRACT.md).
+constexpr const char* InputBoundaryArrayNames[] = { "InputLoopPoints", "InputLoopOffsets",
+  "InputLoopLength", "InputSegmentTargetSize", "InputSegmentEdgeId", "InputSegmentFrozenCount" };
+
+/// Passes stage 1's input-boundary field data from `input` to `output` unchanged (the
+/// arrays are shared, not copied): stages 2 and 3 build the rest of their field data anew.
+inline void PassInputBoundary(vtkFieldData* input, vtkFieldData* output)
+{
+  for (const char* name : InputBoundaryArrayNames)
+  {
+    if (vtkAbstractArray* array = input ? input->GetAbstractArray(name) : nullptr)
+    {
+      output->AddArray(array);
+    }
+  }
+}
+
+/// The arclength at each point of a closed polyline from its first point, and its length
+/// back at the first (points.size() + 1 values): what BoundaryParameter measures. Stages 1
+/// and 2 both compute it here, so that their values agree to the last bit.
+inline std::vector<double> ClosedArclengths(const std::vector<ags::Vec3>& points)
+{
+  std::vector<double> arclength(points.size() + 1, 0.0);
+  for (std::size_t k = 1; k <= points.size(); ++k)
+  {
+    arclength[k] = arclength[k - 1] + ags::Length(points[k % points.size()] - points[k - 1]);
+  }
+  return arclength;
 }
 
 } // namespace agsvtk

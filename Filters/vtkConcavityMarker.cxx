@@ -21,6 +21,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
@@ -39,6 +40,28 @@ bool SamePoint(const ags::Vec3& a, const ags::Vec3& b)
   return a.x == b.x && a.y == b.y && a.z == b.z;
 }
 
+/// Throws InputError unless input cell `cellId` has a valid TargetSize (a length; 0 uses
+/// ElementSize) and FrozenCount (a whole number of mesh segments; 0 leaves the cell free),
+/// where the input has those cell arrays.
+void CheckSegmentControls(vtkDataArray* targetSizes, vtkDataArray* frozenCounts, vtkIdType cellId)
+{
+  auto refuse = [cellId](const char* name, double value, const char* expected) {
+    std::ostringstream s;
+    s << "input cell " << cellId << " has " << name << " " << value << ": give " << expected;
+    throw ags::InputError(s.str());
+  };
+  const double size = targetSizes ? targetSizes->GetTuple1(cellId) : 0.0;
+  if (!std::isfinite(size) || size < 0.0)
+  {
+    refuse("TargetSize", size, "a length > 0, or 0 to use ElementSize");
+  }
+  const double count = frozenCounts ? frozenCounts->GetTuple1(cellId) : 0.0;
+  if (!std::isfinite(count) || count < 0.0 || count != std::floor(count) || count > 1e15)
+  {
+    refuse("FrozenCount", count, "a whole number of mesh segments, or 0 to leave the cell free");
+  }
+}
+
 /// Reads the loops of the input: closed polylines and polygons in cell order, then the
 /// loops that open polylines form end to end.
 std::vector<ags::InputLoop> ReadLoops(vtkPolyData* input, vtkDataArray* faceIds)
@@ -48,7 +71,7 @@ std::vector<ags::InputLoop> ReadLoops(vtkPolyData* input, vtkDataArray* faceIds)
     throw ags::InputError("the input has triangle strips: give face boundaries as closed "
                           "polylines or polygon cells");
   }
-  for (const char* name : { "FaceId", "Frozen" })
+  for (const char* name : { "FaceId", "Frozen", "TargetSize", "FrozenCount" })
   {
     vtkDataArray* array = input->GetCellData()->GetArray(name);
     if (array && array->GetNumberOfTuples() != input->GetNumberOfCells())
@@ -58,6 +81,8 @@ std::vector<ags::InputLoop> ReadLoops(vtkPolyData* input, vtkDataArray* faceIds)
         std::to_string(input->GetNumberOfCells()) + " cells");
     }
   }
+  vtkDataArray* targetSizes = input->GetCellData()->GetArray("TargetSize");
+  vtkDataArray* frozenCounts = input->GetCellData()->GetArray("FrozenCount");
   std::vector<ags::InputLoop> loops;
   std::vector<ags::InputChain> chains; // open polylines, to be joined into loops
   vtkPoints* points = input->GetPoints();
@@ -83,6 +108,7 @@ std::vector<ags::InputLoop> ReadLoops(vtkPolyData* input, vtkDataArray* faceIds)
         }
         loop.faceId = static_cast<long long>(faceId);
       }
+      CheckSegmentControls(targetSizes, frozenCounts, cellId);
       agsvtk::CheckPointIds(cellId, size, ids, pointCount);
       loop.points.reserve(static_cast<std::size_t>(size));
       for (vtkIdType i = 0; i < size; ++i)
@@ -114,6 +140,108 @@ std::vector<ags::InputLoop> ReadLoops(vtkPolyData* input, vtkDataArray* faceIds)
   return loops;
 }
 
+/// The input cell a loop comes from, or -1 when it joins several.
+long long SingleSourceCell(const ags::InputLoop& loop)
+{
+  const bool single = std::all_of(loop.segmentCells.begin(), loop.segmentCells.end(),
+    [&loop](long long cell) { return cell == loop.sourceCell; });
+  return single ? loop.sourceCell : -1;
+}
+
+/// Stage 1's record of the input boundary for stage 4 (docs/DATA_CONTRACT.md): every loop's
+/// input points in the loop's direction from its first node, loop after loop in LoopId
+/// order, the controls of each segment's input cell, and the arclength at each point, by
+/// which BoundaryParameter places the nodes on the input rather than on their chords.
+struct InputBoundary
+{
+  std::vector<double> points; ///< 3 coordinates per point
+  std::vector<vtkIdType> offsets{ 0 };
+  std::vector<double> lengths;
+  std::vector<double> targetSizes;
+  std::vector<vtkIdType> edgeIds;
+  std::vector<vtkIdType> frozenCounts;
+  std::vector<std::vector<double>> arclengths; ///< per loop, at each point and back at the first
+
+  /// The BoundaryParameter of node i of a marked loop.
+  double ParameterOf(const ags::MarkedLoop& loop, std::size_t i) const
+  {
+    const std::vector<double>& arclength = this->arclengths[loop.inputLoop];
+    const ags::InputPlace& place = loop.inputPlaces[i];
+    const double start = arclength[place.segment];
+    // Nodes on input points (t = 0) get the points' arclength exactly.
+    return place.t == 0.0 ? start : start + place.t * (arclength[place.segment + 1] - start);
+  }
+};
+
+InputBoundary RecordInputBoundary(const std::vector<ags::InputLoop>& loops,
+  const ags::ConcavityResult& result, vtkDataArray* targetSizes, vtkDataArray* frozenCounts)
+{
+  std::vector<const ags::MarkedLoop*> marked(loops.size(), nullptr);
+  for (const ags::MarkedFace& face : result.faces)
+  {
+    for (const ags::MarkedLoop& loop : face.loops)
+    {
+      marked[loop.inputLoop] = &loop;
+    }
+  }
+  std::size_t pointCount = 0;
+  for (const ags::InputLoop& loop : loops)
+  {
+    pointCount += loop.points.size();
+  }
+  InputBoundary boundary;
+  boundary.points.reserve(3 * pointCount);
+  boundary.targetSizes.reserve(pointCount);
+  boundary.edgeIds.reserve(pointCount);
+  boundary.frozenCounts.reserve(pointCount);
+  boundary.arclengths.resize(loops.size());
+  std::vector<ags::Vec3> ordered;
+  for (std::size_t l = 0; l < loops.size(); ++l)
+  {
+    const ags::InputLoop& input = loops[l];
+    const ags::MarkedLoop& loop = *marked[l]; // BuildFaces puts every loop in a face
+    const std::size_t m = input.points.size();
+    ordered.clear();
+    for (std::size_t k = 0; k < m; ++k)
+    {
+      // Point k, and segment k from it to point k + 1, in the loop's direction.
+      const std::size_t point =
+        loop.reversedInput ? (loop.firstInputPoint + m - k) % m : (loop.firstInputPoint + k) % m;
+      const std::size_t segment = loop.reversedInput ? (point + m - 1) % m : point;
+      const ags::Vec3& p = input.points[point];
+      ordered.push_back(p);
+      boundary.points.insert(boundary.points.end(), { p.x, p.y, p.z });
+      const long long cell = input.SegmentCell(segment);
+      boundary.edgeIds.push_back(static_cast<vtkIdType>(cell));
+      boundary.targetSizes.push_back(targetSizes ? targetSizes->GetTuple1(cell) : 0.0);
+      boundary.frozenCounts.push_back(
+        frozenCounts ? static_cast<vtkIdType>(frozenCounts->GetTuple1(cell)) : 0);
+    }
+    boundary.arclengths[l] = agsvtk::ClosedArclengths(ordered);
+    boundary.lengths.push_back(boundary.arclengths[l].back());
+    boundary.offsets.push_back(boundary.offsets.back() + static_cast<vtkIdType>(m));
+  }
+  return boundary;
+}
+
+/// A cell array of the output: 0 on the `vertexCells` vertex cells, then `loopValues` on
+/// the loop cells.
+template <typename ArrayType>
+vtkSmartPointer<ArrayType> LoopCellArray(
+  const char* name, vtkIdType vertexCells, const std::vector<double>& loopValues)
+{
+  auto array = vtkSmartPointer<ArrayType>::New();
+  array->SetName(name);
+  array->SetNumberOfValues(vertexCells + static_cast<vtkIdType>(loopValues.size()));
+  array->Fill(0);
+  for (std::size_t i = 0; i < loopValues.size(); ++i)
+  {
+    array->SetValue(vertexCells + static_cast<vtkIdType>(i),
+      static_cast<typename ArrayType::ValueType>(loopValues[i]));
+  }
+  return array;
+}
+
 } // namespace
 
 int vtkConcavityMarker::RequestData(
@@ -140,6 +268,9 @@ int vtkConcavityMarker::RequestData(
 
   ags::ConcavityResult result;
   std::vector<ags::InputLoop> loops;
+  vtkDataArray* inputFrozen = input->GetCellData()->GetArray("Frozen");
+  vtkDataArray* inputTargetSizes = input->GetCellData()->GetArray("TargetSize");
+  vtkDataArray* inputFrozenCounts = input->GetCellData()->GetArray("FrozenCount");
   try
   {
     ags::CheckOptions(options);
@@ -183,16 +314,20 @@ int vtkConcavityMarker::RequestData(
   auto angle = agsvtk::NamedArray<vtkDoubleArray>("InteriorAngle", nodeCount);
   auto pointLoopId = agsvtk::NamedArray<vtkIdTypeArray>("LoopId", nodeCount);
   auto pointFaceId = agsvtk::NamedArray<vtkIdTypeArray>("FaceId", nodeCount);
+  auto parameter = agsvtk::NamedArray<vtkDoubleArray>("BoundaryParameter", nodeCount);
+  const InputBoundary boundary =
+    RecordInputBoundary(loops, result, inputTargetSizes, inputFrozenCounts);
   // Vertex cells (making corners and reflex vertices visible as points) come first in
   // VTK's cell order, then one closed polyline per loop.
   const vtkIdType cellCount = markedCount + loopCount;
   auto cellLoopId = agsvtk::NamedArray<vtkIdTypeArray>("LoopId", cellCount);
   auto cellFaceId = agsvtk::NamedArray<vtkIdTypeArray>("FaceId", cellCount);
   // A `Frozen` cell array on the input loops goes on to the loops of the output, where the
-  // notch diagram reads it; vertex cells are 0.
-  vtkDataArray* inputFrozen = input->GetCellData()->GetArray("Frozen");
-  auto cellFrozen = agsvtk::NamedArray<vtkUnsignedCharArray>("Frozen", inputFrozen ? cellCount : 0);
-  cellFrozen->Fill(0);
+  // notch diagram reads it; TargetSize and FrozenCount go on where a loop comes from one
+  // input cell (-1 where it joins several: the per-segment field data has them all).
+  std::vector<double> loopFrozen;
+  std::vector<double> loopTargetSizes;
+  std::vector<double> loopFrozenCounts;
   vtkNew<vtkIdTypeArray> vertOffsets;
   vtkNew<vtkIdTypeArray> vertConnectivity;
   vertOffsets->SetNumberOfValues(markedCount + 1);
@@ -214,14 +349,16 @@ int vtkConcavityMarker::RequestData(
     {
       const vtkIdType first = id;
       const auto loopId = static_cast<vtkIdType>(loop.inputLoop);
-      for (const ags::BoundaryNode& node : loop.nodes)
+      for (std::size_t i = 0; i < loop.nodes.size(); ++i)
       {
+        const ags::BoundaryNode& node = loop.nodes[i];
         const ags::Vec3 p = face.frame.ToSpace(node.position);
         points->SetPoint(id, p.x, p.y, p.z);
         kind->SetValue(id, static_cast<unsigned char>(node.kind));
         angle->SetValue(id, node.interiorAngle);
         pointLoopId->SetValue(id, loopId);
         pointFaceId->SetValue(id, face.faceId);
+        parameter->SetValue(id, boundary.ParameterOf(loop, i));
         if (node.kind != ags::VertexKind::Boundary)
         {
           vertConnectivity->SetValue(vert, id);
@@ -236,10 +373,19 @@ int vtkConcavityMarker::RequestData(
       lineOffsets->SetValue(++line, connectivity);
       cellLoopId->SetValue(markedCount + line - 1, loopId);
       cellFaceId->SetValue(markedCount + line - 1, face.faceId);
+      const ags::InputLoop& inputLoop = loops[loop.inputLoop];
       if (inputFrozen)
       {
-        const double frozen = inputFrozen->GetTuple1(loops[loop.inputLoop].sourceCell);
-        cellFrozen->SetValue(markedCount + line - 1, frozen != 0.0 ? 1 : 0);
+        loopFrozen.push_back(inputFrozen->GetTuple1(inputLoop.sourceCell) != 0.0 ? 1.0 : 0.0);
+      }
+      const long long cell = SingleSourceCell(inputLoop);
+      if (inputTargetSizes)
+      {
+        loopTargetSizes.push_back(cell >= 0 ? inputTargetSizes->GetTuple1(cell) : -1.0);
+      }
+      if (inputFrozenCounts)
+      {
+        loopFrozenCounts.push_back(cell >= 0 ? inputFrozenCounts->GetTuple1(cell) : -1.0);
       }
     }
     this->UpdateProgress(1.0);
@@ -256,11 +402,23 @@ int vtkConcavityMarker::RequestData(
   output->GetPointData()->AddArray(angle);
   output->GetPointData()->AddArray(pointLoopId);
   output->GetPointData()->AddArray(pointFaceId);
+  output->GetPointData()->AddArray(parameter);
   output->GetCellData()->AddArray(cellLoopId);
   output->GetCellData()->AddArray(cellFaceId);
   if (inputFrozen)
   {
-    output->GetCellData()->AddArray(cellFrozen);
+    output->GetCellData()->AddArray(
+      LoopCellArray<vtkUnsignedCharArray>("Frozen", markedCount, loopFrozen));
+  }
+  if (inputTargetSizes)
+  {
+    output->GetCellData()->AddArray(
+      LoopCellArray<vtkDoubleArray>("TargetSize", markedCount, loopTargetSizes));
+  }
+  if (inputFrozenCounts)
+  {
+    output->GetCellData()->AddArray(
+      LoopCellArray<vtkIdTypeArray>("FrozenCount", markedCount, loopFrozenCounts));
   }
 
   vtkFieldData* fieldData = output->GetFieldData();
@@ -273,6 +431,14 @@ int vtkConcavityMarker::RequestData(
   agsvtk::AddFieldValue(fieldData, "VirtualReflexCount", static_cast<double>(result.virtualReflexCount));
   agsvtk::AddFieldValue(fieldData, "CornerCount", static_cast<double>(result.cornerCount));
   agsvtk::AddFieldValue(fieldData, "FaceCount", static_cast<double>(result.faces.size()));
+  fieldData->AddArray(agsvtk::ArrayOf<vtkDoubleArray>("InputLoopPoints", boundary.points, 3));
+  fieldData->AddArray(agsvtk::ArrayOf<vtkIdTypeArray>("InputLoopOffsets", boundary.offsets));
+  fieldData->AddArray(agsvtk::ArrayOf<vtkDoubleArray>("InputLoopLength", boundary.lengths));
+  fieldData->AddArray(
+    agsvtk::ArrayOf<vtkDoubleArray>("InputSegmentTargetSize", boundary.targetSizes));
+  fieldData->AddArray(agsvtk::ArrayOf<vtkIdTypeArray>("InputSegmentEdgeId", boundary.edgeIds));
+  fieldData->AddArray(
+    agsvtk::ArrayOf<vtkIdTypeArray>("InputSegmentFrozenCount", boundary.frozenCounts));
   return 1;
 }
 

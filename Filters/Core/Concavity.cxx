@@ -52,10 +52,12 @@ public:
   double ArclengthAt(std::size_t k) const { return this->Arclength[k]; }
   double Length() const { return this->Arclength.back(); }
   bool HasCorners() const { return !this->Corners.empty(); }
+  /// The index in the face loop's points of the point the curve starts at.
+  std::size_t StartIndex() const { return this->Start; }
   double DetectionNodeCount() const { return this->NodeCount; }
 
-  /// The boundary point at arclength s (taken modulo the length).
-  Point2 PointAt(double s) const
+  /// The segment and fraction at arclength s (taken modulo the length).
+  InputPlace PlaceAt(double s) const
   {
     s = std::fmod(s, this->Length());
     if (s < 0.0)
@@ -66,9 +68,15 @@ public:
     const std::size_t k = std::min<std::size_t>(
       static_cast<std::size_t>(next - this->Arclength.begin()), this->Arclength.size() - 1);
     const double span = this->Arclength[k] - this->Arclength[k - 1];
-    const double t = span > 0.0 ? (s - this->Arclength[k - 1]) / span : 0.0;
-    return this->Point(k - 1) + t * (this->Point(k) - this->Point(k - 1));
+    return { k - 1, span > 0.0 ? (s - this->Arclength[k - 1]) / span : 0.0 };
   }
+  Point2 PointAt(const InputPlace& place) const
+  {
+    const Point2& a = this->Point(place.segment);
+    return a + place.t * (this->Point(place.segment + 1) - a);
+  }
+  /// The boundary point at arclength s (taken modulo the length).
+  Point2 PointAt(double s) const { return this->PointAt(this->PlaceAt(s)); }
 
   /// Calls visit(first, last, length, segments) for each piece between consecutive corners
   /// (the whole loop when it has none), with its number of detection segments.
@@ -98,11 +106,13 @@ private:
   double NodeCount = 0.0;
 };
 
-/// Detection nodes of one loop: output nodes plus their arclength parameters.
+/// Detection nodes of one loop: output nodes plus their arclength parameters and their
+/// places on the input polyline.
 struct Discretization
 {
   std::vector<BoundaryNode> nodes;
   std::vector<double> parameters;
+  std::vector<InputPlace> places;
 };
 
 Discretization Discretize(const LoopCurve& curve, double spacing)
@@ -111,6 +121,7 @@ Discretization Discretize(const LoopCurve& curve, double spacing)
   const auto count = static_cast<std::size_t>(curve.DetectionNodeCount());
   result.nodes.reserve(count);
   result.parameters.reserve(count);
+  result.places.reserve(count);
   curve.ForEachPiece(
     spacing, [&](std::size_t first, std::size_t last, double length, std::size_t segments) {
       const double step = length / static_cast<double>(segments);
@@ -124,11 +135,12 @@ Discretization Discretize(const LoopCurve& curve, double spacing)
         }
         BoundaryNode node;
         const double span = curve.ArclengthAt(k + 1) - curve.ArclengthAt(k);
-        const double t = j == 0 ? 0.0 : (parameter - curve.ArclengthAt(k)) / span;
-        node.position = curve.Point(k) + t * (curve.Point(k + 1) - curve.Point(k));
+        const InputPlace place{ k, j == 0 ? 0.0 : (parameter - curve.ArclengthAt(k)) / span };
+        node.position = curve.PointAt(place);
         node.kind = curve.HasCorners() && j == 0 ? VertexKind::Corner : VertexKind::Boundary;
         result.nodes.push_back(node);
         result.parameters.push_back(parameter);
+        result.places.push_back(place);
       }
     });
   return result;
@@ -146,6 +158,7 @@ struct VirtualVertex
 {
   BoundaryNode node;
   double parameter;
+  InputPlace place;
 };
 
 /// One virtual reflex vertex per run of consecutive flagged non-corner nodes, at the run's
@@ -163,8 +176,9 @@ std::vector<VirtualVertex> VirtualVertices(
   auto place = [&](double parameter, double spacing) {
     VirtualVertex vertex;
     vertex.parameter = std::fmod(parameter, length);
+    vertex.place = curve.PlaceAt(parameter);
     vertex.node.kind = VertexKind::VirtualReflex;
-    vertex.node.position = curve.PointAt(parameter);
+    vertex.node.position = curve.PointAt(vertex.place);
     vertex.node.interiorAngle = InteriorAngle(
       curve.PointAt(parameter - spacing), vertex.node.position, curve.PointAt(parameter + spacing));
     result.push_back(vertex);
@@ -207,36 +221,47 @@ std::vector<VirtualVertex> VirtualVertices(
 
 /// Adds the virtual vertices to the loop's nodes in arclength order; a virtual vertex that
 /// lands on a node (within `coincident`) relabels that node instead.
-std::vector<BoundaryNode> Merge(
-  Discretization detection, std::vector<VirtualVertex> virtuals, double coincident)
+Discretization Merge(
+  const Discretization& detection, std::vector<VirtualVertex> virtuals, double coincident)
 {
   std::sort(virtuals.begin(), virtuals.end(),
     [](const VirtualVertex& a, const VirtualVertex& b) { return a.parameter < b.parameter; });
   const std::vector<double>& parameters = detection.parameters;
-  std::vector<BoundaryNode> merged;
-  merged.reserve(detection.nodes.size() + virtuals.size());
+  Discretization merged;
+  merged.nodes.reserve(detection.nodes.size() + virtuals.size());
+  merged.parameters.reserve(detection.nodes.size() + virtuals.size());
+  merged.places.reserve(detection.nodes.size() + virtuals.size());
+  auto add = [&merged](const BoundaryNode& node, double parameter, const InputPlace& place) {
+    merged.nodes.push_back(node);
+    merged.parameters.push_back(parameter);
+    merged.places.push_back(place);
+  };
+  auto addDetection = [&](std::size_t from, std::size_t to) {
+    for (std::size_t i = from; i < to; ++i)
+    {
+      add(detection.nodes[i], parameters[i], detection.places[i]);
+    }
+  };
   std::size_t next = 0;
   for (const VirtualVertex& vertex : virtuals)
   {
     const std::size_t at = static_cast<std::size_t>(
       std::lower_bound(parameters.begin(), parameters.end(), vertex.parameter - coincident) -
       parameters.begin());
-    std::copy(detection.nodes.begin() + static_cast<std::ptrdiff_t>(next),
-      detection.nodes.begin() + static_cast<std::ptrdiff_t>(at), std::back_inserter(merged));
+    addDetection(next, at);
     next = at;
     if (at < parameters.size() && std::fabs(parameters[at] - vertex.parameter) <= coincident)
     {
-      merged.push_back(detection.nodes[at]);
-      merged.back().kind = VertexKind::VirtualReflex;
+      addDetection(at, at + 1);
+      merged.nodes.back().kind = VertexKind::VirtualReflex;
       ++next;
     }
     else
     {
-      merged.push_back(vertex.node);
+      add(vertex.node, vertex.parameter, vertex.place);
     }
   }
-  std::copy(detection.nodes.begin() + static_cast<std::ptrdiff_t>(next), detection.nodes.end(),
-    std::back_inserter(merged));
+  addDetection(next, parameters.size());
   return merged;
 }
 
@@ -347,16 +372,19 @@ ConcavityResult MarkConcavity(
       }
 
       MarkedLoop markedLoop{ face.loops[l].inputLoop, face.loops[l].isHole, {} };
+      // The face loop runs from the same first point as the input, backwards if reversed.
+      const std::size_t m = face.loops[l].points.size();
+      markedLoop.reversedInput = face.loops[l].reversed;
+      markedLoop.firstInputPoint =
+        markedLoop.reversedInput ? (m - curve.StartIndex()) % m : curve.StartIndex();
       if (anyFlagged)
       {
         std::vector<VirtualVertex> virtuals = VirtualVertices(curve, detection, flagged);
         result.virtualReflexCount += virtuals.size();
-        markedLoop.nodes = Merge(std::move(detection), std::move(virtuals), 1e-9 * curve.Length());
+        detection = Merge(detection, std::move(virtuals), 1e-9 * curve.Length());
       }
-      else
-      {
-        markedLoop.nodes = std::move(nodes);
-      }
+      markedLoop.nodes = std::move(detection.nodes);
+      markedLoop.inputPlaces = std::move(detection.places);
       marked.loops.push_back(std::move(markedLoop));
       ReportProgress(progress, static_cast<double>(++loopsDone) / static_cast<double>(loopCount));
     }

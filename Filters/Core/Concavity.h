@@ -44,11 +44,25 @@ struct BoundaryNode
   double interiorAngle = 180.0; ///< φ in degrees, on the face side
 };
 
+/// Where a node lies on its loop's input polyline: on segment `segment` (from the loop's
+/// input point `segment` to the next, counted in loop order from the loop's first node),
+/// at fraction `t` of it.
+struct InputPlace
+{
+  std::size_t segment = 0;
+  double t = 0.0;
+};
+
 struct MarkedLoop
 {
   std::size_t inputLoop = 0;
   bool isHole = false;
   std::vector<BoundaryNode> nodes; ///< in loop order, starting at a corner when there is one
+  /// The input point nodes[0] lies on (an index into InputLoop::points), and whether the
+  /// loop runs against the input's point order; stage 1 sets them.
+  std::size_t firstInputPoint = 0;
+  bool reversedInput = false;
+  std::vector<InputPlace> inputPlaces; ///< per node, from stage 1 (empty in later stages)
 };
 
 struct MarkedFace

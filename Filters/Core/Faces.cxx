@@ -377,6 +377,8 @@ std::vector<InputLoop> JoinChains(const std::vector<InputChain>& chains)
     loop.sourceCell = chains[first].sourceCell;
     loop.faceId = chains[first].faceId;
     loop.points = chains[first].points;
+    // Each segment keeps its cell: stage 4 reads per-edge sizes and counts by it.
+    loop.segmentCells.assign(loop.points.size() - 1, chains[first].sourceCell);
     std::size_t current = first;
     while (!(loop.points.size() > 2 && key(loop.points.back()) == key(loop.points.front())))
     {
@@ -397,6 +399,7 @@ std::vector<InputLoop> JoinChains(const std::vector<InputChain>& chains)
           " join into one loop but have different FaceId values");
       }
       const std::vector<Vec3>& piece = chains[current].points;
+      loop.segmentCells.insert(loop.segmentCells.end(), piece.size() - 1, chains[current].sourceCell);
       // Skip the shared end point; walk the chain backwards when its back end meets ours.
       if (next->second)
       {
@@ -624,6 +627,7 @@ std::vector<Face> BuildFaces(
       {
         // Reverse but keep the first point first.
         std::reverse(loop.points.begin() + 1, loop.points.end());
+        loop.reversed = true;
       }
       face.loops.push_back(std::move(loop));
     };

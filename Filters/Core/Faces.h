@@ -26,6 +26,13 @@ struct InputLoop
   std::vector<Vec3> points;
   long long sourceCell = -1; ///< input cell id, for messages
   long long faceId = -1;     ///< used only when BuildFaces is told to group by face id
+  /// The input cell of each segment (point i to i + 1, the last one closing the loop) when
+  /// the loop joins several cells (JoinChains); empty when all come from sourceCell.
+  std::vector<long long> segmentCells;
+  long long SegmentCell(std::size_t segment) const
+  {
+    return this->segmentCells.empty() ? this->sourceCell : this->segmentCells[segment];
+  }
 };
 
 /// An open polyline as read from the input: a piece of a loop whose ends do not meet.
@@ -62,6 +69,8 @@ struct FaceLoop
   std::size_t inputLoop = 0;  ///< index into the InputLoop list (the output LoopId)
   bool isHole = false;
   std::vector<Point2> points; ///< outer loops counter-clockwise, holes clockwise
+  /// Whether `points` run against the input's point order (from the same first point).
+  bool reversed = false;
 };
 
 struct Face

@@ -83,17 +83,24 @@ inline bool SameArray(vtkDataArray* a, vtkDataArray* b, double tolerance, std::s
   return true;
 }
 
-inline bool SameArrays(vtkFieldData* a, vtkFieldData* b, double tolerance, std::string& why)
+/// Every array of the baseline must be in the output with the same values; arrays the
+/// baseline does not have are ignored, so that adding an array needs no new baselines.
+inline bool SameArrays(vtkFieldData* output, vtkFieldData* baseline, double tolerance, std::string& why)
 {
-  if (a->GetNumberOfArrays() != b->GetNumberOfArrays())
+  for (int i = 0; i < baseline->GetNumberOfArrays(); ++i)
   {
-    why = "different numbers of arrays";
-    return false;
-  }
-  for (int i = 0; i < a->GetNumberOfArrays(); ++i)
-  {
-    vtkDataArray* array = a->GetArray(i);
-    if (array && !SameArray(array, b->GetArray(array->GetName()), tolerance, why))
+    vtkDataArray* expected = baseline->GetArray(i);
+    if (!expected)
+    {
+      continue;
+    }
+    vtkDataArray* actual = output->GetArray(expected->GetName());
+    if (!actual)
+    {
+      why = std::string("the output has no array ") + expected->GetName();
+      return false;
+    }
+    if (!SameArray(actual, expected, tolerance, why))
     {
       return false;
     }
@@ -125,7 +132,8 @@ inline bool SameCells(vtkCellArray* a, vtkCellArray* b, const char* kind, std::s
   return true;
 }
 
-/// Points (relative to the baseline's size), cells, and point, cell and field arrays.
+/// Points (relative to the baseline's size), cells, and the baseline's point, cell and
+/// field arrays.
 inline bool SamePolyData(vtkPolyData* output, vtkPolyData* baseline, double relativeTolerance,
   std::string& why)
 {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Data regression of vtkConcavityMarker against a baseline .vtp (points, cells, point, cell
-// and field arrays, with a tolerance). Without a baseline, the output is written to the
+// Data regression of vtkConcavityMarker against a baseline .vtp (points, cells, and the
+// baseline's point, cell and field arrays, with a tolerance; arrays added since are not
+// compared). Without a baseline, the output is written to the
 // temporary directory for inspection and the test fails.
 // Usage: TestConcavityMarkerBaseline <face.vtp> <element size> <baseline.vtp> <temp dir>
 #include "AgsTestUtilities.h"

@@ -126,7 +126,9 @@ constexpr const char* InputBoundaryArrayNames[] = { "InputLoopPoints", "InputLoo
   "InputLoopLength", "InputSegmentTargetSize", "InputSegmentEdgeId", "InputSegmentFrozenCount" };
 
 /// Passes stage 1's input-boundary field data from `input` to `output` unchanged (the
-/// arrays are shared, not copied): stages 2 and 3 build the rest of their field data anew.
+/// arrays are shared, not copied). VTK's executive already passes an input's field data on
+/// before RequestData; stages 2 and 3 say so here, for the contract not to hang on that
+/// default and on their writing no array of these names.
 inline void PassInputBoundary(vtkFieldData* input, vtkFieldData* output)
 {
   for (const char* name : InputBoundaryArrayNames)

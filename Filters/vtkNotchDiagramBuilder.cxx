@@ -2,6 +2,7 @@
 #include "vtkNotchDiagramBuilder.h"
 
 #include "AgsVtkHelpers.h"
+#include "Core/FaceBoundary.h"
 #include "Core/Faces.h"
 #include "Core/InputError.h"
 #include "Core/JoinedLoop.h"
@@ -46,23 +47,97 @@ struct InputFace
   ags::MarkedFace face;
   std::vector<vtkIdType> loopIds; ///< LoopId of each of face.loops
   std::vector<bool> frozen;       ///< per loop, from the `Frozen` cell data
+  /// Per loop, the BoundaryParameter of each node (empty without that point array).
+  std::vector<std::vector<double>> parameters;
 };
 
-vtkDataArray* RequiredPointArray(vtkPolyData* input, const char* name)
+/// The point array `name`, checked to have one value per point; null when there is none.
+vtkDataArray* PointArray(vtkPolyData* input, const char* name)
 {
   vtkDataArray* array = input->GetPointData()->GetArray(name);
-  if (!array)
-  {
-    throw ags::InputError(std::string("the input has no point array ") + name +
-      ": give the output of the Concavity Marker (vtkConcavityMarker)");
-  }
-  if (array->GetNumberOfTuples() != input->GetNumberOfPoints())
+  if (array && array->GetNumberOfTuples() != input->GetNumberOfPoints())
   {
     throw ags::InputError(std::string("the point array ") + name + " has " +
       std::to_string(array->GetNumberOfTuples()) + " values for " +
       std::to_string(input->GetNumberOfPoints()) + " points");
   }
   return array;
+}
+
+vtkDataArray* RequiredPointArray(vtkPolyData* input, const char* name)
+{
+  vtkDataArray* array = PointArray(input, name);
+  if (!array)
+  {
+    throw ags::InputError(std::string("the input has no point array ") + name +
+      ": give the output of the Concavity Marker (vtkConcavityMarker)");
+  }
+  return array;
+}
+
+/// What stage 1 recorded of the input boundary (docs/DATA_CONTRACT.md), as far as stage 2
+/// uses it: to give the points it inserts on the loops their BoundaryParameter, and to
+/// freeze the edges on input cells with a FrozenCount. Without BoundaryParameter (a stage-1
+/// output made by hand) there is none, and stage 2 outputs no BoundaryParameter.
+struct InputBoundary
+{
+  vtkDataArray* parameters = nullptr; ///< the point array BoundaryParameter
+  vtkDataArray* points = nullptr;     ///< field data InputLoopPoints, ...
+  vtkDataArray* offsets = nullptr;
+  vtkDataArray* lengths = nullptr;
+  vtkDataArray* frozenCounts = nullptr;
+
+  vtkIdType LoopCount() const { return this->lengths->GetNumberOfTuples(); }
+  double LoopLength(vtkIdType loopId) const { return this->lengths->GetTuple1(loopId); }
+  /// Loop `loopId`'s input points, in its direction from its first node.
+  std::vector<ags::Vec3> LoopPoints(vtkIdType loopId) const
+  {
+    std::vector<ags::Vec3> result;
+    for (auto k = this->FirstPoint(loopId); k < this->FirstPoint(loopId + 1); ++k)
+    {
+      double p[3];
+      this->points->GetTuple(k, p);
+      result.push_back({ p[0], p[1], p[2] });
+    }
+    return result;
+  }
+  vtkIdType FirstPoint(vtkIdType loopId) const
+  {
+    return static_cast<vtkIdType>(this->offsets->GetTuple1(loopId));
+  }
+};
+
+InputBoundary ReadInputBoundary(vtkPolyData* input)
+{
+  InputBoundary boundary;
+  boundary.parameters = PointArray(input, "BoundaryParameter");
+  if (!boundary.parameters)
+  {
+    return boundary;
+  }
+  vtkFieldData* fields = input->GetFieldData();
+  boundary.points = fields->GetArray("InputLoopPoints");
+  boundary.offsets = fields->GetArray("InputLoopOffsets");
+  boundary.lengths = fields->GetArray("InputLoopLength");
+  boundary.frozenCounts = fields->GetArray("InputSegmentFrozenCount");
+  bool consistent = boundary.points && boundary.offsets && boundary.lengths &&
+    boundary.frozenCounts && boundary.points->GetNumberOfComponents() == 3 &&
+    boundary.offsets->GetNumberOfTuples() == boundary.lengths->GetNumberOfTuples() + 1 &&
+    boundary.FirstPoint(0) == 0 &&
+    boundary.FirstPoint(boundary.LoopCount()) == boundary.points->GetNumberOfTuples() &&
+    boundary.frozenCounts->GetNumberOfTuples() == boundary.points->GetNumberOfTuples();
+  for (vtkIdType l = 0; consistent && l < boundary.LoopCount(); ++l)
+  {
+    consistent = boundary.FirstPoint(l + 1) - boundary.FirstPoint(l) >= 3;
+  }
+  if (!consistent)
+  {
+    throw ags::InputError("the input has the point array BoundaryParameter but no consistent "
+                          "InputLoopPoints, InputLoopOffsets, InputLoopLength and "
+                          "InputSegmentFrozenCount field data: give the output of the "
+                          "Concavity Marker (vtkConcavityMarker)");
+  }
+  return boundary;
 }
 
 template <typename Container>
@@ -73,7 +148,7 @@ void MoveToFront(Container& items, std::size_t index)
 }
 
 /// Reads the closed polylines of a stage-1 output back into faces.
-std::vector<InputFace> ReadFaces(vtkPolyData* input)
+std::vector<InputFace> ReadFaces(vtkPolyData* input, const InputBoundary& boundary)
 {
   vtkDataArray* kinds = RequiredPointArray(input, "VertexKind");
   vtkDataArray* angles = RequiredPointArray(input, "InteriorAngle");
@@ -118,9 +193,17 @@ std::vector<InputFace> ReadFaces(vtkPolyData* input)
       spacePoints.emplace_back();
     }
     InputFace& face = faces[inserted.first->second];
+    const double loopId = loopIds->GetTuple1(ids[0]);
     ags::MarkedLoop loop;
-    loop.inputLoop = static_cast<std::size_t>(loopIds->GetTuple1(ids[0]));
+    loop.inputLoop = static_cast<std::size_t>(loopId);
+    if (boundary.parameters && !(loopId >= 0 && loopId < boundary.LoopCount()))
+    {
+      throw ags::InputError("input cell " + std::to_string(cellId) + " has LoopId " +
+        std::to_string(static_cast<long long>(loopId)) + ", but the InputLoopLength field data has " +
+        std::to_string(boundary.LoopCount()) + " loops");
+    }
     std::vector<ags::Vec3> loopPoints;
+    std::vector<double> parameters;
     for (vtkIdType i = 0; i + 1 < size; ++i)
     {
       const double kind = kinds->GetTuple1(ids[i]);
@@ -134,10 +217,15 @@ std::vector<InputFace> ReadFaces(vtkPolyData* input)
       node.interiorAngle = angles->GetTuple1(ids[i]);
       loop.nodes.push_back(node);
       loopPoints.push_back(pointOf(ids[i]));
+      if (boundary.parameters)
+      {
+        parameters.push_back(boundary.parameters->GetTuple1(ids[i]));
+      }
     }
     face.face.loops.push_back(std::move(loop));
-    face.loopIds.push_back(static_cast<vtkIdType>(loopIds->GetTuple1(ids[0])));
+    face.loopIds.push_back(static_cast<vtkIdType>(loopId));
     face.frozen.push_back(frozen && frozen->GetTuple1(cellId) != 0.0);
+    face.parameters.push_back(std::move(parameters));
     spacePoints[inserted.first->second].push_back({ std::move(loopPoints), -1, -1 });
   }
 
@@ -167,6 +255,7 @@ std::vector<InputFace> ReadFaces(vtkPolyData* input)
     MoveToFront(face.face.loops, outer);
     MoveToFront(face.loopIds, outer);
     MoveToFront(face.frozen, outer);
+    MoveToFront(face.parameters, outer);
     MoveToFront(spacePoints[f], outer);
     for (std::size_t l = 0; l < face.face.loops.size(); ++l)
     {
@@ -188,6 +277,132 @@ std::vector<InputFace> ReadFaces(vtkPolyData* input)
     }
   }
   return faces;
+}
+
+/// The BoundaryParameter at fraction t of the chord between nodes with parameters `from`
+/// and `to`: on the chord that closes the loop, `to` wraps round to the loop's length.
+double ParameterAlongChord(double from, double to, double t, double loopLength)
+{
+  if (to <= from)
+  {
+    to += loopLength;
+  }
+  const double parameter = from + t * (to - from);
+  return parameter >= loopLength ? parameter - loopLength : parameter;
+}
+
+/// The BoundaryParameter of every node of a loop of stage 2's face: the stage-1 loop
+/// (`original`, with `parameters`) with the smooth-hole split points inserted, which
+/// SplitSmoothHoles puts on the stage-1 chords, copying the other nodes unchanged.
+std::vector<double> SplitLoopParameters(const std::vector<ags::BoundaryNode>& original,
+  const std::vector<double>& parameters, const std::vector<ags::BoundaryNode>& split,
+  double loopLength)
+{
+  if (split.size() == original.size())
+  {
+    return parameters;
+  }
+  const std::size_t n = original.size();
+  std::vector<double> result;
+  result.reserve(split.size());
+  std::size_t next = 0; // the next original node
+  for (std::size_t i = 0; i < split.size(); ++i)
+  {
+    const ags::Point2 p = split[i].position;
+    const bool inserted = split.size() - i > n - next &&
+      (next == n || p.x != original[next].position.x || p.y != original[next].position.y);
+    if (!inserted)
+    {
+      result.push_back(parameters[next++]);
+      continue;
+    }
+    const std::size_t before = (next + n - 1) % n;
+    const ags::Point2 a = original[before].position;
+    const ags::Point2 b = original[next % n].position;
+    result.push_back(ParameterAlongChord(parameters[before], parameters[next % n],
+      ags::Length(p - a) / ags::Length(b - a), loopLength));
+  }
+  return result;
+}
+
+/// Freezes the edges of a stage-1 face that lie on input cells with a FrozenCount, as the
+/// `Frozen` cell array freezes loops: no pair vertex goes on them. An edge (between vertex
+/// nodes, counted as FaceBoundary does from the loop's first vertex node) is frozen when
+/// one of its chords runs along a segment of such a cell. A loop without corners is frozen
+/// whole: stage 2 may split it anew (smooth holes), and its edges are not known here.
+void FreezeCountedEdges(
+  InputFace& face, const InputBoundary& boundary, std::vector<ags::FrozenEdge>& frozenEdges)
+{
+  for (std::size_t l = 0; l < face.face.loops.size(); ++l)
+  {
+    const vtkIdType loopId = face.loopIds[l];
+    const vtkIdType firstPoint = boundary.FirstPoint(loopId);
+    const auto m = static_cast<std::size_t>(boundary.FirstPoint(loopId + 1) - firstPoint);
+    // How many frozen input segments come before each input point.
+    std::vector<std::size_t> frozenBefore(m + 1, 0);
+    for (std::size_t k = 0; k < m; ++k)
+    {
+      const bool frozen = boundary.frozenCounts->GetTuple1(firstPoint + static_cast<vtkIdType>(k)) > 0;
+      frozenBefore[k + 1] = frozenBefore[k] + (frozen ? 1 : 0);
+    }
+    if (frozenBefore[m] == 0)
+    {
+      continue;
+    }
+    const std::vector<double> arclength = agsvtk::ClosedArclengths(boundary.LoopPoints(loopId));
+    const std::vector<ags::BoundaryNode>& nodes = face.face.loops[l].nodes;
+    const std::vector<double>& parameters = face.parameters[l];
+    const std::size_t n = nodes.size();
+    auto chordFrozen = [&](std::size_t i) {
+      const double from = parameters[i];
+      double to = parameters[(i + 1) % n];
+      if (to <= from)
+      {
+        to += boundary.LoopLength(loopId);
+      }
+      // The input segments the chord runs along, from the one holding its start to the one
+      // holding its end; the margin keeps a chord ending on a cell's end off the next cell.
+      const double margin = 1e-9 * (to - from);
+      auto segmentAt = [&](std::vector<double>::const_iterator bound) {
+        const auto k = static_cast<std::size_t>(bound - arclength.begin());
+        return std::min(std::max<std::size_t>(k, 1), m) - 1;
+      };
+      const std::size_t first =
+        segmentAt(std::upper_bound(arclength.begin(), arclength.end(), from + margin));
+      const std::size_t last =
+        segmentAt(std::lower_bound(arclength.begin(), arclength.end(), to - margin));
+      return first <= last && frozenBefore[last + 1] > frozenBefore[first];
+    };
+    const bool hasCorners = std::any_of(nodes.begin(), nodes.end(), [](const ags::BoundaryNode& node) {
+      return node.kind == ags::VertexKind::Corner || node.kind == ags::VertexKind::Reflex;
+    });
+    if (!hasCorners)
+    {
+      for (std::size_t i = 0; i < n && !face.frozen[l]; ++i)
+      {
+        face.frozen[l] = chordFrozen(i);
+      }
+      continue;
+    }
+    const auto firstVertex = static_cast<std::size_t>(std::find_if(nodes.begin(), nodes.end(),
+      [](const ags::BoundaryNode& node) { return ags::IsVertexKind(node.kind); }) - nodes.begin());
+    std::size_t edge = 0;
+    bool edgeFrozen = false;
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      const std::size_t i = (firstVertex + k) % n;
+      if (k > 0 && ags::IsVertexKind(nodes[i].kind))
+      {
+        ++edge;
+        edgeFrozen = false;
+      }
+      if (!edgeFrozen && chordFrozen(i))
+      {
+        frozenEdges.push_back({ l, edge });
+        edgeFrozen = true;
+      }
+    }
+  }
 }
 
 } // namespace
@@ -229,6 +444,7 @@ int vtkNotchDiagramBuilder::RequestData(
   options.smoothHoleSplits = this->SmoothHoleSplits;
   options.threads = static_cast<unsigned>(this->NumberOfThreads);
 
+  InputBoundary boundary;
   std::vector<InputFace> faces;
   std::vector<ags::NotchDiagram> diagrams;
   try
@@ -238,7 +454,8 @@ int vtkNotchDiagramBuilder::RequestData(
       throw ags::InputError("the input has no positive ElementSize field value: give the output "
                             "of the Concavity Marker");
     }
-    faces = ReadFaces(input);
+    boundary = ReadInputBoundary(input);
+    faces = ReadFaces(input, boundary);
     for (std::size_t f = 0; f < faces.size(); ++f)
     {
       std::vector<ags::FrozenEdge> frozenEdges;
@@ -251,6 +468,10 @@ int vtkNotchDiagramBuilder::RequestData(
           frozenEdges.push_back({ static_cast<std::size_t>(at - ids.begin()),
             static_cast<std::size_t>(frozen.second) });
         }
+      }
+      if (boundary.parameters)
+      {
+        FreezeCountedEdges(faces[f], boundary, frozenEdges);
       }
       diagrams.push_back(
         ags::BuildNotchDiagram(faces[f].face, options, faces[f].frozen, frozenEdges));
@@ -275,6 +496,7 @@ int vtkNotchDiagramBuilder::RequestData(
   std::vector<double> angles;
   std::vector<vtkIdType> pointLoopIds;
   std::vector<vtkIdType> pointFaceIds;
+  std::vector<double> pointParameters; // BoundaryParameter; -1 off the loops
   struct LineCell
   {
     std::vector<vtkIdType> ids;
@@ -319,13 +541,14 @@ int vtkNotchDiagramBuilder::RequestData(
   std::size_t reflexCount = 0;
 
   auto addPoint = [&](const ags::PlaneFrame& frame, ags::Point2 p, ags::VertexKind k,
-                    double a, vtkIdType loopId, vtkIdType faceId) {
+                    double a, vtkIdType loopId, vtkIdType faceId, double parameter = -1.0) {
     const ags::Vec3 q = frame.ToSpace(p);
     coordinates.insert(coordinates.end(), { q.x, q.y, q.z });
     kinds.push_back(static_cast<unsigned char>(k));
     angles.push_back(a);
     pointLoopIds.push_back(loopId);
     pointFaceIds.push_back(faceId);
+    pointParameters.push_back(parameter);
     return static_cast<vtkIdType>(kinds.size() - 1);
   };
 
@@ -353,6 +576,7 @@ int vtkNotchDiagramBuilder::RequestData(
   angles.reserve(pointEstimate);
   pointLoopIds.reserve(pointEstimate);
   pointFaceIds.reserve(pointEstimate);
+  pointParameters.reserve(pointEstimate);
   lineCells.reserve(lineEstimate + faces.size());
   for (std::size_t f = 0; f < faces.size(); ++f)
   {
@@ -397,6 +621,10 @@ int vtkNotchDiagramBuilder::RequestData(
       const ags::MarkedLoop& loop = face.loops[l];
       const vtkIdType loopId = faces[f].loopIds[l];
       LineCell cell{ {}, BoundaryEdge, 0.0, loopId, face.faceId };
+      const double loopLength = boundary.parameters ? boundary.LoopLength(loopId) : 0.0;
+      const std::vector<double> parameters = boundary.parameters
+        ? SplitLoopParameters(faces[f].face.loops[l].nodes, faces[f].parameters[l], loop.nodes, loopLength)
+        : std::vector<double>(loop.nodes.size(), -1.0);
       auto place = placeIds[l].begin();
       for (std::size_t i = 0; i < loop.nodes.size(); ++i)
       {
@@ -410,15 +638,20 @@ int vtkNotchDiagramBuilder::RequestData(
           }
           ++place;
         }
-        cell.ids.push_back(
-          addPoint(face.frame, node.position, nodeKind, node.interiorAngle, loopId, face.faceId));
+        cell.ids.push_back(addPoint(face.frame, node.position, nodeKind, node.interiorAngle,
+          loopId, face.faceId, parameters[i]));
         nodeIds[l].push_back(cell.ids.back());
+        const std::size_t next = (i + 1) % loop.nodes.size();
         for (; place != placeIds[l].end() && place->first.first == i; ++place)
         {
           const ags::Point2 a = node.position;
-          const ags::Point2 b = loop.nodes[(i + 1) % loop.nodes.size()].position;
-          place->second = addPoint(face.frame, a + place->first.second * (b - a),
-            ags::VertexKind::Pair, 180.0, loopId, face.faceId);
+          const ags::Point2 b = loop.nodes[next].position;
+          const double t = place->first.second;
+          const double parameter = boundary.parameters
+            ? ParameterAlongChord(parameters[i], parameters[next], t, loopLength)
+            : -1.0;
+          place->second = addPoint(face.frame, a + t * (b - a), ags::VertexKind::Pair, 180.0,
+            loopId, face.faceId, parameter);
           cell.ids.push_back(place->second);
         }
       }
@@ -574,6 +807,11 @@ int vtkNotchDiagramBuilder::RequestData(
   output->GetPointData()->AddArray(agsvtk::ArrayOf<vtkDoubleArray>("InteriorAngle", angles));
   output->GetPointData()->AddArray(agsvtk::ArrayOf<vtkIdTypeArray>("LoopId", pointLoopIds));
   output->GetPointData()->AddArray(agsvtk::ArrayOf<vtkIdTypeArray>("FaceId", pointFaceIds));
+  if (boundary.parameters)
+  {
+    output->GetPointData()->AddArray(
+      agsvtk::ArrayOf<vtkDoubleArray>("BoundaryParameter", pointParameters));
+  }
   output->GetCellData()->SetScalars(agsvtk::ArrayOf<vtkUnsignedCharArray>("EdgeKind", edgeKinds));
   output->GetCellData()->AddArray(agsvtk::ArrayOf<vtkDoubleArray>("SplitLineFactor", factors));
   output->GetCellData()->AddArray(agsvtk::ArrayOf<vtkIdTypeArray>("LoopId", cellLoopIds));
@@ -595,6 +833,7 @@ int vtkNotchDiagramBuilder::RequestData(
   agsvtk::AddFieldValue(fieldData, "BridgeCount", static_cast<double>(bridgeCount));
   agsvtk::AddFieldValue(fieldData, "SmoothHoleSplits", this->SmoothHoleSplits);
   agsvtk::AddFieldValue(fieldData, "PartCount", static_cast<double>(partCount));
+  agsvtk::PassInputBoundary(inputFields, fieldData);
   return 1;
 }
 

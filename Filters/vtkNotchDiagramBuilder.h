@@ -15,7 +15,8 @@
  * projections from an orthogonal notch this is the length, so the closest admissible edge
  * wins. A pair vertex never falls closer than
  * MinEdgeEndDistance to an end of its edge, nor on a frozen edge (cell data `Frozen` on
- * the loops, or FrozenEdges). A line between two reflex vertices that resolves both
+ * the loops, FrozenEdges, or an edge along an input cell with a FrozenCount, from stage 1's
+ * field data). A line between two reflex vertices that resolves both
  * replaces their two lines when its W is below the sum of theirs (eqn 6).
  *
  * With DiagramType Dent, both edges at each reflex vertex are extended into the face until
@@ -46,7 +47,9 @@
  * ShowCandidates the candidates that lost; cell data `EdgeKind` (0 boundary, 1 split line,
  * 2 bridge, 3 candidate, 4 joined loop) and `SplitLineFactor`; field data `ReflexCount`, `SplitLineCount`,
  * `BridgeCount`, `PartCount` (the parts the lines cut the faces into) and the parameters
- * used.
+ * used. Points on the loops keep or get their `BoundaryParameter` (pair vertices and
+ * smooth-hole splits interpolated along their stage-1 chord), other points −1; stage 1's
+ * input-boundary field data goes on unchanged.
  *
  * @sa vtkConcavityMarker vtkVirtualFacePartitioner
  */

@@ -135,7 +135,8 @@ int vtkVirtualFacePartitioner::RequestData(
     coordinates[3 * id + 1] = p.y;
     coordinates[3 * id + 2] = p.z;
   }
-  // The input's point data goes on; interior vertices get VertexKind 5.
+  // The input's point data goes on; interior vertices get VertexKind 5, and -1 in the other
+  // arrays (LoopId, BoundaryParameter: they are on no loop).
   output->GetPointData()->DeepCopy(input->GetPointData());
   vtkPointData* pointData = output->GetPointData();
   auto addInteriorPoint = [&](const ags::Vec3& q, long long faceId) {
@@ -363,6 +364,7 @@ int vtkVirtualFacePartitioner::RequestData(
   agsvtk::AddFieldValue(fieldData, "ReflexCount", reflexCount);
   agsvtk::AddFieldValue(fieldData, "LowerBound", reflexCount / 2.0 + 1.0);
   agsvtk::AddFieldValue(fieldData, "UpperBound", reflexCount + 1.0);
+  agsvtk::PassInputBoundary(inputFields, fieldData);
   return 1;
 }
 

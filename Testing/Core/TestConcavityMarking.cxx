@@ -182,6 +182,59 @@ TEST(BendConcavity, RunAcrossTheLoopStartGivesOneVirtualVertexAtTheRunMiddle)
   }
 }
 
+/// The point of the input loop at a node's InputPlace: counted from the loop's first input
+/// point in the loop's direction, as the adapter's BoundaryParameter is.
+ags::Vec3 AtInputPlace(const ags::InputLoop& input, const MarkedLoop& loop, std::size_t node)
+{
+  const std::size_t m = input.points.size();
+  auto point = [&](std::size_t k) {
+    return input.points[loop.reversedInput ? (loop.firstInputPoint + m - k % m) % m
+                                           : (loop.firstInputPoint + k) % m];
+  };
+  const ags::InputPlace& place = loop.inputPlaces[node];
+  const ags::Vec3 a = point(place.segment);
+  return a + place.t * (point(place.segment + 1) - a);
+}
+
+TEST(InputPlaces, PutEveryNodeOnTheInputPolyline)
+{
+  // The fillet (a virtual vertex at 12), a hole given counter-clockwise (turned round), a
+  // smooth hole (no corners), all in a tilted plane.
+  const Placement tilted = Rotated({ 1, 2, 3 }, 40.0, { 5, -7, 11 });
+  const std::vector<std::pair<std::vector<ags::InputLoop>, double>> cases{
+    { { Loop(LWithFillet(), tilted) }, 12.0 },
+    { { Loop(LWithFillet(), tilted) }, 1.0 },
+    { Loops({ Rectangle(0, 0, 100, 60), Rectangle(20, 15, 50, 45) }, tilted), 5.0 },
+    { Loops({ Rectangle(0, 0, 100, 60), Circle({ 50, 30 }, 15, 48) }, tilted), 5.0 },
+  };
+  for (const auto& [loops, elementSize] : cases)
+  {
+    const ags::ConcavityResult result = Mark(loops, elementSize);
+    for (const MarkedFace& face : result.faces)
+    {
+      for (const MarkedLoop& loop : face.loops)
+      {
+        ASSERT_EQ(loop.inputPlaces.size(), loop.nodes.size());
+        EXPECT_EQ(loop.reversedInput, loop.isHole); // every hole is given counter-clockwise
+        for (std::size_t i = 0; i < loop.nodes.size(); ++i)
+        {
+          EXPECT_LT(Distance(AtInputPlace(loops[loop.inputLoop], loop, i), InSpace(face, loop.nodes[i])), 1e-9)
+            << "node " << i << " of loop " << loop.inputLoop << " at element size " << elementSize;
+          EXPECT_LT(loop.inputPlaces[i].t, 1.0);
+        }
+        // The loop starts on an input point, and goes along the input in order.
+        EXPECT_EQ(loop.inputPlaces.front().t, 0.0);
+        for (std::size_t i = 1; i < loop.nodes.size(); ++i)
+        {
+          const ags::InputPlace& a = loop.inputPlaces[i - 1];
+          const ags::InputPlace& b = loop.inputPlaces[i];
+          EXPECT_TRUE(a.segment < b.segment || (a.segment == b.segment && a.t < b.t)) << "node " << i;
+        }
+      }
+    }
+  }
+}
+
 TEST(ReflexRule, IsStrictlyAboveTheThreshold)
 {
   EXPECT_FALSE(ags::IsReflex(210.0, 60.0));

@@ -83,6 +83,9 @@ TEST_P(HoleOrientation, OuterLoopEndsCounterClockwiseAndHoleClockwise)
   ASSERT_EQ(faces[0].loops.size(), 2u);
   ExpectLoop(faces[0].loops[0], 0, false);
   ExpectLoop(faces[0].loops[1], 1, true);
+  // The outer loop gives the normal, so only a hole running its way is turned round.
+  EXPECT_FALSE(faces[0].loops[0].reversed);
+  EXPECT_EQ(faces[0].loops[1].reversed, GetParam().outerClockwise == GetParam().holeClockwise);
   // Reorienting keeps the first point first.
   const ags::Vec3 holeStart = faces[0].frame.ToSpace(faces[0].loops[1].points.front());
   EXPECT_LT(Distance(holeStart, { 20, 15, 0 }), 1e-9);
@@ -98,6 +101,28 @@ INSTANTIATE_TEST_SUITE_P(AllInputOrientations, HoleOrientation,
     OrientationCase{ "OuterCwHoleCcw", true, false },
     OrientationCase{ "OuterCwHoleCw", true, true }),
   [](const ::testing::TestParamInfo<OrientationCase>& test) { return test.param.name; });
+
+TEST(ChainJoining, EverySegmentKeepsTheCellItCameFrom)
+{
+  // A square as three open polylines (cells 4, 5, 6), the second given backwards.
+  const std::vector<ags::InputChain> chains{
+    { { { 0, 0, 0 }, { 5, 0, 0 }, { 10, 0, 0 } }, 4, -1 },
+    { { { 10, 10, 0 }, { 10, 0, 0 } }, 5, -1 },
+    { { { 10, 10, 0 }, { 0, 10, 0 }, { 0, 0, 0 } }, 6, -1 },
+  };
+  const std::vector<ags::InputLoop> loops = ags::JoinChains(chains);
+  ASSERT_EQ(loops.size(), 1u);
+  const ags::InputLoop& loop = loops[0];
+  ASSERT_EQ(loop.points.size(), 5u);
+  ASSERT_EQ(loop.segmentCells.size(), 5u);
+  const std::vector<long long> cells{ 4, 4, 5, 6, 6 }; // the last segment closes the loop
+  for (std::size_t k = 0; k < 5; ++k)
+  {
+    EXPECT_EQ(loop.SegmentCell(k), cells[k]) << "segment " << k;
+  }
+  // A loop read from one cell has no list: every segment is its cell's.
+  EXPECT_EQ(Loop(LShape()).SegmentCell(3), Loop(LShape()).sourceCell);
+}
 
 TEST(FaceGrouping, PlateWithTwoSlotsIsOneFaceWithTwoHoles)
 {

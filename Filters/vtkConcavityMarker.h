@@ -15,11 +15,15 @@
  *
  * The output has one closed polyline per loop (outer loops counter-clockwise, holes
  * clockwise around the face normal) and one vertex cell per corner or reflex vertex, with
- * point data `VertexKind` (active scalars), `InteriorAngle`, `LoopId`, `FaceId`; cell data
+ * point data `VertexKind` (active scalars), `InteriorAngle`, `LoopId`, `FaceId`,
+ * `BoundaryParameter` (the node's arclength along its loop's input polyline); cell data
  * `LoopId`, `FaceId`; field data `ElementSize`, `AngleTolerance`, `DetectionSizeFactor`,
  * `FeatureAngle`, `ReflexCount`, `ReflexCornerCount`, `VirtualReflexCount`, `CornerCount`,
- * `FaceCount`. Bad input gives one error naming the problem and the loop, and an empty
- * output.
+ * `FaceCount`, and the input boundary for the mesher: `InputLoopPoints`,
+ * `InputLoopOffsets`, `InputLoopLength` and, per input segment, `InputSegmentTargetSize`,
+ * `InputSegmentEdgeId`, `InputSegmentFrozenCount` (from the input cell arrays `TargetSize`
+ * and `FrozenCount`, when it has them). Bad input gives one error naming the problem and
+ * the loop or cell, and an empty output.
  *
  * @sa vtkNotchDiagramBuilder
  */

@@ -199,8 +199,8 @@ std::vector<InputFace> ReadFaces(vtkPolyData* input, const InputBoundary& bounda
     if (boundary.parameters && !(loopId >= 0 && loopId < boundary.LoopCount()))
     {
       throw ags::InputError("input cell " + std::to_string(cellId) + " has LoopId " +
-        std::to_string(static_cast<long long>(loopId)) + ", but the InputLoopLength field data has " +
-        std::to_string(boundary.LoopCount()) + " loops");
+        std::to_string(static_cast<long long>(loopId)) + ", but the InputLoopLength field data " +
+        "has " + std::to_string(boundary.LoopCount()) + " loops");
     }
     std::vector<ags::Vec3> loopPoints;
     std::vector<double> parameters;
@@ -342,7 +342,8 @@ void FreezeCountedEdges(
     std::vector<std::size_t> frozenBefore(m + 1, 0);
     for (std::size_t k = 0; k < m; ++k)
     {
-      const bool frozen = boundary.frozenCounts->GetTuple1(firstPoint + static_cast<vtkIdType>(k)) > 0;
+      const vtkIdType segment = firstPoint + static_cast<vtkIdType>(k);
+      const bool frozen = boundary.frozenCounts->GetTuple1(segment) > 0;
       frozenBefore[k + 1] = frozenBefore[k] + (frozen ? 1 : 0);
     }
     if (frozenBefore[m] == 0)
@@ -373,9 +374,10 @@ void FreezeCountedEdges(
         segmentAt(std::lower_bound(arclength.begin(), arclength.end(), to - margin));
       return first <= last && frozenBefore[last + 1] > frozenBefore[first];
     };
-    const bool hasCorners = std::any_of(nodes.begin(), nodes.end(), [](const ags::BoundaryNode& node) {
-      return node.kind == ags::VertexKind::Corner || node.kind == ags::VertexKind::Reflex;
-    });
+    const bool hasCorners =
+      std::any_of(nodes.begin(), nodes.end(), [](const ags::BoundaryNode& node) {
+        return node.kind == ags::VertexKind::Corner || node.kind == ags::VertexKind::Reflex;
+      });
     if (!hasCorners)
     {
       for (std::size_t i = 0; i < n && !face.frozen[l]; ++i)
@@ -623,7 +625,8 @@ int vtkNotchDiagramBuilder::RequestData(
       LineCell cell{ {}, BoundaryEdge, 0.0, loopId, face.faceId };
       const double loopLength = boundary.parameters ? boundary.LoopLength(loopId) : 0.0;
       const std::vector<double> parameters = boundary.parameters
-        ? SplitLoopParameters(faces[f].face.loops[l].nodes, faces[f].parameters[l], loop.nodes, loopLength)
+        ? SplitLoopParameters(
+            faces[f].face.loops[l].nodes, faces[f].parameters[l], loop.nodes, loopLength)
         : std::vector<double>(loop.nodes.size(), -1.0);
       auto place = placeIds[l].begin();
       for (std::size_t i = 0; i < loop.nodes.size(); ++i)

@@ -399,7 +399,8 @@ std::vector<InputLoop> JoinChains(const std::vector<InputChain>& chains)
           " join into one loop but have different FaceId values");
       }
       const std::vector<Vec3>& piece = chains[current].points;
-      loop.segmentCells.insert(loop.segmentCells.end(), piece.size() - 1, chains[current].sourceCell);
+      loop.segmentCells.insert(
+        loop.segmentCells.end(), piece.size() - 1, chains[current].sourceCell);
       // Skip the shared end point; walk the chain backwards when its back end meets ours.
       if (next->second)
       {

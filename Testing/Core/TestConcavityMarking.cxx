@@ -218,7 +218,8 @@ TEST(InputPlaces, PutEveryNodeOnTheInputPolyline)
         EXPECT_EQ(loop.reversedInput, loop.isHole); // every hole is given counter-clockwise
         for (std::size_t i = 0; i < loop.nodes.size(); ++i)
         {
-          EXPECT_LT(Distance(AtInputPlace(loops[loop.inputLoop], loop, i), InSpace(face, loop.nodes[i])), 1e-9)
+          const ags::Vec3 onInput = AtInputPlace(loops[loop.inputLoop], loop, i);
+          EXPECT_LT(Distance(onInput, InSpace(face, loop.nodes[i])), 1e-9)
             << "node " << i << " of loop " << loop.inputLoop << " at element size " << elementSize;
           EXPECT_LT(loop.inputPlaces[i].t, 1.0);
         }
@@ -228,7 +229,8 @@ TEST(InputPlaces, PutEveryNodeOnTheInputPolyline)
         {
           const ags::InputPlace& a = loop.inputPlaces[i - 1];
           const ags::InputPlace& b = loop.inputPlaces[i];
-          EXPECT_TRUE(a.segment < b.segment || (a.segment == b.segment && a.t < b.t)) << "node " << i;
+          EXPECT_TRUE(a.segment < b.segment || (a.segment == b.segment && a.t < b.t))
+            << "node " << i;
         }
       }
     }

@@ -85,7 +85,8 @@ inline bool SameArray(vtkDataArray* a, vtkDataArray* b, double tolerance, std::s
 
 /// Every array of the baseline must be in the output with the same values; arrays the
 /// baseline does not have are ignored, so that adding an array needs no new baselines.
-inline bool SameArrays(vtkFieldData* output, vtkFieldData* baseline, double tolerance, std::string& why)
+inline bool SameArrays(
+  vtkFieldData* output, vtkFieldData* baseline, double tolerance, std::string& why)
 {
   for (int i = 0; i < baseline->GetNumberOfArrays(); ++i)
   {

@@ -19,6 +19,28 @@ double InteriorAngle(const std::vector<Point2>& points, const std::vector<std::s
   return CounterClockwiseAngle(points[cycle[(i + 1) % n]] - here, points[cycle[(i + n - 1) % n]] - here);
 }
 
+/// The centre of the circle through three points, unless they are (nearly) collinear.
+std::optional<Point2> Circumcentre(Point2 a, Point2 b, Point2 c)
+{
+  const Point2 ab = b - a;
+  const Point2 ac = c - a;
+  const double twice = 2.0 * Cross(ab, ac);
+  if (std::fabs(twice) <= 1e-9 * Dot(ab, ab) + 1e-9 * Dot(ac, ac))
+  {
+    return std::nullopt;
+  }
+  const double ab2 = Dot(ab, ab);
+  const double ac2 = Dot(ac, ac);
+  return a + Point2{ (ac.y * ab2 - ab.y * ac2) / twice, (ab.x * ac2 - ac.x * ab2) / twice };
+}
+
+/// The direction perpendicular to a radius that runs the way of `along`.
+Point2 TangentAlong(Point2 radius, Point2 along)
+{
+  const Point2 tangent{ -radius.y, radius.x };
+  return Dot(tangent, along) >= 0.0 ? tangent : -1.0 * tangent;
+}
+
 struct Bend
 {
   std::size_t cycle = 0;
@@ -76,12 +98,27 @@ std::optional<Bend> FindBend(const BendSplit& split, double minimumTurn)
             break;
           }
         }
+        // The bend's tangents at its ends: its first and last chords where they run along
+        // the straight boundary beside it; on an arc that runs on to the bend's vertices
+        // (a quarter of a hole), the tangents of the circle through its ends and middle,
+        // since a chord of a faceted arc would tilt the rays.
+        const std::size_t start = (first + n - 1) % n;
         const std::size_t last = (first + length - 1) % n;
+        const std::size_t end = (first + length) % n;
         Bend bend;
         bend.cycle = c;
         bend.middle = middle;
-        bend.before = split.points[cycle[first]] - split.points[cycle[(first + n - 1) % n]];
-        bend.after = split.points[cycle[(last + 1) % n]] - split.points[cycle[last]];
+        bend.before = split.points[cycle[first]] - split.points[cycle[start]];
+        bend.after = split.points[cycle[end]] - split.points[cycle[last]];
+        const std::optional<Point2> centre = Circumcentre(
+          split.points[cycle[start]], split.points[cycle[middle]], split.points[cycle[end]]);
+        // The arc runs on to the vertices at both ends when the boundary turns there (a
+        // corner): then the first and last chords are the arc's own.
+        if (centre && split.vertexHint[cycle[start]] && split.vertexHint[cycle[end]])
+        {
+          bend.before = TangentAlong(split.points[cycle[start]] - *centre, bend.before);
+          bend.after = TangentAlong(split.points[cycle[end]] - *centre, bend.after);
+        }
         return bend;
       }
       k += length; // past this run
@@ -185,12 +222,18 @@ bool Cut(BendSplit& split, std::size_t vertex, Point2 direction, double snapDist
     {
       return false; // the bend's corner block would be a sliver
     }
+    // A vertex near the hit takes the ray (no sliver beside it); a plain boundary node only
+    // where the ray meets it, since moving the end would tilt the ray.
+    auto snapsTo = [&](std::size_t p) {
+      const double reach = split.vertexHint[p] ? snapDistance : 1e-9 * snapDistance;
+      return Length(where - split.points[p]) <= reach;
+    };
     std::size_t target;
-    if (Length(where - split.points[a]) <= snapDistance)
+    if (snapsTo(a))
     {
       target = a;
     }
-    else if (Length(where - split.points[b]) <= snapDistance)
+    else if (snapsTo(b))
     {
       target = b;
     }

@@ -32,8 +32,8 @@ struct BendSplit
 };
 
 /// Splits the cycles at every concave bend that turns by `minimumTurn` degrees or more.
-/// Points where a continuation meets the boundary within `snapDistance` of a point become
-/// that point; otherwise a point is inserted there, in every cycle along that segment.
+/// A continuation that meets the boundary within `snapDistance` of a vertex ends there;
+/// otherwise a point is inserted where it meets it, in every cycle along that segment.
 BendSplit SplitConcaveBends(std::vector<Point2> points, std::vector<bool> vertexHint,
   std::vector<std::vector<std::size_t>> cycles, double minimumTurn, double snapDistance);
 

@@ -1,7 +1,6 @@
 # The VTK-free core: plain C++17 (std::thread for stage 2) and CGAL. CGAL headers are included only in .cxx files.
 add_library(ArtGallerySubmapCore STATIC
   ChordSelection.cxx
-  ConcaveBends.cxx
   Concavity.cxx
   FaceBoundary.cxx
   Faces.cxx
@@ -11,6 +10,7 @@ add_library(ArtGallerySubmapCore STATIC
   LoopBridging.cxx
   NotchDiagram.cxx
   PartitionCheck.cxx
+  PatchSplits.cxx
   SegmentGrid.cxx
   SegmentTree.cxx
   SubmapMesher.cxx

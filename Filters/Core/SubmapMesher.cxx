@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "SubmapMesher.h"
 
-#include "ConcaveBends.h"
 #include "IntervalAssignment.h"
 #include "PartitionCheck.h"
+#include "PatchSplits.h"
 
 #include <algorithm>
 #include <chrono>
@@ -104,6 +104,9 @@ public:
 private:
   std::vector<std::size_t> Parent;
 };
+
+/// A face with fewer than three corners below this (degrees) becomes an O-grid.
+constexpr double RoundFaceCornerAngle = 150.0;
 
 /// The number of cells of sizes varying linearly from startSize to endSize that fit.
 double TargetCount(double length, double startSize, double endSize)
@@ -427,8 +430,9 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
       throw InputError("the virtual faces do not partition a face (" + problem + ")");
     }
   }
-  const BendSplit split = SplitConcaveBends(
+  PatchSplit split = SplitConcaveBends(
     points, vertexHint, cycles, options.bendTurn, 0.3 * options.elementSize);
+  SplitRoundFaces(split, RoundFaceCornerAngle);
   SubmapTopology topology = BuildSubmapTopology(split.points, split.vertexHint, split.cycles);
   PickCorners(topology);
   auto nameOfFace = [&](std::size_t f) { return NameOf(faceName, "virtual face", split.origin[f]); };

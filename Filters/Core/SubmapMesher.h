@@ -12,7 +12,7 @@
  * the lines of rectilinear blocks are straight; each map is filled by transfinite
  * interpolation (a linear Coons patch), each primitive by one patch per corner. Patches
  * whose cells come out poor are improved by a constrained smoother that moves only their
- * interior nodes. Virtual faces with a concave bend are split at it first (ConcaveBends).
+ * interior nodes. Virtual faces with a concave bend are split at it first, round faces into an O-grid (PatchSplits).
  */
 #ifndef ags_SubmapMesher_h
 #define ags_SubmapMesher_h
@@ -58,7 +58,7 @@ struct SubmapOptions
   /// Patches whose smallest scaled Jacobian is below this are smoothed.
   double smoothingThreshold = 0.5;
   int smoothingIterations = 100;
-  /// Concave bends turning by this many degrees or more are split (ConcaveBends.h).
+  /// Concave bends turning by this many degrees or more are split (PatchSplits.h).
   double bendTurn = 60.0;
   /// Check first that the cycles partition a face (PartitionCheck.h): given by hand, they
   /// might not conform (a T-junction), overlap, or not be simple.

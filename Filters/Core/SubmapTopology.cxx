@@ -177,6 +177,10 @@ void AddVertex(SubmapTopology& topology, TopologyFace& face)
   SplitEdge(topology, longest, at);
 }
 
+/// What an irregular node (a primitive's centre) costs beside cell angles: a map wins
+/// unless the primitive's angles are clearly better.
+constexpr double IrregularNodePenalty = 0.5;
+
 } // namespace
 
 std::vector<std::size_t> PointsOfUse(const SubmapTopology& topology, const EdgeUse& use)
@@ -304,7 +308,10 @@ void PickCorners(SubmapTopology& topology)
       {
         continue;
       }
-      const double centre = k == 4 ? 0.0 : static_cast<double>(k) * CellAnglePenalty(360.0 / static_cast<double>(k));
+      // A primitive's centre splits 360 degrees in k, and is an irregular node.
+      const double centre = k == 4
+        ? 0.0
+        : static_cast<double>(k) * CellAnglePenalty(360.0 / static_cast<double>(k)) + IrregularNodePenalty;
       const double cost = allSides - gained + centre;
       if (bestCount == 0 || cost < bestCost - 1e-12)
       {

@@ -68,8 +68,8 @@ SubmapTopology BuildSubmapTopology(const std::vector<Point2>& points,
 /// Picks each face's logical corners and its patch type, to keep the cells closest to
 /// squares: every choice of k corners (a map for k = 4, a polygon primitive otherwise) is
 /// scored by the cell angles it leads to — a corner keeps its angle, a side vertex splits
-/// its angle between two cells, a polygon primitive's centre splits 360° in k — and the
-/// cheapest wins.
+/// its angle between two cells, a polygon primitive's centre splits 360° in k and is an
+/// irregular node — and the cheapest wins.
 void PickCorners(SubmapTopology& topology);
 
 /// The cost PickCorners gives one cell angle (degrees): 1 − sin for a convex angle, more

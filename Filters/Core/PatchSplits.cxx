@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "ConcaveBends.h"
+#include "PatchSplits.h"
 
 #include <algorithm>
 #include <cmath>
@@ -50,7 +50,7 @@ struct Bend
 };
 
 /// The first concave bend of the cycles that turns by at least `minimumTurn`.
-std::optional<Bend> FindBend(const BendSplit& split, double minimumTurn)
+std::optional<Bend> FindBend(const PatchSplit& split, double minimumTurn)
 {
   for (std::size_t c = 0; c < split.cycles.size(); ++c)
   {
@@ -130,7 +130,7 @@ std::optional<Bend> FindBend(const BendSplit& split, double minimumTurn)
 /// Where the ray from the cycle's point at `from` along `direction` first meets the
 /// cycle: the segment (its start's position) and the parameter along it.
 std::optional<std::pair<std::size_t, double>> FirstHit(
-  const BendSplit& split, const std::vector<std::size_t>& cycle, std::size_t from, Point2 direction)
+  const PatchSplit& split, const std::vector<std::size_t>& cycle, std::size_t from, Point2 direction)
 {
   const std::size_t n = cycle.size();
   const Point2 origin = split.points[cycle[from]];
@@ -162,7 +162,7 @@ std::optional<std::pair<std::size_t, double>> FirstHit(
 }
 
 /// Whether direction d leaves the cycle's point at position i into the face.
-bool IntoFace(const BendSplit& split, const std::vector<std::size_t>& cycle, std::size_t i, Point2 d)
+bool IntoFace(const PatchSplit& split, const std::vector<std::size_t>& cycle, std::size_t i, Point2 d)
 {
   const std::size_t n = cycle.size();
   const Point2 here = split.points[cycle[i]];
@@ -174,7 +174,7 @@ bool IntoFace(const BendSplit& split, const std::vector<std::size_t>& cycle, std
 }
 
 /// Puts point p into every cycle between a and b, where they are consecutive.
-void InsertBetween(BendSplit& split, std::size_t a, std::size_t b, std::size_t p)
+void InsertBetween(PatchSplit& split, std::size_t a, std::size_t b, std::size_t p)
 {
   for (std::vector<std::size_t>& cycle : split.cycles)
   {
@@ -194,7 +194,7 @@ void InsertBetween(BendSplit& split, std::size_t a, std::size_t b, std::size_t p
 
 /// Casts the ray from point `vertex` along `direction` in whichever cycle it enters, and
 /// cuts that cycle in two along it. Returns false where it meets no boundary far enough.
-bool Cut(BendSplit& split, std::size_t vertex, Point2 direction, double snapDistance)
+bool Cut(PatchSplit& split, std::size_t vertex, Point2 direction, double snapDistance)
 {
   for (std::size_t c = 0; c < split.cycles.size(); ++c)
   {
@@ -281,12 +281,186 @@ bool Cut(BendSplit& split, std::size_t vertex, Point2 direction, double snapDist
   return false;
 }
 
+/// The centroid of the cycle's area, from its first point (faces far from their frame's
+/// origin keep their digits).
+Point2 AreaCentroid(const std::vector<Point2>& points, const std::vector<std::size_t>& cycle)
+{
+  const Point2 origin = points[cycle[0]];
+  double twiceArea = 0.0;
+  Point2 sum;
+  for (std::size_t k = 1; k + 1 < cycle.size(); ++k)
+  {
+    const Point2 a = points[cycle[k]] - origin;
+    const Point2 b = points[cycle[k + 1]] - origin;
+    const double twice = Cross(a, b);
+    twiceArea += twice;
+    sum = sum + (twice / 3.0) * (a + b);
+  }
+  return origin + (1.0 / twiceArea) * sum;
+}
+
+/// Whether p lies inside the cycle (crossing number).
+bool Inside(const std::vector<Point2>& points, const std::vector<std::size_t>& cycle, Point2 p)
+{
+  bool inside = false;
+  for (std::size_t k = 0; k < cycle.size(); ++k)
+  {
+    const Point2 a = points[cycle[k]];
+    const Point2 b = points[cycle[(k + 1) % cycle.size()]];
+    if ((a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y))
+    {
+      inside = !inside;
+    }
+  }
+  return inside;
+}
+
+/// Four positions in the cycle for an O-grid's boundary corners: its corners (at most two)
+/// and points between them, spread by arclength.
+std::vector<std::size_t> OGridCorners(
+  const std::vector<Point2>& points, const std::vector<std::size_t>& cycle, const std::vector<std::size_t>& corners)
+{
+  const std::size_t n = cycle.size();
+  const std::size_t start = corners.empty() ? 0 : corners[0];
+  std::vector<double> at(n + 1, 0.0); // arclength from `start`
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    at[k + 1] = at[k] + Length(points[cycle[(start + k + 1) % n]] - points[cycle[(start + k) % n]]);
+  }
+  auto nearest = [&](double s) {
+    std::size_t best = 0;
+    for (std::size_t k = 1; k < n; ++k)
+    {
+      best = std::fabs(at[k] - s) < std::fabs(at[best] - s) ? k : best;
+    }
+    return best;
+  };
+  std::vector<std::size_t> offsets; // from `start`
+  if (corners.size() == 2)
+  {
+    const std::size_t second = (corners[1] + n - start) % n;
+    offsets = { 0, nearest(0.5 * at[second]), second, nearest(0.5 * (at[second] + at[n])) };
+  }
+  else if (corners.size() == 1)
+  {
+    for (int quarter = 0; quarter < 4; ++quarter)
+    {
+      offsets.push_back(nearest(0.25 * quarter * at[n]));
+    }
+  }
+  else
+  {
+    // No corner: the quarter points, turned to where the quadrilateral through them has
+    // the largest smallest angle (on an oval, a rectangle along its axes, not a diamond).
+    constexpr int Turns = 16;
+    double bestAngle = -1.0;
+    for (int turn = 0; turn < Turns; ++turn)
+    {
+      std::vector<std::size_t> candidate;
+      for (int quarter = 0; quarter < 4; ++quarter)
+      {
+        candidate.push_back(nearest((0.25 * quarter + 0.25 * turn / Turns) * at[n]));
+      }
+      double smallest = 180.0;
+      for (std::size_t k = 0; k < 4; ++k)
+      {
+        const Point2 here = points[cycle[(start + candidate[k]) % n]];
+        smallest = std::min(smallest, CounterClockwiseAngle(points[cycle[(start + candidate[(k + 1) % 4]) % n]] - here,
+          points[cycle[(start + candidate[(k + 3) % 4]) % n]] - here));
+      }
+      if (smallest > bestAngle)
+      {
+        bestAngle = smallest;
+        offsets = candidate;
+      }
+    }
+  }
+  std::vector<std::size_t> result;
+  for (std::size_t offset : offsets)
+  {
+    result.push_back((start + offset) % n);
+  }
+  return result;
+}
+
 } // namespace
 
-BendSplit SplitConcaveBends(std::vector<Point2> points, std::vector<bool> vertexHint,
+void SplitRoundFaces(PatchSplit& split, double cornerAngle)
+{
+  const std::size_t count = split.cycles.size();
+  for (std::size_t c = 0; c < count; ++c)
+  {
+    const std::vector<std::size_t> cycle = split.cycles[c];
+    const std::size_t n = cycle.size();
+    std::vector<std::size_t> corners;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      if (split.vertexHint[cycle[i]] && InteriorAngle(split.points, cycle, i) < cornerAngle)
+      {
+        corners.push_back(i);
+      }
+    }
+    constexpr std::size_t FewestPoints = 8; // fewer: too coarse a loop for a ring of maps
+    if (corners.size() >= 3 || n < FewestPoints)
+    {
+      continue;
+    }
+    const std::vector<std::size_t> at = OGridCorners(split.points, cycle, corners);
+    // Four distinct points, in the cycle's order.
+    bool ordered = true;
+    for (std::size_t k = 0; k < 4; ++k)
+    {
+      const std::size_t step = (at[(k + 1) % 4] + n - at[k]) % n;
+      ordered = ordered && step > 0 && (k < 3 || step + (at[3] + n - at[0]) % n == n);
+    }
+    if (!ordered)
+    {
+      continue;
+    }
+    const Point2 centre = AreaCentroid(split.points, cycle);
+    std::vector<std::size_t> inner;
+    bool inside = true;
+    for (std::size_t k = 0; k < 4; ++k)
+    {
+      const Point2 q = centre + 0.5 * (split.points[cycle[at[k]]] - centre);
+      inside = inside && Inside(split.points, cycle, q);
+      inner.push_back(split.points.size());
+      split.points.push_back(q);
+    }
+    if (!inside)
+    {
+      split.points.resize(split.points.size() - 4);
+      continue;
+    }
+    split.vertexHint.resize(split.points.size(), true);
+    for (std::size_t k : at)
+    {
+      split.vertexHint[cycle[k]] = true;
+    }
+    split.cycles[c] = inner;
+    for (std::size_t k = 0; k < 4; ++k)
+    {
+      std::vector<std::size_t> ring;
+      for (std::size_t i = at[k];; i = (i + 1) % n)
+      {
+        ring.push_back(cycle[i]);
+        if (i == at[(k + 1) % 4])
+        {
+          break;
+        }
+      }
+      ring.push_back(inner[(k + 1) % 4]);
+      ring.push_back(inner[k]);
+      split.cycles.push_back(std::move(ring));
+      split.origin.push_back(split.origin[c]);
+    }
+  }
+}
+
+PatchSplit SplitConcaveBends(std::vector<Point2> points, std::vector<bool> vertexHint,
   std::vector<std::vector<std::size_t>> cycles, double minimumTurn, double snapDistance)
 {
-  BendSplit split;
+  PatchSplit split;
   split.points = std::move(points);
   split.vertexHint = std::move(vertexHint);
   split.vertexHint.resize(split.points.size(), false);

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /**
- * @file ConcaveBends.h
- * @brief Splits virtual faces at their concave bends, before they are meshed.
+ * @file PatchSplits.h
+ * @brief Splits of virtual faces that no map or primitive meshes well, before meshing:
+ * at concave bends, and round faces into an O-grid.
  *
  * A concave bend is a run of boundary points, none a vertex, each turning away from the
  * face by less than the reflex rule of stage 1 but together by a right angle or so: a
@@ -12,8 +13,8 @@
  * the first boundary they meet: the face falls into pieces that are convex or nearly so,
  * one of them the block in the bend's corner.
  */
-#ifndef ags_ConcaveBends_h
-#define ags_ConcaveBends_h
+#ifndef ags_PatchSplits_h
+#define ags_PatchSplits_h
 
 #include "Geometry.h"
 
@@ -23,7 +24,8 @@
 namespace ags
 {
 
-struct BendSplit
+/// The cycles after splitting, over the input points and those added.
+struct PatchSplit
 {
   std::vector<Point2> points;                   ///< the input points, then those added
   std::vector<bool> vertexHint;                 ///< per point
@@ -34,8 +36,15 @@ struct BendSplit
 /// Splits the cycles at every concave bend that turns by `minimumTurn` degrees or more.
 /// A continuation that meets the boundary within `snapDistance` of a vertex ends there;
 /// otherwise a point is inserted where it meets it, in every cycle along that segment.
-BendSplit SplitConcaveBends(std::vector<Point2> points, std::vector<bool> vertexHint,
+PatchSplit SplitConcaveBends(std::vector<Point2> points, std::vector<bool> vertexHint,
   std::vector<std::vector<std::size_t>> cycles, double minimumTurn, double snapDistance);
+
+/// Splits each cycle with fewer than three corners (interior angles below
+/// `cornerAngle` degrees at its vertices: a disk, an oval, a stadium, a half-disk) into an
+/// O-grid: an inner quadrilateral half-way to the boundary and four maps around it, from
+/// four boundary points spread evenly by arclength (its corners among them). A face whose
+/// inner quadrilateral would leave it is left alone.
+void SplitRoundFaces(PatchSplit& split, double cornerAngle);
 
 } // namespace ags
 

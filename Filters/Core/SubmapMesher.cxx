@@ -105,6 +105,9 @@ private:
   std::vector<std::size_t> Parent;
 };
 
+/// How much a primitive's spoke count matters beside an edge's.
+constexpr double SpokeImportance = 1.0;
+
 /// A face with fewer than three corners below this (degrees) becomes an O-grid.
 constexpr double RoundFaceCornerAngle = 150.0;
 
@@ -250,12 +253,31 @@ IntervalSetup SetUpIntervals(const SubmapTopology& topology,
       continue;
     }
     // Side j of a primitive is cut where spokes j - 1 and j + 1 meet: n_j = s_(j-1) + s_(j+1).
+    // A spoke runs from a side to the centre, about the face's inradius (twice its area
+    // over its perimeter), and its count is weighed against that: without it, the sides'
+    // counts alone set the spokes', and long spokes of short cells fill the face too finely.
     const std::size_t k = face.corners.size();
+    double twiceArea = 0.0;
+    double perimeterCells = 0.0;
+    double perimeter = 0.0;
+    const Point2 origin = topology.points[topology.edges[face.uses[0].edge].points[0]];
+    for (const EdgeUse& use : face.uses)
+    {
+      const std::vector<std::size_t> chain = PointsOfUse(topology, use);
+      for (std::size_t p = 1; p < chain.size(); ++p)
+      {
+        twiceArea += Cross(topology.points[chain[p - 1]] - origin, topology.points[chain[p]] - origin);
+      }
+      perimeter += topology.edges[use.edge].length;
+      perimeterCells += problem.variables[use.edge].target;
+    }
+    const double spokeCells = std::max(twiceArea / perimeter * perimeterCells / perimeter, 1.0);
     setup.firstSpoke[f] = problem.variables.size();
     for (std::size_t j = 0; j < k; ++j)
     {
       IntervalVariable spoke;
-      spoke.weight = 0.0;
+      spoke.target = spokeCells;
+      spoke.weight = SpokeImportance / spoke.target;
       problem.variables.push_back(spoke);
     }
     for (std::size_t j = 0; j < k; ++j)
@@ -655,8 +677,23 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
         cut[j] = sides[j][static_cast<std::size_t>(spoke[(j + k - 1) % k])];
         centre = centre + mesh.nodes[cut[j]];
       }
+      centre = (1.0 / static_cast<double>(k)) * centre;
+      if (k == 3)
+      {
+        // A triangle's centre at its incentre: the spokes to the cuts then meet the sides
+        // near square where the cuts lie near the incircle's tangent points.
+        double perimeter = 0.0;
+        centre = Point2{};
+        for (std::size_t j = 0; j < 3; ++j)
+        {
+          const double opposite = Length(mesh.nodes[sides[(j + 1) % 3].back()] - mesh.nodes[sides[(j + 1) % 3].front()]);
+          centre = centre + opposite * mesh.nodes[sides[j].front()];
+          perimeter += opposite;
+        }
+        centre = (1.0 / perimeter) * centre;
+      }
       const std::size_t centreNode = mesh.nodes.size();
-      mesh.nodes.push_back((1.0 / static_cast<double>(k)) * centre);
+      mesh.nodes.push_back(centre);
       std::vector<std::vector<std::size_t>> spokes(k);
       for (std::size_t j = 0; j < k; ++j)
       {

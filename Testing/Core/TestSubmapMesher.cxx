@@ -126,7 +126,7 @@ TEST(FillPatch, ARectangleWithAlignedNodesGetsAStraightGrid)
   EXPECT_NEAR(ags::MinimumScaledJacobian(nodes, quads), 1.0, 1e-12);
 }
 
-TEST(PickCorners, RectanglesAreMapsAndTrianglesAndQuarterHoleRegionsArePrimitives)
+TEST(PickCorners, RectanglesAreMapsAndTrianglesArePrimitives)
 {
   auto typeOf = [](std::vector<Point2> polygon) {
     std::vector<std::size_t> cycle(polygon.size());
@@ -145,26 +145,6 @@ TEST(PickCorners, RectanglesAreMapsAndTrianglesAndQuarterHoleRegionsArePrimitive
   EXPECT_EQ(typeOf({ { 0, 0 }, { 4, 0 }, { 0, 4 } }), std::make_pair(ags::PatchType::Polygon, std::size_t{ 3 }));
   // A chamfered rectangle (90, 90, 135, 135, 90): a map keeps better angles than a pentagon.
   EXPECT_EQ(typeOf({ { 0, 0 }, { 4, 0 }, { 4, 3 }, { 3, 4 }, { 0, 4 } }).first, ags::PatchType::Map);
-  // The region between a plate's corner and a quarter of its hole: five right angles.
-  std::vector<Point2> region{ { 5, 0 }, { 10, 0 }, { 10, 10 }, { 0, 10 }, { 0, 5 } };
-  for (int k = 1; k < 8; ++k)
-  {
-    const double angle = ags::Pi / 2.0 * (1.0 - k / 8.0);
-    region.push_back({ 5 * std::cos(angle), 5 * std::sin(angle) });
-  }
-  std::rotate(region.begin(), region.begin() + 4, region.end()); // start at (0, 5)
-  std::vector<bool> vertices(region.size(), false);
-  std::vector<std::size_t> cycle(region.size());
-  for (std::size_t k = 0; k < region.size(); ++k)
-  {
-    cycle[k] = k;
-    const Point2 p = region[k];
-    vertices[k] = (p.x == 0 || p.x == 5 || p.x == 10) && (p.y == 0 || p.y == 5 || p.y == 10);
-  }
-  ags::SubmapTopology topology = ags::BuildSubmapTopology(region, vertices, { cycle });
-  ags::PickCorners(topology);
-  EXPECT_EQ(topology.faces[0].type, ags::PatchType::Polygon);
-  EXPECT_EQ(topology.faces[0].corners.size(), 5u);
 }
 
 TEST(MeshSubmap, AnLShapeGetsStraightRightAnglesAndConformingCells)
@@ -347,6 +327,64 @@ TEST(MeshSubmap, AnisotropicSizesGradeTheSpacing)
   EXPECT_LT(bottom[1] - bottom[0], 0.8);
   EXPECT_GT(bottom[bottom.size() - 1] - bottom[bottom.size() - 2], 1.2);
   EXPECT_GT(ags::MinimumScaledJacobian(mesh.nodes, mesh.quads), 0.0);
+}
+
+TEST(MeshSubmap, TheRegionBesideAQuarterHoleIsSplitAtItsBendIntoMaps)
+{
+  // Between a plate's corner (10, 10) and a quarter of a hole of radius 5 round (0, 0):
+  // five right angles and a concave arc. The arc's middle gets two lines along the
+  // tangents at its ends, and the corner block between them is a square.
+  std::vector<Point2> region{ { 5, 0 }, { 10, 0 }, { 10, 10 }, { 0, 10 }, { 0, 5 } };
+  for (int k = 1; k < 8; ++k)
+  {
+    const double angle = ags::Pi / 2.0 * (k / 8.0);
+    region.push_back({ 5 * std::cos(angle), 5 * std::sin(angle) });
+  }
+  std::reverse(region.begin() + 5, region.end()); // the arc from (0, 5) round to (5, 0)
+  std::vector<bool> vertices(region.size(), false);
+  std::vector<std::size_t> cycle(region.size());
+  for (std::size_t k = 0; k < region.size(); ++k)
+  {
+    cycle[k] = k;
+    vertices[k] = k < 5;
+  }
+  ags::SubmapOptions options;
+  options.elementSize = 1.0;
+  const ags::SubmapMesh mesh = ags::MeshSubmap(region, vertices, { cycle }, options);
+  ASSERT_EQ(mesh.faceTypes.size(), 3u);
+  for (ags::PatchType type : mesh.faceTypes)
+  {
+    EXPECT_EQ(type, ags::PatchType::Map);
+  }
+  EXPECT_GT(ags::MinimumScaledJacobian(mesh.nodes, mesh.quads), 0.5);
+  const double arcMiddle = 5.0 * std::cos(ags::Pi / 4.0);
+  std::size_t squareCorners = 0;
+  for (const Point2& node : mesh.nodes)
+  {
+    squareCorners += (std::fabs(node.x - arcMiddle) < 1e-9 && node.y == 10.0) ||
+      (node.x == 10.0 && std::fabs(node.y - arcMiddle) < 1e-9);
+  }
+  EXPECT_EQ(squareCorners, 2u);
+}
+
+TEST(MeshSubmap, ARoundFaceIsAnOGridOfFiveMaps)
+{
+  std::vector<Point2> oval;
+  for (int k = 0; k < 40; ++k)
+  {
+    const double angle = 2.0 * ags::Pi * k / 40.0;
+    oval.push_back({ 20 * std::cos(angle), 10 * std::sin(angle) });
+  }
+  std::vector<std::size_t> cycle(oval.size());
+  for (std::size_t k = 0; k < cycle.size(); ++k)
+  {
+    cycle[k] = k;
+  }
+  ags::SubmapOptions options;
+  options.elementSize = 2.0;
+  const ags::SubmapMesh mesh = ags::MeshSubmap(oval, std::vector<bool>(oval.size(), false), { cycle }, options);
+  EXPECT_EQ(mesh.faceTypes, std::vector<ags::PatchType>(5, ags::PatchType::Map));
+  EXPECT_GT(ags::MinimumScaledJacobian(mesh.nodes, mesh.quads), 0.5);
 }
 
 TEST(GradedPositions, SpanTheLengthWithSizesInGeometricProgression)

@@ -8,7 +8,8 @@ import math
 import os
 import unittest
 
-from vtkmodules.vtkCommonCore import vtkIdList
+from vtkmodules.vtkCommonCore import vtkIdList, vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 
 from agstest import FACES, ErrorLog, is_rectangle, polygons, read
 from artgallerysubmap import (vtkConcavityMarker, vtkNotchDiagramBuilder, vtkSubmapTFIMesher,
@@ -44,6 +45,22 @@ def input_area(face):
     while polys.GetNextCell(ids):
         loops.append(abs(loop_area([face.GetPoint(ids.GetId(k)) for k in range(ids.GetNumberOfIds())])))
     return 2 * max(loops) - sum(loops)
+
+
+def chord_error(mesh, face):
+    """A bound on the area between the face's input boundary and the mesh's boundary
+    polygon: the polygon's perimeter times the input points' largest distance from it."""
+    loops = meshcheck.boundary_loops(mesh)["loops"]
+    points, lines = vtkPoints(), vtkCellArray()
+    perimeter = 0.0
+    for loop in loops:
+        ids = [points.InsertNextPoint(mesh.GetPoint(i)) for i in loop]
+        lines.InsertNextCell(len(ids) + 1, ids + ids[:1])
+        perimeter += sum(math.dist(mesh.GetPoint(a), mesh.GetPoint(b)) for a, b in zip(loop, loop[1:] + loop[:1]))
+    boundary = vtkPolyData()
+    boundary.SetPoints(points)
+    boundary.SetLines(lines)
+    return perimeter * max(meshcheck.distance_to_polyline(face.GetPoints(), boundary))
 
 
 class Pipeline:
@@ -122,8 +139,9 @@ class MesherTest(unittest.TestCase):
             rectilinear = all(abs(a % 90.0) < 1e-9 for a in self.input_angles(face))
             mesh, summary = self.check_mesh(face, h, name, rectilinear)
             area = input_area(face)
-            # Within the chord error of the faceted arcs.
-            self.assertAlmostEqual(summary["area"], area, delta=1e-3 * area, msg=name)
+            # Within the chord error of the faceted arcs: the area between the input and
+            # the mesh's boundary is at most its perimeter times their largest distance.
+            self.assertAlmostEqual(summary["area"], area, delta=max(chord_error(mesh, face), 1e-9 * area), msg=name)
             self.assertAlmostEqual(summary["quads"] / (area / h ** 2), 1.0, delta=0.2, msg=name)
             if name in SHARP_FACES:
                 self.assertGreater(summary["min_scaled_jacobian"], 0.0, name)

@@ -244,8 +244,11 @@ public:
     }
     edge.frozenGroup = span.frozenEdge;
     edge.frozenCount = span.frozenCount;
-    if (this->Boundary->SizeAt(l, from, true) > 0.0)
+    // A size the user gave holds along the whole edge; the edges beside it grade to it.
+    const double userSize = this->Boundary->SizeAt(l, from, true);
+    if (userSize > 0.0)
     {
+      edge.startSize = edge.endSize = userSize;
       edge.importance = UserSizeImportance;
     }
     return edge;

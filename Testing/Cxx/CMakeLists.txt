@@ -4,7 +4,7 @@ set(ags_baseline "${PROJECT_SOURCE_DIR}/Data/Baseline")
 set(ags_temp "${PROJECT_BINARY_DIR}/Testing/Temporary")
 file(MAKE_DIRECTORY "${ags_temp}")
 
-foreach (test_name IN ITEMS TestConcavityMarkerImage TestConcavityMarkerBaseline TestConcavityMarkerErrors
+foreach (test_name IN ITEMS TestConcavityMarkerImage TestStageBaseline TestConcavityMarkerErrors
     TestNotchDiagramImage TestNotchDiagramErrors TestVirtualFacesImage TestSubmapMeshImage)
   add_executable(${test_name} ${test_name}.cxx)
   target_link_libraries(${test_name} PRIVATE
@@ -42,7 +42,7 @@ foreach (face_size IN ITEMS
   list(GET pair 0 face)
   list(GET pair 1 size)
   add_test(NAME ConcavityMarker.Baseline.${face}
-    COMMAND TestConcavityMarkerBaseline "${ags_data}/${face}.vtp" ${size}
+    COMMAND TestStageBaseline "${ags_data}/${face}.vtp" ${size}
             "${ags_baseline}/ConcavityMarker_${face}.vtp" "${ags_temp}")
   set_tests_properties(ConcavityMarker.Baseline.${face} PROPERTIES FAIL_REGULAR_EXPRESSION "${ags_vtk_error_regex}")
 endforeach ()
@@ -100,3 +100,9 @@ foreach (case IN ITEMS "plate_circle_hole:5:" "bracket_fillet:4:" "plus:5:0=2,2=
   set_tests_properties(SubmapMesh.Image.${face}${suffix} PROPERTIES
     FAIL_REGULAR_EXPRESSION "${ags_vtk_error_regex}" LABELS render)
 endforeach ()
+
+# Data regression of one mesh: plate_two_slots (holes, rectilinear) through all four stages.
+add_test(NAME SubmapMesh.Baseline.plate_two_slots
+  COMMAND TestStageBaseline "${ags_data}/plate_two_slots.vtp" 5
+          "${ags_baseline}/SubmapMesh_plate_two_slots.vtp" "${ags_temp}" mesh)
+set_tests_properties(SubmapMesh.Baseline.plate_two_slots PROPERTIES FAIL_REGULAR_EXPRESSION "${ags_vtk_error_regex}")

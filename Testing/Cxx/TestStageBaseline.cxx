@@ -1,11 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Data regression of vtkConcavityMarker against a baseline .vtp (points, cells, and the
-// baseline's point, cell and field arrays, with a tolerance; arrays added since are not
-// compared). Without a baseline, the output is written to the
-// temporary directory for inspection and the test fails.
-// Usage: TestConcavityMarkerBaseline <face.vtp> <element size> <baseline.vtp> <temp dir>
+// Data regression of a stage's output against a baseline .vtp (points, cells, point, cell
+// and field arrays, with a tolerance): stage 1 (vtkConcavityMarker) alone, or, with "mesh",
+// all four stages up to vtkSubmapTFIMesher. Without a baseline, the output is written to
+// the temporary directory for inspection and the test fails.
+// Usage: TestStageBaseline <face.vtp> <element size> <baseline.vtp> <temp dir> [mesh]
 #include "AgsTestUtilities.h"
 #include "vtkConcavityMarker.h"
+#include "vtkNotchDiagramBuilder.h"
+#include "vtkSubmapTFIMesher.h"
+#include "vtkVirtualFacePartitioner.h"
 
 #include "vtkNew.h"
 #include "vtkXMLPolyDataWriter.h"
@@ -19,17 +22,25 @@ int main(int argc, char* argv[])
 {
   if (argc < 5)
   {
-    std::cerr << "usage: " << argv[0] << " face.vtp element_size baseline.vtp temp_dir\n";
+    std::cerr << "usage: " << argv[0] << " face.vtp element_size baseline.vtp temp_dir [mesh]\n";
     return EXIT_FAILURE;
   }
   vtkNew<vtkConcavityMarker> marker;
   marker->SetInputData(agstest::ReadPolyData(argv[1]));
   marker->SetElementSize(std::atof(argv[2]));
-  marker->Update();
-  vtkPolyData* output = marker->GetOutput();
+  vtkNew<vtkNotchDiagramBuilder> diagram;
+  diagram->SetInputConnection(marker->GetOutputPort());
+  vtkNew<vtkVirtualFacePartitioner> partition;
+  partition->SetInputConnection(diagram->GetOutputPort());
+  vtkNew<vtkSubmapTFIMesher> mesher;
+  mesher->SetInputConnection(partition->GetOutputPort());
+  vtkAlgorithm* last = argc > 5 && std::string(argv[5]) == "mesh" ? static_cast<vtkAlgorithm*>(mesher)
+                                                                 : static_cast<vtkAlgorithm*>(marker);
+  last->Update();
+  vtkPolyData* output = vtkPolyData::SafeDownCast(last->GetOutputDataObject(0));
   if (output->GetNumberOfPoints() == 0)
   {
-    std::cerr << "the marker produced no output for " << argv[1] << "\n";
+    std::cerr << "the stages produced no output for " << argv[1] << "\n";
     return EXIT_FAILURE;
   }
 

@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
-# Set-up, build, then the main job on a bundled face: stages 1 to 3 through the plugin in
-# pvpython, writing each stage's output .vtp and PNG screenshots of stages 1 and 3.
+# Set-up, build, then the main job on a bundled face: the four stages through the plugin in
+# pvpython, writing each stage's output, the quad mesh as .vtu and .vtp, PNG screenshots of
+# stages 1, 3 and 4, and printing the mesh's quality summary.
 # Usage: bash scripts/run-main.sh [face.vtp] [element size] [output dir]
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 face="${1:-$here/Data/bracket_fillet.vtp}"
-size="${2:-8}"
+size="${2:-4}"
 out="${3:-$here/build/output}"
 bash "$here/scripts/build.sh" "$here/build"
 mkdir -p "$out"

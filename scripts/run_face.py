@@ -1,11 +1,13 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Runs stages 1 to 3 on a face through the plugin (Concavity Marker, Notch Diagram Builder,
-Virtual Face Partitioner) and writes <name>_marked.vtp/.png, <name>_diagram.vtp and
-<name>_partition.vtp/.png. Usage: pvpython run_face.py PLUGIN.so FACE.vtp ELEMENT_SIZE OUTPUT_DIR"""
+"""Runs the four stages on a face through the plugin (Concavity Marker, Notch Diagram Builder,
+Virtual Face Partitioner, Submap TFI Mesher), writes <name>_marked.vtp/.png,
+<name>_diagram.vtp, <name>_partition.vtp/.png and the quad mesh <name>_mesh.vtu/.vtp/.png,
+and prints the mesh's quality summary.
+Usage: pvpython run_face.py PLUGIN.so FACE.vtp ELEMENT_SIZE OUTPUT_DIR"""
 import os
 import sys
 
-from paraview.simple import (ColorBy, Delete, GetActiveViewOrCreate, GetColorTransferFunction, Hide, LoadPlugin,
+from paraview.simple import (ColorBy, Delete, MergeBlocks, GetActiveViewOrCreate, GetColorTransferFunction, Hide, LoadPlugin,
                              Render, ResetCamera, SaveData, SaveScreenshot, Show, XMLPolyDataReader)
 
 plugin, face_file, element_size, out_dir = sys.argv[1], sys.argv[2], float(sys.argv[3]), sys.argv[4]
@@ -58,4 +60,25 @@ Show(partition, view)
 Render(view)
 SaveScreenshot(outputs[2], view, ImageResolution=[900, 600])
 print("wrote %s" % ", ".join(outputs))
+
+# Stage 4: the quad mesh, shown as ParaView shows it by default (surface with edges,
+# coloured by VirtualFaceId), and its quality summary from the filter's field data.
+mesh = SubmapTFIMesher(Input=partition)  # noqa: F821 (from LoadPlugin)
+mesh.UpdatePipeline()
+summary = {n: mesh.FieldData[n].GetRange()[0] for n in (
+    "QuadCount", "MinScaledJacobian", "OrthogonalQuadPercent", "IrregularNodeCount", "IrregularNodePercent",
+    "MapFaceCount", "PrimitiveFaceCount", "SmoothedCellCount")}
+print("%s mesh: %d quads, min scaled Jacobian %.3f, %.1f %% of quads within 5 degrees of orthogonal, "
+      "%d irregular interior nodes (%.1f %%), %d maps and %d primitives, %d cells smoothed" % (
+          name, summary["QuadCount"], summary["MinScaledJacobian"], summary["OrthogonalQuadPercent"],
+          summary["IrregularNodeCount"], summary["IrregularNodePercent"], summary["MapFaceCount"],
+          summary["PrimitiveFaceCount"], summary["SmoothedCellCount"]))
+meshes = [os.path.join(out_dir, name + suffix) for suffix in ("_mesh.vtp", "_mesh.vtu", "_mesh.png")]
+SaveData(meshes[0], proxy=mesh)
+SaveData(meshes[1], proxy=MergeBlocks(Input=mesh))  # an unstructured grid, for solvers' readers
+Hide(partition, view)
+Show(mesh, view)
+Render(view)
+SaveScreenshot(meshes[2], view, ImageResolution=[900, 600])
+print("wrote %s" % ", ".join(meshes))
 Delete(view)  # before exit: a late teardown of the GL context fails under Xvfb

@@ -10,7 +10,7 @@ import shutil
 import sys
 
 from paraview import servermanager
-from paraview.simple import (ColorBy, Delete, GetActiveViewOrCreate, LoadPlugin,
+from paraview.simple import (ColorBy, Delete, GetActiveViewOrCreate, LoadPlugin, MeshQuality,
                              Render, ResetCamera, SaveScreenshot, Show, XMLPolyDataReader)
 from vtkmodules.vtkImagingCore import vtkImageDifference
 from vtkmodules.vtkIOImage import vtkPNGReader
@@ -120,9 +120,22 @@ check(len(lut.Annotations) == 2 * 256 and len(lut.IndexedColors) == 3 * 256,
       "the categorical colour map has a colour for each of the first 256 virtual faces")
 check(list(lut.IndexedColors[0:3]) != list(lut.IndexedColors[3:6]), "neighbouring ids get different colours")
 
+# Stage 4: the quad mesh, shown the same way, with its quality summary in field data; it
+# goes into ParaView's Mesh Quality filter as it is.
+mesh = SubmapTFIMesher(Input=partition)  # noqa: F821 (defined by LoadPlugin)
+mesh.UpdatePipeline()
+check(mesh.FieldData["QuadCount"].GetRange()[0] == 228, "the mesh of plate_two_slots has 228 quads")
+check(mesh.FieldData["OrthogonalQuadPercent"].GetRange()[0] == 100.0, "plate_two_slots' quads are all right-angled")
+mesh_display = Show(mesh, view)
+check(mesh_display.Representation == "Surface With Edges", "the mesh is shown with its edges")
+check(mesh_display.ColorArrayName[1] == "VirtualFaceId", "the mesh is coloured by VirtualFaceId")
+quality = MeshQuality(Input=mesh, QuadQualityMeasure="Scaled Jacobian")
+quality.UpdatePipeline()
+check(abs(quality.CellData["Quality"].GetRange()[0] - 1.0) < 1e-12, "Mesh Quality reads the mesh: every scaled Jacobian 1")
+
 # Release the view's OpenGL context before the interpreter exits: tearing it down at exit
 # fails under Xvfb (GLXBadContext) and turns the exit code into 1.
 Delete(view)
-del view, display, diagram_display, partition_display
+del view, display, diagram_display, partition_display, mesh_display
 print("%d passed, %d failed" % (len(passes), len(failures)))
 sys.exit(1 if failures else 0)

@@ -7,6 +7,7 @@
 #include "Core/InputError.h"
 #include "Core/SubmapMesher.h"
 
+#include "vtkAOSDataArrayTemplate.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
@@ -27,6 +28,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <memory>
 #include <string>
@@ -297,6 +299,255 @@ private:
   std::vector<double> Parameter;
 };
 
+/// One face's mesh, with what writing it needs.
+struct MeshedFace
+{
+  ags::SubmapMesh mesh;
+  long long faceId = 0;
+  std::vector<vtkIdType> virtualFaceIds; ///< per input cycle
+  ags::PlaneFrame frame;
+  std::vector<ags::Vec3> positions;      ///< per input point of the face, as output
+  std::vector<unsigned char> kinds;      ///< per input point of the face: its VertexKind
+};
+
+/// The mesh's connectivity, 32-bit where the ids fit (half the memory of 10^7 quads).
+template <typename Id>
+vtkSmartPointer<vtkCellArray> QuadCells(const std::vector<MeshedFace>& meshed, std::size_t quadCount)
+{
+  using Array = vtkAOSDataArrayTemplate<Id>;
+  auto offsets = vtkSmartPointer<Array>::New();
+  auto connectivity = vtkSmartPointer<Array>::New();
+  offsets->SetNumberOfValues(static_cast<vtkIdType>(quadCount + 1));
+  connectivity->SetNumberOfValues(static_cast<vtkIdType>(4 * quadCount));
+  Id* offset = offsets->GetPointer(0);
+  Id* id = connectivity->GetPointer(0);
+  for (std::size_t q = 0; q <= quadCount; ++q)
+  {
+    offset[q] = static_cast<Id>(4 * q);
+  }
+  Id firstPoint = 0;
+  for (const MeshedFace& face : meshed)
+  {
+    for (const ags::Quad& quad : face.mesh.quads)
+    {
+      for (std::size_t node : quad)
+      {
+        *id++ = firstPoint + static_cast<Id>(node);
+      }
+    }
+    firstPoint += static_cast<Id>(face.mesh.nodes.size());
+  }
+  auto cells = vtkSmartPointer<vtkCellArray>::New();
+  cells->SetData(offsets, connectivity);
+  return cells;
+}
+
+/// Writes the faces' meshes into the output, each array sized once and filled in place,
+/// with the counts per edge and the mesh's shape (maps, primitives, irregular nodes).
+void WriteMesh(const std::vector<MeshedFace>& meshed, vtkPolyData* output)
+{
+  std::size_t nodeCount = 0;
+  std::size_t quadCount = 0;
+  std::size_t edgeCount = 0;
+  for (const MeshedFace& face : meshed)
+  {
+    nodeCount += face.mesh.nodes.size();
+    quadCount += face.mesh.quads.size();
+    edgeCount += face.mesh.edges.size();
+  }
+  const auto nodes = static_cast<vtkIdType>(nodeCount);
+  const auto quads = static_cast<vtkIdType>(quadCount);
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(nodes);
+  double* xyz = vtkDoubleArray::FastDownCast(points->GetData())->GetPointer(0);
+  auto onBoundary = agsvtk::NamedArray<vtkUnsignedCharArray>("OnBoundary", nodes);
+  auto kind = agsvtk::NamedArray<vtkUnsignedCharArray>("VertexKind", nodes);
+  auto virtualFaceId = agsvtk::NamedArray<vtkIdTypeArray>("VirtualFaceId", quads);
+  auto faceId = agsvtk::NamedArray<vtkIdTypeArray>("FaceId", quads);
+  auto smoothed = agsvtk::NamedArray<vtkUnsignedCharArray>("Smoothed", quads);
+  auto edgeEnds = agsvtk::NamedArray<vtkIdTypeArray>("IntervalEdgeEnds", 0);
+  edgeEnds->SetNumberOfComponents(2);
+  edgeEnds->SetNumberOfTuples(static_cast<vtkIdType>(edgeCount));
+  auto counts = agsvtk::NamedArray<vtkIdTypeArray>("IntervalCount", static_cast<vtkIdType>(edgeCount));
+  auto targets = agsvtk::NamedArray<vtkDoubleArray>("IntervalTarget", static_cast<vtkIdType>(edgeCount));
+  auto lengths = agsvtk::NamedArray<vtkDoubleArray>("IntervalEdgeLength", static_cast<vtkIdType>(edgeCount));
+  vtkIdType node = 0;
+  vtkIdType cell = 0;
+  vtkIdType edge = 0;
+  std::size_t components = 0;
+  std::size_t maps = 0;
+  std::size_t primitives = 0;
+  std::size_t smoothedCount = 0;
+  for (const MeshedFace& face : meshed)
+  {
+    const ags::SubmapMesh& mesh = face.mesh;
+    const vtkIdType firstPoint = node;
+    for (std::size_t n = 0; n < mesh.nodes.size(); ++n, ++node)
+    {
+      const long long source = mesh.sourcePoint[n];
+      const ags::Vec3 p = source >= 0 ? face.positions[static_cast<std::size_t>(source)]
+                                      : face.frame.ToSpace(mesh.nodes[n]);
+      xyz[3 * node] = p.x;
+      xyz[3 * node + 1] = p.y;
+      xyz[3 * node + 2] = p.z;
+      onBoundary->SetValue(node, mesh.onBoundary[n]);
+      kind->SetValue(node, source >= 0 ? face.kinds[static_cast<std::size_t>(source)] : 0);
+    }
+    for (std::size_t q = 0; q < mesh.quads.size(); ++q, ++cell)
+    {
+      virtualFaceId->SetValue(cell, face.virtualFaceIds[mesh.quadFace[q]]);
+      faceId->SetValue(cell, face.faceId);
+      smoothed->SetValue(cell, mesh.smoothed[q]);
+      smoothedCount += mesh.smoothed[q];
+    }
+    for (const ags::SubmapEdgeCount& count : mesh.edges)
+    {
+      edgeEnds->SetTypedComponent(edge, 0, firstPoint + static_cast<vtkIdType>(count.startNode));
+      edgeEnds->SetTypedComponent(edge, 1, firstPoint + static_cast<vtkIdType>(count.endNode));
+      counts->SetValue(edge, count.count);
+      targets->SetValue(edge, count.target);
+      lengths->SetValue(edge, count.length);
+      ++edge;
+    }
+    components += mesh.componentCount;
+    for (ags::PatchType type : mesh.faceTypes)
+    {
+      ++(type == ags::PatchType::Map ? maps : primitives);
+    }
+  }
+  output->SetPoints(points);
+  const bool narrow = 4 * quadCount < static_cast<std::size_t>(std::numeric_limits<vtkTypeInt32>::max()) &&
+    nodeCount < static_cast<std::size_t>(std::numeric_limits<vtkTypeInt32>::max());
+  output->SetPolys(narrow ? QuadCells<vtkTypeInt32>(meshed, quadCount) : QuadCells<vtkTypeInt64>(meshed, quadCount));
+  output->GetCellData()->SetScalars(virtualFaceId);
+  output->GetCellData()->AddArray(faceId);
+  output->GetCellData()->AddArray(smoothed);
+  output->GetPointData()->AddArray(onBoundary);
+  output->GetPointData()->AddArray(kind);
+
+  // Interior nodes with other than four cells: in a conforming quad mesh an interior node
+  // has as many edges as cells.
+  std::vector<int> cellsAtNode(nodeCount, 0);
+  std::size_t offset = 0;
+  for (const MeshedFace& face : meshed)
+  {
+    for (const ags::Quad& quad : face.mesh.quads)
+    {
+      for (std::size_t n : quad)
+      {
+        ++cellsAtNode[offset + n];
+      }
+    }
+    offset += face.mesh.nodes.size();
+  }
+  std::size_t interior = 0;
+  std::size_t irregular = 0;
+  for (vtkIdType n = 0; n < nodes; ++n)
+  {
+    if (!onBoundary->GetValue(n))
+    {
+      ++interior;
+      irregular += cellsAtNode[static_cast<std::size_t>(n)] != 4 ? 1 : 0;
+    }
+  }
+  vtkFieldData* fieldData = output->GetFieldData();
+  fieldData->AddArray(edgeEnds);
+  fieldData->AddArray(counts);
+  fieldData->AddArray(targets);
+  fieldData->AddArray(lengths);
+  agsvtk::AddFieldValue(fieldData, "IntervalComponentCount", static_cast<double>(components));
+  agsvtk::AddFieldValue(fieldData, "QuadCount", static_cast<double>(quadCount));
+  agsvtk::AddFieldValue(fieldData, "SmoothedCellCount", static_cast<double>(smoothedCount));
+  agsvtk::AddFieldValue(fieldData, "MapFaceCount", static_cast<double>(maps));
+  agsvtk::AddFieldValue(fieldData, "PrimitiveFaceCount", static_cast<double>(primitives));
+  agsvtk::AddFieldValue(fieldData, "IrregularNodeCount", static_cast<double>(irregular));
+  agsvtk::AddFieldValue(fieldData, "IrregularNodePercent",
+    interior > 0 ? 100.0 * static_cast<double>(irregular) / static_cast<double>(interior) : 0.0);
+}
+
+/// Reads the partition and meshes each face (throws ags::InputError, ags::Aborted).
+std::vector<MeshedFace> MeshFaces(
+  vtkSubmapTFIMesher* self, vtkPolyData* input, const ags::SubmapOptions& options)
+{
+  const agsvtk::PointReader pointOf(input->GetPoints());
+  const std::vector<PartitionFace> faces = ReadPartition(input);
+  vtkDataArray* kinds = input->GetPointData()->GetArray("VertexKind");
+  const std::unique_ptr<ags::InputBoundary> boundary = ReadInputBoundary(input->GetFieldData());
+  vtkDataArray* parameters = input->GetPointData()->GetArray("BoundaryParameter");
+  vtkDataArray* loopIds = input->GetPointData()->GetArray("LoopId");
+  if (boundary && (!parameters || !loopIds))
+  {
+    throw ags::InputError("the input has InputLoopPoints but no BoundaryParameter and LoopId "
+                          "point arrays: give the output of the Virtual Face Partitioner");
+  }
+  if (!boundary)
+  {
+    vtkWarningWithObjectMacro(self, "The input carries no InputLoopPoints: boundary nodes are placed on the "
+                    "stage-1 chords, not on the input boundary.");
+  }
+  std::vector<MeshedFace> meshed(faces.size());
+  constexpr std::size_t NoLocal = static_cast<std::size_t>(-1);
+  std::vector<std::size_t> localOf(static_cast<std::size_t>(input->GetNumberOfPoints()), NoLocal);
+  for (std::size_t f = 0; f < faces.size(); ++f)
+  {
+    const PartitionFace& face = faces[f];
+    MeshedFace& out = meshed[f];
+    out.faceId = face.faceId;
+    out.virtualFaceIds = face.virtualFaceIds;
+    out.frame = FrameOfFace(face, pointOf);
+    std::vector<vtkIdType> global;
+    std::vector<ags::Point2> planar;
+    std::vector<bool> isVertex;
+    BoundaryPlacement onInput(boundary.get(), out.frame, options.elementSize);
+    std::vector<std::vector<std::size_t>> cycles(face.parts.size());
+    for (std::size_t p = 0; p < face.parts.size(); ++p)
+    {
+      for (vtkIdType id : face.parts[p])
+      {
+        std::size_t& local = localOf[static_cast<std::size_t>(id)];
+        if (local == NoLocal)
+        {
+          local = global.size();
+          global.push_back(id);
+          onInput.Add(boundary ? static_cast<long long>(loopIds->GetTuple1(id)) : -1,
+            boundary ? parameters->GetTuple1(id) : -1.0);
+          // Stage 1–3 points keep their coordinates exactly, or, on the boundary, take the
+          // point of the input boundary they stand for.
+          out.positions.push_back(onInput.OnBoundary(local) ? onInput.Position(local) : pointOf(id));
+          out.kinds.push_back(static_cast<unsigned char>(kinds->GetTuple1(id)));
+          planar.push_back(out.frame.ToPlane(out.positions.back()));
+          isVertex.push_back(out.kinds.back() != 0);
+        }
+        cycles[p].push_back(local);
+      }
+    }
+    for (vtkIdType id : global)
+    {
+      localOf[static_cast<std::size_t>(id)] = NoLocal; // for the next face
+    }
+    const ags::ItemNamer faceName = [&face](std::size_t p) {
+      return "virtual face " + std::to_string(face.virtualFaceIds[p]) + " (input cell " +
+        std::to_string(face.partCells[p]) + ")";
+    };
+    const ags::ItemNamer pointName = [&global](std::size_t p) {
+      return "input point " + std::to_string(global[p]);
+    };
+    auto progress = [self, f, &faces](double fraction) {
+      self->UpdateProgress((static_cast<double>(f) + fraction) / static_cast<double>(faces.size()));
+      return !self->CheckAbort();
+    };
+    ags::EdgeDescriber describe;
+    if (boundary)
+    {
+      describe = [&](const std::vector<std::size_t>& chain, const std::vector<ags::Point2>& positions,
+                   bool onBoundary) { return onInput.Describe(chain, positions, onBoundary, pointName); };
+    }
+    out.mesh = ags::MeshSubmap(planar, isVertex, cycles, options, describe, faceName, pointName, progress);
+  }
+  return meshed;
+}
+
 /// The output's quality summary: by Verdict (vtkMeshQuality's per-cell functions, on one
 /// reused quad rather than three passes of the filter), the smallest scaled Jacobian and
 /// the share of quads whose angles are all within 5° of 90°.
@@ -305,8 +556,9 @@ void AddQualitySummary(vtkPolyData* mesh, vtkFieldData* fieldData)
   vtkNew<vtkQuad> quad;
   vtkPoints* corners = quad->GetPoints();
   const agsvtk::PointReader pointOf(mesh->GetPoints());
-  const vtkIdType* connectivity =
-    vtkIdTypeArray::FastDownCast(mesh->GetPolys()->GetConnectivityArray())->GetPointer(0);
+  vtkCellArray* polys = mesh->GetPolys();
+  const vtkTypeInt32* narrow = polys->IsStorage64Bit() ? nullptr : polys->GetConnectivityArray32()->GetPointer(0);
+  const vtkTypeInt64* wide = polys->IsStorage64Bit() ? polys->GetConnectivityArray64()->GetPointer(0) : nullptr;
   const vtkIdType cells = mesh->GetNumberOfPolys();
   double minimum = cells > 0 ? 1.0 : 0.0;
   vtkIdType orthogonal = 0;
@@ -314,7 +566,7 @@ void AddQualitySummary(vtkPolyData* mesh, vtkFieldData* fieldData)
   {
     for (vtkIdType k = 0; k < 4; ++k)
     {
-      const ags::Vec3 p = pointOf(connectivity[4 * c + k]);
+      const ags::Vec3 p = pointOf(narrow ? narrow[4 * c + k] : wide[4 * c + k]);
       corners->SetPoint(k, p.x, p.y, p.z);
     }
     minimum = std::min(minimum, vtkMeshQuality::QuadScaledJacobian(quad));
@@ -346,22 +598,7 @@ int vtkSubmapTFIMesher::RequestData(
     : agsvtk::FieldValue(input->GetFieldData(), "ElementSize", 0.0);
   options.smoothingThreshold = this->SmoothingThreshold;
   options.smoothingIterations = this->SmoothingIterations;
-
-  const agsvtk::PointReader pointOf(input->GetPoints());
-  std::vector<double> coordinates;
-  std::vector<vtkIdType> quadIds;
-  std::vector<vtkIdType> cellVirtualFaceId;
-  std::vector<vtkIdType> cellFaceId;
-  std::vector<unsigned char> cellSmoothed;
-  std::vector<unsigned char> pointOnBoundary;
-  std::vector<unsigned char> pointKind;
-  std::vector<vtkIdType> edgeEnds;
-  std::vector<double> edgeLength;
-  std::vector<double> edgeTarget;
-  std::vector<vtkIdType> edgeCount;
-  std::size_t components = 0;
-  std::size_t mapFaces = 0;
-  std::size_t primitiveFaces = 0;
+  std::vector<MeshedFace> meshed;
   try
   {
     if (!(options.elementSize > 0.0) || !std::isfinite(options.elementSize))
@@ -369,113 +606,7 @@ int vtkSubmapTFIMesher::RequestData(
       throw ags::InputError("no element size: set ElementSize, or give an input with an "
                             "ElementSize field value (the Virtual Face Partitioner's output)");
     }
-    const std::vector<PartitionFace> faces = ReadPartition(input);
-    vtkDataArray* kinds = input->GetPointData()->GetArray("VertexKind");
-    const std::unique_ptr<ags::InputBoundary> boundary = ReadInputBoundary(input->GetFieldData());
-    vtkDataArray* parameters = input->GetPointData()->GetArray("BoundaryParameter");
-    vtkDataArray* loopIds = input->GetPointData()->GetArray("LoopId");
-    if (boundary && (!parameters || !loopIds))
-    {
-      throw ags::InputError("the input has InputLoopPoints but no BoundaryParameter and LoopId "
-                            "point arrays: give the output of the Virtual Face Partitioner");
-    }
-    if (!boundary)
-    {
-      vtkWarningMacro("The input carries no InputLoopPoints: boundary nodes are placed on the "
-                      "stage-1 chords, not on the input boundary.");
-    }
-    constexpr std::size_t NoLocal = static_cast<std::size_t>(-1);
-    std::vector<std::size_t> localOf(static_cast<std::size_t>(input->GetNumberOfPoints()), NoLocal);
-    for (std::size_t f = 0; f < faces.size(); ++f)
-    {
-      const PartitionFace& face = faces[f];
-      const ags::PlaneFrame frame = FrameOfFace(face, pointOf);
-      std::vector<vtkIdType> global;
-      std::vector<ags::Point2> planar;
-      std::vector<bool> isVertex;
-      BoundaryPlacement onInput(boundary.get(), frame, options.elementSize);
-      std::vector<std::vector<std::size_t>> cycles(face.parts.size());
-      for (std::size_t p = 0; p < face.parts.size(); ++p)
-      {
-        for (vtkIdType id : face.parts[p])
-        {
-          std::size_t& local = localOf[static_cast<std::size_t>(id)];
-          if (local == NoLocal)
-          {
-            local = global.size();
-            global.push_back(id);
-            onInput.Add(boundary ? static_cast<long long>(loopIds->GetTuple1(id)) : -1,
-              boundary ? parameters->GetTuple1(id) : -1.0);
-            planar.push_back(frame.ToPlane(onInput.OnBoundary(local) ? onInput.Position(local) : pointOf(id)));
-            isVertex.push_back(kinds->GetTuple1(id) != 0.0);
-          }
-          cycles[p].push_back(local);
-        }
-      }
-      for (vtkIdType id : global)
-      {
-        localOf[static_cast<std::size_t>(id)] = NoLocal; // for the next face
-      }
-      const ags::ItemNamer faceName = [&face](std::size_t p) {
-        return "virtual face " + std::to_string(face.virtualFaceIds[p]) + " (input cell " +
-          std::to_string(face.partCells[p]) + ")";
-      };
-      const ags::ItemNamer pointName = [&global](std::size_t p) {
-        return "input point " + std::to_string(global[p]);
-      };
-      auto progress = [this, f, &faces](double fraction) {
-        this->UpdateProgress((static_cast<double>(f) + fraction) / static_cast<double>(faces.size()));
-        return !this->CheckAbort();
-      };
-      ags::EdgeDescriber describe;
-      if (boundary)
-      {
-        describe = [&](const std::vector<std::size_t>& chain, const std::vector<ags::Point2>& positions,
-                     bool onBoundary) { return onInput.Describe(chain, positions, onBoundary, pointName); };
-      }
-      const ags::SubmapMesh mesh =
-        ags::MeshSubmap(planar, isVertex, cycles, options, describe, faceName, pointName, progress);
-
-      const vtkIdType firstPoint = static_cast<vtkIdType>(pointKind.size());
-      for (std::size_t n = 0; n < mesh.nodes.size(); ++n)
-      {
-        // Stage 1–3 vertices keep their coordinates exactly (on the input boundary where
-        // they stand for a point of it).
-        const long long source = mesh.sourcePoint[n];
-        const auto local = static_cast<std::size_t>(source);
-        const ags::Vec3 p = source < 0 ? frame.ToSpace(mesh.nodes[n])
-          : onInput.OnBoundary(local)   ? onInput.Position(local)
-                                        : pointOf(global[local]);
-        coordinates.insert(coordinates.end(), { p.x, p.y, p.z });
-        pointOnBoundary.push_back(mesh.onBoundary[n]);
-        pointKind.push_back(source >= 0
-            ? static_cast<unsigned char>(kinds->GetTuple1(global[static_cast<std::size_t>(source)]))
-            : 0);
-      }
-      for (std::size_t q = 0; q < mesh.quads.size(); ++q)
-      {
-        for (std::size_t node : mesh.quads[q])
-        {
-          quadIds.push_back(firstPoint + static_cast<vtkIdType>(node));
-        }
-        cellVirtualFaceId.push_back(face.virtualFaceIds[mesh.quadFace[q]]);
-        cellFaceId.push_back(face.faceId);
-        cellSmoothed.push_back(mesh.smoothed[q]);
-      }
-      for (const ags::SubmapEdgeCount& edge : mesh.edges)
-      {
-        edgeEnds.push_back(firstPoint + static_cast<vtkIdType>(edge.startNode));
-        edgeEnds.push_back(firstPoint + static_cast<vtkIdType>(edge.endNode));
-        edgeLength.push_back(edge.length);
-        edgeTarget.push_back(edge.target);
-        edgeCount.push_back(edge.count);
-      }
-      components += mesh.componentCount;
-      for (ags::PatchType type : mesh.faceTypes)
-      {
-        ++(type == ags::PatchType::Map ? mapFaces : primitiveFaces);
-      }
-    }
+    meshed = MeshFaces(this, input, options);
   }
   catch (const ags::InputError& error)
   {
@@ -486,60 +617,9 @@ int vtkSubmapTFIMesher::RequestData(
   {
     return 1;
   }
-
-  vtkNew<vtkPoints> points;
-  points->SetData(agsvtk::ArrayOf<vtkDoubleArray>(nullptr, coordinates, 3));
-  output->SetPoints(points);
-  const std::size_t quadCount = cellFaceId.size();
-  std::vector<vtkIdType> offsets(quadCount + 1);
-  for (std::size_t q = 0; q <= quadCount; ++q)
-  {
-    offsets[q] = static_cast<vtkIdType>(4 * q);
-  }
-  vtkNew<vtkCellArray> polys;
-  polys->SetData(agsvtk::ArrayOf<vtkIdTypeArray>(nullptr, offsets),
-    agsvtk::ArrayOf<vtkIdTypeArray>(nullptr, quadIds));
-  output->SetPolys(polys);
-  vtkCellData* cellData = output->GetCellData();
-  cellData->SetScalars(agsvtk::ArrayOf<vtkIdTypeArray>("VirtualFaceId", cellVirtualFaceId));
-  cellData->AddArray(agsvtk::ArrayOf<vtkIdTypeArray>("FaceId", cellFaceId));
-  cellData->AddArray(agsvtk::ArrayOf<vtkUnsignedCharArray>("Smoothed", cellSmoothed));
-  vtkPointData* pointData = output->GetPointData();
-  pointData->AddArray(agsvtk::ArrayOf<vtkUnsignedCharArray>("OnBoundary", pointOnBoundary));
-  pointData->AddArray(agsvtk::ArrayOf<vtkUnsignedCharArray>("VertexKind", pointKind));
-
-  // Interior nodes with other than four cells: in a conforming quad mesh an interior
-  // node has as many edges as cells.
-  std::vector<int> cellsAtPoint(pointKind.size(), 0);
-  for (vtkIdType id : quadIds)
-  {
-    ++cellsAtPoint[static_cast<std::size_t>(id)];
-  }
-  std::size_t interior = 0;
-  std::size_t irregular = 0;
-  for (std::size_t p = 0; p < cellsAtPoint.size(); ++p)
-  {
-    if (!pointOnBoundary[p])
-    {
-      ++interior;
-      irregular += cellsAtPoint[p] != 4 ? 1 : 0;
-    }
-  }
+  WriteMesh(meshed, output);
   vtkFieldData* fieldData = output->GetFieldData();
   agsvtk::AddFieldValue(fieldData, "ElementSize", options.elementSize);
-  fieldData->AddArray(agsvtk::ArrayOf<vtkIdTypeArray>("IntervalEdgeEnds", edgeEnds, 2));
-  fieldData->AddArray(agsvtk::ArrayOf<vtkIdTypeArray>("IntervalCount", edgeCount));
-  fieldData->AddArray(agsvtk::ArrayOf<vtkDoubleArray>("IntervalTarget", edgeTarget));
-  fieldData->AddArray(agsvtk::ArrayOf<vtkDoubleArray>("IntervalEdgeLength", edgeLength));
-  agsvtk::AddFieldValue(fieldData, "IntervalComponentCount", static_cast<double>(components));
-  agsvtk::AddFieldValue(fieldData, "QuadCount", static_cast<double>(quadCount));
-  agsvtk::AddFieldValue(fieldData, "SmoothedCellCount",
-    static_cast<double>(std::count(cellSmoothed.begin(), cellSmoothed.end(), 1)));
-  agsvtk::AddFieldValue(fieldData, "MapFaceCount", static_cast<double>(mapFaces));
-  agsvtk::AddFieldValue(fieldData, "PrimitiveFaceCount", static_cast<double>(primitiveFaces));
-  agsvtk::AddFieldValue(fieldData, "IrregularNodeCount", static_cast<double>(irregular));
-  agsvtk::AddFieldValue(fieldData, "IrregularNodePercent",
-    interior > 0 ? 100.0 * static_cast<double>(irregular) / static_cast<double>(interior) : 0.0);
   if (this->ComputeQuality)
   {
     AddQualitySummary(output, fieldData);

@@ -724,9 +724,10 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
     mesh.onBoundary.resize(mesh.nodes.size(), 0);
     mesh.quadFace.resize(mesh.quads.size(), split.origin[f]);
     mesh.smoothed.resize(mesh.quads.size(), 0);
-    const std::vector<Quad> faceQuads(mesh.quads.begin() + static_cast<std::ptrdiff_t>(firstQuad), mesh.quads.end());
-    if (MinimumScaledJacobian(mesh.nodes, faceQuads) < options.smoothingThreshold)
+    // 0 smooths only inverted cells: cells at or below it.
+    if (AnyScaledJacobianBelow(mesh.nodes, mesh.quads, firstQuad, options.smoothingThreshold))
     {
+      const std::vector<Quad> faceQuads(mesh.quads.begin() + static_cast<std::ptrdiff_t>(firstQuad), mesh.quads.end());
       const std::vector<bool> moved =
         SmoothInterior(mesh.nodes, firstNode, faceQuads, options.smoothingIterations);
       for (std::size_t q = 0; q < faceQuads.size(); ++q)

@@ -52,6 +52,30 @@ double MinimumScaledJacobian(const std::vector<Point2>& nodes, const std::vector
   return minimum;
 }
 
+bool AnyScaledJacobianBelow(const std::vector<Point2>& nodes, const std::vector<Quad>& quads,
+  std::size_t firstQuad, double threshold)
+{
+  // cross / (|e1| |e2|) < t, squared where both sides are non-negative.
+  const double squared = threshold * threshold;
+  for (std::size_t q = firstQuad; q < quads.size(); ++q)
+  {
+    for (std::size_t k = 0; k < 4; ++k)
+    {
+      const Point2 corner = nodes[quads[q][k]];
+      const Point2 e1 = nodes[quads[q][(k + 1) % 4]] - corner;
+      const Point2 e2 = nodes[quads[q][(k + 3) % 4]] - corner;
+      const double cross = Cross(e1, e2);
+      const bool below = threshold > 0.0 ? (cross <= 0.0 || cross * cross < squared * Dot(e1, e1) * Dot(e2, e2))
+                                         : cross <= threshold * std::sqrt(Dot(e1, e1) * Dot(e2, e2));
+      if (below)
+      {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
 std::size_t FillPatch(const std::array<std::vector<std::size_t>, 4>& sides,
   std::vector<Point2>& nodes, std::vector<Quad>& quads)
 {

@@ -36,6 +36,11 @@ double QuadScaledJacobian(const Point2& a, const Point2& b, const Point2& c, con
 /// The smallest scaled Jacobian of the quads.
 double MinimumScaledJacobian(const std::vector<Point2>& nodes, const std::vector<Quad>& quads);
 
+/// Whether a quad from `firstQuad` on has a scaled Jacobian below `threshold` (without a
+/// square root per corner, and stopping at the first: patches are checked this way).
+bool AnyScaledJacobianBelow(const std::vector<Point2>& nodes, const std::vector<Quad>& quads,
+  std::size_t firstQuad, double threshold);
+
 /// Smart Laplacian smoothing of the nodes [firstMovable, nodes.size()) over the quads: a
 /// node moves to the centroid of its neighbours only where that raises (or keeps) the
 /// smallest scaled Jacobian of its cells, so inverted cells are untangled where the

@@ -1,9 +1,11 @@
-# The VTK-free core: plain C++17 (std::thread for stage 2) and CGAL. CGAL headers are included only in .cxx files.
+# The VTK-free core: plain C++17 (std::thread for stage 2), CGAL and GLPK (stage 4's interval
+# assignment). CGAL and GLPK headers are included only in .cxx files.
 add_library(ArtGallerySubmapCore STATIC
   ChordSelection.cxx
   Concavity.cxx
   FaceBoundary.cxx
   Faces.cxx
+  IntervalAssignment.cxx
   JoinedLoop.cxx
   LoopBridging.cxx
   NotchDiagram.cxx
@@ -14,5 +16,9 @@ add_library(ArtGallerySubmapCore STATIC
   Wedge.cxx)
 target_include_directories(ArtGallerySubmapCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 find_package(Threads REQUIRED)
-target_link_libraries(ArtGallerySubmapCore PRIVATE CGAL::CGAL Threads::Threads)
+# Debian's libglpk-dev has no CMake package or pkg-config file.
+find_library(GLPK_LIBRARY glpk REQUIRED)
+find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
+target_include_directories(ArtGallerySubmapCore PRIVATE "${GLPK_INCLUDE_DIR}")
+target_link_libraries(ArtGallerySubmapCore PRIVATE CGAL::CGAL Threads::Threads "${GLPK_LIBRARY}")
 set_target_properties(ArtGallerySubmapCore PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -12,10 +12,17 @@
  * auxiliary variables of weight 0; a frozen edge has lower == upper.
  *
  * The objective is the weighted absolute deviation sum_v weight_v |x_v - target_v|,
- * linearised with two continuous deviation variables per weighted variable. Variables
+ * linearised with two continuous deviation variables per weighted variable (and one valid
+ * cut per fractional target, which makes the relaxation exact for each term alone). Variables
  * that no equality links form their own components; the problem is split into
  * independent components (union-find over the equalities) and each is solved on its own,
  * so that large faces stay fast.
+ *
+ * Most components never reach GLPK: a variable alone takes the integer nearest its target,
+ * variables all forced equal (x_a - x_b = 0 chains, the rectilinear case) take the weighted
+ * median of their targets, and a small component is searched exhaustively (branch and
+ * bound on the variables, the others following from the equalities). The MILP gets what
+ * the search cannot settle within a small budget. Every path gives the exact optimum.
  */
 #ifndef ags_IntervalAssignment_h
 #define ags_IntervalAssignment_h
@@ -61,14 +68,21 @@ struct IntervalSolution
   std::vector<int> counts;      ///< one per variable
   double objective = 0.0;       ///< sum of weight |count - target|
   std::size_t componentCount = 0;
+  std::size_t milpComponentCount = 0; ///< the components that GLPK solved
 };
 
 /// Solves the problem exactly (to GLPK's integrality tolerance; ties broken the same way on
-/// every run). Throws InputError when a component is infeasible: the message names the
-/// variables of the smallest set of equalities found to conflict, through `variableName`
-/// (e.g. "the split line in input cell 12 (frozen at 7)"), and `equalityName` names the
-/// equalities (e.g. "opposite sides of virtual face 3").
+/// every run). Throws InputError for malformed input (a term naming a variable that does
+/// not exist, lower > upper, a non-finite target, a negative or non-finite weight) and when
+/// a component is infeasible: the message names the component's variables through
+/// `variableName` (e.g. "the split line in input cell 12 (frozen at 7)") and its equalities
+/// through `equalityName` (e.g. "opposite sides of virtual face 3"), at most 10 of each.
 IntervalSolution SolveIntervals(const IntervalProblem& problem,
+  const ItemNamer& variableName = {}, const ItemNamer& equalityName = {});
+
+/// The same, with every component that has an equality given to GLPK: no closed form for
+/// chains, no search. For tests and measurements; the objective is the same.
+IntervalSolution SolveIntervalsByMilp(const IntervalProblem& problem,
   const ItemNamer& variableName = {}, const ItemNamer& equalityName = {});
 
 } // namespace ags

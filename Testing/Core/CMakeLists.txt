@@ -8,6 +8,7 @@ add_executable(CoreTests
   TestConcavityMarking.cxx
   TestFaceBuilding.cxx
   TestInputErrors.cxx
+  TestIntervalAssignment.cxx
   TestInvariance.cxx
   TestJoinedLoop.cxx
   TestMinimumRectangles.cxx

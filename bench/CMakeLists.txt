@@ -10,3 +10,8 @@ target_include_directories(BenchPartitions PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}"
 target_link_libraries(BenchPartitions PRIVATE
   ArtGallerySubmapCore ArtGallerySubmap::Filters CGAL::CGAL
   VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+
+# The interval assignment on many small components: BenchIntervals [components] [repetitions]
+add_executable(BenchIntervals BenchIntervals.cxx)
+target_include_directories(BenchIntervals PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(BenchIntervals PRIVATE ArtGallerySubmapCore)

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Prints the benchmark tables: parts per bundled face; stages 1 to 3 on skylines, once with
 # the default allocator and once with glibc keeping freed memory (no fresh pages per run);
-# parts and time against CGAL's convex partitions, and the skylines' times again with
-# transparent huge pages.
+# parts and time against CGAL's convex partitions, the skylines' times again with
+# transparent huge pages, and the interval assignment on 45,000 small components.
 # Usage: bash bench/run_benchmarks.sh [build dir]
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -33,3 +33,7 @@ echo
 # A page fault costs microseconds on a virtual machine: fewer, larger pages show how much of
 # the time above is the kernel's. CGAL runs in the same process with the same allocator.
 GLIBC_TUNABLES=glibc.malloc.hugetlb=1 "$build/bin/BenchPartitions" "$here/Data"
+echo
+echo "## Interval assignment on many small components"
+echo
+"$build/bin/BenchIntervals" 45000 5

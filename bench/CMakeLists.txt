@@ -16,3 +16,8 @@ add_executable(BenchMesher BenchMesher.cxx)
 target_include_directories(BenchMesher PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(BenchMesher PRIVATE
   ArtGallerySubmapCore ArtGallerySubmap::Filters VTK::CommonCore VTK::CommonDataModel)
+
+# The interval assignment on many small components: BenchIntervals [components] [repetitions]
+add_executable(BenchIntervals BenchIntervals.cxx)
+target_include_directories(BenchIntervals PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(BenchIntervals PRIVATE ArtGallerySubmapCore)

@@ -2,7 +2,9 @@
 # Prints the benchmark tables: parts per bundled face; stages 1 to 3 on skylines, once with
 # the default allocator and once with glibc keeping freed memory (no fresh pages per run);
 # parts and time against CGAL's convex partitions, the skylines' times again with
-# transparent huge pages, and the quad meshes of the bundled faces against Gmsh's.
+# transparent huge pages, the interval assignment on 45,000 small components, the mesher's
+# transfinite interpolation on 10^6 and 10^7 quads and the four stages on skylines, and the
+# quad meshes of the bundled faces against Gmsh's.
 # Usage: bash bench/run_benchmarks.sh [build dir]
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -34,8 +36,23 @@ echo
 # the time above is the kernel's. CGAL runs in the same process with the same allocator.
 GLIBC_TUNABLES=glibc.malloc.hugetlb=1 "$build/bin/BenchPartitions" "$here/Data"
 echo
+echo "## Interval assignment on many small components"
+echo
+"$build/bin/BenchIntervals" 45000 5
+echo
+echo "## Transfinite interpolation on one four-sided face, vtkPolyData output included"
+echo
+# One process per size, so that each peak memory is its own.
+"$build/bin/BenchMesher" tfi-header
+"$build/bin/BenchMesher" tfi 1000000 3 2> /dev/null
+"$build/bin/BenchMesher" tfi 10000000 1 2> /dev/null
+echo
+echo "## The four stages on skylines"
+echo
+"$build/bin/BenchMesher" skylines 100000 3
+echo
 echo "## Quad meshes against Gmsh's"
 echo
 # Gmsh (python3-gmsh, installed by scripts/setup.sh) runs in pvpython's process; every mesh
-# is judged by Testing/Python/meshcheck.py. Our rows need the stage-4 vtkSubmapTFIMesher.
+# is judged by Testing/Python/meshcheck.py.
 PYTHONPATH="$build/python" pvpython "$here/bench/compare_gmsh.py" --data "$here/Data"

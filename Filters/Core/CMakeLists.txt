@@ -1,4 +1,5 @@
-# The VTK-free core: plain C++17 (std::thread for stage 2) and CGAL. CGAL headers are included only in .cxx files.
+# The VTK-free core: plain C++17 (std::thread for stage 2), CGAL and GLPK (stage 4's interval
+# assignment). CGAL and GLPK headers are included only in .cxx files.
 add_library(ArtGallerySubmapCore STATIC
   ChordSelection.cxx
   Concavity.cxx

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <cstdlib>
+#include <limits>
 #include <memory>
 #include <numeric>
 #include <sstream>
@@ -33,11 +35,22 @@ constexpr std::size_t SearchMaximumVariables = 16;
 constexpr long long SearchMaximumCoefficient = 1 << 20;
 constexpr std::size_t SearchNodeBudget = 2000;
 
-/// A GLPK value closer than this to an integer is that integer (GLPK's own tol_int is 1e-5).
+/// Branch and bound stops after this many calls of its callback (a few per subproblem): the
+/// last resort where counts stay unbounded (BoundNearRelaxation found its bound too wide).
+/// On equalities with a fractional solution but no integer one, GLPK's root preprocessing
+/// would raise the bounds by rounding, one step per call, for ever, the tree never growing
+/// past its root.
+constexpr long MilpStepLimit = 100000;
+
+/// The proximity bound is used up to this reach (in counts either side of the relaxation).
+constexpr double ProximityReachLimit = 1e6;
+
+/// A GLPK value closer than this (relative to its size, at least 1) to an integer is that
+/// integer. glp_intopt rounds its integer columns itself; the simplex's are checked so.
 constexpr double IntegralityTolerance = 1e-9;
 
 /// Wide enough for any sum of int coefficient times int count over many terms.
-using WideInteger = __int128;
+__extension__ typedef __int128 WideInteger;
 
 std::string Quote(double value)
 {
@@ -267,7 +280,8 @@ Components FindComponents(std::size_t variableCount, const Equalities& equalitie
   }
   components.variables.resize(variableCount);
   components.equalities.resize(components.equalityStart.back());
-  std::vector<std::size_t> next(components.variableStart.begin(), components.variableStart.end() - 1);
+  std::vector<std::size_t> next(
+    components.variableStart.begin(), components.variableStart.end() - 1);
   for (std::size_t v = 0; v < variableCount; ++v)
   {
     components.variables[next[componentOf[v]]++] = v;
@@ -331,8 +345,8 @@ class SmallComponentSearch
 {
 public:
   SearchResult Run(const IntervalProblem& problem, const Equalities& equalities,
-    IndexRange variables, IndexRange componentEqualities, const std::vector<std::size_t>& localIndex,
-    std::vector<int>& counts)
+    IndexRange variables, IndexRange componentEqualities,
+    const std::vector<std::size_t>& localIndex, std::vector<int>& counts)
   {
     if (!this->Plan(problem, equalities, variables, componentEqualities, localIndex))
     {
@@ -356,6 +370,14 @@ public:
   }
 
 private:
+  struct EqualityBound
+  {
+    std::size_t equality;    ///< local
+    double unknownTargetSum; ///< sum c_i t_i over its unknowns
+    double cheapestShift;    ///< the least w_i / |c_i| over them
+    double unknownLeastCost; ///< the sum of their LeastCost
+  };
+
   struct Step
   {
     std::size_t variable;         ///< local index
@@ -409,7 +431,7 @@ private:
     this->Rhs.resize(equalityCount);
     this->Sum.assign(equalityCount, 0);
     this->Unknowns.resize(equalityCount);
-    std::vector<std::size_t>& next = this->Scratch;
+    std::vector<std::size_t>& next = this->NextSlot;
     next.assign(this->OccurrenceStart.begin(), this->OccurrenceStart.end() - 1);
     for (std::size_t j = 0; j < equalityCount; ++j)
     {
@@ -429,7 +451,7 @@ private:
     this->Steps.clear();
     this->Checks.clear();
     this->Assigned.assign(variableCount, false);
-    std::vector<std::size_t>& forcing = this->Scratch;
+    std::vector<std::size_t>& forcing = this->Forcing;
     forcing.clear();
     for (std::size_t j = 0; j < equalityCount; ++j)
     {
@@ -488,12 +510,48 @@ private:
       this->Steps.push_back(step);
     }
 
+    this->LeastCost.resize(variableCount);
+    for (std::size_t i = 0; i < variableCount; ++i)
+    {
+      this->LeastCost[i] =
+        this->Cost(i, NearestCount(this->Target[i], this->Lower[i], this->Upper[i]));
+    }
     this->LeastCostFrom.assign(variableCount + 1, 0.0);
     for (std::size_t s = variableCount; s-- > 0;)
     {
-      const std::size_t i = this->Steps[s].variable;
-      this->LeastCostFrom[s] = this->LeastCostFrom[s + 1] +
-        this->Cost(i, NearestCount(this->Target[i], this->Lower[i], this->Upper[i]));
+      this->LeastCostFrom[s] =
+        this->LeastCostFrom[s + 1] + this->LeastCost[this->Steps[s].variable];
+    }
+
+    // The equalities that still have weighted unknowns after each step, for their bound.
+    this->Assigned.assign(variableCount, false);
+    this->EqualityBoundStart.assign(variableCount + 1, 0);
+    this->EqualityBounds.clear();
+    for (std::size_t s = 0; s < variableCount; ++s)
+    {
+      this->Assigned[this->Steps[s].variable] = true;
+      for (std::size_t j = 0; j < equalityCount; ++j)
+      {
+        EqualityBound bound{ j, 0.0, Infinity, 0.0 };
+        const std::size_t e = componentEqualities[j];
+        for (std::size_t t = equalities.start[e]; t < equalities.start[e + 1]; ++t)
+        {
+          const std::size_t i = localIndex[equalities.variable[t]];
+          if (!this->Assigned[i])
+          {
+            const double coefficient = static_cast<double>(equalities.coefficient[t]);
+            bound.unknownTargetSum += coefficient * this->Target[i];
+            bound.cheapestShift =
+              std::min(bound.cheapestShift, this->Weight[i] / std::abs(coefficient));
+            bound.unknownLeastCost += this->LeastCost[i];
+          }
+        }
+        if (bound.cheapestShift > 0.0 && bound.cheapestShift < Infinity)
+        {
+          this->EqualityBounds.push_back(bound);
+        }
+      }
+      this->EqualityBoundStart[s + 1] = this->EqualityBounds.size();
     }
     this->Value.assign(variableCount, 0);
     this->BestValue.assign(variableCount, 0);
@@ -544,7 +602,8 @@ private:
     const double rest = this->LeastCostFrom[s + 1];
     if (step.forcingEquality != NoIndex)
     {
-      const long long remainder = this->Rhs[step.forcingEquality] - this->Sum[step.forcingEquality];
+      const std::size_t j = step.forcingEquality;
+      const long long remainder = this->Rhs[j] - this->Sum[j];
       if (remainder % step.forcingCoefficient != 0)
       {
         return true;
@@ -578,11 +637,28 @@ private:
         return true;
       }
       const double target = this->Target[i];
-      value = aboveInBounds &&
-          (!belowInBounds || static_cast<double>(above) - target <= target - static_cast<double>(below))
-        ? above++
-        : below--;
+      const bool aboveNearer = static_cast<double>(above) - target <=
+        target - static_cast<double>(below); // ties up, as NearestCount
+      value = aboveInBounds && (!belowInBounds || aboveNearer) ? above++ : below--;
     }
+  }
+
+  /// Beyond LeastCostFrom[s + 1]: what the unknowns of one equality must cost more than
+  /// their least to satisfy it. Relaxed to real counts without bounds, sum c_i x_i = r costs
+  /// at least |r - sum c_i t_i| times the least w_i / |c_i| of its unknowns.
+  double EqualityBoundAfter(std::size_t s) const
+  {
+    double excess = 0.0;
+    for (std::size_t b = this->EqualityBoundStart[s]; b < this->EqualityBoundStart[s + 1]; ++b)
+    {
+      const EqualityBound& bound = this->EqualityBounds[b];
+      const std::size_t j = bound.equality;
+      const double remainder = static_cast<double>(this->Rhs[j] - this->Sum[j]);
+      const double leastShiftCost =
+        std::abs(remainder - bound.unknownTargetSum) * bound.cheapestShift;
+      excess = std::max(excess, leastShiftCost - bound.unknownLeastCost);
+    }
+    return excess;
   }
 
   /// Sets step s's variable to `value`, checks the equalities it completes and goes on.
@@ -604,7 +680,9 @@ private:
     {
       holds = this->Sum[this->Checks[c]] == this->Rhs[this->Checks[c]];
     }
-    const bool withinBudget = !holds || this->Descend(s + 1, cost);
+    const bool withinBudget = !holds ||
+      cost + this->LeastCostFrom[s + 1] + this->EqualityBoundAfter(s) >= this->BestCost ||
+      this->Descend(s + 1, cost);
     for (std::size_t o = this->OccurrenceStart[i]; o < this->OccurrenceStart[i + 1]; ++o)
     {
       this->Sum[this->OccurrenceEquality[o]] -= this->OccurrenceCoefficient[o] * value;
@@ -614,7 +692,7 @@ private:
 
   // Kept between components so that their buffers are allocated once.
   std::vector<double> Target, Weight;
-  std::vector<long long> Lower, Upper;
+  std::vector<int> Lower, Upper;
   std::vector<std::size_t> OccurrenceStart, OccurrenceEquality;
   std::vector<long long> OccurrenceCoefficient;
   std::vector<long long> Rhs, Sum;
@@ -622,12 +700,44 @@ private:
   std::vector<bool> Assigned;
   std::vector<Step> Steps;
   std::vector<std::size_t> Checks;
-  std::vector<std::size_t> Scratch;
-  std::vector<double> LeastCostFrom;
+  std::vector<std::size_t> NextSlot, Forcing;
+  std::vector<double> LeastCost;     ///< a variable's cost at its nearest count
+  std::vector<double> LeastCostFrom; ///< the sum of LeastCost over the steps from s on
+  std::vector<std::size_t> EqualityBoundStart; ///< step s's are [start[s], start[s + 1])
+  std::vector<EqualityBound> EqualityBounds;
   std::vector<long long> Value, BestValue;
   double BestCost = Infinity;
   std::size_t Nodes = 0;
 };
+
+/// glp_intopt's callback, `steps` a long: a deterministic limit, where tm_lim would depend
+/// on the machine.
+void StopAtStepLimit(glp_tree* tree, void* steps)
+{
+  if (++*static_cast<long*>(steps) > MilpStepLimit)
+  {
+    glp_ios_terminate(tree);
+  }
+}
+
+/// False when an equality's coefficients have a common divisor that its right-hand side
+/// lacks (2 x - 2 y = 1): no integers satisfy it, whatever the bounds.
+bool DivisibilityHolds(const Equalities& equalities, IndexRange componentEqualities)
+{
+  for (const std::size_t e : componentEqualities)
+  {
+    long long divisor = 0;
+    for (std::size_t t = equalities.start[e]; t < equalities.start[e + 1]; ++t)
+    {
+      divisor = std::gcd(divisor, equalities.coefficient[t]);
+    }
+    if (equalities.rhs[e] % divisor != 0)
+    {
+      return false;
+    }
+  }
+  return true;
+}
 
 struct GlpkProblemDeleter
 {
@@ -655,15 +765,20 @@ public:
     this->MilpParameters.msg_lev = GLP_MSG_OFF;
     // glp_intopt starts from the simplex's optimal basis, which its own presolver would drop.
     this->MilpParameters.presolve = GLP_OFF;
-    // The same answer on every run and machine: no time limits (the proximity search has
-    // one of its own), the exact optimum, and GLPK's default branching spelled out.
+    // The same answer on every run and machine: no time limits (GLPK's proximity search
+    // heuristic has one of its own, so it stays off), the exact optimum, and GLPK's default
+    // branching spelled out.
     this->MilpParameters.tm_lim = INT_MAX;
     this->MilpParameters.mip_gap = 0.0;
     this->MilpParameters.br_tech = GLP_BR_DTH;
     this->MilpParameters.bt_tech = GLP_BT_BLB;
     this->MilpParameters.ps_heur = GLP_OFF;
     this->MilpParameters.fp_heur = GLP_OFF;
+    this->MilpParameters.cb_func = StopAtStepLimit;
+    this->MilpParameters.cb_info = &this->MilpSteps;
   }
+  ComponentSolver(const ComponentSolver&) = delete; // MilpParameters points into it
+  ComponentSolver& operator=(const ComponentSolver&) = delete;
 
   /// Sets the counts of one component; true when GLPK solved it.
   bool Solve(IndexRange variables, IndexRange equalities, bool fastPaths)
@@ -673,6 +788,10 @@ public:
       const IntervalVariable& variable = this->Problem.variables[variables[0]];
       this->Counts[variables[0]] = NearestCount(variable.target, variable.lower, variable.upper);
       return false;
+    }
+    if (!DivisibilityHolds(this->Normalized, equalities))
+    {
+      ThrowInfeasible(variables, equalities, this->VariableName, this->EqualityName);
     }
     for (std::size_t i = 0; i < variables.size(); ++i)
     {
@@ -848,7 +967,8 @@ private:
       this->RowValues.assign(1, 0.0);
       for (std::size_t t = this->Normalized.start[e]; t < this->Normalized.start[e + 1]; ++t)
       {
-        this->RowIndices.push_back(static_cast<int>(this->LocalIndex[this->Normalized.variable[t]]) + 1);
+        const std::size_t local = this->LocalIndex[this->Normalized.variable[t]];
+        this->RowIndices.push_back(static_cast<int>(local) + 1);
         this->RowValues.push_back(static_cast<double>(this->Normalized.coefficient[t]));
       }
       const double rhs = static_cast<double>(this->Normalized.rhs[e]);
@@ -886,10 +1006,22 @@ private:
       return true;
     }
 
+    this->BoundNearRelaxation(lp, variables, equalities);
+    this->MilpSteps = 0;
     const int milpCode = glp_intopt(lp, &this->MilpParameters);
     if (milpCode == GLP_ENOPFS)
     {
       return false;
+    }
+    if (milpCode == GLP_ESTOP)
+    {
+      const bool found = glp_mip_status(lp) == GLP_FEAS;
+      throw InputError(std::string(found ? "no optimum proven" : "no integer counts found") +
+        " for " + NameList(variables, this->VariableName, "variable") + " with " +
+        NameList(equalities, this->EqualityName, "equality") + " within " +
+        std::to_string(MilpStepLimit) + " steps of branch and bound" +
+        (found ? "" : ": the equalities may have no integer solution, and bounds on the counts "
+                      "would end the search"));
     }
     if (milpCode != 0)
     {
@@ -913,6 +1045,49 @@ private:
     return true;
   }
 
+  /// Proximity (Cook, Gerards, Schrijver and Tardos 1986; for separable convex objectives
+  /// such as the chord-cut one, Hochbaum and Shanthikumar 1990): some integer optimum lies
+  /// within n Delta of the relaxation's optimum in every count, for n counts and Delta the
+  /// largest subdeterminant of the equalities, at most the product of their row norms
+  /// (Hadamard). Bounding the counts there keeps an optimum and ends dives into unbounded
+  /// counts: without it branch and bound ran without end on a parity a + b + c - 2k = r
+  /// whose relaxation can always move a half elsewhere. Left out when the product is huge.
+  void BoundNearRelaxation(glp_prob* lp, IndexRange variables, IndexRange equalities)
+  {
+    double hadamard = 1.0;
+    for (const std::size_t e : equalities)
+    {
+      double squares = 0.0;
+      for (std::size_t t = this->Normalized.start[e]; t < this->Normalized.start[e + 1]; ++t)
+      {
+        const double coefficient = static_cast<double>(this->Normalized.coefficient[t]);
+        squares += coefficient * coefficient;
+      }
+      hadamard *= std::sqrt(squares);
+    }
+    const double reach = static_cast<double>(variables.size()) * std::floor(hadamard + 1e-9);
+    if (!(reach <= ProximityReachLimit))
+    {
+      return;
+    }
+    for (std::size_t i = 0; i < variables.size(); ++i)
+    {
+      const int column = static_cast<int>(i) + 1;
+      const IntervalVariable& variable = this->Problem.variables[variables[i]];
+      const double relaxed = glp_get_col_prim(lp, column);
+      const double lower = std::max<double>(variable.lower, std::ceil(relaxed - reach - 1e-9));
+      const double upper = std::min<double>(variable.upper, std::floor(relaxed + reach + 1e-9));
+      if (lower > variable.lower || upper < variable.upper)
+      {
+        glp_set_col_bnds(lp, column, lower == upper ? GLP_FX : GLP_DB, lower, upper);
+      }
+    }
+    // The relaxation's basis is still optimal; glp_intopt wants it solved again.
+    glp_smcp warmStart = this->SimplexParameters;
+    warmStart.presolve = GLP_OFF;
+    glp_simplex(lp, &warmStart);
+  }
+
   /// Sets the counts from GLPK's column values when they are integers within the bounds
   /// that satisfy every equality exactly; false, and the counts untouched, otherwise.
   template <typename ColumnValue>
@@ -924,8 +1099,9 @@ private:
       const double value = columnValue(static_cast<int>(i) + 1);
       const double rounded = std::round(value);
       const IntervalVariable& variable = this->Problem.variables[variables[i]];
-      if (!(std::abs(value - rounded) <= IntegralityTolerance * std::max(1.0, std::abs(value))) ||
-        rounded < variable.lower || rounded > variable.upper)
+      const double tolerance = IntegralityTolerance * std::max(1.0, std::abs(value));
+      if (!(std::abs(value - rounded) <= tolerance) || rounded < variable.lower ||
+        rounded > variable.upper)
       {
         return false;
       }
@@ -959,6 +1135,7 @@ private:
   std::vector<std::size_t> LocalIndex; ///< a variable's index in its component
   glp_smcp SimplexParameters;
   glp_iocp MilpParameters;
+  long MilpSteps = 0;
   SmallComponentSearch Search;
   std::vector<std::pair<double, double>> WeightedTargets;
   std::vector<int> RowIndices;

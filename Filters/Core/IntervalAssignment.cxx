@@ -955,7 +955,10 @@ private:
       const double fraction = variable.target - floorTarget;
       if (fraction > 0.0)
       {
-        const double slope = 1.0 - 2.0 * fraction;
+        // A target a rounding error from a half would give a slope of 1e-16, on which
+        // GLPK's simplex loses its way (it called such a component infeasible).
+        const double rawSlope = 1.0 - 2.0 * fraction;
+        const double slope = std::fabs(rawSlope) < 1e-9 ? 0.0 : rawSlope;
         const double chordRow[] = { 0.0, -slope, 1.0, 1.0 };
         glp_set_row_bnds(lp, ++row, GLP_LO, fraction - slope * floorTarget, 0.0);
         glp_set_mat_row(lp, row, 3, indices, chordRow);

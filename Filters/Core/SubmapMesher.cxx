@@ -512,18 +512,16 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
   };
 
   const auto assignmentStart = std::chrono::steady_clock::now();
+  const ItemNamer variableName = [&](std::size_t v) {
+    if (v < edgeCount)
+    {
+      return edgeName(v) + (described[v].frozenGroup >= 0 ? " (frozen)" : "");
+    }
+    return std::string("a spoke of a polygon primitive");
+  };
   IntervalSetup setup = SetUpIntervals(topology, described, nameOfFace);
   const IntervalSolution solution = SolveIntervals(
-    setup.problem,
-    [&](std::size_t v) {
-      if (v < edgeCount)
-      {
-        const EdgeDescription& edge = described[v];
-        return edgeName(v) + (edge.frozenGroup >= 0 ? " (frozen)" : "");
-      }
-      return std::string("a spoke of a polygon primitive");
-    },
-    [&](std::size_t q) { return setup.equalityNames[q]; });
+    setup.problem, variableName, [&](std::size_t q) { return setup.equalityNames[q]; });
   ReportProgress(progress, 0.2);
 
   SubmapMesh mesh;

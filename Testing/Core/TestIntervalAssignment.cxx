@@ -660,4 +660,28 @@ TEST(IntervalAssignment, ALargeComponentOfSumsEqualToSums)
   EXPECT_EQ(ags::SolveIntervals(problem).counts, solution.counts) << "not the same twice";
 }
 
+TEST(IntervalAssignment, ATargetARoundingErrorFromAHalfIsSolved)
+{
+  // Two sides of a primitive on a 1,000-bar skyline: the target 0.49999999999999983 (an
+  // edge's length over the element size) once gave GLPK a cut of slope 3e-16, and it
+  // called the component infeasible.
+  ags::IntervalProblem problem;
+  for (const auto& [target, weight] : { std::pair{ 0.49999999999999983, 2.0000000000000009 },
+         { 0.31622776601683789, 3.16227766016838 }, { 1.0, 1.0 }, { 1.0, 1.0 }, { 1.0, 1.0 }, { 1.0, 1.0 } })
+  {
+    ags::IntervalVariable variable;
+    variable.target = target;
+    variable.weight = weight;
+    problem.variables.push_back(variable);
+  }
+  problem.equalities.push_back({ { { 0, 1 }, { 1, 1 }, { 2, -1 }, { 3, -1 } }, 0 });
+  problem.equalities.push_back({ { { 1, 1 }, { 4, -1 }, { 5, -1 } }, 0 });
+  for (const auto solve : { &ags::SolveIntervals, &ags::SolveIntervalsByMilp })
+  {
+    const ags::IntervalSolution solution = solve(problem, {}, {});
+    EXPECT_EQ(solution.counts[0] + solution.counts[1], solution.counts[2] + solution.counts[3]);
+    EXPECT_EQ(solution.counts[1], solution.counts[4] + solution.counts[5]);
+  }
+}
+
 } // namespace

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "SubmapMesher.h"
 
+#include "DisjointSets.h"
 #include "IntervalAssignment.h"
 #include "PartitionCheck.h"
 #include "PatchSplits.h"
@@ -72,37 +73,6 @@ public:
 private:
   std::vector<Point2> Points;
   std::vector<double> At;
-};
-
-class UnionFind
-{
-public:
-  explicit UnionFind(std::size_t size)
-    : Parent(size)
-  {
-    std::iota(this->Parent.begin(), this->Parent.end(), std::size_t{ 0 });
-  }
-  std::size_t Find(std::size_t a)
-  {
-    while (this->Parent[a] != a)
-    {
-      this->Parent[a] = this->Parent[this->Parent[a]];
-      a = this->Parent[a];
-    }
-    return a;
-  }
-  void Unite(std::size_t a, std::size_t b)
-  {
-    a = this->Find(a);
-    b = this->Find(b);
-    if (a != b)
-    {
-      this->Parent[std::max(a, b)] = std::min(a, b);
-    }
-  }
-
-private:
-  std::vector<std::size_t> Parent;
 };
 
 /// How much a primitive's spoke count matters beside an edge's.
@@ -559,7 +529,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
   }
   // Interior slots on one grid line are united; a vertex ends lines of both families, so
   // it is not united but attached to the lines it meets, as their anchor.
-  UnionFind gridLines(slotCount);
+  DisjointSets gridLines(slotCount);
   std::vector<std::pair<std::size_t, std::size_t>> attached; // (interior slot, vertex point)
   const std::size_t vertexSlots = vertexOfSlot.size();
   for (const TopologyFace& face : topology.faces)
@@ -578,7 +548,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
         const std::size_t b = opposite[opposite.size() - 1 - k];
         if (a >= vertexSlots && b >= vertexSlots)
         {
-          gridLines.Unite(a, b);
+          gridLines.Join(a, b);
         }
         else if (a >= vertexSlots || b >= vertexSlots)
         {

@@ -83,6 +83,31 @@ struct LShape
   std::vector<std::vector<std::size_t>> cycles{ { 0, 1, 2, 3, 6 }, { 6, 3, 4, 5 } };
 };
 
+/// Edges along their chains at one size, with frozen counts by (start, end) point: the
+/// describer a caller with frozen edges gives MeshSubmap.
+ags::EdgeDescriber FrozenAt(const std::vector<Point2>& points, double size,
+  const std::map<std::pair<std::size_t, std::size_t>, int>& frozen)
+{
+  return [&points, size, frozen](const std::vector<std::size_t>& chain, const std::vector<Point2>&, bool) {
+    ags::EdgeDescription edge;
+    for (std::size_t p : chain)
+    {
+      edge.curve.push_back(points[p]);
+    }
+    edge.startSize = edge.endSize = size;
+    for (const auto& ends : { std::pair{ chain.front(), chain.back() }, std::pair{ chain.back(), chain.front() } })
+    {
+      const auto it = frozen.find(ends);
+      if (it != frozen.end())
+      {
+        edge.frozenGroup = static_cast<long long>(std::distance(frozen.begin(), it));
+        edge.frozenCount = it->second;
+      }
+    }
+    return edge;
+  };
+}
+
 TEST(FillPatch, ARectangleWithAlignedNodesGetsAStraightGrid)
 {
   // Bottom nodes graded, top the same; left and right uniform.
@@ -222,20 +247,7 @@ TEST(MeshSubmap, AFrozenEdgeKeepsItsCountAndOppositeSidesFollow)
   ags::SubmapOptions options;
   options.elementSize = 2.5;
   // The bottom edge (points 0 to 1) frozen at 7 segments.
-  auto describe = [&](const std::vector<std::size_t>& chain, const std::vector<Point2>&, bool) {
-    ags::EdgeDescription edge;
-    for (std::size_t p : chain)
-    {
-      edge.curve.push_back(shape.points[p]);
-    }
-    edge.startSize = edge.endSize = options.elementSize;
-    if (chain.front() == 0 && chain.back() == 1)
-    {
-      edge.frozenGroup = 0;
-      edge.frozenCount = 7;
-    }
-    return edge;
-  };
+  const ags::EdgeDescriber describe = FrozenAt(shape.points, options.elementSize, { { { 0, 1 }, 7 } });
   const ags::SubmapMesh mesh = ags::MeshSubmap(shape.points, shape.vertices, shape.cycles, options, describe);
   for (const ags::SubmapEdgeCount& edge : mesh.edges)
   {
@@ -254,30 +266,8 @@ TEST(MeshSubmap, ContradictingFrozenCountsAreAnErrorNamingTheEdges)
   options.elementSize = 2.5;
   // Bottom (0-1) at 7, the opposite side of the lower block (2-3 plus 3-6) can then not
   // be at 3 + 3.
-  auto describe = [&](const std::vector<std::size_t>& chain, const std::vector<Point2>&, bool) {
-    ags::EdgeDescription edge;
-    for (std::size_t p : chain)
-    {
-      edge.curve.push_back(shape.points[p]);
-    }
-    edge.startSize = edge.endSize = options.elementSize;
-    if (chain.front() == 0 && chain.back() == 1)
-    {
-      edge.frozenGroup = 0;
-      edge.frozenCount = 7;
-    }
-    if (chain.front() == 2 && chain.back() == 3)
-    {
-      edge.frozenGroup = 1;
-      edge.frozenCount = 3;
-    }
-    if ((chain.front() == 3 && chain.back() == 6) || (chain.front() == 6 && chain.back() == 3))
-    {
-      edge.frozenGroup = 2;
-      edge.frozenCount = 3;
-    }
-    return edge;
-  };
+  const ags::EdgeDescriber describe =
+    FrozenAt(shape.points, options.elementSize, { { { 0, 1 }, 7 }, { { 2, 3 }, 3 }, { { 3, 6 }, 3 } });
   try
   {
     ags::MeshSubmap(shape.points, shape.vertices, shape.cycles, options, describe, {},

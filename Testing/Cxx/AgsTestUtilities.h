@@ -8,6 +8,10 @@
 #define AgsTestUtilities_h
 
 #include "vtkCellArray.h"
+#include "vtkConcavityMarker.h"
+#include "vtkNotchDiagramBuilder.h"
+#include "vtkSubmapTFIMesher.h"
+#include "vtkVirtualFacePartitioner.h"
 #include "vtkCellData.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
@@ -34,6 +38,33 @@ inline vtkSmartPointer<vtkPolyData> ReadPolyData(const std::string& path)
   reader->Update();
   vtkSmartPointer<vtkPolyData> data = reader->GetOutput();
   return data;
+}
+
+/// The four stages with their defaults on a face at an element size, not yet updated: the
+/// mesher, whose inputs keep the earlier stages alive.
+inline vtkSmartPointer<vtkSubmapTFIMesher> MeshPipeline(vtkPolyData* face, double elementSize)
+{
+  vtkNew<vtkConcavityMarker> marker;
+  marker->SetInputData(face);
+  marker->SetElementSize(elementSize);
+  vtkNew<vtkNotchDiagramBuilder> diagram;
+  diagram->SetInputConnection(marker->GetOutputPort());
+  vtkNew<vtkVirtualFacePartitioner> partition;
+  partition->SetInputConnection(diagram->GetOutputPort());
+  auto mesher = vtkSmartPointer<vtkSubmapTFIMesher>::New();
+  mesher->SetInputConnection(partition->GetOutputPort());
+  return mesher;
+}
+
+/// The stage-1 marker at the head of a pipeline that MeshPipeline made.
+inline vtkConcavityMarker* MarkerOf(vtkSubmapTFIMesher* mesher)
+{
+  vtkAlgorithm* stage = mesher;
+  while (!vtkConcavityMarker::SafeDownCast(stage))
+  {
+    stage = stage->GetInputAlgorithm();
+  }
+  return vtkConcavityMarker::SafeDownCast(stage);
 }
 
 /// Records every error and warning an algorithm emits, so that expected errors do not

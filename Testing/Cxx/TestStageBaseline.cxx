@@ -5,10 +5,6 @@
 // the temporary directory for inspection and the test fails.
 // Usage: TestStageBaseline <face.vtp> <element size> <baseline.vtp> <temp dir> [mesh]
 #include "AgsTestUtilities.h"
-#include "vtkConcavityMarker.h"
-#include "vtkNotchDiagramBuilder.h"
-#include "vtkSubmapTFIMesher.h"
-#include "vtkVirtualFacePartitioner.h"
 
 #include "vtkNew.h"
 #include "vtkXMLPolyDataWriter.h"
@@ -25,17 +21,11 @@ int main(int argc, char* argv[])
     std::cerr << "usage: " << argv[0] << " face.vtp element_size baseline.vtp temp_dir [mesh]\n";
     return EXIT_FAILURE;
   }
-  vtkNew<vtkConcavityMarker> marker;
-  marker->SetInputData(agstest::ReadPolyData(argv[1]));
-  marker->SetElementSize(std::atof(argv[2]));
-  vtkNew<vtkNotchDiagramBuilder> diagram;
-  diagram->SetInputConnection(marker->GetOutputPort());
-  vtkNew<vtkVirtualFacePartitioner> partition;
-  partition->SetInputConnection(diagram->GetOutputPort());
-  vtkNew<vtkSubmapTFIMesher> mesher;
-  mesher->SetInputConnection(partition->GetOutputPort());
-  vtkAlgorithm* last = argc > 5 && std::string(argv[5]) == "mesh" ? static_cast<vtkAlgorithm*>(mesher)
-                                                                 : static_cast<vtkAlgorithm*>(marker);
+  const vtkSmartPointer<vtkSubmapTFIMesher> mesher =
+    agstest::MeshPipeline(agstest::ReadPolyData(argv[1]), std::atof(argv[2]));
+  vtkAlgorithm* last = argc > 5 && std::string(argv[5]) == "mesh"
+    ? static_cast<vtkAlgorithm*>(mesher)
+    : static_cast<vtkAlgorithm*>(agstest::MarkerOf(mesher));
   last->Update();
   vtkPolyData* output = vtkPolyData::SafeDownCast(last->GetOutputDataObject(0));
   if (output->GetNumberOfPoints() == 0)

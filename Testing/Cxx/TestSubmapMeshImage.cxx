@@ -4,8 +4,6 @@
 // into one input cell per segment, and the segments named get a TargetSize (anisotropy).
 // Usage: TestSubmapMeshImage <face.vtp> <element size> [segment=size,...] -T <dir> -V <baseline.png>
 #include "AgsRenderTest.h"
-#include "vtkSubmapTFIMesher.h"
-#include "vtkVirtualFacePartitioner.h"
 
 #include "vtkActor.h"
 #include "vtkCellArray.h"
@@ -72,21 +70,12 @@ int main(int argc, char* argv[])
     std::cerr << "usage: " << argv[0] << " face.vtp element_size [segment=size,...] -T dir -V baseline.png\n";
     return EXIT_FAILURE;
   }
-  const double elementSize = std::atof(argv[2]);
-  vtkNew<vtkConcavityMarker> marker;
   vtkSmartPointer<vtkPolyData> face = agstest::ReadPolyData(argv[1]);
   if (argc > 3 && argv[3][0] != '-')
   {
     face = WithTargetSizes(face, ParseSizes(argv[3]));
   }
-  marker->SetInputData(face);
-  marker->SetElementSize(elementSize);
-  vtkNew<vtkNotchDiagramBuilder> diagram;
-  diagram->SetInputConnection(marker->GetOutputPort());
-  vtkNew<vtkVirtualFacePartitioner> partition;
-  partition->SetInputConnection(diagram->GetOutputPort());
-  vtkNew<vtkSubmapTFIMesher> mesher;
-  mesher->SetInputConnection(partition->GetOutputPort());
+  const vtkSmartPointer<vtkSubmapTFIMesher> mesher = agstest::MeshPipeline(face, std::atof(argv[2]));
   mesher->Update();
 
   auto colors = agstest::Categories({ { 0.65, 0.81, 0.89 }, { 0.70, 0.87, 0.54 },

@@ -8,11 +8,9 @@ Run with pvpython, the build's python folder on PYTHONPATH and AGS_DATA naming D
 import math
 import unittest
 
-from agstest import ErrorLog
-from artgallerysubmap import (vtkConcavityMarker, vtkNotchDiagramBuilder, vtkSubmapTFIMesher,
-                              vtkVirtualFacePartitioner)
 import meshcheck
 from test_input_boundary import polyline_face
+from test_mesher import Pipeline
 
 PLUS = [(20, 0), (40, 0), (40, 20), (60, 20), (60, 40), (40, 40), (40, 60), (20, 60), (20, 40),
         (0, 40), (0, 20), (20, 20)]
@@ -26,18 +24,8 @@ def sides(outline):
 
 
 def mesh_of(face, element_size):
-    marker = vtkConcavityMarker()
-    marker.SetInputData(face)
-    marker.SetElementSize(element_size)
-    diagram = vtkNotchDiagramBuilder()
-    diagram.SetInputConnection(marker.GetOutputPort())
-    partition = vtkVirtualFacePartitioner()
-    partition.SetInputConnection(diagram.GetOutputPort())
-    mesher = vtkSubmapTFIMesher()
-    mesher.SetInputConnection(partition.GetOutputPort())
-    errors = ErrorLog(marker, diagram, partition, mesher)
-    mesher.Update()
-    return mesher.GetOutput(), errors.messages
+    pipeline = Pipeline()
+    return pipeline.mesh(face, element_size), pipeline.errors.messages
 
 
 def spacings_along(mesh, start, end):

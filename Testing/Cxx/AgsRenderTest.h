@@ -49,6 +49,17 @@ inline vtkSmartPointer<vtkLookupTable> VertexKindColors()
     { 1.0, 0.6, 0.0 }, { 0.55, 0.2, 0.75 }, { 0.1, 0.6, 0.2 }, { 0.5, 0.3, 0.1 } });
 }
 
+/// VirtualFaceId colours: neighbouring ids get distant colours, 8 categories, id modulo 8
+/// (for a mapper with the scalar range 0..7).
+inline vtkSmartPointer<vtkLookupTable> VirtualFaceColors()
+{
+  auto colors = Categories({ { 0.65, 0.81, 0.89 }, { 0.70, 0.87, 0.54 }, { 0.98, 0.60, 0.60 },
+    { 0.99, 0.75, 0.44 }, { 0.79, 0.70, 0.84 }, { 1.0, 1.0, 0.6 }, { 0.69, 0.35, 0.16 },
+    { 0.12, 0.47, 0.71 } });
+  colors->SetIndexedLookup(false);
+  return colors;
+}
+
 /// Stages 1 and 2 on the face file at the element size, not yet updated.
 inline vtkSmartPointer<vtkNotchDiagramBuilder> DiagramPipeline(
   const std::string& face, double elementSize, int diagramType = vtkNotchDiagramBuilder::NOTCH)

@@ -78,10 +78,7 @@ int main(int argc, char* argv[])
   const vtkSmartPointer<vtkSubmapTFIMesher> mesher = agstest::MeshPipeline(face, std::atof(argv[2]));
   mesher->Update();
 
-  auto colors = agstest::Categories({ { 0.65, 0.81, 0.89 }, { 0.70, 0.87, 0.54 },
-    { 0.98, 0.60, 0.60 }, { 0.99, 0.75, 0.44 }, { 0.79, 0.70, 0.84 }, { 1.0, 1.0, 0.6 },
-    { 0.69, 0.35, 0.16 }, { 0.12, 0.47, 0.71 } });
-  colors->SetIndexedLookup(false);
+  const auto colors = agstest::VirtualFaceColors();
   vtkNew<vtkPolyDataMapper> mapper;
   mapper->SetInputConnection(mesher->GetOutputPort());
   mapper->SetLookupTable(colors);

@@ -385,7 +385,7 @@ void WriteMesh(const std::vector<MeshedFace>& meshed, vtkPolyData* output)
     const vtkIdType firstPoint = node;
     for (std::size_t n = 0; n < mesh.nodes.size(); ++n, ++node)
     {
-      const long long source = mesh.sourcePoint[n];
+      const long long source = n < mesh.vertexSource.size() ? mesh.vertexSource[n] : -1;
       const ags::Vec3 p = source >= 0 ? face.positions[static_cast<std::size_t>(source)]
                                       : face.frame.ToSpace(mesh.nodes[n]);
       xyz[3 * node] = p.x;
@@ -394,9 +394,13 @@ void WriteMesh(const std::vector<MeshedFace>& meshed, vtkPolyData* output)
       onBoundary->SetValue(node, mesh.onBoundary[n]);
       kind->SetValue(node, source >= 0 ? face.kinds[static_cast<std::size_t>(source)] : 0);
     }
-    for (std::size_t q = 0; q < mesh.quads.size(); ++q, ++cell)
+    for (std::size_t q = 0, patch = 0; q < mesh.quads.size(); ++q, ++cell)
     {
-      virtualFaceId->SetValue(cell, face.virtualFaceIds[mesh.quadFace[q]]);
+      while (q >= mesh.faceQuadEnd[patch])
+      {
+        ++patch;
+      }
+      virtualFaceId->SetValue(cell, face.virtualFaceIds[mesh.faceOrigin[patch]]);
       faceId->SetValue(cell, face.faceId);
       smoothed->SetValue(cell, mesh.smoothed[q]);
       smoothedCount += mesh.smoothed[q];

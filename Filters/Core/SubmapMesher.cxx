@@ -571,7 +571,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
   for (std::size_t p : vertexOfSlot)
   {
     mesh.nodes.push_back(topology.points[p]);
-    mesh.sourcePoint.push_back(p < points.size() ? static_cast<long long>(p) : -1);
+    mesh.vertexSource.push_back(p < points.size() ? static_cast<long long>(p) : -1);
     mesh.onBoundary.push_back(0);
   }
   EdgeNodeIds edgeNodes(edgeCount);
@@ -602,7 +602,6 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
     {
       ids.push_back(mesh.nodes.size());
       mesh.nodes.push_back(curve.Evaluate(positions[static_cast<std::size_t>(k)]));
-      mesh.sourcePoint.push_back(-1);
       mesh.onBoundary.push_back(boundary ? 1 : 0);
     }
     ids.push_back(slots[e].back());
@@ -688,9 +687,9 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
           mesh.nodes, mesh.quads);
       }
     }
-    mesh.sourcePoint.resize(mesh.nodes.size(), -1);
     mesh.onBoundary.resize(mesh.nodes.size(), 0);
-    mesh.quadFace.resize(mesh.quads.size(), split.origin[f]);
+    mesh.faceQuadEnd.push_back(mesh.quads.size());
+    mesh.faceOrigin.push_back(split.origin[f]);
     mesh.smoothed.resize(mesh.quads.size(), 0);
     // 0 smooths only inverted cells: cells at or below it.
     if (AnyScaledJacobianBelow(mesh.nodes, mesh.quads, firstQuad, options.smoothingThreshold))

@@ -77,10 +77,15 @@ struct SubmapEdgeCount
 struct SubmapMesh
 {
   std::vector<Point2> nodes;
-  std::vector<long long> sourcePoint;      ///< the input point a node is, or -1
+  /// The first nodes are the topology's vertices: the input point each is, or -1 where the
+  /// mesher added it. The nodes after them are none.
+  std::vector<long long> vertexSource;
   std::vector<unsigned char> onBoundary;   ///< on an edge used by one virtual face
   std::vector<Quad> quads;                 ///< counter-clockwise
-  std::vector<std::size_t> quadFace;       ///< the input cycle each quad is in
+  /// Per face meshed (the input cycles, split at bends and into O-grids): the end of its
+  /// quads in `quads` (they follow each other) and the input cycle it is part of.
+  std::vector<std::size_t> faceQuadEnd;
+  std::vector<std::size_t> faceOrigin;
   std::vector<unsigned char> smoothed;     ///< per quad: moved by the smoother
   std::vector<SubmapEdgeCount> edges;
   std::vector<PatchType> faceTypes;        ///< per face meshed (input cycles split at bends)

@@ -193,8 +193,8 @@ TEST(MeshSubmap, AnLShapeGetsStraightRightAnglesAndConformingCells)
   EXPECT_NEAR(MeshArea(mesh), 300.0, 1e-9);
   for (std::size_t p = 0; p < shape.points.size(); ++p)
   {
-    EXPECT_NE(std::find(mesh.sourcePoint.begin(), mesh.sourcePoint.end(), static_cast<long long>(p)),
-      mesh.sourcePoint.end());
+    EXPECT_NE(std::find(mesh.vertexSource.begin(), mesh.vertexSource.end(), static_cast<long long>(p)),
+      mesh.vertexSource.end());
   }
 }
 
@@ -251,7 +251,7 @@ TEST(MeshSubmap, AFrozenEdgeKeepsItsCountAndOppositeSidesFollow)
   const ags::SubmapMesh mesh = ags::MeshSubmap(shape.points, shape.vertices, shape.cycles, options, describe);
   for (const ags::SubmapEdgeCount& edge : mesh.edges)
   {
-    if (mesh.sourcePoint[edge.startNode] == 0 && mesh.sourcePoint[edge.endNode] == 1)
+    if (mesh.vertexSource[edge.startNode] == 0 && mesh.vertexSource[edge.endNode] == 1)
     {
       EXPECT_EQ(edge.count, 7);
     }

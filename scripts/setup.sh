@@ -11,6 +11,7 @@ packages=(
   libopenmpi-dev libx11-dev libglew-dev
   libgtest-dev
   libglpk-dev          # stage 4: the interval assignment MILP
+  liblemon-dev         # stage 4: the interval assignment's network components (network simplex)
   gmsh python3-gmsh    # bench/: the quality and speed comparison with Gmsh
 )
 

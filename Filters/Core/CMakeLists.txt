@@ -7,6 +7,7 @@ add_library(ArtGallerySubmapCore STATIC
   Faces.cxx
   InputBoundary.cxx
   IntervalAssignment.cxx
+  IntervalFlow.cxx
   JoinedLoop.cxx
   LoopBridging.cxx
   NotchDiagram.cxx
@@ -26,5 +27,9 @@ find_package(Threads REQUIRED)
 find_library(GLPK_LIBRARY glpk REQUIRED)
 find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
 target_include_directories(ArtGallerySubmapCore PRIVATE "${GLPK_INCLUDE_DIR}")
-target_link_libraries(ArtGallerySubmapCore PRIVATE CGAL::CGAL Threads::Threads "${GLPK_LIBRARY}")
+# LEMON (Debian liblemon-dev) solves the interval assignment's network components.
+find_library(LEMON_LIBRARY lemon REQUIRED)
+find_path(LEMON_INCLUDE_DIR lemon/network_simplex.h REQUIRED)
+target_include_directories(ArtGallerySubmapCore PRIVATE "${LEMON_INCLUDE_DIR}")
+target_link_libraries(ArtGallerySubmapCore PRIVATE CGAL::CGAL Threads::Threads "${GLPK_LIBRARY}" "${LEMON_LIBRARY}")
 set_target_properties(ArtGallerySubmapCore PROPERTIES POSITION_INDEPENDENT_CODE ON)

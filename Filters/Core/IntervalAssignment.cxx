@@ -2,6 +2,7 @@
 #include "IntervalAssignment.h"
 
 #include "DisjointSets.h"
+#include "IntervalFlow.h"
 
 #include <glpk.h>
 
@@ -785,6 +786,15 @@ public:
         case SearchResult::Undecided:
           break;
       }
+      switch (this->SolveByFlow(variables, equalities))
+      {
+        case FlowResult::Solved:
+          return false;
+        case FlowResult::Infeasible:
+          ThrowInfeasible(variables, equalities, this->VariableName, this->EqualityName);
+        case FlowResult::NotANetwork:
+          break;
+      }
     }
     if (!this->SolveByMilp(variables, equalities))
     {
@@ -794,6 +804,24 @@ public:
   }
 
 private:
+  /// A chain of maps as a minimum-cost flow (IntervalFlow.h), when it is a network.
+  FlowResult SolveByFlow(IndexRange variables, IndexRange equalities)
+  {
+    std::vector<std::vector<FlowTerm>> rows;
+    std::vector<long long> rhs;
+    for (const std::size_t e : equalities)
+    {
+      rows.emplace_back();
+      for (std::size_t t = this->Normalized.start[e]; t < this->Normalized.start[e + 1]; ++t)
+      {
+        rows.back().push_back({ this->Normalized.variable[t], this->Normalized.coefficient[t] });
+      }
+      rhs.push_back(this->Normalized.rhs[e]);
+    }
+    return SolveAsFlow(this->Problem.variables, std::vector<std::size_t>(variables.begin(), variables.end()),
+      rows, rhs, this->Counts);
+  }
+
   /// All equal: sum_v w_v |x - t_v| is convex in x with its minimum at the weighted median
   /// of the targets, so the best integer is one of the two around it, clamped to the
   /// intersection of the bounds. False when the bounds do not intersect.

@@ -26,6 +26,17 @@ std::vector<double> Fractions(const std::vector<std::size_t>& side, const std::v
   return fraction;
 }
 
+/// Room for `size` items, growing geometrically: patches are filled one after another
+/// into the same vectors, and reserving each one's exact size would copy them every time.
+template <typename Item>
+void Reserve(std::vector<Item>& items, std::size_t size)
+{
+  if (size > items.capacity())
+  {
+    items.reserve(std::max(size, 2 * items.capacity()));
+  }
+}
+
 double CornerJacobian(const Point2& corner, const Point2& next, const Point2& previous)
 {
   const Point2 e1 = next - corner;
@@ -96,7 +107,7 @@ std::size_t FillPatch(const std::array<std::vector<std::size_t>, 4>& sides,
   const Point2 p11 = nodes[top.back()];
 
   const std::size_t first = nodes.size();
-  nodes.reserve(first + (n - 1) * (m - 1));
+  Reserve(nodes, first + (n - 1) * (m - 1));
   for (std::size_t j = 1; j < m; ++j)
   {
     const Point2 l = nodes[left[j]];
@@ -137,7 +148,7 @@ std::size_t FillPatch(const std::array<std::vector<std::size_t>, 4>& sides,
     }
     return first + (j - 1) * (n - 1) + (i - 1);
   };
-  quads.reserve(quads.size() + n * m);
+  Reserve(quads, quads.size() + n * m);
   for (std::size_t j = 0; j < m; ++j)
   {
     for (std::size_t i = 0; i < n; ++i)

@@ -13,6 +13,10 @@ namespace ags
 namespace
 {
 
+/// Costs in units of 2^-24 of the weight: the network simplex cycled on costs in floating
+/// point (LEMON warns of it), and integer costs are exact to that resolution.
+constexpr double CostScale = 16777216.0;
+
 /// More than any count: the capacity of an unbounded arc.
 constexpr long long Unlimited = std::numeric_limits<int>::max();
 
@@ -106,7 +110,7 @@ FlowResult SolveAsFlow(const std::vector<IntervalVariable>& variables,
   supply[ground] = groundSupply;
   lemon::ListDigraph::ArcMap<long long> lower(graph, 0);
   lemon::ListDigraph::ArcMap<long long> upper(graph, 0);
-  lemon::ListDigraph::ArcMap<double> cost(graph, 0.0);
+  lemon::ListDigraph::ArcMap<long long> cost(graph, 0);
   std::vector<std::vector<lemon::ListDigraph::Arc>> arcsOf(componentVariables.size());
   for (std::size_t i = 0; i < componentVariables.size(); ++i)
   {
@@ -132,7 +136,7 @@ FlowResult SolveAsFlow(const std::vector<IntervalVariable>& variables,
       const lemon::ListDigraph::Arc arc = graph.addArc(from, to);
       lower[arc] = minimum;
       upper[arc] = maximum;
-      cost[arc] = slope;
+      cost[arc] = std::llround(slope * CostScale);
       arcsOf[i].push_back(arc);
     };
     add(low, falling, -w);
@@ -147,14 +151,14 @@ FlowResult SolveAsFlow(const std::vector<IntervalVariable>& variables,
       add(0, high == Unlimited ? Unlimited : high - risingFrom, w);
     }
   }
-  lemon::NetworkSimplex<lemon::ListDigraph, long long, double> simplex(graph);
+  lemon::NetworkSimplex<lemon::ListDigraph, long long, long long> simplex(graph);
   simplex.lowerMap(lower).upperMap(upper).costMap(cost).supplyMap(supply);
   const auto result = simplex.run();
-  if (result == lemon::NetworkSimplex<lemon::ListDigraph, long long, double>::INFEASIBLE)
+  if (result == lemon::NetworkSimplex<lemon::ListDigraph, long long, long long>::INFEASIBLE)
   {
     return FlowResult::Infeasible;
   }
-  if (result != lemon::NetworkSimplex<lemon::ListDigraph, long long, double>::OPTIMAL)
+  if (result != lemon::NetworkSimplex<lemon::ListDigraph, long long, long long>::OPTIMAL)
   {
     return FlowResult::NotANetwork; // unbounded cannot happen (costs rise); the MILP decides
   }

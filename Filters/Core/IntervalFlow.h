@@ -10,7 +10,8 @@
  * node, each count the flow on an arc between two nodes (or between a node and a ground
  * node, for an edge on the boundary), and the matrix is totally unimodular: the relaxation
  * is integral. The cost w |x − t| is convex and piecewise linear on the integers, so it
- * becomes up to three parallel arcs of rising cost. Primitives, whose spokes close odd
+ * becomes up to three parallel arcs of rising cost (costs in units of 2^-24 of the weights:
+ * the optimum is exact for the weights so rounded). Primitives, whose spokes close odd
  * cycles of equalities (a triangle's parity), are no network and stay with the MILP.
  */
 #ifndef ags_IntervalFlow_h

@@ -49,9 +49,7 @@ echo
 echo
 echo "## The four stages on skylines"
 echo
-# 10^4 vertices at most: the interval assignment's one large component (every bar's vertical
-# count) takes GLPK's simplex seconds there and far longer at 10^5 (see BENCHMARKS.md).
-"$build/bin/BenchMesher" skylines 10000 1
+"$build/bin/BenchMesher" skylines 100000 3
 echo
 echo "## Quad meshes against Gmsh's"
 echo

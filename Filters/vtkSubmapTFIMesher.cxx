@@ -146,6 +146,8 @@ ags::PlaneFrame FrameOfFace(const PartitionFace& face, const agsvtk::PointReader
   return frame;
 }
 
+constexpr double MostFrozenCount = 1e8;
+
 /// Stage 1's record of the input loops, passed on by stages 2 and 3; null when the input
 /// carries none (boundary nodes then go on stage 1's chords).
 std::unique_ptr<ags::InputBoundary> ReadInputBoundary(vtkFieldData* fields)
@@ -183,7 +185,15 @@ std::unique_ptr<ags::InputBoundary> ReadInputBoundary(vtkFieldData* fields)
       loops[l].points.push_back({ p[0], p[1], p[2] });
       loops[l].targetSize.push_back(sizes->GetTuple1(k));
       loops[l].edgeId.push_back(static_cast<long long>(edges->GetTuple1(k)));
-      loops[l].frozenCount.push_back(static_cast<int>(frozen->GetTuple1(k)));
+      // Counts past 10^8 segments on one edge are no mesh this filter could make.
+      const double frozenCount = frozen->GetTuple1(k);
+      if (frozenCount > MostFrozenCount)
+      {
+        throw ags::InputError("input cell " + std::to_string(static_cast<long long>(edges->GetTuple1(k))) +
+          " has a FrozenCount of " + std::to_string(frozenCount) + ", more than " +
+          std::to_string(static_cast<long long>(MostFrozenCount)) + " segments");
+      }
+      loops[l].frozenCount.push_back(static_cast<int>(frozenCount));
     }
   }
   return std::make_unique<ags::InputBoundary>(std::move(loops));

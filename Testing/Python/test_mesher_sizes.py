@@ -80,6 +80,14 @@ class Sizes(unittest.TestCase):
         self.assertIn("opposite sides", errors[0])
         self.assertEqual(mesh.GetNumberOfCells(), 0)
 
+    def test_a_frozen_count_past_what_a_mesh_can_have_is_an_error(self):
+        square = [(0, 0), (30, 0), (30, 20), (0, 20)]
+        face = polyline_face(sides(square), {"FrozenCount": [1e12, 0, 0, 0]})
+        mesh, errors = mesh_of(face, GLOBAL_SIZE)
+        self.assertEqual(len(errors), 1, errors)
+        self.assertIn("input cell 0 has a FrozenCount", errors[0])
+        self.assertEqual(mesh.GetNumberOfCells(), 0)
+
 
 if __name__ == "__main__":
     unittest.main()

@@ -11,8 +11,9 @@
  * that a map would fold, becomes a polygon primitive (a centre node, one spoke to the
  * middle of each side, one map per corner). One integer interval assignment over all
  * edges of a face — opposite sides of every map equal, each primitive side the sum of its
- * two spokes, every count at least 1 — is solved exactly (GLPK), keeping each count close
- * to its edge's length over the element size. Nodes go along each edge at the element
+ * two spokes, every count at least 1 — is solved exactly (chains of maps as minimum-cost
+ * flows, the rest by GLPK's MILP), keeping each count close to its edge's length over the
+ * element size. Nodes go along each edge at the element
  * size, with the grid lines of each chain of maps lined up with the vertices they meet, so
  * that rectilinear blocks get straight lines and right angles. Maps and the primitives'
  * corner patches are filled by transfinite interpolation; a patch whose smallest scaled

@@ -258,9 +258,9 @@
         picked by the cell angles they lead to: four make a map; a triangle, or a face that a
         map would fold, becomes a polygon primitive (a centre node with one map per corner).
         One integer interval assignment over all edges (opposite sides of each map equal,
-        every count at least 1, close to length over element size) is solved exactly with
-        GLPK. Output: quads sharing points across virtual faces, with cell data VirtualFaceId,
-        FaceId and Smoothed, point data OnBoundary and VertexKind, and field data with the
+        every count at least 1, close to length over element size) is solved exactly (network
+        flows for chains of maps, GLPK for the rest). Output: quads sharing points across
+        virtual faces, with cell data VirtualFaceId, FaceId and Smoothed, point data OnBoundary and VertexKind, and field data with the
         count of every edge and the quality summary (MinScaledJacobian, OrthogonalQuadPercent,
         IrregularNodeCount) computed by vtkMeshQuality.
       </Documentation>

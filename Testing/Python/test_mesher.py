@@ -5,7 +5,6 @@ corner as a node and every boundary node on the input boundary, has no inverted 
 covers the face; on rectilinear faces it is all right angles with no irregular node. The
 checks are meshcheck's, computed independently of the plugin."""
 import math
-import os
 import unittest
 
 from vtkmodules.vtkCommonCore import vtkIdList, vtkPoints

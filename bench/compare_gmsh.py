@@ -2,7 +2,7 @@
 """Quality and speed against Gmsh: every bundled face (Data/faces.json) at its element size,
 meshed by Gmsh (Frontal-Delaunay for quads, Mesh.Algorithm 8, recombined by the blossom
 algorithm, Mesh.RecombinationAlgorithm 1, and separately by blossom full-quad, 3) and by our
-pipeline (stages 1 to 4, when the stage-4 vtkSubmapTFIMesher is built), both judged by
+pipeline (stages 1 to 4), both judged by
 Testing/Python/meshcheck.py. Prints a Markdown table, the totals, and whether Gmsh still
 dies with its default Mesh.CrossFieldClosestPoint.
 
@@ -36,18 +36,13 @@ sys.path.insert(0, HERE)
 import gmsh_face  # noqa: E402
 import meshcheck  # noqa: E402
 
-from artgallerysubmap import vtkConcavityMarker, vtkNotchDiagramBuilder, vtkVirtualFacePartitioner  # noqa: E402
-
-try:
-    from artgallerysubmap import vtkSubmapTFIMesher
-except ImportError:  # stage 4 is not written yet
-    vtkSubmapTFIMesher = None
+from artgallerysubmap import (vtkConcavityMarker, vtkNotchDiagramBuilder, vtkSubmapTFIMesher,  # noqa: E402
+                              vtkVirtualFacePartitioner)
 
 #: The Python with python3-gmsh, for the child processes (pvpython's sys.executable is vtkpython).
 SYSTEM_PYTHON = "/usr/bin/python3"
 GMSH_METHODS = [(1, "gmsh blossom (1)"), (3, "gmsh blossom full-quad (3)")]
 OURS = "ours (submap TFI)"
-NOT_BUILT = "mesher not built"
 
 
 class ErrorLog:
@@ -137,8 +132,7 @@ def run_gmsh(loops, element_size, algorithm, repeat, in_subprocess):
 
 
 def our_pipeline(face, element_size):
-    """Stages 1 to 4 on the face (1 to 3 without the mesher): the last filter, and the log
-    of all their errors."""
+    """Stages 1 to 4 on the face: the mesher, and the log of all their errors."""
     marker = vtkConcavityMarker()
     marker.SetInputData(face)
     marker.SetElementSize(element_size)
@@ -146,12 +140,9 @@ def our_pipeline(face, element_size):
     diagram.SetInputConnection(marker.GetOutputPort())
     partition = vtkVirtualFacePartitioner()
     partition.SetInputConnection(diagram.GetOutputPort())
-    filters = [marker, diagram, partition]
-    if vtkSubmapTFIMesher is not None:
-        mesher = vtkSubmapTFIMesher()
-        mesher.SetInputConnection(partition.GetOutputPort())
-        filters.append(mesher)
-    return filters[-1], ErrorLog(*filters)
+    mesher = vtkSubmapTFIMesher()
+    mesher.SetInputConnection(partition.GetOutputPort())
+    return mesher, ErrorLog(marker, diagram, partition, mesher)
 
 
 def run_ours(face, element_size, repeat):
@@ -227,7 +218,7 @@ def main():
 
     methods = [label for _, label in GMSH_METHODS] + [OURS]
     totals = {label: 0.0 for label in methods}
-    ours_complete = vtkSubmapTFIMesher is not None
+    ours_complete = True
     rows, notes, failures, crash_checks, version = [], [], [], [], None
     for entry in faces:
         name, size = entry["name"], float(entry["element_size"])
@@ -258,8 +249,6 @@ def main():
             ours_complete = False
             failures.append("%s, %s: %s" % (name, OURS, "; ".join(errors)))
             rows.append("| %s | %s | - | error: %s |  |  |  |  |  |" % (name, OURS, errors[0]))
-        elif vtkSubmapTFIMesher is None:
-            rows.append("| %s | %s | - | %s (stages 1-3: %.2f ms) |  |  |  |  |  |" % (name, OURS, NOT_BUILT, 1e3 * seconds))
         else:
             summary = meshcheck.summary(output, face=face)
             totals[OURS] += seconds
@@ -284,7 +273,7 @@ def main():
         ratios = ", ".join("%s / ours %.2f" % (label, totals[label] / totals[OURS]) for _, label in GMSH_METHODS)
         print("Totals: %s, %s %.1f ms; %s." % (line, OURS, 1e3 * totals[OURS], ratios))
     else:
-        print("Totals: %s; %s: %s, no ratio." % (line, OURS, NOT_BUILT if vtkSubmapTFIMesher is None else "errors"))
+        print("Totals: %s; %s: errors, no ratio." % (line, OURS))
     if failures:
         print()
         print("Failures:")

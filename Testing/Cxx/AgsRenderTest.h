@@ -14,6 +14,7 @@
 #include "vtkCamera.h"
 #include "vtkLookupTable.h"
 #include "vtkNew.h"
+#include "vtkPolyDataMapper.h"
 #include "vtkRegressionTestImage.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
@@ -58,6 +59,20 @@ inline vtkSmartPointer<vtkLookupTable> VirtualFaceColors()
     { 0.12, 0.47, 0.71 } });
   colors->SetIndexedLookup(false);
   return colors;
+}
+
+/// A mapper colouring the polygons of `output` by their VirtualFaceId cell data with
+/// VirtualFaceColors.
+inline vtkSmartPointer<vtkPolyDataMapper> VirtualFaceMapper(vtkAlgorithmOutput* output)
+{
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputConnection(output);
+  mapper->SetLookupTable(VirtualFaceColors());
+  mapper->SetColorModeToMapScalars();
+  mapper->SetScalarRange(0, 7);
+  mapper->SetScalarModeToUseCellFieldData();
+  mapper->SelectColorArray("VirtualFaceId");
+  return mapper;
 }
 
 /// Stages 1 and 2 on the face file at the element size, not yet updated.

@@ -78,14 +78,7 @@ int main(int argc, char* argv[])
   const vtkSmartPointer<vtkSubmapTFIMesher> mesher = agstest::MeshPipeline(face, std::atof(argv[2]));
   mesher->Update();
 
-  const auto colors = agstest::VirtualFaceColors();
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputConnection(mesher->GetOutputPort());
-  mapper->SetLookupTable(colors);
-  mapper->SetColorModeToMapScalars();
-  mapper->SetScalarRange(0, 7);
-  mapper->SetScalarModeToUseCellFieldData();
-  mapper->SelectColorArray("VirtualFaceId");
+  const auto mapper = agstest::VirtualFaceMapper(mesher->GetOutputPort());
   vtkNew<vtkActor> actor;
   actor->SetMapper(mapper);
   actor->GetProperty()->EdgeVisibilityOn();

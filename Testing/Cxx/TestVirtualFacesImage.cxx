@@ -28,18 +28,11 @@ int main(int argc, char* argv[])
   partition->SetInputConnection(diagram->GetOutputPort());
   partition->Update();
 
-  const auto colors = agstest::VirtualFaceColors();
   // Faces triangulated (they need not be convex next to a concave bend), their edges apart.
   vtkNew<vtkTriangleFilter> triangles;
   triangles->SetInputConnection(partition->GetOutputPort());
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputConnection(triangles->GetOutputPort());
+  const auto mapper = agstest::VirtualFaceMapper(triangles->GetOutputPort());
   mapper->SetRelativeCoincidentTopologyPolygonOffsetParameters(1, 1);
-  mapper->SetLookupTable(colors);
-  mapper->SetColorModeToMapScalars();
-  mapper->SetScalarRange(0, 7);
-  mapper->SetScalarModeToUseCellFieldData();
-  mapper->SelectColorArray("VirtualFaceId");
   vtkNew<vtkActor> actor;
   actor->SetMapper(mapper);
   vtkNew<vtkExtractEdges> edges;

@@ -108,8 +108,8 @@ void BenchTransfinite(double quads, int repetitions)
 void BenchSkylines(std::size_t maxVertices, int repetitions)
 {
   constexpr double ElementSize = 10.0;
-  std::printf("| vertices | virtual faces | quads | stage 1 ms | stage 2 ms | stage 3 ms | stage 4 ms | interval assignment ms | components | min scaled Jacobian | peak MiB |\n");
-  std::printf("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  std::printf("| vertices | virtual faces | quads | stage 1 ms | stage 2 ms | stage 3 ms | stage 4 ms | core: check ms | topology ms | interval assignment ms | placement ms | fill ms | components | min scaled Jacobian | peak MiB |\n");
+  std::printf("|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (std::size_t n = 1000; n <= maxVertices; n *= 10)
   {
     vtkNew<vtkConcavityMarker> marker;
@@ -134,7 +134,7 @@ void BenchSkylines(std::size_t maxVertices, int repetitions)
     vtkFieldData* fields = mesher->GetOutput()->GetFieldData();
     const double virtualFaces =
       partitioner->GetOutput()->GetFieldData()->GetArray("VirtualFaceCount")->GetTuple1(0);
-    // The interval assignment alone: the core run on the partition, as the filter runs it.
+    // The core's phases: the core run on the partition, as the filter runs it.
     vtkPolyData* partition = partitioner->GetOutput();
     std::vector<ags::Point2> points(static_cast<std::size_t>(partition->GetNumberOfPoints()));
     std::vector<bool> vertices(points.size());
@@ -156,9 +156,10 @@ void BenchSkylines(std::size_t maxVertices, int repetitions)
     ags::SubmapOptions options;
     options.elementSize = ElementSize;
     const ags::SubmapMesh mesh = ags::MeshSubmap(points, vertices, cycles, options);
-    std::printf("| %zu | %.0f | %.0f | %.1f | %.1f | %.1f | %.1f | %.1f | %zu | %.3f | %.0f |\n", n,
+    std::printf("| %zu | %.0f | %.0f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %zu | %.3f | %.0f |\n", n,
       virtualFaces, fields->GetArray("QuadCount")->GetTuple1(0), 1e3 * stage1, 1e3 * stage2,
-      1e3 * stage3, 1e3 * stage4, 1e3 * mesh.assignmentSeconds, mesh.componentCount,
+      1e3 * stage3, 1e3 * stage4, 1e3 * mesh.seconds.check, 1e3 * mesh.seconds.topology,
+      1e3 * mesh.seconds.assignment, 1e3 * mesh.seconds.placement, 1e3 * mesh.seconds.fill, mesh.componentCount,
       fields->GetArray("MinScaledJacobian")->GetTuple1(0), PeakMemoryMiB());
     std::fflush(stdout);
   }

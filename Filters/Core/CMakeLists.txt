@@ -2,6 +2,7 @@
 # assignment). CGAL and GLPK headers are included only in .cxx files.
 add_library(ArtGallerySubmapCore STATIC
   ChordSelection.cxx
+  ConvexCost.cxx
   Concavity.cxx
   FaceBoundary.cxx
   Faces.cxx

@@ -776,6 +776,15 @@ public:
         }
         return false;
       }
+      switch (this->SolveByFlow(variables, equalities))
+      {
+        case FlowResult::Solved:
+          return false;
+        case FlowResult::Infeasible:
+          ThrowInfeasible(variables, equalities, this->VariableName, this->EqualityName);
+        case FlowResult::NotANetwork:
+          break;
+      }
       switch (this->Search.Run(this->Problem, this->Normalized, variables, equalities,
         this->LocalIndex, this->Counts))
       {
@@ -784,15 +793,6 @@ public:
         case SearchResult::Infeasible:
           ThrowInfeasible(variables, equalities, this->VariableName, this->EqualityName);
         case SearchResult::Undecided:
-          break;
-      }
-      switch (this->SolveByFlow(variables, equalities))
-      {
-        case FlowResult::Solved:
-          return false;
-        case FlowResult::Infeasible:
-          ThrowInfeasible(variables, equalities, this->VariableName, this->EqualityName);
-        case FlowResult::NotANetwork:
           break;
       }
     }

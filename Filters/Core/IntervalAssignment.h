@@ -20,9 +20,10 @@
  *
  * Most components never reach GLPK: a variable alone takes the integer nearest its target,
  * variables all forced equal (x_a - x_b = 0 chains, the rectilinear case) take the weighted
- * median of their targets, and a small component is searched exhaustively (branch and
- * bound on the variables, the others following from the equalities). The MILP gets what
- * the search cannot settle within a small budget. Every path gives the exact optimum.
+ * median of their targets, a network (chains of maps: IntervalFlow.h) is reduced and
+ * solved as a minimum-cost flow, and a small component is searched exhaustively (branch
+ * and bound on the variables, the others following from the equalities). The MILP gets
+ * what the search cannot settle within a small budget. Every path gives the exact optimum.
  */
 #ifndef ags_IntervalAssignment_h
 #define ags_IntervalAssignment_h

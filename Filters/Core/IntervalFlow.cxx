@@ -1,12 +1,19 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "IntervalFlow.h"
 
+#include "ConvexCost.h"
+
 #include <lemon/list_graph.h>
 #include <lemon/network_simplex.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
+#include <stdexcept>
 #include <unordered_map>
+#include <utility>
+#include <vector>
 
 namespace ags
 {
@@ -27,6 +34,329 @@ struct Appearances
   std::size_t equality[2] = { 0, 0 };
   long long coefficient[2] = { 0, 0 };
 };
+
+/// The network after reduction: arcs carry convex costs of their flows, each node's flow
+/// balance (outflow - inflow) is its supply. Reductions that keep the optimum: a node
+/// with one arc fixes its flow; a node with two joins them into one arc (series); arcs
+/// between the same two nodes become one (their infimal convolution; parallel); an arc
+/// from a node to itself takes its own minimum. On the trees of maps that hang off the
+/// boundary (every map's boundary edges run to the ground node) this leaves only the
+/// nodes on cycles for the network simplex, whose cost grows faster than linearly with
+/// the depth of its spanning tree.
+class ReducedNetwork
+{
+public:
+  /// Costs longer than this are left to the simplex, so that reductions stay linear.
+  static constexpr std::size_t MostPieces = 256;
+
+  struct Arc
+  {
+    std::size_t from = 0;
+    std::size_t to = 0;
+    ConvexCost cost;
+    bool alive = true;
+  };
+
+  ReducedNetwork(std::vector<long long> supply, std::size_t ground)
+    : Supply(std::move(supply))
+    , Ground(ground)
+    , Incident(Supply.size())
+    , Removed(Supply.size(), false)
+  {
+  }
+
+  void AddArc(std::size_t from, std::size_t to, ConvexCost cost)
+  {
+    this->Incident[from].push_back(this->Arcs.size());
+    this->Incident[to].push_back(this->Arcs.size());
+    this->Arcs.push_back({ from, to, std::move(cost), true });
+  }
+
+  /// Reduces; false when some node's balance cannot hold.
+  bool Reduce()
+  {
+    std::vector<std::size_t> queue;
+    for (std::size_t node = 0; node < this->Supply.size(); ++node)
+    {
+      if (node != this->Ground)
+      {
+        for (const std::size_t arc : this->AliveArcs(node))
+        {
+          if (this->Arcs[arc].alive && !this->MergeParallel(arc))
+          {
+            return false;
+          }
+        }
+        queue.push_back(node);
+      }
+    }
+    while (!queue.empty())
+    {
+      const std::size_t node = queue.back();
+      queue.pop_back();
+      if (this->Removed[node] || node == this->Ground)
+      {
+        continue;
+      }
+      const std::vector<std::size_t> arcs = this->AliveArcs(node);
+      if (arcs.size() > 2)
+      {
+        continue;
+      }
+      if (arcs.empty())
+      {
+        if (this->Supply[node] != 0)
+        {
+          return false;
+        }
+        this->Removed[node] = true;
+        continue;
+      }
+      if (arcs.size() == 1)
+      {
+        const long long flow = this->Coefficient(arcs[0], node) * this->Supply[node];
+        const Arc& arc = this->Arcs[arcs[0]];
+        if (flow < arc.cost.lower || flow > arc.cost.upper)
+        {
+          return false;
+        }
+        const std::size_t other = arc.from == node ? arc.to : arc.from;
+        this->Supply[other] -= this->Coefficient(arcs[0], other) * flow;
+        this->Fix(arcs[0], flow);
+        this->Removed[node] = true;
+        queue.push_back(other);
+        continue;
+      }
+      if (this->Arcs[arcs[0]].cost.Pieces() + this->Arcs[arcs[1]].cost.Pieces() > MostPieces)
+      {
+        continue;
+      }
+      // Series: c_a x_a + c_b x_b = s here, so x_b = c_b (s - c_a x_a); the kept arc a
+      // takes b's place at b's far node, which takes this node's supply.
+      const std::size_t kept = arcs[0];
+      const std::size_t dropped = arcs[1];
+      const long long keptCoefficient = this->Coefficient(kept, node);
+      const long long droppedCoefficient = this->Coefficient(dropped, node);
+      const long long sign = -droppedCoefficient * keptCoefficient;
+      const long long offset = droppedCoefficient * this->Supply[node];
+      Arc& a = this->Arcs[kept];
+      Arc& b = this->Arcs[dropped];
+      ConvexCost joined = Sum(a.cost, Substituted(b.cost, sign, offset));
+      if (joined.Empty())
+      {
+        return false;
+      }
+      a.cost = std::move(joined);
+      const std::size_t far = b.from == node ? b.to : b.from;
+      (a.from == node ? a.from : a.to) = far;
+      this->Supply[far] += this->Supply[node];
+      b.alive = false;
+      this->Log.push_back({ Step::Series, dropped, kept, sign, offset, {}, {} });
+      this->Removed[node] = true;
+      this->Incident[far].push_back(kept);
+      const std::size_t near = a.from == far ? a.to : a.from;
+      if (a.from == a.to)
+      {
+        // Its flow leaves and enters one node: free, at its own minimum.
+        const long long flow = a.cost.ArgMin();
+        if (std::llabs(flow) >= ConvexCost::Infinite)
+        {
+          return false;
+        }
+        this->Fix(kept, flow);
+      }
+      else if (!this->MergeParallel(kept))
+      {
+        return false;
+      }
+      queue.push_back(far);
+      queue.push_back(near);
+    }
+    return true;
+  }
+
+  /// Node `node`'s coefficient of arc `arc`'s flow in its balance.
+  long long Coefficient(std::size_t arc, std::size_t node) const
+  {
+    return this->Arcs[arc].from == node ? 1 : -1;
+  }
+
+  const std::vector<Arc>& ArcList() const { return this->Arcs; }
+  const std::vector<long long>& Supplies() const { return this->Supply; }
+  bool IsRemoved(std::size_t node) const { return this->Removed[node]; }
+
+  /// The flows of the original arcs, given those of the arcs still alive (`flow` per arc,
+  /// set for the alive ones): the reductions undone, last first.
+  void Recover(std::vector<long long>& flow) const
+  {
+    flow.resize(this->Arcs.size(), 0);
+    for (auto step = this->Log.rbegin(); step != this->Log.rend(); ++step)
+    {
+      switch (step->kind)
+      {
+        case Step::Fixed:
+          flow[step->arc] = step->value;
+          break;
+        case Step::Series:
+          flow[step->arc] = step->sign * flow[step->other] + step->value;
+          break;
+        case Step::Parallel:
+        {
+          const auto [first, second] = SplitOptimally(step->firstCost, step->secondCost, flow[step->merged]);
+          flow[step->arc] = first;
+          flow[step->other] = step->sign * second;
+          break;
+        }
+      }
+    }
+  }
+
+private:
+  struct Step
+  {
+    enum Kind
+    {
+      Fixed,    ///< flow[arc] = value
+      Series,   ///< flow[arc] = sign * flow[other] + value
+      Parallel, ///< flow[merged] split into flow[arc] and sign * flow[other]
+    } kind = Fixed;
+    std::size_t arc = 0;
+    std::size_t other = 0;
+    long long sign = 1;
+    long long value = 0;
+    ConvexCost firstCost;
+    ConvexCost secondCost;
+    std::size_t merged = 0;
+  };
+
+  std::vector<std::size_t> AliveArcs(std::size_t node)
+  {
+    std::vector<std::size_t>& incident = this->Incident[node];
+    incident.erase(std::remove_if(incident.begin(), incident.end(),
+                     [&](std::size_t arc) {
+                       const Arc& a = this->Arcs[arc];
+                       return !a.alive || (a.from != node && a.to != node);
+                     }),
+      incident.end());
+    std::sort(incident.begin(), incident.end());
+    incident.erase(std::unique(incident.begin(), incident.end()), incident.end());
+    return incident;
+  }
+
+  void Fix(std::size_t arc, long long flow)
+  {
+    this->Arcs[arc].alive = false;
+    this->Log.push_back({ Step::Fixed, arc, 0, 1, flow, {}, {} });
+  }
+
+  /// Joins arc `arc` with the arcs that run between the same two nodes, looked up at the
+  /// end with fewer arcs (the ground node has thousands). False when the joined cost is
+  /// empty.
+  bool MergeParallel(std::size_t arc)
+  {
+    for (bool merging = true; merging;)
+    {
+      merging = false;
+      const std::size_t from = this->Arcs[arc].from;
+      const std::size_t to = this->Arcs[arc].to;
+      const std::size_t node = this->Incident[from].size() <= this->Incident[to].size() ? from : to;
+      for (const std::size_t other : this->AliveArcs(node))
+      {
+        const Arc& a = this->Arcs[arc];
+        const Arc& c = this->Arcs[other];
+        const bool same = c.from == a.from && c.to == a.to;
+        if (other == arc || !(same || (c.from == a.to && c.to == a.from)) ||
+          a.cost.Pieces() + c.cost.Pieces() > MostPieces)
+        {
+          continue;
+        }
+        // x_merged = x_arc + x_other, or x_arc - x_other against it: the second cost as
+        // one of -x_other.
+        ConvexCost second = same ? c.cost : Substituted(c.cost, -1, 0);
+        ConvexCost merged = InfimalConvolution(a.cost, second);
+        if (merged.Empty())
+        {
+          return false;
+        }
+        const std::size_t id = this->Arcs.size();
+        Step step{ Step::Parallel, arc, other, same ? 1 : -1, 0, a.cost, std::move(second) };
+        step.merged = id;
+        this->Log.push_back(std::move(step));
+        this->Arcs[arc].alive = false;
+        this->Arcs[other].alive = false;
+        this->AddArc(from, to, std::move(merged));
+        arc = id;
+        merging = true;
+        break;
+      }
+    }
+    return true;
+  }
+
+  std::vector<long long> Supply;
+  std::size_t Ground;
+  std::vector<std::vector<std::size_t>> Incident;
+  std::vector<bool> Removed;
+  std::vector<Arc> Arcs;
+  std::vector<Step> Log;
+};
+
+/// The cost w |x - t| of a count, on the integers of its bounds.
+ConvexCost CountCost(const IntervalVariable& variable)
+{
+  const long long weight = std::llround(variable.weight * CostScale);
+  const long long below = static_cast<long long>(std::floor(variable.target));
+  const double fraction = variable.target - static_cast<double>(below);
+  ConvexCost cost;
+  if (fraction > 0.0)
+  {
+    // Between floor(t) and floor(t) + 1 it changes by w (1 - 2f).
+    cost.breaks = { below, below + 1 };
+    cost.slopes = { -weight, std::llround(variable.weight * (1.0 - 2.0 * fraction) * CostScale), weight };
+  }
+  else
+  {
+    cost.breaks = { below };
+    cost.slopes = { -weight, weight };
+  }
+  ConvexCost bounds;
+  bounds.lower = variable.lower;
+  bounds.upper = variable.upper == std::numeric_limits<int>::max() ? ConvexCost::Infinite : variable.upper;
+  return Sum(cost, bounds);
+}
+
+/// Adds the arcs of a cost to the simplex's graph, recording each with the direction it
+/// counts in: one arc per piece, the first carrying the lower bound; flows at and above
+/// zero forward from `from` to `to`, flows below zero as a flow back (convexity keeps the
+/// two from running at once to any gain).
+void AddCostArcs(lemon::ListDigraph& graph, lemon::ListDigraph::Node from, lemon::ListDigraph::Node to,
+  const ConvexCost& cost, lemon::ListDigraph::ArcMap<long long>& lower,
+  lemon::ListDigraph::ArcMap<long long>& upper, lemon::ListDigraph::ArcMap<long long>& unitCost,
+  std::vector<std::pair<lemon::ListDigraph::Arc, long long>>& arcs)
+{
+  auto addPart = [&](const ConvexCost& part, bool forward) {
+    for (std::size_t i = 0; i < part.Pieces(); ++i)
+    {
+      const long long start = part.PieceStart(i);
+      const long long end = part.PieceEnd(i);
+      const lemon::ListDigraph::Arc arc = forward ? graph.addArc(from, to) : graph.addArc(to, from);
+      lower[arc] = i == 0 ? start : 0;
+      upper[arc] = end >= ConvexCost::Infinite ? Unlimited : i == 0 ? end : end - start;
+      unitCost[arc] = part.slopes[i];
+      arcs.emplace_back(arc, forward ? 1 : -1);
+    }
+  };
+  ConvexCost nonNegative;
+  nonNegative.lower = 0;
+  if (cost.upper > 0)
+  {
+    addPart(cost.lower < 0 ? Sum(cost, nonNegative) : cost, true);
+  }
+  if (cost.lower < 0)
+  {
+    addPart(Sum(Substituted(cost, -1, 0), nonNegative), false);
+  }
+}
 
 } // namespace
 
@@ -92,84 +422,102 @@ FlowResult SolveAsFlow(const std::vector<IntervalVariable>& variables,
     }
   }
 
-  // A node per equality and a ground node; equality e, signed, reads inflow − outflow = rhs.
-  lemon::ListDigraph graph;
-  std::vector<lemon::ListDigraph::Node> node(equalities.size());
-  for (auto& n : node)
-  {
-    n = graph.addNode();
-  }
-  const lemon::ListDigraph::Node ground = graph.addNode();
-  lemon::ListDigraph::NodeMap<long long> supply(graph, 0);
-  long long groundSupply = 0;
+  // A node per equality and a ground node; equality e, signed, reads inflow − outflow =
+  // rhs, i.e. a supply (outflow − inflow) of −rhs. An arc per count runs from where its
+  // signed coefficient is −1 to where it is +1 (the ground node for a second appearance
+  // it lacks).
+  const std::size_t ground = equalities.size();
+  std::vector<long long> supply(equalities.size() + 1, 0);
   for (std::size_t e = 0; e < equalities.size(); ++e)
   {
-    supply[node[e]] = -sign[e] * rhs[e]; // LEMON's supply is outflow − inflow
-    groundSupply += sign[e] * rhs[e];
+    supply[e] = -sign[e] * rhs[e];
+    supply[ground] += sign[e] * rhs[e];
   }
-  supply[ground] = groundSupply;
-  lemon::ListDigraph::ArcMap<long long> lower(graph, 0);
-  lemon::ListDigraph::ArcMap<long long> upper(graph, 0);
-  lemon::ListDigraph::ArcMap<long long> cost(graph, 0);
-  std::vector<std::vector<lemon::ListDigraph::Arc>> arcsOf(componentVariables.size());
-  for (std::size_t i = 0; i < componentVariables.size(); ++i)
+  ReducedNetwork network(std::move(supply), ground);
+  for (const std::size_t v : componentVariables)
   {
-    const std::size_t v = componentVariables[i];
-    const IntervalVariable& variable = variables[v];
     const Appearances& a = where[v];
-    // The arc runs from where the signed coefficient is -1 to where it is +1.
-    lemon::ListDigraph::Node from = ground;
-    lemon::ListDigraph::Node to = ground;
+    std::size_t from = ground;
+    std::size_t to = ground;
     for (std::size_t k = 0; k < a.count; ++k)
     {
-      (sign[a.equality[k]] * a.coefficient[k] > 0 ? to : from) = node[a.equality[k]];
+      (sign[a.equality[k]] * a.coefficient[k] > 0 ? to : from) = a.equality[k];
     }
-    // w |x - t| on the integers from `lower` to `upper`: falling by w per unit up to
-    // floor(t), then w (1 - 2f) to floor(t) + 1, then rising by w.
-    const long long low = variable.lower;
-    const long long high = variable.upper == std::numeric_limits<int>::max() ? Unlimited : variable.upper;
-    const double w = variable.weight;
-    const long long below = static_cast<long long>(std::floor(variable.target));
-    const double fraction = variable.target - static_cast<double>(below);
-    const long long falling = std::min(std::max(low, below), high);
-    auto add = [&](long long minimum, long long maximum, double slope) {
-      const lemon::ListDigraph::Arc arc = graph.addArc(from, to);
-      lower[arc] = minimum;
-      upper[arc] = maximum;
-      cost[arc] = std::llround(slope * CostScale);
-      arcsOf[i].push_back(arc);
-    };
-    add(low, falling, -w);
-    long long risingFrom = falling;
-    if (fraction > 0.0 && below >= low && below + 1 <= high)
-    {
-      add(0, 1, w * (1.0 - 2.0 * fraction));
-      risingFrom = below + 1;
-    }
-    if (high > risingFrom)
-    {
-      add(0, high == Unlimited ? Unlimited : high - risingFrom, w);
-    }
+    network.AddArc(from, to, CountCost(variables[v]));
   }
-  lemon::NetworkSimplex<lemon::ListDigraph, long long, long long> simplex(graph);
-  simplex.lowerMap(lower).upperMap(upper).costMap(cost).supplyMap(supply);
-  const auto result = simplex.run();
-  if (result == lemon::NetworkSimplex<lemon::ListDigraph, long long, long long>::INFEASIBLE)
+  if (!network.Reduce())
   {
     return FlowResult::Infeasible;
   }
-  if (result != lemon::NetworkSimplex<lemon::ListDigraph, long long, long long>::OPTIMAL)
+
+  // What is left goes to the network simplex.
+  lemon::ListDigraph graph;
+  const std::vector<long long>& supplies = network.Supplies();
+  std::vector<lemon::ListDigraph::Node> node(supplies.size(), lemon::INVALID);
+  lemon::ListDigraph::NodeMap<long long> nodeSupply(graph, 0);
+  lemon::ListDigraph::ArcMap<long long> lower(graph, 0);
+  lemon::ListDigraph::ArcMap<long long> upper(graph, 0);
+  lemon::ListDigraph::ArcMap<long long> cost(graph, 0);
+  auto nodeOf = [&](std::size_t n) {
+    if (node[n] == lemon::INVALID)
+    {
+      node[n] = graph.addNode();
+      nodeSupply[node[n]] = supplies[n];
+    }
+    return node[n];
+  };
+  const std::vector<ReducedNetwork::Arc>& arcs = network.ArcList();
+  std::vector<std::vector<std::pair<lemon::ListDigraph::Arc, long long>>> simplexArcs(arcs.size());
+  for (std::size_t a = 0; a < arcs.size(); ++a)
   {
-    return FlowResult::NotANetwork; // unbounded cannot happen (costs rise); the MILP decides
+    if (arcs[a].alive)
+    {
+      AddCostArcs(graph, nodeOf(arcs[a].from), nodeOf(arcs[a].to), arcs[a].cost, lower, upper, cost, simplexArcs[a]);
+    }
   }
+  long long unplacedSupply = 0; // of nodes neither removed nor on an arc: the ground's, say
+  for (std::size_t n = 0; n < supplies.size(); ++n)
+  {
+    if (!network.IsRemoved(n) && node[n] == lemon::INVALID)
+    {
+      unplacedSupply += std::llabs(supplies[n]);
+    }
+  }
+  if (unplacedSupply != 0)
+  {
+    return FlowResult::Infeasible;
+  }
+  std::vector<long long> flow(arcs.size(), 0);
+  if (lemon::countNodes(graph) > 0)
+  {
+    lemon::NetworkSimplex<lemon::ListDigraph, long long, long long> simplex(graph);
+    simplex.lowerMap(lower).upperMap(upper).costMap(cost).supplyMap(nodeSupply);
+    const auto result = simplex.run();
+    if (result == lemon::NetworkSimplex<lemon::ListDigraph, long long, long long>::INFEASIBLE)
+    {
+      return FlowResult::Infeasible;
+    }
+    if (result != lemon::NetworkSimplex<lemon::ListDigraph, long long, long long>::OPTIMAL)
+    {
+      return FlowResult::NotANetwork; // unbounded cannot happen (costs rise); the MILP decides
+    }
+    for (std::size_t a = 0; a < arcs.size(); ++a)
+    {
+      for (const auto& [arc, direction] : simplexArcs[a])
+      {
+        flow[a] += direction * simplex.flow(arc);
+      }
+    }
+  }
+  network.Recover(flow);
   for (std::size_t i = 0; i < componentVariables.size(); ++i)
   {
-    long long count = 0;
-    for (const lemon::ListDigraph::Arc& arc : arcsOf[i])
+    const IntervalVariable& variable = variables[componentVariables[i]];
+    if (flow[i] < variable.lower || flow[i] > variable.upper)
     {
-      count += simplex.flow(arc);
+      throw std::logic_error("the interval network's reduction gave a count out of its bounds");
     }
-    counts[componentVariables[i]] = static_cast<int>(count);
+    counts[componentVariables[i]] = static_cast<int>(flow[i]);
   }
   return FlowResult::Solved;
 }

@@ -10,9 +10,16 @@
  * node, each count the flow on an arc between two nodes (or between a node and a ground
  * node, for an edge on the boundary), and the matrix is totally unimodular: the relaxation
  * is integral. The cost w |x − t| is convex and piecewise linear on the integers, so it
- * becomes up to three parallel arcs of rising cost (costs in units of 2^-24 of the weights:
- * the optimum is exact for the weights so rounded). Primitives, whose spokes close odd
- * cycles of equalities (a triangle's parity), are no network and stay with the MILP.
+ * stays so under the reductions below (ConvexCost.h); each cost becomes parallel arcs of
+ * rising cost (in units of 2^-24 of the weights: the optimum is exact for the weights so
+ * rounded). Primitives, whose spokes close odd cycles of equalities (a triangle's parity),
+ * are no network and stay with the MILP.
+ *
+ * Before the simplex the network is reduced exactly: a node with one arc fixes its flow,
+ * a node with two joins them in series, arcs between the same nodes join in parallel.
+ * The maps of a partition hang off the boundary (the ground node) in trees with few
+ * cycles, so the reductions leave little or nothing: on the 10^5-vertex skyline the
+ * 40,000-node component is solved without a pivot, where the simplex took 0.6-0.9 s.
  */
 #ifndef ags_IntervalFlow_h
 #define ags_IntervalFlow_h

@@ -20,6 +20,22 @@ namespace ags
 namespace
 {
 
+/// Seconds since the last lap, for the per-phase times benchmarks print.
+class PhaseClock
+{
+public:
+  double Lap()
+  {
+    const auto now = std::chrono::steady_clock::now();
+    const double seconds = std::chrono::duration<double>(now - this->Last).count();
+    this->Last = now;
+    return seconds;
+  }
+
+private:
+  std::chrono::steady_clock::time_point Last = std::chrono::steady_clock::now();
+};
+
 /// A polyline with its arclengths, for placing nodes by arclength and projecting points.
 class Curve
 {
@@ -142,20 +158,48 @@ void AddSide(IntervalEquality& equality, const std::vector<EdgeUse>& uses, int c
 /// Merges the terms of one variable and drops those that cancel (an edge on two sides).
 void MergeTerms(IntervalEquality& equality)
 {
-  std::map<std::size_t, int> sum;
-  for (const IntervalTerm& term : equality.terms)
+  std::vector<IntervalTerm>& terms = equality.terms;
+  std::sort(terms.begin(), terms.end(),
+    [](const IntervalTerm& a, const IntervalTerm& b) { return a.variable < b.variable; });
+  std::size_t kept = 0;
+  for (std::size_t t = 0; t < terms.size();)
   {
-    sum[term.variable] += term.coefficient;
-  }
-  equality.terms.clear();
-  for (const auto& [variable, coefficient] : sum)
-  {
-    if (coefficient != 0)
+    IntervalTerm merged = terms[t];
+    for (++t; t < terms.size() && terms[t].variable == merged.variable; ++t)
     {
-      equality.terms.push_back({ variable, coefficient });
+      merged.coefficient += terms[t].coefficient;
+    }
+    if (merged.coefficient != 0)
+    {
+      terms[kept++] = merged;
     }
   }
+  terms.resize(kept);
 }
+
+double PolylineLength(const std::vector<Point2>& points)
+{
+  double length = 0.0;
+  for (std::size_t k = 1; k < points.size(); ++k)
+  {
+    length += Length(points[k] - points[k - 1]);
+  }
+  return length;
+}
+
+/// Where an equality comes from, for naming it in an error (names are made only then).
+struct EqualityOrigin
+{
+  enum Kind
+  {
+    FrozenGroup, ///< `item` is the group, `count` its frozen count
+    MapSides,    ///< sides `side` and `side` + 2 of face `item`
+    PrimitiveSide ///< side `side` of face `item`, a primitive of `count` sides
+  } kind = MapSides;
+  std::size_t item = 0;
+  std::size_t side = 0;
+  long long count = 0;
+};
 
 /// The interval problem of the topology: one variable per edge, then the spokes of the
 /// polygon primitives; `firstSpoke` gets each face's first spoke variable.
@@ -163,20 +207,36 @@ struct IntervalSetup
 {
   IntervalProblem problem;
   std::vector<std::size_t> firstSpoke;
-  std::vector<std::string> equalityNames;
+  std::vector<EqualityOrigin> equalityOrigins;
 };
 
-IntervalSetup SetUpIntervals(const SubmapTopology& topology,
-  const std::vector<EdgeDescription>& described, const ItemNamer& faceName)
+std::string EqualityName(const EqualityOrigin& origin, const ItemNamer& faceName)
+{
+  switch (origin.kind)
+  {
+    case EqualityOrigin::FrozenGroup:
+      return "the frozen count " + std::to_string(origin.count) + " of input edge " + std::to_string(origin.item);
+    case EqualityOrigin::MapSides:
+      return "the opposite sides " + std::to_string(origin.side) + " and " + std::to_string(origin.side + 2) +
+        " of " + NameOf(faceName, "virtual face", origin.item);
+    case EqualityOrigin::PrimitiveSide:
+      break;
+  }
+  return "side " + std::to_string(origin.side) + " of the " + std::to_string(origin.count) +
+    "-sided primitive of " + NameOf(faceName, "virtual face", origin.item);
+}
+
+IntervalSetup SetUpIntervals(const SubmapTopology& topology, const std::vector<EdgeDescription>& described)
 {
   IntervalSetup setup;
   IntervalProblem& problem = setup.problem;
   std::map<long long, std::vector<std::size_t>> frozenGroups;
+  problem.variables.reserve(topology.edges.size());
   for (std::size_t e = 0; e < topology.edges.size(); ++e)
   {
     const EdgeDescription& edge = described[e];
     IntervalVariable variable;
-    variable.target = std::max(TargetCount(Curve(edge.curve).Length(), edge.startSize, edge.endSize), 1e-3);
+    variable.target = std::max(TargetCount(PolylineLength(edge.curve), edge.startSize, edge.endSize), 1e-3);
     // Relative deviations, so that long edges give way.
     variable.weight = edge.importance / variable.target;
     problem.variables.push_back(variable);
@@ -201,13 +261,12 @@ IntervalSetup SetUpIntervals(const SubmapTopology& topology,
     }
     equality.rhs = count;
     problem.equalities.push_back(std::move(equality));
-    setup.equalityNames.push_back("the frozen count " + std::to_string(count) + " of input edge " + std::to_string(group));
+    setup.equalityOrigins.push_back({ EqualityOrigin::FrozenGroup, static_cast<std::size_t>(group), 0, count });
   }
   setup.firstSpoke.assign(topology.faces.size(), 0);
   for (std::size_t f = 0; f < topology.faces.size(); ++f)
   {
     const TopologyFace& face = topology.faces[f];
-    const std::string name = NameOf(faceName, "virtual face", f);
     if (face.type == PatchType::Map)
     {
       for (std::size_t j = 0; j < 2; ++j)
@@ -217,8 +276,7 @@ IntervalSetup SetUpIntervals(const SubmapTopology& topology,
         AddSide(equality, SideUses(face, j + 2), -1);
         MergeTerms(equality);
         problem.equalities.push_back(std::move(equality));
-        setup.equalityNames.push_back("the opposite sides " + std::to_string(j) + " and " +
-          std::to_string(j + 2) + " of " + name);
+        setup.equalityOrigins.push_back({ EqualityOrigin::MapSides, f, j, 0 });
       }
       continue;
     }
@@ -258,8 +316,7 @@ IntervalSetup SetUpIntervals(const SubmapTopology& topology,
       equality.terms.push_back({ setup.firstSpoke[f] + (j + 1) % k, -1 });
       MergeTerms(equality);
       problem.equalities.push_back(std::move(equality));
-      setup.equalityNames.push_back("side " + std::to_string(j) + " of the " + std::to_string(k) +
-        "-sided primitive of " + name);
+      setup.equalityOrigins.push_back({ EqualityOrigin::PrimitiveSide, f, j, static_cast<long long>(k) });
     }
   }
   return setup;
@@ -405,6 +462,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
   {
     throw InputError("the element size must be a positive number");
   }
+  PhaseClock clock;
   if (options.verifyInput)
   {
     std::vector<std::vector<std::size_t>> loops = BoundaryLoops(cycles, pointName);
@@ -422,6 +480,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
       throw InputError("the virtual faces do not partition a face (" + problem + ")");
     }
   }
+  const double checkSeconds = clock.Lap();
   PatchSplit split = SplitConcaveBends(
     points, vertexHint, cycles, options.bendTurn, 0.3 * options.elementSize);
   SplitRoundFaces(split, RoundFaceCornerAngle);
@@ -481,7 +540,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
       NameOf(pointName, "point", chain.back());
   };
 
-  const auto assignmentStart = std::chrono::steady_clock::now();
+  const double topologySeconds = clock.Lap();
   const ItemNamer variableName = [&](std::size_t v) {
     if (v < edgeCount)
     {
@@ -489,15 +548,17 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
     }
     return std::string("a spoke of a polygon primitive");
   };
-  IntervalSetup setup = SetUpIntervals(topology, described, nameOfFace);
-  const IntervalSolution solution = SolveIntervals(
-    setup.problem, variableName, [&](std::size_t q) { return setup.equalityNames[q]; });
+  IntervalSetup setup = SetUpIntervals(topology, described);
+  const ItemNamer splitFaceName = [&](std::size_t f) { return nameOfFace(f); };
+  const IntervalSolution solution = SolveIntervals(setup.problem, variableName,
+    [&](std::size_t q) { return EqualityName(setup.equalityOrigins[q], splitFaceName); });
   ReportProgress(progress, 0.2);
 
   SubmapMesh mesh;
   mesh.componentCount = solution.componentCount;
-  mesh.assignmentSeconds =
-    std::chrono::duration<double>(std::chrono::steady_clock::now() - assignmentStart).count();
+  mesh.seconds.check = checkSeconds;
+  mesh.seconds.topology = topologySeconds;
+  mesh.seconds.assignment = clock.Lap();
   // Slots: one per vertex, then one per interior node of each edge; slots on one grid
   // line of a chain of maps are united.
   constexpr std::size_t NoSlot = static_cast<std::size_t>(-1);
@@ -612,6 +673,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
     }
     mesh.edges.push_back({ ids.front(), ids.back(), curve.Length(), setup.problem.variables[e].target, count });
   }
+  mesh.seconds.placement = clock.Lap();
   ReportProgress(progress, 0.3);
 
   for (std::size_t f = 0; f < topology.faces.size(); ++f)
@@ -711,6 +773,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
     mesh.faceTypes.push_back(face.type);
     ReportProgress(progress, 0.3 + 0.7 * static_cast<double>(f + 1) / static_cast<double>(topology.faces.size()));
   }
+  mesh.seconds.fill = clock.Lap();
   return mesh;
 }
 

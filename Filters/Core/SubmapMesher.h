@@ -90,7 +90,17 @@ struct SubmapMesh
   std::vector<SubmapEdgeCount> edges;
   std::vector<PatchType> faceTypes;        ///< per face meshed (input cycles split at bends)
   std::size_t componentCount = 0;          ///< independent interval-assignment components
-  double assignmentSeconds = 0.0;          ///< time spent in the interval assignment, for benchmarks
+  /// Wall seconds per phase, for benchmarks: the partition check, the splits and the
+  /// topology with its corners, the interval assignment, node placement, and the fill
+  /// with its smoothing.
+  struct Seconds
+  {
+    double check = 0.0;
+    double topology = 0.0;
+    double assignment = 0.0;
+    double placement = 0.0;
+    double fill = 0.0;
+  } seconds;
 };
 
 /// Meshes one face given by its virtual faces: `cycles` are counter-clockwise point-id

@@ -7,32 +7,126 @@
 #include <cmath>
 #include <numeric>
 #include <string>
-#include <unordered_map>
 
 namespace ags
 {
 namespace
 {
 
-/// Directed point pairs to the edge that starts with them, for matching the two uses of
-/// an edge.
-class EdgeIndex
+/// The directed segments of the cycles, grouped by start point and by end point (each
+/// point has a few): matches the two uses of an edge by their first segments and counts a
+/// point's neighbours, without a hash table or a vector per point.
+class SegmentIndex
 {
 public:
-  explicit EdgeIndex(std::size_t pointCount)
-    : PointCount(pointCount)
+  SegmentIndex(std::size_t pointCount, const std::vector<std::vector<std::size_t>>& cycles)
+    : Outgoing(pointCount, cycles, false)
+    , Incoming(pointCount, cycles, true)
+    , Uses(Outgoing.Size(), EdgeUse{ NoEdge, true })
   {
   }
+
+  /// The use recorded for the segment from a to b, if one was.
   const EdgeUse* Find(std::size_t a, std::size_t b) const
   {
-    const auto it = this->Uses.find(a * this->PointCount + b);
-    return it == this->Uses.end() ? nullptr : &it->second;
+    const std::size_t slot = this->Outgoing.Slot(a, b);
+    return slot != NoSlot && this->Uses[slot].edge != NoEdge ? &this->Uses[slot] : nullptr;
   }
-  void Add(std::size_t a, std::size_t b, EdgeUse use) { this->Uses[a * this->PointCount + b] = use; }
+
+  /// Records the use that starts with the segment from a to b; nothing where no cycle
+  /// walks that segment (the far side of a boundary edge): no cycle will look it up.
+  void Add(std::size_t a, std::size_t b, EdgeUse use)
+  {
+    const std::size_t slot = this->Outgoing.Slot(a, b);
+    if (slot != NoSlot)
+    {
+      this->Uses[slot] = use;
+    }
+  }
+
+  /// How many points segments join to p, either way, each counted once.
+  std::size_t DistinctNeighbours(std::size_t p) const
+  {
+    std::size_t count = 0;
+    for (const Adjacency* side : { &this->Outgoing, &this->Incoming })
+    {
+      for (std::size_t k = side->First[p]; k < side->First[p + 1]; ++k)
+      {
+        const std::size_t q = side->Other[k];
+        const bool seenBefore = side->Contains(p, q, k) ||
+          (side == &this->Incoming && this->Outgoing.Contains(p, q, this->Outgoing.First[p + 1]));
+        count += !seenBefore;
+      }
+    }
+    return count;
+  }
 
 private:
-  std::size_t PointCount;
-  std::unordered_map<std::size_t, EdgeUse> Uses;
+  static constexpr std::size_t NoSlot = static_cast<std::size_t>(-1);
+  static constexpr std::size_t NoEdge = static_cast<std::size_t>(-1);
+
+  /// Per point, the other ends of the segments that start (or end) there.
+  struct Adjacency
+  {
+    Adjacency(std::size_t pointCount, const std::vector<std::vector<std::size_t>>& cycles, bool ending)
+      : First(pointCount + 1, 0)
+    {
+      for (const std::vector<std::size_t>& cycle : cycles)
+      {
+        for (std::size_t p : cycle)
+        {
+          ++this->First[p + 1];
+        }
+      }
+      std::partial_sum(this->First.begin(), this->First.end(), this->First.begin());
+      this->Other.resize(this->First.back());
+      std::vector<std::size_t> filled(this->First.begin(), this->First.end() - 1);
+      for (const std::vector<std::size_t>& cycle : cycles)
+      {
+        for (std::size_t k = 0; k < cycle.size(); ++k)
+        {
+          std::size_t from = cycle[k];
+          std::size_t to = cycle[(k + 1) % cycle.size()];
+          if (ending)
+          {
+            std::swap(from, to);
+          }
+          this->Other[filled[from]++] = to;
+        }
+      }
+    }
+    std::size_t Size() const { return this->Other.size(); }
+    std::size_t Slot(std::size_t p, std::size_t q) const
+    {
+      for (std::size_t k = this->First[p]; k < this->First[p + 1]; ++k)
+      {
+        if (this->Other[k] == q)
+        {
+          return k;
+        }
+      }
+      return NoSlot;
+    }
+    /// Whether q is among p's slots before `end`.
+    bool Contains(std::size_t p, std::size_t q, std::size_t end) const
+    {
+      for (std::size_t k = this->First[p]; k < end; ++k)
+      {
+        if (this->Other[k] == q)
+        {
+          return true;
+        }
+      }
+      return false;
+    }
+
+    std::vector<std::size_t> First; ///< per point, its first slot; then the slot count
+    std::vector<std::size_t> Other; ///< per slot, the segment's other end
+  };
+
+  Adjacency Outgoing;
+  Adjacency Incoming;
+  std::vector<EdgeUse> Uses; ///< per outgoing slot, the use starting with it (NoEdge: none yet)
 };
 
 double ChainLength(const std::vector<Point2>& points, const std::vector<std::size_t>& chain)
@@ -46,7 +140,7 @@ double ChainLength(const std::vector<Point2>& points, const std::vector<std::siz
 }
 
 /// Rotates `cycle` to start at a vertex, and cuts it into edge uses.
-std::vector<EdgeUse> CutIntoUses(SubmapTopology& topology, EdgeIndex& index,
+std::vector<EdgeUse> CutIntoUses(SubmapTopology& topology, SegmentIndex& index,
   const std::vector<std::size_t>& cycle, std::size_t cycleIndex)
 {
   const std::size_t n = cycle.size();
@@ -95,17 +189,25 @@ Point2 Direction(const SubmapTopology& topology, std::size_t from, std::size_t t
   return topology.points[to] - topology.points[from];
 }
 
-void ComputeAngles(SubmapTopology& topology, TopologyFace& face)
+/// The point `steps` along the use from its start (0: its start vertex).
+std::size_t PointAlong(const SubmapTopology& topology, const EdgeUse& use, std::size_t steps)
+{
+  const std::vector<std::size_t>& chain = topology.edges[use.edge].points;
+  return use.forward ? chain[steps] : chain[chain.size() - 1 - steps];
+}
+
+void ComputeAngles(const SubmapTopology& topology, TopologyFace& face)
 {
   const std::size_t m = face.uses.size();
   face.angles.assign(m, 180.0);
   for (std::size_t i = 0; i < m; ++i)
   {
-    const std::vector<std::size_t> in = PointsOfUse(topology, face.uses[(i + m - 1) % m]);
-    const std::vector<std::size_t> out = PointsOfUse(topology, face.uses[i]);
-    const std::size_t vertex = out[0];
-    face.angles[i] = CounterClockwiseAngle(
-      Direction(topology, vertex, out[1]), Direction(topology, vertex, in[in.size() - 2]));
+    const EdgeUse& in = face.uses[(i + m - 1) % m];
+    const std::size_t vertex = PointAlong(topology, face.uses[i], 0);
+    // The in-use's point before the vertex: one step back from its end.
+    const std::size_t before = PointAlong(topology, EdgeUse{ in.edge, !in.forward }, 1);
+    face.angles[i] = CounterClockwiseAngle(Direction(topology, vertex, PointAlong(topology, face.uses[i], 1)),
+      Direction(topology, vertex, before));
   }
 }
 
@@ -200,8 +302,6 @@ SubmapTopology BuildSubmapTopology(const std::vector<Point2>& points,
   topology.points = points;
   topology.isVertex = vertexHint;
   topology.isVertex.resize(points.size(), false);
-  // Distinct neighbours per point: a point meeting other than two edges is a vertex.
-  std::vector<std::vector<std::size_t>> neighbours(points.size());
   for (std::size_t c = 0; c < cycles.size(); ++c)
   {
     const std::vector<std::size_t>& cycle = cycles[c];
@@ -223,18 +323,14 @@ SubmapTopology BuildSubmapTopology(const std::vector<Point2>& points,
         throw InputError("virtual face " + std::to_string(c) + " repeats point " +
           std::to_string(a) + " consecutively");
       }
-      for (auto [p, q] : { std::pair{ a, b }, std::pair{ b, a } })
-      {
-        if (std::find(neighbours[p].begin(), neighbours[p].end(), q) == neighbours[p].end())
-        {
-          neighbours[p].push_back(q);
-        }
-      }
     }
   }
+  SegmentIndex index(points.size(), cycles);
+  // A point meeting other than two edges is a vertex.
   for (std::size_t p = 0; p < points.size(); ++p)
   {
-    if (!neighbours[p].empty() && neighbours[p].size() != 2)
+    const std::size_t neighbours = index.DistinctNeighbours(p);
+    if (neighbours != 0 && neighbours != 2)
     {
       topology.isVertex[p] = true;
     }
@@ -246,7 +342,6 @@ SubmapTopology BuildSubmapTopology(const std::vector<Point2>& points,
       topology.isVertex[cycle[0]] = true; // a loop without corners: a circle, say
     }
   }
-  EdgeIndex index(points.size());
   topology.faces.resize(cycles.size());
   for (std::size_t c = 0; c < cycles.size(); ++c)
   {
@@ -283,7 +378,6 @@ void PickCorners(SubmapTopology& topology)
 {
   for (TopologyFace& face : topology.faces)
   {
-    ComputeAngles(topology, face);
     const std::size_t m = face.uses.size();
     // What making vertex i a corner instead of a side vertex saves.
     std::vector<double> gain(m);

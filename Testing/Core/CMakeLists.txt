@@ -6,6 +6,7 @@ include(GoogleTest)
 add_executable(CoreTests
   CoreTestShapes.cxx
   TestConcavityMarking.cxx
+  TestConvexCost.cxx
   TestFaceBuilding.cxx
   TestInputErrors.cxx
   TestIntervalAssignment.cxx

@@ -754,4 +754,127 @@ TEST(IntervalAssignment, NetworkComponentsSolvedAsFlowsReachTheMilpOptimum)
   EXPECT_GT(solvedBoth, 20);
 }
 
+/// Solves by both the fast paths and the MILP alone; the optima must agree (or both be
+/// missing). Returns whether there was one.
+bool FastPathsReachTheMilpOptimum(const IntervalProblem& problem, const std::string& what)
+{
+  std::optional<double> fast;
+  std::optional<double> milp;
+  try
+  {
+    const IntervalSolution solution = ags::SolveIntervals(problem);
+    EXPECT_EQ(solution.milpComponentCount, 0u) << what << ": GLPK was needed";
+    for (const IntervalEquality& equality : problem.equalities)
+    {
+      long long sum = 0;
+      for (const ags::IntervalTerm& term : equality.terms)
+      {
+        sum += static_cast<long long>(term.coefficient) * solution.counts[term.variable];
+      }
+      EXPECT_EQ(sum, equality.rhs) << what;
+    }
+    for (std::size_t v = 0; v < problem.variables.size(); ++v)
+    {
+      EXPECT_GE(solution.counts[v], problem.variables[v].lower) << what;
+      EXPECT_LE(solution.counts[v], problem.variables[v].upper) << what;
+    }
+    fast = solution.objective;
+  }
+  catch (const ags::InputError&)
+  {
+  }
+  try
+  {
+    milp = ags::SolveIntervalsByMilp(problem).objective;
+  }
+  catch (const ags::InputError&)
+  {
+  }
+  EXPECT_EQ(fast.has_value(), milp.has_value()) << what;
+  if (fast && milp)
+  {
+    EXPECT_NEAR(*fast, *milp, 1e-6 * (1.0 + *milp)) << what;
+  }
+  return fast.has_value();
+}
+
+TEST(IntervalAssignment, TreesAndCyclesOfMapsReduceToTheMilpOptimum)
+{
+  // Shaped like the networks of real partitions, which the flow path reduces before the
+  // simplex: maps joined in a tree (a split line shared by two), a few extra joins closing
+  // cycles, each map with boundary edges (to the ground node) on its sides; some counts
+  // bounded or frozen, some equalities with a right-hand side (a frozen sum); and a hub
+  // with hundreds of boundary edges, whose merged cost outgrows the reduction's cap.
+  std::mt19937 random(777);
+  int solved = 0;
+  for (int trial = 0; trial < 80; ++trial)
+  {
+    const int maps = 2 + trial % 60;
+    const int hubEdges = trial % 10 == 9 ? 400 : 0;
+    IntervalProblem problem;
+    problem.equalities.resize(static_cast<std::size_t>(maps));
+    auto addCount = [&](int first, int second, int orientation) {
+      IntervalVariable variable;
+      variable.target = 0.5 + 0.25 * static_cast<double>(random() % 40);
+      variable.weight = (random() % 5 == 0 ? 10.0 : 1.0) / variable.target;
+      const unsigned bound = random() % 40;
+      if (bound == 0)
+      {
+        variable.lower = variable.upper = 1 + static_cast<int>(random() % 6); // frozen
+      }
+      else if (bound == 1)
+      {
+        variable.upper = variable.lower + static_cast<int>(random() % 3);
+      }
+      const std::size_t v = problem.variables.size();
+      problem.variables.push_back(variable);
+      problem.equalities[static_cast<std::size_t>(first)].terms.push_back({ v, orientation });
+      if (second >= 0)
+      {
+        problem.equalities[static_cast<std::size_t>(second)].terms.push_back({ v, -orientation });
+      }
+    };
+    for (int m = 1; m < maps; ++m)
+    {
+      addCount(m, static_cast<int>(random() % static_cast<unsigned>(m)), random() % 2 ? 1 : -1); // the tree
+    }
+    for (int extra = 0; extra < maps / 8; ++extra)
+    {
+      const int a = static_cast<int>(random() % static_cast<unsigned>(maps));
+      const int b = static_cast<int>(random() % static_cast<unsigned>(maps));
+      if (a != b)
+      {
+        addCount(a, b, random() % 2 ? 1 : -1); // a cycle
+      }
+    }
+    // Boundary edges, so that every map has counts on both of its opposite sides.
+    for (int m = 0; m < maps; ++m)
+    {
+      for (const int orientation : { 1, -1 })
+      {
+        const auto& terms = problem.equalities[static_cast<std::size_t>(m)].terms;
+        const bool sideHasOne = std::any_of(terms.begin(), terms.end(),
+          [&](const ags::IntervalTerm& term) { return term.coefficient == orientation; });
+        for (unsigned k = (sideHasOne ? 0 : 1) + random() % 2; k > 0; --k)
+        {
+          addCount(m, -1, orientation);
+        }
+      }
+    }
+    for (int k = 0; k < hubEdges; ++k)
+    {
+      addCount(0, -1, k % 2 ? 1 : -1);
+    }
+    for (IntervalEquality& equality : problem.equalities)
+    {
+      if (random() % 25 == 0)
+      {
+        equality.rhs = static_cast<int>(random() % 5) - 2;
+      }
+    }
+    solved += FastPathsReachTheMilpOptimum(problem, "trial " + std::to_string(trial)) ? 1 : 0;
+  }
+  EXPECT_GT(solved, 40);
+}
+
 } // namespace

@@ -814,7 +814,7 @@ private:
       rows.emplace_back();
       for (std::size_t t = this->Normalized.start[e]; t < this->Normalized.start[e + 1]; ++t)
       {
-        rows.back().push_back({ this->Normalized.variable[t], this->Normalized.coefficient[t] });
+        rows.back().push_back({ this->LocalIndex[this->Normalized.variable[t]], this->Normalized.coefficient[t] });
       }
       rhs.push_back(this->Normalized.rhs[e]);
     }

@@ -11,7 +11,6 @@
 #include <cstdlib>
 #include <limits>
 #include <stdexcept>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -358,14 +357,85 @@ void AddCostArcs(lemon::ListDigraph& graph, lemon::ListDigraph::Node from, lemon
   }
 }
 
+/// What the reductions left, by the network simplex: the flows of the arcs still alive.
+FlowResult SolveRemainder(const ReducedNetwork& network, std::vector<long long>& flow)
+{
+  const std::vector<ReducedNetwork::Arc>& arcs = network.ArcList();
+  const std::vector<long long>& supplies = network.Supplies();
+  // A node neither removed nor on an arc (the ground node, say) must be balanced.
+  auto balanced = [&](const std::vector<bool>& placed) {
+    for (std::size_t n = 0; n < supplies.size(); ++n)
+    {
+      if (!network.IsRemoved(n) && !placed[n] && supplies[n] != 0)
+      {
+        return false;
+      }
+    }
+    return true;
+  };
+  if (std::none_of(arcs.begin(), arcs.end(), [](const ReducedNetwork::Arc& arc) { return arc.alive; }))
+  {
+    return balanced(std::vector<bool>(supplies.size(), false)) ? FlowResult::Solved : FlowResult::Infeasible;
+  }
+  lemon::ListDigraph graph;
+  std::vector<lemon::ListDigraph::Node> node(supplies.size(), lemon::INVALID);
+  lemon::ListDigraph::NodeMap<long long> nodeSupply(graph, 0);
+  lemon::ListDigraph::ArcMap<long long> lower(graph, 0);
+  lemon::ListDigraph::ArcMap<long long> upper(graph, 0);
+  lemon::ListDigraph::ArcMap<long long> cost(graph, 0);
+  auto nodeOf = [&](std::size_t n) {
+    if (node[n] == lemon::INVALID)
+    {
+      node[n] = graph.addNode();
+      nodeSupply[node[n]] = supplies[n];
+    }
+    return node[n];
+  };
+  std::vector<std::vector<std::pair<lemon::ListDigraph::Arc, long long>>> simplexArcs(arcs.size());
+  for (std::size_t a = 0; a < arcs.size(); ++a)
+  {
+    if (arcs[a].alive)
+    {
+      AddCostArcs(graph, nodeOf(arcs[a].from), nodeOf(arcs[a].to), arcs[a].cost, lower, upper, cost, simplexArcs[a]);
+    }
+  }
+  std::vector<bool> placed(supplies.size());
+  for (std::size_t n = 0; n < supplies.size(); ++n)
+  {
+    placed[n] = node[n] != lemon::INVALID;
+  }
+  if (!balanced(placed))
+  {
+    return FlowResult::Infeasible;
+  }
+  lemon::NetworkSimplex<lemon::ListDigraph, long long, long long> simplex(graph);
+  simplex.lowerMap(lower).upperMap(upper).costMap(cost).supplyMap(nodeSupply);
+  const auto result = simplex.run();
+  if (result == lemon::NetworkSimplex<lemon::ListDigraph, long long, long long>::INFEASIBLE)
+  {
+    return FlowResult::Infeasible;
+  }
+  if (result != lemon::NetworkSimplex<lemon::ListDigraph, long long, long long>::OPTIMAL)
+  {
+    return FlowResult::NotANetwork; // unbounded cannot happen (costs rise); the MILP decides
+  }
+  for (std::size_t a = 0; a < arcs.size(); ++a)
+  {
+    for (const auto& [arc, direction] : simplexArcs[a])
+    {
+      flow[a] += direction * simplex.flow(arc);
+    }
+  }
+  return FlowResult::Solved;
+}
+
 } // namespace
 
 FlowResult SolveAsFlow(const std::vector<IntervalVariable>& variables,
   const std::vector<std::size_t>& componentVariables, const std::vector<std::vector<FlowTerm>>& equalities,
   const std::vector<long long>& rhs, std::vector<int>& counts)
 {
-  std::unordered_map<std::size_t, Appearances> where;
-  where.reserve(componentVariables.size());
+  std::vector<Appearances> where(componentVariables.size());
   for (std::size_t e = 0; e < equalities.size(); ++e)
   {
     for (const FlowTerm& term : equalities[e])
@@ -383,7 +453,7 @@ FlowResult SolveAsFlow(const std::vector<IntervalVariable>& variables,
   // Signs of the equalities, so that every count shared by two has opposite signs there:
   // a two-colouring, breadth first over the equalities a count joins.
   std::vector<std::vector<std::pair<std::size_t, long long>>> joins(equalities.size());
-  for (const auto& [variable, a] : where)
+  for (const Appearances& a : where)
   {
     if (a.count == 2)
     {
@@ -434,80 +504,27 @@ FlowResult SolveAsFlow(const std::vector<IntervalVariable>& variables,
     supply[ground] += sign[e] * rhs[e];
   }
   ReducedNetwork network(std::move(supply), ground);
-  for (const std::size_t v : componentVariables)
+  for (std::size_t i = 0; i < componentVariables.size(); ++i)
   {
-    const Appearances& a = where[v];
+    const Appearances& a = where[i];
     std::size_t from = ground;
     std::size_t to = ground;
     for (std::size_t k = 0; k < a.count; ++k)
     {
       (sign[a.equality[k]] * a.coefficient[k] > 0 ? to : from) = a.equality[k];
     }
-    network.AddArc(from, to, CountCost(variables[v]));
+    network.AddArc(from, to, CountCost(variables[componentVariables[i]]));
   }
   if (!network.Reduce())
   {
     return FlowResult::Infeasible;
   }
 
-  // What is left goes to the network simplex.
-  lemon::ListDigraph graph;
-  const std::vector<long long>& supplies = network.Supplies();
-  std::vector<lemon::ListDigraph::Node> node(supplies.size(), lemon::INVALID);
-  lemon::ListDigraph::NodeMap<long long> nodeSupply(graph, 0);
-  lemon::ListDigraph::ArcMap<long long> lower(graph, 0);
-  lemon::ListDigraph::ArcMap<long long> upper(graph, 0);
-  lemon::ListDigraph::ArcMap<long long> cost(graph, 0);
-  auto nodeOf = [&](std::size_t n) {
-    if (node[n] == lemon::INVALID)
-    {
-      node[n] = graph.addNode();
-      nodeSupply[node[n]] = supplies[n];
-    }
-    return node[n];
-  };
-  const std::vector<ReducedNetwork::Arc>& arcs = network.ArcList();
-  std::vector<std::vector<std::pair<lemon::ListDigraph::Arc, long long>>> simplexArcs(arcs.size());
-  for (std::size_t a = 0; a < arcs.size(); ++a)
+  std::vector<long long> flow(network.ArcList().size(), 0);
+  const FlowResult remainder = SolveRemainder(network, flow);
+  if (remainder != FlowResult::Solved)
   {
-    if (arcs[a].alive)
-    {
-      AddCostArcs(graph, nodeOf(arcs[a].from), nodeOf(arcs[a].to), arcs[a].cost, lower, upper, cost, simplexArcs[a]);
-    }
-  }
-  long long unplacedSupply = 0; // of nodes neither removed nor on an arc: the ground's, say
-  for (std::size_t n = 0; n < supplies.size(); ++n)
-  {
-    if (!network.IsRemoved(n) && node[n] == lemon::INVALID)
-    {
-      unplacedSupply += std::llabs(supplies[n]);
-    }
-  }
-  if (unplacedSupply != 0)
-  {
-    return FlowResult::Infeasible;
-  }
-  std::vector<long long> flow(arcs.size(), 0);
-  if (lemon::countNodes(graph) > 0)
-  {
-    lemon::NetworkSimplex<lemon::ListDigraph, long long, long long> simplex(graph);
-    simplex.lowerMap(lower).upperMap(upper).costMap(cost).supplyMap(nodeSupply);
-    const auto result = simplex.run();
-    if (result == lemon::NetworkSimplex<lemon::ListDigraph, long long, long long>::INFEASIBLE)
-    {
-      return FlowResult::Infeasible;
-    }
-    if (result != lemon::NetworkSimplex<lemon::ListDigraph, long long, long long>::OPTIMAL)
-    {
-      return FlowResult::NotANetwork; // unbounded cannot happen (costs rise); the MILP decides
-    }
-    for (std::size_t a = 0; a < arcs.size(); ++a)
-    {
-      for (const auto& [arc, direction] : simplexArcs[a])
-      {
-        flow[a] += direction * simplex.flow(arc);
-      }
-    }
+    return remainder;
   }
   network.Recover(flow);
   for (std::size_t i = 0; i < componentVariables.size(); ++i)

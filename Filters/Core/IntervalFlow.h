@@ -34,7 +34,7 @@ namespace ags
 
 struct FlowTerm
 {
-  std::size_t variable = 0; ///< index into the problem's variables
+  std::size_t variable = 0; ///< position in the component's variables
   long long coefficient = 0;
 };
 

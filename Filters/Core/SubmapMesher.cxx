@@ -11,8 +11,8 @@
 #include <cmath>
 #include <map>
 #include <numeric>
-#include <set>
 #include <string>
+#include <tuple>
 #include <unordered_map>
 
 namespace ags
@@ -369,60 +369,83 @@ double TwiceArea(const std::vector<Point2>& points, const std::vector<std::size_
 
 /// The face's loops: the edges that one cycle uses, chained. Throws InputError where they
 /// do not chain into loops (a T-junction, or cycles that do not fit together).
-std::vector<std::vector<std::size_t>> BoundaryLoops(
+std::vector<std::vector<std::size_t>> BoundaryLoops(std::size_t pointCount,
   const std::vector<std::vector<std::size_t>>& cycles, const ItemNamer& pointName)
 {
-  std::map<std::pair<std::size_t, std::size_t>, int> uses;
-  for (const std::vector<std::size_t>& cycle : cycles)
+  // Every segment of every cycle, sorted so that the uses of one edge are neighbours.
+  struct Segment
   {
+    std::size_t low, high, from, to;
+  };
+  std::vector<Segment> segments;
+  for (std::size_t c = 0; c < cycles.size(); ++c)
+  {
+    const std::vector<std::size_t>& cycle = cycles[c];
     for (std::size_t k = 0; k < cycle.size(); ++k)
     {
       const std::size_t a = cycle[k];
       const std::size_t b = cycle[(k + 1) % cycle.size()];
-      ++uses[{ std::min(a, b), std::max(a, b) }];
+      if (a >= pointCount)
+      {
+        throw InputError("virtual face " + std::to_string(c) + " refers to point " + std::to_string(a) +
+          ", past the " + std::to_string(pointCount) + " points");
+      }
+      segments.push_back({ std::min(a, b), std::max(a, b), a, b });
     }
   }
-  std::map<std::size_t, std::size_t> next;
-  std::set<std::pair<std::size_t, std::size_t>> walked; // edges used twice, as walked
-  for (const std::vector<std::size_t>& cycle : cycles)
+  std::sort(segments.begin(), segments.end(), [](const Segment& x, const Segment& y) {
+    return std::tie(x.low, x.high, x.from) < std::tie(y.low, y.high, y.from);
+  });
+  constexpr std::size_t None = static_cast<std::size_t>(-1);
+  std::vector<std::size_t> next(pointCount, None); // along the boundary, once-used edges
+  for (std::size_t first = 0; first < segments.size();)
   {
-    for (std::size_t k = 0; k < cycle.size(); ++k)
+    std::size_t end = first + 1;
+    while (end < segments.size() && segments[end].low == segments[first].low && segments[end].high == segments[first].high)
     {
-      const std::size_t a = cycle[k];
-      const std::size_t b = cycle[(k + 1) % cycle.size()];
-      const int count = uses[{ std::min(a, b), std::max(a, b) }];
-      if (count == 2 && !walked.emplace(a, b).second)
-      {
-        throw InputError("two virtual faces walk the edge from " + NameOf(pointName, "point", a) +
-          " to " + NameOf(pointName, "point", b) + " the same way: one of them is turned over, so they do "
-          "not partition a face");
-      }
-      if (count > 2)
-      {
-        throw InputError("the edge from " + NameOf(pointName, "point", a) + " to " +
-          NameOf(pointName, "point", b) + " belongs to " + std::to_string(count) + " virtual faces");
-      }
-      if (count == 1 && !next.emplace(a, b).second)
+      ++end;
+    }
+    const Segment& segment = segments[first];
+    const std::size_t count = end - first;
+    if (count > 2)
+    {
+      throw InputError("the edge from " + NameOf(pointName, "point", segment.from) + " to " +
+        NameOf(pointName, "point", segment.to) + " belongs to " + std::to_string(count) + " virtual faces");
+    }
+    if (count == 2 && segments[first + 1].from == segment.from)
+    {
+      throw InputError("two virtual faces walk the edge from " + NameOf(pointName, "point", segment.from) +
+        " to " + NameOf(pointName, "point", segment.to) + " the same way: one of them is turned over, so they do "
+        "not partition a face");
+    }
+    if (count == 1)
+    {
+      if (next[segment.from] != None)
       {
         throw InputError("the virtual faces do not conform: the face's boundary branches at " +
-          NameOf(pointName, "point", a) + " (a point on one virtual face's edge but not its neighbour's?)");
+          NameOf(pointName, "point", segment.from) + " (a point on one virtual face's edge but not its neighbour's?)");
       }
+      next[segment.from] = segment.to;
     }
+    first = end;
   }
   std::vector<std::vector<std::size_t>> loops;
-  while (!next.empty())
+  for (std::size_t start = 0; start < pointCount; ++start)
   {
-    std::vector<std::size_t> loop{ next.begin()->first };
+    if (next[start] == None)
+    {
+      continue;
+    }
+    std::vector<std::size_t> loop{ start };
     while (true)
     {
-      const auto it = next.find(loop.back());
-      if (it == next.end())
+      const std::size_t following = next[loop.back()];
+      if (following == None)
       {
         throw InputError("the virtual faces do not conform: the face's boundary stops at " +
           NameOf(pointName, "point", loop.back()));
       }
-      const std::size_t following = it->second;
-      next.erase(it);
+      next[loop.back()] = None;
       if (following == loop.front())
       {
         break;
@@ -465,7 +488,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
   PhaseClock clock;
   if (options.verifyInput)
   {
-    std::vector<std::vector<std::size_t>> loops = BoundaryLoops(cycles, pointName);
+    std::vector<std::vector<std::size_t>> loops = BoundaryLoops(points.size(), cycles, pointName);
     // CheckPartition wants the outer loop first.
     std::stable_sort(loops.begin(), loops.end(),
       [&](const auto& a, const auto& b) { return TwiceArea(points, a) > TwiceArea(points, b); });

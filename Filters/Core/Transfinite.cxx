@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <limits>
 
 namespace ags
@@ -66,18 +67,21 @@ double MinimumScaledJacobian(const std::vector<Point2>& nodes, const std::vector
 bool AnyScaledJacobianBelow(const std::vector<Point2>& nodes, const std::vector<Quad>& quads,
   std::size_t firstQuad, double threshold)
 {
-  // cross / (|e1| |e2|) < t, squared where both sides are non-negative.
   const double squared = threshold * threshold;
   for (std::size_t q = firstQuad; q < quads.size(); ++q)
   {
+    const Quad& quad = quads[q];
+    const Point2 p[4] = { nodes[quad[0]], nodes[quad[1]], nodes[quad[2]], nodes[quad[3]] };
+    const Point2 edge[4] = { p[1] - p[0], p[2] - p[1], p[3] - p[2], p[0] - p[3] };
+    const double length[4] = { Dot(edge[0], edge[0]), Dot(edge[1], edge[1]), Dot(edge[2], edge[2]),
+      Dot(edge[3], edge[3]) };
     for (std::size_t k = 0; k < 4; ++k)
     {
-      const Point2 corner = nodes[quads[q][k]];
-      const Point2 e1 = nodes[quads[q][(k + 1) % 4]] - corner;
-      const Point2 e2 = nodes[quads[q][(k + 3) % 4]] - corner;
-      const double cross = Cross(e1, e2);
-      const bool below = threshold > 0.0 ? (cross <= 0.0 || cross * cross < squared * Dot(e1, e1) * Dot(e2, e2))
-                                         : cross <= threshold * std::sqrt(Dot(e1, e1) * Dot(e2, e2));
+      const std::size_t before = (k + 3) % 4;
+      const double cross = -Cross(edge[k], edge[before]);
+      const double lengths = length[k] * length[before];
+      const bool below = threshold > 0.0 ? (cross <= 0.0 || cross * cross < squared * lengths)
+                                         : cross <= threshold * std::sqrt(lengths);
       if (below)
       {
         return true;
@@ -128,33 +132,28 @@ std::size_t FillPatch(const std::array<std::vector<std::size_t>, 4>& sides,
       nodes.push_back(p);
     }
   }
-  // Node (i, j) of the patch grid: boundary nodes from the sides, the rest from above.
-  auto at = [&](std::size_t i, std::size_t j) -> std::size_t {
-    if (j == 0)
-    {
-      return bottom[i];
-    }
-    if (j == m)
-    {
-      return top[i];
-    }
-    if (i == 0)
-    {
-      return left[j];
-    }
-    if (i == n)
-    {
-      return right[j];
-    }
-    return first + (j - 1) * (n - 1) + (i - 1);
-  };
+  // The node ids of grid rows j and j + 1: boundary nodes from the sides, the rest from
+  // above; each row's cells between them.
   Reserve(quads, quads.size() + n * m);
+  std::vector<std::size_t> below(bottom.begin(), bottom.end());
+  std::vector<std::size_t> above(n + 1);
   for (std::size_t j = 0; j < m; ++j)
   {
+    if (j + 1 == m)
+    {
+      above.assign(top.begin(), top.end());
+    }
+    else
+    {
+      above[0] = left[j + 1];
+      std::iota(above.begin() + 1, above.end() - 1, first + j * (n - 1));
+      above[n] = right[j + 1];
+    }
     for (std::size_t i = 0; i < n; ++i)
     {
-      quads.push_back({ at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1) });
+      quads.push_back({ below[i], below[i + 1], above[i + 1], above[i] });
     }
+    std::swap(below, above);
   }
   return first;
 }

@@ -944,6 +944,22 @@ NotchDiagram DiagramBuilder::Notch()
   auto pairRadius = [&](std::size_t r) {
     return std::max(2.0 * best[r].length, 0.5 * this->Options.elementSize);
   };
+  // The paper's pairs (Fig. 7, eqn 6) are reflex vertices whose two lines would leave a
+  // sliver between them: one lies within an element size of the other's own line or of
+  // the extension of one of its edges (the orthogonal directions of a rectilinear face).
+  // A pair farther off would trade two orthogonal lines for one slanted across the face:
+  // on a rectilinear face, no rectangles.
+  auto nearOwnLines = [&](std::size_t r, Point2 other) {
+    const std::size_t g = this->Reflex[r];
+    const Point2 v = this->Edges.Position(g);
+    const Point2 offset = other - v;
+    const Point2 ownLine = this->Edges.PositionAt(best[r].end.segment, best[r].end.t) - v;
+    const double ownLength = Length(ownLine);
+    const double near = this->Options.elementSize;
+    return (ownLength > 0.0 && std::fabs(Cross(ownLine, offset)) <= near * ownLength) ||
+      std::fabs(Cross(this->UnitEdges[g].first, offset)) <= near ||
+      std::fabs(Cross(this->UnitEdges[g].second, offset)) <= near;
+  };
   // Found per thread, then joined in reflex order: the same list as one thread finds.
   const std::size_t threads =
     ThreadCount(this->Options.threads, this->Reflex.size(), PairSearchesPerThread);
@@ -977,7 +993,8 @@ NotchDiagram DiagramBuilder::Notch()
         const std::size_t h = this->Reflex[q];
         const Point2 w = this->Edges.Position(h);
         const FarEnd end{ h, 0.0 };
-        if (q == r || !this->Resolves(g, w - v) || !this->Resolves(h, v - w))
+        if (q == r || !this->Resolves(g, w - v) || !this->Resolves(h, v - w) ||
+          !(nearOwnLines(r, w) || nearOwnLines(q, v)))
         {
           continue;
         }

@@ -254,6 +254,37 @@ TEST(TShapeNotchDiagram, OneSplitLineResolvesBothReflexVertices)
   EXPECT_EQ(d.diagram.partCount, 2u);
 }
 
+/// A Z: reflex vertices (60,40) and (40,60) 20 apart across each other's lines; their
+/// diagonal (W 1.11) is cheaper than their two orthogonal lines (0.85 each).
+Outline ZShape()
+{
+  return { { 0, 0 }, { 60, 0 }, { 60, 40 }, { 100, 40 }, { 100, 100 }, { 40, 100 }, { 40, 60 }, { 0, 60 } };
+}
+
+TEST(ZShapeNotchDiagram, ReflexVerticesFarFromEachOthersLinesKeepTheirOrthogonalLines)
+{
+  // 20 off each other's lines at ElementSize 5: no sliver between their lines, so no pair
+  // (paper Fig. 7): two orthogonal lines, and the Z is cut into rectangles.
+  const Diagrammed d = BuildDiagram({ ZShape() });
+  ASSERT_EQ(d.diagram.splitLines.size(), 2u);
+  for (const SplitLine& line : d.diagram.splitLines)
+  {
+    EXPECT_FALSE(line.resolvesBoth);
+    const Vec3 start = d.Start(line);
+    const Vec3 end = d.End(line);
+    EXPECT_TRUE(std::fabs(start.x - end.x) < PositionTolerance || std::fabs(start.y - end.y) < PositionTolerance)
+      << "a slanted line from (" << start.x << ", " << start.y << ") to (" << end.x << ", " << end.y << ")";
+  }
+}
+
+TEST(ZShapeNotchDiagram, ReflexVerticesWithinAnElementOfEachOthersLinesShareOne)
+{
+  // At ElementSize 25 the 20 between them is a sliver: the diagonal resolves both.
+  const Diagrammed d = BuildDiagram({ ZShape() }, Options(25.0));
+  ASSERT_EQ(d.diagram.splitLines.size(), 1u);
+  EXPECT_TRUE(d.diagram.splitLines[0].resolvesBoth);
+}
+
 // ---- MinEdgeEndDistance ------------------------------------------------------------------
 
 TEST(MinEdgeEndDistance, ByDefaultTheElementSizeMakesTheReflexVertexTakeAnotherChoice)

@@ -95,8 +95,8 @@ class MesherTest(unittest.TestCase):
 
     def check_mesh(self, face, element_size, label, rectilinear, diagram_type=vtkNotchDiagramBuilder.NOTCH):
         mesh = self.pipeline.mesh(face, element_size, diagram_type)
-        # Right angles need rectangles: a stage-2 line may run slanted (eqn 5 and 6 weigh
-        # orthogonality against length), and a slanted side cannot have right angles.
+        # Right angles need rectangles: a stage-2 line may run slanted (eqn 5 trades
+        # orthogonality for no sliver), and a slanted side cannot have right angles.
         rectilinear = rectilinear and self.pipeline.all_rectangles()
         self.assertEqual(self.pipeline.errors.messages, [], label)
         summary = meshcheck.summary(mesh, face)
@@ -182,6 +182,9 @@ class MesherTest(unittest.TestCase):
         rectangles = self.check_random_faces(self.random_faces(), vtkNotchDiagramBuilder.NOTCH)
         print("notch diagram: %d of %d random rectilinear faces cut into rectangles only"
               % (rectangles, FACES_WITHOUT_HOLES + FACES_WITH_HOLES))
+        # 771 since pairs are the paper's close ones (415 when any cheaper pair was taken);
+        # the rest keep eqn (5)'s slanted lines that avoid slivers.
+        self.assertGreaterEqual(rectangles, 750)
 
     def test_random_rectilinear_faces_in_minimum_rectangles(self):
         # Every part a rectangle: every mesh all right angles, without irregular nodes.

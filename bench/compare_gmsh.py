@@ -1,8 +1,9 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Quality and speed against Gmsh: every bundled face (Data/faces.json) at its element size,
 meshed by Gmsh (Frontal-Delaunay for quads, Mesh.Algorithm 8, recombined by the blossom
-algorithm, Mesh.RecombinationAlgorithm 1, and separately by blossom full-quad, 3) and by our
-pipeline (stages 1 to 4), both judged by
+algorithm, Mesh.RecombinationAlgorithm 1, and separately by blossom full-quad, 3; each with
+every input segment a Gmsh line, and again with each run between corners one spline) and
+by our pipeline (stages 1 to 4), all judged by
 Testing/Python/meshcheck.py. Prints a Markdown table, the totals, and whether Gmsh still
 dies with its default Mesh.CrossFieldClosestPoint.
 
@@ -41,7 +42,12 @@ from artgallerysubmap import (vtkConcavityMarker, vtkNotchDiagramBuilder, vtkSub
 
 #: The Python with python3-gmsh, for the child processes (pvpython's sys.executable is vtkpython).
 SYSTEM_PYTHON = "/usr/bin/python3"
-GMSH_METHODS = [(1, "gmsh blossom (1)"), (3, "gmsh blossom full-quad (3)")]
+#: (Mesh.RecombinationAlgorithm, spline_corner_turn of gmsh_face.mesh_face, label): every
+#: input segment a Gmsh line (Gmsh must put a node on every input point, which on faceted
+#: arcs is finer than the element size), or each run between corners turning by more than
+#: 30° one spline (Gmsh places its nodes freely along it, as ours go along the input).
+GMSH_METHODS = [(1, None, "gmsh blossom (1)"), (3, None, "gmsh blossom full-quad (3)"),
+                (1, 30.0, "gmsh blossom (1), splines"), (3, 30.0, "gmsh blossom full-quad (3), splines")]
 OURS = "ours (submap TFI)"
 
 
@@ -118,10 +124,10 @@ def how_it_ended(returncode):
     return "exit %d" % returncode
 
 
-def run_gmsh(loops, element_size, algorithm, repeat, in_subprocess):
+def run_gmsh(loops, element_size, algorithm, spline_corner_turn, repeat, in_subprocess):
     """Gmsh's mesh of the face as a vtkPolyData, with the result of gmsh_face.mesh_face."""
     request = {"loops": loops, "element_size": element_size, "recombination_algorithm": algorithm,
-               "cross_field_closest_point": 0, "repeat": repeat}
+               "cross_field_closest_point": 0, "repeat": repeat, "spline_corner_turn": spline_corner_turn}
     if in_subprocess:
         result, returncode = gmsh_in_child(request)
         if result is None:
@@ -216,7 +222,7 @@ def main():
             parser.error("no such face in faces.json: " + ", ".join(unknown))
         faces = [f for f in faces if f["name"] in wanted]
 
-    methods = [label for _, label in GMSH_METHODS] + [OURS]
+    methods = [label for _, _, label in GMSH_METHODS] + [OURS]
     totals = {label: 0.0 for label in methods}
     ours_complete = True
     rows, notes, failures, crash_checks, version = [], [], [], [], None
@@ -224,9 +230,9 @@ def main():
         name, size = entry["name"], float(entry["element_size"])
         face, loops = read_face(os.path.join(args.data, entry["file"]))
         area_of_face = face_area(loops)
-        for algorithm, label in GMSH_METHODS:
+        for algorithm, splines, label in GMSH_METHODS:
             try:
-                mesh, result = run_gmsh(loops, size, algorithm, args.repeat, args.gmsh_subprocess)
+                mesh, result = run_gmsh(loops, size, algorithm, splines, args.repeat, args.gmsh_subprocess)
             except Exception as error:
                 failures.append("%s, %s: %s" % (name, label, error))
                 rows.append("| %s | %s | - | failed: %s |  |  |  |  |  |" % (name, label, error))
@@ -255,8 +261,9 @@ def main():
             rows.append(table_row(name, OURS, 1e3 * seconds, summary))
             notes += mesh_notes(name, OURS, summary, area_of_face, size)
         if not args.no_crash_check:
-            for algorithm, label in GMSH_METHODS:
-                crash_checks.append((name, label, check_default_closest_point(loops, size, algorithm)))
+            for algorithm, splines, label in GMSH_METHODS:
+                if splines is None:
+                    crash_checks.append((name, label, check_default_closest_point(loops, size, algorithm)))
 
     print("Gmsh %s, Mesh.Algorithm 8, Mesh.RecombineAll 1, Mesh.CrossFieldClosestPoint 0, "
           "Mesh.MeshSizeMin = Mesh.MeshSizeMax = the face's element size; Gmsh %s; "
@@ -268,9 +275,9 @@ def main():
     for row in rows:
         print(row)
     print()
-    line = ", ".join("%s %.1f ms" % (label, 1e3 * totals[label]) for _, label in GMSH_METHODS)
+    line = ", ".join("%s %.1f ms" % (label, 1e3 * totals[label]) for _, _, label in GMSH_METHODS)
     if ours_complete:
-        ratios = ", ".join("%s / ours %.2f" % (label, totals[label] / totals[OURS]) for _, label in GMSH_METHODS)
+        ratios = ", ".join("%s / ours %.2f" % (label, totals[label] / totals[OURS]) for _, _, label in GMSH_METHODS)
         print("Totals: %s, %s %.1f ms; %s." % (line, OURS, 1e3 * totals[OURS], ratios))
     else:
         print("Totals: %s; %s: errors, no ratio." % (line, OURS))

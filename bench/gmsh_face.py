@@ -13,6 +13,7 @@ mesh_face) and writes the result as JSON on standard output:
     echo '{"loops": [[[0,0,0],[4,0,0],[4,3,0],[0,3,0]]], "element_size": 1,
            "recombination_algorithm": 1}' | /usr/bin/python3 bench/gmsh_face.py"""
 import json
+import math
 import statistics
 import sys
 import time
@@ -44,13 +45,44 @@ def outer_first(loops):
     return [loops[outer]] + [loop for k, loop in enumerate(loops) if k != outer]
 
 
-def _build_face(loops, element_size):
-    """Points, lines, curve loops and one plane surface with holes, in the current model."""
+def _turn_degrees(before, here, after):
+    """How far the boundary turns at `here` (0 where it runs straight on)."""
+    a = [here[c] - before[c] for c in range(3)]
+    b = [after[c] - here[c] for c in range(3)]
+    dot = sum(a[c] * b[c] for c in range(3))
+    norm = (sum(x * x for x in a) * sum(x * x for x in b)) ** 0.5
+    return math.degrees(math.acos(max(-1.0, min(1.0, dot / norm)))) if norm > 0.0 else 0.0
+
+
+def _corner_runs(loop, corner_turn):
+    """The loop's segments (by index) in runs between its corners, the points where it
+    turns by more than corner_turn degrees; a loop with fewer than two corners (a circle) in
+    four runs."""
+    n = len(loop)
+    corners = [k for k in range(n) if _turn_degrees(loop[k - 1], loop[k], loop[(k + 1) % n]) > corner_turn]
+    if len(corners) < 2:
+        corners = [k * n // 4 for k in range(4)]
+    return [[(corners[j] + s) % n for s in range((corners[(j + 1) % len(corners)] - corners[j]) % n or n)]
+            for j in range(len(corners))]
+
+
+def _build_face(loops, element_size, spline_corner_turn=None):
+    """Points, curves, curve loops and one plane surface with holes, in the current model:
+    each input segment a line, or with spline_corner_turn, each run of segments between two
+    corners one spline through its points, which Gmsh meshes as one curve, placing its
+    boundary nodes along it as it likes (as ours do along the input) instead of on every
+    input point. (Gmsh 4.8.4's compound curves leave the input points in place.)"""
     curve_loops = []
     for loop in outer_first(loops):
         points = [gmsh.model.geo.addPoint(p[0], p[1], p[2], element_size) for p in loop]
-        lines = [gmsh.model.geo.addLine(points[k], points[(k + 1) % len(points)]) for k in range(len(points))]
-        curve_loops.append(gmsh.model.geo.addCurveLoop(lines))
+        if spline_corner_turn is None:
+            curves = [gmsh.model.geo.addLine(points[k], points[(k + 1) % len(points)]) for k in range(len(points))]
+        else:
+            curves = []
+            for run in _corner_runs(loop, spline_corner_turn):
+                ends = [points[k] for k in run] + [points[(run[-1] + 1) % len(points)]]
+                curves.append(gmsh.model.geo.addLine(*ends) if len(ends) == 2 else gmsh.model.geo.addSpline(ends))
+        curve_loops.append(gmsh.model.geo.addCurveLoop(curves))
     surface = gmsh.model.geo.addPlaneSurface(curve_loops)
     gmsh.model.geo.synchronize()
     return surface
@@ -85,12 +117,13 @@ def _mesh_elements():
     return nodes, quads, triangles, others
 
 
-def mesh_face(loops, element_size, recombination_algorithm, cross_field_closest_point=0, repeat=3):
+def mesh_face(loops, element_size, recombination_algorithm, cross_field_closest_point=0, repeat=3,
+              spline_corner_turn=None):
     """Meshes the face with Mesh.Algorithm 8, Mesh.RecombineAll 1, the given
     Mesh.RecombinationAlgorithm and Mesh.MeshSizeMin = Mesh.MeshSizeMax = element_size,
     `repeat` times (the mesh cleared in between). cross_field_closest_point sets
     Mesh.CrossFieldClosestPoint; None leaves Gmsh's default (1, with which Gmsh 4.8.4's
-    Algorithm 8 dies of a segmentation fault).
+    Algorithm 8 dies of a segmentation fault). spline_corner_turn: see _build_face.
 
     Returns a dict: nodes ([x, y, z] each), quads and triangles (node indices), other_elements
     (a count), seconds (wall time of each generate(2)), median_seconds, errors (Gmsh's error
@@ -101,7 +134,7 @@ def mesh_face(loops, element_size, recombination_algorithm, cross_field_closest_
         gmsh.option.setNumber("General.Terminal", 0)
         gmsh.logger.start()
         gmsh.model.add("face")
-        _build_face(loops, element_size)
+        _build_face(loops, element_size, spline_corner_turn)
         gmsh.option.setNumber("Mesh.Algorithm", FRONTAL_DELAUNAY_FOR_QUADS)
         gmsh.option.setNumber("Mesh.RecombineAll", 1)
         gmsh.option.setNumber("Mesh.RecombinationAlgorithm", recombination_algorithm)

@@ -33,3 +33,13 @@ ags_add_pvpython_test(Python.MesherErrors test_mesher_errors.py)
 ags_add_pvpython_test(Python.MesherSizes test_mesher_sizes.py)
 ags_add_pvpython_test(Python.SmoothHoleSplits test_smooth_hole_splits.py)
 ags_add_pvpython_test(Python.InputBoundary test_input_boundary.py)
+
+# The benchmark against Gmsh on two faces, once each: it runs, Gmsh meshes both ways and
+# nothing fails (its numbers are for bench/, not judged here).
+add_test(NAME Bench.CompareGmsh COMMAND ${AGS_PVPYTHON} "${PROJECT_SOURCE_DIR}/bench/compare_gmsh.py"
+  --faces l_shape,l_fillet --repeat 1 --no-crash-check)
+set_tests_properties(Bench.CompareGmsh PROPERTIES
+  ENVIRONMENT "${ags_python_env}"
+  PASS_REGULAR_EXPRESSION "Totals: .*ours"
+  FAIL_REGULAR_EXPRESSION "Failures:;Traceback"
+  TIMEOUT 300)

@@ -13,6 +13,8 @@ packages=(
   libglpk-dev          # stage 4: the interval assignment MILP
   liblemon-dev         # stage 4: the interval assignment's network components (network simplex)
   gmsh python3-gmsh    # bench/: the quality and speed comparison with Gmsh
+  python3-meshio       # examples/export_mesh.py: Gmsh .msh 4.1 and Abaqus .inp
+  python3-matplotlib   # examples/sweep_element_size.py: the plots
 )
 
 missing=()

@@ -43,3 +43,14 @@ set_tests_properties(Bench.CompareGmsh PROPERTIES
   PASS_REGULAR_EXPRESSION "Totals: .*ours"
   FAIL_REGULAR_EXPRESSION "Failures:;Traceback"
   TIMEOUT 300)
+
+# examples/: the exports read back (meshio, ParaView's readers, Gmsh), and the element-size
+# sweep writes its plot.
+ags_add_pvpython_test(Python.Exports test_exports.py)
+add_test(NAME Examples.SweepElementSize COMMAND ${AGS_PVPYTHON} "${PROJECT_SOURCE_DIR}/examples/sweep_element_size.py"
+  "${PROJECT_SOURCE_DIR}/Data/l_fillet.vtp" "${PROJECT_BINARY_DIR}/Testing/Temporary/sweep_l_fillet.png" --sizes 6,12)
+set_tests_properties(Examples.SweepElementSize PROPERTIES
+  ENVIRONMENT "${ags_python_env}"
+  PASS_REGULAR_EXPRESSION "wrote .*sweep_l_fillet.png"
+  FAIL_REGULAR_EXPRESSION "Traceback;ERROR: "
+  TIMEOUT 120)

@@ -54,3 +54,6 @@ set_tests_properties(Examples.SweepElementSize PROPERTIES
   PASS_REGULAR_EXPRESSION "wrote .*sweep_l_fillet.png"
   FAIL_REGULAR_EXPRESSION "Traceback;ERROR: "
   TIMEOUT 120)
+# examples/four_stages.pvsm: loaded as a user would, compared with its baseline.
+ags_add_pvpython_test(Examples.FourStagesState test_four_stages_state.py)
+set_tests_properties(Examples.FourStagesState PROPERTIES LABELS render)

@@ -2,7 +2,8 @@ set(classes
   vtkConcavityMarker
   vtkNotchDiagramBuilder
   vtkVirtualFacePartitioner
-  vtkSubmapTFIMesher)
+  vtkSubmapTFIMesher
+  vtkSubmapMesh)
 
 vtk_module_add_module(ArtGallerySubmap::Filters
   CLASSES ${classes}

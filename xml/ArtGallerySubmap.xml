@@ -308,5 +308,109 @@
         <RepresentationType view="RenderView" type="Surface With Edges"/>
       </Hints>
     </SourceProxy>
+    <SourceProxy name="SubmapMesh" class="vtkSubmapMesh" label="Submap Mesh">
+      <Documentation
+        long_help="Meshes planar faces with conforming quads in one step: the four Art Gallery submap stages (Concavity Marker, Notch Diagram Builder, Virtual Face Partitioner, Submap TFI Mesher) run inside."
+        short_help="Quad-mesh planar faces in one step.">
+        Input: planar faces as closed polylines or polygon cells, as for the Concavity
+        Marker. The four stages run with their defaults but for the parameters here. Output
+        port Mesh is the Submap TFI Mesher's output (quads with VirtualFaceId, FaceId,
+        Smoothed, OnBoundary, VertexKind and the quality summary in the field data); output
+        port Partition is the Virtual Face Partitioner's (one polygon per virtual face), to
+        see why the mesh looks as it does. Both equal the four stages chained by hand. An
+        error in a stage is reported once, naming the stage, and leaves both outputs empty.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>Planar faces as closed polylines or polygon cells.</Documentation>
+      </InputProperty>
+      <OutputPort name="Mesh" index="0"/>
+      <OutputPort name="Partition" index="1"/>
+      <DoubleVectorProperty name="ElementSize" command="SetElementSize"
+                            number_of_elements="1" default_values="1.0">
+        <DoubleRangeDomain name="range" min="1e-12"/>
+        <Documentation>
+          Target element size of the mesh, in model units. Boundary features much smaller
+          than it are ignored. Must be positive.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="AngleTolerance" command="SetAngleTolerance"
+                            number_of_elements="1" default_values="60.0">
+        <DoubleRangeDomain name="range" min="0.0" max="89.0"/>
+        <Documentation>
+          Concavity Marker: a node is reflex when its interior angle exceeds 270 - this many
+          degrees (the paper uses 60).
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="DiagramType" command="SetDiagramType"
+                         number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Notch"/>
+          <Entry value="1" text="Dent"/>
+          <Entry value="2" text="Minimum Rectangles"/>
+        </EnumerationDomain>
+        <Documentation>
+          Notch Diagram Builder: the notch diagram (the method), the dent diagram, or the
+          fewest rectangles of a rectilinear face (other faces are refused with an error).
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="AngleWeight" command="SetAngleWeight"
+                            number_of_elements="1" default_values="0.25">
+        <DoubleRangeDomain name="range" min="0.0" max="10.0"/>
+        <Documentation>
+          Notch Diagram Builder: W_a of eqn 5, the weight of each |cos| of the angles a split
+          line makes with the boundary edges at its ends.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="LengthWeight" command="SetLengthWeight"
+                            number_of_elements="1" default_values="2.0">
+        <DoubleRangeDomain name="range" min="0.0" max="100.0"/>
+        <Documentation>
+          Notch Diagram Builder: W_l of eqn 5, the weight of a split line's length relative to
+          the diagonal of the face's bounding box.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="SmoothHoleSplits" command="SetSmoothHoleSplits"
+                         number_of_elements="1" default_values="4">
+        <IntRangeDomain name="range" min="0" max="16"/>
+        <Documentation>
+          Notch Diagram Builder: virtual reflex vertices put on each smooth (corner-free)
+          hole, so that split lines cut it (the paper splits circular holes in four).
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="SmoothingThreshold" command="SetSmoothingThreshold"
+                            number_of_elements="1" default_values="0.5" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>
+          Submap TFI Mesher: a patch whose smallest scaled Jacobian after transfinite
+          interpolation is below this has its interior nodes smoothed.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="SmoothingIterations" command="SetSmoothingIterations"
+                         number_of_elements="1" default_values="100" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="10000"/>
+        <Documentation>Submap TFI Mesher: the most sweeps of the smoother over one patch.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ComputeQuality" command="SetComputeQuality"
+                         number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Submap TFI Mesher: compute the quality summary of the field data
+          (MinScaledJacobian, OrthogonalQuadPercent).
+        </Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="Art Gallery Submap"/>
+        <RepresentationType view="RenderView" type="Surface With Edges"/>
+        <!-- The partition lies under the mesh: shown on demand, not on Apply. -->
+        <View type="None" port="1"/>
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -8,8 +8,10 @@
 
 #include "Core/Geometry.h"
 #include "Core/InputError.h"
+#include "Core/Progress.h"
 
 #include "vtkAbstractArray.h"
+#include "vtkAlgorithm.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -80,6 +82,17 @@ inline void CheckPointIds(vtkIdType cellId, vtkIdType size, const vtkIdType* ids
         std::to_string(ids[k]) + ", but the input has " + std::to_string(pointCount) + " points");
     }
   }
+}
+
+/// The core's progress callback for item `item` of `count` (a face, a step): moves the
+/// algorithm's progress from item / count to (item + 1) / count, and asks the core to stop
+/// once the algorithm is to abort (CheckAbort: its own flag, or its container's).
+inline ags::ProgressCallback ItemProgress(vtkAlgorithm* algorithm, std::size_t item, std::size_t count)
+{
+  return [algorithm, item, count](double fraction) {
+    algorithm->UpdateProgress((static_cast<double>(item) + fraction) / static_cast<double>(count));
+    return !algorithm->CheckAbort();
+  };
 }
 
 /// A named array of `size` values, to be filled with SetValue.

@@ -261,10 +261,6 @@ int vtkConcavityMarker::RequestData(
   options.angleTolerance = this->AngleTolerance;
   options.featureAngle = this->FeatureAngle;
   options.maximumNodeCount = static_cast<std::size_t>(this->MaximumNodeCount);
-  auto progress = [this](double fraction) {
-    this->UpdateProgress(fraction);
-    return !this->CheckAbort();
-  };
 
   ags::ConcavityResult result;
   std::vector<ags::InputLoop> loops;
@@ -276,10 +272,10 @@ int vtkConcavityMarker::RequestData(
     ags::CheckOptions(options);
     vtkDataArray* faceIds = input->GetCellData()->GetArray("FaceId");
     loops = ReadLoops(input, faceIds);
-    const std::vector<ags::Face> faces = ags::BuildFaces(
-      loops, faceIds != nullptr, [&](double f) { return progress(0.5 * f); });
-    result =
-      ags::MarkConcavity(faces, options, [&](double f) { return progress(0.5 + 0.5 * f); });
+    // Building the faces (validation) and marking take about as long as each other.
+    const std::vector<ags::Face> faces =
+      ags::BuildFaces(loops, faceIds != nullptr, agsvtk::ItemProgress(this, 0, 2));
+    result = ags::MarkConcavity(faces, options, agsvtk::ItemProgress(this, 1, 2));
   }
   catch (const ags::InputError& error)
   {

@@ -475,18 +475,17 @@ int vtkNotchDiagramBuilder::RequestData(
       {
         FreezeCountedEdges(faces[f], boundary, frozenEdges);
       }
-      diagrams.push_back(
-        ags::BuildNotchDiagram(faces[f].face, options, faces[f].frozen, frozenEdges));
-      this->UpdateProgress(static_cast<double>(f + 1) / static_cast<double>(faces.size()));
-      if (this->CheckAbort())
-      {
-        return 1;
-      }
+      diagrams.push_back(ags::BuildNotchDiagram(faces[f].face, options, faces[f].frozen,
+        frozenEdges, agsvtk::ItemProgress(this, f, faces.size())));
     }
   }
   catch (const ags::InputError& error)
   {
     vtkErrorMacro("" << error.what() << ".");
+    return 1;
+  }
+  catch (const ags::Aborted&)
+  {
     return 1;
   }
 

@@ -104,9 +104,9 @@ int vtkSubmapMesh::RequestData(
   mesher->SetSmoothingIterations(this->SmoothingIterations);
   mesher->SetComputeQuality(this->ComputeQuality);
 
-  const Stage stages[] = { { marker, "Concavity Marker", 0.15 },
-    { diagram, "Notch Diagram Builder", 0.25 }, { partitioner, "Virtual Face Partitioner", 0.15 },
-    { mesher, "Submap TFI Mesher", 0.45 } };
+  const Stage stages[] = { { marker, "Concavity Marker", 0.1 },
+    { diagram, "Notch Diagram Builder", 0.2 }, { partitioner, "Virtual Face Partitioner", 0.1 },
+    { mesher, "Submap TFI Mesher", 0.6 } };
   vtkNew<ProgressRelay> relay;
   relay->Target = this;
   double progressDone = 0.0;

@@ -547,17 +547,14 @@ std::vector<MeshedFace> MeshFaces(
     const ags::ItemNamer pointName = [&global](std::size_t p) {
       return "input point " + std::to_string(global[p]);
     };
-    auto progress = [self, f, &faces](double fraction) {
-      self->UpdateProgress((static_cast<double>(f) + fraction) / static_cast<double>(faces.size()));
-      return !self->CheckAbort();
-    };
     ags::EdgeDescriber describe;
     if (boundary)
     {
       describe = [&](const std::vector<std::size_t>& chain, const std::vector<ags::Point2>& positions,
                    bool onBoundary) { return onInput.Describe(chain, positions, onBoundary, pointName); };
     }
-    out.mesh = ags::MeshSubmap(planar, isVertex, cycles, options, describe, faceName, pointName, progress);
+    out.mesh = ags::MeshSubmap(planar, isVertex, cycles, options, describe, faceName, pointName,
+      agsvtk::ItemProgress(self, f, faces.size()));
   }
   return meshed;
 }

@@ -256,10 +256,13 @@ int vtkVirtualFacePartitioner::RequestData(
       ags::VirtualTopologyResult topology;
       std::vector<std::vector<std::size_t>> parts;
       std::string problem;
+      // The walk and the check take about as long as each other.
+      const ags::ProgressCallback walkProgress = agsvtk::ItemProgress(this, 2 * f, 2 * faces.size());
+      const ags::ProgressCallback checkProgress = agsvtk::ItemProgress(this, 2 * f + 1, 2 * faces.size());
       try
       {
         topology = ags::BuildVirtualFaces(
-          planar, loops, virtualEdges, cornerAngle, convexTolerance, edgeName);
+          planar, loops, virtualEdges, cornerAngle, convexTolerance, edgeName, walkProgress);
         parts.resize(topology.faces.size());
         for (std::size_t p = 0; p < parts.size(); ++p)
         {
@@ -268,7 +271,8 @@ int vtkVirtualFacePartitioner::RequestData(
         if (this->VerifyPartition)
         {
           problem = ags::CheckPartition(topology.points, loops, parts,
-            this->VerifyEveryPair ? ags::OverlapTest::EveryPair : ags::OverlapTest::WhereUnproven);
+            this->VerifyEveryPair ? ags::OverlapTest::EveryPair : ags::OverlapTest::WhereUnproven,
+            checkProgress);
         }
       }
       catch (const ags::InputError&)
@@ -307,12 +311,15 @@ int vtkVirtualFacePartitioner::RequestData(
         area.push_back(virtualFace.area);
         faceIdOfCell.push_back(face.faceId);
       }
-      this->UpdateProgress(static_cast<double>(f + 1) / static_cast<double>(faces.size()));
     }
   }
   catch (const ags::InputError& error)
   {
     vtkErrorMacro("" << error.what() << ".");
+    return 1;
+  }
+  catch (const ags::Aborted&)
+  {
     return 1;
   }
 

@@ -21,3 +21,9 @@ target_link_libraries(BenchMesher PRIVATE
 add_executable(BenchIntervals BenchIntervals.cxx)
 target_include_directories(BenchIntervals PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(BenchIntervals PRIVATE ArtGallerySubmapCore)
+
+# How soon vtkSubmapMesh returns after an abort: BenchAbort [vertices] [element size] [requests]
+add_executable(BenchAbort BenchAbort.cxx)
+target_include_directories(BenchAbort PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(BenchAbort PRIVATE
+  ArtGallerySubmapCore ArtGallerySubmap::Filters VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel)

@@ -1142,8 +1142,11 @@ private:
   std::vector<int> Candidate;
 };
 
+/// Components between progress reports (and abort checks): most take microseconds.
+constexpr std::size_t ComponentsPerReport = 256;
+
 IntervalSolution Solve(const IntervalProblem& problem, const ItemNamer& variableName,
-  const ItemNamer& equalityName, bool fastPaths)
+  const ItemNamer& equalityName, bool fastPaths, const ProgressCallback& progress)
 {
   ValidateVariables(problem, variableName);
   const Equalities equalities = NormalizeEqualities(problem, equalityName);
@@ -1153,8 +1156,10 @@ IntervalSolution Solve(const IntervalProblem& problem, const ItemNamer& variable
   solution.counts.assign(problem.variables.size(), 0);
   solution.componentCount = components.Size();
   ComponentSolver solver(problem, equalities, variableName, equalityName, solution.counts);
+  const LoopProgress componentProgress(progress, components.Size(), 0.0, 1.0, ComponentsPerReport);
   for (std::size_t c = 0; c < components.Size(); ++c)
   {
+    componentProgress(c);
     if (solver.Solve(components.Variables(c), components.EqualitiesOf(c), fastPaths))
     {
       ++solution.milpComponentCount;
@@ -1171,15 +1176,15 @@ IntervalSolution Solve(const IntervalProblem& problem, const ItemNamer& variable
 } // namespace
 
 IntervalSolution SolveIntervals(const IntervalProblem& problem, const ItemNamer& variableName,
-  const ItemNamer& equalityName)
+  const ItemNamer& equalityName, const ProgressCallback& progress)
 {
-  return Solve(problem, variableName, equalityName, true);
+  return Solve(problem, variableName, equalityName, true, progress);
 }
 
 IntervalSolution SolveIntervalsByMilp(const IntervalProblem& problem,
-  const ItemNamer& variableName, const ItemNamer& equalityName)
+  const ItemNamer& variableName, const ItemNamer& equalityName, const ProgressCallback& progress)
 {
-  return Solve(problem, variableName, equalityName, false);
+  return Solve(problem, variableName, equalityName, false, progress);
 }
 
 } // namespace ags

@@ -28,6 +28,7 @@
 #define ags_IntervalAssignment_h
 
 #include "InputError.h"
+#include "Progress.h"
 
 #include <cstddef>
 #include <limits>
@@ -77,13 +78,17 @@ struct IntervalSolution
 /// a component is infeasible: the message names the component's variables through
 /// `variableName` (e.g. "the split line in input cell 12 (frozen at 7)") and its equalities
 /// through `equalityName` (e.g. "opposite sides of virtual face 3"), at most 10 of each.
+/// Reports progress every few hundred components (one component is solved in one go);
+/// throws Aborted when `progress` asks to stop.
 IntervalSolution SolveIntervals(const IntervalProblem& problem,
-  const ItemNamer& variableName = {}, const ItemNamer& equalityName = {});
+  const ItemNamer& variableName = {}, const ItemNamer& equalityName = {},
+  const ProgressCallback& progress = {});
 
 /// The same, with every component that has an equality given to GLPK: no closed form for
 /// chains, no search. For tests and measurements; the objective is the same.
 IntervalSolution SolveIntervalsByMilp(const IntervalProblem& problem,
-  const ItemNamer& variableName = {}, const ItemNamer& equalityName = {});
+  const ItemNamer& variableName = {}, const ItemNamer& equalityName = {},
+  const ProgressCallback& progress = {});
 
 } // namespace ags
 

@@ -81,6 +81,8 @@ std::size_t ThreadCount(unsigned requested, std::size_t count, std::size_t perTh
 constexpr std::size_t SearchesPerThread = 256;
 constexpr std::size_t PairSearchesPerThread = 1024;
 constexpr std::size_t NodesPerThread = 4096;
+// Reflex vertices between progress reports (and abort checks): a few ms of search.
+constexpr std::size_t ReflexPerReport = 512;
 
 /// Calls work(chunk, first, last) on `threads` contiguous chunks [first, last) of
 /// [0, count), chunk 0 on the calling thread and the others on threads of their own, and
@@ -178,13 +180,16 @@ class DiagramBuilder
 {
 public:
   DiagramBuilder(const MarkedFace& face, const NotchDiagramOptions& options,
-    const std::vector<bool>& frozenLoops, const std::vector<FrozenEdge>& frozenEdges)
+    const std::vector<bool>& frozenLoops, const std::vector<FrozenEdge>& frozenEdges,
+    const ProgressCallback& progress)
     : Options(options)
+    , Progress(progress)
     , Edges(face, frozenLoops, frozenEdges)
     , MaxResolvedAngle(180.0 + options.splitAngleTolerance)
     , MinEndDistance(options.minEdgeEndDistance < 0 ? options.elementSize : options.minEdgeEndDistance)
     , Tree(SegmentsOf(this->Edges.Segments()))
   {
+    ReportProgress(progress, 0.07);
     const std::size_t nodes = this->Edges.NodeCount();
     for (std::size_t g = 0; g < nodes; ++g)
     {
@@ -361,6 +366,7 @@ private:
   };
 
   const NotchDiagramOptions& Options;
+  const ProgressCallback& Progress;
   FaceBoundary Edges;
   double MaxResolvedAngle;
   const double MinEndDistance;
@@ -749,7 +755,8 @@ NotchDiagram DiagramBuilder::Notch()
   // cache lines that every query writes).
   const std::size_t searchThreads =
     ThreadCount(this->Options.threads, this->Reflex.size(), SearchesPerThread);
-  ForEachChunk(this->Reflex.size(), searchThreads, [&](std::size_t, std::size_t first, std::size_t last) {
+  ChunkProgress searchProgress(this->Progress, 0.1, 0.7, ReflexPerReport);
+  ForEachChunk(this->Reflex.size(), searchThreads, [&](std::size_t chunk, std::size_t first, std::size_t last) {
     SegmentGrid::Scratch scratch(this->Edges.Segments());
     SegmentTree::Cursor cursor(this->Tree);
     std::vector<Ranked> candidates; // buffers reused for every vertex
@@ -758,6 +765,7 @@ NotchDiagram DiagramBuilder::Notch()
     std::vector<Found> found;
     for (std::size_t r = first; r < last; ++r)
     {
+      searchProgress.Step(chunk, r - first, last - first);
       const std::size_t g = this->Reflex[r];
       const double angleFloor = this->Options.angleWeight * this->MinimumAngleTerm(g);
       const Point2 v = this->Edges.Position(g);
@@ -948,12 +956,14 @@ NotchDiagram DiagramBuilder::Notch()
   const std::size_t threads =
     ThreadCount(this->Options.threads, this->Reflex.size(), PairSearchesPerThread);
   std::vector<std::vector<Pair>> pairsFound(threads);
+  ChunkProgress pairProgress(this->Progress, 0.7, 0.9, ReflexPerReport);
   ForEachChunk(this->Reflex.size(), threads, [&](std::size_t chunk, std::size_t first, std::size_t last) {
     SegmentGrid::Scratch scratch(this->Edges.Segments());
     SegmentTree::Cursor cursor(reflexTree);
     std::vector<Pair> found;
     for (std::size_t r = first; r < last; ++r)
     {
+      pairProgress.Step(chunk, r - first, last - first);
       const std::size_t g = this->Reflex[r];
       const Point2 v = this->Edges.Position(g);
       const double radius = pairRadius(r);
@@ -1099,8 +1109,11 @@ NotchDiagram DiagramBuilder::Dent()
   NotchDiagram diagram;
   diagram.reflexCount = this->Reflex.size();
   std::set<std::pair<std::tuple<std::size_t, double>, std::tuple<std::size_t, double>>> placed;
-  for (std::size_t g : this->Reflex)
+  const LoopProgress progress(this->Progress, this->Reflex.size(), 0.1, 0.9, ReflexPerReport);
+  for (std::size_t r = 0; r < this->Reflex.size(); ++r)
   {
+    progress(r);
+    const std::size_t g = this->Reflex[r];
     // Extend both edges at the reflex vertex into the face, to the first boundary point.
     for (const Point2& direction : this->EdgeExtensions(g))
     {
@@ -1418,7 +1431,8 @@ double SplitLineFactor(Point2 start, Point2 end, const std::pair<Point2, Point2>
 }
 
 NotchDiagram BuildNotchDiagram(const MarkedFace& face, const NotchDiagramOptions& options,
-  const std::vector<bool>& frozenLoops, const std::vector<FrozenEdge>& frozenEdges)
+  const std::vector<bool>& frozenLoops, const std::vector<FrozenEdge>& frozenEdges,
+  const ProgressCallback& progress)
 {
   if (!(options.elementSize > 0.0) || !std::isfinite(options.elementSize))
   {
@@ -1426,11 +1440,14 @@ NotchDiagram BuildNotchDiagram(const MarkedFace& face, const NotchDiagramOptions
   }
   MarkedFace split = face;
   SplitSmoothHoles(split, options.smoothHoleSplits);
-  DiagramBuilder builder(split, options, frozenLoops, frozenEdges);
+  ReportProgress(progress, 0.02);
+  DiagramBuilder builder(split, options, frozenLoops, frozenEdges, progress);
+  ReportProgress(progress, 0.1);
   NotchDiagram diagram = options.type == DiagramType::Dent ? builder.Dent()
     : options.type == DiagramType::MinimumRectangles      ? builder.Rectangles()
                                                           : builder.Notch();
   diagram.face = std::move(split);
+  ReportProgress(progress, 1.0);
   return diagram;
 }
 

@@ -10,6 +10,7 @@
 #define ags_NotchDiagram_h
 
 #include "Concavity.h"
+#include "Progress.h"
 
 #include <cstddef>
 #include <utility>
@@ -96,9 +97,11 @@ struct NotchDiagram
 };
 
 /// Builds the diagram of one stage-1 face. `frozenLoops[i]` freezes every edge of loop i.
-/// Throws InputError when a reflex vertex has no admissible split line.
+/// Throws InputError when a reflex vertex has no admissible split line. Reports progress
+/// every few hundred reflex vertices; throws Aborted when `progress` asks to stop.
 NotchDiagram BuildNotchDiagram(const MarkedFace& face, const NotchDiagramOptions& options,
-  const std::vector<bool>& frozenLoops = {}, const std::vector<FrozenEdge>& frozenEdges = {});
+  const std::vector<bool>& frozenLoops = {}, const std::vector<FrozenEdge>& frozenEdges = {},
+  const ProgressCallback& progress = {});
 
 /// The split-line factor of eqn (5) for a line from `start` to `end`, given the directions
 /// of the two boundary edges leaving each end (for an end inside an edge: the edge's two

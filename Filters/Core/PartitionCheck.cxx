@@ -185,6 +185,9 @@ bool IsSimple(const std::vector<Point>& corners)
                                      : CGAL::is_simple_2(corners.begin(), corners.end(), Kernel());
 }
 
+/// Parts between progress reports (and abort checks): about a millisecond of checks.
+constexpr std::size_t PartsPerReport = 1024;
+
 std::string Name(std::size_t part)
 {
   return "virtual face " + std::to_string(part);
@@ -195,7 +198,8 @@ std::string Name(std::size_t part)
 /// overlap test allocates.
 std::string CheckPartsAndEdges(const std::vector<Point2>& points,
   const std::vector<std::vector<std::size_t>>& loops,
-  const std::vector<std::vector<std::size_t>>& polygons, bool& anyWalksBothWays)
+  const std::vector<std::vector<std::size_t>>& polygons, bool& anyWalksBothWays,
+  const LoopProgress& progress)
 {
   // Each directed edge once; boundary sub-edges in the face's direction, others both ways.
   // The edges are kept by their start point (counted, then filled), a few per point, so that
@@ -235,6 +239,7 @@ std::string CheckPartsAndEdges(const std::vector<Point2>& points,
   std::vector<Point> corners;
   for (std::size_t p = 0; p < polygons.size(); ++p)
   {
+    progress(p);
     const auto& ids = polygons[p];
     const double area = TwiceArea(points, ids);
     if (ids.size() < 3 || !(area > 0.0))
@@ -387,10 +392,13 @@ bool WalksAnEdgeBothWays(const std::vector<std::size_t>& polygon)
 
 std::string CheckPartition(const std::vector<Point2>& points,
   const std::vector<std::vector<std::size_t>>& loops,
-  const std::vector<std::vector<std::size_t>>& polygons, OverlapTest overlapTest)
+  const std::vector<std::vector<std::size_t>>& polygons, OverlapTest overlapTest,
+  const ProgressCallback& progress)
 {
   bool anyWalksBothWays = false;
-  std::string problem = CheckPartsAndEdges(points, loops, polygons, anyWalksBothWays);
+  std::string problem = CheckPartsAndEdges(
+    points, loops, polygons, anyWalksBothWays, LoopProgress(progress, polygons.size(), 0.0, 0.8, PartsPerReport));
+  ReportProgress(progress, 0.8);
   if (!problem.empty() || (overlapTest == OverlapTest::WhereUnproven && !anyWalksBothWays))
   {
     return problem;

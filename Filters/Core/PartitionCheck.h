@@ -10,6 +10,7 @@
 #define ags_PartitionCheck_h
 
 #include "Geometry.h"
+#include "Progress.h"
 
 #include <cstddef>
 #include <string>
@@ -33,10 +34,11 @@ enum class OverlapTest
 /// closing id not repeated), `polygons` the parts, counter-clockwise. A part may walk an
 /// edge both ways (a bridge to a hole inside it); it is then simple but for that edge.
 /// Returns the first problem found, naming the parts by index, or an empty string.
+/// Reports progress every few thousand parts; throws Aborted when `progress` asks to stop.
 std::string CheckPartition(const std::vector<Point2>& points,
   const std::vector<std::vector<std::size_t>>& loops,
   const std::vector<std::vector<std::size_t>>& polygons,
-  OverlapTest overlapTest = OverlapTest::WhereUnproven);
+  OverlapTest overlapTest = OverlapTest::WhereUnproven, const ProgressCallback& progress = {});
 
 /// Whether a polygon repeats a point: it walks an edge both ways (a bridge), and is simple
 /// but for that edge at best. CheckPartition does not test such a part's edges against each

@@ -80,6 +80,8 @@ constexpr double SpokeImportance = 1.0;
 
 /// A face with fewer than three corners below this (degrees) becomes an O-grid.
 constexpr double RoundFaceCornerAngle = 150.0;
+/// Edges between progress reports (and abort checks) while they are described.
+constexpr std::size_t EdgesPerReport = 4096;
 
 /// The number of cells of sizes varying linearly from startSize to endSize that fit.
 double TargetCount(double length, double startSize, double endSize)
@@ -416,17 +418,24 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
       throw InputError("the virtual faces do not partition a face: their boundary has " +
         std::to_string(loops.size()) + " loops, but not one outer (counter-clockwise) loop with holes");
     }
-    const std::string problem = CheckPartition(points, loops, cycles);
+    const std::string problem = CheckPartition(
+      points, loops, cycles, OverlapTest::WhereUnproven, PartOf(progress, 0.0, 0.01));
     if (!problem.empty())
     {
       throw InputError("the virtual faces do not partition a face (" + problem + ")");
     }
   }
+  ReportProgress(progress, 0.01);
   PatchSplit split = SplitConcaveBends(
     points, vertexHint, cycles, options.bendTurn, 0.3 * options.elementSize);
+  ReportProgress(progress, 0.02);
   SplitRoundFaces(split, RoundFaceCornerAngle);
-  SubmapTopology topology = BuildSubmapTopology(split.points, split.vertexHint, split.cycles);
+  ReportProgress(progress, 0.025);
+  SubmapTopology topology =
+    BuildSubmapTopology(split.points, split.vertexHint, split.cycles, PartOf(progress, 0.025, 0.035));
+  ReportProgress(progress, 0.035);
   PickCorners(topology);
+  ReportProgress(progress, 0.04);
   auto nameOfFace = [&](std::size_t f) { return NameOf(faceName, "virtual face", split.origin[f]); };
   for (std::size_t f = 0; f < topology.faces.size(); ++f)
   {
@@ -447,8 +456,10 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
 
   const std::size_t edgeCount = topology.edges.size();
   std::vector<EdgeDescription> described(edgeCount);
+  const LoopProgress describeProgress(progress, edgeCount, 0.05, 0.07, EdgesPerReport);
   for (std::size_t e = 0; e < edgeCount; ++e)
   {
+    describeProgress(e);
     const std::vector<std::size_t>& chain = topology.edges[e].points;
     if (describe)
     {
@@ -489,9 +500,11 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
     }
     return std::string("a spoke of a polygon primitive");
   };
+  ReportProgress(progress, 0.07);
   IntervalSetup setup = SetUpIntervals(topology, described, nameOfFace);
-  const IntervalSolution solution = SolveIntervals(
-    setup.problem, variableName, [&](std::size_t q) { return setup.equalityNames[q]; });
+  ReportProgress(progress, 0.08);
+  const IntervalSolution solution = SolveIntervals(setup.problem, variableName,
+    [&](std::size_t q) { return setup.equalityNames[q]; }, PartOf(progress, 0.08, 0.2));
   ReportProgress(progress, 0.2);
 
   SubmapMesh mesh;
@@ -625,9 +638,12 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
     {
       sides[j] = SideIds(edgeNodes, SideUses(face, j));
     }
+    const double faceStart = 0.3 + 0.7 * static_cast<double>(f) / static_cast<double>(topology.faces.size());
+    const ProgressCallback rowProgress =
+      PartOf(progress, faceStart, faceStart + 0.7 / static_cast<double>(topology.faces.size()));
     if (face.type == PatchType::Map)
     {
-      FillPatch({ sides[0], sides[1], sides[2], sides[3] }, mesh.nodes, mesh.quads);
+      FillPatch({ sides[0], sides[1], sides[2], sides[3] }, mesh.nodes, mesh.quads, rowProgress);
     }
     else
     {

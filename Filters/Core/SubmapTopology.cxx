@@ -193,8 +193,12 @@ std::vector<std::size_t> PointsOfUse(const SubmapTopology& topology, const EdgeU
   return points;
 }
 
+/// Virtual faces between progress reports (and abort checks) while they are cut into uses.
+constexpr std::size_t CyclesPerReport = 1024;
+
 SubmapTopology BuildSubmapTopology(const std::vector<Point2>& points,
-  const std::vector<bool>& vertexHint, const std::vector<std::vector<std::size_t>>& cycles)
+  const std::vector<bool>& vertexHint, const std::vector<std::vector<std::size_t>>& cycles,
+  const ProgressCallback& progress)
 {
   SubmapTopology topology;
   topology.points = points;
@@ -246,10 +250,13 @@ SubmapTopology BuildSubmapTopology(const std::vector<Point2>& points,
       topology.isVertex[cycle[0]] = true; // a loop without corners: a circle, say
     }
   }
+  ReportProgress(progress, 0.2);
   EdgeIndex index(points.size());
   topology.faces.resize(cycles.size());
+  const LoopProgress cycleProgress(progress, cycles.size(), 0.2, 0.9, CyclesPerReport);
   for (std::size_t c = 0; c < cycles.size(); ++c)
   {
+    cycleProgress(c);
     topology.faces[c].uses = CutIntoUses(topology, index, cycles[c], c);
   }
   for (TopologyFace& face : topology.faces)

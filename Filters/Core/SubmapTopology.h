@@ -13,6 +13,7 @@
 #define ags_SubmapTopology_h
 
 #include "Geometry.h"
+#include "Progress.h"
 
 #include <cstddef>
 #include <vector>
@@ -61,9 +62,11 @@ struct SubmapTopology
 /// Builds the topology. A point is a vertex when `vertexHint[p]` is set (a stage 1–3
 /// vertex: corner, reflex, pair, interior or bridge vertex) or when it meets other than
 /// two edges. Faces with fewer than three vertices get vertices inserted at the middle of
-/// their longest edges.
+/// their longest edges. Reports progress every thousand faces or so; throws Aborted when
+/// `progress` asks to stop.
 SubmapTopology BuildSubmapTopology(const std::vector<Point2>& points,
-  const std::vector<bool>& vertexHint, const std::vector<std::vector<std::size_t>>& cycles);
+  const std::vector<bool>& vertexHint, const std::vector<std::vector<std::size_t>>& cycles,
+  const ProgressCallback& progress = {});
 
 /// Picks each face's logical corners and its patch type, to keep the cells closest to
 /// squares: every choice of k corners (a map for k = 4, a polygon primitive otherwise) is

@@ -87,8 +87,12 @@ bool AnyScaledJacobianBelow(const std::vector<Point2>& nodes, const std::vector<
   return false;
 }
 
+/// Rows of a patch between progress reports (and abort checks): patches smaller than this,
+/// nearly all of them, never report; a row of a 10^7-quad patch takes some 30 µs.
+constexpr std::size_t RowsPerReport = 64;
+
 std::size_t FillPatch(const std::array<std::vector<std::size_t>, 4>& sides,
-  std::vector<Point2>& nodes, std::vector<Quad>& quads)
+  std::vector<Point2>& nodes, std::vector<Quad>& quads, const ProgressCallback& progress)
 {
   const std::size_t n = sides[0].size() - 1; // cells along sides 0 and 2
   const std::size_t m = sides[1].size() - 1; // cells along sides 1 and 3
@@ -108,8 +112,10 @@ std::size_t FillPatch(const std::array<std::vector<std::size_t>, 4>& sides,
 
   const std::size_t first = nodes.size();
   Reserve(nodes, first + (n - 1) * (m - 1));
+  const LoopProgress rowProgress(progress, m, 0.0, 1.0, RowsPerReport);
   for (std::size_t j = 1; j < m; ++j)
   {
+    rowProgress(j);
     const Point2 l = nodes[left[j]];
     const Point2 r = nodes[right[j]];
     const double etaL = etaLeft[j];

@@ -8,6 +8,7 @@
 #define ags_Transfinite_h
 
 #include "Geometry.h"
+#include "Progress.h"
 
 #include <array>
 #include <cstddef>
@@ -25,9 +26,10 @@ using Quad = std::array<std::size_t, 4>;
 /// where the line joining the i-th nodes of sides 0 and 2 meets the line joining the j-th
 /// nodes of sides 3 and 1, in the patch's arclength parameters, blended by the Coons
 /// formula: on a rectangle whose opposite nodes line up the grid is exactly straight.
-/// Returns the index of the first interior node appended.
+/// Returns the index of the first interior node appended. A large patch reports its
+/// progress every few dozen rows; throws Aborted when `progress` asks to stop.
 std::size_t FillPatch(const std::array<std::vector<std::size_t>, 4>& sides,
-  std::vector<Point2>& nodes, std::vector<Quad>& quads);
+  std::vector<Point2>& nodes, std::vector<Quad>& quads, const ProgressCallback& progress = {});
 
 /// The scaled Jacobian of a 2D quad (Verdict's definition: the smallest corner cross
 /// product over the product of its edge lengths; 1 for a square, ≤ 0 when inverted).

@@ -432,7 +432,7 @@ std::vector<bool> MergeConvexNeighbours(const std::vector<Point2>& at,
 VirtualTopologyResult BuildVirtualFaces(const std::vector<Point2>& points,
   const std::vector<std::vector<std::size_t>>& loops,
   const std::vector<std::vector<std::size_t>>& virtualEdges, double cornerAngle,
-  double convexTolerance, const ItemNamer& namer)
+  double convexTolerance, const ItemNamer& namer, const ProgressCallback& progress)
 {
   auto edgeName = [&](std::size_t e) { return NameOf(namer, "virtual edge", e); };
   VirtualTopologyResult result;
@@ -482,6 +482,7 @@ VirtualTopologyResult BuildVirtualFaces(const std::vector<Point2>& points,
     }
   }
 
+  ReportProgress(progress, 0.4);
   const std::vector<Point2>& at = result.points;
   // An end of a virtual edge that nothing else meets dangles.
   {
@@ -511,8 +512,10 @@ VirtualTopologyResult BuildVirtualFaces(const std::vector<Point2>& points,
   }
 
   Walk walk = WalkFaces(at, halfEdges, boundaryHalfEdges);
+  ReportProgress(progress, 0.6);
   const std::vector<bool> removed =
     MergeConvexNeighbours(at, halfEdges, boundaryHalfEdges, 180.0 + convexTolerance, walk);
+  ReportProgress(progress, 0.8);
 
   // The merged faces in walk order: each from its first half-edge, as a walk would find them.
   std::vector<bool> traced(halfEdges.size(), false);
@@ -549,6 +552,7 @@ VirtualTopologyResult BuildVirtualFaces(const std::vector<Point2>& points,
     face.area = 0.5 * TwiceSignedArea(polygon);
     result.faces.push_back(std::move(face));
   }
+  ReportProgress(progress, 1.0);
   return result;
 }
 

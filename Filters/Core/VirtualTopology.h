@@ -17,6 +17,7 @@
 
 #include "Geometry.h"
 #include "InputError.h"
+#include "Progress.h"
 
 #include <cstddef>
 #include <string>
@@ -50,10 +51,11 @@ struct VirtualTopologyResult
 /// that dangles (an end on neither a loop nor another virtual edge) or a walk that does not
 /// close into a face.
 /// `edgeName` (optional) names each virtual edge in messages, e.g. "input cell 12".
+/// Reports progress after each pass; throws Aborted when `progress` asks to stop.
 VirtualTopologyResult BuildVirtualFaces(const std::vector<Point2>& points,
   const std::vector<std::vector<std::size_t>>& loops,
   const std::vector<std::vector<std::size_t>>& virtualEdges, double cornerAngle,
-  double convexTolerance, const ItemNamer& edgeName = {});
+  double convexTolerance, const ItemNamer& edgeName = {}, const ProgressCallback& progress = {});
 
 } // namespace ags
 

@@ -464,7 +464,7 @@ TEST(IntervalAssignment, ContradictingFrozenCountsNameTheirComponent)
   };
   for (const auto& solve : { ags::SolveIntervals, ags::SolveIntervalsByMilp })
   {
-    const std::string message = ErrorOf([&] { solve(problem, variableName, equalityName); });
+    const std::string message = ErrorOf([&] { solve(problem, variableName, equalityName, {}); });
     EXPECT_TRUE(Contains(message, "edge A (frozen at 7) and edge B (frozen at 5)"));
     EXPECT_TRUE(Contains(message, "opposite sides of virtual face 3"));
     EXPECT_FALSE(Contains(message, "edge Z")) << "it names a variable of another component";
@@ -681,7 +681,7 @@ TEST(IntervalAssignment, ATargetARoundingErrorFromAHalfIsSolved)
   problem.equalities.push_back({ { { 1, 1 }, { 4, -1 }, { 5, -1 } }, 0 });
   for (const auto solve : { &ags::SolveIntervals, &ags::SolveIntervalsByMilp })
   {
-    const ags::IntervalSolution solution = solve(problem, {}, {});
+    const ags::IntervalSolution solution = solve(problem, {}, {}, {});
     EXPECT_EQ(solution.counts[0] + solution.counts[1], solution.counts[2] + solution.counts[3]);
     EXPECT_EQ(solution.counts[1], solution.counts[4] + solution.counts[5]);
   }

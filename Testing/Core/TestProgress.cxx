@@ -1,12 +1,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Progress reporting, and stopping when the callback asks to.
+// Progress reporting, and stopping when the callback asks to: the helpers, stage 1, and
+// stage 2's search on several threads.
 #include "CoreTestShapes.h"
 
 #include "InputError.h"
+#include "NotchDiagram.h"
 #include "Progress.h"
+#include "Skyline.h"
 
 #include <gtest/gtest.h>
 
+#include <cstddef>
 #include <vector>
 
 namespace
@@ -46,6 +50,81 @@ TEST(Progress, MarkConcavityReportsNonDecreasingFractionsUpToOne)
     }
   }
   EXPECT_DOUBLE_EQ(reported.back(), 1.0);
+}
+
+/// A callback that records every fraction and asks to stop once one exceeds `stopAbove`.
+struct Recorder
+{
+  explicit Recorder(double stopAbove = 2.0)
+    : StopAbove(stopAbove)
+  {
+  }
+  ags::ProgressCallback Callback()
+  {
+    return [this](double fraction) {
+      this->Reported.push_back(fraction);
+      return fraction <= this->StopAbove;
+    };
+  }
+  double StopAbove;
+  std::vector<double> Reported;
+};
+
+TEST(Progress, LoopProgressReportsEveryStrideAndAtTheEnd)
+{
+  Recorder recorder;
+  const ags::ProgressCallback callback = recorder.Callback();
+  const ags::LoopProgress progress(callback, 10, 0.5, 1.0, 4);
+  for (std::size_t done = 0; done <= 10; ++done)
+  {
+    progress(done);
+  }
+  EXPECT_EQ(recorder.Reported, (std::vector<double>{ 0.5, 0.7, 0.9, 1.0 }));
+}
+
+TEST(Progress, PartOfMapsIntoItsRange)
+{
+  Recorder recorder;
+  const ags::ProgressCallback callback = recorder.Callback();
+  ags::ReportProgress(ags::PartOf(callback, 0.2, 0.4), 0.5);
+  ASSERT_EQ(recorder.Reported.size(), 1u);
+  EXPECT_DOUBLE_EQ(recorder.Reported[0], 0.3);
+  EXPECT_FALSE(ags::PartOf({}, 0.2, 0.4));
+}
+
+TEST(Progress, OtherChunksStopOnceTheFirstWasAskedToStop)
+{
+  Recorder recorder(0.0);
+  const ags::ProgressCallback callback = recorder.Callback();
+  ags::ChunkProgress progress(callback, 0.0, 1.0, 1);
+  EXPECT_NO_THROW(progress.Step(1, 0, 10)); // not asked yet
+  EXPECT_THROW(progress.Step(0, 1, 10), ags::Aborted);
+  EXPECT_THROW(progress.Step(1, 1, 10), ags::Aborted);
+  EXPECT_THROW(progress.Step(2, 5, 10), ags::Aborted);
+}
+
+TEST(Progress, NotchDiagramOnSeveralThreadsStopsInsideItsSearch)
+{
+  const auto marked = Mark({ Loop(ags::bench::Skyline(20000)) }, 5.0);
+  for (const unsigned threads : { 1u, 2u, 7u })
+  {
+    ags::NotchDiagramOptions options;
+    options.elementSize = 5.0;
+    options.threads = threads;
+    Recorder all;
+    ags::BuildNotchDiagram(marked.faces.at(0), options, {}, {}, all.Callback());
+    ASSERT_GT(all.Reported.size(), 4u) << threads << " threads";
+    for (std::size_t i = 1; i < all.Reported.size(); ++i)
+    {
+      EXPECT_GE(all.Reported[i], all.Reported[i - 1]);
+    }
+    EXPECT_DOUBLE_EQ(all.Reported.back(), 1.0);
+    // Stopped half-way through the search from the reflex vertices (0.1 .. 0.7).
+    Recorder stopping(0.4);
+    EXPECT_THROW(ags::BuildNotchDiagram(marked.faces.at(0), options, {}, {}, stopping.Callback()), ags::Aborted)
+      << threads << " threads";
+    EXPECT_LT(stopping.Reported.back(), 0.7);
+  }
 }
 
 } // namespace

@@ -87,3 +87,36 @@ def is_rectangle(polydata, polygon, tolerance=1e-6):
     points = [polydata.GetPoint(i) for i in polygon]
     angles = [interior_angle(points[k - 1], points[k], points[(k + 1) % len(points)]) for k in range(len(points))]
     return all(min(abs(a - 90.0), abs(a - 180.0)) < tolerance for a in angles)
+
+
+def skyline(vertex_count, seed=1):
+    """A rectilinear skyline of about `vertex_count` vertices as one closed polyline, as
+    bench/Skyline.h makes them: unit-width bars of random heights 1-9 on a common base, each
+    bar's height other than its neighbour's, so that about half the vertices are reflex."""
+    import numpy
+    from vtkmodules.util.numpy_support import numpy_to_vtk, numpy_to_vtkIdTypeArray
+    from vtkmodules.vtkCommonCore import vtkPoints
+    from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+
+    bars = max(1, (vertex_count - 1) // 2)
+    random = numpy.random.default_rng(seed)
+    heights = random.integers(1, 10, bars)
+    for i in range(1, bars):
+        while heights[i] == heights[i - 1]:
+            heights[i] = random.integers(1, 10)
+    # The base from left to right, then each bar's top right and top left, right to left.
+    xy = [(0.0, 0.0), (float(bars), 0.0)]
+    for i in range(bars - 1, -1, -1):
+        xy += [(i + 1.0, float(heights[i])), (float(i), float(heights[i]))]
+    coordinates = numpy.zeros((len(xy), 3))
+    coordinates[:, :2] = xy
+    points = vtkPoints()
+    points.SetData(numpy_to_vtk(coordinates, deep=1))
+    ids = numpy.append(numpy.arange(len(xy), dtype=numpy.int64), 0)
+    lines = vtkCellArray()
+    lines.SetData(numpy_to_vtkIdTypeArray(numpy.array([0, len(ids)], dtype=numpy.int64), deep=1),
+                  numpy_to_vtkIdTypeArray(ids, deep=1))
+    polydata = vtkPolyData()
+    polydata.SetPoints(points)
+    polydata.SetLines(lines)
+    return polydata

@@ -20,7 +20,7 @@ include(CTest)
 find_package(ParaView 5.11 REQUIRED
   COMPONENTS RemotingCore RemotingClientServerStream WrapClientServer ProcessXML)
 find_package(VTK REQUIRED
-  COMPONENTS CommonCore CommonDataModel CommonExecutionModel FiltersCore FiltersExtraction FiltersVerdict
+  COMPONENTS CommonCore CommonDataModel CommonExecutionModel FiltersCore FiltersExtraction FiltersVerdict ParallelCore
              FiltersSources IOXML Python WrapPython
              RenderingCore RenderingOpenGL2 InteractionStyle TestingRendering)
 find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development)

@@ -16,9 +16,13 @@
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
 #include <cstddef>
@@ -82,6 +86,21 @@ inline void CheckPointIds(vtkIdType cellId, vtkIdType size, const vtkIdType* ids
         std::to_string(ids[k]) + ", but the input has " + std::to_string(pointCount) + " points");
     }
   }
+}
+
+/// Whether the filter runs on one piece of a parallel run: more than one MPI process, or a
+/// request for one of several pieces. An empty input is then a rank with nothing to do (a
+/// reader gives the whole face to one rank), not a mistake to report.
+inline bool IsPieceOfParallelRun(vtkInformationVector* outputVector)
+{
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  if (controller && controller->GetNumberOfProcesses() > 1)
+  {
+    return true;
+  }
+  vtkInformation* info = outputVector->GetInformationObject(0);
+  return info && info->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) &&
+    info->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) > 1;
 }
 
 /// The core's progress callback for item `item` of `count` (a face, a step): moves the

@@ -251,7 +251,10 @@ int vtkConcavityMarker::RequestData(
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   if (!input || !input->GetPoints() || input->GetNumberOfCells() == 0)
   {
-    vtkErrorMacro("The input is empty: give faces as closed polylines or polygon cells.");
+    if (!agsvtk::IsPieceOfParallelRun(outputVector))
+    {
+      vtkErrorMacro("The input is empty: give faces as closed polylines or polygon cells.");
+    }
     return 1;
   }
 

@@ -431,7 +431,10 @@ int vtkNotchDiagramBuilder::RequestData(
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   if (!input || !input->GetPoints() || input->GetNumberOfPoints() == 0)
   {
-    vtkErrorMacro("The input is empty: give the output of the Concavity Marker.");
+    if (!agsvtk::IsPieceOfParallelRun(outputVector))
+    {
+      vtkErrorMacro("The input is empty: give the output of the Concavity Marker.");
+    }
     return 1;
   }
   vtkFieldData* inputFields = input->GetFieldData();

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "vtkSubmapMesh.h"
 
+#include "AgsVtkHelpers.h"
 #include "vtkConcavityMarker.h"
 #include "vtkNotchDiagramBuilder.h"
 #include "vtkSubmapTFIMesher.h"
@@ -79,6 +80,10 @@ int vtkSubmapMesh::RequestData(
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* mesh = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* partition = vtkPolyData::GetData(outputVector, 1);
+  if ((!input || input->GetNumberOfCells() == 0) && agsvtk::IsPieceOfParallelRun(outputVector))
+  {
+    return 1; // a rank with nothing to mesh
+  }
 
   // The stages run on a copy, so that their pipeline does not reach into this one's.
   vtkNew<vtkPolyData> faces;

@@ -600,7 +600,10 @@ int vtkSubmapTFIMesher::RequestData(
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   if (!input || !input->GetPoints() || input->GetNumberOfPoints() == 0)
   {
-    vtkErrorMacro("The input is empty: give the output of the Virtual Face Partitioner.");
+    if (!agsvtk::IsPieceOfParallelRun(outputVector))
+    {
+      vtkErrorMacro("The input is empty: give the output of the Virtual Face Partitioner.");
+    }
     return 1;
   }
   ags::SubmapOptions options;

@@ -112,7 +112,10 @@ int vtkVirtualFacePartitioner::RequestData(
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   if (!input || !input->GetPoints() || input->GetNumberOfPoints() == 0)
   {
-    vtkErrorMacro("The input is empty: give the output of the Notch Diagram Builder.");
+    if (!agsvtk::IsPieceOfParallelRun(outputVector))
+    {
+      vtkErrorMacro("The input is empty: give the output of the Notch Diagram Builder.");
+    }
     return 1;
   }
   vtkFieldData* inputFields = input->GetFieldData();

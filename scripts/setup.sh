@@ -6,6 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build
   paraview-dev python3-paraview
+  paraview openmpi-bin # pvbatch and mpiexec: the test on two MPI ranks
   libcgal-dev
   xvfb xauth
   libopenmpi-dev libx11-dev libglew-dev

@@ -6,12 +6,13 @@ filter, naming the stage, with empty outputs; progress runs from 0 to 1; an abor
 empty outputs and no error; the parameters are clamped and printed.
 
 Run with pvpython, the build's python folder on PYTHONPATH and AGS_DATA naming Data/."""
+import os
 import unittest
 
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonDataModel import vtkPolyData
 
-from agstest import FACES, ErrorLog, read
+from agstest import DATA, FACES, ErrorLog, read
 from artgallerysubmap import (vtkConcavityMarker, vtkNotchDiagramBuilder, vtkSubmapMesh,
                               vtkSubmapTFIMesher, vtkVirtualFacePartitioner)
 
@@ -130,6 +131,26 @@ class Errors(unittest.TestCase):
         self.assertEqual(len(errors.messages), 1)
         self.assertEqual(mesh.GetOutput(0).GetNumberOfCells(), 0)
         self.assertEqual(mesh.GetOutput(1).GetNumberOfCells(), 0)
+
+
+class EmptyPieces(unittest.TestCase):
+    def test_an_empty_piece_of_several_is_no_error(self):
+        # A reader asked for piece 1 of 2 of a one-piece file gives nothing, as on the second
+        # rank of a parallel run; the whole file on piece 0 still meshes.
+        from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+        marker = vtkConcavityMarker()
+        mesh = vtkSubmapMesh()
+        errors = ErrorLog(marker, mesh)
+        for algorithm in (marker, mesh):
+            reader = vtkXMLPolyDataReader()
+            reader.SetFileName(os.path.join(DATA, "plate_two_slots.vtp"))
+            algorithm.SetInputConnection(reader.GetOutputPort())
+            algorithm.SetElementSize(5.0)
+            algorithm.UpdatePiece(1, 2, 0)
+            self.assertEqual(algorithm.GetOutput().GetNumberOfCells(), 0)
+            algorithm.UpdatePiece(0, 2, 0)
+            self.assertGreater(algorithm.GetOutput().GetNumberOfCells(), 0)
+        self.assertEqual(errors.messages, [])
 
 
 class ProgressAndAbort(unittest.TestCase):

@@ -486,8 +486,13 @@ std::vector<MeshedFace> MeshFaces(
 {
   const agsvtk::PointReader pointOf(input->GetPoints());
   const std::vector<PartitionFace> faces = ReadPartition(input);
+  // Reading a partition of 10^5 virtual faces takes a second: reports (and abort checks)
+  // between the steps.
+  const ags::ProgressCallback reading = agsvtk::ItemProgress(self, 0, faces.size());
+  ags::ReportProgress(reading, 0.0);
   vtkDataArray* kinds = input->GetPointData()->GetArray("VertexKind");
   const std::unique_ptr<ags::InputBoundary> boundary = ReadInputBoundary(input->GetFieldData());
+  ags::ReportProgress(reading, 0.0);
   vtkDataArray* parameters = input->GetPointData()->GetArray("BoundaryParameter");
   vtkDataArray* loopIds = input->GetPointData()->GetArray("LoopId");
   if (boundary && (!parameters || !loopIds))
@@ -509,14 +514,19 @@ std::vector<MeshedFace> MeshFaces(
     MeshedFace& out = meshed[f];
     out.faceId = face.faceId;
     out.virtualFaceIds = face.virtualFaceIds;
+    const ags::ProgressCallback faceProgress = agsvtk::ItemProgress(self, f, faces.size());
     out.frame = FrameOfFace(face, pointOf);
+    ags::ReportProgress(faceProgress, 0.0);
     std::vector<vtkIdType> global;
     std::vector<ags::Point2> planar;
     std::vector<bool> isVertex;
     BoundaryPlacement onInput(boundary.get(), out.frame, options.elementSize);
     std::vector<std::vector<std::size_t>> cycles(face.parts.size());
+    // Abort checks: 10^5 parts take a second here. The mesher's progress starts after.
+    const ags::LoopProgress indexing(faceProgress, face.parts.size(), 0.0, 0.0, 4096);
     for (std::size_t p = 0; p < face.parts.size(); ++p)
     {
+      indexing(p);
       for (vtkIdType id : face.parts[p])
       {
         std::size_t& local = localOf[static_cast<std::size_t>(id)];
@@ -553,8 +563,7 @@ std::vector<MeshedFace> MeshFaces(
       describe = [&](const std::vector<std::size_t>& chain, const std::vector<ags::Point2>& positions,
                    bool onBoundary) { return onInput.Describe(chain, positions, onBoundary, pointName); };
     }
-    out.mesh = ags::MeshSubmap(planar, isVertex, cycles, options, describe, faceName, pointName,
-      agsvtk::ItemProgress(self, f, faces.size()));
+    out.mesh = ags::MeshSubmap(planar, isVertex, cycles, options, describe, faceName, pointName, faceProgress);
   }
   return meshed;
 }

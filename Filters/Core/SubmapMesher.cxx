@@ -82,6 +82,8 @@ constexpr double SpokeImportance = 1.0;
 constexpr double RoundFaceCornerAngle = 150.0;
 /// Edges between progress reports (and abort checks) while they are described.
 constexpr std::size_t EdgesPerReport = 4096;
+/// Virtual faces between progress reports while the face's boundary is found from them.
+constexpr std::size_t CyclesPerReport = 4096;
 
 /// The number of cells of sizes varying linearly from startSize to endSize that fit.
 double TargetCount(double length, double startSize, double endSize)
@@ -314,12 +316,15 @@ double TwiceArea(const std::vector<Point2>& points, const std::vector<std::size_
 
 /// The face's loops: the edges that one cycle uses, chained. Throws InputError where they
 /// do not chain into loops (a T-junction, or cycles that do not fit together).
-std::vector<std::vector<std::size_t>> BoundaryLoops(
-  const std::vector<std::vector<std::size_t>>& cycles, const ItemNamer& pointName)
+std::vector<std::vector<std::size_t>> BoundaryLoops(const std::vector<std::vector<std::size_t>>& cycles,
+  const ItemNamer& pointName, const ProgressCallback& progress)
 {
   std::map<std::pair<std::size_t, std::size_t>, int> uses;
-  for (const std::vector<std::size_t>& cycle : cycles)
+  const LoopProgress counting(progress, cycles.size(), 0.0, 0.5, CyclesPerReport);
+  for (std::size_t c = 0; c < cycles.size(); ++c)
   {
+    counting(c);
+    const std::vector<std::size_t>& cycle = cycles[c];
     for (std::size_t k = 0; k < cycle.size(); ++k)
     {
       const std::size_t a = cycle[k];
@@ -329,8 +334,11 @@ std::vector<std::vector<std::size_t>> BoundaryLoops(
   }
   std::map<std::size_t, std::size_t> next;
   std::set<std::pair<std::size_t, std::size_t>> walked; // edges used twice, as walked
-  for (const std::vector<std::size_t>& cycle : cycles)
+  const LoopProgress chaining(progress, cycles.size(), 0.5, 1.0, CyclesPerReport);
+  for (std::size_t c = 0; c < cycles.size(); ++c)
   {
+    chaining(c);
+    const std::vector<std::size_t>& cycle = cycles[c];
     for (std::size_t k = 0; k < cycle.size(); ++k)
     {
       const std::size_t a = cycle[k];
@@ -409,7 +417,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
   }
   if (options.verifyInput)
   {
-    std::vector<std::vector<std::size_t>> loops = BoundaryLoops(cycles, pointName);
+    std::vector<std::vector<std::size_t>> loops = BoundaryLoops(cycles, pointName, PartOf(progress, 0.0, 0.005));
     // CheckPartition wants the outer loop first.
     std::stable_sort(loops.begin(), loops.end(),
       [&](const auto& a, const auto& b) { return TwiceArea(points, a) > TwiceArea(points, b); });
@@ -419,7 +427,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
         std::to_string(loops.size()) + " loops, but not one outer (counter-clockwise) loop with holes");
     }
     const std::string problem = CheckPartition(
-      points, loops, cycles, OverlapTest::WhereUnproven, PartOf(progress, 0.0, 0.01));
+      points, loops, cycles, OverlapTest::WhereUnproven, PartOf(progress, 0.005, 0.01));
     if (!problem.empty())
     {
       throw InputError("the virtual faces do not partition a face (" + problem + ")");

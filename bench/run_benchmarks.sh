@@ -4,7 +4,8 @@
 # parts and time against CGAL's convex partitions, the skylines' times again with
 # transparent huge pages, the interval assignment on 45,000 small components, the mesher's
 # transfinite interpolation on 10^6 and 10^7 quads and the four stages on skylines, and the
-# quad meshes of the bundled faces against Gmsh's.
+# quad meshes of the bundled faces against Gmsh's; and how soon Submap Mesh stops after an
+# abort request on skylines of 10^5 and 10^6 vertices.
 # Usage: bash bench/run_benchmarks.sh [build dir]
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -50,6 +51,11 @@ echo
 echo "## The four stages on skylines"
 echo
 "$build/bin/BenchMesher" skylines 100000 3
+echo
+echo "## Abort: how soon Submap Mesh returns after a request"
+echo
+"$build/bin/BenchAbort" 100000 10 0.1 0.3 0.6 1 1.5 2 2.5 3
+"$build/bin/BenchAbort" 1000000 10 0.3 1 2 4 6 8 10 12 14 16
 echo
 echo "## Quad meshes against Gmsh's"
 echo

@@ -253,7 +253,7 @@ SubmapTopology BuildSubmapTopology(const std::vector<Point2>& points,
   ReportProgress(progress, 0.2);
   EdgeIndex index(points.size());
   topology.faces.resize(cycles.size());
-  const LoopProgress cycleProgress(progress, cycles.size(), 0.2, 0.9, CyclesPerReport);
+  const LoopProgress cycleProgress(progress, cycles.size(), 0.2, 0.6, CyclesPerReport);
   for (std::size_t c = 0; c < cycles.size(); ++c)
   {
     cycleProgress(c);
@@ -266,9 +266,11 @@ SubmapTopology BuildSubmapTopology(const std::vector<Point2>& points,
       AddVertex(topology, face);
     }
   }
-  for (TopologyFace& face : topology.faces)
+  const LoopProgress angleProgress(progress, topology.faces.size(), 0.6, 1.0, CyclesPerReport);
+  for (std::size_t f = 0; f < topology.faces.size(); ++f)
   {
-    ComputeAngles(topology, face);
+    angleProgress(f);
+    ComputeAngles(topology, topology.faces[f]);
   }
   return topology;
 }

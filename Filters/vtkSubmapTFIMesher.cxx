@@ -148,6 +148,9 @@ ags::PlaneFrame FrameOfFace(const PartitionFace& face, const agsvtk::PointReader
 
 constexpr double MostFrozenCount = 1e8;
 
+/// Virtual faces between abort checks while their points are indexed (10^5 take a second).
+constexpr std::size_t PartsPerCheck = 4096;
+
 /// Stage 1's record of the input loops, passed on by stages 2 and 3; null when the input
 /// carries none (boundary nodes then go on stage 1's chords).
 std::unique_ptr<ags::InputBoundary> ReadInputBoundary(vtkFieldData* fields)
@@ -486,8 +489,8 @@ std::vector<MeshedFace> MeshFaces(
 {
   const agsvtk::PointReader pointOf(input->GetPoints());
   const std::vector<PartitionFace> faces = ReadPartition(input);
-  // Reading a partition of 10^5 virtual faces takes a second: reports (and abort checks)
-  // between the steps.
+  // With 10^5 virtual faces and more, each step here takes tenths of a second or more:
+  // reports (and abort checks) between them.
   const ags::ProgressCallback reading = agsvtk::ItemProgress(self, 0, faces.size());
   ags::ReportProgress(reading, 0.0);
   vtkDataArray* kinds = input->GetPointData()->GetArray("VertexKind");
@@ -522,8 +525,8 @@ std::vector<MeshedFace> MeshFaces(
     std::vector<bool> isVertex;
     BoundaryPlacement onInput(boundary.get(), out.frame, options.elementSize);
     std::vector<std::vector<std::size_t>> cycles(face.parts.size());
-    // Abort checks: 10^5 parts take a second here. The mesher's progress starts after.
-    const ags::LoopProgress indexing(faceProgress, face.parts.size(), 0.0, 0.0, 4096);
+    // Abort checks only: the mesher's progress starts after.
+    const ags::LoopProgress indexing(faceProgress, face.parts.size(), 0.0, 0.0, PartsPerCheck);
     for (std::size_t p = 0; p < face.parts.size(); ++p)
     {
       indexing(p);

@@ -37,8 +37,9 @@ ags_add_pvpython_test(Python.SubmapMesh test_submap_mesh.py)
 ags_add_pvpython_test(Python.SubmapMeshSimple test_submap_mesh_simple.py)
 ags_add_pvpython_test(Python.Abort test_abort.py)
 
-# Two ranks of pvbatch: the empty piece on one rank gives no error, and the ranks together
-# give the serial output (Open MPI needs the two variables to run as root, as in CI).
+# Two ranks of pvbatch: the empty piece on one rank gives no error, each rank meshes the face
+# of its piece, and the ranks together give the serial output (Open MPI needs the two
+# variables to run as root, as in CI; a rank that dies leaves the other waiting: TIMEOUT).
 find_program(AGS_PVBATCH pvbatch REQUIRED)
 find_program(AGS_MPIEXEC mpiexec REQUIRED)
 add_test(NAME Python.MpiPieces
@@ -46,4 +47,4 @@ add_test(NAME Python.MpiPieces
 set_tests_properties(Python.MpiPieces PROPERTIES
   ENVIRONMENT "${ags_python_env};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
   FAIL_REGULAR_EXPRESSION "ERROR: ;Traceback;FAIL"
-  TIMEOUT 300)
+  TIMEOUT 120)

@@ -2,15 +2,18 @@
 """The filters on every rank of a parallel run, as `mpiexec -n 2 pvbatch --symmetric` runs
 this script: the reader gives each bundled face to one rank and an empty piece to the other,
 where every stage and Submap Mesh must give an empty output without an error (ctest fails on
-"ERROR:"); the ranks' outputs together hold what one process makes of the whole face.
+"ERROR:"); the ranks' outputs together hold what one process makes of the whole face. Then a
+.pvtp of two pieces, a face each: each rank meshes its own, and together they hold what one
+process makes of both.
 
-Environment: AGS_PLUGIN (the plugin .so), AGS_DATA (Data/)."""
+Environment: AGS_PLUGIN (the plugin .so), AGS_DATA (Data/), AGS_TEMP (a writable folder)."""
 import os
 import sys
 
-from paraview.simple import LoadPlugin, XMLPolyDataReader
+from paraview.simple import LoadPlugin, XMLPartitionedPolydataReader, XMLPolyDataReader
+from vtkmodules.util.vtkConstants import VTK_DOUBLE
 from vtkmodules.vtkCommonCore import vtkIdTypeArray
-from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPolyDataWriter, vtkXMLPPolyDataReader
 from vtkmodules.vtkParallelCore import vtkCommunicator, vtkMultiProcessController
 
 from artgallerysubmap import vtkSubmapMesh
@@ -40,9 +43,46 @@ def counts(polydata):
 
 if controller.GetNumberOfProcesses() < 2:
     failures.append("run on 2 or more ranks, got %d" % controller.GetNumberOfProcesses())
-for name, size in FACES:
-    path = os.path.join(os.environ["AGS_DATA"], name + ".vtp")
-    reader = XMLPolyDataReader(FileName=[path])
+
+
+def write_two_piece_file():
+    """Two bundled faces side by side as the two pieces of a .pvtp (rank 0 writes it)."""
+    folder = os.path.join(os.environ["AGS_TEMP"], "mpi_pieces")
+    path = os.path.join(folder, "two_faces.pvtp")
+    if rank == 0:
+        os.makedirs(folder, exist_ok=True)
+        pieces = []
+        for piece, name in enumerate(("plate_two_slots", "l_shape")):
+            face = vtkXMLPolyDataReader()
+            face.SetFileName(os.path.join(os.environ["AGS_DATA"], name + ".vtp"))
+            face.Update()
+            # The .pvtp says Float64: a piece of another type would be read wrong.
+            points = face.GetOutput().GetPoints()
+            if points.GetDataType() != VTK_DOUBLE:
+                failures.append(name + ".vtp has no double points")
+            for p in range(points.GetNumberOfPoints()):  # apart: two faces, not one
+                x, y, z = points.GetPoint(p)
+                points.SetPoint(p, x + 1000.0 * piece, y, z)
+            writer = vtkXMLPolyDataWriter()
+            writer.SetInputData(face.GetOutput())
+            pieces.append("two_faces_%d.vtp" % piece)
+            writer.SetFileName(os.path.join(folder, pieces[-1]))
+            writer.Write()
+        with open(path, "w") as out:
+            out.write('<VTKFile type="PPolyData" version="1.0" byte_order="LittleEndian">\n'
+                      '  <PPolyData GhostLevel="0">\n    <PPoints><PDataArray type="Float64" '
+                      'NumberOfComponents="3"/></PPoints>\n' +
+                      "".join('    <Piece Source="%s"/>\n' % piece for piece in pieces) +
+                      "  </PPolyData>\n</VTKFile>\n")
+    controller.Barrier()
+    return path
+
+
+CASES = [(os.path.join(os.environ["AGS_DATA"], name + ".vtp"), size, 1) for name, size in FACES]
+CASES.append((write_two_piece_file(), 5.0, 2))
+for path, size, pieces in CASES:
+    name = os.path.basename(path)
+    reader = (XMLPolyDataReader if pieces == 1 else XMLPartitionedPolydataReader)(FileName=[path])
     # Defined by LoadPlugin:
     marker = ConcavityMarker(Input=reader, ElementSize=size)  # noqa: F821
     diagram = NotchDiagramBuilder(Input=marker)  # noqa: F821
@@ -59,8 +99,8 @@ for name, size in FACES:
     ranks_with_input = summed_over_ranks([1 if local[0] > 0 else 0])[0]
     total = summed_over_ranks(local)
     if rank == 0:
-        # One process on the whole face: the serial reference.
-        whole = vtkXMLPolyDataReader()
+        # One process on the whole input: the serial reference.
+        whole = vtkXMLPolyDataReader() if pieces == 1 else vtkXMLPPolyDataReader()
         whole.SetFileName(path)
         serial = vtkSubmapMesh()
         serial.SetInputConnection(whole.GetOutputPort())
@@ -68,8 +108,8 @@ for name, size in FACES:
         serial.Update()
         mesh, virtual_faces = counts(serial.GetOutput(0)), counts(serial.GetOutput(1))
         expected = counts(whole.GetOutput()) + mesh + mesh + virtual_faces
-        if ranks_with_input != 1:
-            failures.append("%s: the reader gave the face to %d ranks, not one" % (name, ranks_with_input))
+        if ranks_with_input != pieces:
+            failures.append("%s: the reader gave input to %d ranks, not %d" % (name, ranks_with_input, pieces))
         if total != expected:
             failures.append("%s: points and cells summed over the ranks %s, serial %s" % (name, total, expected))
         print(("ok   " if total == expected else "FAIL ") + "%s: ranks together %s, serial %s" % (name, total, expected))

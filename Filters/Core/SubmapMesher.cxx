@@ -11,14 +11,30 @@
 #include <cmath>
 #include <map>
 #include <numeric>
-#include <set>
 #include <string>
+#include <tuple>
 #include <unordered_map>
 
 namespace ags
 {
 namespace
 {
+
+/// Seconds since the last lap, for the per-phase times benchmarks print.
+class PhaseClock
+{
+public:
+  double Lap()
+  {
+    const auto now = std::chrono::steady_clock::now();
+    const double seconds = std::chrono::duration<double>(now - this->Last).count();
+    this->Last = now;
+    return seconds;
+  }
+
+private:
+  std::chrono::steady_clock::time_point Last = std::chrono::steady_clock::now();
+};
 
 /// A polyline with its arclengths, for placing nodes by arclength and projecting points.
 class Curve
@@ -82,8 +98,6 @@ constexpr double SpokeImportance = 1.0;
 constexpr double RoundFaceCornerAngle = 150.0;
 /// Edges between progress reports (and abort checks) while they are described.
 constexpr std::size_t EdgesPerReport = 4096;
-/// Virtual faces between progress reports while the face's boundary is found from them.
-constexpr std::size_t CyclesPerReport = 4096;
 
 /// The number of cells of sizes varying linearly from startSize to endSize that fit.
 double TargetCount(double length, double startSize, double endSize)
@@ -146,20 +160,48 @@ void AddSide(IntervalEquality& equality, const std::vector<EdgeUse>& uses, int c
 /// Merges the terms of one variable and drops those that cancel (an edge on two sides).
 void MergeTerms(IntervalEquality& equality)
 {
-  std::map<std::size_t, int> sum;
-  for (const IntervalTerm& term : equality.terms)
+  std::vector<IntervalTerm>& terms = equality.terms;
+  std::sort(terms.begin(), terms.end(),
+    [](const IntervalTerm& a, const IntervalTerm& b) { return a.variable < b.variable; });
+  std::size_t kept = 0;
+  for (std::size_t t = 0; t < terms.size();)
   {
-    sum[term.variable] += term.coefficient;
-  }
-  equality.terms.clear();
-  for (const auto& [variable, coefficient] : sum)
-  {
-    if (coefficient != 0)
+    IntervalTerm merged = terms[t];
+    for (++t; t < terms.size() && terms[t].variable == merged.variable; ++t)
     {
-      equality.terms.push_back({ variable, coefficient });
+      merged.coefficient += terms[t].coefficient;
+    }
+    if (merged.coefficient != 0)
+    {
+      terms[kept++] = merged;
     }
   }
+  terms.resize(kept);
 }
+
+double PolylineLength(const std::vector<Point2>& points)
+{
+  double length = 0.0;
+  for (std::size_t k = 1; k < points.size(); ++k)
+  {
+    length += Length(points[k] - points[k - 1]);
+  }
+  return length;
+}
+
+/// Where an equality comes from, for naming it in an error (names are made only then).
+struct EqualityOrigin
+{
+  enum Kind
+  {
+    FrozenGroup, ///< `item` is the group, `count` its frozen count
+    MapSides,    ///< sides `side` and `side` + 2 of face `item`
+    PrimitiveSide ///< side `side` of face `item`, a primitive of `count` sides
+  } kind = MapSides;
+  std::size_t item = 0;
+  std::size_t side = 0;
+  long long count = 0;
+};
 
 /// The interval problem of the topology: one variable per edge, then the spokes of the
 /// polygon primitives; `firstSpoke` gets each face's first spoke variable.
@@ -167,20 +209,36 @@ struct IntervalSetup
 {
   IntervalProblem problem;
   std::vector<std::size_t> firstSpoke;
-  std::vector<std::string> equalityNames;
+  std::vector<EqualityOrigin> equalityOrigins;
 };
 
-IntervalSetup SetUpIntervals(const SubmapTopology& topology,
-  const std::vector<EdgeDescription>& described, const ItemNamer& faceName)
+std::string EqualityName(const EqualityOrigin& origin, const ItemNamer& faceName)
+{
+  switch (origin.kind)
+  {
+    case EqualityOrigin::FrozenGroup:
+      return "the frozen count " + std::to_string(origin.count) + " of input edge " + std::to_string(origin.item);
+    case EqualityOrigin::MapSides:
+      return "the opposite sides " + std::to_string(origin.side) + " and " + std::to_string(origin.side + 2) +
+        " of " + NameOf(faceName, "virtual face", origin.item);
+    case EqualityOrigin::PrimitiveSide:
+      break;
+  }
+  return "side " + std::to_string(origin.side) + " of the " + std::to_string(origin.count) +
+    "-sided primitive of " + NameOf(faceName, "virtual face", origin.item);
+}
+
+IntervalSetup SetUpIntervals(const SubmapTopology& topology, const std::vector<EdgeDescription>& described)
 {
   IntervalSetup setup;
   IntervalProblem& problem = setup.problem;
   std::map<long long, std::vector<std::size_t>> frozenGroups;
+  problem.variables.reserve(topology.edges.size());
   for (std::size_t e = 0; e < topology.edges.size(); ++e)
   {
     const EdgeDescription& edge = described[e];
     IntervalVariable variable;
-    variable.target = std::max(TargetCount(Curve(edge.curve).Length(), edge.startSize, edge.endSize), 1e-3);
+    variable.target = std::max(TargetCount(PolylineLength(edge.curve), edge.startSize, edge.endSize), 1e-3);
     // Relative deviations, so that long edges give way.
     variable.weight = edge.importance / variable.target;
     problem.variables.push_back(variable);
@@ -205,13 +263,12 @@ IntervalSetup SetUpIntervals(const SubmapTopology& topology,
     }
     equality.rhs = count;
     problem.equalities.push_back(std::move(equality));
-    setup.equalityNames.push_back("the frozen count " + std::to_string(count) + " of input edge " + std::to_string(group));
+    setup.equalityOrigins.push_back({ EqualityOrigin::FrozenGroup, static_cast<std::size_t>(group), 0, count });
   }
   setup.firstSpoke.assign(topology.faces.size(), 0);
   for (std::size_t f = 0; f < topology.faces.size(); ++f)
   {
     const TopologyFace& face = topology.faces[f];
-    const std::string name = NameOf(faceName, "virtual face", f);
     if (face.type == PatchType::Map)
     {
       for (std::size_t j = 0; j < 2; ++j)
@@ -221,8 +278,7 @@ IntervalSetup SetUpIntervals(const SubmapTopology& topology,
         AddSide(equality, SideUses(face, j + 2), -1);
         MergeTerms(equality);
         problem.equalities.push_back(std::move(equality));
-        setup.equalityNames.push_back("the opposite sides " + std::to_string(j) + " and " +
-          std::to_string(j + 2) + " of " + name);
+        setup.equalityOrigins.push_back({ EqualityOrigin::MapSides, f, j, 0 });
       }
       continue;
     }
@@ -262,8 +318,7 @@ IntervalSetup SetUpIntervals(const SubmapTopology& topology,
       equality.terms.push_back({ setup.firstSpoke[f] + (j + 1) % k, -1 });
       MergeTerms(equality);
       problem.equalities.push_back(std::move(equality));
-      setup.equalityNames.push_back("side " + std::to_string(j) + " of the " + std::to_string(k) +
-        "-sided primitive of " + name);
+      setup.equalityOrigins.push_back({ EqualityOrigin::PrimitiveSide, f, j, static_cast<long long>(k) });
     }
   }
   return setup;
@@ -316,66 +371,83 @@ double TwiceArea(const std::vector<Point2>& points, const std::vector<std::size_
 
 /// The face's loops: the edges that one cycle uses, chained. Throws InputError where they
 /// do not chain into loops (a T-junction, or cycles that do not fit together).
-std::vector<std::vector<std::size_t>> BoundaryLoops(const std::vector<std::vector<std::size_t>>& cycles,
-  const ItemNamer& pointName, const ProgressCallback& progress)
+std::vector<std::vector<std::size_t>> BoundaryLoops(std::size_t pointCount,
+  const std::vector<std::vector<std::size_t>>& cycles, const ItemNamer& pointName)
 {
-  std::map<std::pair<std::size_t, std::size_t>, int> uses;
-  const LoopProgress counting(progress, cycles.size(), 0.0, 0.5, CyclesPerReport);
+  // Every segment of every cycle, sorted so that the uses of one edge are neighbours.
+  struct Segment
+  {
+    std::size_t low, high, from, to;
+  };
+  std::vector<Segment> segments;
   for (std::size_t c = 0; c < cycles.size(); ++c)
   {
-    counting(c);
     const std::vector<std::size_t>& cycle = cycles[c];
     for (std::size_t k = 0; k < cycle.size(); ++k)
     {
       const std::size_t a = cycle[k];
       const std::size_t b = cycle[(k + 1) % cycle.size()];
-      ++uses[{ std::min(a, b), std::max(a, b) }];
+      if (a >= pointCount)
+      {
+        throw InputError("virtual face " + std::to_string(c) + " refers to point " + std::to_string(a) +
+          ", past the " + std::to_string(pointCount) + " points");
+      }
+      segments.push_back({ std::min(a, b), std::max(a, b), a, b });
     }
   }
-  std::map<std::size_t, std::size_t> next;
-  std::set<std::pair<std::size_t, std::size_t>> walked; // edges used twice, as walked
-  const LoopProgress chaining(progress, cycles.size(), 0.5, 1.0, CyclesPerReport);
-  for (std::size_t c = 0; c < cycles.size(); ++c)
+  std::sort(segments.begin(), segments.end(), [](const Segment& x, const Segment& y) {
+    return std::tie(x.low, x.high, x.from) < std::tie(y.low, y.high, y.from);
+  });
+  constexpr std::size_t None = static_cast<std::size_t>(-1);
+  std::vector<std::size_t> next(pointCount, None); // along the boundary, once-used edges
+  for (std::size_t first = 0; first < segments.size();)
   {
-    chaining(c);
-    const std::vector<std::size_t>& cycle = cycles[c];
-    for (std::size_t k = 0; k < cycle.size(); ++k)
+    std::size_t end = first + 1;
+    while (end < segments.size() && segments[end].low == segments[first].low && segments[end].high == segments[first].high)
     {
-      const std::size_t a = cycle[k];
-      const std::size_t b = cycle[(k + 1) % cycle.size()];
-      const int count = uses[{ std::min(a, b), std::max(a, b) }];
-      if (count == 2 && !walked.emplace(a, b).second)
-      {
-        throw InputError("two virtual faces walk the edge from " + NameOf(pointName, "point", a) +
-          " to " + NameOf(pointName, "point", b) + " the same way: one of them is turned over, so they do "
-          "not partition a face");
-      }
-      if (count > 2)
-      {
-        throw InputError("the edge from " + NameOf(pointName, "point", a) + " to " +
-          NameOf(pointName, "point", b) + " belongs to " + std::to_string(count) + " virtual faces");
-      }
-      if (count == 1 && !next.emplace(a, b).second)
+      ++end;
+    }
+    const Segment& segment = segments[first];
+    const std::size_t count = end - first;
+    if (count > 2)
+    {
+      throw InputError("the edge from " + NameOf(pointName, "point", segment.from) + " to " +
+        NameOf(pointName, "point", segment.to) + " belongs to " + std::to_string(count) + " virtual faces");
+    }
+    if (count == 2 && segments[first + 1].from == segment.from)
+    {
+      throw InputError("two virtual faces walk the edge from " + NameOf(pointName, "point", segment.from) +
+        " to " + NameOf(pointName, "point", segment.to) + " the same way: one of them is turned over, so they do "
+        "not partition a face");
+    }
+    if (count == 1)
+    {
+      if (next[segment.from] != None)
       {
         throw InputError("the virtual faces do not conform: the face's boundary branches at " +
-          NameOf(pointName, "point", a) + " (a point on one virtual face's edge but not its neighbour's?)");
+          NameOf(pointName, "point", segment.from) + " (a point on one virtual face's edge but not its neighbour's?)");
       }
+      next[segment.from] = segment.to;
     }
+    first = end;
   }
   std::vector<std::vector<std::size_t>> loops;
-  while (!next.empty())
+  for (std::size_t start = 0; start < pointCount; ++start)
   {
-    std::vector<std::size_t> loop{ next.begin()->first };
+    if (next[start] == None)
+    {
+      continue;
+    }
+    std::vector<std::size_t> loop{ start };
     while (true)
     {
-      const auto it = next.find(loop.back());
-      if (it == next.end())
+      const std::size_t following = next[loop.back()];
+      if (following == None)
       {
         throw InputError("the virtual faces do not conform: the face's boundary stops at " +
           NameOf(pointName, "point", loop.back()));
       }
-      const std::size_t following = it->second;
-      next.erase(it);
+      next[loop.back()] = None;
       if (following == loop.front())
       {
         break;
@@ -415,9 +487,11 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
   {
     throw InputError("the element size must be a positive number");
   }
+  PhaseClock clock;
   if (options.verifyInput)
   {
-    std::vector<std::vector<std::size_t>> loops = BoundaryLoops(cycles, pointName, PartOf(progress, 0.0, 0.005));
+    std::vector<std::vector<std::size_t>> loops = BoundaryLoops(points.size(), cycles, pointName);
+    ReportProgress(progress, 0.005);
     // CheckPartition wants the outer loop first.
     std::stable_sort(loops.begin(), loops.end(),
       [&](const auto& a, const auto& b) { return TwiceArea(points, a) > TwiceArea(points, b); });
@@ -433,6 +507,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
       throw InputError("the virtual faces do not partition a face (" + problem + ")");
     }
   }
+  const double checkSeconds = clock.Lap();
   ReportProgress(progress, 0.01);
   PatchSplit split = SplitConcaveBends(
     points, vertexHint, cycles, options.bendTurn, 0.3 * options.elementSize);
@@ -500,7 +575,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
       NameOf(pointName, "point", chain.back());
   };
 
-  const auto assignmentStart = std::chrono::steady_clock::now();
+  const double topologySeconds = clock.Lap();
   const ItemNamer variableName = [&](std::size_t v) {
     if (v < edgeCount)
     {
@@ -509,16 +584,19 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
     return std::string("a spoke of a polygon primitive");
   };
   ReportProgress(progress, 0.07);
-  IntervalSetup setup = SetUpIntervals(topology, described, nameOfFace);
+  IntervalSetup setup = SetUpIntervals(topology, described);
   ReportProgress(progress, 0.08);
+  const ItemNamer splitFaceName = [&](std::size_t f) { return nameOfFace(f); };
   const IntervalSolution solution = SolveIntervals(setup.problem, variableName,
-    [&](std::size_t q) { return setup.equalityNames[q]; }, PartOf(progress, 0.08, 0.2));
+    [&](std::size_t q) { return EqualityName(setup.equalityOrigins[q], splitFaceName); },
+    PartOf(progress, 0.08, 0.2));
   ReportProgress(progress, 0.2);
 
   SubmapMesh mesh;
   mesh.componentCount = solution.componentCount;
-  mesh.assignmentSeconds =
-    std::chrono::duration<double>(std::chrono::steady_clock::now() - assignmentStart).count();
+  mesh.seconds.check = checkSeconds;
+  mesh.seconds.topology = topologySeconds;
+  mesh.seconds.assignment = clock.Lap();
   // Slots: one per vertex, then one per interior node of each edge; slots on one grid
   // line of a chain of maps are united.
   constexpr std::size_t NoSlot = static_cast<std::size_t>(-1);
@@ -633,6 +711,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
     }
     mesh.edges.push_back({ ids.front(), ids.back(), curve.Length(), setup.problem.variables[e].target, count });
   }
+  mesh.seconds.placement = clock.Lap();
   ReportProgress(progress, 0.3);
 
   for (std::size_t f = 0; f < topology.faces.size(); ++f)
@@ -735,6 +814,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
     mesh.faceTypes.push_back(face.type);
     ReportProgress(progress, 0.3 + 0.7 * static_cast<double>(f + 1) / static_cast<double>(topology.faces.size()));
   }
+  mesh.seconds.fill = clock.Lap();
   return mesh;
 }
 

@@ -751,6 +751,12 @@ int vtkNotchDiagramBuilder::RequestData(
     }
   }
 
+  // Gathering a diagram of 10^6 points took most of a second, as copying it will.
+  if (this->CheckAbort())
+  {
+    return 1;
+  }
+
   // Vertex cells on the marked points, then the line cells.
   const std::size_t vertCount = static_cast<std::size_t>(std::count_if(kinds.begin(), kinds.end(),
     [](unsigned char k) { return k != static_cast<unsigned char>(ags::VertexKind::Boundary); }));

@@ -431,7 +431,10 @@ int vtkNotchDiagramBuilder::RequestData(
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   if (!input || !input->GetPoints() || input->GetNumberOfPoints() == 0)
   {
-    vtkErrorMacro("The input is empty: give the output of the Concavity Marker.");
+    if (!agsvtk::IsPieceOfParallelRun(outputVector))
+    {
+      vtkErrorMacro("The input is empty: give the output of the Concavity Marker.");
+    }
     return 1;
   }
   vtkFieldData* inputFields = input->GetFieldData();
@@ -475,18 +478,17 @@ int vtkNotchDiagramBuilder::RequestData(
       {
         FreezeCountedEdges(faces[f], boundary, frozenEdges);
       }
-      diagrams.push_back(
-        ags::BuildNotchDiagram(faces[f].face, options, faces[f].frozen, frozenEdges));
-      this->UpdateProgress(static_cast<double>(f + 1) / static_cast<double>(faces.size()));
-      if (this->CheckAbort())
-      {
-        return 1;
-      }
+      diagrams.push_back(ags::BuildNotchDiagram(faces[f].face, options, faces[f].frozen,
+        frozenEdges, agsvtk::ItemProgress(this, f, faces.size())));
     }
   }
   catch (const ags::InputError& error)
   {
     vtkErrorMacro("" << error.what() << ".");
+    return 1;
+  }
+  catch (const ags::Aborted&)
+  {
     return 1;
   }
 
@@ -747,6 +749,12 @@ int vtkNotchDiagramBuilder::RequestData(
         return 1;
       }
     }
+  }
+
+  // Gathering a diagram of 10^6 points took most of a second, as copying it will.
+  if (this->CheckAbort())
+  {
+    return 1;
   }
 
   // Vertex cells on the marked points, then the line cells.

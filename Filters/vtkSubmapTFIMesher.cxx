@@ -148,6 +148,9 @@ ags::PlaneFrame FrameOfFace(const PartitionFace& face, const agsvtk::PointReader
 
 constexpr double MostFrozenCount = 1e8;
 
+/// Virtual faces between abort checks while their points are indexed (10^5 take a second).
+constexpr std::size_t PartsPerCheck = 4096;
+
 /// Stage 1's record of the input loops, passed on by stages 2 and 3; null when the input
 /// carries none (boundary nodes then go on stage 1's chords).
 std::unique_ptr<ags::InputBoundary> ReadInputBoundary(vtkFieldData* fields)
@@ -486,8 +489,13 @@ std::vector<MeshedFace> MeshFaces(
 {
   const agsvtk::PointReader pointOf(input->GetPoints());
   const std::vector<PartitionFace> faces = ReadPartition(input);
+  // With 10^5 virtual faces and more, each step here takes tenths of a second or more:
+  // reports (and abort checks) between them.
+  const ags::ProgressCallback reading = agsvtk::ItemProgress(self, 0, faces.size());
+  ags::ReportProgress(reading, 0.0);
   vtkDataArray* kinds = input->GetPointData()->GetArray("VertexKind");
   const std::unique_ptr<ags::InputBoundary> boundary = ReadInputBoundary(input->GetFieldData());
+  ags::ReportProgress(reading, 0.0);
   vtkDataArray* parameters = input->GetPointData()->GetArray("BoundaryParameter");
   vtkDataArray* loopIds = input->GetPointData()->GetArray("LoopId");
   if (boundary && (!parameters || !loopIds))
@@ -509,14 +517,19 @@ std::vector<MeshedFace> MeshFaces(
     MeshedFace& out = meshed[f];
     out.faceId = face.faceId;
     out.virtualFaceIds = face.virtualFaceIds;
+    const ags::ProgressCallback faceProgress = agsvtk::ItemProgress(self, f, faces.size());
     out.frame = FrameOfFace(face, pointOf);
+    ags::ReportProgress(faceProgress, 0.0);
     std::vector<vtkIdType> global;
     std::vector<ags::Point2> planar;
     std::vector<bool> isVertex;
     BoundaryPlacement onInput(boundary.get(), out.frame, options.elementSize);
     std::vector<std::vector<std::size_t>> cycles(face.parts.size());
+    // Abort checks only: the mesher's progress starts after.
+    const ags::LoopProgress indexing(faceProgress, face.parts.size(), 0.0, 0.0, PartsPerCheck);
     for (std::size_t p = 0; p < face.parts.size(); ++p)
     {
+      indexing(p);
       for (vtkIdType id : face.parts[p])
       {
         std::size_t& local = localOf[static_cast<std::size_t>(id)];
@@ -547,17 +560,13 @@ std::vector<MeshedFace> MeshFaces(
     const ags::ItemNamer pointName = [&global](std::size_t p) {
       return "input point " + std::to_string(global[p]);
     };
-    auto progress = [self, f, &faces](double fraction) {
-      self->UpdateProgress((static_cast<double>(f) + fraction) / static_cast<double>(faces.size()));
-      return !self->CheckAbort();
-    };
     ags::EdgeDescriber describe;
     if (boundary)
     {
       describe = [&](const std::vector<std::size_t>& chain, const std::vector<ags::Point2>& positions,
                    bool onBoundary) { return onInput.Describe(chain, positions, onBoundary, pointName); };
     }
-    out.mesh = ags::MeshSubmap(planar, isVertex, cycles, options, describe, faceName, pointName, progress);
+    out.mesh = ags::MeshSubmap(planar, isVertex, cycles, options, describe, faceName, pointName, faceProgress);
   }
   return meshed;
 }
@@ -603,7 +612,10 @@ int vtkSubmapTFIMesher::RequestData(
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   if (!input || !input->GetPoints() || input->GetNumberOfPoints() == 0)
   {
-    vtkErrorMacro("The input is empty: give the output of the Virtual Face Partitioner.");
+    if (!agsvtk::IsPieceOfParallelRun(outputVector))
+    {
+      vtkErrorMacro("The input is empty: give the output of the Virtual Face Partitioner.");
+    }
     return 1;
   }
   ags::SubmapOptions options;

@@ -96,6 +96,8 @@ constexpr double SpokeImportance = 1.0;
 
 /// A face with fewer than three corners below this (degrees) becomes an O-grid.
 constexpr double RoundFaceCornerAngle = 150.0;
+/// Edges between progress reports (and abort checks) while they are described.
+constexpr std::size_t EdgesPerReport = 4096;
 
 /// The number of cells of sizes varying linearly from startSize to endSize that fit.
 double TargetCount(double length, double startSize, double endSize)
@@ -489,6 +491,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
   if (options.verifyInput)
   {
     std::vector<std::vector<std::size_t>> loops = BoundaryLoops(points.size(), cycles, pointName);
+    ReportProgress(progress, 0.005);
     // CheckPartition wants the outer loop first.
     std::stable_sort(loops.begin(), loops.end(),
       [&](const auto& a, const auto& b) { return TwiceArea(points, a) > TwiceArea(points, b); });
@@ -497,18 +500,25 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
       throw InputError("the virtual faces do not partition a face: their boundary has " +
         std::to_string(loops.size()) + " loops, but not one outer (counter-clockwise) loop with holes");
     }
-    const std::string problem = CheckPartition(points, loops, cycles);
+    const std::string problem = CheckPartition(
+      points, loops, cycles, OverlapTest::WhereUnproven, PartOf(progress, 0.005, 0.01));
     if (!problem.empty())
     {
       throw InputError("the virtual faces do not partition a face (" + problem + ")");
     }
   }
   const double checkSeconds = clock.Lap();
+  ReportProgress(progress, 0.01);
   PatchSplit split = SplitConcaveBends(
     points, vertexHint, cycles, options.bendTurn, 0.3 * options.elementSize);
+  ReportProgress(progress, 0.02);
   SplitRoundFaces(split, RoundFaceCornerAngle);
-  SubmapTopology topology = BuildSubmapTopology(split.points, split.vertexHint, split.cycles);
+  ReportProgress(progress, 0.025);
+  SubmapTopology topology =
+    BuildSubmapTopology(split.points, split.vertexHint, split.cycles, PartOf(progress, 0.025, 0.035));
+  ReportProgress(progress, 0.035);
   PickCorners(topology);
+  ReportProgress(progress, 0.04);
   auto nameOfFace = [&](std::size_t f) { return NameOf(faceName, "virtual face", split.origin[f]); };
   for (std::size_t f = 0; f < topology.faces.size(); ++f)
   {
@@ -529,8 +539,10 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
 
   const std::size_t edgeCount = topology.edges.size();
   std::vector<EdgeDescription> described(edgeCount);
+  const LoopProgress describeProgress(progress, edgeCount, 0.05, 0.07, EdgesPerReport);
   for (std::size_t e = 0; e < edgeCount; ++e)
   {
+    describeProgress(e);
     const std::vector<std::size_t>& chain = topology.edges[e].points;
     if (describe)
     {
@@ -571,10 +583,13 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
     }
     return std::string("a spoke of a polygon primitive");
   };
+  ReportProgress(progress, 0.07);
   IntervalSetup setup = SetUpIntervals(topology, described);
+  ReportProgress(progress, 0.08);
   const ItemNamer splitFaceName = [&](std::size_t f) { return nameOfFace(f); };
   const IntervalSolution solution = SolveIntervals(setup.problem, variableName,
-    [&](std::size_t q) { return EqualityName(setup.equalityOrigins[q], splitFaceName); });
+    [&](std::size_t q) { return EqualityName(setup.equalityOrigins[q], splitFaceName); },
+    PartOf(progress, 0.08, 0.2));
   ReportProgress(progress, 0.2);
 
   SubmapMesh mesh;
@@ -710,9 +725,12 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
     {
       sides[j] = SideIds(edgeNodes, SideUses(face, j));
     }
+    const double faceStart = 0.3 + 0.7 * static_cast<double>(f) / static_cast<double>(topology.faces.size());
+    const ProgressCallback rowProgress =
+      PartOf(progress, faceStart, faceStart + 0.7 / static_cast<double>(topology.faces.size()));
     if (face.type == PatchType::Map)
     {
-      FillPatch({ sides[0], sides[1], sides[2], sides[3] }, mesh.nodes, mesh.quads);
+      FillPatch({ sides[0], sides[1], sides[2], sides[3] }, mesh.nodes, mesh.quads, rowProgress);
     }
     else
     {

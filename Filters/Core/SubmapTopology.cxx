@@ -295,8 +295,12 @@ std::vector<std::size_t> PointsOfUse(const SubmapTopology& topology, const EdgeU
   return points;
 }
 
+/// Virtual faces between progress reports (and abort checks) while they are cut into uses.
+constexpr std::size_t CyclesPerReport = 1024;
+
 SubmapTopology BuildSubmapTopology(const std::vector<Point2>& points,
-  const std::vector<bool>& vertexHint, const std::vector<std::vector<std::size_t>>& cycles)
+  const std::vector<bool>& vertexHint, const std::vector<std::vector<std::size_t>>& cycles,
+  const ProgressCallback& progress)
 {
   SubmapTopology topology;
   topology.points = points;
@@ -342,9 +346,12 @@ SubmapTopology BuildSubmapTopology(const std::vector<Point2>& points,
       topology.isVertex[cycle[0]] = true; // a loop without corners: a circle, say
     }
   }
+  ReportProgress(progress, 0.2);
   topology.faces.resize(cycles.size());
+  const LoopProgress cycleProgress(progress, cycles.size(), 0.2, 0.6, CyclesPerReport);
   for (std::size_t c = 0; c < cycles.size(); ++c)
   {
+    cycleProgress(c);
     topology.faces[c].uses = CutIntoUses(topology, index, cycles[c], c);
   }
   for (TopologyFace& face : topology.faces)
@@ -354,9 +361,11 @@ SubmapTopology BuildSubmapTopology(const std::vector<Point2>& points,
       AddVertex(topology, face);
     }
   }
-  for (TopologyFace& face : topology.faces)
+  const LoopProgress angleProgress(progress, topology.faces.size(), 0.6, 1.0, CyclesPerReport);
+  for (std::size_t f = 0; f < topology.faces.size(); ++f)
   {
-    ComputeAngles(topology, face);
+    angleProgress(f);
+    ComputeAngles(topology, topology.faces[f]);
   }
   return topology;
 }

@@ -574,7 +574,12 @@ std::vector<MeshedFace> MeshFaces(
 /// The output's quality summary: by Verdict (vtkMeshQuality's per-cell functions, on one
 /// reused quad rather than three passes of the filter), the smallest scaled Jacobian and
 /// the share of quads whose angles are all within 5° of 90°.
-void AddQualitySummary(vtkPolyData* mesh, vtkFieldData* fieldData)
+/// Cells between abort checks while the quality is summed (Verdict's three measures cost
+/// about 10,000 instructions a quad: a second at 10^6 quads).
+constexpr vtkIdType QualityCellsPerAbortCheck = 65536;
+
+/// Adds the quality summary to the field data; false when `algorithm` was asked to abort.
+bool AddQualitySummary(vtkAlgorithm* algorithm, vtkPolyData* mesh, vtkFieldData* fieldData)
 {
   vtkNew<vtkQuad> quad;
   vtkPoints* corners = quad->GetPoints();
@@ -587,6 +592,10 @@ void AddQualitySummary(vtkPolyData* mesh, vtkFieldData* fieldData)
   vtkIdType orthogonal = 0;
   for (vtkIdType c = 0; c < cells; ++c)
   {
+    if (c % QualityCellsPerAbortCheck == QualityCellsPerAbortCheck - 1 && algorithm->CheckAbort())
+    {
+      return false;
+    }
     for (vtkIdType k = 0; k < 4; ++k)
     {
       const ags::Vec3 p = pointOf(narrow ? narrow[4 * c + k] : wide[4 * c + k]);
@@ -601,6 +610,7 @@ void AddQualitySummary(vtkPolyData* mesh, vtkFieldData* fieldData)
   agsvtk::AddFieldValue(fieldData, "MinScaledJacobian", minimum);
   agsvtk::AddFieldValue(fieldData, "OrthogonalQuadPercent",
     cells > 0 ? 100.0 * static_cast<double>(orthogonal) / static_cast<double>(cells) : 0.0);
+  return true;
 }
 
 } // namespace
@@ -646,9 +656,9 @@ int vtkSubmapTFIMesher::RequestData(
   WriteMesh(meshed, output);
   vtkFieldData* fieldData = output->GetFieldData();
   agsvtk::AddFieldValue(fieldData, "ElementSize", options.elementSize);
-  if (this->ComputeQuality)
+  if (this->ComputeQuality && !AddQualitySummary(this, output, fieldData))
   {
-    AddQualitySummary(output, fieldData);
+    output->Initialize(); // aborted: an empty output, as from the stages before
   }
   return 1;
 }

@@ -750,7 +750,7 @@ public:
   ComponentSolver& operator=(const ComponentSolver&) = delete;
 
   /// Sets the counts of one component; true when GLPK solved it.
-  bool Solve(IndexRange variables, IndexRange equalities, bool fastPaths)
+  bool Solve(IndexRange variables, IndexRange equalities, bool fastPaths, const ProgressCallback& progress)
   {
     if (equalities.size() == 0)
     {
@@ -776,7 +776,7 @@ public:
         }
         return false;
       }
-      switch (this->SolveByFlow(variables, equalities))
+      switch (this->SolveByFlow(variables, equalities, progress))
       {
         case FlowResult::Solved:
           return false;
@@ -805,7 +805,7 @@ public:
 
 private:
   /// A chain of maps as a minimum-cost flow (IntervalFlow.h), when it is a network.
-  FlowResult SolveByFlow(IndexRange variables, IndexRange equalities)
+  FlowResult SolveByFlow(IndexRange variables, IndexRange equalities, const ProgressCallback& progress)
   {
     std::vector<std::vector<FlowTerm>> rows;
     std::vector<long long> rhs;
@@ -819,7 +819,7 @@ private:
       rhs.push_back(this->Normalized.rhs[e]);
     }
     return SolveAsFlow(this->Problem.variables, std::vector<std::size_t>(variables.begin(), variables.end()),
-      rows, rhs, this->Counts);
+      rows, rhs, this->Counts, progress);
   }
 
   /// All equal: sum_v w_v |x - t_v| is convex in x with its minimum at the weighted median
@@ -1160,7 +1160,12 @@ IntervalSolution Solve(const IntervalProblem& problem, const ItemNamer& variable
   for (std::size_t c = 0; c < components.Size(); ++c)
   {
     componentProgress(c);
-    if (solver.Solve(components.Variables(c), components.EqualitiesOf(c), fastPaths))
+    // Inside one large component (a skyline's counts are one): abort checks, at its start's
+    // fraction.
+    const double fraction = static_cast<double>(c) / static_cast<double>(components.Size());
+    const ProgressCallback within =
+      progress ? ProgressCallback([&progress, fraction](double) { return progress(fraction); }) : ProgressCallback();
+    if (solver.Solve(components.Variables(c), components.EqualitiesOf(c), fastPaths, within))
     {
       ++solution.milpComponentCount;
     }

@@ -71,9 +71,12 @@ public:
     this->Arcs.push_back({ from, to, std::move(cost), true });
   }
 
-  /// Reduces; false when some node's balance cannot hold.
-  bool Reduce()
+  /// Reduces; false when some node's balance cannot hold. Asks `progress` every few
+  /// thousand nodes whether to go on.
+  bool Reduce(const ProgressCallback& progress)
   {
+    constexpr std::size_t NodesPerCheck = 4096;
+    std::size_t visited = 0;
     std::vector<std::size_t> queue;
     for (std::size_t node = 0; node < this->Supply.size(); ++node)
     {
@@ -91,6 +94,10 @@ public:
     }
     while (!queue.empty())
     {
+      if (++visited % NodesPerCheck == 0)
+      {
+        ReportProgress(progress, 0.0); // the caller's fraction: an abort check
+      }
       const std::size_t node = queue.back();
       queue.pop_back();
       if (this->Removed[node] || node == this->Ground)
@@ -433,7 +440,7 @@ FlowResult SolveRemainder(const ReducedNetwork& network, std::vector<long long>&
 
 FlowResult SolveAsFlow(const std::vector<IntervalVariable>& variables,
   const std::vector<std::size_t>& componentVariables, const std::vector<std::vector<FlowTerm>>& equalities,
-  const std::vector<long long>& rhs, std::vector<int>& counts)
+  const std::vector<long long>& rhs, std::vector<int>& counts, const ProgressCallback& progress)
 {
   std::vector<Appearances> where(componentVariables.size());
   for (std::size_t e = 0; e < equalities.size(); ++e)
@@ -515,7 +522,7 @@ FlowResult SolveAsFlow(const std::vector<IntervalVariable>& variables,
     }
     network.AddArc(from, to, CountCost(variables[componentVariables[i]]));
   }
-  if (!network.Reduce())
+  if (!network.Reduce(progress))
   {
     return FlowResult::Infeasible;
   }

@@ -25,6 +25,7 @@
 #define ags_IntervalFlow_h
 
 #include "IntervalAssignment.h"
+#include "Progress.h"
 
 #include <cstddef>
 #include <vector>
@@ -46,10 +47,12 @@ enum class FlowResult
 };
 
 /// Solves the component (its variables and its equalities, each with its terms merged)
-/// when it is a network, setting `counts` of its variables.
+/// when it is a network, setting `counts` of its variables. `progress` is asked every few
+/// thousand reductions whether to go on (throws Aborted when not); the simplex after them
+/// is not interrupted.
 FlowResult SolveAsFlow(const std::vector<IntervalVariable>& variables,
   const std::vector<std::size_t>& componentVariables, const std::vector<std::vector<FlowTerm>>& equalities,
-  const std::vector<long long>& rhs, std::vector<int>& counts);
+  const std::vector<long long>& rhs, std::vector<int>& counts, const ProgressCallback& progress = {});
 
 } // namespace ags
 

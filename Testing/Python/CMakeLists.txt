@@ -72,3 +72,11 @@ set_tests_properties(Examples.SweepElementSize PROPERTIES
 # examples/four_stages.pvsm: loaded as a user would, compared with its baseline.
 ags_add_pvpython_test(Examples.FourStagesState test_four_stages_state.py)
 set_tests_properties(Examples.FourStagesState PROPERTIES LABELS render)
+# docs/USER_GUIDE.md's tables of parameters and arrays are the code's (regenerate them with
+# pvpython scripts/user_guide_tables.py --write).
+add_test(NAME Docs.UserGuideTables COMMAND ${AGS_PVPYTHON} "${PROJECT_SOURCE_DIR}/scripts/user_guide_tables.py" --check)
+set_tests_properties(Docs.UserGuideTables PROPERTIES
+  ENVIRONMENT "${ags_python_env}"
+  PASS_REGULAR_EXPRESSION "up to date"
+  FAIL_REGULAR_EXPRESSION "ERROR: ;Traceback"
+  TIMEOUT 60)

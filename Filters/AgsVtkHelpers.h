@@ -13,6 +13,10 @@
 #include "vtkAbstractArray.h"
 #include "vtkAlgorithm.h"
 #include "vtkDataArray.h"
+#include "vtkCellData.h"
+#include "vtkDataObject.h"
+#include "vtkDataSet.h"
+#include "vtkDataSetAttributes.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
@@ -20,17 +24,30 @@
 #include "vtkInformationVector.h"
 #include "vtkMultiProcessController.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
+#include <exception>
+#include <new>
+#include <sstream>
 #include <string>
 #include <vector>
 
 namespace agsvtk
 {
+
+/// A number as a message shows it: shortest form, unlike std::to_string's six decimals.
+inline std::string Number(double value)
+{
+  std::ostringstream s;
+  s << value;
+  return s.str();
+}
 
 /// Reads points by id: straight from the coordinate array when it holds doubles or floats
 /// (as VTK's readers and filters give), through vtkPoints::GetPoint otherwise. Large faces
@@ -114,6 +131,69 @@ inline ags::ProgressCallback ItemProgress(vtkAlgorithm* algorithm, std::size_t i
   };
 }
 
+/// Which of a data set's attributes an array belongs to.
+enum class Association
+{
+  Points,
+  Cells
+};
+
+/// The numeric array `name` of the data set's point or cell data, checked to hold one value
+/// per point or cell; null when there is none. Throws InputError naming it when it is not
+/// numeric or has another number of values: the stages read such arrays by point or cell id.
+inline vtkDataArray* SizedArray(vtkDataSet* data, Association where, const char* name)
+{
+  const bool points = where == Association::Points;
+  vtkDataSetAttributes* attributes =
+    points ? static_cast<vtkDataSetAttributes*>(data->GetPointData()) : data->GetCellData();
+  vtkAbstractArray* array = attributes->GetAbstractArray(name);
+  if (!array)
+  {
+    return nullptr;
+  }
+  const std::string what = std::string("the ") + name + (points ? " point array" : " cell array");
+  vtkDataArray* numbers = vtkDataArray::SafeDownCast(array);
+  if (!numbers)
+  {
+    throw ags::InputError(what + " is a " + array->GetClassName() + ", not numbers");
+  }
+  const vtkIdType count = points ? data->GetNumberOfPoints() : data->GetNumberOfCells();
+  if (numbers->GetNumberOfTuples() != count)
+  {
+    throw ags::InputError(what + " has " + std::to_string(numbers->GetNumberOfTuples()) +
+      " values for " + std::to_string(count) + (points ? " points" : " cells"));
+  }
+  return numbers;
+}
+
+/// As SizedArray, for an array the stage before (`producer`, its ParaView label) writes:
+/// throws InputError when there is none.
+inline vtkDataArray* RequiredSizedArray(
+  vtkDataSet* data, Association where, const char* name, const char* producer)
+{
+  if (vtkDataArray* array = SizedArray(data, where, name))
+  {
+    return array;
+  }
+  throw ags::InputError(std::string("the input has no ") + name +
+    (where == Association::Points ? " point array" : " cell array") + ": give the output of the " +
+    producer);
+}
+
+/// Value `id` of an array of ids or kinds (FaceId, LoopId, EdgeKind, ...) of `what`
+/// ("point" or "input cell"), checked to be a whole number: a cast of NaN or of 1e300 to an
+/// integer is undefined.
+inline long long WholeValue(vtkDataArray* array, vtkIdType id, const char* what)
+{
+  const double value = array->GetTuple1(id);
+  if (!(value == std::floor(value) && std::fabs(value) <= 1e15))
+  {
+    throw ags::InputError(std::string(what) + " " + std::to_string(id) + " has " +
+      array->GetName() + " " + Number(value) + ", not a whole number");
+  }
+  return static_cast<long long>(value);
+}
+
 /// A named array of `size` values, to be filled with SetValue.
 template <typename ArrayType>
 vtkNew<ArrayType> NamedArray(const char* name, vtkIdType size)
@@ -145,11 +225,78 @@ inline void AddFieldValue(vtkFieldData* fieldData, const char* name, double valu
   fieldData->AddArray(array);
 }
 
-/// The first value of a field data array, or `fallback` when there is none.
-inline double FieldValue(vtkFieldData* fieldData, const char* name, double fallback)
+/// The one value of the field array `name`, which the stage before (`producer`, its
+/// ParaView label) writes: a parameter passed on through field data must not fall back to a
+/// default unseen. Throws InputError naming the array when it is missing, not numeric, not
+/// one value, or not finite.
+inline double RequiredFieldValue(vtkFieldData* fieldData, const char* name, const char* producer)
 {
-  vtkDataArray* array = fieldData ? fieldData->GetArray(name) : nullptr;
-  return array && array->GetNumberOfTuples() > 0 ? array->GetTuple1(0) : fallback;
+  const std::string give = std::string(": give the output of the ") + producer;
+  vtkAbstractArray* array = fieldData ? fieldData->GetAbstractArray(name) : nullptr;
+  if (!array)
+  {
+    throw ags::InputError(std::string("the input has no ") + name + " field value" + give);
+  }
+  vtkDataArray* numbers = vtkDataArray::SafeDownCast(array);
+  if (!numbers)
+  {
+    throw ags::InputError(std::string("the ") + name + " field array is a " +
+      array->GetClassName() + ", not a number" + give);
+  }
+  if (numbers->GetNumberOfTuples() != 1 || numbers->GetNumberOfComponents() != 1)
+  {
+    throw ags::InputError(std::string("the ") + name + " field array has " +
+      std::to_string(numbers->GetNumberOfValues()) + " values, not one" + give);
+  }
+  const double value = numbers->GetTuple1(0);
+  if (!std::isfinite(value))
+  {
+    throw ags::InputError(std::string("the ") + name + " field value is " + Number(value) +
+      ", not a finite number" + give);
+  }
+  return value;
+}
+
+/// Runs a filter's work, turning every exception it lets out into one error message of
+/// `self` and an empty output: no stale arrays the next stage would misread, which then
+/// reports only that its input is empty. An abort (ags::Aborted) empties the output without a
+/// message. Returns 1, as RequestData does on errors (docs/DATA_CONTRACT.md, "Errors"):
+/// 0 would make the executive add a second error, a dump of the request.
+template <typename Work>
+int RunReportingErrors(vtkAlgorithm* self, vtkDataObject* output, Work&& work)
+{
+  std::string message;
+  try
+  {
+    work();
+    return 1;
+  }
+  catch (const ags::InputError& error)
+  {
+    message = std::string(error.what()) + ".";
+  }
+  catch (const ags::Aborted&)
+  {
+  }
+  catch (const std::bad_alloc&)
+  {
+    message = "out of memory: this input needs more memory than is available (a larger "
+              "ElementSize needs less).";
+  }
+  catch (const std::exception& error)
+  {
+    message = std::string("internal error (") + error.what() + "): please report this input.";
+  }
+  catch (...)
+  {
+    message = "internal error of an unknown kind: please report this input.";
+  }
+  output->Initialize();
+  if (!message.empty())
+  {
+    vtkErrorWithObjectMacro(self, << message);
+  }
+  return 1;
 }
 
 /// The field data in which stage 1 records the input boundary for stage 4 (points, loop

@@ -71,18 +71,9 @@ std::vector<ags::InputLoop> ReadLoops(vtkPolyData* input, vtkDataArray* faceIds)
     throw ags::InputError("the input has triangle strips: give face boundaries as closed "
                           "polylines or polygon cells");
   }
-  for (const char* name : { "FaceId", "Frozen", "TargetSize", "FrozenCount" })
-  {
-    vtkDataArray* array = input->GetCellData()->GetArray(name);
-    if (array && array->GetNumberOfTuples() != input->GetNumberOfCells())
-    {
-      throw ags::InputError(std::string("the ") + name + " cell array has " +
-        std::to_string(array->GetNumberOfTuples()) + " values for " +
-        std::to_string(input->GetNumberOfCells()) + " cells");
-    }
-  }
-  vtkDataArray* targetSizes = input->GetCellData()->GetArray("TargetSize");
-  vtkDataArray* frozenCounts = input->GetCellData()->GetArray("FrozenCount");
+  agsvtk::SizedArray(input, agsvtk::Association::Cells, "Frozen");
+  vtkDataArray* targetSizes = agsvtk::SizedArray(input, agsvtk::Association::Cells, "TargetSize");
+  vtkDataArray* frozenCounts = agsvtk::SizedArray(input, agsvtk::Association::Cells, "FrozenCount");
   std::vector<ags::InputLoop> loops;
   std::vector<ags::InputChain> chains; // open polylines, to be joined into loops
   vtkPoints* points = input->GetPoints();
@@ -100,13 +91,7 @@ std::vector<ags::InputLoop> ReadLoops(vtkPolyData* input, vtkDataArray* faceIds)
       loop.sourceCell = cellId;
       if (faceIds)
       {
-        const double faceId = faceIds->GetTuple1(cellId);
-        if (!std::isfinite(faceId) || faceId != std::floor(faceId) || std::fabs(faceId) > 1e15)
-        {
-          throw ags::InputError("input cell " + std::to_string(cellId) +
-            " has a FaceId that is not an integer: " + std::to_string(faceId));
-        }
-        loop.faceId = static_cast<long long>(faceId);
+        loop.faceId = agsvtk::WholeValue(faceIds, cellId, "input cell");
       }
       CheckSegmentControls(targetSizes, frozenCounts, cellId);
       agsvtk::CheckPointIds(cellId, size, ids, pointCount);
@@ -257,7 +242,11 @@ int vtkConcavityMarker::RequestData(
     }
     return 1;
   }
+  return agsvtk::RunReportingErrors(this, output, [&] { this->Mark(input, output); });
+}
 
+void vtkConcavityMarker::Mark(vtkPolyData* input, vtkPolyData* output)
+{
   ags::ConcavityOptions options;
   options.elementSize = this->ElementSize;
   options.detectionSizeFactor = this->DetectionSizeFactor;
@@ -265,30 +254,16 @@ int vtkConcavityMarker::RequestData(
   options.featureAngle = this->FeatureAngle;
   options.maximumNodeCount = static_cast<std::size_t>(this->MaximumNodeCount);
 
-  ags::ConcavityResult result;
-  std::vector<ags::InputLoop> loops;
   vtkDataArray* inputFrozen = input->GetCellData()->GetArray("Frozen");
   vtkDataArray* inputTargetSizes = input->GetCellData()->GetArray("TargetSize");
   vtkDataArray* inputFrozenCounts = input->GetCellData()->GetArray("FrozenCount");
-  try
-  {
-    ags::CheckOptions(options);
-    vtkDataArray* faceIds = input->GetCellData()->GetArray("FaceId");
-    loops = ReadLoops(input, faceIds);
-    // Building the faces (validation) and marking take about as long as each other.
-    const std::vector<ags::Face> faces =
-      ags::BuildFaces(loops, faceIds != nullptr, agsvtk::ItemProgress(this, 0, 2));
-    result = ags::MarkConcavity(faces, options, agsvtk::ItemProgress(this, 1, 2));
-  }
-  catch (const ags::InputError& error)
-  {
-    vtkErrorMacro("" << error.what() << ".");
-    return 1;
-  }
-  catch (const ags::Aborted&)
-  {
-    return 1;
-  }
+  ags::CheckOptions(options);
+  vtkDataArray* faceIds = agsvtk::SizedArray(input, agsvtk::Association::Cells, "FaceId");
+  const std::vector<ags::InputLoop> loops = ReadLoops(input, faceIds);
+  // Building the faces (validation) and marking take about as long as each other.
+  const std::vector<ags::Face> faces =
+    ags::BuildFaces(loops, faceIds != nullptr, agsvtk::ItemProgress(this, 0, 2));
+  const ags::ConcavityResult result = ags::MarkConcavity(faces, options, agsvtk::ItemProgress(this, 1, 2));
 
   vtkIdType nodeCount = 0;
   vtkIdType markedCount = 0;
@@ -438,7 +413,6 @@ int vtkConcavityMarker::RequestData(
   fieldData->AddArray(agsvtk::ArrayOf<vtkIdTypeArray>("InputSegmentEdgeId", boundary.edgeIds));
   fieldData->AddArray(
     agsvtk::ArrayOf<vtkIdTypeArray>("InputSegmentFrozenCount", boundary.frozenCounts));
-  return 1;
 }
 
 void vtkConcavityMarker::PrintSelf(ostream& os, vtkIndent indent)

@@ -91,6 +91,9 @@ protected:
   ~vtkConcavityMarker() override = default;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// RequestData's work on a non-empty input; throws for every error, which RequestData
+  /// reports with an empty output.
+  void Mark(vtkPolyData* input, vtkPolyData* output);
 
   double ElementSize = 1.0;
   double DetectionSizeFactor = 0.7;

@@ -27,6 +27,7 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,9 @@ constexpr unsigned char BridgeEdge = 2;
 constexpr unsigned char CandidateEdge = 3;
 constexpr unsigned char JoinedLoopEdge = 4;
 
+/// The stage whose output this filter reads, for messages.
+constexpr const char* StageOne = "Concavity Marker (vtkConcavityMarker)";
+
 /// A stage-1 face read back: the core's MarkedFace plus what the output needs.
 struct InputFace
 {
@@ -50,30 +54,6 @@ struct InputFace
   /// Per loop, the BoundaryParameter of each node (empty without that point array).
   std::vector<std::vector<double>> parameters;
 };
-
-/// The point array `name`, checked to have one value per point; null when there is none.
-vtkDataArray* PointArray(vtkPolyData* input, const char* name)
-{
-  vtkDataArray* array = input->GetPointData()->GetArray(name);
-  if (array && array->GetNumberOfTuples() != input->GetNumberOfPoints())
-  {
-    throw ags::InputError(std::string("the point array ") + name + " has " +
-      std::to_string(array->GetNumberOfTuples()) + " values for " +
-      std::to_string(input->GetNumberOfPoints()) + " points");
-  }
-  return array;
-}
-
-vtkDataArray* RequiredPointArray(vtkPolyData* input, const char* name)
-{
-  vtkDataArray* array = PointArray(input, name);
-  if (!array)
-  {
-    throw ags::InputError(std::string("the input has no point array ") + name +
-      ": give the output of the Concavity Marker (vtkConcavityMarker)");
-  }
-  return array;
-}
 
 /// What stage 1 recorded of the input boundary (docs/DATA_CONTRACT.md), as far as stage 2
 /// uses it: to give the points it inserts on the loops their BoundaryParameter, and to
@@ -110,7 +90,7 @@ struct InputBoundary
 InputBoundary ReadInputBoundary(vtkPolyData* input)
 {
   InputBoundary boundary;
-  boundary.parameters = PointArray(input, "BoundaryParameter");
+  boundary.parameters = agsvtk::SizedArray(input, agsvtk::Association::Points, "BoundaryParameter");
   if (!boundary.parameters)
   {
     return boundary;
@@ -150,16 +130,12 @@ void MoveToFront(Container& items, std::size_t index)
 /// Reads the closed polylines of a stage-1 output back into faces.
 std::vector<InputFace> ReadFaces(vtkPolyData* input, const InputBoundary& boundary)
 {
-  vtkDataArray* kinds = RequiredPointArray(input, "VertexKind");
-  vtkDataArray* angles = RequiredPointArray(input, "InteriorAngle");
-  vtkDataArray* loopIds = RequiredPointArray(input, "LoopId");
-  vtkDataArray* faceIds = RequiredPointArray(input, "FaceId");
-  vtkDataArray* frozen = input->GetCellData()->GetArray("Frozen");
-  if (frozen && frozen->GetNumberOfTuples() != input->GetNumberOfCells())
-  {
-    throw ags::InputError("the cell array Frozen has " + std::to_string(frozen->GetNumberOfTuples()) +
-      " values for " + std::to_string(input->GetNumberOfCells()) + " cells");
-  }
+  using agsvtk::Association;
+  vtkDataArray* kinds = agsvtk::RequiredSizedArray(input, Association::Points, "VertexKind", StageOne);
+  vtkDataArray* angles = agsvtk::RequiredSizedArray(input, Association::Points, "InteriorAngle", StageOne);
+  vtkDataArray* loopIds = agsvtk::RequiredSizedArray(input, Association::Points, "LoopId", StageOne);
+  vtkDataArray* faceIds = agsvtk::RequiredSizedArray(input, Association::Points, "FaceId", StageOne);
+  vtkDataArray* frozen = agsvtk::SizedArray(input, Association::Cells, "Frozen");
   if (input->GetNumberOfLines() == 0)
   {
     throw ags::InputError("the input has no loops (line cells): give the output of the "
@@ -184,7 +160,7 @@ std::vector<InputFace> ReadFaces(vtkPolyData* input, const InputBoundary& bounda
         " is not a closed loop of the Concavity Marker's output (its last point must repeat "
         "its first)");
     }
-    const long long faceId = static_cast<long long>(faceIds->GetTuple1(ids[0]));
+    const long long faceId = agsvtk::WholeValue(faceIds, ids[0], "point");
     auto inserted = faceIndex.emplace(faceId, faces.size());
     if (inserted.second)
     {
@@ -193,13 +169,19 @@ std::vector<InputFace> ReadFaces(vtkPolyData* input, const InputBoundary& bounda
       spacePoints.emplace_back();
     }
     InputFace& face = faces[inserted.first->second];
-    const double loopId = loopIds->GetTuple1(ids[0]);
+    const long long loopId = agsvtk::WholeValue(loopIds, ids[0], "point");
+    if (loopId < 0)
+    {
+      throw ags::InputError("input cell " + std::to_string(cellId) + " starts at point " +
+        std::to_string(ids[0]) + ", whose LoopId " + std::to_string(loopId) +
+        " is no loop: give the output of the Concavity Marker (vtkConcavityMarker)");
+    }
     ags::MarkedLoop loop;
     loop.inputLoop = static_cast<std::size_t>(loopId);
-    if (boundary.parameters && !(loopId >= 0 && loopId < boundary.LoopCount()))
+    if (boundary.parameters && !(loopId < boundary.LoopCount()))
     {
       throw ags::InputError("input cell " + std::to_string(cellId) + " has LoopId " +
-        std::to_string(static_cast<long long>(loopId)) + ", but the InputLoopLength field data " +
+        std::to_string(loopId) + ", but the InputLoopLength field data " +
         "has " + std::to_string(boundary.LoopCount()) + " loops");
     }
     std::vector<ags::Vec3> loopPoints;
@@ -407,6 +389,44 @@ void FreezeCountedEdges(
   }
 }
 
+/// Warns of the reflex vertices of a face whose split line the notch search found by a
+/// fallback (ags::SplitLineFallback), naming each by its loop and position: one warning per
+/// kind of fallback.
+void WarnOfFallbacks(
+  vtkAlgorithm* self, const ags::NotchDiagram& diagram, const std::vector<vtkIdType>& loopIds)
+{
+  for (const auto fallback : { ags::SplitLineFallback::NoEndDistance, ags::SplitLineFallback::SectorMiddle })
+  {
+    std::ostringstream vertices;
+    std::size_t count = 0;
+    for (const ags::SplitLine& line : diagram.splitLines)
+    {
+      if (line.fallback == fallback)
+      {
+        const ags::Vec3 p = diagram.face.frame.ToSpace(line.start);
+        vertices << (count++ > 0 ? "; " : "") << "loop " << loopIds[line.from.loop] << " at ("
+                 << p.x << ", " << p.y << ", " << p.z << ")";
+      }
+    }
+    if (count == 0)
+    {
+      continue;
+    }
+    if (fallback == ags::SplitLineFallback::NoEndDistance)
+    {
+      vtkWarningWithObjectMacro(self, "Face " << diagram.face.faceId << ": no split line keeps "
+        "MinEdgeEndDistance from the edge ends at " << count << " reflex vertex(es), whose lines "
+        "end closer: " << vertices.str() << ".");
+    }
+    else
+    {
+      vtkWarningWithObjectMacro(self, "Face " << diagram.face.faceId << ": no projection, node "
+        "or vertex resolves " << count << " reflex vertex(es), whose lines run along the middle "
+        "of their resolving sector: " << vertices.str() << ".");
+    }
+  }
+}
+
 } // namespace
 
 void vtkNotchDiagramBuilder::AddFrozenEdge(vtkIdType loopId, vtkIdType edge)
@@ -437,9 +457,14 @@ int vtkNotchDiagramBuilder::RequestData(
     }
     return 1;
   }
+  return agsvtk::RunReportingErrors(this, output, [&] { this->BuildDiagram(input, output); });
+}
+
+void vtkNotchDiagramBuilder::BuildDiagram(vtkPolyData* input, vtkPolyData* output)
+{
   vtkFieldData* inputFields = input->GetFieldData();
   ags::NotchDiagramOptions options;
-  options.elementSize = agsvtk::FieldValue(inputFields, "ElementSize", -1.0);
+  options.elementSize = agsvtk::RequiredFieldValue(inputFields, "ElementSize", StageOne);
   options.splitAngleTolerance = this->SplitAngleTolerance;
   options.angleWeight = this->AngleWeight;
   options.lengthWeight = this->LengthWeight;
@@ -449,47 +474,36 @@ int vtkNotchDiagramBuilder::RequestData(
   options.smoothHoleSplits = this->SmoothHoleSplits;
   options.threads = static_cast<unsigned>(this->NumberOfThreads);
 
-  InputBoundary boundary;
-  std::vector<InputFace> faces;
+  if (!(options.elementSize > 0.0))
+  {
+    throw ags::InputError("the ElementSize field value is " + agsvtk::Number(options.elementSize) +
+      ", not a positive length: give the output of the Concavity Marker");
+  }
+  const double angleTolerance = agsvtk::RequiredFieldValue(inputFields, "AngleTolerance", StageOne);
+  const double featureAngle = agsvtk::RequiredFieldValue(inputFields, "FeatureAngle", StageOne);
+  const InputBoundary boundary = ReadInputBoundary(input);
+  std::vector<InputFace> faces = ReadFaces(input, boundary);
   std::vector<ags::NotchDiagram> diagrams;
-  try
+  for (std::size_t f = 0; f < faces.size(); ++f)
   {
-    if (!(options.elementSize > 0.0))
+    std::vector<ags::FrozenEdge> frozenEdges;
+    for (const auto& frozen : this->FrozenEdges)
     {
-      throw ags::InputError("the input has no positive ElementSize field value: give the output "
-                            "of the Concavity Marker");
+      const auto& ids = faces[f].loopIds;
+      const auto at = std::find(ids.begin(), ids.end(), frozen.first);
+      if (at != ids.end())
+      {
+        frozenEdges.push_back({ static_cast<std::size_t>(at - ids.begin()),
+          static_cast<std::size_t>(frozen.second) });
+      }
     }
-    boundary = ReadInputBoundary(input);
-    faces = ReadFaces(input, boundary);
-    for (std::size_t f = 0; f < faces.size(); ++f)
+    if (boundary.parameters)
     {
-      std::vector<ags::FrozenEdge> frozenEdges;
-      for (const auto& frozen : this->FrozenEdges)
-      {
-        const auto& ids = faces[f].loopIds;
-        const auto at = std::find(ids.begin(), ids.end(), frozen.first);
-        if (at != ids.end())
-        {
-          frozenEdges.push_back({ static_cast<std::size_t>(at - ids.begin()),
-            static_cast<std::size_t>(frozen.second) });
-        }
-      }
-      if (boundary.parameters)
-      {
-        FreezeCountedEdges(faces[f], boundary, frozenEdges);
-      }
-      diagrams.push_back(ags::BuildNotchDiagram(faces[f].face, options, faces[f].frozen,
-        frozenEdges, agsvtk::ItemProgress(this, f, faces.size())));
+      FreezeCountedEdges(faces[f], boundary, frozenEdges);
     }
-  }
-  catch (const ags::InputError& error)
-  {
-    vtkErrorMacro("" << error.what() << ".");
-    return 1;
-  }
-  catch (const ags::Aborted&)
-  {
-    return 1;
+    diagrams.push_back(ags::BuildNotchDiagram(faces[f].face, options, faces[f].frozen,
+      frozenEdges, agsvtk::ItemProgress(this, f, faces.size())));
+    WarnOfFallbacks(this, diagrams.back(), faces[f].loopIds);
   }
 
   // Points: every loop's nodes with the pair vertices inserted in order. Points, cells and
@@ -745,8 +759,7 @@ int vtkNotchDiagramBuilder::RequestData(
       }
       catch (const ags::InputError& error)
       {
-        vtkErrorMacro("face " << face.faceId << ": " << error.what() << ".");
-        return 1;
+        throw ags::InputError("face " + std::to_string(face.faceId) + ": " + error.what());
       }
     }
   }
@@ -754,7 +767,7 @@ int vtkNotchDiagramBuilder::RequestData(
   // Gathering a diagram of 10^6 points took most of a second, as copying it will.
   if (this->CheckAbort())
   {
-    return 1;
+    throw ags::Aborted();
   }
 
   // Vertex cells on the marked points, then the line cells.
@@ -829,11 +842,9 @@ int vtkNotchDiagramBuilder::RequestData(
   output->GetCellData()->AddArray(agsvtk::ArrayOf<vtkIdTypeArray>("FaceId", cellFaceIds));
   vtkFieldData* fieldData = output->GetFieldData();
   agsvtk::AddFieldValue(fieldData, "ElementSize", options.elementSize);
-  agsvtk::AddFieldValue(
-    fieldData, "AngleTolerance", agsvtk::FieldValue(inputFields, "AngleTolerance", 60.0));
+  agsvtk::AddFieldValue(fieldData, "AngleTolerance", angleTolerance);
   agsvtk::AddFieldValue(fieldData, "SplitAngleTolerance", this->SplitAngleTolerance);
-  agsvtk::AddFieldValue(
-    fieldData, "FeatureAngle", agsvtk::FieldValue(inputFields, "FeatureAngle", 30.0));
+  agsvtk::AddFieldValue(fieldData, "FeatureAngle", featureAngle);
   agsvtk::AddFieldValue(fieldData, "AngleWeight", this->AngleWeight);
   agsvtk::AddFieldValue(fieldData, "LengthWeight", this->LengthWeight);
   agsvtk::AddFieldValue(fieldData, "MinEdgeEndDistance",
@@ -845,7 +856,6 @@ int vtkNotchDiagramBuilder::RequestData(
   agsvtk::AddFieldValue(fieldData, "SmoothHoleSplits", this->SmoothHoleSplits);
   agsvtk::AddFieldValue(fieldData, "PartCount", static_cast<double>(partCount));
   agsvtk::PassInputBoundary(inputFields, fieldData);
-  return 1;
 }
 
 void vtkNotchDiagramBuilder::PrintSelf(ostream& os, vtkIndent indent)

@@ -171,6 +171,9 @@ protected:
   ~vtkNotchDiagramBuilder() override = default;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// RequestData's work on a non-empty input; throws for every error, which RequestData
+  /// reports with an empty output.
+  void BuildDiagram(vtkPolyData* input, vtkPolyData* output);
 
   double SplitAngleTolerance = 5.0;
   double AngleWeight = 0.25;

@@ -48,35 +48,27 @@ struct PartitionFace
   std::vector<vtkIdType> virtualFaceIds; ///< each part's VirtualFaceId
 };
 
-vtkDataArray* RequiredArray(vtkFieldData* data, const char* name, const char* where)
+/// The stage whose output this filter reads, for messages.
+constexpr const char* StageThree = "Virtual Face Partitioner (vtkVirtualFacePartitioner)";
+
+vtkDataArray* RequiredFieldArray(vtkFieldData* fields, const char* name)
 {
-  vtkDataArray* array = data->GetArray(name);
+  vtkDataArray* array = fields->GetArray(name);
   if (!array)
   {
-    throw ags::InputError(std::string("the input has no ") + name + " " + where +
-      " array: give the output of the Virtual Face Partitioner");
+    throw ags::InputError(std::string("the input has no ") + name +
+      " field array: give the output of the " + StageThree);
   }
   return array;
 }
 
 std::vector<PartitionFace> ReadPartition(vtkPolyData* input)
 {
-  vtkDataArray* faceIds = RequiredArray(input->GetCellData(), "FaceId", "cell");
-  vtkDataArray* virtualFaceIds = RequiredArray(input->GetCellData(), "VirtualFaceId", "cell");
-  RequiredArray(input->GetPointData(), "VertexKind", "point");
-  for (vtkDataArray* array : { faceIds, virtualFaceIds })
-  {
-    if (array->GetNumberOfTuples() != input->GetNumberOfCells())
-    {
-      throw ags::InputError(std::string("the ") + array->GetName() + " cell array has " +
-        std::to_string(array->GetNumberOfTuples()) + " values for " +
-        std::to_string(input->GetNumberOfCells()) + " cells");
-    }
-  }
-  if (input->GetPointData()->GetArray("VertexKind")->GetNumberOfTuples() != input->GetNumberOfPoints())
-  {
-    throw ags::InputError("the VertexKind point array does not have one value per point");
-  }
+  using agsvtk::Association;
+  vtkDataArray* faceIds = agsvtk::RequiredSizedArray(input, Association::Cells, "FaceId", StageThree);
+  vtkDataArray* virtualFaceIds =
+    agsvtk::RequiredSizedArray(input, Association::Cells, "VirtualFaceId", StageThree);
+  agsvtk::RequiredSizedArray(input, Association::Points, "VertexKind", StageThree);
   std::map<long long, std::size_t> faceIndex;
   std::vector<PartitionFace> faces;
   const vtkIdType firstPolygon =
@@ -89,7 +81,7 @@ std::vector<PartitionFace> ReadPartition(vtkPolyData* input)
     const vtkIdType* ids;
     it->GetCurrentCell(size, ids);
     agsvtk::CheckPointIds(cellId, size, ids, input->GetNumberOfPoints());
-    const long long faceId = static_cast<long long>(faceIds->GetTuple1(cellId));
+    const long long faceId = agsvtk::WholeValue(faceIds, cellId, "input cell");
     const auto inserted = faceIndex.emplace(faceId, faces.size());
     if (inserted.second)
     {
@@ -99,7 +91,7 @@ std::vector<PartitionFace> ReadPartition(vtkPolyData* input)
     PartitionFace& face = faces[inserted.first->second];
     face.parts.emplace_back(ids, ids + size);
     face.partCells.push_back(cellId);
-    face.virtualFaceIds.push_back(static_cast<vtkIdType>(virtualFaceIds->GetTuple1(cellId)));
+    face.virtualFaceIds.push_back(agsvtk::WholeValue(virtualFaceIds, cellId, "input cell"));
   }
   if (faces.empty())
   {
@@ -160,10 +152,10 @@ std::unique_ptr<ags::InputBoundary> ReadInputBoundary(vtkFieldData* fields)
   {
     return nullptr;
   }
-  vtkDataArray* offsets = RequiredArray(fields, "InputLoopOffsets", "field");
-  vtkDataArray* sizes = RequiredArray(fields, "InputSegmentTargetSize", "field");
-  vtkDataArray* edges = RequiredArray(fields, "InputSegmentEdgeId", "field");
-  vtkDataArray* frozen = RequiredArray(fields, "InputSegmentFrozenCount", "field");
+  vtkDataArray* offsets = RequiredFieldArray(fields, "InputLoopOffsets");
+  vtkDataArray* sizes = RequiredFieldArray(fields, "InputSegmentTargetSize");
+  vtkDataArray* edges = RequiredFieldArray(fields, "InputSegmentEdgeId");
+  vtkDataArray* frozen = RequiredFieldArray(fields, "InputSegmentFrozenCount");
   const vtkIdType total = points->GetNumberOfTuples();
   if (points->GetNumberOfComponents() != 3 || offsets->GetNumberOfTuples() < 1 ||
     sizes->GetNumberOfTuples() != total || edges->GetNumberOfTuples() != total ||
@@ -202,6 +194,24 @@ std::unique_ptr<ags::InputBoundary> ReadInputBoundary(vtkFieldData* fields)
   return std::make_unique<ags::InputBoundary>(std::move(loops));
 }
 
+/// Throws InputError unless input point `id`, with LoopId `loop` (-1: on no loop) and
+/// BoundaryParameter `parameter`, names a place on the input boundary.
+void CheckBoundaryPlace(const ags::InputBoundary& boundary, vtkIdType id, double loop, double parameter)
+{
+  if (loop == -1.0)
+  {
+    return;
+  }
+  const bool known = loop >= 0.0 && loop < static_cast<double>(boundary.LoopCount()) && loop == std::floor(loop);
+  if (!known || !(parameter >= 0.0 && parameter <= boundary.LoopLength(static_cast<std::size_t>(loop))))
+  {
+    throw ags::InputError("input point " + std::to_string(id) + " has LoopId " + agsvtk::Number(loop) +
+      " and BoundaryParameter " + agsvtk::Number(parameter) + ", no place on the " +
+      std::to_string(boundary.LoopCount()) + " loops of InputLoopPoints: give the output of the "
+      "Virtual Face Partitioner");
+  }
+}
+
 /// How much more a count from a user's TargetSize weighs than one from the global size.
 constexpr double UserSizeImportance = 10.0;
 
@@ -216,11 +226,10 @@ public:
   {
   }
 
-  /// Records point p's place on the boundary (loop < 0: none).
+  /// Records point p's place on the boundary (loop < 0: none), checked by CheckBoundaryPlace.
   void Add(long long loop, double parameter)
   {
-    const bool on = this->Boundary && loop >= 0 &&
-      static_cast<std::size_t>(loop) < this->Boundary->LoopCount() && parameter >= 0.0;
+    const bool on = this->Boundary && loop >= 0;
     this->Loop.push_back(on ? loop : -1);
     this->Parameter.push_back(on ? parameter : -1.0);
   }
@@ -496,8 +505,8 @@ std::vector<MeshedFace> MeshFaces(
   vtkDataArray* kinds = input->GetPointData()->GetArray("VertexKind");
   const std::unique_ptr<ags::InputBoundary> boundary = ReadInputBoundary(input->GetFieldData());
   ags::ReportProgress(reading, 0.0);
-  vtkDataArray* parameters = input->GetPointData()->GetArray("BoundaryParameter");
-  vtkDataArray* loopIds = input->GetPointData()->GetArray("LoopId");
+  vtkDataArray* parameters = agsvtk::SizedArray(input, agsvtk::Association::Points, "BoundaryParameter");
+  vtkDataArray* loopIds = agsvtk::SizedArray(input, agsvtk::Association::Points, "LoopId");
   if (boundary && (!parameters || !loopIds))
   {
     throw ags::InputError("the input has InputLoopPoints but no BoundaryParameter and LoopId "
@@ -509,6 +518,7 @@ std::vector<MeshedFace> MeshFaces(
                     "stage-1 chords, not on the input boundary.");
   }
   std::vector<MeshedFace> meshed(faces.size());
+  ags::SubmapOptions faceOptions = options;
   constexpr std::size_t NoLocal = static_cast<std::size_t>(-1);
   std::vector<std::size_t> localOf(static_cast<std::size_t>(input->GetNumberOfPoints()), NoLocal);
   for (std::size_t f = 0; f < faces.size(); ++f)
@@ -537,12 +547,22 @@ std::vector<MeshedFace> MeshFaces(
         {
           local = global.size();
           global.push_back(id);
+          if (boundary)
+          {
+            CheckBoundaryPlace(*boundary, id, loopIds->GetTuple1(id), parameters->GetTuple1(id));
+          }
           onInput.Add(boundary ? static_cast<long long>(loopIds->GetTuple1(id)) : -1,
             boundary ? parameters->GetTuple1(id) : -1.0);
           // Stage 1–3 points keep their coordinates exactly, or, on the boundary, take the
           // point of the input boundary they stand for.
           out.positions.push_back(onInput.OnBoundary(local) ? onInput.Position(local) : pointOf(id));
-          out.kinds.push_back(static_cast<unsigned char>(kinds->GetTuple1(id)));
+          const long long kind = agsvtk::WholeValue(kinds, id, "point");
+          if (kind < 0 || kind > 6)
+          {
+            throw ags::InputError("point " + std::to_string(id) + " has VertexKind " +
+              std::to_string(kind) + ", not one of 0..6");
+          }
+          out.kinds.push_back(static_cast<unsigned char>(kind));
           planar.push_back(out.frame.ToPlane(out.positions.back()));
           isVertex.push_back(out.kinds.back() != 0);
         }
@@ -566,7 +586,9 @@ std::vector<MeshedFace> MeshFaces(
       describe = [&](const std::vector<std::size_t>& chain, const std::vector<ags::Point2>& positions,
                    bool onBoundary) { return onInput.Describe(chain, positions, onBoundary, pointName); };
     }
-    out.mesh = ags::MeshSubmap(planar, isVertex, cycles, options, describe, faceName, pointName, faceProgress);
+    out.mesh = ags::MeshSubmap(planar, isVertex, cycles, faceOptions, describe, faceName, pointName, faceProgress);
+    // The faces share the node budget.
+    faceOptions.maximumNodeCount -= std::min(faceOptions.maximumNodeCount, out.mesh.nodes.size());
   }
   return meshed;
 }
@@ -628,31 +650,26 @@ int vtkSubmapTFIMesher::RequestData(
     }
     return 1;
   }
+  return agsvtk::RunReportingErrors(this, output, [&] { this->MeshPartition(input, output); });
+}
+
+void vtkSubmapTFIMesher::MeshPartition(vtkPolyData* input, vtkPolyData* output)
+{
   ags::SubmapOptions options;
   options.elementSize = this->ElementSize > 0.0
     ? this->ElementSize
-    : agsvtk::FieldValue(input->GetFieldData(), "ElementSize", 0.0);
+    : agsvtk::RequiredFieldValue(input->GetFieldData(), "ElementSize",
+        "Virtual Face Partitioner (vtkVirtualFacePartitioner), or set ElementSize");
   options.smoothingThreshold = this->SmoothingThreshold;
   options.smoothingIterations = this->SmoothingIterations;
-  std::vector<MeshedFace> meshed;
-  try
+  options.maximumNodeCount = static_cast<std::size_t>(this->MaximumNodeCount);
+  if (!(options.elementSize > 0.0) || !std::isfinite(options.elementSize))
   {
-    if (!(options.elementSize > 0.0) || !std::isfinite(options.elementSize))
-    {
-      throw ags::InputError("no element size: set ElementSize, or give an input with an "
-                            "ElementSize field value (the Virtual Face Partitioner's output)");
-    }
-    meshed = MeshFaces(this, input, options);
+    throw ags::InputError("the element size is " + agsvtk::Number(options.elementSize) +
+      ": set ElementSize, or give an input with a positive ElementSize field value (the "
+      "Virtual Face Partitioner's output)");
   }
-  catch (const ags::InputError& error)
-  {
-    vtkErrorMacro("" << error.what() << ".");
-    return 1;
-  }
-  catch (const ags::Aborted&)
-  {
-    return 1;
-  }
+  const std::vector<MeshedFace> meshed = MeshFaces(this, input, options);
   WriteMesh(meshed, output);
   vtkFieldData* fieldData = output->GetFieldData();
   agsvtk::AddFieldValue(fieldData, "ElementSize", options.elementSize);
@@ -660,7 +677,6 @@ int vtkSubmapTFIMesher::RequestData(
   {
     output->Initialize(); // aborted: an empty output, as from the stages before
   }
-  return 1;
 }
 
 void vtkSubmapTFIMesher::PrintSelf(ostream& os, vtkIndent indent)
@@ -669,5 +685,6 @@ void vtkSubmapTFIMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ElementSize: " << this->ElementSize << "\n";
   os << indent << "SmoothingThreshold: " << this->SmoothingThreshold << "\n";
   os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
+  os << indent << "MaximumNodeCount: " << this->MaximumNodeCount << "\n";
   os << indent << "ComputeQuality: " << (this->ComputeQuality ? "On" : "Off") << "\n";
 }

@@ -73,6 +73,16 @@ public:
 
   ///@{
   /**
+   * The most mesh nodes the filter creates (default 50,000,000; at most VTK_INT_MAX, as
+   * segment counts are int). An element size so small that the mesh would need more is
+   * reported as an error before any node is allocated, instead of exhausting memory.
+   */
+  vtkSetClampMacro(MaximumNodeCount, vtkIdType, 1, VTK_INT_MAX);
+  vtkGetMacro(MaximumNodeCount, vtkIdType);
+  ///@}
+
+  ///@{
+  /**
    * Compute the quality summary of the field data with vtkMeshQuality (default on).
    */
   vtkSetMacro(ComputeQuality, bool);
@@ -85,10 +95,14 @@ protected:
   ~vtkSubmapTFIMesher() override = default;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// RequestData's work on a non-empty input; throws for every error, which RequestData
+  /// reports with an empty output.
+  void MeshPartition(vtkPolyData* input, vtkPolyData* output);
 
   double ElementSize = -1.0;
   double SmoothingThreshold = 0.5;
   int SmoothingIterations = 100;
+  vtkIdType MaximumNodeCount = 50000000;
   bool ComputeQuality = true;
 
 private:

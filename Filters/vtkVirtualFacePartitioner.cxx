@@ -40,6 +40,9 @@ constexpr int BoundaryEdge = 0;
 constexpr int SplitLineEdge = 1;
 constexpr int BridgeEdge = 2;
 
+/// The stage whose output this filter reads, for messages.
+constexpr const char* StageTwo = "Notch Diagram Builder (vtkNotchDiagramBuilder)";
+
 /// One face of a stage-2 output: its loops and virtual edges as point ids of the input.
 struct DiagramFace
 {
@@ -51,20 +54,17 @@ struct DiagramFace
 
 std::vector<DiagramFace> ReadDiagram(vtkPolyData* input)
 {
-  vtkDataArray* edgeKind = input->GetCellData()->GetArray("EdgeKind");
-  vtkDataArray* faceIds = input->GetCellData()->GetArray("FaceId");
-  if (!edgeKind || !faceIds || !input->GetPointData()->GetArray("VertexKind"))
-  {
-    throw ags::InputError("the input has no EdgeKind and FaceId cell arrays or no VertexKind "
-                          "point array: give the output of the Notch Diagram Builder");
-  }
+  using agsvtk::Association;
+  vtkDataArray* edgeKind = agsvtk::RequiredSizedArray(input, Association::Cells, "EdgeKind", StageTwo);
+  vtkDataArray* faceIds = agsvtk::RequiredSizedArray(input, Association::Cells, "FaceId", StageTwo);
+  agsvtk::RequiredSizedArray(input, Association::Points, "VertexKind", StageTwo);
   std::map<long long, std::size_t> faceIndex;
   std::vector<DiagramFace> faces;
   auto it = vtk::TakeSmartPointer(input->GetLines()->NewIterator());
   for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
   {
     const vtkIdType cellId = input->GetNumberOfVerts() + it->GetCurrentCellId();
-    const int kind = static_cast<int>(edgeKind->GetTuple1(cellId));
+    const long long kind = agsvtk::WholeValue(edgeKind, cellId, "input cell");
     if (kind != BoundaryEdge && kind != SplitLineEdge && kind != BridgeEdge)
     {
       continue; // candidates (EdgeKind 3) are for inspection only
@@ -73,7 +73,7 @@ std::vector<DiagramFace> ReadDiagram(vtkPolyData* input)
     const vtkIdType* ids;
     it->GetCurrentCell(size, ids);
     agsvtk::CheckPointIds(cellId, size, ids, input->GetNumberOfPoints());
-    const long long faceId = static_cast<long long>(faceIds->GetTuple1(cellId));
+    const long long faceId = agsvtk::WholeValue(faceIds, cellId, "input cell");
     const auto inserted = faceIndex.emplace(faceId, faces.size());
     if (inserted.second)
     {
@@ -118,10 +118,12 @@ int vtkVirtualFacePartitioner::RequestData(
     }
     return 1;
   }
+  return agsvtk::RunReportingErrors(this, output, [&] { this->Partition(input, output); });
+}
+
+void vtkVirtualFacePartitioner::Partition(vtkPolyData* input, vtkPolyData* output)
+{
   vtkFieldData* inputFields = input->GetFieldData();
-  const double cornerAngle = agsvtk::FieldValue(inputFields, "FeatureAngle", 30.0);
-  const double convexTolerance = agsvtk::FieldValue(inputFields, "SplitAngleTolerance", 5.0);
-  const double reflexCount = agsvtk::FieldValue(inputFields, "ReflexCount", 0.0);
 
   // Double precision, as stages 1 and 2 output, so that the virtual faces share the exact
   // points the check and the next stage see. Copied point by point: DeepCopy converts each
@@ -168,9 +170,11 @@ int vtkVirtualFacePartitioner::RequestData(
   std::vector<unsigned char> isConvex;
   std::vector<double> area;
   std::vector<vtkIdType> faceIdOfCell;
-  try
-  {
+  { // the faces read from the input are freed before the output is written
     const std::vector<DiagramFace> faces = ReadDiagram(input);
+    const double cornerAngle = agsvtk::RequiredFieldValue(inputFields, "FeatureAngle", StageTwo);
+    const double convexTolerance =
+      agsvtk::RequiredFieldValue(inputFields, "SplitAngleTolerance", StageTwo);
     // Input point id to the face's local index: the ids are dense, so a vector does.
     constexpr std::size_t NoLocal = static_cast<std::size_t>(-1);
     std::vector<std::size_t> localOf(static_cast<std::size_t>(input->GetNumberOfPoints()), NoLocal);
@@ -316,15 +320,6 @@ int vtkVirtualFacePartitioner::RequestData(
       }
     }
   }
-  catch (const ags::InputError& error)
-  {
-    vtkErrorMacro("" << error.what() << ".");
-    return 1;
-  }
-  catch (const ags::Aborted&)
-  {
-    return 1;
-  }
 
   output->SetPoints(points);
   const std::size_t virtualFaceCount = isConvex.size();
@@ -368,14 +363,15 @@ int vtkVirtualFacePartitioner::RequestData(
   cellData->AddArray(agsvtk::ArrayOf<vtkUnsignedCharArray>("IsConvex", isConvex));
   cellData->AddArray(agsvtk::ArrayOf<vtkDoubleArray>("Area", area));
   cellData->AddArray(agsvtk::ArrayOf<vtkIdTypeArray>("FaceId", faceIdOfCell));
+  const double reflexCount = agsvtk::RequiredFieldValue(inputFields, "ReflexCount", StageTwo);
+  const double elementSize = agsvtk::RequiredFieldValue(inputFields, "ElementSize", StageTwo);
   vtkFieldData* fieldData = output->GetFieldData();
-  agsvtk::AddFieldValue(fieldData, "ElementSize", agsvtk::FieldValue(inputFields, "ElementSize", 0.0));
+  agsvtk::AddFieldValue(fieldData, "ElementSize", elementSize);
   agsvtk::AddFieldValue(fieldData, "VirtualFaceCount", static_cast<double>(virtualFaceCount));
   agsvtk::AddFieldValue(fieldData, "ReflexCount", reflexCount);
   agsvtk::AddFieldValue(fieldData, "LowerBound", reflexCount / 2.0 + 1.0);
   agsvtk::AddFieldValue(fieldData, "UpperBound", reflexCount + 1.0);
   agsvtk::PassInputBoundary(inputFields, fieldData);
-  return 1;
 }
 
 void vtkVirtualFacePartitioner::PrintSelf(ostream& os, vtkIndent indent)

@@ -85,6 +85,9 @@ protected:
   ~vtkVirtualFacePartitioner() override = default;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// RequestData's work on a non-empty input; throws for every error, which RequestData
+  /// reports with an empty output.
+  void Partition(vtkPolyData* input, vtkPolyData* output);
 
   bool ShowVirtualEdges = false;
   bool VerifyPartition = true;

@@ -295,6 +295,15 @@
         <IntRangeDomain name="range" min="0" max="10000"/>
         <Documentation>The most sweeps of the smoother over one patch.</Documentation>
       </IntVectorProperty>
+      <IdTypeVectorProperty name="MaximumNodeCount" command="SetMaximumNodeCount"
+                            number_of_elements="1" default_values="50000000"
+                            panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="2147483647"/>
+        <Documentation>
+          Largest number of mesh nodes the filter creates; a smaller element size is
+          reported as an error before any node is allocated, instead of exhausting memory.
+        </Documentation>
+      </IdTypeVectorProperty>
       <IntVectorProperty name="ComputeQuality" command="SetComputeQuality"
                          number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>

@@ -100,10 +100,14 @@ LoopShape CheckLoop(const InputLoop& loop, std::size_t index)
   for (std::size_t i = 0; i < pts.size(); ++i)
   {
     const std::size_t next = (i + 1) % pts.size();
-    if (Length(pts[next] - pts[i]) <= DuplicateTolerance * shape.diagonal)
+    const double gap = Length(pts[next] - pts[i]);
+    if (gap <= DuplicateTolerance * shape.diagonal)
     {
-      throw InputError(name + " has duplicate consecutive points " + std::to_string(i) + " and " +
-        std::to_string(next) + " at " + Describe(pts[i]));
+      std::ostringstream s;
+      s << name << " has duplicate consecutive points " << i << " and " << next << " at "
+        << Describe(pts[i]) << ": " << gap << " apart, within " << DuplicateTolerance
+        << " of the loop's size " << shape.diagonal;
+      throw InputError(s.str());
     }
     // Newell's method, relative to the centroid for accuracy far from the origin.
     newell = newell + Cross(pts[i] - shape.centroid, pts[next] - shape.centroid);
@@ -111,8 +115,8 @@ LoopShape CheckLoop(const InputLoop& loop, std::size_t index)
   shape.area = 0.5 * Length(newell);
   if (shape.area <= ZeroAreaTolerance * shape.diagonal * shape.diagonal)
   {
-    throw InputError(name + " encloses zero area: its points are collinear or it folds back "
-                            "on itself");
+    throw InputError(name + " encloses zero area: its points are collinear, it folds back "
+                            "on itself, or it crosses itself so that its lobes cancel (a bow-tie)");
   }
   shape.unitNormal = (1.0 / Length(newell)) * newell;
   for (std::size_t i = 0; i < pts.size(); ++i)

@@ -737,6 +737,7 @@ NotchDiagram DiagramBuilder::Notch()
     FarEnd end{ 0, 0.0 };
     double factor = HUGE_VAL;
     double length = 0.0;
+    SplitLineFallback fallback = SplitLineFallback::None;
   };
   std::vector<Segment2> reflexPoints;
   reflexPoints.reserve(this->Reflex.size());
@@ -840,9 +841,11 @@ NotchDiagram DiagramBuilder::Notch()
           }
         }
       }
+      SplitLineFallback fallback = SplitLineFallback::None;
       if (candidates.empty() && this->MinEndDistance > 0.0)
       {
         // The next best choice, as a last resort: no distance from edge ends.
+        fallback = SplitLineFallback::NoEndDistance;
         this->Candidates(g, 4.0 * lc + this->Options.elementSize, 0.0, ends);
         for (const FarEnd& end : ends)
         {
@@ -857,6 +860,7 @@ NotchDiagram DiagramBuilder::Notch()
         // Where no projection, node or vertex falls in a narrow resolving sector (a sharp
         // reflex vertex of a general polygon): the line along the sector's middle to the
         // boundary it meets first, which always resolves the vertex.
+        fallback = SplitLineFallback::SectorMiddle;
         const double phi = this->Edges.AngleAt(g);
         const double middle = 0.5 * (std::max(0.0, phi - this->MaxResolvedAngle) +
           std::min(phi, this->MaxResolvedAngle)) * Pi / 180.0;
@@ -930,7 +934,8 @@ NotchDiagram DiagramBuilder::Notch()
       }
       const auto winner = std::min_element(candidates.begin(), candidates.end());
       best[r] = { winner->end, winner->factor,
-        Length(this->Edges.PositionAt(winner->end.segment, winner->end.t) - this->Edges.Position(g)) };
+        Length(this->Edges.PositionAt(winner->end.segment, winner->end.t) - this->Edges.Position(g)),
+        fallback };
       if (this->Options.keepCandidates)
       {
         allCandidates[r] = candidates;
@@ -1053,6 +1058,7 @@ NotchDiagram DiagramBuilder::Notch()
     if (!resolved[r])
     {
       diagram.splitLines.push_back(this->MakeLine(this->Reflex[r], best[r].end, best[r].factor, false));
+      diagram.splitLines.back().fallback = best[r].fallback;
     }
     if (this->Options.keepCandidates)
     {
@@ -1454,6 +1460,28 @@ NotchDiagram BuildNotchDiagram(const MarkedFace& face, const NotchDiagramOptions
   if (!(options.elementSize > 0.0) || !std::isfinite(options.elementSize))
   {
     throw InputError("ElementSize must be a positive number");
+  }
+  // NaN passes VTK's clamped set macros: every range is checked here.
+  auto refuse = [](const char* name, double value, const char* range) {
+    std::ostringstream s;
+    s << name << " must lie in " << range << ", got " << value;
+    throw InputError(s.str());
+  };
+  if (!(options.splitAngleTolerance >= 0.0 && options.splitAngleTolerance < 90.0))
+  {
+    refuse("SplitAngleTolerance", options.splitAngleTolerance, "[0, 90) degrees");
+  }
+  if (!(options.angleWeight >= 0.0 && std::isfinite(options.angleWeight)))
+  {
+    refuse("AngleWeight", options.angleWeight, "[0, inf)");
+  }
+  if (!(options.lengthWeight >= 0.0 && std::isfinite(options.lengthWeight)))
+  {
+    refuse("LengthWeight", options.lengthWeight, "[0, inf)");
+  }
+  if (std::isnan(options.minEdgeEndDistance))
+  {
+    refuse("MinEdgeEndDistance", options.minEdgeEndDistance, "[0, inf), or < 0 for ElementSize");
   }
   MarkedFace split = face;
   SplitSmoothHoles(split, options.smoothHoleSplits);

@@ -59,6 +59,17 @@ struct LoopPlace
   bool operator==(const LoopPlace& o) const { return loop == o.loop && node == o.node && t == o.t; }
 };
 
+/// How a notch-diagram line was found where the regular search found none.
+enum class SplitLineFallback
+{
+  None,
+  /// No candidate kept MinEdgeEndDistance from the edge ends: the distance was dropped.
+  NoEndDistance,
+  /// No projection, node or vertex fell in the resolving sector: the line runs along the
+  /// sector's middle to the boundary it meets first.
+  SectorMiddle
+};
+
 /// One link of the diagram: a split line from a reflex vertex to its far end.
 struct SplitLine
 {
@@ -72,6 +83,7 @@ struct SplitLine
   /// index in NotchDiagram::splitLines (`to` is then meaningless), else NoLine.
   std::size_t endsOnLine = NoLine;
   static constexpr std::size_t NoLine = static_cast<std::size_t>(-1);
+  SplitLineFallback fallback = SplitLineFallback::None;
 };
 
 /// A line frozen against receiving pair vertices: geometric edge `edge` of loop `loop`

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <sstream>
 #include <string>
 #include <tuple>
 #include <unordered_map>
@@ -324,6 +325,58 @@ IntervalSetup SetUpIntervals(const SubmapTopology& topology, const std::vector<E
   return setup;
 }
 
+/// The nodes of the mesh the interval counts `counts` (one per variable of `setup`: the
+/// targets before the assignment, its counts after) give, about: a map face gets the product
+/// of its two side counts in quads, a primitive the products of neighbouring spokes (the
+/// patch at a corner spans the two spokes beside it), and a quad mesh about one node per
+/// quad besides the nodes on the edges.
+template <typename Count>
+double MeshNodeCount(const SubmapTopology& topology, const IntervalSetup& setup, const std::vector<Count>& counts)
+{
+  double nodes = 0.0;
+  for (std::size_t e = 0; e < topology.edges.size(); ++e)
+  {
+    nodes += static_cast<double>(counts[e]);
+  }
+  for (std::size_t f = 0; f < topology.faces.size(); ++f)
+  {
+    const TopologyFace& face = topology.faces[f];
+    if (face.type == PatchType::Map)
+    {
+      double sides[2] = { 0.0, 0.0 };
+      for (std::size_t j = 0; j < 2; ++j)
+      {
+        for (const EdgeUse& use : SideUses(face, j))
+        {
+          sides[j] += static_cast<double>(counts[use.edge]);
+        }
+      }
+      nodes += sides[0] * sides[1];
+      continue;
+    }
+    const std::size_t k = face.corners.size();
+    for (std::size_t j = 0; j < k; ++j)
+    {
+      nodes += static_cast<double>(counts[setup.firstSpoke[f] + j]) *
+        static_cast<double>(counts[setup.firstSpoke[f] + (j + k - 1) % k]);
+    }
+  }
+  return nodes;
+}
+
+/// Throws InputError when a mesh of about `nodes` nodes is past options.maximumNodeCount.
+void CheckNodeBudget(double nodes, const SubmapOptions& options)
+{
+  if (nodes > static_cast<double>(options.maximumNodeCount))
+  {
+    std::ostringstream s;
+    s << "the element size " << options.elementSize << " is too small: the mesh would need about "
+      << nodes << " nodes, above the limit of " << options.maximumNodeCount
+      << " (MaximumNodeCount, shared by the faces); increase the element size or MaximumNodeCount";
+    throw InputError(s.str());
+  }
+}
+
 /// Arclength positions of an edge's nodes: graded by its end sizes between anchors, the
 /// positions that line its grid lines up with vertices elsewhere in their chain of maps.
 std::vector<double> PlaceNodes(const Curve& curve, int count, const EdgeDescription& edge,
@@ -487,6 +540,12 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
   {
     throw InputError("the element size must be a positive number");
   }
+  if (!(options.smoothingThreshold >= 0.0 && options.smoothingThreshold <= 1.0))
+  {
+    std::ostringstream s;
+    s << "SmoothingThreshold must lie in [0, 1], got " << options.smoothingThreshold;
+    throw InputError(s.str());
+  }
   PhaseClock clock;
   if (options.verifyInput)
   {
@@ -585,11 +644,18 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
   };
   ReportProgress(progress, 0.07);
   IntervalSetup setup = SetUpIntervals(topology, described);
+  std::vector<double> targets;
+  for (const IntervalVariable& variable : setup.problem.variables)
+  {
+    targets.push_back(variable.target);
+  }
+  CheckNodeBudget(MeshNodeCount(topology, setup, targets), options);
   ReportProgress(progress, 0.08);
   const ItemNamer splitFaceName = [&](std::size_t f) { return nameOfFace(f); };
   const IntervalSolution solution = SolveIntervals(setup.problem, variableName,
     [&](std::size_t q) { return EqualityName(setup.equalityOrigins[q], splitFaceName); },
     PartOf(progress, 0.08, 0.2));
+  CheckNodeBudget(MeshNodeCount(topology, setup, solution.counts), options);
   ReportProgress(progress, 0.2);
 
   SubmapMesh mesh;

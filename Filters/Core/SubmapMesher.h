@@ -63,6 +63,9 @@ struct SubmapOptions
   /// Check first that the cycles partition a face (PartitionCheck.h): given by hand, they
   /// might not conform (a T-junction), overlap, or not be simple.
   bool verifyInput = true;
+  /// The most mesh nodes the face may get: an element size so small that the mesh would
+  /// need more is an error, before any node is allocated (at most INT_MAX: counts are int).
+  std::size_t maximumNodeCount = 50000000;
 };
 
 struct SubmapEdgeCount
@@ -106,7 +109,9 @@ struct SubmapMesh
 /// Meshes one face given by its virtual faces: `cycles` are counter-clockwise point-id
 /// cycles over `points` (in the face's 2D frame), `vertexHint` marks the stage 1–3
 /// vertices. `describe` may be empty: edges then follow their chains at elementSize.
-/// Throws InputError for a topology it cannot mesh or infeasible frozen counts, naming
+/// Throws InputError for a topology it cannot mesh, infeasible frozen counts or a mesh past
+/// options.maximumNodeCount (checked on the targets before the interval assignment, and on
+/// its counts before any node is placed), naming
 /// the virtual faces (by `faceName`, e.g. "virtual face 12") and the edges (by their end
 /// points, through `pointName`, e.g. "input point 40"); Aborted when `progress` asks to
 /// stop.

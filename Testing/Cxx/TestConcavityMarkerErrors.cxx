@@ -204,7 +204,7 @@ int main()
         CellKind::OpenPolyline),
       { "3 open polylines", "branch" } },
     { "FaceId array too short", shortFaceIds, { "FaceId", "1 values for 2 cells" } },
-    { "FaceId not an integer", fractionalFaceId, { "FaceId", "not an integer", "cell 0" } },
+    { "FaceId not an integer", fractionalFaceId, { "FaceId", "not a whole number", "cell 0" } },
     { "empty input", empty, { "empty" } },
     { "open polyline", MakeInput({ Square(0, 0, 10) }, CellKind::OpenPolyline),
       { "open polyline", "cell 0" } },

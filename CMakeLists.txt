@@ -15,6 +15,7 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/lib")
 
 # CTest before CGAL: CGAL's CGAL_add_test.cmake would otherwise turn BUILD_TESTING off.
 include(CTest)
+option(AGS_SANITIZE_CORE "Also build and run the core tests under ASan and UBSan (gcc or clang)" ON)
 
 # Name components: a bare find_package(ParaView) searches every third-party dependency.
 find_package(ParaView 5.11 REQUIRED

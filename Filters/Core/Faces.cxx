@@ -7,6 +7,7 @@
 #include <CGAL/box_intersection_d.h>
 #include <CGAL/Polygon_2_algorithms.h>
 #include <CGAL/convex_hull_2.h>
+#include <CGAL/intersections.h>
 #include <CGAL/min_quadrilateral_2.h>
 
 #include <boost/iterator/transform_iterator.hpp>
@@ -232,9 +233,24 @@ void ReportCrossing(const std::vector<InputLoop>& loops, const std::vector<std::
   }
 
   auto report = [&](const SegmentRef& s, const SegmentRef& t) {
-    const CgalPoint at = vertex(s.member, s.start);
-    const std::string where = "near (" + std::to_string(at.x()) + ", " + std::to_string(at.y()) +
-      ") in the face's plane";
+    // Where they meet (where an overlap starts), not where one of them starts.
+    const Kernel::Segment_2 a(vertex(s.member, s.start), vertex(s.member, s.start + 1));
+    const Kernel::Segment_2 b(vertex(t.member, t.start), vertex(t.member, t.start + 1));
+    CgalPoint at = a.source();
+    if (const auto meeting = CGAL::intersection(a, b))
+    {
+      if (const auto* point = boost::get<CgalPoint>(&*meeting))
+      {
+        at = *point;
+      }
+      else if (const auto* overlap = boost::get<Kernel::Segment_2>(&*meeting))
+      {
+        at = overlap->source();
+      }
+    }
+    std::ostringstream place;
+    place << "at (" << at.x() << ", " << at.y() << ") in the face's plane";
+    const std::string where = place.str();
     const std::string first = LoopName(loops, members[s.member]);
     if (s.member == t.member)
     {

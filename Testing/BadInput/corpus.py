@@ -22,6 +22,9 @@ SQUARE = [(0, 0), (10, 0), (10, 10), (0, 10)]
 # The L with its outer corner cut off: its reflex vertex (20, 20) sees only the chamfer in
 # the directions that resolve it.
 CHAMFERED_L = [(35, 0), (60, 0), (60, 20), (20, 20), (20, 50), (0, 50), (0, 35)]
+# A plate whose notch ends in a tip of 354 degrees at (20, 15): its narrow resolving sector
+# holds no projection, node or vertex of the slanted bottom edge.
+SHARP_NOTCH = [(0, 0), (40, 10), (40, 40), (20.5, 40), (20, 15), (19.5, 40), (0, 40)]
 PLATE = [(0, 0), (60, 0), (60, 40), (0, 40)]
 PLATE_HOLE = [(20, 10), (20, 30), (40, 30), (40, 10)]
 
@@ -365,6 +368,9 @@ CASES = [
     Case("min_edge_end_distance_huge", "stage 1's output of a chamfered L, stage 2's MinEdgeEndDistance 1e6: "
          "no line keeps it", lambda: stage_output(1, polydata([CHAMFERED_L])), stage=2, valid=True,
          words=("MinEdgeEndDistance", "(20, 20, 0)"), parameters={2: {"MinEdgeEndDistance": 1e6}}),
+    Case("sharp_notch", "stage 1's output of a plate with a 2-degree notch over a slanted edge: no projection, "
+         "node or vertex resolves the notch's tip", lambda: stage_output(1, polydata([SHARP_NOTCH])), stage=2,
+         valid=True, words=("middle of their resolving sector", "(20, 15, 0)")),
     Case("mesher_element_size_tiny", "stage 3's output, stage 4's ElementSize 1e-9 (10^21 quads)",
          lambda: stage_output(3), stage=4, words=("element size", "MaximumNodeCount"), parameters={4: {"ElementSize": 1e-9}}),
     Case("mesher_smoothing_threshold_nan", "stage 3's output, stage 4's SmoothingThreshold NaN", lambda: stage_output(3),

@@ -326,17 +326,20 @@ IntervalSetup SetUpIntervals(const SubmapTopology& topology, const std::vector<E
 }
 
 /// The nodes of the mesh the interval counts `counts` (one per variable of `setup`: the
-/// targets before the assignment, its counts after) give, about: a map face gets the product
-/// of its two side counts in quads, a primitive the products of neighbouring spokes (the
-/// patch at a corner spans the two spokes beside it), and a quad mesh about one node per
-/// quad besides the nodes on the edges.
+/// targets before the assignment, its counts after) give: a map face gets the product of its
+/// two side counts in quads, a primitive the products of neighbouring spokes (the patch at a
+/// corner spans the two spokes beside it), and by Euler's formula a quad mesh of a face
+/// without holes has quads + boundary segments / 2 + 1 nodes (one fewer per hole).
 template <typename Count>
 double MeshNodeCount(const SubmapTopology& topology, const IntervalSetup& setup, const std::vector<Count>& counts)
 {
-  double nodes = 0.0;
+  double nodes = 1.0;
   for (std::size_t e = 0; e < topology.edges.size(); ++e)
   {
-    nodes += static_cast<double>(counts[e]);
+    if (topology.edges[e].useCount == 1)
+    {
+      nodes += 0.5 * static_cast<double>(counts[e]);
+    }
   }
   for (std::size_t f = 0; f < topology.faces.size(); ++f)
   {

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -428,6 +429,63 @@ TEST(KeptCandidates, HaveWNotBelowTheChosenSplitLine)
             << kept.End(line).y << ")";
         }
       }
+    }
+  }
+}
+
+// ---- Fallbacks and option checks ------------------------------------------------------------
+
+TEST(NotchFallbacks, ARegularLineIsNoFallback)
+{
+  const Diagrammed d = BuildDiagram({ LShape() });
+  ASSERT_EQ(d.diagram.splitLines.size(), 1u);
+  EXPECT_EQ(d.diagram.splitLines[0].fallback, ags::SplitLineFallback::None);
+}
+
+TEST(NotchFallbacks, AnEndDistanceNoLineKeepsIsDroppedAndSaidSo)
+{
+  // The L with its outer corner cut off: the reflex vertex (20, 20) sees only the chamfer in
+  // its resolving directions, whose ends no line reaches.
+  const Outline chamferedL{ { 35, 0 }, { 60, 0 }, { 60, 20 }, { 20, 20 }, { 20, 50 }, { 0, 50 }, { 0, 35 } };
+  ags::NotchDiagramOptions options = Options();
+  options.minEdgeEndDistance = 1e6;
+  const Diagrammed d = BuildDiagram({ chamferedL }, options);
+  ASSERT_EQ(d.diagram.splitLines.size(), 1u);
+  EXPECT_EQ(d.diagram.splitLines[0].fallback, ags::SplitLineFallback::NoEndDistance);
+  EXPECT_TRUE(SamePlace(d.Start(d.diagram.splitLines[0]), { 20, 20, 0 }));
+}
+
+TEST(NotchFallbacks, ASharpTipWithNothingInItsSectorTakesTheSectorMiddle)
+{
+  // A 354-degree tip at (20, 15) over a slanted bottom edge.
+  const Outline notched{ { 0, 0 }, { 40, 10 }, { 40, 40 }, { 20.5, 40 }, { 20, 15 }, { 19.5, 40 }, { 0, 40 } };
+  const Diagrammed d = BuildDiagram({ notched });
+  ASSERT_EQ(d.diagram.splitLines.size(), 1u);
+  EXPECT_EQ(d.diagram.splitLines[0].fallback, ags::SplitLineFallback::SectorMiddle);
+}
+
+TEST(NotchOptions, NaNParametersAreErrorsNamingThem)
+{
+  const ags::ConcavityResult marked = Mark(Loops({ LShape() }), ElementSize);
+  const double nan = std::nan("");
+  const std::vector<std::pair<const char*, void (*)(ags::NotchDiagramOptions&, double)>> parameters{
+    { "SplitAngleTolerance", [](ags::NotchDiagramOptions& o, double v) { o.splitAngleTolerance = v; } },
+    { "AngleWeight", [](ags::NotchDiagramOptions& o, double v) { o.angleWeight = v; } },
+    { "LengthWeight", [](ags::NotchDiagramOptions& o, double v) { o.lengthWeight = v; } },
+    { "MinEdgeEndDistance", [](ags::NotchDiagramOptions& o, double v) { o.minEdgeEndDistance = v; } },
+  };
+  for (const auto& [name, set] : parameters)
+  {
+    ags::NotchDiagramOptions options = Options();
+    set(options, nan);
+    try
+    {
+      ags::BuildNotchDiagram(marked.faces.at(0), options);
+      ADD_FAILURE() << name << " NaN gives no error";
+    }
+    catch (const ags::InputError& error)
+    {
+      EXPECT_NE(std::string(error.what()).find(name), std::string::npos) << error.what();
     }
   }
 }

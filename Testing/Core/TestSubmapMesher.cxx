@@ -241,6 +241,31 @@ TEST(MeshSubmap, ATriangleIsThreeQuadsAroundACentre)
   }
 }
 
+TEST(MeshSubmap, AMeshPastMaximumNodeCountIsRefusedBeforeItIsBuilt)
+{
+  // 6 x 6 at size 1e-9: about 3.6e19 nodes, refused from the interval targets.
+  const std::vector<Point2> square{ { 0, 0 }, { 6, 0 }, { 6, 6 }, { 0, 6 } };
+  ags::SubmapOptions options;
+  options.elementSize = 1e-9;
+  EXPECT_THROW(ags::MeshSubmap(square, std::vector<bool>(4, true), { { 0, 1, 2, 3 } }, options),
+    ags::InputError);
+  // At size 1, 49 nodes: within a limit of 49, not of 48.
+  options.elementSize = 1.0;
+  options.maximumNodeCount = 49;
+  EXPECT_EQ(ags::MeshSubmap(square, std::vector<bool>(4, true), { { 0, 1, 2, 3 } }, options).nodes.size(), 49u);
+  options.maximumNodeCount = 48;
+  EXPECT_THROW(ags::MeshSubmap(square, std::vector<bool>(4, true), { { 0, 1, 2, 3 } }, options),
+    ags::InputError);
+}
+
+TEST(MeshSubmap, ANaNSmoothingThresholdIsAnError)
+{
+  ags::SubmapOptions options;
+  options.smoothingThreshold = std::nan("");
+  EXPECT_THROW(ags::MeshSubmap({ { 0, 0 }, { 6, 0 }, { 0, 6 } }, std::vector<bool>(3, true), { { 0, 1, 2 } }, options),
+    ags::InputError);
+}
+
 TEST(MeshSubmap, AFrozenEdgeKeepsItsCountAndOppositeSidesFollow)
 {
   const LShape shape;

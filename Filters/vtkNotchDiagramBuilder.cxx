@@ -174,7 +174,7 @@ std::vector<InputFace> ReadFaces(vtkPolyData* input, const InputBoundary& bounda
     {
       throw ags::InputError("input cell " + std::to_string(cellId) + " starts at point " +
         std::to_string(ids[0]) + ", whose LoopId " + std::to_string(loopId) +
-        " is no loop: give the output of the Concavity Marker (vtkConcavityMarker)");
+        " is no loop: give the output of the " + StageOne);
     }
     ags::MarkedLoop loop;
     loop.inputLoop = static_cast<std::size_t>(loopId);

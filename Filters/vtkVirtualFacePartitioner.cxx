@@ -28,6 +28,7 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -52,12 +53,9 @@ struct DiagramFace
   std::vector<vtkIdType> virtualEdgeCells; ///< each virtual edge's input cell, for messages
 };
 
-std::vector<DiagramFace> ReadDiagram(vtkPolyData* input)
+/// The faces of a stage-2 output, by its cell arrays EdgeKind and FaceId.
+std::vector<DiagramFace> ReadDiagram(vtkPolyData* input, vtkDataArray* edgeKind, vtkDataArray* faceIds)
 {
-  using agsvtk::Association;
-  vtkDataArray* edgeKind = agsvtk::RequiredSizedArray(input, Association::Cells, "EdgeKind", StageTwo);
-  vtkDataArray* faceIds = agsvtk::RequiredSizedArray(input, Association::Cells, "FaceId", StageTwo);
-  agsvtk::RequiredSizedArray(input, Association::Points, "VertexKind", StageTwo);
   std::map<long long, std::size_t> faceIndex;
   std::vector<DiagramFace> faces;
   auto it = vtk::TakeSmartPointer(input->GetLines()->NewIterator());
@@ -123,7 +121,18 @@ int vtkVirtualFacePartitioner::RequestData(
 
 void vtkVirtualFacePartitioner::Partition(vtkPolyData* input, vtkPolyData* output)
 {
+  // The arrays first: they say best whether this is a stage-2 output (field data passes on
+  // from any earlier stage).
+  using agsvtk::Association;
+  vtkDataArray* edgeKind = agsvtk::RequiredSizedArray(input, Association::Cells, "EdgeKind", StageTwo);
+  vtkDataArray* faceIds = agsvtk::RequiredSizedArray(input, Association::Cells, "FaceId", StageTwo);
+  agsvtk::RequiredSizedArray(input, Association::Points, "VertexKind", StageTwo);
   vtkFieldData* inputFields = input->GetFieldData();
+  const double cornerAngle = agsvtk::RequiredFieldValue(inputFields, "FeatureAngle", StageTwo);
+  const double convexTolerance =
+    agsvtk::RequiredFieldValue(inputFields, "SplitAngleTolerance", StageTwo);
+  const double reflexCount = agsvtk::RequiredFieldValue(inputFields, "ReflexCount", StageTwo);
+  const double elementSize = agsvtk::RequiredFieldValue(inputFields, "ElementSize", StageTwo);
 
   // Double precision, as stages 1 and 2 output, so that the virtual faces share the exact
   // points the check and the next stage see. Copied point by point: DeepCopy converts each
@@ -171,10 +180,7 @@ void vtkVirtualFacePartitioner::Partition(vtkPolyData* input, vtkPolyData* outpu
   std::vector<double> area;
   std::vector<vtkIdType> faceIdOfCell;
   { // the faces read from the input are freed before the output is written
-    const std::vector<DiagramFace> faces = ReadDiagram(input);
-    const double cornerAngle = agsvtk::RequiredFieldValue(inputFields, "FeatureAngle", StageTwo);
-    const double convexTolerance =
-      agsvtk::RequiredFieldValue(inputFields, "SplitAngleTolerance", StageTwo);
+    const std::vector<DiagramFace> faces = ReadDiagram(input, edgeKind, faceIds);
     // Input point id to the face's local index: the ids are dense, so a vector does.
     constexpr std::size_t NoLocal = static_cast<std::size_t>(-1);
     std::vector<std::size_t> localOf(static_cast<std::size_t>(input->GetNumberOfPoints()), NoLocal);
@@ -323,13 +329,15 @@ void vtkVirtualFacePartitioner::Partition(vtkPolyData* input, vtkPolyData* outpu
 
   output->SetPoints(points);
   const std::size_t virtualFaceCount = isConvex.size();
+  // Eqn (2) bounds the parts of one face: over F faces, r / 2 + F and r + F.
+  const auto faceCount =
+    static_cast<double>(std::set<vtkIdType>(faceIdOfCell.begin(), faceIdOfCell.end()).size());
   std::vector<vtkIdType> virtualFaceId(virtualFaceCount);
   std::iota(virtualFaceId.begin(), virtualFaceId.end(), vtkIdType{ 0 });
   if (this->ShowVirtualEdges)
   {
     // The input's split lines and bridges as lines; their cell data gets the same arrays.
     vtkNew<vtkCellArray> lines;
-    vtkDataArray* edgeKind = input->GetCellData()->GetArray("EdgeKind");
     auto it = vtk::TakeSmartPointer(input->GetLines()->NewIterator());
     for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
     {
@@ -363,14 +371,12 @@ void vtkVirtualFacePartitioner::Partition(vtkPolyData* input, vtkPolyData* outpu
   cellData->AddArray(agsvtk::ArrayOf<vtkUnsignedCharArray>("IsConvex", isConvex));
   cellData->AddArray(agsvtk::ArrayOf<vtkDoubleArray>("Area", area));
   cellData->AddArray(agsvtk::ArrayOf<vtkIdTypeArray>("FaceId", faceIdOfCell));
-  const double reflexCount = agsvtk::RequiredFieldValue(inputFields, "ReflexCount", StageTwo);
-  const double elementSize = agsvtk::RequiredFieldValue(inputFields, "ElementSize", StageTwo);
   vtkFieldData* fieldData = output->GetFieldData();
   agsvtk::AddFieldValue(fieldData, "ElementSize", elementSize);
   agsvtk::AddFieldValue(fieldData, "VirtualFaceCount", static_cast<double>(virtualFaceCount));
   agsvtk::AddFieldValue(fieldData, "ReflexCount", reflexCount);
-  agsvtk::AddFieldValue(fieldData, "LowerBound", reflexCount / 2.0 + 1.0);
-  agsvtk::AddFieldValue(fieldData, "UpperBound", reflexCount + 1.0);
+  agsvtk::AddFieldValue(fieldData, "LowerBound", reflexCount / 2.0 + faceCount);
+  agsvtk::AddFieldValue(fieldData, "UpperBound", reflexCount + faceCount);
   agsvtk::PassInputBoundary(inputFields, fieldData);
 }
 

@@ -5,7 +5,8 @@ set(ags_temp "${PROJECT_BINARY_DIR}/Testing/Temporary")
 file(MAKE_DIRECTORY "${ags_temp}")
 
 foreach (test_name IN ITEMS TestConcavityMarkerImage TestStageBaseline TestConcavityMarkerErrors
-    TestNotchDiagramImage TestNotchDiagramErrors TestVirtualFacesImage TestSubmapMeshImage)
+    TestNotchDiagramImage TestNotchDiagramErrors TestVirtualFacesImage TestSubmapMeshImage
+    TestReportingErrors)
   add_executable(${test_name} ${test_name}.cxx)
   target_link_libraries(${test_name} PRIVATE
     ArtGallerySubmap::Filters
@@ -20,6 +21,10 @@ set(ags_vtk_error_regex "ERROR: ;vtkDebugLeaks has found")
 
 add_test(NAME ConcavityMarker.Errors COMMAND TestConcavityMarkerErrors)
 set_tests_properties(ConcavityMarker.Errors PROPERTIES FAIL_REGULAR_EXPRESSION "${ags_vtk_error_regex}")
+
+# The adapters' error convention: every exception one message and an empty output.
+add_test(NAME Adapters.ReportingErrors COMMAND TestReportingErrors)
+set_tests_properties(Adapters.ReportingErrors PROPERTIES FAIL_REGULAR_EXPRESSION "${ags_vtk_error_regex}")
 
 # Images: a face with a fillet and a slanted edge, one with holes, one virtual vertex.
 foreach (face_size IN ITEMS "bracket_fillet:4" "plate_two_slots:5" "l_fillet:12")

@@ -16,6 +16,7 @@ packages=(
   gmsh python3-gmsh    # bench/: the quality and speed comparison with Gmsh
   python3-meshio       # examples/export_mesh.py: Gmsh .msh 4.1 and Abaqus .inp
   python3-matplotlib   # examples/sweep_element_size.py: the plots
+  clang libclang-rt-14-dev  # Testing/Fuzz: the libFuzzer target over the core
 )
 
 missing=()

@@ -1,0 +1,35 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# The libFuzzer target over the core (FuzzCore.cxx): built by clang in a sub-build of its own
+# (Standalone/; the project itself builds with gcc), then run by ctest for a bounded time
+# from a seed corpus of the bundled faces (make_seeds.py).
+find_program(AGS_CLANGXX clang++)
+if (NOT AGS_CLANGXX)
+  message(WARNING "clang++ not found (scripts/setup.sh installs it): no fuzz test")
+  return()
+endif ()
+
+include(ExternalProject)
+set(fuzz_build "${CMAKE_CURRENT_BINARY_DIR}/build")
+ExternalProject_Add(FuzzCore
+  SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/Standalone"
+  BINARY_DIR "${fuzz_build}"
+  CMAKE_ARGS
+    "-DCMAKE_CXX_COMPILER=${AGS_CLANGXX}"
+    -DCMAKE_BUILD_TYPE=Release
+    "-DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}"
+    "-DAGS_CORE_DIR=${PROJECT_SOURCE_DIR}/Filters/Core"
+  INSTALL_COMMAND ""
+  BUILD_ALWAYS ON)
+
+set(seeds "${CMAKE_CURRENT_BINARY_DIR}/seeds")
+set(corpus "${CMAKE_CURRENT_BINARY_DIR}/corpus")
+file(MAKE_DIRECTORY "${corpus}")
+add_test(NAME Core.FuzzSeeds
+  COMMAND ${AGS_PVPYTHON} "${CMAKE_CURRENT_SOURCE_DIR}/make_seeds.py" "${PROJECT_SOURCE_DIR}/Data" "${seeds}")
+set_tests_properties(Core.FuzzSeeds PROPERTIES FIXTURES_SETUP fuzz_seeds)
+# 60 s of fuzzing from the seeds with a fixed seed, each input within 10 s; the corpus it
+# grows stays in the build folder for the next run, a crashing input beside it.
+add_test(NAME Core.Fuzz
+  COMMAND "${fuzz_build}/FuzzCore" -max_total_time=60 -seed=1 -timeout=10 -rss_limit_mb=2048
+          "-artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/" "${corpus}" "${seeds}")
+set_tests_properties(Core.Fuzz PROPERTIES FIXTURES_REQUIRED fuzz_seeds TIMEOUT 300)

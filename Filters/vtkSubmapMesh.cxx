@@ -125,13 +125,17 @@ int vtkSubmapMesh::RequestData(
     stage.filter->SetProgressShiftScale(progressDone, stage.progressShare);
     progressDone += stage.progressShare;
     stage.filter->Update();
-    if (this->CheckAbort())
+    const bool aborted = this->CheckAbort();
+    if (aborted || !error->Message.empty())
     {
-      return 1;
-    }
-    if (!error->Message.empty())
-    {
-      vtkErrorMacro("" << stage.label << ": " << error->Message);
+      // Empty outputs, as the stages leave theirs: not even the input's field data, which
+      // the executive passed on.
+      mesh->Initialize();
+      partition->Initialize();
+      if (!aborted)
+      {
+        vtkErrorMacro("" << stage.label << ": " << error->Message);
+      }
       return 1;
     }
   }

@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Feeds every case of the bad-input corpus (corpus.py) to each of the four stages directly
-and to the chain of all four, each case in a forked child process so that a crash or a hang
-fails it without stopping the others. Checks, for every run: no crash, no hang, at most one
+"""Feeds every case of the bad-input corpus (corpus.py) to each of the four stages directly,
+to the chain of all four and to the one-step Submap Mesh, each case in a forked child
+process so that a crash or a hang fails it without stopping the others. Checks, for every run: no crash, no hang, at most one
 error per stage and an empty output with it (no points, cells or arrays); the stage a case
 is meant for says the case's words; in the chain, the stages after the one that fails say
 only that their input is empty. Then compares docs/BAD_INPUT.md, the table of what each run
@@ -22,12 +22,15 @@ from vtkmodules.util.vtkConstants import VTK_STRING
 from vtkmodules.vtkCommonCore import vtkCommand
 
 import corpus
+from artgallerysubmap import vtkSubmapMesh
 
 # A case still running after this long counts as hung (the slowest takes a few seconds): a
 # watchdog against hangs, not a measure of speed.
 HANG_LIMIT_SECONDS = 300
 DOC = os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, os.pardir, "docs", "BAD_INPUT.md")
 CHAIN = "chain"
+ONE_STEP = "one step"
+STAGE_LABELS = ("Concavity Marker", "Notch Diagram Builder", "Virtual Face Partitioner", "Submap TFI Mesher")
 
 
 class Messages:
@@ -62,12 +65,25 @@ def configured_stage(case, stage):
     return algorithm, Messages(algorithm)
 
 
+def one_step_filter(case):
+    """vtkSubmapMesh with those of the case's parameters it has (a later stage's win), and
+    its message log."""
+    algorithm = vtkSubmapMesh()
+    for stage in range(1, 5):
+        for name, value in case.parameters.get(stage, {}).items():
+            if hasattr(algorithm, "Set" + name):
+                getattr(algorithm, "Set" + name)(value)
+    return algorithm, Messages(algorithm)
+
+
 def outcome(algorithm, messages):
-    output = algorithm.GetOutput()
-    arrays = sum(attributes.GetNumberOfArrays()
+    """What a run said, and its output (port 0: the mesh or the stage's output; the arrays
+    counted on every port)."""
+    outputs = [algorithm.GetOutputDataObject(port) for port in range(algorithm.GetNumberOfOutputPorts())]
+    arrays = sum(attributes.GetNumberOfArrays() for output in outputs
                  for attributes in (output.GetPointData(), output.GetCellData(), output.GetFieldData()))
-    return {"errors": messages.errors, "warnings": messages.warnings, "points": output.GetNumberOfPoints(),
-            "cells": output.GetNumberOfCells(), "arrays": arrays}
+    return {"errors": messages.errors, "warnings": messages.warnings, "points": outputs[0].GetNumberOfPoints(),
+            "cells": outputs[0].GetNumberOfCells(), "arrays": arrays}
 
 
 def run_case(case):
@@ -85,6 +101,10 @@ def run_case(case):
         after.SetInputConnection(before.GetOutputPort())
     chain[-1][0].Update()
     runs[CHAIN] = [outcome(algorithm, messages) for algorithm, messages in chain]
+    algorithm, messages = one_step_filter(case)
+    algorithm.SetInputData(data)
+    algorithm.Update()
+    runs[ONE_STEP] = [outcome(algorithm, messages)]
     return runs
 
 
@@ -138,6 +158,11 @@ def problems_of_case(case, runs):
     for stage in range(1, 5):
         problems += ["fed to stage %d: %s" % (stage, p) for p in problems_of_run(runs[stage], stage)]
     problems += ["in the chain: " + p for p in problems_of_run(runs[CHAIN])]
+    problems += ["in Submap Mesh: " + p for p in problems_of_run(runs[ONE_STEP], 1)]
+    one_step = " ".join(runs[ONE_STEP][0]["errors"])
+    settable = all(hasattr(vtkSubmapMesh, "Set" + name) for values in case.parameters.values() for name in values)
+    if case.stage == 1 and not case.valid and settable:
+        problems += ["Submap Mesh does not say %r: %s" % (w, one_step) for w in case.words if w not in one_step]
     target = runs[case.stage][0]
     if case.valid:
         if target["errors"]:
@@ -183,7 +208,8 @@ def table(results):
         "     test BadInput.Corpus fails when this file differs from what the stages say. -->",
         "",
         "Every case of the corpus [`Testing/BadInput/corpus.py`](../Testing/BadInput/corpus.py) is",
-        "fed to each of the four stages directly and to the chain of all four, in a child process",
+        "fed to each of the four stages directly, to the chain of all four and to the one-step",
+        "Submap Mesh (with those of the case's parameters it has), in a child process",
         "of its own. Every run must end without a crash or a hang, with at most one error per stage",
         "and, with an error, an empty output (no points, cells or arrays; see",
         "[DATA_CONTRACT.md](DATA_CONTRACT.md#errors-and-warnings-every-stage)). In the chain the",
@@ -192,8 +218,8 @@ def table(results):
         "",
         "## What the stage a case is meant for says",
         "",
-        "| case | input | stage | message | whole chain |",
-        "|---|---|---|---|---|",
+        "| case | input | stage | message | whole chain | Submap Mesh (one step) |",
+        "|---|---|---|---|---|---|",
     ]
     for case in corpus.CASES:
         runs = results[case.name]
@@ -201,7 +227,12 @@ def table(results):
         chain = chain_said(runs[CHAIN])
         if chain == "stops at stage %d: %s" % (case.stage, target):
             chain = "stops at stage %d, the same" % case.stage
-        lines.append("| `%s` | %s | %d | %s | %s |" % (case.name, cell(case.what), case.stage, cell(target), cell(chain)))
+        one_step = said(runs[ONE_STEP][0])
+        for stage, result in enumerate(runs[CHAIN], start=1):
+            if result["errors"] and one_step == "error: %s: %s" % (STAGE_LABELS[stage - 1], result["errors"][0]):
+                one_step = "stage %d's message of the chain, after \"%s: \"" % (stage, STAGE_LABELS[stage - 1])
+        lines.append("| `%s` | %s | %d | %s | %s | %s |" % (case.name, cell(case.what), case.stage, cell(target),
+                                                          cell(chain), cell(one_step)))
     lines += [
         "",
         "## What the other stages say to the cases not meant for them",

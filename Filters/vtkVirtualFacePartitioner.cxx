@@ -28,6 +28,7 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,9 @@ constexpr int BoundaryEdge = 0;
 constexpr int SplitLineEdge = 1;
 constexpr int BridgeEdge = 2;
 
+/// The stage whose output this filter reads, for messages.
+constexpr const char* StageTwo = "Notch Diagram Builder (vtkNotchDiagramBuilder)";
+
 /// One face of a stage-2 output: its loops and virtual edges as point ids of the input.
 struct DiagramFace
 {
@@ -49,22 +53,16 @@ struct DiagramFace
   std::vector<vtkIdType> virtualEdgeCells; ///< each virtual edge's input cell, for messages
 };
 
-std::vector<DiagramFace> ReadDiagram(vtkPolyData* input)
+/// The faces of a stage-2 output, by its cell arrays EdgeKind and FaceId.
+std::vector<DiagramFace> ReadDiagram(vtkPolyData* input, vtkDataArray* edgeKind, vtkDataArray* faceIds)
 {
-  vtkDataArray* edgeKind = input->GetCellData()->GetArray("EdgeKind");
-  vtkDataArray* faceIds = input->GetCellData()->GetArray("FaceId");
-  if (!edgeKind || !faceIds || !input->GetPointData()->GetArray("VertexKind"))
-  {
-    throw ags::InputError("the input has no EdgeKind and FaceId cell arrays or no VertexKind "
-                          "point array: give the output of the Notch Diagram Builder");
-  }
   std::map<long long, std::size_t> faceIndex;
   std::vector<DiagramFace> faces;
   auto it = vtk::TakeSmartPointer(input->GetLines()->NewIterator());
   for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
   {
     const vtkIdType cellId = input->GetNumberOfVerts() + it->GetCurrentCellId();
-    const int kind = static_cast<int>(edgeKind->GetTuple1(cellId));
+    const long long kind = agsvtk::WholeValue(edgeKind, cellId, "input cell");
     if (kind != BoundaryEdge && kind != SplitLineEdge && kind != BridgeEdge)
     {
       continue; // candidates (EdgeKind 3) are for inspection only
@@ -73,7 +71,7 @@ std::vector<DiagramFace> ReadDiagram(vtkPolyData* input)
     const vtkIdType* ids;
     it->GetCurrentCell(size, ids);
     agsvtk::CheckPointIds(cellId, size, ids, input->GetNumberOfPoints());
-    const long long faceId = static_cast<long long>(faceIds->GetTuple1(cellId));
+    const long long faceId = agsvtk::WholeValue(faceIds, cellId, "input cell");
     const auto inserted = faceIndex.emplace(faceId, faces.size());
     if (inserted.second)
     {
@@ -118,10 +116,23 @@ int vtkVirtualFacePartitioner::RequestData(
     }
     return 1;
   }
+  return agsvtk::RunReportingErrors(this, output, [&] { this->Partition(input, output); });
+}
+
+void vtkVirtualFacePartitioner::Partition(vtkPolyData* input, vtkPolyData* output)
+{
+  // The arrays first: they say best whether this is a stage-2 output (field data passes on
+  // from any earlier stage).
+  using agsvtk::Association;
+  vtkDataArray* edgeKind = agsvtk::RequiredSizedArray(input, Association::Cells, "EdgeKind", StageTwo);
+  vtkDataArray* faceIds = agsvtk::RequiredSizedArray(input, Association::Cells, "FaceId", StageTwo);
+  agsvtk::RequiredSizedArray(input, Association::Points, "VertexKind", StageTwo);
   vtkFieldData* inputFields = input->GetFieldData();
-  const double cornerAngle = agsvtk::FieldValue(inputFields, "FeatureAngle", 30.0);
-  const double convexTolerance = agsvtk::FieldValue(inputFields, "SplitAngleTolerance", 5.0);
-  const double reflexCount = agsvtk::FieldValue(inputFields, "ReflexCount", 0.0);
+  const double cornerAngle = agsvtk::RequiredFieldValue(inputFields, "FeatureAngle", StageTwo);
+  const double convexTolerance =
+    agsvtk::RequiredFieldValue(inputFields, "SplitAngleTolerance", StageTwo);
+  const double reflexCount = agsvtk::RequiredFieldValue(inputFields, "ReflexCount", StageTwo);
+  const double elementSize = agsvtk::RequiredFieldValue(inputFields, "ElementSize", StageTwo);
 
   // Double precision, as stages 1 and 2 output, so that the virtual faces share the exact
   // points the check and the next stage see. Copied point by point: DeepCopy converts each
@@ -168,9 +179,8 @@ int vtkVirtualFacePartitioner::RequestData(
   std::vector<unsigned char> isConvex;
   std::vector<double> area;
   std::vector<vtkIdType> faceIdOfCell;
-  try
-  {
-    const std::vector<DiagramFace> faces = ReadDiagram(input);
+  { // the faces read from the input are freed before the output is written
+    const std::vector<DiagramFace> faces = ReadDiagram(input, edgeKind, faceIds);
     // Input point id to the face's local index: the ids are dense, so a vector does.
     constexpr std::size_t NoLocal = static_cast<std::size_t>(-1);
     std::vector<std::size_t> localOf(static_cast<std::size_t>(input->GetNumberOfPoints()), NoLocal);
@@ -316,25 +326,18 @@ int vtkVirtualFacePartitioner::RequestData(
       }
     }
   }
-  catch (const ags::InputError& error)
-  {
-    vtkErrorMacro("" << error.what() << ".");
-    return 1;
-  }
-  catch (const ags::Aborted&)
-  {
-    return 1;
-  }
 
   output->SetPoints(points);
   const std::size_t virtualFaceCount = isConvex.size();
+  // Eqn (2) bounds the parts of one face: over F faces, r / 2 + F and r + F.
+  const auto faceCount =
+    static_cast<double>(std::set<vtkIdType>(faceIdOfCell.begin(), faceIdOfCell.end()).size());
   std::vector<vtkIdType> virtualFaceId(virtualFaceCount);
   std::iota(virtualFaceId.begin(), virtualFaceId.end(), vtkIdType{ 0 });
   if (this->ShowVirtualEdges)
   {
     // The input's split lines and bridges as lines; their cell data gets the same arrays.
     vtkNew<vtkCellArray> lines;
-    vtkDataArray* edgeKind = input->GetCellData()->GetArray("EdgeKind");
     auto it = vtk::TakeSmartPointer(input->GetLines()->NewIterator());
     for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
     {
@@ -369,13 +372,12 @@ int vtkVirtualFacePartitioner::RequestData(
   cellData->AddArray(agsvtk::ArrayOf<vtkDoubleArray>("Area", area));
   cellData->AddArray(agsvtk::ArrayOf<vtkIdTypeArray>("FaceId", faceIdOfCell));
   vtkFieldData* fieldData = output->GetFieldData();
-  agsvtk::AddFieldValue(fieldData, "ElementSize", agsvtk::FieldValue(inputFields, "ElementSize", 0.0));
+  agsvtk::AddFieldValue(fieldData, "ElementSize", elementSize);
   agsvtk::AddFieldValue(fieldData, "VirtualFaceCount", static_cast<double>(virtualFaceCount));
   agsvtk::AddFieldValue(fieldData, "ReflexCount", reflexCount);
-  agsvtk::AddFieldValue(fieldData, "LowerBound", reflexCount / 2.0 + 1.0);
-  agsvtk::AddFieldValue(fieldData, "UpperBound", reflexCount + 1.0);
+  agsvtk::AddFieldValue(fieldData, "LowerBound", reflexCount / 2.0 + faceCount);
+  agsvtk::AddFieldValue(fieldData, "UpperBound", reflexCount + faceCount);
   agsvtk::PassInputBoundary(inputFields, fieldData);
-  return 1;
 }
 
 void vtkVirtualFacePartitioner::PrintSelf(ostream& os, vtkIndent indent)

@@ -7,6 +7,7 @@
 #include <CGAL/box_intersection_d.h>
 #include <CGAL/Polygon_2_algorithms.h>
 #include <CGAL/convex_hull_2.h>
+#include <CGAL/intersections.h>
 #include <CGAL/min_quadrilateral_2.h>
 
 #include <boost/iterator/transform_iterator.hpp>
@@ -100,10 +101,14 @@ LoopShape CheckLoop(const InputLoop& loop, std::size_t index)
   for (std::size_t i = 0; i < pts.size(); ++i)
   {
     const std::size_t next = (i + 1) % pts.size();
-    if (Length(pts[next] - pts[i]) <= DuplicateTolerance * shape.diagonal)
+    const double gap = Length(pts[next] - pts[i]);
+    if (gap <= DuplicateTolerance * shape.diagonal)
     {
-      throw InputError(name + " has duplicate consecutive points " + std::to_string(i) + " and " +
-        std::to_string(next) + " at " + Describe(pts[i]));
+      std::ostringstream s;
+      s << name << " has duplicate consecutive points " << i << " and " << next << " at "
+        << Describe(pts[i]) << ": " << gap << " apart, within " << DuplicateTolerance
+        << " of the loop's size " << shape.diagonal;
+      throw InputError(s.str());
     }
     // Newell's method, relative to the centroid for accuracy far from the origin.
     newell = newell + Cross(pts[i] - shape.centroid, pts[next] - shape.centroid);
@@ -111,8 +116,8 @@ LoopShape CheckLoop(const InputLoop& loop, std::size_t index)
   shape.area = 0.5 * Length(newell);
   if (shape.area <= ZeroAreaTolerance * shape.diagonal * shape.diagonal)
   {
-    throw InputError(name + " encloses zero area: its points are collinear or it folds back "
-                            "on itself");
+    throw InputError(name + " encloses zero area: its points are collinear, it folds back "
+                            "on itself, or it crosses itself so that its lobes cancel (a bow-tie)");
   }
   shape.unitNormal = (1.0 / Length(newell)) * newell;
   for (std::size_t i = 0; i < pts.size(); ++i)
@@ -228,9 +233,24 @@ void ReportCrossing(const std::vector<InputLoop>& loops, const std::vector<std::
   }
 
   auto report = [&](const SegmentRef& s, const SegmentRef& t) {
-    const CgalPoint at = vertex(s.member, s.start);
-    const std::string where = "near (" + std::to_string(at.x()) + ", " + std::to_string(at.y()) +
-      ") in the face's plane";
+    // Where they meet (where an overlap starts), not where one of them starts.
+    const Kernel::Segment_2 a(vertex(s.member, s.start), vertex(s.member, s.start + 1));
+    const Kernel::Segment_2 b(vertex(t.member, t.start), vertex(t.member, t.start + 1));
+    CgalPoint at = a.source();
+    if (const auto meeting = CGAL::intersection(a, b))
+    {
+      if (const auto* point = boost::get<CgalPoint>(&*meeting))
+      {
+        at = *point;
+      }
+      else if (const auto* overlap = boost::get<Kernel::Segment_2>(&*meeting))
+      {
+        at = overlap->source();
+      }
+    }
+    std::ostringstream place;
+    place << "at (" << at.x() << ", " << at.y() << ") in the face's plane";
+    const std::string where = place.str();
     const std::string first = LoopName(loops, members[s.member]);
     if (s.member == t.member)
     {

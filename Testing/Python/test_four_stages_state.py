@@ -7,21 +7,13 @@ import sys
 import unittest
 
 from paraview import servermanager, simple
-from vtkmodules.vtkImagingCore import vtkImageDifference
-from vtkmodules.vtkIOImage import vtkPNGReader
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "Gui"))
+from compare_images import IMAGE_ERROR, image_error  # noqa: E402
+
 STATE = os.path.join(HERE, "..", "..", "examples", "four_stages.pvsm")
 BASELINE = os.path.join(os.environ["AGS_BASELINE"], "FourStagesState.png")
-#: vtkImageDifference's thresholded error: the image tests' usual tolerance.
-IMAGE_ERROR = 10.0
-
-
-def png(path):
-    reader = vtkPNGReader()
-    reader.SetFileName(path)
-    reader.Update()
-    return reader.GetOutput()
 
 
 class FourStagesState(unittest.TestCase):
@@ -45,11 +37,7 @@ class FourStagesState(unittest.TestCase):
         simple.RemoveLayout(layouts[0])
         if not os.path.exists(BASELINE):
             self.fail("no baseline: inspect %s and copy it to %s" % (shot, BASELINE))
-        difference = vtkImageDifference()
-        difference.SetInputData(png(shot))
-        difference.SetImageData(png(BASELINE))
-        difference.Update()
-        self.assertLess(difference.GetThresholdedError(), IMAGE_ERROR, "see " + shot)
+        self.assertLess(image_error(shot, BASELINE), IMAGE_ERROR, "see " + shot)
 
 
 if __name__ == "__main__":

@@ -5,7 +5,9 @@
 #include "Core/Faces.h"
 #include "Core/InputBoundary.h"
 #include "Core/InputError.h"
+#include "Core/IntervalAssignment.h"
 #include "Core/SubmapMesher.h"
+#include "Core/Threads.h"
 
 #include "vtkAOSDataArrayTemplate.h"
 #include "vtkCellArray.h"
@@ -27,6 +29,7 @@
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -517,19 +520,56 @@ std::vector<MeshedFace> MeshFaces(
     vtkWarningWithObjectMacro(self, "The input carries no InputLoopPoints: boundary nodes are placed on the "
                     "stage-1 chords, not on the input boundary.");
   }
-  std::vector<MeshedFace> meshed(faces.size());
-  ags::SubmapOptions faceOptions = options;
-  constexpr std::size_t NoLocal = static_cast<std::size_t>(-1);
-  std::vector<std::size_t> localOf(static_cast<std::size_t>(input->GetNumberOfPoints()), NoLocal);
-  for (std::size_t f = 0; f < faces.size(); ++f)
+  // Every point's kind and place on the input boundary, read and checked here: VTK's
+  // GetTuple1 writes to a buffer of the array's own, so the threads below read copies.
+  const vtkIdType pointCount = input->GetNumberOfPoints();
+  std::vector<unsigned char> kindOf(static_cast<std::size_t>(pointCount));
+  std::vector<long long> loopOf(boundary ? kindOf.size() : 0);
+  std::vector<double> parameterOf(boundary ? kindOf.size() : 0);
+  for (vtkIdType id = 0; id < pointCount; ++id)
   {
+    const long long kind = agsvtk::WholeValue(kinds, id, "point");
+    if (kind < 0 || kind > 6)
+    {
+      throw ags::InputError("point " + std::to_string(id) + " has VertexKind " +
+        std::to_string(kind) + ", not one of 0..6");
+    }
+    kindOf[static_cast<std::size_t>(id)] = static_cast<unsigned char>(kind);
+    if (boundary)
+    {
+      CheckBoundaryPlace(*boundary, id, loopIds->GetTuple1(id), parameters->GetTuple1(id));
+      loopOf[static_cast<std::size_t>(id)] = static_cast<long long>(loopIds->GetTuple1(id));
+      parameterOf[static_cast<std::size_t>(id)] = parameters->GetTuple1(id);
+    }
+  }
+  ags::ReportProgress(reading, 0.0);
+
+  // The faces on the threads, whichever is free taking the next; each face's result in its
+  // own slot, so the output does not depend on the number of threads. Thread 0, the
+  // calling one, reports progress for all; the others stop when it was told to.
+  const std::size_t threads = ags::ThreadCount(self->GetNumberOfThreads(), faces.size(), 1);
+  std::vector<MeshedFace> meshed(faces.size());
+  constexpr std::size_t NoLocal = static_cast<std::size_t>(-1);
+  std::vector<std::vector<std::size_t>> localOfThread(threads);
+  std::atomic<std::size_t> done{ 0 };
+  std::atomic<bool> stop{ false };
+  ags::ForEachItem(faces.size(), threads, [&](std::size_t thread, std::size_t f) {
     const PartitionFace& face = faces[f];
     MeshedFace& out = meshed[f];
     out.faceId = face.faceId;
     out.virtualFaceIds = face.virtualFaceIds;
-    const ags::ProgressCallback faceProgress = agsvtk::ItemProgress(self, f, faces.size());
+    const ags::ProgressCallback reported = agsvtk::ItemProgress(self, done.load(), faces.size());
+    const ags::ProgressCallback faceProgress = [&, thread](double fraction) {
+      if (thread == 0 && !reported(fraction))
+      {
+        stop = true;
+      }
+      return !stop.load();
+    };
     out.frame = FrameOfFace(face, pointOf);
     ags::ReportProgress(faceProgress, 0.0);
+    std::vector<std::size_t>& localOf = localOfThread[thread];
+    localOf.resize(kindOf.size(), NoLocal);
     std::vector<vtkIdType> global;
     std::vector<ags::Point2> planar;
     std::vector<bool> isVertex;
@@ -542,27 +582,17 @@ std::vector<MeshedFace> MeshFaces(
       indexing(p);
       for (vtkIdType id : face.parts[p])
       {
-        std::size_t& local = localOf[static_cast<std::size_t>(id)];
+        const auto point = static_cast<std::size_t>(id);
+        std::size_t& local = localOf[point];
         if (local == NoLocal)
         {
           local = global.size();
           global.push_back(id);
-          if (boundary)
-          {
-            CheckBoundaryPlace(*boundary, id, loopIds->GetTuple1(id), parameters->GetTuple1(id));
-          }
-          onInput.Add(boundary ? static_cast<long long>(loopIds->GetTuple1(id)) : -1,
-            boundary ? parameters->GetTuple1(id) : -1.0);
+          onInput.Add(boundary ? loopOf[point] : -1, boundary ? parameterOf[point] : -1.0);
           // Stage 1–3 points keep their coordinates exactly, or, on the boundary, take the
           // point of the input boundary they stand for.
           out.positions.push_back(onInput.OnBoundary(local) ? onInput.Position(local) : pointOf(id));
-          const long long kind = agsvtk::WholeValue(kinds, id, "point");
-          if (kind < 0 || kind > 6)
-          {
-            throw ags::InputError("point " + std::to_string(id) + " has VertexKind " +
-              std::to_string(kind) + ", not one of 0..6");
-          }
-          out.kinds.push_back(static_cast<unsigned char>(kind));
+          out.kinds.push_back(kindOf[point]);
           planar.push_back(out.frame.ToPlane(out.positions.back()));
           isVertex.push_back(out.kinds.back() != 0);
         }
@@ -571,7 +601,7 @@ std::vector<MeshedFace> MeshFaces(
     }
     for (vtkIdType id : global)
     {
-      localOf[static_cast<std::size_t>(id)] = NoLocal; // for the next face
+      localOf[static_cast<std::size_t>(id)] = NoLocal; // for the thread's next face
     }
     const ags::ItemNamer faceName = [&face](std::size_t p) {
       return "virtual face " + std::to_string(face.virtualFaceIds[p]) + " (input cell " +
@@ -586,9 +616,25 @@ std::vector<MeshedFace> MeshFaces(
       describe = [&](const std::vector<std::size_t>& chain, const std::vector<ags::Point2>& positions,
                    bool onBoundary) { return onInput.Describe(chain, positions, onBoundary, pointName); };
     }
-    out.mesh = ags::MeshSubmap(planar, isVertex, cycles, faceOptions, describe, faceName, pointName, faceProgress);
-    // The faces share the node budget.
-    faceOptions.maximumNodeCount -= std::min(faceOptions.maximumNodeCount, out.mesh.nodes.size());
+    out.mesh = ags::MeshSubmap(planar, isVertex, cycles, options, describe, faceName, pointName, faceProgress);
+    ++done;
+  }, [](std::size_t thread) {
+    if (thread != 0)
+    {
+      ags::ReleaseSolverMemory(); // GLPK's memory for a thread that ends here
+    }
+  });
+  // Each face was held to the node budget; together they share it.
+  std::size_t nodes = 0;
+  for (const MeshedFace& face : meshed)
+  {
+    nodes += face.mesh.nodes.size();
+  }
+  if (nodes > options.maximumNodeCount)
+  {
+    throw ags::InputError("the faces' meshes have " + std::to_string(nodes) + " nodes together, above the limit of " +
+      std::to_string(options.maximumNodeCount) +
+      " (MaximumNodeCount, shared by the faces); increase the element size or MaximumNodeCount");
   }
   return meshed;
 }
@@ -686,5 +732,6 @@ void vtkSubmapTFIMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SmoothingThreshold: " << this->SmoothingThreshold << "\n";
   os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
   os << indent << "MaximumNodeCount: " << this->MaximumNodeCount << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "ComputeQuality: " << (this->ComputeQuality ? "On" : "Off") << "\n";
 }

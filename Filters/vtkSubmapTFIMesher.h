@@ -83,6 +83,15 @@ public:
 
   ///@{
   /**
+   * Threads for the faces of the input, each face meshed whole on one (default 0: one per
+   * core; no more threads than faces). The output does not depend on it.
+   */
+  vtkSetClampMacro(NumberOfThreads, int, 0, 256);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+  ///@{
+  /**
    * Compute the quality summary of the field data with vtkMeshQuality (default on).
    */
   vtkSetMacro(ComputeQuality, bool);
@@ -103,6 +112,7 @@ protected:
   double SmoothingThreshold = 0.5;
   int SmoothingIterations = 100;
   vtkIdType MaximumNodeCount = 50000000;
+  int NumberOfThreads = 0;
   bool ComputeQuality = true;
 
 private:

@@ -304,6 +304,16 @@
           reported as an error before any node is allocated, instead of exhausting memory.
         </Documentation>
       </IdTypeVectorProperty>
+      <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads"
+                         number_of_elements="1" default_values="0"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="256"/>
+        <Documentation>
+          Threads for the faces of the input, each face meshed whole on one; 0 (the default)
+          uses one per core, and never more threads than faces. The output does not depend
+          on it.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="ComputeQuality" command="SetComputeQuality"
                          number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>

@@ -1192,4 +1192,9 @@ IntervalSolution SolveIntervalsByMilp(const IntervalProblem& problem,
   return Solve(problem, variableName, equalityName, false, progress);
 }
 
+void ReleaseSolverMemory()
+{
+  glp_free_env();
+}
+
 } // namespace ags

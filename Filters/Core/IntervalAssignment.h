@@ -91,6 +91,10 @@ IntervalSolution SolveIntervalsByMilp(const IntervalProblem& problem,
   const ItemNamer& variableName = {}, const ItemNamer& equalityName = {},
   const ProgressCallback& progress = {});
 
+/// Frees what the MILP solver (GLPK) keeps for the calling thread: a thread that solved
+/// intervals calls it before it ends, or that memory is lost with it.
+void ReleaseSolverMemory();
+
 } // namespace ags
 
 #endif

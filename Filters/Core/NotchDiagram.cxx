@@ -8,11 +8,11 @@
 #include "LoopBridging.h"
 #include "SegmentGrid.h"
 #include "SegmentTree.h"
+#include "Threads.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <exception>
 #include <limits>
 #include <memory>
 #include <numeric>
@@ -20,8 +20,6 @@
 #include <set>
 #include <sstream>
 #include <string>
-#include <system_error>
-#include <thread>
 #include <tuple>
 
 namespace ags
@@ -66,16 +64,6 @@ bool WithinReach(double distance, double radius)
   return distance <= (1.0 + 1e-9) * radius;
 }
 
-/// The threads for `count` items: `requested`, or all cores for 0, but at least `perThread`
-/// items each, so that a small face does not wait for threads to start (about 60 µs each on
-/// the project's machine).
-std::size_t ThreadCount(unsigned requested, std::size_t count, std::size_t perThread)
-{
-  // Asked once: the count comes from a file read (several µs).
-  static const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-  const std::size_t available = requested > 0 ? requested : cores;
-  return std::clamp<std::size_t>(count / perThread, 1, available);
-}
 // Items per thread at least: the search from a reflex vertex takes a few µs, its pair search
 // and a node's set-up far less.
 constexpr std::size_t SearchesPerThread = 256;
@@ -83,51 +71,6 @@ constexpr std::size_t PairSearchesPerThread = 1024;
 constexpr std::size_t NodesPerThread = 4096;
 // Reflex vertices between progress reports (and abort checks): a few ms of search.
 constexpr std::size_t ReflexPerReport = 512;
-
-/// Calls work(chunk, first, last) on `threads` contiguous chunks [first, last) of
-/// [0, count), chunk 0 on the calling thread and the others on threads of their own, and
-/// waits for all. Rethrows the exception of the lowest chunk that threw: a chunk that
-/// stops at its first error then reports the error a single thread would have met first.
-template <typename Work>
-void ForEachChunk(std::size_t count, std::size_t threads, const Work& work)
-{
-  std::vector<std::exception_ptr> errors(threads);
-  auto run = [&](std::size_t chunk) {
-    try
-    {
-      work(chunk, count * chunk / threads, count * (chunk + 1) / threads);
-    }
-    catch (...)
-    {
-      errors[chunk] = std::current_exception();
-    }
-  };
-  std::vector<std::thread> workers;
-  workers.reserve(threads);
-  for (std::size_t chunk = 1; chunk < threads; ++chunk)
-  {
-    try
-    {
-      workers.emplace_back(run, chunk);
-    }
-    catch (const std::system_error&)
-    {
-      run(chunk); // no thread to be had: the chunk runs here instead
-    }
-  }
-  run(0);
-  for (std::thread& worker : workers)
-  {
-    worker.join();
-  }
-  for (const std::exception_ptr& error : errors)
-  {
-    if (error)
-    {
-      std::rethrow_exception(error);
-    }
-  }
-}
 
 /// A far end under evaluation: a node (t == 0) or a point inside segment `segment`.
 struct FarEnd

@@ -80,3 +80,4 @@ set_tests_properties(Docs.UserGuideTables PROPERTIES
   PASS_REGULAR_EXPRESSION "up to date"
   FAIL_REGULAR_EXPRESSION "ERROR: ;Traceback"
   TIMEOUT 60)
+ags_add_pvpython_test(Python.MesherThreads test_mesher_threads.py)

@@ -1,0 +1,121 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @file Threads.h
+ * @brief Work on several threads with results that do not depend on their number: each
+ * item's result goes to its own slot, and the error reported is the one a single thread
+ * would have met first.
+ */
+#ifndef ags_Threads_h
+#define ags_Threads_h
+
+#include <algorithm>
+#include <atomic>
+#include <cstddef>
+#include <exception>
+#include <system_error>
+#include <thread>
+#include <vector>
+
+namespace ags
+{
+
+/// The threads for `count` items: `requested`, or all cores for 0, but at least `perThread`
+/// items each, so that a small job does not wait for threads to start (about 60 µs each on
+/// the project's machine).
+inline std::size_t ThreadCount(unsigned requested, std::size_t count, std::size_t perThread)
+{
+  // Asked once: the count comes from a file read (several µs).
+  static const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t available = requested > 0 ? requested : cores;
+  return std::clamp<std::size_t>(count / perThread, 1, available);
+}
+
+/// Runs run(i) for i = 0 .. threads - 1, run(0) on the calling thread and the others on
+/// threads of their own (on this one where no thread is to be had), and waits for all.
+template <typename Run>
+void OnThreads(std::size_t threads, const Run& run)
+{
+  std::vector<std::thread> workers;
+  workers.reserve(threads);
+  for (std::size_t t = 1; t < threads; ++t)
+  {
+    try
+    {
+      workers.emplace_back(run, t);
+    }
+    catch (const std::system_error&)
+    {
+      run(t);
+    }
+  }
+  run(0);
+  for (std::thread& worker : workers)
+  {
+    worker.join();
+  }
+}
+
+/// Calls work(chunk, first, last) on `threads` contiguous chunks [first, last) of
+/// [0, count), chunk 0 on the calling thread, and waits for all. Rethrows the exception of
+/// the lowest chunk that threw: a chunk that stops at its first error then reports the
+/// error a single thread would have met first.
+template <typename Work>
+void ForEachChunk(std::size_t count, std::size_t threads, const Work& work)
+{
+  std::vector<std::exception_ptr> errors(threads);
+  OnThreads(threads, [&](std::size_t chunk) {
+    try
+    {
+      work(chunk, count * chunk / threads, count * (chunk + 1) / threads);
+    }
+    catch (...)
+    {
+      errors[chunk] = std::current_exception();
+    }
+  });
+  for (const std::exception_ptr& error : errors)
+  {
+    if (error)
+    {
+      std::rethrow_exception(error);
+    }
+  }
+}
+
+/// Calls work(thread, item) for every item of [0, count), items taken in turn by whichever
+/// of `threads` threads is free (thread 0 is the calling one: the one to report progress
+/// from), then finish(thread) on each thread after its last item, and waits for all. Items
+/// of very different sizes (the faces of a model) so share the threads evenly. An item that
+/// throws ends no other; afterwards the exception of the lowest item that threw is
+/// rethrown, as one thread walking them in order would have.
+template <typename Work, typename Finish>
+void ForEachItem(std::size_t count, std::size_t threads, const Work& work, const Finish& finish)
+{
+  std::vector<std::exception_ptr> errors(count);
+  std::atomic<std::size_t> next{ 0 };
+  OnThreads(threads, [&](std::size_t thread) {
+    for (std::size_t item; (item = next.fetch_add(1)) < count;)
+    {
+      try
+      {
+        work(thread, item);
+      }
+      catch (...)
+      {
+        errors[item] = std::current_exception();
+      }
+    }
+    finish(thread);
+  });
+  for (const std::exception_ptr& error : errors)
+  {
+    if (error)
+    {
+      std::rethrow_exception(error);
+    }
+  }
+}
+
+} // namespace ags
+
+#endif

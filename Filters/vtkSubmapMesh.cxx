@@ -101,6 +101,7 @@ int vtkSubmapMesh::RequestData(
   diagram->SetLengthWeight(this->LengthWeight);
   diagram->SetDiagramType(this->DiagramType);
   diagram->SetSmoothHoleSplits(this->SmoothHoleSplits);
+  diagram->SetNumberOfThreads(this->NumberOfThreads);
   vtkNew<vtkVirtualFacePartitioner> partitioner;
   partitioner->SetInputConnection(diagram->GetOutputPort());
   vtkNew<vtkSubmapTFIMesher> mesher;
@@ -108,6 +109,7 @@ int vtkSubmapMesh::RequestData(
   mesher->SetSmoothingThreshold(this->SmoothingThreshold);
   mesher->SetSmoothingIterations(this->SmoothingIterations);
   mesher->SetComputeQuality(this->ComputeQuality);
+  mesher->SetNumberOfThreads(this->NumberOfThreads);
 
   const Stage stages[] = { { marker, "Concavity Marker", 0.1 },
     { diagram, "Notch Diagram Builder", 0.2 }, { partitioner, "Virtual Face Partitioner", 0.1 },
@@ -155,5 +157,6 @@ void vtkSubmapMesh::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SmoothHoleSplits: " << this->SmoothHoleSplits << "\n";
   os << indent << "SmoothingThreshold: " << this->SmoothingThreshold << "\n";
   os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "ComputeQuality: " << (this->ComputeQuality ? "On" : "Off") << "\n";
 }

@@ -93,6 +93,15 @@ public:
 
   ///@{
   /**
+   * Threads for stage 2's search from the reflex vertices and for stage 4's faces (0–256,
+   * default 0: one per core). The output does not depend on it.
+   */
+  vtkSetClampMacro(NumberOfThreads, int, 0, 256);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+  ///@{
+  /**
    * Compute stage 4's quality summary in the field data (default on).
    */
   vtkSetMacro(ComputeQuality, bool);
@@ -114,6 +123,7 @@ protected:
   int SmoothHoleSplits = 4;
   double SmoothingThreshold = 0.5;
   int SmoothingIterations = 100;
+  int NumberOfThreads = 0;
   bool ComputeQuality = true;
 
 private:

@@ -416,6 +416,15 @@
         <IntRangeDomain name="range" min="0" max="10000"/>
         <Documentation>Submap TFI Mesher: the most sweeps of the smoother over one patch.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads"
+                         number_of_elements="1" default_values="0"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="256"/>
+        <Documentation>
+          Threads for stage 2's search from the reflex vertices and for stage 4's faces; 0
+          (the default) uses one per core. The output does not depend on it.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="ComputeQuality" command="SetComputeQuality"
                          number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>

@@ -22,7 +22,8 @@ EQUALITY_FACES = ("plate_two_slots", "plate_circle_hole", "bracket_fillet", "l_f
                   "skyline_200")
 # Everything the one-step filter forwards, away from the defaults.
 OTHER_PARAMETERS = {"AngleTolerance": 45.0, "AngleWeight": 0.5, "LengthWeight": 3.0, "SmoothHoleSplits": 2,
-                    "SmoothingThreshold": 0.8, "SmoothingIterations": 20, "ComputeQuality": False}
+                    "SmoothingThreshold": 0.8, "SmoothingIterations": 20, "ComputeQuality": False,
+                    "NumberOfThreads": 3}
 
 
 def by_hand(polydata, element_size, **parameters):
@@ -37,6 +38,7 @@ def by_hand(polydata, element_size, **parameters):
     diagram.SetAngleWeight(parameters.get("AngleWeight", 0.25))
     diagram.SetLengthWeight(parameters.get("LengthWeight", 2.0))
     diagram.SetSmoothHoleSplits(parameters.get("SmoothHoleSplits", 4))
+    diagram.SetNumberOfThreads(parameters.get("NumberOfThreads", 0))
     partitioner = vtkVirtualFacePartitioner()
     partitioner.SetInputConnection(diagram.GetOutputPort())
     mesher = vtkSubmapTFIMesher()
@@ -44,6 +46,7 @@ def by_hand(polydata, element_size, **parameters):
     mesher.SetSmoothingThreshold(parameters.get("SmoothingThreshold", 0.5))
     mesher.SetSmoothingIterations(parameters.get("SmoothingIterations", 100))
     mesher.SetComputeQuality(parameters.get("ComputeQuality", True))
+    mesher.SetNumberOfThreads(parameters.get("NumberOfThreads", 0))
     mesher.Update()
     return partitioner.GetOutput(), mesher.GetOutput()
 
@@ -198,7 +201,7 @@ class Parameters(unittest.TestCase):
         for name, low, high in (("AngleTolerance", 0.0, 89.0), ("AngleWeight", 0.0, 10.0),
                                 ("LengthWeight", 0.0, 100.0), ("DiagramType", 0, 2),
                                 ("SmoothHoleSplits", 0, 16), ("SmoothingThreshold", 0.0, 1.0),
-                                ("SmoothingIterations", 0, 10000)):
+                                ("SmoothingIterations", 0, 10000), ("NumberOfThreads", 0, 256)):
             getattr(mesh, "Set" + name)(-5)
             self.assertEqual(getattr(mesh, "Get" + name)(), low, name)
             getattr(mesh, "Set" + name)(10 ** 6)
@@ -207,7 +210,8 @@ class Parameters(unittest.TestCase):
     def test_print_self_prints_every_parameter(self):
         text = str(vtkSubmapMesh())
         for name in ("ElementSize", "AngleTolerance", "AngleWeight", "LengthWeight", "DiagramType",
-                     "SmoothHoleSplits", "SmoothingThreshold", "SmoothingIterations", "ComputeQuality"):
+                     "SmoothHoleSplits", "SmoothingThreshold", "SmoothingIterations", "NumberOfThreads",
+                     "ComputeQuality"):
             self.assertIn(name + ":", text)
 
     def test_two_output_ports(self):

@@ -26,6 +26,7 @@
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
+#include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
@@ -297,6 +298,34 @@ int RunReportingErrors(vtkAlgorithm* self, vtkDataObject* output, Work&& work)
     vtkErrorWithObjectMacro(self, << message);
   }
   return 1;
+}
+
+/// What a stage needs of its input to have anything to work on.
+enum class Needs
+{
+  Points, ///< the output of an earlier stage
+  Cells,  ///< faces, for stage 1
+};
+
+/// A stage's RequestData: an input without what it `needs` is the error "The input is
+/// empty: give <give>." with an empty output (quietly on a rank of a parallel run that got
+/// an empty piece); otherwise work(input, output) under RunReportingErrors.
+template <typename Work>
+int RunStage(vtkAlgorithm* self, vtkInformationVector** inputVector, vtkInformationVector* outputVector,
+  Needs needs, const char* give, Work&& work)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  if (!input || !input->GetPoints() ||
+    (needs == Needs::Cells ? input->GetNumberOfCells() : input->GetNumberOfPoints()) == 0)
+  {
+    if (!IsPieceOfParallelRun(outputVector))
+    {
+      vtkErrorWithObjectMacro(self, "The input is empty: give " << give << ".");
+    }
+    return 1;
+  }
+  return RunReportingErrors(self, output, [&] { work(input, output); });
 }
 
 /// The field data in which stage 1 records the input boundary for stage 4 (points, loop

@@ -232,17 +232,8 @@ vtkSmartPointer<ArrayType> LoopCellArray(
 int vtkConcavityMarker::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  if (!input || !input->GetPoints() || input->GetNumberOfCells() == 0)
-  {
-    if (!agsvtk::IsPieceOfParallelRun(outputVector))
-    {
-      vtkErrorMacro("The input is empty: give faces as closed polylines or polygon cells.");
-    }
-    return 1;
-  }
-  return agsvtk::RunReportingErrors(this, output, [&] { this->Mark(input, output); });
+  return agsvtk::RunStage(this, inputVector, outputVector, agsvtk::Needs::Cells,
+    "faces as closed polylines or polygon cells", [this](vtkPolyData* input, vtkPolyData* output) { this->Mark(input, output); });
 }
 
 void vtkConcavityMarker::Mark(vtkPolyData* input, vtkPolyData* output)

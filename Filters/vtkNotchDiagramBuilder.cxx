@@ -447,17 +447,8 @@ void vtkNotchDiagramBuilder::RemoveAllFrozenEdges()
 int vtkNotchDiagramBuilder::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  if (!input || !input->GetPoints() || input->GetNumberOfPoints() == 0)
-  {
-    if (!agsvtk::IsPieceOfParallelRun(outputVector))
-    {
-      vtkErrorMacro("The input is empty: give the output of the Concavity Marker.");
-    }
-    return 1;
-  }
-  return agsvtk::RunReportingErrors(this, output, [&] { this->BuildDiagram(input, output); });
+  return agsvtk::RunStage(this, inputVector, outputVector, agsvtk::Needs::Points,
+    "the output of the Concavity Marker", [this](vtkPolyData* input, vtkPolyData* output) { this->BuildDiagram(input, output); });
 }
 
 void vtkNotchDiagramBuilder::BuildDiagram(vtkPolyData* input, vtkPolyData* output)

@@ -686,17 +686,8 @@ bool AddQualitySummary(vtkAlgorithm* algorithm, vtkPolyData* mesh, vtkFieldData*
 int vtkSubmapTFIMesher::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  if (!input || !input->GetPoints() || input->GetNumberOfPoints() == 0)
-  {
-    if (!agsvtk::IsPieceOfParallelRun(outputVector))
-    {
-      vtkErrorMacro("The input is empty: give the output of the Virtual Face Partitioner.");
-    }
-    return 1;
-  }
-  return agsvtk::RunReportingErrors(this, output, [&] { this->MeshPartition(input, output); });
+  return agsvtk::RunStage(this, inputVector, outputVector, agsvtk::Needs::Points,
+    "the output of the Virtual Face Partitioner", [this](vtkPolyData* input, vtkPolyData* output) { this->MeshPartition(input, output); });
 }
 
 void vtkSubmapTFIMesher::MeshPartition(vtkPolyData* input, vtkPolyData* output)

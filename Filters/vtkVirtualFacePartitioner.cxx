@@ -106,17 +106,8 @@ std::vector<DiagramFace> ReadDiagram(vtkPolyData* input, vtkDataArray* edgeKind,
 int vtkVirtualFacePartitioner::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  if (!input || !input->GetPoints() || input->GetNumberOfPoints() == 0)
-  {
-    if (!agsvtk::IsPieceOfParallelRun(outputVector))
-    {
-      vtkErrorMacro("The input is empty: give the output of the Notch Diagram Builder.");
-    }
-    return 1;
-  }
-  return agsvtk::RunReportingErrors(this, output, [&] { this->Partition(input, output); });
+  return agsvtk::RunStage(this, inputVector, outputVector, agsvtk::Needs::Points,
+    "the output of the Notch Diagram Builder", [this](vtkPolyData* input, vtkPolyData* output) { this->Partition(input, output); });
 }
 
 void vtkVirtualFacePartitioner::Partition(vtkPolyData* input, vtkPolyData* output)

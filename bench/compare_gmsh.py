@@ -25,8 +25,6 @@ import subprocess
 import sys
 import time
 
-from vtkmodules.util.misc import calldata_type
-from vtkmodules.util.vtkConstants import VTK_STRING
 from vtkmodules.vtkCommonCore import vtkIdList, vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
@@ -34,8 +32,11 @@ from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "Testing", "Python"))
 sys.path.insert(0, HERE)
+# agstest names the bundled faces' folder at import; its ErrorLog is all that is used here.
+os.environ.setdefault("AGS_DATA", os.path.join(HERE, "..", "Data"))
 import gmsh_face  # noqa: E402
 import meshcheck  # noqa: E402
+from agstest import ErrorLog  # noqa: E402
 
 from artgallerysubmap import (vtkConcavityMarker, vtkNotchDiagramBuilder, vtkSubmapTFIMesher,  # noqa: E402
                               vtkVirtualFacePartitioner)
@@ -49,19 +50,6 @@ SYSTEM_PYTHON = "/usr/bin/python3"
 GMSH_METHODS = [(1, None, "gmsh blossom (1)"), (3, None, "gmsh blossom full-quad (3)"),
                 (1, 30.0, "gmsh blossom (1), splines"), (3, 30.0, "gmsh blossom full-quad (3), splines")]
 OURS = "ours (submap TFI)"
-
-
-class ErrorLog:
-    """The error messages of the algorithms it observes (observed, VTK prints none)."""
-
-    def __init__(self, *algorithms):
-        self.messages = []
-        for algorithm in algorithms:
-            algorithm.AddObserver("ErrorEvent", self.record)
-
-    @calldata_type(VTK_STRING)
-    def record(self, caller, event, message):
-        self.messages.append(message.split("): ", 1)[-1].strip())
 
 
 def read_face(path):

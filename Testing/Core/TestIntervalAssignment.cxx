@@ -687,73 +687,6 @@ TEST(IntervalAssignment, ATargetARoundingErrorFromAHalfIsSolved)
   }
 }
 
-TEST(IntervalAssignment, NetworkComponentsSolvedAsFlowsReachTheMilpOptimum)
-{
-  // Chains of maps are networks: every count in one or two equalities, with coefficients
-  // that a sign per equality makes opposite. Built so here (random signs per equality), with
-  // 30-300 counts, past the exact search; the flow and the MILP must agree.
-  std::mt19937 random(4242);
-  int solvedBoth = 0;
-  for (int trial = 0; trial < 60; ++trial)
-  {
-    const int equalityCount = 5 + trial % 40;
-    const int variableCount = 30 + 4 * (trial % 70);
-    std::vector<int> sign(static_cast<std::size_t>(equalityCount));
-    for (int& s : sign)
-    {
-      s = random() % 2 ? 1 : -1;
-    }
-    ags::IntervalProblem problem;
-    problem.equalities.resize(static_cast<std::size_t>(equalityCount));
-    for (int v = 0; v < variableCount; ++v)
-    {
-      ags::IntervalVariable variable;
-      variable.target = 0.2 + 0.1 * static_cast<double>(random() % 80);
-      variable.weight = 1.0 / variable.target;
-      variable.lower = 1 + static_cast<int>(random() % 2);
-      problem.variables.push_back(variable);
-      const int first = static_cast<int>(random() % static_cast<unsigned>(equalityCount));
-      const int orientation = random() % 2 ? 1 : -1;
-      problem.equalities[static_cast<std::size_t>(first)].terms.push_back(
-        { static_cast<std::size_t>(v), orientation * sign[static_cast<std::size_t>(first)] });
-      if (random() % 4 != 0)
-      {
-        const int second = static_cast<int>(random() % static_cast<unsigned>(equalityCount));
-        if (second != first)
-        {
-          problem.equalities[static_cast<std::size_t>(second)].terms.push_back(
-            { static_cast<std::size_t>(v), -orientation * sign[static_cast<std::size_t>(second)] });
-        }
-      }
-    }
-    std::optional<double> byFlow;
-    std::optional<double> byMilp;
-    try
-    {
-      const ags::IntervalSolution solution = ags::SolveIntervals(problem);
-      EXPECT_EQ(solution.milpComponentCount, 0u) << "trial " << trial << ": GLPK was needed";
-      byFlow = solution.objective;
-    }
-    catch (const ags::InputError&)
-    {
-    }
-    try
-    {
-      byMilp = ags::SolveIntervalsByMilp(problem).objective;
-    }
-    catch (const ags::InputError&)
-    {
-    }
-    ASSERT_EQ(byFlow.has_value(), byMilp.has_value()) << "trial " << trial;
-    if (byFlow)
-    {
-      EXPECT_NEAR(*byFlow, *byMilp, 1e-6 * (1.0 + *byMilp)) << "trial " << trial;
-      ++solvedBoth;
-    }
-  }
-  EXPECT_GT(solvedBoth, 20);
-}
-
 /// Solves by both the fast paths and the MILP alone; the optima must agree (or both be
 /// missing). Returns whether there was one.
 bool FastPathsReachTheMilpOptimum(const IntervalProblem& problem, const std::string& what)
@@ -796,6 +729,50 @@ bool FastPathsReachTheMilpOptimum(const IntervalProblem& problem, const std::str
     EXPECT_NEAR(*fast, *milp, 1e-6 * (1.0 + *milp)) << what;
   }
   return fast.has_value();
+}
+
+TEST(IntervalAssignment, NetworkComponentsSolvedAsFlowsReachTheMilpOptimum)
+{
+  // Chains of maps are networks: every count in one or two equalities, with coefficients
+  // that a sign per equality makes opposite. Built so here (random signs per equality), with
+  // 30-300 counts, past the exact search; the flow and the MILP must agree.
+  std::mt19937 random(4242);
+  int solvedBoth = 0;
+  for (int trial = 0; trial < 60; ++trial)
+  {
+    const int equalityCount = 5 + trial % 40;
+    const int variableCount = 30 + 4 * (trial % 70);
+    std::vector<int> sign(static_cast<std::size_t>(equalityCount));
+    for (int& s : sign)
+    {
+      s = random() % 2 ? 1 : -1;
+    }
+    ags::IntervalProblem problem;
+    problem.equalities.resize(static_cast<std::size_t>(equalityCount));
+    for (int v = 0; v < variableCount; ++v)
+    {
+      ags::IntervalVariable variable;
+      variable.target = 0.2 + 0.1 * static_cast<double>(random() % 80);
+      variable.weight = 1.0 / variable.target;
+      variable.lower = 1 + static_cast<int>(random() % 2);
+      problem.variables.push_back(variable);
+      const int first = static_cast<int>(random() % static_cast<unsigned>(equalityCount));
+      const int orientation = random() % 2 ? 1 : -1;
+      problem.equalities[static_cast<std::size_t>(first)].terms.push_back(
+        { static_cast<std::size_t>(v), orientation * sign[static_cast<std::size_t>(first)] });
+      if (random() % 4 != 0)
+      {
+        const int second = static_cast<int>(random() % static_cast<unsigned>(equalityCount));
+        if (second != first)
+        {
+          problem.equalities[static_cast<std::size_t>(second)].terms.push_back(
+            { static_cast<std::size_t>(v), -orientation * sign[static_cast<std::size_t>(second)] });
+        }
+      }
+    }
+    solvedBoth += FastPathsReachTheMilpOptimum(problem, "trial " + std::to_string(trial)) ? 1 : 0;
+  }
+  EXPECT_GT(solvedBoth, 20);
 }
 
 TEST(IntervalAssignment, TreesAndCyclesOfMapsReduceToTheMilpOptimum)

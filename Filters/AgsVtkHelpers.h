@@ -9,6 +9,7 @@
 #include "Core/Geometry.h"
 #include "Core/InputError.h"
 #include "Core/Progress.h"
+#include "Core/Threads.h"
 
 #include "vtkAbstractArray.h"
 #include "vtkAlgorithm.h"
@@ -31,6 +32,7 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstddef>
 #include <exception>
@@ -130,6 +132,32 @@ inline ags::ProgressCallback ItemProgress(vtkAlgorithm* algorithm, std::size_t i
     algorithm->UpdateProgress((static_cast<double>(item) + fraction) / static_cast<double>(count));
     return !algorithm->CheckAbort();
   };
+}
+
+/// Calls work(thread, item, progress) for the `count` items (the faces of the input) on
+/// `threads` threads, whichever is free taking the next (ags::ForEachItem, whose error
+/// rule holds), then finish(thread) on each. VTK's progress events and abort flag are not
+/// thread-safe: only the calling thread reports, as the share of items done, and once the
+/// algorithm is to abort every thread's `progress` says stop. With one thread this is the
+/// plain loop with ItemProgress(algorithm, item, count).
+template <typename Work, typename Finish>
+void ForEachItemReporting(vtkAlgorithm* algorithm, std::size_t count, std::size_t threads,
+  const Work& work, const Finish& finish)
+{
+  std::atomic<std::size_t> done{ 0 };
+  std::atomic<bool> stop{ false };
+  ags::ForEachItem(count, threads, [&](std::size_t thread, std::size_t item) {
+    const ags::ProgressCallback reported = ItemProgress(algorithm, done.load(), count);
+    const ags::ProgressCallback progress = [&, thread](double fraction) {
+      if (thread == 0 && !reported(fraction))
+      {
+        stop = true;
+      }
+      return !stop.load();
+    };
+    work(thread, item, progress);
+    ++done;
+  }, finish);
 }
 
 /// Which of a data set's attributes an array belongs to.

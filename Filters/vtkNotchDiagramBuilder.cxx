@@ -474,10 +474,11 @@ void vtkNotchDiagramBuilder::BuildDiagram(vtkPolyData* input, vtkPolyData* outpu
   const double featureAngle = agsvtk::RequiredFieldValue(inputFields, "FeatureAngle", StageOne);
   const InputBoundary boundary = ReadInputBoundary(input);
   std::vector<InputFace> faces = ReadFaces(input, boundary);
-  std::vector<ags::NotchDiagram> diagrams;
+  // The frozen edges read on this thread (GetTuple1 writes to the array's own buffer).
+  std::vector<std::vector<ags::FrozenEdge>> frozenEdgesOf(faces.size());
   for (std::size_t f = 0; f < faces.size(); ++f)
   {
-    std::vector<ags::FrozenEdge> frozenEdges;
+    std::vector<ags::FrozenEdge>& frozenEdges = frozenEdgesOf[f];
     for (const auto& frozen : this->FrozenEdges)
     {
       const auto& ids = faces[f].loopIds;
@@ -492,9 +493,21 @@ void vtkNotchDiagramBuilder::BuildDiagram(vtkPolyData* input, vtkPolyData* outpu
     {
       FreezeCountedEdges(faces[f], boundary, frozenEdges);
     }
-    diagrams.push_back(ags::BuildNotchDiagram(faces[f].face, options, faces[f].frozen,
-      frozenEdges, agsvtk::ItemProgress(this, f, faces.size())));
-    WarnOfFallbacks(this, diagrams.back(), faces[f].loopIds);
+  }
+  // Several faces on the threads, one each (a face's own searches then run on one); a
+  // single face's reflex vertices on the threads.
+  const std::size_t faceThreads = faces.size() > 1 ? ags::ThreadCount(options.threads, faces.size(), 1) : 1;
+  ags::NotchDiagramOptions faceOptions = options;
+  faceOptions.threads = faceThreads > 1 ? 1 : options.threads;
+  std::vector<ags::NotchDiagram> diagrams(faces.size());
+  agsvtk::ForEachItemReporting(this, faces.size(), faceThreads,
+    [&](std::size_t, std::size_t f, const ags::ProgressCallback& progress) {
+      diagrams[f] = ags::BuildNotchDiagram(faces[f].face, faceOptions, faces[f].frozen, frozenEdgesOf[f], progress);
+    },
+    [](std::size_t) {});
+  for (std::size_t f = 0; f < faces.size(); ++f)
+  {
+    WarnOfFallbacks(this, diagrams[f], faces[f].loopIds);
   }
 
   // Points: every loop's nodes with the pair vertices inserted in order. Points, cells and

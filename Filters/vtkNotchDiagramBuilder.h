@@ -38,9 +38,10 @@
  * With ShowJoinedLoop, each face's joined loop is output too: the outer loop with a detour
  * into every hole along a joining line, walked there and back.
  *
- * The search from the reflex vertices runs on NumberOfThreads threads (all cores by
- * default; faces of fewer than a few hundred reflex vertices use one): the output is the
- * same for any number.
+ * The faces of the input run on NumberOfThreads threads (all cores by default), one face
+ * each; a single face's search from its reflex vertices runs on them instead (a face of
+ * fewer than a few hundred reflex vertices uses one): the output is the same for any
+ * number.
  *
  * Output: the stage-1 loops with the pair vertices inserted (VertexKind 4) and the bridge
  * ends marked (VertexKind 6), one line cell per split line and per bridge, and with
@@ -150,8 +151,8 @@ public:
 
   ///@{
   /**
-   * Threads for the search from the reflex vertices (default 0: one per core). The output
-   * does not depend on it.
+   * Threads for the faces, or for a single face's search from its reflex vertices
+   * (default 0: one per core). The output does not depend on it.
    */
   vtkSetClampMacro(NumberOfThreads, int, 0, 256);
   vtkGetMacro(NumberOfThreads, int);

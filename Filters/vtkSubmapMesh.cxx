@@ -104,6 +104,7 @@ int vtkSubmapMesh::RequestData(
   diagram->SetNumberOfThreads(this->NumberOfThreads);
   vtkNew<vtkVirtualFacePartitioner> partitioner;
   partitioner->SetInputConnection(diagram->GetOutputPort());
+  partitioner->SetNumberOfThreads(this->NumberOfThreads);
   vtkNew<vtkSubmapTFIMesher> mesher;
   mesher->SetInputConnection(partitioner->GetOutputPort());
   mesher->SetSmoothingThreshold(this->SmoothingThreshold);

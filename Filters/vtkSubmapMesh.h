@@ -93,8 +93,9 @@ public:
 
   ///@{
   /**
-   * Threads for stage 2's search from the reflex vertices and for stage 4's faces (0–256,
-   * default 0: one per core). The output does not depend on it.
+   * Threads for the faces of the input in stages 2 to 4, or for a single face's search
+   * from its reflex vertices in stage 2 (0–256, default 0: one per core). The output does
+   * not depend on it.
    */
   vtkSetClampMacro(NumberOfThreads, int, 0, 256);
   vtkGetMacro(NumberOfThreads, int);

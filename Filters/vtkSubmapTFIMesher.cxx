@@ -19,6 +19,7 @@
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMath.h"
 #include "vtkMeshQuality.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -34,6 +35,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <numeric>
 #include <string>
 #include <vector>
 
@@ -551,21 +553,12 @@ std::vector<MeshedFace> MeshFaces(
   std::vector<MeshedFace> meshed(faces.size());
   constexpr std::size_t NoLocal = static_cast<std::size_t>(-1);
   std::vector<std::vector<std::size_t>> localOfThread(threads);
-  std::atomic<std::size_t> done{ 0 };
-  std::atomic<bool> stop{ false };
-  ags::ForEachItem(faces.size(), threads, [&](std::size_t thread, std::size_t f) {
+  agsvtk::ForEachItemReporting(self, faces.size(), threads, [&](std::size_t thread, std::size_t f,
+                                                           const ags::ProgressCallback& faceProgress) {
     const PartitionFace& face = faces[f];
     MeshedFace& out = meshed[f];
     out.faceId = face.faceId;
     out.virtualFaceIds = face.virtualFaceIds;
-    const ags::ProgressCallback reported = agsvtk::ItemProgress(self, done.load(), faces.size());
-    const ags::ProgressCallback faceProgress = [&, thread](double fraction) {
-      if (thread == 0 && !reported(fraction))
-      {
-        stop = true;
-      }
-      return !stop.load();
-    };
     out.frame = FrameOfFace(face, pointOf);
     ags::ReportProgress(faceProgress, 0.0);
     std::vector<std::size_t>& localOf = localOfThread[thread];
@@ -617,7 +610,6 @@ std::vector<MeshedFace> MeshFaces(
                    bool onBoundary) { return onInput.Describe(chain, positions, onBoundary, pointName); };
     }
     out.mesh = ags::MeshSubmap(planar, isVertex, cycles, options, describe, faceName, pointName, faceProgress);
-    ++done;
   }, [](std::size_t thread) {
     if (thread != 0)
     {
@@ -639,42 +631,64 @@ std::vector<MeshedFace> MeshFaces(
   return meshed;
 }
 
-/// The output's quality summary: by Verdict (vtkMeshQuality's per-cell functions, on one
-/// reused quad rather than three passes of the filter), the smallest scaled Jacobian and
-/// the share of quads whose angles are all within 5° of 90°.
-/// Cells between abort checks while the quality is summed (Verdict's three measures cost
-/// about 10,000 instructions a quad: a second at 10^6 quads).
+/// The output's quality summary by Verdict (vtkMeshQuality's per-cell function, on one
+/// reused quad per thread rather than a pass of the filter): the smallest scaled Jacobian
+/// and the share of quads whose angles are all within 5° of 90°. A planar quad's scaled
+/// Jacobian is the smallest sine of its corner angles, so its angles all lie in [85°, 95°]
+/// exactly when it is at least sin 85° (and no two corners coincide: Verdict measures a
+/// quad with two equal corners as a triangle): one measure instead of three (scaled
+/// Jacobian, minimum and maximum angle), each about 3,000 instructions a quad.
+/// Cells between abort checks while the quality is summed.
 constexpr vtkIdType QualityCellsPerAbortCheck = 65536;
 
-/// Adds the quality summary to the field data; false when `algorithm` was asked to abort.
-bool AddQualitySummary(vtkAlgorithm* algorithm, vtkPolyData* mesh, vtkFieldData* fieldData)
+/// Adds the quality summary to the field data, on `threads` threads; false when `algorithm`
+/// was asked to abort.
+bool AddQualitySummary(vtkAlgorithm* algorithm, vtkPolyData* mesh, vtkFieldData* fieldData, unsigned threads)
 {
-  vtkNew<vtkQuad> quad;
-  vtkPoints* corners = quad->GetPoints();
+  const double orthogonalJacobian = std::sin(vtkMath::RadiansFromDegrees(85.0));
   const agsvtk::PointReader pointOf(mesh->GetPoints());
   vtkCellArray* polys = mesh->GetPolys();
   const vtkTypeInt32* narrow = polys->IsStorage64Bit() ? nullptr : polys->GetConnectivityArray32()->GetPointer(0);
   const vtkTypeInt64* wide = polys->IsStorage64Bit() ? polys->GetConnectivityArray64()->GetPointer(0) : nullptr;
   const vtkIdType cells = mesh->GetNumberOfPolys();
-  double minimum = cells > 0 ? 1.0 : 0.0;
-  vtkIdType orthogonal = 0;
-  for (vtkIdType c = 0; c < cells; ++c)
+  const std::size_t chunks = ags::ThreadCount(threads, static_cast<std::size_t>(cells), QualityCellsPerAbortCheck);
+  std::vector<double> minimumOf(chunks, 1.0);
+  std::vector<vtkIdType> orthogonalOf(chunks, 0);
+  std::atomic<bool> stop{ false };
+  ags::ForEachChunk(static_cast<std::size_t>(cells), chunks, [&](std::size_t chunk, std::size_t first, std::size_t last) {
+    vtkNew<vtkQuad> quad;
+    vtkPoints* corners = quad->GetPoints();
+    for (std::size_t c = first; c < last && !stop.load(); ++c)
+    {
+      // The calling thread asks (VTK's abort flag is not thread-safe); the others follow.
+      if (chunk == 0 && (c - first) % QualityCellsPerAbortCheck == QualityCellsPerAbortCheck - 1 && algorithm->CheckAbort())
+      {
+        stop = true;
+      }
+      ags::Vec3 p[4];
+      for (std::size_t k = 0; k < 4; ++k)
+      {
+        p[k] = pointOf(narrow ? narrow[4 * c + k] : wide[4 * c + k]);
+        corners->SetPoint(static_cast<vtkIdType>(k), p[k].x, p[k].y, p[k].z);
+      }
+      const double jacobian = vtkMeshQuality::QuadScaledJacobian(quad);
+      minimumOf[chunk] = std::min(minimumOf[chunk], jacobian);
+      bool distinct = true;
+      for (std::size_t k = 0; k < 4; ++k)
+      {
+        const ags::Vec3& a = p[k];
+        const ags::Vec3& b = p[(k + 1) % 4];
+        distinct = distinct && !(a.x == b.x && a.y == b.y && a.z == b.z);
+      }
+      orthogonalOf[chunk] += jacobian >= orthogonalJacobian && distinct ? 1 : 0;
+    }
+  });
+  if (stop)
   {
-    if (c % QualityCellsPerAbortCheck == QualityCellsPerAbortCheck - 1 && algorithm->CheckAbort())
-    {
-      return false;
-    }
-    for (vtkIdType k = 0; k < 4; ++k)
-    {
-      const ags::Vec3 p = pointOf(narrow ? narrow[4 * c + k] : wide[4 * c + k]);
-      corners->SetPoint(k, p.x, p.y, p.z);
-    }
-    minimum = std::min(minimum, vtkMeshQuality::QuadScaledJacobian(quad));
-    if (vtkMeshQuality::QuadMinAngle(quad) >= 85.0 && vtkMeshQuality::QuadMaxAngle(quad) <= 95.0)
-    {
-      ++orthogonal;
-    }
+    return false;
   }
+  const double minimum = cells > 0 ? *std::min_element(minimumOf.begin(), minimumOf.end()) : 0.0;
+  const vtkIdType orthogonal = std::accumulate(orthogonalOf.begin(), orthogonalOf.end(), vtkIdType{ 0 });
   agsvtk::AddFieldValue(fieldData, "MinScaledJacobian", minimum);
   agsvtk::AddFieldValue(fieldData, "OrthogonalQuadPercent",
     cells > 0 ? 100.0 * static_cast<double>(orthogonal) / static_cast<double>(cells) : 0.0);
@@ -710,7 +724,8 @@ void vtkSubmapTFIMesher::MeshPartition(vtkPolyData* input, vtkPolyData* output)
   WriteMesh(meshed, output);
   vtkFieldData* fieldData = output->GetFieldData();
   agsvtk::AddFieldValue(fieldData, "ElementSize", options.elementSize);
-  if (this->ComputeQuality && !AddQualitySummary(this, output, fieldData))
+  if (this->ComputeQuality &&
+    !AddQualitySummary(this, output, fieldData, static_cast<unsigned>(this->NumberOfThreads)))
   {
     output->Initialize(); // aborted: an empty output, as from the stages before
   }

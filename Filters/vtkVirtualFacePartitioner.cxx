@@ -26,6 +26,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <map>
 #include <numeric>
 #include <set>
@@ -101,6 +102,148 @@ std::vector<DiagramFace> ReadDiagram(vtkPolyData* input, vtkDataArray* edgeKind,
   return faces;
 }
 
+
+constexpr std::size_t NoLocal = static_cast<std::size_t>(-1);
+
+/// A face's virtual faces as BuildVirtualFaces gives them, before they are written: its
+/// input points by local index (`global`, the first `inputPointCount` of the topology's
+/// points), and the partition check's complaint or the error met.
+struct PartitionedFace
+{
+  ags::PlaneFrame frame;
+  std::vector<vtkIdType> global;
+  std::size_t inputPointCount = 0;
+  ags::VirtualTopologyResult topology;
+  std::vector<std::vector<std::size_t>> parts;
+  std::string problem;
+  std::exception_ptr error;
+};
+
+struct PartitionChecks
+{
+  double cornerAngle = 0.0;
+  double convexTolerance = 0.0;
+  bool verifyPartition = true;
+  bool verifyEveryPair = false;
+};
+
+/// Walks one face into its virtual faces (and checks them); `localOf` maps input point ids
+/// to local indices, all NoLocal before and after. Throws InputError, ags::Aborted.
+PartitionedFace PartitionOneFace(const DiagramFace& face, const agsvtk::PointReader& pointOf,
+  std::vector<std::size_t>& localOf, const PartitionChecks& check, const ags::ProgressCallback& progress)
+{
+  PartitionedFace result;
+  // The face's 2D frame: from its largest loop, which runs counter-clockwise around it.
+  double largest = -1.0;
+  for (const std::vector<vtkIdType>& ids : face.loops)
+  {
+    ags::InputLoop loop;
+    loop.points.reserve(ids.size());
+    for (vtkIdType id : ids)
+    {
+      loop.points.push_back(pointOf(id));
+    }
+    const ags::PlaneFrame loopFrame = ags::FrameOfLoop(loop);
+    std::vector<ags::Point2> planar;
+    planar.reserve(loop.points.size());
+    for (const ags::Vec3& p : loop.points)
+    {
+      planar.push_back(loopFrame.ToPlane(p));
+    }
+    const double size = std::fabs(ags::TwiceSignedArea(planar));
+    if (size > largest)
+    {
+      largest = size;
+      result.frame = loopFrame;
+    }
+  }
+
+  // Local indices for the core, in the order the ids first appear.
+  std::size_t idCount = 0; // an upper bound on the face's points, to reserve for
+  for (const auto* lists : { &face.loops, &face.virtualEdges })
+  {
+    for (const auto& ids : *lists)
+    {
+      idCount += ids.size();
+    }
+  }
+  std::vector<vtkIdType>& global = result.global;
+  global.reserve(idCount);
+  std::vector<ags::Point2> planar;
+  planar.reserve(idCount);
+  auto index = [&](vtkIdType id) {
+    std::size_t& known = localOf[static_cast<std::size_t>(id)];
+    if (known == NoLocal)
+    {
+      known = global.size();
+      global.push_back(id);
+      planar.push_back(result.frame.ToPlane(pointOf(id)));
+    }
+    return known;
+  };
+  auto localLists = [&](const std::vector<std::vector<vtkIdType>>& lists) {
+    std::vector<std::vector<std::size_t>> localIds(lists.size());
+    for (std::size_t l = 0; l < lists.size(); ++l)
+    {
+      localIds[l].reserve(lists[l].size());
+      for (vtkIdType id : lists[l])
+      {
+        localIds[l].push_back(index(id));
+      }
+    }
+    return localIds;
+  };
+  const auto loops = localLists(face.loops);
+  const auto virtualEdges = localLists(face.virtualEdges);
+  for (vtkIdType id : global)
+  {
+    localOf[static_cast<std::size_t>(id)] = NoLocal; // for the thread's next face
+  }
+  result.inputPointCount = planar.size();
+  // A line that leaves the face fails the partition check, or makes a part that walks
+  // an edge both ways, so with the check the line check runs only then.
+  const ags::ItemNamer edgeName = [&face](std::size_t e) {
+    return "the split line or bridge in input cell " + std::to_string(face.virtualEdgeCells[e]);
+  };
+  auto checkVirtualEdges = [&] { ags::CheckVirtualEdgesInside(planar, loops, virtualEdges, edgeName); };
+  if (!check.verifyPartition)
+  {
+    checkVirtualEdges();
+  }
+  // The walk and the check take about as long as each other.
+  const ags::ProgressCallback walkProgress = [&progress](double fraction) { return progress(0.5 * fraction); };
+  const ags::ProgressCallback checkProgress = [&progress](double fraction) { return progress(0.5 + 0.5 * fraction); };
+  try
+  {
+    result.topology = ags::BuildVirtualFaces(
+      planar, loops, virtualEdges, check.cornerAngle, check.convexTolerance, edgeName, walkProgress);
+    result.parts.resize(result.topology.faces.size());
+    for (std::size_t p = 0; p < result.parts.size(); ++p)
+    {
+      result.parts[p] = std::move(result.topology.faces[p].vertices);
+    }
+    if (check.verifyPartition)
+    {
+      result.problem = ags::CheckPartition(result.topology.points, loops, result.parts,
+        check.verifyEveryPair ? ags::OverlapTest::EveryPair : ags::OverlapTest::WhereUnproven, checkProgress);
+    }
+  }
+  catch (const ags::InputError&)
+  {
+    if (check.verifyPartition)
+    {
+      checkVirtualEdges();
+    }
+    throw;
+  }
+  if (check.verifyPartition &&
+    (!result.problem.empty() || std::any_of(result.parts.begin(), result.parts.end(), ags::WalksAnEdgeBothWays)))
+  {
+    checkVirtualEdges();
+  }
+  return result;
+}
+
 } // namespace
 
 int vtkVirtualFacePartitioner::RequestData(
@@ -172,149 +315,59 @@ void vtkVirtualFacePartitioner::Partition(vtkPolyData* input, vtkPolyData* outpu
   std::vector<vtkIdType> faceIdOfCell;
   { // the faces read from the input are freed before the output is written
     const std::vector<DiagramFace> faces = ReadDiagram(input, edgeKind, faceIds);
+    // The faces on the threads, each into its own slot; the output is then written in face
+    // order, and the error reported is the first face's, whatever the number of threads.
+    std::vector<PartitionedFace> partitioned(faces.size());
+    const PartitionChecks check{ cornerAngle, convexTolerance, this->VerifyPartition, this->VerifyEveryPair };
+    const std::size_t threads = ags::ThreadCount(this->NumberOfThreads, faces.size(), 1);
     // Input point id to the face's local index: the ids are dense, so a vector does.
-    constexpr std::size_t NoLocal = static_cast<std::size_t>(-1);
-    std::vector<std::size_t> localOf(static_cast<std::size_t>(input->GetNumberOfPoints()), NoLocal);
+    std::vector<std::vector<std::size_t>> localOfThread(threads);
+    agsvtk::ForEachItemReporting(this, faces.size(), threads,
+      [&](std::size_t thread, std::size_t f, const ags::ProgressCallback& progress) {
+        std::vector<std::size_t>& localOf = localOfThread[thread];
+        localOf.resize(static_cast<std::size_t>(input->GetNumberOfPoints()), NoLocal);
+        try
+        {
+          partitioned[f] = PartitionOneFace(faces[f], pointOf, localOf, check, progress);
+        }
+        catch (...)
+        {
+          partitioned[f].error = std::current_exception();
+        }
+      },
+      [](std::size_t) {});
     for (std::size_t f = 0; f < faces.size(); ++f)
     {
-      const DiagramFace& face = faces[f];
-      // The face's 2D frame: from its largest loop, which runs counter-clockwise around it.
-      ags::PlaneFrame frame;
-      double largest = -1.0;
-      for (const std::vector<vtkIdType>& ids : face.loops)
+      PartitionedFace& face = partitioned[f];
+      if (face.error)
       {
-        ags::InputLoop loop;
-        loop.points.reserve(ids.size());
-        for (vtkIdType id : ids)
-        {
-          loop.points.push_back(pointOf(id));
-        }
-        const ags::PlaneFrame loopFrame = ags::FrameOfLoop(loop);
-        std::vector<ags::Point2> planar;
-        planar.reserve(loop.points.size());
-        for (const ags::Vec3& p : loop.points)
-        {
-          planar.push_back(loopFrame.ToPlane(p));
-        }
-        const double size = std::fabs(ags::TwiceSignedArea(planar));
-        if (size > largest)
-        {
-          largest = size;
-          frame = loopFrame;
-        }
+        std::rethrow_exception(face.error);
       }
-
-      // Local indices for the core, in the order the ids first appear.
-      std::size_t idCount = 0; // an upper bound on the face's points, to reserve for
-      for (const auto* lists : { &face.loops, &face.virtualEdges })
+      if (!face.problem.empty())
       {
-        for (const auto& ids : *lists)
-        {
-          idCount += ids.size();
-        }
-      }
-      std::vector<vtkIdType> global;
-      global.reserve(idCount);
-      std::vector<ags::Point2> planar;
-      planar.reserve(idCount);
-      auto index = [&](vtkIdType id) {
-        std::size_t& known = localOf[id];
-        if (known == NoLocal)
-        {
-          known = global.size();
-          global.push_back(id);
-          planar.push_back(frame.ToPlane(pointOf(id)));
-        }
-        return known;
-      };
-      auto localLists = [&](const std::vector<std::vector<vtkIdType>>& lists) {
-        std::vector<std::vector<std::size_t>> result(lists.size());
-        for (std::size_t l = 0; l < lists.size(); ++l)
-        {
-          result[l].reserve(lists[l].size());
-          for (vtkIdType id : lists[l])
-          {
-            result[l].push_back(index(id));
-          }
-        }
-        return result;
-      };
-      const auto loops = localLists(face.loops);
-      const auto virtualEdges = localLists(face.virtualEdges);
-      for (vtkIdType id : global)
-      {
-        localOf[id] = NoLocal; // for the next face
-      }
-      // A line that leaves the face fails the partition check, or makes a part that walks
-      // an edge both ways, so with the check the line check runs only then.
-      const ags::ItemNamer edgeName = [&face](std::size_t e) {
-        return "the split line or bridge in input cell " + std::to_string(face.virtualEdgeCells[e]);
-      };
-      auto checkVirtualEdges = [&] {
-        ags::CheckVirtualEdgesInside(planar, loops, virtualEdges, edgeName);
-      };
-      if (!this->VerifyPartition)
-      {
-        checkVirtualEdges();
-      }
-      ags::VirtualTopologyResult topology;
-      std::vector<std::vector<std::size_t>> parts;
-      std::string problem;
-      // The walk and the check take about as long as each other.
-      const ags::ProgressCallback walkProgress = agsvtk::ItemProgress(this, 2 * f, 2 * faces.size());
-      const ags::ProgressCallback checkProgress = agsvtk::ItemProgress(this, 2 * f + 1, 2 * faces.size());
-      try
-      {
-        topology = ags::BuildVirtualFaces(
-          planar, loops, virtualEdges, cornerAngle, convexTolerance, edgeName, walkProgress);
-        parts.resize(topology.faces.size());
-        for (std::size_t p = 0; p < parts.size(); ++p)
-        {
-          parts[p] = std::move(topology.faces[p].vertices);
-        }
-        if (this->VerifyPartition)
-        {
-          problem = ags::CheckPartition(topology.points, loops, parts,
-            this->VerifyEveryPair ? ags::OverlapTest::EveryPair : ags::OverlapTest::WhereUnproven,
-            checkProgress);
-        }
-      }
-      catch (const ags::InputError&)
-      {
-        if (this->VerifyPartition)
-        {
-          checkVirtualEdges();
-        }
-        throw;
-      }
-      if (this->VerifyPartition &&
-        (!problem.empty() || std::any_of(parts.begin(), parts.end(), ags::WalksAnEdgeBothWays)))
-      {
-        checkVirtualEdges();
-      }
-      if (!problem.empty())
-      {
-        throw ags::InputError("the virtual faces of face " + std::to_string(face.faceId) +
-          " fail the partition check (" + problem + "; numbered from VirtualFaceId " +
+        throw ags::InputError("the virtual faces of face " + std::to_string(faces[f].faceId) +
+          " fail the partition check (" + face.problem + "; numbered from VirtualFaceId " +
           std::to_string(isConvex.size()) + "): please report this input");
       }
-      for (std::size_t p = planar.size(); p < topology.points.size(); ++p)
+      const ags::VirtualTopologyResult& topology = face.topology;
+      for (std::size_t p = face.inputPointCount; p < topology.points.size(); ++p)
       {
-        global.push_back(addInteriorPoint(frame.ToSpace(topology.points[p]), face.faceId));
+        face.global.push_back(addInteriorPoint(face.frame.ToSpace(topology.points[p]), faces[f].faceId));
       }
-      for (std::size_t p = 0; p < parts.size(); ++p)
+      for (std::size_t p = 0; p < face.parts.size(); ++p)
       {
         const ags::VirtualFace& virtualFace = topology.faces[p];
-        for (std::size_t v : parts[p])
+        for (std::size_t v : face.parts[p])
         {
-          polyIds.push_back(global[v]);
+          polyIds.push_back(face.global[v]);
         }
         polyOffsets.push_back(static_cast<vtkIdType>(polyIds.size()));
         logicalSides.push_back(virtualFace.logicalSides);
         isConvex.push_back(virtualFace.convex ? 1 : 0);
         area.push_back(virtualFace.area);
-        faceIdOfCell.push_back(face.faceId);
+        faceIdOfCell.push_back(faces[f].faceId);
       }
+      face = PartitionedFace(); // freed as soon as written
     }
   }
 
@@ -377,4 +430,5 @@ void vtkVirtualFacePartitioner::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ShowVirtualEdges: " << (this->ShowVirtualEdges ? "On" : "Off") << "\n";
   os << indent << "VerifyPartition: " << (this->VerifyPartition ? "On" : "Off") << "\n";
   os << indent << "VerifyEveryPair: " << (this->VerifyEveryPair ? "On" : "Off") << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
 }

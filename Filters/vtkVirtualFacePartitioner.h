@@ -34,6 +34,9 @@
  * do their winding numbers), so the exact pairwise overlap test runs only for parts that
  * walk a bridge both ways, or, with VerifyEveryPair, for every pair whose boxes meet.
  *
+ * The faces of the input run on NumberOfThreads threads; the output and the error
+ * reported (the first face's) are the same for any number.
+ *
  * @sa vtkNotchDiagramBuilder vtkConcavityMarker
  */
 #ifndef vtkVirtualFacePartitioner_h
@@ -80,6 +83,16 @@ public:
   vtkBooleanMacro(VerifyEveryPair, bool);
   ///@}
 
+  ///@{
+  /**
+   * Threads for the faces of the input, each face walked and checked whole on one
+   * (default 0: one per core, never more threads than faces). The output does not depend
+   * on it.
+   */
+  vtkSetClampMacro(NumberOfThreads, int, 0, 256);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
 protected:
   vtkVirtualFacePartitioner() = default;
   ~vtkVirtualFacePartitioner() override = default;
@@ -92,6 +105,7 @@ protected:
   bool ShowVirtualEdges = false;
   bool VerifyPartition = true;
   bool VerifyEveryPair = false;
+  int NumberOfThreads = 0;
 
 private:
   vtkVirtualFacePartitioner(const vtkVirtualFacePartitioner&) = delete;

@@ -176,9 +176,9 @@
                          panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="256"/>
         <Documentation>
-          Threads for the search from the reflex vertices; 0 (the default) uses one per
-          core. Faces of fewer than a few hundred reflex vertices use one. The output does
-          not depend on it.
+          Threads for the faces of the input, one face each, or for a single face's search
+          from its reflex vertices (a face of fewer than a few hundred reflex vertices uses
+          one); 0 (the default) uses one per core. The output does not depend on it.
         </Documentation>
       </IntVectorProperty>
       <IdTypeVectorProperty name="FrozenEdges" command="AddFrozenEdge"
@@ -243,6 +243,16 @@
           faces whose bounding boxes meet. The other checks already prove that no two simple
           virtual faces overlap, so by default the test runs only for virtual faces that walk
           a bridge both ways; this gives the direct evidence, at some cost in time.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads"
+                         number_of_elements="1" default_values="0"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="256"/>
+        <Documentation>
+          Threads for the faces of the input, each face walked and checked whole on one; 0
+          (the default) uses one per core, and never more threads than faces. The output
+          does not depend on it.
         </Documentation>
       </IntVectorProperty>
       <Hints>
@@ -421,8 +431,9 @@
                          panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="256"/>
         <Documentation>
-          Threads for stage 2's search from the reflex vertices and for stage 4's faces; 0
-          (the default) uses one per core. The output does not depend on it.
+          Threads for the faces of the input in stages 2 to 4 (or for a single face's search
+          from its reflex vertices in stage 2); 0 (the default) uses one per core. The output
+          does not depend on it.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="ComputeQuality" command="SetComputeQuality"

@@ -1,15 +1,18 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Stage 4's faces on several threads (NumberOfThreads): seven bundled faces in one input,
-in planes of their own, give the same mesh — every point, cell and array — on 1, 2 and 7
-threads, and the same error when the node budget is past."""
+"""The faces on several threads (NumberOfThreads) in stages 2, 3 and 4 and in Submap Mesh:
+seven bundled faces in one input, in planes of their own, give the same diagram, partition
+and mesh — every point, cell and array — on 1, 2 and 7 threads, and the same error (the
+first face's) when the node budget is past or two faces' diagrams are broken."""
 import unittest
 
 from vtkmodules.numpy_interface import dataset_adapter
 from vtkmodules.vtkCommonTransforms import vtkTransform
 from vtkmodules.vtkFiltersCore import vtkAppendPolyData
 
+from vtkmodules.vtkCommonDataModel import vtkPolyData
+
 from agstest import ErrorLog, read, stages, transformed
-from artgallerysubmap import vtkSubmapTFIMesher
+from artgallerysubmap import vtkNotchDiagramBuilder, vtkSubmapMesh, vtkSubmapTFIMesher, vtkVirtualFacePartitioner
 
 import numpy
 
@@ -41,6 +44,47 @@ def mesh(partition, threads, maximum_nodes=None):
     return mesher.GetOutput(), errors.messages
 
 
+def run(algorithm, polydata, threads):
+    """The algorithm's outputs on `polydata` with `threads` threads, and its errors."""
+    algorithm.SetInputData(polydata)
+    algorithm.SetNumberOfThreads(threads)
+    errors = ErrorLog(algorithm)
+    algorithm.Update()
+    outputs = [algorithm.GetOutput(port) for port in range(algorithm.GetNumberOfOutputPorts())]
+    return outputs, errors.messages
+
+
+def with_dangling_lines(diagram, face_ids):
+    """The diagram with a split line in each of the faces that runs from a reflex vertex of
+    the face halfway to the next point of its loop but one, and ends there at a new point."""
+    out = vtkPolyData()
+    out.DeepCopy(diagram)
+    kinds = out.GetPointData().GetArray("VertexKind")
+    point_faces = out.GetPointData().GetArray("FaceId")
+    for face_id in face_ids:
+        reflex = next(i for i in range(out.GetNumberOfPoints())
+                      if kinds.GetValue(i) == 2 and point_faces.GetValue(i) == face_id)
+        a, b = out.GetPoint(reflex), out.GetPoint(reflex + 2)
+        end = out.GetPoints().InsertNextPoint([(p + q) / 2.0 for p, q in zip(a, b)])
+        for k in range(out.GetPointData().GetNumberOfArrays()):
+            array = out.GetPointData().GetArray(k)
+            array.InsertNextTuple1(face_id if array.GetName() == "FaceId" else 0)
+        out.GetLines().InsertNextCell(2, (reflex, end))
+        for k in range(out.GetCellData().GetNumberOfArrays()):
+            array = out.GetCellData().GetArray(k)
+            name = array.GetName()
+            array.InsertNextTuple1(1 if name == "EdgeKind" else face_id if name == "FaceId" else 0)
+    return out
+
+
+def assert_same_arrays(test, outputs, expected, threads):
+    for got, want in zip(outputs, expected):
+        got, want = arrays(got), arrays(want)
+        test.assertEqual(sorted(got), sorted(want), threads)
+        for name in want:
+            numpy.testing.assert_array_equal(got[name], want[name], "%s on %d threads" % (name, threads))
+
+
 def arrays(data):
     """Every array of the polydata, by where and name, with its points and cells."""
     wrapped = dataset_adapter.WrapDataObject(data)
@@ -57,7 +101,44 @@ def arrays(data):
 class MesherThreads(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
-        cls.partition = stages(seven_faces(), ELEMENT_SIZE)[2]
+        cls.faces = seven_faces()
+        cls.marked, cls.diagram, cls.partition = stages(cls.faces, ELEMENT_SIZE)
+
+    def test_each_stage_does_not_depend_on_the_threads(self):
+        for make, given in ((vtkNotchDiagramBuilder, self.marked), (vtkVirtualFacePartitioner, self.diagram)):
+            expected, errors = run(make(), given, 1)
+            self.assertEqual(errors, [])
+            self.assertGreater(expected[0].GetNumberOfCells(), len(FACES))
+            for threads in (2, 7):
+                outputs, errors = run(make(), given, threads)
+                self.assertEqual(errors, [], threads)
+                assert_same_arrays(self, outputs, expected, threads)
+
+    def test_submap_mesh_does_not_depend_on_the_threads(self):
+        def submap():
+            algorithm = vtkSubmapMesh()
+            algorithm.SetElementSize(ELEMENT_SIZE)
+            return algorithm
+        expected, errors = run(submap(), self.faces, 1)
+        self.assertEqual(errors, [])
+        self.assertEqual(len(expected), 2)
+        for threads in (2, 7):
+            outputs, errors = run(submap(), self.faces, threads)
+            self.assertEqual(errors, [], threads)
+            assert_same_arrays(self, outputs, expected, threads)
+
+    def test_a_partition_error_is_the_first_face_s_on_any_threads(self):
+        broken = with_dangling_lines(self.diagram, (1, 4))
+        messages = [run(vtkVirtualFacePartitioner(), broken, threads)[1] for threads in (1, 2, 7)]
+        self.assertEqual(len(messages[0]), 1, messages[0])
+        self.assertIn("input cell %d" % self.diagram.GetNumberOfCells(), messages[0][0])
+        # Face 1's error, not face 4's (their points differ).
+        only_first = run(vtkVirtualFacePartitioner(), with_dangling_lines(self.diagram, (1,)), 1)[1]
+        only_second = run(vtkVirtualFacePartitioner(), with_dangling_lines(self.diagram, (4,)), 1)[1]
+        self.assertEqual(messages[0], only_first)
+        self.assertNotEqual(only_first, only_second)
+        self.assertEqual(messages[1], messages[0])
+        self.assertEqual(messages[2], messages[0])
 
     def test_the_mesh_does_not_depend_on_the_threads(self):
         one, errors = mesh(self.partition, 1)

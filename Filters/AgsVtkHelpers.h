@@ -123,13 +123,26 @@ inline bool IsPieceOfParallelRun(vtkInformationVector* outputVector)
     info->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) > 1;
 }
 
+/// Progress steps smaller than this send no event: on a model of many small faces the
+/// cores report thousands of times, and each ProgressEvent costs its observers (ParaView's
+/// progress bar) far more than the work between.
+constexpr double SmallestProgressStep = 1e-3;
+
 /// The core's progress callback for item `item` of `count` (a face, a step): moves the
 /// algorithm's progress from item / count to (item + 1) / count, and asks the core to stop
-/// once the algorithm is to abort (CheckAbort: its own flag, or its container's).
+/// once the algorithm is to abort (CheckAbort, at every call: its own flag, or its
+/// container's).
 inline ags::ProgressCallback ItemProgress(vtkAlgorithm* algorithm, std::size_t item, std::size_t count)
 {
   return [algorithm, item, count](double fraction) {
-    algorithm->UpdateProgress((static_cast<double>(item) + fraction) / static_cast<double>(count));
+    const double progress = (static_cast<double>(item) + fraction) / static_cast<double>(count);
+    // GetProgress is shifted and scaled for a container (Submap Mesh runs the stages so).
+    const double scale = algorithm->GetProgressScale();
+    if (std::fabs(algorithm->GetProgressShift() + scale * progress - algorithm->GetProgress()) >=
+      SmallestProgressStep * scale)
+    {
+      algorithm->UpdateProgress(progress);
+    }
     return !algorithm->CheckAbort();
   };
 }

@@ -111,6 +111,7 @@ int vtkSubmapMesh::RequestData(
   mesher->SetSmoothingIterations(this->SmoothingIterations);
   mesher->SetComputeQuality(this->ComputeQuality);
   mesher->SetNumberOfThreads(this->NumberOfThreads);
+  mesher->VerifyPartitionOff(); // the partitioner has checked it
 
   const Stage stages[] = { { marker, "Concavity Marker", 0.1 },
     { diagram, "Notch Diagram Builder", 0.2 }, { partitioner, "Virtual Face Partitioner", 0.1 },

@@ -714,6 +714,7 @@ void vtkSubmapTFIMesher::MeshPartition(vtkPolyData* input, vtkPolyData* output)
   options.smoothingThreshold = this->SmoothingThreshold;
   options.smoothingIterations = this->SmoothingIterations;
   options.maximumNodeCount = static_cast<std::size_t>(this->MaximumNodeCount);
+  options.verifyInput = this->VerifyPartition;
   if (!(options.elementSize > 0.0) || !std::isfinite(options.elementSize))
   {
     throw ags::InputError("the element size is " + agsvtk::Number(options.elementSize) +
@@ -740,4 +741,5 @@ void vtkSubmapTFIMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumNodeCount: " << this->MaximumNodeCount << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "ComputeQuality: " << (this->ComputeQuality ? "On" : "Off") << "\n";
+  os << indent << "VerifyPartition: " << (this->VerifyPartition ? "On" : "Off") << "\n";
 }

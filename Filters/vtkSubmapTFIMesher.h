@@ -99,6 +99,19 @@ public:
   vtkBooleanMacro(ComputeQuality, bool);
   ///@}
 
+  ///@{
+  /**
+   * Check each face's virtual faces by exact predicates before meshing them (default on):
+   * a partition given or edited by hand may not conform (a T-junction), overlap, or not be
+   * simple, which is then an error naming the virtual faces. Turn it off only for the
+   * output of a vtkVirtualFacePartitioner that checked it (its VerifyPartition): Submap
+   * Mesh does so.
+   */
+  vtkSetMacro(VerifyPartition, bool);
+  vtkGetMacro(VerifyPartition, bool);
+  vtkBooleanMacro(VerifyPartition, bool);
+  ///@}
+
 protected:
   vtkSubmapTFIMesher() = default;
   ~vtkSubmapTFIMesher() override = default;
@@ -114,6 +127,7 @@ protected:
   vtkIdType MaximumNodeCount = 50000000;
   int NumberOfThreads = 0;
   bool ComputeQuality = true;
+  bool VerifyPartition = true;
 
 private:
   vtkSubmapTFIMesher(const vtkSubmapTFIMesher&) = delete;

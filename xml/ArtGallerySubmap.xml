@@ -332,6 +332,15 @@
           OrthogonalQuadPercent) with vtkMeshQuality.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="VerifyPartition" command="SetVerifyPartition"
+                         number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Check each face's virtual faces by exact predicates before meshing them: a
+          partition given or edited by hand may not conform, overlap, or not be simple. Turn
+          it off only for the output of a Virtual Face Partitioner that checked it.
+        </Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Art Gallery Submap"/>
         <RepresentationType view="RenderView" type="Surface With Edges"/>

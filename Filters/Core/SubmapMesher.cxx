@@ -325,22 +325,14 @@ IntervalSetup SetUpIntervals(const SubmapTopology& topology, const std::vector<E
   return setup;
 }
 
-/// The nodes of the mesh the interval counts `counts` (one per variable of `setup`: the
+/// The quads of the mesh the interval counts `counts` (one per variable of `setup`: the
 /// targets before the assignment, its counts after) give: a map face gets the product of its
-/// two side counts in quads, a primitive the products of neighbouring spokes (the patch at a
-/// corner spans the two spokes beside it), and by Euler's formula a quad mesh of a face
-/// without holes has quads + boundary segments / 2 + 1 nodes (one fewer per hole).
+/// two side counts, a primitive the products of neighbouring spokes (the patch at a corner
+/// spans the two spokes beside it).
 template <typename Count>
-double MeshNodeCount(const SubmapTopology& topology, const IntervalSetup& setup, const std::vector<Count>& counts)
+double MeshQuadCount(const SubmapTopology& topology, const IntervalSetup& setup, const std::vector<Count>& counts)
 {
-  double nodes = 1.0;
-  for (std::size_t e = 0; e < topology.edges.size(); ++e)
-  {
-    if (topology.edges[e].useCount == 1)
-    {
-      nodes += 0.5 * static_cast<double>(counts[e]);
-    }
-  }
+  double quads = 0.0;
   for (std::size_t f = 0; f < topology.faces.size(); ++f)
   {
     const TopologyFace& face = topology.faces[f];
@@ -354,14 +346,30 @@ double MeshNodeCount(const SubmapTopology& topology, const IntervalSetup& setup,
           sides[j] += static_cast<double>(counts[use.edge]);
         }
       }
-      nodes += sides[0] * sides[1];
+      quads += sides[0] * sides[1];
       continue;
     }
     const std::size_t k = face.corners.size();
     for (std::size_t j = 0; j < k; ++j)
     {
-      nodes += static_cast<double>(counts[setup.firstSpoke[f] + j]) *
+      quads += static_cast<double>(counts[setup.firstSpoke[f] + j]) *
         static_cast<double>(counts[setup.firstSpoke[f] + (j + k - 1) % k]);
+    }
+  }
+  return quads;
+}
+
+/// The nodes of that mesh, at most: by Euler's formula a quad mesh of a face without holes
+/// has quads + boundary segments / 2 + 1 nodes (one fewer per hole).
+template <typename Count>
+double MeshNodeCount(const SubmapTopology& topology, const IntervalSetup& setup, const std::vector<Count>& counts)
+{
+  double nodes = 1.0 + MeshQuadCount(topology, setup, counts);
+  for (std::size_t e = 0; e < topology.edges.size(); ++e)
+  {
+    if (topology.edges[e].useCount == 1)
+    {
+      nodes += 0.5 * static_cast<double>(counts[e]);
     }
   }
   return nodes;
@@ -658,10 +666,14 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
   const IntervalSolution solution = SolveIntervals(setup.problem, variableName,
     [&](std::size_t q) { return EqualityName(setup.equalityOrigins[q], splitFaceName); },
     PartOf(progress, 0.08, 0.2));
-  CheckNodeBudget(MeshNodeCount(topology, setup, solution.counts), options);
+  const double nodeCount = MeshNodeCount(topology, setup, solution.counts);
+  CheckNodeBudget(nodeCount, options);
   ReportProgress(progress, 0.2);
 
   SubmapMesh mesh;
+  mesh.nodes.reserve(static_cast<std::size_t>(nodeCount));
+  mesh.onBoundary.reserve(mesh.nodes.capacity());
+  mesh.quads.reserve(static_cast<std::size_t>(MeshQuadCount(topology, setup, solution.counts)));
   mesh.componentCount = solution.componentCount;
   mesh.seconds.check = checkSeconds;
   mesh.seconds.topology = topologySeconds;
@@ -688,6 +700,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
   {
     const int count = solution.counts[e];
     std::vector<std::size_t>& ids = slots[e];
+    ids.reserve(static_cast<std::size_t>(count) + 1);
     ids.push_back(vertexSlot[topology.edges[e].points.front()]);
     for (int k = 1; k < count; ++k)
     {
@@ -765,6 +778,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
     const std::vector<double> positions = PlaceNodes(curve, count, described[e], anchors);
     const bool boundary = topology.edges[e].useCount == 1;
     std::vector<std::size_t>& ids = edgeNodes[e];
+    ids.reserve(static_cast<std::size_t>(count) + 1);
     ids.push_back(slots[e].front());
     for (int k = 1; k < count; ++k)
     {

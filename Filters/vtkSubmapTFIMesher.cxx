@@ -490,11 +490,54 @@ void WriteMesh(const std::vector<MeshedFace>& meshed, vtkPolyData* output)
   agsvtk::AddFieldValue(fieldData, "IntervalComponentCount", static_cast<double>(components));
   agsvtk::AddFieldValue(fieldData, "QuadCount", static_cast<double>(quadCount));
   agsvtk::AddFieldValue(fieldData, "SmoothedCellCount", static_cast<double>(smoothedCount));
+  std::size_t invertedCount = 0;
+  for (const MeshedFace& face : meshed)
+  {
+    invertedCount += std::accumulate(face.mesh.faceInvertedQuads.begin(), face.mesh.faceInvertedQuads.end(), std::size_t{ 0 });
+  }
+  agsvtk::AddFieldValue(fieldData, "InvertedQuadCount", static_cast<double>(invertedCount));
   agsvtk::AddFieldValue(fieldData, "MapFaceCount", static_cast<double>(maps));
   agsvtk::AddFieldValue(fieldData, "PrimitiveFaceCount", static_cast<double>(primitives));
   agsvtk::AddFieldValue(fieldData, "IrregularNodeCount", static_cast<double>(irregular));
   agsvtk::AddFieldValue(fieldData, "IrregularNodePercent",
     interior > 0 ? 100.0 * static_cast<double>(irregular) / static_cast<double>(interior) : 0.0);
+}
+
+/// A warning naming the virtual faces (up to a few) whose quads the smoother left flat or
+/// inverted: the mesh is output, but it is not one a solver should take as it is.
+void WarnOfInvertedQuads(vtkSubmapTFIMesher* self, const std::vector<MeshedFace>& meshed)
+{
+  constexpr std::size_t NamesShown = 8;
+  std::size_t inverted = 0;
+  std::vector<std::string> names;
+  for (const MeshedFace& face : meshed)
+  {
+    const ags::SubmapMesh& mesh = face.mesh;
+    for (std::size_t patch = 0; patch < mesh.faceInvertedQuads.size(); ++patch)
+    {
+      inverted += mesh.faceInvertedQuads[patch];
+      const std::string name = std::to_string(face.virtualFaceIds[mesh.faceOrigin[patch]]);
+      if (mesh.faceInvertedQuads[patch] > 0 && names.size() <= NamesShown &&
+        std::find(names.begin(), names.end(), name) == names.end())
+      {
+        names.push_back(name);
+      }
+    }
+  }
+  if (inverted == 0)
+  {
+    return;
+  }
+  std::string list;
+  for (std::size_t k = 0; k < std::min(names.size(), NamesShown); ++k)
+  {
+    list += (k > 0 ? ", " : "") + names[k];
+  }
+  vtkWarningWithObjectMacro(self, << inverted << " quads of the mesh are flat or inverted (scaled Jacobian <= 0; "
+                                  << "InvertedQuadCount), in virtual faces " << list
+                                  << (names.size() > NamesShown ? " and more" : "")
+                                  << ": the smoother could not untangle them. A smaller ElementSize, or "
+                                  << "split lines given by hand, may give these faces a mesh.");
 }
 
 /// Reads the partition and meshes each face (throws ags::InputError, ags::Aborted).
@@ -723,6 +766,7 @@ void vtkSubmapTFIMesher::MeshPartition(vtkPolyData* input, vtkPolyData* output)
   }
   const std::vector<MeshedFace> meshed = MeshFaces(this, input, options);
   WriteMesh(meshed, output);
+  WarnOfInvertedQuads(this, meshed);
   vtkFieldData* fieldData = output->GetFieldData();
   agsvtk::AddFieldValue(fieldData, "ElementSize", options.elementSize);
   if (this->ComputeQuality &&

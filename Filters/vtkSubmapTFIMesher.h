@@ -27,7 +27,8 @@
  * summary computed by vtkMeshQuality: `MinScaledJacobian`, `OrthogonalQuadPercent`
  * (quads whose angles are all within 5° of 90°), `IrregularNodeCount` and
  * `IrregularNodePercent` (interior nodes with other than four edges), `QuadCount`,
- * `SmoothedCellCount`, `MapFaceCount`, `PrimitiveFaceCount`.
+ * `SmoothedCellCount`, `InvertedQuadCount` (quads the smoother left flat or inverted: a
+ * warning names their virtual faces), `MapFaceCount`, `PrimitiveFaceCount`.
  *
  * @sa vtkVirtualFacePartitioner vtkNotchDiagramBuilder vtkConcavityMarker vtkMeshQuality
  */

@@ -877,22 +877,28 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
     mesh.faceQuadEnd.push_back(mesh.quads.size());
     mesh.faceOrigin.push_back(split.origin[f]);
     mesh.smoothed.resize(mesh.quads.size(), 0);
+    mesh.faceInvertedQuads.push_back(0);
     // 0 smooths only inverted cells: cells at or below it.
     if (AnyScaledJacobianBelow(mesh.nodes, mesh.quads, firstQuad, options.smoothingThreshold))
     {
       const std::vector<Quad> faceQuads(mesh.quads.begin() + static_cast<std::ptrdiff_t>(firstQuad), mesh.quads.end());
       const std::vector<bool> moved =
         SmoothInterior(mesh.nodes, firstNode, faceQuads, options.smoothingIterations);
+      std::size_t inverted = 0;
       for (std::size_t q = 0; q < faceQuads.size(); ++q)
       {
-        for (std::size_t node : faceQuads[q])
+        const Quad& quad = faceQuads[q];
+        for (std::size_t node : quad)
         {
           if (node >= firstNode && moved[node - firstNode])
           {
             mesh.smoothed[firstQuad + q] = 1;
           }
         }
+        const std::vector<Point2>& n = mesh.nodes;
+        inverted += QuadScaledJacobian(n[quad[0]], n[quad[1]], n[quad[2]], n[quad[3]]) <= 0.0 ? 1 : 0;
       }
+      mesh.faceInvertedQuads.back() = inverted;
     }
     mesh.faceTypes.push_back(face.type);
     ReportProgress(progress, 0.3 + 0.7 * static_cast<double>(f + 1) / static_cast<double>(topology.faces.size()));

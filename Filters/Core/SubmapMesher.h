@@ -90,6 +90,9 @@ struct SubmapMesh
   std::vector<std::size_t> faceQuadEnd;
   std::vector<std::size_t> faceOrigin;
   std::vector<unsigned char> smoothed;     ///< per quad: moved by the smoother
+  /// Per face meshed: its quads still flat or inverted (scaled Jacobian <= 0) after the
+  /// smoother, which untangles what it can.
+  std::vector<std::size_t> faceInvertedQuads;
   std::vector<SubmapEdgeCount> edges;
   std::vector<PatchType> faceTypes;        ///< per face meshed (input cycles split at bends)
   std::size_t componentCount = 0;          ///< independent interval-assignment components

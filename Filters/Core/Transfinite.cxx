@@ -46,6 +46,90 @@ double CornerJacobian(const Point2& corner, const Point2& next, const Point2& pr
   return lengths > 0.0 ? Cross(e1, e2) / lengths : -1.0;
 }
 
+/// Where a node can move to raise the smallest signed corner area of its cells most (the
+/// untangling step of Freitag and Plassmann's local optimization): each corner area the node
+/// takes part in (as the corner or an end of its two edges) is affine in the node's
+/// position, so the best position within a box of half-width `reach` around it solves a
+/// linear program in (dx, dy, t) — maximize t with every area >= t — whose optimum lies
+/// where three of its constraints meet; with so few (at most 12 areas and 4 box sides) all
+/// triples are tried. Returns the node's own position when nothing raises the smallest.
+Point2 UntangledPosition(const std::vector<Point2>& nodes, std::size_t node,
+  const std::vector<Quad>& quads, const std::vector<std::size_t>& cells, double reach)
+{
+  struct Constraint
+  {
+    double a = 0.0, b = 0.0, c = 0.0, d = 0.0; ///< a dx + b dy + c t + d >= 0
+  };
+  std::vector<Constraint> constraints;
+  const Point2 p0 = nodes[node];
+  double current = std::numeric_limits<double>::max();
+  for (std::size_t cell : cells)
+  {
+    const Quad& q = quads[cell];
+    for (std::size_t k = 0; k < 4; ++k)
+    {
+      const std::size_t corner = q[k];
+      const std::size_t next = q[(k + 1) % 4];
+      const std::size_t previous = q[(k + 3) % 4];
+      if (corner != node && next != node && previous != node)
+      {
+        continue; // the opposite corner does not move with the node
+      }
+      // The corner's area as a function of the node's offset (dx, dy), in coordinates
+      // relative to the node: affine, so its value and two differences give it exactly.
+      auto area = [&](Point2 offset) {
+        auto at = [&](std::size_t n) { return n == node ? offset : nodes[n] - p0; };
+        return Cross(at(next) - at(corner), at(previous) - at(corner));
+      };
+      const double here = area({ 0.0, 0.0 });
+      constraints.push_back({ area({ 1.0, 0.0 }) - here, area({ 0.0, 1.0 }) - here, -1.0, here });
+      current = std::min(current, here);
+    }
+  }
+  for (const auto& [a, b] : { std::pair{ 1.0, 0.0 }, { -1.0, 0.0 }, { 0.0, 1.0 }, { 0.0, -1.0 } })
+  {
+    constraints.push_back({ a, b, 0.0, reach });
+  }
+  double best = current;
+  Point2 bestOffset;
+  const std::size_t m = constraints.size();
+  const double tolerance = 1e-12 * reach * reach;
+  for (std::size_t i = 0; i < m; ++i)
+  {
+    for (std::size_t j = i + 1; j < m; ++j)
+    {
+      for (std::size_t k = j + 1; k < m; ++k)
+      {
+        const Constraint& u = constraints[i];
+        const Constraint& v = constraints[j];
+        const Constraint& w = constraints[k];
+        // Cramer's rule on the three constraints held as equalities.
+        const double det = u.a * (v.b * w.c - v.c * w.b) - u.b * (v.a * w.c - v.c * w.a) + u.c * (v.a * w.b - v.b * w.a);
+        if (std::fabs(det) < 1e-300)
+        {
+          continue;
+        }
+        const double dx = (-u.d * (v.b * w.c - v.c * w.b) + u.b * (v.d * w.c - v.c * w.d) - u.c * (v.d * w.b - v.b * w.d)) / det;
+        const double dy = (u.a * (-v.d * w.c + v.c * w.d) + u.d * (v.a * w.c - v.c * w.a) + u.c * (-v.a * w.d + v.d * w.a)) / det;
+        const double t = (u.a * (-v.b * w.d + v.d * w.b) - u.b * (-v.a * w.d + v.d * w.a) - u.d * (v.a * w.b - v.b * w.a)) / det;
+        if (!(t > best) || !std::isfinite(dx) || !std::isfinite(dy))
+        {
+          continue;
+        }
+        const bool feasible = std::all_of(constraints.begin(), constraints.end(), [&](const Constraint& g) {
+          return g.a * dx + g.b * dy + g.c * t + g.d >= -tolerance;
+        });
+        if (feasible)
+        {
+          best = t;
+          bestOffset = { dx, dy };
+        }
+      }
+    }
+  }
+  return p0 + bestOffset;
+}
+
 } // namespace
 
 double QuadScaledJacobian(const Point2& a, const Point2& b, const Point2& c, const Point2& d)
@@ -164,6 +248,9 @@ std::size_t FillPatch(const std::array<std::vector<std::size_t>, 4>& sides,
   return first;
 }
 
+/// Sweeps of the untangling step at most, after the centroids, and of the centroids after it.
+constexpr int UntanglingSweeps = 8;
+
 std::vector<bool> SmoothInterior(std::vector<Point2>& nodes, std::size_t firstMovable,
   const std::vector<Quad>& quads, int iterations)
 {
@@ -202,8 +289,10 @@ std::vector<bool> SmoothInterior(std::vector<Point2>& nodes, std::size_t firstMo
     }
     return worst;
   };
-  for (int iteration = 0; iteration < iterations; ++iteration)
-  {
+  // One sweep over the nodes: each moves to where `target` puts it if that raises (or
+  // keeps) the smallest scaled Jacobian of its cells; whether any moved by more than a
+  // millionth of its local cell size.
+  auto sweep = [&](const auto& target) {
     bool anyMoved = false;
     for (std::size_t local = 0; local < movableCount; ++local)
     {
@@ -211,33 +300,67 @@ std::vector<bool> SmoothInterior(std::vector<Point2>& nodes, std::size_t firstMo
       {
         continue;
       }
-      Point2 centroid;
-      for (std::size_t neighbour : neighboursOf[local])
-      {
-        centroid = centroid + nodes[neighbour];
-      }
-      centroid = (1.0 / static_cast<double>(neighboursOf[local].size())) * centroid;
       Point2& node = nodes[firstMovable + local];
       const Point2 before = node;
-      const double step = Length(centroid - before);
       const double worstBefore = worstCell(local);
-      node = centroid;
+      if (!target(local, worstBefore, node))
+      {
+        continue;
+      }
       if (worstCell(local) < worstBefore)
       {
         node = before;
         continue;
       }
-      // Moves below a millionth of the local cell size do not count as work left.
-      if (step > 1e-6 * Length(nodes[neighboursOf[local][0]] - before))
+      if (Length(node - before) > 1e-6 * Length(nodes[neighboursOf[local][0]] - before))
       {
         anyMoved = true;
         moved[local] = true;
       }
     }
-    if (!anyMoved)
+    return anyMoved;
+  };
+  auto toCentroid = [&](std::size_t local, double, Point2& node) {
+    Point2 centroid;
+    for (std::size_t neighbour : neighboursOf[local])
     {
-      break;
+      centroid = centroid + nodes[neighbour];
     }
+    node = (1.0 / static_cast<double>(neighboursOf[local].size())) * centroid;
+    return true;
+  };
+  // Only nodes with an inverted or flat cell; within the reach of their farthest neighbour.
+  auto untangled = [&](std::size_t local, double worst, Point2& node) {
+    if (worst > 0.0)
+    {
+      return false;
+    }
+    double reach = 0.0;
+    for (std::size_t neighbour : neighboursOf[local])
+    {
+      reach = std::max(reach, Length(nodes[neighbour] - node));
+    }
+    node = UntangledPosition(nodes, firstMovable + local, quads, cellsOf[local], reach);
+    return true;
+  };
+  auto laplacian = [&](int sweeps) {
+    int iteration = 0;
+    while (iteration++ < sweeps && sweep(toCentroid))
+    {
+    }
+  };
+  laplacian(iterations);
+  // Cells the centroids left inverted: untangled, then smoothed again, in a few sweeps
+  // each (the linear program per tangled node costs hundreds of centroids).
+  const int sweeps = std::min(iterations, UntanglingSweeps);
+  bool untangling = false;
+  for (int iteration = 0; iteration < sweeps && sweep(untangled); ++iteration)
+  {
+    untangling = true;
+  }
+  if (untangling)
+  {
+    laplacian(sweeps);
   }
   return moved;
 }

@@ -45,8 +45,10 @@ bool AnyScaledJacobianBelow(const std::vector<Point2>& nodes, const std::vector<
 
 /// Smart Laplacian smoothing of the nodes [firstMovable, nodes.size()) over the quads: a
 /// node moves to the centroid of its neighbours only where that raises (or keeps) the
-/// smallest scaled Jacobian of its cells, so inverted cells are untangled where the
-/// centroid does it and good cells are never made worse. Returns the nodes that moved.
+/// smallest scaled Jacobian of its cells, so good cells are never made worse. A node with
+/// an inverted cell that the centroid does not untangle moves instead to where the smallest
+/// corner area of its cells is largest (a linear program: local optimization-based
+/// untangling), if that raises their smallest scaled Jacobian. Returns the nodes that moved.
 std::vector<bool> SmoothInterior(std::vector<Point2>& nodes, std::size_t firstMovable,
   const std::vector<Quad>& quads, int iterations);
 

@@ -424,4 +424,17 @@ TEST(SmoothInterior, UntanglesAnInvertedNodeAndLeavesGoodCellsAlone)
   EXPECT_NEAR(ags::MinimumScaledJacobian(nodes, quads), 1.0, 1e-6);
 }
 
+TEST(SmoothInterior, UntanglesANodeWhoseCentroidIsNoCure)
+{
+  // A distorted 2 × 2 grid: the centre node's cells are inverted at its neighbours'
+  // centroid, so the Laplacian cannot help, but a position raising every corner exists.
+  std::vector<Point2> nodes{ { -0.26, -0.52 }, { 1.42, 0.59 }, { 1.51, 0.36 }, { -0.11, 0.58 }, { 1.75, 1.32 },
+    { 0.45, 1.45 }, { 1.14, 1.45 }, { 2.26, 1.8 }, { 1.05, 0.985 } };
+  const std::vector<ags::Quad> quads{ { 0, 1, 8, 3 }, { 1, 2, 4, 8 }, { 3, 8, 6, 5 }, { 8, 4, 7, 6 } };
+  ASSERT_LE(ags::MinimumScaledJacobian(nodes, quads), 0.0);
+  const std::vector<bool> moved = ags::SmoothInterior(nodes, 8, quads, 20);
+  EXPECT_TRUE(moved[0]);
+  EXPECT_GT(ags::MinimumScaledJacobian(nodes, quads), 0.0);
+}
+
 } // namespace

@@ -27,9 +27,11 @@ file(MAKE_DIRECTORY "${corpus}")
 add_test(NAME Core.FuzzSeeds
   COMMAND ${AGS_PVPYTHON} "${CMAKE_CURRENT_SOURCE_DIR}/make_seeds.py" "${PROJECT_SOURCE_DIR}/Data" "${seeds}")
 set_tests_properties(Core.FuzzSeeds PROPERTIES FIXTURES_SETUP fuzz_seeds)
-# 60 s of fuzzing from the seeds with a fixed seed, each input within 10 s; the corpus it
-# grows stays in the build folder for the next run, a crashing input beside it.
+# 60 s of fuzzing from the seeds with a fixed seed, each input within 30 s (the fuzzing
+# build runs some 5 times slower than the plugin's: the smoother's sweeps over a large
+# tangled patch take 8 s there); the corpus it grows stays in the build folder for the next
+# run, a crashing input beside it.
 add_test(NAME Core.Fuzz
-  COMMAND "${fuzz_build}/FuzzCore" -max_total_time=60 -seed=1 -timeout=10 -rss_limit_mb=2048
+  COMMAND "${fuzz_build}/FuzzCore" -max_total_time=60 -seed=1 -timeout=30 -rss_limit_mb=2048
           "-artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/" "${corpus}" "${seeds}")
 set_tests_properties(Core.Fuzz PROPERTIES FIXTURES_REQUIRED fuzz_seeds TIMEOUT 300)

@@ -81,3 +81,4 @@ set_tests_properties(Docs.UserGuideTables PROPERTIES
   FAIL_REGULAR_EXPRESSION "ERROR: ;Traceback"
   TIMEOUT 60)
 ags_add_pvpython_test(Python.MesherThreads test_mesher_threads.py)
+ags_add_pvpython_test(Python.MesherInverted test_mesher_inverted.py)

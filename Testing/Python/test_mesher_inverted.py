@@ -1,0 +1,65 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""A mesh is never silently wrong: the field value InvertedQuadCount is exactly the number of
+quads whose scaled Jacobian (vtkMeshQuality's) is at most 0, and stage 4 warns, naming the
+virtual faces, exactly when it is not 0 — on every bundled face at faces.json's element
+size, and on Data/Regression/arcs_flat_quad.vtp (a filleted face of the property test whose
+thin hexagonal part the smoother cannot untangle yet: one flat quad).
+
+Run with pvpython, the build's python folder on PYTHONPATH and AGS_DATA naming Data/."""
+import unittest
+
+from vtkmodules.util.misc import calldata_type
+from vtkmodules.util.vtkConstants import VTK_STRING
+from vtkmodules.vtkFiltersVerdict import vtkMeshQuality
+
+from agstest import FACES, read, stages
+from artgallerysubmap import vtkSubmapTFIMesher
+
+
+class Warnings:
+    def __init__(self, algorithm):
+        self.messages = []
+        algorithm.AddObserver("WarningEvent", self.record)
+
+    @calldata_type(VTK_STRING)
+    def record(self, caller, event, message):
+        self.messages.append(message)
+
+
+def flat_or_inverted(mesh):
+    quality = vtkMeshQuality()
+    quality.SetInputData(mesh)
+    quality.SetQuadQualityMeasureToScaledJacobian()
+    quality.Update()
+    values = quality.GetOutput().GetCellData().GetArray("Quality")
+    return sum(1 for c in range(values.GetNumberOfTuples()) if values.GetValue(c) <= 0.0)
+
+
+class InvertedQuads(unittest.TestCase):
+    def check(self, name, element_size):
+        mesher = vtkSubmapTFIMesher()
+        mesher.SetInputData(stages(read(name), element_size)[2])
+        warnings = Warnings(mesher)
+        mesher.Update()
+        mesh = mesher.GetOutput()
+        self.assertGreater(mesh.GetNumberOfCells(), 0, name)
+        counted = flat_or_inverted(mesh)
+        self.assertEqual(mesh.GetFieldData().GetArray("InvertedQuadCount").GetValue(0), counted, name)
+        inverted_warnings = [m for m in warnings.messages if "flat or inverted" in m]
+        self.assertEqual(len(inverted_warnings), 1 if counted else 0, (name, warnings.messages))
+        return counted, inverted_warnings
+
+    def test_bundled_faces(self):
+        for face in FACES:
+            with self.subTest(face=face["name"]):
+                self.check(face["name"], face["element_size"])
+
+    def test_a_face_the_smoother_cannot_untangle_yet(self):
+        counted, warnings = self.check("Regression/arcs_flat_quad", 0.5)
+        if counted:
+            self.assertIn("%d quads of the mesh are flat or inverted" % counted, warnings[0])
+            self.assertIn("in virtual faces", warnings[0])
+
+
+if __name__ == "__main__":
+    unittest.main()

@@ -49,6 +49,15 @@ set_tests_properties(Python.MpiPieces PROPERTIES
   FAIL_REGULAR_EXPRESSION "ERROR: ;Traceback;FAIL"
   TIMEOUT 120)
 
+# The pvserver recipe (USER_GUIDE.md): `mpiexec -n 2 pvserver`, a client connects, loads the
+# plugin on the server and meshes a face per rank; the fetched mesh equals the serial one.
+find_program(AGS_PVSERVER pvserver REQUIRED)
+add_test(NAME Python.PvserverRecipe COMMAND ${AGS_PVPYTHON} "${CMAKE_CURRENT_SOURCE_DIR}/pvserver_recipe.py")
+set_tests_properties(Python.PvserverRecipe PROPERTIES
+  ENVIRONMENT "${ags_python_env};AGS_MPIEXEC=${AGS_MPIEXEC};AGS_PVSERVER=${AGS_PVSERVER};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+  FAIL_REGULAR_EXPRESSION "ERROR: ;Traceback;FAIL"
+  TIMEOUT 180)
+
 # The benchmark against Gmsh on two faces, once each: it runs, Gmsh meshes both ways and
 # nothing fails (its numbers are for bench/, not judged here).
 add_test(NAME Bench.CompareGmsh COMMAND ${AGS_PVPYTHON} "${PROJECT_SOURCE_DIR}/bench/compare_gmsh.py"

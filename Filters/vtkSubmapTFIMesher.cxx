@@ -565,10 +565,19 @@ std::vector<MeshedFace> MeshFaces(
     vtkWarningWithObjectMacro(self, "The input carries no InputLoopPoints: boundary nodes are placed on the "
                     "stage-1 chords, not on the input boundary.");
   }
+  // A boundary point where the face turns by more than the FeatureAngle is a vertex of the
+  // mesher's topology too, as stage 3 counts it a corner (LogicalSides): a fillet whose
+  // radius is below the element size turns by little at each input point (no stage-1
+  // corner) but sharply at a node of its discretization; a map or primitive corner on a
+  // straight side, where the vertices would be too few, makes flat quads.
+  vtkDataArray* angles = agsvtk::SizedArray(input, agsvtk::Association::Points, "InteriorAngle");
+  vtkDataArray* featureAngle = input->GetFieldData()->GetArray("FeatureAngle");
+  const double cornerTurn = featureAngle && featureAngle->GetNumberOfTuples() > 0 ? featureAngle->GetTuple1(0) : -1.0;
   // Every point's kind and place on the input boundary, read and checked here: VTK's
   // GetTuple1 writes to a buffer of the array's own, so the threads below read copies.
   const vtkIdType pointCount = input->GetNumberOfPoints();
   std::vector<unsigned char> kindOf(static_cast<std::size_t>(pointCount));
+  std::vector<bool> turnsSharply(kindOf.size(), false);
   std::vector<long long> loopOf(boundary ? kindOf.size() : 0);
   std::vector<double> parameterOf(boundary ? kindOf.size() : 0);
   for (vtkIdType id = 0; id < pointCount; ++id)
@@ -580,6 +589,10 @@ std::vector<MeshedFace> MeshFaces(
         std::to_string(kind) + ", not one of 0..6");
     }
     kindOf[static_cast<std::size_t>(id)] = static_cast<unsigned char>(kind);
+    if (angles && cornerTurn >= 0.0 && kind == 0)
+    {
+      turnsSharply[static_cast<std::size_t>(id)] = std::fabs(180.0 - angles->GetTuple1(id)) > cornerTurn;
+    }
     if (boundary)
     {
       CheckBoundaryPlace(*boundary, id, loopIds->GetTuple1(id), parameters->GetTuple1(id));
@@ -609,6 +622,7 @@ std::vector<MeshedFace> MeshFaces(
     std::vector<vtkIdType> global;
     std::vector<ags::Point2> planar;
     std::vector<bool> isVertex;
+    std::vector<bool> isStageVertex;
     BoundaryPlacement onInput(boundary.get(), out.frame, options.elementSize);
     std::vector<std::vector<std::size_t>> cycles(face.parts.size());
     // Abort checks only: the mesher's progress starts after.
@@ -630,7 +644,8 @@ std::vector<MeshedFace> MeshFaces(
           out.positions.push_back(onInput.OnBoundary(local) ? onInput.Position(local) : pointOf(id));
           out.kinds.push_back(kindOf[point]);
           planar.push_back(out.frame.ToPlane(out.positions.back()));
-          isVertex.push_back(out.kinds.back() != 0);
+          isStageVertex.push_back(out.kinds.back() != 0);
+          isVertex.push_back(isStageVertex.back() || turnsSharply[point]);
         }
         cycles[p].push_back(local);
       }
@@ -652,7 +667,20 @@ std::vector<MeshedFace> MeshFaces(
       describe = [&](const std::vector<std::size_t>& chain, const std::vector<ags::Point2>& positions,
                    bool onBoundary) { return onInput.Describe(chain, positions, onBoundary, pointName); };
     }
-    out.mesh = ags::MeshSubmap(planar, isVertex, cycles, options, describe, faceName, pointName, faceProgress);
+    try
+    {
+      out.mesh = ags::MeshSubmap(planar, isVertex, cycles, options, describe, faceName, pointName, faceProgress);
+    }
+    catch (const ags::InputError&)
+    {
+      if (isVertex == isStageVertex)
+      {
+        throw;
+      }
+      // The sharp turns' corners left no integer interval assignment (a cycle of maps whose
+      // sides cannot all agree): the stage 1–3 vertices alone, as stage 3 gave them.
+      out.mesh = ags::MeshSubmap(planar, isStageVertex, cycles, options, describe, faceName, pointName, faceProgress);
+    }
   }, [](std::size_t thread) {
     if (thread != 0)
     {

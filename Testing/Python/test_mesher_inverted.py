@@ -2,8 +2,12 @@
 """A mesh is never silently wrong: the field value InvertedQuadCount is exactly the number of
 quads whose scaled Jacobian (vtkMeshQuality's) is at most 0, and stage 4 warns, naming the
 virtual faces, exactly when it is not 0 — on every bundled face at faces.json's element
-size, and on Data/Regression/arcs_flat_quad.vtp (a filleted face of the property test whose
-thin hexagonal part the smoother cannot untangle yet: one flat quad).
+size, and on Data/Regression/arcs_inverted_quad.vtp (a filleted face of the property test,
+Python.PropertyFaces, with one flat quad that the smoother cannot mend yet). And
+Data/Regression/arcs_small_fillets.vtp, whose fillets are smaller than the element size
+(no input point turns by more than the FeatureAngle, but the nodes of their
+discretization do), has no flat quad: those nodes are the mesher's corners, as stage 3
+counts them (a polygon primitive put a corner on a straight side before).
 
 Run with pvpython, the build's python folder on PYTHONPATH and AGS_DATA naming Data/."""
 import unittest
@@ -54,8 +58,12 @@ class InvertedQuads(unittest.TestCase):
             with self.subTest(face=face["name"]):
                 self.check(face["name"], face["element_size"])
 
+    def test_fillets_below_the_element_size_are_corners(self):
+        counted, _ = self.check("Regression/arcs_small_fillets", 0.5)
+        self.assertEqual(counted, 0)
+
     def test_a_face_the_smoother_cannot_untangle_yet(self):
-        counted, warnings = self.check("Regression/arcs_flat_quad", 0.5)
+        counted, warnings = self.check("Regression/arcs_inverted_quad", 0.5)
         if counted:
             self.assertIn("%d quads of the mesh are flat or inverted" % counted, warnings[0])
             self.assertIn("in virtual faces", warnings[0])

@@ -34,6 +34,15 @@ parser.add_argument("--data", default=os.path.join(os.path.dirname(os.path.abspa
 args = parser.parse_args()
 
 
+def moved(polydata, transform):
+    """A copy of the polydata moved by the vtkTransform."""
+    flt = vtkTransformPolyDataFilter()
+    flt.SetInputData(polydata)
+    flt.SetTransform(transform)
+    flt.Update()
+    return flt.GetOutput()
+
+
 def scaled_faces():
     """Each bundled face scaled to ELEMENT_SIZE, its lower-left corner at the origin."""
     faces = []
@@ -47,11 +56,7 @@ def scaled_faces():
         transform = vtkTransform()
         transform.Scale(scale, scale, 1.0)
         transform.Translate(-x0, -y0, 0.0)
-        moved = vtkTransformPolyDataFilter()
-        moved.SetInputData(face)
-        moved.SetTransform(transform)
-        moved.Update()
-        faces.append(moved.GetOutput())
+        faces.append(moved(face, transform))
     return faces
 
 
@@ -67,11 +72,7 @@ def model(count, keep=lambda index: True):
             continue
         transform = vtkTransform()
         transform.Translate(cell * (index % columns), cell * (index // columns), 0.0)
-        moved = vtkTransformPolyDataFilter()
-        moved.SetInputData(shapes[index % len(shapes)])
-        moved.SetTransform(transform)
-        moved.Update()
-        append.AddInputData(moved.GetOutput())
+        append.AddInputData(moved(shapes[index % len(shapes)], transform))
     append.Update()
     return append.GetOutput()
 

@@ -10,7 +10,8 @@ from vtkmodules.util.misc import calldata_type
 from vtkmodules.vtkCommonCore import vtkIdList
 from vtkmodules.util.vtkConstants import VTK_STRING
 from vtkmodules.vtkFiltersGeneral import vtkTransformPolyDataFilter
-from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+from vtkmodules.util.vtkConstants import VTK_DOUBLE
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPolyDataWriter
 
 from artgallerysubmap import vtkConcavityMarker, vtkNotchDiagramBuilder, vtkVirtualFacePartitioner
 
@@ -24,6 +25,35 @@ def read(name):
     reader.SetFileName(os.path.join(DATA, name + ".vtp"))
     reader.Update()
     return reader.GetOutput()
+
+
+def write_pieces(folder, names):
+    """The bundled faces `names`, 1000 apart along x (faces of their own, not one), as the
+    pieces of `folder`/pieces.pvtp, a face a piece; returns its path."""
+    os.makedirs(folder, exist_ok=True)
+    pieces = []
+    for piece, name in enumerate(names):
+        face = read(name)
+        # The .pvtp says Float64: a piece of another type would be read wrong.
+        points = face.GetPoints()
+        if points.GetDataType() != VTK_DOUBLE:
+            raise ValueError(name + ".vtp has no double points")
+        for p in range(points.GetNumberOfPoints()):
+            x, y, z = points.GetPoint(p)
+            points.SetPoint(p, x + 1000.0 * piece, y, z)
+        writer = vtkXMLPolyDataWriter()
+        writer.SetInputData(face)
+        pieces.append("piece_%d.vtp" % piece)
+        writer.SetFileName(os.path.join(folder, pieces[-1]))
+        writer.Write()
+    path = os.path.join(folder, "pieces.pvtp")
+    with open(path, "w") as out:
+        out.write('<VTKFile type="PPolyData" version="1.0" byte_order="LittleEndian">\n'
+                  '  <PPolyData GhostLevel="0">\n    <PPoints><PDataArray type="Float64" '
+                  'NumberOfComponents="3"/></PPoints>\n' +
+                  "".join('    <Piece Source="%s"/>\n' % piece for piece in pieces) +
+                  "  </PPolyData>\n</VTKFile>\n")
+    return path
 
 
 def transformed(polydata, transform):

@@ -11,11 +11,11 @@ import os
 import sys
 
 from paraview.simple import LoadPlugin, XMLPartitionedPolydataReader, XMLPolyDataReader
-from vtkmodules.util.vtkConstants import VTK_DOUBLE
 from vtkmodules.vtkCommonCore import vtkIdTypeArray
-from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPolyDataWriter, vtkXMLPPolyDataReader
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPPolyDataReader
 from vtkmodules.vtkParallelCore import vtkCommunicator, vtkMultiProcessController
 
+from agstest import write_pieces
 from artgallerysubmap import vtkSubmapMesh
 
 LoadPlugin(os.environ["AGS_PLUGIN"], remote=False, ns=globals())
@@ -48,34 +48,10 @@ if controller.GetNumberOfProcesses() < 2:
 def write_two_piece_file():
     """Two bundled faces side by side as the two pieces of a .pvtp (rank 0 writes it)."""
     folder = os.path.join(os.environ["AGS_TEMP"], "mpi_pieces")
-    path = os.path.join(folder, "two_faces.pvtp")
     if rank == 0:
-        os.makedirs(folder, exist_ok=True)
-        pieces = []
-        for piece, name in enumerate(("plate_two_slots", "l_shape")):
-            face = vtkXMLPolyDataReader()
-            face.SetFileName(os.path.join(os.environ["AGS_DATA"], name + ".vtp"))
-            face.Update()
-            # The .pvtp says Float64: a piece of another type would be read wrong.
-            points = face.GetOutput().GetPoints()
-            if points.GetDataType() != VTK_DOUBLE:
-                failures.append(name + ".vtp has no double points")
-            for p in range(points.GetNumberOfPoints()):  # apart: two faces, not one
-                x, y, z = points.GetPoint(p)
-                points.SetPoint(p, x + 1000.0 * piece, y, z)
-            writer = vtkXMLPolyDataWriter()
-            writer.SetInputData(face.GetOutput())
-            pieces.append("two_faces_%d.vtp" % piece)
-            writer.SetFileName(os.path.join(folder, pieces[-1]))
-            writer.Write()
-        with open(path, "w") as out:
-            out.write('<VTKFile type="PPolyData" version="1.0" byte_order="LittleEndian">\n'
-                      '  <PPolyData GhostLevel="0">\n    <PPoints><PDataArray type="Float64" '
-                      'NumberOfComponents="3"/></PPoints>\n' +
-                      "".join('    <Piece Source="%s"/>\n' % piece for piece in pieces) +
-                      "  </PPolyData>\n</VTKFile>\n")
+        write_pieces(folder, ("plate_two_slots", "l_shape"))
     controller.Barrier()
-    return path
+    return os.path.join(folder, "pieces.pvtp")
 
 
 CASES = [(os.path.join(os.environ["AGS_DATA"], name + ".vtp"), size, 1) for name, size in FACES]

@@ -14,9 +14,9 @@ import threading
 
 from paraview import servermanager
 from paraview.simple import Connect, Disconnect, LoadPlugin, XMLPartitionedPolydataReader
-from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPolyDataWriter
-from vtkmodules.vtkFiltersCore import vtkAppendPolyData
+from vtkmodules.vtkIOXML import vtkXMLPPolyDataReader
 
+from agstest import write_pieces
 from artgallerysubmap import vtkSubmapMesh
 
 ELEMENT_SIZE = 5.0
@@ -27,33 +27,11 @@ SERVER_START_SECONDS = 60
 def two_piece_file():
     """The two faces side by side as the two pieces of a .pvtp; also their union, for the
     serial reference."""
-    folder = os.path.join(os.environ["AGS_TEMP"], "pvserver_recipe")
-    os.makedirs(folder, exist_ok=True)
-    append = vtkAppendPolyData()
-    pieces = []
-    for piece, name in enumerate(FACES):
-        face = vtkXMLPolyDataReader()
-        face.SetFileName(os.path.join(os.environ["AGS_DATA"], name + ".vtp"))
-        face.Update()
-        points = face.GetOutput().GetPoints()
-        for p in range(points.GetNumberOfPoints()):  # apart: two faces, not one
-            x, y, z = points.GetPoint(p)
-            points.SetPoint(p, x + 1000.0 * piece, y, z)
-        writer = vtkXMLPolyDataWriter()
-        writer.SetInputData(face.GetOutput())
-        pieces.append("face_%d.vtp" % piece)
-        writer.SetFileName(os.path.join(folder, pieces[-1]))
-        writer.Write()
-        append.AddInputData(face.GetOutput())
-    path = os.path.join(folder, "two_faces.pvtp")
-    with open(path, "w") as out:
-        out.write('<VTKFile type="PPolyData" version="1.0" byte_order="LittleEndian">\n'
-                  '  <PPolyData GhostLevel="0">\n    <PPoints><PDataArray type="Float64" '
-                  'NumberOfComponents="3"/></PPoints>\n' +
-                  "".join('    <Piece Source="%s"/>\n' % piece for piece in pieces) +
-                  "  </PPolyData>\n</VTKFile>\n")
-    append.Update()
-    return path, append.GetOutput()
+    path = write_pieces(os.path.join(os.environ["AGS_TEMP"], "pvserver_recipe"), FACES)
+    whole = vtkXMLPPolyDataReader()
+    whole.SetFileName(path)
+    whole.Update()
+    return path, whole.GetOutput()
 
 
 def free_port():

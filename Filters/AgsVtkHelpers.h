@@ -128,6 +128,20 @@ inline bool IsPieceOfParallelRun(vtkInformationVector* outputVector)
 /// progress bar) far more than the work between.
 constexpr double SmallestProgressStep = 1e-3;
 
+/// Whether the filter is asked for this rank's piece of as many pieces as there are ranks,
+/// as ParaView asks every rank of pvbatch or pvserver at once: only then may it run a
+/// collective step (a filter run on one rank alone, for a serial result, is asked for one
+/// piece).
+inline bool IsRankPieceOfParallelRun(vtkInformationVector* outputVector, vtkMultiProcessController* controller)
+{
+  vtkInformation* info = outputVector->GetInformationObject(0);
+  using Pipeline = vtkStreamingDemandDrivenPipeline;
+  return controller && controller->GetNumberOfProcesses() > 1 && info &&
+    info->Has(Pipeline::UPDATE_NUMBER_OF_PIECES()) && info->Has(Pipeline::UPDATE_PIECE_NUMBER()) &&
+    info->Get(Pipeline::UPDATE_NUMBER_OF_PIECES()) == controller->GetNumberOfProcesses() &&
+    info->Get(Pipeline::UPDATE_PIECE_NUMBER()) == controller->GetLocalProcessId();
+}
+
 /// The core's progress callback for item `item` of `count` (a face, a step): moves the
 /// algorithm's progress from item / count to (item + 1) / count, and asks the core to stop
 /// once the algorithm is to abort (CheckAbort, at every call: its own flag, or its

@@ -7,14 +7,28 @@
 #include "vtkSubmapTFIMesher.h"
 #include "vtkVirtualFacePartitioner.h"
 
+#include "vtkAppendPolyData.h"
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
 #include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 
+#include <algorithm>
+#include <map>
+#include <set>
 #include <string>
+#include <utility>
+#include <vector>
 
 vtkStandardNewMacro(vtkSubmapMesh);
 
@@ -67,6 +81,101 @@ public:
   vtkAlgorithm* Target = nullptr;
 };
 
+/// Every rank's input, appended in rank order on every rank: a face whose loops a reader or
+/// a redistribution split over the ranks comes together again.
+vtkSmartPointer<vtkPolyData> GatheredInput(vtkMultiProcessController* controller, vtkPolyData* input)
+{
+  vtkNew<vtkPolyData> local;
+  if (input)
+  {
+    local->ShallowCopy(input);
+  }
+  std::vector<vtkSmartPointer<vtkDataObject>> pieces;
+  controller->AllGather(local, pieces);
+  vtkNew<vtkAppendPolyData> append;
+  append->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+  for (const vtkSmartPointer<vtkDataObject>& piece : pieces)
+  {
+    vtkPolyData* polyData = vtkPolyData::SafeDownCast(piece);
+    if (polyData && polyData->GetNumberOfCells() > 0)
+    {
+      append->AddInputData(polyData);
+    }
+  }
+  if (append->GetNumberOfInputConnections(0) == 0)
+  {
+    return vtkSmartPointer<vtkPolyData>::New();
+  }
+  append->Update();
+  return append->GetOutput();
+}
+
+/// The faces of stage 1's output (by the FaceId of each loop's first point) that rank
+/// `rank` of `ranks` meshes: the largest first, each to the rank with the fewest loop points
+/// so far. Every rank holds the same output, so all agree on the share.
+std::set<long long> FacesOfRank(vtkPolyData* marked, int rank, int ranks)
+{
+  vtkDataArray* faceIds = marked->GetPointData()->GetArray("FaceId");
+  std::map<long long, vtkIdType> sizeOf;
+  auto it = vtk::TakeSmartPointer(marked->GetLines()->NewIterator());
+  for (it->GoToFirstCell(); faceIds && !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType size;
+    const vtkIdType* ids;
+    it->GetCurrentCell(size, ids);
+    if (size > 0)
+    {
+      sizeOf[static_cast<long long>(faceIds->GetTuple1(ids[0]))] += size;
+    }
+  }
+  std::vector<std::pair<vtkIdType, long long>> bySize; // (-size, face): the largest first
+  for (const auto& [face, size] : sizeOf)
+  {
+    bySize.emplace_back(-size, face);
+  }
+  std::sort(bySize.begin(), bySize.end());
+  std::vector<vtkIdType> load(static_cast<std::size_t>(ranks), 0);
+  std::set<long long> mine;
+  for (const auto& [negativeSize, face] : bySize)
+  {
+    const auto least = static_cast<int>(std::min_element(load.begin(), load.end()) - load.begin());
+    load[static_cast<std::size_t>(least)] -= negativeSize;
+    if (least == rank)
+    {
+      mine.insert(face);
+    }
+  }
+  return mine;
+}
+
+/// Stage 1's output with only the loops of `faces` (its points, point and field data all
+/// kept: the later stages read only the loops' points).
+vtkSmartPointer<vtkPolyData> LoopsOfFaces(vtkPolyData* marked, const std::set<long long>& faces)
+{
+  auto selected = vtkSmartPointer<vtkPolyData>::New();
+  selected->SetPoints(marked->GetPoints());
+  selected->GetPointData()->ShallowCopy(marked->GetPointData());
+  selected->GetFieldData()->ShallowCopy(marked->GetFieldData());
+  vtkDataArray* faceIds = marked->GetPointData()->GetArray("FaceId");
+  vtkNew<vtkCellArray> lines;
+  vtkCellData* cellData = selected->GetCellData();
+  cellData->CopyAllocate(marked->GetCellData());
+  auto it = vtk::TakeSmartPointer(marked->GetLines()->NewIterator());
+  for (it->GoToFirstCell(); faceIds && !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType size;
+    const vtkIdType* ids;
+    it->GetCurrentCell(size, ids);
+    if (size > 0 && faces.count(static_cast<long long>(faceIds->GetTuple1(ids[0]))))
+    {
+      const vtkIdType cell = lines->InsertNextCell(size, ids);
+      cellData->CopyData(marked->GetCellData(), marked->GetNumberOfVerts() + it->GetCurrentCellId(), cell);
+    }
+  }
+  selected->SetLines(lines);
+  return selected;
+}
+
 } // namespace
 
 vtkSubmapMesh::vtkSubmapMesh()
@@ -80,16 +189,20 @@ int vtkSubmapMesh::RequestData(
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* mesh = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* partition = vtkPolyData::GetData(outputVector, 1);
-  if ((!input || input->GetNumberOfCells() == 0) && agsvtk::IsPieceOfParallelRun(outputVector))
-  {
-    return 1; // a rank with nothing to mesh
-  }
-
+  // In a parallel run every rank takes every loop (all ranks must join, even one with an
+  // empty piece), stage 1 groups them into faces as one process would, and each rank meshes
+  // its share of the faces, each face whole.
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  const bool parallel = agsvtk::IsRankPieceOfParallelRun(outputVector, controller);
   // The stages run on a copy, so that their pipeline does not reach into this one's.
-  vtkNew<vtkPolyData> faces;
-  if (input)
+  vtkSmartPointer<vtkPolyData> faces = parallel ? GatheredInput(controller, input) : vtkSmartPointer<vtkPolyData>::New();
+  if (!parallel && input)
   {
     faces->ShallowCopy(input);
+  }
+  if (faces->GetNumberOfCells() == 0 && agsvtk::IsPieceOfParallelRun(outputVector))
+  {
+    return 1; // nothing to mesh here (on any rank, when gathered)
   }
   vtkNew<vtkConcavityMarker> marker;
   marker->SetInputData(faces);
@@ -129,6 +242,16 @@ int vtkSubmapMesh::RequestData(
     stage.filter->SetProgressShiftScale(progressDone, stage.progressShare);
     progressDone += stage.progressShare;
     stage.filter->Update();
+    if (parallel && stage.filter == marker.GetPointer() && marker->GetOutput()->GetNumberOfLines() > 0)
+    {
+      const vtkSmartPointer<vtkPolyData> mine = LoopsOfFaces(marker->GetOutput(),
+        FacesOfRank(marker->GetOutput(), controller->GetLocalProcessId(), controller->GetNumberOfProcesses()));
+      if (mine->GetNumberOfLines() == 0)
+      {
+        return 1; // more ranks than faces: nothing for this one
+      }
+      diagram->SetInputData(mine);
+    }
     const bool aborted = this->CheckAbort();
     if (aborted || !error->Message.empty())
     {

@@ -13,8 +13,13 @@
  * An error in a stage is reported once, by this filter, naming the stage, and leaves both
  * outputs empty; the later stages do not run. Progress runs from 0 to 1 over the four stages,
  * each weighted by its usual share of the time, and an abort (SetAbortExecute, or ParaView's
- * Cancel) stops the running stage at its next progress report: empty outputs, no error. An
- * empty piece on a rank of a parallel run gives empty outputs without an error.
+ * Cancel) stops the running stage at its next progress report: empty outputs, no error.
+ *
+ * Asked for its rank's piece in a parallel run (pvbatch --symmetric, pvserver), it gathers
+ * every rank's loops, groups them into faces as one process would (stage 1 on each rank),
+ * and meshes its share of the faces, each face whole on one rank, however a reader split
+ * the input; the ranks' outputs together are the serial output. A rank with no face gives
+ * empty outputs without an error.
  *
  * @sa vtkConcavityMarker vtkNotchDiagramBuilder vtkVirtualFacePartitioner vtkSubmapTFIMesher
  */

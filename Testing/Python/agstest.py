@@ -7,7 +7,8 @@ import math
 import os
 
 from vtkmodules.util.misc import calldata_type
-from vtkmodules.vtkCommonCore import vtkIdList
+from vtkmodules.vtkCommonCore import vtkIdList, vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 from vtkmodules.util.vtkConstants import VTK_STRING
 from vtkmodules.vtkFiltersGeneral import vtkTransformPolyDataFilter
 from vtkmodules.util.vtkConstants import VTK_DOUBLE
@@ -27,33 +28,63 @@ def read(name):
     return reader.GetOutput()
 
 
-def write_pieces(folder, names):
-    """The bundled faces `names`, 1000 apart along x (faces of their own, not one), as the
-    pieces of `folder`/pieces.pvtp, a face a piece; returns its path."""
-    os.makedirs(folder, exist_ok=True)
-    pieces = []
-    for piece, name in enumerate(names):
+def faces_apart(names):
+    """The bundled faces `names`, 1000 apart along x: faces of their own, not one."""
+    faces = []
+    for k, name in enumerate(names):
         face = read(name)
-        # The .pvtp says Float64: a piece of another type would be read wrong.
+        # A .pvtp says Float64: a piece of another type would be read wrong.
         points = face.GetPoints()
         if points.GetDataType() != VTK_DOUBLE:
             raise ValueError(name + ".vtp has no double points")
         for p in range(points.GetNumberOfPoints()):
             x, y, z = points.GetPoint(p)
-            points.SetPoint(p, x + 1000.0 * piece, y, z)
+            points.SetPoint(p, x + 1000.0 * k, y, z)
+        faces.append(face)
+    return faces
+
+
+def write_pieces(folder, pieces):
+    """The polydatas as the pieces of `folder`/pieces.pvtp (double points); returns its path."""
+    os.makedirs(folder, exist_ok=True)
+    names = []
+    for k, piece in enumerate(pieces):
         writer = vtkXMLPolyDataWriter()
-        writer.SetInputData(face)
-        pieces.append("piece_%d.vtp" % piece)
-        writer.SetFileName(os.path.join(folder, pieces[-1]))
+        writer.SetInputData(piece)
+        names.append("piece_%d.vtp" % k)
+        writer.SetFileName(os.path.join(folder, names[-1]))
         writer.Write()
     path = os.path.join(folder, "pieces.pvtp")
     with open(path, "w") as out:
         out.write('<VTKFile type="PPolyData" version="1.0" byte_order="LittleEndian">\n'
                   '  <PPolyData GhostLevel="0">\n    <PPoints><PDataArray type="Float64" '
                   'NumberOfComponents="3"/></PPoints>\n' +
-                  "".join('    <Piece Source="%s"/>\n' % piece for piece in pieces) +
+                  "".join('    <Piece Source="%s"/>\n' % name for name in names) +
                   "  </PPolyData>\n</VTKFile>\n")
     return path
+
+
+def cells_of(polydata, cells):
+    """The polydata's line cells `cells`, alone, with the points they use (in double) and
+    their cell data."""
+    points = vtkPoints()
+    points.SetDataTypeToDouble()
+    new_id = {}
+    lines = vtkCellArray()
+    out = vtkPolyData()
+    out.GetCellData().CopyAllocate(polydata.GetCellData())
+    for cell in cells:
+        ids = polydata.GetCell(cell).GetPointIds()
+        line = []
+        for k in range(ids.GetNumberOfIds()):
+            old = ids.GetId(k)
+            if old not in new_id:
+                new_id[old] = points.InsertNextPoint(polydata.GetPoint(old))
+            line.append(new_id[old])
+        out.GetCellData().CopyData(polydata.GetCellData(), cell, lines.InsertNextCell(len(line), line))
+    out.SetPoints(points)
+    out.SetLines(lines)
+    return out
 
 
 def transformed(polydata, transform):

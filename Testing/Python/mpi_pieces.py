@@ -4,7 +4,9 @@ this script: the reader gives each bundled face to one rank and an empty piece t
 where every stage and Submap Mesh must give an empty output without an error (ctest fails on
 "ERROR:"); the ranks' outputs together hold what one process makes of the whole face. Then a
 .pvtp of two pieces, a face each: each rank meshes its own, and together they hold what one
-process makes of both.
+process makes of both. Then a .pvtp that splits a face, its outer loop in one piece and its
+holes in the other: Submap Mesh gathers the loops and meshes each face whole on one rank,
+so that the ranks together again hold what one process makes of the file.
 
 Environment: AGS_PLUGIN (the plugin .so), AGS_DATA (Data/), AGS_TEMP (a writable folder)."""
 import os
@@ -15,7 +17,9 @@ from vtkmodules.vtkCommonCore import vtkIdTypeArray
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPPolyDataReader
 from vtkmodules.vtkParallelCore import vtkCommunicator, vtkMultiProcessController
 
-from agstest import write_pieces
+from vtkmodules.vtkFiltersCore import vtkAppendPolyData
+
+from agstest import cells_of, faces_apart, write_pieces
 from artgallerysubmap import vtkSubmapMesh
 
 LoadPlugin(os.environ["AGS_PLUGIN"], remote=False, ns=globals())
@@ -45,19 +49,35 @@ if controller.GetNumberOfProcesses() < 2:
     failures.append("run on 2 or more ranks, got %d" % controller.GetNumberOfProcesses())
 
 
-def write_two_piece_file():
-    """Two bundled faces side by side as the two pieces of a .pvtp (rank 0 writes it)."""
-    folder = os.path.join(os.environ["AGS_TEMP"], "mpi_pieces")
+def written(name, pieces):
+    """The pieces as AGS_TEMP/name/pieces.pvtp (rank 0 writes it); its path."""
+    folder = os.path.join(os.environ["AGS_TEMP"], name)
     if rank == 0:
-        write_pieces(folder, ("plate_two_slots", "l_shape"))
+        write_pieces(folder, pieces)
     controller.Barrier()
     return os.path.join(folder, "pieces.pvtp")
 
 
+def split_face_pieces():
+    """plate_two_slots split over two pieces, its outer loop in one (with l_shape beside it)
+    and its two slots in the other, as a reader or a redistribution may split a face."""
+    plate, other = faces_apart(("plate_two_slots", "l_shape"))
+    outer = max(range(plate.GetNumberOfCells()), key=lambda c: plate.GetCell(c).GetLength2())
+    first = vtkAppendPolyData()
+    first.AddInputData(cells_of(plate, [outer]))
+    first.AddInputData(other)
+    first.Update()
+    return [first.GetOutput(), cells_of(plate, [c for c in range(plate.GetNumberOfCells()) if c != outer])]
+
+
 CASES = [(os.path.join(os.environ["AGS_DATA"], name + ".vtp"), size, 1) for name, size in FACES]
-CASES.append((write_two_piece_file(), 5.0, 2))
+CASES.append((written("mpi_pieces", faces_apart(("plate_two_slots", "l_shape"))), 5.0, 2))
+# Only Submap Mesh gathers a face's loops: the stages chained by hand mesh what each rank has.
+SPLIT_FACE = written("mpi_split_face", split_face_pieces())
+CASES.append((SPLIT_FACE, 5.0, 2))
 for path, size, pieces in CASES:
-    name = os.path.basename(path)
+    name = os.path.basename(path) if pieces == 1 else os.path.basename(os.path.dirname(path))
+    by_hand = path != SPLIT_FACE
     reader = (XMLPolyDataReader if pieces == 1 else XMLPartitionedPolydataReader)(FileName=[path])
     # Defined by LoadPlugin:
     marker = ConcavityMarker(Input=reader, ElementSize=size)  # noqa: F821
@@ -69,7 +89,8 @@ for path, size, pieces in CASES:
     for proxy in (reader, mesher, one_step):
         proxy.UpdatePipeline()
     local += counts(reader.GetClientSideObject().GetOutputDataObject(0))
-    local += counts(mesher.GetClientSideObject().GetOutputDataObject(0))
+    if by_hand:
+        local += counts(mesher.GetClientSideObject().GetOutputDataObject(0))
     for port in (0, 1):
         local += counts(one_step.GetClientSideObject().GetOutputDataObject(port))
     ranks_with_input = summed_over_ranks([1 if local[0] > 0 else 0])[0]
@@ -83,7 +104,7 @@ for path, size, pieces in CASES:
         serial.SetElementSize(size)
         serial.Update()
         mesh, virtual_faces = counts(serial.GetOutput(0)), counts(serial.GetOutput(1))
-        expected = counts(whole.GetOutput()) + mesh + mesh + virtual_faces
+        expected = counts(whole.GetOutput()) + (mesh if by_hand else []) + mesh + virtual_faces
         if ranks_with_input != pieces:
             failures.append("%s: the reader gave input to %d ranks, not %d" % (name, ranks_with_input, pieces))
         if total != expected:

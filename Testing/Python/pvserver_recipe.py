@@ -16,7 +16,7 @@ from paraview import servermanager
 from paraview.simple import Connect, Disconnect, LoadPlugin, XMLPartitionedPolydataReader
 from vtkmodules.vtkIOXML import vtkXMLPPolyDataReader
 
-from agstest import write_pieces
+from agstest import faces_apart, write_pieces
 from artgallerysubmap import vtkSubmapMesh
 
 ELEMENT_SIZE = 5.0
@@ -27,7 +27,7 @@ SERVER_START_SECONDS = 60
 def two_piece_file():
     """The two faces side by side as the two pieces of a .pvtp; also their union, for the
     serial reference."""
-    path = write_pieces(os.path.join(os.environ["AGS_TEMP"], "pvserver_recipe"), FACES)
+    path = write_pieces(os.path.join(os.environ["AGS_TEMP"], "pvserver_recipe"), faces_apart(FACES))
     whole = vtkXMLPPolyDataReader()
     whole.SetFileName(path)
     whole.Update()

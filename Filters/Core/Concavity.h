@@ -9,6 +9,7 @@
 #define ags_Concavity_h
 
 #include "Faces.h"
+#include "InputBoundary.h"
 
 #include <cstddef>
 #include <vector>
@@ -42,15 +43,6 @@ struct BoundaryNode
   Point2 position;
   VertexKind kind = VertexKind::Boundary;
   double interiorAngle = 180.0; ///< φ in degrees, on the face side
-};
-
-/// Where a node lies on its loop's input polyline: on segment `segment` (from the loop's
-/// input point `segment` to the next, counted in loop order from the loop's first node),
-/// at fraction `t` of it.
-struct InputPlace
-{
-  std::size_t segment = 0;
-  double t = 0.0;
 };
 
 struct MarkedLoop

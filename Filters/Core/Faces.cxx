@@ -350,6 +350,21 @@ void CheckCrossings(const std::vector<InputLoop>& loops, const std::vector<std::
   }
 }
 
+/// Appends a chain's values after its first, which repeats the loop's last (backwards:
+/// before its last).
+template <typename Value>
+void AppendPiece(std::vector<Value>& loop, const std::vector<Value>& piece, bool backwards)
+{
+  if (backwards)
+  {
+    loop.insert(loop.end(), piece.rbegin() + 1, piece.rend());
+  }
+  else
+  {
+    loop.insert(loop.end(), piece.begin() + 1, piece.end());
+  }
+}
+
 } // namespace
 
 PlaneFrame FrameOfLoop(const InputLoop& loop)
@@ -384,6 +399,8 @@ std::vector<InputLoop> JoinChains(const std::vector<InputChain>& chains)
     }
   }
 
+  const bool withIds = std::all_of(chains.begin(), chains.end(),
+    [](const InputChain& chain) { return chain.pointIds.size() == chain.points.size(); });
   std::vector<bool> used(chains.size(), false);
   std::vector<InputLoop> loops;
   for (std::size_t first = 0; first < chains.size(); ++first)
@@ -397,6 +414,7 @@ std::vector<InputLoop> JoinChains(const std::vector<InputChain>& chains)
     loop.sourceCell = chains[first].sourceCell;
     loop.faceId = chains[first].faceId;
     loop.points = chains[first].points;
+    loop.pointIds = chains[first].pointIds;
     // Each segment keeps its cell: stage 4 reads per-edge sizes and counts by it.
     loop.segmentCells.assign(loop.points.size() - 1, chains[first].sourceCell);
     std::size_t current = first;
@@ -422,16 +440,21 @@ std::vector<InputLoop> JoinChains(const std::vector<InputChain>& chains)
       loop.segmentCells.insert(
         loop.segmentCells.end(), piece.size() - 1, chains[current].sourceCell);
       // Skip the shared end point; walk the chain backwards when its back end meets ours.
-      if (next->second)
+      AppendPiece(loop.points, piece, next->second);
+      if (withIds)
       {
-        loop.points.insert(loop.points.end(), piece.rbegin() + 1, piece.rend());
-      }
-      else
-      {
-        loop.points.insert(loop.points.end(), piece.begin() + 1, piece.end());
+        AppendPiece(loop.pointIds, chains[current].pointIds, next->second);
       }
     }
     loop.points.pop_back(); // the closing point repeats the first
+    if (withIds)
+    {
+      loop.pointIds.pop_back();
+    }
+    else
+    {
+      loop.pointIds.clear();
+    }
     loops.push_back(std::move(loop));
   }
   return loops;

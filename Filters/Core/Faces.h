@@ -29,6 +29,9 @@ struct InputLoop
   /// The input cell of each segment (point i to i + 1, the last one closing the loop) when
   /// the loop joins several cells (JoinChains); empty when all come from sourceCell.
   std::vector<long long> segmentCells;
+  /// The input point id of each point, for carrying the input's point data; empty where
+  /// the reader gives none.
+  std::vector<long long> pointIds;
   long long SegmentCell(std::size_t segment) const
   {
     return this->segmentCells.empty() ? this->sourceCell : this->segmentCells[segment];
@@ -41,11 +44,14 @@ struct InputChain
   std::vector<Vec3> points;
   long long sourceCell = -1;
   long long faceId = -1;
+  std::vector<long long> pointIds; ///< as InputLoop's: one per point, or empty
 };
 
 /// Joins open chains end to end into closed loops, where their end points coincide exactly
-/// (as the segments of vtkFeatureEdges or a CAD edge list do). Throws InputError naming a
-/// chain whose end meets no other chain, or where three or more chain ends meet.
+/// (as the segments of vtkFeatureEdges or a CAD edge list do); the loops keep the chains'
+/// point ids when every chain has them (where two chains meet, the id in the one joined
+/// first). Throws InputError naming a chain whose end meets no other chain, or where three
+/// or more chain ends meet.
 std::vector<InputLoop> JoinChains(const std::vector<InputChain>& chains);
 
 /// An orthonormal frame of a face's plane; the face is counter-clockwise around `normal`.

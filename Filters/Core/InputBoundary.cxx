@@ -10,6 +10,22 @@
 namespace ags
 {
 
+InputPlace PlaceAtArclength(const std::vector<double>& at, double s)
+{
+  const std::size_t n = at.size() - 1;
+  const double length = at.back();
+  s = std::fmod(s, length);
+  if (s < 0.0)
+  {
+    s += length;
+  }
+  // The first point beyond s ends the segment.
+  const auto end = static_cast<std::size_t>(std::upper_bound(at.begin(), at.end(), s) - at.begin());
+  const std::size_t k = end == 0 ? n - 1 : std::min(end - 1, n - 1);
+  const double span = at[k + 1] - at[k];
+  return { k, span > 0.0 ? (s - at[k]) / span : 0.0 };
+}
+
 InputBoundary::InputBoundary(std::vector<InputBoundaryLoop> loops)
   : Loops(std::move(loops))
 {
@@ -57,16 +73,13 @@ Vec3 InputBoundary::PointAt(std::size_t loop, double s) const
 {
   const InputBoundaryLoop& input = this->Loops[loop];
   const std::size_t n = input.points.size();
-  s = this->Wrap(loop, s);
-  const std::size_t k = this->SegmentAt(loop, s, true);
-  const std::vector<double>& at = this->At[loop];
-  const double span = at[k + 1] - at[k];
-  const double t = span > 0.0 ? (s - at[k]) / span : 0.0;
-  if (t <= 0.0)
+  const InputPlace place = PlaceAtArclength(this->At[loop], s);
+  const std::size_t k = place.segment;
+  if (place.t <= 0.0)
   {
     return input.points[k];
   }
-  return input.points[k] + t * (input.points[(k + 1) % n] - input.points[k]);
+  return input.points[k] + place.t * (input.points[(k + 1) % n] - input.points[k]);
 }
 
 std::vector<Vec3> InputBoundary::Between(std::size_t loop, double from, double to) const
@@ -108,25 +121,75 @@ double InputBoundary::SizeAt(std::size_t loop, double s, bool after) const
 
 double InputBoundary::Project(std::size_t loop, const Vec3& p) const
 {
-  const InputBoundaryLoop& input = this->Loops[loop];
-  const std::size_t n = input.points.size();
-  const std::vector<double>& at = this->At[loop];
   double best = 0.0;
   double bestDistance = -1.0;
-  for (std::size_t k = 0; k < n; ++k)
+  for (std::size_t k = 0; k < this->Loops[loop].points.size(); ++k)
   {
-    const Vec3 a = input.points[k];
-    const Vec3 d = input.points[(k + 1) % n] - a;
-    const double span = Dot(d, d);
-    const double t = span > 0.0 ? std::clamp(Dot(p - a, d) / span, 0.0, 1.0) : 0.0;
-    const double distance = Length(a + t * d - p);
-    if (bestDistance < 0.0 || distance < bestDistance)
+    const SegmentProjection projection = this->ProjectOnSegment(loop, k, p);
+    if (bestDistance < 0.0 || projection.distance < bestDistance)
     {
-      bestDistance = distance;
-      best = at[k] + t * (at[k + 1] - at[k]);
+      bestDistance = projection.distance;
+      best = projection.arclength;
     }
   }
   return this->Wrap(loop, best);
+}
+
+InputBoundary::SegmentProjection InputBoundary::ProjectOnSegment(std::size_t loop, std::size_t k, const Vec3& p) const
+{
+  const std::vector<Vec3>& points = this->Loops[loop].points;
+  const std::vector<double>& at = this->At[loop];
+  const Vec3 a = points[k];
+  const Vec3 d = points[(k + 1) % points.size()] - a;
+  const double span = Dot(d, d);
+  const double t = span > 0.0 ? std::clamp(Dot(p - a, d) / span, 0.0, 1.0) : 0.0;
+  return { Length(a + t * d - p), at[k] + t * (at[k + 1] - at[k]) };
+}
+
+std::vector<double> InputBoundary::Follow(
+  std::size_t loop, double from, double to, const std::vector<Vec3>& points) const
+{
+  const std::size_t n = this->Loops[loop].points.size();
+  const std::vector<double>& at = this->At[loop];
+  const double length = this->LoopLength(loop);
+  from = this->Wrap(loop, from);
+  to = this->Wrap(loop, to);
+  const std::size_t first = this->SegmentAt(loop, from, true);
+  // The segments from the one holding `from` to the one holding `to`; round the whole loop,
+  // the first one again when `from` is inside it.
+  std::size_t steps = (this->SegmentAt(loop, to, false) + n - first) % n + 1;
+  if (to == from)
+  {
+    steps = at[first] == from ? n : n + 1;
+  }
+  std::vector<double> result;
+  result.reserve(points.size());
+  std::size_t cursor = 0;
+  for (const Vec3& p : points)
+  {
+    // The points were placed on these segments: rounding is all that keeps them off.
+    const double tolerance = 1e-9 * (length + Length(p));
+    double bestDistance = -1.0;
+    double bestArclength = 0.0;
+    std::size_t best = cursor;
+    for (std::size_t i = cursor; i < steps; ++i)
+    {
+      const SegmentProjection projection = this->ProjectOnSegment(loop, (first + i) % n, p);
+      if (bestDistance < 0.0 || projection.distance < bestDistance)
+      {
+        bestDistance = projection.distance;
+        bestArclength = projection.arclength;
+        best = i;
+      }
+      if (projection.distance <= tolerance)
+      {
+        break;
+      }
+    }
+    cursor = best;
+    result.push_back(this->Wrap(loop, bestArclength));
+  }
+  return result;
 }
 
 BoundarySpan InputBoundary::Span(std::size_t loop, double from, double to) const

@@ -20,6 +20,20 @@
 namespace ags
 {
 
+/// Where a point lies on its loop's input polyline: on segment `segment` (from the loop's
+/// input point `segment` to the next, counted in loop order from the loop's first node),
+/// at fraction `t` of it.
+struct InputPlace
+{
+  std::size_t segment = 0;
+  double t = 0.0;
+};
+
+/// The place of arclength s (wrapped into [0, length)) on a closed polyline whose points
+/// lie at arclengths `at` (one per point from the first, then the length): the segment k
+/// with at[k] <= s < at[k + 1], t exactly 0 at a point's own arclength.
+InputPlace PlaceAtArclength(const std::vector<double>& at, double s);
+
 struct InputBoundaryLoop
 {
   std::vector<Vec3> points;        ///< the closing point not repeated
@@ -54,10 +68,22 @@ public:
   double SizeAt(std::size_t loop, double s, bool after) const;
   /// The arclength of the loop's point nearest p.
   double Project(std::size_t loop, const Vec3& p) const;
+  /// The arclengths of `points` that lie on the loop one after another forward from
+  /// arclength `from` to `to` (the whole loop when they are equal), as a mesh edge's nodes
+  /// do: each on the first segment it lies on from the previous one's, or the nearest.
+  std::vector<double> Follow(std::size_t loop, double from, double to, const std::vector<Vec3>& points) const;
   /// The input edges and frozen counts along [from, to] forward.
   BoundarySpan Span(std::size_t loop, double from, double to) const;
 
 private:
+  /// The point of segment k (from point k to the next) nearest p: its distance from p and
+  /// its arclength (not wrapped).
+  struct SegmentProjection
+  {
+    double distance;
+    double arclength;
+  };
+  SegmentProjection ProjectOnSegment(std::size_t loop, std::size_t k, const Vec3& p) const;
   std::size_t SegmentAt(std::size_t loop, double s, bool after) const;
   double Wrap(std::size_t loop, double s) const;
 

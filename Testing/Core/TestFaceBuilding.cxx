@@ -124,6 +124,23 @@ TEST(ChainJoining, EverySegmentKeepsTheCellItCameFrom)
   EXPECT_EQ(Loop(LShape()).SegmentCell(3), Loop(LShape()).sourceCell);
 }
 
+TEST(ChainJoining, PointIdsFollowThePoints)
+{
+  // The square of the test above, each chain with its own ids for the shared corners.
+  const std::vector<ags::InputChain> chains{
+    { { { 0, 0, 0 }, { 5, 0, 0 }, { 10, 0, 0 } }, 4, -1, { 10, 11, 12 } },
+    { { { 10, 10, 0 }, { 10, 0, 0 } }, 5, -1, { 21, 20 } },
+    { { { 10, 10, 0 }, { 0, 10, 0 }, { 0, 0, 0 } }, 6, -1, { 30, 31, 32 } },
+  };
+  const ags::InputLoop loop = ags::JoinChains(chains).at(0);
+  // Where chains meet, the id in the chain joined first; the closing point is dropped.
+  EXPECT_EQ(loop.pointIds, (std::vector<long long>{ 10, 11, 12, 21, 31 }));
+  // Without ids on every chain, the loop has none.
+  std::vector<ags::InputChain> partly = chains;
+  partly[1].pointIds.clear();
+  EXPECT_TRUE(ags::JoinChains(partly).at(0).pointIds.empty());
+}
+
 TEST(FaceGrouping, PlateWithTwoSlotsIsOneFaceWithTwoHoles)
 {
   const std::vector<Face> faces = ags::BuildFaces(Loops(PlateWithSlots()), false);

@@ -328,10 +328,11 @@ int RunStage(vtkAlgorithm* self, vtkInformationVector** inputVector, vtkInformat
   return RunReportingErrors(self, output, [&] { work(input, output); });
 }
 
-/// The field data in which stage 1 records the input boundary for stage 4 (points, loop
-/// offsets and lengths, per-segment controls; docs/DATA_CONTRACT.md).
-constexpr const char* InputBoundaryArrayNames[] = { "InputLoopPoints", "InputLoopOffsets",
-  "InputLoopLength", "InputSegmentTargetSize", "InputSegmentEdgeId", "InputSegmentFrozenCount" };
+/// The prefixes of the field arrays in which stage 1 records the input boundary for the
+/// later stages: its loops (InputLoopPoints, InputLoopOffsets, InputLoopLength), the values
+/// per input segment (InputSegmentTargetSize, InputSegmentEdgeId, InputSegmentFrozenCount,
+/// and the input's own cell arrays) and per input point (the input's own point arrays).
+constexpr const char* InputBoundaryPrefixes[] = { "InputLoop", "InputSegment", "InputPoint" };
 
 /// Passes stage 1's input-boundary field data from `input` to `output` unchanged (the
 /// arrays are shared, not copied). VTK's executive already passes an input's field data on
@@ -339,11 +340,16 @@ constexpr const char* InputBoundaryArrayNames[] = { "InputLoopPoints", "InputLoo
 /// default and on their writing no array of these names.
 inline void PassInputBoundary(vtkFieldData* input, vtkFieldData* output)
 {
-  for (const char* name : InputBoundaryArrayNames)
+  for (int a = 0; input && a < input->GetNumberOfArrays(); ++a)
   {
-    if (vtkAbstractArray* array = input ? input->GetAbstractArray(name) : nullptr)
+    vtkAbstractArray* array = input->GetAbstractArray(a);
+    const std::string name = array && array->GetName() ? array->GetName() : "";
+    for (const char* prefix : InputBoundaryPrefixes)
     {
-      output->AddArray(array);
+      if (name.compare(0, std::char_traits<char>::length(prefix), prefix) == 0)
+      {
+        output->AddArray(array);
+      }
     }
   }
 }

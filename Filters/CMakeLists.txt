@@ -7,6 +7,7 @@ set(classes
 
 vtk_module_add_module(ArtGallerySubmap::Filters
   CLASSES ${classes}
-  PRIVATE_HEADERS AgsVtkHelpers.h)
+  SOURCES AgsUserArrays.cxx
+  PRIVATE_HEADERS AgsUserArrays.h AgsVtkHelpers.h)
 vtk_module_link(ArtGallerySubmap::Filters
   PRIVATE ArtGallerySubmapCore)

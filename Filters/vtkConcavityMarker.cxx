@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "vtkConcavityMarker.h"
 
+#include "AgsUserArrays.h"
 #include "AgsVtkHelpers.h"
 
 #include "Core/Concavity.h"
@@ -100,16 +101,18 @@ std::vector<ags::InputLoop> ReadLoops(vtkPolyData* input, vtkDataArray* faceIds)
       {
         loop.points.push_back(pointOf(ids[i]));
       }
+      loop.pointIds.assign(ids, ids + size);
       // A closing point (the first id repeated, or the same coordinates) is dropped.
       const bool closed = size > 1 &&
         (ids[0] == ids[size - 1] || SamePoint(loop.points.front(), loop.points.back()));
       if (closed)
       {
         loop.points.pop_back();
+        loop.pointIds.pop_back();
       }
       else if (polylines)
       {
-        chains.push_back({ std::move(loop.points), loop.sourceCell, loop.faceId });
+        chains.push_back({ std::move(loop.points), loop.sourceCell, loop.faceId, std::move(loop.pointIds) });
         continue;
       }
       loops.push_back(std::move(loop));
@@ -140,6 +143,7 @@ long long SingleSourceCell(const ags::InputLoop& loop)
 struct InputBoundary
 {
   std::vector<double> points; ///< 3 coordinates per point
+  std::vector<vtkIdType> pointIds; ///< the input point id of each point
   std::vector<vtkIdType> offsets{ 0 };
   std::vector<double> lengths;
   std::vector<double> targetSizes;
@@ -176,6 +180,7 @@ InputBoundary RecordInputBoundary(const std::vector<ags::InputLoop>& loops,
   }
   InputBoundary boundary;
   boundary.points.reserve(3 * pointCount);
+  boundary.pointIds.reserve(pointCount);
   boundary.targetSizes.reserve(pointCount);
   boundary.edgeIds.reserve(pointCount);
   boundary.frozenCounts.reserve(pointCount);
@@ -196,6 +201,7 @@ InputBoundary RecordInputBoundary(const std::vector<ags::InputLoop>& loops,
       const ags::Vec3& p = input.points[point];
       ordered.push_back(p);
       boundary.points.insert(boundary.points.end(), { p.x, p.y, p.z });
+      boundary.pointIds.push_back(static_cast<vtkIdType>(input.pointIds[point]));
       const long long cell = input.SegmentCell(segment);
       boundary.edgeIds.push_back(static_cast<vtkIdType>(cell));
       boundary.targetSizes.push_back(targetSizes ? targetSizes->GetTuple1(cell) : 0.0);
@@ -404,6 +410,26 @@ void vtkConcavityMarker::Mark(vtkPolyData* input, vtkPolyData* output)
   fieldData->AddArray(agsvtk::ArrayOf<vtkIdTypeArray>("InputSegmentEdgeId", boundary.edgeIds));
   fieldData->AddArray(
     agsvtk::ArrayOf<vtkIdTypeArray>("InputSegmentFrozenCount", boundary.frozenCounts));
+
+  // The input's own arrays: recorded on the input boundary, then read back from the record
+  // as every later stage does, at the nodes and on the loop cells.
+  agsvtk::RecordUserArrays(this, input, boundary.pointIds, boundary.edgeIds, fieldData);
+  const agsvtk::UserArrays userArrays(fieldData, "Concavity Marker");
+  if (!userArrays.Empty())
+  {
+    std::vector<agsvtk::PlacedPoint> placed(static_cast<std::size_t>(nodeCount));
+    for (vtkIdType i = 0; i < nodeCount; ++i)
+    {
+      placed[static_cast<std::size_t>(i)] = { i, pointLoopId->GetValue(i), parameter->GetValue(i) };
+    }
+    userArrays.AddPointArrays(output->GetPointData(), nodeCount, placed);
+    std::vector<agsvtk::CellSource> loopCells;
+    for (vtkIdType l = 0; l < loopCount; ++l)
+    {
+      loopCells.push_back({ markedCount + l, 1, agsvtk::CellSource::From::Loop, cellLoopId->GetValue(markedCount + l) });
+    }
+    userArrays.AddCellArrays(output->GetCellData(), cellCount, loopCells);
+  }
 }
 
 void vtkConcavityMarker::PrintSelf(ostream& os, vtkIndent indent)

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "vtkNotchDiagramBuilder.h"
 
+#include "AgsUserArrays.h"
 #include "AgsVtkHelpers.h"
 #include "Core/FaceBoundary.h"
 #include "Core/Faces.h"
@@ -831,6 +832,30 @@ void vtkNotchDiagramBuilder::BuildDiagram(vtkPolyData* input, vtkPolyData* outpu
   output->GetCellData()->AddArray(agsvtk::ArrayOf<vtkDoubleArray>("SplitLineFactor", factors));
   output->GetCellData()->AddArray(agsvtk::ArrayOf<vtkIdTypeArray>("LoopId", cellLoopIds));
   output->GetCellData()->AddArray(agsvtk::ArrayOf<vtkIdTypeArray>("FaceId", cellFaceIds));
+  // The input's own arrays, from stage 1's record: at the points on the loops, on the loops.
+  const agsvtk::UserArrays userArrays(inputFields, StageOne);
+  if (!userArrays.Empty())
+  {
+    std::vector<agsvtk::PlacedPoint> placed;
+    for (std::size_t id = 0; id < kinds.size(); ++id)
+    {
+      if (pointLoopIds[id] >= 0 && pointParameters[id] >= 0.0)
+      {
+        placed.push_back({ static_cast<vtkIdType>(id), pointLoopIds[id], pointParameters[id] });
+      }
+    }
+    userArrays.AddPointArrays(output->GetPointData(), static_cast<vtkIdType>(kinds.size()), placed);
+    std::vector<agsvtk::CellSource> loopCells;
+    for (std::size_t c = 0; c < lineCells.size(); ++c)
+    {
+      if (lineCells[c].kind == BoundaryEdge)
+      {
+        loopCells.push_back({ static_cast<vtkIdType>(vertCount + c), 1, agsvtk::CellSource::From::Loop,
+          lineCells[c].loopId });
+      }
+    }
+    userArrays.AddCellArrays(output->GetCellData(), static_cast<vtkIdType>(cellCount), loopCells);
+  }
   vtkFieldData* fieldData = output->GetFieldData();
   agsvtk::AddFieldValue(fieldData, "ElementSize", options.elementSize);
   agsvtk::AddFieldValue(fieldData, "AngleTolerance", angleTolerance);

@@ -109,6 +109,7 @@ int vtkSubmapMesh::RequestData(
   mesher->SetSmoothingThreshold(this->SmoothingThreshold);
   mesher->SetSmoothingIterations(this->SmoothingIterations);
   mesher->SetComputeQuality(this->ComputeQuality);
+  mesher->SetOutputBoundaryEdges(this->OutputBoundaryEdges);
   mesher->SetNumberOfThreads(this->NumberOfThreads);
 
   const Stage stages[] = { { marker, "Concavity Marker", 0.1 },
@@ -159,4 +160,5 @@ void vtkSubmapMesh::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "ComputeQuality: " << (this->ComputeQuality ? "On" : "Off") << "\n";
+  os << indent << "OutputBoundaryEdges: " << (this->OutputBoundaryEdges ? "On" : "Off") << "\n";
 }

@@ -109,6 +109,16 @@ public:
   vtkBooleanMacro(ComputeQuality, bool);
   ///@}
 
+  ///@{
+  /**
+   * Also output the mesh's boundary edges as line cells carrying the input's own cell
+   * arrays (stage 4's OutputBoundaryEdges, default off).
+   */
+  vtkSetMacro(OutputBoundaryEdges, bool);
+  vtkGetMacro(OutputBoundaryEdges, bool);
+  vtkBooleanMacro(OutputBoundaryEdges, bool);
+  ///@}
+
 protected:
   vtkSubmapMesh();
   ~vtkSubmapMesh() override = default;
@@ -125,6 +135,7 @@ protected:
   int SmoothingIterations = 100;
   int NumberOfThreads = 0;
   bool ComputeQuality = true;
+  bool OutputBoundaryEdges = false;
 
 private:
   vtkSubmapMesh(const vtkSubmapMesh&) = delete;

@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "vtkSubmapTFIMesher.h"
 
+#include "AgsUserArrays.h"
 #include "AgsVtkHelpers.h"
 #include "Core/Faces.h"
 #include "Core/InputBoundary.h"
 #include "Core/InputError.h"
 #include "Core/IntervalAssignment.h"
+#include "Core/MeshBoundary.h"
 #include "Core/SubmapMesher.h"
 #include "Core/Threads.h"
 
@@ -237,6 +239,11 @@ public:
     this->Parameter.push_back(on ? parameter : -1.0);
   }
   bool OnBoundary(std::size_t p) const { return p < this->Loop.size() && this->Loop[p] >= 0; }
+  /// Point p's place on the input boundary (loop -1: none).
+  ags::BoundaryPlace Place(std::size_t p) const
+  {
+    return this->OnBoundary(p) ? ags::BoundaryPlace{ this->Loop[p], this->Parameter[p] } : ags::BoundaryPlace{};
+  }
   /// The point of the input boundary a boundary point stands for.
   ags::Vec3 Position(std::size_t p) const
   {
@@ -333,7 +340,55 @@ struct MeshedFace
   ags::PlaneFrame frame;
   std::vector<ags::Vec3> positions;      ///< per input point of the face, as output
   std::vector<unsigned char> kinds;      ///< per input point of the face: its VertexKind
+  std::vector<vtkIdType> partCells;      ///< per input cycle: its input cell
+  /// With OutputBoundaryEdges or the input's own arrays: the mesh's boundary walks, and per
+  /// walk where each node and the middle of each edge lie on the input (loop -1: nowhere).
+  std::vector<ags::BoundaryCycle> boundary;
+  std::vector<std::vector<ags::BoundaryPlace>> nodePlaces;
+  std::vector<std::vector<ags::BoundaryPlace>> edgePlaces;
 };
+
+/// The mesh node's position in space: a stage 1–3 point's as output, or the mesher's.
+ags::Vec3 NodePosition(const MeshedFace& face, std::size_t n)
+{
+  const long long source = n < face.mesh.vertexSource.size() ? face.mesh.vertexSource[n] : -1;
+  return source >= 0 ? face.positions[static_cast<std::size_t>(source)] : face.frame.ToSpace(face.mesh.nodes[n]);
+}
+
+/// The face's mesh boundary (MeshedFace::boundary), with the places of its nodes and edges
+/// on the input boundary when there is one; the stage 1–3 vertices are known (`onInput`).
+void FindMeshBoundary(MeshedFace& face, const ags::InputBoundary* input, const BoundaryPlacement& onInput)
+{
+  const ags::SubmapMesh& mesh = face.mesh;
+  face.boundary = ags::BoundaryCycles(mesh.quads, mesh.onBoundary);
+  if (!input)
+  {
+    return;
+  }
+  const auto known = [&](std::size_t n) {
+    const long long source = n < mesh.vertexSource.size() ? mesh.vertexSource[n] : -1;
+    return source >= 0 ? onInput.Place(static_cast<std::size_t>(source)) : ags::BoundaryPlace{};
+  };
+  const auto position = [&face](std::size_t n) { return NodePosition(face, n); };
+  for (const ags::BoundaryCycle& cycle : face.boundary)
+  {
+    const std::vector<ags::BoundaryPlace> places = ags::PlaceCycle(*input, cycle, known, position);
+    std::vector<ags::BoundaryPlace> middles(places.size());
+    for (std::size_t k = 0; k < places.size(); ++k)
+    {
+      const ags::BoundaryPlace& a = places[k];
+      const ags::BoundaryPlace& b = places[(k + 1) % places.size()];
+      if (a.loop >= 0 && b.loop == a.loop)
+      {
+        const double length = input->LoopLength(static_cast<std::size_t>(a.loop));
+        const double span = b.s > a.s ? b.s - a.s : b.s - a.s + length;
+        middles[k] = { a.loop, std::fmod(a.s + span / 2.0, length) };
+      }
+    }
+    face.nodePlaces.push_back(places);
+    face.edgePlaces.push_back(std::move(middles));
+  }
+}
 
 /// The mesh's connectivity, 32-bit where the ids fit (half the memory of 10^7 quads).
 template <typename Id>
@@ -367,9 +422,60 @@ vtkSmartPointer<vtkCellArray> QuadCells(const std::vector<MeshedFace>& meshed, s
   return cells;
 }
 
+/// The patch (a face meshed, MeshedFace::mesh.faceQuadEnd) that quad q is in.
+std::size_t PatchOfQuad(const ags::SubmapMesh& mesh, std::size_t q)
+{
+  return static_cast<std::size_t>(
+    std::upper_bound(mesh.faceQuadEnd.begin(), mesh.faceQuadEnd.end(), q) - mesh.faceQuadEnd.begin());
+}
+
+/// The boundary edges of the faces' meshes as line cells (MeshedFace::boundary, walk by walk).
+vtkSmartPointer<vtkCellArray> BoundaryLines(const std::vector<MeshedFace>& meshed, vtkIdType lineCount)
+{
+  vtkNew<vtkIdTypeArray> offsets;
+  vtkNew<vtkIdTypeArray> connectivity;
+  offsets->SetNumberOfValues(lineCount + 1);
+  connectivity->SetNumberOfValues(2 * lineCount);
+  vtkIdType line = 0;
+  vtkIdType firstPoint = 0;
+  for (const MeshedFace& face : meshed)
+  {
+    for (const ags::BoundaryCycle& cycle : face.boundary)
+    {
+      for (std::size_t k = 0; k < cycle.nodes.size(); ++k, ++line)
+      {
+        offsets->SetValue(line, 2 * line);
+        connectivity->SetValue(2 * line, firstPoint + static_cast<vtkIdType>(cycle.nodes[k]));
+        connectivity->SetValue(2 * line + 1, firstPoint + static_cast<vtkIdType>(cycle.nodes[(k + 1) % cycle.nodes.size()]));
+      }
+    }
+    firstPoint += static_cast<vtkIdType>(face.mesh.nodes.size());
+  }
+  offsets->SetValue(lineCount, 2 * lineCount);
+  auto lines = vtkSmartPointer<vtkCellArray>::New();
+  lines->SetData(offsets, connectivity);
+  return lines;
+}
+
+/// The number of boundary edges of the faces' meshes (none found: 0).
+vtkIdType BoundaryEdgeCount(const std::vector<MeshedFace>& meshed)
+{
+  vtkIdType count = 0;
+  for (const MeshedFace& face : meshed)
+  {
+    for (const ags::BoundaryCycle& cycle : face.boundary)
+    {
+      count += static_cast<vtkIdType>(cycle.nodes.size());
+    }
+  }
+  return count;
+}
+
 /// Writes the faces' meshes into the output, each array sized once and filled in place,
-/// with the counts per edge and the mesh's shape (maps, primitives, irregular nodes).
-void WriteMesh(const std::vector<MeshedFace>& meshed, vtkPolyData* output)
+/// with the counts per edge and the mesh's shape (maps, primitives, irregular nodes); with
+/// `boundaryEdges`, the boundary edges as line cells first (cell data: the virtual face of
+/// the quad beside each, its FaceId, Smoothed 0).
+void WriteMesh(const std::vector<MeshedFace>& meshed, bool boundaryEdges, vtkPolyData* output)
 {
   std::size_t nodeCount = 0;
   std::size_t quadCount = 0;
@@ -381,16 +487,17 @@ void WriteMesh(const std::vector<MeshedFace>& meshed, vtkPolyData* output)
     edgeCount += face.mesh.edges.size();
   }
   const auto nodes = static_cast<vtkIdType>(nodeCount);
-  const auto quads = static_cast<vtkIdType>(quadCount);
+  const vtkIdType lineCount = boundaryEdges ? BoundaryEdgeCount(meshed) : 0;
+  const vtkIdType cells = lineCount + static_cast<vtkIdType>(quadCount);
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(nodes);
   double* xyz = vtkDoubleArray::FastDownCast(points->GetData())->GetPointer(0);
   auto onBoundary = agsvtk::NamedArray<vtkUnsignedCharArray>("OnBoundary", nodes);
   auto kind = agsvtk::NamedArray<vtkUnsignedCharArray>("VertexKind", nodes);
-  auto virtualFaceId = agsvtk::NamedArray<vtkIdTypeArray>("VirtualFaceId", quads);
-  auto faceId = agsvtk::NamedArray<vtkIdTypeArray>("FaceId", quads);
-  auto smoothed = agsvtk::NamedArray<vtkUnsignedCharArray>("Smoothed", quads);
+  auto virtualFaceId = agsvtk::NamedArray<vtkIdTypeArray>("VirtualFaceId", cells);
+  auto faceId = agsvtk::NamedArray<vtkIdTypeArray>("FaceId", cells);
+  auto smoothed = agsvtk::NamedArray<vtkUnsignedCharArray>("Smoothed", cells);
   auto edgeEnds = agsvtk::NamedArray<vtkIdTypeArray>("IntervalEdgeEnds", 0);
   edgeEnds->SetNumberOfComponents(2);
   edgeEnds->SetNumberOfTuples(static_cast<vtkIdType>(edgeCount));
@@ -398,7 +505,8 @@ void WriteMesh(const std::vector<MeshedFace>& meshed, vtkPolyData* output)
   auto targets = agsvtk::NamedArray<vtkDoubleArray>("IntervalTarget", static_cast<vtkIdType>(edgeCount));
   auto lengths = agsvtk::NamedArray<vtkDoubleArray>("IntervalEdgeLength", static_cast<vtkIdType>(edgeCount));
   vtkIdType node = 0;
-  vtkIdType cell = 0;
+  vtkIdType line = 0;
+  vtkIdType cell = lineCount;
   vtkIdType edge = 0;
   std::size_t components = 0;
   std::size_t maps = 0;
@@ -411,13 +519,22 @@ void WriteMesh(const std::vector<MeshedFace>& meshed, vtkPolyData* output)
     for (std::size_t n = 0; n < mesh.nodes.size(); ++n, ++node)
     {
       const long long source = n < mesh.vertexSource.size() ? mesh.vertexSource[n] : -1;
-      const ags::Vec3 p = source >= 0 ? face.positions[static_cast<std::size_t>(source)]
-                                      : face.frame.ToSpace(mesh.nodes[n]);
+      const ags::Vec3 p = NodePosition(face, n);
       xyz[3 * node] = p.x;
       xyz[3 * node + 1] = p.y;
       xyz[3 * node + 2] = p.z;
       onBoundary->SetValue(node, mesh.onBoundary[n]);
       kind->SetValue(node, source >= 0 ? face.kinds[static_cast<std::size_t>(source)] : 0);
+    }
+    for (std::size_t c = 0; boundaryEdges && c < face.boundary.size(); ++c)
+    {
+      for (std::size_t quad : face.boundary[c].quads)
+      {
+        virtualFaceId->SetValue(line, face.virtualFaceIds[mesh.faceOrigin[PatchOfQuad(mesh, quad)]]);
+        faceId->SetValue(line, face.faceId);
+        smoothed->SetValue(line, 0);
+        ++line;
+      }
     }
     for (std::size_t q = 0, patch = 0; q < mesh.quads.size(); ++q, ++cell)
     {
@@ -449,6 +566,10 @@ void WriteMesh(const std::vector<MeshedFace>& meshed, vtkPolyData* output)
   const bool narrow = 4 * quadCount < static_cast<std::size_t>(std::numeric_limits<vtkTypeInt32>::max()) &&
     nodeCount < static_cast<std::size_t>(std::numeric_limits<vtkTypeInt32>::max());
   output->SetPolys(narrow ? QuadCells<vtkTypeInt32>(meshed, quadCount) : QuadCells<vtkTypeInt64>(meshed, quadCount));
+  if (boundaryEdges)
+  {
+    output->SetLines(BoundaryLines(meshed, lineCount));
+  }
   output->GetCellData()->SetScalars(virtualFaceId);
   output->GetCellData()->AddArray(faceId);
   output->GetCellData()->AddArray(smoothed);
@@ -495,9 +616,54 @@ void WriteMesh(const std::vector<MeshedFace>& meshed, vtkPolyData* output)
     interior > 0 ? 100.0 * static_cast<double>(irregular) / static_cast<double>(interior) : 0.0);
 }
 
-/// Reads the partition and meshes each face (throws ags::InputError, ags::Aborted).
+/// Adds the input's own arrays (stage 1's record) to the mesh: at its boundary nodes, on
+/// its boundary edges (the first `lineCount` cells, from the input cell under each edge's
+/// middle), and on each quad, from its virtual face's input cell.
+void AddUserArrays(const std::vector<MeshedFace>& meshed, const agsvtk::UserArrays& userArrays, vtkIdType lineCount,
+  vtkPolyData* input, vtkPolyData* output)
+{
+  std::vector<agsvtk::PlacedPoint> placed;
+  std::vector<agsvtk::CellSource> sources;
+  vtkIdType firstPoint = 0;
+  vtkIdType line = 0;
+  vtkIdType firstQuad = lineCount;
+  for (const MeshedFace& face : meshed)
+  {
+    for (std::size_t c = 0; c < face.nodePlaces.size(); ++c)
+    {
+      const std::vector<std::size_t>& nodes = face.boundary[c].nodes;
+      for (std::size_t k = 0; k < nodes.size(); ++k)
+      {
+        const ags::BoundaryPlace& place = face.nodePlaces[c][k];
+        if (place.loop >= 0)
+        {
+          placed.push_back({ firstPoint + static_cast<vtkIdType>(nodes[k]), place.loop, place.s });
+        }
+        const ags::BoundaryPlace& middle = face.edgePlaces[c][k];
+        if (lineCount > 0 && middle.loop >= 0)
+        {
+          sources.push_back({ line, 1, agsvtk::CellSource::From::Segment, middle.loop, middle.s });
+        }
+        line += lineCount > 0 ? 1 : 0;
+      }
+    }
+    const ags::SubmapMesh& mesh = face.mesh;
+    for (std::size_t patch = 0, begin = 0; patch < mesh.faceQuadEnd.size(); begin = mesh.faceQuadEnd[patch++])
+    {
+      sources.push_back({ firstQuad + static_cast<vtkIdType>(begin), static_cast<vtkIdType>(mesh.faceQuadEnd[patch] - begin),
+        agsvtk::CellSource::From::InputCell, face.partCells[mesh.faceOrigin[patch]] });
+    }
+    firstQuad += static_cast<vtkIdType>(mesh.quads.size());
+    firstPoint += static_cast<vtkIdType>(mesh.nodes.size());
+  }
+  userArrays.AddPointArrays(output->GetPointData(), output->GetNumberOfPoints(), placed);
+  userArrays.AddCellArrays(output->GetCellData(), output->GetNumberOfCells(), sources, input->GetCellData());
+}
+
+/// Reads the partition and meshes each face (throws ags::InputError, ags::Aborted); finds
+/// each mesh's boundary (MeshedFace::boundary) when `findBoundary`.
 std::vector<MeshedFace> MeshFaces(
-  vtkSubmapTFIMesher* self, vtkPolyData* input, const ags::SubmapOptions& options)
+  vtkSubmapTFIMesher* self, vtkPolyData* input, const ags::SubmapOptions& options, bool findBoundary)
 {
   const agsvtk::PointReader pointOf(input->GetPoints());
   const std::vector<PartitionFace> faces = ReadPartition(input);
@@ -558,6 +724,7 @@ std::vector<MeshedFace> MeshFaces(
     MeshedFace& out = meshed[f];
     out.faceId = face.faceId;
     out.virtualFaceIds = face.virtualFaceIds;
+    out.partCells = face.partCells;
     const ags::ProgressCallback reported = agsvtk::ItemProgress(self, done.load(), faces.size());
     const ags::ProgressCallback faceProgress = [&, thread](double fraction) {
       if (thread == 0 && !reported(fraction))
@@ -617,6 +784,10 @@ std::vector<MeshedFace> MeshFaces(
                    bool onBoundary) { return onInput.Describe(chain, positions, onBoundary, pointName); };
     }
     out.mesh = ags::MeshSubmap(planar, isVertex, cycles, options, describe, faceName, pointName, faceProgress);
+    if (findBoundary)
+    {
+      FindMeshBoundary(out, boundary.get(), onInput);
+    }
     ++done;
   }, [](std::size_t thread) {
     if (thread != 0)
@@ -706,8 +877,14 @@ void vtkSubmapTFIMesher::MeshPartition(vtkPolyData* input, vtkPolyData* output)
       ": set ElementSize, or give an input with a positive ElementSize field value (the "
       "Virtual Face Partitioner's output)");
   }
-  const std::vector<MeshedFace> meshed = MeshFaces(this, input, options);
-  WriteMesh(meshed, output);
+  const agsvtk::UserArrays userArrays(input->GetFieldData(), StageThree);
+  const std::vector<MeshedFace> meshed =
+    MeshFaces(this, input, options, this->OutputBoundaryEdges || !userArrays.Empty());
+  WriteMesh(meshed, this->OutputBoundaryEdges, output);
+  if (!userArrays.Empty())
+  {
+    AddUserArrays(meshed, userArrays, output->GetNumberOfLines(), input, output);
+  }
   vtkFieldData* fieldData = output->GetFieldData();
   agsvtk::AddFieldValue(fieldData, "ElementSize", options.elementSize);
   if (this->ComputeQuality && !AddQualitySummary(this, output, fieldData))
@@ -725,4 +902,5 @@ void vtkSubmapTFIMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumNodeCount: " << this->MaximumNodeCount << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "ComputeQuality: " << (this->ComputeQuality ? "On" : "Off") << "\n";
+  os << indent << "OutputBoundaryEdges: " << (this->OutputBoundaryEdges ? "On" : "Off") << "\n";
 }

@@ -27,7 +27,10 @@
  * summary computed by vtkMeshQuality: `MinScaledJacobian`, `OrthogonalQuadPercent`
  * (quads whose angles are all within 5° of 90°), `IrregularNodeCount` and
  * `IrregularNodePercent` (interior nodes with other than four edges), `QuadCount`,
- * `SmoothedCellCount`, `MapFaceCount`, `PrimitiveFaceCount`.
+ * `SmoothedCellCount`, `MapFaceCount`, `PrimitiveFaceCount`. The input's own arrays, as
+ * stage 1 recorded them, go on: point arrays at the boundary nodes (interpolated along the
+ * input edges), cell arrays on the quads (their face's) and, with OutputBoundaryEdges, on
+ * boundary edges output as line cells (the input edge's).
  *
  * @sa vtkVirtualFacePartitioner vtkNotchDiagramBuilder vtkConcavityMarker vtkMeshQuality
  */
@@ -99,6 +102,17 @@ public:
   vtkBooleanMacro(ComputeQuality, bool);
   ///@}
 
+  ///@{
+  /**
+   * Also output the mesh's boundary edges as line cells, before the quads (default off):
+   * one per edge, walk by walk along each loop, carrying the input's own cell arrays (a
+   * boundary tag per input edge) for a solver's boundary conditions.
+   */
+  vtkSetMacro(OutputBoundaryEdges, bool);
+  vtkGetMacro(OutputBoundaryEdges, bool);
+  vtkBooleanMacro(OutputBoundaryEdges, bool);
+  ///@}
+
 protected:
   vtkSubmapTFIMesher() = default;
   ~vtkSubmapTFIMesher() override = default;
@@ -114,6 +128,7 @@ protected:
   vtkIdType MaximumNodeCount = 50000000;
   int NumberOfThreads = 0;
   bool ComputeQuality = true;
+  bool OutputBoundaryEdges = false;
 
 private:
   vtkSubmapTFIMesher(const vtkSubmapTFIMesher&) = delete;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "vtkVirtualFacePartitioner.h"
 
+#include "AgsUserArrays.h"
 #include "AgsVtkHelpers.h"
 #include "Core/Faces.h"
 #include "Core/InputError.h"
@@ -49,6 +50,7 @@ struct DiagramFace
 {
   long long faceId = 0;
   std::vector<std::vector<vtkIdType>> loops;
+  std::vector<vtkIdType> loopCells; ///< each loop's input cell
   std::vector<std::vector<vtkIdType>> virtualEdges;
   std::vector<vtkIdType> virtualEdgeCells; ///< each virtual edge's input cell, for messages
 };
@@ -87,6 +89,7 @@ std::vector<DiagramFace> ReadDiagram(vtkPolyData* input, vtkDataArray* edgeKind,
           " is a boundary cell but not a closed loop: give the output of the Notch Diagram Builder");
       }
       face.loops.emplace_back(ids, ids + size - 1);
+      face.loopCells.push_back(cellId);
     }
     else
     {
@@ -140,10 +143,11 @@ void vtkVirtualFacePartitioner::Partition(vtkPolyData* input, vtkPolyData* outpu
     coordinates[3 * id + 1] = p.y;
     coordinates[3 * id + 2] = p.z;
   }
-  // The input's point data goes on; interior vertices get VertexKind 5, and -1 in the other
-  // arrays (LoopId, BoundaryParameter: they are on no loop).
+  // The input's point data goes on; interior vertices get VertexKind 5, -1 in LoopId and
+  // BoundaryParameter (they are on no loop), and no value in the input's own arrays.
   output->GetPointData()->DeepCopy(input->GetPointData());
   vtkPointData* pointData = output->GetPointData();
+  std::vector<double> tuple;
   auto addInteriorPoint = [&](const ags::Vec3& q, long long faceId) {
     const vtkIdType id = points->InsertNextPoint(q.x, q.y, q.z);
     for (int a = 0; a < pointData->GetNumberOfArrays(); ++a)
@@ -157,11 +161,15 @@ void vtkVirtualFacePartitioner::Partition(vtkPolyData* input, vtkPolyData* outpu
       const double value = name == "VertexKind" ? 5.0
         : name == "InteriorAngle"             ? 360.0
         : name == "FaceId"                    ? static_cast<double>(faceId)
-                                              : -1.0;
-      array->InsertTuple1(id, value);
+        : name == "LoopId" || name == "BoundaryParameter" ? -1.0
+                                              : agsvtk::UserArrays::NoValue(array);
+      tuple.assign(static_cast<std::size_t>(array->GetNumberOfComponents()), value);
+      array->InsertTuple(id, tuple.data());
     }
     return id;
   };
+  // Each face's polygons take the input's own cell arrays from its outer loop.
+  std::vector<agsvtk::CellSource> faceCells;
   // The polygons and their cell data, gathered in vectors and copied into VTK arrays at the
   // end (after the virtual edges' lines, when they are shown).
   std::vector<vtkIdType> polyOffsets{ 0 };
@@ -178,11 +186,14 @@ void vtkVirtualFacePartitioner::Partition(vtkPolyData* input, vtkPolyData* outpu
     for (std::size_t f = 0; f < faces.size(); ++f)
     {
       const DiagramFace& face = faces[f];
-      // The face's 2D frame: from its largest loop, which runs counter-clockwise around it.
+      // The face's 2D frame: from its largest loop, its outer loop, which runs
+      // counter-clockwise around it.
       ags::PlaneFrame frame;
       double largest = -1.0;
-      for (const std::vector<vtkIdType>& ids : face.loops)
+      vtkIdType outerCell = -1;
+      for (std::size_t l = 0; l < face.loops.size(); ++l)
       {
+        const std::vector<vtkIdType>& ids = face.loops[l];
         ags::InputLoop loop;
         loop.points.reserve(ids.size());
         for (vtkIdType id : ids)
@@ -201,6 +212,7 @@ void vtkVirtualFacePartitioner::Partition(vtkPolyData* input, vtkPolyData* outpu
         {
           largest = size;
           frame = loopFrame;
+          outerCell = face.loopCells[l];
         }
       }
 
@@ -302,6 +314,8 @@ void vtkVirtualFacePartitioner::Partition(vtkPolyData* input, vtkPolyData* outpu
       {
         global.push_back(addInteriorPoint(frame.ToSpace(topology.points[p]), face.faceId));
       }
+      faceCells.push_back({ static_cast<vtkIdType>(isConvex.size()), static_cast<vtkIdType>(parts.size()),
+        agsvtk::CellSource::From::InputCell, outerCell });
       for (std::size_t p = 0; p < parts.size(); ++p)
       {
         const ags::VirtualFace& virtualFace = topology.faces[p];
@@ -351,6 +365,10 @@ void vtkVirtualFacePartitioner::Partition(vtkPolyData* input, vtkPolyData* outpu
     }
     isConvex.insert(isConvex.begin(), lineCount, 0);
     area.insert(area.begin(), lineCount, -1.0);
+    for (agsvtk::CellSource& cells : faceCells)
+    {
+      cells.first += static_cast<vtkIdType>(lineCount);
+    }
   }
   vtkNew<vtkCellArray> polys;
   polys->SetData(agsvtk::ArrayOf<vtkIdTypeArray>(nullptr, polyOffsets),
@@ -362,6 +380,8 @@ void vtkVirtualFacePartitioner::Partition(vtkPolyData* input, vtkPolyData* outpu
   cellData->AddArray(agsvtk::ArrayOf<vtkUnsignedCharArray>("IsConvex", isConvex));
   cellData->AddArray(agsvtk::ArrayOf<vtkDoubleArray>("Area", area));
   cellData->AddArray(agsvtk::ArrayOf<vtkIdTypeArray>("FaceId", faceIdOfCell));
+  agsvtk::UserArrays(inputFields, StageTwo)
+    .AddCellArrays(cellData, static_cast<vtkIdType>(faceIdOfCell.size()), faceCells, input->GetCellData());
   vtkFieldData* fieldData = output->GetFieldData();
   agsvtk::AddFieldValue(fieldData, "ElementSize", elementSize);
   agsvtk::AddFieldValue(fieldData, "VirtualFaceCount", static_cast<double>(virtualFaceCount));

@@ -322,6 +322,15 @@
           OrthogonalQuadPercent) with vtkMeshQuality.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="OutputBoundaryEdges" command="SetOutputBoundaryEdges"
+                         number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Also output the mesh's boundary edges as line cells, before the quads, each with
+          the input's own cell arrays of the input edge it lies on (a boundary tag for a
+          solver's boundary conditions).
+        </Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Art Gallery Submap"/>
         <RepresentationType view="RenderView" type="Surface With Edges"/>
@@ -431,6 +440,14 @@
         <Documentation>
           Submap TFI Mesher: compute the quality summary of the field data
           (MinScaledJacobian, OrthogonalQuadPercent).
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="OutputBoundaryEdges" command="SetOutputBoundaryEdges"
+                         number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Submap TFI Mesher: also output the mesh's boundary edges as line cells, each with
+          the input's own cell arrays of the input edge it lies on.
         </Documentation>
       </IntVectorProperty>
       <Hints>

@@ -10,18 +10,26 @@
 namespace ags
 {
 
-InputPlace PlaceAtArclength(const std::vector<double>& at, double s)
+InputPlace PlaceAtArclength(const std::vector<double>& at, double s, std::size_t hint)
 {
   const std::size_t n = at.size() - 1;
   const double length = at.back();
-  s = std::fmod(s, length);
-  if (s < 0.0)
+  if (!(s >= 0.0 && s < length)) // fmod costs more than the rest, and changes no such s
   {
-    s += length;
+    s = std::fmod(s, length);
+    if (s < 0.0)
+    {
+      s += length;
+    }
   }
-  // The first point beyond s ends the segment.
-  const auto end = static_cast<std::size_t>(std::upper_bound(at.begin(), at.end(), s) - at.begin());
-  const std::size_t k = end == 0 ? n - 1 : std::min(end - 1, n - 1);
+  const auto holds = [&](std::size_t k) { return k < n && at[k] <= s && s < at[k + 1]; };
+  std::size_t k = holds(hint) ? hint : hint + 1;
+  if (!holds(k))
+  {
+    // The first point beyond s ends the segment.
+    const auto end = static_cast<std::size_t>(std::upper_bound(at.begin(), at.end(), s) - at.begin());
+    k = end == 0 ? n - 1 : std::min(end - 1, n - 1);
+  }
   const double span = at[k + 1] - at[k];
   return { k, span > 0.0 ? (s - at[k]) / span : 0.0 };
 }
@@ -149,6 +157,10 @@ InputBoundary::SegmentProjection InputBoundary::ProjectOnSegment(std::size_t loo
 std::vector<double> InputBoundary::Follow(
   std::size_t loop, double from, double to, const std::vector<Vec3>& points) const
 {
+  if (points.empty())
+  {
+    return {}; // the common case between a mesh's vertices: no search at all
+  }
   const std::size_t n = this->Loops[loop].points.size();
   const std::vector<double>& at = this->At[loop];
   const double length = this->LoopLength(loop);

@@ -31,8 +31,10 @@ struct InputPlace
 
 /// The place of arclength s (wrapped into [0, length)) on a closed polyline whose points
 /// lie at arclengths `at` (one per point from the first, then the length): the segment k
-/// with at[k] <= s < at[k + 1], t exactly 0 at a point's own arclength.
-InputPlace PlaceAtArclength(const std::vector<double>& at, double s);
+/// with at[k] <= s < at[k + 1], t exactly 0 at a point's own arclength. Segment `hint` and
+/// the one after it are tried before a search: places looked up in order along a loop of
+/// 10^5 points are found without one.
+InputPlace PlaceAtArclength(const std::vector<double>& at, double s, std::size_t hint = 0);
 
 struct InputBoundaryLoop
 {

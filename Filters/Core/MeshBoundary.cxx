@@ -11,48 +11,57 @@ namespace ags
 
 std::vector<BoundaryCycle> BoundaryCycles(const std::vector<Quad>& quads, const std::vector<unsigned char>& onBoundary)
 {
-  // Directed edges between boundary nodes, sorted by their undirected ends: an edge whose
-  // reverse is not there has one quad.
-  struct Edge
-  {
-    std::size_t from, to, quad;
-    std::pair<std::size_t, std::size_t> Ends() const { return std::minmax(this->from, this->to); }
+  // The quads' edges between boundary nodes, by their start node (counted, then placed):
+  // an edge whose reverse is not among them has one quad.
+  const std::size_t nodeCount = onBoundary.size();
+  std::vector<std::size_t> firstEdge(nodeCount + 1, 0);
+  auto forEachEdge = [&](auto&& visit) {
+    for (std::size_t q = 0; q < quads.size(); ++q)
+    {
+      for (std::size_t k = 0; k < 4; ++k)
+      {
+        const std::size_t a = quads[q][k];
+        const std::size_t b = quads[q][(k + 1) % 4];
+        if (onBoundary[a] && onBoundary[b])
+        {
+          visit(a, b, q);
+        }
+      }
+    }
   };
-  std::vector<Edge> edges;
-  for (std::size_t q = 0; q < quads.size(); ++q)
+  forEachEdge([&](std::size_t a, std::size_t, std::size_t) { ++firstEdge[a + 1]; });
+  for (std::size_t n = 0; n < nodeCount; ++n)
   {
-    for (std::size_t k = 0; k < 4; ++k)
-    {
-      const std::size_t a = quads[q][k];
-      const std::size_t b = quads[q][(k + 1) % 4];
-      if (onBoundary[a] && onBoundary[b])
-      {
-        edges.push_back({ a, b, q });
-      }
-    }
+    firstEdge[n + 1] += firstEdge[n];
   }
-  std::sort(edges.begin(), edges.end(), [](const Edge& x, const Edge& y) { return x.Ends() < y.Ends(); });
+  std::vector<std::size_t> target(firstEdge.back());
+  std::vector<std::size_t> quadOfEdge(firstEdge.back());
+  std::vector<std::size_t> filled(firstEdge.begin(), firstEdge.end() - 1);
+  forEachEdge([&](std::size_t a, std::size_t b, std::size_t q) {
+    target[filled[a]] = b;
+    quadOfEdge[filled[a]++] = q;
+  });
   constexpr std::size_t None = std::numeric_limits<std::size_t>::max();
-  std::vector<std::size_t> next(onBoundary.size(), None);
-  std::vector<std::size_t> quadOf(onBoundary.size(), None);
-  for (std::size_t i = 0; i < edges.size();)
+  std::vector<std::size_t> next(nodeCount, None);
+  std::vector<std::size_t> quadOf(nodeCount, None);
+  for (std::size_t a = 0; a < nodeCount; ++a)
   {
-    std::size_t j = i + 1;
-    while (j < edges.size() && edges[j].Ends() == edges[i].Ends())
+    for (std::size_t e = firstEdge[a]; e < firstEdge[a + 1]; ++e)
     {
-      ++j;
-    }
-    if (j == i + 1)
-    {
-      const Edge& edge = edges[i];
-      if (next[edge.from] != None)
+      const std::size_t b = target[e];
+      const auto reverse = std::find(target.begin() + static_cast<std::ptrdiff_t>(firstEdge[b]),
+        target.begin() + static_cast<std::ptrdiff_t>(firstEdge[b + 1]), a);
+      if (reverse != target.begin() + static_cast<std::ptrdiff_t>(firstEdge[b + 1]))
       {
-        throw std::logic_error("the mesh boundary branches at node " + std::to_string(edge.from));
+        continue;
       }
-      next[edge.from] = edge.to;
-      quadOf[edge.from] = edge.quad;
+      if (next[a] != None)
+      {
+        throw std::logic_error("the mesh boundary branches at node " + std::to_string(a));
+      }
+      next[a] = b;
+      quadOf[a] = quadOfEdge[e];
     }
-    i = j;
   }
   std::vector<BoundaryCycle> cycles;
   std::vector<bool> visited(next.size(), false);

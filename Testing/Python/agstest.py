@@ -53,13 +53,14 @@ def stages(polydata, element_size, diagram_type=vtkNotchDiagramBuilder.NOTCH, ve
 
 
 class ErrorLog:
-    """Collects the error messages of the algorithms it observes, without VTK's
-    "ERROR: In file, line" preamble (which would fail the test in ctest's log)."""
+    """Collects the error messages (or, with event="WarningEvent", the warnings) of the
+    algorithms it observes, without VTK's "ERROR: In file, line" preamble (which would fail
+    the test in ctest's log)."""
 
-    def __init__(self, *algorithms):
+    def __init__(self, *algorithms, event="ErrorEvent"):
         self.messages = []
         for algorithm in algorithms:
-            algorithm.AddObserver("ErrorEvent", self.record)
+            algorithm.AddObserver(event, self.record)
 
     @calldata_type(VTK_STRING)
     def record(self, caller, event, message):

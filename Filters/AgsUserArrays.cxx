@@ -6,9 +6,12 @@
 #include "Core/InputError.h"
 
 #include "vtkAlgorithm.h"
+#include "vtkArrayDispatch.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
+#include "vtkDataArrayRange.h"
 #include "vtkFieldData.h"
+#include "vtkMath.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
@@ -58,6 +61,88 @@ vtkSmartPointer<vtkDataArray> EmptyLike(vtkDataArray* like, const std::string& n
   return array;
 }
 
+/// Where a point's value comes from in a point record: its tuple `from`, or with t > 0 the
+/// mix (1 - t) from + t next.
+struct PointSource
+{
+  vtkIdType id;
+  vtkIdType from;
+  vtkIdType next;
+  double t;
+};
+
+/// Writes each point's value into `out`, as vtkDataArray::InterpolateTuple does (integer
+/// types rounded) but typed: the stages place 10^5 points and more.
+struct WritePointValues
+{
+  template <typename Array>
+  void operator()(Array* record, Array* out, const std::vector<PointSource>& sources) const
+  {
+    using Value = vtk::GetAPIType<Array>;
+    const auto in = vtk::DataArrayTupleRange(record);
+    auto to = vtk::DataArrayTupleRange(out);
+    const int components = record->GetNumberOfComponents();
+    for (const PointSource& source : sources)
+    {
+      for (int c = 0; c < components; ++c)
+      {
+        if (source.t == 0.0)
+        {
+          to[source.id][c] = in[source.from][c]; // exact, whatever the next value
+          continue;
+        }
+        Value value;
+        vtkMath::RoundDoubleToIntegralIfNecessary(
+          (1.0 - source.t) * static_cast<double>(in[source.from][c]) + source.t * static_cast<double>(in[source.next][c]),
+          &value);
+        to[source.id][c] = value;
+      }
+    }
+  }
+};
+
+/// Output cells [first, first + count) take tuple `tuple` of a source array.
+struct TupleRun
+{
+  vtkIdType first;
+  vtkIdType count;
+  vtkIdType tuple;
+};
+
+/// Copies the runs' tuples from `from` into `out`, typed: 10^6 quads take their face's.
+struct CopyTuples
+{
+  template <typename From, typename To>
+  void operator()(From* from, To* out, const std::vector<TupleRun>& runs) const
+  {
+    using Value = vtk::GetAPIType<To>;
+    const auto in = vtk::DataArrayTupleRange(from);
+    auto to = vtk::DataArrayTupleRange(out);
+    const int components = out->GetNumberOfComponents();
+    for (const TupleRun& run : runs)
+    {
+      for (vtkIdType cell = run.first; cell < run.first + run.count; ++cell)
+      {
+        for (int c = 0; c < components; ++c)
+        {
+          to[cell][c] = static_cast<Value>(in[run.tuple][c]);
+        }
+      }
+    }
+  }
+};
+
+/// CopyTuples on arrays of the same value type (the records and the stages' arrays, made
+/// one from another), or through the generic interface.
+void CopyRuns(vtkDataArray* from, vtkDataArray* out, const std::vector<TupleRun>& runs)
+{
+  const CopyTuples copy;
+  if (!vtkArrayDispatch::Dispatch2SameValueType::Execute(from, out, copy, runs))
+  {
+    copy(from, out, runs);
+  }
+}
+
 /// Records the input's point or cell arrays that are carried, as `prefix` + name: tuple i
 /// of a record is the array's tuple sourceIds[i]. Adds the others to `skipped`, as
 /// "the point arrays A, B (why); C (why)".
@@ -68,6 +153,11 @@ void RecordAttributes(vtkPolyData* input, Association where, const char* prefix,
   vtkDataSetAttributes* attributes =
     points ? static_cast<vtkDataSetAttributes*>(input->GetPointData()) : input->GetCellData();
   std::map<std::string, std::vector<std::string>> skippedFor; // names, by why
+  std::vector<TupleRun> runs;
+  for (std::size_t i = 0; i < sourceIds.size(); ++i)
+  {
+    runs.push_back({ static_cast<vtkIdType>(i), 1, sourceIds[i] });
+  }
   for (int a = 0; a < attributes->GetNumberOfArrays(); ++a)
   {
     vtkAbstractArray* array = attributes->GetAbstractArray(a);
@@ -88,10 +178,7 @@ void RecordAttributes(vtkPolyData* input, Association where, const char* prefix,
     vtkDataArray* values = SizedArray(input, where, name.c_str());
     vtkSmartPointer<vtkDataArray> record =
       EmptyLike(values, prefix + name, static_cast<vtkIdType>(sourceIds.size()));
-    for (std::size_t i = 0; i < sourceIds.size(); ++i)
-    {
-      record->SetTuple(static_cast<vtkIdType>(i), sourceIds[i], values);
-    }
+    CopyRuns(values, record, runs);
     fields->AddArray(record);
   }
   if (!skippedFor.empty())
@@ -266,22 +353,27 @@ vtkIdType UserArrays::AgreedSegment(vtkDataArray* values, vtkIdType loop) const
 
 void UserArrays::AddPointArrays(vtkPointData* pointData, vtkIdType count, const std::vector<PlacedPoint>& placed) const
 {
+  if (this->Points.empty())
+  {
+    return;
+  }
+  std::vector<PointSource> sources;
+  sources.reserve(placed.size());
+  std::size_t hint = 0; // the stages give their points in loop order, mostly
+  for (const PlacedPoint& point : placed)
+  {
+    double t = 0.0;
+    const vtkIdType k = this->SegmentAt(point.loop, point.s, t, hint);
+    const std::size_t l = static_cast<std::size_t>(point.loop);
+    sources.push_back({ point.id, k, k + 1 < this->Offsets[l + 1] ? k + 1 : this->Offsets[l], t });
+  }
   for (const Recorded& recorded : this->Points)
   {
     vtkSmartPointer<vtkDataArray> array = EmptyLike(recorded.values, recorded.name, count);
-    std::size_t hint = 0; // the stages give their points in loop order, mostly
-    for (const PlacedPoint& point : placed)
+    const WritePointValues write;
+    if (!vtkArrayDispatch::Dispatch2SameValueType::Execute(recorded.values, array.Get(), write, sources))
     {
-      double t = 0.0;
-      const vtkIdType k = this->SegmentAt(point.loop, point.s, t, hint);
-      if (t == 0.0)
-      {
-        array->SetTuple(point.id, k, recorded.values); // exact, whatever the next value
-        continue;
-      }
-      const std::size_t l = static_cast<std::size_t>(point.loop);
-      const vtkIdType next = k + 1 < this->Offsets[l + 1] ? k + 1 : this->Offsets[l];
-      array->InterpolateTuple(point.id, k, recorded.values, next, recorded.values, t);
+      write(recorded.values, array.Get(), sources);
     }
     pointData->AddArray(array);
   }
@@ -296,17 +388,21 @@ void UserArrays::AddCellArrays(
     double t = 0.0;
     std::size_t hint = 0;
     vtkDataArray* inputValues = input ? input->GetArray(recorded.name.c_str()) : nullptr;
+    std::vector<TupleRun> fromRecord;
+    std::vector<TupleRun> fromInput;
     for (const CellSource& source : sources)
     {
-      vtkDataArray* from = recorded.values;
-      vtkIdType tuple = source.id;
       if (source.from == CellSource::From::Loop)
       {
-        tuple = this->AgreedSegment(recorded.values, source.id);
+        const vtkIdType agreed = this->AgreedSegment(recorded.values, source.id);
+        if (agreed >= 0)
+        {
+          fromRecord.push_back({ source.first, source.count, agreed });
+        }
       }
       else if (source.from == CellSource::From::Segment)
       {
-        tuple = this->SegmentAt(source.id, source.s, t, hint);
+        fromRecord.push_back({ source.first, source.count, this->SegmentAt(source.id, source.s, t, hint) });
       }
       else if (!inputValues || inputValues->GetNumberOfComponents() != array->GetNumberOfComponents())
       {
@@ -315,16 +411,13 @@ void UserArrays::AddCellArrays(
       }
       else
       {
-        from = inputValues;
+        fromInput.push_back({ source.first, source.count, source.id });
       }
-      if (tuple < 0)
-      {
-        continue;
-      }
-      for (vtkIdType c = source.first; c < source.first + source.count; ++c)
-      {
-        array->SetTuple(c, tuple, from);
-      }
+    }
+    CopyRuns(recorded.values, array, fromRecord);
+    if (!fromInput.empty())
+    {
+      CopyRuns(inputValues, array, fromInput);
     }
     cellData->AddArray(array);
   }

@@ -69,6 +69,7 @@ public:
   UserArrays(vtkFieldData* fields, const char* producer);
 
   bool Empty() const { return this->Points.empty() && this->Cells.empty(); }
+  bool HasPointArrays() const { return !this->Points.empty(); }
 
   /// Adds every recorded point array to `pointData`, `count` values: at each `placed`
   /// point its value interpolated linearly by arclength along the input segment there

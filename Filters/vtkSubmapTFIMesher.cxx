@@ -372,7 +372,7 @@ void FindMeshBoundary(MeshedFace& face, const ags::InputBoundary* input, const B
   const auto position = [&face](std::size_t n) { return NodePosition(face, n); };
   for (const ags::BoundaryCycle& cycle : face.boundary)
   {
-    const std::vector<ags::BoundaryPlace> places = ags::PlaceCycle(*input, cycle, known, position);
+    std::vector<ags::BoundaryPlace> places = ags::PlaceCycle(*input, cycle, known, position);
     std::vector<ags::BoundaryPlace> middles(places.size());
     for (std::size_t k = 0; k < places.size(); ++k)
     {
@@ -385,7 +385,7 @@ void FindMeshBoundary(MeshedFace& face, const ags::InputBoundary* input, const B
         middles[k] = { a.loop, std::fmod(a.s + span / 2.0, length) };
       }
     }
-    face.nodePlaces.push_back(places);
+    face.nodePlaces.push_back(std::move(places));
     face.edgePlaces.push_back(std::move(middles));
   }
 }
@@ -622,8 +622,20 @@ void WriteMesh(const std::vector<MeshedFace>& meshed, bool boundaryEdges, vtkPol
 void AddUserArrays(const std::vector<MeshedFace>& meshed, const agsvtk::UserArrays& userArrays, vtkIdType lineCount,
   vtkPolyData* input, vtkPolyData* output)
 {
+  std::size_t boundaryNodes = 0;
+  std::size_t patches = 0;
+  for (const MeshedFace& face : meshed)
+  {
+    for (const ags::BoundaryCycle& cycle : face.boundary)
+    {
+      boundaryNodes += cycle.nodes.size();
+    }
+    patches += face.mesh.faceQuadEnd.size();
+  }
   std::vector<agsvtk::PlacedPoint> placed;
+  placed.reserve(boundaryNodes);
   std::vector<agsvtk::CellSource> sources;
+  sources.reserve((lineCount > 0 ? boundaryNodes : 0) + patches);
   vtkIdType firstPoint = 0;
   vtkIdType line = 0;
   vtkIdType firstQuad = lineCount;
@@ -879,7 +891,7 @@ void vtkSubmapTFIMesher::MeshPartition(vtkPolyData* input, vtkPolyData* output)
   }
   const agsvtk::UserArrays userArrays(input->GetFieldData(), StageThree);
   const std::vector<MeshedFace> meshed =
-    MeshFaces(this, input, options, this->OutputBoundaryEdges || !userArrays.Empty());
+    MeshFaces(this, input, options, this->OutputBoundaryEdges || userArrays.HasPointArrays());
   WriteMesh(meshed, this->OutputBoundaryEdges, output);
   if (!userArrays.Empty())
   {

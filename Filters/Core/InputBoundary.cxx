@@ -154,12 +154,13 @@ InputBoundary::SegmentProjection InputBoundary::ProjectOnSegment(std::size_t loo
   return { Length(a + t * d - p), at[k] + t * (at[k + 1] - at[k]) };
 }
 
-std::vector<double> InputBoundary::Follow(
-  std::size_t loop, double from, double to, const std::vector<Vec3>& points) const
+void InputBoundary::Follow(std::size_t loop, double from, double to, const std::vector<Vec3>& points,
+  std::vector<double>& arclengths) const
 {
+  arclengths.clear();
   if (points.empty())
   {
-    return {}; // the common case between a mesh's vertices: no search at all
+    return; // the common case between a mesh's vertices: no search at all
   }
   const std::size_t n = this->Loops[loop].points.size();
   const std::vector<double>& at = this->At[loop];
@@ -174,8 +175,6 @@ std::vector<double> InputBoundary::Follow(
   {
     steps = at[first] == from ? n : n + 1;
   }
-  std::vector<double> result;
-  result.reserve(points.size());
   std::size_t cursor = 0;
   for (const Vec3& p : points)
   {
@@ -199,9 +198,8 @@ std::vector<double> InputBoundary::Follow(
       }
     }
     cursor = best;
-    result.push_back(this->Wrap(loop, bestArclength));
+    arclengths.push_back(this->Wrap(loop, bestArclength));
   }
-  return result;
 }
 
 BoundarySpan InputBoundary::Span(std::size_t loop, double from, double to) const

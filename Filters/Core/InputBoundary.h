@@ -73,7 +73,9 @@ public:
   /// The arclengths of `points` that lie on the loop one after another forward from
   /// arclength `from` to `to` (the whole loop when they are equal), as a mesh edge's nodes
   /// do: each on the first segment it lies on from the previous one's, or the nearest.
-  std::vector<double> Follow(std::size_t loop, double from, double to, const std::vector<Vec3>& points) const;
+  /// Written into `arclengths` (its memory reused: a mesh boundary has 10^5 such runs).
+  void Follow(std::size_t loop, double from, double to, const std::vector<Vec3>& points,
+    std::vector<double>& arclengths) const;
   /// The input edges and frozen counts along [from, to] forward.
   BoundarySpan Span(std::size_t loop, double from, double to) const;
 

@@ -102,6 +102,7 @@ std::vector<BoundaryPlace> PlaceCycle(const InputBoundary& boundary, const Bound
     }
   }
   std::vector<Vec3> between;
+  std::vector<double> s;
   for (std::size_t a = 0; a < anchors.size(); ++a)
   {
     const std::size_t from = anchors[a];
@@ -117,7 +118,7 @@ std::vector<BoundaryPlace> PlaceCycle(const InputBoundary& boundary, const Bound
     {
       between.push_back(position(cycle.nodes[k]));
     }
-    const std::vector<double> s = boundary.Follow(loop, places[from].s, places[to].s, between);
+    boundary.Follow(loop, places[from].s, places[to].s, between, s);
     for (std::size_t i = 0, k = (from + 1) % n; k != to; ++i, k = (k + 1) % n)
     {
       places[k] = { places[from].loop, s[i] };

@@ -93,23 +93,28 @@ TEST(PlaceAtArclength, InputPointsAreExactlyTheirSegmentsStart)
 TEST(InputBoundaryFollow, FindsPointsOnTheSegmentsBetweenTwoPlaces)
 {
   const ags::InputBoundary square = Square();
+  const auto follow = [&square](double from, double to, const std::vector<ags::Vec3>& points) {
+    std::vector<double> s{ -1.0 }; // whatever it held goes
+    square.Follow(0, from, to, points, s);
+    return s;
+  };
   // From the bottom side's middle point round the corner (10, 0) up to (10, 10).
-  const std::vector<double> s =
-    square.Follow(0, 5.0, 20.0, { { 7.5, 0, 0 }, { 10, 0, 0 }, { 10, 2.5, 0 }, { 10, 9, 0 } });
+  const std::vector<double> s = follow(5.0, 20.0, { { 7.5, 0, 0 }, { 10, 0, 0 }, { 10, 2.5, 0 }, { 10, 9, 0 } });
   ASSERT_EQ(s.size(), 4u);
   EXPECT_DOUBLE_EQ(s[0], 7.5);
   EXPECT_DOUBLE_EQ(s[1], 10.0);
   EXPECT_DOUBLE_EQ(s[2], 12.5);
   EXPECT_DOUBLE_EQ(s[3], 19.0);
   // Past the loop's start: the arclengths wrap round.
-  const std::vector<double> wrapped = square.Follow(0, 30.0, 5.0, { { 0, 5, 0 }, { 0, 0, 0 }, { 2, 0, 0 } });
+  const std::vector<double> wrapped = follow(30.0, 5.0, { { 0, 5, 0 }, { 0, 0, 0 }, { 2, 0, 0 } });
   EXPECT_DOUBLE_EQ(wrapped[0], 35.0);
   EXPECT_DOUBLE_EQ(wrapped[1], 0.0);
   EXPECT_DOUBLE_EQ(wrapped[2], 2.0);
   // The whole loop from inside a segment, back into it.
   const std::vector<double> round =
-    square.Follow(0, 7.0, 7.0, { { 9, 0, 0 }, { 10, 5, 0 }, { 5, 10, 0 }, { 0, 5, 0 }, { 1, 0, 0 }, { 6, 0, 0 } });
+    follow(7.0, 7.0, { { 9, 0, 0 }, { 10, 5, 0 }, { 5, 10, 0 }, { 0, 5, 0 }, { 1, 0, 0 }, { 6, 0, 0 } });
   EXPECT_EQ(round, (std::vector<double>{ 9.0, 15.0, 25.0, 35.0, 1.0, 6.0 }));
+  EXPECT_TRUE(follow(0.0, 10.0, {}).empty());
 }
 
 TEST(InputBoundaryFollow, AnArcOfManySegments)
@@ -128,7 +133,8 @@ TEST(InputBoundaryFollow, AnArcOfManySegments)
   {
     points.push_back(circle[k] + 0.25 * (circle[k + 1] - circle[k]));
   }
-  const std::vector<double> s = boundary.Follow(0, 10 * facet, 350 * facet, points);
+  std::vector<double> s;
+  boundary.Follow(0, 10 * facet, 350 * facet, points, s);
   for (std::size_t i = 0; i < points.size(); ++i)
   {
     EXPECT_NEAR(s[i], (20 + 7 * static_cast<double>(i) + 0.25) * facet, 1e-12) << "point " << i;

@@ -104,6 +104,7 @@ int vtkSubmapMesh::RequestData(
   diagram->SetNumberOfThreads(this->NumberOfThreads);
   vtkNew<vtkVirtualFacePartitioner> partitioner;
   partitioner->SetInputConnection(diagram->GetOutputPort());
+  partitioner->SetNumberOfThreads(this->NumberOfThreads);
   vtkNew<vtkSubmapTFIMesher> mesher;
   mesher->SetInputConnection(partitioner->GetOutputPort());
   mesher->SetSmoothingThreshold(this->SmoothingThreshold);
@@ -111,6 +112,7 @@ int vtkSubmapMesh::RequestData(
   mesher->SetComputeQuality(this->ComputeQuality);
   mesher->SetOutputBoundaryEdges(this->OutputBoundaryEdges);
   mesher->SetNumberOfThreads(this->NumberOfThreads);
+  mesher->VerifyPartitionOff(); // the partitioner has checked it
 
   const Stage stages[] = { { marker, "Concavity Marker", 0.1 },
     { diagram, "Notch Diagram Builder", 0.2 }, { partitioner, "Virtual Face Partitioner", 0.1 },

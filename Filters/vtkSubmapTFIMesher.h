@@ -27,10 +27,11 @@
  * summary computed by vtkMeshQuality: `MinScaledJacobian`, `OrthogonalQuadPercent`
  * (quads whose angles are all within 5° of 90°), `IrregularNodeCount` and
  * `IrregularNodePercent` (interior nodes with other than four edges), `QuadCount`,
- * `SmoothedCellCount`, `MapFaceCount`, `PrimitiveFaceCount`. The input's own arrays, as
- * stage 1 recorded them, go on: point arrays at the boundary nodes (interpolated along the
- * input edges), cell arrays on the quads (their face's) and, with OutputBoundaryEdges, on
- * boundary edges output as line cells (the input edge's).
+ * `SmoothedCellCount`, `InvertedQuadCount` (quads the smoother left flat or inverted: a
+ * warning names their virtual faces), `MapFaceCount`, `PrimitiveFaceCount`. The input's
+ * own arrays, as stage 1 recorded them, go on: point arrays at the boundary nodes
+ * (interpolated along the input edges), cell arrays on the quads (their face's) and, with
+ * OutputBoundaryEdges, on boundary edges output as line cells (the input edge's).
  *
  * @sa vtkVirtualFacePartitioner vtkNotchDiagramBuilder vtkConcavityMarker vtkMeshQuality
  */
@@ -113,6 +114,19 @@ public:
   vtkBooleanMacro(OutputBoundaryEdges, bool);
   ///@}
 
+  ///@{
+  /**
+   * Check each face's virtual faces by exact predicates before meshing them (default on):
+   * a partition given or edited by hand may not conform (a T-junction), overlap, or not be
+   * simple, which is then an error naming the virtual faces. Turn it off only for the
+   * output of a vtkVirtualFacePartitioner that checked it (its VerifyPartition): Submap
+   * Mesh does so.
+   */
+  vtkSetMacro(VerifyPartition, bool);
+  vtkGetMacro(VerifyPartition, bool);
+  vtkBooleanMacro(VerifyPartition, bool);
+  ///@}
+
 protected:
   vtkSubmapTFIMesher() = default;
   ~vtkSubmapTFIMesher() override = default;
@@ -129,6 +143,7 @@ protected:
   int NumberOfThreads = 0;
   bool ComputeQuality = true;
   bool OutputBoundaryEdges = false;
+  bool VerifyPartition = true;
 
 private:
   vtkSubmapTFIMesher(const vtkSubmapTFIMesher&) = delete;

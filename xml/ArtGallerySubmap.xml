@@ -176,9 +176,9 @@
                          panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="256"/>
         <Documentation>
-          Threads for the search from the reflex vertices; 0 (the default) uses one per
-          core. Faces of fewer than a few hundred reflex vertices use one. The output does
-          not depend on it.
+          Threads for the faces of the input, one face each, or for a single face's search
+          from its reflex vertices (a face of fewer than a few hundred reflex vertices uses
+          one); 0 (the default) uses one per core. The output does not depend on it.
         </Documentation>
       </IntVectorProperty>
       <IdTypeVectorProperty name="FrozenEdges" command="AddFrozenEdge"
@@ -243,6 +243,16 @@
           faces whose bounding boxes meet. The other checks already prove that no two simple
           virtual faces overlap, so by default the test runs only for virtual faces that walk
           a bridge both ways; this gives the direct evidence, at some cost in time.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads"
+                         number_of_elements="1" default_values="0"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="256"/>
+        <Documentation>
+          Threads for the faces of the input, each face walked and checked whole on one; 0
+          (the default) uses one per core, and never more threads than faces. The output
+          does not depend on it.
         </Documentation>
       </IntVectorProperty>
       <Hints>
@@ -329,6 +339,15 @@
           Also output the mesh's boundary edges as line cells, before the quads, each with
           the input's own cell arrays of the input edge it lies on (a boundary tag for a
           solver's boundary conditions).
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="VerifyPartition" command="SetVerifyPartition"
+                         number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Check each face's virtual faces by exact predicates before meshing them: a
+          partition given or edited by hand may not conform, overlap, or not be simple. Turn
+          it off only for the output of a Virtual Face Partitioner that checked it.
         </Documentation>
       </IntVectorProperty>
       <Hints>
@@ -430,8 +449,9 @@
                          panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="256"/>
         <Documentation>
-          Threads for stage 2's search from the reflex vertices and for stage 4's faces; 0
-          (the default) uses one per core. The output does not depend on it.
+          Threads for the faces of the input in stages 2 to 4 (or for a single face's search
+          from its reflex vertices in stage 2); 0 (the default) uses one per core. The output
+          does not depend on it.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="ComputeQuality" command="SetComputeQuality"

@@ -22,8 +22,11 @@
  * `FaceCount`, and the input boundary for the mesher: `InputLoopPoints`,
  * `InputLoopOffsets`, `InputLoopLength` and, per input segment, `InputSegmentTargetSize`,
  * `InputSegmentEdgeId`, `InputSegmentFrozenCount` (from the input cell arrays `TargetSize`
- * and `FrozenCount`, when it has them). Bad input gives one error naming the problem and
- * the loop or cell, and an empty output.
+ * and `FrozenCount`, when it has them). The input's own numeric point and cell arrays (a
+ * Temperature, a BoundaryTag, a MaterialId) are recorded there too, as `InputPoint<name>`
+ * and `InputSegment<name>`, and put on the nodes (interpolated along the input edges) and
+ * on the loops (where their cells agree), for the stages after. Bad input gives one error
+ * naming the problem and the loop or cell, and an empty output.
  *
  * @sa vtkNotchDiagramBuilder
  */

@@ -50,7 +50,8 @@
  * `BridgeCount`, `PartCount` (the parts the lines cut the faces into) and the parameters
  * used. Points on the loops keep or get their `BoundaryParameter` (pair vertices and
  * smooth-hole splits interpolated along their stage-1 chord), other points −1; stage 1's
- * input-boundary field data goes on unchanged.
+ * input-boundary field data goes on unchanged, and the input's own arrays it records are
+ * put on the points on the loops and on the loops.
  *
  * @sa vtkConcavityMarker vtkVirtualFacePartitioner
  */

@@ -23,7 +23,8 @@
  * with cell data `VirtualFaceId`, `LogicalSides` (the corners where the face's
  * boundary turns by more than the input's FeatureAngle), `IsConvex` (no interior angle above
  * 180° + the input's SplitAngleTolerance), `Area` and `FaceId`; with ShowVirtualEdges, the
- * virtual edges as line cells too. Field data: `VirtualFaceCount`, `ReflexCount`,
+ * virtual edges as line cells too; the input's own cell arrays on each virtual face, from
+ * its face's outer loop. Field data: `VirtualFaceCount`, `ReflexCount`,
  * `LowerBound` (r/2 + 1) and `UpperBound` (r + 1) of eqn (2).
  *
  * With VerifyPartition (on by default), every face's virtual faces are checked by exact

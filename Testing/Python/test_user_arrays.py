@@ -303,6 +303,29 @@ class UserArrays(unittest.TestCase):
             self.assertEqual([a.GetValue(c) for c in range(mesh.GetNumberOfCells())],
                              [b.GetValue(c) for c in range(mesh.GetNumberOfCells())])
 
+    def test_threads(self):
+        # Faces meshed on one thread or three: the same arrays.
+        faces = appended(per_loop(read("plate_two_slots"), [1, 2, 3], MATERIAL),
+                         per_loop(shifted(read("l_shape"), 200.0), [4], 9, polygon=True))
+        meshes = []
+        vtkObject.GlobalWarningDisplayOff()
+        for threads in (1, 3):
+            one_step = vtkSubmapMesh()
+            one_step.SetInputData(faces)
+            one_step.SetElementSize(5.0)
+            one_step.SetOutputBoundaryEdges(True)
+            one_step.SetNumberOfThreads(threads)
+            one_step.Update()
+            meshes.append(one_step.GetOutput())
+        vtkObject.GlobalWarningDisplayOn()
+        for data in (lambda mesh: mesh.GetPointData(), lambda mesh: mesh.GetCellData()):
+            for name in ("Temperature", "Velocity", "NodeTag", "BoundaryTag", "MaterialId"):
+                arrays = [data(mesh).GetArray(name) for mesh in meshes]
+                if arrays[0] is None:
+                    continue
+                self.assertEqual([str(arrays[0].GetTuple(i)) for i in range(arrays[0].GetNumberOfTuples())],
+                                 [str(arrays[1].GetTuple(i)) for i in range(arrays[1].GetNumberOfTuples())], name)
+
     def test_geometry_unchanged(self):
         # The arrays change no point and no cell: the mesh of the bare face is the same.
         bare = read("plate_two_slots")

@@ -223,6 +223,7 @@ int vtkSubmapMesh::RequestData(
   mesher->SetSmoothingThreshold(this->SmoothingThreshold);
   mesher->SetSmoothingIterations(this->SmoothingIterations);
   mesher->SetComputeQuality(this->ComputeQuality);
+  mesher->SetOutputBoundaryEdges(this->OutputBoundaryEdges);
   mesher->SetNumberOfThreads(this->NumberOfThreads);
   mesher->VerifyPartitionOff(); // the partitioner has checked it
 
@@ -284,4 +285,5 @@ void vtkSubmapMesh::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "ComputeQuality: " << (this->ComputeQuality ? "On" : "Off") << "\n";
+  os << indent << "OutputBoundaryEdges: " << (this->OutputBoundaryEdges ? "On" : "Off") << "\n";
 }

@@ -28,7 +28,10 @@
  * (quads whose angles are all within 5° of 90°), `IrregularNodeCount` and
  * `IrregularNodePercent` (interior nodes with other than four edges), `QuadCount`,
  * `SmoothedCellCount`, `InvertedQuadCount` (quads the smoother left flat or inverted: a
- * warning names their virtual faces), `MapFaceCount`, `PrimitiveFaceCount`.
+ * warning names their virtual faces), `MapFaceCount`, `PrimitiveFaceCount`. The input's
+ * own arrays, as stage 1 recorded them, go on: point arrays at the boundary nodes
+ * (interpolated along the input edges), cell arrays on the quads (their face's) and, with
+ * OutputBoundaryEdges, on boundary edges output as line cells (the input edge's).
  *
  * @sa vtkVirtualFacePartitioner vtkNotchDiagramBuilder vtkConcavityMarker vtkMeshQuality
  */
@@ -102,6 +105,17 @@ public:
 
   ///@{
   /**
+   * Also output the mesh's boundary edges as line cells, before the quads (default off):
+   * one per edge, walk by walk along each loop, carrying the input's own cell arrays (a
+   * boundary tag per input edge) for a solver's boundary conditions.
+   */
+  vtkSetMacro(OutputBoundaryEdges, bool);
+  vtkGetMacro(OutputBoundaryEdges, bool);
+  vtkBooleanMacro(OutputBoundaryEdges, bool);
+  ///@}
+
+  ///@{
+  /**
    * Check each face's virtual faces by exact predicates before meshing them (default on):
    * a partition given or edited by hand may not conform (a T-junction), overlap, or not be
    * simple, which is then an error naming the virtual faces. Turn it off only for the
@@ -128,6 +142,7 @@ protected:
   vtkIdType MaximumNodeCount = 50000000;
   int NumberOfThreads = 0;
   bool ComputeQuality = true;
+  bool OutputBoundaryEdges = false;
   bool VerifyPartition = true;
 
 private:

@@ -110,6 +110,63 @@ vtkSmartPointer<vtkPolyData> GatheredInput(vtkMultiProcessController* controller
   return append->GetOutput();
 }
 
+/// Whether a cell of one rank's input and a cell of another's have bounding boxes that meet
+/// (touching counts): only then may a face's loops lie on two ranks (a hole inside an outer
+/// loop, or a loop cut into several cells), and only then must the ranks gather them; the
+/// boxes are all-gathered, a few numbers a cell.
+bool CellsMeetAcrossRanks(vtkMultiProcessController* controller, vtkPolyData* input)
+{
+  constexpr vtkIdType BoxSize = 6;
+  std::vector<double> mine;
+  const vtkIdType cells = input ? input->GetNumberOfCells() : 0;
+  mine.reserve(static_cast<std::size_t>(BoxSize * cells));
+  for (vtkIdType c = 0; c < cells; ++c)
+  {
+    double bounds[6];
+    input->GetCellBounds(c, bounds);
+    mine.insert(mine.end(), bounds, bounds + BoxSize);
+  }
+  const int ranks = controller->GetNumberOfProcesses();
+  const vtkIdType length = static_cast<vtkIdType>(mine.size());
+  std::vector<vtkIdType> lengths(static_cast<std::size_t>(ranks));
+  controller->AllGather(&length, lengths.data(), 1);
+  std::vector<vtkIdType> offsets(static_cast<std::size_t>(ranks), 0);
+  for (int r = 1; r < ranks; ++r)
+  {
+    offsets[static_cast<std::size_t>(r)] = offsets[static_cast<std::size_t>(r - 1)] + lengths[static_cast<std::size_t>(r - 1)];
+  }
+  std::vector<double> all(static_cast<std::size_t>(offsets.back() + lengths.back()));
+  controller->AllGatherV(mine.data(), all.data(), length, lengths.data(), offsets.data());
+  struct Box
+  {
+    const double* bounds;
+    int rank;
+  };
+  std::vector<Box> boxes;
+  for (int r = 0; r < ranks; ++r)
+  {
+    for (vtkIdType k = 0; k < lengths[static_cast<std::size_t>(r)]; k += BoxSize)
+    {
+      boxes.push_back({ all.data() + offsets[static_cast<std::size_t>(r)] + k, r });
+    }
+  }
+  // By the lower x; each box against those that start before it ends in x.
+  std::sort(boxes.begin(), boxes.end(), [](const Box& a, const Box& b) { return a.bounds[0] < b.bounds[0]; });
+  for (std::size_t i = 0; i < boxes.size(); ++i)
+  {
+    for (std::size_t j = i + 1; j < boxes.size() && boxes[j].bounds[0] <= boxes[i].bounds[1]; ++j)
+    {
+      const double* a = boxes[i].bounds;
+      const double* b = boxes[j].bounds;
+      if (boxes[i].rank != boxes[j].rank && a[2] <= b[3] && b[2] <= a[3] && a[4] <= b[5] && b[4] <= a[5])
+      {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
 /// The faces of stage 1's output (by the FaceId of each loop's first point) that rank
 /// `rank` of `ranks` meshes: the largest first, each to the rank with the fewest loop points
 /// so far. Every rank holds the same output, so all agree on the share.
@@ -189,11 +246,13 @@ int vtkSubmapMesh::RequestData(
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* mesh = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* partition = vtkPolyData::GetData(outputVector, 1);
-  // In a parallel run every rank takes every loop (all ranks must join, even one with an
-  // empty piece), stage 1 groups them into faces as one process would, and each rank meshes
-  // its share of the faces, each face whole.
+  // In a parallel run whose ranks' cells meet, every rank takes every loop (all ranks must
+  // join, even one with an empty piece), stage 1 groups them into faces as one process
+  // would, and each rank meshes its share of the faces, each face whole. Ranks whose cells
+  // lie apart hold whole faces already, and mesh their own.
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
-  const bool parallel = agsvtk::IsRankPieceOfParallelRun(outputVector, controller);
+  const bool parallel =
+    agsvtk::IsRankPieceOfParallelRun(outputVector, controller) && CellsMeetAcrossRanks(controller, input);
   // The stages run on a copy, so that their pipeline does not reach into this one's.
   vtkSmartPointer<vtkPolyData> faces = parallel ? GatheredInput(controller, input) : vtkSmartPointer<vtkPolyData>::New();
   if (!parallel && input)

@@ -15,11 +15,13 @@
  * each weighted by its usual share of the time, and an abort (SetAbortExecute, or ParaView's
  * Cancel) stops the running stage at its next progress report: empty outputs, no error.
  *
- * Asked for its rank's piece in a parallel run (pvbatch --symmetric, pvserver), it gathers
- * every rank's loops, groups them into faces as one process would (stage 1 on each rank),
- * and meshes its share of the faces, each face whole on one rank, however a reader split
- * the input; the ranks' outputs together are the serial output. A rank with no face gives
- * empty outputs without an error.
+ * Asked for its rank's piece in a parallel run (pvbatch --symmetric, pvserver), it meshes
+ * each face whole on one rank however a reader split the input: where a cell of one rank
+ * meets a cell of another (their bounding boxes, all-gathered), every rank gathers every
+ * rank's loops, groups them into faces as one process would (stage 1 on each rank) and
+ * meshes its share of the faces; otherwise each rank meshes its own. The ranks' outputs
+ * together are the serial output. A rank with no face gives empty outputs without an
+ * error.
  *
  * @sa vtkConcavityMarker vtkNotchDiagramBuilder vtkVirtualFacePartitioner vtkSubmapTFIMesher
  */

@@ -4,7 +4,8 @@ faces in turn, each scaled to element size 5 (faces.json's size for it becomes 5
 translated to its own place on a grid, all in one vtkPolyData. Prints a Markdown table row
 per thread count: median seconds of the whole filter, faces per second, quads, speed-up.
 
-Under `mpiexec -n N pvbatch --symmetric bench/many_faces.py --ranks`, each rank builds the
+Under `mpiexec -n N --bind-to none pvbatch --symmetric bench/many_faces.py --ranks` (Open
+MPI binds each rank to a core otherwise, which another job on the core slows), each rank builds the
 faces i with i % N == rank (as a reader of an N-piece .pvtp gives each rank whole faces),
 and rank 0 prints the slowest rank's time (between two barriers) against one rank's.
 
@@ -119,8 +120,8 @@ def threads_table():
 
 
 def ranks_table():
-    from vtkmodules.vtkParallelCore import vtkMultiProcessController
     from vtkmodules.vtkCommonCore import vtkDoubleArray
+    from vtkmodules.vtkParallelCore import vtkCommunicator, vtkMultiProcessController
 
     controller = vtkMultiProcessController.GetGlobalController()
     rank, size = controller.GetLocalProcessId(), controller.GetNumberOfProcesses()
@@ -129,7 +130,7 @@ def ranks_table():
         local, result = vtkDoubleArray(), vtkDoubleArray()
         local.InsertNextValue(seconds)
         result.SetNumberOfValues(1)
-        controller.AllReduce(local, result, 2)  # vtkCommunicator.MAX_OP
+        controller.AllReduce(local, result, vtkCommunicator.MAX_OP)
         return result.GetValue(0)
 
     def run_on_ranks(submap):

@@ -18,6 +18,8 @@ Conventions:
 import math
 from collections import defaultdict
 
+import numpy
+from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonCore import vtkIdList
 from vtkmodules.vtkFiltersVerdict import vtkMeshQuality
 
@@ -238,7 +240,7 @@ def angles(mesh, normal=None):
             "percent_within_5": 100.0 * within / len(per_quad)}
 
 
-def _vtk_scaled_jacobians(mesh):
+def vtk_scaled_jacobians(mesh):
     """vtkMeshQuality's scaled Jacobian of each polygon cell, in cell order."""
     quality = vtkMeshQuality()
     quality.SetInputData(mesh)
@@ -250,11 +252,17 @@ def _vtk_scaled_jacobians(mesh):
     return [values.GetValue(first + k) for k in range(mesh.GetNumberOfPolys())]
 
 
-def _corner_scaled_jacobian(previous, here, following, normal):
-    """cross(e1, e2) . n / (|e1| |e2|) with e1 to the next corner and e2 to the previous one."""
-    forward, backward = _sub(following, here), _sub(previous, here)
-    lengths = _length(forward) * _length(backward)
-    return _dot(_cross(forward, backward), normal) / lengths if lengths > 0.0 else 0.0
+def min_scaled_jacobians(points, polygons, normal=(0.0, 0.0, 1.0)):
+    """Per polygon (an m x n array of point ids into the N x 3 `points`, all of n corners),
+    the minimum over its corners of cross(e1, e2) . n / (|e1| |e2|), e1 to the next corner,
+    e2 to the previous: negative at a corner turned over against the normal."""
+    here = points[polygons]
+    forward = numpy.roll(here, -1, axis=1) - here
+    backward = numpy.roll(here, 1, axis=1) - here
+    lengths = numpy.linalg.norm(forward, axis=2) * numpy.linalg.norm(backward, axis=2)
+    turns = numpy.cross(forward, backward) @ numpy.asarray(normal)
+    values = numpy.divide(turns, lengths, out=numpy.zeros_like(turns), where=lengths > 0.0)
+    return values.min(axis=1)
 
 
 def scaled_jacobian(mesh, normal=None):
@@ -271,18 +279,17 @@ def scaled_jacobian(mesh, normal=None):
     length of its cross product, so a cell turned over stays positive there, and only the
     recomputation goes to -1."""
     normal = normal or face_normal(mesh)
-    points = _coordinates(mesh)
-    ours = []
-    for cell in cells(mesh):
-        corners = [points[i] for i in cell]
-        n = len(corners)
-        value = min(_corner_scaled_jacobian(corners[k - 1], corners[k], corners[(k + 1) % n], normal)
-                    for k in range(n))
-        ours.append(value * 2.0 / math.sqrt(3.0) if n == 3 else value)
-    theirs = _vtk_scaled_jacobians(mesh)
-    return {"vtk": theirs, "face_normal": ours,
+    points = point_array(mesh)
+    every_cell = cells(mesh)
+    ours = numpy.zeros(len(every_cell))
+    for n in {len(cell) for cell in every_cell}:
+        which = [k for k, cell in enumerate(every_cell) if len(cell) == n]
+        values = min_scaled_jacobians(points, numpy.array([every_cell[k] for k in which]), normal)
+        ours[which] = values * 2.0 / math.sqrt(3.0) if n == 3 else values
+    theirs = vtk_scaled_jacobians(mesh)
+    return {"vtk": theirs, "face_normal": ours.tolist(),
             "min_vtk": min(theirs) if theirs else None,
-            "min_face_normal": min(ours) if ours else None}
+            "min_face_normal": float(ours.min()) if len(ours) else None}
 
 
 def boundary_points(mesh):
@@ -413,3 +420,123 @@ def summary(mesh, face=None, relative_tolerance=RELATIVE_TOLERANCE):
         nodes = [mesh.GetPoint(i) for i in boundary_points(mesh)]
         result["max_boundary_distance"] = max(distance_to_polyline(nodes, face)) if nodes else None
     return result
+
+
+# Whole-mesh checks in numpy, for meshes of many faces (the property tests mesh thousands of
+# faces in one vtkPolyData): the same rules as above, without a Python loop over cells.
+
+
+def point_array(mesh):
+    """The mesh's points as an N x 3 array."""
+    return vtk_to_numpy(mesh.GetPoints().GetData()).astype(float) if mesh.GetPoints() else numpy.zeros((0, 3))
+
+
+def quad_array(mesh):
+    """The polygon cells as an M x 4 array of point ids; ValueError when one is not a quad."""
+    polys = mesh.GetPolys()
+    offsets = vtk_to_numpy(polys.GetOffsetsArray())
+    if numpy.any(numpy.diff(offsets) != 4):
+        raise ValueError("a polygon cell is not a quad")
+    return vtk_to_numpy(polys.GetConnectivityArray()).reshape(-1, 4)
+
+
+def quad_edges(quads):
+    """How the quads meet, from their edges (an M x 4 array of point ids). Returns a dict:
+
+    - boundary: the edges one quad uses, K x 2, as that quad walks them;
+    - boundary_quads: the index of that quad, per boundary edge;
+    - overused: how many edges more than two quads use;
+    - misoriented: how many edges two quads walk the same way (one of them turned over)."""
+    starts, ends = quads.reshape(-1), numpy.roll(quads, -1, axis=1).reshape(-1)
+    low, high = numpy.minimum(starts, ends), numpy.maximum(starts, ends)
+    _, edge, uses = numpy.unique(low * (int(quads.max(initial=0)) + 1) + high, return_inverse=True,
+                                 return_counts=True)
+    # Two walks of one edge in opposite directions cancel: +1 one way, -1 the other.
+    direction = numpy.bincount(edge, weights=numpy.where(starts < ends, 1.0, -1.0))
+    once = uses[edge] == 1
+    return {"boundary": numpy.stack([starts[once], ends[once]], axis=1),
+            "boundary_quads": numpy.nonzero(once)[0] // 4,
+            "overused": int(numpy.sum(uses > 2)),
+            "misoriented": int(numpy.sum((uses == 2) & (direction != 0.0)))}
+
+
+def signed_areas(points, quads, normal=(0.0, 0.0, 1.0)):
+    """Each quad's area, positive when it runs counter-clockwise around the normal."""
+    corners = points[quads]
+    return 0.5 * numpy.cross(corners, numpy.roll(corners, -1, axis=1)).sum(axis=1) @ numpy.asarray(normal)
+
+
+def _cross2(a, b):
+    return a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
+
+
+def nearest_on_segments(points, starts, ends):
+    """For each point (n x 2), the nearest of the segments (s x 2 starts and ends): its
+    index, the fraction along it of the foot, the foot and the distance."""
+    along = ends - starts
+    squared = numpy.maximum((along * along).sum(axis=1), numpy.finfo(float).tiny)
+    t = numpy.clip(((points[:, None, :] - starts[None]) * along[None]).sum(axis=2) / squared, 0.0, 1.0)
+    feet = starts[None] + t[..., None] * along[None]
+    distances = numpy.linalg.norm(points[:, None, :] - feet, axis=2)
+    nearest = distances.argmin(axis=1)
+    rows = numpy.arange(len(points))
+    return nearest, t[rows, nearest], feet[rows, nearest], distances[rows, nearest]
+
+
+def boundary_walk(nodes, edges, loops):
+    """How a face's boundary edges walk its input loops, in the face's plane. `nodes`: n x 2
+    coordinates; `edges`: k x 2 ids into them, each edge as its cell walks it; `loops`: the
+    input loops, each an m x 2 array of its points (the closing point not repeated).
+    Each edge's ends go to their nearest input points (their feet). Returns a dict:
+
+    - distance: the largest distance of an edge's end from its foot;
+    - split_edges: edges whose ends are nearest to different loops;
+    - windings: per loop, how many times the edges walk round it, the way they walk it
+      (1 when they walk it once, whichever the way; 0 when no edge lies on it);
+    - walked_area: the area the loops enclose as the edges walk them, each edge along its
+      loop from its start's foot to its end's: the face's area when the edges walk every
+      outer loop counter-clockwise and every hole clockwise, once;
+    - chord_area: walked_area less the area of the edges' own polygons, that is, what the
+      edges' chords cut off the input's arcs and facets (0 where every input point an edge
+      passes is an edge's end)."""
+    segment_starts = numpy.concatenate(loops)
+    segment_ends = numpy.concatenate([numpy.roll(loop, -1, axis=0) for loop in loops])
+    lengths = numpy.linalg.norm(segment_ends - segment_starts, axis=1)
+    loop_of = numpy.repeat(numpy.arange(len(loops)), [len(loop) for loop in loops])
+    first = numpy.cumsum([0] + [len(loop) for loop in loops])  # each loop's first segment
+    loop_lengths = numpy.add.reduceat(lengths, first[:-1])
+    # Arclength at each segment's start within its loop, and the shoelace terms summed up to
+    # it (cumulative over all segments; a loop's part is a difference).
+    arclength = numpy.cumsum(lengths) - lengths - numpy.repeat(numpy.cumsum(loop_lengths) - loop_lengths,
+                                                               [len(loop) for loop in loops])
+    shoelace = numpy.concatenate([[0.0], numpy.cumsum(_cross2(segment_starts, segment_ends))])
+    used = numpy.unique(edges)
+    segment, t, feet, distances = nearest_on_segments(nodes[used], segment_starts, segment_ends)
+    index = numpy.searchsorted(used, edges)  # k x 2 rows into `used`
+    loop = loop_of[segment[index]]
+    split = loop[:, 0] != loop[:, 1]
+    loop = loop[:, 0]
+    length = loop_lengths[loop]
+    at = arclength[segment] + t * lengths[segment]
+    forward = numpy.mod(at[index[:, 1]] - at[index[:, 0]], length)
+    backward = numpy.mod(length - forward, length)
+    walked_forward = numpy.bincount(loop, weights=forward, minlength=len(loops))
+    walked_backward = numpy.bincount(loop, weights=backward, minlength=len(loops))
+
+    def along(start, end):
+        """Twice the signed area term of the path along the loop from foot `start` to foot
+        `end` (rows into `used`), the loop's way."""
+        i, j = segment[start], segment[end]
+        direct = (j > i) | ((j == i) & (t[end] >= t[start]))
+        middle = numpy.where(direct, shoelace[j] - shoelace[i + 1],
+                             shoelace[first[loop + 1]] - shoelace[i + 1] + shoelace[j] - shoelace[first[loop]])
+        return _cross2(feet[start], segment_ends[i]) + middle + _cross2(segment_starts[j], feet[end])
+
+    runs_forward = (walked_forward <= walked_backward)[loop]
+    twice = numpy.where(runs_forward, along(index[:, 0], index[:, 1]), -along(index[:, 1], index[:, 0]))
+    polygon = _cross2(nodes[edges[:, 0]], nodes[edges[:, 1]])
+    return {"distance": float(distances.max(initial=0.0)),
+            "split_edges": int(split.sum()),
+            "windings": (numpy.minimum(walked_forward, walked_backward) / loop_lengths).tolist(),
+            "walked_area": 0.5 * float(twice.sum()),
+            "chord_area": 0.5 * float((twice - polygon).sum())}

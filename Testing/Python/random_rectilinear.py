@@ -2,6 +2,7 @@
 """Random rectilinear faces for tests: a random cluster of unit grid cells, without pinches
 (cells that touch only at a corner), as closed polylines; optionally with square holes of
 one cell, away from each other and from the outer boundary. Deterministic per seed."""
+import bisect
 import random
 
 from vtkmodules.vtkCommonCore import vtkPoints
@@ -9,13 +10,17 @@ from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 
 
 def _grow(rng, size, cells):
-    filled = {(size // 2, size // 2)}
+    # The cells kept sorted as they come (sorting them anew at every step was most of the time).
+    filled = [(size // 2, size // 2)]
     while len(filled) < cells:
-        x, y = rng.choice(sorted(filled))
+        x, y = rng.choice(filled)
         dx, dy = rng.choice(((1, 0), (-1, 0), (0, 1), (0, -1)))
-        if 0 <= x + dx < size and 0 <= y + dy < size:
-            filled.add((x + dx, y + dy))
-    return filled
+        cell = (x + dx, y + dy)
+        if 0 <= cell[0] < size and 0 <= cell[1] < size:
+            at = bisect.bisect_left(filled, cell)
+            if at == len(filled) or filled[at] != cell:
+                filled.insert(at, cell)
+    return set(filled)
 
 
 def _fill_enclosed(size, filled):
@@ -43,8 +48,9 @@ def _remove_pinches(filled):
     return filled
 
 
-def _loops(filled):
-    """Boundary loops, the face on the left: outer loops counter-clockwise, holes clockwise."""
+def cell_loops(filled):
+    """Boundary loops, the face on the left: outer loops counter-clockwise, holes clockwise;
+    the loop through the lowest corner (an outer one) first."""
     edges = {}
     for x, y in filled:
         for (dx, dy), (a, b) in (((0, -1), ((x, y), (x + 1, y))), ((1, 0), ((x + 1, y), (x + 1, y + 1))),
@@ -68,21 +74,32 @@ def _loops(filled):
     return loops
 
 
-def random_face(seed, size=9, cells=30, holes=0):
-    """A vtkPolyData with the face's loops, and the loops as lists of (x, y)."""
-    rng = random.Random(seed)
+def random_cells(rng, size=9, cells=30, holes=0):
+    """The filled unit cells (x, y) of a random cluster grown in a size x size grid, with up to
+    `holes` cells emptied, each with two filled rings of cells around it."""
     filled = _remove_pinches(_fill_enclosed(size, _grow(rng, size, cells)))
     for _ in range(holes):
         inner = [(x, y) for x, y in sorted(filled)
                  if all((x + i, y + j) in filled for i in (-2, -1, 0, 1, 2) for j in (-2, -1, 0, 1, 2))]
         if inner:
             filled.discard(rng.choice(inner))
-    loops = _loops(filled)
-    points, cells_array = vtkPoints(), vtkCellArray()
+    return filled
+
+
+def random_face(seed, size=9, cells=30, holes=0):
+    """A vtkPolyData with the face's loops, and the loops as lists of (x, y)."""
+    loops = cell_loops(random_cells(random.Random(seed), size, cells, holes))
+    return loops_polydata(loops), loops
+
+
+def loops_polydata(loops):
+    """A vtkPolyData with one closed polyline per loop (lists of (x, y))."""
+    points, cells = vtkPoints(), vtkCellArray()
+    points.SetDataTypeToDouble()
     for loop in loops:
         ids = [points.InsertNextPoint(x, y, 0.0) for x, y in loop]
-        cells_array.InsertNextCell(len(ids) + 1, ids + ids[:1])
+        cells.InsertNextCell(len(ids) + 1, ids + ids[:1])
     face = vtkPolyData()
     face.SetPoints(points)
-    face.SetLines(cells_array)
-    return face, loops
+    face.SetLines(cells)
+    return face

@@ -18,19 +18,16 @@ as many virtual faces moved far away, turned about a random axis and scaled by u
 (with ElementSize scaled alike).
 
 Run with pvpython, the build's python folder on PYTHONPATH."""
-import math
 import random
 import sys
 import unittest
 from collections import Counter
 
-from vtkmodules.vtkCommonCore import vtkPoints
-from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
-
 from vtkmodules.vtkCommonTransforms import vtkTransform
 
 from agstest import ErrorLog, interior_angle, is_rectangle, polygons, transformed
 from artgallerysubmap import vtkConcavityMarker, vtkNotchDiagramBuilder, vtkVirtualFacePartitioner
+from face_families import random_star
 from random_rectilinear import random_face
 from test_notch_diagram import PLACEMENT_TOLERANCE, build_diagram, same_lines
 
@@ -148,48 +145,6 @@ class RandomFaces(unittest.TestCase):
 STAR_FACES = 300
 STAR_FACES_WITH_HOLES = 200
 PLACED_STAR_FACES = 1000
-
-
-def star_outline(rng, count, centre, radii):
-    """`count` points star-shaped about `centre`: angles sorted, no gap of 0.9 half-turns or
-    more between them (so the outline is simple), radii drawn from `radii`."""
-    while True:
-        angles = sorted(rng.uniform(0.0, 2.0 * math.pi) for _ in range(count))
-        gaps = [b - a for a, b in zip(angles, angles[1:])] + [2.0 * math.pi - angles[-1] + angles[0]]
-        if max(gaps) < 0.9 * math.pi:
-            break
-    return [(centre[0] + math.cos(a) * r, centre[1] + math.sin(a) * r)
-            for a in angles for r in [rng.uniform(*radii)]]
-
-
-def random_star(seed, holes=False):
-    """A star-shaped polygon of 5-40 vertices, radii 20-100; with holes, radii 60-100 and one
-    to four holes near the middle: circles, rectangles or small stars."""
-    rng = random.Random(seed)
-    points, cells = vtkPoints(), vtkCellArray()
-    points.SetDataTypeToDouble()
-
-    def add(outline):
-        ids = [points.InsertNextPoint(x, y, 0.0) for x, y in outline]
-        cells.InsertNextCell(len(ids) + 1, ids + ids[:1])
-    add(star_outline(rng, rng.randint(5, 40), (0.0, 0.0), (60.0, 100.0) if holes else (20.0, 100.0)))
-    centres = []
-    for _ in range(rng.randint(1, 4) if holes else 0):
-        x, y = rng.uniform(-30.0, 30.0), rng.uniform(-30.0, 30.0)
-        if any(math.dist((x, y), c) <= 20.0 for c in centres):
-            continue
-        centres.append((x, y))
-        kind = rng.random()
-        if kind < 0.3:
-            add([(x + 7.0 * math.cos(k * math.pi / 12.0), y + 7.0 * math.sin(k * math.pi / 12.0)) for k in range(24)])
-        elif kind < 0.6:
-            add([(x - 5.0, y - 4.0), (x + 5.0, y - 4.0), (x + 5.0, y + 4.0), (x - 5.0, y + 4.0)])
-        else:
-            add(star_outline(rng, rng.randint(4, 12), (x, y), (3.0, 8.0)))
-    face = vtkPolyData()
-    face.SetPoints(points)
-    face.SetLines(cells)
-    return face
 
 
 class RandomStarFaces(unittest.TestCase):

@@ -27,11 +27,25 @@ file(MAKE_DIRECTORY "${corpus}")
 add_test(NAME Core.FuzzSeeds
   COMMAND ${AGS_PVPYTHON} "${CMAKE_CURRENT_SOURCE_DIR}/make_seeds.py" "${PROJECT_SOURCE_DIR}/Data" "${seeds}")
 set_tests_properties(Core.FuzzSeeds PROPERTIES FIXTURES_SETUP fuzz_seeds)
-# 60 s of fuzzing from the seeds with a fixed seed, each input within 30 s (the fuzzing
-# build runs some 5 times slower than the plugin's: the smoother's sweeps over a large
-# tangled patch take 8 s there); the corpus it grows stays in the build folder for the next
-# run, a crashing input beside it.
+# 60 s of fuzzing from the seeds and the regressions with a fixed seed, each input within
+# 30 s (the fuzzing build runs some 5 times slower than the plugin's: the smoother's sweeps
+# over a large tangled patch take 8 s there); the corpus it grows stays in the build folder
+# for the next run, a crashing input beside it. Inverted quads go unreported here until
+# stage 4 stops making them (docs/ROBUSTNESS.md): Core.FuzzKnown holds their reproducers.
+set(regressions "${CMAKE_CURRENT_SOURCE_DIR}/Regressions")
 add_test(NAME Core.Fuzz
   COMMAND "${fuzz_build}/FuzzCore" -max_total_time=60 -seed=1 -timeout=30 -rss_limit_mb=2048
-          "-artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/" "${corpus}" "${seeds}")
-set_tests_properties(Core.Fuzz PROPERTIES FIXTURES_REQUIRED fuzz_seeds TIMEOUT 300)
+          "-artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/" "${corpus}" "${seeds}" "${regressions}")
+set_tests_properties(Core.Fuzz PROPERTIES FIXTURES_REQUIRED fuzz_seeds TIMEOUT 300
+  ENVIRONMENT "AGS_FUZZ_SKIP_INVERTED_QUADS=1")
+# Every input that once crashed or broke an invariant, run once with every invariant checked.
+add_test(NAME Core.FuzzRegressions COMMAND "${fuzz_build}/FuzzCore" -runs=0 "${regressions}")
+set_tests_properties(Core.FuzzRegressions PROPERTIES TIMEOUT 120)
+# The reproducers of open bugs must still fail; one that passes is fixed, and goes to
+# Regressions/.
+file(GLOB known_failures "${CMAKE_CURRENT_SOURCE_DIR}/Known/*")
+foreach (input IN LISTS known_failures)
+  get_filename_component(name "${input}" NAME)
+  add_test(NAME Core.FuzzKnown.${name} COMMAND "${fuzz_build}/FuzzCore" "${input}")
+  set_tests_properties(Core.FuzzKnown.${name} PROPERTIES WILL_FAIL TRUE TIMEOUT 60)
+endforeach ()

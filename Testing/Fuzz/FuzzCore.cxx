@@ -1,12 +1,19 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // libFuzzer target over the VTK-free core: the fuzz bytes become loops (an outer loop, maybe
 // holes), chords and parameters, run through stages 1 and 2 (BuildFaces, MarkConcavity,
-// BuildNotchDiagram of each type) and, on a face without holes, stages 3 and 4 with the
-// chords as virtual edges (BuildVirtualFaces, MeshSubmap). An input error is a clean
-// refusal; a crash, a sanitizer report or a broken invariant aborts:
+// BuildNotchDiagram of the type the bytes pick) and on to stages 3 and 4 as the filters
+// chain them: the diagram's loops, pair vertices, split lines and bridges become the
+// virtual topology (BuildVirtualFaces), meshed by MeshSubmap. A face without holes is also
+// cut by the chords among its vertices that stay inside it, and meshed. An input error is a
+// clean refusal; a crash, a sanitizer report or a broken invariant aborts:
 // - every split line starts at a reflex vertex and ends at a finite point;
 // - the virtual faces tile the face (CheckPartition, CGAL's exact predicates);
-// - the mesh's nodes are finite and its quads' signed areas sum to the face's area.
+// - the mesh: finite nodes; conforming (no edge in more than two quads, none walked the same
+//   way by two, the edges of one quad walking each loop of the face exactly once with their
+//   ends on it); no inverted quad (every corner's scaled Jacobian > 0); every vertex of the
+//   loops a node; the quads' areas summing to the face's (up to what the chords between
+//   boundary nodes cut off the loops, bounded by the perimeter times the loop points' largest
+//   distance from the mesh's boundary).
 //
 // Bytes: [element size][diagram type][loop count], then per loop [point count] and that many
 // (x, y) byte pairs on a 256 x 256 grid, then (i, j) byte pairs, chords between vertices
@@ -24,7 +31,10 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
+#include <algorithm>
 #include <cstdlib>
+#include <map>
+#include <utility>
 #include <vector>
 
 namespace
@@ -48,6 +58,11 @@ private:
   std::size_t At = 0;
 };
 
+/// With AGS_FUZZ_SKIP_INVERTED_QUADS set, inverted and flat quads go unreported: stage 4
+/// makes them on some valid faces (docs/ROBUSTNESS.md, Testing/Fuzz/Known/), and CI's bounded
+/// run looks for the other failures until that is fixed.
+const bool SkipInvertedQuads = std::getenv("AGS_FUZZ_SKIP_INVERTED_QUADS") != nullptr;
+
 [[noreturn]] void Broken(const char* invariant)
 {
   std::fprintf(stderr, "invariant broken: %s\n", invariant);
@@ -59,9 +74,9 @@ bool Finite(ags::Point2 p)
   return std::isfinite(p.x) && std::isfinite(p.y);
 }
 
-void CheckDiagram(const ags::MarkedFace& face, const ags::NotchDiagramOptions& options)
+ags::NotchDiagram CheckDiagram(const ags::MarkedFace& face, const ags::NotchDiagramOptions& options)
 {
-  const ags::NotchDiagram diagram = ags::BuildNotchDiagram(face, options);
+  ags::NotchDiagram diagram = ags::BuildNotchDiagram(face, options);
   for (const ags::SplitLine& line : diagram.splitLines)
   {
     const ags::VertexKind from = diagram.face.loops.at(line.from.loop).nodes.at(line.from.node).kind;
@@ -74,21 +89,288 @@ void CheckDiagram(const ags::MarkedFace& face, const ags::NotchDiagramOptions& o
       Broken("a split line has a non-finite end");
     }
   }
+  return diagram;
 }
 
-/// Stages 3 and 4 on the outer loop of a face without holes, with the chords among its
-/// vertices that stay inside it as virtual edges.
-void CheckPartitionAndMesh(const ags::Face& face, const std::vector<std::pair<unsigned, unsigned>>& chords,
-  double elementSize)
+/// A face as stage 3 takes it: points, loops of point ids (outer counter-clockwise, holes
+/// clockwise) and virtual edges (polylines of point ids), with the points that are vertices.
+struct VirtualEdgeGraph
 {
-  const std::vector<ags::Point2>& points = face.loops[0].points;
-  const std::size_t n = points.size();
-  std::vector<std::vector<std::size_t>> loops(1);
+  std::vector<ags::Point2> points;
+  std::vector<bool> vertex;
+  std::vector<std::vector<std::size_t>> loops;
+  std::vector<std::vector<std::size_t>> edges;
+};
+
+/// The diagram's graph, as vtkNotchDiagramBuilder writes it: each pair vertex inside a
+/// segment inserted there, a line that ends on an earlier line through an interior vertex
+/// on that line, bridges discretized at the element size.
+VirtualEdgeGraph GraphOf(const ags::NotchDiagram& diagram, double elementSize)
+{
+  VirtualEdgeGraph graph;
+  auto add = [&graph](ags::Point2 p, bool vertex) {
+    graph.points.push_back(p);
+    graph.vertex.push_back(vertex);
+    return graph.points.size() - 1;
+  };
+  using Place = std::pair<std::size_t, double>; // node, fraction along its segment
+  std::vector<std::map<Place, std::size_t>> places(diagram.face.loops.size()); // -> point id
+  std::vector<std::vector<std::size_t>> nodeIds; // per loop, per node
+  for (const ags::SplitLine& line : diagram.splitLines)
+  {
+    if (line.endsOnLine == ags::SplitLine::NoLine)
+    {
+      places[line.to.loop].emplace(Place{ line.to.node, line.to.t }, 0);
+    }
+  }
+  for (const ags::SplitLine& bridge : diagram.bridges)
+  {
+    places[bridge.from.loop].emplace(Place{ bridge.from.node, 0.0 }, 0);
+    places[bridge.to.loop].emplace(Place{ bridge.to.node, 0.0 }, 0);
+  }
+  for (std::size_t l = 0; l < diagram.face.loops.size(); ++l)
+  {
+    const std::vector<ags::BoundaryNode>& nodes = diagram.face.loops[l].nodes;
+    graph.loops.emplace_back();
+    nodeIds.emplace_back();
+    auto place = places[l].begin();
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+    {
+      const bool ends = place != places[l].end() && place->first == Place{ i, 0.0 };
+      nodeIds[l].push_back(add(nodes[i].position, nodes[i].kind != ags::VertexKind::Boundary || ends));
+      graph.loops[l].push_back(nodeIds[l].back());
+      for (; place != places[l].end() && place->first.first == i; ++place)
+      {
+        if (place->first.second > 0.0)
+        {
+          const ags::Point2 next = nodes[(i + 1) % nodes.size()].position;
+          place->second = add(nodes[i].position + place->first.second * (next - nodes[i].position), true);
+          graph.loops[l].push_back(place->second);
+        }
+      }
+    }
+  }
+  auto idOf = [&](const ags::LoopPlace& p) {
+    return p.t > 0.0 ? places[p.loop].at(Place{ p.node, p.t }) : nodeIds[p.loop][p.node];
+  };
+  // Interior vertices on each line, by distance from its start.
+  std::vector<std::vector<std::pair<double, std::size_t>>> interior(diagram.splitLines.size());
+  std::vector<std::size_t> ends;
+  for (const ags::SplitLine& line : diagram.splitLines)
+  {
+    if (line.endsOnLine == ags::SplitLine::NoLine)
+    {
+      ends.push_back(idOf(line.to));
+      continue;
+    }
+    const double along = ags::Length(line.end - diagram.splitLines[line.endsOnLine].start);
+    auto& onHit = interior[line.endsOnLine];
+    const auto same = std::find_if(onHit.begin(), onHit.end(),
+      [&](const auto& other) { return std::fabs(other.first - along) <= 1e-9 * elementSize; });
+    ends.push_back(same != onHit.end() ? same->second : add(line.end, true));
+    if (same == onHit.end())
+    {
+      onHit.emplace_back(along, ends.back());
+    }
+  }
+  for (std::size_t k = 0; k < diagram.splitLines.size(); ++k)
+  {
+    std::sort(interior[k].begin(), interior[k].end());
+    graph.edges.push_back({ idOf(diagram.splitLines[k].from) });
+    for (const auto& [along, id] : interior[k])
+    {
+      graph.edges.back().push_back(id);
+    }
+    graph.edges.back().push_back(ends[k]);
+  }
+  for (const ags::SplitLine& bridge : diagram.bridges)
+  {
+    graph.edges.push_back({ idOf(bridge.from) });
+    const int steps = static_cast<int>(std::ceil(ags::Length(bridge.end - bridge.start) / elementSize - 1e-9));
+    for (int k = 1; k < steps; ++k)
+    {
+      graph.edges.back().push_back(add(bridge.start + (static_cast<double>(k) / steps) * (bridge.end - bridge.start), false));
+    }
+    graph.edges.back().push_back(idOf(bridge.to));
+  }
+  return graph;
+}
+
+/// The nearest point of the loops' segments to p: (loop, arclength along it, distance).
+struct BoundaryPlace
+{
+  std::size_t loop = 0;
+  double arclength = 0.0;
+  double distance = 0.0;
+};
+
+BoundaryPlace NearestOnLoops(const std::vector<ags::Point2>& points,
+  const std::vector<std::vector<std::size_t>>& loops, ags::Point2 p)
+{
+  BoundaryPlace best{ 0, 0.0, INFINITY };
+  for (std::size_t l = 0; l < loops.size(); ++l)
+  {
+    double arclength = 0.0;
+    for (std::size_t k = 0; k < loops[l].size(); ++k)
+    {
+      const ags::Point2 a = points[loops[l][k]];
+      const ags::Point2 d = points[loops[l][(k + 1) % loops[l].size()]] - a;
+      const double length = ags::Length(d);
+      const double t = length > 0.0 ? std::clamp(ags::Dot(p - a, d) / (length * length), 0.0, 1.0) : 0.0;
+      const double distance = ags::Length(p - (a + t * d));
+      if (distance < best.distance)
+      {
+        best = { l, arclength + t * length, distance };
+      }
+      arclength += length;
+    }
+  }
+  return best;
+}
+
+/// Aborts unless the mesh of the face (`loops` over `points`) keeps the mesh invariants
+/// (see the file's comment).
+void CheckMesh(const std::vector<ags::Point2>& points, const std::vector<std::vector<std::size_t>>& loops,
+  const ags::SubmapMesh& mesh)
+{
+  double size = 0.0;
+  double faceArea = 0.0;
+  std::vector<double> loopLengths;
+  for (const auto& loop : loops)
+  {
+    std::vector<ags::Point2> polygon;
+    double length = 0.0;
+    for (std::size_t k = 0; k < loop.size(); ++k)
+    {
+      polygon.push_back(points[loop[k]]);
+      length += ags::Length(points[loop[(k + 1) % loop.size()]] - points[loop[k]]);
+      size = std::max(size, ags::Length(points[loop[k]] - points[loops[0][0]]));
+    }
+    faceArea += 0.5 * ags::TwiceSignedArea(polygon);
+    loopLengths.push_back(length);
+  }
+  const double tolerance = 1e-9 * size;
+  std::map<std::pair<std::size_t, std::size_t>, int> uses; // (low, high) -> +1 per use low to high, -1 high to low
+  std::map<std::pair<std::size_t, std::size_t>, int> counts;
+  double quadArea = 0.0;
+  for (const ags::Quad& quad : mesh.quads)
+  {
+    for (std::size_t k = 0; k < 4; ++k)
+    {
+      const ags::Point2 p = mesh.nodes[quad[k]];
+      const ags::Point2 next = mesh.nodes[quad[(k + 1) % 4]];
+      const ags::Point2 previous = mesh.nodes[quad[(k + 3) % 4]];
+      if (!Finite(p))
+      {
+        Broken("a mesh node is not finite");
+      }
+      if (!(ags::Cross(next - p, previous - p) > 0.0) && !SkipInvertedQuads)
+      {
+        Broken("a quad is inverted or flat (a corner's scaled Jacobian <= 0)");
+      }
+      quadArea += 0.5 * ags::Cross(p, next);
+      const auto key = std::minmax(quad[k], quad[(k + 1) % 4]);
+      uses[key] += quad[k] < quad[(k + 1) % 4] ? 1 : -1;
+      ++counts[key];
+    }
+  }
+  std::vector<double> walked(loops.size(), 0.0);
+  std::vector<std::pair<ags::Point2, ags::Point2>> boundary;
+  for (const auto& [edge, count] : counts)
+  {
+    if (count > 2 || (count == 2 && uses[edge] != 0))
+    {
+      Broken("an edge is in more than two quads, or walked the same way by two");
+    }
+    if (count == 2)
+    {
+      continue;
+    }
+    // The one quad walks it from `from` to `to`, counter-clockwise.
+    const bool lowFirst = uses[edge] > 0;
+    const ags::Point2 from = mesh.nodes[lowFirst ? edge.first : edge.second];
+    const ags::Point2 to = mesh.nodes[lowFirst ? edge.second : edge.first];
+    const BoundaryPlace a = NearestOnLoops(points, loops, from);
+    const BoundaryPlace b = NearestOnLoops(points, loops, to);
+    if (a.distance > tolerance || b.distance > tolerance || a.loop != b.loop)
+    {
+      Broken("a boundary edge of the mesh does not lie on one loop of the face");
+    }
+    const double length = loopLengths[a.loop];
+    walked[a.loop] += std::fmod(std::fmod(b.arclength - a.arclength, length) + length, length);
+    boundary.emplace_back(from, to);
+  }
+  for (std::size_t l = 0; l < loops.size(); ++l)
+  {
+    // Outer loops run counter-clockwise, holes clockwise: the quads' way round both.
+    if (!(std::fabs(walked[l] - loopLengths[l]) <= 1e-9 * loopLengths[l]))
+    {
+      Broken("the mesh's boundary edges do not walk a loop of the face exactly once");
+    }
+  }
+  double off = 0.0;
+  for (const auto& loop : loops)
+  {
+    for (std::size_t id : loop)
+    {
+      double nearest = INFINITY;
+      for (const auto& [a, b] : boundary)
+      {
+        const ags::Point2 d = b - a;
+        const double t = std::clamp(ags::Dot(points[id] - a, d) / ags::Dot(d, d), 0.0, 1.0);
+        nearest = std::min(nearest, ags::Length(points[id] - (a + t * d)));
+      }
+      off = std::max(off, nearest);
+    }
+  }
+  double perimeter = 0.0;
+  for (double length : loopLengths)
+  {
+    perimeter += length;
+  }
+  const double allowed = 1e-9 * std::fabs(faceArea) + (off > tolerance ? perimeter * off : 0.0);
+  if (!(std::fabs(quadArea - faceArea) <= allowed))
+  {
+    Broken("the quads' areas do not sum to the face's");
+  }
+}
+
+/// Stage 3 on a graph (its virtual faces checked to tile the face exactly), then stage 4,
+/// its mesh checked.
+void CheckPartitionAndMesh(const VirtualEdgeGraph& graph, double elementSize, double splitAngleTolerance)
+{
+  const ags::VirtualTopologyResult topology =
+    ags::BuildVirtualFaces(graph.points, graph.loops, graph.edges, 30.0, splitAngleTolerance);
+  std::vector<std::vector<std::size_t>> parts;
+  for (const ags::VirtualFace& part : topology.faces)
+  {
+    parts.push_back(part.vertices);
+  }
+  if (!ags::CheckPartition(topology.points, graph.loops, parts, ags::OverlapTest::EveryPair).empty())
+  {
+    Broken("the virtual faces do not tile the face");
+  }
+  std::vector<bool> vertex = graph.vertex;
+  vertex.resize(topology.points.size(), true); // the interior vertices where lines cross
+  ags::SubmapOptions options;
+  options.elementSize = elementSize;
+  options.maximumNodeCount = 100000;
+  CheckMesh(topology.points, graph.loops, ags::MeshSubmap(topology.points, vertex, parts, options));
+}
+
+/// The outer loop of a face without holes, every point a vertex, with the chords among its
+/// points that stay inside it as virtual edges.
+VirtualEdgeGraph ChordGraph(const ags::Face& face, const std::vector<std::pair<unsigned, unsigned>>& chords)
+{
+  VirtualEdgeGraph graph;
+  graph.points = face.loops[0].points;
+  const std::size_t n = graph.points.size();
+  graph.vertex.assign(n, true);
+  graph.loops.resize(1);
   for (std::size_t i = 0; i < n; ++i)
   {
-    loops[0].push_back(i);
+    graph.loops[0].push_back(i);
   }
-  std::vector<std::vector<std::size_t>> virtualEdges;
   for (const auto& [i, j] : chords)
   {
     const std::size_t a = i % n;
@@ -99,48 +381,15 @@ void CheckPartitionAndMesh(const ags::Face& face, const std::vector<std::pair<un
     }
     try
     {
-      ags::CheckVirtualEdgesInside(points, loops, { { a, b } }, {});
-      virtualEdges.push_back({ a, b });
+      ags::CheckVirtualEdgesInside(graph.points, graph.loops, { { a, b } }, {});
+      graph.edges.push_back({ a, b });
     }
     catch (const ags::InputError&)
     {
       // a chord that leaves the face is no virtual edge
     }
   }
-  const ags::VirtualTopologyResult topology = ags::BuildVirtualFaces(points, loops, virtualEdges, 30.0, 5.0);
-  std::vector<std::vector<std::size_t>> parts;
-  for (const ags::VirtualFace& part : topology.faces)
-  {
-    parts.push_back(part.vertices);
-  }
-  if (!ags::CheckPartition(topology.points, loops, parts).empty())
-  {
-    Broken("the virtual faces do not tile the face");
-  }
-  ags::SubmapOptions options;
-  options.elementSize = elementSize;
-  options.maximumNodeCount = 100000;
-  const ags::SubmapMesh mesh = ags::MeshSubmap(topology.points,
-    std::vector<bool>(topology.points.size(), true), parts, options);
-  double twiceArea = 0.0;
-  for (const ags::Quad& quad : mesh.quads)
-  {
-    for (std::size_t k = 0; k < 4; ++k)
-    {
-      const ags::Point2 p = mesh.nodes[quad[k]];
-      const ags::Point2 q = mesh.nodes[quad[(k + 1) % 4]];
-      if (!Finite(p))
-      {
-        Broken("a mesh node is not finite");
-      }
-      twiceArea += p.x * q.y - p.y * q.x;
-    }
-  }
-  const double faceArea = ags::TwiceSignedArea(points);
-  if (!(std::fabs(twiceArea - faceArea) <= 1e-6 * std::fabs(faceArea)))
-  {
-    Broken("the quads' areas do not sum to the face's");
-  }
+  return graph;
 }
 
 } // namespace
@@ -181,16 +430,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     {
       try
       {
-        CheckDiagram(face, diagram);
+        CheckPartitionAndMesh(GraphOf(CheckDiagram(face, diagram), elementSize), elementSize,
+          diagram.splitAngleTolerance);
       }
       catch (const ags::InputError&)
       {
-        // no admissible split line, or not rectilinear (minimum rectangles): refused cleanly
+        // no admissible split line, not rectilinear (minimum rectangles), or a mesh the
+        // mesher refuses (contradicting counts, too many nodes): refused cleanly
       }
     }
     if (faces[0].loops.size() == 1)
     {
-      CheckPartitionAndMesh(faces[0], chords, elementSize);
+      CheckPartitionAndMesh(ChordGraph(faces[0], chords), elementSize, 5.0);
     }
   }
   catch (const ags::InputError&)

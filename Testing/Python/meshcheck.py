@@ -447,9 +447,10 @@ def quad_edges(quads):
     - boundary_quads: the index of that quad, per boundary edge;
     - overused: how many edges more than two quads use;
     - misoriented: how many edges two quads walk the same way (one of them turned over)."""
+    quads = quads.astype(numpy.int64)  # VTK may store 32-bit ids; the edge keys multiply two
     starts, ends = quads.reshape(-1), numpy.roll(quads, -1, axis=1).reshape(-1)
     low, high = numpy.minimum(starts, ends), numpy.maximum(starts, ends)
-    _, edge, uses = numpy.unique(low * (int(quads.max(initial=0)) + 1) + high, return_inverse=True,
+    _, edge, uses = numpy.unique(low * (quads.max(initial=0) + 1) + high, return_inverse=True,
                                  return_counts=True)
     # Two walks of one edge in opposite directions cancel: +1 one way, -1 the other.
     direction = numpy.bincount(edge, weights=numpy.where(starts < ends, 1.0, -1.0))
@@ -475,12 +476,15 @@ def nearest_on_segments(points, starts, ends):
     index, the fraction along it of the foot, the foot and the distance."""
     along = ends - starts
     squared = numpy.maximum((along * along).sum(axis=1), numpy.finfo(float).tiny)
-    t = numpy.clip(((points[:, None, :] - starts[None]) * along[None]).sum(axis=2) / squared, 0.0, 1.0)
-    feet = starts[None] + t[..., None] * along[None]
-    distances = numpy.linalg.norm(points[:, None, :] - feet, axis=2)
-    nearest = distances.argmin(axis=1)
+    dx = points[:, None, 0] - starts[None, :, 0]
+    dy = points[:, None, 1] - starts[None, :, 1]
+    t = numpy.clip((dx * along[:, 0] + dy * along[:, 1]) / squared, 0.0, 1.0)
+    gaps = (dx - t * along[:, 0]) ** 2 + (dy - t * along[:, 1]) ** 2
+    nearest = gaps.argmin(axis=1)
     rows = numpy.arange(len(points))
-    return nearest, t[rows, nearest], feet[rows, nearest], distances[rows, nearest]
+    t = t[rows, nearest]
+    feet = starts[nearest] + t[:, None] * along[nearest]
+    return nearest, t, feet, numpy.sqrt(gaps[rows, nearest])
 
 
 def boundary_walk(nodes, edges, loops):

@@ -9,6 +9,8 @@ import math
 import sys
 import unittest
 
+import numpy
+
 from vtkmodules.vtkCommonCore import vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 from vtkmodules.vtkCommonTransforms import vtkTransform
@@ -302,6 +304,85 @@ class Triangles(unittest.TestCase):
         self.assertEqual(len(jacobians["vtk"]), 2)
         for ours, verdict in zip(jacobians["face_normal"], jacobians["vtk"]):
             self.assertAlmostEqual(ours, verdict, places=12)
+
+
+class WholeMeshChecks(unittest.TestCase):
+    """The numpy checks for meshes of many faces, on the grid and its broken variants."""
+
+    OUTLINE = [numpy.array([(0.0, 0.0), (3.0, 0.0), (3.0, 2.0), (0.0, 2.0)])]
+
+    def walk(self, coordinates, polygons, loops=None):
+        mesh = mesh_of(coordinates, polygons)
+        points = meshcheck.point_array(mesh)
+        edges = meshcheck.quad_edges(meshcheck.quad_array(mesh))
+        return edges, meshcheck.boundary_walk(points[:, :2], edges["boundary"], loops or self.OUTLINE)
+
+    def test_grid(self):
+        mesh = grid()
+        points, quads = meshcheck.point_array(mesh), meshcheck.quad_array(mesh)
+        self.assertTrue(numpy.allclose(meshcheck.min_scaled_jacobians(points, quads), 1.0))
+        self.assertTrue(numpy.allclose(meshcheck.signed_areas(points, quads), 1.0))
+        edges, walk = self.walk(grid_points(3, 2), grid_cells(3, 2))
+        self.assertEqual((len(edges["boundary"]), edges["overused"], edges["misoriented"]), (10, 0, 0))
+        self.assertEqual((walk["distance"], walk["split_edges"], walk["windings"]), (0.0, 0, [1.0]))
+        self.assertAlmostEqual(walk["walked_area"], 6.0, places=12)
+        self.assertAlmostEqual(walk["chord_area"], 0.0, places=12)
+
+    def test_the_outline_given_clockwise(self):
+        _, walk = self.walk(grid_points(3, 2), grid_cells(3, 2), [self.OUTLINE[0][::-1]])
+        self.assertEqual(walk["windings"], [1.0])
+        self.assertAlmostEqual(walk["walked_area"], 6.0, places=12)
+
+    def test_hanging_node(self):
+        coordinates = grid_points(3, 2) + [(0, 0.5), (1, 0.5)]
+        edges, walk = self.walk(coordinates, grid_cells(3, 2)[1:] + [[0, 1, 13, 12], [12, 13, 5, 4]])
+        self.assertEqual(len(edges["boundary"]), 11 + 3)
+        # Node 5, (1, 1), ends edges of one quad but is 1 inside; their feet go back and
+        # forth, not round the loop.
+        self.assertAlmostEqual(walk["distance"], 1.0)
+
+    def test_duplicate_points(self):
+        coordinates = [(0, 0), (1, 0), (1, 1), (0, 1), (1, 0), (2, 0), (2, 1), (1, 1)]
+        outline = [numpy.array([(0.0, 0.0), (2.0, 0.0), (2.0, 1.0), (0.0, 1.0)])]
+        _, walk = self.walk(coordinates, [[0, 1, 2, 3], [4, 5, 6, 7]], outline)
+        self.assertEqual(walk["distance"], 0.0)
+        self.assertAlmostEqual(walk["windings"][0], 2.0)  # on to (1, 1), back down to (1, 0)
+
+    def test_a_missing_cell(self):
+        _, walk = self.walk(grid_points(3, 2), grid_cells(3, 2)[:-1])
+        self.assertGreater(walk["distance"], 0.9)
+
+    def test_turned_over_and_overused(self):
+        cells = grid_cells(3, 2)
+        edges, _ = self.walk(grid_points(3, 2), cells[:-1] + [list(reversed(cells[-1]))])
+        self.assertEqual(edges["misoriented"], 2)
+        points = meshcheck.point_array(mesh_of(grid_points(3, 2), [list(reversed(cells[-1]))]))
+        self.assertLess(meshcheck.min_scaled_jacobians(points, numpy.array([list(reversed(cells[-1]))]))[0], 0.0)
+        # A corner cell twice: its two inner edges in three quads, its two outer ones walked
+        # twice the same way.
+        edges = meshcheck.quad_edges(numpy.array(cells + [cells[0]]))
+        self.assertEqual((edges["overused"], edges["misoriented"]), (2, 2))
+        self.assertEqual(meshcheck.quad_edges(numpy.array(cells + [cells[0], cells[0]]))["overused"], 4)
+
+    def test_ids_past_32_bits_squared(self):
+        """Edge keys multiply two ids: 32-bit ids (as VTK may store them) must not wrap."""
+        quads = (numpy.array(grid_cells(3, 2)) + 100000).astype(numpy.int32)
+        edges = meshcheck.quad_edges(quads)
+        self.assertEqual((len(edges["boundary"]), edges["overused"], edges["misoriented"]), (10, 0, 0))
+
+    def test_chords_across_an_arc(self):
+        """A half disk of 16 facets meshed as one quad through four of its points: the walk
+        follows the facets, the chords cut off the rest."""
+        arc = [(math.cos(math.pi * k / 16), math.sin(math.pi * k / 16)) for k in range(17)]
+        loop = numpy.array(arc)
+        coordinates = [arc[0], arc[5], arc[11], arc[16]]
+        _, walk = self.walk(coordinates, [[0, 1, 2, 3]], [loop])
+        self.assertLess(walk["distance"], 1e-12)
+        self.assertAlmostEqual(walk["windings"][0], 1.0, places=12)
+        polygon_area = 0.5 * abs(sum(a[0] * b[1] - b[0] * a[1] for a, b in zip(arc, arc[1:] + arc[:1])))
+        self.assertAlmostEqual(walk["walked_area"], polygon_area, places=12)
+        quad_area = 0.5 * sum(a[0] * b[1] - b[0] * a[1] for a, b in zip(coordinates, coordinates[1:] + coordinates[:1]))
+        self.assertAlmostEqual(walk["chord_area"], polygon_area - quad_area, places=12)
 
 
 if __name__ == "__main__":

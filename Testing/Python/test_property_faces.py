@@ -171,7 +171,7 @@ def _per_polygon(polydata, values):
 def _polygon_edges(cells):
     """The cells' edges (a, b) in their order, from a vtkCellArray, and the cells' sizes."""
     offsets = vtk_to_numpy(cells.GetOffsetsArray())
-    ids = vtk_to_numpy(cells.GetConnectivityArray())
+    ids = vtk_to_numpy(cells.GetConnectivityArray()).astype(numpy.int64)  # keys multiply two ids
     following = numpy.arange(1, len(ids) + 1)
     following[offsets[1:] - 1] = offsets[:-1]  # each cell's last corner to its first
     return ids, ids[following]
@@ -286,11 +286,21 @@ def run(count, seed, batch, out=sys.stdout):
     for first in range(0, count, batch):
         faces = [Face(label) for label in every[first:first + batch]]
         place_in_rows(faces)
+        problems = []
+        kept = list(range(len(faces)))
         if pipeline.run(faces):
             problems = _isolate(pipeline, faces)
-        else:
+            # The others again, without the faces that fail alone, to be checked as well.
+            kept = [k for k in kept if k not in {index for index, _, _ in problems}]
+            if pipeline.run([faces[k] for k in kept]):
+                problems.append((kept[0], "error", "the batch fails without its failing faces"))
+                kept = []
+        if kept:
             quads += pipeline.mesher.GetOutput().GetNumberOfPolys()
-            problems = check_partition(pipeline, faces) + check_mesh(pipeline.mesher.GetOutput(), faces, feature_angle)
+            kept_faces = [faces[k] for k in kept]
+            problems += [(kept[index], invariant, detail) for index, invariant, detail in
+                         check_partition(pipeline, kept_faces) + check_mesh(pipeline.mesher.GetOutput(), kept_faces,
+                                                                             feature_angle)]
         for index, invariant, detail in problems:
             failures.setdefault(faces[index].name(), {}).setdefault(invariant, detail)
     out.write("%d faces (%s; half with holes), %d quads, seed %d: %d failing, %d stage warnings, %.1f s\n"
@@ -301,9 +311,8 @@ def run(count, seed, batch, out=sys.stdout):
 
 def _isolate(pipeline, faces):
     """The faces of a batch that failed, each rerun alone where it lies: (index, "error", message)."""
-    problems = [(index, "error", errors[0]) for index, face in enumerate(faces) for errors in [pipeline.run([face])]
-                if errors]
-    return problems or [(0, "error", "the batch fails, no face alone")]
+    return [(index, "error", errors[0]) for index, face in enumerate(faces) for errors in [pipeline.run([face])]
+            if errors] or [(0, "error", "the batch fails, no face alone")]
 
 
 def show(name):

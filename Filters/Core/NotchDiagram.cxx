@@ -209,8 +209,10 @@ private:
       this->Edges.CharacteristicLength);
   }
   /// Whether the line from node `from` to `end` stays inside the face: it enters the face
-  /// at both ends and touches no boundary segment but those at its ends. `scratch`, for
-  /// the boundary's grid, belongs to the calling thread.
+  /// at both ends, touches no boundary segment but those at its ends, and passes no boundary
+  /// node within 1e-9 l_c (a line through a node, tilted by the rounding of a node's place
+  /// on an edge, misses it and may run along the edge after it). `scratch`, for the
+  /// boundary's grid, belongs to the calling thread.
   bool Visible(std::size_t from, const FarEnd& end, SegmentGrid::Scratch& scratch) const;
   SplitLine MakeLine(std::size_t from, const FarEnd& end, double factor, bool both) const
   {
@@ -450,9 +452,26 @@ bool DiagramBuilder::Visible(std::size_t from, const FarEnd& end, SegmentGrid::S
   }
   const std::size_t before = this->Edges.Previous(from);
   const std::size_t endBefore = end.IsNode() ? this->Edges.Previous(end.segment) : end.segment;
-  return !this->Edges.Segments().Touches(start, stop, scratch, [&](std::size_t s) {
-    return s == from || s == before || s == end.segment || s == endBefore;
-  });
+  if (this->Edges.Segments().Touches(start, stop, scratch, [&](std::size_t s) {
+        return s == from || s == before || s == end.segment || s == endBefore;
+      }))
+  {
+    return false;
+  }
+  const double margin = 1e-9 * this->Edges.CharacteristicLength;
+  const Point2 d = stop - start;
+  bool grazes = false;
+  this->Edges.Segments().VisitBox({ std::min(start.x, stop.x) - margin, std::min(start.y, stop.y) - margin },
+    { std::max(start.x, stop.x) + margin, std::max(start.y, stop.y) + margin }, [&](std::size_t s) {
+      if (s == from || (end.IsNode() && s == end.segment))
+      {
+        return;
+      }
+      const Point2 node = this->Edges.Position(s);
+      const double t = std::clamp(Dot(node - start, d) / Dot(d, d), 0.0, 1.0);
+      grazes = grazes || Length(node - (start + t * d)) <= margin;
+    });
+  return !grazes;
 }
 
 void DiagramBuilder::Candidates(

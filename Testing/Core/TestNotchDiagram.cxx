@@ -510,4 +510,38 @@ TEST(DentDiagram, OnAnLExtendsBothEdgesAtTheReflexVertex)
   EXPECT_EQ(d.diagram.partCount, 3u);
 }
 
+TEST(NotchVisibility, NoLinePassesThroughABoundaryNode)
+{
+  // A cluster of unit cells scaled by 1.3198006987453332 (from Python.PropertyFaces): the
+  // reflex vertices at x = 3 (cells) line up, and the projection up from (3, 9) meets a
+  // detection node of the top edge whose x is off 3 by rounding. The line to it, tilted by
+  // 1e-15, passed beside the vertex (3, 10), ran along the edge to (3, 11), and stage 3
+  // could not walk the faces.
+  const double cells[][2] = { { 1, 9 }, { 3, 9 }, { 3, 8 }, { 4, 8 }, { 4, 7 }, { 5, 7 }, { 5, 5 },
+    { 3, 5 }, { 3, 4 }, { 5, 4 }, { 5, 1 }, { 4, 1 }, { 4, 0 }, { 6, 0 }, { 6, 9 }, { 7, 9 },
+    { 7, 10 }, { 12, 10 }, { 12, 11 }, { 6, 11 }, { 6, 10 }, { 4, 10 }, { 4, 12 }, { 2, 12 },
+    { 2, 11 }, { 3, 11 }, { 3, 10 }, { 1, 10 } };
+  const double scale = 1.3198006987453332;
+  Outline outline;
+  for (const auto& cell : cells)
+  {
+    outline.push_back({ scale * cell[0], scale * cell[1] });
+  }
+  const Diagrammed d = BuildDiagram({ outline }, Options(0.5));
+  const double lc = ags::CharacteristicLength(outline);
+  for (const SplitLine& line : d.diagram.splitLines)
+  {
+    const Point2 along = line.end - line.start;
+    for (const BoundaryNode& node : d.Face().loops[0].nodes)
+    {
+      const double t = std::clamp(ags::Dot(node.position - line.start, along) / ags::Dot(along, along), 0.0, 1.0);
+      const bool atAnEnd = ags::Length(node.position - line.start) <= 1e-9 * lc ||
+        ags::Length(node.position - line.end) <= 1e-9 * lc;
+      EXPECT_TRUE(atAnEnd || ags::Length(node.position - (line.start + t * along)) > 1e-9 * lc)
+        << "the line from (" << line.start.x << ", " << line.start.y << ") to (" << line.end.x << ", "
+        << line.end.y << ") passes (" << node.position.x << ", " << node.position.y << ")";
+    }
+  }
+}
+
 } // namespace

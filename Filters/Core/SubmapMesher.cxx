@@ -15,6 +15,7 @@
 #include <string>
 #include <tuple>
 #include <unordered_map>
+#include <utility>
 
 namespace ags
 {
@@ -609,10 +610,19 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
 
   const std::size_t edgeCount = topology.edges.size();
   std::vector<EdgeDescription> described(edgeCount);
-  const LoopProgress describeProgress(progress, edgeCount, 0.05, 0.07, EdgesPerReport);
-  for (std::size_t e = 0; e < edgeCount; ++e)
+  const LoopProgress describeProgress(progress, 2 * edgeCount, 0.05, 0.07, EdgesPerReport);
+  // Boundary edges first: a point the splits added on the boundary lies on a chord between
+  // two of the caller's points, and moves to where its edges' curves end (on the input
+  // boundary, for the filter) before the split lines to it are described.
+  for (std::size_t k = 0; k < 2 * edgeCount; ++k)
   {
-    describeProgress(e);
+    describeProgress(k);
+    const std::size_t e = k % edgeCount;
+    const bool onBoundary = topology.edges[e].useCount == 1;
+    if (onBoundary != (k < edgeCount))
+    {
+      continue;
+    }
     const std::vector<std::size_t>& chain = topology.edges[e].points;
     if (describe)
     {
@@ -621,7 +631,18 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
       {
         positions.push_back(topology.points[p]);
       }
-      described[e] = describe(chain, positions, topology.edges[e].useCount == 1);
+      described[e] = describe(chain, positions, onBoundary);
+      if (onBoundary)
+      {
+        for (const auto& [p, end] : { std::pair(chain.front(), described[e].curve.front()),
+               std::pair(chain.back(), described[e].curve.back()) })
+        {
+          if (p >= points.size())
+          {
+            topology.points[p] = end;
+          }
+        }
+      }
     }
     else
     {

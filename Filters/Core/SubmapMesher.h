@@ -48,7 +48,9 @@ struct EdgeDescription
 /// Describes the edge with this chain of points (start vertex first; ids past the input's
 /// points are points the mesher added, at `positions`, one per chain point); `onBoundary`
 /// when one virtual face uses it (a piece of the face's boundary, walked in its loop's
-/// direction), not when two do (a split line or bridge).
+/// direction), not when two do (a split line or bridge). A point the mesher added at an end
+/// of a boundary edge (where a bend's split line meets the boundary) moves to that end of
+/// the edge's curve.
 using EdgeDescriber = std::function<EdgeDescription(
   const std::vector<std::size_t>& chain, const std::vector<Point2>& positions, bool onBoundary)>;
 

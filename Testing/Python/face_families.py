@@ -163,11 +163,3 @@ FAMILIES = {
     "star": _star,
     "arcs": _arcs,
 }
-
-
-def turn(loop, k):
-    """The angle in degrees between the edges into and out of point k of a closed loop."""
-    before, here, after = loop[k - 1], loop[k], loop[(k + 1) % len(loop)]
-    a = math.atan2(here[1] - before[1], here[0] - before[0])
-    b = math.atan2(after[1] - here[1], after[0] - here[0])
-    return abs((b - a + math.pi) % (2.0 * math.pi) - math.pi)

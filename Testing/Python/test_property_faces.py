@@ -44,13 +44,16 @@ import meshcheck
 
 ELEMENT_SIZE = 0.5
 RELATIVE_TOLERANCE = 1e-9
+#: Degrees: points turning by the feature angle within this may be corners or not.
+CORNER_ANGLE_MARGIN = 1e-6
 #: Faces of one input lie in rows this many apart, with gaps of this between them.
 GAP = 2.0
 ROW_WIDTH = 200.0
 
 
 class Face:
-    """One random face: its label (family:holes:seed:index), loops (m x 2 arrays, placed)."""
+    """One random face: its label (family:holes:seed:index), loops (m x 2 arrays, placed),
+    and what the checks compare with: its area, perimeter and size (its box's diagonal)."""
 
     def __init__(self, label):
         self.label = label
@@ -60,6 +63,19 @@ class Face:
         loops = face_families.FAMILIES[family]("%s:%s" % (seed, index), holes == "1")
         self.loops = [scale * numpy.array(loop, dtype=float) for loop in loops]
         self.offset = numpy.zeros(2)
+        edges = [numpy.roll(loop, -1, axis=0) - loop for loop in self.loops]
+        areas = [abs(0.5 * float(numpy.sum(loop[:, 0] * edge[:, 1] - loop[:, 1] * edge[:, 0])))
+                 for loop, edge in zip(self.loops, edges)]
+        self.area = areas[0] - sum(areas[1:])
+        self.perimeter = float(sum(numpy.sqrt((edge * edge).sum(axis=1)).sum() for edge in edges))
+        self.size = float(numpy.hypot(*self.extent()))
+        # The turn at each point, between the edges into and out of it, in degrees.
+        turns = []
+        for edge in edges:
+            heading = numpy.arctan2(edge[:, 1], edge[:, 0])
+            turns.append(numpy.degrees(numpy.abs(numpy.mod(heading - numpy.roll(heading, 1) + numpy.pi,
+                                                           2.0 * numpy.pi) - numpy.pi)))
+        self.turns = numpy.concatenate(turns)
 
     def place(self, offset):
         """Moves the face's lowest corner of its box to `offset` (where in a batch it lies:
@@ -75,21 +91,11 @@ class Face:
         points = numpy.concatenate(self.loops)
         return points.max(axis=0) - points.min(axis=0)
 
-    def size(self):
-        return float(numpy.linalg.norm(self.extent()))
-
-    def area(self):
-        areas = [abs(_shoelace(loop)) for loop in self.loops]
-        return areas[0] - sum(areas[1:])
-
     def corners(self, feature_angle):
-        """The input points that turn by more than the feature angle, k x 2."""
-        return numpy.array([loop[k] for loop in self.loops for k in range(len(loop))
-                            if face_families.turn(loop, k) > feature_angle]).reshape(-1, 2)
-
-
-def _shoelace(loop):
-    return 0.5 * float(numpy.sum(loop[:, 0] * numpy.roll(loop[:, 1], -1) - numpy.roll(loop[:, 0], -1) * loop[:, 1]))
+        """The input points that turn by more than the feature angle, k x 2 (by a margin:
+        a 12-facet circle turns by 30 degrees, and rounding decides whether stage 1 sees
+        more)."""
+        return numpy.concatenate(self.loops)[self.turns > feature_angle + CORNER_ANGLE_MARGIN]
 
 
 def labels(count, seed):
@@ -145,6 +151,7 @@ class Pipeline:
         self.partition.VerifyEveryPairOn()
         self.partition.SetInputConnection(self.diagram.GetOutputPort())
         self.mesher = vtkSubmapTFIMesher()
+        self.mesher.ComputeQualityOff()  # measured here, independently
         self.mesher.SetInputConnection(self.partition.GetOutputPort())
         self.errors = ErrorLog(self.marker, self.diagram, self.partition, self.mesher)
         self.warnings = 0
@@ -207,7 +214,7 @@ def check_partition(pipeline, faces):
     expected = _loop_areas_by_face(pipeline.marker.GetOutput(), len(faces))
     totals = numpy.bincount(face_of, weights=areas, minlength=len(faces))
     for index, face in enumerate(faces):
-        if abs(totals[index] - expected[index]) > RELATIVE_TOLERANCE * face.area():
+        if abs(totals[index] - expected[index]) > RELATIVE_TOLERANCE * face.area:
             problems.append((index, "partition", "virtual faces' area %.17g, stage 1's loops %.17g"
                              % (totals[index], expected[index])))
     return problems
@@ -248,7 +255,7 @@ def check_mesh(mesh, faces, feature_angle):
 
 
 def _face_problems(face, plane, boundary, quad_area, feature_angle):
-    size, area = face.size(), face.area()
+    size, area = face.size, face.area
     walk = meshcheck.boundary_walk(plane, boundary, face.loops)
     problems = []
     if walk["distance"] > RELATIVE_TOLERANCE * size:
@@ -270,8 +277,7 @@ def _face_problems(face, plane, boundary, quad_area, feature_angle):
     # The input points' distance from the mesh's boundary bounds what chords cut off.
     inputs = numpy.concatenate(face.loops)
     off = meshcheck.nearest_on_segments(inputs, plane[boundary[:, 0]], plane[boundary[:, 1]])[3].max()
-    perimeter = sum(numpy.linalg.norm(loop - numpy.roll(loop, -1, axis=0), axis=1).sum() for loop in face.loops)
-    allowed = RELATIVE_TOLERANCE * area + (perimeter * off if off > RELATIVE_TOLERANCE * size else 0.0)
+    allowed = RELATIVE_TOLERANCE * area + (face.perimeter * off if off > RELATIVE_TOLERANCE * size else 0.0)
     if abs(quad_area - area) > allowed:
         problems.append(("area", "the quads' area %.17g, the face's %.17g (%g allowed)" % (quad_area, area, allowed)))
     return problems

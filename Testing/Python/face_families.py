@@ -12,7 +12,7 @@ points closer than 1e-12 of the face's size), so any error of a stage on one is 
 - arcs: rectilinear clusters whose corners (reflex ones too) are filleted by circular arcs of
   2-10 facets, with round holes of 8-48 facets.
 
-Faces are 2-12 units across, for ElementSize 0.5."""
+Faces are 2-20 units across, for ElementSize 0.5."""
 import math
 import random
 
@@ -70,7 +70,7 @@ def _star(seed, holes):
     """A star face scaled by STAR_SCALE. Star-shaped about the origin, it holds the disc
     out to its edge nearest the origin: a hole is kept only inside that disc, STAR_HOLE_GAP
     from its rim (the holes keep apart by construction: centres 20 apart, radii up to 8)."""
-    loops = [[(x * STAR_SCALE, y * STAR_SCALE) for x, y in loop] for loop in random_star_loops(seed, holes)]
+    loops = [_apart([(x * STAR_SCALE, y * STAR_SCALE) for x, y in loop]) for loop in random_star_loops(seed, holes)]
     outer = loops[0]
     inside = min(_distance_to_segment((0.0, 0.0), a, b) for a, b in zip(outer, outer[1:] + outer[:1]))
     kept = [outer]
@@ -78,6 +78,17 @@ def _star(seed, holes):
         centre = [sum(c) / len(hole) for c in zip(*hole)]
         if math.hypot(*centre) + max(math.dist(centre, p) for p in hole) + STAR_HOLE_GAP <= inside:
             kept.append(hole)
+    return kept
+
+
+def _apart(loop):
+    """The loop without the points within 1e-9 of its size of the point kept before them
+    (random angles may fall that close; stage 1 refuses points within 1e-12)."""
+    reach = 1e-9 * max(math.dist(loop[0], p) for p in loop)
+    kept = [loop[0]]
+    for p in loop[1:]:
+        if math.dist(kept[-1], p) > reach and math.dist(loop[0], p) > reach:
+            kept.append(p)
     return kept
 
 

@@ -34,6 +34,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <map>
+#include <set>
 #include <utility>
 #include <vector>
 
@@ -228,11 +229,28 @@ BoundaryPlace NearestOnLoops(const std::vector<ags::Point2>& points,
   return best;
 }
 
-/// Aborts unless the mesh of the face (`loops` over `points`) keeps the mesh invariants
-/// (see the file's comment).
+/// Aborts unless the mesh of the face (`loops` over `points`, `vertex` per point) keeps the
+/// mesh invariants (see the file's comment).
 void CheckMesh(const std::vector<ags::Point2>& points, const std::vector<std::vector<std::size_t>>& loops,
-  const ags::SubmapMesh& mesh)
+  const std::vector<bool>& vertex, const ags::SubmapMesh& mesh)
 {
+  // Vertices keep their coordinates exactly (the core's mesh has no input boundary to move
+  // them to).
+  std::set<std::pair<double, double>> nodes;
+  for (const ags::Point2& node : mesh.nodes)
+  {
+    nodes.emplace(node.x, node.y);
+  }
+  for (const auto& loop : loops)
+  {
+    for (std::size_t id : loop)
+    {
+      if (vertex[id] && nodes.count({ points[id].x, points[id].y }) == 0)
+      {
+        Broken("a vertex of the face is no mesh node");
+      }
+    }
+  }
   double size = 0.0;
   double faceArea = 0.0;
   std::vector<double> loopLengths;
@@ -355,7 +373,7 @@ void CheckPartitionAndMesh(const VirtualEdgeGraph& graph, double elementSize, do
   ags::SubmapOptions options;
   options.elementSize = elementSize;
   options.maximumNodeCount = 100000;
-  CheckMesh(topology.points, graph.loops, ags::MeshSubmap(topology.points, vertex, parts, options));
+  CheckMesh(topology.points, graph.loops, vertex, ags::MeshSubmap(topology.points, vertex, parts, options));
 }
 
 /// The outer loop of a face without holes, every point a vertex, with the chords among its

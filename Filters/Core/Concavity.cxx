@@ -219,10 +219,18 @@ std::vector<VirtualVertex> VirtualVertices(
 }
 
 /// Adds the virtual vertices to the loop's nodes in arclength order; a virtual vertex that
-/// lands on a node (within `coincident`) relabels that node instead.
-Discretization Merge(
-  const Discretization& detection, std::vector<VirtualVertex> virtuals, double coincident)
+/// lands on a node (within `coincident`) relabels that node instead, the loop's first node
+/// too when the vertex lies just short of the loop's end (`length`), at the same point.
+Discretization Merge(const Discretization& detection, std::vector<VirtualVertex> virtuals,
+  double length, double coincident)
 {
+  for (VirtualVertex& vertex : virtuals)
+  {
+    if (vertex.parameter > length - coincident)
+    {
+      vertex.parameter -= length;
+    }
+  }
   std::sort(virtuals.begin(), virtuals.end(),
     [](const VirtualVertex& a, const VirtualVertex& b) { return a.parameter < b.parameter; });
   const std::vector<double>& parameters = detection.parameters;
@@ -380,7 +388,7 @@ ConcavityResult MarkConcavity(
       {
         std::vector<VirtualVertex> virtuals = VirtualVertices(curve, detection, flagged);
         result.virtualReflexCount += virtuals.size();
-        detection = Merge(detection, std::move(virtuals), 1e-9 * curve.Length());
+        detection = Merge(detection, std::move(virtuals), curve.Length(), 1e-9 * curve.Length());
       }
       markedLoop.nodes = std::move(detection.nodes);
       markedLoop.inputPlaces = std::move(detection.places);

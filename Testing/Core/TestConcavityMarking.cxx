@@ -313,4 +313,49 @@ TEST(CircularHoleConcavity, TinyHoleIsConcaveAllRoundAndGetsFourVirtualVerticesA
   }
 }
 
+TEST(SmoothHoleConcavity, AVirtualVertexJustShortOfTheLoopsEndIsItsFirstNode)
+{
+  // A 24-gon hole (radius 0.63, counter-clockwise as given; from Python.PropertyFaces'
+  // star:1:1:43191) at ElementSize 0.5: a virtual reflex vertex fell short of the loop's
+  // end by rounding, at its first node's point, and was added beside that node: a duplicate
+  // point, which stage 2 refused.
+  const Outline hole = {
+    { 54.61359563735474, 359.7480987442939 },
+    { 54.59224000902295, 359.9103108460249 },
+    { 54.52962847480655, 360.0614684610911 },
+    { 54.43002790729194, 360.19127044782556 },
+    { 54.30022592055751, 360.29087101534014 },
+    { 54.149068305491284, 360.3534825495566 },
+    { 53.98685620376027, 360.37483817788836 },
+    { 53.824644102029254, 360.3534825495566 },
+    { 53.67348648696303, 360.29087101534014 },
+    { 53.5436845002286, 360.19127044782556 },
+    { 53.44408393271399, 360.0614684610911 },
+    { 53.381472398497586, 359.9103108460249 },
+    { 53.360116770165796, 359.7480987442939 },
+    { 53.381472398497586, 359.58588664256285 },
+    { 53.44408393271399, 359.43472902749664 },
+    { 53.5436845002286, 359.3049270407622 },
+    { 53.67348648696303, 359.2053264732476 },
+    { 53.824644102029254, 359.1427149390312 },
+    { 53.98685620376027, 359.1213593106994 },
+    { 54.149068305491284, 359.1427149390312 },
+    { 54.30022592055751, 359.2053264732476 },
+    { 54.43002790729194, 359.3049270407622 },
+    { 54.52962847480655, 359.43472902749664 },
+    { 54.59224000902295, 359.58588664256285 }
+  };
+  const ags::ConcavityResult result =
+    Mark(Loops({ Rectangle(49.0, 354.7, 59.0, 364.7), hole }), 0.5);
+  ASSERT_EQ(result.faces.size(), 1u);
+  for (const ags::MarkedLoop& loop : result.faces[0].loops)
+  {
+    for (std::size_t i = 0; i < loop.nodes.size(); ++i)
+    {
+      const ags::Point2 next = loop.nodes[(i + 1) % loop.nodes.size()].position;
+      EXPECT_GT(ags::Length(next - loop.nodes[i].position), 1e-9) << "nodes " << i << " and the next coincide";
+    }
+  }
+}
+
 } // namespace

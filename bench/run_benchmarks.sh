@@ -62,3 +62,11 @@ echo
 # Gmsh (python3-gmsh, installed by scripts/setup.sh) runs in pvpython's process; every mesh
 # is judged by Testing/Python/meshcheck.py.
 PYTHONPATH="$build/python" pvpython "$here/bench/compare_gmsh.py" --data "$here/Data"
+echo
+echo "## Many faces in one call: threads, then MPI ranks"
+echo
+PYTHONPATH="$build/python" pvpython "$here/bench/many_faces.py" --faces 10000 --repeat 3 --data "$here/Data"
+# As root, Open MPI needs its two variables; --bind-to none: a rank bound to a busy core is slowed.
+OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 PYTHONPATH="$build/python" \
+  mpiexec -n 2 --oversubscribe --bind-to none pvbatch --symmetric "$here/bench/many_faces.py" \
+  --faces 10000 --repeat 3 --ranks --data "$here/Data"

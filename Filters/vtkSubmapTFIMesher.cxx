@@ -856,8 +856,9 @@ std::vector<MeshedFace> MeshFaces(
       {
         throw;
       }
-      // The sharp turns' corners left no integer interval assignment (a cycle of maps whose
-      // sides cannot all agree): the stage 1–3 vertices alone, as stage 3 gave them.
+      // The sharp turns' corners made the face unmeshable (mostly: no integer interval
+      // assignment, a cycle of maps whose sides cannot all agree): the stage 1–3 vertices
+      // alone, as stage 3 gave them; an error there is the face's error.
       out.mesh = ags::MeshSubmap(planar, isStageVertex, cycles, options, describe, faceName, pointName, faceProgress);
     }
     if (findBoundary)

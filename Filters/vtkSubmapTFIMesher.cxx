@@ -22,12 +22,10 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMath.h"
-#include "vtkMeshQuality.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkQuad.h"
 #include "vtkSmartPointer.h"
 #include "vtkUnsignedCharArray.h"
 
@@ -886,67 +884,58 @@ std::vector<MeshedFace> MeshFaces(
   return meshed;
 }
 
-/// The output's quality summary by Verdict (vtkMeshQuality's per-cell function, on one
-/// reused quad per thread rather than a pass of the filter): the smallest scaled Jacobian
-/// and the share of quads whose angles are all within 5° of 90°. A planar quad's scaled
-/// Jacobian is the smallest sine of its corner angles, so its angles all lie in [85°, 95°]
-/// exactly when it is at least sin 85° (and no two corners coincide: Verdict measures a
-/// quad with two equal corners as a triangle): one measure instead of three (scaled
-/// Jacobian, minimum and maximum angle), each about 3,000 instructions a quad.
-/// Cells between abort checks while the quality is summed.
-constexpr vtkIdType QualityCellsPerAbortCheck = 65536;
+/// The output's quality summary: the smallest scaled Jacobian and the share of quads whose
+/// angles all lie within 5° of 90°. Each quad is measured in its face's plane, against the
+/// face's normal, by Verdict's definition (ags::QuadScaledJacobian: the smallest corner
+/// cross product over its edges' lengths). Verdict's own quad_scaled_jacobian
+/// (vtkMeshQuality) takes the normal of the quad itself, so a quad turned over reads as
+/// positive there: on bracket_fillet at ElementSize 1 it saw 35 of the 194 quads the
+/// smoother left inverted. A planar quad's scaled Jacobian is the smallest sine of its
+/// corner angles, so its angles all lie in [85°, 95°] exactly when it is at least sin 85°.
+/// Quads between abort checks while the quality is summed.
+constexpr std::size_t QualityCellsPerAbortCheck = 65536;
 
-/// Adds the quality summary to the field data, on `threads` threads; false when `algorithm`
-/// was asked to abort.
-bool AddQualitySummary(vtkAlgorithm* algorithm, vtkPolyData* mesh, vtkFieldData* fieldData, unsigned threads)
+/// Adds the quality summary of the faces' meshes to the field data, a face to a thread on
+/// `threads` threads; false when `algorithm` was asked to abort.
+bool AddQualitySummary(
+  vtkAlgorithm* algorithm, const std::vector<MeshedFace>& meshed, vtkFieldData* fieldData, unsigned threads)
 {
   const double orthogonalJacobian = std::sin(vtkMath::RadiansFromDegrees(85.0));
-  const agsvtk::PointReader pointOf(mesh->GetPoints());
-  vtkCellArray* polys = mesh->GetPolys();
-  const vtkTypeInt32* narrow = polys->IsStorage64Bit() ? nullptr : polys->GetConnectivityArray32()->GetPointer(0);
-  const vtkTypeInt64* wide = polys->IsStorage64Bit() ? polys->GetConnectivityArray64()->GetPointer(0) : nullptr;
-  const vtkIdType cells = mesh->GetNumberOfPolys();
-  const std::size_t chunks = ags::ThreadCount(threads, static_cast<std::size_t>(cells), QualityCellsPerAbortCheck);
-  std::vector<double> minimumOf(chunks, 1.0);
-  std::vector<vtkIdType> orthogonalOf(chunks, 0);
+  std::size_t quadCount = 0;
+  for (const MeshedFace& face : meshed)
+  {
+    quadCount += face.mesh.quads.size();
+  }
+  std::vector<double> minimumOf(meshed.size(), 1.0);
+  std::vector<std::size_t> orthogonalOf(meshed.size(), 0);
   std::atomic<bool> stop{ false };
-  ags::ForEachChunk(static_cast<std::size_t>(cells), chunks, [&](std::size_t chunk, std::size_t first, std::size_t last) {
-    vtkNew<vtkQuad> quad;
-    vtkPoints* corners = quad->GetPoints();
-    for (std::size_t c = first; c < last && !stop.load(); ++c)
+  const std::size_t faceThreads =
+    std::min(ags::ThreadCount(threads, quadCount, QualityCellsPerAbortCheck), std::max<std::size_t>(meshed.size(), 1));
+  ags::ForEachItem(meshed.size(), faceThreads, [&](std::size_t thread, std::size_t f) {
+    const ags::SubmapMesh& mesh = meshed[f].mesh;
+    const std::vector<ags::Point2>& n = mesh.nodes;
+    for (std::size_t q = 0; q < mesh.quads.size() && !stop.load(); ++q)
     {
       // The calling thread asks (VTK's abort flag is not thread-safe); the others follow.
-      if (chunk == 0 && (c - first) % QualityCellsPerAbortCheck == QualityCellsPerAbortCheck - 1 && algorithm->CheckAbort())
+      if (thread == 0 && q % QualityCellsPerAbortCheck == QualityCellsPerAbortCheck - 1 && algorithm->CheckAbort())
       {
         stop = true;
       }
-      ags::Vec3 p[4];
-      for (std::size_t k = 0; k < 4; ++k)
-      {
-        p[k] = pointOf(narrow ? narrow[4 * c + k] : wide[4 * c + k]);
-        corners->SetPoint(static_cast<vtkIdType>(k), p[k].x, p[k].y, p[k].z);
-      }
-      const double jacobian = vtkMeshQuality::QuadScaledJacobian(quad);
-      minimumOf[chunk] = std::min(minimumOf[chunk], jacobian);
-      bool distinct = true;
-      for (std::size_t k = 0; k < 4; ++k)
-      {
-        const ags::Vec3& a = p[k];
-        const ags::Vec3& b = p[(k + 1) % 4];
-        distinct = distinct && !(a.x == b.x && a.y == b.y && a.z == b.z);
-      }
-      orthogonalOf[chunk] += jacobian >= orthogonalJacobian && distinct ? 1 : 0;
+      const ags::Quad& quad = mesh.quads[q];
+      const double jacobian = ags::QuadScaledJacobian(n[quad[0]], n[quad[1]], n[quad[2]], n[quad[3]]);
+      minimumOf[f] = std::min(minimumOf[f], jacobian);
+      orthogonalOf[f] += jacobian >= orthogonalJacobian ? 1 : 0;
     }
-  });
-  if (stop)
+  }, [](std::size_t) {});
+  if (stop || algorithm->CheckAbort())
   {
     return false;
   }
-  const double minimum = cells > 0 ? *std::min_element(minimumOf.begin(), minimumOf.end()) : 0.0;
-  const vtkIdType orthogonal = std::accumulate(orthogonalOf.begin(), orthogonalOf.end(), vtkIdType{ 0 });
+  const double minimum = quadCount > 0 ? *std::min_element(minimumOf.begin(), minimumOf.end()) : 0.0;
+  const std::size_t orthogonal = std::accumulate(orthogonalOf.begin(), orthogonalOf.end(), std::size_t{ 0 });
   agsvtk::AddFieldValue(fieldData, "MinScaledJacobian", minimum);
   agsvtk::AddFieldValue(fieldData, "OrthogonalQuadPercent",
-    cells > 0 ? 100.0 * static_cast<double>(orthogonal) / static_cast<double>(cells) : 0.0);
+    quadCount > 0 ? 100.0 * static_cast<double>(orthogonal) / static_cast<double>(quadCount) : 0.0);
   return true;
 }
 
@@ -988,7 +977,7 @@ void vtkSubmapTFIMesher::MeshPartition(vtkPolyData* input, vtkPolyData* output)
   vtkFieldData* fieldData = output->GetFieldData();
   agsvtk::AddFieldValue(fieldData, "ElementSize", options.elementSize);
   if (this->ComputeQuality &&
-    !AddQualitySummary(this, output, fieldData, static_cast<unsigned>(this->NumberOfThreads)))
+    !AddQualitySummary(this, meshed, fieldData, static_cast<unsigned>(this->NumberOfThreads)))
   {
     output->Initialize(); // aborted: an empty output, as from the stages before
   }

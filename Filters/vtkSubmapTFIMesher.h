@@ -24,7 +24,9 @@
  * where a node is such a vertex, 0 elsewhere), and field data: `ElementSize`, the counts
  * per edge (`IntervalEdgeEnds`: output point ids of its two end vertices, `IntervalCount`,
  * `IntervalTarget`, `IntervalEdgeLength`), `IntervalComponentCount`, and the quality
- * summary computed by vtkMeshQuality: `MinScaledJacobian`, `OrthogonalQuadPercent`
+ * summary: `MinScaledJacobian` (Verdict's quad scaled Jacobian, measured against the face's
+ * normal: vtkMeshQuality's takes each quad's own normal and reads a quad turned over as
+ * positive), `OrthogonalQuadPercent`
  * (quads whose angles are all within 5° of 90°), `IrregularNodeCount` and
  * `IrregularNodePercent` (interior nodes with other than four edges), `QuadCount`,
  * `SmoothedCellCount`, `InvertedQuadCount` (quads the smoother left flat or inverted: a
@@ -33,7 +35,7 @@
  * (interpolated along the input edges), cell arrays on the quads (their face's) and, with
  * OutputBoundaryEdges, on boundary edges output as line cells (the input edge's).
  *
- * @sa vtkVirtualFacePartitioner vtkNotchDiagramBuilder vtkConcavityMarker vtkMeshQuality
+ * @sa vtkVirtualFacePartitioner vtkNotchDiagramBuilder vtkConcavityMarker
  */
 #ifndef vtkSubmapTFIMesher_h
 #define vtkSubmapTFIMesher_h
@@ -96,7 +98,8 @@ public:
 
   ///@{
   /**
-   * Compute the quality summary of the field data with vtkMeshQuality (default on).
+   * Compute the quality summary of the field data (default on): the scaled Jacobian of
+   * every quad, against its face's normal.
    */
   vtkSetMacro(ComputeQuality, bool);
   vtkGetMacro(ComputeQuality, bool);

@@ -272,7 +272,8 @@
         flows for chains of maps, GLPK for the rest). Output: quads sharing points across
         virtual faces, with cell data VirtualFaceId, FaceId and Smoothed, point data OnBoundary and VertexKind, and field data with the
         count of every edge and the quality summary (MinScaledJacobian, OrthogonalQuadPercent,
-        IrregularNodeCount) computed by vtkMeshQuality.
+        IrregularNodeCount, InvertedQuadCount); the scaled Jacobian is measured against the
+        face's normal, so that a quad turned over reads as negative.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -329,7 +330,7 @@
         <BooleanDomain name="bool"/>
         <Documentation>
           Compute the quality summary of the field data (MinScaledJacobian,
-          OrthogonalQuadPercent) with vtkMeshQuality.
+          OrthogonalQuadPercent): every quad's scaled Jacobian against its face's normal.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="OutputBoundaryEdges" command="SetOutputBoundaryEdges"

@@ -1,8 +1,11 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """A mesh is never silently wrong: the field value InvertedQuadCount is exactly the number of
-quads whose scaled Jacobian (vtkMeshQuality's) is at most 0, and stage 4 warns, naming the
-virtual faces, exactly when it is not 0 — on every bundled face at faces.json's element
-size, and on Data/Regression/arcs_inverted_quad.vtp (a filleted face of the property test,
+quads whose scaled Jacobian, against the face's normal (meshcheck's, independent of the
+filter), is at most 0, MinScaledJacobian is their smallest, and stage 4 warns, naming the
+virtual faces, exactly when the count is not 0 — on every bundled face at faces.json's
+element size, on bracket_fillet at ElementSize 1 (quads the smoother leaves turned over,
+which vtkMeshQuality's scaled Jacobian, taking each quad's own normal, reads as positive),
+and on Data/Regression/arcs_inverted_quad.vtp (a filleted face of the property test,
 Python.PropertyFaces, with one flat quad that the smoother cannot mend yet). And
 Data/Regression/arcs_small_fillets.vtp, whose fillets are smaller than the element size
 (no input point turns by more than the FeatureAngle, but the nodes of their
@@ -14,8 +17,9 @@ import unittest
 
 from vtkmodules.util.misc import calldata_type
 from vtkmodules.util.vtkConstants import VTK_STRING
-from vtkmodules.vtkFiltersVerdict import vtkMeshQuality
+from vtkmodules.util.numpy_support import vtk_to_numpy
 
+import meshcheck
 from agstest import FACES, read, stages
 from artgallerysubmap import vtkSubmapTFIMesher
 
@@ -30,25 +34,27 @@ class Warnings:
         self.messages.append(message)
 
 
-def flat_or_inverted(mesh):
-    quality = vtkMeshQuality()
-    quality.SetInputData(mesh)
-    quality.SetQuadQualityMeasureToScaledJacobian()
-    quality.Update()
-    values = quality.GetOutput().GetCellData().GetArray("Quality")
-    return sum(1 for c in range(values.GetNumberOfTuples()) if values.GetValue(c) <= 0.0)
+def scaled_jacobians(mesh):
+    """Every quad's scaled Jacobian against the normal of the (planar, xy) face."""
+    points = vtk_to_numpy(mesh.GetPoints().GetData())
+    quads = vtk_to_numpy(mesh.GetPolys().GetConnectivityArray()).reshape(-1, 4)
+    return meshcheck.min_scaled_jacobians(points, quads)
 
 
 class InvertedQuads(unittest.TestCase):
     def check(self, name, element_size):
         mesher = vtkSubmapTFIMesher()
+        mesher.SetNumberOfThreads(2)
         mesher.SetInputData(stages(read(name), element_size)[2])
         warnings = Warnings(mesher)
         mesher.Update()
         mesh = mesher.GetOutput()
         self.assertGreater(mesh.GetNumberOfCells(), 0, name)
-        counted = flat_or_inverted(mesh)
-        self.assertEqual(mesh.GetFieldData().GetArray("InvertedQuadCount").GetValue(0), counted, name)
+        jacobians = scaled_jacobians(mesh)
+        counted = int((jacobians <= 0.0).sum())
+        fields = mesh.GetFieldData()
+        self.assertEqual(fields.GetArray("InvertedQuadCount").GetValue(0), counted, name)
+        self.assertAlmostEqual(fields.GetArray("MinScaledJacobian").GetValue(0), jacobians.min(), delta=1e-9)
         inverted_warnings = [m for m in warnings.messages if "flat or inverted" in m]
         self.assertEqual(len(inverted_warnings), 1 if counted else 0, (name, warnings.messages))
         return counted, inverted_warnings
@@ -57,6 +63,11 @@ class InvertedQuads(unittest.TestCase):
         for face in FACES:
             with self.subTest(face=face["name"]):
                 self.check(face["name"], face["element_size"])
+
+    def test_quads_turned_over_are_seen(self):
+        counted, warnings = self.check("bracket_fillet", 1.0)
+        if counted:
+            self.assertIn("%d quads of the mesh are flat or inverted" % counted, warnings[0])
 
     def test_fillets_below_the_element_size_are_corners(self):
         counted, _ = self.check("Regression/arcs_small_fillets", 0.5)

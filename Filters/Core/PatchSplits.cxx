@@ -11,6 +11,8 @@ namespace
 {
 
 constexpr double StraightTolerance = 0.5; ///< degrees: a point turning less runs straight on
+/// Straight points in a row that a bend may hold (the nodes on one facet of a faceted arc).
+constexpr std::size_t MostStraightInABend = 8;
 
 double InteriorAngle(const std::vector<Point2>& points, const std::vector<std::size_t>& cycle, std::size_t i)
 {
@@ -73,16 +75,25 @@ std::optional<Bend> FindBend(const PatchSplit& split, double minimumTurn)
       {
         continue;
       }
+      // A faceted arc finer than its facets has straight points inside its bend (nodes on
+      // one facet): a few of them in a row do not end the run, a convex point or a longer
+      // straight stretch does; the run ends at its last concave point.
       double turn = 0.0;
       std::size_t length = 0;
-      for (std::size_t i = first; !split.vertexHint[cycle[i]]; i = (i + 1) % n, ++length)
+      std::size_t straightInARow = 0;
+      for (std::size_t i = first, walked = 0; !split.vertexHint[cycle[i]]; i = (i + 1) % n, ++walked)
       {
         const double angle = InteriorAngle(split.points, cycle, i);
-        if (angle <= 180.0 + StraightTolerance)
+        if (angle < 180.0 - StraightTolerance || (angle <= 180.0 + StraightTolerance && ++straightInARow > MostStraightInABend))
         {
           break;
         }
-        turn += angle - 180.0;
+        if (angle > 180.0 + StraightTolerance)
+        {
+          turn += angle - 180.0;
+          straightInARow = 0;
+          length = walked + 1;
+        }
       }
       if (turn >= minimumTurn)
       {

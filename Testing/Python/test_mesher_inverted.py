@@ -3,14 +3,16 @@
 quads whose scaled Jacobian, against the face's normal (meshcheck's, independent of the
 filter), is at most 0, MinScaledJacobian is their smallest, and stage 4 warns, naming the
 virtual faces, exactly when the count is not 0 — on every bundled face at faces.json's
-element size, on bracket_fillet at ElementSize 1 (quads the smoother leaves turned over,
+element size, on bracket_fillet at ElementSize 0.25 (quads the smoother leaves turned over,
 which vtkMeshQuality's scaled Jacobian, taking each quad's own normal, reads as positive),
 and on Data/Regression/arcs_inverted_quad.vtp (a filleted face of the property test,
 Python.PropertyFaces, with one flat quad that the smoother cannot mend yet). And
 Data/Regression/arcs_small_fillets.vtp, whose fillets are smaller than the element size
 (no input point turns by more than the FeatureAngle, but the nodes of their
 discretization do), has no flat quad: those nodes are the mesher's corners, as stage 3
-counts them (a polygon primitive put a corner on a straight side before).
+counts them (a polygon primitive put a corner on a straight side before). And
+bracket_fillet's faceted fillet is split as a bend at ElementSize 0.5, 1 and 4: five maps,
+no inverted quad.
 
 Run with pvpython, the build's python folder on PYTHONPATH and AGS_DATA naming Data/."""
 import unittest
@@ -65,9 +67,24 @@ class InvertedQuads(unittest.TestCase):
                 self.check(face["name"], face["element_size"])
 
     def test_quads_turned_over_are_seen(self):
-        counted, warnings = self.check("bracket_fillet", 1.0)
+        # At ElementSize 0.25 the fillet's bend is not split yet (more than
+        # PatchSplits' MostStraightInABend nodes on one of its facets): its map folds.
+        counted, warnings = self.check("bracket_fillet", 0.25)
         if counted:
             self.assertIn("%d quads of the mesh are flat or inverted" % counted, warnings[0])
+
+    def test_a_faceted_fillet_is_split_at_fine_sizes(self):
+        # Its nodes on one facet run straight: the bend goes on through them (it stopped
+        # there, and the map of the chamfered part folded: 194 inverted quads at 1).
+        for element_size in (0.5, 1.0, 4.0):
+            with self.subTest(element_size=element_size):
+                mesher = vtkSubmapTFIMesher()
+                mesher.SetInputData(stages(read("bracket_fillet"), element_size)[2])
+                mesher.Update()
+                fields = mesher.GetOutput().GetFieldData()
+                self.assertEqual(fields.GetArray("InvertedQuadCount").GetValue(0), 0)
+                self.assertEqual(fields.GetArray("MapFaceCount").GetValue(0), 5)
+                self.assertGreater(fields.GetArray("MinScaledJacobian").GetValue(0), 0.6)
 
     def test_fillets_below_the_element_size_are_corners(self):
         counted, _ = self.check("Regression/arcs_small_fillets", 0.5)

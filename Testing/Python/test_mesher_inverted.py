@@ -70,8 +70,10 @@ class InvertedQuads(unittest.TestCase):
         # At ElementSize 0.25 the fillet's bend is not split yet (more than
         # PatchSplits' MostStraightInABend nodes on one of its facets): its map folds.
         counted, warnings = self.check("bracket_fillet", 0.25)
-        if counted:
-            self.assertIn("%d quads of the mesh are flat or inverted" % counted, warnings[0])
+        # The case exists to show quads turned over being counted: once the mesher mends
+        # this face, this test needs another that still folds.
+        self.assertGreater(counted, 0, "bracket_fillet at 0.25 no longer folds: pick another case")
+        self.assertIn("%d quads of the mesh are flat or inverted" % counted, warnings[0])
 
     def test_a_faceted_fillet_is_split_at_fine_sizes(self):
         # Its nodes on one facet run straight: the bend goes on through them (it stopped
@@ -92,9 +94,9 @@ class InvertedQuads(unittest.TestCase):
 
     def test_a_face_the_smoother_cannot_untangle_yet(self):
         counted, warnings = self.check("Regression/arcs_inverted_quad", 0.5)
-        if counted:
-            self.assertIn("%d quads of the mesh are flat or inverted" % counted, warnings[0])
-            self.assertIn("in virtual faces", warnings[0])
+        self.assertGreater(counted, 0, "arcs_inverted_quad meshes cleanly now: pick another case for the warning")
+        self.assertIn("%d quads of the mesh are flat or inverted" % counted, warnings[0])
+        self.assertIn("in virtual faces", warnings[0])
 
 
 if __name__ == "__main__":

@@ -302,6 +302,12 @@ private:
   /// Cuts each dent line at the first earlier line it crosses (paper 4.2: extensions stop
   /// where they meet the boundary or each other).
   void StopAtEarlierLines(std::vector<SplitLine>& lines);
+  /// Gives the boundary ends of lines that lie within rounding of each other one place,
+  /// and moves an end within rounding of a node onto the node: two lines that reach one
+  /// boundary point along different paths (a dent line and a hole edge's extension) arrive
+  /// a few 1e-16 apart, and two pair vertices there would leave a segment of 1e-14 that
+  /// stage 3 refuses (or a sliver virtual face).
+  void MergeCloseEnds(std::vector<SplitLine>& lines) const;
 
   struct Wedge
   {
@@ -1036,6 +1042,7 @@ NotchDiagram DiagramBuilder::Notch()
   }
   // Multiloop faces (paper 5.5): a split line between two loops joins them; holes that no
   // split line reaches get bridges of their own, which cross no split line.
+  this->MergeCloseEnds(diagram.splitLines);
   diagram.bridges = JoinLoops(this->Edges, this->Options, diagram.splitLines);
   this->CountParts(diagram);
   return diagram;
@@ -1116,6 +1123,7 @@ NotchDiagram DiagramBuilder::Dent()
       }
     }
   }
+  this->MergeCloseEnds(diagram.splitLines);
   StopAtEarlierLines(diagram.splitLines);
   this->CountParts(diagram);
   return diagram;
@@ -1286,6 +1294,7 @@ NotchDiagram DiagramBuilder::Rectangles()
     diagram.splitLines.push_back(this->MakeLine(g, shorter->end, this->Factor(g, shorter->end), false));
   }
   // Every part is a rectangle now, so every hole is joined: no bridge is needed.
+  this->MergeCloseEnds(diagram.splitLines);
   StopAtEarlierLines(diagram.splitLines);
   this->CountParts(diagram);
   return diagram;
@@ -1336,6 +1345,43 @@ void DiagramBuilder::StopAtEarlierLines(std::vector<SplitLine>& lines)
       line.factor = SplitLineFactor(line.start, line.end, this->Edges.EdgesAt(this->Edges.Global(line.from)),
         { lines[hitLine].start - line.end, lines[hitLine].end - line.end }, this->Options.angleWeight,
         this->Options.lengthWeight, this->Edges.CharacteristicLength);
+    }
+  }
+}
+
+void DiagramBuilder::MergeCloseEnds(std::vector<SplitLine>& lines) const
+{
+  const double tolerance = 1e-9 * this->Edges.CharacteristicLength;
+  std::vector<std::size_t> inside; // lines that end inside a segment, in boundary order
+  for (std::size_t i = 0; i < lines.size(); ++i)
+  {
+    SplitLine& line = lines[i];
+    if (!(line.to.t > 0.0))
+    {
+      continue;
+    }
+    const std::size_t s = this->Edges.Global(line.to);
+    const double length = Length(this->Edges.Position(this->Edges.Next(s)) - this->Edges.Position(s));
+    if (line.to.t * length <= tolerance || (1.0 - line.to.t) * length <= tolerance)
+    {
+      const std::size_t node = line.to.t < 0.5 ? s : this->Edges.Next(s);
+      line.to = this->Edges.Place(node, 0.0);
+      line.end = this->Edges.Position(node);
+      continue;
+    }
+    inside.push_back(i);
+  }
+  auto place = [&](std::size_t i) { return std::make_tuple(lines[i].to.loop, lines[i].to.node, lines[i].to.t); };
+  std::sort(inside.begin(), inside.end(), [&](std::size_t a, std::size_t b) { return place(a) < place(b); });
+  for (std::size_t k = 1; k < inside.size(); ++k)
+  {
+    const SplitLine& previous = lines[inside[k - 1]];
+    SplitLine& line = lines[inside[k]];
+    if (line.to.loop == previous.to.loop && line.to.node == previous.to.node &&
+      Length(line.end - previous.end) <= tolerance)
+    {
+      line.to = previous.to;
+      line.end = previous.end;
     }
   }
 }

@@ -510,6 +510,32 @@ TEST(DentDiagram, OnAnLExtendsBothEdgesAtTheReflexVertex)
   EXPECT_EQ(d.diagram.partCount, 3u);
 }
 
+TEST(DentDiagram, LinesThatReachOneBoundaryPointShareItsPairVertex)
+{
+  // From the fuzzer: the edge down from the reflex vertex (100,100) and the hole's slanted
+  // edge extended from (60,40) both reach (100,0), 1.4e-14 apart after the face's rotation
+  // into its plane; two pair vertices there gave stage 3 a segment it refused as duplicate
+  // points, and the fuzzer's graph a sliver.
+  ags::NotchDiagramOptions options = Options(10.0);
+  options.type = ags::DiagramType::Dent;
+  const Diagrammed d = BuildDiagram(
+    { { { 0, 0 }, { 200, 0 }, { 200, 100 }, { 100, 100 }, { 100, 200 }, { 0, 40 } },
+      { { 40, 60 }, { 60, 60 }, { 60, 40 } } },
+    options);
+  std::vector<const SplitLine*> atTheCorner;
+  for (const SplitLine& line : d.diagram.splitLines)
+  {
+    if (line.endsOnLine == SplitLine::NoLine && SamePlace(d.End(line), { 100, 0, 0 }))
+    {
+      atTheCorner.push_back(&line);
+    }
+  }
+  ASSERT_EQ(atTheCorner.size(), 2u);
+  EXPECT_TRUE(atTheCorner[0]->to == atTheCorner[1]->to);
+  EXPECT_EQ(atTheCorner[0]->end.x, atTheCorner[1]->end.x);
+  EXPECT_EQ(atTheCorner[0]->end.y, atTheCorner[1]->end.y);
+}
+
 TEST(NotchVisibility, NoLinePassesThroughABoundaryNode)
 {
   // A cluster of unit cells scaled by 1.3198006987453332 (from Python.PropertyFaces): the

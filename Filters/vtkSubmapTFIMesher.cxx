@@ -708,11 +708,14 @@ void WarnOfInvertedQuads(vtkSubmapTFIMesher* self, const std::vector<MeshedFace>
   {
     list += (k > 0 ? ", " : "") + names[k];
   }
-  vtkWarningWithObjectMacro(self, << inverted << " quads of the mesh are flat or inverted (scaled Jacobian <= 0; "
-                                  << "InvertedQuadCount), in virtual faces " << list
-                                  << (names.size() > NamesShown ? " and more" : "")
-                                  << ": the smoother could not untangle them. A smaller ElementSize, or "
-                                  << "split lines given by hand, may give these faces a mesh.");
+  const bool oneQuad = inverted == 1;
+  const bool oneFace = names.size() == 1;
+  vtkWarningWithObjectMacro(self, << inverted << (oneQuad ? " quad of the mesh is" : " quads of the mesh are")
+                                  << " flat or inverted (scaled Jacobian <= 0; InvertedQuadCount), in virtual face"
+                                  << (oneFace ? " " : "s ") << list << (names.size() > NamesShown ? " and more" : "")
+                                  << ": the smoother could not untangle " << (oneQuad ? "it" : "them")
+                                  << ". Another ElementSize, or split lines given by hand, may give "
+                                  << (oneFace ? "this face" : "these faces") << " a mesh.");
 }
 
 /// Reads the partition and meshes each face (throws ags::InputError, ags::Aborted); finds

@@ -43,6 +43,12 @@ Point2 TangentAlong(Point2 radius, Point2 along)
   return Dot(tangent, along) >= 0.0 ? tangent : -1.0 * tangent;
 }
 
+enum class BendSide
+{
+  Concave, ///< away from the face
+  Convex   ///< towards it
+};
+
 struct Bend
 {
   std::size_t cycle = 0;
@@ -51,8 +57,16 @@ struct Bend
   Point2 after;            ///< direction of the boundary leaving it
 };
 
-/// The first concave bend of the cycles that turns by at least `minimumTurn`.
-std::optional<Bend> FindBend(const PatchSplit& split, double minimumTurn)
+/// How far the boundary turns away from the face at point i of the cycle (concave bends),
+/// or towards it (convex ones), in degrees.
+double TurnAt(const PatchSplit& split, const std::vector<std::size_t>& cycle, std::size_t i, BendSide side)
+{
+  const double angle = InteriorAngle(split.points, cycle, i);
+  return side == BendSide::Concave ? angle - 180.0 : 180.0 - angle;
+}
+
+/// The first bend of the cycles to `side` that turns by at least `minimumTurn`.
+std::optional<Bend> FindBend(const PatchSplit& split, double minimumTurn, BendSide side)
 {
   for (std::size_t c = 0; c < split.cycles.size(); ++c)
   {
@@ -67,30 +81,30 @@ std::optional<Bend> FindBend(const PatchSplit& split, double minimumTurn)
     {
       continue; // no vertex: a smooth loop, which the topology gives vertices of its own
     }
-    // Runs of concave non-vertex points, walking from a vertex.
+    // Runs of non-vertex points turning to `side`, walking from a vertex.
     for (std::size_t k = 1; k <= n; ++k)
     {
       std::size_t first = (start + k) % n;
-      if (split.vertexHint[cycle[first]] || InteriorAngle(split.points, cycle, first) <= 180.0 + StraightTolerance)
+      if (split.vertexHint[cycle[first]] || TurnAt(split, cycle, first, side) <= StraightTolerance)
       {
         continue;
       }
       // A faceted arc finer than its facets has straight points inside its bend (nodes on
-      // one facet): a few of them in a row do not end the run, a convex point or a longer
-      // straight stretch does; the run ends at its last concave point.
+      // one facet): a few of them in a row do not end the run, a point turning the other
+      // way or a longer straight stretch does; the run ends at its last turning point.
       double turn = 0.0;
       std::size_t length = 0;
       std::size_t straightInARow = 0;
       for (std::size_t i = first, walked = 0; !split.vertexHint[cycle[i]]; i = (i + 1) % n, ++walked)
       {
-        const double angle = InteriorAngle(split.points, cycle, i);
-        if (angle < 180.0 - StraightTolerance || (angle <= 180.0 + StraightTolerance && ++straightInARow > MostStraightInABend))
+        const double turnHere = TurnAt(split, cycle, i, side);
+        if (turnHere < -StraightTolerance || (turnHere <= StraightTolerance && ++straightInARow > MostStraightInABend))
         {
           break;
         }
-        if (angle > 180.0 + StraightTolerance)
+        if (turnHere > StraightTolerance)
         {
-          turn += angle - 180.0;
+          turn += turnHere;
           straightInARow = 0;
           length = walked + 1;
         }
@@ -102,7 +116,7 @@ std::optional<Bend> FindBend(const PatchSplit& split, double minimumTurn)
         for (std::size_t step = 0; step < length; ++step)
         {
           const std::size_t i = (first + step) % n;
-          walked += InteriorAngle(split.points, cycle, i) - 180.0;
+          walked += TurnAt(split, cycle, i, side);
           middle = i;
           if (walked >= 0.5 * turn)
           {
@@ -481,7 +495,7 @@ PatchSplit SplitConcaveBends(std::vector<Point2> points, std::vector<bool> verte
   {
     split.origin[c] = c;
   }
-  while (const std::optional<Bend> bend = FindBend(split, minimumTurn))
+  while (const std::optional<Bend> bend = FindBend(split, minimumTurn, BendSide::Concave))
   {
     const std::size_t vertex = split.cycles[bend->cycle][bend->middle];
     // The bend's middle is a vertex from now on, cut or not, so it is not found again.
@@ -490,6 +504,14 @@ PatchSplit SplitConcaveBends(std::vector<Point2> points, std::vector<bool> verte
     Cut(split, vertex, -1.0 * bend->after, snapDistance);
   }
   return split;
+}
+
+void MarkConvexBends(PatchSplit& split, double minimumTurn)
+{
+  while (const std::optional<Bend> bend = FindBend(split, minimumTurn, BendSide::Convex))
+  {
+    split.vertexHint[split.cycles[bend->cycle][bend->middle]] = true;
+  }
 }
 
 } // namespace ags

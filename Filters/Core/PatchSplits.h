@@ -2,7 +2,7 @@
 /**
  * @file PatchSplits.h
  * @brief Splits of virtual faces that no map or primitive meshes well, before meshing:
- * at concave bends, and round faces into an O-grid.
+ * at concave bends, and round faces into an O-grid; vertices at convex bends.
  *
  * A concave bend is a run of boundary points, none a vertex, each turning away from the
  * face by less than the reflex rule of stage 1 but together by a right angle or so: a
@@ -38,6 +38,13 @@ struct PatchSplit
 /// otherwise a point is inserted where it meets it, in every cycle along that segment.
 PatchSplit SplitConcaveBends(std::vector<Point2> points, std::vector<bool> vertexHint,
   std::vector<std::vector<std::size_t>> cycles, double minimumTurn, double snapDistance);
+
+/// Makes the middle of every convex bend that turns by `minimumTurn` degrees or more a
+/// vertex (and of each half of a bend that turns by twice that, and so on): a fillet that
+/// stage 1 found mild at the element size is a corner of the face at the mesh's scale,
+/// and without a vertex there no map could put a corner in it (a face rounded at two
+/// corners had two vertices, and got a corner on a straight side).
+void MarkConvexBends(PatchSplit& split, double minimumTurn);
 
 /// Splits each cycle with fewer than three corners (interior angles below
 /// `cornerAngle` degrees at its vertices: a disk, an oval, a stadium, a half-disk) into an

@@ -524,6 +524,86 @@ std::vector<std::vector<std::size_t>> BoundaryLoops(std::size_t pointCount,
   return loops;
 }
 
+/// How far around a quad still tangled after its face's smoothing the second pass reaches,
+/// in cells.
+constexpr int TangleRings = 3;
+
+bool Inverted(const SubmapMesh& mesh, const Quad& quad)
+{
+  const std::vector<Point2>& n = mesh.nodes;
+  return QuadScaledJacobian(n[quad[0]], n[quad[1]], n[quad[2]], n[quad[3]]) <= 0.0;
+}
+
+std::size_t InvertedQuadsIn(const SubmapMesh& mesh, std::size_t firstQuad, std::size_t endQuad)
+{
+  return static_cast<std::size_t>(std::count_if(mesh.quads.begin() + static_cast<std::ptrdiff_t>(firstQuad),
+    mesh.quads.begin() + static_cast<std::ptrdiff_t>(endQuad), [&](const Quad& q) { return Inverted(mesh, q); }));
+}
+
+/// Smooths the quads from `firstQuad` on, moving the nodes `movable` (ascending ids), and
+/// marks those whose nodes moved as smoothed. Returns how many are still flat or inverted.
+std::size_t SmoothQuads(SubmapMesh& mesh, std::size_t firstQuad, const std::vector<std::size_t>& movable, int iterations)
+{
+  const std::vector<Quad> quads(mesh.quads.begin() + static_cast<std::ptrdiff_t>(firstQuad), mesh.quads.end());
+  const std::vector<bool> moved = SmoothInterior(mesh.nodes, movable, quads, iterations);
+  for (std::size_t q = 0; q < quads.size(); ++q)
+  {
+    for (std::size_t node : quads[q])
+    {
+      const auto at = std::lower_bound(movable.begin(), movable.end(), node);
+      if (at != movable.end() && *at == node && moved[static_cast<std::size_t>(at - movable.begin())])
+      {
+        mesh.smoothed[firstQuad + q] = 1;
+      }
+    }
+  }
+  return InvertedQuadsIn(mesh, firstQuad, mesh.quads.size());
+}
+
+/// The nodes within `rings` cells of an inverted quad, ascending, but those on the input
+/// boundary and the topology's vertices (which stay where stages 1–3 put them).
+std::vector<std::size_t> NodesNearInvertedQuads(const SubmapMesh& mesh, int rings)
+{
+  std::vector<std::vector<std::size_t>> quadsOf(mesh.nodes.size());
+  std::vector<bool> near(mesh.nodes.size(), false);
+  for (std::size_t q = 0; q < mesh.quads.size(); ++q)
+  {
+    for (std::size_t node : mesh.quads[q])
+    {
+      quadsOf[node].push_back(q);
+      near[node] = near[node] || Inverted(mesh, mesh.quads[q]);
+    }
+  }
+  for (int ring = 0; ring < rings; ++ring)
+  {
+    std::vector<bool> grown = near;
+    for (std::size_t node = 0; node < mesh.nodes.size(); ++node)
+    {
+      if (!near[node])
+      {
+        continue;
+      }
+      for (std::size_t q : quadsOf[node])
+      {
+        for (std::size_t other : mesh.quads[q])
+        {
+          grown[other] = true;
+        }
+      }
+    }
+    near = std::move(grown);
+  }
+  std::vector<std::size_t> movable;
+  for (std::size_t node = mesh.vertexSource.size(); node < mesh.nodes.size(); ++node)
+  {
+    if (near[node] && !mesh.onBoundary[node])
+    {
+      movable.push_back(node);
+    }
+  }
+  return movable;
+}
+
 } // namespace
 
 std::vector<double> GradedPositions(double length, int count, double startSize, double endSize)
@@ -582,11 +662,13 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
   ReportProgress(progress, 0.01);
   PatchSplit split = SplitConcaveBends(
     points, vertexHint, cycles, options.bendTurn, 0.3 * options.elementSize);
+  MarkConvexBends(split, options.bendTurn);
   ReportProgress(progress, 0.02);
   SplitRoundFaces(split, RoundFaceCornerAngle);
   ReportProgress(progress, 0.025);
   SubmapTopology topology =
-    BuildSubmapTopology(split.points, split.vertexHint, split.cycles, PartOf(progress, 0.025, 0.035));
+    BuildSubmapTopology(
+      split.points, split.vertexHint, split.cycles, options.elementSize, PartOf(progress, 0.025, 0.035));
   ReportProgress(progress, 0.035);
   PickCorners(topology);
   ReportProgress(progress, 0.04);
@@ -902,27 +984,24 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
     // 0 smooths only inverted cells: cells at or below it.
     if (AnyScaledJacobianBelow(mesh.nodes, mesh.quads, firstQuad, options.smoothingThreshold))
     {
-      const std::vector<Quad> faceQuads(mesh.quads.begin() + static_cast<std::ptrdiff_t>(firstQuad), mesh.quads.end());
-      const std::vector<bool> moved =
-        SmoothInterior(mesh.nodes, firstNode, faceQuads, options.smoothingIterations);
-      std::size_t inverted = 0;
-      for (std::size_t q = 0; q < faceQuads.size(); ++q)
-      {
-        const Quad& quad = faceQuads[q];
-        for (std::size_t node : quad)
-        {
-          if (node >= firstNode && moved[node - firstNode])
-          {
-            mesh.smoothed[firstQuad + q] = 1;
-          }
-        }
-        const std::vector<Point2>& n = mesh.nodes;
-        inverted += QuadScaledJacobian(n[quad[0]], n[quad[1]], n[quad[2]], n[quad[3]]) <= 0.0 ? 1 : 0;
-      }
-      mesh.faceInvertedQuads.back() = inverted;
+      std::vector<std::size_t> movable(mesh.nodes.size() - firstNode);
+      std::iota(movable.begin(), movable.end(), firstNode);
+      mesh.faceInvertedQuads.back() = SmoothQuads(mesh, firstQuad, movable, options.smoothingIterations);
     }
     mesh.faceTypes.push_back(face.type);
     ReportProgress(progress, 0.3 + 0.7 * static_cast<double>(f + 1) / static_cast<double>(topology.faces.size()));
+  }
+  // A face's own smoothing moves only its interior nodes, so a cell pinned by the nodes of
+  // a split line (a fan towards a short side, a sliver at a concave fillet) may stay
+  // tangled: then the nodes around it move, those inside split lines included.
+  if (std::accumulate(mesh.faceInvertedQuads.begin(), mesh.faceInvertedQuads.end(), std::size_t{ 0 }) > 0)
+  {
+    SmoothQuads(mesh, 0, NodesNearInvertedQuads(mesh, TangleRings), options.smoothingIterations);
+    for (std::size_t f = 0; f < mesh.faceQuadEnd.size(); ++f)
+    {
+      const std::size_t first = f == 0 ? 0 : mesh.faceQuadEnd[f - 1];
+      mesh.faceInvertedQuads[f] = InvertedQuadsIn(mesh, first, mesh.faceQuadEnd[f]);
+    }
   }
   mesh.seconds.fill = clock.Lap();
   return mesh;

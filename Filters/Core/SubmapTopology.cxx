@@ -196,7 +196,26 @@ std::size_t PointAlong(const SubmapTopology& topology, const EdgeUse& use, std::
   return use.forward ? chain[steps] : chain[chain.size() - 1 - steps];
 }
 
-void ComputeAngles(const SubmapTopology& topology, TopologyFace& face)
+/// The first point of the use at least `distance` from its start along it, but not past
+/// half its length (the vertex at its other end measures its own angle there).
+std::size_t PointAtDistance(const SubmapTopology& topology, const EdgeUse& use, double distance)
+{
+  const std::vector<std::size_t>& chain = topology.edges[use.edge].points;
+  const double reach = std::min(distance, 0.5 * topology.edges[use.edge].length);
+  double walked = 0.0;
+  std::size_t steps = 1;
+  for (; steps + 1 < chain.size(); ++steps)
+  {
+    walked += Length(Direction(topology, PointAlong(topology, use, steps - 1), PointAlong(topology, use, steps)));
+    if (walked >= reach)
+    {
+      break;
+    }
+  }
+  return PointAlong(topology, use, steps);
+}
+
+void ComputeAngles(const SubmapTopology& topology, TopologyFace& face, double angleScale)
 {
   const std::size_t m = face.uses.size();
   face.angles.assign(m, 180.0);
@@ -204,9 +223,9 @@ void ComputeAngles(const SubmapTopology& topology, TopologyFace& face)
   {
     const EdgeUse& in = face.uses[(i + m - 1) % m];
     const std::size_t vertex = PointAlong(topology, face.uses[i], 0);
-    // The in-use's point before the vertex: one step back from its end.
-    const std::size_t before = PointAlong(topology, EdgeUse{ in.edge, !in.forward }, 1);
-    face.angles[i] = CounterClockwiseAngle(Direction(topology, vertex, PointAlong(topology, face.uses[i], 1)),
+    const std::size_t before = PointAtDistance(topology, EdgeUse{ in.edge, !in.forward }, angleScale);
+    face.angles[i] = CounterClockwiseAngle(
+      Direction(topology, vertex, PointAtDistance(topology, face.uses[i], angleScale)),
       Direction(topology, vertex, before));
   }
 }
@@ -300,7 +319,7 @@ constexpr std::size_t CyclesPerReport = 1024;
 
 SubmapTopology BuildSubmapTopology(const std::vector<Point2>& points,
   const std::vector<bool>& vertexHint, const std::vector<std::vector<std::size_t>>& cycles,
-  const ProgressCallback& progress)
+  double angleScale, const ProgressCallback& progress)
 {
   SubmapTopology topology;
   topology.points = points;
@@ -365,7 +384,7 @@ SubmapTopology BuildSubmapTopology(const std::vector<Point2>& points,
   for (std::size_t f = 0; f < topology.faces.size(); ++f)
   {
     angleProgress(f);
-    ComputeAngles(topology, topology.faces[f]);
+    ComputeAngles(topology, topology.faces[f], angleScale);
   }
   return topology;
 }

@@ -45,7 +45,7 @@ enum class PatchType
 struct TopologyFace
 {
   std::vector<EdgeUse> uses;      ///< counter-clockwise, face on the left
-  std::vector<double> angles;     ///< interior angle (degrees) at the start of each use
+  std::vector<double> angles;     ///< interior angle (degrees) at the start of each use, at the mesh's scale
   /// Indices into `uses` where a logical side starts (the picked corners), in order.
   std::vector<std::size_t> corners;
   PatchType type = PatchType::Map;
@@ -62,11 +62,14 @@ struct SubmapTopology
 /// Builds the topology. A point is a vertex when `vertexHint[p]` is set (a stage 1–3
 /// vertex: corner, reflex, pair, interior or bridge vertex) or when it meets other than
 /// two edges. Faces with fewer than three vertices get vertices inserted at the middle of
-/// their longest edges. Reports progress every thousand faces or so; throws Aborted when
+/// their longest edges. Each interior angle is measured at the mesh's scale: towards the
+/// points `angleScale` along the edges (at most half of each), as the cells at the vertex
+/// will see it, since a fillet finer than a cell is a corner to them, and a vertex in a
+/// large arc a side. Reports progress every thousand faces or so; throws Aborted when
 /// `progress` asks to stop.
 SubmapTopology BuildSubmapTopology(const std::vector<Point2>& points,
   const std::vector<bool>& vertexHint, const std::vector<std::vector<std::size_t>>& cycles,
-  const ProgressCallback& progress = {});
+  double angleScale, const ProgressCallback& progress = {});
 
 /// Picks each face's logical corners and its patch type, to keep the cells closest to
 /// squares: every choice of k corners (a map for k = 4, a polygon primitive otherwise) is

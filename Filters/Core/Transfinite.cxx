@@ -251,10 +251,10 @@ std::size_t FillPatch(const std::array<std::vector<std::size_t>, 4>& sides,
 /// Sweeps of the untangling step at most, after the centroids, and of the centroids after it.
 constexpr int UntanglingSweeps = 8;
 
-std::vector<bool> SmoothInterior(std::vector<Point2>& nodes, std::size_t firstMovable,
+std::vector<bool> SmoothInterior(std::vector<Point2>& nodes, const std::vector<std::size_t>& movable,
   const std::vector<Quad>& quads, int iterations)
 {
-  const std::size_t movableCount = nodes.size() - firstMovable;
+  const std::size_t movableCount = movable.size();
   std::vector<bool> moved(movableCount, false);
   // Cells and neighbours of each movable node.
   std::vector<std::vector<std::size_t>> cellsOf(movableCount);
@@ -264,11 +264,12 @@ std::vector<bool> SmoothInterior(std::vector<Point2>& nodes, std::size_t firstMo
     for (std::size_t k = 0; k < 4; ++k)
     {
       const std::size_t node = quads[c][k];
-      if (node < firstMovable)
+      const auto at = std::lower_bound(movable.begin(), movable.end(), node);
+      if (at == movable.end() || *at != node)
       {
         continue;
       }
-      const std::size_t local = node - firstMovable;
+      const std::size_t local = static_cast<std::size_t>(at - movable.begin());
       cellsOf[local].push_back(c);
       for (std::size_t neighbour : { quads[c][(k + 1) % 4], quads[c][(k + 3) % 4] })
       {
@@ -300,7 +301,7 @@ std::vector<bool> SmoothInterior(std::vector<Point2>& nodes, std::size_t firstMo
       {
         continue;
       }
-      Point2& node = nodes[firstMovable + local];
+      Point2& node = nodes[movable[local]];
       const Point2 before = node;
       const double worstBefore = worstCell(local);
       if (!target(local, worstBefore, node))
@@ -340,7 +341,7 @@ std::vector<bool> SmoothInterior(std::vector<Point2>& nodes, std::size_t firstMo
     {
       reach = std::max(reach, Length(nodes[neighbour] - node));
     }
-    node = UntangledPosition(nodes, firstMovable + local, quads, cellsOf[local], reach);
+    node = UntangledPosition(nodes, movable[local], quads, cellsOf[local], reach);
     return true;
   };
   auto laplacian = [&](int sweeps) {

@@ -43,13 +43,14 @@ double MinimumScaledJacobian(const std::vector<Point2>& nodes, const std::vector
 bool AnyScaledJacobianBelow(const std::vector<Point2>& nodes, const std::vector<Quad>& quads,
   std::size_t firstQuad, double threshold);
 
-/// Smart Laplacian smoothing of the nodes [firstMovable, nodes.size()) over the quads: a
+/// Smart Laplacian smoothing of the nodes `movable` (ascending ids) over the quads: a
 /// node moves to the centroid of its neighbours only where that raises (or keeps) the
 /// smallest scaled Jacobian of its cells, so good cells are never made worse. A node with
 /// an inverted cell that the centroid does not untangle moves instead to where the smallest
 /// corner area of its cells is largest (a linear program: local optimization-based
-/// untangling), if that raises their smallest scaled Jacobian. Returns the nodes that moved.
-std::vector<bool> SmoothInterior(std::vector<Point2>& nodes, std::size_t firstMovable,
+/// untangling), if that raises their smallest scaled Jacobian. Returns, per node of `movable`,
+/// whether it moved.
+std::vector<bool> SmoothInterior(std::vector<Point2>& nodes, const std::vector<std::size_t>& movable,
   const std::vector<Quad>& quads, int iterations);
 
 } // namespace ags

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Stage 4's core: corner picking, transfinite interpolation, primitives, interval
 // constraints, node alignment along chains of maps, frozen counts and smoothing.
+#include "PatchSplits.h"
 #include "SubmapMesher.h"
 #include "SubmapTopology.h"
 #include "Transfinite.h"
@@ -11,6 +12,7 @@
 #include <cmath>
 #include <cstddef>
 #include <map>
+#include <numeric>
 #include <set>
 #include <utility>
 #include <vector>
@@ -160,7 +162,7 @@ TEST(PickCorners, RectanglesAreMapsAndTrianglesArePrimitives)
       cycle[k] = k;
     }
     ags::SubmapTopology topology =
-      ags::BuildSubmapTopology(polygon, std::vector<bool>(polygon.size(), true), { cycle });
+      ags::BuildSubmapTopology(polygon, std::vector<bool>(polygon.size(), true), { cycle }, 1.0);
     ags::PickCorners(topology);
     return std::make_pair(topology.faces[0].type, topology.faces[0].corners.size());
   };
@@ -170,6 +172,68 @@ TEST(PickCorners, RectanglesAreMapsAndTrianglesArePrimitives)
   EXPECT_EQ(typeOf({ { 0, 0 }, { 4, 0 }, { 0, 4 } }), std::make_pair(ags::PatchType::Polygon, std::size_t{ 3 }));
   // A chamfered rectangle (90, 90, 135, 135, 90): a map keeps better angles than a pentagon.
   EXPECT_EQ(typeOf({ { 0, 0 }, { 4, 0 }, { 4, 3 }, { 3, 4 }, { 0, 4 } }).first, ags::PatchType::Map);
+}
+
+/// A 4 x 2 rectangle whose lower right corner is rounded by a quarter circle of radius
+/// 0.5 in 4 chords, counter-clockwise from (0, 0); only its other corners are vertices.
+std::pair<std::vector<Point2>, std::vector<bool>> RoundedAtTheLowerRight()
+{
+  std::vector<Point2> points{ { 0, 0 } };
+  for (int k = 0; k <= 4; ++k)
+  {
+    const double a = -0.5 * ags::Pi + 0.125 * ags::Pi * k;
+    points.push_back(Point2{ 3.5, 0.5 } + 0.5 * Point2{ std::cos(a), std::sin(a) });
+  }
+  points.push_back({ 4, 2 });
+  points.push_back({ 0, 2 });
+  std::vector<bool> vertex(points.size(), false);
+  vertex[0] = vertex[6] = vertex[7] = true;
+  return { points, vertex };
+}
+
+TEST(MarkConvexBends, AFilletTurningARightAngleGetsAVertexAtItsMiddle)
+{
+  const auto [points, vertex] = RoundedAtTheLowerRight();
+  ags::PatchSplit split{ points, vertex, { std::vector<std::size_t>(points.size()) }, { 0 } };
+  std::iota(split.cycles[0].begin(), split.cycles[0].end(), std::size_t{ 0 });
+  ags::MarkConvexBends(split, 60.0);
+  // The arc's middle: the third of its five points.
+  std::vector<bool> expected = vertex;
+  expected[3] = true;
+  EXPECT_EQ(split.vertexHint, expected);
+  // Below the turn asked for, nothing.
+  ags::PatchSplit unchanged{ points, vertex, split.cycles, { 0 } };
+  ags::MarkConvexBends(unchanged, 100.0);
+  EXPECT_EQ(unchanged.vertexHint, vertex);
+}
+
+TEST(BuildSubmapTopology, MeasuresAnglesAtTheMeshScale)
+{
+  auto [points, vertex] = RoundedAtTheLowerRight();
+  vertex[3] = true;
+  std::vector<std::size_t> cycle(points.size());
+  std::iota(cycle.begin(), cycle.end(), std::size_t{ 0 });
+  auto angleAtTheFillet = [&](double scale) {
+    const ags::SubmapTopology topology = ags::BuildSubmapTopology(points, vertex, { cycle }, scale);
+    const ags::TopologyFace& face = topology.faces[0];
+    for (std::size_t i = 0; i < face.uses.size(); ++i)
+    {
+      if (ags::PointsOfUse(topology, face.uses[i]).front() == 3)
+      {
+        return face.angles[i];
+      }
+    }
+    return -1.0;
+  };
+  // Between its chords, 157.5 degrees; to the cells of a mesh coarser than the fillet,
+  // whose first nodes lie past it on the straight sides, nearly a right angle.
+  EXPECT_NEAR(angleAtTheFillet(1e-3), 157.5, 1e-9);
+  EXPECT_LT(angleAtTheFillet(1.0), 120.0);
+  // PickCorners then makes the rounded rectangle a map with its corners in the fillets.
+  ags::SubmapTopology topology = ags::BuildSubmapTopology(points, vertex, { cycle }, 1.0);
+  ags::PickCorners(topology);
+  EXPECT_EQ(topology.faces[0].type, ags::PatchType::Map);
+  EXPECT_EQ(topology.faces[0].corners.size(), 4u);
 }
 
 TEST(MeshSubmap, AnLShapeGetsStraightRightAnglesAndConformingCells)
@@ -419,7 +483,7 @@ TEST(SmoothInterior, UntanglesAnInvertedNodeAndLeavesGoodCellsAlone)
   std::vector<Point2> nodes{ { 0, 0 }, { 1, 0 }, { 2, 0 }, { 0, 1 }, { 2, 1 }, { 0, 2 }, { 1, 2 }, { 2, 2 }, { 1.9, 1.95 } };
   const std::vector<ags::Quad> quads{ { 0, 1, 8, 3 }, { 1, 2, 4, 8 }, { 3, 8, 6, 5 }, { 8, 4, 7, 6 } };
   ASSERT_LE(ags::MinimumScaledJacobian(nodes, quads), 0.0);
-  const std::vector<bool> moved = ags::SmoothInterior(nodes, 8, quads, 20);
+  const std::vector<bool> moved = ags::SmoothInterior(nodes, { 8 }, quads, 20);
   EXPECT_TRUE(moved[0]);
   EXPECT_NEAR(ags::MinimumScaledJacobian(nodes, quads), 1.0, 1e-6);
 }
@@ -432,7 +496,7 @@ TEST(SmoothInterior, UntanglesANodeWhoseCentroidIsNoCure)
     { 0.45, 1.45 }, { 1.14, 1.45 }, { 2.26, 1.8 }, { 1.05, 0.985 } };
   const std::vector<ags::Quad> quads{ { 0, 1, 8, 3 }, { 1, 2, 4, 8 }, { 3, 8, 6, 5 }, { 8, 4, 7, 6 } };
   ASSERT_LE(ags::MinimumScaledJacobian(nodes, quads), 0.0);
-  const std::vector<bool> moved = ags::SmoothInterior(nodes, 8, quads, 20);
+  const std::vector<bool> moved = ags::SmoothInterior(nodes, { 8 }, quads, 20);
   EXPECT_TRUE(moved[0]);
   EXPECT_GT(ags::MinimumScaledJacobian(nodes, quads), 0.0);
 }

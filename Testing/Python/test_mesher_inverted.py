@@ -5,8 +5,10 @@ filter), is at most 0, MinScaledJacobian is their smallest, and stage 4 warns, n
 virtual faces, exactly when the count is not 0 — on every bundled face at faces.json's
 element size, on bracket_fillet at ElementSize 0.25 (quads the smoother leaves turned over,
 which vtkMeshQuality's scaled Jacobian, taking each quad's own normal, reads as positive),
-and on Data/Regression/arcs_inverted_quad.vtp (a filleted face of the property test,
-Python.PropertyFaces, with one flat quad that the smoother cannot mend yet). And
+and on Data/Regression/star_inverted_quad.vtp (a star face of the property test,
+Python.PropertyFaces, with one flat quad that the smoother cannot mend yet), while
+Data/Regression/arcs_inverted_quad.vtp (a filleted one, whose flat quad was pinned by the
+nodes of a split line) has none. And
 Data/Regression/arcs_small_fillets.vtp, whose fillets are smaller than the element size
 (no input point turns by more than the FeatureAngle, but the nodes of their
 discretization do), has no flat quad: those nodes are the mesher's corners, as stage 3
@@ -73,7 +75,8 @@ class InvertedQuads(unittest.TestCase):
         # The case exists to show quads turned over being counted: once the mesher mends
         # this face, this test needs another that still folds.
         self.assertGreater(counted, 0, "bracket_fillet at 0.25 no longer folds: pick another case")
-        self.assertIn("%d quads of the mesh are flat or inverted" % counted, warnings[0])
+        self.assertIn("%d quad%s of the mesh %s flat or inverted" % (counted, "" if counted == 1 else "s",
+                                                                    "is" if counted == 1 else "are"), warnings[0])
 
     def test_a_faceted_fillet_is_split_at_fine_sizes(self):
         # Its nodes on one facet run straight: the bend goes on through them (it stopped
@@ -92,11 +95,18 @@ class InvertedQuads(unittest.TestCase):
         counted, _ = self.check("Regression/arcs_small_fillets", 0.5)
         self.assertEqual(counted, 0)
 
+    def test_a_quad_pinned_by_a_split_line_is_untangled(self):
+        # Its face's own smoothing moves only the face's interior nodes; the flat quad's
+        # nodes on a split line move in the second pass.
+        counted, _ = self.check("Regression/arcs_inverted_quad", 0.5)
+        self.assertEqual(counted, 0)
+
     def test_a_face_the_smoother_cannot_untangle_yet(self):
-        counted, warnings = self.check("Regression/arcs_inverted_quad", 0.5)
-        self.assertGreater(counted, 0, "arcs_inverted_quad meshes cleanly now: pick another case for the warning")
-        self.assertIn("%d quads of the mesh are flat or inverted" % counted, warnings[0])
-        self.assertIn("in virtual faces", warnings[0])
+        counted, warnings = self.check("Regression/star_inverted_quad", 0.5)
+        self.assertGreater(counted, 0, "star_inverted_quad meshes cleanly now: pick another case for the warning")
+        self.assertIn("%d quad%s of the mesh %s flat or inverted" % (counted, "" if counted == 1 else "s",
+                                                                    "is" if counted == 1 else "are"), warnings[0])
+        self.assertIn("in virtual face", warnings[0])
 
 
 if __name__ == "__main__":

@@ -4,9 +4,12 @@
 #include "InputError.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <string>
+#include <utility>
 
 namespace ags
 {
@@ -302,6 +305,92 @@ void AddVertex(SubmapTopology& topology, TopologyFace& face)
 /// unless the primitive's angles are clearly better.
 constexpr double IrregularNodePenalty = 0.5;
 
+/// The vertices among which a map's corners are searched, by their gains (all four-subsets
+/// of them are tried).
+constexpr std::size_t MostMapCornerCandidates = 16;
+
+/// What a map pays for opposite sides of unequal lengths, per squared log of their ratio:
+/// with equal counts on both, a side much shorter than its opposite fans the grid towards
+/// it (a side a fillet long against one of many elements), which the angles do not see.
+constexpr double SideRatioPenalty = 0.25;
+/// The corners the angles pick are searched again, with their sides' ratios, only where
+/// opposite sides differ by more than this: a trapezoid keeps them (and the counts of a
+/// chain of maps stay a network: a map cornered otherwise in a skyline's chain made its
+/// interval problem GLPK's, 0.03 -> 11 s at 10^4 vertices).
+constexpr double FanningSideRatio = 2.0;
+
+/// The four corners (positions in face.uses, ascending, among `candidates`: at least four,
+/// by decreasing gain) of the cheapest map, and what it costs beside all vertices being
+/// side vertices: the corners' gains given up and its opposite sides' length ratios.
+std::pair<double, std::vector<std::size_t>> CheapestMapCorners(const SubmapTopology& topology,
+  const TopologyFace& face, const std::vector<double>& gain, std::vector<std::size_t> candidates)
+{
+  // Arclength from the face's first use to the start of each use.
+  std::vector<double> at(face.uses.size() + 1, 0.0);
+  for (std::size_t i = 0; i < face.uses.size(); ++i)
+  {
+    at[i + 1] = at[i] + topology.edges[face.uses[i].edge].length;
+  }
+  auto logRatio = [](double a, double b) { return a > 0.0 && b > 0.0 ? std::fabs(std::log(a / b)) : 50.0; };
+  // The corners' gains given up, and the log ratios of their opposite sides.
+  struct MapCost
+  {
+    double lost;
+    double ratio02;
+    double ratio13;
+  };
+  auto costOf = [&](std::array<std::size_t, 4> q) {
+    std::sort(q.begin(), q.end());
+    const double s0 = at[q[1]] - at[q[0]];
+    const double s1 = at[q[2]] - at[q[1]];
+    const double s2 = at[q[3]] - at[q[2]];
+    const double s3 = at.back() - s0 - s1 - s2;
+    return MapCost{ -(gain[q[0]] + gain[q[1]] + gain[q[2]] + gain[q[3]]), logRatio(s0, s2), logRatio(s1, s3) };
+  };
+  // The four largest gains (candidates come in that order): kept unless they fan.
+  const std::array<std::size_t, 4> greedy{ candidates[0], candidates[1], candidates[2], candidates[3] };
+  const MapCost greedyCost = costOf(greedy);
+  if (std::max(greedyCost.ratio02, greedyCost.ratio13) <= std::log(FanningSideRatio))
+  {
+    std::vector<std::size_t> corners(greedy.begin(), greedy.end());
+    std::sort(corners.begin(), corners.end());
+    return { greedyCost.lost, corners };
+  }
+  std::sort(candidates.begin(), candidates.end());
+  const std::size_t n = candidates.size();
+  double best = std::numeric_limits<double>::max();
+  MapCost bestCost = greedyCost;
+  std::vector<std::size_t> corners;
+  for (std::size_t a = 0; a < n; ++a)
+  {
+    for (std::size_t b = a + 1; b < n; ++b)
+    {
+      for (std::size_t c = b + 1; c < n; ++c)
+      {
+        for (std::size_t d = c + 1; d < n; ++d)
+        {
+          const MapCost cost = costOf({ candidates[a], candidates[b], candidates[c], candidates[d] });
+          const double total =
+            cost.lost + SideRatioPenalty * (cost.ratio02 * cost.ratio02 + cost.ratio13 * cost.ratio13);
+          if (total < best - 1e-12)
+          {
+            best = total;
+            bestCost = cost;
+            corners = { candidates[a], candidates[b], candidates[c], candidates[d] };
+          }
+        }
+      }
+    }
+  }
+  // Against a primitive, only the fanning part of its ratios counts: a trapezoid stays a
+  // map.
+  auto fanning = [](double logRatio) {
+    const double excess = std::max(0.0, logRatio - std::log(FanningSideRatio));
+    return excess * excess;
+  };
+  return { bestCost.lost + SideRatioPenalty * (fanning(bestCost.ratio02) + fanning(bestCost.ratio13)), corners };
+}
+
 } // namespace
 
 std::vector<std::size_t> PointsOfUse(const SubmapTopology& topology, const EdgeUse& use)
@@ -419,6 +508,7 @@ void PickCorners(SubmapTopology& topology)
     std::vector<std::size_t> order(m);
     std::iota(order.begin(), order.end(), std::size_t{ 0 });
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return gain[a] > gain[b]; });
+    // Polygon primitives: the k largest gains.
     double bestCost = 0.0;
     std::size_t bestCount = 0;
     double gained = 0.0;
@@ -426,15 +516,13 @@ void PickCorners(SubmapTopology& topology)
     for (std::size_t k = 1; k <= std::min(m, MostPolygonSides); ++k)
     {
       gained += gain[order[k - 1]];
-      if (k < 3)
+      if (k < 3 || k == 4)
       {
         continue;
       }
       // A primitive's centre splits 360 degrees in k, and is an irregular node.
-      const double centre = k == 4
-        ? 0.0
-        : static_cast<double>(k) * CellAnglePenalty(360.0 / static_cast<double>(k)) + IrregularNodePenalty;
-      const double cost = allSides - gained + centre;
+      const double cost = allSides - gained + static_cast<double>(k) * CellAnglePenalty(360.0 / static_cast<double>(k)) +
+        IrregularNodePenalty;
       if (bestCount == 0 || cost < bestCost - 1e-12)
       {
         bestCost = cost;
@@ -442,8 +530,21 @@ void PickCorners(SubmapTopology& topology)
       }
     }
     face.corners.assign(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(bestCount));
+    face.type = PatchType::Polygon;
+    // A map: its cost depends on its sides' lengths too, so its four corners are searched
+    // among the likeliest.
+    if (m >= 4)
+    {
+      const std::vector<std::size_t> candidates(
+        order.begin(), order.begin() + static_cast<std::ptrdiff_t>(std::min(m, MostMapCornerCandidates)));
+      const auto [lost, corners] = CheapestMapCorners(topology, face, gain, candidates);
+      if (bestCount == 0 || allSides + lost < bestCost - 1e-12)
+      {
+        face.corners = corners;
+        face.type = PatchType::Map;
+      }
+    }
     std::sort(face.corners.begin(), face.corners.end());
-    face.type = bestCount == 4 ? PatchType::Map : PatchType::Polygon;
   }
 }
 

@@ -75,7 +75,9 @@ SubmapTopology BuildSubmapTopology(const std::vector<Point2>& points,
 /// squares: every choice of k corners (a map for k = 4, a polygon primitive otherwise) is
 /// scored by the cell angles it leads to — a corner keeps its angle, a side vertex splits
 /// its angle between two cells, a polygon primitive's centre splits 360° in k and is an
-/// irregular node — and the cheapest wins.
+/// irregular node — and the cheapest wins. A map whose opposite sides differ by more than
+/// twice also pays for their ratios (its grid would fan towards the short side): its four
+/// corners are then searched among the likeliest vertices with those lengths.
 void PickCorners(SubmapTopology& topology);
 
 /// The cost PickCorners gives one cell angle (degrees): 1 − sin for a convex angle, more

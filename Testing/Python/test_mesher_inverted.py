@@ -3,8 +3,9 @@
 quads whose scaled Jacobian, against the face's normal (meshcheck's, independent of the
 filter), is at most 0, MinScaledJacobian is their smallest, and stage 4 warns, naming the
 virtual faces, exactly when the count is not 0 — on every bundled face at faces.json's
-element size, on bracket_fillet at ElementSize 0.25 (quads the smoother leaves turned over,
-which vtkMeshQuality's scaled Jacobian, taking each quad's own normal, reads as positive),
+element size, on Data/Regression/arcs_turned_over_quad.vtp (quads the smoother leaves
+turned over, which vtkMeshQuality's scaled Jacobian, taking each quad's own normal, reads
+as positive), on bracket_fillet at ElementSize 0.25 (it folded: 3,417 quads turned over),
 and on Data/Regression/star_inverted_quad.vtp (a star face of the property test,
 Python.PropertyFaces, with one flat quad that the smoother cannot mend yet), while
 Data/Regression/arcs_inverted_quad.vtp (a filleted one, whose flat quad was pinned by the
@@ -69,18 +70,20 @@ class InvertedQuads(unittest.TestCase):
                 self.check(face["name"], face["element_size"])
 
     def test_quads_turned_over_are_seen(self):
-        # At ElementSize 0.25 the fillet's bend is not split yet (more than
-        # PatchSplits' MostStraightInABend nodes on one of its facets): its map folds.
-        counted, warnings = self.check("bracket_fillet", 0.25)
+        # A filleted face with holes of the property test whose mesh folds over: its
+        # quads turned over keep a positive scaled Jacobian of their own normal.
+        counted, warnings = self.check("Regression/arcs_turned_over_quad", 0.5)
         # The case exists to show quads turned over being counted: once the mesher mends
         # this face, this test needs another that still folds.
-        self.assertGreater(counted, 0, "bracket_fillet at 0.25 no longer folds: pick another case")
+        self.assertGreater(counted, 0, "arcs_turned_over_quad no longer folds: pick another case")
         self.assertIn("%d quad%s of the mesh %s flat or inverted" % (counted, "" if counted == 1 else "s",
                                                                     "is" if counted == 1 else "are"), warnings[0])
 
     def test_a_faceted_fillet_is_split_at_fine_sizes(self):
         # Its nodes on one facet run straight: the bend goes on through them (it stopped
-        # there, and the map of the chamfered part folded: 194 inverted quads at 1).
+        # there, and the map of the chamfered part folded: 194 inverted quads at 1). At
+        # 0.25, where a facet holds more nodes than a bend runs through, the corners' side
+        # lengths keep the chamfered part's map from folding (3,417 quads turned over).
         for element_size in (0.5, 1.0, 4.0):
             with self.subTest(element_size=element_size):
                 mesher = vtkSubmapTFIMesher()
@@ -90,6 +93,10 @@ class InvertedQuads(unittest.TestCase):
                 self.assertEqual(fields.GetArray("InvertedQuadCount").GetValue(0), 0)
                 self.assertEqual(fields.GetArray("MapFaceCount").GetValue(0), 5)
                 self.assertGreater(fields.GetArray("MinScaledJacobian").GetValue(0), 0.6)
+
+    def test_bracket_fillet_at_a_quarter_does_not_fold(self):
+        counted, _ = self.check("bracket_fillet", 0.25)
+        self.assertEqual(counted, 0)
 
     def test_fillets_below_the_element_size_are_corners(self):
         counted, _ = self.check("Regression/arcs_small_fillets", 0.5)

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Stages 1 to 3 on rectilinear skylines: the concavity marker on 10^3 .. 10^6 vertices, the
 // notch diagram and the virtual face partitioner on 10^3 .. 10^5; stages 1 and 2 on plates
-// with 10^2 .. 10^4 holes; stages 1 to 3 on staircases of 10^3 .. 1.6 10^4 steps. Prints
+// with 10^2 .. 10^4 holes; stages 1 to 3 on staircases of 10^3 .. 1.6 10^4 steps and on a
+// round plate of 10^5 vertices with 10^2 .. 10^4 holes. Prints
 // Markdown tables: the core's steps, the whole VTK filter, time per vertex and the process's
 // peak memory.
 // Usage: BenchStages [max_vertices_stage_1] [repetitions] [max_vertices_stage_2] [max_holes]
@@ -31,6 +32,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -48,14 +50,17 @@ double PeakMemoryMiB()
 }
 } // namespace
 
-std::vector<ags::InputLoop> SkylineLoops(const std::vector<ags::Point2>& outline)
+std::vector<ags::InputLoop> InputLoops(const std::vector<std::vector<ags::Point2>>& outlines)
 {
-  ags::InputLoop loop;
-  for (const ags::Point2& p : outline)
+  std::vector<ags::InputLoop> loops(outlines.size());
+  for (std::size_t i = 0; i < outlines.size(); ++i)
   {
-    loop.points.push_back({ p.x, p.y, 0.0 });
+    for (const ags::Point2& p : outlines[i])
+    {
+      loops[i].points.push_back({ p.x, p.y, 0.0 });
+    }
   }
-  return { loop };
+  return loops;
 }
 
 void BenchNotchDiagram(std::size_t maxVertices, int repetitions)
@@ -70,7 +75,7 @@ void BenchNotchDiagram(std::size_t maxVertices, int repetitions)
     ags::ConcavityOptions marking;
     marking.elementSize = ElementSize;
     const ags::ConcavityResult marked =
-      ags::MarkConcavity(ags::BuildFaces(SkylineLoops(outline), false), marking);
+      ags::MarkConcavity(ags::BuildFaces(InputLoops({ outline }), false), marking);
     ags::NotchDiagramOptions options;
     options.elementSize = ElementSize;
     ags::NotchDiagram diagram;
@@ -109,32 +114,91 @@ void BenchNotchDiagram(std::size_t maxVertices, int repetitions)
   }
 }
 
-/// A square plate with k x k holes, `pitch` apart: squares of side 4, or 24-gons of
-/// radius 2 (smooth: no corners at the default feature angle).
-std::vector<ags::InputLoop> PlateWithHoles(std::size_t k, bool round)
+/// A hole centred at `centre`: a square of side 4, or a 24-gon of radius 2 (smooth: no
+/// corners at the default feature angle).
+std::vector<ags::Point2> HoleOutline(const ags::Point2& centre, bool round)
 {
-  const double pitch = 10.0;
-  const double side = pitch * static_cast<double>(k + 1);
-  std::vector<ags::InputLoop> loops(1);
-  loops[0].points = { { 0, 0, 0 }, { side, 0, 0 }, { side, side, 0 }, { 0, side, 0 } };
+  std::vector<ags::Point2> hole;
+  const int corners = round ? 24 : 4;
+  for (int c = 0; c < corners; ++c)
+  {
+    const double angle = 2.0 * ags::Pi * (c + 0.5) / corners;
+    const double radius = round ? 2.0 : 2.0 * std::sqrt(2.0);
+    hole.push_back({ centre.x + radius * std::cos(angle), centre.y + radius * std::sin(angle) });
+  }
+  return hole;
+}
+
+constexpr double HolePitch = 10.0;
+
+/// A square plate with k x k holes, HolePitch apart.
+std::vector<std::vector<ags::Point2>> PlateWithHoles(std::size_t k, bool round)
+{
+  const double side = HolePitch * static_cast<double>(k + 1);
+  std::vector<std::vector<ags::Point2>> loops{ { { 0, 0 }, { side, 0 }, { side, side }, { 0, side } } };
   for (std::size_t i = 0; i < k; ++i)
   {
     for (std::size_t j = 0; j < k; ++j)
     {
-      const double cx = pitch * static_cast<double>(i + 1);
-      const double cy = pitch * static_cast<double>(j + 1);
-      ags::InputLoop hole;
-      const int corners = round ? 24 : 4;
-      for (int c = 0; c < corners; ++c)
-      {
-        const double angle = 2.0 * ags::Pi * (c + 0.5) / corners;
-        const double radius = round ? 2.0 : 2.0 * std::sqrt(2.0);
-        hole.points.push_back({ cx + radius * std::cos(angle), cy + radius * std::sin(angle), 0 });
-      }
-      loops.push_back(std::move(hole));
+      loops.push_back(HoleOutline(
+        { HolePitch * static_cast<double>(i + 1), HolePitch * static_cast<double>(j + 1) }, round));
     }
   }
   return loops;
+}
+
+/// A round plate, a regular polygon of `outerVertices` vertices, with `holes` holes
+/// HolePitch apart in rows of ceil(sqrt(holes)), the rows centred on the plate's centre.
+std::vector<std::vector<ags::Point2>> RoundPlateWithHoles(
+  std::size_t outerVertices, std::size_t holes, bool round)
+{
+  const std::size_t columns = static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(holes))));
+  const std::size_t rows = (holes + columns - 1) / columns;
+  const double halfWidth = 0.5 * HolePitch * static_cast<double>(columns - 1);
+  const double halfHeight = 0.5 * HolePitch * static_cast<double>(rows - 1);
+  // A pitch of margin between the farthest hole's centre and the rim.
+  const double radius = std::hypot(halfWidth, halfHeight) + HolePitch;
+  std::vector<std::vector<ags::Point2>> loops(1);
+  loops[0].reserve(outerVertices);
+  for (std::size_t i = 0; i < outerVertices; ++i)
+  {
+    const double angle = 2.0 * ags::Pi * static_cast<double>(i) / static_cast<double>(outerVertices);
+    loops[0].push_back({ radius * std::cos(angle), radius * std::sin(angle) });
+  }
+  for (std::size_t h = 0; h < holes; ++h)
+  {
+    loops.push_back(HoleOutline({ HolePitch * static_cast<double>(h % columns) - halfWidth,
+                                  HolePitch * static_cast<double>(h / columns) - halfHeight },
+      round));
+  }
+  return loops;
+}
+
+/// Round holes at a size fine enough for them to be smooth bends, not concave.
+double HoleElementSize(bool round)
+{
+  return round ? 0.5 : 2.0;
+}
+
+/// Round holes are left unsplit, so that every one needs a bridge of its own.
+int HoleSplits(bool round)
+{
+  return round ? 0 : 4;
+}
+
+/// "-", or the growth of `value` from the row of `rows` whose key is a tenth of `key`
+/// (linear cost: 1).
+std::string GrowthFromATenth(
+  const std::vector<std::pair<std::size_t, double>>& rows, std::size_t key, double value)
+{
+  const auto tenth = std::find_if(rows.begin(), rows.end(),
+    [&](const std::pair<std::size_t, double>& row) { return 10 * row.first == key; });
+  char growth[32] = "-";
+  if (tenth != rows.end())
+  {
+    std::snprintf(growth, sizeof growth, "%.2f", value / tenth->second);
+  }
+  return growth;
 }
 
 void BenchHoles(std::size_t maxHoles, int repetitions)
@@ -146,9 +210,8 @@ void BenchHoles(std::size_t maxHoles, int repetitions)
   {
     for (const bool round : { false, true })
     {
-      const std::vector<ags::InputLoop> loops = PlateWithHoles(k, round);
-      // Round holes at a size fine enough for them to be smooth bends, not concave.
-      const double elementSize = round ? 0.5 : 2.0;
+      const std::vector<ags::InputLoop> loops = InputLoops(PlateWithHoles(k, round));
+      const double elementSize = HoleElementSize(round);
       ags::ConcavityOptions marking;
       marking.elementSize = elementSize;
       ags::ConcavityResult marked;
@@ -156,8 +219,7 @@ void BenchHoles(std::size_t maxHoles, int repetitions)
         [&] { marked = ags::MarkConcavity(ags::BuildFaces(loops, false), marking); });
       ags::NotchDiagramOptions options;
       options.elementSize = elementSize;
-      // Round holes are left unsplit, so that every one needs a bridge of its own.
-      options.smoothHoleSplits = round ? 0 : 4;
+      options.smoothHoleSplits = HoleSplits(round);
       ags::NotchDiagram diagram;
       const double stage2 = MedianSeconds(
         repetitions, [&] { diagram = ags::BuildNotchDiagram(marked.faces.front(), options); });
@@ -168,6 +230,38 @@ void BenchHoles(std::size_t maxHoles, int repetitions)
     }
   }
 }
+
+/// Stages 1 to 3 as VTK filters on one input, each stage timed on its own (the median of
+/// `repetitions` runs, its input up to date).
+struct TimedStages
+{
+  vtkNew<vtkConcavityMarker> marker;
+  vtkNew<vtkNotchDiagramBuilder> builder;
+  vtkNew<vtkVirtualFacePartitioner> partitioner;
+  double seconds[3] = { 0, 0, 0 };
+
+  TimedStages(vtkPolyData* input, double elementSize, int smoothHoleSplits, int repetitions)
+  {
+    this->marker->SetInputData(input);
+    this->marker->SetElementSize(elementSize);
+    this->builder->SetInputConnection(this->marker->GetOutputPort());
+    this->builder->SetSmoothHoleSplits(smoothHoleSplits);
+    this->partitioner->SetInputConnection(this->builder->GetOutputPort());
+    vtkAlgorithm* stages[3] = { this->marker, this->builder, this->partitioner };
+    for (int s = 0; s < 3; ++s)
+    {
+      this->seconds[s] = MedianSeconds(repetitions, [&] {
+        stages[s]->Modified();
+        stages[s]->Update();
+      });
+    }
+  }
+  double Total() const { return this->seconds[0] + this->seconds[1] + this->seconds[2]; }
+  static double Field(vtkAlgorithm* stage, const char* name)
+  {
+    return vtkPolyData::SafeDownCast(stage->GetOutputDataObject(0))->GetFieldData()->GetArray(name)->GetTuple1(0);
+  }
+};
 
 /// Stages 1 to 3 (the VTK filters) on staircases, with the growth of the time per vertex
 /// from a tenth of the size, where the table has it (linear cost: 1).
@@ -185,42 +279,59 @@ void BenchStaircases(std::size_t maxSteps, int repetitions)
       break;
     }
     const std::vector<ags::Point2> outline = ags::bench::Staircase(steps);
-    vtkNew<vtkConcavityMarker> marker;
-    marker->SetInputData(ags::bench::SkylinePolyData(outline));
-    marker->SetElementSize(ElementSize);
-    vtkNew<vtkNotchDiagramBuilder> builder;
-    builder->SetInputConnection(marker->GetOutputPort());
-    vtkNew<vtkVirtualFacePartitioner> partitioner;
-    partitioner->SetInputConnection(builder->GetOutputPort());
-    const double stage1 = MedianSeconds(repetitions, [&] {
-      marker->Modified();
-      marker->Update();
-    });
-    const double stage2 = MedianSeconds(repetitions, [&] {
-      builder->Modified();
-      builder->Update();
-    });
-    const double stage3 = MedianSeconds(repetitions, [&] {
-      partitioner->Modified();
-      partitioner->Update();
-    });
-    const double total = stage1 + stage2 + stage3;
-    const double ns = 1e9 * total / static_cast<double>(outline.size());
-    const auto tenth = std::find_if(perVertex.begin(), perVertex.end(),
-      [&](const std::pair<std::size_t, double>& row) { return 10 * row.first == steps; });
-    char growth[32] = "-";
-    if (tenth != perVertex.end())
-    {
-      std::snprintf(growth, sizeof growth, "%.2f", ns / tenth->second);
-    }
+    const TimedStages run(ags::bench::SkylinePolyData(outline), ElementSize, 4, repetitions);
+    const double ns = 1e9 * run.Total() / static_cast<double>(outline.size());
+    const std::string growth = GrowthFromATenth(perVertex, steps, ns);
     perVertex.emplace_back(steps, ns);
-    const auto field = [&](vtkAlgorithm* algorithm, const char* name) {
-      return vtkPolyData::SafeDownCast(algorithm->GetOutputDataObject(0))->GetFieldData()->GetArray(name)->GetTuple1(0);
-    };
     std::printf("| %zu | %zu | %.0f | %.0f | %.1f | %.1f | %.1f | %.1f | %.0f | %s |\n", steps,
-      outline.size(), field(marker, "ReflexCount"), field(builder, "SplitLineCount"), 1e3 * stage1,
-      1e3 * stage2, 1e3 * stage3, 1e3 * total, ns, growth);
+      outline.size(), TimedStages::Field(run.marker, "ReflexCount"),
+      TimedStages::Field(run.builder, "SplitLineCount"), 1e3 * run.seconds[0], 1e3 * run.seconds[1],
+      1e3 * run.seconds[2], 1e3 * run.Total(), ns, growth.c_str());
     std::fflush(stdout);
+  }
+}
+
+/// Stages 1 to 3 (the VTK filters) on a round plate of 10^5 vertices with 10^2 .. 10^4
+/// holes: the containment of holes must not cost holes x vertices. BuildFaces (the core's
+/// grouping of loops into faces, where containment is decided) is timed on its own too.
+void BenchHolesInALargeLoop(std::size_t maxHoles, int repetitions)
+{
+  constexpr std::size_t OuterVertices = 100000;
+  std::printf("\nStages 1 to 3 (the filters) on a round plate of %zu vertices with holes HolePitch %g apart, median of %d runs; stage 2 on every core\n\n",
+    OuterVertices, HolePitch, repetitions);
+  std::printf("| holes | kind | ElementSize | vertices | reflex | split lines | bridges | BuildFaces ms | stage 1 ms | stage 2 ms | stage 3 ms | stages 1-3 ms | ns/vertex | growth from a tenth |\n");
+  std::printf("|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  for (const bool round : { false, true })
+  {
+    std::vector<std::pair<std::size_t, double>> perVertex; // holes, ns per vertex
+    for (std::size_t holes : { 100, 1000, 4000, 10000 })
+    {
+      if (holes > maxHoles)
+      {
+        break;
+      }
+      const std::vector<std::vector<ags::Point2>> outlines =
+        RoundPlateWithHoles(OuterVertices, holes, round);
+      std::size_t vertices = 0;
+      for (const std::vector<ags::Point2>& outline : outlines)
+      {
+        vertices += outline.size();
+      }
+      const std::vector<ags::InputLoop> loops = InputLoops(outlines);
+      const double buildFaces =
+        MedianSeconds(repetitions, [&] { (void)ags::BuildFaces(loops, false); });
+      const TimedStages run(ags::bench::LoopsPolyData(outlines), HoleElementSize(round),
+        HoleSplits(round), repetitions);
+      const double ns = 1e9 * run.Total() / static_cast<double>(vertices);
+      const std::string growth = GrowthFromATenth(perVertex, holes, ns);
+      perVertex.emplace_back(holes, ns);
+      std::printf("| %zu | %s | %g | %zu | %.0f | %.0f | %.0f | %.1f | %.1f | %.1f | %.1f | %.1f | %.0f | %s |\n",
+        holes, round ? "round, unsplit" : "square", HoleElementSize(round), vertices,
+        TimedStages::Field(run.marker, "ReflexCount"), TimedStages::Field(run.builder, "SplitLineCount"),
+        TimedStages::Field(run.builder, "BridgeCount"), 1e3 * buildFaces, 1e3 * run.seconds[0],
+        1e3 * run.seconds[1], 1e3 * run.seconds[2], 1e3 * run.Total(), ns, growth.c_str());
+      std::fflush(stdout);
+    }
   }
 }
 
@@ -243,7 +354,7 @@ int main(int argc, char* argv[])
 
     std::vector<ags::Face> faces;
     ags::ConcavityResult result;
-    const std::vector<ags::InputLoop> loops = SkylineLoops(outline);
+    const std::vector<ags::InputLoop> loops = InputLoops({ outline });
     const double build = MedianSeconds(repetitions, [&] { faces = ags::BuildFaces(loops, false); });
     const double mark =
       MedianSeconds(repetitions, [&] { result = ags::MarkConcavity(faces, options); });
@@ -269,6 +380,7 @@ int main(int argc, char* argv[])
   }
   BenchNotchDiagram(maxVerticesStage2, repetitions);
   BenchHoles(maxHoles, repetitions);
+  BenchHolesInALargeLoop(maxHoles, repetitions);
   BenchStaircases(argc > 5 ? std::strtoull(argv[5], nullptr, 10) : 16000, repetitions);
   return 0;
 }

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * @file SkylinePolyData.h
- * @brief A skyline outline (Skyline.h) as the filters' input: one closed polyline.
+ * @brief Loops as the filters' input, one closed polyline each: a skyline outline
+ * (Skyline.h), or an outer loop and its holes.
  */
 #ifndef ags_bench_SkylinePolyData_h
 #define ags_bench_SkylinePolyData_h
@@ -21,21 +22,30 @@ namespace ags
 namespace bench
 {
 
-inline vtkSmartPointer<vtkPolyData> SkylinePolyData(const std::vector<Point2>& outline)
+inline vtkSmartPointer<vtkPolyData> LoopsPolyData(const std::vector<std::vector<Point2>>& loops)
 {
   auto input = vtkSmartPointer<vtkPolyData>::New();
   vtkNew<vtkPoints> points;
   vtkNew<vtkCellArray> lines;
   std::vector<vtkIdType> ids;
-  for (const Point2& p : outline)
+  for (const std::vector<Point2>& loop : loops)
   {
-    ids.push_back(points->InsertNextPoint(p.x, p.y, 0.0));
+    ids.clear();
+    for (const Point2& p : loop)
+    {
+      ids.push_back(points->InsertNextPoint(p.x, p.y, 0.0));
+    }
+    ids.push_back(ids.front());
+    lines->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
   }
-  ids.push_back(0);
-  lines->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
   input->SetPoints(points);
   input->SetLines(lines);
   return input;
+}
+
+inline vtkSmartPointer<vtkPolyData> SkylinePolyData(const std::vector<Point2>& outline)
+{
+  return LoopsPolyData({ outline });
 }
 
 } // namespace bench

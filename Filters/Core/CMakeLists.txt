@@ -11,6 +11,7 @@ set(ags_core_sources
   IntervalFlow.cxx
   JoinedLoop.cxx
   LoopBridging.cxx
+  LoopNesting.cxx
   MeshBoundary.cxx
   NotchDiagram.cxx
   PartitionCheck.cxx

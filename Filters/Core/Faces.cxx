@@ -2,6 +2,7 @@
 #include "Faces.h"
 
 #include "InputError.h"
+#include "LoopNesting.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/box_intersection_d.h>
@@ -301,9 +302,40 @@ void ReportCrossing(const std::vector<InputLoop>& loops, const std::vector<std::
   CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), check);
 }
 
+/// Which loops' bounding boxes overlap another loop's, and which of them hold or lie in
+/// another's (the loops that may nest).
+struct BoxOverlaps
+{
+  std::vector<bool> overlapping;
+  std::vector<bool> nestable;
+
+  explicit BoxOverlaps(const std::vector<CGAL::Bbox_2>& bounds)
+    : overlapping(bounds.size(), false)
+    , nestable(bounds.size(), false)
+  {
+    std::vector<IndexBox> loopBoxes;
+    loopBoxes.reserve(bounds.size());
+    for (std::size_t m = 0; m < bounds.size(); ++m)
+    {
+      loopBoxes.emplace_back(bounds[m], m);
+    }
+    CGAL::box_self_intersection_d(
+      loopBoxes.begin(), loopBoxes.end(), [&](const IndexBox& a, const IndexBox& b) {
+        this->overlapping[a.info()] = true;
+        this->overlapping[b.info()] = true;
+        const CGAL::Bbox_2 both = a.bbox() + b.bbox();
+        if (both == a.bbox() || both == b.bbox())
+        {
+          this->nestable[a.info()] = true;
+          this->nestable[b.info()] = true;
+        }
+      });
+  }
+};
+
 /// Throws when a loop of the cluster is not simple or two of its loops touch or cross.
 void CheckCrossings(const std::vector<InputLoop>& loops, const std::vector<std::size_t>& members,
-  const std::vector<std::vector<Point2>>& planar, const std::vector<CGAL::Bbox_2>& bounds)
+  const std::vector<std::vector<Point2>>& planar, const BoxOverlaps& overlaps)
 {
   // CGAL's sweep decides simplicity with little memory; the box search that names the
   // offending edges runs only when a loop is not simple.
@@ -322,23 +354,11 @@ void CheckCrossings(const std::vector<InputLoop>& loops, const std::vector<std::
     }
   }
   // Across loops: only loops whose bounding boxes overlap another's can touch.
-  std::vector<IndexBox> loopBoxes;
-  loopBoxes.reserve(members.size());
-  for (std::size_t m = 0; m < members.size(); ++m)
-  {
-    loopBoxes.emplace_back(bounds[m], m);
-  }
-  std::vector<bool> involved(members.size(), false);
-  CGAL::box_self_intersection_d(
-    loopBoxes.begin(), loopBoxes.end(), [&](const IndexBox& a, const IndexBox& b) {
-      involved[a.info()] = true;
-      involved[b.info()] = true;
-    });
   std::vector<std::size_t> candidates;
   std::vector<const std::vector<Point2>*> polygons;
   for (std::size_t m = 0; m < members.size(); ++m)
   {
-    if (involved[m])
+    if (overlaps.overlapping[m])
     {
       candidates.push_back(members[m]);
       polygons.push_back(&planar[members[m]]);
@@ -570,38 +590,32 @@ std::vector<Face> BuildFaces(
       }
       bounds[m] = BoundingBox(pts);
     }
-    CheckCrossings(loops, members, planar, bounds);
+    const BoxOverlaps overlaps(bounds);
+    CheckCrossings(loops, members, planar, overlaps);
 
-    // Containment: loops do not touch, so one vertex decides whether a loop lies inside.
-    auto inside = [&](std::size_t inner, std::size_t outer) {
-      const CGAL::Bbox_2& a = bounds[inner];
-      const CGAL::Bbox_2& b = bounds[outer];
-      if (a.xmin() < b.xmin() || a.xmax() > b.xmax() || a.ymin() < b.ymin() || a.ymax() > b.ymax())
-      {
-        return false;
-      }
-      const std::vector<Point2>& container = planar[members[outer]];
-      return CGAL::bounded_side_2(CgalBegin(container), CgalEnd(container),
-               ToCgal(planar[members[inner]].front()), Kernel()) == CGAL::ON_BOUNDED_SIDE;
-    };
-    std::vector<std::vector<std::size_t>> containers(members.size());
-    std::vector<IndexBox> loopBoxes;
-    loopBoxes.reserve(members.size());
+    // Containment, among the loops whose bounding box holds or lies in another's: the
+    // innermost loop around each (`enclosing`, members' indices), from one sweep.
+    std::vector<std::size_t> sweptMembers;
+    std::vector<const std::vector<Point2>*> sweptLoops;
     for (std::size_t m = 0; m < members.size(); ++m)
     {
-      loopBoxes.emplace_back(bounds[m], m);
+      if (overlaps.nestable[m])
+      {
+        sweptMembers.push_back(m);
+        sweptLoops.push_back(&planar[members[m]]);
+      }
     }
-    CGAL::box_self_intersection_d(
-      loopBoxes.begin(), loopBoxes.end(), [&](const IndexBox& a, const IndexBox& b) {
-        if (inside(a.info(), b.info()))
-        {
-          containers[a.info()].push_back(b.info());
-        }
-        else if (inside(b.info(), a.info()))
-        {
-          containers[b.info()].push_back(a.info());
-        }
-      });
+    std::vector<std::size_t> enclosing(members.size(), NoEnclosingLoop);
+    std::vector<std::size_t> depth(members.size(), 0);
+    const LoopNesting nesting = NestLoops(sweptLoops);
+    for (std::size_t i = 0; i < sweptMembers.size(); ++i)
+    {
+      if (nesting.enclosing[i] != NoEnclosingLoop)
+      {
+        enclosing[sweptMembers[i]] = sweptMembers[nesting.enclosing[i]];
+        depth[sweptMembers[i]] = nesting.depth[i];
+      }
+    }
 
     if (groupByFaceId)
     {
@@ -610,19 +624,23 @@ std::vector<Face> BuildFaces(
       for (std::size_t m = 1; m < members.size(); ++m)
       {
         const std::string face = " of face " + std::to_string(loops[members[m]].faceId);
-        const auto& around = containers[m];
-        if (std::find(around.begin(), around.end(), std::size_t{ 0 }) == around.end())
+        // The outer loop is the largest, so no hole encloses it: a loop lies inside it
+        // exactly when it is among the loop's enclosing loops.
+        std::size_t around = enclosing[m];
+        while (around != NoEnclosingLoop && around != 0)
+        {
+          around = enclosing[around];
+        }
+        if (around == NoEnclosingLoop)
         {
           throw InputError(LoopName(loops, members[m]) + face +
             " is a hole outside every outer loop: it lies outside the face's outer " +
             LoopName(loops, members[0]));
         }
-        if (around.size() > 1)
+        if (enclosing[m] != 0)
         {
-          const std::size_t hole = *std::find_if(
-            around.begin(), around.end(), [](std::size_t x) { return x != 0; });
           throw InputError(LoopName(loops, members[m]) + face + " lies inside the hole " +
-            LoopName(loops, members[hole]) + ": an island needs a FaceId of its own");
+            LoopName(loops, members[enclosing[m]]) + ": an island needs a FaceId of its own");
         }
         draft.holes.push_back(members[m]);
       }
@@ -630,24 +648,21 @@ std::vector<Face> BuildFaces(
     }
     else
     {
-      // Even nesting depth: an outer loop; odd: a hole of its innermost container.
+      // Even nesting depth: an outer loop; odd: a hole of its enclosing loop.
       std::vector<std::size_t> draftOf(members.size(), 0);
       std::vector<std::size_t> order(members.size());
       std::iota(order.begin(), order.end(), 0);
-      std::stable_sort(order.begin(), order.end(),
-        [&](std::size_t a, std::size_t b) { return containers[a].size() < containers[b].size(); });
+      std::stable_sort(
+        order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return depth[a] < depth[b]; });
       for (std::size_t m : order)
       {
-        const std::size_t depth = containers[m].size();
-        if (depth % 2 == 0)
+        if (depth[m] % 2 == 0)
         {
           draftOf[m] = drafts.size();
           drafts.push_back({ members[m], {}, &cluster.frame });
           continue;
         }
-        const auto parent = std::find_if(containers[m].begin(), containers[m].end(),
-          [&](std::size_t x) { return containers[x].size() == depth - 1; });
-        drafts[draftOf[*parent]].holes.push_back(members[m]);
+        drafts[draftOf[enclosing[m]]].holes.push_back(members[m]);
       }
     }
     ReportProgress(progress, 0.2 + 0.8 * static_cast<double>(c + 1) / clusters.size());

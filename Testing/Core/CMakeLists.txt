@@ -13,6 +13,7 @@ set(core_test_sources
   TestInvariance.cxx
   TestJoinedLoop.cxx
   TestLoopBridging.cxx
+  TestLoopNesting.cxx
   TestMeshBoundary.cxx
   TestMinimumRectangles.cxx
   TestNotchDiagram.cxx

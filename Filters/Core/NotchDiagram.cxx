@@ -1233,11 +1233,9 @@ NotchDiagram DiagramBuilder::Rectangles()
     const Segment2 s = segment(chords[1][v]);
     horizontalGrid.VisitBox({ std::min(s.a.x, s.b.x), std::min(s.a.y, s.b.y) },
       { std::max(s.a.x, s.b.x), std::max(s.a.y, s.b.y) }, [&](std::size_t h) {
-        const Segment2& t = horizontal[h];
         // A chord's ends are boundary vertices, which lie on no other chord: meeting
         // elsewhere is crossing.
-        if (Cross(s.b - s.a, t.a - s.a) * Cross(s.b - s.a, t.b - s.a) < 0.0 &&
-          Cross(t.b - t.a, s.a - t.a) * Cross(t.b - t.a, s.b - t.a) < 0.0)
+        if (SegmentsCross(s, horizontal[h]))
         {
           meetings.emplace_back(h, v);
         }
@@ -1310,29 +1308,33 @@ void DiagramBuilder::StopAtEarlierLines(std::vector<SplitLine>& lines)
     full.push_back({ line.start, line.end });
   }
   const SegmentGrid grid(full);
+  // Crossings within rounding of a line's end (relative to the face) are the line reaching
+  // that end: a cut there would leave a sliver of a segment.
+  const double tolerance = 1e-9 * this->Edges.CharacteristicLength;
   for (std::size_t i = 0; i < lines.size(); ++i)
   {
     SplitLine& line = lines[i];
     const Point2 d = line.end - line.start;
-    double nearest = 1.0;
+    const double alongTolerance = tolerance / Length(d); // as a fraction of the line
+    double nearest = 1.0; // the first crossing, as a fraction of the line
     std::size_t hitLine = SplitLine::NoLine;
     grid.VisitBox({ std::min(line.start.x, line.end.x), std::min(line.start.y, line.end.y) },
       { std::max(line.start.x, line.end.x), std::max(line.start.y, line.end.y) },
       [&](std::size_t j) {
-        if (j >= i || lines[j].from == line.from)
-        {
-          return; // only earlier lines, and not the other extension of the same vertex
-        }
-        const Point2 e = lines[j].end - lines[j].start;
-        const double denominator = Cross(d, e);
-        if (std::fabs(denominator) < 1e-12 * Length(d) * Length(e))
+        // Only earlier lines, and not the other extension of the same vertex; strictly
+        // inside both (exactly): lines that merely share an end do not stop each other.
+        if (j >= i || lines[j].from == line.from ||
+          !SegmentsCross({ line.start, line.end }, { lines[j].start, lines[j].end }))
         {
           return;
         }
+        const Point2 e = lines[j].end - lines[j].start;
+        const double acrossTolerance = tolerance / Length(e);
+        const double denominator = Cross(d, e);
         const double along = Cross(lines[j].start - line.start, e) / denominator;
         const double across = Cross(lines[j].start - line.start, d) / denominator;
-        // Strictly inside both: lines that merely share an end do not stop each other.
-        if (along > 1e-9 && along < nearest - 1e-9 && across > 1e-9 && across < 1.0 - 1e-9)
+        if (along > alongTolerance && along < nearest - alongTolerance && across > acrossTolerance &&
+          across < 1.0 - acrossTolerance)
         {
           nearest = along;
           hitLine = j;
@@ -1428,13 +1430,8 @@ void DiagramBuilder::CountParts(NotchDiagram& diagram) const
         {
           return; // a line ending on another is no crossing
         }
-        const Segment2& t = segments[j];
-        const double d1 = Cross(s.b - s.a, t.a - s.a);
-        const double d2 = Cross(s.b - s.a, t.b - s.a);
-        const double d3 = Cross(t.b - t.a, s.a - t.a);
-        const double d4 = Cross(t.b - t.a, s.b - t.a);
         // Proper crossings only: lines sharing an end vertex do not add a part.
-        if (d1 * d2 < 0.0 && d3 * d4 < 0.0)
+        if (SegmentsCross(s, segments[j]))
         {
           ++crossings;
           join(loops + i, loops + j);

@@ -5,11 +5,13 @@
 #include "SegmentGrid.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Exact_rational.h>
 #include <CGAL/Polygon_2_algorithms.h>
 #include <CGAL/box_intersection_d.h>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <sstream>
 #include <utility>
@@ -22,18 +24,49 @@ using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = Kernel::Point_2;
 using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 2, std::size_t>;
 
-/// Twice the signed area, from the polygon's first point: coordinates far from the 2D
-/// frame's origin would otherwise cancel catastrophically.
-double TwiceArea(const std::vector<Point2>& points, const std::vector<std::size_t>& ids)
+/// Twice a polygon's signed area, from its first point (coordinates far from the 2D
+/// frame's origin would otherwise cancel catastrophically), with the sign decided exactly.
+struct TwiceArea
 {
-  double sum = 0.0;
-  const Point2 reference = points[ids.front()];
-  for (std::size_t k = 1; k + 1 < ids.size(); ++k)
+  double value = 0.0;
+  CGAL::Sign sign = CGAL::ZERO;
+
+  TwiceArea(const std::vector<Point2>& points, const std::vector<std::size_t>& ids)
   {
-    sum += Cross(points[ids[k]] - reference, points[ids[k + 1]] - reference);
+    if (ids.size() < 3)
+    {
+      return;
+    }
+    const Point2 reference = points[ids.front()];
+    double magnitudes = 0.0; // the sum of the products' magnitudes, for the error bound
+    for (std::size_t k = 1; k + 1 < ids.size(); ++k)
+    {
+      const Point2 u = points[ids[k]] - reference;
+      const Point2 v = points[ids[k + 1]] - reference;
+      this->value += u.x * v.y - u.y * v.x;
+      magnitudes += std::fabs(u.x * v.y) + std::fabs(u.y * v.x);
+    }
+    // Each term is off by a few units in the last place of its products, the sum by one
+    // per term: the sign is certain beyond that bound (and above the range where products
+    // lose bits to underflow). Below it, slivers and nearly collinear corners, rational
+    // arithmetic on the coordinates decides.
+    const double bound = static_cast<double>(ids.size() + 8) * std::numeric_limits<double>::epsilon() * magnitudes;
+    if (std::fabs(this->value) > bound && magnitudes > 1e-280)
+    {
+      this->sign = this->value > 0.0 ? CGAL::POSITIVE : CGAL::NEGATIVE;
+      return;
+    }
+    CGAL::Exact_rational exact = 0;
+    for (std::size_t k = 0; k < ids.size(); ++k)
+    {
+      const Point2& p = points[ids[k]];
+      const Point2& q = points[ids[(k + 1) % ids.size()]];
+      exact += CGAL::Exact_rational(p.x) * CGAL::Exact_rational(q.y) -
+        CGAL::Exact_rational(p.y) * CGAL::Exact_rational(q.x);
+    }
+    this->sign = CGAL::sign(exact);
   }
-  return sum;
-}
+};
 
 /// A part as CGAL points (a range of one array for all parts) with its bounding box, and
 /// for a large part a grid of its edges: a long part beside many small ones would otherwise
@@ -241,12 +274,12 @@ std::string CheckPartsAndEdges(const std::vector<Point2>& points,
   {
     progress(p);
     const auto& ids = polygons[p];
-    const double area = TwiceArea(points, ids);
-    if (ids.size() < 3 || !(area > 0.0))
+    const TwiceArea area(points, ids);
+    if (area.sign != CGAL::POSITIVE)
     {
       return Name(p) + " is not a counter-clockwise polygon of positive area";
     }
-    partsArea += area;
+    partsArea += area.value;
     corners.clear();
     for (std::size_t k = 0; k < ids.size(); ++k)
     {
@@ -272,7 +305,7 @@ std::string CheckPartsAndEdges(const std::vector<Point2>& points,
   double faceArea = 0.0;
   for (const auto& loop : loops)
   {
-    faceArea += TwiceArea(points, loop);
+    faceArea += TwiceArea(points, loop).value;
     for (std::size_t k = 0; k < loop.size(); ++k)
     {
       DirectedEdge* owned = find(loop[k], loop[(k + 1) % loop.size()]);
@@ -307,6 +340,9 @@ std::string CheckPartsAndEdges(const std::vector<Point2>& points,
                  : ", which is neither boundary nor shared with another virtual face");
     }
   }
+  // In exact arithmetic the edges matched above make the areas sum to the face's (every
+  // inner edge cancels its reverse): the sum only guards the checks above, on the face's own
+  // scale.
   if (std::fabs(partsArea - faceArea) > 1e-9 * std::fabs(faceArea))
   {
     std::ostringstream s;

@@ -102,4 +102,21 @@ bool SegmentsMeet(const Segment2& s, const Segment2& t)
   return CGAL::do_intersect(ToCgal(s), ToCgal(t));
 }
 
+bool SegmentsCross(const Segment2& s, const Segment2& t)
+{
+  const Kernel::Point_2 a(s.a.x, s.a.y);
+  const Kernel::Point_2 b(s.b.x, s.b.y);
+  const Kernel::Point_2 c(t.a.x, t.a.y);
+  const Kernel::Point_2 d(t.b.x, t.b.y);
+  const CGAL::Orientation sideOfC = CGAL::orientation(a, b, c);
+  const CGAL::Orientation sideOfD = CGAL::orientation(a, b, d);
+  if (sideOfC == CGAL::COLLINEAR || sideOfD == CGAL::COLLINEAR || sideOfC == sideOfD)
+  {
+    return false;
+  }
+  const CGAL::Orientation sideOfA = CGAL::orientation(c, d, a);
+  const CGAL::Orientation sideOfB = CGAL::orientation(c, d, b);
+  return sideOfA != CGAL::COLLINEAR && sideOfB != CGAL::COLLINEAR && sideOfA != sideOfB;
+}
+
 } // namespace ags

@@ -29,6 +29,10 @@ struct Segment2
 /// collinear segments meet only where they overlap or touch.
 bool SegmentsMeet(const Segment2& s, const Segment2& t);
 
+/// Whether two segments cross at a point inside both (no end of either lies on the other,
+/// and they are not collinear), by CGAL's exact predicates.
+bool SegmentsCross(const Segment2& s, const Segment2& t);
+
 class SegmentGrid
 {
 public:

@@ -123,6 +123,11 @@ Placement Scaled(Placement placement, double factor)
   return placement;
 }
 
+void PrintTo(const PlacementCase& testCase, std::ostream* os)
+{
+  *os << testCase.name;
+}
+
 ags::InputLoop Loop(const Outline& outline, const Placement& placement, long long faceId)
 {
   ags::InputLoop loop;

@@ -83,6 +83,16 @@ Placement Rotated(ags::Vec3 axis, double degrees, ags::Vec3 translation);
 /// `placement` with its scale multiplied by `factor` (about the world origin).
 Placement Scaled(Placement placement, double factor);
 
+/// A placement with a name, for tests run once per placement.
+struct PlacementCase
+{
+  std::string name;
+  Placement placement;
+};
+
+/// Lets GoogleTest print the case by its name.
+void PrintTo(const PlacementCase& testCase, std::ostream* os);
+
 // ---- Input loops -------------------------------------------------------------------------
 
 ags::InputLoop Loop(const Outline& outline, const Placement& placement = InXyPlane(),

@@ -32,18 +32,6 @@ ConcavityResult MarkPlaced(const Shape& shape, const Placement& placement)
   return Mark(Loops(shape.outlines, placement), shape.elementSize * placement.scale);
 }
 
-struct PlacementCase
-{
-  std::string name;
-  Placement placement;
-};
-
-/// Lets GoogleTest print the case by its name.
-void PrintTo(const PlacementCase& testCase, std::ostream* os)
-{
-  *os << testCase.name;
-}
-
 class PlacedShapes : public ::testing::TestWithParam<PlacementCase>
 {
 };

@@ -536,6 +536,62 @@ TEST(DentDiagram, LinesThatReachOneBoundaryPointShareItsPairVertex)
   EXPECT_EQ(atTheCorner[0]->end.y, atTheCorner[1]->end.y);
 }
 
+// ---- Scale and placement -----------------------------------------------------------------
+
+/// A plus sign of arm width 20 around (30, 30): four reflex corners, the corners of the
+/// middle square, whose sides are chords that meet at them.
+Outline Plus()
+{
+  return { { 20, 0 }, { 40, 0 }, { 40, 20 }, { 60, 20 }, { 60, 40 }, { 40, 40 }, { 40, 60 },
+    { 20, 60 }, { 20, 40 }, { 0, 40 }, { 0, 20 }, { 20, 20 } };
+}
+
+class PlacedDiagrams : public ::testing::TestWithParam<PlacementCase>
+{
+};
+
+TEST_P(PlacedDiagrams, CountTheSameLinesAndPartsAsAtScaleOne)
+{
+  // Crossings are decided by exact predicates and the tolerances are the face's: neither
+  // the unit of length nor the distance from the origin changes the diagrams.
+  const Placement& placement = GetParam().placement;
+  for (const ags::DiagramType type :
+    { ags::DiagramType::Notch, ags::DiagramType::Dent, ags::DiagramType::MinimumRectangles })
+  {
+    SCOPED_TRACE("diagram type " + std::to_string(static_cast<int>(type)));
+    ags::NotchDiagramOptions options = Options();
+    options.type = type;
+    const Diagrammed reference = BuildDiagram({ Plus() }, options);
+    options.elementSize *= placement.scale;
+    Diagrammed placed{ Mark(Loops({ Plus() }, placement), options.elementSize), {} };
+    placed.diagram = ags::BuildNotchDiagram(placed.Face(), options);
+    EXPECT_EQ(placed.diagram.splitLines.size(), reference.diagram.splitLines.size());
+    EXPECT_EQ(placed.diagram.partCount, reference.diagram.partCount);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Placements, PlacedDiagrams,
+  ::testing::Values(PlacementCase{ "ScaledBy1em6", Scaled(InXyPlane(), 1e-6) },
+    PlacementCase{ "ScaledBy1e6", Scaled(InXyPlane(), 1e6) },
+    PlacementCase{ "Size1em3FarFromTheOrigin",
+      Scaled(Rotated({ 0, 0, 1 }, 0.0, { 1e9, -2e9, 0 }), 1e-3) },
+    PlacementCase{ "TurnedFarFromTheOrigin", Rotated({ 0, 0, 1 }, 30.0, { 1e5, -2e5, 0 }) }),
+  [](const ::testing::TestParamInfo<PlacementCase>& test) { return test.param.name; });
+
+TEST(PlacedDiagrams, ThePlusSignHasItsPartsAtScaleOne)
+{
+  // Guards the placement tests against comparing two equally wrong counts: two parallel
+  // notch lines resolve the four reflex vertices, the dent lines stop at each other in a
+  // pinwheel round the middle square, and of the chords that meet two parallel ones are
+  // chosen.
+  ags::NotchDiagramOptions options = Options();
+  EXPECT_EQ(BuildDiagram({ Plus() }, options).diagram.partCount, 3u);
+  options.type = ags::DiagramType::Dent;
+  EXPECT_EQ(BuildDiagram({ Plus() }, options).diagram.partCount, 5u);
+  options.type = ags::DiagramType::MinimumRectangles;
+  EXPECT_EQ(BuildDiagram({ Plus() }, options).diagram.partCount, 3u);
+}
+
 TEST(NotchVisibility, NoLinePassesThroughABoundaryNode)
 {
   // A cluster of unit cells scaled by 1.3198006987453332 (from Python.PropertyFaces): the

@@ -9,6 +9,7 @@
 #include <CGAL/Polygon_2_algorithms.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstddef>
 #include <random>
 #include <string>
@@ -157,6 +158,19 @@ TEST(CheckPartition, FindsAClockwiseOrSelfCrossingPart)
   // A bow tie of positive area.
   const std::vector<Point2> points{ { 0, 0 }, { 3, 0 }, { 1, 1 }, { 1, -1 } };
   EXPECT_NE(Check({ { 0, 1, 2, 3 } }, { { 0, 1, 2, 3 } }, points).find("simple"),
+    std::string::npos);
+}
+
+TEST(CheckPartition, JudgesASliverByItsExactOrientation)
+{
+  // The sliver O, P, Q turns left by 2^-104 in twice its area, below the rounding of
+  // (1 - e)(1 + e) = 1 (e = 2^-52): the floating-point sum is 0. Walked the other way it
+  // turns right by as much.
+  const double e = std::ldexp(1.0, -52);
+  const std::vector<Point2> points{ { 0, 0 }, { 1, 1 - e }, { 1 + e, 1 }, { 0, 2 } };
+  EXPECT_EQ(Check({ { 0, 1, 2 }, { 0, 2, 3 } }, { { 0, 1, 2, 3 } }, points), "");
+  const std::vector<Point2> mirrored{ { 0, 0 }, { 1 + e, 1 }, { 1, 1 - e }, { 2, 0 } };
+  EXPECT_NE(Check({ { 0, 1, 2 }, { 0, 2, 3 } }, { { 0, 3, 2, 1 } }, mirrored).find("counter-clockwise"),
     std::string::npos);
 }
 

@@ -4,6 +4,8 @@ set(ags_core_sources
   ChordSelection.cxx
   ConvexCost.cxx
   Concavity.cxx
+  DentDiagram.cxx
+  DiagramBuilder.cxx
   FaceBoundary.cxx
   Faces.cxx
   InputBoundary.cxx
@@ -16,6 +18,7 @@ set(ags_core_sources
   NotchDiagram.cxx
   PartitionCheck.cxx
   PatchSplits.cxx
+  RectangleDiagram.cxx
   SegmentGrid.cxx
   SegmentTree.cxx
   SubmapMesher.cxx

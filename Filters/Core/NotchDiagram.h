@@ -5,6 +5,9 @@
  * end of its split line, by orthogonal projection to the closest admissible edge refined by
  * the split-line factor of eqn (5), with one line serving two reflex vertices where that is
  * cheaper (eqn 6). The dent diagram of Reckhow and Culberson is built for comparison.
+ *
+ * NotchDiagram.cxx holds the notch diagram, DentDiagram.h and RectangleDiagram.h the two
+ * reference diagrams, DiagramBuilder.h the search they share.
  */
 #ifndef ags_NotchDiagram_h
 #define ags_NotchDiagram_h

@@ -1,0 +1,642 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "DiagramBuilder.h"
+
+#include "Threads.h"
+
+#include <algorithm>
+#include <numeric>
+#include <set>
+
+namespace ags
+{
+namespace diagram
+{
+namespace
+{
+
+/// |cos| of the angle between two directions.
+double AbsCos(Point2 u, Point2 v)
+{
+  return std::fabs(Dot(Unit(u), Unit(v)));
+}
+
+// Nodes per thread at least for the set-up: a node's takes far less than a search.
+constexpr std::size_t NodesPerThread = 4096;
+
+/// The segments a grid holds.
+std::vector<Segment2> SegmentsOf(const SegmentGrid& grid)
+{
+  std::vector<Segment2> segments;
+  segments.reserve(grid.size());
+  for (std::size_t i = 0; i < grid.size(); ++i)
+  {
+    segments.push_back(grid[i]);
+  }
+  return segments;
+}
+
+} // namespace
+
+DiagramBuilder::DiagramBuilder(const MarkedFace& face, const NotchDiagramOptions& options,
+  const std::vector<bool>& frozenLoops, const std::vector<FrozenEdge>& frozenEdges,
+  const ProgressCallback& progress)
+  : Options(options)
+  , Progress(progress)
+  , Edges(face, frozenLoops, frozenEdges)
+  , MaxResolvedAngle(180.0 + options.splitAngleTolerance)
+  , MinEndDistance(options.minEdgeEndDistance < 0 ? options.elementSize : options.minEdgeEndDistance)
+  , Tree(SegmentsOf(this->Edges.Segments()))
+{
+  ReportProgress(progress, 0.07);
+  const std::size_t nodes = this->Edges.NodeCount();
+  for (std::size_t g = 0; g < nodes; ++g)
+  {
+    if (IsReflexKind(this->Edges.Node(g).kind))
+    {
+      this->Reflex.push_back(g);
+    }
+  }
+  this->UnitSectors.resize(nodes);
+  this->Rays.resize(nodes);
+  this->UnitEdges.resize(nodes);
+  this->Wedges.resize(nodes);
+  // Each node on its own, on the threads the search will use (trigonometry per node).
+  ForEachChunk(nodes, ThreadCount(options.threads, nodes, NodesPerThread),
+    [this](std::size_t, std::size_t first, std::size_t last) {
+      for (std::size_t g = first; g < last; ++g)
+      {
+        if (IsReflexKind(this->Edges.Node(g).kind))
+        {
+          this->UnitSectors[g] = this->UnitSector(g);
+          this->Rays[g] = this->RaysOfSector(g);
+        }
+        // Turns from the next edge, as pseudo-angles: to the previous edge, and the range
+        // that leaves both angles at most MaxResolvedAngle.
+        const double phi = this->Edges.AngleAt(g);
+        const auto edges = this->Edges.EdgesAt(g);
+        this->UnitEdges[g] = { Unit(edges.first), Unit(edges.second) };
+        this->Wedges[g] = { PseudoAngle(edges.second, edges.first),
+          phi > this->MaxResolvedAngle ? PseudoAngleOfDegrees(phi - this->MaxResolvedAngle) : 0.0,
+          PseudoAngleOfDegrees(std::min(phi, this->MaxResolvedAngle)) };
+      }
+    });
+}
+
+std::pair<Point2, Point2> DiagramBuilder::UnitSector(std::size_t g) const
+{
+  const double phi = this->Edges.AngleAt(g);
+  const double low = std::max(0.0, phi - this->MaxResolvedAngle);
+  const double high = std::min(phi, this->MaxResolvedAngle);
+  const Point2 next = this->Edges.EdgesAt(g).second;
+  const double base = Degrees(std::atan2(next.y, next.x));
+  Point2 boxLow{ 0.0, 0.0 };
+  Point2 boxHigh{ 0.0, 0.0 };
+  auto include = [&](double degrees) {
+    const double r = degrees * Pi / 180.0;
+    const Point2 p{ std::cos(r), std::sin(r) };
+    boxLow = { std::min(boxLow.x, p.x), std::min(boxLow.y, p.y) };
+    boxHigh = { std::max(boxHigh.x, p.x), std::max(boxHigh.y, p.y) };
+  };
+  include(base + low);
+  include(base + high);
+  // The axis directions inside the sector reach farthest.
+  for (double axis = std::ceil((base + low) / 90.0) * 90.0; axis < base + high; axis += 90.0)
+  {
+    include(axis);
+  }
+  return { boxLow, boxHigh };
+}
+
+DiagramBuilder::SectorRays DiagramBuilder::RaysOfSector(std::size_t g) const
+{
+  const double phi = this->Edges.AngleAt(g);
+  const double low = std::max(0.0, phi - this->MaxResolvedAngle);
+  const double high = std::min(phi, this->MaxResolvedAngle);
+  const Point2 next = this->Edges.EdgesAt(g).second;
+  const double base = std::atan2(next.y, next.x);
+  const double first = base + low * Pi / 180.0;
+  const double last = base + high * Pi / 180.0;
+  return { { std::cos(first), std::sin(first) }, { std::cos(last), std::sin(last) }, high - low <= 180.0 };
+}
+
+bool DiagramBuilder::MayResolve(std::size_t g, Point2 low, Point2 high) const
+{
+  const SectorRays& rays = this->Rays[g];
+  if (!rays.convex)
+  {
+    return true;
+  }
+  const Point2 v = this->Edges.Position(g);
+  // Outside when every corner is beyond one bounding ray's line, by more than a margin
+  // (a millionth of a radian, and rounding) that keeps every direction Resolves accepts.
+  bool insideFirst = false;
+  bool insideLast = false;
+  for (const Point2 corner : { low, high, Point2{ low.x, high.y }, Point2{ high.x, low.y } })
+  {
+    const Point2 d = corner - v;
+    const double margin = 1e-6 * (std::fabs(d.x) + std::fabs(d.y)) + 1e-12 * (std::fabs(v.x) + std::fabs(v.y));
+    insideFirst = insideFirst || Cross(rays.first, d) >= -margin;
+    insideLast = insideLast || Cross(d, rays.last) >= -margin;
+  }
+  return insideFirst && insideLast;
+}
+
+std::pair<Point2, Point2> DiagramBuilder::SectorBox(std::size_t g, double radius) const
+{
+  const Point2 v = this->Edges.Position(g);
+  const auto& [unitLow, unitHigh] = this->UnitSectors[g];
+  // Widen by a rounding margin so that lines along an axis are not cut off.
+  const double margin = 1e-9 * (radius + Length(v));
+  return { { v.x + radius * unitLow.x - margin, v.y + radius * unitLow.y - margin },
+    { v.x + radius * unitHigh.x + margin, v.y + radius * unitHigh.y + margin } };
+}
+
+double DiagramBuilder::MinimumAngleTerm(std::size_t g) const
+{
+  const auto edges = this->Edges.EdgesAt(g);
+  const double phi = CounterClockwiseAngle(edges.second, edges.first);
+  const double low = std::max(0.0, phi - this->MaxResolvedAngle);
+  const double high = std::min(phi, this->MaxResolvedAngle);
+  const double base = Degrees(std::atan2(edges.second.y, edges.second.x));
+  // |cos| sums are concave between their zeros: the minimum is at the ends of the range or
+  // where one term vanishes.
+  std::array<double, 8> angles{ low, high };
+  std::size_t count = 2;
+  for (const Point2& edge : { edges.first, edges.second })
+  {
+    const double toEdge = CounterClockwiseAngle(edges.second, edge);
+    for (double offset : { 90.0, 270.0, -90.0 })
+    {
+      const double a = toEdge + offset;
+      if (a > low && a < high)
+      {
+        angles[count++] = a;
+      }
+    }
+  }
+  double minimum = HUGE_VAL;
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    const double a = angles[i];
+    const double r = (base + a) * Pi / 180.0;
+    const Point2 u{ std::cos(r), std::sin(r) };
+    minimum = std::min(minimum, AbsCos(u, edges.first) + AbsCos(u, edges.second));
+  }
+  return low < high ? minimum : HUGE_VAL;
+}
+
+bool DiagramBuilder::Visible(std::size_t from, const FarEnd& end, SegmentGrid::Scratch& scratch) const
+{
+  const Point2 start = this->Edges.Position(from);
+  const Point2 stop = this->Edges.PositionAt(end.segment, end.t);
+  if (!this->EntersFace(from, stop - start))
+  {
+    return false;
+  }
+  if (end.IsNode() && !this->EntersFace(end.segment, start - stop))
+  {
+    return false;
+  }
+  const std::size_t before = this->Edges.Previous(from);
+  const std::size_t endBefore = end.IsNode() ? this->Edges.Previous(end.segment) : end.segment;
+  if (this->Edges.Segments().Touches(start, stop, scratch, [&](std::size_t s) {
+        return s == from || s == before || s == end.segment || s == endBefore;
+      }))
+  {
+    return false;
+  }
+  const double margin = 1e-9 * this->Edges.CharacteristicLength;
+  const Point2 d = stop - start;
+  bool grazes = false;
+  this->Edges.Segments().VisitBox({ std::min(start.x, stop.x) - margin, std::min(start.y, stop.y) - margin },
+    { std::max(start.x, stop.x) + margin, std::max(start.y, stop.y) + margin }, [&](std::size_t s) {
+      if (s == from || (end.IsNode() && s == end.segment))
+      {
+        return;
+      }
+      const Point2 node = this->Edges.Position(s);
+      const double t = std::clamp(Dot(node - start, d) / Dot(d, d), 0.0, 1.0);
+      grazes = grazes || Length(node - (start + t * d)) <= margin;
+    });
+  return !grazes;
+}
+
+std::optional<FarEnd> DiagramBuilder::OrthogonalFoot(std::size_t g, std::size_t s) const
+{
+  if (s == g || s == this->Edges.Previous(g))
+  {
+    return std::nullopt;
+  }
+  const Point2 v = this->Edges.Position(g);
+  const Point2 p = this->Edges.Position(s);
+  const Point2 d = this->Edges.Position(this->Edges.Next(s)) - p;
+  const double t = Dot(v - p, d) / Dot(d, d);
+  // A foot on a node may fall just outside both of its segments by rounding.
+  if (t < -1e-9 || t > 1.0 + 1e-9)
+  {
+    return std::nullopt;
+  }
+  return FarEnd{ s, t < 1e-9 ? 0.0 : (t > 1.0 - 1e-9 ? 1.0 : t) };
+}
+
+bool DiagramBuilder::FootOnVertex(const FarEnd& foot) const
+{
+  return (foot.t == 0.0 && IsVertexKind(this->Edges.Node(foot.segment).kind)) ||
+    (foot.t == 1.0 && IsVertexKind(this->Edges.Node(this->Edges.Next(foot.segment)).kind));
+}
+
+void DiagramBuilder::Candidates(
+  std::size_t g, double radius, double minEndDistance, std::vector<FarEnd>& out) const
+{
+  const Point2 v = this->Edges.Position(g);
+  out.clear();
+  auto consider = [&](FarEnd end) {
+    if (end.t >= 1.0)
+    {
+      end = { this->Edges.Next(end.segment), 0.0 };
+    }
+    if (!(end.IsNode() && end.segment == g) &&
+      WithinReach(Length(this->Edges.PositionAt(end.segment, end.t) - v), radius))
+    {
+      out.push_back(end);
+    }
+  };
+
+  const auto sector = this->SectorBox(g, radius);
+  this->Edges.Segments().VisitBox(sector.first, sector.second, [&](std::size_t s) {
+      const std::optional<FarEnd> foot = this->OrthogonalFoot(g, s);
+      if (!foot)
+      {
+        return;
+      }
+      if (this->FootOnVertex(*foot))
+      {
+        consider(*foot);
+        return;
+      }
+      if (!this->PairVertexAllowed(s, foot->t, minEndDistance))
+      {
+        // The edge is constrained here: the next best choice may be its end vertices. Only
+        // where the foot is in reach (within the radius, resolving g): segments are found by
+        // their boxes, and which boxes meet the sector's box turns with the face.
+        const Point2 footPosition = this->Edges.PositionAt(s, foot->t);
+        if (this->Edges.EdgeHasEndsAt(s) && WithinReach(Length(footPosition - v), radius) &&
+          this->Resolves(g, footPosition - v))
+        {
+          consider({ this->Edges.EdgeFirstNode(s), 0.0 });
+          consider({ this->Edges.EdgeLastNode(s), 0.0 });
+        }
+        return;
+      }
+      consider(*foot);
+    });
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+}
+
+void DiagramBuilder::CandidatesOfSegment(std::size_t g, std::size_t s, std::vector<Found>& out) const
+{
+  const Point2 v = this->Edges.Position(g);
+  const Segment2& segment = this->Edges.Segments()[s];
+  const Segment2 box{ { std::min(segment.a.x, segment.b.x), std::min(segment.a.y, segment.b.y) },
+    { std::max(segment.a.x, segment.b.x), std::max(segment.a.y, segment.b.y) } };
+  // As Candidates does, but the radius left for later: each end with the distance it
+  // must be within.
+  auto consider = [&](FarEnd end, double beyond) {
+    if (end.t >= 1.0)
+    {
+      end = { this->Edges.Next(end.segment), 0.0 };
+    }
+    if (!(end.IsNode() && end.segment == g))
+    {
+      out.push_back({ end, std::max(beyond, Length(this->Edges.PositionAt(end.segment, end.t) - v)), box });
+    }
+  };
+  if (IsReflexKind(this->Edges.Node(s).kind) && s != g)
+  {
+    const Point2 p = this->Edges.Position(s);
+    out.push_back({ { s, 0.0 }, Length(p - v), { p, p } });
+  }
+  const std::optional<FarEnd> foot = this->OrthogonalFoot(g, s);
+  if (!foot)
+  {
+    return;
+  }
+  if (this->FootOnVertex(*foot) || this->PairVertexAllowed(s, foot->t, this->MinEndDistance))
+  {
+    consider(*foot, 0.0);
+    return;
+  }
+  const Point2 footPosition = this->Edges.PositionAt(s, foot->t);
+  if (this->Edges.EdgeHasEndsAt(s) && this->Resolves(g, footPosition - v))
+  {
+    const double footDistance = Length(footPosition - v);
+    consider({ this->Edges.EdgeFirstNode(s), 0.0 }, footDistance);
+    consider({ this->Edges.EdgeLastNode(s), 0.0 }, footDistance);
+  }
+}
+
+std::optional<Ranked> DiagramBuilder::NearestCandidate(std::size_t g, double angleFloor,
+  SegmentTree::Cursor& cursor, SegmentGrid::Scratch& scratch, std::vector<Found>& found,
+  std::vector<Ranked>& ordered) const
+{
+  const Point2 v = this->Edges.Position(g);
+  const double lc = this->Edges.CharacteristicLength;
+  const double lengthWeight = std::max(this->Options.lengthWeight, 1e-12);
+  const auto keep = [&](Point2 low, Point2 high) { return this->MayResolve(g, low, high); };
+  cursor.Reset(v);
+  found.clear();
+  std::optional<Ranked> best;
+  // Beyond this distance no candidate can beat the best (W is at least the angle floor
+  // plus the length term; with a margin over the 1e-9 at which W are compared).
+  double beatable = HUGE_VAL;
+  for (double radius = this->Options.elementSize; radius < 4.0 * lc + this->Options.elementSize;
+       radius *= 2.0)
+  {
+    // Segments nearer than the radius (with a margin over WithinReach's) give the
+    // candidates within it; farther ones wait in the cursor.
+    const double reach = (1.0 + 1e-8) * radius + 1e-12 * (std::fabs(v.x) + std::fabs(v.y));
+    const auto sector = this->SectorBox(g, radius);
+    // Candidates in reach and in the sector's box at this radius, the best first.
+    auto evaluate = [&] {
+      ordered.clear();
+      for (std::size_t i = 0; i < found.size();)
+      {
+        if (WithinReach(found[i].distance, radius) && BoxesMeet(found[i].box, sector.first, sector.second))
+        {
+          const FarEnd end = found[i].end;
+          const Point2 stop = this->Edges.PositionAt(end.segment, end.t);
+          if (this->Resolves(g, stop - v))
+          {
+            ordered.emplace_back(end, this->Factor(g, end));
+          }
+          found[i] = found.back();
+          found.pop_back();
+          continue;
+        }
+        ++i;
+      }
+      std::sort(ordered.begin(), ordered.end());
+      for (const Ranked& entry : ordered)
+      {
+        if (best && !(entry < *best))
+        {
+          break;
+        }
+        if (this->Visible(g, entry.end, scratch))
+        {
+          best = entry;
+          beatable = (1.0 + 1e-9) * (entry.factor + 1e-8 * (1.0 + std::fabs(entry.factor)) - angleFloor) * lc /
+            lengthWeight;
+          break;
+        }
+      }
+    };
+    for (std::size_t s; (s = cursor.Next(std::min(reach, beatable), keep)) != SegmentTree::NoSegment;)
+    {
+      const std::size_t before = found.size();
+      this->CandidatesOfSegment(g, s, found);
+      if (found.size() > before)
+      {
+        evaluate(); // a new best narrows what is left to search
+      }
+    }
+    evaluate();
+    if (!best)
+    {
+      continue;
+    }
+    const double bestLength = Length(this->Edges.PositionAt(best->end.segment, best->end.t) - v);
+    const double winnable = (best->factor - angleFloor) * lc / lengthWeight;
+    if (radius >= std::min(winnable, 4.0 * bestLength) || radius >= 2.0 * lc)
+    {
+      break;
+    }
+  }
+  return best;
+}
+
+std::optional<double> DiagramBuilder::Evaluate(
+  std::size_t g, const FarEnd& end, double below, SegmentGrid::Scratch& scratch) const
+{
+  const Point2 v = this->Edges.Position(g);
+  const Point2 stop = this->Edges.PositionAt(end.segment, end.t);
+  if (!this->Resolves(g, stop - v))
+  {
+    return std::nullopt;
+  }
+  // W first: the visibility test is the costly part.
+  const double factor = this->Factor(g, end);
+  if (!(factor < below) || !this->Visible(g, end, scratch))
+  {
+    return std::nullopt;
+  }
+  return factor;
+}
+
+std::optional<DiagramBuilder::Extension> DiagramBuilder::Extend(std::size_t g, Point2 direction) const
+{
+  if (!this->EntersFace(g, direction))
+  {
+    return std::nullopt;
+  }
+  const Point2 v = this->Edges.Position(g);
+  const double reach = 4.0 * this->Edges.CharacteristicLength;
+  Extension nearest{ { 0, 0.0 }, HUGE_VAL };
+  // March out in boxes of doubling length, so that a short extension costs little.
+  for (double length = this->Options.elementSize; nearest.length == HUGE_VAL && length < 2.0 * reach;
+       length *= 2.0)
+  {
+    const Point2 far = v + length * direction;
+    this->Edges.Segments().VisitBox({ std::min(v.x, far.x), std::min(v.y, far.y) },
+      { std::max(v.x, far.x), std::max(v.y, far.y) }, [&](std::size_t s) {
+        if (s == g || s == this->Edges.Previous(g))
+        {
+          return;
+        }
+        const Point2 p = this->Edges.Position(s);
+        const Point2 d = this->Edges.Position(this->Edges.Next(s)) - p;
+        // Segments along the extension are no hit; nearly along it (within rounding of the
+        // face's placement), their crossing would be noise.
+        const double denominator = Cross(direction, d);
+        if (std::fabs(denominator) < 1e-9 * Length(d))
+        {
+          return;
+        }
+        const double along = Cross(p - v, d) / denominator;
+        double t = Cross(p - v, direction) / denominator;
+        if (along <= 0.0 || along > length || t < -1e-9 || t > 1.0 + 1e-9 || along >= nearest.length)
+        {
+          return;
+        }
+        t = std::clamp(t, 0.0, 1.0);
+        nearest.length = along;
+        nearest.end = t > 1.0 - 1e-9 ? FarEnd{ this->Edges.Next(s), 0.0 }
+                                     : FarEnd{ s, t < 1e-9 ? 0.0 : t };
+      });
+  }
+  if (nearest.length == HUGE_VAL)
+  {
+    return std::nullopt;
+  }
+  return nearest;
+}
+
+void DiagramBuilder::EndExtensions(NotchDiagram& diagram) const
+{
+  this->MergeCloseEnds(diagram.splitLines);
+  this->StopAtEarlierLines(diagram.splitLines);
+  this->CountParts(diagram);
+}
+
+void DiagramBuilder::StopAtEarlierLines(std::vector<SplitLine>& lines) const
+{
+  // Lines only get shorter, so a grid of the full extensions finds every candidate.
+  std::vector<Segment2> full;
+  full.reserve(lines.size());
+  for (const SplitLine& line : lines)
+  {
+    full.push_back({ line.start, line.end });
+  }
+  const SegmentGrid grid(full);
+  // Crossings within rounding of a line's end (relative to the face) are the line reaching
+  // that end: a cut there would leave a sliver of a segment.
+  const double tolerance = 1e-9 * this->Edges.CharacteristicLength;
+  for (std::size_t i = 0; i < lines.size(); ++i)
+  {
+    SplitLine& line = lines[i];
+    const Point2 d = line.end - line.start;
+    const double alongTolerance = tolerance / Length(d); // as a fraction of the line
+    double nearest = 1.0; // the first crossing, as a fraction of the line
+    std::size_t hitLine = SplitLine::NoLine;
+    grid.VisitBox({ std::min(line.start.x, line.end.x), std::min(line.start.y, line.end.y) },
+      { std::max(line.start.x, line.end.x), std::max(line.start.y, line.end.y) },
+      [&](std::size_t j) {
+        // Only earlier lines, and not the other extension of the same vertex; strictly
+        // inside both (exactly): lines that merely share an end do not stop each other.
+        if (j >= i || lines[j].from == line.from ||
+          !SegmentsCross({ line.start, line.end }, { lines[j].start, lines[j].end }))
+        {
+          return;
+        }
+        const Point2 e = lines[j].end - lines[j].start;
+        const double acrossTolerance = tolerance / Length(e);
+        const double denominator = Cross(d, e);
+        const double along = Cross(lines[j].start - line.start, e) / denominator;
+        const double across = Cross(lines[j].start - line.start, d) / denominator;
+        if (along > alongTolerance && along < nearest - alongTolerance && across > acrossTolerance &&
+          across < 1.0 - acrossTolerance)
+        {
+          nearest = along;
+          hitLine = j;
+        }
+      });
+    if (hitLine != SplitLine::NoLine)
+    {
+      line.end = line.start + nearest * d;
+      line.endsOnLine = hitLine;
+      line.factor = SplitLineFactor(line.start, line.end, this->Edges.EdgesAt(this->Edges.Global(line.from)),
+        { lines[hitLine].start - line.end, lines[hitLine].end - line.end }, this->Options.angleWeight,
+        this->Options.lengthWeight, this->Edges.CharacteristicLength);
+    }
+  }
+}
+
+void DiagramBuilder::MergeCloseEnds(std::vector<SplitLine>& lines) const
+{
+  const double tolerance = 1e-9 * this->Edges.CharacteristicLength;
+  std::vector<std::size_t> inside; // lines that end inside a segment, in boundary order
+  for (std::size_t i = 0; i < lines.size(); ++i)
+  {
+    SplitLine& line = lines[i];
+    if (!(line.to.t > 0.0))
+    {
+      continue;
+    }
+    const std::size_t s = this->Edges.Global(line.to);
+    const double length = Length(this->Edges.Position(this->Edges.Next(s)) - this->Edges.Position(s));
+    if (line.to.t * length <= tolerance || (1.0 - line.to.t) * length <= tolerance)
+    {
+      const std::size_t node = line.to.t < 0.5 ? s : this->Edges.Next(s);
+      line.to = this->Edges.Place(node, 0.0);
+      line.end = this->Edges.Position(node);
+      continue;
+    }
+    inside.push_back(i);
+  }
+  auto place = [&](std::size_t i) { return std::make_tuple(lines[i].to.loop, lines[i].to.node, lines[i].to.t); };
+  std::sort(inside.begin(), inside.end(), [&](std::size_t a, std::size_t b) { return place(a) < place(b); });
+  for (std::size_t k = 1; k < inside.size(); ++k)
+  {
+    const SplitLine& previous = lines[inside[k - 1]];
+    SplitLine& line = lines[inside[k]];
+    if (line.to.loop == previous.to.loop && line.to.node == previous.to.node &&
+      Length(line.end - previous.end) <= tolerance)
+    {
+      line.to = previous.to;
+      line.end = previous.end;
+    }
+  }
+}
+
+void DiagramBuilder::CountParts(NotchDiagram& diagram) const
+{
+  // Each line adds a part, each crossing of two lines another, and each line that joins
+  // two boundary components (a hole to the rest) adds none.
+  const std::size_t loops = this->Edges.LoopCount();
+  const std::size_t lines = diagram.splitLines.size();
+  std::vector<std::size_t> parent(loops + lines + diagram.bridges.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](std::size_t x) {
+    while (parent[x] != x)
+    {
+      x = parent[x] = parent[parent[x]];
+    }
+    return x;
+  };
+  auto join = [&](std::size_t a, std::size_t b) { parent[find(a)] = find(b); };
+  std::vector<Segment2> segments;
+  segments.reserve(lines);
+  for (std::size_t i = 0; i < lines; ++i)
+  {
+    const SplitLine& line = diagram.splitLines[i];
+    join(loops + i, line.from.loop);
+    join(loops + i, line.endsOnLine == SplitLine::NoLine ? line.to.loop : loops + line.endsOnLine);
+    segments.push_back({ line.start, line.end });
+  }
+  for (std::size_t i = 0; i < diagram.bridges.size(); ++i)
+  {
+    join(loops + lines + i, diagram.bridges[i].from.loop);
+    join(loops + lines + i, diagram.bridges[i].to.loop);
+  }
+  std::size_t crossings = 0;
+  const SegmentGrid grid(segments);
+  for (std::size_t i = 0; i < lines; ++i)
+  {
+    const Segment2& s = segments[i];
+    grid.VisitBox({ std::min(s.a.x, s.b.x), std::min(s.a.y, s.b.y) },
+      { std::max(s.a.x, s.b.x), std::max(s.a.y, s.b.y) }, [&](std::size_t j) {
+        const auto& split = diagram.splitLines;
+        if (j <= i || split[i].endsOnLine == j || split[j].endsOnLine == i)
+        {
+          return; // a line ending on another is no crossing
+        }
+        // Proper crossings only: lines sharing an end vertex do not add a part.
+        if (SegmentsCross(s, segments[j]))
+        {
+          ++crossings;
+          join(loops + i, loops + j);
+        }
+      });
+  }
+  std::set<std::size_t> components;
+  for (std::size_t l = 0; l < loops; ++l)
+  {
+    components.insert(find(l));
+  }
+  const std::size_t joins = loops - components.size();
+  diagram.partCount = 1 + lines + diagram.bridges.size() + crossings - joins;
+}
+
+} // namespace diagram
+} // namespace ags

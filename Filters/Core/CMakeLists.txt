@@ -4,6 +4,8 @@ set(ags_core_sources
   ChordSelection.cxx
   ConvexCost.cxx
   Concavity.cxx
+  DentDiagram.cxx
+  DiagramBuilder.cxx
   FaceBoundary.cxx
   Faces.cxx
   InputBoundary.cxx
@@ -11,10 +13,12 @@ set(ags_core_sources
   IntervalFlow.cxx
   JoinedLoop.cxx
   LoopBridging.cxx
+  LoopNesting.cxx
   MeshBoundary.cxx
   NotchDiagram.cxx
   PartitionCheck.cxx
   PatchSplits.cxx
+  RectangleDiagram.cxx
   SegmentGrid.cxx
   SegmentTree.cxx
   SubmapMesher.cxx

@@ -471,6 +471,17 @@ vtkIdType BoundaryEdgeCount(const std::vector<MeshedFace>& meshed)
   return count;
 }
 
+/// The quads of all faces' meshes left flat or inverted by the smoother.
+std::size_t InvertedQuadCount(const std::vector<MeshedFace>& meshed)
+{
+  std::size_t inverted = 0;
+  for (const MeshedFace& face : meshed)
+  {
+    inverted += std::accumulate(face.mesh.faceInvertedQuads.begin(), face.mesh.faceInvertedQuads.end(), std::size_t{ 0 });
+  }
+  return inverted;
+}
+
 /// Writes the faces' meshes into the output, each array sized once and filled in place,
 /// with the counts per edge and the mesh's shape (maps, primitives, irregular nodes); with
 /// `boundaryEdges`, the boundary edges as line cells first (cell data: the virtual face of
@@ -609,12 +620,7 @@ void WriteMesh(const std::vector<MeshedFace>& meshed, bool boundaryEdges, vtkPol
   agsvtk::AddFieldValue(fieldData, "IntervalComponentCount", static_cast<double>(components));
   agsvtk::AddFieldValue(fieldData, "QuadCount", static_cast<double>(quadCount));
   agsvtk::AddFieldValue(fieldData, "SmoothedCellCount", static_cast<double>(smoothedCount));
-  std::size_t invertedCount = 0;
-  for (const MeshedFace& face : meshed)
-  {
-    invertedCount += std::accumulate(face.mesh.faceInvertedQuads.begin(), face.mesh.faceInvertedQuads.end(), std::size_t{ 0 });
-  }
-  agsvtk::AddFieldValue(fieldData, "InvertedQuadCount", static_cast<double>(invertedCount));
+  agsvtk::AddFieldValue(fieldData, "InvertedQuadCount", static_cast<double>(InvertedQuadCount(meshed)));
   agsvtk::AddFieldValue(fieldData, "MapFaceCount", static_cast<double>(maps));
   agsvtk::AddFieldValue(fieldData, "PrimitiveFaceCount", static_cast<double>(primitives));
   agsvtk::AddFieldValue(fieldData, "IrregularNodeCount", static_cast<double>(irregular));
@@ -683,14 +689,13 @@ void AddUserArrays(const std::vector<MeshedFace>& meshed, const agsvtk::UserArra
 void WarnOfInvertedQuads(vtkSubmapTFIMesher* self, const std::vector<MeshedFace>& meshed)
 {
   constexpr std::size_t NamesShown = 8;
-  std::size_t inverted = 0;
+  const std::size_t inverted = InvertedQuadCount(meshed);
   std::vector<std::string> names;
   for (const MeshedFace& face : meshed)
   {
     const ags::SubmapMesh& mesh = face.mesh;
     for (std::size_t patch = 0; patch < mesh.faceInvertedQuads.size(); ++patch)
     {
-      inverted += mesh.faceInvertedQuads[patch];
       const std::string name = std::to_string(face.virtualFaceIds[mesh.faceOrigin[patch]]);
       if (mesh.faceInvertedQuads[patch] > 0 && names.size() <= NamesShown &&
         std::find(names.begin(), names.end(), name) == names.end())

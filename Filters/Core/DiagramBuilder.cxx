@@ -465,14 +465,17 @@ std::optional<DiagramBuilder::Extension> DiagramBuilder::Extend(std::size_t g, P
         }
         const double along = Cross(p - v, d) / denominator;
         double t = Cross(p - v, direction) / denominator;
-        if (along <= 0.0 || along > length || t < -1e-9 || t > 1.0 + 1e-9 || along >= nearest.length)
+        // Within rounding of the face's placement (1e-9 l_c: a small face far from the
+        // origin has its points moved by 1e-8 of a segment) the segment's ends are hit.
+        const double snap = 1e-9 * this->Edges.CharacteristicLength / Length(d);
+        if (along <= 0.0 || along > length || t < -snap || t > 1.0 + snap || along >= nearest.length)
         {
           return;
         }
         t = std::clamp(t, 0.0, 1.0);
         nearest.length = along;
-        nearest.end = t > 1.0 - 1e-9 ? FarEnd{ this->Edges.Next(s), 0.0 }
-                                     : FarEnd{ s, t < 1e-9 ? 0.0 : t };
+        nearest.end = t >= 1.0 - snap ? FarEnd{ this->Edges.Next(s), 0.0 }
+                                      : FarEnd{ s, t <= snap ? 0.0 : t };
       });
   }
   if (nearest.length == HUGE_VAL)

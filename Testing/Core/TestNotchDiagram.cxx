@@ -575,7 +575,10 @@ INSTANTIATE_TEST_SUITE_P(Placements, PlacedDiagrams,
     PlacementCase{ "ScaledBy1e6", Scaled(InXyPlane(), 1e6) },
     PlacementCase{ "Size1em3FarFromTheOrigin",
       Scaled(Rotated({ 0, 0, 1 }, 0.0, { 1e9, -2e9, 0 }), 1e-3) },
-    PlacementCase{ "TurnedFarFromTheOrigin", Rotated({ 0, 0, 1 }, 30.0, { 1e5, -2e5, 0 }) }),
+    PlacementCase{ "TurnedFarFromTheOrigin", Rotated({ 0, 0, 1 }, 30.0, { 1e5, -2e5, 0 }) },
+    // 0.6 wide and 1e6 from the origin: rounding moves its points by 1e-10, 1e-8 of a
+    // segment, and extensions missed the reflex vertices across (8 dent lines, 13 parts).
+    PlacementCase{ "SmallTurnedFarFromTheOrigin", Scaled(Rotated({ 0, 0, 1 }, 30.0, { 1e8, -1e8, 0 }), 0.01) }),
   [](const ::testing::TestParamInfo<PlacementCase>& test) { return test.param.name; });
 
 TEST(PlacedDiagrams, ThePlusSignHasItsPartsAtScaleOne)

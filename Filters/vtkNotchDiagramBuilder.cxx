@@ -3,6 +3,7 @@
 
 #include "AgsUserArrays.h"
 #include "AgsVtkHelpers.h"
+#include "Core/DiagramGraph.h"
 #include "Core/FaceBoundary.h"
 #include "Core/Faces.h"
 #include "Core/InputError.h"
@@ -608,153 +609,63 @@ void vtkNotchDiagramBuilder::BuildDiagram(vtkPolyData* input, vtkPolyData* outpu
     const ags::MarkedFace& face = diagram.face; // with its smooth holes split
     splitLineCount += diagram.splitLines.size();
     bridgeCount += diagram.bridges.size();
-    std::vector<std::vector<bool>> bridgeEnd(face.loops.size());
-    for (std::size_t l = 0; l < face.loops.size(); ++l)
-    {
-      bridgeEnd[l].assign(face.loops[l].nodes.size(), false);
-    }
-    for (const ags::SplitLine& bridge : diagram.bridges)
-    {
-      bridgeEnd[bridge.from.loop][bridge.from.node] = true;
-      bridgeEnd[bridge.to.loop][bridge.to.node] = true;
-    }
     partCount += diagram.partCount;
     reflexCount += diagram.reflexCount;
-    // Pair vertices by loop, in loop order (node, then t): inside a segment (t > 0) they
-    // become new points.
-    using Place = std::pair<std::size_t, double>;
-    std::vector<std::vector<std::pair<Place, vtkIdType>>> placeIds(face.loops.size());
-    std::vector<std::vector<vtkIdType>> nodeIds(face.loops.size());
-    for (const ags::SplitLine& line : diagram.splitLines)
-    {
-      if (line.endsOnLine == ags::SplitLine::NoLine)
+    const ags::DiagramGraph graph = ags::BuildDiagramGraph(diagram, options.elementSize);
+    const auto firstPoint = static_cast<vtkIdType>(kinds.size());
+    auto globalIds = [firstPoint](const std::vector<std::size_t>& ids) {
+      std::vector<vtkIdType> global;
+      global.reserve(ids.size() + 1);
+      for (std::size_t id : ids)
       {
-        placeIds[line.to.loop].push_back({ { line.to.node, line.to.t }, -1 });
+        global.push_back(firstPoint + static_cast<vtkIdType>(id));
       }
-    }
-    for (auto& places : placeIds)
+      return global;
+    };
+    // The BoundaryParameter of every node of the face's loops, from stage 1's.
+    std::vector<std::vector<double>> nodeParameters(face.loops.size());
+    for (std::size_t l = 0; boundary.parameters && l < face.loops.size(); ++l)
     {
-      std::sort(places.begin(), places.end());
-      places.erase(std::unique(places.begin(), places.end(),
-                     [](const auto& a, const auto& b) { return a.first == b.first; }),
-        places.end());
+      nodeParameters[l] = SplitLoopParameters(faces[f].face.loops[l].nodes, faces[f].parameters[l],
+        face.loops[l].nodes, boundary.LoopLength(faces[f].loopIds[l]));
+    }
+    for (const ags::DiagramPoint& point : graph.points)
+    {
+      const ags::LoopPlace& place = point.place;
+      const vtkIdType loopId = point.OnLoop() ? faces[f].loopIds[place.loop] : -1;
+      double parameter = -1.0;
+      if (point.OnLoop() && boundary.parameters)
+      {
+        const std::vector<double>& parameters = nodeParameters[place.loop];
+        parameter = place.t > 0.0
+          ? ParameterAlongChord(parameters[place.node], parameters[(place.node + 1) % parameters.size()],
+              place.t, boundary.LoopLength(loopId))
+          : parameters[place.node];
+      }
+      addPoint(face.frame, point.position, point.kind, point.interiorAngle, loopId, face.faceId, parameter);
     }
     for (std::size_t l = 0; l < face.loops.size(); ++l)
     {
-      const ags::MarkedLoop& loop = face.loops[l];
-      const vtkIdType loopId = faces[f].loopIds[l];
-      LineCell cell{ {}, BoundaryEdge, 0.0, loopId, face.faceId };
-      const double loopLength = boundary.parameters ? boundary.LoopLength(loopId) : 0.0;
-      const std::vector<double> parameters = boundary.parameters
-        ? SplitLoopParameters(
-            faces[f].face.loops[l].nodes, faces[f].parameters[l], loop.nodes, loopLength)
-        : std::vector<double>(loop.nodes.size(), -1.0);
-      auto place = placeIds[l].begin();
-      for (std::size_t i = 0; i < loop.nodes.size(); ++i)
-      {
-        const ags::BoundaryNode& node = loop.nodes[i];
-        ags::VertexKind nodeKind = bridgeEnd[l][i] ? ags::VertexKind::Bridge : node.kind;
-        if (place != placeIds[l].end() && place->first == std::make_pair(i, 0.0))
-        {
-          if (nodeKind == ags::VertexKind::Boundary)
-          {
-            nodeKind = ags::VertexKind::Pair;
-          }
-          ++place;
-        }
-        cell.ids.push_back(addPoint(face.frame, node.position, nodeKind, node.interiorAngle,
-          loopId, face.faceId, parameters[i]));
-        nodeIds[l].push_back(cell.ids.back());
-        const std::size_t next = (i + 1) % loop.nodes.size();
-        for (; place != placeIds[l].end() && place->first.first == i; ++place)
-        {
-          const ags::Point2 a = node.position;
-          const ags::Point2 b = loop.nodes[next].position;
-          const double t = place->first.second;
-          const double parameter = boundary.parameters
-            ? ParameterAlongChord(parameters[i], parameters[next], t, loopLength)
-            : -1.0;
-          place->second = addPoint(face.frame, a + t * (b - a), ags::VertexKind::Pair, 180.0,
-            loopId, face.faceId, parameter);
-          cell.ids.push_back(place->second);
-        }
-      }
+      LineCell cell{ globalIds(graph.loops[l]), BoundaryEdge, 0.0, faces[f].loopIds[l], face.faceId };
       cell.ids.push_back(cell.ids.front());
       lineCells.push_back(std::move(cell));
     }
-    auto idOf = [&](const ags::LoopPlace& p) {
-      if (!(p.t > 0.0))
-      {
-        return nodeIds[p.loop][p.node];
-      }
-      const auto& places = placeIds[p.loop];
-      const Place key{ p.node, p.t };
-      return std::lower_bound(places.begin(), places.end(), key,
-        [](const auto& entry, const Place& k) { return entry.first < k; })->second;
-    };
-    // Dent lines may end on an earlier line: an interior vertex (VertexKind 5) that the
-    // earlier line passes through, in order from its start.
-    const std::size_t firstLine = lineCells.size();
-    std::vector<std::vector<std::pair<double, vtkIdType>>> interior(diagram.splitLines.size());
-    for (const ags::SplitLine& line : diagram.splitLines)
+    for (std::size_t k = 0; k < graph.splitLines.size(); ++k)
     {
-      vtkIdType to = -1;
-      if (line.endsOnLine != ags::SplitLine::NoLine)
-      {
-        const ags::SplitLine& hit = diagram.splitLines[line.endsOnLine];
-        const double along = ags::Length(line.end - hit.start);
-        // Lines that end on the same point of a line from either side share its vertex.
-        auto& onHit = interior[line.endsOnLine];
-        const auto same = std::find_if(onHit.begin(), onHit.end(), [&](const auto& other) {
-          return std::fabs(other.first - along) <= 1e-9 * options.elementSize;
-        });
-        if (same != onHit.end())
-        {
-          to = same->second;
-        }
-        else
-        {
-          to = addPoint(face.frame, line.end, ags::VertexKind::Interior, 360.0, -1, face.faceId);
-          onHit.emplace_back(along, to);
-        }
-      }
-      else
-      {
-        to = idOf(line.to);
-      }
-      lineCells.push_back({ { idOf(line.from), to }, SplitLineEdge, line.factor, -1, face.faceId });
+      lineCells.push_back({ globalIds(graph.splitLines[k]), SplitLineEdge, diagram.splitLines[k].factor, -1,
+        face.faceId });
     }
-    for (std::size_t i = 0; i < interior.size(); ++i)
+    for (std::size_t k = 0; k < graph.bridges.size(); ++k)
     {
-      std::sort(interior[i].begin(), interior[i].end());
-      std::vector<vtkIdType>& ids = lineCells[firstLine + i].ids;
-      for (const auto& along : interior[i])
-      {
-        ids.insert(ids.end() - 1, along.second);
-      }
-    }
-    // Bridges are discretized at ElementSize (paper 5.5): their inner nodes are plain
-    // boundary nodes of the joined loop.
-    for (const ags::SplitLine& bridge : diagram.bridges)
-    {
-      LineCell cell{ { idOf(bridge.from) }, BridgeEdge, bridge.factor, -1, face.faceId };
-      const auto steps = static_cast<int>(
-        std::ceil(ags::Length(bridge.end - bridge.start) / options.elementSize - 1e-9));
-      for (int k = 1; k < steps; ++k)
-      {
-        const double t = static_cast<double>(k) / steps;
-        cell.ids.push_back(addPoint(face.frame, bridge.start + t * (bridge.end - bridge.start),
-          ags::VertexKind::Boundary, 180.0, -1, face.faceId));
-      }
-      cell.ids.push_back(idOf(bridge.to));
-      lineCells.push_back(std::move(cell));
+      lineCells.push_back({ globalIds(graph.bridges[k]), BridgeEdge, diagram.bridges[k].factor, -1, face.faceId });
     }
     for (const ags::SplitLine& candidate : diagram.candidates)
     {
       const vtkIdType to = addPoint(face.frame, candidate.end, ags::VertexKind::Boundary, 180.0,
         faces[f].loopIds[candidate.to.loop], face.faceId);
       lineCells.push_back(
-        { { idOf(candidate.from), to }, CandidateEdge, candidate.factor, -1, face.faceId });
+        { { firstPoint + static_cast<vtkIdType>(graph.nodePoints[candidate.from.loop][candidate.from.node]), to },
+          CandidateEdge, candidate.factor, -1, face.faceId });
     }
     if (this->ShowJoinedLoop && this->DiagramType == NOTCH)
     {

@@ -4,6 +4,7 @@ set(ags_core_sources
   ChordSelection.cxx
   ConvexCost.cxx
   Concavity.cxx
+  DiagramGraph.cxx
   FaceBoundary.cxx
   Faces.cxx
   InputBoundary.cxx

@@ -7,6 +7,7 @@ set(core_test_sources
   CoreTestShapes.cxx
   TestConcavityMarking.cxx
   TestConvexCost.cxx
+  TestDiagramGraph.cxx
   TestFaceBuilding.cxx
   TestInputErrors.cxx
   TestIntervalAssignment.cxx

@@ -2,10 +2,10 @@
 // libFuzzer target over the VTK-free core: the fuzz bytes become loops (an outer loop, maybe
 // holes), chords and parameters, run through stages 1 and 2 (BuildFaces, MarkConcavity,
 // BuildNotchDiagram of the type the bytes pick) and on to stages 3 and 4 as the filters
-// chain them: the diagram's loops, pair vertices, split lines and bridges become the
-// virtual topology (BuildVirtualFaces), meshed by MeshSubmap. A face without holes is also
-// cut by the chords among its vertices that stay inside it, and meshed. An input error is a
-// clean refusal; a crash, a sanitizer report or a broken invariant aborts:
+// chain them: the diagram's graph, as vtkNotchDiagramBuilder writes it (BuildDiagramGraph),
+// becomes the virtual topology (BuildVirtualFaces), meshed by MeshSubmap. A face without
+// holes is also cut by the chords among its vertices that stay inside it, and meshed. An
+// input error is a clean refusal; a crash, a sanitizer report or a broken invariant aborts:
 // - every split line starts at a reflex vertex and ends at a finite point;
 // - the virtual faces tile the face (CheckPartition, CGAL's exact predicates);
 // - the mesh: finite nodes; conforming (no edge in more than two quads, none walked the same
@@ -19,6 +19,7 @@
 // (x, y) byte pairs on a 256 x 256 grid, then (i, j) byte pairs, chords between vertices
 // i and j of the outer loop (Testing/Fuzz/make_seeds.py writes Data/'s faces so).
 #include "Concavity.h"
+#include "DiagramGraph.h"
 #include "Faces.h"
 #include "InputError.h"
 #include "NotchDiagram.h"
@@ -91,110 +92,6 @@ ags::NotchDiagram CheckDiagram(const ags::MarkedFace& face, const ags::NotchDiag
     }
   }
   return diagram;
-}
-
-/// A face as stage 3 takes it: points, loops of point ids (outer counter-clockwise, holes
-/// clockwise) and virtual edges (polylines of point ids), with the points that are vertices.
-struct VirtualEdgeGraph
-{
-  std::vector<ags::Point2> points;
-  std::vector<bool> vertex;
-  std::vector<std::vector<std::size_t>> loops;
-  std::vector<std::vector<std::size_t>> edges;
-};
-
-/// The diagram's graph, as vtkNotchDiagramBuilder writes it: each pair vertex inside a
-/// segment inserted there, a line that ends on an earlier line through an interior vertex
-/// on that line, bridges discretized at the element size.
-VirtualEdgeGraph GraphOf(const ags::NotchDiagram& diagram, double elementSize)
-{
-  VirtualEdgeGraph graph;
-  auto add = [&graph](ags::Point2 p, bool vertex) {
-    graph.points.push_back(p);
-    graph.vertex.push_back(vertex);
-    return graph.points.size() - 1;
-  };
-  using Place = std::pair<std::size_t, double>; // node, fraction along its segment
-  std::vector<std::map<Place, std::size_t>> places(diagram.face.loops.size()); // -> point id
-  std::vector<std::vector<std::size_t>> nodeIds; // per loop, per node
-  for (const ags::SplitLine& line : diagram.splitLines)
-  {
-    if (line.endsOnLine == ags::SplitLine::NoLine)
-    {
-      places[line.to.loop].emplace(Place{ line.to.node, line.to.t }, 0);
-    }
-  }
-  for (const ags::SplitLine& bridge : diagram.bridges)
-  {
-    places[bridge.from.loop].emplace(Place{ bridge.from.node, 0.0 }, 0);
-    places[bridge.to.loop].emplace(Place{ bridge.to.node, 0.0 }, 0);
-  }
-  for (std::size_t l = 0; l < diagram.face.loops.size(); ++l)
-  {
-    const std::vector<ags::BoundaryNode>& nodes = diagram.face.loops[l].nodes;
-    graph.loops.emplace_back();
-    nodeIds.emplace_back();
-    auto place = places[l].begin();
-    for (std::size_t i = 0; i < nodes.size(); ++i)
-    {
-      const bool ends = place != places[l].end() && place->first == Place{ i, 0.0 };
-      nodeIds[l].push_back(add(nodes[i].position, nodes[i].kind != ags::VertexKind::Boundary || ends));
-      graph.loops[l].push_back(nodeIds[l].back());
-      for (; place != places[l].end() && place->first.first == i; ++place)
-      {
-        if (place->first.second > 0.0)
-        {
-          const ags::Point2 next = nodes[(i + 1) % nodes.size()].position;
-          place->second = add(nodes[i].position + place->first.second * (next - nodes[i].position), true);
-          graph.loops[l].push_back(place->second);
-        }
-      }
-    }
-  }
-  auto idOf = [&](const ags::LoopPlace& p) {
-    return p.t > 0.0 ? places[p.loop].at(Place{ p.node, p.t }) : nodeIds[p.loop][p.node];
-  };
-  // Interior vertices on each line, by distance from its start.
-  std::vector<std::vector<std::pair<double, std::size_t>>> interior(diagram.splitLines.size());
-  std::vector<std::size_t> ends;
-  for (const ags::SplitLine& line : diagram.splitLines)
-  {
-    if (line.endsOnLine == ags::SplitLine::NoLine)
-    {
-      ends.push_back(idOf(line.to));
-      continue;
-    }
-    const double along = ags::Length(line.end - diagram.splitLines[line.endsOnLine].start);
-    auto& onHit = interior[line.endsOnLine];
-    const auto same = std::find_if(onHit.begin(), onHit.end(),
-      [&](const auto& other) { return std::fabs(other.first - along) <= 1e-9 * elementSize; });
-    ends.push_back(same != onHit.end() ? same->second : add(line.end, true));
-    if (same == onHit.end())
-    {
-      onHit.emplace_back(along, ends.back());
-    }
-  }
-  for (std::size_t k = 0; k < diagram.splitLines.size(); ++k)
-  {
-    std::sort(interior[k].begin(), interior[k].end());
-    graph.edges.push_back({ idOf(diagram.splitLines[k].from) });
-    for (const auto& [along, id] : interior[k])
-    {
-      graph.edges.back().push_back(id);
-    }
-    graph.edges.back().push_back(ends[k]);
-  }
-  for (const ags::SplitLine& bridge : diagram.bridges)
-  {
-    graph.edges.push_back({ idOf(bridge.from) });
-    const int steps = static_cast<int>(std::ceil(ags::Length(bridge.end - bridge.start) / elementSize - 1e-9));
-    for (int k = 1; k < steps; ++k)
-    {
-      graph.edges.back().push_back(add(bridge.start + (static_cast<double>(k) / steps) * (bridge.end - bridge.start), false));
-    }
-    graph.edges.back().push_back(idOf(bridge.to));
-  }
-  return graph;
 }
 
 /// The nearest point of the loops' segments to p: (loop, arclength along it, distance).
@@ -355,10 +252,10 @@ void CheckMesh(const std::vector<ags::Point2>& points, const std::vector<std::ve
 
 /// Stage 3 on a graph (its virtual faces checked to tile the face exactly), then stage 4,
 /// its mesh checked.
-void CheckPartitionAndMesh(const VirtualEdgeGraph& graph, double elementSize, double splitAngleTolerance)
+void CheckPartitionAndMesh(const ags::DiagramGraph& graph, double elementSize, double splitAngleTolerance)
 {
   const ags::VirtualTopologyResult topology =
-    ags::BuildVirtualFaces(graph.points, graph.loops, graph.edges, 30.0, splitAngleTolerance);
+    ags::BuildVirtualFaces(graph.Positions(), graph.loops, graph.VirtualEdges(), 30.0, splitAngleTolerance);
   std::vector<std::vector<std::size_t>> parts;
   for (const ags::VirtualFace& part : topology.faces)
   {
@@ -368,7 +265,7 @@ void CheckPartitionAndMesh(const VirtualEdgeGraph& graph, double elementSize, do
   {
     Broken("the virtual faces do not tile the face");
   }
-  std::vector<bool> vertex = graph.vertex;
+  std::vector<bool> vertex = graph.Vertices();
   vertex.resize(topology.points.size(), true); // the interior vertices where lines cross
   ags::SubmapOptions options;
   options.elementSize = elementSize;
@@ -376,19 +273,20 @@ void CheckPartitionAndMesh(const VirtualEdgeGraph& graph, double elementSize, do
   CheckMesh(topology.points, graph.loops, vertex, ags::MeshSubmap(topology.points, vertex, parts, options));
 }
 
-/// The outer loop of a face without holes, every point a vertex, with the chords among its
-/// points that stay inside it as virtual edges.
-VirtualEdgeGraph ChordGraph(const ags::Face& face, const std::vector<std::pair<unsigned, unsigned>>& chords)
+/// The outer loop of a face without holes, every point a corner, with the chords among its
+/// points that stay inside it as split lines.
+ags::DiagramGraph ChordGraph(const ags::Face& face, const std::vector<std::pair<unsigned, unsigned>>& chords)
 {
-  VirtualEdgeGraph graph;
-  graph.points = face.loops[0].points;
-  const std::size_t n = graph.points.size();
-  graph.vertex.assign(n, true);
+  ags::DiagramGraph graph;
+  const std::vector<ags::Point2>& points = face.loops[0].points;
+  const std::size_t n = points.size();
   graph.loops.resize(1);
   for (std::size_t i = 0; i < n; ++i)
   {
+    graph.points.push_back({ points[i], ags::VertexKind::Corner, 180.0, { 0, i, 0.0 } });
     graph.loops[0].push_back(i);
   }
+  graph.nodePoints = graph.loops;
   for (const auto& [i, j] : chords)
   {
     const std::size_t a = i % n;
@@ -399,8 +297,8 @@ VirtualEdgeGraph ChordGraph(const ags::Face& face, const std::vector<std::pair<u
     }
     try
     {
-      ags::CheckVirtualEdgesInside(graph.points, graph.loops, { { a, b } }, {});
-      graph.edges.push_back({ a, b });
+      ags::CheckVirtualEdgesInside(points, graph.loops, { { a, b } }, {});
+      graph.splitLines.push_back({ a, b });
     }
     catch (const ags::InputError&)
     {
@@ -448,7 +346,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     {
       try
       {
-        CheckPartitionAndMesh(GraphOf(CheckDiagram(face, diagram), elementSize), elementSize,
+        CheckPartitionAndMesh(ags::BuildDiagramGraph(CheckDiagram(face, diagram), elementSize), elementSize,
           diagram.splitAngleTolerance);
       }
       catch (const ags::InputError&)

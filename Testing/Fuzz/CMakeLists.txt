@@ -24,6 +24,15 @@ ExternalProject_Add(FuzzCore
 set(seeds "${CMAKE_CURRENT_BINARY_DIR}/seeds")
 set(corpus "${CMAKE_CURRENT_BINARY_DIR}/corpus")
 file(MAKE_DIRECTORY "${corpus}")
+# The corpus Core.Fuzz grows stays in the build folder for its next run, capped at its newest
+# inputs before each (cap_corpus.cmake: libFuzzer replays all of it first): a few local runs
+# would otherwise make the test minutes longer. scripts/fuzz.sh's long runs keep a corpus of
+# their own.
+set(AGS_FUZZ_CORPUS_LIMIT 50 CACHE STRING "Inputs of Core.Fuzz's corpus kept from run to run")
+add_test(NAME Core.FuzzCorpusCap
+  COMMAND "${CMAKE_COMMAND}" "-DCORPUS=${corpus}" "-DLIMIT=${AGS_FUZZ_CORPUS_LIMIT}"
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/cap_corpus.cmake")
+set_tests_properties(Core.FuzzCorpusCap PROPERTIES FIXTURES_SETUP fuzz_seeds)
 add_test(NAME Core.FuzzSeeds
   COMMAND ${AGS_PVPYTHON} "${CMAKE_CURRENT_SOURCE_DIR}/make_seeds.py" "${PROJECT_SOURCE_DIR}/Data" "${seeds}")
 set_tests_properties(Core.FuzzSeeds PROPERTIES FIXTURES_SETUP fuzz_seeds)

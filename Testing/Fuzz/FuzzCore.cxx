@@ -65,6 +65,32 @@ private:
 /// run looks for the other failures until that is fixed.
 const bool SkipInvertedQuads = std::getenv("AGS_FUZZ_SKIP_INVERTED_QUADS") != nullptr;
 
+/// With AGS_FUZZ_PRINT_INPUT set, each input is printed as the face it decodes to, for
+/// turning a crash into a core test (docs/ROBUSTNESS.md).
+const bool PrintInput = std::getenv("AGS_FUZZ_PRINT_INPUT") != nullptr;
+
+void Print(double elementSize, ags::DiagramType type, const std::vector<ags::InputLoop>& loops,
+  const std::vector<std::pair<unsigned, unsigned>>& chords)
+{
+  static const char* const typeNames[] = { "Notch", "Dent", "MinimumRectangles" };
+  std::fprintf(stderr, "ElementSize %g, DiagramType %s\n", elementSize, typeNames[static_cast<int>(type)]);
+  for (std::size_t l = 0; l < loops.size(); ++l)
+  {
+    std::fprintf(stderr, "loop %zu:", l);
+    for (const ags::Vec3& p : loops[l].points)
+    {
+      std::fprintf(stderr, " (%g, %g)", p.x, p.y);
+    }
+    std::fprintf(stderr, "\n");
+  }
+  std::fprintf(stderr, "chords (outer loop's points, modulo its point count):");
+  for (const auto& [i, j] : chords)
+  {
+    std::fprintf(stderr, " %u-%u", i, j);
+  }
+  std::fprintf(stderr, "\n");
+}
+
 [[noreturn]] void Broken(const char* invariant)
 {
   std::fprintf(stderr, "invariant broken: %s\n", invariant);
@@ -330,6 +356,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   {
     const unsigned i = bytes.Next();
     chords.emplace_back(i, bytes.Next());
+  }
+  if (PrintInput)
+  {
+    Print(elementSize, type, loops, chords);
   }
   try
   {

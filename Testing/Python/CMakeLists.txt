@@ -24,10 +24,10 @@ ags_add_pvpython_test(Python.NotchDiagramFaces test_notch_diagram.py)
 ags_add_pvpython_test(Python.MultiloopFaces test_multiloop.py)
 ags_add_pvpython_test(Python.VirtualFaces test_virtual_faces.py)
 ags_add_pvpython_test(Python.RandomFaces test_random_faces.py)
-# 8,000 random faces through the four stages (under two minutes beside another test on two
-# cores), every failure either listed as known or new.
+# 10,000 random faces through the four stages, their batches on one process a core (under two
+# minutes beside another test on two cores), every failure either listed as known or new.
 add_test(NAME Python.PropertyFaces COMMAND ${AGS_PVPYTHON} "${CMAKE_CURRENT_SOURCE_DIR}/test_property_faces.py"
-  --faces 8000 --seed 0 --known "${CMAKE_CURRENT_SOURCE_DIR}/property_known_failures.txt")
+  --faces 10000 --seed 0 --known "${CMAKE_CURRENT_SOURCE_DIR}/property_known_failures.txt")
 set_tests_properties(Python.PropertyFaces PROPERTIES
   ENVIRONMENT "${ags_python_env}"
   FAIL_REGULAR_EXPRESSION "ERROR: ;Traceback;FAIL "

@@ -249,7 +249,7 @@ def vtk_scaled_jacobians(mesh):
     quality.Update()
     values = quality.GetOutput().GetCellData().GetArray("Quality")
     first = mesh.GetNumberOfVerts() + mesh.GetNumberOfLines()  # polygons follow these ids
-    return [values.GetValue(first + k) for k in range(mesh.GetNumberOfPolys())]
+    return vtk_to_numpy(values)[first:first + mesh.GetNumberOfPolys()].tolist()
 
 
 def min_scaled_jacobians(points, polygons, normal=(0.0, 0.0, 1.0)):

@@ -19,11 +19,13 @@ face is valid by construction, so any error is a failure. Checked on every face:
 
 Distances within 1e-9 of the face's size, areas within 1e-9 of its area.
 
-Usage: pvpython test_property_faces.py [--faces N] [--seed S] [--batch B]
+Usage: pvpython test_property_faces.py [--faces N] [--seed S] [--batch B] [--workers W]
        pvpython test_property_faces.py --face LABEL   (one face, its loops printed)
 (the build's python folder and this folder on PYTHONPATH). A failing face is named by its
 label, family:holes:seed:index, which --face reruns alone."""
 import argparse
+import multiprocessing
+import os
 import random
 import sys
 import time
@@ -283,36 +285,71 @@ def _face_problems(face, plane, boundary, quad_area, feature_angle):
     return problems
 
 
-def run(count, seed, batch, out=sys.stdout):
-    """Meshes and checks `count` faces; returns the failures, {"label@x,y": {invariant: detail}}."""
-    pipeline = Pipeline()
-    feature_angle = pipeline.marker.GetFeatureAngle()
-    failures, quads, every = {}, 0, list(labels(count, seed))
+def run(count, seed, batch, workers, out=sys.stdout):
+    """Meshes and checks `count` faces, their batches shared by `workers` processes; returns
+    the failures, {"label@x,y": {invariant: detail}}."""
+    every = list(labels(count, seed))
+    batches = [every[first:first + batch] for first in range(0, count, batch)]
+    failures, quads, warnings = {}, 0, 0
     start = time.time()
-    for first in range(0, count, batch):
-        faces = [Face(label) for label in every[first:first + batch]]
-        place_in_rows(faces)
-        problems = []
-        kept = list(range(len(faces)))
-        if pipeline.run(faces):
-            problems = _isolate(pipeline, faces)
-            # The others again, without the faces that fail alone, to be checked as well.
-            kept = [k for k in kept if k not in {index for index, _, _ in problems}]
-            if pipeline.run([faces[k] for k in kept]):
-                problems.append((kept[0], "error", "the batch fails without its failing faces"))
-                kept = []
-        if kept:
-            quads += pipeline.mesher.GetOutput().GetNumberOfPolys()
-            kept_faces = [faces[k] for k in kept]
-            problems += [(kept[index], invariant, detail) for index, invariant, detail in
-                         check_partition(pipeline, kept_faces) + check_mesh(pipeline.mesher.GetOutput(), kept_faces,
-                                                                             feature_angle)]
-        for index, invariant, detail in problems:
-            failures.setdefault(faces[index].name(), {}).setdefault(invariant, detail)
+    # Forked workers, each with its own four filters sharing the cores: a batch's faces are
+    # made and checked in Python on one core, half the time of a batch with the filters.
+    threads = max(1, (os.cpu_count() or 1) // workers)
+    pool = multiprocessing.get_context("fork").Pool(min(workers, len(batches)), _start_worker, (threads,))
+    try:
+        for batch_failures, batch_quads, batch_warnings in pool.imap(_run_batch, batches):
+            for name, broken in batch_failures.items():
+                for invariant, detail in broken.items():
+                    failures.setdefault(name, {}).setdefault(invariant, detail)
+            quads += batch_quads
+            warnings += batch_warnings
+    finally:
+        pool.close()  # the workers end when done (terminating them makes VTK log SIGTERM)
+        pool.join()
     out.write("%d faces (%s; half with holes), %d quads, seed %d: %d failing, %d stage warnings, %.1f s\n"
-              % (count, ", ".join(sorted(face_families.FAMILIES)), quads, seed, len(failures), pipeline.warnings,
+              % (count, ", ".join(sorted(face_families.FAMILIES)), quads, seed, len(failures), warnings,
                  time.time() - start))
     return failures
+
+
+#: A worker's four filters (_start_worker).
+_worker_pipeline = None
+
+
+def _start_worker(threads):
+    global _worker_pipeline
+    _worker_pipeline = Pipeline()
+    for stage in (_worker_pipeline.diagram, _worker_pipeline.partition, _worker_pipeline.mesher):
+        stage.SetNumberOfThreads(threads)
+
+
+def _run_batch(batch_labels):
+    """Meshes and checks one batch of faces in a worker: (failures, quads, stage warnings)."""
+    pipeline = _worker_pipeline
+    warnings_before = pipeline.warnings
+    feature_angle = pipeline.marker.GetFeatureAngle()
+    faces = [Face(label) for label in batch_labels]
+    place_in_rows(faces)
+    problems = []
+    kept = list(range(len(faces)))
+    if pipeline.run(faces):
+        problems = _isolate(pipeline, faces)
+        # The others again, without the faces that fail alone, to be checked as well.
+        kept = [k for k in kept if k not in {index for index, _, _ in problems}]
+        if pipeline.run([faces[k] for k in kept]):
+            problems.append((kept[0], "error", "the batch fails without its failing faces"))
+            kept = []
+    quads = 0
+    if kept:
+        quads = pipeline.mesher.GetOutput().GetNumberOfPolys()
+        kept_faces = [faces[k] for k in kept]
+        problems += [(kept[index], invariant, detail) for index, invariant, detail in
+                     check_partition(pipeline, kept_faces) + check_mesh(pipeline.mesher.GetOutput(), kept_faces,
+                                                                         feature_angle)]
+    failures = {}
+    for index, invariant, detail in problems:
+        failures.setdefault(faces[index].name(), {}).setdefault(invariant, detail)
+    return failures, quads, pipeline.warnings - warnings_before
 
 
 def _isolate(pipeline, faces):
@@ -348,13 +385,15 @@ def main():
     parser.add_argument("--faces", type=int, default=10000)
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--batch", type=int, default=1000, help="faces per input (one run of the four stages)")
+    parser.add_argument("--workers", type=int, default=os.cpu_count() or 1,
+                        help="processes sharing the batches (default: one per core)")
     parser.add_argument("--face", help="rerun one face by its name (label@x,y)")
     parser.add_argument("--known", help="a file of known failures: fail on any other, and on any of them that passes")
     parser.add_argument("--write-known", help="write the failures found to this file")
     args = parser.parse_args()
     if args.face:
         return 0 if show(args.face) else 1
-    failures = run(args.faces, args.seed, args.batch)
+    failures = run(args.faces, args.seed, args.batch, args.workers)
     found = {(name, invariant) for name, broken in failures.items() for invariant in broken}
     if args.write_known:
         with open(args.write_known, "w") as known:

@@ -661,8 +661,10 @@ void vtkNotchDiagramBuilder::BuildDiagram(vtkPolyData* input, vtkPolyData* outpu
     }
     for (const ags::SplitLine& candidate : diagram.candidates)
     {
-      const vtkIdType to = addPoint(face.frame, candidate.end, ags::VertexKind::Boundary, 180.0,
-        faces[f].loopIds[candidate.to.loop], face.faceId);
+      // A free point, on no loop (LoopId and BoundaryParameter -1): stage 4 checks the place
+      // on the loops of every point that has a LoopId.
+      const vtkIdType to =
+        addPoint(face.frame, candidate.end, ags::VertexKind::Boundary, 180.0, -1, face.faceId);
       lineCells.push_back(
         { { firstPoint + static_cast<vtkIdType>(graph.nodePoints[candidate.from.loop][candidate.from.node]), to },
           CandidateEdge, candidate.factor, -1, face.faceId });

@@ -18,7 +18,7 @@ from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 from vtkmodules.vtkCommonTransforms import vtkTransform
 
 from agstest import FACES, ErrorLog, read, transformed
-from artgallerysubmap import vtkConcavityMarker, vtkNotchDiagramBuilder
+from artgallerysubmap import vtkConcavityMarker, vtkNotchDiagramBuilder, vtkSubmapTFIMesher, vtkVirtualFacePartitioner
 
 ELEMENT_SIZE = {face["name"]: face["element_size"] for face in FACES}
 ORTHOGONAL_FACES = ("l_shape", "t_shape", "u_shape", "plus", "h_shape", "staircase_5", "ortho_mixed",
@@ -447,6 +447,27 @@ class EveryFace(unittest.TestCase):
                 shown = build_diagram(read(face["name"]), face["element_size"], show_candidates=True)
                 same_lines(self, face_diagram(face["name"]).end_points(), shown.end_points(), identity,
                            PLACEMENT_TOLERANCE * shown.output.GetLength())
+
+    def test_candidates_shown_are_free_points_the_mesher_takes(self):
+        # Their ends once kept their loop's LoopId with BoundaryParameter -1: stage 4 refused
+        # the point as no place on the input boundary.
+        for name in ("l_shape", "plate_two_slots"):
+            with self.subTest(face=name):
+                shown = build_diagram(read(name), ELEMENT_SIZE[name], show_candidates=True)
+                kinds = shown.output.GetCellData().GetArray("EdgeKind")
+                ends = [shown.output.GetCell(c).GetPointId(1) for c in range(shown.output.GetNumberOfCells())
+                        if kinds.GetValue(c) == 3]
+                self.assertTrue(ends)
+                loop_ids = shown.output.GetPointData().GetArray("LoopId")
+                self.assertEqual({loop_ids.GetValue(end) for end in ends}, {-1})
+                partitioner = vtkVirtualFacePartitioner()
+                partitioner.SetInputData(shown.output)
+                mesher = vtkSubmapTFIMesher()
+                mesher.SetInputConnection(partitioner.GetOutputPort())
+                errors = ErrorLog(partitioner, mesher)
+                mesher.Update()
+                self.assertEqual(errors.messages, [])
+                self.assertGreater(mesher.GetOutput().GetNumberOfPolys(), 0)
 
     def test_dent_diagram_has_at_least_as_many_parts(self):
         # Dents and staircases start at reflex corners: on faces whose concavity is all bends

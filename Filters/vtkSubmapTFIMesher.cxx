@@ -27,6 +27,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
@@ -37,6 +38,7 @@
 #include <memory>
 #include <numeric>
 #include <string>
+#include <tuple>
 #include <vector>
 
 vtkStandardNewMacro(vtkSubmapTFIMesher);
@@ -183,15 +185,25 @@ std::unique_ptr<ags::InputBoundary> ReadInputBoundary(vtkFieldData* fields)
     {
       const double* p = points->GetTuple3(k);
       loops[l].points.push_back({ p[0], p[1], p[2] });
-      loops[l].targetSize.push_back(sizes->GetTuple1(k));
-      loops[l].edgeId.push_back(static_cast<long long>(edges->GetTuple1(k)));
+      const auto edgeId = static_cast<long long>(edges->GetTuple1(k));
+      // Stage 1 refuses such sizes and counts on its input cells: these were edited since.
+      const double targetSize = sizes->GetTuple1(k);
+      if (!(targetSize >= 0.0) || !std::isfinite(targetSize))
+      {
+        throw ags::InputError("input cell " + std::to_string(edgeId) + " has a TargetSize of " +
+          agsvtk::Number(targetSize) + " (InputSegmentTargetSize value " + std::to_string(k) +
+          "), not a length >= 0: give the output of the Virtual Face Partitioner");
+      }
+      loops[l].targetSize.push_back(targetSize);
+      loops[l].edgeId.push_back(edgeId);
       // Counts past 10^8 segments on one edge are no mesh this filter could make.
       const double frozenCount = frozen->GetTuple1(k);
-      if (frozenCount > MostFrozenCount)
+      if (!(frozenCount >= 0.0 && frozenCount <= MostFrozenCount) || frozenCount != std::floor(frozenCount))
       {
-        throw ags::InputError("input cell " + std::to_string(static_cast<long long>(edges->GetTuple1(k))) +
-          " has a FrozenCount of " + std::to_string(frozenCount) + ", more than " +
-          std::to_string(static_cast<long long>(MostFrozenCount)) + " segments");
+        throw ags::InputError("input cell " + std::to_string(edgeId) + " has a FrozenCount of " +
+          agsvtk::Number(frozenCount) + " (InputSegmentFrozenCount value " + std::to_string(k) +
+          "), not a whole number of segments from 0 to " + std::to_string(static_cast<long long>(MostFrozenCount)) +
+          ": give the output of the Virtual Face Partitioner");
       }
       loops[l].frozenCount.push_back(static_cast<int>(frozenCount));
     }
@@ -214,6 +226,63 @@ void CheckBoundaryPlace(const ags::InputBoundary& boundary, vtkIdType id, double
       " and BoundaryParameter " + agsvtk::Number(parameter) + ", no place on the " +
       std::to_string(boundary.LoopCount()) + " loops of InputLoopPoints: give the output of the "
       "Virtual Face Partitioner");
+  }
+}
+
+/// A stage-3 point on a loop of the input boundary (by LoopId and BoundaryParameter).
+struct LoopPoint
+{
+  long long faceId = 0;
+  long long loop = 0;
+  double parameter = 0.0;
+  vtkIdType id = 0;
+
+  bool operator<(const LoopPoint& other) const
+  {
+    return std::tie(this->faceId, this->loop, this->parameter, this->id) <
+      std::tie(other.faceId, other.loop, other.parameter, other.id);
+  }
+};
+
+/// Throws InputError unless the virtual faces of `face` cover the area its loops enclose,
+/// each loop the polygon of stage 3's points on it (`loopPoints`, sorted) in
+/// BoundaryParameter order: the mesher's partition check finds virtual faces that overlap or
+/// do not conform, and this one a virtual face left out or lying outside the face.
+void CheckCoverage(const PartitionFace& face, const ags::PlaneFrame& frame, const agsvtk::PointReader& pointOf,
+  const std::vector<LoopPoint>& loopPoints)
+{
+  auto first = std::lower_bound(loopPoints.begin(), loopPoints.end(), face.faceId,
+    [](const LoopPoint& point, long long faceId) { return point.faceId < faceId; });
+  const auto last = std::find_if(
+    first, loopPoints.end(), [&face](const LoopPoint& point) { return point.faceId != face.faceId; });
+  auto twiceArea = [&](auto begin, auto end, auto idOf) {
+    std::vector<ags::Point2> polygon;
+    for (auto it = begin; it != end; ++it)
+    {
+      polygon.push_back(frame.ToPlane(pointOf(idOf(*it))));
+    }
+    return ags::TwiceSignedArea(polygon);
+  };
+  double loopsArea = 0.0;
+  double scale = 0.0;
+  while (first != last)
+  {
+    const auto next = std::find_if(first, last, [&](const LoopPoint& point) { return point.loop != first->loop; });
+    const double area = twiceArea(first, next, [](const LoopPoint& point) { return point.id; });
+    loopsArea += area;
+    scale += std::fabs(area);
+    first = next;
+  }
+  double partsArea = 0.0;
+  for (const std::vector<vtkIdType>& part : face.parts)
+  {
+    partsArea += twiceArea(part.begin(), part.end(), [](vtkIdType id) { return id; });
+  }
+  if (scale > 0.0 && !(std::fabs(partsArea - loopsArea) <= 1e-9 * scale))
+  {
+    throw ags::InputError("the virtual faces of face " + std::to_string(face.faceId) + " cover an area of " +
+      agsvtk::Number(0.5 * partsArea) + ", but its loops enclose " + agsvtk::Number(0.5 * loopsArea) +
+      ": a virtual face is missing or lies outside the face, so they do not partition it");
   }
 }
 
@@ -777,6 +846,24 @@ std::vector<MeshedFace> MeshFaces(
     }
   }
   ags::ReportProgress(reading, 0.0);
+  // With the partition check, the points on each face's loops for the coverage check; not
+  // on a piece of a parallel run, which may hold part of a face.
+  std::vector<LoopPoint> loopPoints;
+  vtkDataArray* pointFaceIds = agsvtk::SizedArray(input, agsvtk::Association::Points, "FaceId");
+  const int pieces =
+    self->GetOutputInformation(0)->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES());
+  if (boundary && options.verifyInput && pointFaceIds && pieces <= 1)
+  {
+    for (vtkIdType id = 0; id < pointCount; ++id)
+    {
+      const auto point = static_cast<std::size_t>(id);
+      if (loopOf[point] >= 0)
+      {
+        loopPoints.push_back({ agsvtk::WholeValue(pointFaceIds, id, "point"), loopOf[point], parameterOf[point], id });
+      }
+    }
+    std::sort(loopPoints.begin(), loopPoints.end());
+  }
 
   // The faces on the threads, whichever is free taking the next; each face's result in its
   // own slot, so the output does not depend on the number of threads. Thread 0, the
@@ -858,6 +945,11 @@ std::vector<MeshedFace> MeshFaces(
       // assignment, a cycle of maps whose sides cannot all agree): the stage 1–3 vertices
       // alone, as stage 3 gave them; an error there is the face's error.
       out.mesh = ags::MeshSubmap(planar, isStageVertex, cycles, options, describe, faceName, pointName, faceProgress);
+    }
+    // After the mesher's own check, whose messages say more of overlaps and foldovers.
+    if (!loopPoints.empty())
+    {
+      CheckCoverage(face, out.frame, pointOf, loopPoints);
     }
     if (findBoundary)
     {
@@ -950,6 +1042,11 @@ int vtkSubmapTFIMesher::RequestData(
 
 void vtkSubmapTFIMesher::MeshPartition(vtkPolyData* input, vtkPolyData* output)
 {
+  if (std::isnan(this->ElementSize))
+  {
+    throw ags::InputError("ElementSize is nan: give a positive length, or 0 or less to use the "
+                          "input's ElementSize field value");
+  }
   ags::SubmapOptions options;
   options.elementSize = this->ElementSize > 0.0
     ? this->ElementSize

@@ -53,7 +53,7 @@ public:
   ///@{
   /**
    * The target element size s_g; 0 or less (the default, -1) uses the input's
-   * `ElementSize` field value, the size stage 1 was run with.
+   * `ElementSize` field value, the size stage 1 was run with; NaN is an error.
    */
   vtkSetMacro(ElementSize, double);
   vtkGetMacro(ElementSize, double);
@@ -121,9 +121,10 @@ public:
   /**
    * Check each face's virtual faces by exact predicates before meshing them (default on):
    * a partition given or edited by hand may not conform (a T-junction), overlap, or not be
-   * simple, which is then an error naming the virtual faces. Turn it off only for the
-   * output of a vtkVirtualFacePartitioner that checked it (its VerifyPartition): Submap
-   * Mesh does so.
+   * simple, which is then an error naming the virtual faces; with stage 1's record of the
+   * input boundary, their areas must add up to the area the face's loops enclose (a virtual
+   * face left out is an error too). Turn it off only for the output of a
+   * vtkVirtualFacePartitioner that checked it (its VerifyPartition): Submap Mesh does so.
    */
   vtkSetMacro(VerifyPartition, bool);
   vtkGetMacro(VerifyPartition, bool);

@@ -289,7 +289,7 @@
                             number_of_elements="1" default_values="-1">
         <Documentation>
           The target element size; 0 or less uses the size the Concavity Marker ran with
-          (the input's ElementSize field value).
+          (the input's ElementSize field value); NaN is an error.
         </Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="SmoothingThreshold" command="SetSmoothingThreshold"
@@ -347,8 +347,10 @@
         <BooleanDomain name="bool"/>
         <Documentation>
           Check each face's virtual faces by exact predicates before meshing them: a
-          partition given or edited by hand may not conform, overlap, or not be simple. Turn
-          it off only for the output of a Virtual Face Partitioner that checked it.
+          partition given or edited by hand may not conform, overlap, or not be simple; and,
+          with the input boundary stage 1 recorded, that they cover the area the face's loops
+          enclose (no virtual face left out). Turn it off only for the output of a Virtual
+          Face Partitioner that checked it.
         </Documentation>
       </IntVectorProperty>
       <Hints>

@@ -6,7 +6,7 @@ test_bad_input.py feeds every case to every stage and to the whole chain; docs/B
 records what each run says. Each case is a Case; CASES lists them in the table's order."""
 import math
 
-from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkPoints, vtkStringArray
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIdList, vtkPoints, vtkStringArray
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 from vtkmodules.vtkCommonExecutionModel import vtkAlgorithm
 from vtkmodules.vtkFiltersSources import vtkRegularPolygonSource
@@ -33,15 +33,18 @@ class Case:
     """One bad input. `stage` (1-4) is the stage it is meant for; `words` must appear in that
     stage's error, or, with `valid`, in its warning (no words: no warning), the output then
     being a valid one. `parameters[k]` are set on stage k (SetName(value) calls) in every
-    run: stage 1 gets ElementSize 5 unless it says otherwise."""
+    run: stage 1 gets ElementSize 5 unless it says otherwise. `face`, for a case built as a
+    stage's output on a face (stage_output_of), builds that face: the chain and Submap Mesh
+    then start from it, and the chain's stage `stage` must say the words too."""
 
-    def __init__(self, name, what, build, stage=1, words=(), valid=False, parameters=None):
+    def __init__(self, name, what, build, stage=1, words=(), valid=False, parameters=None, face=None):
         self.name = name
         self.what = what
         self.build = build
         self.stage = stage
         self.words = words
         self.valid = valid
+        self.face = face
         self.parameters = {1: {"ElementSize": ELEMENT_SIZE}}
         for stage_index, values in (parameters or {}).items():
             self.parameters.setdefault(stage_index, {}).update(values)
@@ -102,6 +105,15 @@ def stage_output(stage, face=None):
     copy = vtkPolyData()
     copy.DeepCopy(filters[-1].GetOutput())
     return copy
+
+
+def stage_output_of(stage, face):
+    """A builder of stage `stage`'s output on the face `face()` builds."""
+    return lambda: stage_output(stage, face())
+
+
+def l_shape():
+    return polydata([L_SHAPE])
 
 
 def spoiled(stage, spoil, face=None):
@@ -268,6 +280,58 @@ def hole_in_another_plane():
     return with_cell_array(data, "FaceId", [0, 0])
 
 
+def chamfered_l():
+    return polydata([CHAMFERED_L])
+
+
+def sharp_notch():
+    return polydata([SHARP_NOTCH])
+
+
+def frozen_rectangle():
+    """A 40 x 20 rectangle of four open polylines, one a side, with FrozenCount 3 on the
+    bottom and 5 on the top: the rectangle is one map, whose opposite sides need equal counts."""
+    data = polydata([[(0, 0), (40, 0)], [(40, 0), (40, 20)], [(40, 20), (0, 20)], [(0, 20), (0, 0)]], close=False)
+    return with_cell_array(data, "FrozenCount", [3, 0, 5, 0])
+
+
+def field_value_as_double(name, value):
+    """Replaces a field array by a double copy with its first value set to `value` (counts
+    are integer arrays, and NaN and fractions need doubles)."""
+    def spoil(data):
+        doubles = vtkDoubleArray()
+        doubles.DeepCopy(data.GetFieldData().GetArray(name))
+        doubles.SetTuple1(0, value)
+        replace_field_array(name, doubles)(data)
+    return spoil
+
+
+def keep_virtual_faces(kept):
+    """Keeps the polygons (stage 3's virtual faces) listed, in that order, a polygon listed
+    twice kept twice, with their cell data."""
+    def spoil(data):
+        source = vtkPolyData()
+        source.DeepCopy(data)
+        ids = vtkIdList()
+        polys = vtkCellArray()
+        for k in kept:
+            source.GetPolys().GetCellAtId(k, ids)
+            polys.InsertNextCell(ids)
+        data.SetPolys(polys)
+        cell_data = data.GetCellData()
+        cell_data.CopyAllocate(source.GetCellData(), len(kept))
+        for cell, k in enumerate(kept):
+            cell_data.CopyData(source.GetCellData(), source.GetNumberOfVerts() + source.GetNumberOfLines() + k, cell)
+    return spoil
+
+
+def turn_over_first_virtual_face(data):
+    ids = vtkIdList()
+    data.GetPolys().GetCellAtId(0, ids)
+    reversed_ids = [ids.GetId(k) for k in range(ids.GetNumberOfIds())][::-1]
+    data.GetPolys().ReplaceCellAtId(0, len(reversed_ids), reversed_ids)
+
+
 def stage_output_with_field(stage, name, array):
     return spoiled(stage, replace_field_array(name, array))
 
@@ -344,6 +408,8 @@ CASES = [
          lambda: with_cell_array(polydata([L_SHAPE]), "FaceId", [0.5]), words=("FaceId", "whole number")),
     Case("target_size_negative", "a TargetSize of -1",
          lambda: with_cell_array(polydata([L_SHAPE]), "TargetSize", [-1.0]), words=("TargetSize", "input cell 0")),
+    Case("target_size_nan", "a TargetSize of NaN",
+         lambda: with_cell_array(polydata([L_SHAPE]), "TargetSize", [math.nan]), words=("TargetSize", "nan")),
     Case("frozen_count_fractional", "a FrozenCount of 2.5",
          lambda: with_cell_array(polydata([L_SHAPE]), "FrozenCount", [2.5]), words=("FrozenCount", "whole number")),
     # Parameters at and beyond their ranges.
@@ -361,20 +427,33 @@ CASES = [
          parameters={1: {"AngleTolerance": 89.0, "FeatureAngle": 179.0, "DetectionSizeFactor": 0.05}}),
     Case("maximum_node_count_one", "MaximumNodeCount 1", lambda: polydata([L_SHAPE]), words=("MaximumNodeCount",),
          parameters={1: {"MaximumNodeCount": 1}}),
-    Case("split_angle_tolerance_nan", "stage 1's output, stage 2's SplitAngleTolerance NaN", lambda: stage_output(1),
-         stage=2, words=("SplitAngleTolerance",), parameters={2: {"SplitAngleTolerance": math.nan}}),
-    Case("split_weights_nan", "stage 1's output, stage 2's AngleWeight and LengthWeight NaN", lambda: stage_output(1),
-         stage=2, words=("AngleWeight",), parameters={2: {"AngleWeight": math.nan, "LengthWeight": math.nan}}),
+    Case("split_angle_tolerance_nan", "stage 1's output, stage 2's SplitAngleTolerance NaN", stage_output_of(1, l_shape),
+         face=l_shape, stage=2, words=("SplitAngleTolerance",), parameters={2: {"SplitAngleTolerance": math.nan}}),
+    Case("split_weights_nan", "stage 1's output, stage 2's AngleWeight and LengthWeight NaN", stage_output_of(1, l_shape),
+         face=l_shape, stage=2, words=("AngleWeight",), parameters={2: {"AngleWeight": math.nan, "LengthWeight": math.nan}}),
     Case("min_edge_end_distance_huge", "stage 1's output of a chamfered L, stage 2's MinEdgeEndDistance 1e6: "
-         "no line keeps it", lambda: stage_output(1, polydata([CHAMFERED_L])), stage=2, valid=True,
+         "no line keeps it", stage_output_of(1, chamfered_l), face=chamfered_l, stage=2, valid=True,
          words=("MinEdgeEndDistance", "(20, 20, 0)"), parameters={2: {"MinEdgeEndDistance": 1e6}}),
     Case("sharp_notch", "stage 1's output of a plate with a 2-degree notch over a slanted edge: no projection, "
-         "node or vertex resolves the notch's tip", lambda: stage_output(1, polydata([SHARP_NOTCH])), stage=2,
+         "node or vertex resolves the notch's tip", stage_output_of(1, sharp_notch), face=sharp_notch, stage=2,
          valid=True, words=("middle of their resolving sector", "(20, 15, 0)")),
     Case("mesher_element_size_tiny", "stage 3's output, stage 4's ElementSize 1e-9 (10^21 quads)",
-         lambda: stage_output(3), stage=4, words=("element size", "MaximumNodeCount"), parameters={4: {"ElementSize": 1e-9}}),
-    Case("mesher_smoothing_threshold_nan", "stage 3's output, stage 4's SmoothingThreshold NaN", lambda: stage_output(3),
-         stage=4, words=("SmoothingThreshold",), parameters={4: {"SmoothingThreshold": math.nan}}),
+         stage_output_of(3, l_shape), face=l_shape, stage=4, words=("element size", "MaximumNodeCount"),
+         parameters={4: {"ElementSize": 1e-9}}),
+    Case("mesher_smoothing_threshold_nan", "stage 3's output, stage 4's SmoothingThreshold NaN",
+         stage_output_of(3, l_shape), face=l_shape, stage=4, words=("SmoothingThreshold",),
+         parameters={4: {"SmoothingThreshold": math.nan}}),
+    Case("mesher_element_size_zero", "stage 3's output, stage 4's ElementSize 0: the input's ElementSize",
+         stage_output_of(3, l_shape), face=l_shape, stage=4, valid=True, parameters={4: {"ElementSize": 0.0}}),
+    Case("mesher_element_size_negative", "stage 3's output, stage 4's ElementSize -3: the input's ElementSize",
+         stage_output_of(3, l_shape), face=l_shape, stage=4, valid=True, parameters={4: {"ElementSize": -3.0}}),
+    Case("mesher_element_size_nan", "stage 3's output, stage 4's ElementSize NaN", stage_output_of(3, l_shape),
+         face=l_shape, stage=4, words=("ElementSize", "nan"), parameters={4: {"ElementSize": math.nan}}),
+    Case("mesher_element_size_infinite", "stage 3's output, stage 4's ElementSize +Inf", stage_output_of(3, l_shape),
+         face=l_shape, stage=4, words=("element size", "inf"), parameters={4: {"ElementSize": math.inf}}),
+    Case("frozen_counts_contradicting_a_map", "a rectangle of four polylines, FrozenCount 3 on its bottom and 5 on "
+         "its top: no mesh of the one map", stage_output_of(3, frozen_rectangle), face=frozen_rectangle, stage=4,
+         words=("no integer counts", "frozen", "opposite sides", "virtual face 0")),
     # Arrays between the stages: missing, wrongly typed, wrongly sized.
     Case("stage1_without_vertex_kind", "stage 1's output without VertexKind", spoiled(1, remove_point_array("VertexKind")),
          stage=2, words=("VertexKind",)),
@@ -429,6 +508,35 @@ CASES = [
          spoiled(3, point_outside_the_points), stage=4, words=("refers to point",)),
     Case("stage3_element_size_string", "stage 3's output with ElementSize a string array",
          stage_output_with_field(3, "ElementSize", string_array("5")), stage=4, words=("ElementSize",)),
+    Case("stage3_without_face_id", "stage 3's output without the FaceId cell array",
+         spoiled(3, remove_cell_array("FaceId")), stage=4, words=("FaceId",)),
+    Case("stage3_without_vertex_kind", "stage 3's output without VertexKind",
+         spoiled(3, remove_point_array("VertexKind")), stage=4, words=("VertexKind",)),
+    Case("stage3_without_input_loop_points", "stage 3's output without InputLoopPoints: nodes on stage 1's chords",
+         spoiled(3, remove_field_array("InputLoopPoints")), stage=4, valid=True, words=("InputLoopPoints", "chords")),
+    Case("stage3_without_target_sizes", "stage 3's output without InputSegmentTargetSize",
+         spoiled(3, remove_field_array("InputSegmentTargetSize")), stage=4, words=("InputSegmentTargetSize",)),
+    Case("stage3_short_frozen_counts", "stage 3's output with InputSegmentFrozenCount one value short",
+         spoiled(3, shorten("FieldData", "InputSegmentFrozenCount")), stage=4, words=("do not fit together",)),
+    Case("stage3_target_size_negative", "stage 3's output with an InputSegmentTargetSize of -1",
+         spoiled(3, field_value_as_double("InputSegmentTargetSize", -1.0)), stage=4,
+         words=("input cell 0", "TargetSize of -1", "InputSegmentTargetSize")),
+    Case("stage3_target_size_nan", "stage 3's output with an InputSegmentTargetSize of NaN",
+         spoiled(3, field_value_as_double("InputSegmentTargetSize", math.nan)), stage=4,
+         words=("input cell 0", "TargetSize of nan", "InputSegmentTargetSize")),
+    Case("stage3_frozen_count_nan", "stage 3's output with an InputSegmentFrozenCount of NaN",
+         spoiled(3, field_value_as_double("InputSegmentFrozenCount", math.nan)), stage=4,
+         words=("input cell 0", "FrozenCount of nan", "InputSegmentFrozenCount")),
+    Case("stage3_frozen_count_fractional", "stage 3's output with an InputSegmentFrozenCount of 2.5",
+         spoiled(3, field_value_as_double("InputSegmentFrozenCount", 2.5)), stage=4,
+         words=("FrozenCount of 2.5", "whole number")),
+    # Partitions that do not tile their face.
+    Case("stage3_virtual_face_missing", "stage 3's output without its second virtual face: a gap",
+         spoiled(3, keep_virtual_faces([0])), stage=4, words=("cover an area", "face 0", "do not partition")),
+    Case("stage3_virtual_face_twice", "stage 3's output with its second virtual face twice: an overlap",
+         spoiled(3, keep_virtual_faces([0, 1, 1])), stage=4, words=("belongs to 3 virtual faces",)),
+    Case("stage3_virtual_face_turned_over", "stage 3's output with its first virtual face walked clockwise",
+         spoiled(3, turn_over_first_virtual_face), stage=4, words=("turned over",)),
     # A stage fed another stage's output, out of order.
     Case("stage1_output_to_stage3", "stage 1's output fed to stage 3", lambda: stage_output(1), stage=3,
          words=("EdgeKind",)),

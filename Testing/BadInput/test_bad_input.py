@@ -1,10 +1,11 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Feeds every case of the bad-input corpus (corpus.py) to each of the four stages directly,
-to the chain of all four and to the one-step Submap Mesh, each case in a forked child
-process so that a crash or a hang fails it without stopping the others. Checks, for every run: no crash, no hang, at most one
-error per stage and an empty output with it (no points, cells or arrays); the stage a case
-is meant for says the case's words; in the chain, the stages after the one that fails say
-only that their input is empty. Then compares docs/BAD_INPUT.md, the table of what each run
+to the chain of all four and to the one-step Submap Mesh (a case made from a face: the
+chain and Submap Mesh from that face), each case in a forked child process so that a crash
+or a hang fails it without stopping the others. Checks, for every run: no crash, no hang,
+at most one error per stage and an empty output with it (no points, cells or arrays); the
+stage a case is meant for says the case's words (in the chain from its face too); in the
+chain, the stages after the one that fails say only that their input is empty. Then compares docs/BAD_INPUT.md, the table of what each run
 says, with what the runs said.
 
 Run with pvpython, the build's python folder on PYTHONPATH:
@@ -95,14 +96,16 @@ def run_case(case):
         algorithm.SetInputData(data)
         algorithm.Update()
         runs[stage] = [outcome(algorithm, messages)]
+    # A case made from a face goes through the chain and Submap Mesh from that face.
+    start = case.face() if case.face else data
     chain = [configured_stage(case, stage) for stage in range(1, 5)]
-    chain[0][0].SetInputData(data)
+    chain[0][0].SetInputData(start)
     for (before, _), (after, _) in zip(chain, chain[1:]):
         after.SetInputConnection(before.GetOutputPort())
     chain[-1][0].Update()
     runs[CHAIN] = [outcome(algorithm, messages) for algorithm, messages in chain]
     algorithm, messages = one_step_filter(case)
-    algorithm.SetInputData(data)
+    algorithm.SetInputData(start)
     algorithm.Update()
     runs[ONE_STEP] = [outcome(algorithm, messages)]
     return runs
@@ -163,7 +166,16 @@ def problems_of_case(case, runs):
     settable = all(hasattr(vtkSubmapMesh, "Set" + name) for values in case.parameters.values() for name in values)
     if case.stage == 1 and not case.valid and settable:
         problems += ["Submap Mesh does not say %r: %s" % (w, one_step) for w in case.words if w not in one_step]
-    target = runs[case.stage][0]
+    problems += ["fed to stage %d: %s" % (case.stage, p) for p in problems_of_target(case, runs[case.stage][0])]
+    if case.face:
+        problems += ["in the chain from the face: %s" % p for p in problems_of_target(case, runs[CHAIN][case.stage - 1])]
+    return problems
+
+
+def problems_of_target(case, target):
+    """What is wrong with what the stage the case is meant for says (fed directly, or in the
+    chain from the case's face)."""
+    problems = []
     if case.valid:
         if target["errors"]:
             problems.append("stage %d should accept it, but says: %s" % (case.stage, target["errors"][0]))
@@ -213,8 +225,11 @@ def table(results):
         "of its own. Every run must end without a crash or a hang, with at most one error per stage",
         "and, with an error, an empty output (no points, cells or arrays; see",
         "[DATA_CONTRACT.md](DATA_CONTRACT.md#errors-and-warnings-every-stage)). In the chain the",
-        "stages after the one that fails say only \"The input is empty\". Stage 1 gets ElementSize",
-        "%g unless the case says otherwise." % corpus.ELEMENT_SIZE,
+        "stages after the one that fails say only \"The input is empty\". A case made as a stage's",
+        "output on a face (the parameter cases of stages 2 and 4, a face whose frozen counts no",
+        "mesh meets) goes through the chain and Submap Mesh from that face, and the chain's stage",
+        "must say what the stage fed directly says. Stage 1 gets ElementSize %g unless the case" % corpus.ELEMENT_SIZE,
+        "says otherwise; Submap Mesh has one ElementSize, for stages 1 and 4.",
         "",
         "## What the stage a case is meant for says",
         "",

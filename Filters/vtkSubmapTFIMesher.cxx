@@ -9,6 +9,7 @@
 #include "Core/IntervalAssignment.h"
 #include "Core/MeshBoundary.h"
 #include "Core/SubmapMesher.h"
+#include "Core/SubmapVertices.h"
 #include "Core/Threads.h"
 
 #include "vtkAOSDataArrayTemplate.h"
@@ -811,10 +812,7 @@ std::vector<MeshedFace> MeshFaces(
                     "stage-1 chords, not on the input boundary.");
   }
   // A boundary point where the face turns by more than the FeatureAngle is a vertex of the
-  // mesher's topology too, as stage 3 counts it a corner (LogicalSides): a fillet whose
-  // radius is below the element size turns by little at each input point (no stage-1
-  // corner) but sharply at a node of its discretization; a map or primitive corner on a
-  // straight side, where the vertices would be too few, makes flat quads.
+  // mesher's topology too (ags::TurnsSharply).
   vtkDataArray* angles = agsvtk::SizedArray(input, agsvtk::Association::Points, "InteriorAngle");
   vtkDataArray* featureAngle = input->GetFieldData()->GetArray("FeatureAngle");
   const double cornerTurn = featureAngle && featureAngle->GetNumberOfTuples() > 0 ? featureAngle->GetTuple1(0) : -1.0;
@@ -836,7 +834,7 @@ std::vector<MeshedFace> MeshFaces(
     kindOf[static_cast<std::size_t>(id)] = static_cast<unsigned char>(kind);
     if (angles && cornerTurn >= 0.0 && kind == 0)
     {
-      turnsSharply[static_cast<std::size_t>(id)] = std::fabs(180.0 - angles->GetTuple1(id)) > cornerTurn;
+      turnsSharply[static_cast<std::size_t>(id)] = ags::TurnsSharply(angles->GetTuple1(id), cornerTurn);
     }
     if (boundary)
     {
@@ -885,8 +883,8 @@ std::vector<MeshedFace> MeshFaces(
     localOf.resize(kindOf.size(), NoLocal);
     std::vector<vtkIdType> global;
     std::vector<ags::Point2> planar;
-    std::vector<bool> isVertex;
     std::vector<bool> isStageVertex;
+    std::vector<bool> isSharpTurn;
     BoundaryPlacement onInput(boundary.get(), out.frame, options.elementSize);
     std::vector<std::vector<std::size_t>> cycles(face.parts.size());
     // Abort checks only: the mesher's progress starts after.
@@ -909,7 +907,7 @@ std::vector<MeshedFace> MeshFaces(
           out.kinds.push_back(kindOf[point]);
           planar.push_back(out.frame.ToPlane(out.positions.back()));
           isStageVertex.push_back(out.kinds.back() != 0);
-          isVertex.push_back(isStageVertex.back() || turnsSharply[point]);
+          isSharpTurn.push_back(turnsSharply[point]);
         }
         cycles[p].push_back(local);
       }
@@ -931,21 +929,8 @@ std::vector<MeshedFace> MeshFaces(
       describe = [&](const std::vector<std::size_t>& chain, const std::vector<ags::Point2>& positions,
                    bool onBoundary) { return onInput.Describe(chain, positions, onBoundary, pointName); };
     }
-    try
-    {
-      out.mesh = ags::MeshSubmap(planar, isVertex, cycles, options, describe, faceName, pointName, faceProgress);
-    }
-    catch (const ags::InputError&)
-    {
-      if (isVertex == isStageVertex)
-      {
-        throw;
-      }
-      // The sharp turns' corners made the face unmeshable (mostly: no integer interval
-      // assignment, a cycle of maps whose sides cannot all agree): the stage 1–3 vertices
-      // alone, as stage 3 gave them; an error there is the face's error.
-      out.mesh = ags::MeshSubmap(planar, isStageVertex, cycles, options, describe, faceName, pointName, faceProgress);
-    }
+    out.mesh = ags::MeshSubmapWithSharpTurns(
+      planar, isStageVertex, isSharpTurn, cycles, options, describe, faceName, pointName, faceProgress);
     // After the mesher's own check, whose messages say more of overlaps and foldovers.
     if (!loopPoints.empty())
     {

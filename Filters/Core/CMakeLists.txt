@@ -20,6 +20,7 @@ set(ags_core_sources
   SegmentTree.cxx
   SubmapMesher.cxx
   SubmapTopology.cxx
+  SubmapVertices.cxx
   Transfinite.cxx
   VirtualEdgeCheck.cxx
   VirtualTopology.cxx

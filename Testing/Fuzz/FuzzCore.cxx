@@ -3,9 +3,10 @@
 // holes), chords and parameters, run through stages 1 and 2 (BuildFaces, MarkConcavity,
 // BuildNotchDiagram of the type the bytes pick) and on to stages 3 and 4 as the filters
 // chain them: the diagram's graph, as vtkNotchDiagramBuilder writes it (BuildDiagramGraph),
-// becomes the virtual topology (BuildVirtualFaces), meshed by MeshSubmap. A face without
-// holes is also cut by the chords among its vertices that stay inside it, and meshed. An
-// input error is a clean refusal; a crash, a sanitizer report or a broken invariant aborts:
+// becomes the virtual topology (BuildVirtualFaces), meshed as vtkSubmapTFIMesher meshes it
+// (MeshSubmapWithSharpTurns). A face without holes is also cut by the chords among its
+// vertices that stay inside it, and meshed. An input error is a clean refusal; a crash, a
+// sanitizer report or a broken invariant aborts:
 // - every split line starts at a reflex vertex and ends at a finite point;
 // - the virtual faces tile the face (CheckPartition, CGAL's exact predicates);
 // - the mesh: finite nodes; conforming (no edge in more than two quads, none walked the same
@@ -25,6 +26,7 @@
 #include "NotchDiagram.h"
 #include "PartitionCheck.h"
 #include "SubmapMesher.h"
+#include "SubmapVertices.h"
 #include "VirtualEdgeCheck.h"
 #include "VirtualTopology.h"
 
@@ -276,12 +278,15 @@ void CheckMesh(const std::vector<ags::Point2>& points, const std::vector<std::ve
   }
 }
 
-/// Stage 3 on a graph (its virtual faces checked to tile the face exactly), then stage 4,
-/// its mesh checked.
+/// Stage 1's FeatureAngle, which stage 3 counts corners by and stage 4 vertices.
+const double FeatureAngle = ags::ConcavityOptions{}.featureAngle;
+
+/// Stage 3 on a graph (its virtual faces checked to tile the face exactly), then stage 4 as
+/// vtkSubmapTFIMesher runs it (the points that turn sharply as vertices too), its mesh checked.
 void CheckPartitionAndMesh(const ags::DiagramGraph& graph, double elementSize, double splitAngleTolerance)
 {
-  const ags::VirtualTopologyResult topology =
-    ags::BuildVirtualFaces(graph.Positions(), graph.loops, graph.VirtualEdges(), 30.0, splitAngleTolerance);
+  const ags::VirtualTopologyResult topology = ags::BuildVirtualFaces(
+    graph.Positions(), graph.loops, graph.VirtualEdges(), FeatureAngle, splitAngleTolerance);
   std::vector<std::vector<std::size_t>> parts;
   for (const ags::VirtualFace& part : topology.faces)
   {
@@ -293,10 +298,17 @@ void CheckPartitionAndMesh(const ags::DiagramGraph& graph, double elementSize, d
   }
   std::vector<bool> vertex = graph.Vertices();
   vertex.resize(topology.points.size(), true); // the interior vertices where lines cross
+  std::vector<bool> sharpTurn(topology.points.size(), false);
+  for (std::size_t p = 0; p < graph.points.size(); ++p)
+  {
+    const ags::DiagramPoint& point = graph.points[p];
+    sharpTurn[p] = point.kind == ags::VertexKind::Boundary && ags::TurnsSharply(point.interiorAngle, FeatureAngle);
+  }
   ags::SubmapOptions options;
   options.elementSize = elementSize;
   options.maximumNodeCount = 100000;
-  CheckMesh(topology.points, graph.loops, vertex, ags::MeshSubmap(topology.points, vertex, parts, options));
+  CheckMesh(topology.points, graph.loops, vertex,
+    ags::MeshSubmapWithSharpTurns(topology.points, vertex, sharpTurn, parts, options));
 }
 
 /// The outer loop of a face without holes, every point a corner, with the chords among its

@@ -52,13 +52,15 @@ ls "$out/crashes" | sort > "$out/crashes_before.txt"
   -artifact_prefix="$out/crashes/" \
   "$out/corpus" "$seeds" "$here/Testing/Fuzz/Regressions" > "$out/last_run.log" 2>&1 &
 fuzzing=$!
-tail -f --pid="$fuzzing" "$out/last_run.log" | grep --line-buffered -E '^#[0-9]+:' || true
+tail -f --pid="$fuzzing" "$out/last_run.log" 2> /dev/null | grep --line-buffered -E '^#[0-9]+:' || true
 wait "$fuzzing" || true
 new_inputs=()
-mapfile -t new_inputs < <(ls "$out/crashes" | sort | comm -13 "$out/crashes_before.txt" -)
+mapfile -t new_inputs < <(ls "$out/crashes" | sort | comm -13 "$out/crashes_before.txt" - | grep -E '^(crash|timeout|oom|leak)-' || true)
+# libFuzzer also writes slow-unit-* there: inputs that took more than 10 s, not failures.
+slow=$(ls "$out/crashes" | sort | comm -13 "$out/crashes_before.txt" - | grep -c '^slow-unit-' || true)
 rm "$out/crashes_before.txt"
 echo "fuzz.sh: ${seconds} s on $jobs workers; corpus $(ls "$out/corpus" | wc -l) inputs;" \
-  "${#new_inputs[@]} new failing inputs in $out/crashes (full log: $out/last_run.log)"
+  "${#new_inputs[@]} new failing inputs and $slow slow ones in $out/crashes (full log: $out/last_run.log)"
 # What the new inputs break, each replayed once (the first 100): the invariant, or the
 # sanitizer's or libFuzzer's report.
 if [ "${#new_inputs[@]}" -gt 0 ]; then

@@ -6,6 +6,7 @@ set(ags_core_sources
   Concavity.cxx
   DentDiagram.cxx
   DiagramBuilder.cxx
+  DiagramGraph.cxx
   FaceBoundary.cxx
   Faces.cxx
   InputBoundary.cxx
@@ -23,6 +24,7 @@ set(ags_core_sources
   SegmentTree.cxx
   SubmapMesher.cxx
   SubmapTopology.cxx
+  SubmapVertices.cxx
   Transfinite.cxx
   VirtualEdgeCheck.cxx
   VirtualTopology.cxx

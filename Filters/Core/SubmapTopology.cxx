@@ -265,19 +265,11 @@ void SplitEdge(SubmapTopology& topology, std::size_t e, std::size_t at)
   }
 }
 
-/// Gives a face with fewer than three vertices one more, at the middle of its longest
-/// edge (a new point where that edge is a single segment).
-void AddVertex(SubmapTopology& topology, TopologyFace& face)
+/// Makes the chain point of edge `e` nearest half its length a vertex (a new point where
+/// the edge is a single segment).
+void SplitAtMiddle(SubmapTopology& topology, std::size_t e)
 {
-  std::size_t longest = face.uses[0].edge;
-  for (const EdgeUse& use : face.uses)
-  {
-    if (topology.edges[use.edge].length > topology.edges[longest].length)
-    {
-      longest = use.edge;
-    }
-  }
-  TopologyEdge& edge = topology.edges[longest];
+  TopologyEdge& edge = topology.edges[e];
   if (edge.points.size() == 2)
   {
     const Point2 middle = 0.5 * (topology.points[edge.points[0]] + topology.points[edge.points[1]]);
@@ -285,7 +277,6 @@ void AddVertex(SubmapTopology& topology, TopologyFace& face)
     topology.isVertex.push_back(true);
     edge.points.insert(edge.points.begin() + 1, topology.points.size() - 1);
   }
-  // The chain point nearest half the length.
   double walked = 0.0;
   std::size_t at = 1;
   double best = edge.length;
@@ -298,7 +289,67 @@ void AddVertex(SubmapTopology& topology, TopologyFace& face)
       at = k;
     }
   }
-  SplitEdge(topology, longest, at);
+  SplitEdge(topology, e, at);
+}
+
+/// The longest of the edges.
+std::size_t LongestEdge(const SubmapTopology& topology, const std::vector<std::size_t>& edges)
+{
+  return *std::max_element(edges.begin(), edges.end(),
+    [&](std::size_t a, std::size_t b) { return topology.edges[a].length < topology.edges[b].length; });
+}
+
+/// Gives a face with fewer than three vertices one more, at the middle of its longest edge.
+void AddVertex(SubmapTopology& topology, TopologyFace& face)
+{
+  std::vector<std::size_t> edges;
+  for (const EdgeUse& use : face.uses)
+  {
+    edges.push_back(use.edge);
+  }
+  SplitAtMiddle(topology, LongestEdge(topology, edges));
+}
+
+/// Gives every loop of the face's boundary (edges used once) with fewer than three edges
+/// one more vertex, at the middle of its longest edge: a hole smaller than the element size
+/// that two virtual faces share, one edge each, would otherwise be one interval a side,
+/// both sides the same chord, and the quads would close over it.
+void SplitLoopsOfTwoEdges(SubmapTopology& topology)
+{
+  // Each boundary edge's successor: the boundary edge whose use starts where its use ends.
+  std::vector<std::size_t> startsAt(topology.points.size(), topology.edges.size());
+  std::vector<std::pair<std::size_t, std::size_t>> boundary; // (edge, end point), as used
+  for (const TopologyFace& face : topology.faces)
+  {
+    for (const EdgeUse& use : face.uses)
+    {
+      if (topology.edges[use.edge].useCount == 1)
+      {
+        const std::vector<std::size_t>& chain = topology.edges[use.edge].points;
+        startsAt[use.forward ? chain.front() : chain.back()] = boundary.size();
+        boundary.emplace_back(use.edge, use.forward ? chain.back() : chain.front());
+      }
+    }
+  }
+  std::vector<bool> walked(boundary.size(), false);
+  std::vector<std::size_t> shortLoops; // the longest edge of each
+  for (std::size_t first = 0; first < boundary.size(); ++first)
+  {
+    std::vector<std::size_t> loop;
+    for (std::size_t b = first; b < boundary.size() && !walked[b]; b = startsAt[boundary[b].second])
+    {
+      walked[b] = true;
+      loop.push_back(boundary[b].first);
+    }
+    if (!loop.empty() && loop.size() < 3)
+    {
+      shortLoops.push_back(LongestEdge(topology, loop));
+    }
+  }
+  for (std::size_t e : shortLoops)
+  {
+    SplitAtMiddle(topology, e);
+  }
 }
 
 /// What an irregular node (a primitive's centre) costs beside cell angles: a map wins
@@ -469,6 +520,7 @@ SubmapTopology BuildSubmapTopology(const std::vector<Point2>& points,
       AddVertex(topology, face);
     }
   }
+  SplitLoopsOfTwoEdges(topology);
   const LoopProgress angleProgress(progress, topology.faces.size(), 0.6, 1.0, CyclesPerReport);
   for (std::size_t f = 0; f < topology.faces.size(); ++f)
   {

@@ -928,8 +928,9 @@ std::vector<MeshedFace> MeshFaces(
       return "virtual face " + std::to_string(face.virtualFaceIds[p]) + " (input cell " +
         std::to_string(face.partCells[p]) + ")";
     };
+    // Points past the face's own are those stage 4 added (bend splits, middles of edges).
     const ags::ItemNamer pointName = [&global](std::size_t p) {
-      return "input point " + std::to_string(global[p]);
+      return p < global.size() ? "input point " + std::to_string(global[p]) : std::string("a point stage 4 added");
     };
     ags::EdgeDescriber describe;
     if (boundary)

@@ -742,10 +742,21 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
       }
     }
   }
+  // The caller names its own points; those the splits and the topology added, past them,
+  // are named by their place.
+  auto endName = [&](std::size_t p) {
+    if (p < points.size())
+    {
+      return NameOf(pointName, "point", p);
+    }
+    std::ostringstream s;
+    s << "a point stage 4 added at (" << topology.points[p].x << ", " << topology.points[p].y
+      << ") in the face's plane";
+    return s.str();
+  };
   auto edgeName = [&](std::size_t e) {
     const std::vector<std::size_t>& chain = topology.edges[e].points;
-    return "the edge from " + NameOf(pointName, "point", chain.front()) + " to " +
-      NameOf(pointName, "point", chain.back());
+    return "the edge from " + endName(chain.front()) + " to " + endName(chain.back());
   };
 
   const double topologySeconds = clock.Lap();

@@ -111,6 +111,25 @@ class BadInput(unittest.TestCase):
         self.run_case(partition(points, [(0, 1, 2, 3, 0, 4, 5, 6, 7, 4)]), "both ways", "SmoothHoleSplits")
 
 
+class ErrorNames(unittest.TestCase):
+    def test_points_stage_4_added_are_named_by_their_place(self):
+        # A filleted face of the property test (bug 2 of docs/ROBUSTNESS.md) whose interval
+        # problem has no integer solution: the edges it names end at points the bend splits
+        # added, which the message named by reading past the input's point ids (garbage
+        # numbers like 4634811149347302273).
+        mesher = vtkSubmapTFIMesher()
+        errors = ErrorLog(mesher)
+        mesher.SetInputData(stages(read("Regression/arcs_no_integer_counts"), 0.5)[2])
+        mesher.Update()
+        self.assertEqual(len(errors.messages), 1, errors.messages)
+        message = errors.messages[0]
+        self.assertIn("no integer counts", message)
+        self.assertIn("a point stage 4 added at (", message)
+        mentioned = [int(word) for word in message.replace(",", " ").split() if word.isdigit()]
+        self.assertLess(max(mentioned), 1000000, message)
+        self.assertEqual(mesher.GetOutput().GetNumberOfCells(), 0)
+
+
 class Parameters(unittest.TestCase):
     def test_ranges_are_clamped(self):
         mesher = vtkSubmapTFIMesher()

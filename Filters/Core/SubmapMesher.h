@@ -60,7 +60,8 @@ struct SubmapOptions
   /// Patches whose smallest scaled Jacobian is below this are smoothed.
   double smoothingThreshold = 0.5;
   int smoothingIterations = 100;
-  /// Concave bends turning by this many degrees or more are split (PatchSplits.h).
+  /// Concave bends turning by this many degrees or more are split, convex ones get a
+  /// vertex at their middle (PatchSplits.h).
   double bendTurn = 60.0;
   /// Check first that the cycles partition a face (PartitionCheck.h): given by hand, they
   /// might not conform (a T-junction), overlap, or not be simple.

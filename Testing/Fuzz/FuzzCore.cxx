@@ -271,7 +271,9 @@ void CheckMesh(const std::vector<ags::Point2>& points, const std::vector<std::ve
   {
     perimeter += length;
   }
-  const double allowed = 1e-9 * std::fabs(faceArea) + (off > tolerance ? perimeter * off : 0.0);
+  // Boundary nodes within `off` of the loops' points move the area by up to perimeter x off,
+  // however small off is (on a sliver 1e-9 of its area is less than that).
+  const double allowed = 1e-9 * std::fabs(faceArea) + perimeter * off;
   if (!(std::fabs(quadArea - faceArea) <= allowed))
   {
     Broken("the quads' areas do not sum to the face's");

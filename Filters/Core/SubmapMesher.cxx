@@ -568,10 +568,11 @@ std::vector<std::size_t> NodesNearInvertedQuads(const SubmapMesh& mesh, int ring
   std::vector<bool> near(mesh.nodes.size(), false);
   for (std::size_t q = 0; q < mesh.quads.size(); ++q)
   {
+    const bool inverted = Inverted(mesh, mesh.quads[q]);
     for (std::size_t node : mesh.quads[q])
     {
       quadsOf[node].push_back(q);
-      near[node] = near[node] || Inverted(mesh, mesh.quads[q]);
+      near[node] = near[node] || inverted;
     }
   }
   for (int ring = 0; ring < rings; ++ring)

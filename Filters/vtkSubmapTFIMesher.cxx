@@ -460,9 +460,12 @@ void FindMeshBoundary(MeshedFace& face, const ags::InputBoundary* input, const B
   }
 }
 
-/// The mesh's connectivity, 32-bit where the ids fit (half the memory of 10^7 quads).
+/// The mesh's connectivity, 32-bit where the ids fit (half the memory of 10^7 quads), and
+/// the number of cells at each node (`cellsAtNode`, sized to the nodes; counted up to 255,
+/// enough to tell four from other counts) on the same pass over the quads.
 template <typename Id>
-vtkSmartPointer<vtkCellArray> QuadCells(const std::vector<MeshedFace>& meshed, std::size_t quadCount)
+vtkSmartPointer<vtkCellArray> QuadCells(
+  const std::vector<MeshedFace>& meshed, std::size_t quadCount, std::vector<unsigned char>& cellsAtNode)
 {
   using Array = vtkAOSDataArrayTemplate<Id>;
   auto offsets = vtkSmartPointer<Array>::New();
@@ -478,11 +481,13 @@ vtkSmartPointer<vtkCellArray> QuadCells(const std::vector<MeshedFace>& meshed, s
   Id firstPoint = 0;
   for (const MeshedFace& face : meshed)
   {
+    unsigned char* cellsAt = cellsAtNode.data() + firstPoint;
     for (const ags::Quad& quad : face.mesh.quads)
     {
       for (std::size_t node : quad)
       {
         *id++ = firstPoint + static_cast<Id>(node);
+        cellsAt[node] += cellsAt[node] < std::numeric_limits<unsigned char>::max() ? 1 : 0;
       }
     }
     firstPoint += static_cast<Id>(face.mesh.nodes.size());
@@ -646,7 +651,11 @@ void WriteMesh(const std::vector<MeshedFace>& meshed, bool boundaryEdges, vtkPol
   output->SetPoints(points);
   const bool narrow = 4 * quadCount < static_cast<std::size_t>(std::numeric_limits<vtkTypeInt32>::max()) &&
     nodeCount < static_cast<std::size_t>(std::numeric_limits<vtkTypeInt32>::max());
-  output->SetPolys(narrow ? QuadCells<vtkTypeInt32>(meshed, quadCount) : QuadCells<vtkTypeInt64>(meshed, quadCount));
+  // Interior nodes with other than four cells: in a conforming quad mesh an interior node
+  // has as many edges as cells.
+  std::vector<unsigned char> cellsAtNode(nodeCount, 0);
+  output->SetPolys(narrow ? QuadCells<vtkTypeInt32>(meshed, quadCount, cellsAtNode)
+                          : QuadCells<vtkTypeInt64>(meshed, quadCount, cellsAtNode));
   if (boundaryEdges)
   {
     output->SetLines(BoundaryLines(meshed, lineCount));
@@ -657,21 +666,6 @@ void WriteMesh(const std::vector<MeshedFace>& meshed, bool boundaryEdges, vtkPol
   output->GetPointData()->AddArray(onBoundary);
   output->GetPointData()->AddArray(kind);
 
-  // Interior nodes with other than four cells: in a conforming quad mesh an interior node
-  // has as many edges as cells.
-  std::vector<int> cellsAtNode(nodeCount, 0);
-  std::size_t offset = 0;
-  for (const MeshedFace& face : meshed)
-  {
-    for (const ags::Quad& quad : face.mesh.quads)
-    {
-      for (std::size_t n : quad)
-      {
-        ++cellsAtNode[offset + n];
-      }
-    }
-    offset += face.mesh.nodes.size();
-  }
   std::size_t interior = 0;
   std::size_t irregular = 0;
   for (vtkIdType n = 0; n < nodes; ++n)

@@ -8,8 +8,10 @@ Testing/Python/meshcheck.py. Prints a Markdown table, the totals, and whether Gm
 dies with its default Mesh.CrossFieldClosestPoint.
 
 Times are wall times, the median of --repeat runs: for Gmsh, of generate(2) alone (the
-geometry built once, the mesh cleared between runs); for ours, of the whole pipeline from
-the face's loops (fresh filters each run). Gmsh runs in this process through `import gmsh`
+geometry built once, the mesh cleared between runs); for ours, alike, of the four stages'
+update alone (the filters built once and connected, the first one marked modified between
+runs so that all four run again), and separately of a fresh pipeline each run (the filters
+built, connected, updated, and the last run's destroyed: what a one-off script pays). Gmsh runs in this process through `import gmsh`
 (pvpython runs Debian's python3, where python3-gmsh is), unless --gmsh-subprocess asks for
 a /usr/bin/python3 child per mesh; the check of the default option always uses children,
 since that run is expected to crash.
@@ -126,7 +128,7 @@ def run_gmsh(loops, element_size, algorithm, spline_corner_turn, repeat, in_subp
 
 
 def our_pipeline(face, element_size):
-    """Stages 1 to 4 on the face: the mesher, and the log of all their errors."""
+    """Stages 1 to 4 on the face: the first filter, the mesher, and the log of all their errors."""
     marker = vtkConcavityMarker()
     marker.SetInputData(face)
     marker.SetElementSize(element_size)
@@ -136,18 +138,25 @@ def our_pipeline(face, element_size):
     partition.SetInputConnection(diagram.GetOutputPort())
     mesher = vtkSubmapTFIMesher()
     mesher.SetInputConnection(partition.GetOutputPort())
-    return mesher, ErrorLog(marker, diagram, partition, mesher)
+    return marker, mesher, ErrorLog(marker, diagram, partition, mesher)
 
 
 def run_ours(face, element_size, repeat):
-    """Our output, the median wall time of building and updating the pipeline, the errors."""
-    seconds = []
+    """Our output, the median wall times of updating a built pipeline (all four stages rerun)
+    and of building and updating a fresh one, and the errors."""
+    fresh = []
     for _ in range(repeat):
         start = time.perf_counter()
-        last, errors = our_pipeline(face, element_size)
+        first, last, errors = our_pipeline(face, element_size)
         last.Update()
-        seconds.append(time.perf_counter() - start)
-    return last.GetOutput(), statistics.median(seconds), errors.messages
+        fresh.append(time.perf_counter() - start)
+    rerun = []
+    for _ in range(repeat):
+        start = time.perf_counter()
+        first.Modified()
+        last.Update()
+        rerun.append(time.perf_counter() - start)
+    return last.GetOutput(), statistics.median(rerun), statistics.median(fresh), errors.messages
 
 
 def percent(value):
@@ -212,6 +221,7 @@ def main():
 
     methods = [label for _, _, label in GMSH_METHODS] + [OURS]
     totals = {label: 0.0 for label in methods}
+    fresh_total, fresh_rows = 0.0, []
     ours_complete = True
     rows, notes, failures, crash_checks, version = [], [], [], [], None
     for entry in faces:
@@ -238,7 +248,7 @@ def main():
             totals[label] += result["median_seconds"]
             rows.append(table_row(name, label, 1e3 * result["median_seconds"], summary))
             notes += mesh_notes(name, label, summary, area_of_face, size)
-        output, seconds, errors = run_ours(face, size, args.repeat)
+        output, seconds, fresh_seconds, errors = run_ours(face, size, args.repeat)
         if errors:
             ours_complete = False
             failures.append("%s, %s: %s" % (name, OURS, "; ".join(errors)))
@@ -246,6 +256,8 @@ def main():
         else:
             summary = meshcheck.summary(output, face=face)
             totals[OURS] += seconds
+            fresh_total += fresh_seconds
+            fresh_rows.append("| %s | %.2f | %.2f |" % (name, 1e3 * seconds, 1e3 * fresh_seconds))
             rows.append(table_row(name, OURS, 1e3 * seconds, summary))
             notes += mesh_notes(name, OURS, summary, area_of_face, size)
         if not args.no_crash_check:
@@ -267,6 +279,16 @@ def main():
     if ours_complete:
         ratios = ", ".join("%s / ours %.2f" % (label, totals[label] / totals[OURS]) for _, _, label in GMSH_METHODS)
         print("Totals: %s, %s %.1f ms; %s." % (line, OURS, 1e3 * totals[OURS], ratios))
+        print()
+        print("Ours with a fresh pipeline each run (built, updated, the last run's destroyed):")
+        print()
+        print("| face | update ms | fresh pipeline ms |")
+        print("|---|---:|---:|")
+        for row in fresh_rows:
+            print(row)
+        ratios = ", ".join("%s / ours %.2f" % (label, totals[label] / fresh_total) for _, _, label in GMSH_METHODS)
+        print()
+        print("Totals with a fresh pipeline each run: ours %.1f ms; %s." % (1e3 * fresh_total, ratios))
     else:
         print("Totals: %s; %s: errors, no ratio." % (line, OURS))
     if failures:

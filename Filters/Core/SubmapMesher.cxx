@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <sstream>
@@ -376,14 +377,16 @@ double MeshNodeCount(const SubmapTopology& topology, const IntervalSetup& setup,
   return nodes;
 }
 
-/// Throws InputError when a mesh of about `nodes` nodes is past options.maximumNodeCount.
+/// Throws InputError when a mesh of about `nodes` nodes is past options.maximumNodeCount, or
+/// past the node ids a Quad holds.
 void CheckNodeBudget(double nodes, const SubmapOptions& options)
 {
-  if (nodes > static_cast<double>(options.maximumNodeCount))
+  const double quadIds = static_cast<double>(std::numeric_limits<Quad::value_type>::max());
+  if (nodes > static_cast<double>(options.maximumNodeCount) || nodes > quadIds)
   {
     std::ostringstream s;
     s << "the element size " << options.elementSize << " is too small: the mesh would need about "
-      << nodes << " nodes, above the limit of " << options.maximumNodeCount
+      << nodes << " nodes, above the limit of " << std::min(static_cast<double>(options.maximumNodeCount), quadIds)
       << " (MaximumNodeCount, shared by the faces); increase the element size or MaximumNodeCount";
     throw InputError(s.str());
   }
@@ -926,9 +929,12 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
     const double faceStart = 0.3 + 0.7 * static_cast<double>(f) / static_cast<double>(topology.faces.size());
     const ProgressCallback rowProgress =
       PartOf(progress, faceStart, faceStart + 0.7 / static_cast<double>(topology.faces.size()));
+    // 0 smooths only inverted cells: cells at or below it.
+    bool poor = false;
     if (face.type == PatchType::Map)
     {
-      FillPatch({ sides[0], sides[1], sides[2], sides[3] }, mesh.nodes, mesh.quads, rowProgress);
+      poor = FillPatch({ sides[0], sides[1], sides[2], sides[3] }, mesh.nodes, mesh.quads,
+        options.smoothingThreshold, rowProgress).anyBelow;
     }
     else
     {
@@ -982,10 +988,10 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
         const std::vector<std::size_t>& after = sides[j];
         const std::size_t cutAfter = static_cast<std::size_t>(spoke[(j + k - 1) % k]);
         const std::vector<std::size_t>& back = spokes[(j + k - 1) % k];
-        FillPatch({ std::vector<std::size_t>(before.begin() + static_cast<std::ptrdiff_t>(cutBefore), before.end()),
-                    std::vector<std::size_t>(after.begin(), after.begin() + static_cast<std::ptrdiff_t>(cutAfter) + 1),
-                    spokes[j], std::vector<std::size_t>(back.rbegin(), back.rend()) },
-          mesh.nodes, mesh.quads);
+        poor = FillPatch({ std::vector<std::size_t>(before.begin() + static_cast<std::ptrdiff_t>(cutBefore), before.end()),
+                           std::vector<std::size_t>(after.begin(), after.begin() + static_cast<std::ptrdiff_t>(cutAfter) + 1),
+                           spokes[j], std::vector<std::size_t>(back.rbegin(), back.rend()) },
+                 mesh.nodes, mesh.quads, options.smoothingThreshold).anyBelow || poor;
       }
     }
     mesh.onBoundary.resize(mesh.nodes.size(), 0);
@@ -993,8 +999,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
     mesh.faceOrigin.push_back(split.origin[f]);
     mesh.smoothed.resize(mesh.quads.size(), 0);
     mesh.faceInvertedQuads.push_back(0);
-    // 0 smooths only inverted cells: cells at or below it.
-    if (AnyScaledJacobianBelow(mesh.nodes, mesh.quads, firstQuad, options.smoothingThreshold))
+    if (poor)
     {
       std::vector<std::size_t> movable(mesh.nodes.size() - firstNode);
       std::iota(movable.begin(), movable.end(), firstNode);

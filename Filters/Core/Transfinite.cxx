@@ -46,6 +46,57 @@ double CornerJacobian(const Point2& corner, const Point2& next, const Point2& pr
   return lengths > 0.0 ? Cross(e1, e2) / lengths : -1.0;
 }
 
+/// Whether a corner with the cross product `cross` of its two edges (counter-clockwise) and
+/// the product `lengths` of their squared lengths has a scaled Jacobian below `threshold`
+/// (`squared` its square): without a square root where the threshold is positive.
+bool CornerBelow(double cross, double lengths, double threshold, double squared)
+{
+  return threshold > 0.0 ? (cross <= 0.0 || cross * cross < squared * lengths) : cross <= threshold * std::sqrt(lengths);
+}
+
+/// Appends the quads of one grid row, between the node ids `below` and `above` (each from
+/// the left side to the right); whether one of them has a scaled Jacobian below `threshold`
+/// (unless `check` is false). Each vertical edge is measured once, for the quads on both of
+/// its sides.
+bool AddRow(const std::vector<std::size_t>& below, const std::vector<std::size_t>& above,
+  const std::vector<Point2>& nodes, std::vector<Quad>& quads, bool check, double threshold)
+{
+  const std::size_t n = below.size() - 1;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    quads.push_back({ static_cast<std::uint32_t>(below[i]), static_cast<std::uint32_t>(below[i + 1]),
+      static_cast<std::uint32_t>(above[i + 1]), static_cast<std::uint32_t>(above[i]) });
+  }
+  if (!check)
+  {
+    return false;
+  }
+  const double squared = threshold * threshold;
+  Point2 left = nodes[above[0]] - nodes[below[0]];
+  double leftLength = Dot(left, left);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const Point2 b0 = nodes[below[i]];
+    const Point2 a1 = nodes[above[i + 1]];
+    const Point2 bottom = nodes[below[i + 1]] - b0;
+    const Point2 right = a1 - nodes[below[i + 1]];
+    const Point2 top = a1 - nodes[above[i]];
+    const double bottomLength = Dot(bottom, bottom);
+    const double rightLength = Dot(right, right);
+    const double topLength = Dot(top, top);
+    if (CornerBelow(Cross(bottom, left), bottomLength * leftLength, threshold, squared) ||
+      CornerBelow(Cross(bottom, right), rightLength * bottomLength, threshold, squared) ||
+      CornerBelow(Cross(top, right), topLength * rightLength, threshold, squared) ||
+      CornerBelow(Cross(top, left), leftLength * topLength, threshold, squared))
+    {
+      return true;
+    }
+    left = right;
+    leftLength = rightLength;
+  }
+  return false;
+}
+
 /// Where a node can move to raise the smallest signed corner area of its cells most (the
 /// untangling step of Freitag and Plassmann's local optimization): each corner area the node
 /// takes part in (as the corner or an end of its two edges) is affine in the node's
@@ -148,39 +199,12 @@ double MinimumScaledJacobian(const std::vector<Point2>& nodes, const std::vector
   return minimum;
 }
 
-bool AnyScaledJacobianBelow(const std::vector<Point2>& nodes, const std::vector<Quad>& quads,
-  std::size_t firstQuad, double threshold)
-{
-  const double squared = threshold * threshold;
-  for (std::size_t q = firstQuad; q < quads.size(); ++q)
-  {
-    const Quad& quad = quads[q];
-    const Point2 p[4] = { nodes[quad[0]], nodes[quad[1]], nodes[quad[2]], nodes[quad[3]] };
-    const Point2 edge[4] = { p[1] - p[0], p[2] - p[1], p[3] - p[2], p[0] - p[3] };
-    const double length[4] = { Dot(edge[0], edge[0]), Dot(edge[1], edge[1]), Dot(edge[2], edge[2]),
-      Dot(edge[3], edge[3]) };
-    for (std::size_t k = 0; k < 4; ++k)
-    {
-      const std::size_t before = (k + 3) % 4;
-      const double cross = -Cross(edge[k], edge[before]);
-      const double lengths = length[k] * length[before];
-      const bool below = threshold > 0.0 ? (cross <= 0.0 || cross * cross < squared * lengths)
-                                         : cross <= threshold * std::sqrt(lengths);
-      if (below)
-      {
-        return true;
-      }
-    }
-  }
-  return false;
-}
-
 /// Rows of a patch between progress reports (and abort checks): patches smaller than this,
 /// nearly all of them, never report; a row of a 10^7-quad patch takes some 30 µs.
 constexpr std::size_t RowsPerReport = 64;
 
-std::size_t FillPatch(const std::array<std::vector<std::size_t>, 4>& sides,
-  std::vector<Point2>& nodes, std::vector<Quad>& quads, const ProgressCallback& progress)
+FilledPatch FillPatch(const std::array<std::vector<std::size_t>, 4>& sides, std::vector<Point2>& nodes,
+  std::vector<Quad>& quads, double threshold, const ProgressCallback& progress)
 {
   const std::size_t n = sides[0].size() - 1; // cells along sides 0 and 2
   const std::size_t m = sides[1].size() - 1; // cells along sides 1 and 3
@@ -198,54 +222,48 @@ std::size_t FillPatch(const std::array<std::vector<std::size_t>, 4>& sides,
   const Point2 p01 = nodes[top.front()];
   const Point2 p11 = nodes[top.back()];
 
-  const std::size_t first = nodes.size();
-  Reserve(nodes, first + (n - 1) * (m - 1));
-  const LoopProgress rowProgress(progress, m, 0.0, 1.0, RowsPerReport);
-  for (std::size_t j = 1; j < m; ++j)
-  {
-    rowProgress(j);
-    const Point2 l = nodes[left[j]];
-    const Point2 r = nodes[right[j]];
-    const double etaL = etaLeft[j];
-    const double etaSlope = etaRight[j] - etaLeft[j];
-    for (std::size_t i = 1; i < n; ++i)
-    {
-      const double xiSlope = xiTop[i] - xiBottom[i];
-      // Where the grid line from bottom i to top i meets the one from left j to right j.
-      const double xi = (xiBottom[i] + etaL * xiSlope) / (1.0 - xiSlope * etaSlope);
-      const double eta = etaL + xi * etaSlope;
-      const Point2 b = nodes[bottom[i]];
-      const Point2 t = nodes[top[i]];
-      const Point2 p = (1.0 - eta) * b + eta * t + (1.0 - xi) * l + xi * r -
-        ((1.0 - xi) * (1.0 - eta) * p00 + xi * (1.0 - eta) * p10 + (1.0 - xi) * eta * p01 +
-          xi * eta * p11);
-      nodes.push_back(p);
-    }
-  }
-  // The node ids of grid rows j and j + 1: boundary nodes from the sides, the rest from
-  // above; each row's cells between them.
+  FilledPatch filled{ nodes.size(), false };
+  Reserve(nodes, filled.firstNode + (n - 1) * (m - 1));
   Reserve(quads, quads.size() + n * m);
+  // Row by row: grid row j's nodes, then the cells between rows j - 1 and j, checked while
+  // both rows are in cache. The node ids of a row: its ends from the sides, the rest new.
   std::vector<std::size_t> below(bottom.begin(), bottom.end());
   std::vector<std::size_t> above(n + 1);
-  for (std::size_t j = 0; j < m; ++j)
+  const LoopProgress rowProgress(progress, m, 0.0, 1.0, RowsPerReport);
+  for (std::size_t j = 1; j <= m; ++j)
   {
-    if (j + 1 == m)
+    if (j == m)
     {
       above.assign(top.begin(), top.end());
     }
     else
     {
-      above[0] = left[j + 1];
-      std::iota(above.begin() + 1, above.end() - 1, first + j * (n - 1));
-      above[n] = right[j + 1];
+      rowProgress(j);
+      const Point2 l = nodes[left[j]];
+      const Point2 r = nodes[right[j]];
+      const double etaL = etaLeft[j];
+      const double etaSlope = etaRight[j] - etaLeft[j];
+      above[0] = left[j];
+      for (std::size_t i = 1; i < n; ++i)
+      {
+        const double xiSlope = xiTop[i] - xiBottom[i];
+        // Where the grid line from bottom i to top i meets the one from left j to right j.
+        const double xi = (xiBottom[i] + etaL * xiSlope) / (1.0 - xiSlope * etaSlope);
+        const double eta = etaL + xi * etaSlope;
+        const Point2 b = nodes[bottom[i]];
+        const Point2 t = nodes[top[i]];
+        const Point2 p = (1.0 - eta) * b + eta * t + (1.0 - xi) * l + xi * r -
+          ((1.0 - xi) * (1.0 - eta) * p00 + xi * (1.0 - eta) * p10 + (1.0 - xi) * eta * p01 +
+            xi * eta * p11);
+        above[i] = nodes.size();
+        nodes.push_back(p);
+      }
+      above[n] = right[j];
     }
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      quads.push_back({ below[i], below[i + 1], above[i + 1], above[i] });
-    }
+    filled.anyBelow = AddRow(below, above, nodes, quads, !filled.anyBelow, threshold) || filled.anyBelow;
     std::swap(below, above);
   }
-  return first;
+  return filled;
 }
 
 /// Sweeps of the untangling step at most, after the centroids, and of the centroids after it.

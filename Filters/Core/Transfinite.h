@@ -12,12 +12,23 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace ags
 {
 
-using Quad = std::array<std::size_t, 4>;
+/// A quad's node ids, counter-clockwise: 32-bit, half the memory of 10^7 quads' 64-bit ids
+/// (MeshSubmap refuses a face of more nodes than they can name).
+using Quad = std::array<std::uint32_t, 4>;
+
+/// What FillPatch made: the index of its first interior node, and whether one of its quads
+/// has a scaled Jacobian below the threshold it was given.
+struct FilledPatch
+{
+  std::size_t firstNode = 0;
+  bool anyBelow = false;
+};
 
 /// Fills the patch bounded by four sides of node ids, each listed from its start corner to
 /// its end corner, counter-clockwise: sides[0] and sides[2] have the same number of nodes,
@@ -26,10 +37,12 @@ using Quad = std::array<std::size_t, 4>;
 /// where the line joining the i-th nodes of sides 0 and 2 meets the line joining the j-th
 /// nodes of sides 3 and 1, in the patch's arclength parameters, blended by the Coons
 /// formula: on a rectangle whose opposite nodes line up the grid is exactly straight.
-/// Returns the index of the first interior node appended. A large patch reports its
-/// progress every few dozen rows; throws Aborted when `progress` asks to stop.
-std::size_t FillPatch(const std::array<std::vector<std::size_t>, 4>& sides,
-  std::vector<Point2>& nodes, std::vector<Quad>& quads, const ProgressCallback& progress = {});
+/// Checks, row by row as it fills them (stopping at the first), whether a quad has a
+/// scaled Jacobian below `threshold` (the smoother's: 0 finds the flat and inverted ones),
+/// without a square root per corner where the threshold is positive. A large patch reports
+/// its progress every few dozen rows; throws Aborted when `progress` asks to stop.
+FilledPatch FillPatch(const std::array<std::vector<std::size_t>, 4>& sides, std::vector<Point2>& nodes,
+  std::vector<Quad>& quads, double threshold, const ProgressCallback& progress = {});
 
 /// The scaled Jacobian of a 2D quad (Verdict's definition: the smallest corner cross
 /// product over the product of its edge lengths; 1 for a square, ≤ 0 when inverted).
@@ -37,11 +50,6 @@ double QuadScaledJacobian(const Point2& a, const Point2& b, const Point2& c, con
 
 /// The smallest scaled Jacobian of the quads.
 double MinimumScaledJacobian(const std::vector<Point2>& nodes, const std::vector<Quad>& quads);
-
-/// Whether a quad from `firstQuad` on has a scaled Jacobian below `threshold` (without a
-/// square root per corner, and stopping at the first: patches are checked this way).
-bool AnyScaledJacobianBelow(const std::vector<Point2>& nodes, const std::vector<Quad>& quads,
-  std::size_t firstQuad, double threshold);
 
 /// Smart Laplacian smoothing of the nodes `movable` (ascending ids) over the quads: a
 /// node moves to the centroid of its neighbours only where that raises (or keeps) the

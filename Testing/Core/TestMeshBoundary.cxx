@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 #include <vector>
 
@@ -47,8 +48,9 @@ std::vector<ags::Quad> Grid(std::size_t n, bool hole)
       {
         continue;
       }
-      const std::size_t a = j * (n + 1) + i;
-      quads.push_back({ a, a + 1, a + n + 2, a + n + 1 });
+      const auto a = static_cast<std::uint32_t>(j * (n + 1) + i);
+      const auto row = static_cast<std::uint32_t>(n + 1);
+      quads.push_back({ a, a + 1, a + row + 1, a + row });
     }
   }
   return quads;

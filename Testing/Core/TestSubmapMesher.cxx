@@ -110,47 +110,80 @@ ags::EdgeDescriber FrozenAt(const std::vector<Point2>& points, double size,
   };
 }
 
-TEST(FillPatch, ARectangleWithAlignedNodesGetsAStraightGrid)
+namespace
 {
-  // Bottom nodes graded, top the same; left and right uniform.
-  std::vector<Point2> nodes;
+/// The sides of a patch with the nodes `xsBottom` along y = 0 and `xsTop` along y = height
+/// (both from x = 0 to the same end), and `rows` uniform cells up its straight sides.
+std::array<std::vector<std::size_t>, 4> PatchSides(std::vector<Point2>& nodes, const std::vector<double>& xsBottom,
+  const std::vector<double>& xsTop, double height, std::size_t rows)
+{
   std::array<std::vector<std::size_t>, 4> sides;
-  const std::vector<double> xs{ 0, 1, 3, 6, 10 };
-  const std::vector<double> ys{ 0, 2, 4 };
   auto add = [&](Point2 p) {
     nodes.push_back(p);
     return nodes.size() - 1;
   };
-  for (double x : xs)
+  for (double x : xsBottom)
   {
     sides[0].push_back(add({ x, 0 }));
   }
   sides[1].push_back(sides[0].back());
-  for (std::size_t j = 1; j < ys.size(); ++j)
+  for (std::size_t j = 1; j <= rows; ++j)
   {
-    sides[1].push_back(add({ 10, ys[j] }));
+    sides[1].push_back(add({ xsTop.back(), height * static_cast<double>(j) / static_cast<double>(rows) }));
   }
   sides[2].push_back(sides[1].back());
-  for (std::size_t i = xs.size() - 1; i-- > 0;)
+  for (std::size_t i = xsTop.size() - 1; i-- > 0;)
   {
-    sides[2].push_back(add({ xs[i], 4 }));
+    sides[2].push_back(add({ xsTop[i], height }));
   }
   sides[3].push_back(sides[2].back());
-  for (std::size_t j = ys.size() - 1; j-- > 1;)
+  for (std::size_t j = rows; j-- > 1;)
   {
-    sides[3].push_back(add({ 0, ys[j] }));
+    sides[3].push_back(add({ 0, height * static_cast<double>(j) / static_cast<double>(rows) }));
   }
   sides[3].push_back(sides[0].front());
+  return sides;
+}
+} // namespace
+
+TEST(FillPatch, ARectangleWithAlignedNodesGetsAStraightGrid)
+{
+  // Bottom nodes graded, top the same; left and right uniform.
+  const std::vector<double> xs{ 0, 1, 3, 6, 10 };
+  std::vector<Point2> nodes;
+  const auto sides = PatchSides(nodes, xs, xs, 4.0, 2);
   std::vector<ags::Quad> quads;
-  const std::size_t first = ags::FillPatch(sides, nodes, quads);
+  const ags::FilledPatch filled = ags::FillPatch(sides, nodes, quads, 0.99);
   ASSERT_EQ(quads.size(), 8u);
-  ASSERT_EQ(nodes.size() - first, 3u);
+  ASSERT_EQ(nodes.size() - filled.firstNode, 3u);
   for (std::size_t i = 1; i + 1 < xs.size(); ++i)
   {
-    EXPECT_NEAR(nodes[first + i - 1].x, xs[i], 1e-12);
-    EXPECT_NEAR(nodes[first + i - 1].y, 2.0, 1e-12);
+    EXPECT_NEAR(nodes[filled.firstNode + i - 1].x, xs[i], 1e-12);
+    EXPECT_NEAR(nodes[filled.firstNode + i - 1].y, 2.0, 1e-12);
   }
   EXPECT_NEAR(ags::MinimumScaledJacobian(nodes, quads), 1.0, 1e-12);
+  EXPECT_FALSE(filled.anyBelow);
+}
+
+TEST(FillPatch, ItsCheckFindsAQuadBelowTheThresholdExactlyWhenThereIsOne)
+{
+  // The bottom's nodes bunched at its right end and the top's at its left: sheared quads.
+  const std::vector<double> bottom{ 0, 7, 8, 9, 10 };
+  const std::vector<double> top{ 0, 1, 2, 3, 10 };
+  std::vector<Point2> shape;
+  const auto shapeSides = PatchSides(shape, bottom, top, 3.0, 3);
+  std::vector<ags::Quad> shapeQuads;
+  ags::FillPatch(shapeSides, shape, shapeQuads, 0.0);
+  const double minimum = ags::MinimumScaledJacobian(shape, shapeQuads);
+  ASSERT_GT(minimum, 0.05);
+  ASSERT_LT(minimum, 0.95);
+  for (double threshold : { -0.5, 0.0, minimum - 0.01, minimum + 0.01, 0.99 })
+  {
+    std::vector<Point2> nodes;
+    const auto sides = PatchSides(nodes, bottom, top, 3.0, 3);
+    std::vector<ags::Quad> quads;
+    EXPECT_EQ(ags::FillPatch(sides, nodes, quads, threshold).anyBelow, minimum < threshold) << threshold;
+  }
 }
 
 TEST(PickCorners, RectanglesAreMapsAndTrianglesArePrimitives)

@@ -166,9 +166,10 @@
                          number_of_elements="1" default_values="4">
         <IntRangeDomain name="range" min="0" max="16"/>
         <Documentation>
-          Virtual reflex vertices put on each smooth (corner-free) hole, along the face's
-          principal directions, so that its split lines run along them (the paper splits
-          circular holes in four); 0 leaves smooth holes as they are.
+          Virtual reflex vertices put on each smooth (corner-free) hole, and on each hole
+          with no reflex corner, along the face's principal directions, so that its split
+          lines run along them (the paper splits circular holes in four); 0 leaves such
+          holes as they are.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads"
@@ -431,7 +432,8 @@
         <IntRangeDomain name="range" min="0" max="16"/>
         <Documentation>
           Notch Diagram Builder: virtual reflex vertices put on each smooth (corner-free)
-          hole, so that split lines cut it (the paper splits circular holes in four).
+          hole, and on each hole with no reflex corner, so that split lines cut it (the
+          paper splits circular holes in four).
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="SmoothingThreshold" command="SetSmoothingThreshold"

@@ -397,16 +397,25 @@ void SplitSmoothHoles(MarkedFace& face, int splits)
   for (std::size_t l = 1; l < face.loops.size(); ++l)
   {
     std::vector<BoundaryNode>& nodes = face.loops[l].nodes;
-    const bool smooth = std::none_of(nodes.begin(), nodes.end(), [](const BoundaryNode& n) {
-      return n.kind == VertexKind::Corner || n.kind == VertexKind::Reflex;
-    });
-    if (!smooth)
+    const auto has = [&nodes](VertexKind kind) {
+      return std::any_of(nodes.begin(), nodes.end(), [kind](const BoundaryNode& n) { return n.kind == kind; });
+    };
+    const bool smooth = !has(VertexKind::Corner) && !has(VertexKind::Reflex);
+    // A hole of corners none of them reflex (a regular 12-gon's are 210°, on the threshold,
+    // and rounding decides) sends no split line of its own: only a bridge would reach it,
+    // and its virtual face would walk the bridge both ways. It is split as a smooth hole is,
+    // keeping its corners.
+    const bool unsplit = !has(VertexKind::Reflex) && !has(VertexKind::VirtualReflex);
+    if (!smooth && !unsplit)
     {
       continue;
     }
-    for (BoundaryNode& node : nodes)
+    if (smooth)
     {
-      node.kind = VertexKind::Boundary;
+      for (BoundaryNode& node : nodes)
+      {
+        node.kind = VertexKind::Boundary;
+      }
     }
     std::vector<Point2> points;
     double perimeter = 0.0;

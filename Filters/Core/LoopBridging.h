@@ -23,8 +23,9 @@ Point2 PrincipalDirection(const MarkedLoop& outer);
 
 /// Splits every smooth hole (one without corners) with `splits` virtual reflex vertices,
 /// where rays from the hole's centroid along the principal direction and its turns by
-/// 360°/splits meet the hole; virtual reflex vertices stage 1 put on that hole go. With
-/// splits == 0 nothing changes.
+/// 360°/splits meet the hole; virtual reflex vertices stage 1 put on that hole go. A hole
+/// with corners but neither a reflex nor a virtual reflex vertex is split the same way, its
+/// corners kept (a split on a corner takes its place). With splits == 0 nothing changes.
 void SplitSmoothHoles(MarkedFace& face, int splits);
 
 /// Bridges joining every hole to the outer loop, where the split lines do not already: the

@@ -2,6 +2,8 @@
 // SplitSmoothHoles (paper 5.5, Fig. 12): rays from a smooth hole's centroid along the face's
 // principal directions, through the hole's nodes where its polygon has a vertex on an axis.
 #include "CoreTestShapes.h"
+#include "Concavity.h"
+#include "Faces.h"
 #include "LoopBridging.h"
 
 #include <gtest/gtest.h>
@@ -64,6 +66,32 @@ TEST(SmoothHoleSplits, RaysThroughNodesMarkThoseNodesAndLeaveNoSliver)
       }
     }
   }
+}
+
+TEST(SmoothHoleSplits, AHoleOfCornersNoneOfThemReflexIsSplitAndKeepsItsCorners)
+{
+  // A 16-gon's corners turn by 22.5°: corners past a FeatureAngle of 15°, not reflex.
+  ags::ConcavityOptions options;
+  options.elementSize = 1.0;
+  options.featureAngle = 15.0;
+  ags::MarkedFace face = ags::MarkConcavity(
+    ags::BuildFaces(Loops({ Rectangle(0, 0, 40, 40), Circle({ 20.1, 20.3 }, 5.0, 16) }), false), options)
+                           .faces.at(0);
+  ASSERT_EQ(CountKind(face.loops[1], ags::VertexKind::Corner), 16u);
+  ASSERT_EQ(CountKind(face.loops[1], ags::VertexKind::Reflex), 0u);
+  ASSERT_EQ(CountKind(face.loops[1], ags::VertexKind::VirtualReflex), 0u);
+  ags::SplitSmoothHoles(face, 4);
+  EXPECT_EQ(CountKind(face.loops[1], ags::VertexKind::VirtualReflex), 4u);
+  // Splits that land on a corner take its place; the other corners stay.
+  EXPECT_GE(CountKind(face.loops[1], ags::VertexKind::Corner), 12u);
+}
+
+TEST(SmoothHoleSplits, AHoleWithAReflexCornerIsLeftToItsSplitLines)
+{
+  ags::MarkedFace face = Mark(Loops({ Rectangle(0, 0, 40, 40), Rectangle(15, 15, 25, 25) }), 1.0).faces.at(0);
+  const std::vector<ags::VertexKind> before = Kinds(face.loops[1]);
+  ags::SplitSmoothHoles(face, 4);
+  EXPECT_EQ(Kinds(face.loops[1]), before);
 }
 
 } // namespace

@@ -35,6 +35,10 @@ constexpr double DuplicateTolerance = 1e-12;
 constexpr double PlanarityTolerance = 1e-6;
 constexpr double ZeroAreaTolerance = 1e-10; // of the squared diagonal
 constexpr double ParallelTolerance = 1e-6;  // sine of the angle between plane normals
+// The loop sizes (bounding-box diagonals) the four stages mesh, checked at both ends: past
+// them squared lengths in the later stages underflow or overflow double precision.
+constexpr double SmallestLoopSize = 1e-100;
+constexpr double LargestLoopSize = 1e100;
 
 std::string Describe(const Vec3& p)
 {
@@ -95,14 +99,19 @@ LoopShape CheckLoop(const InputLoop& loop, std::size_t index)
     sum = sum + p;
   }
   LoopShape shape;
-  shape.diagonal = Length(high - low);
+  // Lengths and areas measured on the loop scaled to a unit box: squared coordinates of a
+  // face 1e-100 or 1e100 across would underflow to 0 or overflow to inf.
+  const Vec3 box = high - low;
+  const double extent = std::max({ box.x, box.y, box.z });
+  const double unit = extent > 0.0 ? 1.0 / extent : 1.0;
+  shape.diagonal = extent * Length(unit * box);
   shape.centroid = (1.0 / static_cast<double>(pts.size())) * sum;
 
   Vec3 newell;
   for (std::size_t i = 0; i < pts.size(); ++i)
   {
     const std::size_t next = (i + 1) % pts.size();
-    const double gap = Length(pts[next] - pts[i]);
+    const double gap = extent * Length(unit * (pts[next] - pts[i]));
     if (gap <= DuplicateTolerance * shape.diagonal)
     {
       std::ostringstream s;
@@ -112,10 +121,19 @@ LoopShape CheckLoop(const InputLoop& loop, std::size_t index)
       throw InputError(s.str());
     }
     // Newell's method, relative to the centroid for accuracy far from the origin.
-    newell = newell + Cross(pts[i] - shape.centroid, pts[next] - shape.centroid);
+    newell = newell + Cross(unit * (pts[i] - shape.centroid), unit * (pts[next] - shape.centroid));
   }
-  shape.area = 0.5 * Length(newell);
-  if (shape.area <= ZeroAreaTolerance * shape.diagonal * shape.diagonal)
+  if (!(shape.diagonal >= SmallestLoopSize && shape.diagonal <= LargestLoopSize))
+  {
+    std::ostringstream s;
+    s << name << " is " << shape.diagonal << " across, outside the " << SmallestLoopSize << " to "
+      << LargestLoopSize << " the stages can measure in double precision (squared lengths would "
+      << "underflow or overflow): scale the input into that range";
+    throw InputError(s.str());
+  }
+  const double unitArea = 0.5 * Length(newell);
+  shape.area = unitArea * extent * extent;
+  if (unitArea <= ZeroAreaTolerance * (unit * shape.diagonal) * (unit * shape.diagonal))
   {
     throw InputError(name + " encloses zero area: its points are collinear, it folds back "
                             "on itself, or it crosses itself so that its lobes cancel (a bow-tie)");

@@ -381,12 +381,13 @@ double MeshNodeCount(const SubmapTopology& topology, const IntervalSetup& setup,
 /// past the node ids a Quad holds.
 void CheckNodeBudget(double nodes, const SubmapOptions& options)
 {
-  const double quadIds = static_cast<double>(std::numeric_limits<Quad::value_type>::max());
-  if (nodes > static_cast<double>(options.maximumNodeCount) || nodes > quadIds)
+  const std::size_t limit =
+    std::min<std::size_t>(options.maximumNodeCount, std::numeric_limits<Quad::value_type>::max());
+  if (nodes > static_cast<double>(limit))
   {
     std::ostringstream s;
     s << "the element size " << options.elementSize << " is too small: the mesh would need about "
-      << nodes << " nodes, above the limit of " << std::min(static_cast<double>(options.maximumNodeCount), quadIds)
+      << nodes << " nodes, above the limit of " << limit
       << " (MaximumNodeCount, shared by the faces); increase the element size or MaximumNodeCount";
     throw InputError(s.str());
   }

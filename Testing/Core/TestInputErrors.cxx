@@ -117,8 +117,20 @@ INSTANTIATE_TEST_SUITE_P(InputContract, BadLoop,
     BadLoopCase{ "BowTie", Loop({ { 0, 0 }, { 10, 10 }, { 10, 0 }, { 0, 20 } }),
       "intersects itself" },
     BadLoopCase{ "NonPlanar", LoopWithPoint(Rectangle(0, 0, 10, 10), 2, { 10, 10, 1 }),
-      "not planar" }),
+      "not planar" },
+    BadLoopCase{ "TooSmallForDoubles", Loop(Rectangle(0, 0, 1e-120, 1e-120)), "double precision" },
+    BadLoopCase{ "TooLargeForDoubles", Loop(Rectangle(0, 0, 1e120, 1e120)), "double precision" }),
   [](const ::testing::TestParamInfo<BadLoopCase>& test) { return test.param.name; });
+
+TEST(LoopSizes, LoopsAsSmallOrAsLargeAsTheRangeAllowsAreMeasuredWithoutUnderflow)
+{
+  // Squared coordinates of these would underflow to 0 or overflow to inf: the area check
+  // measures the loops scaled to a unit box.
+  for (double size : { 1e-100, 1e-50, 1e50, 0.7e100 })
+  {
+    EXPECT_NO_THROW(ags::BuildFaces({ Loop(Rectangle(0, 0, size, size)) }, false)) << size;
+  }
+}
 
 TEST(BadLoopMessage, NamesTheInputCellWhenKnown)
 {

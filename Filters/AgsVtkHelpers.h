@@ -33,9 +33,12 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <cstddef>
 #include <exception>
+#include <mutex>
 #include <new>
 #include <sstream>
 #include <string>
@@ -161,19 +164,42 @@ inline ags::ProgressCallback ItemProgress(vtkAlgorithm* algorithm, std::size_t i
   };
 }
 
+/// How often the calling thread, out of items while others finish theirs, reports progress.
+constexpr std::chrono::milliseconds ReportWhileWaiting{ 50 };
+
 /// Calls work(thread, item, progress) for the `count` items (the faces of the input) on
 /// `threads` threads, whichever is free taking the next (ags::ForEachItem, whose error
 /// rule holds), then finish(thread) on each. VTK's progress events and abort flag are not
 /// thread-safe: only the calling thread reports, as the share of items done, and once the
-/// algorithm is to abort every thread's `progress` says stop. With one thread this is the
-/// plain loop with ItemProgress(algorithm, item, count).
+/// algorithm is to abort every thread's `progress` says stop. Once the calling thread has
+/// no item left it goes on reporting every ReportWhileWaiting until the others finish
+/// theirs: ParaView's Cancel is seen during a progress event, so a long face on another
+/// thread would otherwise run to its end unstoppable (and the GUI wait without events).
+/// With one thread this is the plain loop with ItemProgress(algorithm, item, count).
 template <typename Work, typename Finish>
 void ForEachItemReporting(vtkAlgorithm* algorithm, std::size_t count, std::size_t threads,
   const Work& work, const Finish& finish)
 {
   std::atomic<std::size_t> done{ 0 };
   std::atomic<bool> stop{ false };
+  std::mutex mutex;
+  std::condition_variable itemDone;
   ags::ForEachItem(count, threads, [&](std::size_t thread, std::size_t item) {
+    // Counted however the item ends (an abort throws), for the calling thread's wait.
+    struct Counted
+    {
+      std::atomic<std::size_t>& done;
+      std::mutex& mutex;
+      std::condition_variable& itemDone;
+      ~Counted()
+      {
+        {
+          const std::lock_guard<std::mutex> lock(this->mutex);
+          ++this->done;
+        }
+        this->itemDone.notify_one();
+      }
+    } counted{ done, mutex, itemDone };
     const ags::ProgressCallback reported = ItemProgress(algorithm, done.load(), count);
     const ags::ProgressCallback progress = [&, thread](double fraction) {
       if (thread == 0 && !reported(fraction))
@@ -183,8 +209,25 @@ void ForEachItemReporting(vtkAlgorithm* algorithm, std::size_t count, std::size_
       return !stop.load();
     };
     work(thread, item, progress);
-    ++done;
-  }, finish);
+  }, [&](std::size_t thread) {
+    if (thread == 0)
+    {
+      std::unique_lock<std::mutex> lock(mutex);
+      while (!itemDone.wait_for(lock, ReportWhileWaiting, [&] { return done.load() == count || stop.load(); }))
+      {
+        // An event each time, though the share done may not have moved (ItemProgress would
+        // send none): the GUI sees Cancel in its event loop. Unlocked, for that loop.
+        lock.unlock();
+        algorithm->UpdateProgress(static_cast<double>(done.load()) / static_cast<double>(count));
+        if (algorithm->CheckAbort())
+        {
+          stop = true;
+        }
+        lock.lock();
+      }
+    }
+    finish(thread);
+  });
 }
 
 /// Which of a data set's attributes an array belongs to.

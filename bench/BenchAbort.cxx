@@ -3,8 +3,11 @@
 // aborted from another thread at given moments, as ParaView's Cancel would, each timed from
 // the request to the return of Update, with the longest wait between two progress events of
 // the run (how long a request may wait to be seen there); last, an abort from the first
-// progress event. Prints a Markdown table.
-// Usage: BenchAbort [vertices] [element size] [request seconds ...]
+// progress event. Prints a Markdown table. With --beside-a-small-one the input is two
+// faces, a skyline of a twentieth of the vertices first, then the skyline, on 2 threads: the
+// calling thread takes the small one (the other thread starts after it), and once done must
+// go on seeing requests while the other thread meshes the large one.
+// Usage: BenchAbort [--beside-a-small-one] [vertices] [element size] [request seconds ...]
 #include "SkylinePolyData.h"
 #include "Skyline.h"
 
@@ -89,21 +92,24 @@ public:
   int Count = 0;
 };
 
-vtkSmartPointer<vtkSubmapMesh> Filter(vtkPolyData* input, double elementSize)
+vtkSmartPointer<vtkSubmapMesh> Filter(vtkPolyData* input, double elementSize, int threads)
 {
   auto filter = vtkSmartPointer<vtkSubmapMesh>::New();
   filter->SetInputData(input);
   filter->SetElementSize(elementSize);
+  filter->SetNumberOfThreads(threads);
   return filter;
 }
 } // namespace
 
 int main(int argc, char* argv[])
 {
-  const std::size_t vertices = argc > 1 ? std::strtoul(argv[1], nullptr, 10) : 1000000;
-  const double elementSize = argc > 2 ? std::atof(argv[2]) : 10.0;
+  const bool besideASmallOne = argc > 1 && std::string(argv[1]) == "--beside-a-small-one";
+  const int sizeArgument = besideASmallOne ? 2 : 1;
+  const std::size_t vertices = argc > sizeArgument ? std::strtoul(argv[sizeArgument], nullptr, 10) : 1000000;
+  const double elementSize = argc > sizeArgument + 1 ? std::atof(argv[sizeArgument + 1]) : 10.0;
   std::vector<double> requests;
-  for (int a = 3; a < argc; ++a)
+  for (int a = sizeArgument + 2; a < argc; ++a)
   {
     requests.push_back(std::atof(argv[a]));
   }
@@ -111,18 +117,25 @@ int main(int argc, char* argv[])
   {
     requests = { 0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0 };
   }
-  const vtkSmartPointer<vtkPolyData> input =
-    ags::bench::SkylinePolyData(ags::bench::Skyline(vertices));
+  std::vector<ags::Point2> small = ags::bench::Skyline(vertices / 20);
+  for (ags::Point2& p : small)
+  {
+    p.y -= 20.0; // below the large one
+  }
+  const vtkSmartPointer<vtkPolyData> input = besideASmallOne
+    ? ags::bench::LoopsPolyData({ small, ags::bench::Skyline(vertices) })
+    : ags::bench::SkylinePolyData(ags::bench::Skyline(vertices));
+  const int threads = besideASmallOne ? 2 : 0;
 
-  std::printf("vtkSubmapMesh on a skyline of %zu vertices, ElementSize %g, aborted from another "
+  std::printf("vtkSubmapMesh on a skyline of %zu vertices%s, ElementSize %g, aborted from another "
               "thread (as a GUI's Cancel) at the given time after Update starts\n\n",
-    vertices, elementSize);
+    vertices, besideASmallOne ? " beside one of a twentieth (two faces, 2 threads)" : "", elementSize);
   std::printf("| requested at s | stage running | returned after s | output points | errors | "
               "progress events | longest gap between events s (progress from .. to) |\n");
   std::printf("|---:|---|---:|---:|---:|---:|---|\n");
   for (const double at : requests)
   {
-    vtkSmartPointer<vtkSubmapMesh> filter = Filter(input, elementSize);
+    vtkSmartPointer<vtkSubmapMesh> filter = Filter(input, elementSize, threads);
     vtkNew<ProgressLog> progress;
     vtkNew<ErrorCount> errors;
     filter->AddObserver(vtkCommand::ProgressEvent, progress);
@@ -147,13 +160,13 @@ int main(int argc, char* argv[])
       progress->Events, progress->LongestGap, progress->GapFrom, progress->GapTo);
   }
 
-  vtkSmartPointer<vtkSubmapMesh> first = Filter(input, elementSize);
+  vtkSmartPointer<vtkSubmapMesh> firstRun = Filter(input, elementSize, threads);
   vtkNew<ProgressLog> firstLog;
   firstLog->AbortOnFirst = true;
-  first->AddObserver(vtkCommand::ProgressEvent, firstLog);
-  first->Update();
+  firstRun->AddObserver(vtkCommand::ProgressEvent, firstLog);
+  firstRun->Update();
   std::printf("\nAborted at the first progress event: returned after %.4f s, output points %lld\n",
     Seconds(firstLog->RequestTime, Clock::now()),
-    static_cast<long long>(first->GetOutput()->GetNumberOfPoints()));
+    static_cast<long long>(firstRun->GetOutput()->GetNumberOfPoints()));
   return 0;
 }

@@ -6,7 +6,7 @@ file(MAKE_DIRECTORY "${ags_temp}")
 
 foreach (test_name IN ITEMS TestConcavityMarkerImage TestStageBaseline TestConcavityMarkerErrors
     TestNotchDiagramImage TestNotchDiagramErrors TestVirtualFacesImage TestSubmapMeshImage
-    TestReportingErrors)
+    TestReportingErrors TestReportingWhileWaiting)
   add_executable(${test_name} ${test_name}.cxx)
   target_link_libraries(${test_name} PRIVATE
     ArtGallerySubmap::Filters
@@ -25,6 +25,11 @@ set_tests_properties(ConcavityMarker.Errors PROPERTIES FAIL_REGULAR_EXPRESSION "
 # The adapters' error convention: every exception one message and an empty output.
 add_test(NAME Adapters.ReportingErrors COMMAND TestReportingErrors)
 set_tests_properties(Adapters.ReportingErrors PROPERTIES FAIL_REGULAR_EXPRESSION "${ags_vtk_error_regex}")
+
+# The calling thread, out of faces, goes on sending progress events (where a GUI sees its
+# Cancel) while another thread meshes its face.
+add_test(NAME Adapters.ReportingWhileWaiting COMMAND TestReportingWhileWaiting)
+set_tests_properties(Adapters.ReportingWhileWaiting PROPERTIES TIMEOUT 60)
 
 # Images: a face with a fillet and a slanted edge, one with holes, one virtual vertex.
 foreach (face_size IN ITEMS "bracket_fillet:4" "plate_two_slots:5" "l_fillet:12")

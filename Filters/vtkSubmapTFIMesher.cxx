@@ -602,15 +602,23 @@ void WriteMesh(const std::vector<MeshedFace>& meshed, bool boundaryEdges, vtkPol
   {
     const ags::SubmapMesh& mesh = face.mesh;
     const vtkIdType firstPoint = node;
+    // The topology's vertices first (a stage 1-3 point keeps its kind), then nodes of no kind.
+    std::copy(mesh.onBoundary.begin(), mesh.onBoundary.end(), onBoundary->GetPointer(firstPoint));
+    std::fill_n(kind->GetPointer(firstPoint), mesh.nodes.size(), 0);
+    for (std::size_t n = 0; n < mesh.vertexSource.size(); ++n)
+    {
+      const long long source = mesh.vertexSource[n];
+      if (source >= 0)
+      {
+        kind->SetValue(firstPoint + static_cast<vtkIdType>(n), face.kinds[static_cast<std::size_t>(source)]);
+      }
+    }
     for (std::size_t n = 0; n < mesh.nodes.size(); ++n, ++node)
     {
-      const long long source = n < mesh.vertexSource.size() ? mesh.vertexSource[n] : -1;
       const ags::Vec3 p = NodePosition(face, n);
       xyz[3 * node] = p.x;
       xyz[3 * node + 1] = p.y;
       xyz[3 * node + 2] = p.z;
-      onBoundary->SetValue(node, mesh.onBoundary[n]);
-      kind->SetValue(node, source >= 0 ? face.kinds[static_cast<std::size_t>(source)] : 0);
     }
     for (std::size_t c = 0; boundaryEdges && c < face.boundary.size(); ++c)
     {
@@ -622,17 +630,17 @@ void WriteMesh(const std::vector<MeshedFace>& meshed, bool boundaryEdges, vtkPol
         ++line;
       }
     }
-    for (std::size_t q = 0, patch = 0; q < mesh.quads.size(); ++q, ++cell)
+    // Each patch's quads follow each other: their cell values in runs.
+    for (std::size_t patch = 0, q = 0; patch < mesh.faceQuadEnd.size(); q = mesh.faceQuadEnd[patch++])
     {
-      while (q >= mesh.faceQuadEnd[patch])
-      {
-        ++patch;
-      }
-      virtualFaceId->SetValue(cell, face.virtualFaceIds[mesh.faceOrigin[patch]]);
-      faceId->SetValue(cell, face.faceId);
-      smoothed->SetValue(cell, mesh.smoothed[q]);
-      smoothedCount += mesh.smoothed[q];
+      const std::size_t quads = mesh.faceQuadEnd[patch] - q;
+      const vtkIdType first = cell + static_cast<vtkIdType>(q);
+      std::fill_n(virtualFaceId->GetPointer(first), quads, face.virtualFaceIds[mesh.faceOrigin[patch]]);
     }
+    std::fill_n(faceId->GetPointer(cell), mesh.quads.size(), face.faceId);
+    std::copy(mesh.smoothed.begin(), mesh.smoothed.end(), smoothed->GetPointer(cell));
+    smoothedCount += static_cast<std::size_t>(std::count(mesh.smoothed.begin(), mesh.smoothed.end(), 1));
+    cell += static_cast<vtkIdType>(mesh.quads.size());
     for (const ags::SubmapEdgeCount& count : mesh.edges)
     {
       edgeEnds->SetTypedComponent(edge, 0, firstPoint + static_cast<vtkIdType>(count.startNode));

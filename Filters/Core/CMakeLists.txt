@@ -7,6 +7,7 @@ set(ags_core_sources
   DentDiagram.cxx
   DiagramBuilder.cxx
   DiagramGraph.cxx
+  FaceColoring.cxx
   FaceBoundary.cxx
   Faces.cxx
   InputBoundary.cxx

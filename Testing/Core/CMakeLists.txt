@@ -8,6 +8,7 @@ set(core_test_sources
   TestConcavityMarking.cxx
   TestConvexCost.cxx
   TestDiagramGraph.cxx
+  TestFaceColoring.cxx
   TestFaceBuilding.cxx
   TestInputErrors.cxx
   TestIntervalAssignment.cxx

@@ -1,0 +1,127 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "FaceColoring.h"
+
+#include <algorithm>
+#include <functional>
+#include <queue>
+#include <tuple>
+#include <utility>
+
+namespace ags
+{
+namespace
+{
+
+/// Per polygon, the other polygons it shares an edge with, in increasing order.
+std::vector<std::vector<std::size_t>> Neighbours(const std::vector<std::vector<std::size_t>>& polygons)
+{
+  // Every edge as (lower point, higher point, polygon): after sorting, the polygons of an
+  // edge lie side by side.
+  std::vector<std::tuple<std::size_t, std::size_t, std::size_t>> edges;
+  std::size_t total = 0;
+  for (const auto& polygon : polygons)
+  {
+    total += polygon.size();
+  }
+  edges.reserve(total);
+  for (std::size_t p = 0; p < polygons.size(); ++p)
+  {
+    const std::vector<std::size_t>& ids = polygons[p];
+    for (std::size_t k = 0; k < ids.size(); ++k)
+    {
+      const std::size_t a = ids[k];
+      const std::size_t b = ids[(k + 1) % ids.size()];
+      edges.emplace_back(std::min(a, b), std::max(a, b), p);
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  std::vector<std::vector<std::size_t>> neighbours(polygons.size());
+  for (std::size_t first = 0; first < edges.size();)
+  {
+    std::size_t last = first + 1;
+    while (last < edges.size() && std::get<0>(edges[last]) == std::get<0>(edges[first]) &&
+      std::get<1>(edges[last]) == std::get<1>(edges[first]))
+    {
+      ++last;
+    }
+    for (std::size_t i = first; i < last; ++i)
+    {
+      for (std::size_t j = i + 1; j < last; ++j)
+      {
+        const std::size_t p = std::get<2>(edges[i]);
+        const std::size_t q = std::get<2>(edges[j]);
+        if (p != q)
+        {
+          neighbours[p].push_back(q);
+          neighbours[q].push_back(p);
+        }
+      }
+    }
+    first = last;
+  }
+  // Sorted, so that nothing below depends on the point ids through the edges' order.
+  for (std::vector<std::size_t>& list : neighbours)
+  {
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+  }
+  return neighbours;
+}
+
+} // namespace
+
+std::vector<int> ColorNeighbours(const std::vector<std::vector<std::size_t>>& polygons)
+{
+  const std::vector<std::vector<std::size_t>> neighbours = Neighbours(polygons);
+  const std::size_t n = polygons.size();
+  // Smallest-last order: take away the polygon of fewest remaining neighbours (the lowest
+  // index among equals), again and again; a min-heap with stale entries skipped.
+  std::vector<std::size_t> degree(n);
+  using Entry = std::pair<std::size_t, std::size_t>; // (remaining neighbours, polygon)
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
+  for (std::size_t p = 0; p < n; ++p)
+  {
+    degree[p] = neighbours[p].size();
+    heap.emplace(degree[p], p);
+  }
+  std::vector<bool> removed(n, false);
+  std::vector<std::size_t> order;
+  order.reserve(n);
+  while (!heap.empty())
+  {
+    const auto [d, p] = heap.top();
+    heap.pop();
+    if (removed[p] || d != degree[p])
+    {
+      continue;
+    }
+    removed[p] = true;
+    order.push_back(p);
+    for (std::size_t q : neighbours[p])
+    {
+      if (!removed[q])
+      {
+        heap.emplace(--degree[q], q);
+      }
+    }
+  }
+  // Coloured in the reverse order, each polygon meets at most as many coloured neighbours
+  // as it had left when it was taken away: the colour it gets is at most that number.
+  std::vector<int> color(n, -1);
+  std::vector<bool> used;
+  for (auto it = order.rbegin(); it != order.rend(); ++it)
+  {
+    used.assign(neighbours[*it].size() + 1, false);
+    for (std::size_t q : neighbours[*it])
+    {
+      if (color[q] >= 0 && static_cast<std::size_t>(color[q]) < used.size())
+      {
+        used[static_cast<std::size_t>(color[q])] = true;
+      }
+    }
+    color[*it] = static_cast<int>(std::find(used.begin(), used.end(), false) - used.begin());
+  }
+  return color;
+}
+
+} // namespace ags

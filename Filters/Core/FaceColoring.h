@@ -1,0 +1,29 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @file FaceColoring.h
+ * @brief A few colours for many virtual faces: neighbours get different ones, so that a
+ * categorical colour map of a handful of entries tells every virtual face from those beside
+ * it however many there are (the 10^5 skyline has 45,000).
+ */
+#ifndef ags_FaceColoring_h
+#define ags_FaceColoring_h
+
+#include <cstddef>
+#include <vector>
+
+namespace ags
+{
+
+/// A colour 0, 1, 2, … per polygon such that two polygons sharing an edge (two points
+/// consecutive in both, in either direction) differ; a polygon that walks an edge both
+/// ways (a bridge) is no neighbour of itself. Greedy in smallest-last order (Matula and
+/// Beck): it uses at most one colour more than the degeneracy of the neighbour graph, so
+/// at most 6 on the virtual faces of planar faces, whose neighbour graph is planar.
+/// The colours depend only on which polygons are neighbours, and on their order, not on
+/// the point ids: stage 3 and stage 4 colour a partition alike. O((n + e) log n) for n
+/// polygons with e neighbour pairs, after sorting the edges.
+std::vector<int> ColorNeighbours(const std::vector<std::vector<std::size_t>>& polygons);
+
+} // namespace ags
+
+#endif

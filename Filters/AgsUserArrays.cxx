@@ -39,8 +39,8 @@ constexpr const char* InputSegmentPrefix = "InputSegment";
 const std::set<std::string>& PipelineArrayNames()
 {
   static const std::set<std::string> names{ "VertexKind", "InteriorAngle", "LoopId", "FaceId",
-    "BoundaryParameter", "OnBoundary", "EdgeKind", "SplitLineFactor", "VirtualFaceId", "LogicalSides",
-    "IsConvex", "Area", "Smoothed", "Frozen", "TargetSize", "FrozenCount", "EdgeId" };
+    "BoundaryParameter", "OnBoundary", "EdgeKind", "SplitLineFactor", "VirtualFaceId", "VirtualFaceColor",
+    "LogicalSides", "IsConvex", "Area", "Smoothed", "Frozen", "TargetSize", "FrozenCount", "EdgeId" };
   return names;
 }
 

@@ -3,6 +3,7 @@
 
 #include "AgsUserArrays.h"
 #include "AgsVtkHelpers.h"
+#include "Core/FaceColoring.h"
 #include "Core/Faces.h"
 #include "Core/InputBoundary.h"
 #include "Core/InputError.h"
@@ -22,6 +23,7 @@
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkIntArray.h"
 #include "vtkMath.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -407,6 +409,7 @@ struct MeshedFace
   ags::SubmapMesh mesh;
   long long faceId = 0;
   std::vector<vtkIdType> virtualFaceIds; ///< per input cycle
+  std::vector<int> colors;               ///< per input cycle: its VirtualFaceColor
   ags::PlaneFrame frame;
   std::vector<ags::Vec3> positions;      ///< per input point of the face, as output
   std::vector<unsigned char> kinds;      ///< per input point of the face: its VertexKind
@@ -552,6 +555,36 @@ std::size_t InvertedQuadCount(const std::vector<MeshedFace>& meshed)
   return inverted;
 }
 
+/// VirtualFaceColor of the mesh's cells (the output's active scalars): each quad gets its
+/// virtual face's colour, as stage 3 colours the same virtual faces (ags::ColorNeighbours
+/// of the input's polygons), and a boundary line that of the quad beside it; `cells` cells,
+/// the first `lineCount` of them the boundary lines.
+void AddVirtualFaceColors(const std::vector<MeshedFace>& meshed, vtkIdType lineCount, vtkIdType cells, vtkCellData* cellData)
+{
+  auto color = agsvtk::NamedArray<vtkIntArray>("VirtualFaceColor", cells);
+  vtkIdType line = 0;
+  vtkIdType cell = lineCount;
+  for (const MeshedFace& face : meshed)
+  {
+    const ags::SubmapMesh& mesh = face.mesh;
+    for (std::size_t c = 0; lineCount > 0 && c < face.boundary.size(); ++c)
+    {
+      for (std::size_t quad : face.boundary[c].quads)
+      {
+        color->SetValue(line++, face.colors[mesh.faceOrigin[PatchOfQuad(mesh, quad)]]);
+      }
+    }
+    for (std::size_t patch = 0, begin = 0; patch < mesh.faceQuadEnd.size(); begin = mesh.faceQuadEnd[patch++])
+    {
+      for (std::size_t q = begin; q < mesh.faceQuadEnd[patch]; ++q)
+      {
+        color->SetValue(cell++, face.colors[mesh.faceOrigin[patch]]);
+      }
+    }
+  }
+  cellData->SetScalars(color);
+}
+
 /// Writes the faces' meshes into the output, each array sized once and filled in place,
 /// with the counts per edge and the mesh's shape (maps, primitives, irregular nodes); with
 /// `boundaryEdges`, the boundary edges as line cells first (cell data: the virtual face of
@@ -651,7 +684,8 @@ void WriteMesh(const std::vector<MeshedFace>& meshed, bool boundaryEdges, vtkPol
   {
     output->SetLines(BoundaryLines(meshed, lineCount));
   }
-  output->GetCellData()->SetScalars(virtualFaceId);
+  output->GetCellData()->AddArray(virtualFaceId);
+  AddVirtualFaceColors(meshed, lineCount, cells, output->GetCellData());
   output->GetCellData()->AddArray(faceId);
   output->GetCellData()->AddArray(smoothed);
   output->GetPointData()->AddArray(onBoundary);
@@ -920,6 +954,7 @@ std::vector<MeshedFace> MeshFaces(
         cycles[p].push_back(local);
       }
     }
+    out.colors = ags::ColorNeighbours(cycles);
     for (vtkIdType id : global)
     {
       localOf[static_cast<std::size_t>(id)] = NoLocal; // for the thread's next face

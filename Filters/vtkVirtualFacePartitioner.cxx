@@ -3,6 +3,7 @@
 
 #include "AgsUserArrays.h"
 #include "AgsVtkHelpers.h"
+#include "Core/FaceColoring.h"
 #include "Core/Faces.h"
 #include "Core/InputError.h"
 #include "Core/PartitionCheck.h"
@@ -17,6 +18,7 @@
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
+#include "vtkIntArray.h"
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -119,6 +121,7 @@ struct PartitionedFace
   std::size_t inputPointCount = 0;
   ags::VirtualTopologyResult topology;
   std::vector<std::vector<std::size_t>> parts;
+  std::vector<int> colors; ///< per part, its VirtualFaceColor
   std::string problem;
   std::exception_ptr error;
 };
@@ -229,6 +232,7 @@ PartitionedFace PartitionOneFace(const DiagramFace& face, const agsvtk::PointRea
     {
       result.parts[p] = std::move(result.topology.faces[p].vertices);
     }
+    result.colors = ags::ColorNeighbours(result.parts);
     if (check.verifyPartition)
     {
       result.problem = ags::CheckPartition(result.topology.points, loops, result.parts,
@@ -322,6 +326,7 @@ void vtkVirtualFacePartitioner::Partition(vtkPolyData* input, vtkPolyData* outpu
   std::vector<vtkIdType> polyOffsets{ 0 };
   std::vector<vtkIdType> polyIds;
   std::vector<vtkIdType> logicalSides;
+  std::vector<int> color;
   std::vector<unsigned char> isConvex;
   std::vector<double> area;
   std::vector<vtkIdType> faceIdOfCell;
@@ -377,6 +382,7 @@ void vtkVirtualFacePartitioner::Partition(vtkPolyData* input, vtkPolyData* outpu
         }
         polyOffsets.push_back(static_cast<vtkIdType>(polyIds.size()));
         logicalSides.push_back(virtualFace.logicalSides);
+        color.push_back(face.colors[p]);
         isConvex.push_back(virtualFace.convex ? 1 : 0);
         area.push_back(virtualFace.area);
         faceIdOfCell.push_back(faces[f].faceId);
@@ -416,6 +422,7 @@ void vtkVirtualFacePartitioner::Partition(vtkPolyData* input, vtkPolyData* outpu
     {
       values->insert(values->begin(), lineCount, -1);
     }
+    color.insert(color.begin(), lineCount, -1);
     isConvex.insert(isConvex.begin(), lineCount, 0);
     area.insert(area.begin(), lineCount, -1.0);
     for (agsvtk::CellSource& cells : faceCells)
@@ -428,7 +435,10 @@ void vtkVirtualFacePartitioner::Partition(vtkPolyData* input, vtkPolyData* outpu
     agsvtk::ArrayOf<vtkIdTypeArray>(nullptr, polyIds));
   output->SetPolys(polys);
   vtkCellData* cellData = output->GetCellData();
-  cellData->SetScalars(agsvtk::ArrayOf<vtkIdTypeArray>("VirtualFaceId", virtualFaceId));
+  // Shown by the few colours of VirtualFaceColor, neighbours differing, however many
+  // virtual faces there are; VirtualFaceId stays the identity to select by.
+  cellData->AddArray(agsvtk::ArrayOf<vtkIdTypeArray>("VirtualFaceId", virtualFaceId));
+  cellData->SetScalars(agsvtk::ArrayOf<vtkIntArray>("VirtualFaceColor", color));
   cellData->AddArray(agsvtk::ArrayOf<vtkIdTypeArray>("LogicalSides", logicalSides));
   cellData->AddArray(agsvtk::ArrayOf<vtkUnsignedCharArray>("IsConvex", isConvex));
   cellData->AddArray(agsvtk::ArrayOf<vtkDoubleArray>("Area", area));

@@ -6,8 +6,9 @@
 #ifndef AgsColorDefaults_h
 #define AgsColorDefaults_h
 
-/// Adds, below the user's and the site's settings, a categorical colour map for arrays
-/// named VirtualFaceId: ParaView reads it when it first colours by that name in a session.
+/// Adds, below the user's and the site's settings, categorical colour maps for arrays
+/// named VirtualFaceColor (what stages 3 and 4 are coloured by) and VirtualFaceId: ParaView
+/// reads them when it first colours by that name in a session.
 void AgsRegisterColorDefaults();
 
 #endif

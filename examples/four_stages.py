@@ -19,7 +19,7 @@ from export_mesh import DEFAULT_PLUGIN  # noqa: E402
 
 #: What each view shows: its title, then the array it is coloured by.
 STAGES = [("Concavity Marker", ("POINTS", "VertexKind")), ("Notch Diagram Builder", ("CELLS", "EdgeKind")),
-          ("Virtual Face Partitioner", ("CELLS", "VirtualFaceId")), ("Submap TFI Mesher", ("CELLS", "VirtualFaceId"))]
+          ("Virtual Face Partitioner", ("CELLS", "VirtualFaceColor")), ("Submap TFI Mesher", ("CELLS", "VirtualFaceColor"))]
 
 
 def build_layout(face_file, element_size, plugin):

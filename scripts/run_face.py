@@ -62,7 +62,7 @@ SaveScreenshot(outputs[2], view, ImageResolution=[900, 600])
 print("wrote %s" % ", ".join(outputs))
 
 # Stage 4: the quad mesh, shown as ParaView shows it by default (surface with edges,
-# coloured by VirtualFaceId), and its quality summary from the filter's field data.
+# coloured by VirtualFaceColor), and its quality summary from the filter's field data.
 mesh = SubmapTFIMesher(Input=partition)  # noqa: F821 (from LoadPlugin)
 mesh.UpdatePipeline()
 summary = {n: mesh.FieldData[n].GetRange()[0] for n in (

@@ -204,7 +204,8 @@
         once, from the face side), the split lines and bridges as virtual edges (used once
         from each side), and an interior vertex where two virtual edges cross. Output: one
         polygon per virtual face, sharing points along virtual edges, with cell data
-        VirtualFaceId, LogicalSides, IsConvex, Area and FaceId, and field data
+        VirtualFaceId, VirtualFaceColor (a few colours, neighbours differing: what the output is
+        coloured by), LogicalSides, IsConvex, Area and FaceId, and field data
         VirtualFaceCount, ReflexCount, LowerBound (r/2 + 1) and UpperBound (r + 1).
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
@@ -270,7 +271,8 @@
         One integer interval assignment over all edges (opposite sides of each map equal,
         every count at least 1, close to length over element size) is solved exactly (network
         flows for chains of maps, GLPK for the rest). Output: quads sharing points across
-        virtual faces, with cell data VirtualFaceId, FaceId and Smoothed, point data OnBoundary and VertexKind, and field data with the
+        virtual faces, with cell data VirtualFaceId, VirtualFaceColor (its virtual face's
+        colour, what the output is coloured by), FaceId and Smoothed, point data OnBoundary and VertexKind, and field data with the
         count of every edge and the quality summary (MinScaledJacobian, OrthogonalQuadPercent,
         IrregularNodeCount, InvertedQuadCount); the scaled Jacobian is measured against the
         face's normal, so that a quad turned over reads as negative.
@@ -364,7 +366,7 @@
         short_help="Quad-mesh planar faces in one step.">
         Input: planar faces as closed polylines or polygon cells, as for the Concavity
         Marker. The four stages run with their defaults but for the parameters here. Output
-        port Mesh is the Submap TFI Mesher's output (quads with VirtualFaceId, FaceId,
+        port Mesh is the Submap TFI Mesher's output (quads with VirtualFaceId, VirtualFaceColor, FaceId,
         Smoothed, OnBoundary, VertexKind and the quality summary in the field data); output
         port Partition is the Virtual Face Partitioner's (one polygon per virtual face), to
         see why the mesh looks as it does. Both equal the four stages chained by hand. An

@@ -121,6 +121,19 @@ std::vector<int> ColorNeighbours(const std::vector<std::vector<std::size_t>>& po
     }
     color[*it] = static_cast<int>(std::find(used.begin(), used.end(), false) - used.begin());
   }
+  // Renamed in the order the polygons first use them, so that polygon 0 has colour 0 and
+  // a few faces that all meet have the colours of their ids.
+  std::vector<int> renamed(n + 1, -1);
+  int next = 0;
+  for (int& c : color)
+  {
+    int& name = renamed[static_cast<std::size_t>(c)];
+    if (name < 0)
+    {
+      name = next++;
+    }
+    c = name;
+  }
   return color;
 }
 

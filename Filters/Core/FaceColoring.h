@@ -19,8 +19,9 @@ namespace ags
 /// ways (a bridge) is no neighbour of itself. Greedy in smallest-last order (Matula and
 /// Beck): it uses at most one colour more than the degeneracy of the neighbour graph, so
 /// at most 6 on the virtual faces of planar faces, whose neighbour graph is planar.
-/// The colours depend only on which polygons are neighbours, and on their order, not on
-/// the point ids: stage 3 and stage 4 colour a partition alike. O((n + e) log n) for n
+/// Colours are numbered in the order the polygons first take them (polygon 0 has colour
+/// 0). They depend only on which polygons are neighbours, and on their order, not on the
+/// point ids: stage 3 and stage 4 colour a partition alike. O((n + e) log n) for n
 /// polygons with e neighbour pairs, after sorting the edges.
 std::vector<int> ColorNeighbours(const std::vector<std::vector<std::size_t>>& polygons);
 

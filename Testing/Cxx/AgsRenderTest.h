@@ -50,8 +50,8 @@ inline vtkSmartPointer<vtkLookupTable> VertexKindColors()
     { 1.0, 0.6, 0.0 }, { 0.55, 0.2, 0.75 }, { 0.1, 0.6, 0.2 }, { 0.5, 0.3, 0.1 } });
 }
 
-/// VirtualFaceId colours: neighbouring ids get distant colours, 8 categories, id modulo 8
-/// (for a mapper with the scalar range 0..7).
+/// VirtualFaceColor colours: 8 categories for its values 0..7 (it takes at most 6), distant
+/// from each other (for a mapper with the scalar range 0..7).
 inline vtkSmartPointer<vtkLookupTable> VirtualFaceColors()
 {
   auto colors = Categories({ { 0.65, 0.81, 0.89 }, { 0.70, 0.87, 0.54 }, { 0.98, 0.60, 0.60 },
@@ -61,8 +61,8 @@ inline vtkSmartPointer<vtkLookupTable> VirtualFaceColors()
   return colors;
 }
 
-/// A mapper colouring the polygons of `output` by their VirtualFaceId cell data with
-/// VirtualFaceColors.
+/// A mapper colouring the polygons of `output` by their VirtualFaceColor cell data, as
+/// ParaView shows stages 3 and 4 by default, with VirtualFaceColors.
 inline vtkSmartPointer<vtkPolyDataMapper> VirtualFaceMapper(vtkAlgorithmOutput* output)
 {
   auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
@@ -71,7 +71,7 @@ inline vtkSmartPointer<vtkPolyDataMapper> VirtualFaceMapper(vtkAlgorithmOutput* 
   mapper->SetColorModeToMapScalars();
   mapper->SetScalarRange(0, 7);
   mapper->SetScalarModeToUseCellFieldData();
-  mapper->SelectColorArray("VirtualFaceId");
+  mapper->SelectColorArray("VirtualFaceColor");
   return mapper;
 }
 

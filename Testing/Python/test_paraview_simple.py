@@ -10,8 +10,8 @@ import shutil
 import sys
 
 from paraview import servermanager
-from paraview.simple import (ColorBy, Delete, GetActiveViewOrCreate, LoadPlugin, MeshQuality,
-                             Render, ResetCamera, SaveScreenshot, Show, XMLPolyDataReader)
+from paraview.simple import (ColorBy, Delete, GetActiveViewOrCreate, GetColorTransferFunction, LoadPlugin,
+                             MeshQuality, Render, ResetCamera, SaveScreenshot, Show, XMLPolyDataReader)
 from vtkmodules.vtkImagingCore import vtkImageDifference
 from vtkmodules.vtkIOImage import vtkPNGReader
 
@@ -107,18 +107,24 @@ diagram.DiagramType = "Dent"
 diagram.UpdatePipeline()
 check(diagram.FieldData["PartCount"].GetRange()[0] > 1, "the dent diagram through paraview.simple")
 
-# Stage 3: the partition is shown as surfaces with edges, coloured by VirtualFaceId with the
-# categorical colour map the plugin registers when it loads.
+# Stage 3: the partition is shown as surfaces with edges, coloured by VirtualFaceColor (a few
+# colours, neighbours differing) with the categorical colour map the plugin registers when
+# it loads; VirtualFaceId gets one too, for a user who colours by it.
 diagram.DiagramType = "Notch"
 partition = VirtualFacePartitioner(Input=diagram)  # noqa: F821 (defined by LoadPlugin)
 partition_display = Show(partition, view)
 check(partition_display.Representation == "Surface With Edges", "the partition is shown with its edges")
-check(partition_display.ColorArrayName[1] == "VirtualFaceId", "the partition is coloured by VirtualFaceId")
+check(partition_display.ColorArrayName[1] == "VirtualFaceColor", "the partition is coloured by VirtualFaceColor")
 lut = partition_display.LookupTable
-check(lut.InterpretValuesAsCategories == 1, "the VirtualFaceId colour map is categorical")
-check(len(lut.Annotations) == 2 * 256 and len(lut.IndexedColors) == 3 * 256,
-      "the categorical colour map has a colour for each of the first 256 virtual faces")
-check(list(lut.IndexedColors[0:3]) != list(lut.IndexedColors[3:6]), "neighbouring ids get different colours")
+check(lut.InterpretValuesAsCategories == 1, "the VirtualFaceColor colour map is categorical")
+check(len(lut.Annotations) == 2 * 8 and len(lut.IndexedColors) == 3 * 8,
+      "the categorical colour map has a colour for each of 8 values")
+check(list(lut.IndexedColors[0:3]) != list(lut.IndexedColors[3:6]), "neighbouring values get different colours")
+colors = partition.CellData["VirtualFaceColor"].GetRange()
+check(colors[0] == 0 and colors[1] <= 5, "the partition takes at most 6 colours (got %g .. %g)" % tuple(colors))
+id_lut = GetColorTransferFunction("VirtualFaceId")
+check(id_lut.InterpretValuesAsCategories == 1 and len(id_lut.Annotations) == 2 * 256,
+      "VirtualFaceId's colour map is categorical, a colour for each of the first 256 virtual faces")
 
 # Stage 4: the quad mesh, shown the same way, with its quality summary in field data; it
 # goes into ParaView's Mesh Quality filter as it is.
@@ -128,7 +134,7 @@ check(mesh.FieldData["QuadCount"].GetRange()[0] == 228, "the mesh of plate_two_s
 check(mesh.FieldData["OrthogonalQuadPercent"].GetRange()[0] == 100.0, "plate_two_slots' quads are all right-angled")
 mesh_display = Show(mesh, view)
 check(mesh_display.Representation == "Surface With Edges", "the mesh is shown with its edges")
-check(mesh_display.ColorArrayName[1] == "VirtualFaceId", "the mesh is coloured by VirtualFaceId")
+check(mesh_display.ColorArrayName[1] == "VirtualFaceColor", "the mesh is coloured by VirtualFaceColor")
 quality = MeshQuality(Input=mesh, QuadQualityMeasure="Scaled Jacobian")
 quality.UpdatePipeline()
 check(abs(quality.CellData["Quality"].GetRange()[0] - 1.0) < 1e-12, "Mesh Quality reads the mesh: every scaled Jacobian 1")

@@ -5,7 +5,8 @@ pairwise overlap test on every pair), there are at
 most as many as the notch diagram's PartCount and as many as faces.json expects, and on
 orthogonal faces every one is convex with four logical sides. The minimum partition into
 rectangles (DiagramType MinimumRectangles) gives rectangles, never more than the notch
-diagram's parts.
+diagram's parts. VirtualFaceColor tells neighbours apart with a few colours, and the mesh
+keeps them.
 
 Run with pvpython, the build's python folder on PYTHONPATH and AGS_DATA naming Data/.
 """
@@ -14,7 +15,7 @@ import unittest
 
 from vtkmodules.vtkCommonCore import vtkIdList
 
-from artgallerysubmap import vtkNotchDiagramBuilder, vtkVirtualFacePartitioner
+from artgallerysubmap import vtkNotchDiagramBuilder, vtkSubmapTFIMesher, vtkVirtualFacePartitioner
 
 from agstest import FACES, is_rectangle, polygons, read, stages
 
@@ -110,10 +111,40 @@ class VirtualFaces(unittest.TestCase):
                     self.assertGreaterEqual(count, field(partition, "LowerBound"))
                     self.assertLessEqual(count, field(partition, "UpperBound"))
 
+    def test_neighbours_have_different_colours_and_the_mesh_keeps_them(self):
+        """VirtualFaceColor, what stages 3 and 4 are shown by: virtual faces sharing an edge
+        differ, a few colours do (at most 6 on planar faces), the first virtual face has
+        colour 0, and each quad of the mesh has its virtual face's colour."""
+        for face in FACES:
+            with self.subTest(face=face["name"]):
+                _, _, partition = stages(read(face["name"]), face["element_size"])
+                data = partition.GetCellData()
+                self.assertEqual(data.GetScalars().GetName(), "VirtualFaceColor")
+                colors = data.GetArray("VirtualFaceColor")
+                ids = data.GetArray("VirtualFaceId")
+                color_of = {ids.GetValue(i): colors.GetValue(i) for i in range(partition.GetNumberOfPolys())}
+                self.assertEqual(color_of[0], 0)
+                self.assertLessEqual(max(color_of.values()), 5)
+                faces_of_edge = {}
+                for p, polygon in enumerate(polygons(partition)):
+                    for a, b in zip(polygon, polygon[1:] + polygon[:1]):
+                        faces_of_edge.setdefault((min(a, b), max(a, b)), set()).add(p)
+                for edge, sharing in faces_of_edge.items():
+                    shared = sorted(colors.GetValue(p) for p in sharing)
+                    self.assertEqual(len(shared), len(set(shared)), "edge %s" % (edge,))
+                mesher = vtkSubmapTFIMesher()
+                mesher.SetInputData(partition)
+                mesher.Update()
+                mesh = mesher.GetOutput().GetCellData()
+                self.assertEqual(mesh.GetScalars().GetName(), "VirtualFaceColor")
+                for q in range(mesher.GetOutput().GetNumberOfCells()):
+                    self.assertEqual(mesh.GetArray("VirtualFaceColor").GetValue(q),
+                                     color_of[mesh.GetArray("VirtualFaceId").GetValue(q)])
+
     def test_show_virtual_edges_adds_the_lines_in_front(self):
         """With ShowVirtualEdges, the diagram's split lines and bridges come first as line
         cells (cell data -1, IsConvex 0); the polygons and their data are unchanged."""
-        names = ("VirtualFaceId", "LogicalSides", "IsConvex", "Area", "FaceId")
+        names = ("VirtualFaceId", "VirtualFaceColor", "LogicalSides", "IsConvex", "Area", "FaceId")
         for name in ("plate_two_slots", "plate_circle_hole", "comb_6"):
             with self.subTest(face=name):
                 face = next(f for f in FACES if f["name"] == name)

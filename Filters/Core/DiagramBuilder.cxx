@@ -185,7 +185,7 @@ double DiagramBuilder::MinimumAngleTerm(std::size_t g) const
   return low < high ? minimum : HUGE_VAL;
 }
 
-bool DiagramBuilder::Visible(std::size_t from, const FarEnd& end, SegmentGrid::Scratch& scratch) const
+bool DiagramBuilder::Visible(std::size_t from, const FarEnd& end) const
 {
   const Point2 start = this->Edges.Position(from);
   const Point2 stop = this->Edges.PositionAt(end.segment, end.t);
@@ -199,26 +199,29 @@ bool DiagramBuilder::Visible(std::size_t from, const FarEnd& end, SegmentGrid::S
   }
   const std::size_t before = this->Edges.Previous(from);
   const std::size_t endBefore = end.IsNode() ? this->Edges.Previous(end.segment) : end.segment;
-  if (this->Edges.Segments().Touches(start, stop, scratch, [&](std::size_t s) {
-        return s == from || s == before || s == end.segment || s == endBefore;
+  // Through the tree, not the grid: a staircase's lines run half across the face past a
+  // boundary whose grid cells hold hundreds of segments each (cells are sized by the
+  // face's area, the boundary lies along its diagonal).
+  const Segment2 line{ start, stop };
+  if (this->Tree.AnyNearSegment(start, stop, [&](std::size_t s) {
+        return s != from && s != before && s != end.segment && s != endBefore &&
+          SegmentsMeet(line, this->Edges.Segments()[s]);
       }))
   {
     return false;
   }
   const double margin = 1e-9 * this->Edges.CharacteristicLength;
   const Point2 d = stop - start;
-  bool grazes = false;
-  this->Edges.Segments().VisitBox({ std::min(start.x, stop.x) - margin, std::min(start.y, stop.y) - margin },
+  return !this->Tree.AnyInBox({ std::min(start.x, stop.x) - margin, std::min(start.y, stop.y) - margin },
     { std::max(start.x, stop.x) + margin, std::max(start.y, stop.y) + margin }, [&](std::size_t s) {
       if (s == from || (end.IsNode() && s == end.segment))
       {
-        return;
+        return false;
       }
       const Point2 node = this->Edges.Position(s);
       const double t = std::clamp(Dot(node - start, d) / Dot(d, d), 0.0, 1.0);
-      grazes = grazes || Length(node - (start + t * d)) <= margin;
+      return Length(node - (start + t * d)) <= margin;
     });
-  return !grazes;
 }
 
 std::optional<FarEnd> DiagramBuilder::OrthogonalFoot(std::size_t g, std::size_t s) const
@@ -337,7 +340,7 @@ void DiagramBuilder::CandidatesOfSegment(std::size_t g, std::size_t s, std::vect
 }
 
 std::optional<Ranked> DiagramBuilder::NearestCandidate(std::size_t g, double angleFloor,
-  SegmentTree::Cursor& cursor, SegmentGrid::Scratch& scratch, std::vector<Found>& found,
+  SegmentTree::Cursor& cursor, std::vector<Found>& found,
   std::vector<Ranked>& ordered) const
 {
   const Point2 v = this->Edges.Position(g);
@@ -383,7 +386,7 @@ std::optional<Ranked> DiagramBuilder::NearestCandidate(std::size_t g, double ang
         {
           break;
         }
-        if (this->Visible(g, entry.end, scratch))
+        if (this->Visible(g, entry.end))
         {
           best = entry;
           beatable = (1.0 + 1e-9) * (entry.factor + 1e-8 * (1.0 + std::fabs(entry.factor)) - angleFloor) * lc /
@@ -417,7 +420,7 @@ std::optional<Ranked> DiagramBuilder::NearestCandidate(std::size_t g, double ang
 }
 
 std::optional<double> DiagramBuilder::Evaluate(
-  std::size_t g, const FarEnd& end, double below, SegmentGrid::Scratch& scratch) const
+  std::size_t g, const FarEnd& end, double below) const
 {
   const Point2 v = this->Edges.Position(g);
   const Point2 stop = this->Edges.PositionAt(end.segment, end.t);
@@ -427,7 +430,7 @@ std::optional<double> DiagramBuilder::Evaluate(
   }
   // W first: the visibility test is the costly part.
   const double factor = this->Factor(g, end);
-  if (!(factor < below) || !this->Visible(g, end, scratch))
+  if (!(factor < below) || !this->Visible(g, end))
   {
     return std::nullopt;
   }
@@ -613,24 +616,19 @@ void DiagramBuilder::CountParts(NotchDiagram& diagram) const
     join(loops + lines + i, diagram.bridges[i].to.loop);
   }
   std::size_t crossings = 0;
-  const SegmentGrid grid(segments);
-  for (std::size_t i = 0; i < lines; ++i)
+  for (const auto& [i, j] : BoxPairs(segments))
   {
-    const Segment2& s = segments[i];
-    grid.VisitBox({ std::min(s.a.x, s.b.x), std::min(s.a.y, s.b.y) },
-      { std::max(s.a.x, s.b.x), std::max(s.a.y, s.b.y) }, [&](std::size_t j) {
-        const auto& split = diagram.splitLines;
-        if (j <= i || split[i].endsOnLine == j || split[j].endsOnLine == i)
-        {
-          return; // a line ending on another is no crossing
-        }
-        // Proper crossings only: lines sharing an end vertex do not add a part.
-        if (SegmentsCross(s, segments[j]))
-        {
-          ++crossings;
-          join(loops + i, loops + j);
-        }
-      });
+    const auto& split = diagram.splitLines;
+    if (split[i].endsOnLine == j || split[j].endsOnLine == i)
+    {
+      continue; // a line ending on another is no crossing
+    }
+    // Proper crossings only: lines sharing an end vertex do not add a part.
+    if (SegmentsCross(segments[i], segments[j]))
+    {
+      ++crossings;
+      join(loops + i, loops + j);
+    }
   }
   std::set<std::size_t> components;
   for (std::size_t l = 0; l < loops; ++l)

@@ -151,9 +151,8 @@ private:
   /// Whether the line from node `from` to `end` stays inside the face: it enters the face
   /// at both ends, touches no boundary segment but those at its ends, and passes no boundary
   /// node within 1e-9 l_c (a line through a node, tilted by the rounding of a node's place
-  /// on an edge, misses it and may run along the edge after it). `scratch`, for the
-  /// boundary's grid, belongs to the calling thread.
-  bool Visible(std::size_t from, const FarEnd& end, SegmentGrid::Scratch& scratch) const;
+  /// on an edge, misses it and may run along the edge after it). Safe on several threads.
+  bool Visible(std::size_t from, const FarEnd& end) const;
   SplitLine MakeLine(std::size_t from, const FarEnd& end, double factor, bool both) const
   {
     SplitLine line;
@@ -192,14 +191,13 @@ private:
   /// farther candidate could beat the best (the cost grows with what lies in reach, not with
   /// the square of the reach).
   std::optional<Ranked> NearestCandidate(std::size_t g, double angleFloor, SegmentTree::Cursor& cursor,
-    SegmentGrid::Scratch& scratch, std::vector<Found>& found, std::vector<Ranked>& ordered) const;
+    std::vector<Found>& found, std::vector<Ranked>& ordered) const;
   /// Whether a box may hold points in the directions that resolve reflex node g (a
   /// conservative test: the two half-planes of a sector up to a half-turn, with a margin).
   bool MayResolve(std::size_t g, Point2 low, Point2 high) const;
   /// The W of the line from g to `end` when that line is admissible and its W is below
   /// `below` (with keepCandidates, every admissible line counts).
-  std::optional<double> Evaluate(
-    std::size_t g, const FarEnd& end, double below, SegmentGrid::Scratch& scratch) const;
+  std::optional<double> Evaluate(std::size_t g, const FarEnd& end, double below) const;
   /// A pair vertex inside an edge keeps `minEndDistance` from the edge's ends, off frozen
   /// edges.
   bool PairVertexAllowed(std::size_t segment, double t, double minEndDistance) const

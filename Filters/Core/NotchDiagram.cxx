@@ -59,14 +59,11 @@ NotchDiagram BuildNotch(DiagramBuilder& builder)
   std::vector<std::vector<Ranked>> allCandidates(builder.Reflex.size());
   std::vector<bool> resolved(builder.Reflex.size(), false);
   // The search from each reflex vertex only reads the builder and writes its own entries:
-  // contiguous ranges of reflex vertices go to threads, each with a scratch of its own for
-  // the visibility tests (on its own stack: scratches side by side in memory would share
-  // cache lines that every query writes).
+  // contiguous ranges of reflex vertices go to threads, each with a cursor of its own.
   const std::size_t searchThreads =
     ThreadCount(builder.Options.threads, builder.Reflex.size(), SearchesPerThread);
   ChunkProgress searchProgress(builder.Progress, 0.1, 0.7, ReflexPerReport);
   ForEachChunk(builder.Reflex.size(), searchThreads, [&](std::size_t chunk, std::size_t first, std::size_t last) {
-    SegmentGrid::Scratch scratch(builder.Edges.Segments());
     SegmentTree::Cursor cursor(builder.Tree);
     std::vector<Ranked> candidates; // buffers reused for every vertex
     std::vector<FarEnd> ends;
@@ -81,7 +78,7 @@ NotchDiagram BuildNotch(DiagramBuilder& builder)
       candidates.clear();
       if (!builder.Options.keepCandidates)
       {
-        if (const auto nearest = builder.NearestCandidate(g, angleFloor, cursor, scratch, found, ordered))
+        if (const auto nearest = builder.NearestCandidate(g, angleFloor, cursor, found, ordered))
         {
           candidates.push_back(*nearest);
         }
@@ -123,7 +120,7 @@ NotchDiagram BuildNotch(DiagramBuilder& builder)
           double bestFactor = HUGE_VAL;
           for (const Ranked& entry : ordered)
           {
-            if (builder.Visible(g, entry.end, scratch))
+            if (builder.Visible(g, entry.end))
             {
               candidates.push_back(entry);
               bestFactor = std::min(bestFactor, entry.factor);
@@ -157,7 +154,7 @@ NotchDiagram BuildNotch(DiagramBuilder& builder)
         builder.Candidates(g, 4.0 * lc + builder.Options.elementSize, 0.0, ends);
         for (const FarEnd& end : ends)
         {
-          if (const auto factor = builder.Evaluate(g, end, HUGE_VAL, scratch))
+          if (const auto factor = builder.Evaluate(g, end, HUGE_VAL))
           {
             candidates.emplace_back(end, *factor);
           }
@@ -178,7 +175,7 @@ NotchDiagram BuildNotch(DiagramBuilder& builder)
         const auto hit = builder.Extend(g, direction);
         if (hit && !(hit->end.t > 0.0 && builder.Edges.EdgeFrozenAt(hit->end.segment)))
         {
-          if (const auto factor = builder.Evaluate(g, hit->end, HUGE_VAL, scratch))
+          if (const auto factor = builder.Evaluate(g, hit->end, HUGE_VAL))
           {
             candidates.emplace_back(hit->end, *factor);
           }
@@ -217,7 +214,7 @@ NotchDiagram BuildNotch(DiagramBuilder& builder)
             if (q != r && WithinReach(Length(reflexPoints[q].a - foot), near) &&
               mayBeat(reflexPoints[q].a))
             {
-              if (const auto factor = builder.Evaluate(g, other, bound, scratch))
+              if (const auto factor = builder.Evaluate(g, other, bound))
               {
                 candidates.emplace_back(other, *factor);
               }
@@ -233,7 +230,7 @@ NotchDiagram BuildNotch(DiagramBuilder& builder)
             builder.PairVertexAllowed(located.first, located.second, builder.MinEndDistance) &&
             mayBeat(builder.Edges.PositionAt(located.first, located.second)))
           {
-            if (const auto factor = builder.Evaluate(g, beside, bound, scratch))
+            if (const auto factor = builder.Evaluate(g, beside, bound))
             {
               candidates.emplace_back(beside, *factor);
             }
@@ -287,7 +284,6 @@ NotchDiagram BuildNotch(DiagramBuilder& builder)
   std::vector<std::vector<Pair>> pairsFound(threads);
   ChunkProgress pairProgress(builder.Progress, 0.7, 0.9, ReflexPerReport);
   ForEachChunk(builder.Reflex.size(), threads, [&](std::size_t chunk, std::size_t first, std::size_t last) {
-    SegmentGrid::Scratch scratch(builder.Edges.Segments());
     SegmentTree::Cursor cursor(reflexTree);
     std::vector<Pair> found;
     for (std::size_t r = first; r < last; ++r)
@@ -325,7 +321,7 @@ NotchDiagram BuildNotch(DiagramBuilder& builder)
         // Where one line only ties with two, two lines it is: the tie must not depend on
         // rounding, so the saving must be clear.
         const double saving = best[r].factor + best[q].factor - factor;
-        if (saving > 1e-9 * (best[r].factor + best[q].factor) && builder.Visible(g, end, scratch))
+        if (saving > 1e-9 * (best[r].factor + best[q].factor) && builder.Visible(g, end))
         {
           found.push_back({ std::min(r, q), std::max(r, q), factor, saving });
         }

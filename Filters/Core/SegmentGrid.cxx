@@ -2,6 +2,7 @@
 #include "SegmentGrid.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/box_intersection_d.h>
 
 #include <algorithm>
 #include <cmath>
@@ -117,6 +118,27 @@ bool SegmentsCross(const Segment2& s, const Segment2& t)
   const CGAL::Orientation sideOfA = CGAL::orientation(c, d, a);
   const CGAL::Orientation sideOfB = CGAL::orientation(c, d, b);
   return sideOfA != CGAL::COLLINEAR && sideOfB != CGAL::COLLINEAR && sideOfA != sideOfB;
+}
+
+std::vector<std::pair<std::size_t, std::size_t>> BoxPairs(const std::vector<Segment2>& segments)
+{
+  using IndexBox = CGAL::Box_intersection_d::Box_with_info_d<double, 2, std::size_t>;
+  std::vector<IndexBox> boxes;
+  boxes.reserve(segments.size());
+  for (std::size_t i = 0; i < segments.size(); ++i)
+  {
+    const Segment2& s = segments[i];
+    const CGAL::Bbox_2 box(
+      std::min(s.a.x, s.b.x), std::min(s.a.y, s.b.y), std::max(s.a.x, s.b.x), std::max(s.a.y, s.b.y));
+    boxes.emplace_back(box, i);
+  }
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), [&pairs](const IndexBox& a, const IndexBox& b) {
+    pairs.emplace_back(std::min(a.info(), b.info()), std::max(a.info(), b.info()));
+  });
+  // The sweep's order depends on its random splits: sorted, the callers' output does not.
+  std::sort(pairs.begin(), pairs.end());
+  return pairs;
 }
 
 } // namespace ags

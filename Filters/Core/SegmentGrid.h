@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace ags
@@ -32,6 +33,13 @@ bool SegmentsMeet(const Segment2& s, const Segment2& t);
 /// Whether two segments cross at a point inside both (no end of either lies on the other,
 /// and they are not collinear), by CGAL's exact predicates.
 bool SegmentsCross(const Segment2& s, const Segment2& t);
+
+/// Every pair (i, j), i < j, of segments whose closed bounding boxes meet, in increasing
+/// order, by CGAL's box_intersection_d (a sweep): O(n log² n + pairs). For the all-pairs
+/// queries over a diagram's lines, where a grid's cells grow with the lines (no smaller
+/// than the mean line) and a staircase's lines, half the face long, share a few cells:
+/// the grid tested about n² / 16 entries, most of them far apart.
+std::vector<std::pair<std::size_t, std::size_t>> BoxPairs(const std::vector<Segment2>& segments);
 
 class SegmentGrid
 {

@@ -107,7 +107,86 @@ public:
     std::priority_queue<Item, std::vector<Item>, std::greater<Item>> Heap;
   };
 
+  /// Whether `test(i)` holds for a segment whose closed bounding box meets the box
+  /// [low, high]; stops at the first. Safe to call from several threads at once.
+  template <typename Test>
+  bool AnyInBox(Point2 low, Point2 high, Test&& test) const
+  {
+    return this->Any([&](Point2 boxLow, Point2 boxHigh) { return BoxesMeet(boxLow, boxHigh, low, high); }, test);
+  }
+
+  /// Whether `test(i)` holds for a segment that may meet the closed segment [a, b]: its
+  /// bounding box meets the segment's, and it does not lie wholly on one side of the
+  /// segment's line (with a margin far above rounding). Only the boxes along the segment
+  /// are walked: a long line past a dense boundary (a staircase's) meets a few of them.
+  template <typename Test>
+  bool AnyNearSegment(Point2 a, Point2 b, Test&& test) const
+  {
+    const Point2 low{ std::min(a.x, b.x), std::min(a.y, b.y) };
+    const Point2 high{ std::max(a.x, b.x), std::max(a.y, b.y) };
+    const Point2 d = b - a;
+    const double scale = std::fabs(d.x) + std::fabs(d.y);
+    const auto mayMeet = [&](Point2 boxLow, Point2 boxHigh) {
+      if (!BoxesMeet(boxLow, boxHigh, low, high))
+      {
+        return false;
+      }
+      int below = 0;
+      int above = 0;
+      for (const Point2 corner : { boxLow, boxHigh, Point2{ boxLow.x, boxHigh.y }, Point2{ boxHigh.x, boxLow.y } })
+      {
+        const Point2 off = corner - a;
+        const double side = Cross(d, off);
+        const double margin = 1e-9 * scale * (std::fabs(off.x) + std::fabs(off.y) + scale);
+        below += side < -margin ? 1 : 0;
+        above += side > margin ? 1 : 0;
+      }
+      return below < 4 && above < 4;
+    };
+    return this->Any(mayMeet, test);
+  }
+
 private:
+  static bool BoxesMeet(Point2 lowA, Point2 highA, Point2 lowB, Point2 highB)
+  {
+    return highA.x >= lowB.x && lowA.x <= highB.x && highA.y >= lowB.y && lowA.y <= highB.y;
+  }
+  /// Depth first through the boxes `enter(low, high)` accepts, to the segments in them.
+  template <typename Enter, typename Test>
+  bool Any(Enter&& enter, Test&& test) const
+  {
+    if (this->Nodes.empty())
+    {
+      return false;
+    }
+    std::uint32_t stack[64];
+    std::size_t top = 0;
+    stack[top++] = 0;
+    while (top > 0)
+    {
+      const Node& node = this->Nodes[stack[--top]];
+      if (!enter(node.low, node.high))
+      {
+        continue;
+      }
+      if (node.count == 0)
+      {
+        stack[top++] = node.left;
+        stack[top++] = node.left + 1;
+        continue;
+      }
+      for (std::uint32_t k = node.first; k < node.first + node.count; ++k)
+      {
+        const std::uint32_t s = this->Order[k];
+        if (enter(this->Boxes[s].a, this->Boxes[s].b) && test(static_cast<std::size_t>(s)))
+        {
+          return true;
+        }
+      }
+    }
+    return false;
+  }
+
   struct Node
   {
     Point2 low;

@@ -33,7 +33,6 @@ std::vector<std::pair<std::size_t, std::size_t>> SplitAtCrossings(const std::vec
   {
     geometry.push_back({ points[s.first], points[s.second] });
   }
-  const SegmentGrid grid(geometry);
   // Split points along each segment, by parameter; crossings found once by their place.
   std::vector<std::vector<std::pair<double, std::size_t>>> splits(segments.size());
   std::map<std::pair<long long, long long>, std::size_t> crossings;
@@ -48,61 +47,55 @@ std::vector<std::pair<std::size_t, std::size_t>> SplitAtCrossings(const std::vec
     high = { std::max(high.x, p.x), std::max(high.y, p.y) };
   }
   const double snap = 1e-10 * std::max({ high.x - low.x, high.y - low.y, 1e-300 });
-  for (std::size_t i = 0; i < segments.size(); ++i)
+  // The pairs in increasing order, so that crossings are numbered by their first pair.
+  for (const auto& [i, j] : BoxPairs(geometry))
   {
+    const auto& a = segments[i];
+    const auto& b = segments[j];
+    if (a.first == b.first || a.first == b.second || a.second == b.first || a.second == b.second)
+    {
+      continue; // segments that share an end meet there, not in a crossing
+    }
     const Segment2& s = geometry[i];
-    grid.VisitBox({ std::min(s.a.x, s.b.x), std::min(s.a.y, s.b.y) },
-      { std::max(s.a.x, s.b.x), std::max(s.a.y, s.b.y) }, [&](std::size_t j) {
-        if (j <= i)
-        {
-          return;
-        }
-        const auto& a = segments[i];
-        const auto& b = segments[j];
-        if (a.first == b.first || a.first == b.second || a.second == b.first || a.second == b.second)
-        {
-          return; // segments that share an end meet there, not in a crossing
-        }
-        const Segment2& t = geometry[j];
-        const Point2 d = s.b - s.a;
-        const Point2 e = t.b - t.a;
-        const double denominator = Cross(d, e);
-        if (denominator == 0.0)
-        {
-          return;
-        }
-        const double u = Cross(t.a - s.a, e) / denominator;
-        const double v = Cross(t.a - s.a, d) / denominator;
-        constexpr double End = 1e-12;
-        if (u < -End || u > 1.0 + End || v < -End || v > 1.0 + End)
-        {
-          return;
-        }
-        const bool uInside = u > End && u < 1.0 - End;
-        const bool vInside = v > End && v < 1.0 - End;
-        if (uInside && vInside)
-        {
-          // One interior vertex where lines cross, however many cross there.
-          const Point2 fromLow = (s.a - low) + u * d;
-          const auto key = std::make_pair(std::llround(fromLow.x / snap), std::llround(fromLow.y / snap));
-          const auto known = crossings.emplace(key, points.size() + crossingPoints.size());
-          if (known.second)
-          {
-            crossingPoints.push_back(low + fromLow);
-          }
-          splits[i].emplace_back(u, known.first->second);
-          splits[j].emplace_back(v, known.first->second);
-        }
-        else if (uInside)
-        {
-          // An end of segment j lies on segment i: segment i goes through that vertex.
-          splits[i].emplace_back(u, v < 0.5 ? b.first : b.second);
-        }
-        else if (vInside)
-        {
-          splits[j].emplace_back(v, u < 0.5 ? a.first : a.second);
-        }
-      });
+    const Segment2& t = geometry[j];
+    const Point2 d = s.b - s.a;
+    const Point2 e = t.b - t.a;
+    const double denominator = Cross(d, e);
+    if (denominator == 0.0)
+    {
+      continue;
+    }
+    const double u = Cross(t.a - s.a, e) / denominator;
+    const double v = Cross(t.a - s.a, d) / denominator;
+    constexpr double End = 1e-12;
+    if (u < -End || u > 1.0 + End || v < -End || v > 1.0 + End)
+    {
+      continue;
+    }
+    const bool uInside = u > End && u < 1.0 - End;
+    const bool vInside = v > End && v < 1.0 - End;
+    if (uInside && vInside)
+    {
+      // One interior vertex where lines cross, however many cross there.
+      const Point2 fromLow = (s.a - low) + u * d;
+      const auto key = std::make_pair(std::llround(fromLow.x / snap), std::llround(fromLow.y / snap));
+      const auto known = crossings.emplace(key, points.size() + crossingPoints.size());
+      if (known.second)
+      {
+        crossingPoints.push_back(low + fromLow);
+      }
+      splits[i].emplace_back(u, known.first->second);
+      splits[j].emplace_back(v, known.first->second);
+    }
+    else if (uInside)
+    {
+      // An end of segment j lies on segment i: segment i goes through that vertex.
+      splits[i].emplace_back(u, v < 0.5 ? b.first : b.second);
+    }
+    else if (vInside)
+    {
+      splits[j].emplace_back(v, u < 0.5 ? a.first : a.second);
+    }
   }
   std::vector<std::pair<std::size_t, std::size_t>> pieces;
   pieces.reserve(segments.size());

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <functional>
 #include <queue>
-#include <tuple>
 #include <utility>
 
 namespace ags
@@ -15,15 +14,32 @@ namespace
 /// Per polygon, the other polygons it shares an edge with, in increasing order.
 std::vector<std::vector<std::size_t>> Neighbours(const std::vector<std::vector<std::size_t>>& polygons)
 {
-  // Every edge as (lower point, higher point, polygon): after sorting, the polygons of an
-  // edge lie side by side.
-  std::vector<std::tuple<std::size_t, std::size_t, std::size_t>> edges;
-  std::size_t total = 0;
+  // Every edge under its lower point (a counting sort: the ids are a face's dense local
+  // ids, and the polygons hold every boundary node, so sorting the edges cost as much as
+  // walking the faces); the polygons sharing an edge are then in one short bucket.
+  std::size_t idCount = 0;
   for (const auto& polygon : polygons)
   {
-    total += polygon.size();
+    for (std::size_t id : polygon)
+    {
+      idCount = std::max(idCount, id + 1);
+    }
   }
-  edges.reserve(total);
+  std::vector<std::size_t> bucketStart(idCount + 1, 0);
+  for (const auto& polygon : polygons)
+  {
+    for (std::size_t k = 0; k < polygon.size(); ++k)
+    {
+      ++bucketStart[std::min(polygon[k], polygon[(k + 1) % polygon.size()]) + 1];
+    }
+  }
+  for (std::size_t i = 0; i < idCount; ++i)
+  {
+    bucketStart[i + 1] += bucketStart[i];
+  }
+  // (higher point, polygon) per edge, bucket by bucket.
+  std::vector<std::pair<std::size_t, std::size_t>> edges(bucketStart.back());
+  std::vector<std::size_t> fill(bucketStart.begin(), bucketStart.end() - 1);
   for (std::size_t p = 0; p < polygons.size(); ++p)
   {
     const std::vector<std::size_t>& ids = polygons[p];
@@ -31,35 +47,27 @@ std::vector<std::vector<std::size_t>> Neighbours(const std::vector<std::vector<s
     {
       const std::size_t a = ids[k];
       const std::size_t b = ids[(k + 1) % ids.size()];
-      edges.emplace_back(std::min(a, b), std::max(a, b), p);
+      edges[fill[std::min(a, b)]++] = { std::max(a, b), p };
     }
   }
-  std::sort(edges.begin(), edges.end());
   std::vector<std::vector<std::size_t>> neighbours(polygons.size());
-  for (std::size_t first = 0; first < edges.size();)
+  for (std::size_t i = 0; i < idCount; ++i)
   {
-    std::size_t last = first + 1;
-    while (last < edges.size() && std::get<0>(edges[last]) == std::get<0>(edges[first]) &&
-      std::get<1>(edges[last]) == std::get<1>(edges[first]))
+    for (std::size_t e = bucketStart[i]; e < bucketStart[i + 1]; ++e)
     {
-      ++last;
-    }
-    for (std::size_t i = first; i < last; ++i)
-    {
-      for (std::size_t j = i + 1; j < last; ++j)
+      for (std::size_t f = e + 1; f < bucketStart[i + 1]; ++f)
       {
-        const std::size_t p = std::get<2>(edges[i]);
-        const std::size_t q = std::get<2>(edges[j]);
-        if (p != q)
+        const std::size_t p = edges[e].second;
+        const std::size_t q = edges[f].second;
+        if (edges[e].first == edges[f].first && p != q)
         {
           neighbours[p].push_back(q);
           neighbours[q].push_back(p);
         }
       }
     }
-    first = last;
   }
-  // Sorted, so that nothing below depends on the point ids through the edges' order.
+  // Sorted, so that nothing below depends on the point ids through the buckets' order.
   for (std::vector<std::size_t>& list : neighbours)
   {
     std::sort(list.begin(), list.end());

@@ -21,8 +21,9 @@ namespace ags
 /// at most 6 on the virtual faces of planar faces, whose neighbour graph is planar.
 /// Colours are numbered in the order the polygons first take them (polygon 0 has colour
 /// 0). They depend only on which polygons are neighbours, and on their order, not on the
-/// point ids: stage 3 and stage 4 colour a partition alike. O((n + e) log n) for n
-/// polygons with e neighbour pairs, after sorting the edges.
+/// point ids: stage 3 and stage 4 colour a partition alike. The ids should be dense (a
+/// face's local ids): the edges are bucketed by id. O(m + e log n) for m polygon edges and
+/// e neighbour pairs among n polygons.
 std::vector<int> ColorNeighbours(const std::vector<std::vector<std::size_t>>& polygons);
 
 } // namespace ags

@@ -42,32 +42,40 @@ public:
     void Reset(Point2 from)
     {
       this->From = from;
-      this->Heap = {};
+      this->Heap.clear();
       if (!this->Tree.Nodes.empty())
       {
-        this->Push(0);
+        this->Push(0, false);
       }
     }
     template <typename Keep>
     std::size_t Next(double reach, Keep&& keep)
     {
-      while (!this->Heap.empty() && this->Heap.top().distance <= reach)
+      while (!this->Heap.empty() && this->Heap.front().distance <= reach)
       {
-        const Item item = this->Heap.top();
-        this->Heap.pop();
+        std::pop_heap(this->Heap.begin(), this->Heap.end(), std::greater<Item>());
+        const Item item = this->Heap.back();
+        this->Heap.pop_back();
         if (item.isSegment)
         {
           return item.index;
         }
         const Node& node = this->Tree.Nodes[item.index];
-        if (!keep(node.low, node.high))
+        if (!item.kept && !keep(node.low, node.high))
         {
           continue;
         }
         if (node.count == 0)
         {
-          this->Push(node.left);
-          this->Push(node.left + 1);
+          // Children `keep` refuses never enter the heap: most of a search's boxes.
+          for (const std::uint32_t child : { node.left, node.left + 1 })
+          {
+            const Node& c = this->Tree.Nodes[child];
+            if (keep(c.low, c.high))
+            {
+              this->Push(child, true);
+            }
+          }
           continue;
         }
         for (std::uint32_t k = node.first; k < node.first + node.count; ++k)
@@ -76,7 +84,8 @@ public:
           const Segment2& box = this->Tree.Boxes[s];
           if (keep(box.a, box.b))
           {
-            this->Heap.push({ BoxDistance(box.a, box.b), s, true });
+            this->Heap.push_back({ BoxDistance(box.a, box.b), s, true, true });
+            std::push_heap(this->Heap.begin(), this->Heap.end(), std::greater<Item>());
           }
         }
       }
@@ -89,6 +98,7 @@ public:
       double distance;
       std::uint32_t index;
       bool isSegment;
+      bool kept; ///< `keep` accepted its box when it was pushed
       bool operator>(const Item& o) const { return this->distance > o.distance; }
     };
     double BoxDistance(Point2 low, Point2 high) const
@@ -97,14 +107,15 @@ public:
       const double dy = std::max({ low.y - this->From.y, 0.0, this->From.y - high.y });
       return std::sqrt(dx * dx + dy * dy);
     }
-    void Push(std::uint32_t node)
+    void Push(std::uint32_t node, bool kept)
     {
       const Node& n = this->Tree.Nodes[node];
-      this->Heap.push({ this->BoxDistance(n.low, n.high), node, false });
+      this->Heap.push_back({ this->BoxDistance(n.low, n.high), node, false, kept });
+      std::push_heap(this->Heap.begin(), this->Heap.end(), std::greater<Item>());
     }
     const SegmentTree& Tree;
     Point2 From;
-    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> Heap;
+    std::vector<Item> Heap; ///< a min-heap by distance (std::push_heap), its memory kept by Reset
   };
 
   /// Whether `test(i)` holds for a segment whose closed bounding box meets the box

@@ -186,8 +186,13 @@ std::vector<InputFace> ReadFaces(vtkPolyData* input, const InputBoundary& bounda
         std::to_string(loopId) + ", but the InputLoopLength field data " +
         "has " + std::to_string(boundary.LoopCount()) + " loops");
     }
+    // Sized once: a staircase's loop of 2 10^5 nodes grew each buffer through 18 copies.
+    const auto nodeCount = static_cast<std::size_t>(size - 1);
+    loop.nodes.reserve(nodeCount);
     std::vector<ags::Vec3> loopPoints;
+    loopPoints.reserve(nodeCount);
     std::vector<double> parameters;
+    parameters.reserve(boundary.parameters ? nodeCount : 0);
     for (vtkIdType i = 0; i + 1 < size; ++i)
     {
       const double kind = kinds->GetTuple1(ids[i]);
@@ -244,7 +249,7 @@ std::vector<InputFace> ReadFaces(vtkPolyData* input, const InputBoundary& bounda
     for (std::size_t l = 0; l < face.face.loops.size(); ++l)
     {
       ags::MarkedLoop& loop = face.face.loops[l];
-      std::vector<ags::Point2> planar;
+      planar.clear();
       for (std::size_t i = 0; i < loop.nodes.size(); ++i)
       {
         loop.nodes[i].position = face.face.frame.ToPlane(spacePoints[f][l].points[i]);

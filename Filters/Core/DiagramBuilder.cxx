@@ -23,18 +23,6 @@ double AbsCos(Point2 u, Point2 v)
 // Nodes per thread at least for the set-up: a node's takes far less than a search.
 constexpr std::size_t NodesPerThread = 4096;
 
-/// The segments a grid holds.
-std::vector<Segment2> SegmentsOf(const SegmentGrid& grid)
-{
-  std::vector<Segment2> segments;
-  segments.reserve(grid.size());
-  for (std::size_t i = 0; i < grid.size(); ++i)
-  {
-    segments.push_back(grid[i]);
-  }
-  return segments;
-}
-
 } // namespace
 
 DiagramBuilder::DiagramBuilder(const MarkedFace& face, const NotchDiagramOptions& options,
@@ -45,7 +33,7 @@ DiagramBuilder::DiagramBuilder(const MarkedFace& face, const NotchDiagramOptions
   , Edges(face, frozenLoops, frozenEdges)
   , MaxResolvedAngle(180.0 + options.splitAngleTolerance)
   , MinEndDistance(options.minEdgeEndDistance < 0 ? options.elementSize : options.minEdgeEndDistance)
-  , Tree(SegmentsOf(this->Edges.Segments()))
+  , Tree(this->Edges.AllSegments())
 {
   ReportProgress(progress, 0.07);
   const std::size_t nodes = this->Edges.NodeCount();
@@ -205,7 +193,7 @@ bool DiagramBuilder::Visible(std::size_t from, const FarEnd& end) const
   const Segment2 line{ start, stop };
   if (this->Tree.AnyNearSegment(start, stop, [&](std::size_t s) {
         return s != from && s != before && s != end.segment && s != endBefore &&
-          SegmentsMeet(line, this->Edges.Segments()[s]);
+          SegmentsMeet(line, this->Edges.Segment(s));
       }))
   {
     return false;
@@ -300,7 +288,7 @@ void DiagramBuilder::Candidates(
 void DiagramBuilder::CandidatesOfSegment(std::size_t g, std::size_t s, std::vector<Found>& out) const
 {
   const Point2 v = this->Edges.Position(g);
-  const Segment2& segment = this->Edges.Segments()[s];
+  const Segment2& segment = this->Edges.Segment(s);
   const Segment2 box{ { std::min(segment.a.x, segment.b.x), std::min(segment.a.y, segment.b.y) },
     { std::max(segment.a.x, segment.b.x), std::max(segment.a.y, segment.b.y) } };
   // As Candidates does, but the radius left for later: each end with the distance it

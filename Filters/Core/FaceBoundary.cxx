@@ -87,16 +87,14 @@ FaceBoundary::FaceBoundary(const MarkedFace& face, const std::vector<bool>& froz
   }
   this->CharacteristicLength = ags::CharacteristicLength(outer);
 
-  std::vector<Segment2> segments;
-  segments.reserve(this->Loop.size());
+  this->SegmentList.reserve(this->Loop.size());
   for (std::size_t g = 0; g < this->Loop.size(); ++g)
   {
-    segments.push_back({ this->Position(g), this->Position(this->Next(g)) });
-    this->SegmentLength.push_back(Length(segments.back().b - segments.back().a));
+    this->SegmentList.push_back({ this->Position(g), this->Position(this->Next(g)) });
+    this->SegmentLength.push_back(Length(this->SegmentList.back().b - this->SegmentList.back().a));
     const auto edges = this->EdgesAt(g);
     this->Angle.push_back(CounterClockwiseAngle(edges.second, edges.first));
   }
-  this->Grid = std::make_unique<SegmentGrid>(std::move(segments));
 }
 
 std::pair<std::size_t, double> FaceBoundary::Locate(std::size_t s, double along) const

@@ -4,7 +4,7 @@
  * @brief A stage-1 face's boundary as flat arrays for stages 2 and 3: node g is one node of
  * one loop, segment g runs from node g to the next node of its loop; geometric edges (the
  * pieces between vertex nodes), their lengths and constraints; a SegmentGrid over the
- * segments; l_c.
+ * segments, built when first asked for; l_c.
  */
 #ifndef ags_FaceBoundary_h
 #define ags_FaceBoundary_h
@@ -16,6 +16,7 @@
 #include <cstddef>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <utility>
 #include <vector>
 
@@ -93,7 +94,17 @@ public:
   std::pair<std::size_t, double> Locate(std::size_t s, double along) const;
   static constexpr std::size_t NoSegment = std::numeric_limits<std::size_t>::max();
 
-  const SegmentGrid& Segments() const { return *this->Grid; }
+  /// Segment s, from node s to the next node of its loop; all of them, by index.
+  const Segment2& Segment(std::size_t s) const { return this->SegmentList[s]; }
+  const std::vector<Segment2>& AllSegments() const { return this->SegmentList; }
+  /// A grid over the segments, built on the first call (from any thread): the notch
+  /// diagram's search walks a SegmentTree instead, and on a staircase of 16,000 steps the
+  /// grid was a tenth of stage 2.
+  const SegmentGrid& Segments() const
+  {
+    std::call_once(this->GridBuilt, [this] { this->Grid = std::make_unique<SegmentGrid>(this->SegmentList); });
+    return *this->Grid;
+  }
   double CharacteristicLength = 0.0;
   std::size_t LoopCount() const { return this->Face.loops.size(); }
   std::size_t Global(const LoopPlace& place) const { return this->LoopStart[place.loop] + place.node; }
@@ -111,7 +122,9 @@ private:
   std::vector<std::size_t> EdgeLast;
   std::vector<bool> EdgeHasEnds;
   std::vector<bool> EdgeFrozen;
-  std::unique_ptr<SegmentGrid> Grid;
+  std::vector<Segment2> SegmentList;
+  mutable std::once_flag GridBuilt;
+  mutable std::unique_ptr<SegmentGrid> Grid;
 };
 
 } // namespace ags

@@ -11,8 +11,19 @@ namespace ags
 namespace
 {
 
-/// Per polygon, the other polygons it shares an edge with, in increasing order.
-std::vector<std::vector<std::size_t>> Neighbours(const std::vector<std::vector<std::size_t>>& polygons)
+/// Per polygon, the other polygons it shares an edge with, in increasing order: polygon
+/// p's are list[start[p] .. start[p + 1]).
+struct Neighbourhood
+{
+  std::vector<std::size_t> start;
+  std::vector<std::size_t> list;
+
+  std::size_t Count(std::size_t p) const { return this->start[p + 1] - this->start[p]; }
+  const std::size_t* Begin(std::size_t p) const { return this->list.data() + this->start[p]; }
+  const std::size_t* End(std::size_t p) const { return this->list.data() + this->start[p + 1]; }
+};
+
+Neighbourhood Neighbours(const std::vector<std::vector<std::size_t>>& polygons)
 {
   // Every edge under its lower point (a counting sort: the ids are a face's dense local
   // ids, and the polygons hold every boundary node, so sorting the edges cost as much as
@@ -50,7 +61,8 @@ std::vector<std::vector<std::size_t>> Neighbours(const std::vector<std::vector<s
       edges[fill[std::min(a, b)]++] = { std::max(a, b), p };
     }
   }
-  std::vector<std::vector<std::size_t>> neighbours(polygons.size());
+  // Both ways round, then grouped by polygon: one flat list, not a vector per polygon.
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
   for (std::size_t i = 0; i < idCount; ++i)
   {
     for (std::size_t e = bucketStart[i]; e < bucketStart[i + 1]; ++e)
@@ -61,17 +73,26 @@ std::vector<std::vector<std::size_t>> Neighbours(const std::vector<std::vector<s
         const std::size_t q = edges[f].second;
         if (edges[e].first == edges[f].first && p != q)
         {
-          neighbours[p].push_back(q);
-          neighbours[q].push_back(p);
+          pairs.emplace_back(p, q);
+          pairs.emplace_back(q, p);
         }
       }
     }
   }
   // Sorted, so that nothing below depends on the point ids through the buckets' order.
-  for (std::vector<std::size_t>& list : neighbours)
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  Neighbourhood neighbours;
+  neighbours.start.assign(polygons.size() + 1, 0);
+  neighbours.list.reserve(pairs.size());
+  for (const auto& [p, q] : pairs)
   {
-    std::sort(list.begin(), list.end());
-    list.erase(std::unique(list.begin(), list.end()), list.end());
+    ++neighbours.start[p + 1];
+    neighbours.list.push_back(q);
+  }
+  for (std::size_t p = 0; p < polygons.size(); ++p)
+  {
+    neighbours.start[p + 1] += neighbours.start[p];
   }
   return neighbours;
 }
@@ -80,7 +101,7 @@ std::vector<std::vector<std::size_t>> Neighbours(const std::vector<std::vector<s
 
 std::vector<int> ColorNeighbours(const std::vector<std::vector<std::size_t>>& polygons)
 {
-  const std::vector<std::vector<std::size_t>> neighbours = Neighbours(polygons);
+  const Neighbourhood neighbours = Neighbours(polygons);
   const std::size_t n = polygons.size();
   // Smallest-last order: take away the polygon of fewest remaining neighbours (the lowest
   // index among equals), again and again; a min-heap with stale entries skipped.
@@ -89,7 +110,7 @@ std::vector<int> ColorNeighbours(const std::vector<std::vector<std::size_t>>& po
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
   for (std::size_t p = 0; p < n; ++p)
   {
-    degree[p] = neighbours[p].size();
+    degree[p] = neighbours.Count(p);
     heap.emplace(degree[p], p);
   }
   std::vector<bool> removed(n, false);
@@ -105,11 +126,11 @@ std::vector<int> ColorNeighbours(const std::vector<std::vector<std::size_t>>& po
     }
     removed[p] = true;
     order.push_back(p);
-    for (std::size_t q : neighbours[p])
+    for (const std::size_t* q = neighbours.Begin(p); q != neighbours.End(p); ++q)
     {
-      if (!removed[q])
+      if (!removed[*q])
       {
-        heap.emplace(--degree[q], q);
+        heap.emplace(--degree[*q], *q);
       }
     }
   }
@@ -119,12 +140,12 @@ std::vector<int> ColorNeighbours(const std::vector<std::vector<std::size_t>>& po
   std::vector<bool> used;
   for (auto it = order.rbegin(); it != order.rend(); ++it)
   {
-    used.assign(neighbours[*it].size() + 1, false);
-    for (std::size_t q : neighbours[*it])
+    used.assign(neighbours.Count(*it) + 1, false);
+    for (const std::size_t* q = neighbours.Begin(*it); q != neighbours.End(*it); ++q)
     {
-      if (color[q] >= 0 && static_cast<std::size_t>(color[q]) < used.size())
+      if (color[*q] >= 0 && static_cast<std::size_t>(color[*q]) < used.size())
       {
-        used[static_cast<std::size_t>(color[q])] = true;
+        used[static_cast<std::size_t>(color[*q])] = true;
       }
     }
     color[*it] = static_cast<int>(std::find(used.begin(), used.end(), false) - used.begin());

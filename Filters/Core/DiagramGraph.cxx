@@ -41,6 +41,14 @@ DiagramGraph BuildDiagramGraph(const NotchDiagram& diagram, double elementSize)
 {
   const MarkedFace& face = diagram.face;
   DiagramGraph graph;
+  // The nodes and a far end per line, at least: grown point by point, a staircase's
+  // 2 10^5 points were copied 18 times.
+  std::size_t nodeCount = 0;
+  for (const MarkedLoop& loop : face.loops)
+  {
+    nodeCount += loop.nodes.size();
+  }
+  graph.points.reserve(nodeCount + diagram.splitLines.size());
   auto add = [&graph](Point2 position, VertexKind kind, double angle, LoopPlace place) {
     graph.points.push_back({ position, kind, angle, place });
     return graph.points.size() - 1;

@@ -32,37 +32,37 @@ SegmentTree::SegmentTree(const std::vector<Segment2>& segments)
 
 void SegmentTree::Build(std::uint32_t node, std::uint32_t first, std::uint32_t last)
 {
+  Point2 low{ HUGE_VAL, HUGE_VAL };
+  Point2 high{ -HUGE_VAL, -HUGE_VAL };
+  for (std::uint32_t k = first; k < last; ++k)
+  {
+    const Segment2& box = this->Boxes[this->Order[k]];
+    low = { std::min(low.x, box.a.x), std::min(low.y, box.a.y) };
+    high = { std::max(high.x, box.b.x), std::max(high.y, box.b.y) };
+  }
+  this->Nodes[node].low = low;
+  this->Nodes[node].high = high;
   if (last - first <= LeafSize)
   {
-    Point2 low{ HUGE_VAL, HUGE_VAL };
-    Point2 high{ -HUGE_VAL, -HUGE_VAL };
-    for (std::uint32_t k = first; k < last; ++k)
-    {
-      const Segment2& box = this->Boxes[this->Order[k]];
-      low = { std::min(low.x, box.a.x), std::min(low.y, box.a.y) };
-      high = { std::max(high.x, box.b.x), std::max(high.y, box.b.y) };
-    }
-    this->Nodes[node].low = low;
-    this->Nodes[node].high = high;
     this->Nodes[node].first = first;
     this->Nodes[node].count = last - first;
     return;
   }
-  // Halved in index order: a boundary's segments come loop by loop, each next to the one
-  // before, so a run of them is a compact piece of the boundary, and the tree is built in
-  // O(n), boxes bottom up, where median splits cost O(n log n) (a tenth of stage 2 on a
-  // staircase of 16,000 steps).
+  // Halve at the median of the box centres along the longer side.
+  const bool alongX = high.x - low.x >= high.y - low.y;
   const std::uint32_t middle = first + (last - first) / 2;
+  std::nth_element(this->Order.begin() + first, this->Order.begin() + middle, this->Order.begin() + last,
+    [&](std::uint32_t i, std::uint32_t j) {
+      const Segment2& a = this->Boxes[i];
+      const Segment2& b = this->Boxes[j];
+      return alongX ? a.a.x + a.b.x < b.a.x + b.b.x : a.a.y + a.b.y < b.a.y + b.b.y;
+    });
   const auto left = static_cast<std::uint32_t>(this->Nodes.size());
   this->Nodes[node].left = left;
   this->Nodes.emplace_back();
   this->Nodes.emplace_back();
   this->Build(left, first, middle);
   this->Build(left + 1, middle, last);
-  const Node& a = this->Nodes[left];
-  const Node& b = this->Nodes[left + 1];
-  this->Nodes[node].low = { std::min(a.low.x, b.low.x), std::min(a.low.y, b.low.y) };
-  this->Nodes[node].high = { std::max(a.high.x, b.high.x), std::max(a.high.y, b.high.y) };
 }
 
 } // namespace ags

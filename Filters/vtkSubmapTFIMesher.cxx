@@ -581,10 +581,9 @@ void AddVirtualFaceColors(const std::vector<MeshedFace>& meshed, vtkIdType lineC
     }
     for (std::size_t patch = 0, begin = 0; patch < mesh.faceQuadEnd.size(); begin = mesh.faceQuadEnd[patch++])
     {
-      for (std::size_t q = begin; q < mesh.faceQuadEnd[patch]; ++q)
-      {
-        color->SetValue(cell++, face.colors[mesh.faceOrigin[patch]]);
-      }
+      const std::size_t quads = mesh.faceQuadEnd[patch] - begin;
+      std::fill_n(color->GetPointer(cell), quads, face.colors[mesh.faceOrigin[patch]]);
+      cell += static_cast<vtkIdType>(quads);
     }
   }
   cellData->SetScalars(color);

@@ -540,12 +540,21 @@ std::size_t InvertedQuadsIn(const SubmapMesh& mesh, std::size_t firstQuad, std::
     mesh.quads.begin() + static_cast<std::ptrdiff_t>(endQuad), [&](const Quad& q) { return Inverted(mesh, q); }));
 }
 
-/// Smooths the quads from `firstQuad` on, moving the nodes `movable` (ascending ids), and
-/// marks those whose nodes moved as smoothed. Returns how many are still flat or inverted.
-std::size_t SmoothQuads(SubmapMesh& mesh, std::size_t firstQuad, const std::vector<std::size_t>& movable, int iterations)
+/// The smoother's work per pass over a face (SmoothInterior's units, a node's step each:
+/// some 0.2 µs): the faces' own smoothing shares it by their nodes, and the second pass
+/// around the quads still tangled has as much again. Without a bound a large tangled patch
+/// took the fuzzer's inputs 6-17 s; the property test's faces use a few percent of it.
+constexpr double SmoothingWorkPerPass = 2e6;
+
+/// Smooths the quads from `firstQuad` on, moving the nodes `movable` (ascending ids) by at
+/// most `work` node steps, and marks those whose nodes moved as smoothed. Returns how many
+/// are still flat or inverted.
+std::size_t SmoothQuads(SubmapMesh& mesh, std::size_t firstQuad, const std::vector<std::size_t>& movable,
+  int iterations, double work)
 {
   const std::vector<Quad> quads(mesh.quads.begin() + static_cast<std::ptrdiff_t>(firstQuad), mesh.quads.end());
-  const std::vector<bool> moved = SmoothInterior(mesh.nodes, movable, quads, iterations);
+  const std::vector<bool> moved =
+    SmoothInterior(mesh.nodes, movable, quads, iterations, static_cast<std::size_t>(std::max(work, 1.0)));
   for (std::size_t q = 0; q < quads.size(); ++q)
   {
     for (std::size_t node : quads[q])
@@ -998,7 +1007,8 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
     {
       std::vector<std::size_t> movable(mesh.nodes.size() - firstNode);
       std::iota(movable.begin(), movable.end(), firstNode);
-      mesh.faceInvertedQuads.back() = SmoothQuads(mesh, firstQuad, movable, options.smoothingIterations);
+      mesh.faceInvertedQuads.back() = SmoothQuads(mesh, firstQuad, movable, options.smoothingIterations,
+        SmoothingWorkPerPass * static_cast<double>(movable.size()) / std::max(nodeCount, 1.0));
     }
     mesh.faceTypes.push_back(face.type);
     ReportProgress(progress, 0.3 + 0.7 * static_cast<double>(f + 1) / static_cast<double>(topology.faces.size()));
@@ -1008,7 +1018,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
   // tangled: then the nodes around it move, those inside split lines included.
   if (std::accumulate(mesh.faceInvertedQuads.begin(), mesh.faceInvertedQuads.end(), std::size_t{ 0 }) > 0)
   {
-    SmoothQuads(mesh, 0, NodesNearInvertedQuads(mesh, TangleRings), options.smoothingIterations);
+    SmoothQuads(mesh, 0, NodesNearInvertedQuads(mesh, TangleRings), options.smoothingIterations, SmoothingWorkPerPass);
     for (std::size_t f = 0; f < mesh.faceQuadEnd.size(); ++f)
     {
       const std::size_t first = f == 0 ? 0 : mesh.faceQuadEnd[f - 1];

@@ -250,15 +250,20 @@ std::size_t FillPatch(const std::array<std::vector<std::size_t>, 4>& sides,
 
 /// Sweeps of the untangling step at most, after the centroids, and of the centroids after it.
 constexpr int UntanglingSweeps = 8;
+/// What one untangling step costs in SmoothInterior's work units (a node's step to its
+/// centroid, with the scaled Jacobians of its cells before and after, is one): its linear
+/// program tries a few hundred triples of constraints (measured: some 80 centroid steps).
+constexpr std::size_t UntanglingStepWork = 80;
 
 std::vector<bool> SmoothInterior(std::vector<Point2>& nodes, const std::vector<std::size_t>& movable,
-  const std::vector<Quad>& quads, int iterations)
+  const std::vector<Quad>& quads, int iterations, std::size_t workBudget)
 {
   const std::size_t movableCount = movable.size();
   std::vector<bool> moved(movableCount, false);
-  // Cells and neighbours of each movable node.
+  // Cells and neighbours of each movable node, and the movable nodes of its cells.
   std::vector<std::vector<std::size_t>> cellsOf(movableCount);
   std::vector<std::vector<std::size_t>> neighboursOf(movableCount);
+  std::vector<std::vector<std::size_t>> movableOfCell(quads.size());
   for (std::size_t c = 0; c < quads.size(); ++c)
   {
     for (std::size_t k = 0; k < 4; ++k)
@@ -271,6 +276,7 @@ std::vector<bool> SmoothInterior(std::vector<Point2>& nodes, const std::vector<s
       }
       const std::size_t local = static_cast<std::size_t>(at - movable.begin());
       cellsOf[local].push_back(c);
+      movableOfCell[c].push_back(local);
       for (std::size_t neighbour : { quads[c][(k + 1) % 4], quads[c][(k + 3) % 4] })
       {
         auto& list = neighboursOf[local];
@@ -290,17 +296,32 @@ std::vector<bool> SmoothInterior(std::vector<Point2>& nodes, const std::vector<s
     }
     return worst;
   };
+  // A node's step depends only on the nodes of its cells: one whose cells are as they were
+  // when it last stepped would step to where it is, and is skipped. Only nodes near where
+  // something still moves are visited, so a tangle the steps cannot mend costs a sweep of
+  // its own nodes, not of the whole patch.
+  std::vector<char> stale(movableCount, 1);
+  // The work done, against `limit`: the centroids first may use half the budget, so that
+  // the untangling that follows has room.
+  std::size_t work = 0;
+  std::size_t limit = workBudget / 2;
   // One sweep over the nodes: each moves to where `target` puts it if that raises (or
   // keeps) the smallest scaled Jacobian of its cells; whether any moved by more than a
-  // millionth of its local cell size.
+  // millionth of its local cell size (and the work left is not spent).
   auto sweep = [&](const auto& target) {
     bool anyMoved = false;
     for (std::size_t local = 0; local < movableCount; ++local)
     {
-      if (neighboursOf[local].empty())
+      if (!stale[local] || neighboursOf[local].empty())
       {
         continue;
       }
+      if (work >= limit)
+      {
+        return false;
+      }
+      ++work;
+      stale[local] = 0;
       Point2& node = nodes[movable[local]];
       const Point2 before = node;
       const double worstBefore = worstCell(local);
@@ -313,6 +334,16 @@ std::vector<bool> SmoothInterior(std::vector<Point2>& nodes, const std::vector<s
         node = before;
         continue;
       }
+      if (node.x != before.x || node.y != before.y)
+      {
+        for (std::size_t c : cellsOf[local])
+        {
+          for (std::size_t other : movableOfCell[c])
+          {
+            stale[other] = 1;
+          }
+        }
+      }
       if (Length(node - before) > 1e-6 * Length(nodes[neighboursOf[local][0]] - before))
       {
         anyMoved = true;
@@ -320,6 +351,15 @@ std::vector<bool> SmoothInterior(std::vector<Point2>& nodes, const std::vector<s
       }
     }
     return anyMoved;
+  };
+  // Each kind of step starts with every node to visit.
+  auto sweeps = [&](int count, const auto& target) {
+    std::fill(stale.begin(), stale.end(), 1);
+    int done = 0;
+    for (; done < count && sweep(target); ++done)
+    {
+    }
+    return done;
   };
   auto toCentroid = [&](std::size_t local, double, Point2& node) {
     Point2 centroid;
@@ -341,27 +381,18 @@ std::vector<bool> SmoothInterior(std::vector<Point2>& nodes, const std::vector<s
     {
       reach = std::max(reach, Length(nodes[neighbour] - node));
     }
+    work += UntanglingStepWork;
     node = UntangledPosition(nodes, movable[local], quads, cellsOf[local], reach);
     return true;
   };
-  auto laplacian = [&](int sweeps) {
-    int iteration = 0;
-    while (iteration++ < sweeps && sweep(toCentroid))
-    {
-    }
-  };
-  laplacian(iterations);
+  sweeps(iterations, toCentroid);
+  limit = workBudget;
   // Cells the centroids left inverted: untangled, then smoothed again, in a few sweeps
   // each (the linear program per tangled node costs hundreds of centroids).
-  const int sweeps = std::min(iterations, UntanglingSweeps);
-  bool untangling = false;
-  for (int iteration = 0; iteration < sweeps && sweep(untangled); ++iteration)
+  const int untanglingSweeps = std::min(iterations, UntanglingSweeps);
+  if (sweeps(untanglingSweeps, untangled) > 0)
   {
-    untangling = true;
-  }
-  if (untangling)
-  {
-    laplacian(sweeps);
+    sweeps(untanglingSweeps, toCentroid);
   }
   return moved;
 }

@@ -12,6 +12,7 @@
 
 #include <array>
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 namespace ags
@@ -48,10 +49,14 @@ bool AnyScaledJacobianBelow(const std::vector<Point2>& nodes, const std::vector<
 /// smallest scaled Jacobian of its cells, so good cells are never made worse. A node with
 /// an inverted cell that the centroid does not untangle moves instead to where the smallest
 /// corner area of its cells is largest (a linear program: local optimization-based
-/// untangling), if that raises their smallest scaled Jacobian. Returns, per node of `movable`,
-/// whether it moved.
+/// untangling), if that raises their smallest scaled Jacobian. A node whose cells have not
+/// changed since its last step is not visited again. The work stops at `workBudget` node
+/// steps (an untangling step counts as the dozens of centroid steps it costs): the
+/// centroids first get half of it, the untangling and the centroids after it the rest.
+/// Returns, per node of `movable`, whether it moved.
 std::vector<bool> SmoothInterior(std::vector<Point2>& nodes, const std::vector<std::size_t>& movable,
-  const std::vector<Quad>& quads, int iterations);
+  const std::vector<Quad>& quads, int iterations,
+  std::size_t workBudget = std::numeric_limits<std::size_t>::max());
 
 } // namespace ags
 

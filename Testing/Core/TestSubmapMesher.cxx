@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Stage 4's core: corner picking, transfinite interpolation, primitives, interval
-// constraints, node alignment along chains of maps, frozen counts and smoothing.
+// constraints, node alignment along chains of maps, frozen counts, smoothing and its work
+// bound, and the sharp turns as vertices (MeshSubmapWithSharpTurns).
 #include "PatchSplits.h"
 #include "SubmapMesher.h"
 #include "SubmapTopology.h"
+#include "SubmapVertices.h"
 #include "Transfinite.h"
 
 #include <gtest/gtest.h>
@@ -14,6 +16,7 @@
 #include <map>
 #include <numeric>
 #include <set>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -499,6 +502,135 @@ TEST(SmoothInterior, UntanglesANodeWhoseCentroidIsNoCure)
   const std::vector<bool> moved = ags::SmoothInterior(nodes, { 8 }, quads, 20);
   EXPECT_TRUE(moved[0]);
   EXPECT_GT(ags::MinimumScaledJacobian(nodes, quads), 0.0);
+}
+
+TEST(SmoothInterior, StopsWhenItsWorkIsSpent)
+{
+  // The first test's grid: with no work allowed the tangled node stays where it is.
+  std::vector<Point2> nodes{ { 0, 0 }, { 1, 0 }, { 2, 0 }, { 0, 1 }, { 2, 1 }, { 0, 2 }, { 1, 2 }, { 2, 2 }, { 1.9, 1.95 } };
+  const std::vector<ags::Quad> quads{ { 0, 1, 8, 3 }, { 1, 2, 4, 8 }, { 3, 8, 6, 5 }, { 8, 4, 7, 6 } };
+  const std::vector<bool> moved = ags::SmoothInterior(nodes, { 8 }, quads, 20, 0);
+  EXPECT_FALSE(moved[0]);
+  EXPECT_EQ(nodes[8].x, 1.9);
+  EXPECT_EQ(nodes[8].y, 1.95);
+}
+
+TEST(SmoothInterior, ATangledPatchStopsAtItsBudget)
+{
+  // A 100 x 100 grid whose interior nodes are thrown about by up to two cells: most of its
+  // cells are inverted, and 100 sweeps of centroids then 8 of untangling would be some 10^6
+  // node steps. A budget of 1,000 lets at most that many nodes move (a step each), and
+  // leaves the patch no worse.
+  constexpr std::size_t n = 100;
+  std::vector<Point2> nodes;
+  std::vector<std::size_t> movable;
+  unsigned state = 12345;
+  auto random = [&state]() {
+    state = state * 1103515245u + 12345u;
+    return static_cast<double>((state >> 8) & 0xffff) / 65535.0 - 0.5;
+  };
+  for (std::size_t j = 0; j <= n; ++j)
+  {
+    for (std::size_t i = 0; i <= n; ++i)
+    {
+      const bool interior = i > 0 && j > 0 && i < n && j < n;
+      if (interior)
+      {
+        movable.push_back(nodes.size());
+      }
+      nodes.push_back({ static_cast<double>(i) + (interior ? 4.0 * random() : 0.0),
+        static_cast<double>(j) + (interior ? 4.0 * random() : 0.0) });
+    }
+  }
+  std::vector<ags::Quad> quads;
+  for (std::size_t j = 0; j < n; ++j)
+  {
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const std::size_t a = j * (n + 1) + i;
+      quads.push_back({ a, a + 1, a + n + 2, a + n + 1 });
+    }
+  }
+  auto inverted = [&]() {
+    return std::count_if(quads.begin(), quads.end(), [&](const ags::Quad& q) {
+      return ags::QuadScaledJacobian(nodes[q[0]], nodes[q[1]], nodes[q[2]], nodes[q[3]]) <= 0.0;
+    });
+  };
+  const auto before = inverted();
+  ASSERT_GT(before, static_cast<std::ptrdiff_t>(quads.size() / 4));
+  const std::vector<bool> moved = ags::SmoothInterior(nodes, movable, quads, 100, 1000);
+  const auto movedCount = std::count(moved.begin(), moved.end(), true);
+  EXPECT_GT(movedCount, 0);
+  EXPECT_LE(movedCount, 1000);
+  EXPECT_LE(inverted(), before);
+}
+
+/// A 4 x 2 rectangle whose bottom has a point in its middle (1), not a stage 1-3 vertex.
+struct RectangleWithBottomMiddle
+{
+  std::vector<Point2> points{ { 0, 0 }, { 2, 0 }, { 4, 0 }, { 4, 2 }, { 0, 2 } };
+  std::vector<bool> stageVertices{ true, false, true, true, true };
+  std::vector<bool> sharpTurns{ false, true, false, false, false };
+  std::vector<std::vector<std::size_t>> cycles{ { 0, 1, 2, 3, 4 } };
+};
+
+bool IsVertex(const ags::SubmapMesh& mesh, long long point)
+{
+  return std::find(mesh.vertexSource.begin(), mesh.vertexSource.end(), point) != mesh.vertexSource.end();
+}
+
+TEST(MeshSubmapWithSharpTurns, APointTurningSharplyIsAVertex)
+{
+  const RectangleWithBottomMiddle face;
+  ags::SubmapOptions options;
+  const ags::SubmapMesh mesh =
+    ags::MeshSubmapWithSharpTurns(face.points, face.stageVertices, face.sharpTurns, face.cycles, options);
+  EXPECT_TRUE(IsVertex(mesh, 1));
+  EXPECT_EQ(mesh.quads.size(), 8u);
+  EXPECT_NEAR(MeshArea(mesh), 8.0, 1e-12);
+}
+
+TEST(MeshSubmapWithSharpTurns, WhereTheSharpTurnsLeaveNoCountsTheStagesVerticesMeshIt)
+{
+  // Every edge frozen at one segment: with point 1 a vertex the bottom has two edges, its
+  // top one, and no counts agree; on the stages' vertices the bottom is one edge (0 to 2,
+  // free) and takes the top's count.
+  const RectangleWithBottomMiddle face;
+  ags::SubmapOptions options;
+  const ags::EdgeDescriber describe =
+    FrozenAt(face.points, options.elementSize, { { { 0, 1 }, 1 }, { { 1, 2 }, 1 }, { { 3, 4 }, 1 } });
+  EXPECT_THROW(ags::MeshSubmap(face.points, { true, true, true, true, true }, face.cycles, options, describe),
+    ags::InputError);
+  const ags::SubmapMesh mesh = ags::MeshSubmapWithSharpTurns(
+    face.points, face.stageVertices, face.sharpTurns, face.cycles, options, describe);
+  EXPECT_FALSE(IsVertex(mesh, 1));
+  EXPECT_EQ(mesh.quads.size(), 2u);
+  EXPECT_NEAR(MeshArea(mesh), 8.0, 1e-12);
+}
+
+TEST(MeshSubmapWithSharpTurns, WhereTheStagesVerticesFailTooTheirErrorIsTheFaces)
+{
+  // The bottom (0 to 2 on the stages' vertices) at 2 segments, the top at 1: no counts
+  // either way, and the error names the stages' edges, not the sharp turn's.
+  const RectangleWithBottomMiddle face;
+  ags::SubmapOptions options;
+  const ags::EdgeDescriber describe = FrozenAt(
+    face.points, options.elementSize, { { { 0, 1 }, 1 }, { { 1, 2 }, 1 }, { { 0, 2 }, 2 }, { { 3, 4 }, 1 } });
+  try
+  {
+    ags::MeshSubmapWithSharpTurns(face.points, face.stageVertices, face.sharpTurns, face.cycles, options, describe);
+    FAIL() << "no error";
+  }
+  catch (const ags::InputError& error)
+  {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("point 2"), std::string::npos) << message;
+    EXPECT_EQ(message.find("point 1 "), std::string::npos) << message;
+  }
+  // Without sharp turns there is no second try: the same error.
+  EXPECT_THROW(ags::MeshSubmapWithSharpTurns(face.points, face.stageVertices, std::vector<bool>(5, false),
+                 face.cycles, options, describe),
+    ags::InputError);
 }
 
 } // namespace

@@ -248,8 +248,10 @@ std::size_t FillPatch(const std::array<std::vector<std::size_t>, 4>& sides,
   return first;
 }
 
-/// Sweeps of the untangling step at most, after the centroids, and of the centroids after it.
-constexpr int UntanglingSweeps = 8;
+/// Sweeps of the untangling step at most, after the centroids, and of the centroids after
+/// it: a tangle of a few cells across takes dozens (8 left a star's sliver folded), and
+/// only the nodes whose cells changed are visited again.
+constexpr int UntanglingSweeps = 50;
 /// What one untangling step costs in SmoothInterior's work units (a node's step to its
 /// centroid, with the scaled Jacobians of its cells before and after, is one): its linear
 /// program tries a few hundred triples of constraints (measured: some 80 centroid steps).
@@ -305,10 +307,10 @@ std::vector<bool> SmoothInterior(std::vector<Point2>& nodes, const std::vector<s
   // the untangling that follows has room.
   std::size_t work = 0;
   std::size_t limit = workBudget / 2;
-  // One sweep over the nodes: each moves to where `target` puts it if that raises (or
-  // keeps) the smallest scaled Jacobian of its cells; whether any moved by more than a
-  // millionth of its local cell size (and the work left is not spent).
-  auto sweep = [&](const auto& target) {
+  // One sweep over the nodes: each moves to where `target` puts it, if `judged` only where
+  // that raises (or keeps) the smallest scaled Jacobian of its cells; whether any moved by
+  // more than a millionth of its local cell size (and the work left is not spent).
+  auto sweep = [&](const auto& target, bool judged) {
     bool anyMoved = false;
     for (std::size_t local = 0; local < movableCount; ++local)
     {
@@ -329,7 +331,7 @@ std::vector<bool> SmoothInterior(std::vector<Point2>& nodes, const std::vector<s
       {
         continue;
       }
-      if (worstCell(local) < worstBefore)
+      if (judged && worstCell(local) < worstBefore)
       {
         node = before;
         continue;
@@ -353,10 +355,10 @@ std::vector<bool> SmoothInterior(std::vector<Point2>& nodes, const std::vector<s
     return anyMoved;
   };
   // Each kind of step starts with every node to visit.
-  auto sweeps = [&](int count, const auto& target) {
+  auto sweeps = [&](int count, const auto& target, bool judged) {
     std::fill(stale.begin(), stale.end(), 1);
     int done = 0;
-    for (; done < count && sweep(target); ++done)
+    for (; done < count && sweep(target, judged); ++done)
     {
     }
     return done;
@@ -385,14 +387,57 @@ std::vector<bool> SmoothInterior(std::vector<Point2>& nodes, const std::vector<s
     node = UntangledPosition(nodes, movable[local], quads, cellsOf[local], reach);
     return true;
   };
-  sweeps(iterations, toCentroid);
+  sweeps(iterations, toCentroid, true);
   limit = workBudget;
-  // Cells the centroids left inverted: untangled, then smoothed again, in a few sweeps
-  // each (the linear program per tangled node costs hundreds of centroids).
+  // Cells the centroids left inverted: untangled, then smoothed again. An untangling step
+  // raises the smallest corner area of the node's cells (or leaves the node where it is),
+  // but neither judge of it mends every tangle: judged by the smallest scaled Jacobian
+  // (corner areas over edge lengths, which can fall while cells untangle, an edge growing)
+  // nodes stay where untangling would free their cells (5 of the property test's 13 faces
+  // with a flat or inverted quad), and unjudged, the smallest area rises while good cells
+  // turn over (a fan at a hole: 2 inverted quads became 36). The judged steps first; where
+  // cells stay inverted, the unjudged ones from the same start, and the better is kept.
+  auto invertedCells = [&]() {
+    return std::count_if(quads.begin(), quads.end(), [&](const Quad& q) {
+      return QuadScaledJacobian(nodes[q[0]], nodes[q[1]], nodes[q[2]], nodes[q[3]]) <= 0.0;
+    });
+  };
   const int untanglingSweeps = std::min(iterations, UntanglingSweeps);
-  if (sweeps(untanglingSweeps, untangled) > 0)
+  auto untangle = [&](bool judged) {
+    if (sweeps(untanglingSweeps, untangled, judged) > 0)
+    {
+      sweeps(untanglingSweeps, toCentroid, true);
+    }
+    return invertedCells();
+  };
+  auto positions = [&]() {
+    std::vector<Point2> at(movableCount);
+    for (std::size_t local = 0; local < movableCount; ++local)
+    {
+      at[local] = nodes[movable[local]];
+    }
+    return at;
+  };
+  auto restore = [&](const std::vector<Point2>& at) {
+    for (std::size_t local = 0; local < movableCount; ++local)
+    {
+      nodes[movable[local]] = at[local];
+    }
+  };
+  const std::vector<Point2> start = positions();
+  const std::vector<bool> movedBefore = moved;
+  const auto judgedInverted = untangle(true);
+  if (judgedInverted > 0)
   {
-    sweeps(untanglingSweeps, toCentroid);
+    const std::vector<Point2> judged = positions();
+    const std::vector<bool> judgedMoved = moved;
+    restore(start);
+    moved = movedBefore;
+    if (untangle(false) >= judgedInverted)
+    {
+      restore(judged);
+      moved = judgedMoved;
+    }
   }
   return moved;
 }

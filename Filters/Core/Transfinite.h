@@ -49,8 +49,9 @@ bool AnyScaledJacobianBelow(const std::vector<Point2>& nodes, const std::vector<
 /// smallest scaled Jacobian of its cells, so good cells are never made worse. A node with
 /// an inverted cell that the centroid does not untangle moves instead to where the smallest
 /// corner area of its cells is largest (a linear program: local optimization-based
-/// untangling), if that raises their smallest scaled Jacobian. A node whose cells have not
-/// changed since its last step is not visited again. The work stops at `workBudget` node
+/// untangling), whatever that does to their scaled Jacobians, which the centroids after it
+/// raise again. A node whose cells have not changed since its last step is not visited
+/// again. The work stops at `workBudget` node
 /// steps (an untangling step counts as the dozens of centroid steps it costs): the
 /// centroids first get half of it, the untangling and the centroids after it the rest.
 /// Returns, per node of `movable`, whether it moved.

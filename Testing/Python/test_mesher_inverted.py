@@ -3,13 +3,14 @@
 quads whose scaled Jacobian, against the face's normal (meshcheck's, independent of the
 filter), is at most 0, MinScaledJacobian is their smallest, and stage 4 warns, naming the
 virtual faces, exactly when the count is not 0 — on every bundled face at faces.json's
-element size, on Data/Regression/arcs_turned_over_quad.vtp (quads the smoother leaves
-turned over, which vtkMeshQuality's scaled Jacobian, taking each quad's own normal, reads
-as positive), on bracket_fillet at ElementSize 0.25 (it folded: 3,417 quads turned over),
-and on Data/Regression/star_inverted_quad.vtp (a star face of the property test,
-Python.PropertyFaces, with one flat quad that the smoother cannot mend yet), while
-Data/Regression/arcs_inverted_quad.vtp (a filleted one, whose flat quad was pinned by the
-nodes of a split line) has none. And
+element size, on bracket_fillet at ElementSize 0.25 (it folded: 3,417 quads turned over,
+which vtkMeshQuality's scaled Jacobian, taking each quad's own normal, reads as positive),
+and on Data/Regression/arcs_fan_inverted_quad.vtp and star_inverted_quad.vtp (a filleted
+face and a star of the property test, Python.PropertyFaces, with quads the smoother cannot
+mend yet), while Data/Regression/arcs_inverted_quad.vtp (a filleted one, whose flat quad
+was pinned by the nodes of a split line), arcs_turned_over_quad.vtp (a fan at a hole, whose
+quads stayed turned over while the untangling was judged by the scaled Jacobian) and
+star_sliver_untangled.vtp (a star's sliver triangle, the same) have none. And
 Data/Regression/arcs_small_fillets.vtp, whose fillets are smaller than the element size
 (no input point turns by more than the FeatureAngle, but the nodes of their
 discretization do), has no flat quad: those nodes are the mesher's corners, as stage 3
@@ -69,15 +70,23 @@ class InvertedQuads(unittest.TestCase):
             with self.subTest(face=face["name"]):
                 self.check(face["name"], face["element_size"])
 
-    def test_quads_turned_over_are_seen(self):
-        # A filleted face with holes of the property test whose mesh folds over: its
-        # quads turned over keep a positive scaled Jacobian of their own normal.
-        counted, warnings = self.check("Regression/arcs_turned_over_quad", 0.5)
-        # The case exists to show quads turned over being counted: once the mesher mends
+    def test_quads_left_inverted_are_counted_and_named(self):
+        # A filleted face with holes of the property test whose fan at a hole stays folded.
+        counted, warnings = self.check("Regression/arcs_fan_inverted_quad", 0.5)
+        # The case exists to show quads left inverted being counted: once the mesher mends
         # this face, this test needs another that still folds.
-        self.assertGreater(counted, 0, "arcs_turned_over_quad no longer folds: pick another case")
+        self.assertGreater(counted, 0, "arcs_fan_inverted_quad no longer folds: pick another case")
         self.assertIn("%d quad%s of the mesh %s flat or inverted" % (counted, "" if counted == 1 else "s",
                                                                     "is" if counted == 1 else "are"), warnings[0])
+
+    def test_untangling_not_judged_by_the_scaled_jacobian_alone(self):
+        # Judged by their cells' smallest scaled Jacobian, the untangling steps left these
+        # quads turned over (a fan at a hole; a star's sliver triangle, 3 quads): an
+        # unjudged try from the same start mends them.
+        for name in ("Regression/arcs_turned_over_quad", "Regression/star_sliver_untangled"):
+            with self.subTest(face=name):
+                counted, _ = self.check(name, 0.5)
+                self.assertEqual(counted, 0)
 
     def test_a_faceted_fillet_is_split_at_fine_sizes(self):
         # Its nodes on one facet run straight: the bend goes on through them (it stopped

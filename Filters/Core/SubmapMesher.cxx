@@ -543,7 +543,7 @@ std::size_t InvertedQuadsIn(const SubmapMesh& mesh, std::size_t firstQuad, std::
 /// The smoother's work per pass over a face (SmoothInterior's units, a node's step each:
 /// some 0.2 µs): the faces' own smoothing shares it by their nodes, and the second pass
 /// around the quads still tangled has as much again. Without a bound a large tangled patch
-/// took the fuzzer's inputs 6-17 s; the property test's faces use a few percent of it.
+/// took the fuzzer's inputs 6-17 s; the property test's faces use at most a tenth of theirs.
 constexpr double SmoothingWorkPerPass = 2e6;
 
 /// Smooths the quads from `firstQuad` on, moving the nodes `movable` (ascending ids) by at

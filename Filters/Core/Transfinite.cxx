@@ -393,7 +393,7 @@ std::vector<bool> SmoothInterior(std::vector<Point2>& nodes, const std::vector<s
   // raises the smallest corner area of the node's cells (or leaves the node where it is),
   // but neither judge of it mends every tangle: judged by the smallest scaled Jacobian
   // (corner areas over edge lengths, which can fall while cells untangle, an edge growing)
-  // nodes stay where untangling would free their cells (5 of the property test's 13 faces
+  // nodes stay where untangling would free their cells (6 of the property test's 12 faces
   // with a flat or inverted quad), and unjudged, the smallest area rises while good cells
   // turn over (a fan at a hole: 2 inverted quads became 36). The judged steps first; where
   // cells stay inverted, the unjudged ones from the same start, and the better is kept.

@@ -780,18 +780,61 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
     return std::string("a spoke of a polygon primitive");
   };
   ReportProgress(progress, 0.07);
-  IntervalSetup setup = SetUpIntervals(topology, described);
-  std::vector<double> targets;
-  for (const IntervalVariable& variable : setup.problem.variables)
-  {
-    targets.push_back(variable.target);
-  }
-  CheckNodeBudget(MeshNodeCount(topology, setup, targets), options);
-  ReportProgress(progress, 0.08);
   const ItemNamer splitFaceName = [&](std::size_t f) { return nameOfFace(f); };
-  const IntervalSolution solution = SolveIntervals(setup.problem, variableName,
-    [&](std::size_t q) { return EqualityName(setup.equalityOrigins[q], splitFaceName); },
-    PartOf(progress, 0.08, 0.2));
+  // Maps whose opposite sides no integer counts make agree (a ring of maps around a split
+  // bend, whose sides' edges close on themselves) become polygon primitives, whose spokes
+  // give the counts room, until the counts exist or no map is left among the equalities
+  // the error names (found as it names them): then that error is the face's. Counts the
+  // user froze are not worked around: where a frozen edge is among those named, the error
+  // is the user's to see.
+  std::vector<bool> noMap(topology.faces.size(), false);
+  IntervalSetup setup;
+  IntervalSolution solution;
+  while (true)
+  {
+    setup = SetUpIntervals(topology, described);
+    std::vector<double> targets;
+    for (const IntervalVariable& variable : setup.problem.variables)
+    {
+      targets.push_back(variable.target);
+    }
+    CheckNodeBudget(MeshNodeCount(topology, setup, targets), options);
+    ReportProgress(progress, 0.08);
+    std::vector<std::size_t> named;
+    bool frozenNamed = false;
+    try
+    {
+      solution = SolveIntervals(setup.problem,
+        [&](std::size_t v) {
+          frozenNamed = frozenNamed || (v < edgeCount && described[v].frozenGroup >= 0);
+          return variableName(v);
+        },
+        [&](std::size_t q) {
+          named.push_back(q);
+          return EqualityName(setup.equalityOrigins[q], splitFaceName);
+        },
+        PartOf(progress, 0.08, 0.2));
+      break;
+    }
+    catch (const InputError&)
+    {
+      bool changed = false;
+      for (std::size_t q : named)
+      {
+        const EqualityOrigin& origin = setup.equalityOrigins[q];
+        if (!frozenNamed && origin.kind == EqualityOrigin::MapSides && !noMap[origin.item])
+        {
+          noMap[origin.item] = true;
+          changed = true;
+        }
+      }
+      if (!changed)
+      {
+        throw;
+      }
+      PickCorners(topology, noMap);
+    }
+  }
   const double nodeCount = MeshNodeCount(topology, setup, solution.counts);
   CheckNodeBudget(nodeCount, options);
   ReportProgress(progress, 0.2);

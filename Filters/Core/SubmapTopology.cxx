@@ -543,10 +543,11 @@ double CellAnglePenalty(double degrees)
   return 1.0 - std::sin(degrees * Pi / 180.0);
 }
 
-void PickCorners(SubmapTopology& topology)
+void PickCorners(SubmapTopology& topology, const std::vector<bool>& noMap)
 {
-  for (TopologyFace& face : topology.faces)
+  for (std::size_t f = 0; f < topology.faces.size(); ++f)
   {
+    TopologyFace& face = topology.faces[f];
     const std::size_t m = face.uses.size();
     // What making vertex i a corner instead of a side vertex saves.
     std::vector<double> gain(m);
@@ -585,7 +586,7 @@ void PickCorners(SubmapTopology& topology)
     face.type = PatchType::Polygon;
     // A map: its cost depends on its sides' lengths too, so its four corners are searched
     // among the likeliest.
-    if (m >= 4)
+    if (m >= 4 && !(f < noMap.size() && noMap[f]))
     {
       const std::vector<std::size_t> candidates(
         order.begin(), order.begin() + static_cast<std::ptrdiff_t>(std::min(m, MostMapCornerCandidates)));

@@ -488,6 +488,61 @@ TEST(MeshSubmap, TheRegionBesideAQuarterHoleIsSplitAtItsBendIntoMaps)
   EXPECT_EQ(squareCorners, 2u);
 }
 
+TEST(MeshSubmap, FrozenCountsThatCannotAgreeNameThePointsTheSplitsAddedByTheirPlace)
+{
+  // The region beside a quarter hole above, its corner block's top and right edges (from
+  // the plate's corner, point 2, to the points the bend's lines added, 12 and 13) frozen at
+  // 3 and the two lines themselves (from the arc's middle, point 8) at 4: the block's
+  // opposite sides cannot agree, maps or not, and the error names the added points by
+  // their place, not by ids past the caller's points.
+  std::vector<Point2> region{ { 5, 0 }, { 10, 0 }, { 10, 10 }, { 0, 10 }, { 0, 5 } };
+  for (int k = 1; k < 8; ++k)
+  {
+    const double angle = ags::Pi / 2.0 * (k / 8.0);
+    region.push_back({ 5 * std::cos(angle), 5 * std::sin(angle) });
+  }
+  std::reverse(region.begin() + 5, region.end());
+  std::vector<bool> vertices(region.size(), false);
+  std::vector<std::size_t> cycle(region.size());
+  for (std::size_t k = 0; k < region.size(); ++k)
+  {
+    cycle[k] = k;
+    vertices[k] = k < 5;
+  }
+  ags::SubmapOptions options;
+  options.elementSize = 1.0;
+  const ags::EdgeDescriber describe = [&](const std::vector<std::size_t>& chain, const std::vector<Point2>& positions, bool) {
+    ags::EdgeDescription edge;
+    edge.curve = positions;
+    const std::set<std::size_t> ends{ chain.front(), chain.back() };
+    for (const auto& [frozen, count] : { std::pair{ std::set<std::size_t>{ 2, 12 }, 3 }, { { 2, 13 }, 3 },
+           { { 8, 12 }, 4 }, { { 8, 13 }, 4 } })
+    {
+      if (ends == frozen)
+      {
+        edge.frozenGroup = static_cast<long long>(chain.front() * 100 + chain.back());
+        edge.frozenCount = count;
+      }
+    }
+    return edge;
+  };
+  try
+  {
+    ags::MeshSubmap(region, vertices, { cycle }, options, describe, {},
+      [&](std::size_t p) -> std::string {
+        EXPECT_LT(p, region.size());
+        return "input point " + std::to_string(p);
+      });
+    FAIL() << "no error";
+  }
+  catch (const ags::InputError& error)
+  {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("no integer counts"), std::string::npos) << message;
+    EXPECT_NE(message.find("a point stage 4 added at ("), std::string::npos) << message;
+  }
+}
+
 TEST(MeshSubmap, ARoundFaceIsAnOGridOfFiveMaps)
 {
   std::vector<Point2> oval;

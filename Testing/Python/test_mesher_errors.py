@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Bad input to vtkSubmapTFIMesher, fed by hand: each case gives exactly one clear error and
 an empty output, and the filter then meshes good input again. Also its parameters' ranges
-and PrintSelf.
+and PrintSelf, and good input that gave errors: a bridge into a hole, maps whose counts
+cannot agree.
 
 Run with pvpython, the build's python folder on PYTHONPATH and AGS_DATA naming Data/."""
 import unittest
@@ -135,23 +136,26 @@ class BadInput(unittest.TestCase):
         self.assertEqual(mesher.GetOutput().GetFieldData().GetArray("InvertedQuadCount").GetValue(0), 0)
 
 
-class ErrorNames(unittest.TestCase):
-    def test_points_stage_4_added_are_named_by_their_place(self):
-        # A filleted face of the property test (bug 2 of docs/ROBUSTNESS.md) whose interval
-        # problem has no integer solution: the edges it names end at points the bend splits
-        # added, which the message named by reading past the input's point ids (garbage
-        # numbers like 4634811149347302273).
-        mesher = vtkSubmapTFIMesher()
-        errors = ErrorLog(mesher)
-        mesher.SetInputData(stages(read("Regression/arcs_no_integer_counts"), 0.5)[2])
-        mesher.Update()
-        self.assertEqual(len(errors.messages), 1, errors.messages)
-        message = errors.messages[0]
-        self.assertIn("no integer counts", message)
-        self.assertIn("a point stage 4 added at (", message)
-        mentioned = [int(word) for word in message.replace(",", " ").split() if word.isdigit()]
-        self.assertLess(max(mentioned), 1000000, message)
-        self.assertEqual(mesher.GetOutput().GetNumberOfCells(), 0)
+class CountsThatCannotAgree(unittest.TestCase):
+    def test_maps_whose_sides_cannot_agree_become_primitives(self):
+        # Filleted faces of the property test (bug 2 of docs/ROBUSTNESS.md; the second the
+        # 10^5 run's arcs:0:1:5400) where virtual faces split at their bends made maps that no
+        # integer counts made agree ("no integer counts within the bounds ..."): those maps
+        # become polygon primitives, and the faces mesh, none inverted. (The first's error
+        # named points the bend splits added, and the message read past the input's point
+        # ids for them: the GoogleTest
+        # MeshSubmap.FrozenCountsThatCannotAgreeNameThePointsTheSplitsAddedByTheirPlace
+        # keeps that case, with frozen counts, which stay an error.)
+        for name in ("Regression/arcs_no_integer_counts", "Regression/arcs_maps_without_counts"):
+            with self.subTest(face=name):
+                mesher = vtkSubmapTFIMesher()
+                errors = ErrorLog(mesher)
+                mesher.SetInputData(stages(read(name), 0.5)[2])
+                mesher.Update()
+                self.assertEqual(errors.messages, [])
+                fields = mesher.GetOutput().GetFieldData()
+                self.assertGreater(fields.GetArray("PrimitiveFaceCount").GetValue(0), 0)
+                self.assertEqual(fields.GetArray("InvertedQuadCount").GetValue(0), 0)
 
 
 class Parameters(unittest.TestCase):

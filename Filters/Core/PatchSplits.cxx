@@ -3,9 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <optional>
-#include <utility>
 
 namespace ags
 {
@@ -480,80 +478,6 @@ void SplitRoundFaces(PatchSplit& split, double cornerAngle)
       ring.push_back(inner[k]);
       split.cycles.push_back(std::move(ring));
       split.origin.push_back(split.origin[c]);
-    }
-  }
-}
-
-void SplitBridgedFaces(PatchSplit& split, double snapDistance)
-{
-  for (std::size_t c = 0; c < split.cycles.size(); ++c)
-  {
-    const std::vector<std::size_t>& cycle = split.cycles[c];
-    const std::size_t n = cycle.size();
-    // The segments walked both ways. Between the two walks of one the cycle runs around
-    // the hole (clockwise: the face on its left) or around the outer loop; the bridge's
-    // segment nearest the hole is the one with the shortest run of negative area, so that
-    // the run is the hole's loop and no bridge.
-    std::map<std::pair<std::size_t, std::size_t>, std::size_t> walked;
-    for (std::size_t k = 0; k < n; ++k)
-    {
-      walked[{ cycle[k], cycle[(k + 1) % n] }] = k;
-    }
-    auto runAfter = [&](std::size_t k, std::size_t back) {
-      std::vector<std::size_t> run;
-      for (std::size_t i = (k + 1) % n; i != (back + 1) % n; i = (i + 1) % n)
-      {
-        run.push_back(cycle[i]);
-      }
-      return run;
-    };
-    std::vector<std::size_t> run;
-    for (std::size_t k = 0; k < n; ++k)
-    {
-      const auto back = walked.find({ cycle[(k + 1) % n], cycle[k] });
-      if (back == walked.end())
-      {
-        continue;
-      }
-      std::vector<std::size_t> candidate = runAfter(k, back->second);
-      double twiceArea = 0.0;
-      for (std::size_t i = 1; i + 1 < candidate.size(); ++i)
-      {
-        twiceArea += Cross(split.points[candidate[i]] - split.points[candidate[0]],
-          split.points[candidate[i + 1]] - split.points[candidate[0]]);
-      }
-      if (twiceArea < 0.0 && (run.empty() || candidate.size() < run.size()))
-      {
-        run = std::move(candidate);
-      }
-    }
-    if (run.size() < 3)
-    {
-      continue;
-    }
-    // The line leaves the hole's point farthest from the bridge, away from the hole's centre.
-    const Point2 foot = split.points[run[0]];
-    std::size_t farthest = run[0];
-    for (std::size_t p : run)
-    {
-      if (Length(split.points[p] - foot) > Length(split.points[farthest] - foot))
-      {
-        farthest = p;
-      }
-    }
-    std::vector<std::size_t> reversed(run.rbegin(), run.rend());
-    const Point2 direction = split.points[farthest] - AreaCentroid(split.points, reversed);
-    const std::size_t at = static_cast<std::size_t>(std::find(cycle.begin(), cycle.end(), farthest) - cycle.begin());
-    const auto hit = FirstHit(split, cycle, at, direction);
-    if (!hit || walked.count({ cycle[(hit->first + 1) % n], cycle[hit->first] }) > 0)
-    {
-      continue; // it would meet nothing, or the bridge
-    }
-    const bool wasVertex = split.vertexHint[farthest];
-    split.vertexHint[farthest] = true;
-    if (!Cut(split, farthest, direction, snapDistance))
-    {
-      split.vertexHint[farthest] = wasVertex;
     }
   }
 }

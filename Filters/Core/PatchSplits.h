@@ -2,8 +2,7 @@
 /**
  * @file PatchSplits.h
  * @brief Splits of virtual faces that no map or primitive meshes well, before meshing:
- * at concave bends, across bridges into holes, and round faces into an O-grid; vertices
- * at convex bends.
+ * at concave bends, and round faces into an O-grid; vertices at convex bends.
  *
  * A concave bend is a run of boundary points, none a vertex, each turning away from the
  * face by less than the reflex rule of stage 1 but together by a right angle or so: a
@@ -39,14 +38,6 @@ struct PatchSplit
 /// otherwise a point is inserted where it meets it, in every cycle along that segment.
 PatchSplit SplitConcaveBends(std::vector<Point2> points, std::vector<bool> vertexHint,
   std::vector<std::vector<std::size_t>> cycles, double minimumTurn, double snapDistance);
-
-/// Splits each cycle that walks a segment both ways (a bridge into a hole, where stage 2
-/// joined a hole by a bridge rather than split lines) by one more line: from the hole's
-/// point farthest from the bridge, away from the hole's centre, to the boundary it meets.
-/// The two pieces are simple polygons, sharing the bridge; a cycle where that line would
-/// meet no boundary or the bridge itself is left alone. A line meeting the boundary within
-/// `snapDistance` of a vertex ends there.
-void SplitBridgedFaces(PatchSplit& split, double snapDistance);
 
 /// Makes the middle of every convex bend that turns by `minimumTurn` degrees or more a
 /// vertex (and of each half of a bend that turns by twice that, and so on): a fillet that

@@ -672,7 +672,6 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
   ReportProgress(progress, 0.01);
   PatchSplit split = SplitConcaveBends(
     points, vertexHint, cycles, options.bendTurn, 0.3 * options.elementSize);
-  SplitBridgedFaces(split, 0.3 * options.elementSize);
   MarkConvexBends(split, options.bendTurn);
   ReportProgress(progress, 0.02);
   SplitRoundFaces(split, RoundFaceCornerAngle);
@@ -695,9 +694,8 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
     if (std::adjacent_find(edges.begin(), edges.end()) != edges.end())
     {
       throw InputError(nameOfFace(f) +
-        " walks an edge both ways (a bridge into a hole), and no line from the hole to the boundary "
-        "cuts it into simple polygons (the boundary is too near); split the hole with split lines "
-        "instead (SmoothHoleSplits)");
+        " walks an edge both ways (a bridge into a hole); the mesher needs virtual faces that "
+        "are simple polygons: split the hole with split lines instead (SmoothHoleSplits)");
     }
   }
   ReportProgress(progress, 0.05);

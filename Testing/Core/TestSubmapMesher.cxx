@@ -194,45 +194,6 @@ std::pair<std::vector<Point2>, std::vector<bool>> RoundedAtTheLowerRight()
   return { points, vertex };
 }
 
-TEST(SplitBridgedFaces, APartWalkingABridgeBothWaysIsCutFromTheHolesFarSide)
-{
-  // A 10 x 10 square with a 2 x 2 hole joined by a bridge from (0, 0) to (4, 4): the line
-  // from the hole's far corner (6, 6) outwards meets the corner (10, 10), and the two
-  // pieces each walk the bridge once; they mesh without a fold.
-  const std::vector<Point2> points{ { 0, 0 }, { 10, 0 }, { 10, 10 }, { 0, 10 }, { 4, 4 }, { 4, 6 }, { 6, 6 }, { 6, 4 } };
-  const std::vector<std::size_t> bridged{ 0, 1, 2, 3, 0, 4, 5, 6, 7, 4 };
-  ags::PatchSplit split{ points, std::vector<bool>(8, true), { bridged }, { 0 } };
-  ags::SplitBridgedFaces(split, 0.3);
-  ASSERT_EQ(split.cycles.size(), 2u);
-  EXPECT_EQ(split.origin, std::vector<std::size_t>(2, 0));
-  for (const std::vector<std::size_t>& cycle : split.cycles)
-  {
-    std::set<std::pair<std::size_t, std::size_t>> segments;
-    for (std::size_t k = 0; k < cycle.size(); ++k)
-    {
-      const std::size_t a = cycle[k];
-      const std::size_t b = cycle[(k + 1) % cycle.size()];
-      EXPECT_TRUE(segments.insert({ std::min(a, b), std::max(a, b) }).second) << "a segment walked twice";
-    }
-    EXPECT_NE(std::find(cycle.begin(), cycle.end(), 6), cycle.end());
-    EXPECT_NE(std::find(cycle.begin(), cycle.end(), 2), cycle.end());
-  }
-  ags::SubmapOptions options;
-  const ags::SubmapMesh mesh = ags::MeshSubmap(points, std::vector<bool>(8, true), { bridged }, options);
-  EXPECT_GT(ags::MinimumScaledJacobian(mesh.nodes, mesh.quads), 0.0);
-  EXPECT_NEAR(MeshArea(mesh), 96.0, 1e-9);
-  // With the hole's far side 0.42 from the boundary, the line would cut off a sliver: the
-  // part stays as it was (and the mesher refuses it).
-  std::vector<Point2> near = points;
-  near[5] = { 4, 9.7 };
-  near[6] = { 9.7, 9.7 };
-  near[7] = { 9.7, 4 };
-  ags::PatchSplit unchanged{ near, std::vector<bool>(8, true), { bridged }, { 0 } };
-  ags::SplitBridgedFaces(unchanged, 0.3);
-  EXPECT_EQ(unchanged.cycles, std::vector<std::vector<std::size_t>>{ bridged });
-  EXPECT_THROW(ags::MeshSubmap(near, std::vector<bool>(8, true), { bridged }, options), ags::InputError);
-}
-
 TEST(MarkConvexBends, AFilletTurningARightAngleGetsAVertexAtItsMiddle)
 {
   const auto [points, vertex] = RoundedAtTheLowerRight();

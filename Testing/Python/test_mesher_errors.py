@@ -107,33 +107,9 @@ class BadInput(unittest.TestCase):
 
     def test_bridge_walked_both_ways(self):
         # A square with a square hole, joined by a bridge from (0, 0) to (4, 4): one part
-        # walks the bridge both ways. Stage 4 cuts such a part from the hole's far corner,
-        # (9.7, 9.7), to the boundary; here that is 0.42 away, a sliver at ElementSize 1.
-        points = [(0, 0), (10, 0), (10, 10), (0, 10), (4, 4), (4, 9.7), (9.7, 9.7), (9.7, 4)]
-        self.run_case(partition(points, [(0, 1, 2, 3, 0, 4, 5, 6, 7, 4)]), "both ways", "SmoothHoleSplits")
-
-    def test_bridge_cut_from_the_holes_far_side(self):
-        # The same with a hole from (4, 4) to (6, 6): the line from (6, 6) to the corner
-        # (10, 10) cuts the part into two simple ones, which mesh.
+        # walks the bridge both ways.
         points = [(0, 0), (10, 0), (10, 10), (0, 10), (4, 4), (4, 6), (6, 6), (6, 4)]
-        mesher = vtkSubmapTFIMesher()
-        errors = ErrorLog(mesher)
-        mesher.SetInputData(partition(points, [(0, 1, 2, 3, 0, 4, 5, 6, 7, 4)]))
-        mesher.Update()
-        self.assertEqual(errors.messages, [])
-        fields = mesher.GetOutput().GetFieldData()
-        self.assertGreater(fields.GetArray("QuadCount").GetValue(0), 0)
-        self.assertEqual(fields.GetArray("InvertedQuadCount").GetValue(0), 0)
-
-    def test_bridge_of_a_property_face(self):
-        # A filleted face of the property test (bug 2 of docs/ROBUSTNESS.md) where stage 2
-        # joined a round hole by a bridge: meshed, none inverted.
-        mesher = vtkSubmapTFIMesher()
-        errors = ErrorLog(mesher)
-        mesher.SetInputData(stages(read("Regression/arcs_bridge_into_hole"), 0.5)[2])
-        mesher.Update()
-        self.assertEqual(errors.messages, [])
-        self.assertEqual(mesher.GetOutput().GetFieldData().GetArray("InvertedQuadCount").GetValue(0), 0)
+        self.run_case(partition(points, [(0, 1, 2, 3, 0, 4, 5, 6, 7, 4)]), "both ways", "SmoothHoleSplits")
 
 
 class CountsThatCannotAgree(unittest.TestCase):

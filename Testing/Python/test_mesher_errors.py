@@ -1,8 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Bad input to vtkSubmapTFIMesher, fed by hand: each case gives exactly one clear error and
 an empty output, and the filter then meshes good input again. Also its parameters' ranges
-and PrintSelf, and good input that gave errors: a bridge into a hole, maps whose counts
-cannot agree.
+and PrintSelf, and good input that gave errors: maps whose counts cannot agree.
 
 Run with pvpython, the build's python folder on PYTHONPATH and AGS_DATA naming Data/."""
 import unittest

@@ -544,12 +544,21 @@ std::size_t InvertedQuadsIn(const SubmapMesh& mesh, std::size_t firstQuad, std::
     mesh.quads.begin() + static_cast<std::ptrdiff_t>(endQuad), [&](const Quad& q) { return Inverted(mesh, q); }));
 }
 
-/// Smooths the quads from `firstQuad` on, moving the nodes `movable` (ascending ids), and
-/// marks those whose nodes moved as smoothed. Returns how many are still flat or inverted.
-std::size_t SmoothQuads(SubmapMesh& mesh, std::size_t firstQuad, const std::vector<std::size_t>& movable, int iterations)
+/// The smoother's work per pass over a face (SmoothInterior's units, a node's step each:
+/// some 0.2 µs): the faces' own smoothing shares it by their nodes, and the second pass
+/// around the quads still tangled has as much again. Without a bound a large tangled patch
+/// took the fuzzer's inputs 6-17 s; the property test's faces use at most a tenth of theirs.
+constexpr double SmoothingWorkPerPass = 2e6;
+
+/// Smooths the quads from `firstQuad` on, moving the nodes `movable` (ascending ids) by at
+/// most `work` node steps, and marks those whose nodes moved as smoothed. Returns how many
+/// are still flat or inverted.
+std::size_t SmoothQuads(SubmapMesh& mesh, std::size_t firstQuad, const std::vector<std::size_t>& movable,
+  int iterations, double work)
 {
   const std::vector<Quad> quads(mesh.quads.begin() + static_cast<std::ptrdiff_t>(firstQuad), mesh.quads.end());
-  const std::vector<bool> moved = SmoothInterior(mesh.nodes, movable, quads, iterations);
+  const std::vector<bool> moved =
+    SmoothInterior(mesh.nodes, movable, quads, iterations, static_cast<std::size_t>(std::max(work, 1.0)));
   for (std::size_t q = 0; q < quads.size(); ++q)
   {
     for (std::size_t node : quads[q])
@@ -773,18 +782,61 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
     return std::string("a spoke of a polygon primitive");
   };
   ReportProgress(progress, 0.07);
-  IntervalSetup setup = SetUpIntervals(topology, described);
-  std::vector<double> targets;
-  for (const IntervalVariable& variable : setup.problem.variables)
-  {
-    targets.push_back(variable.target);
-  }
-  CheckNodeBudget(MeshNodeCount(topology, setup, targets), options);
-  ReportProgress(progress, 0.08);
   const ItemNamer splitFaceName = [&](std::size_t f) { return nameOfFace(f); };
-  const IntervalSolution solution = SolveIntervals(setup.problem, variableName,
-    [&](std::size_t q) { return EqualityName(setup.equalityOrigins[q], splitFaceName); },
-    PartOf(progress, 0.08, 0.2));
+  // Maps whose opposite sides no integer counts make agree (a ring of maps around a split
+  // bend, whose sides' edges close on themselves) become polygon primitives, whose spokes
+  // give the counts room, until the counts exist or no map is left among the equalities
+  // the error names (found as it names them): then that error is the face's. Counts the
+  // user froze are not worked around: where a frozen edge is among those named, the error
+  // is the user's to see.
+  std::vector<bool> noMap(topology.faces.size(), false);
+  IntervalSetup setup;
+  IntervalSolution solution;
+  while (true)
+  {
+    setup = SetUpIntervals(topology, described);
+    std::vector<double> targets;
+    for (const IntervalVariable& variable : setup.problem.variables)
+    {
+      targets.push_back(variable.target);
+    }
+    CheckNodeBudget(MeshNodeCount(topology, setup, targets), options);
+    ReportProgress(progress, 0.08);
+    std::vector<std::size_t> named;
+    bool frozenNamed = false;
+    try
+    {
+      solution = SolveIntervals(setup.problem,
+        [&](std::size_t v) {
+          frozenNamed = frozenNamed || (v < edgeCount && described[v].frozenGroup >= 0);
+          return variableName(v);
+        },
+        [&](std::size_t q) {
+          named.push_back(q);
+          return EqualityName(setup.equalityOrigins[q], splitFaceName);
+        },
+        PartOf(progress, 0.08, 0.2));
+      break;
+    }
+    catch (const InputError&)
+    {
+      bool changed = false;
+      for (std::size_t q : named)
+      {
+        const EqualityOrigin& origin = setup.equalityOrigins[q];
+        if (!frozenNamed && origin.kind == EqualityOrigin::MapSides && !noMap[origin.item])
+        {
+          noMap[origin.item] = true;
+          changed = true;
+        }
+      }
+      if (!changed)
+      {
+        throw;
+      }
+      PickCorners(topology, noMap);
+    }
+  }
   const double nodeCount = MeshNodeCount(topology, setup, solution.counts);
   CheckNodeBudget(nodeCount, options);
   ReportProgress(progress, 0.2);
@@ -1004,7 +1056,8 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
     {
       std::vector<std::size_t> movable(mesh.nodes.size() - firstNode);
       std::iota(movable.begin(), movable.end(), firstNode);
-      mesh.faceInvertedQuads.back() = SmoothQuads(mesh, firstQuad, movable, options.smoothingIterations);
+      mesh.faceInvertedQuads.back() = SmoothQuads(mesh, firstQuad, movable, options.smoothingIterations,
+        SmoothingWorkPerPass * static_cast<double>(movable.size()) / std::max(nodeCount, 1.0));
     }
     mesh.faceTypes.push_back(face.type);
     ReportProgress(progress, 0.3 + 0.7 * static_cast<double>(f + 1) / static_cast<double>(topology.faces.size()));
@@ -1014,7 +1067,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
   // tangled: then the nodes around it move, those inside split lines included.
   if (std::accumulate(mesh.faceInvertedQuads.begin(), mesh.faceInvertedQuads.end(), std::size_t{ 0 }) > 0)
   {
-    SmoothQuads(mesh, 0, NodesNearInvertedQuads(mesh, TangleRings), options.smoothingIterations);
+    SmoothQuads(mesh, 0, NodesNearInvertedQuads(mesh, TangleRings), options.smoothingIterations, SmoothingWorkPerPass);
     for (std::size_t f = 0; f < mesh.faceQuadEnd.size(); ++f)
     {
       const std::size_t first = f == 0 ? 0 : mesh.faceQuadEnd[f - 1];

@@ -266,17 +266,24 @@ FilledPatch FillPatch(const std::array<std::vector<std::size_t>, 4>& sides, std:
   return filled;
 }
 
-/// Sweeps of the untangling step at most, after the centroids, and of the centroids after it.
-constexpr int UntanglingSweeps = 8;
+/// Sweeps of the untangling step at most, after the centroids, and of the centroids after
+/// it: a tangle of a few cells across takes dozens (8 left a star's sliver folded), and
+/// only the nodes whose cells changed are visited again.
+constexpr int UntanglingSweeps = 50;
+/// What one untangling step costs in SmoothInterior's work units (a node's step to its
+/// centroid, with the scaled Jacobians of its cells before and after, is one): its linear
+/// program tries a few hundred triples of constraints (measured: some 80 centroid steps).
+constexpr std::size_t UntanglingStepWork = 80;
 
 std::vector<bool> SmoothInterior(std::vector<Point2>& nodes, const std::vector<std::size_t>& movable,
-  const std::vector<Quad>& quads, int iterations)
+  const std::vector<Quad>& quads, int iterations, std::size_t workBudget)
 {
   const std::size_t movableCount = movable.size();
   std::vector<bool> moved(movableCount, false);
-  // Cells and neighbours of each movable node.
+  // Cells and neighbours of each movable node, and the movable nodes of its cells.
   std::vector<std::vector<std::size_t>> cellsOf(movableCount);
   std::vector<std::vector<std::size_t>> neighboursOf(movableCount);
+  std::vector<std::vector<std::size_t>> movableOfCell(quads.size());
   for (std::size_t c = 0; c < quads.size(); ++c)
   {
     for (std::size_t k = 0; k < 4; ++k)
@@ -289,6 +296,7 @@ std::vector<bool> SmoothInterior(std::vector<Point2>& nodes, const std::vector<s
       }
       const std::size_t local = static_cast<std::size_t>(at - movable.begin());
       cellsOf[local].push_back(c);
+      movableOfCell[c].push_back(local);
       for (std::size_t neighbour : { quads[c][(k + 1) % 4], quads[c][(k + 3) % 4] })
       {
         auto& list = neighboursOf[local];
@@ -308,17 +316,32 @@ std::vector<bool> SmoothInterior(std::vector<Point2>& nodes, const std::vector<s
     }
     return worst;
   };
-  // One sweep over the nodes: each moves to where `target` puts it if that raises (or
-  // keeps) the smallest scaled Jacobian of its cells; whether any moved by more than a
-  // millionth of its local cell size.
-  auto sweep = [&](const auto& target) {
+  // A node's step depends only on the nodes of its cells: one whose cells are as they were
+  // when it last stepped would step to where it is, and is skipped. Only nodes near where
+  // something still moves are visited, so a tangle the steps cannot mend costs a sweep of
+  // its own nodes, not of the whole patch.
+  std::vector<char> stale(movableCount, 1);
+  // The work done, against `limit`: the centroids first may use half the budget, so that
+  // the untangling that follows has room.
+  std::size_t work = 0;
+  std::size_t limit = workBudget / 2;
+  // One sweep over the nodes: each moves to where `target` puts it, if `judged` only where
+  // that raises (or keeps) the smallest scaled Jacobian of its cells; whether any moved by
+  // more than a millionth of its local cell size (and the work left is not spent).
+  auto sweep = [&](const auto& target, bool judged) {
     bool anyMoved = false;
     for (std::size_t local = 0; local < movableCount; ++local)
     {
-      if (neighboursOf[local].empty())
+      if (!stale[local] || neighboursOf[local].empty())
       {
         continue;
       }
+      if (work >= limit)
+      {
+        return false;
+      }
+      ++work;
+      stale[local] = 0;
       Point2& node = nodes[movable[local]];
       const Point2 before = node;
       const double worstBefore = worstCell(local);
@@ -326,10 +349,20 @@ std::vector<bool> SmoothInterior(std::vector<Point2>& nodes, const std::vector<s
       {
         continue;
       }
-      if (worstCell(local) < worstBefore)
+      if (judged && worstCell(local) < worstBefore)
       {
         node = before;
         continue;
+      }
+      if (node.x != before.x || node.y != before.y)
+      {
+        for (std::size_t c : cellsOf[local])
+        {
+          for (std::size_t other : movableOfCell[c])
+          {
+            stale[other] = 1;
+          }
+        }
       }
       if (Length(node - before) > 1e-6 * Length(nodes[neighboursOf[local][0]] - before))
       {
@@ -338,6 +371,15 @@ std::vector<bool> SmoothInterior(std::vector<Point2>& nodes, const std::vector<s
       }
     }
     return anyMoved;
+  };
+  // Each kind of step starts with every node to visit.
+  auto sweeps = [&](int count, const auto& target, bool judged) {
+    std::fill(stale.begin(), stale.end(), 1);
+    int done = 0;
+    for (; done < count && sweep(target, judged); ++done)
+    {
+    }
+    return done;
   };
   auto toCentroid = [&](std::size_t local, double, Point2& node) {
     Point2 centroid;
@@ -359,27 +401,61 @@ std::vector<bool> SmoothInterior(std::vector<Point2>& nodes, const std::vector<s
     {
       reach = std::max(reach, Length(nodes[neighbour] - node));
     }
+    work += UntanglingStepWork;
     node = UntangledPosition(nodes, movable[local], quads, cellsOf[local], reach);
     return true;
   };
-  auto laplacian = [&](int sweeps) {
-    int iteration = 0;
-    while (iteration++ < sweeps && sweep(toCentroid))
+  sweeps(iterations, toCentroid, true);
+  limit = workBudget;
+  // Cells the centroids left inverted: untangled, then smoothed again. An untangling step
+  // raises the smallest corner area of the node's cells (or leaves the node where it is),
+  // but neither judge of it mends every tangle: judged by the smallest scaled Jacobian
+  // (corner areas over edge lengths, which can fall while cells untangle, an edge growing)
+  // nodes stay where untangling would free their cells (6 of the property test's 12 faces
+  // with a flat or inverted quad), and unjudged, the smallest area rises while good cells
+  // turn over (a fan at a hole: 2 inverted quads became 36). The judged steps first; where
+  // cells stay inverted, the unjudged ones from the same start, and the better is kept.
+  auto invertedCells = [&]() {
+    return std::count_if(quads.begin(), quads.end(), [&](const Quad& q) {
+      return QuadScaledJacobian(nodes[q[0]], nodes[q[1]], nodes[q[2]], nodes[q[3]]) <= 0.0;
+    });
+  };
+  const int untanglingSweeps = std::min(iterations, UntanglingSweeps);
+  auto untangle = [&](bool judged) {
+    if (sweeps(untanglingSweeps, untangled, judged) > 0)
     {
+      sweeps(untanglingSweeps, toCentroid, true);
+    }
+    return invertedCells();
+  };
+  auto positions = [&]() {
+    std::vector<Point2> at(movableCount);
+    for (std::size_t local = 0; local < movableCount; ++local)
+    {
+      at[local] = nodes[movable[local]];
+    }
+    return at;
+  };
+  auto restore = [&](const std::vector<Point2>& at) {
+    for (std::size_t local = 0; local < movableCount; ++local)
+    {
+      nodes[movable[local]] = at[local];
     }
   };
-  laplacian(iterations);
-  // Cells the centroids left inverted: untangled, then smoothed again, in a few sweeps
-  // each (the linear program per tangled node costs hundreds of centroids).
-  const int sweeps = std::min(iterations, UntanglingSweeps);
-  bool untangling = false;
-  for (int iteration = 0; iteration < sweeps && sweep(untangled); ++iteration)
+  const std::vector<Point2> start = positions();
+  const std::vector<bool> movedBefore = moved;
+  const auto judgedInverted = untangle(true);
+  if (judgedInverted > 0)
   {
-    untangling = true;
-  }
-  if (untangling)
-  {
-    laplacian(sweeps);
+    const std::vector<Point2> judged = positions();
+    const std::vector<bool> judgedMoved = moved;
+    restore(start);
+    moved = movedBefore;
+    if (untangle(false) >= judgedInverted)
+    {
+      restore(judged);
+      moved = judgedMoved;
+    }
   }
   return moved;
 }

@@ -532,18 +532,6 @@ std::vector<std::vector<std::size_t>> BoundaryLoops(std::size_t pointCount,
 /// in cells.
 constexpr int TangleRings = 3;
 
-bool Inverted(const SubmapMesh& mesh, const Quad& quad)
-{
-  const std::vector<Point2>& n = mesh.nodes;
-  return QuadScaledJacobian(n[quad[0]], n[quad[1]], n[quad[2]], n[quad[3]]) <= 0.0;
-}
-
-std::size_t InvertedQuadsIn(const SubmapMesh& mesh, std::size_t firstQuad, std::size_t endQuad)
-{
-  return static_cast<std::size_t>(std::count_if(mesh.quads.begin() + static_cast<std::ptrdiff_t>(firstQuad),
-    mesh.quads.begin() + static_cast<std::ptrdiff_t>(endQuad), [&](const Quad& q) { return Inverted(mesh, q); }));
-}
-
 /// The smoother's work per pass over a face (SmoothInterior's units, a node's step each:
 /// some 0.2 µs): the faces' own smoothing shares it by their nodes, and the second pass
 /// around the quads still tangled has as much again. Without a bound a large tangled patch
@@ -570,7 +558,7 @@ std::size_t SmoothQuads(SubmapMesh& mesh, std::size_t firstQuad, const std::vect
       }
     }
   }
-  return InvertedQuadsIn(mesh, firstQuad, mesh.quads.size());
+  return FlatOrInvertedQuads(mesh.nodes, mesh.quads, firstQuad, mesh.quads.size());
 }
 
 /// The nodes within `rings` cells of an inverted quad, ascending, but those on the input
@@ -581,7 +569,7 @@ std::vector<std::size_t> NodesNearInvertedQuads(const SubmapMesh& mesh, int ring
   std::vector<bool> near(mesh.nodes.size(), false);
   for (std::size_t q = 0; q < mesh.quads.size(); ++q)
   {
-    const bool inverted = Inverted(mesh, mesh.quads[q]);
+    const bool inverted = IsFlatOrInverted(mesh.nodes, mesh.quads[q]);
     for (std::size_t node : mesh.quads[q])
     {
       quadsOf[node].push_back(q);
@@ -1071,7 +1059,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
     for (std::size_t f = 0; f < mesh.faceQuadEnd.size(); ++f)
     {
       const std::size_t first = f == 0 ? 0 : mesh.faceQuadEnd[f - 1];
-      mesh.faceInvertedQuads[f] = InvertedQuadsIn(mesh, first, mesh.faceQuadEnd[f]);
+      mesh.faceInvertedQuads[f] = FlatOrInvertedQuads(mesh.nodes, mesh.quads, first, mesh.faceQuadEnd[f]);
     }
   }
   mesh.seconds.fill = clock.Lap();

@@ -189,6 +189,18 @@ double QuadScaledJacobian(const Point2& a, const Point2& b, const Point2& c, con
     CornerJacobian(d, a, c) });
 }
 
+bool IsFlatOrInverted(const std::vector<Point2>& nodes, const Quad& quad)
+{
+  return QuadScaledJacobian(nodes[quad[0]], nodes[quad[1]], nodes[quad[2]], nodes[quad[3]]) <= 0.0;
+}
+
+std::size_t FlatOrInvertedQuads(
+  const std::vector<Point2>& nodes, const std::vector<Quad>& quads, std::size_t first, std::size_t end)
+{
+  return static_cast<std::size_t>(std::count_if(quads.begin() + static_cast<std::ptrdiff_t>(first),
+    quads.begin() + static_cast<std::ptrdiff_t>(end), [&](const Quad& q) { return IsFlatOrInverted(nodes, q); }));
+}
+
 double MinimumScaledJacobian(const std::vector<Point2>& nodes, const std::vector<Quad>& quads)
 {
   double minimum = 1.0;
@@ -415,18 +427,13 @@ std::vector<bool> SmoothInterior(std::vector<Point2>& nodes, const std::vector<s
   // with a flat or inverted quad), and unjudged, the smallest area rises while good cells
   // turn over (a fan at a hole: 2 inverted quads became 36). The judged steps first; where
   // cells stay inverted, the unjudged ones from the same start, and the better is kept.
-  auto invertedCells = [&]() {
-    return std::count_if(quads.begin(), quads.end(), [&](const Quad& q) {
-      return QuadScaledJacobian(nodes[q[0]], nodes[q[1]], nodes[q[2]], nodes[q[3]]) <= 0.0;
-    });
-  };
   const int untanglingSweeps = std::min(iterations, UntanglingSweeps);
   auto untangle = [&](bool judged) {
     if (sweeps(untanglingSweeps, untangled, judged) > 0)
     {
       sweeps(untanglingSweeps, toCentroid, true);
     }
-    return invertedCells();
+    return FlatOrInvertedQuads(nodes, quads, 0, quads.size());
   };
   auto positions = [&]() {
     std::vector<Point2> at(movableCount);

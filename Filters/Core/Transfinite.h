@@ -49,6 +49,13 @@ FilledPatch FillPatch(const std::array<std::vector<std::size_t>, 4>& sides, std:
 /// product over the product of its edge lengths; 1 for a square, ≤ 0 when inverted).
 double QuadScaledJacobian(const Point2& a, const Point2& b, const Point2& c, const Point2& d);
 
+/// Whether the quad is flat or inverted: its scaled Jacobian is 0 or below.
+bool IsFlatOrInverted(const std::vector<Point2>& nodes, const Quad& quad);
+
+/// How many of the quads [first, end) are flat or inverted.
+std::size_t FlatOrInvertedQuads(
+  const std::vector<Point2>& nodes, const std::vector<Quad>& quads, std::size_t first, std::size_t end);
+
 /// The smallest scaled Jacobian of the quads.
 double MinimumScaledJacobian(const std::vector<Point2>& nodes, const std::vector<Quad>& quads);
 

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace agstest
 {
@@ -159,6 +160,25 @@ ags::ConcavityOptions WithElementSize(double elementSize)
 ags::ConcavityResult Mark(const std::vector<ags::InputLoop>& loops, double elementSize)
 {
   return ags::MarkConcavity(ags::BuildFaces(loops, false), WithElementSize(elementSize));
+}
+
+std::vector<ags::Quad> GridQuads(std::size_t n, bool hole)
+{
+  std::vector<ags::Quad> quads;
+  const auto row = static_cast<std::uint32_t>(n + 1);
+  for (std::size_t j = 0; j < n; ++j)
+  {
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      if (hole && i == n / 2 && j == n / 2)
+      {
+        continue;
+      }
+      const auto a = static_cast<std::uint32_t>(j * (n + 1) + i);
+      quads.push_back({ a, a + 1, a + row + 1, a + row });
+    }
+  }
+  return quads;
 }
 
 std::size_t CountKind(const ags::MarkedLoop& loop, ags::VertexKind kind)

@@ -10,6 +10,7 @@
 #include "Concavity.h"
 #include "Faces.h"
 #include "Geometry.h"
+#include "Transfinite.h"
 
 #include <cstddef>
 #include <ostream>
@@ -106,6 +107,10 @@ ags::ConcavityOptions WithElementSize(double elementSize);
 
 /// BuildFaces (by containment) then MarkConcavity at the given element size.
 ags::ConcavityResult Mark(const std::vector<ags::InputLoop>& loops, double elementSize);
+
+/// An n x n grid of quads over [0, n]^2, counter-clockwise, nodes row by row; `hole` leaves
+/// out the middle quad (n odd).
+std::vector<ags::Quad> GridQuads(std::size_t n, bool hole = false);
 
 // ---- Queries on results ------------------------------------------------------------------
 

@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Places on the input boundary (PlaceAtArclength, InputBoundary::Follow) and the boundary of
 // a quad mesh (BoundaryCycles, PlaceCycle): where the input's own arrays reach the mesh.
+#include "CoreTestShapes.h"
 #include "InputBoundary.h"
 #include "MeshBoundary.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdint>
 #include <stdexcept>
 #include <vector>
 
@@ -33,27 +33,6 @@ ags::InputBoundaryLoop LoopThrough(const std::vector<ags::Vec3>& points)
 ags::InputBoundary Square()
 {
   return ags::InputBoundary({ LoopThrough({ { 0, 0, 0 }, { 5, 0, 0 }, { 10, 0, 0 }, { 10, 10, 0 }, { 0, 10, 0 } }) });
-}
-
-/// An n x n grid of quads over [0, n]^2, counter-clockwise, nodes row by row; `hole` leaves
-/// out the middle quad (n odd).
-std::vector<ags::Quad> Grid(std::size_t n, bool hole)
-{
-  std::vector<ags::Quad> quads;
-  for (std::size_t j = 0; j < n; ++j)
-  {
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      if (hole && i == n / 2 && j == n / 2)
-      {
-        continue;
-      }
-      const auto a = static_cast<std::uint32_t>(j * (n + 1) + i);
-      const auto row = static_cast<std::uint32_t>(n + 1);
-      quads.push_back({ a, a + 1, a + row + 1, a + row });
-    }
-  }
-  return quads;
 }
 
 /// The node marks of a grid: on its outer boundary, and round the hole.
@@ -145,7 +124,7 @@ TEST(InputBoundaryFollow, AnArcOfManySegments)
 
 TEST(BoundaryCycles, GridWithAHoleHasTwoWalksWithTheMeshOnTheirLeft)
 {
-  const std::vector<ags::Quad> quads = Grid(3, true);
+  const std::vector<ags::Quad> quads = agstest::GridQuads(3, true);
   const std::vector<ags::BoundaryCycle> cycles = ags::BoundaryCycles(quads, OnGridBoundary(3, true));
   ASSERT_EQ(cycles.size(), 2u);
   // The outer walk from node 0, counter-clockwise along the bottom row: 12 edges.
@@ -167,7 +146,7 @@ TEST(BoundaryCycles, GridWithAHoleHasTwoWalksWithTheMeshOnTheirLeft)
     }
   }
   // A strip one quad wide: its edges across join boundary nodes but have two quads.
-  EXPECT_EQ(ags::BoundaryCycles(Grid(1, false), { 1, 1, 1, 1 }).at(0).nodes.size(), 4u);
+  EXPECT_EQ(ags::BoundaryCycles(agstest::GridQuads(1), { 1, 1, 1, 1 }).at(0).nodes.size(), 4u);
 }
 
 TEST(BoundaryCycles, ABranchingBoundaryIsALogicError)
@@ -181,7 +160,7 @@ TEST(PlaceCycle, NodesBetweenKnownPlacesAreFoundOnTheInput)
 {
   // The 2 x 2 grid over the square [0, 10]^2 (nodes 5 apart), its corners known.
   const ags::InputBoundary square = Square();
-  const std::vector<ags::BoundaryCycle> cycles = ags::BoundaryCycles(Grid(2, false), OnGridBoundary(2, false));
+  const std::vector<ags::BoundaryCycle> cycles = ags::BoundaryCycles(agstest::GridQuads(2), OnGridBoundary(2, false));
   ASSERT_EQ(cycles.size(), 1u);
   const auto position = [](std::size_t n) { return ags::Vec3{ 5.0 * (n % 3), 5.0 * (n / 3), 0.0 }; };
   const auto corners = [](std::size_t n) {

@@ -2,6 +2,7 @@
 // Stage 4's core: corner picking, transfinite interpolation, primitives, interval
 // constraints, node alignment along chains of maps, frozen counts, smoothing and its work
 // bound, and the sharp turns as vertices (MeshSubmapWithSharpTurns).
+#include "CoreTestShapes.h"
 #include "PatchSplits.h"
 #include "SubmapMesher.h"
 #include "SubmapTopology.h"
@@ -630,22 +631,10 @@ TEST(SmoothInterior, ATangledPatchStopsAtItsBudget)
         static_cast<double>(j) + (interior ? 4.0 * random() : 0.0) });
     }
   }
-  std::vector<ags::Quad> quads;
-  for (std::size_t j = 0; j < n; ++j)
-  {
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      const std::size_t a = j * (n + 1) + i;
-      quads.push_back({ a, a + 1, a + n + 2, a + n + 1 });
-    }
-  }
-  auto inverted = [&]() {
-    return std::count_if(quads.begin(), quads.end(), [&](const ags::Quad& q) {
-      return ags::QuadScaledJacobian(nodes[q[0]], nodes[q[1]], nodes[q[2]], nodes[q[3]]) <= 0.0;
-    });
-  };
+  const std::vector<ags::Quad> quads = agstest::GridQuads(n);
+  auto inverted = [&]() { return ags::FlatOrInvertedQuads(nodes, quads, 0, quads.size()); };
   const auto before = inverted();
-  ASSERT_GT(before, static_cast<std::ptrdiff_t>(quads.size() / 4));
+  ASSERT_GT(before, quads.size() / 4);
   const std::vector<bool> moved = ags::SmoothInterior(nodes, movable, quads, 100, 1000);
   const auto movedCount = std::count(moved.begin(), moved.end(), true);
   EXPECT_GT(movedCount, 0);
@@ -660,6 +649,12 @@ struct RectangleWithBottomMiddle
   std::vector<bool> stageVertices{ true, false, true, true, true };
   std::vector<bool> sharpTurns{ false, true, false, false, false };
   std::vector<std::vector<std::size_t>> cycles{ { 0, 1, 2, 3, 4 } };
+
+  /// Its mesh by MeshSubmapWithSharpTurns.
+  ags::SubmapMesh Mesh(const ags::SubmapOptions& options, const ags::EdgeDescriber& describe = {}) const
+  {
+    return ags::MeshSubmapWithSharpTurns(this->points, this->stageVertices, this->sharpTurns, this->cycles, options, describe);
+  }
 };
 
 bool IsVertex(const ags::SubmapMesh& mesh, long long point)
@@ -671,8 +666,7 @@ TEST(MeshSubmapWithSharpTurns, APointTurningSharplyIsAVertex)
 {
   const RectangleWithBottomMiddle face;
   ags::SubmapOptions options;
-  const ags::SubmapMesh mesh =
-    ags::MeshSubmapWithSharpTurns(face.points, face.stageVertices, face.sharpTurns, face.cycles, options);
+  const ags::SubmapMesh mesh = face.Mesh(options);
   EXPECT_TRUE(IsVertex(mesh, 1));
   EXPECT_EQ(mesh.quads.size(), 8u);
   EXPECT_NEAR(MeshArea(mesh), 8.0, 1e-12);
@@ -689,8 +683,7 @@ TEST(MeshSubmapWithSharpTurns, WhereTheSharpTurnsLeaveNoCountsTheStagesVerticesM
     FrozenAt(face.points, options.elementSize, { { { 0, 1 }, 1 }, { { 1, 2 }, 1 }, { { 3, 4 }, 1 } });
   EXPECT_THROW(ags::MeshSubmap(face.points, { true, true, true, true, true }, face.cycles, options, describe),
     ags::InputError);
-  const ags::SubmapMesh mesh = ags::MeshSubmapWithSharpTurns(
-    face.points, face.stageVertices, face.sharpTurns, face.cycles, options, describe);
+  const ags::SubmapMesh mesh = face.Mesh(options, describe);
   EXPECT_FALSE(IsVertex(mesh, 1));
   EXPECT_EQ(mesh.quads.size(), 2u);
   EXPECT_NEAR(MeshArea(mesh), 8.0, 1e-12);
@@ -706,7 +699,7 @@ TEST(MeshSubmapWithSharpTurns, WhereTheStagesVerticesFailTooTheirErrorIsTheFaces
     face.points, options.elementSize, { { { 0, 1 }, 1 }, { { 1, 2 }, 1 }, { { 0, 2 }, 2 }, { { 3, 4 }, 1 } });
   try
   {
-    ags::MeshSubmapWithSharpTurns(face.points, face.stageVertices, face.sharpTurns, face.cycles, options, describe);
+    face.Mesh(options, describe);
     FAIL() << "no error";
   }
   catch (const ags::InputError& error)

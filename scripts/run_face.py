@@ -2,83 +2,110 @@
 """Runs the four stages on a face through the plugin (Concavity Marker, Notch Diagram Builder,
 Virtual Face Partitioner, Submap TFI Mesher), writes <name>_marked.vtp/.png,
 <name>_diagram.vtp, <name>_partition.vtp/.png and the quad mesh <name>_mesh.vtu/.vtp/.png,
-and prints the mesh's quality summary.
+and prints the mesh's quality summary. scripts/docs_images.py draws the documentation's
+pictures with the same functions.
 Usage: pvpython run_face.py PLUGIN.so FACE.vtp ELEMENT_SIZE OUTPUT_DIR"""
 import os
 import sys
 
-from paraview.simple import (ColorBy, Delete, MergeBlocks, GetActiveViewOrCreate, GetColorTransferFunction, Hide, LoadPlugin,
-                             Render, ResetCamera, SaveData, SaveScreenshot, Show, XMLPolyDataReader)
+from paraview import simple
 
-plugin, face_file, element_size, out_dir = sys.argv[1], sys.argv[2], float(sys.argv[3]), sys.argv[4]
-LoadPlugin(plugin, remote=False, ns=globals())
-name = os.path.splitext(os.path.basename(face_file))[0]
+#: The screenshots' size in pixels.
+RESOLUTION = [900, 600]
+#: The mesh's quality summary, in the stage-4 field data's names.
+SUMMARY = ("QuadCount", "MinScaledJacobian", "OrthogonalQuadPercent", "IrregularNodeCount", "IrregularNodePercent",
+           "MapFaceCount", "PrimitiveFaceCount", "SmoothedCellCount")
 
-face = XMLPolyDataReader(FileName=[face_file])
-marker = ConcavityMarker(Input=face, ElementSize=element_size)  # noqa: F821 (from LoadPlugin)
-marker.UpdatePipeline()
-counts = {n: marker.FieldData[n].GetRange()[0]
-          for n in ("ReflexCount", "ReflexCornerCount", "VirtualReflexCount", "CornerCount", "FaceCount")}
-print("%s at ElementSize %g: %s" % (name, element_size, ", ".join("%s %d" % kv for kv in counts.items())))
 
-vtp = os.path.join(out_dir, name + "_marked.vtp")
-SaveData(vtp, proxy=marker)
+def field_value(proxy, name):
+    return proxy.FieldData[name].GetRange()[0]
 
-view = GetActiveViewOrCreate("RenderView")
-view.ViewSize = [900, 600]
-view.OrientationAxesVisibility = 0
-display = Show(marker, view)
-ColorBy(display, ("POINTS", "VertexKind"))
-lut = GetColorTransferFunction("VertexKind")
-lut.InterpretValuesAsCategories = 1
-lut.Annotations = ["0", "boundary node", "1", "corner", "2", "reflex", "3", "virtual reflex"]
-lut.IndexedColors = [0.6, 0.6, 0.6, 0.2, 0.4, 0.9, 0.9, 0.1, 0.1, 1.0, 0.6, 0.0]
-display.SetScalarBarVisibility(view, True)
-display.PointSize = 10
-display.RenderPointsAsSpheres = 1
-display.LineWidth = 2
-view.CameraParallelProjection = 1
-ResetCamera(view)
-Render(view)
-png = os.path.join(out_dir, name + "_marked.png")
-SaveScreenshot(png, view, ImageResolution=[900, 600])
-print("wrote %s and %s" % (vtp, png))
 
-# Stages 2 and 3 with their defaults; the partition as ParaView shows it by default.
-diagram = NotchDiagramBuilder(Input=marker)  # noqa: F821 (from LoadPlugin)
-partition = VirtualFacePartitioner(Input=diagram)  # noqa: F821 (from LoadPlugin)
-partition.UpdatePipeline()
-print("%s: %d split lines, %d bridges, %d virtual faces (eqn 2 bounds %g .. %g)" % (
-    name, diagram.FieldData["SplitLineCount"].GetRange()[0], diagram.FieldData["BridgeCount"].GetRange()[0],
-    partition.FieldData["VirtualFaceCount"].GetRange()[0], partition.FieldData["LowerBound"].GetRange()[0],
-    partition.FieldData["UpperBound"].GetRange()[0]))
-outputs = [os.path.join(out_dir, name + suffix) for suffix in ("_diagram.vtp", "_partition.vtp", "_partition.png")]
-SaveData(outputs[0], proxy=diagram)
-SaveData(outputs[1], proxy=partition)
-Hide(marker, view)
-Show(partition, view)
-Render(view)
-SaveScreenshot(outputs[2], view, ImageResolution=[900, 600])
-print("wrote %s" % ", ".join(outputs))
+def four_stages(face, element_size):
+    """The four stages on the face's source, with their defaults; returns their proxies,
+    updated."""
+    marker = simple.ConcavityMarker(Input=face, ElementSize=element_size)
+    diagram = simple.NotchDiagramBuilder(Input=marker)
+    partition = simple.VirtualFacePartitioner(Input=diagram)
+    mesh = simple.SubmapTFIMesher(Input=partition)
+    mesh.UpdatePipeline()
+    return marker, diagram, partition, mesh
 
-# Stage 4: the quad mesh, shown as ParaView shows it by default (surface with edges,
-# coloured by VirtualFaceColor), and its quality summary from the filter's field data.
-mesh = SubmapTFIMesher(Input=partition)  # noqa: F821 (from LoadPlugin)
-mesh.UpdatePipeline()
-summary = {n: mesh.FieldData[n].GetRange()[0] for n in (
-    "QuadCount", "MinScaledJacobian", "OrthogonalQuadPercent", "IrregularNodeCount", "IrregularNodePercent",
-    "MapFaceCount", "PrimitiveFaceCount", "SmoothedCellCount")}
-print("%s mesh: %d quads, min scaled Jacobian %.3f, %.1f %% of quads within 5 degrees of orthogonal, "
-      "%d irregular interior nodes (%.1f %%), %d maps and %d primitives, %d cells smoothed" % (
-          name, summary["QuadCount"], summary["MinScaledJacobian"], summary["OrthogonalQuadPercent"],
-          summary["IrregularNodeCount"], summary["IrregularNodePercent"], summary["MapFaceCount"],
-          summary["PrimitiveFaceCount"], summary["SmoothedCellCount"]))
-meshes = [os.path.join(out_dir, name + suffix) for suffix in ("_mesh.vtp", "_mesh.vtu", "_mesh.png")]
-SaveData(meshes[0], proxy=mesh)
-SaveData(meshes[1], proxy=MergeBlocks(Input=mesh))  # an unstructured grid, for solvers' readers
-Hide(partition, view)
-Show(mesh, view)
-Render(view)
-SaveScreenshot(meshes[2], view, ImageResolution=[900, 600])
-print("wrote %s" % ", ".join(meshes))
-Delete(view)  # before exit: a late teardown of the GL context fails under Xvfb
+
+def new_view(resolution=RESOLUTION):
+    view = simple.CreateView("RenderView")
+    view.ViewSize = resolution
+    view.OrientationAxesVisibility = 0
+    view.CameraParallelProjection = 1
+    return view
+
+
+def show_marked(marker, view):
+    """Stage 1's nodes as spheres coloured by kind, with a legend."""
+    display = simple.Show(marker, view)
+    simple.ColorBy(display, ("POINTS", "VertexKind"))
+    lut = simple.GetColorTransferFunction("VertexKind")
+    lut.InterpretValuesAsCategories = 1
+    lut.Annotations = ["0", "boundary node", "1", "corner", "2", "reflex", "3", "virtual reflex"]
+    lut.IndexedColors = [0.6, 0.6, 0.6, 0.2, 0.4, 0.9, 0.9, 0.1, 0.1, 1.0, 0.6, 0.0]
+    display.SetScalarBarVisibility(view, True)
+    display.PointSize = 10
+    display.RenderPointsAsSpheres = 1
+    display.LineWidth = 2
+
+
+def show_default(proxy, view):
+    """As ParaView shows it by default (the partition and the mesh: coloured by
+    VirtualFaceColor, the mesh as a surface with edges)."""
+    simple.Show(proxy, view)
+
+
+def screenshot(view, shown, png, resolution=RESOLUTION):
+    """Shows `shown` alone in the view and saves it."""
+    for proxy in simple.GetSources().values():
+        simple.Hide(proxy, view)
+    shown(view)
+    simple.ResetCamera(view)
+    simple.Render(view)
+    simple.SaveScreenshot(png, view, ImageResolution=resolution)
+
+
+def main(plugin, face_file, element_size, out_dir):
+    simple.LoadPlugin(plugin, remote=False, ns=vars(simple))
+    name = os.path.splitext(os.path.basename(face_file))[0]
+    marker, diagram, partition, mesh = four_stages(simple.XMLPolyDataReader(FileName=[face_file]), element_size)
+    counts = {n: field_value(marker, n)
+              for n in ("ReflexCount", "ReflexCornerCount", "VirtualReflexCount", "CornerCount", "FaceCount")}
+    print("%s at ElementSize %g: %s" % (name, element_size, ", ".join("%s %d" % kv for kv in counts.items())))
+    view = new_view()
+    out = {suffix: os.path.join(out_dir, name + suffix) for suffix in (
+        "_marked.vtp", "_marked.png", "_diagram.vtp", "_partition.vtp", "_partition.png", "_mesh.vtp", "_mesh.vtu",
+        "_mesh.png")}
+    simple.SaveData(out["_marked.vtp"], proxy=marker)
+    screenshot(view, lambda v: show_marked(marker, v), out["_marked.png"])
+    print("wrote %s and %s" % (out["_marked.vtp"], out["_marked.png"]))
+
+    print("%s: %d split lines, %d bridges, %d virtual faces (eqn 2 bounds %g .. %g)" % (
+        name, field_value(diagram, "SplitLineCount"), field_value(diagram, "BridgeCount"),
+        field_value(partition, "VirtualFaceCount"), field_value(partition, "LowerBound"),
+        field_value(partition, "UpperBound")))
+    simple.SaveData(out["_diagram.vtp"], proxy=diagram)
+    simple.SaveData(out["_partition.vtp"], proxy=partition)
+    screenshot(view, lambda v: show_default(partition, v), out["_partition.png"])
+    print("wrote %s, %s, %s" % (out["_diagram.vtp"], out["_partition.vtp"], out["_partition.png"]))
+
+    summary = {n: field_value(mesh, n) for n in SUMMARY}
+    print("%s mesh: %d quads, min scaled Jacobian %.3f, %.1f %% of quads within 5 degrees of orthogonal, "
+          "%d irregular interior nodes (%.1f %%), %d maps and %d primitives, %d cells smoothed" % (
+              name, summary["QuadCount"], summary["MinScaledJacobian"], summary["OrthogonalQuadPercent"],
+              summary["IrregularNodeCount"], summary["IrregularNodePercent"], summary["MapFaceCount"],
+              summary["PrimitiveFaceCount"], summary["SmoothedCellCount"]))
+    simple.SaveData(out["_mesh.vtp"], proxy=mesh)
+    simple.SaveData(out["_mesh.vtu"], proxy=simple.MergeBlocks(Input=mesh))  # an unstructured grid, for solvers
+    screenshot(view, lambda v: show_default(mesh, v), out["_mesh.png"])
+    print("wrote %s, %s, %s" % (out["_mesh.vtp"], out["_mesh.vtu"], out["_mesh.png"]))
+    simple.Delete(view)  # before exit: a late teardown of the GL context fails under Xvfb
+
+
+if __name__ == "__main__":
+    main(sys.argv[1], sys.argv[2], float(sys.argv[3]), sys.argv[4])

@@ -87,6 +87,26 @@ set_tests_properties(Examples.SweepElementSize PROPERTIES
   PASS_REGULAR_EXPRESSION "wrote .*sweep_l_fillet.png"
   FAIL_REGULAR_EXPRESSION "Traceback;ERROR: "
   TIMEOUT 120)
+# The README's main command's script on a bundled face: every stage written, the mesh's
+# quality summary printed (the mesh of l_shape: 72 quads, all within 5 degrees).
+add_test(NAME Scripts.RunFace COMMAND ${AGS_PVPYTHON} "${PROJECT_SOURCE_DIR}/scripts/run_face.py" "${AGS_PLUGIN_FILE}"
+  "${PROJECT_SOURCE_DIR}/Data/l_shape.vtp" 5 "${PROJECT_BINARY_DIR}/Testing/Temporary")
+set_tests_properties(Scripts.RunFace PROPERTIES
+  ENVIRONMENT "${ags_python_env}"
+  PASS_REGULAR_EXPRESSION "l_shape mesh: 72 quads, min scaled Jacobian 1.000, 100.0 % .*wrote .*l_shape_mesh.png"
+  FAIL_REGULAR_EXPRESSION "Traceback;ERROR: "
+  LABELS render
+  TIMEOUT 120)
+# The documentation's pictures can be drawn (into the test's folder, not docs/images).
+file(MAKE_DIRECTORY "${PROJECT_BINARY_DIR}/Testing/Temporary/docs_images")
+add_test(NAME Scripts.DocsImages COMMAND ${AGS_PVPYTHON} "${PROJECT_SOURCE_DIR}/scripts/docs_images.py" "${AGS_PLUGIN_FILE}"
+  "${PROJECT_BINARY_DIR}/Testing/Temporary/docs_images")
+set_tests_properties(Scripts.DocsImages PROPERTIES
+  ENVIRONMENT "${ags_python_env}"
+  PASS_REGULAR_EXPRESSION "wrote .*mesh_plus_anisotropic.png"
+  FAIL_REGULAR_EXPRESSION "Traceback;ERROR: "
+  LABELS render
+  TIMEOUT 180)
 # examples/four_stages.pvsm: loaded as a user would, compared with its baseline.
 ags_add_pvpython_test(Examples.FourStagesState test_four_stages_state.py)
 set_tests_properties(Examples.FourStagesState PROPERTIES LABELS render)

@@ -12,17 +12,26 @@
 #include "vtkNotchDiagramBuilder.h"
 
 #include "vtkCamera.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
 #include "vtkLookupTable.h"
 #include "vtkNew.h"
+#include "vtkPNGReader.h"
+#include "vtkPointData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkRegressionTestImage.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
+#include "vtkWindowToImageFilter.h"
 
 #include <array>
+#include <cmath>
 #include <cstdlib>
+#include <cstring>
+#include <iostream>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace agstest
@@ -88,7 +97,62 @@ inline vtkSmartPointer<vtkNotchDiagramBuilder> DiagramPipeline(
   return diagram;
 }
 
-/// Renders on white with a parallel camera and compares with the baseline named by -V.
+/// The share of pixels an image's colours may move from its baseline's (edges drawn a pixel
+/// over; a face recoloured is a few percent of the image at least), as compare_images.py's.
+constexpr double MaxColourShareDifference = 0.005;
+
+/// Each colour's share of the image's pixels, by colour at 5 bits a channel.
+inline std::unordered_map<int, double> ColourShares(vtkImageData* image)
+{
+  std::unordered_map<int, double> shares;
+  vtkDataArray* scalars = image->GetPointData()->GetScalars();
+  const vtkIdType pixels = scalars->GetNumberOfTuples();
+  for (vtkIdType i = 0; i < pixels; ++i)
+  {
+    int colour = 0;
+    for (int channel = 0; channel < 3; ++channel)
+    {
+      colour = (colour << 5) | (static_cast<int>(scalars->GetComponent(i, channel)) >> 3);
+    }
+    shares[colour] += 1.0 / static_cast<double>(pixels);
+  }
+  return shares;
+}
+
+/// The share of pixels whose colour must change for the two images' colour counts to agree:
+/// 0 for the same colours in the same amounts, 1 for no colour in common. vtkImageDifference
+/// forgives any pixel a colour change below its threshold (105, summed over the channels),
+/// so a whole face redrawn in a neighbouring VirtualFaceColor passed vtkRegressionTestImage.
+inline double ColourShareDifference(vtkImageData* image, vtkImageData* baseline)
+{
+  std::unordered_map<int, double> shares = ColourShares(image);
+  for (const auto& [colour, share] : ColourShares(baseline))
+  {
+    shares[colour] -= share;
+  }
+  double moved = 0.0;
+  for (const auto& entry : shares)
+  {
+    moved += std::abs(entry.second);
+  }
+  return 0.5 * moved;
+}
+
+/// The baseline file named by -V.
+inline const char* BaselineArgument(int argc, char* argv[])
+{
+  for (int i = 1; i + 1 < argc; ++i)
+  {
+    if (std::strcmp(argv[i], "-V") == 0)
+    {
+      return argv[i + 1];
+    }
+  }
+  return nullptr;
+}
+
+/// Renders on white with a parallel camera and compares with the baseline named by -V: by
+/// vtkRegressionTestImage, then by the colours' shares.
 inline int RenderAndCompare(vtkRenderer* renderer, int argc, char* argv[])
 {
   renderer->SetBackground(1, 1, 1);
@@ -99,8 +163,26 @@ inline int RenderAndCompare(vtkRenderer* renderer, int argc, char* argv[])
   renderer->GetActiveCamera()->ParallelProjectionOn();
   renderer->ResetCamera();
   window->Render();
-  const int result = vtkRegressionTestImage(window);
-  return result == vtkRegressionTester::PASSED ? EXIT_SUCCESS : EXIT_FAILURE;
+  if (vtkRegressionTestImage(window) != vtkRegressionTester::PASSED)
+  {
+    return EXIT_FAILURE;
+  }
+  const char* baseline = BaselineArgument(argc, argv);
+  vtkNew<vtkWindowToImageFilter> screenshot;
+  screenshot->SetInput(window);
+  screenshot->Update();
+  vtkNew<vtkPNGReader> reader;
+  reader->SetFileName(baseline);
+  reader->Update();
+  const double moved = ColourShareDifference(screenshot->GetOutput(), reader->GetOutput());
+  std::cout << "colours' shares moved from " << baseline << "'s: " << 100.0 * moved << " %\n";
+  if (moved > MaxColourShareDifference)
+  {
+    std::cerr << "ERROR: " << 100.0 * moved << " % of the pixels are in other colours than " << baseline
+              << "'s (at most " << 100.0 * MaxColourShareDifference << " %)\n";
+    return EXIT_FAILURE;
+  }
+  return EXIT_SUCCESS;
 }
 
 } // namespace agstest

@@ -10,7 +10,7 @@ foreach (test_name IN ITEMS TestConcavityMarkerImage TestStageBaseline TestConca
   add_executable(${test_name} ${test_name}.cxx)
   target_link_libraries(${test_name} PRIVATE
     ArtGallerySubmap::Filters
-    VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML
+    VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML VTK::IOImage
     VTK::FiltersCore VTK::FiltersExtraction VTK::FiltersSources
     VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::TestingRendering)
   vtk_module_autoinit(TARGETS ${test_name} MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)

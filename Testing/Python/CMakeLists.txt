@@ -19,6 +19,8 @@ endfunction ()
 
 ags_add_pvpython_test(Python.MarkerFaces test_marker_faces.py)
 ags_add_pvpython_test(Python.ParaViewSimple test_paraview_simple.py)
+# The image comparison sees a face redrawn in a neighbouring colour.
+ags_add_pvpython_test(Python.CompareImages test_compare_images.py)
 set_tests_properties(Python.ParaViewSimple PROPERTIES LABELS render)
 ags_add_pvpython_test(Python.NotchDiagramFaces test_notch_diagram.py)
 ags_add_pvpython_test(Python.MultiloopFaces test_multiloop.py)

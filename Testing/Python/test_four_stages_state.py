@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """The state file examples/four_stages.pvsm loads (its data found under AGS_DATA, as on any
 machine), shows the four stages in four views of one layout, and looks as its baseline
-(Data/Baseline/FourStagesState.png, compared with vtkImageDifference)."""
+(Data/Baseline/FourStagesState.png: compare_images.py's image error and colours' shares)."""
 import os
 import sys
 import unittest
@@ -10,7 +10,7 @@ from paraview import servermanager, simple
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "Gui"))
-from compare_images import IMAGE_ERROR, image_error  # noqa: E402
+from compare_images import mismatch  # noqa: E402
 
 STATE = os.path.join(HERE, "..", "..", "examples", "four_stages.pvsm")
 BASELINE = os.path.join(os.environ["AGS_BASELINE"], "FourStagesState.png")
@@ -35,9 +35,8 @@ class FourStagesState(unittest.TestCase):
         for view in views:
             simple.Delete(view)  # before exit: left to it, Xvfb's GLX refuses the contexts' order
         simple.RemoveLayout(layouts[0])
-        if not os.path.exists(BASELINE):
-            self.fail("no baseline: inspect %s and copy it to %s" % (shot, BASELINE))
-        self.assertLess(image_error(shot, BASELINE), IMAGE_ERROR, "see " + shot)
+        why = mismatch(shot, BASELINE)
+        self.assertIsNone(why, why)
 
 
 if __name__ == "__main__":

@@ -6,19 +6,18 @@ Environment: AGS_PLUGIN (the plugin .so), AGS_DATA (Data/), AGS_BASELINE (Data/B
 AGS_TEMP (a writable folder). Needs an X display (run under xvfb-run).
 """
 import os
-import shutil
 import sys
 
 from paraview import servermanager
 from paraview.simple import (ColorBy, Delete, GetActiveViewOrCreate, GetColorTransferFunction, LoadPlugin,
                              MeshQuality, Render, ResetCamera, SaveScreenshot, Show, XMLPolyDataReader)
-from vtkmodules.vtkImagingCore import vtkImageDifference
-from vtkmodules.vtkIOImage import vtkPNGReader
 
 PLUGIN = os.environ["AGS_PLUGIN"]
 DATA = os.environ["AGS_DATA"]
 BASELINE = os.path.join(os.environ["AGS_BASELINE"], "paraview_ConcavityMarker_plate_two_slots.png")
 TEMP = os.environ["AGS_TEMP"]
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Gui"))
+from compare_images import mismatch  # noqa: E402
 passes = []
 failures = []
 
@@ -74,23 +73,8 @@ Render(view)
 screenshot = os.path.join(TEMP, "paraview_ConcavityMarker_plate_two_slots.png")
 SaveScreenshot(screenshot, view, ImageResolution=[600, 400])
 
-if not os.path.exists(BASELINE):
-    check(False, "no baseline %s: inspect %s, then copy it there" % (BASELINE, screenshot))
-else:
-    images = []
-    for path in (screenshot, BASELINE):
-        reader = vtkPNGReader()
-        reader.SetFileName(path)
-        reader.Update()
-        images.append(reader.GetOutput())
-    difference = vtkImageDifference()
-    difference.SetInputData(images[0])
-    difference.SetImageData(images[1])
-    difference.Update()
-    error = difference.GetThresholdedError()
-    check(error < 10.0, "screenshot matches the baseline (thresholded error %.2f)" % error)
-    if error >= 10.0:
-        shutil.copy(screenshot, os.path.join(TEMP, "paraview_ConcavityMarker_plate_two_slots.failed.png"))
+why = mismatch(screenshot, BASELINE)
+check(why is None, "screenshot matches the baseline" + ("" if why is None else ": " + why))
 
 # Stage 2 on the same face: the menu, the diagram's counts, the default colouring.
 prototype = servermanager.ProxyManager().GetPrototypeProxy("filters", "NotchDiagramBuilder")

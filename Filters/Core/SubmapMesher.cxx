@@ -7,6 +7,7 @@
 #include "PatchSplits.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -424,6 +425,66 @@ std::vector<double> PlaceNodes(const Curve& curve, int count, const EdgeDescript
   }
   positions.back() = length;
   return positions;
+}
+
+/// The centre of the circle inscribed in the triangle abc.
+Point2 Incentre(Point2 a, Point2 b, Point2 c)
+{
+  const double la = Length(c - b);
+  const double lb = Length(a - c);
+  const double lc = Length(b - a);
+  return (1.0 / (la + lb + lc)) * (la * a + lb * b + lc * c);
+}
+
+/// Candidate centres per side of the cuts' triangle (barycentric steps of 1/CentreSteps).
+constexpr int CentreSteps = 8;
+
+/// A triangle primitive's centre. Each corner's patch (corner, cut, centre, cut) is convex
+/// exactly when the centre lies beyond the line through its two cuts, so inside the
+/// triangle of the cuts when it turns as the face does. The incentre of the face's corners
+/// makes the spokes meet the sides near square where the cuts lie near the incircle's
+/// tangent points; where the counts put them elsewhere (a right-angled tip's patch 6 cells
+/// a side, its base corners' 3) it can leave a patch a dart, whose TFI folds. So the
+/// centre is the point of the cuts' triangle (on a barycentric grid, the incentre too)
+/// whose worst patch is best: by its smallest scaled Jacobian times the fourth root of its
+/// cells' mean width over length (spoke j has spokes[j] cells; corner j's patch has
+/// spokes[j - 1] cells along side j and spokes[j] along side j - 1), so that a centre
+/// pressed against a side, squeezing a patch's cells, does not win by its angles alone
+/// (arrow at 5: min scaled Jacobian 0.546 at the incentre, 0.707 by angles alone with cells
+/// 3:1 at the base, 0.696 so with 2:1; with the square root, 0.618).
+Point2 TriangleCentre(const std::array<Point2, 3>& corners, const std::array<Point2, 3>& cuts,
+  const std::array<int, 3>& spokes)
+{
+  const auto worstPatch = [&](Point2 centre) {
+    double worst = 1.0;
+    for (std::size_t j = 0; j < 3; ++j)
+    {
+      const std::size_t previous = (j + 2) % 3;
+      const double along = (Length(cuts[j] - corners[j]) + Length(cuts[previous] - centre)) / spokes[previous];
+      const double across = (Length(centre - cuts[j]) + Length(corners[j] - cuts[previous])) / spokes[j];
+      const double jacobian = QuadScaledJacobian(corners[j], cuts[j], centre, cuts[previous]);
+      worst = std::min(worst, jacobian * std::pow(std::min(along, across) / std::max(along, across), 0.25));
+    }
+    return worst;
+  };
+  Point2 best = Incentre(corners[0], corners[1], corners[2]);
+  double bestScore = worstPatch(best);
+  for (int i = 1; i < CentreSteps; ++i)
+  {
+    for (int j = 1; i + j < CentreSteps; ++j)
+    {
+      const Point2 centre = (1.0 / CentreSteps) *
+        (static_cast<double>(i) * cuts[0] + static_cast<double>(j) * cuts[1] +
+          static_cast<double>(CentreSteps - i - j) * cuts[2]);
+      const double score = worstPatch(centre);
+      if (score > bestScore)
+      {
+        best = centre;
+        bestScore = score;
+      }
+    }
+  }
+  return best;
 }
 
 double TwiceArea(const std::vector<Point2>& points, const std::vector<std::size_t>& loop)
@@ -995,17 +1056,8 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
       centre = (1.0 / static_cast<double>(k)) * centre;
       if (k == 3)
       {
-        // A triangle's centre at its incentre: the spokes to the cuts then meet the sides
-        // near square where the cuts lie near the incircle's tangent points.
-        double perimeter = 0.0;
-        centre = Point2{};
-        for (std::size_t j = 0; j < 3; ++j)
-        {
-          const double opposite = Length(mesh.nodes[sides[(j + 1) % 3].back()] - mesh.nodes[sides[(j + 1) % 3].front()]);
-          centre = centre + opposite * mesh.nodes[sides[j].front()];
-          perimeter += opposite;
-        }
-        centre = (1.0 / perimeter) * centre;
+        centre = TriangleCentre({ mesh.nodes[sides[0].front()], mesh.nodes[sides[1].front()], mesh.nodes[sides[2].front()] },
+          { mesh.nodes[cut[0]], mesh.nodes[cut[1]], mesh.nodes[cut[2]] }, { spoke[0], spoke[1], spoke[2] });
       }
       const std::size_t centreNode = mesh.nodes.size();
       mesh.nodes.push_back(centre);

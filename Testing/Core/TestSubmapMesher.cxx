@@ -342,6 +342,26 @@ TEST(MeshSubmap, ATriangleIsThreeQuadsAroundACentre)
   }
 }
 
+TEST(MeshSubmap, ARightAngledTipsTriangleHasConvexPatchesWithoutSmoothing)
+{
+  // The arrow's head: its counts (9 a leg, 12 the base) give the tip's patch 6 cells a side
+  // and the base corners' 3, far from the incircle's tangent points. With the centre at the
+  // incentre the tip's patch was a dart: its TFI folded (min scaled Jacobian -0.33 with no
+  // smoothing) and the smoothing left 0.55 at ElementSize 5, 0.17 at 0.625.
+  const std::vector<Point2> points{ { 60, 0 }, { 90, 30 }, { 60, 60 } };
+  for (double elementSize : { 5.0, 2.5, 0.625 })
+  {
+    ags::SubmapOptions options;
+    options.elementSize = elementSize;
+    options.smoothingThreshold = 0.0; // only inverted cells would be smoothed
+    const ags::SubmapMesh mesh = ags::MeshSubmap(points, std::vector<bool>(3, true), { { 0, 1, 2 } }, options);
+    ASSERT_EQ(mesh.faceTypes[0], ags::PatchType::Polygon);
+    EXPECT_EQ(std::count(mesh.smoothed.begin(), mesh.smoothed.end(), 1), 0) << elementSize;
+    EXPECT_GT(ags::MinimumScaledJacobian(mesh.nodes, mesh.quads), 0.55) << elementSize;
+    EXPECT_NEAR(MeshArea(mesh), 900.0, 1e-9);
+  }
+}
+
 TEST(MeshSubmap, AMeshPastMaximumNodeCountIsRefusedBeforeItIsBuilt)
 {
   // 6 x 6 at size 1e-9: about 3.6e19 nodes, refused from the interval targets.

@@ -593,6 +593,14 @@ std::vector<std::vector<std::size_t>> BoundaryLoops(std::size_t pointCount,
 /// in cells.
 constexpr int TangleRings = 3;
 
+/// Times a mesh with tangled quads is made again, its tangled faces' sizes halved.
+constexpr int RefiningRounds = 2;
+
+std::size_t TotalInvertedQuads(const SubmapMesh& mesh)
+{
+  return std::accumulate(mesh.faceInvertedQuads.begin(), mesh.faceInvertedQuads.end(), std::size_t{ 0 });
+}
+
 /// The smoother's work per pass over a face (SmoothInterior's units, a node's step each:
 /// some 0.2 µs): the faces' own smoothing shares it by their nodes, and the second pass
 /// around the quads still tangled has as much again. Without a bound a large tangled patch
@@ -832,13 +840,16 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
   };
   ReportProgress(progress, 0.07);
   const ItemNamer splitFaceName = [&](std::size_t f) { return nameOfFace(f); };
+  // Set once for every round below: maps that became primitives stay primitives.
+  std::vector<bool> noMap(topology.faces.size(), false);
+  // The mesh at the given edge sizes: counts, nodes, fill and smoothing.
+  const auto meshAtSizes = [&](const std::vector<EdgeDescription>& described) {
   // Maps whose opposite sides no integer counts make agree (a ring of maps around a split
   // bend, whose sides' edges close on themselves) become polygon primitives, whose spokes
   // give the counts room, until the counts exist or no map is left among the equalities
   // the error names (found as it names them): then that error is the face's. Counts the
   // user froze are not worked around: where a frozen edge is among those named, the error
   // is the user's to see.
-  std::vector<bool> noMap(topology.faces.size(), false);
   IntervalSetup setup;
   IntervalSolution solution;
   while (true)
@@ -1105,7 +1116,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
   // A face's own smoothing moves only its interior nodes, so a cell pinned by the nodes of
   // a split line (a fan towards a short side, a sliver at a concave fillet) may stay
   // tangled: then the nodes around it move, those inside split lines included.
-  if (std::accumulate(mesh.faceInvertedQuads.begin(), mesh.faceInvertedQuads.end(), std::size_t{ 0 }) > 0)
+  if (TotalInvertedQuads(mesh) > 0)
   {
     SmoothQuads(mesh, 0, NodesNearInvertedQuads(mesh, TangleRings), options.smoothingIterations, SmoothingWorkPerPass);
     for (std::size_t f = 0; f < mesh.faceQuadEnd.size(); ++f)
@@ -1115,6 +1126,43 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
     }
   }
   mesh.seconds.fill = clock.Lap();
+  return mesh;
+  };
+  SubmapMesh mesh = meshAtSizes(described);
+  // Quads the smoother leaves tangled are most often in faces too thin for their cells: a
+  // map one cell across between two arcs, every node on the boundary, where nothing may
+  // move. Their edges' sizes are halved (and those their counts chain to follow), and the
+  // mesh is made again while that leaves fewer such quads.
+  for (int round = 0; round < RefiningRounds && TotalInvertedQuads(mesh) > 0; ++round)
+  {
+    std::vector<EdgeDescription> refined = described;
+    for (std::size_t f = 0; f < mesh.faceInvertedQuads.size(); ++f)
+    {
+      if (mesh.faceInvertedQuads[f] > 0)
+      {
+        for (const EdgeUse& use : topology.faces[f].uses)
+        {
+          refined[use.edge].startSize = 0.5 * described[use.edge].startSize;
+          refined[use.edge].endSize = 0.5 * described[use.edge].endSize;
+        }
+      }
+    }
+    SubmapMesh finer;
+    try
+    {
+      finer = meshAtSizes(refined);
+    }
+    catch (const InputError&)
+    {
+      break; // past the node budget, say: the coarser mesh stands, with its warning
+    }
+    if (TotalInvertedQuads(finer) >= TotalInvertedQuads(mesh))
+    {
+      break;
+    }
+    mesh = std::move(finer);
+    described = std::move(refined);
+  }
   return mesh;
 }
 

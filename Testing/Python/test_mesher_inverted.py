@@ -117,6 +117,13 @@ class InvertedQuads(unittest.TestCase):
         counted, _ = self.check("Regression/arcs_inverted_quad", 0.5)
         self.assertEqual(counted, 0)
 
+    def test_a_face_too_thin_for_its_cells_is_meshed_finer(self):
+        # A filleted face of the property test (arcs:0:1:23152 of seed 1's 10^5) whose map
+        # below a round lobe was one cell across, every node on the boundary: one quad stayed
+        # turned over. Its virtual faces' sizes are halved and the mesh made again.
+        counted, _ = self.check("Regression/arcs_thin_map_refined", 0.5)
+        self.assertEqual(counted, 0)
+
     def test_a_face_the_smoother_cannot_untangle_yet(self):
         counted, warnings = self.check("Regression/star_inverted_quad", 0.5)
         self.assertGreater(counted, 0, "star_inverted_quad meshes cleanly now: pick another case for the warning")

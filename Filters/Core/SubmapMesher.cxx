@@ -843,7 +843,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
   // Set once for every round below: maps that became primitives stay primitives.
   std::vector<bool> noMap(topology.faces.size(), false);
   // The mesh at the given edge sizes: counts, nodes, fill and smoothing.
-  const auto meshAtSizes = [&](const std::vector<EdgeDescription>& described) {
+  const auto meshAtSizes = [&](const std::vector<EdgeDescription>& described, const ProgressCallback& progress) {
   // Maps whose opposite sides no integer counts make agree (a ring of maps around a split
   // bend, whose sides' edges close on themselves) become polygon primitives, whose spokes
   // give the counts room, until the counts exist or no map is left among the equalities
@@ -1128,7 +1128,9 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
   mesh.seconds.fill = clock.Lap();
   return mesh;
   };
-  SubmapMesh mesh = meshAtSizes(described);
+  SubmapMesh mesh = meshAtSizes(described, progress);
+  // A second making reads the abort flag as the first did, with the bar left at its end.
+  const ProgressCallback heldAtEnd = progress ? ProgressCallback([&](double) { return progress(1.0); }) : ProgressCallback{};
   // Quads the smoother leaves tangled are most often in faces too thin for their cells: a
   // map one cell across between two arcs, every node on the boundary, where nothing may
   // move. Their edges' sizes are halved (and those their counts chain to follow), and the
@@ -1150,7 +1152,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
     SubmapMesh finer;
     try
     {
-      finer = meshAtSizes(refined);
+      finer = meshAtSizes(refined, heldAtEnd);
     }
     catch (const InputError&)
     {

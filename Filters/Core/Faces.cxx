@@ -215,11 +215,13 @@ CGAL::Bbox_2 BoundingBox(const std::vector<Point2>& points)
   return CGAL::bbox_2(CgalBegin(points), CgalEnd(points));
 }
 
-/// Finds two touching segments among the given loops and throws InputError naming them.
-/// Consecutive segments of one loop share a vertex: there only a fold-back counts. With
-/// `acrossLoopsOnly`, pairs within one loop are skipped (those loops are known simple).
+/// Finds two touching segments among the given loops (in `frame`'s plane) and throws
+/// InputError naming them and where they meet, in the input's own coordinates (the plane's
+/// axes turn with the loops: a clockwise face's run the other way up). Consecutive segments
+/// of one loop share a vertex: there only a fold-back counts. With `acrossLoopsOnly`, pairs
+/// within one loop are skipped (those loops are known simple).
 void ReportCrossing(const std::vector<InputLoop>& loops, const std::vector<std::size_t>& members,
-  const std::vector<const std::vector<Point2>*>& polygons, bool acrossLoopsOnly)
+  const std::vector<const std::vector<Point2>*>& polygons, const PlaneFrame& frame, bool acrossLoopsOnly)
 {
   // A box's info is a segment's global index; `firstSegment` maps it back to its loop.
   std::vector<std::size_t> firstSegment{ 0 };
@@ -267,8 +269,9 @@ void ReportCrossing(const std::vector<InputLoop>& loops, const std::vector<std::
         at = overlap->source();
       }
     }
+    const Vec3 meeting = frame.ToSpace({ at.x(), at.y() });
     std::ostringstream place;
-    place << "at (" << at.x() << ", " << at.y() << ") in the face's plane";
+    place << "at (" << meeting.x << ", " << meeting.y << ", " << meeting.z << ")";
     const std::string where = place.str();
     const std::string first = LoopName(loops, members[s.member]);
     if (s.member == t.member)
@@ -353,7 +356,7 @@ struct BoxOverlaps
 
 /// Throws when a loop of the cluster is not simple or two of its loops touch or cross.
 void CheckCrossings(const std::vector<InputLoop>& loops, const std::vector<std::size_t>& members,
-  const std::vector<std::vector<Point2>>& planar, const BoxOverlaps& overlaps)
+  const std::vector<std::vector<Point2>>& planar, const PlaneFrame& frame, const BoxOverlaps& overlaps)
 {
   // CGAL's sweep decides simplicity with little memory; the box search that names the
   // offending edges runs only when a loop is not simple.
@@ -367,7 +370,7 @@ void CheckCrossings(const std::vector<InputLoop>& loops, const std::vector<std::
     std::transform(poly.begin(), poly.end(), std::back_inserter(points), &ToCgal);
     if (!CGAL::is_simple_2(points.begin(), points.end(), Kernel()))
     {
-      ReportCrossing(loops, { members[m] }, { &poly }, false);
+      ReportCrossing(loops, { members[m] }, { &poly }, frame, false);
       throw InputError(LoopName(loops, members[m]) + " is not a simple polygon");
     }
   }
@@ -384,7 +387,7 @@ void CheckCrossings(const std::vector<InputLoop>& loops, const std::vector<std::
   }
   if (!candidates.empty())
   {
-    ReportCrossing(loops, candidates, polygons, true);
+    ReportCrossing(loops, candidates, polygons, frame, true);
   }
 }
 
@@ -609,7 +612,7 @@ std::vector<Face> BuildFaces(
       bounds[m] = BoundingBox(pts);
     }
     const BoxOverlaps overlaps(bounds);
-    CheckCrossings(loops, members, planar, overlaps);
+    CheckCrossings(loops, members, planar, cluster.frame, overlaps);
 
     // Containment, among the loops whose bounding box holds or lies in another's: the
     // innermost loop around each (`enclosing`, members' indices), from one sweep.

@@ -122,6 +122,16 @@ INSTANTIATE_TEST_SUITE_P(InputContract, BadLoop,
     BadLoopCase{ "TooLargeForDoubles", Loop(Rectangle(0, 0, 1e120, 1e120)), "double precision" }),
   [](const ::testing::TestParamInfo<BadLoopCase>& test) { return test.param.name; });
 
+TEST(BadLoopMessage, SaysWhereEdgesCrossInTheInputsCoordinates)
+{
+  // A clockwise bow-tie in the plane z = 3: the face's own plane runs the other way up
+  // (its y axis is the input's -y), but the message gives the crossing as the input has it.
+  const std::string message =
+    BuildFacesError({ Loop({ { 0, 0 }, { 0, 20 }, { 10, 0 }, { 10, 10 } }, Rotated({ 0, 0, 1 }, 0.0, { 0, 0, 3 })) });
+  EXPECT_TRUE(Contains(message, "intersects itself")) << message;
+  EXPECT_TRUE(Contains(message, "at (6.66667, 6.66667, 3)")) << message;
+}
+
 TEST(LoopSizes, LoopsAsSmallOrAsLargeAsTheRangeAllowsAreMeasuredWithoutUnderflow)
 {
   // Squared coordinates of these would underflow to 0 or overflow to inf: the area check

@@ -1133,16 +1133,31 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
   const ProgressCallback heldAtEnd = progress ? ProgressCallback([&](double) { return progress(1.0); }) : ProgressCallback{};
   // Quads the smoother leaves tangled are most often in faces too thin for their cells: a
   // map one cell across between two arcs, every node on the boundary, where nothing may
-  // move. Their edges' sizes are halved (and those their counts chain to follow), and the
-  // mesh is made again while that leaves fewer such quads.
+  // move. The edges' sizes of the tangled faces and of the faces beside them (whose nodes
+  // on the split lines pin the tangle) are halved, those their counts chain to follow, and
+  // the mesh is made again while that leaves fewer such quads (on the property test's 10^5
+  // faces: 117 with an inverted quad, 79 with the tangled faces alone, 68 with their
+  // neighbours, 65 with the whole face halved).
   for (int round = 0; round < RefiningRounds && TotalInvertedQuads(mesh) > 0; ++round)
   {
-    std::vector<EdgeDescription> refined = described;
+    std::vector<bool> ofTangledFace(described.size(), false);
     for (std::size_t f = 0; f < mesh.faceInvertedQuads.size(); ++f)
     {
       if (mesh.faceInvertedQuads[f] > 0)
       {
         for (const EdgeUse& use : topology.faces[f].uses)
+        {
+          ofTangledFace[use.edge] = true;
+        }
+      }
+    }
+    std::vector<EdgeDescription> refined = described;
+    for (const TopologyFace& face : topology.faces)
+    {
+      const auto& uses = face.uses;
+      if (std::any_of(uses.begin(), uses.end(), [&](const EdgeUse& use) { return ofTangledFace[use.edge]; }))
+      {
+        for (const EdgeUse& use : uses)
         {
           refined[use.edge].startSize = 0.5 * described[use.edge].startSize;
           refined[use.edge].endSize = 0.5 * described[use.edge].endSize;

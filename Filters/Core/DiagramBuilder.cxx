@@ -33,7 +33,7 @@ DiagramBuilder::DiagramBuilder(const MarkedFace& face, const NotchDiagramOptions
   , Edges(face, frozenLoops, frozenEdges)
   , MaxResolvedAngle(180.0 + options.splitAngleTolerance)
   , MinEndDistance(options.minEdgeEndDistance < 0 ? options.elementSize : options.minEdgeEndDistance)
-  , Tree(this->Edges.AllSegments())
+  , Tree(this->Edges.AllSegments(), [this](std::size_t s) { return this->ReachOfSegment(s); })
 {
   ReportProgress(progress, 0.07);
   const std::size_t nodes = this->Edges.NodeCount();
@@ -127,6 +127,57 @@ bool DiagramBuilder::MayResolve(std::size_t g, Point2 low, Point2 high) const
     insideLast = insideLast || Cross(d, rays.last) >= -margin;
   }
   return insideFirst && insideLast;
+}
+
+SegmentTree::Reach DiagramBuilder::ReachOfSegment(std::size_t s) const
+{
+  SegmentTree::Reach reach;
+  const Segment2& segment = this->Edges.Segment(s);
+  reach.low = { std::min(segment.a.x, segment.b.x), std::min(segment.a.y, segment.b.y) };
+  reach.high = { std::max(segment.a.x, segment.b.x), std::max(segment.a.y, segment.b.y) };
+  // At a node far end, |cos| to its two edges sums to at least |sin| of the angle between
+  // them, whatever the line's direction (with a margin over rounding).
+  const auto addNode = [&](std::size_t node) {
+    const Point2 p = this->Edges.Position(node);
+    reach.low = { std::min(reach.low.x, p.x), std::min(reach.low.y, p.y) };
+    reach.high = { std::max(reach.high.x, p.x), std::max(reach.high.y, p.y) };
+    const auto edges = this->Edges.EdgesAt(node);
+    reach.endTermFloor =
+      std::min(reach.endTermFloor, std::max(0.0, std::fabs(Cross(Unit(edges.first), Unit(edges.second))) - 1e-9));
+  };
+  // The nodes CandidatesOfSegment may take: s itself as a reflex vertex, a foot on a
+  // vertex at either end, and the ends of the edge where a foot may not be a pair vertex.
+  for (const std::size_t node : { s, this->Edges.Next(s) })
+  {
+    if (IsVertexKind(this->Edges.Node(node).kind))
+    {
+      addNode(node);
+    }
+  }
+  if (this->Edges.EdgeHasEndsAt(s))
+  {
+    addNode(this->Edges.EdgeFirstNode(s));
+    addNode(this->Edges.EdgeLastNode(s));
+  }
+  const Point2 d = segment.b - segment.a;
+  reach.normals = SegmentTree::DirectionBit({ -d.y, d.x });
+  return reach;
+}
+
+bool DiagramBuilder::MayBeat(std::size_t g, double angleFloor, Point2 low, Point2 high,
+  const SegmentTree::Reach& reach, double threshold) const
+{
+  const Point2 v = this->Edges.Position(g);
+  const double perLength = this->Options.lengthWeight / this->Edges.CharacteristicLength;
+  if (angleFloor + this->Options.angleWeight * reach.endTermFloor +
+      perLength * SegmentTree::DistanceToBox(v, reach.low, reach.high) <= threshold)
+  {
+    return true;
+  }
+  // A foot inside a segment adds no angle term at its end, but it lies on the segment and
+  // its line runs along the segment's normal (the direction test last: it costs most).
+  return angleFloor + perLength * SegmentTree::DistanceToBox(v, low, high) <= threshold &&
+    (reach.normals & SegmentTree::DirectionsTowardBox(v, low, high)) != 0;
 }
 
 std::pair<Point2, Point2> DiagramBuilder::SectorBox(std::size_t g, double radius) const
@@ -334,10 +385,16 @@ std::optional<Ranked> DiagramBuilder::NearestCandidate(std::size_t g, double ang
   const Point2 v = this->Edges.Position(g);
   const double lc = this->Edges.CharacteristicLength;
   const double lengthWeight = std::max(this->Options.lengthWeight, 1e-12);
-  const auto keep = [&](Point2 low, Point2 high) { return this->MayResolve(g, low, high); };
   cursor.Reset(v);
   found.clear();
   std::optional<Ranked> best;
+  // Subtrees whose W bound is clearly above the best's (by more than the 1e-9 at which W
+  // are compared) cannot give the winner: skipped once a best is found.
+  const auto keep = [&](Point2 low, Point2 high, const SegmentTree::Reach* reach) {
+    return this->MayResolve(g, low, high) &&
+      (!reach || !best ||
+        this->MayBeat(g, angleFloor, low, high, *reach, best->factor + 1e-8 * (1.0 + std::fabs(best->factor))));
+  };
   // Beyond this distance no candidate can beat the best (W is at least the angle floor
   // plus the length term; with a margin over the 1e-9 at which W are compared).
   double beatable = HUGE_VAL;
@@ -377,6 +434,7 @@ std::optional<Ranked> DiagramBuilder::NearestCandidate(std::size_t g, double ang
         if (this->Visible(g, entry.end))
         {
           best = entry;
+          cursor.Narrow();
           beatable = (1.0 + 1e-9) * (entry.factor + 1e-8 * (1.0 + std::fabs(entry.factor)) - angleFloor) * lc /
             lengthWeight;
           break;

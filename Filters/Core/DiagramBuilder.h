@@ -195,6 +195,15 @@ private:
   /// Whether a box may hold points in the directions that resolve reflex node g (a
   /// conservative test: the two half-planes of a sector up to a half-turn, with a margin).
   bool MayResolve(std::size_t g, Point2 low, Point2 high) const;
+  /// Where the far ends that CandidatesOfSegment may take from segment s lie, the least
+  /// angle term at the nodes among them, and the direction of the segment's normal (the
+  /// line to a foot runs along it).
+  SegmentTree::Reach ReachOfSegment(std::size_t s) const;
+  /// Whether a subtree of boxes [low, high] and `reach` may give reflex node g a line with
+  /// a W below `threshold` (a lower bound: the angle floor at g, the least angle term at
+  /// the far end, zero for a foot inside a segment, and the length to the nearest point).
+  bool MayBeat(std::size_t g, double angleFloor, Point2 low, Point2 high, const SegmentTree::Reach& reach,
+    double threshold) const;
   /// The W of the line from g to `end` when that line is admissible and its W is below
   /// `below` (with keepCandidates, every admissible line counts).
   std::optional<double> Evaluate(std::size_t g, const FarEnd& end, double below) const;

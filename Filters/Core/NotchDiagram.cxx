@@ -295,7 +295,7 @@ NotchDiagram BuildNotch(DiagramBuilder& builder)
       const auto sector = builder.SectorBox(g, radius);
       // The reflex vertices in the sector's box, met through the tree in the resolving
       // directions only (the order does not matter: the pairs are sorted below).
-      const auto keep = [&](Point2 low, Point2 high) {
+      const auto keep = [&](Point2 low, Point2 high, const SegmentTree::Reach*) {
         return BoxesMeet({ low, high }, sector.first, sector.second) && builder.MayResolve(g, low, high);
       };
       const double reach = (1.0 + 1e-8) * radius + 1e-12 * (std::fabs(v.x) + std::fabs(v.y));

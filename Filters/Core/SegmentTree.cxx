@@ -9,6 +9,9 @@ namespace ags
 namespace
 {
 constexpr std::uint32_t LeafSize = 4;
+// Below this depth boxes are cut at their middle, deeper at the median: the depth stays
+// within MiddleCutDepth + log2 of the segments, inside the walks' fixed stacks.
+constexpr std::uint32_t MiddleCutDepth = 48;
 }
 
 SegmentTree::SegmentTree(const std::vector<Segment2>& segments)
@@ -27,10 +30,10 @@ SegmentTree::SegmentTree(const std::vector<Segment2>& segments)
   }
   this->Nodes.reserve(2 * segments.size() / LeafSize + 2);
   this->Nodes.emplace_back();
-  this->Build(0, 0, static_cast<std::uint32_t>(segments.size()));
+  this->Build(0, 0, static_cast<std::uint32_t>(segments.size()), 0);
 }
 
-void SegmentTree::Build(std::uint32_t node, std::uint32_t first, std::uint32_t last)
+void SegmentTree::Build(std::uint32_t node, std::uint32_t first, std::uint32_t last, std::uint32_t depth)
 {
   Point2 low{ HUGE_VAL, HUGE_VAL };
   Point2 high{ -HUGE_VAL, -HUGE_VAL };
@@ -48,21 +51,44 @@ void SegmentTree::Build(std::uint32_t node, std::uint32_t first, std::uint32_t l
     this->Nodes[node].count = last - first;
     return;
   }
-  // Halve at the median of the box centres along the longer side.
-  const bool alongX = high.x - low.x >= high.y - low.y;
-  const std::uint32_t middle = first + (last - first) / 2;
-  std::nth_element(this->Order.begin() + first, this->Order.begin() + middle, this->Order.begin() + last,
-    [&](std::uint32_t i, std::uint32_t j) {
-      const Segment2& a = this->Boxes[i];
-      const Segment2& b = this->Boxes[j];
-      return alongX ? a.a.x + a.b.x < b.a.x + b.b.x : a.a.y + a.b.y < b.a.y + b.b.y;
-    });
+  // Cut the longer side of the box centres' extent at its middle, not at the median centre:
+  // where a dense loop (a round plate's rim of 10^5 segments) shares a box with sparse ones
+  // (its holes), the median follows the dense loop and leaves the sparse ones in boxes as
+  // large as the plate for many levels. The median stays the fallback where the middle
+  // would leave a side empty, and deep down (a tiny feature far from the rest may need
+  // many middle cuts).
+  Point2 centreLow{ HUGE_VAL, HUGE_VAL };
+  Point2 centreHigh{ -HUGE_VAL, -HUGE_VAL };
+  for (std::uint32_t k = first; k < last; ++k)
+  {
+    const Segment2& box = this->Boxes[this->Order[k]];
+    const Point2 centre{ box.a.x + box.b.x, box.a.y + box.b.y }; // doubled, as compared below
+    centreLow = { std::min(centreLow.x, centre.x), std::min(centreLow.y, centre.y) };
+    centreHigh = { std::max(centreHigh.x, centre.x), std::max(centreHigh.y, centre.y) };
+  }
+  const bool alongX = centreHigh.x - centreLow.x >= centreHigh.y - centreLow.y;
+  const auto doubledCentre = [&](std::uint32_t i) {
+    const Segment2& box = this->Boxes[i];
+    return alongX ? box.a.x + box.b.x : box.a.y + box.b.y;
+  };
+  const double cut = alongX ? 0.5 * (centreLow.x + centreHigh.x) : 0.5 * (centreLow.y + centreHigh.y);
+  auto middle = depth < MiddleCutDepth
+    ? static_cast<std::uint32_t>(std::partition(this->Order.begin() + first, this->Order.begin() + last,
+                                   [&](std::uint32_t i) { return doubledCentre(i) < cut; }) -
+        this->Order.begin())
+    : first;
+  if (middle == first || middle == last)
+  {
+    middle = first + (last - first) / 2;
+    std::nth_element(this->Order.begin() + first, this->Order.begin() + middle, this->Order.begin() + last,
+      [&](std::uint32_t i, std::uint32_t j) { return doubledCentre(i) < doubledCentre(j); });
+  }
   const auto left = static_cast<std::uint32_t>(this->Nodes.size());
   this->Nodes[node].left = left;
   this->Nodes.emplace_back();
   this->Nodes.emplace_back();
-  this->Build(left, first, middle);
-  this->Build(left + 1, middle, last);
+  this->Build(left, first, middle, depth + 1);
+  this->Build(left + 1, middle, last, depth + 1);
 }
 
 } // namespace ags

@@ -25,12 +25,102 @@ class SegmentTree
 public:
   static constexpr std::size_t NoSegment = static_cast<std::size_t>(-1);
 
+  /// Where the far ends a segment may give a search lie, and what bounds their cost from
+  /// below, merged over each subtree so that the search can skip a whole subtree that
+  /// cannot beat its best line.
+  struct Reach
+  {
+    Point2 low{ HUGE_VAL, HUGE_VAL }; ///< a box holding every far end the segments may give
+    Point2 high{ -HUGE_VAL, -HUGE_VAL };
+    double endTermFloor = HUGE_VAL; ///< the least angle term at a node among those ends
+    std::uint64_t normals = 0;      ///< the directions of the segments' normals (DirectionBit)
+    void Merge(const Reach& o)
+    {
+      this->low = { std::min(this->low.x, o.low.x), std::min(this->low.y, o.low.y) };
+      this->high = { std::max(this->high.x, o.high.x), std::max(this->high.y, o.high.y) };
+      this->endTermFloor = std::min(this->endTermFloor, o.endTermFloor);
+      this->normals |= o.normals;
+    }
+  };
+
   explicit SegmentTree(const std::vector<Segment2>& segments);
+  /// With each subtree's Reach merged from `reachOf(s)` of its segments.
+  template <typename ReachOf>
+  SegmentTree(const std::vector<Segment2>& segments, ReachOf&& reachOf)
+    : SegmentTree(segments)
+  {
+    this->Reaches.resize(this->Nodes.size());
+    // Children come after their parent: merged from the last node back.
+    for (std::size_t n = this->Nodes.size(); n-- > 0;)
+    {
+      const Node& node = this->Nodes[n];
+      Reach& reach = this->Reaches[n];
+      if (node.count == 0)
+      {
+        reach = this->Reaches[node.left];
+        reach.Merge(this->Reaches[node.left + 1]);
+        continue;
+      }
+      for (std::uint32_t k = node.first; k < node.first + node.count; ++k)
+      {
+        reach.Merge(reachOf(static_cast<std::size_t>(this->Order[k])));
+      }
+    }
+  }
+
+  static double DistanceToBox(Point2 p, Point2 low, Point2 high)
+  {
+    const double dx = std::max({ low.x - p.x, 0.0, p.x - high.x });
+    const double dy = std::max({ low.y - p.y, 0.0, p.y - high.y });
+    return std::sqrt(dx * dx + dy * dy);
+  }
+
+  /// The bit of a line's direction `d` among 64 equal sectors of pseudo-angle over a
+  /// half-turn (a line and its reverse share one).
+  static std::uint64_t DirectionBit(Point2 d)
+  {
+    return std::uint64_t{ 1 } << SectorOf(HalfTurnOf(PseudoAngle({ 1.0, 0.0 }, d)));
+  }
+  /// The bits of every line direction from `from` to a point of the box [low, high], and
+  /// of the sectors beside them (a margin far above rounding); all of them when the box
+  /// holds `from`.
+  static std::uint64_t DirectionsTowardBox(Point2 from, Point2 low, Point2 high)
+  {
+    if (from.x >= low.x && from.x <= high.x && from.y >= low.y && from.y <= high.y)
+    {
+      return ~std::uint64_t{ 0 };
+    }
+    // A box beside the point spans less than a half-turn (pseudo-angle 2): its directions
+    // run from the corner turned least from the first corner to the one turned most.
+    const Point2 corners[4] = { low - from, high - from, Point2{ low.x, high.y } - from,
+      Point2{ high.x, low.y } - from };
+    const double reference = PseudoAngle({ 1.0, 0.0 }, corners[0]);
+    double least = 0.0;
+    double greatest = 0.0;
+    for (const Point2& corner : corners)
+    {
+      double turn = PseudoAngle({ 1.0, 0.0 }, corner) - reference;
+      turn = turn > 2.0 ? turn - 4.0 : (turn <= -2.0 ? turn + 4.0 : turn);
+      least = std::min(least, turn);
+      greatest = std::max(greatest, turn);
+    }
+    const int first = SectorOf(HalfTurnOf(reference + least + (reference + least < 0.0 ? 4.0 : 0.0))) - 1;
+    const int span = static_cast<int>((greatest - least) * 32.0) + 4;
+    if (span >= 64)
+    {
+      return ~std::uint64_t{ 0 };
+    }
+    const std::uint64_t run = (std::uint64_t{ 1 } << span) - 1;
+    const int shift = (first + 64) % 64;
+    return shift == 0 ? run : (run << shift) | (run >> (64 - shift));
+  }
 
   /// A walk from one point, nearest first: each call of Next gives the next segment whose
   /// bounding box lies within `reach` of the point, in increasing order of that distance,
-  /// among the subtrees and segments whose box `keep(low, high)` accepts. A later call may
-  /// reach farther. One cursor per thread; Reset reuses its memory.
+  /// among the subtrees and segments whose box `keep(low, high, reach)` accepts (`reach`:
+  /// the subtree's Reach, null for a segment or a tree without them). A later call may
+  /// reach farther, and after Narrow, subtrees accepted before are tested again when met.
+  /// One cursor per thread; Reset reuses its memory.
   class Cursor
   {
   public:
@@ -42,11 +132,14 @@ public:
     {
       this->From = from;
       this->Heap.clear();
+      this->Epoch = 1;
       if (!this->Tree.Nodes.empty())
       {
-        this->Push(0, false);
+        this->Push(0, 0);
       }
     }
+    /// `keep` has become stricter (the search found a better line).
+    void Narrow() { ++this->Epoch; }
     template <typename Keep>
     std::size_t Next(double reach, Keep&& keep)
     {
@@ -60,7 +153,7 @@ public:
           return item.index;
         }
         const Node& node = this->Tree.Nodes[item.index];
-        if (!item.kept && !keep(node.low, node.high))
+        if (item.keptAt != this->Epoch && !keep(node.low, node.high, this->Tree.ReachOf(item.index)))
         {
           continue;
         }
@@ -70,9 +163,9 @@ public:
           for (const std::uint32_t child : { node.left, node.left + 1 })
           {
             const Node& c = this->Tree.Nodes[child];
-            if (keep(c.low, c.high))
+            if (keep(c.low, c.high, this->Tree.ReachOf(child)))
             {
-              this->Push(child, true);
+              this->Push(child, this->Epoch);
             }
           }
           continue;
@@ -81,9 +174,9 @@ public:
         {
           const std::uint32_t s = this->Tree.Order[k];
           const Segment2& box = this->Tree.Boxes[s];
-          if (keep(box.a, box.b))
+          if (keep(box.a, box.b, static_cast<const Reach*>(nullptr)))
           {
-            this->Heap.push_back({ BoxDistance(box.a, box.b), s, true, true });
+            this->Heap.push_back({ BoxDistance(box.a, box.b), s, this->Epoch, true });
             std::push_heap(this->Heap.begin(), this->Heap.end(), std::greater<Item>());
           }
         }
@@ -96,24 +189,20 @@ public:
     {
       double distance;
       std::uint32_t index;
+      std::uint16_t keptAt; ///< the Epoch at which `keep` accepted its box (0: not tested)
       bool isSegment;
-      bool kept; ///< `keep` accepted its box when it was pushed
       bool operator>(const Item& o) const { return this->distance > o.distance; }
     };
-    double BoxDistance(Point2 low, Point2 high) const
-    {
-      const double dx = std::max({ low.x - this->From.x, 0.0, this->From.x - high.x });
-      const double dy = std::max({ low.y - this->From.y, 0.0, this->From.y - high.y });
-      return std::sqrt(dx * dx + dy * dy);
-    }
-    void Push(std::uint32_t node, bool kept)
+    double BoxDistance(Point2 low, Point2 high) const { return DistanceToBox(this->From, low, high); }
+    void Push(std::uint32_t node, std::uint16_t keptAt)
     {
       const Node& n = this->Tree.Nodes[node];
-      this->Heap.push_back({ this->BoxDistance(n.low, n.high), node, false, kept });
+      this->Heap.push_back({ this->BoxDistance(n.low, n.high), node, keptAt, false });
       std::push_heap(this->Heap.begin(), this->Heap.end(), std::greater<Item>());
     }
     const SegmentTree& Tree;
     Point2 From;
+    std::uint16_t Epoch = 1; ///< counts the Narrow calls since Reset, from 1
     std::vector<Item> Heap; ///< a min-heap by distance (std::push_heap), its memory kept by Reset
   };
 
@@ -157,6 +246,13 @@ public:
   }
 
 private:
+  /// A pseudo-angle in [0, 4) as the direction of a line, in [0, 2).
+  static double HalfTurnOf(double pseudoAngle) { return pseudoAngle >= 2.0 ? pseudoAngle - 2.0 : pseudoAngle; }
+  static int SectorOf(double halfTurn) { return std::min(63, static_cast<int>(halfTurn * 32.0)); }
+  const Reach* ReachOf(std::uint32_t node) const
+  {
+    return this->Reaches.empty() ? nullptr : &this->Reaches[node];
+  }
   static bool BoxesMeet(Point2 lowA, Point2 highA, Point2 lowB, Point2 highB)
   {
     return highA.x >= lowB.x && lowA.x <= highB.x && highA.y >= lowB.y && lowA.y <= highB.y;
@@ -169,7 +265,7 @@ private:
     {
       return false;
     }
-    std::uint32_t stack[64];
+    std::uint32_t stack[128]; // the depth stays below 48 + 32 (SegmentTree.cxx)
     std::size_t top = 0;
     stack[top++] = 0;
     while (top > 0)
@@ -205,10 +301,11 @@ private:
     std::uint32_t count = 0; ///< 0 for inner nodes, whose children are left and left + 1
     std::uint32_t left = 0;
   };
-  void Build(std::uint32_t node, std::uint32_t first, std::uint32_t last);
+  void Build(std::uint32_t node, std::uint32_t first, std::uint32_t last, std::uint32_t depth);
   std::vector<Segment2> Boxes; ///< each segment's bounding box, from corner a to corner b
   std::vector<std::uint32_t> Order;
   std::vector<Node> Nodes;
+  std::vector<Reach> Reaches; ///< per node, where the tree was built with them
 };
 
 } // namespace ags

@@ -22,6 +22,8 @@ double AbsCos(Point2 u, Point2 v)
 
 // Nodes per thread at least for the set-up: a node's takes far less than a search.
 constexpr std::size_t NodesPerThread = 4096;
+// Nodes between progress reports (and abort checks) of the set-up: a few ms.
+constexpr std::size_t NodesPerReport = 1 << 15;
 
 } // namespace
 
@@ -30,10 +32,11 @@ DiagramBuilder::DiagramBuilder(const MarkedFace& face, const NotchDiagramOptions
   const ProgressCallback& progress)
   : Options(options)
   , Progress(progress)
-  , Edges(face, frozenLoops, frozenEdges)
+  , Edges(face, frozenLoops, frozenEdges, [&progress](double) { ReportProgress(progress, 0.02); })
   , MaxResolvedAngle(180.0 + options.splitAngleTolerance)
   , MinEndDistance(options.minEdgeEndDistance < 0 ? options.elementSize : options.minEdgeEndDistance)
-  , Tree(this->Edges.AllSegments(), [this](std::size_t s) { return this->ReachOfSegment(s); })
+  , Tree(this->Edges.AllSegments(), [this](std::size_t s) { return this->ReachOfSegment(s); },
+      [&progress](double built) { ReportProgress(progress, 0.02 + 0.05 * built); })
 {
   ReportProgress(progress, 0.07);
   const std::size_t nodes = this->Edges.NodeCount();
@@ -49,10 +52,12 @@ DiagramBuilder::DiagramBuilder(const MarkedFace& face, const NotchDiagramOptions
   this->UnitEdges.resize(nodes);
   this->Wedges.resize(nodes);
   // Each node on its own, on the threads the search will use (trigonometry per node).
+  ChunkProgress nodeProgress(progress, 0.07, 0.09, NodesPerReport);
   ForEachChunk(nodes, ThreadCount(options.threads, nodes, NodesPerThread),
-    [this](std::size_t, std::size_t first, std::size_t last) {
+    [this, &nodeProgress](std::size_t chunk, std::size_t first, std::size_t last) {
       for (std::size_t g = first; g < last; ++g)
       {
+        nodeProgress.Step(chunk, g - first, last - first);
         if (IsReflexKind(this->Edges.Node(g).kind))
         {
           this->UnitSectors[g] = this->UnitSector(g);

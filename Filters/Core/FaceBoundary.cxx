@@ -9,9 +9,16 @@ namespace ags
 {
 
 FaceBoundary::FaceBoundary(const MarkedFace& face, const std::vector<bool>& frozenLoops,
-  const std::vector<FrozenEdge>& frozenEdges)
+  const std::vector<FrozenEdge>& frozenEdges, const Checkpoint& checkpoint)
   : Face(face)
 {
+  // Each step takes up to 0.1 s at 10^6 nodes.
+  const auto check = [&checkpoint](double done) {
+    if (checkpoint)
+    {
+      checkpoint(done);
+    }
+  };
   std::size_t nodeCount = 0;
   for (const MarkedLoop& loop : face.loops)
   {
@@ -79,6 +86,7 @@ FaceBoundary::FaceBoundary(const MarkedFace& face, const std::vector<bool>& froz
     }
   }
   this->LoopStart.push_back(this->Loop.size());
+  check(0.3);
   std::vector<Point2> outer;
   outer.reserve(face.loops.front().nodes.size());
   for (const BoundaryNode& node : face.loops.front().nodes)
@@ -86,6 +94,7 @@ FaceBoundary::FaceBoundary(const MarkedFace& face, const std::vector<bool>& froz
     outer.push_back(node.position);
   }
   this->CharacteristicLength = ags::CharacteristicLength(outer);
+  check(0.6);
 
   this->SegmentList.reserve(this->Loop.size());
   for (std::size_t g = 0; g < this->Loop.size(); ++g)

@@ -11,6 +11,7 @@
 
 #include "Concavity.h"
 #include "NotchDiagram.h"
+#include "Progress.h"
 #include "SegmentGrid.h"
 
 #include <cstddef>
@@ -40,9 +41,10 @@ inline bool IsReflexKind(VertexKind kind)
 class FaceBoundary
 {
 public:
-  /// `frozenLoops[l]` freezes every edge of loop l; `frozenEdges` freezes single edges.
+  /// `frozenLoops[l]` freezes every edge of loop l; `frozenEdges` freezes single edges;
+  /// `checkpoint` (optional) is called between the steps of the build.
   FaceBoundary(const MarkedFace& face, const std::vector<bool>& frozenLoops,
-    const std::vector<FrozenEdge>& frozenEdges);
+    const std::vector<FrozenEdge>& frozenEdges, const Checkpoint& checkpoint = {});
 
   std::size_t NodeCount() const { return this->Loop.size(); }
   /// The nodes of loop l are [first, second).

@@ -53,8 +53,12 @@ NotchDiagram BuildNotch(DiagramBuilder& builder)
   {
     reflexPoints.push_back({ builder.Edges.Position(g), builder.Edges.Position(g) });
   }
+  // Abort checks between and inside their builds (at 10^6 vertices, a few 0.1 s), at the
+  // fraction the set-up ended with.
   const SegmentGrid reflexGrid(reflexPoints);
-  const SegmentTree reflexTree(reflexPoints);
+  const auto check = [&builder](double) { ReportProgress(builder.Progress, 0.1); };
+  check(0.0);
+  const SegmentTree reflexTree(reflexPoints, check);
   std::vector<Best> best(builder.Reflex.size());
   std::vector<std::vector<Ranked>> allCandidates(builder.Reflex.size());
   std::vector<bool> resolved(builder.Reflex.size(), false);
@@ -378,8 +382,10 @@ NotchDiagram BuildNotch(DiagramBuilder& builder)
   }
   // Multiloop faces (paper 5.5): a split line between two loops joins them; holes that no
   // split line reaches get bridges of their own, which cross no split line.
+  ReportProgress(builder.Progress, 0.9);
   builder.MergeCloseEnds(diagram.splitLines);
   diagram.bridges = JoinLoops(builder.Edges, builder.Options, diagram.splitLines);
+  ReportProgress(builder.Progress, 0.95);
   builder.CountParts(diagram);
   return diagram;
 }

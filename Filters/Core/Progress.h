@@ -18,6 +18,10 @@ namespace ags
 /// Called with the fraction done (0..1); returns false to abort the computation.
 using ProgressCallback = std::function<bool(double)>;
 
+/// Called by a long build (a search structure, a boundary's arrays) with the fraction of
+/// it done, every few ms, so that its caller can report progress and stop it by throwing.
+using Checkpoint = std::function<void(double)>;
+
 /// Reports progress; throws Aborted when the callback asks to stop.
 inline void ReportProgress(const ProgressCallback& callback, double fraction)
 {

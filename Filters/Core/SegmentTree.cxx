@@ -12,9 +12,11 @@ constexpr std::uint32_t LeafSize = 4;
 // Below this depth boxes are cut at their middle, deeper at the median: the depth stays
 // within MiddleCutDepth + log2 of the segments, inside the walks' fixed stacks.
 constexpr std::uint32_t MiddleCutDepth = 48;
+// Segments between checkpoints at least: a subtree of them takes a few ms to build.
+constexpr std::uint32_t CheckpointSegments = 1u << 15;
 }
 
-SegmentTree::SegmentTree(const std::vector<Segment2>& segments)
+SegmentTree::SegmentTree(const std::vector<Segment2>& segments, const Checkpoint& checkpoint)
 {
   this->Boxes.reserve(segments.size());
   for (const Segment2& s : segments)
@@ -30,10 +32,11 @@ SegmentTree::SegmentTree(const std::vector<Segment2>& segments)
   }
   this->Nodes.reserve(2 * segments.size() / LeafSize + 2);
   this->Nodes.emplace_back();
-  this->Build(0, 0, static_cast<std::uint32_t>(segments.size()), 0);
+  this->Build(0, 0, static_cast<std::uint32_t>(segments.size()), 0, checkpoint);
 }
 
-void SegmentTree::Build(std::uint32_t node, std::uint32_t first, std::uint32_t last, std::uint32_t depth)
+void SegmentTree::Build(std::uint32_t node, std::uint32_t first, std::uint32_t last, std::uint32_t depth,
+  const Checkpoint& checkpoint)
 {
   Point2 low{ HUGE_VAL, HUGE_VAL };
   Point2 high{ -HUGE_VAL, -HUGE_VAL };
@@ -87,8 +90,13 @@ void SegmentTree::Build(std::uint32_t node, std::uint32_t first, std::uint32_t l
   this->Nodes[node].left = left;
   this->Nodes.emplace_back();
   this->Nodes.emplace_back();
-  this->Build(left, first, middle, depth + 1);
-  this->Build(left + 1, middle, last, depth + 1);
+  this->Build(left, first, middle, depth + 1, checkpoint);
+  this->Build(left + 1, middle, last, depth + 1, checkpoint);
+  // Subtrees are built in the order of Order: the segments up to `last` are placed.
+  if (checkpoint && last - first >= CheckpointSegments)
+  {
+    checkpoint(static_cast<double>(last) / static_cast<double>(this->Order.size()));
+  }
 }
 
 } // namespace ags

@@ -8,6 +8,7 @@
 #ifndef ags_SegmentTree_h
 #define ags_SegmentTree_h
 
+#include "Progress.h"
 #include "SegmentGrid.h"
 
 #include <algorithm>
@@ -43,16 +44,22 @@ public:
     }
   };
 
-  explicit SegmentTree(const std::vector<Segment2>& segments);
+  /// `checkpoint` (optional) is called with the fraction of the segments placed, after every
+  /// few 10^4 of them.
+  explicit SegmentTree(const std::vector<Segment2>& segments, const Checkpoint& checkpoint = {});
   /// With each subtree's Reach merged from `reachOf(s)` of its segments.
   template <typename ReachOf>
-  SegmentTree(const std::vector<Segment2>& segments, ReachOf&& reachOf)
-    : SegmentTree(segments)
+  SegmentTree(const std::vector<Segment2>& segments, ReachOf&& reachOf, const Checkpoint& checkpoint)
+    : SegmentTree(segments, checkpoint)
   {
     this->Reaches.resize(this->Nodes.size());
     // Children come after their parent: merged from the last node back.
     for (std::size_t n = this->Nodes.size(); n-- > 0;)
     {
+      if (checkpoint && n % CheckpointNodes == 0)
+      {
+        checkpoint(1.0);
+      }
       const Node& node = this->Nodes[n];
       Reach& reach = this->Reaches[n];
       if (node.count == 0)
@@ -246,6 +253,8 @@ public:
   }
 
 private:
+  /// Nodes between checkpoints while the Reaches are merged (a few ms).
+  static constexpr std::size_t CheckpointNodes = 1 << 15;
   /// A pseudo-angle in [0, 4) as the direction of a line, in [0, 2).
   static double HalfTurnOf(double pseudoAngle) { return pseudoAngle >= 2.0 ? pseudoAngle - 2.0 : pseudoAngle; }
   static int SectorOf(double halfTurn) { return std::min(63, static_cast<int>(halfTurn * 32.0)); }
@@ -301,7 +310,8 @@ private:
     std::uint32_t count = 0; ///< 0 for inner nodes, whose children are left and left + 1
     std::uint32_t left = 0;
   };
-  void Build(std::uint32_t node, std::uint32_t first, std::uint32_t last, std::uint32_t depth);
+  void Build(std::uint32_t node, std::uint32_t first, std::uint32_t last, std::uint32_t depth,
+    const Checkpoint& checkpoint);
   std::vector<Segment2> Boxes; ///< each segment's bounding box, from corner a to corner b
   std::vector<std::uint32_t> Order;
   std::vector<Node> Nodes;

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Progress reporting, and stopping when the callback asks to: the helpers, stage 1, and
-// stage 2's search on several threads.
+// stage 2's search on several threads and its set-up.
 #include "CoreTestShapes.h"
 
 #include "InputError.h"
@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <vector>
 
@@ -125,6 +126,22 @@ TEST(Progress, NotchDiagramOnSeveralThreadsStopsInsideItsSearch)
       << threads << " threads";
     EXPECT_LT(stopping.Reported.back(), 0.7);
   }
+}
+
+TEST(Progress, NotchDiagramStopsInsideTheSetUpOfItsSearch)
+{
+  // Subtrees of more than 2^15 segments: the segment tree reports while it is built, before
+  // any search.
+  const auto marked = Mark({ Loop(ags::bench::Skyline(100000)) }, 5.0);
+  ags::NotchDiagramOptions options;
+  options.elementSize = 5.0;
+  Recorder all;
+  ags::BuildNotchDiagram(marked.faces.at(0), options, {}, {}, all.Callback());
+  const auto inSetUp = [](double fraction) { return fraction > 0.02 && fraction < 0.07; };
+  EXPECT_GE(std::count_if(all.Reported.begin(), all.Reported.end(), inSetUp), 2);
+  Recorder stopping(0.021);
+  EXPECT_THROW(ags::BuildNotchDiagram(marked.faces.at(0), options, {}, {}, stopping.Callback()), ags::Aborted);
+  EXPECT_TRUE(inSetUp(stopping.Reported.back()));
 }
 
 } // namespace

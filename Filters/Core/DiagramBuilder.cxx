@@ -40,15 +40,17 @@ DiagramBuilder::DiagramBuilder(const MarkedFace& face, const NotchDiagramOptions
 {
   ReportProgress(progress, 0.07);
   const std::size_t nodes = this->Edges.NodeCount();
+  this->ReflexSlot.resize(nodes);
   for (std::size_t g = 0; g < nodes; ++g)
   {
     if (IsReflexKind(this->Edges.Node(g).kind))
     {
+      this->ReflexSlot[g] = static_cast<std::uint32_t>(this->Reflex.size());
       this->Reflex.push_back(g);
     }
   }
-  this->UnitSectors.resize(nodes);
-  this->Rays.resize(nodes);
+  this->UnitSectors.resize(this->Reflex.size());
+  this->Rays.resize(this->Reflex.size());
   this->UnitEdges.resize(nodes);
   this->Wedges.resize(nodes);
   // Each node on its own, on the threads the search will use (trigonometry per node).
@@ -60,8 +62,8 @@ DiagramBuilder::DiagramBuilder(const MarkedFace& face, const NotchDiagramOptions
         nodeProgress.Step(chunk, g - first, last - first);
         if (IsReflexKind(this->Edges.Node(g).kind))
         {
-          this->UnitSectors[g] = this->UnitSector(g);
-          this->Rays[g] = this->RaysOfSector(g);
+          this->UnitSectors[this->ReflexSlot[g]] = this->UnitSector(g);
+          this->Rays[this->ReflexSlot[g]] = this->RaysOfSector(g);
         }
         // Turns from the next edge, as pseudo-angles: to the previous edge, and the range
         // that leaves both angles at most MaxResolvedAngle.
@@ -114,7 +116,7 @@ DiagramBuilder::SectorRays DiagramBuilder::RaysOfSector(std::size_t g) const
 
 bool DiagramBuilder::MayResolve(std::size_t g, Point2 low, Point2 high) const
 {
-  const SectorRays& rays = this->Rays[g];
+  const SectorRays& rays = this->Rays[this->ReflexSlot[g]];
   if (!rays.convex)
   {
     return true;
@@ -188,7 +190,7 @@ bool DiagramBuilder::MayBeat(std::size_t g, double angleFloor, Point2 low, Point
 std::pair<Point2, Point2> DiagramBuilder::SectorBox(std::size_t g, double radius) const
 {
   const Point2 v = this->Edges.Position(g);
-  const auto& [unitLow, unitHigh] = this->UnitSectors[g];
+  const auto& [unitLow, unitHigh] = this->UnitSectors[this->ReflexSlot[g]];
   // Widen by a rounding margin so that lines along an axis are not cut off.
   const double margin = 1e-9 * (radius + Length(v));
   return { { v.x + radius * unitLow.x - margin, v.y + radius * unitLow.y - margin },

@@ -16,6 +16,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <tuple>
 #include <utility>
@@ -277,13 +278,17 @@ private:
   /// and visibility queries).
   SegmentTree Tree;
   std::vector<std::size_t> Reflex;
+  /// Per node, its index in Reflex where it is a reflex vertex: the sector arrays below are
+  /// kept for those only (half of a skyline's nodes, and 72 bytes each).
+  std::vector<std::uint32_t> ReflexSlot;
   std::vector<Wedge> Wedges; ///< per node
   std::vector<std::pair<Point2, Point2>> UnitEdges; ///< per node: EdgesAt, as unit vectors
-  /// Per node, UnitSector for reflex nodes (empty boxes elsewhere): computed once, not per
-  /// query, and shared by the threads of the search.
+  /// Per reflex vertex (in Reflex's order), UnitSector: computed once, not per query, and
+  /// shared by the threads of the search.
   std::vector<std::pair<Point2, Point2>> UnitSectors;
-  /// Per reflex node, the rays that bound its resolving directions, counter-clockwise, and
-  /// whether they are at most a half-turn apart (MayResolve prunes only then).
+  /// Per reflex vertex (in Reflex's order), the rays that bound its resolving directions,
+  /// counter-clockwise, and whether they are at most a half-turn apart (MayResolve prunes
+  /// only then).
   struct SectorRays
   {
     Point2 first;

@@ -53,14 +53,19 @@ NotchDiagram BuildNotch(DiagramBuilder& builder)
   {
     reflexPoints.push_back({ builder.Edges.Position(g), builder.Edges.Position(g) });
   }
-  // Abort checks between and inside their builds (at 10^6 vertices, a few 0.1 s), at the
-  // fraction the set-up ended with.
-  const SegmentGrid reflexGrid(reflexPoints);
-  const auto check = [&builder](double) { ReportProgress(builder.Progress, 0.1); };
-  check(0.0);
-  const SegmentTree reflexTree(reflexPoints, check);
+  // Abort checks inside its build (at 10^6 vertices, 0.1-0.2 s), at the fraction the set-up
+  // ended with.
+  const SegmentTree reflexTree(reflexPoints, [&builder](double) { ReportProgress(builder.Progress, 0.1); });
+  // The reflex vertices whose points lie in a box (any order: the callers sort or take
+  // the least).
+  const auto visitReflex = [&reflexTree](Point2 low, Point2 high, auto&& visit) {
+    reflexTree.AnyInBox(low, high, [&visit](std::size_t q) {
+      visit(q);
+      return false;
+    });
+  };
   std::vector<Best> best(builder.Reflex.size());
-  std::vector<std::vector<Ranked>> allCandidates(builder.Reflex.size());
+  std::vector<std::vector<Ranked>> allCandidates(builder.Options.keepCandidates ? builder.Reflex.size() : 0);
   std::vector<bool> resolved(builder.Reflex.size(), false);
   // The search from each reflex vertex only reads the builder and writes its own entries:
   // contiguous ranges of reflex vertices go to threads, each with a cursor of its own.
@@ -101,7 +106,7 @@ NotchDiagram BuildNotch(DiagramBuilder& builder)
           // Other reflex vertices in reach are candidates too: a line that ends at one may be
           // all that is admissible when the edges around are constrained.
           const auto sector = builder.SectorBox(g, radius);
-          reflexGrid.VisitBox(sector.first, sector.second, [&](std::size_t q) {
+          visitReflex(sector.first, sector.second, [&](std::size_t q) {
             if (q != r && WithinReach(Length(reflexPoints[q].a - v), radius))
             {
               ends.push_back({ builder.Reflex[q], 0.0 });
@@ -212,7 +217,7 @@ NotchDiagram BuildNotch(DiagramBuilder& builder)
         // line instead, so that no sliver remains between the two.
         const Point2 foot = builder.Edges.PositionAt(projection.segment, projection.t);
         const double near = builder.Options.elementSize;
-        reflexGrid.VisitBox({ foot.x - near, foot.y - near }, { foot.x + near, foot.y + near },
+        visitReflex({ foot.x - near, foot.y - near }, { foot.x + near, foot.y + near },
           [&](std::size_t q) {
             const FarEnd other{ builder.Reflex[q], 0.0 };
             if (q != r && WithinReach(Length(reflexPoints[q].a - foot), near) &&

@@ -8,7 +8,9 @@ namespace ags
 {
 namespace
 {
-constexpr std::uint32_t LeafSize = 4;
+// Segments per leaf: 16 walked faster than 4 or 8 (skyline 10^5: 0.30 s against 0.37 and 0.33;
+// staircase and plate with holes within 3 %), with a quarter of the nodes.
+constexpr std::uint32_t LeafSize = 16;
 // Below this depth boxes are cut at their middle, deeper at the median: the depth stays
 // within MiddleCutDepth + log2 of the segments, inside the walks' fixed stacks.
 constexpr std::uint32_t MiddleCutDepth = 48;

@@ -22,6 +22,7 @@ set(core_test_sources
   TestNotchDiagramThreads.cxx
   TestPartitionCheck.cxx
   TestProgress.cxx
+  TestSegmentTree.cxx
   TestSmoothHoleSplits.cxx
   TestSubmapMesher.cxx
   TestVirtualEdgeCheck.cxx

@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The segment tree of stage 2's search: the direction sectors its bound relies on cover every
+// direction into a box, and the nearest-first walk meets every segment within reach, nearest
+// first, also where the boxes are cut at their middles far below the median (a tiny cluster
+// far from the rest).
+#include "SegmentTree.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <random>
+#include <vector>
+
+namespace
+{
+using ags::Point2;
+using ags::Segment2;
+using ags::SegmentTree;
+
+TEST(SegmentTree, TheSectorsTowardABoxHoldTheDirectionOfEveryPointInIt)
+{
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> coordinate(-10.0, 10.0);
+  std::uniform_real_distribution<double> fraction(0.0, 1.0);
+  for (int trial = 0; trial < 2000; ++trial)
+  {
+    const Point2 from{ coordinate(random), coordinate(random) };
+    const Point2 a{ coordinate(random), coordinate(random) };
+    const Point2 b{ a.x + 3.0 * fraction(random), a.y + 3.0 * fraction(random) };
+    const std::uint64_t sectors = SegmentTree::DirectionsTowardBox(from, a, b);
+    for (int k = 0; k < 20; ++k)
+    {
+      // Corners and sides too: the sectors must hold the box's extreme directions.
+      const double s = k < 4 ? k % 2 : fraction(random);
+      const double t = k < 4 ? k / 2 : fraction(random);
+      const Point2 p{ a.x + s * (b.x - a.x), a.y + t * (b.y - a.y) };
+      if (!(p.x == from.x && p.y == from.y))
+      {
+        EXPECT_NE(sectors & SegmentTree::DirectionBit(p - from), 0u) << trial << " " << k;
+      }
+    }
+  }
+  EXPECT_EQ(SegmentTree::DirectionsTowardBox({ 1, 1 }, { 0, 0 }, { 2, 2 }), ~std::uint64_t{ 0 });
+  // A line and its reverse share a sector.
+  EXPECT_EQ(SegmentTree::DirectionBit({ 1, 2 }), SegmentTree::DirectionBit({ -1, -2 }));
+}
+
+TEST(SegmentTree, TheWalkMeetsEverySegmentWithinReachNearestFirst)
+{
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> coordinate(0.0, 100.0);
+  std::vector<Segment2> segments;
+  for (int i = 0; i < 3000; ++i)
+  {
+    const Point2 a{ coordinate(random), coordinate(random) };
+    segments.push_back({ a, { a.x + 0.01 * coordinate(random), a.y + 0.01 * coordinate(random) } });
+  }
+  // A cluster a millionth of the spread across, far from the rest: many middle cuts deep.
+  for (int i = 0; i < 200; ++i)
+  {
+    const Point2 a{ 1e3 + 1e-6 * coordinate(random), 1e3 + 1e-6 * coordinate(random) };
+    segments.push_back({ a, a });
+  }
+  const SegmentTree tree(segments);
+  SegmentTree::Cursor cursor(tree);
+  const auto all = [](Point2, Point2, const SegmentTree::Reach*) { return true; };
+  for (const Point2 from : { Point2{ 50, 50 }, Point2{ 1e3, 1e3 }, Point2{ -10, 120 } })
+  {
+    const double reach = 30.0;
+    std::vector<std::size_t> expected;
+    for (std::size_t s = 0; s < segments.size(); ++s)
+    {
+      const Segment2& segment = segments[s];
+      const Point2 low{ std::min(segment.a.x, segment.b.x), std::min(segment.a.y, segment.b.y) };
+      const Point2 high{ std::max(segment.a.x, segment.b.x), std::max(segment.a.y, segment.b.y) };
+      if (SegmentTree::DistanceToBox(from, low, high) <= reach)
+      {
+        expected.push_back(s);
+      }
+    }
+    cursor.Reset(from);
+    std::vector<std::size_t> met;
+    double last = 0.0;
+    for (std::size_t s; (s = cursor.Next(reach, all)) != SegmentTree::NoSegment;)
+    {
+      const Segment2& segment = segments[s];
+      const double distance = SegmentTree::DistanceToBox(from,
+        { std::min(segment.a.x, segment.b.x), std::min(segment.a.y, segment.b.y) },
+        { std::max(segment.a.x, segment.b.x), std::max(segment.a.y, segment.b.y) });
+      EXPECT_GE(distance, last);
+      last = distance;
+      met.push_back(s);
+    }
+    std::sort(met.begin(), met.end());
+    EXPECT_EQ(met, expected);
+    EXPECT_FALSE(expected.empty());
+  }
+}
+
+} // namespace

@@ -274,8 +274,8 @@ private:
   FaceBoundary Edges;
   double MaxResolvedAngle;
   const double MinEndDistance;
-  /// The boundary segments again, for the nearest-first search (the grid serves the box
-  /// and visibility queries).
+  /// The boundary segments again, with each subtree's Reach, for the nearest-first search
+  /// and the visibility test (the grid serves the box queries of extensions and bridges).
   SegmentTree Tree;
   std::vector<std::size_t> Reflex;
   /// Per node, its index in Reflex where it is a reflex vertex: the sector arrays below are

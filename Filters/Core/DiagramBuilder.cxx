@@ -22,6 +22,8 @@ double AbsCos(Point2 u, Point2 v)
 
 // Nodes per thread at least for the set-up: a node's takes far less than a search.
 constexpr std::size_t NodesPerThread = 4096;
+// Nodes between progress reports (and abort checks) of the set-up: a few ms.
+constexpr std::size_t NodesPerReport = 1 << 15;
 
 } // namespace
 
@@ -30,33 +32,38 @@ DiagramBuilder::DiagramBuilder(const MarkedFace& face, const NotchDiagramOptions
   const ProgressCallback& progress)
   : Options(options)
   , Progress(progress)
-  , Edges(face, frozenLoops, frozenEdges)
+  , Edges(face, frozenLoops, frozenEdges, [&progress](double) { ReportProgress(progress, 0.02); })
   , MaxResolvedAngle(180.0 + options.splitAngleTolerance)
   , MinEndDistance(options.minEdgeEndDistance < 0 ? options.elementSize : options.minEdgeEndDistance)
-  , Tree(this->Edges.AllSegments())
+  , Tree(this->Edges.AllSegments(), [this](std::size_t s) { return this->ReachOfSegment(s); },
+      [&progress](double built) { ReportProgress(progress, 0.02 + 0.05 * built); })
 {
   ReportProgress(progress, 0.07);
   const std::size_t nodes = this->Edges.NodeCount();
+  this->ReflexSlot.resize(nodes);
   for (std::size_t g = 0; g < nodes; ++g)
   {
     if (IsReflexKind(this->Edges.Node(g).kind))
     {
+      this->ReflexSlot[g] = static_cast<std::uint32_t>(this->Reflex.size());
       this->Reflex.push_back(g);
     }
   }
-  this->UnitSectors.resize(nodes);
-  this->Rays.resize(nodes);
+  this->UnitSectors.resize(this->Reflex.size());
+  this->Rays.resize(this->Reflex.size());
   this->UnitEdges.resize(nodes);
   this->Wedges.resize(nodes);
   // Each node on its own, on the threads the search will use (trigonometry per node).
+  ChunkProgress nodeProgress(progress, 0.07, 0.09, NodesPerReport);
   ForEachChunk(nodes, ThreadCount(options.threads, nodes, NodesPerThread),
-    [this](std::size_t, std::size_t first, std::size_t last) {
+    [this, &nodeProgress](std::size_t chunk, std::size_t first, std::size_t last) {
       for (std::size_t g = first; g < last; ++g)
       {
+        nodeProgress.Step(chunk, g - first, last - first);
         if (IsReflexKind(this->Edges.Node(g).kind))
         {
-          this->UnitSectors[g] = this->UnitSector(g);
-          this->Rays[g] = this->RaysOfSector(g);
+          this->UnitSectors[this->ReflexSlot[g]] = this->UnitSector(g);
+          this->Rays[this->ReflexSlot[g]] = this->RaysOfSector(g);
         }
         // Turns from the next edge, as pseudo-angles: to the previous edge, and the range
         // that leaves both angles at most MaxResolvedAngle.
@@ -109,7 +116,7 @@ DiagramBuilder::SectorRays DiagramBuilder::RaysOfSector(std::size_t g) const
 
 bool DiagramBuilder::MayResolve(std::size_t g, Point2 low, Point2 high) const
 {
-  const SectorRays& rays = this->Rays[g];
+  const SectorRays& rays = this->Rays[this->ReflexSlot[g]];
   if (!rays.convex)
   {
     return true;
@@ -129,10 +136,61 @@ bool DiagramBuilder::MayResolve(std::size_t g, Point2 low, Point2 high) const
   return insideFirst && insideLast;
 }
 
+SegmentTree::Reach DiagramBuilder::ReachOfSegment(std::size_t s) const
+{
+  SegmentTree::Reach reach;
+  const Segment2& segment = this->Edges.Segment(s);
+  reach.low = { std::min(segment.a.x, segment.b.x), std::min(segment.a.y, segment.b.y) };
+  reach.high = { std::max(segment.a.x, segment.b.x), std::max(segment.a.y, segment.b.y) };
+  // At a node far end, |cos| to its two edges sums to at least |sin| of the angle between
+  // them, whatever the line's direction (with a margin over rounding).
+  const auto addNode = [&](std::size_t node) {
+    const Point2 p = this->Edges.Position(node);
+    reach.low = { std::min(reach.low.x, p.x), std::min(reach.low.y, p.y) };
+    reach.high = { std::max(reach.high.x, p.x), std::max(reach.high.y, p.y) };
+    const auto edges = this->Edges.EdgesAt(node);
+    reach.endTermFloor =
+      std::min(reach.endTermFloor, std::max(0.0, std::fabs(Cross(Unit(edges.first), Unit(edges.second))) - 1e-9));
+  };
+  // The nodes CandidatesOfSegment may take: s itself as a reflex vertex, a foot on a
+  // vertex at either end, and the ends of the edge where a foot may not be a pair vertex.
+  for (const std::size_t node : { s, this->Edges.Next(s) })
+  {
+    if (IsVertexKind(this->Edges.Node(node).kind))
+    {
+      addNode(node);
+    }
+  }
+  if (this->Edges.EdgeHasEndsAt(s))
+  {
+    addNode(this->Edges.EdgeFirstNode(s));
+    addNode(this->Edges.EdgeLastNode(s));
+  }
+  const Point2 d = segment.b - segment.a;
+  reach.normals = SegmentTree::DirectionBit({ -d.y, d.x });
+  return reach;
+}
+
+bool DiagramBuilder::MayBeat(std::size_t g, double angleFloor, Point2 low, Point2 high,
+  const SegmentTree::Reach& reach, double threshold) const
+{
+  const Point2 v = this->Edges.Position(g);
+  const double perLength = this->Options.lengthWeight / this->Edges.CharacteristicLength;
+  if (angleFloor + this->Options.angleWeight * reach.endTermFloor +
+      perLength * SegmentTree::DistanceToBox(v, reach.low, reach.high) <= threshold)
+  {
+    return true;
+  }
+  // A foot inside a segment adds no angle term at its end, but it lies on the segment and
+  // its line runs along the segment's normal (the direction test last: it costs most).
+  return angleFloor + perLength * SegmentTree::DistanceToBox(v, low, high) <= threshold &&
+    (reach.normals & SegmentTree::DirectionsTowardBox(v, low, high)) != 0;
+}
+
 std::pair<Point2, Point2> DiagramBuilder::SectorBox(std::size_t g, double radius) const
 {
   const Point2 v = this->Edges.Position(g);
-  const auto& [unitLow, unitHigh] = this->UnitSectors[g];
+  const auto& [unitLow, unitHigh] = this->UnitSectors[this->ReflexSlot[g]];
   // Widen by a rounding margin so that lines along an axis are not cut off.
   const double margin = 1e-9 * (radius + Length(v));
   return { { v.x + radius * unitLow.x - margin, v.y + radius * unitLow.y - margin },
@@ -334,10 +392,16 @@ std::optional<Ranked> DiagramBuilder::NearestCandidate(std::size_t g, double ang
   const Point2 v = this->Edges.Position(g);
   const double lc = this->Edges.CharacteristicLength;
   const double lengthWeight = std::max(this->Options.lengthWeight, 1e-12);
-  const auto keep = [&](Point2 low, Point2 high) { return this->MayResolve(g, low, high); };
   cursor.Reset(v);
   found.clear();
   std::optional<Ranked> best;
+  // Subtrees whose W bound is clearly above the best's (by more than the 1e-9 at which W
+  // are compared) cannot give the winner: skipped once a best is found.
+  const auto keep = [&](Point2 low, Point2 high, const SegmentTree::Reach* reach) {
+    return this->MayResolve(g, low, high) &&
+      (!reach || !best ||
+        this->MayBeat(g, angleFloor, low, high, *reach, best->factor + 1e-8 * (1.0 + std::fabs(best->factor))));
+  };
   // Beyond this distance no candidate can beat the best (W is at least the angle floor
   // plus the length term; with a margin over the 1e-9 at which W are compared).
   double beatable = HUGE_VAL;
@@ -377,6 +441,7 @@ std::optional<Ranked> DiagramBuilder::NearestCandidate(std::size_t g, double ang
         if (this->Visible(g, entry.end))
         {
           best = entry;
+          cursor.Narrow();
           beatable = (1.0 + 1e-9) * (entry.factor + 1e-8 * (1.0 + std::fabs(entry.factor)) - angleFloor) * lc /
             lengthWeight;
           break;

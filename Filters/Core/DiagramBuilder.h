@@ -16,6 +16,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <tuple>
 #include <utility>
@@ -195,6 +196,15 @@ private:
   /// Whether a box may hold points in the directions that resolve reflex node g (a
   /// conservative test: the two half-planes of a sector up to a half-turn, with a margin).
   bool MayResolve(std::size_t g, Point2 low, Point2 high) const;
+  /// Where the far ends that CandidatesOfSegment may take from segment s lie, the least
+  /// angle term at the nodes among them, and the direction of the segment's normal (the
+  /// line to a foot runs along it).
+  SegmentTree::Reach ReachOfSegment(std::size_t s) const;
+  /// Whether a subtree of boxes [low, high] and `reach` may give reflex node g a line with
+  /// a W below `threshold` (a lower bound: the angle floor at g, the least angle term at
+  /// the far end, zero for a foot inside a segment, and the length to the nearest point).
+  bool MayBeat(std::size_t g, double angleFloor, Point2 low, Point2 high, const SegmentTree::Reach& reach,
+    double threshold) const;
   /// The W of the line from g to `end` when that line is admissible and its W is below
   /// `below` (with keepCandidates, every admissible line counts).
   std::optional<double> Evaluate(std::size_t g, const FarEnd& end, double below) const;
@@ -264,17 +274,21 @@ private:
   FaceBoundary Edges;
   double MaxResolvedAngle;
   const double MinEndDistance;
-  /// The boundary segments again, for the nearest-first search (the grid serves the box
-  /// and visibility queries).
+  /// The boundary segments again, with each subtree's Reach, for the nearest-first search
+  /// and the visibility test (the grid serves the box queries of extensions and bridges).
   SegmentTree Tree;
   std::vector<std::size_t> Reflex;
+  /// Per node, its index in Reflex where it is a reflex vertex: the sector arrays below are
+  /// kept for those only (half of a skyline's nodes, and 72 bytes each).
+  std::vector<std::uint32_t> ReflexSlot;
   std::vector<Wedge> Wedges; ///< per node
   std::vector<std::pair<Point2, Point2>> UnitEdges; ///< per node: EdgesAt, as unit vectors
-  /// Per node, UnitSector for reflex nodes (empty boxes elsewhere): computed once, not per
-  /// query, and shared by the threads of the search.
+  /// Per reflex vertex (in Reflex's order), UnitSector: computed once, not per query, and
+  /// shared by the threads of the search.
   std::vector<std::pair<Point2, Point2>> UnitSectors;
-  /// Per reflex node, the rays that bound its resolving directions, counter-clockwise, and
-  /// whether they are at most a half-turn apart (MayResolve prunes only then).
+  /// Per reflex vertex (in Reflex's order), the rays that bound its resolving directions,
+  /// counter-clockwise, and whether they are at most a half-turn apart (MayResolve prunes
+  /// only then).
   struct SectorRays
   {
     Point2 first;

@@ -53,10 +53,19 @@ NotchDiagram BuildNotch(DiagramBuilder& builder)
   {
     reflexPoints.push_back({ builder.Edges.Position(g), builder.Edges.Position(g) });
   }
-  const SegmentGrid reflexGrid(reflexPoints);
-  const SegmentTree reflexTree(reflexPoints);
+  // Abort checks inside its build (at 10^6 vertices, 0.1-0.2 s), at the fraction the set-up
+  // ended with.
+  const SegmentTree reflexTree(reflexPoints, [&builder](double) { ReportProgress(builder.Progress, 0.1); });
+  // The reflex vertices whose points lie in a box (any order: the callers sort or take
+  // the least).
+  const auto visitReflex = [&reflexTree](Point2 low, Point2 high, auto&& visit) {
+    reflexTree.AnyInBox(low, high, [&visit](std::size_t q) {
+      visit(q);
+      return false;
+    });
+  };
   std::vector<Best> best(builder.Reflex.size());
-  std::vector<std::vector<Ranked>> allCandidates(builder.Reflex.size());
+  std::vector<std::vector<Ranked>> allCandidates(builder.Options.keepCandidates ? builder.Reflex.size() : 0);
   std::vector<bool> resolved(builder.Reflex.size(), false);
   // The search from each reflex vertex only reads the builder and writes its own entries:
   // contiguous ranges of reflex vertices go to threads, each with a cursor of its own.
@@ -97,7 +106,7 @@ NotchDiagram BuildNotch(DiagramBuilder& builder)
           // Other reflex vertices in reach are candidates too: a line that ends at one may be
           // all that is admissible when the edges around are constrained.
           const auto sector = builder.SectorBox(g, radius);
-          reflexGrid.VisitBox(sector.first, sector.second, [&](std::size_t q) {
+          visitReflex(sector.first, sector.second, [&](std::size_t q) {
             if (q != r && WithinReach(Length(reflexPoints[q].a - v), radius))
             {
               ends.push_back({ builder.Reflex[q], 0.0 });
@@ -208,7 +217,7 @@ NotchDiagram BuildNotch(DiagramBuilder& builder)
         // line instead, so that no sliver remains between the two.
         const Point2 foot = builder.Edges.PositionAt(projection.segment, projection.t);
         const double near = builder.Options.elementSize;
-        reflexGrid.VisitBox({ foot.x - near, foot.y - near }, { foot.x + near, foot.y + near },
+        visitReflex({ foot.x - near, foot.y - near }, { foot.x + near, foot.y + near },
           [&](std::size_t q) {
             const FarEnd other{ builder.Reflex[q], 0.0 };
             if (q != r && WithinReach(Length(reflexPoints[q].a - foot), near) &&
@@ -295,7 +304,7 @@ NotchDiagram BuildNotch(DiagramBuilder& builder)
       const auto sector = builder.SectorBox(g, radius);
       // The reflex vertices in the sector's box, met through the tree in the resolving
       // directions only (the order does not matter: the pairs are sorted below).
-      const auto keep = [&](Point2 low, Point2 high) {
+      const auto keep = [&](Point2 low, Point2 high, const SegmentTree::Reach*) {
         return BoxesMeet({ low, high }, sector.first, sector.second) && builder.MayResolve(g, low, high);
       };
       const double reach = (1.0 + 1e-8) * radius + 1e-12 * (std::fabs(v.x) + std::fabs(v.y));
@@ -378,8 +387,10 @@ NotchDiagram BuildNotch(DiagramBuilder& builder)
   }
   // Multiloop faces (paper 5.5): a split line between two loops joins them; holes that no
   // split line reaches get bridges of their own, which cross no split line.
+  ReportProgress(builder.Progress, 0.9);
   builder.MergeCloseEnds(diagram.splitLines);
   diagram.bridges = JoinLoops(builder.Edges, builder.Options, diagram.splitLines);
+  ReportProgress(builder.Progress, 0.95);
   builder.CountParts(diagram);
   return diagram;
 }

@@ -813,6 +813,14 @@ public:
         return false;
       }
     }
+    if (fastPaths && variables.size() > MaxMilpVariables)
+    {
+      std::ostringstream s;
+      s << "the counts of " << variables.size() << " edges form one component whose equalities are not a network "
+        << "(polygon primitives among chains of maps), too large for the exact MILP solver (at most "
+        << MaxMilpVariables << " counts)";
+      throw ComponentTooLargeForMilp(s.str(), std::vector<std::size_t>(equalities.begin(), equalities.end()));
+    }
     if (!this->SolveByMilp(variables, equalities))
     {
       ThrowInfeasible(variables, equalities, this->VariableName, this->EqualityName);

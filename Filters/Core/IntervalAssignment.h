@@ -32,6 +32,8 @@
 #include "Progress.h"
 
 #include <cstddef>
+#include <string>
+#include <utility>
 #include <limits>
 #include <vector>
 
@@ -79,8 +81,26 @@ struct IntervalSolution
 /// a component is infeasible: the message names the component's variables through
 /// `variableName` (e.g. "the split line in input cell 12 (frozen at 7)") and its equalities
 /// through `equalityName` (e.g. "opposite sides of virtual face 3"), at most 10 of each.
-/// Reports progress every few hundred components (one component is solved in one go);
+/// Throws ComponentTooLargeForMilp where a component that is not a network is too large for
+/// GLPK. Reports progress every few hundred components (one component is solved in one go);
 /// throws Aborted when `progress` asks to stop.
+/// Thrown by SolveIntervals for a component that is not a network (a polygon primitive's
+/// spokes among a chain of maps) and has more than MaxMilpVariables counts: GLPK's simplex
+/// alone takes minutes there (a 10^6-vertex skyline's component of 795,956 counts with seven
+/// triangle primitives: 1,000 iterations in 193 s). `equalities` are the component's.
+struct ComponentTooLargeForMilp : InputError
+{
+  ComponentTooLargeForMilp(const std::string& message, std::vector<std::size_t> equalities_)
+    : InputError(message)
+    , equalities(std::move(equalities_))
+  {
+  }
+  std::vector<std::size_t> equalities;
+};
+
+/// The most counts of a component that is not a network that GLPK is given.
+constexpr std::size_t MaxMilpVariables = 20000;
+
 IntervalSolution SolveIntervals(const IntervalProblem& problem,
   const ItemNamer& variableName = {}, const ItemNamer& equalityName = {},
   const ProgressCallback& progress = {});

@@ -840,8 +840,10 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
   };
   ReportProgress(progress, 0.07);
   const ItemNamer splitFaceName = [&](std::size_t f) { return nameOfFace(f); };
-  // Set once for every round below: maps that became primitives stay primitives.
+  // Set once for every round below: maps that became primitives stay primitives, and
+  // primitives that became maps stay maps.
   std::vector<bool> noMap(topology.faces.size(), false);
+  std::vector<bool> mapOnly(topology.faces.size(), false);
   // The mesh at the given edge sizes: counts, nodes, fill and smoothing.
   const auto meshAtSizes = [&](const std::vector<EdgeDescription>& described, const ProgressCallback& progress) {
   // Maps whose opposite sides no integer counts make agree (a ring of maps around a split
@@ -878,6 +880,27 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
         PartOf(progress, 0.08, 0.2));
       break;
     }
+    catch (const ComponentTooLargeForMilp& tooLarge)
+    {
+      // Its primitives of four vertices or more become maps, which leaves the counts a
+      // network where the primitives were all that made them none.
+      bool changed = false;
+      for (std::size_t q : tooLarge.equalities)
+      {
+        const EqualityOrigin& origin = setup.equalityOrigins[q];
+        if (origin.kind == EqualityOrigin::PrimitiveSide && !noMap[origin.item] && !mapOnly[origin.item] &&
+          topology.faces[origin.item].uses.size() >= 4)
+        {
+          mapOnly[origin.item] = true;
+          changed = true;
+        }
+      }
+      if (!changed)
+      {
+        throw;
+      }
+      PickCorners(topology, noMap, mapOnly);
+    }
     catch (const InputError&)
     {
       bool changed = false;
@@ -894,7 +917,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
       {
         throw;
       }
-      PickCorners(topology, noMap);
+      PickCorners(topology, noMap, mapOnly);
     }
   }
   const double nodeCount = MeshNodeCount(topology, setup, solution.counts);

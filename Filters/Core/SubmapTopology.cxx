@@ -543,7 +543,7 @@ double CellAnglePenalty(double degrees)
   return 1.0 - std::sin(degrees * Pi / 180.0);
 }
 
-void PickCorners(SubmapTopology& topology, const std::vector<bool>& noMap)
+void PickCorners(SubmapTopology& topology, const std::vector<bool>& noMap, const std::vector<bool>& mapOnly)
 {
   for (std::size_t f = 0; f < topology.faces.size(); ++f)
   {
@@ -591,7 +591,7 @@ void PickCorners(SubmapTopology& topology, const std::vector<bool>& noMap)
       const std::vector<std::size_t> candidates(
         order.begin(), order.begin() + static_cast<std::ptrdiff_t>(std::min(m, MostMapCornerCandidates)));
       const auto [lost, corners] = CheapestMapCorners(topology, face, gain, candidates);
-      if (bestCount == 0 || allSides + lost < bestCost - 1e-12)
+      if (bestCount == 0 || allSides + lost < bestCost - 1e-12 || (f < mapOnly.size() && mapOnly[f]))
       {
         face.corners = corners;
         face.type = PatchType::Map;

@@ -78,8 +78,10 @@ SubmapTopology BuildSubmapTopology(const std::vector<Point2>& points,
 /// irregular node — and the cheapest wins. A map whose opposite sides differ by more than
 /// twice also pays for their ratios (its grid would fan towards the short side): its four
 /// corners are then searched among the likeliest vertices with those lengths. Faces with
-/// `noMap[f]` set get the cheapest polygon primitive (where maps' counts cannot agree).
-void PickCorners(SubmapTopology& topology, const std::vector<bool>& noMap = {});
+/// `noMap[f]` set get the cheapest polygon primitive (where maps' counts cannot agree);
+/// faces of four vertices or more with `mapOnly[f]` set, and not `noMap[f]`, get the
+/// cheapest map (where primitives' spokes among chains of maps leave the counts no network).
+void PickCorners(SubmapTopology& topology, const std::vector<bool>& noMap = {}, const std::vector<bool>& mapOnly = {});
 
 /// The cost PickCorners gives one cell angle (degrees): 1 − sin for a convex angle, more
 /// for a reflex one, so that a corner of 180° or a side vertex of 90° are shunned.

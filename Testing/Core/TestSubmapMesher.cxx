@@ -4,6 +4,7 @@
 // bound, and the sharp turns as vertices (MeshSubmapWithSharpTurns).
 #include "CoreTestShapes.h"
 #include "PatchSplits.h"
+#include "IntervalAssignment.h"
 #include "SubmapMesher.h"
 #include "SubmapTopology.h"
 #include "SubmapVertices.h"
@@ -319,6 +320,42 @@ TEST(MeshSubmap, NodesOnAChainOfMapsLineUpWithAVertexAcrossIt)
     lineBelow = lineBelow || (std::fabs(node.x - 6.3) < 1e-12 && node.y == 0.0);
   }
   EXPECT_TRUE(lineBelow);
+}
+
+namespace
+{
+/// A row of `squares` unit squares from x = 6 on, and at its left end the thin quadrilateral
+/// (0, 0), (6, 0), (6, 1), (5, 1) (corners of 11.3, 90, 90 and 168.7 degrees: a triangle
+/// primitive, its 168.7-degree vertex a side) as face 0: one chain of maps with it.
+ags::SubmapMesh RowWithAThinQuadAtItsEnd(std::size_t squares)
+{
+  std::vector<Point2> points{ { 0, 0 }, { 5, 1 } };
+  for (std::size_t i = 0; i <= squares; ++i)
+  {
+    points.push_back({ 6.0 + static_cast<double>(i), 0.0 }); // 2 + 2i
+    points.push_back({ 6.0 + static_cast<double>(i), 1.0 }); // 3 + 2i
+  }
+  std::vector<std::vector<std::size_t>> cycles{ { 0, 2, 3, 1 } };
+  for (std::size_t i = 0; i < squares; ++i)
+  {
+    cycles.push_back({ 2 + 2 * i, 4 + 2 * i, 5 + 2 * i, 3 + 2 * i });
+  }
+  ags::SubmapOptions options;
+  options.elementSize = 1.0;
+  return ags::MeshSubmap(points, std::vector<bool>(points.size(), true), cycles, options);
+}
+} // namespace
+
+TEST(MeshSubmap, APrimitiveInAChainTooLargeForTheMilpBecomesAMap)
+{
+  // A short row keeps the thin quad a triangle primitive, its counts solved by GLPK.
+  EXPECT_EQ(RowWithAThinQuadAtItsEnd(10).faceTypes[0], ags::PatchType::Polygon);
+  // Past MaxMilpVariables counts GLPK's simplex alone would take minutes (a 10^6-vertex
+  // skyline's component did, with seven such quads): the quad becomes a map, and the
+  // counts a network that the flow solves.
+  const ags::SubmapMesh mesh = RowWithAThinQuadAtItsEnd(ags::MaxMilpVariables);
+  EXPECT_EQ(mesh.faceTypes[0], ags::PatchType::Map);
+  EXPECT_EQ(ags::FlatOrInvertedQuads(mesh.nodes, mesh.quads, 0, mesh.quads.size()), 0u);
 }
 
 TEST(MeshSubmap, ATriangleIsThreeQuadsAroundACentre)

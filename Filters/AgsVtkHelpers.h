@@ -281,10 +281,11 @@ inline vtkDataArray* RequiredSizedArray(
 
 /// Value `id` of an array of ids or kinds (FaceId, LoopId, EdgeKind, ...) of `what`
 /// ("point" or "input cell"), checked to be a whole number: a cast of NaN or of 1e300 to an
-/// integer is undefined.
+/// integer is undefined. Read by GetComponent, which threads may call at once (GetTuple1
+/// writes to a buffer of the array's own).
 inline long long WholeValue(vtkDataArray* array, vtkIdType id, const char* what)
 {
-  const double value = array->GetTuple1(id);
+  const double value = array->GetComponent(id, 0);
   if (!(value == std::floor(value) && std::fabs(value) <= 1e15))
   {
     throw ags::InputError(std::string(what) + " " + std::to_string(id) + " has " +

@@ -55,6 +55,9 @@ struct InputFace
   std::vector<bool> frozen;       ///< per loop, from the `Frozen` cell data
   /// Per loop, the BoundaryParameter of each node (empty without that point array).
   std::vector<std::vector<double>> parameters;
+  /// Per loop, its input loop's length (InputLoopLength; 0 without BoundaryParameter), read
+  /// here: VTK's GetTuple1 writes to a buffer of the array's own, not for the threads.
+  std::vector<double> loopLengths;
 };
 
 /// What stage 1 recorded of the input boundary (docs/DATA_CONTRACT.md), as far as stage 2
@@ -215,6 +218,7 @@ std::vector<InputFace> ReadFaces(vtkPolyData* input, const InputBoundary& bounda
     face.loopIds.push_back(static_cast<vtkIdType>(loopId));
     face.frozen.push_back(frozen && frozen->GetTuple1(cellId) != 0.0);
     face.parameters.push_back(std::move(parameters));
+    face.loopLengths.push_back(boundary.parameters ? boundary.LoopLength(loopId) : 0.0);
     spacePoints[inserted.first->second].push_back({ std::move(loopPoints), -1, -1 });
   }
 
@@ -245,6 +249,7 @@ std::vector<InputFace> ReadFaces(vtkPolyData* input, const InputBoundary& bounda
     MoveToFront(face.loopIds, outer);
     MoveToFront(face.frozen, outer);
     MoveToFront(face.parameters, outer);
+    MoveToFront(face.loopLengths, outer);
     MoveToFront(spacePoints[f], outer);
     for (std::size_t l = 0; l < face.face.loops.size(); ++l)
     {
@@ -434,6 +439,148 @@ void WarnOfFallbacks(
   }
 }
 
+/// A line cell of the output with its cell data.
+struct LineCell
+{
+  std::vector<vtkIdType> ids;
+  unsigned char kind;
+  double factor;
+  vtkIdType loopId;
+  vtkIdType faceId;
+};
+
+/// One face's part of the output, its point ids counted from the face's first point:
+/// written on the face's thread, then concatenated with the others.
+struct FaceOutput
+{
+  std::vector<double> coordinates; ///< 3 per point
+  std::vector<unsigned char> kinds;
+  std::vector<double> angles;
+  std::vector<vtkIdType> loopIds;
+  std::vector<double> parameters; ///< BoundaryParameter; -1 off the loops
+  std::vector<LineCell> lineCells;
+};
+
+/// The cell that shows the face's loops joined into one (ShowJoinedLoop), from the face's
+/// cells: its loops, split lines, then bridges.
+LineCell JoinedLoopCell(const ags::NotchDiagram& diagram, const std::vector<LineCell>& cells)
+{
+  const std::size_t loopCount = diagram.face.loops.size();
+  std::vector<std::vector<std::size_t>> loops;
+  for (std::size_t l = 0; l < loopCount; ++l)
+  {
+    const auto& ids = cells[l].ids;
+    loops.emplace_back(ids.begin(), ids.end() - 1);
+  }
+  std::vector<ags::LoopJoin> joins;
+  auto join = [&](const ags::SplitLine& line, std::size_t cell) {
+    const auto& ids = cells[cell].ids;
+    joins.push_back({ line.from.loop, line.to.loop, { ids.begin(), ids.end() } });
+  };
+  for (std::size_t i = 0; i < diagram.splitLines.size(); ++i)
+  {
+    const ags::SplitLine& line = diagram.splitLines[i];
+    if (line.endsOnLine == ags::SplitLine::NoLine && line.from.loop != line.to.loop)
+    {
+      join(line, loopCount + i);
+    }
+  }
+  for (std::size_t i = 0; i < diagram.bridges.size(); ++i)
+  {
+    join(diagram.bridges[i], loopCount + diagram.splitLines.size() + i);
+  }
+  const std::vector<std::size_t> joined = ags::JoinedLoop(loops, joins);
+  return LineCell{ { joined.begin(), joined.end() }, JoinedLoopEdge, 0.0, -1, diagram.face.faceId };
+}
+
+/// Face `input`'s part of the output: every loop's nodes with the pair vertices inserted
+/// in order, the loops, split lines, bridges and candidates as cells, with the joined loop
+/// when `joinedLoop`; BoundaryParameter from stage 1's when `hasParameters`. Reads no VTK
+/// array: it runs on the threads.
+FaceOutput WriteFace(const InputFace& input, const ags::NotchDiagram& diagram, double elementSize,
+  bool hasParameters, bool joinedLoop)
+{
+  FaceOutput out;
+  const ags::MarkedFace& face = diagram.face; // with its smooth holes split
+  const ags::DiagramGraph graph = ags::BuildDiagramGraph(diagram, elementSize);
+  // Sized for the nodes and one new point per candidate line.
+  const std::size_t pointEstimate = graph.points.size() + diagram.candidates.size();
+  out.coordinates.reserve(3 * pointEstimate);
+  out.kinds.reserve(pointEstimate);
+  out.angles.reserve(pointEstimate);
+  out.loopIds.reserve(pointEstimate);
+  out.parameters.reserve(pointEstimate);
+  out.lineCells.reserve(face.loops.size() + graph.splitLines.size() + graph.bridges.size() +
+    diagram.candidates.size() + (joinedLoop ? 1 : 0));
+  auto addPoint = [&](ags::Point2 p, ags::VertexKind k, double a, vtkIdType loopId, double parameter) {
+    const ags::Vec3 q = face.frame.ToSpace(p);
+    out.coordinates.insert(out.coordinates.end(), { q.x, q.y, q.z });
+    out.kinds.push_back(static_cast<unsigned char>(k));
+    out.angles.push_back(a);
+    out.loopIds.push_back(loopId);
+    out.parameters.push_back(parameter);
+    return static_cast<vtkIdType>(out.kinds.size() - 1);
+  };
+  auto ids = [](const std::vector<std::size_t>& points) { return std::vector<vtkIdType>(points.begin(), points.end()); };
+  // The BoundaryParameter of every node of the face's loops, from stage 1's.
+  std::vector<std::vector<double>> nodeParameters(face.loops.size());
+  for (std::size_t l = 0; hasParameters && l < face.loops.size(); ++l)
+  {
+    nodeParameters[l] = SplitLoopParameters(input.face.loops[l].nodes, input.parameters[l],
+      face.loops[l].nodes, input.loopLengths[l]);
+  }
+  for (const ags::DiagramPoint& point : graph.points)
+  {
+    const ags::LoopPlace& place = point.place;
+    const vtkIdType loopId = point.OnLoop() ? input.loopIds[place.loop] : -1;
+    double parameter = -1.0;
+    if (point.OnLoop() && hasParameters)
+    {
+      const std::vector<double>& parameters = nodeParameters[place.loop];
+      parameter = place.t > 0.0
+        ? ParameterAlongChord(parameters[place.node], parameters[(place.node + 1) % parameters.size()],
+            place.t, input.loopLengths[place.loop])
+        : parameters[place.node];
+    }
+    addPoint(point.position, point.kind, point.interiorAngle, loopId, parameter);
+  }
+  for (std::size_t l = 0; l < face.loops.size(); ++l)
+  {
+    LineCell cell{ ids(graph.loops[l]), BoundaryEdge, 0.0, input.loopIds[l], face.faceId };
+    cell.ids.push_back(cell.ids.front());
+    out.lineCells.push_back(std::move(cell));
+  }
+  for (std::size_t k = 0; k < graph.splitLines.size(); ++k)
+  {
+    out.lineCells.push_back({ ids(graph.splitLines[k]), SplitLineEdge, diagram.splitLines[k].factor, -1, face.faceId });
+  }
+  for (std::size_t k = 0; k < graph.bridges.size(); ++k)
+  {
+    out.lineCells.push_back({ ids(graph.bridges[k]), BridgeEdge, diagram.bridges[k].factor, -1, face.faceId });
+  }
+  for (const ags::SplitLine& candidate : diagram.candidates)
+  {
+    // A free point, on no loop (LoopId and BoundaryParameter -1): stage 4 checks the place
+    // on the loops of every point that has a LoopId.
+    const vtkIdType to = addPoint(candidate.end, ags::VertexKind::Boundary, 180.0, -1, -1.0);
+    out.lineCells.push_back(
+      { { static_cast<vtkIdType>(graph.nodePoints[candidate.from.loop][candidate.from.node]), to },
+        CandidateEdge, candidate.factor, -1, face.faceId });
+  }
+  if (joinedLoop)
+  {
+    try
+    {
+      out.lineCells.push_back(JoinedLoopCell(diagram, out.lineCells));
+    }
+    catch (const ags::InputError& error)
+    {
+      throw ags::InputError("face " + std::to_string(face.faceId) + ": " + error.what());
+    }
+  }
+  return out;
+}
+
 } // namespace
 
 void vtkNotchDiagramBuilder::AddFrozenEdge(vtkIdType loopId, vtkIdType edge)
@@ -501,190 +648,83 @@ void vtkNotchDiagramBuilder::BuildDiagram(vtkPolyData* input, vtkPolyData* outpu
       FreezeCountedEdges(faces[f], boundary, frozenEdges);
     }
   }
+  const bool joinedLoop = this->ShowJoinedLoop && this->DiagramType == NOTCH;
   // Several faces on the threads, one each (a face's own searches then run on one); a
-  // single face's reflex vertices on the threads.
+  // single face's reflex vertices on the threads. Each face's part of the output is
+  // written there too, then the parts are concatenated: written on the calling thread,
+  // they took a third of the stage on a model of 10,000 faces.
   const std::size_t faceThreads = faces.size() > 1 ? ags::ThreadCount(options.threads, faces.size(), 1) : 1;
   ags::NotchDiagramOptions faceOptions = options;
   faceOptions.threads = faceThreads > 1 ? 1 : options.threads;
   std::vector<ags::NotchDiagram> diagrams(faces.size());
+  std::vector<FaceOutput> parts(faces.size());
   agsvtk::ForEachItemReporting(this, faces.size(), faceThreads,
     [&](std::size_t, std::size_t f, const ags::ProgressCallback& progress) {
       diagrams[f] = ags::BuildNotchDiagram(faces[f].face, faceOptions, faces[f].frozen, frozenEdgesOf[f], progress);
+      parts[f] = WriteFace(faces[f], diagrams[f], options.elementSize, boundary.parameters != nullptr, joinedLoop);
     },
     [](std::size_t) {});
   for (std::size_t f = 0; f < faces.size(); ++f)
   {
     WarnOfFallbacks(this, diagrams[f], faces[f].loopIds);
   }
+  if (this->ShowJoinedLoop && this->DiagramType != NOTCH)
+  {
+    vtkWarningMacro("ShowJoinedLoop applies to the notch diagram only: the dent and "
+                    "rectangle diagrams join holes through chains of lines.");
+  }
 
-  // Points: every loop's nodes with the pair vertices inserted in order. Points, cells and
-  // their data are gathered in vectors and copied into VTK arrays at the end: one
-  // InsertNext call per value cost as much as reading the input.
+  // Points: the faces' points one after another, their cells' point ids moved by the
+  // points before. Points, cells and their data are gathered in vectors and copied into
+  // VTK arrays at the end: one InsertNext call per value cost as much as reading the input.
+  std::size_t pointCount = 0;
+  std::size_t lineCount = 0;
+  std::size_t splitLineCount = 0;
+  std::size_t bridgeCount = 0;
+  std::size_t partCount = 0;
+  std::size_t reflexCount = 0;
+  for (std::size_t f = 0; f < faces.size(); ++f)
+  {
+    pointCount += parts[f].kinds.size();
+    lineCount += parts[f].lineCells.size();
+    splitLineCount += diagrams[f].splitLines.size();
+    bridgeCount += diagrams[f].bridges.size();
+    partCount += diagrams[f].partCount;
+    reflexCount += diagrams[f].reflexCount;
+  }
   std::vector<double> coordinates;
   std::vector<unsigned char> kinds;
   std::vector<double> angles;
   std::vector<vtkIdType> pointLoopIds;
   std::vector<vtkIdType> pointFaceIds;
   std::vector<double> pointParameters; // BoundaryParameter; -1 off the loops
-  struct LineCell
-  {
-    std::vector<vtkIdType> ids;
-    unsigned char kind;
-    double factor;
-    vtkIdType loopId;
-    vtkIdType faceId;
-  };
   std::vector<LineCell> lineCells;
-  // The face's cells from `faceCells` on: its loops, split lines, then bridges.
-  auto joinedLoopCell = [&](const ags::NotchDiagram& diagram, std::size_t faceCells, vtkIdType faceId) {
-    const std::size_t loopCount = diagram.face.loops.size();
-    std::vector<std::vector<std::size_t>> loops;
-    for (std::size_t l = 0; l < loopCount; ++l)
-    {
-      const auto& ids = lineCells[faceCells + l].ids;
-      loops.emplace_back(ids.begin(), ids.end() - 1);
-    }
-    std::vector<ags::LoopJoin> joins;
-    auto join = [&](const ags::SplitLine& line, std::size_t cell) {
-      const auto& ids = lineCells[cell].ids;
-      joins.push_back({ line.from.loop, line.to.loop, { ids.begin(), ids.end() } });
-    };
-    for (std::size_t i = 0; i < diagram.splitLines.size(); ++i)
-    {
-      const ags::SplitLine& line = diagram.splitLines[i];
-      if (line.endsOnLine == ags::SplitLine::NoLine && line.from.loop != line.to.loop)
-      {
-        join(line, faceCells + loopCount + i);
-      }
-    }
-    for (std::size_t i = 0; i < diagram.bridges.size(); ++i)
-    {
-      join(diagram.bridges[i], faceCells + loopCount + diagram.splitLines.size() + i);
-    }
-    const std::vector<std::size_t> joined = ags::JoinedLoop(loops, joins);
-    return LineCell{ { joined.begin(), joined.end() }, JoinedLoopEdge, 0.0, -1, faceId };
-  };
-  std::size_t splitLineCount = 0;
-  std::size_t bridgeCount = 0;
-  std::size_t partCount = 0;
-  std::size_t reflexCount = 0;
-
-  auto addPoint = [&](const ags::PlaneFrame& frame, ags::Point2 p, ags::VertexKind k,
-                    double a, vtkIdType loopId, vtkIdType faceId, double parameter = -1.0) {
-    const ags::Vec3 q = frame.ToSpace(p);
-    coordinates.insert(coordinates.end(), { q.x, q.y, q.z });
-    kinds.push_back(static_cast<unsigned char>(k));
-    angles.push_back(a);
-    pointLoopIds.push_back(loopId);
-    pointFaceIds.push_back(faceId);
-    pointParameters.push_back(parameter);
-    return static_cast<vtkIdType>(kinds.size() - 1);
-  };
-
-  if (this->ShowJoinedLoop && this->DiagramType != NOTCH)
-  {
-    vtkWarningMacro("ShowJoinedLoop applies to the notch diagram only: the dent and "
-                    "rectangle diagrams join holes through chains of lines.");
-  }
-  // Reserved for the nodes and one new point per line: growing step by step would copy, and
-  // fresh pages are costly (page faults).
-  std::size_t pointEstimate = 0;
-  std::size_t lineEstimate = 0;
-  for (const ags::NotchDiagram& diagram : diagrams)
-  {
-    for (const ags::MarkedLoop& loop : diagram.face.loops)
-    {
-      pointEstimate += loop.nodes.size();
-    }
-    const std::size_t lines = diagram.splitLines.size() + diagram.bridges.size() + diagram.candidates.size();
-    pointEstimate += lines;
-    lineEstimate += diagram.face.loops.size() + lines;
-  }
-  coordinates.reserve(3 * pointEstimate);
-  kinds.reserve(pointEstimate);
-  angles.reserve(pointEstimate);
-  pointLoopIds.reserve(pointEstimate);
-  pointFaceIds.reserve(pointEstimate);
-  pointParameters.reserve(pointEstimate);
-  lineCells.reserve(lineEstimate + faces.size());
+  coordinates.reserve(3 * pointCount);
+  kinds.reserve(pointCount);
+  angles.reserve(pointCount);
+  pointLoopIds.reserve(pointCount);
+  pointFaceIds.reserve(pointCount);
+  pointParameters.reserve(pointCount);
+  lineCells.reserve(lineCount);
   for (std::size_t f = 0; f < faces.size(); ++f)
   {
-    const std::size_t faceCells = lineCells.size();
-    const ags::NotchDiagram& diagram = diagrams[f];
-    const ags::MarkedFace& face = diagram.face; // with its smooth holes split
-    splitLineCount += diagram.splitLines.size();
-    bridgeCount += diagram.bridges.size();
-    partCount += diagram.partCount;
-    reflexCount += diagram.reflexCount;
-    const ags::DiagramGraph graph = ags::BuildDiagramGraph(diagram, options.elementSize);
+    FaceOutput& part = parts[f];
     const auto firstPoint = static_cast<vtkIdType>(kinds.size());
-    auto globalIds = [firstPoint](const std::vector<std::size_t>& ids) {
-      std::vector<vtkIdType> global;
-      global.reserve(ids.size() + 1);
-      for (std::size_t id : ids)
+    coordinates.insert(coordinates.end(), part.coordinates.begin(), part.coordinates.end());
+    kinds.insert(kinds.end(), part.kinds.begin(), part.kinds.end());
+    angles.insert(angles.end(), part.angles.begin(), part.angles.end());
+    pointLoopIds.insert(pointLoopIds.end(), part.loopIds.begin(), part.loopIds.end());
+    pointFaceIds.insert(pointFaceIds.end(), part.kinds.size(), diagrams[f].face.faceId);
+    pointParameters.insert(pointParameters.end(), part.parameters.begin(), part.parameters.end());
+    for (LineCell& cell : part.lineCells)
+    {
+      for (vtkIdType& id : cell.ids)
       {
-        global.push_back(firstPoint + static_cast<vtkIdType>(id));
+        id += firstPoint;
       }
-      return global;
-    };
-    // The BoundaryParameter of every node of the face's loops, from stage 1's.
-    std::vector<std::vector<double>> nodeParameters(face.loops.size());
-    for (std::size_t l = 0; boundary.parameters && l < face.loops.size(); ++l)
-    {
-      nodeParameters[l] = SplitLoopParameters(faces[f].face.loops[l].nodes, faces[f].parameters[l],
-        face.loops[l].nodes, boundary.LoopLength(faces[f].loopIds[l]));
-    }
-    for (const ags::DiagramPoint& point : graph.points)
-    {
-      const ags::LoopPlace& place = point.place;
-      const vtkIdType loopId = point.OnLoop() ? faces[f].loopIds[place.loop] : -1;
-      double parameter = -1.0;
-      if (point.OnLoop() && boundary.parameters)
-      {
-        const std::vector<double>& parameters = nodeParameters[place.loop];
-        parameter = place.t > 0.0
-          ? ParameterAlongChord(parameters[place.node], parameters[(place.node + 1) % parameters.size()],
-              place.t, boundary.LoopLength(loopId))
-          : parameters[place.node];
-      }
-      addPoint(face.frame, point.position, point.kind, point.interiorAngle, loopId, face.faceId, parameter);
-    }
-    for (std::size_t l = 0; l < face.loops.size(); ++l)
-    {
-      LineCell cell{ globalIds(graph.loops[l]), BoundaryEdge, 0.0, faces[f].loopIds[l], face.faceId };
-      cell.ids.push_back(cell.ids.front());
       lineCells.push_back(std::move(cell));
     }
-    for (std::size_t k = 0; k < graph.splitLines.size(); ++k)
-    {
-      lineCells.push_back({ globalIds(graph.splitLines[k]), SplitLineEdge, diagram.splitLines[k].factor, -1,
-        face.faceId });
-    }
-    for (std::size_t k = 0; k < graph.bridges.size(); ++k)
-    {
-      lineCells.push_back({ globalIds(graph.bridges[k]), BridgeEdge, diagram.bridges[k].factor, -1, face.faceId });
-    }
-    for (const ags::SplitLine& candidate : diagram.candidates)
-    {
-      // A free point, on no loop (LoopId and BoundaryParameter -1): stage 4 checks the place
-      // on the loops of every point that has a LoopId.
-      const vtkIdType to =
-        addPoint(face.frame, candidate.end, ags::VertexKind::Boundary, 180.0, -1, face.faceId);
-      lineCells.push_back(
-        { { firstPoint + static_cast<vtkIdType>(graph.nodePoints[candidate.from.loop][candidate.from.node]), to },
-          CandidateEdge, candidate.factor, -1, face.faceId });
-    }
-    if (this->ShowJoinedLoop && this->DiagramType == NOTCH)
-    {
-      try
-      {
-        lineCells.push_back(joinedLoopCell(diagram, faceCells, face.faceId));
-      }
-      catch (const ags::InputError& error)
-      {
-        throw ags::InputError("face " + std::to_string(face.faceId) + ": " + error.what());
-      }
-    }
+    part = FaceOutput(); // freed as it goes: the whole diagram is held twice otherwise
   }
 
   // Gathering a diagram of 10^6 points took most of a second, as copying it will.

@@ -828,6 +828,9 @@ void WarnOfInvertedQuads(vtkSubmapTFIMesher* self, const std::vector<MeshedFace>
                                   << (oneFace ? "this face" : "these faces") << " a mesh.");
 }
 
+/// Points each thread reads at least, so that a small input is read on one.
+constexpr std::size_t PointsPerReadingThread = 4096;
+
 /// Reads the partition and meshes each face (throws ags::InputError, ags::Aborted); finds
 /// each mesh's boundary (MeshedFace::boundary) when `findBoundary`.
 std::vector<MeshedFace> MeshFaces(
@@ -859,33 +862,41 @@ std::vector<MeshedFace> MeshFaces(
   vtkDataArray* angles = agsvtk::SizedArray(input, agsvtk::Association::Points, "InteriorAngle");
   vtkDataArray* featureAngle = input->GetFieldData()->GetArray("FeatureAngle");
   const double cornerTurn = featureAngle && featureAngle->GetNumberOfTuples() > 0 ? featureAngle->GetTuple1(0) : -1.0;
-  // Every point's kind and place on the input boundary, read and checked here: VTK's
-  // GetTuple1 writes to a buffer of the array's own, so the threads below read copies.
+  // Every point's kind and place on the input boundary, read and checked here, in chunks
+  // on the threads (a fifth of a second on 10,000 faces): the faces' threads below read
+  // copies. GetComponent, not GetTuple1, which writes to a buffer of the array's own.
   const vtkIdType pointCount = input->GetNumberOfPoints();
   std::vector<unsigned char> kindOf(static_cast<std::size_t>(pointCount));
-  std::vector<bool> turnsSharply(kindOf.size(), false);
+  std::vector<unsigned char> turnsSharply(kindOf.size(), 0); // bytes: a vector<bool> is no place for threads
   std::vector<long long> loopOf(boundary ? kindOf.size() : 0);
   std::vector<double> parameterOf(boundary ? kindOf.size() : 0);
-  for (vtkIdType id = 0; id < pointCount; ++id)
-  {
-    const long long kind = agsvtk::WholeValue(kinds, id, "point");
-    if (kind < 0 || kind > 6)
+  const std::size_t readers =
+    ags::ThreadCount(self->GetNumberOfThreads(), kindOf.size(), PointsPerReadingThread);
+  ags::ForEachChunk(kindOf.size(), readers, [&](std::size_t, std::size_t first, std::size_t last) {
+    for (auto id = static_cast<vtkIdType>(first); id < static_cast<vtkIdType>(last); ++id)
     {
-      throw ags::InputError("point " + std::to_string(id) + " has VertexKind " +
-        std::to_string(kind) + ", not one of 0..6");
+      const auto point = static_cast<std::size_t>(id);
+      const long long kind = agsvtk::WholeValue(kinds, id, "point");
+      if (kind < 0 || kind > 6)
+      {
+        throw ags::InputError("point " + std::to_string(id) + " has VertexKind " +
+          std::to_string(kind) + ", not one of 0..6");
+      }
+      kindOf[point] = static_cast<unsigned char>(kind);
+      if (angles && cornerTurn >= 0.0 && kind == 0)
+      {
+        turnsSharply[point] = ags::TurnsSharply(angles->GetComponent(id, 0), cornerTurn) ? 1 : 0;
+      }
+      if (boundary)
+      {
+        const double loop = loopIds->GetComponent(id, 0);
+        const double parameter = parameters->GetComponent(id, 0);
+        CheckBoundaryPlace(*boundary, id, loop, parameter);
+        loopOf[point] = static_cast<long long>(loop);
+        parameterOf[point] = parameter;
+      }
     }
-    kindOf[static_cast<std::size_t>(id)] = static_cast<unsigned char>(kind);
-    if (angles && cornerTurn >= 0.0 && kind == 0)
-    {
-      turnsSharply[static_cast<std::size_t>(id)] = ags::TurnsSharply(angles->GetTuple1(id), cornerTurn);
-    }
-    if (boundary)
-    {
-      CheckBoundaryPlace(*boundary, id, loopIds->GetTuple1(id), parameters->GetTuple1(id));
-      loopOf[static_cast<std::size_t>(id)] = static_cast<long long>(loopIds->GetTuple1(id));
-      parameterOf[static_cast<std::size_t>(id)] = parameters->GetTuple1(id);
-    }
-  }
+  });
   ags::ReportProgress(reading, 0.0);
   // With the partition check, the points on each face's loops for the coverage check; not
   // on a piece of a parallel run, which may hold part of a face.

@@ -9,8 +9,14 @@ MPI binds each rank to a core otherwise, which another job on the core slows), e
 faces i with i % N == rank (as a reader of an N-piece .pvtp gives each rank whole faces),
 and rank 0 prints the slowest rank's time (between two barriers) against one rank's.
 
+With --stages it runs the four stage filters chained instead and prints, per stage and thread
+count, the median wall seconds, the process's CPU seconds (all threads) and the calling
+thread's: the calling thread works through the serial steps and its share of the faces, so
+on free cores its CPU time is the stage's wall time, and one thread's CPU time over it the
+speed-up the cores would give. Those hold on a machine others share, where wall times do not.
+
 Usage: PYTHONPATH=<build>/python pvpython bench/many_faces.py [--faces N] [--repeat R]
-       [--threads 1,2] [--ranks] [--data Data]"""
+       [--threads 1,2] [--ranks] [--stages] [--data Data]"""
 import argparse
 import json
 import os
@@ -22,7 +28,8 @@ from vtkmodules.vtkFiltersCore import vtkAppendPolyData
 from vtkmodules.vtkFiltersGeneral import vtkTransformPolyDataFilter
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
-from artgallerysubmap import vtkSubmapMesh
+from artgallerysubmap import (vtkConcavityMarker, vtkNotchDiagramBuilder, vtkSubmapMesh,
+                              vtkSubmapTFIMesher, vtkVirtualFacePartitioner)
 
 ELEMENT_SIZE = 5.0
 
@@ -31,6 +38,7 @@ parser.add_argument("--faces", type=int, default=10000)
 parser.add_argument("--repeat", type=int, default=3)
 parser.add_argument("--threads", default="1,2")
 parser.add_argument("--ranks", action="store_true", help="run under mpiexec: one piece per rank")
+parser.add_argument("--stages", action="store_true", help="time the four stages one by one")
 parser.add_argument("--data", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Data"))
 args = parser.parse_args()
 
@@ -154,7 +162,48 @@ def ranks_table():
         print("| %d | %.2f | %.0f | %.2f |" % (size, parallel, args.faces / parallel, serial / parallel))
 
 
+def stages_table():
+    polydata = model(args.faces)
+    print("The four stages chained on %d faces (%d points), median of %d runs; CPU seconds of "
+          "the whole process (every thread)" % (args.faces, polydata.GetNumberOfPoints(), args.repeat))
+    print()
+    print("| threads | stage | wall s | CPU s | calling thread's CPU s | speed-up on free cores |")
+    print("|---:|---|---:|---:|---:|---:|")
+    one_thread = {}
+    for threads in (int(t) for t in args.threads.split(",")):
+        marker = vtkConcavityMarker()
+        marker.SetInputData(polydata)
+        marker.SetElementSize(ELEMENT_SIZE)
+        diagram = vtkNotchDiagramBuilder()
+        partitioner = vtkVirtualFacePartitioner()
+        mesher = vtkSubmapTFIMesher()
+        mesher.VerifyPartitionOff()  # as in Submap Mesh: the partitioner has checked it
+        stages = [("1 marker", marker), ("2 diagram", diagram), ("3 partition", partitioner),
+                  ("4 mesher", mesher)]
+        for (_, before), (_, after) in zip(stages, stages[1:]):
+            after.SetInputConnection(before.GetOutputPort())
+        for _, stage in stages:
+            if hasattr(stage, "SetNumberOfThreads"):
+                stage.SetNumberOfThreads(threads)
+        mesher.Update()  # each stage then reruns on its cached input
+        for name, stage in stages:
+            walls, cpus, callings = [], [], []
+            for _ in range(args.repeat):
+                stage.Modified()
+                wall, cpu, calling = time.perf_counter(), time.process_time(), time.thread_time()
+                stage.Update()
+                walls.append(time.perf_counter() - wall)
+                cpus.append(time.process_time() - cpu)
+                callings.append(time.thread_time() - calling)
+            wall, cpu, calling = (statistics.median(v) for v in (walls, cpus, callings))
+            one_thread.setdefault(name, cpu)
+            print("| %d | %s | %.2f | %.2f | %.2f | %.2f |" % (threads, name, wall, cpu, calling,
+                                                         one_thread[name] / calling))
+
+
 if args.ranks:
     ranks_table()
+elif args.stages:
+    stages_table()
 else:
     threads_table()

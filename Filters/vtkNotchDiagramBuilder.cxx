@@ -132,8 +132,12 @@ void MoveToFront(Container& items, std::size_t index)
     items.begin() + static_cast<std::ptrdiff_t>(index) + 1);
 }
 
-/// Reads the closed polylines of a stage-1 output back into faces.
-std::vector<InputFace> ReadFaces(vtkPolyData* input, const InputBoundary& boundary)
+/// Faces each thread takes at least in ReadFaces, so that a few faces are read on one.
+constexpr std::size_t FacesPerReadingThread = 64;
+
+/// Reads the closed polylines of a stage-1 output back into faces, the faces' frames and
+/// orientations on up to `requestedThreads` threads (0: one per core).
+std::vector<InputFace> ReadFaces(vtkPolyData* input, const InputBoundary& boundary, unsigned requestedThreads)
 {
   using agsvtk::Association;
   vtkDataArray* kinds = agsvtk::RequiredSizedArray(input, Association::Points, "VertexKind", StageOne);
@@ -223,8 +227,10 @@ std::vector<InputFace> ReadFaces(vtkPolyData* input, const InputBoundary& bounda
   }
 
   // The frame comes from the face's largest loop, its outer loop; holes must run clockwise.
-  for (std::size_t f = 0; f < faces.size(); ++f)
-  {
+  // Face by face on the threads (the error reported is that of the first face that has
+  // one, as on one thread): on a model of many faces, reading them is a tenth of the stage.
+  const std::size_t threads = ags::ThreadCount(requestedThreads, faces.size(), FacesPerReadingThread);
+  ags::ForEachItem(faces.size(), threads, [&](std::size_t, std::size_t f) {
     InputFace& face = faces[f];
     std::size_t outer = 0;
     double outerArea = -1.0;
@@ -269,7 +275,7 @@ std::vector<InputFace> ReadFaces(vtkPolyData* input, const InputBoundary& bounda
           ": the input does not look like the Concavity Marker's output");
       }
     }
-  }
+  }, [](std::size_t) {});
   return faces;
 }
 
@@ -627,7 +633,7 @@ void vtkNotchDiagramBuilder::BuildDiagram(vtkPolyData* input, vtkPolyData* outpu
   const double angleTolerance = agsvtk::RequiredFieldValue(inputFields, "AngleTolerance", StageOne);
   const double featureAngle = agsvtk::RequiredFieldValue(inputFields, "FeatureAngle", StageOne);
   const InputBoundary boundary = ReadInputBoundary(input);
-  std::vector<InputFace> faces = ReadFaces(input, boundary);
+  std::vector<InputFace> faces = ReadFaces(input, boundary, options.threads);
   // The frozen edges read on this thread (GetTuple1 writes to the array's own buffer).
   std::vector<std::vector<ags::FrozenEdge>> frozenEdgesOf(faces.size());
   for (std::size_t f = 0; f < faces.size(); ++f)

@@ -463,13 +463,47 @@ void FindMeshBoundary(MeshedFace& face, const ags::InputBoundary* input, const B
   }
 }
 
+/// Where a face's mesh starts in the output: its first point, boundary line, quad (counted
+/// from the first quad) and interval edge. The faces write their parts on the threads, each
+/// from its own start: written one after another, they took a twentieth of the stage on a
+/// model of 10,000 faces.
+struct FaceStart
+{
+  vtkIdType point = 0;
+  vtkIdType line = 0;
+  vtkIdType quad = 0;
+  vtkIdType edge = 0;
+};
+
+/// Each face's start, and past the last face the totals; boundary lines only with
+/// `boundaryEdges`.
+std::vector<FaceStart> FaceStarts(const std::vector<MeshedFace>& meshed, bool boundaryEdges)
+{
+  std::vector<FaceStart> starts(meshed.size() + 1);
+  for (std::size_t f = 0; f < meshed.size(); ++f)
+  {
+    const ags::SubmapMesh& mesh = meshed[f].mesh;
+    vtkIdType lines = 0;
+    for (std::size_t c = 0; boundaryEdges && c < meshed[f].boundary.size(); ++c)
+    {
+      lines += static_cast<vtkIdType>(meshed[f].boundary[c].nodes.size());
+    }
+    starts[f + 1] = { starts[f].point + static_cast<vtkIdType>(mesh.nodes.size()), starts[f].line + lines,
+      starts[f].quad + static_cast<vtkIdType>(mesh.quads.size()),
+      starts[f].edge + static_cast<vtkIdType>(mesh.edges.size()) };
+  }
+  return starts;
+}
+
 /// The mesh's connectivity, 32-bit where the ids fit (half the memory of 10^7 quads), and
 /// the number of cells at each node (`cellsAtNode`, sized to the nodes; counted up to 255,
-/// enough to tell four from other counts) on the same pass over the quads.
+/// enough to tell four from other counts) on the same pass over the quads; face by face on
+/// `threads` threads.
 template <typename Id>
-vtkSmartPointer<vtkCellArray> QuadCells(
-  const std::vector<MeshedFace>& meshed, std::size_t quadCount, std::vector<unsigned char>& cellsAtNode)
+vtkSmartPointer<vtkCellArray> QuadCells(const std::vector<MeshedFace>& meshed, const std::vector<FaceStart>& starts,
+  std::size_t threads, std::vector<unsigned char>& cellsAtNode)
 {
+  const auto quadCount = static_cast<std::size_t>(starts.back().quad);
   using Array = vtkAOSDataArrayTemplate<Id>;
   auto offsets = vtkSmartPointer<Array>::New();
   auto connectivity = vtkSmartPointer<Array>::New();
@@ -481,20 +515,19 @@ vtkSmartPointer<vtkCellArray> QuadCells(
   {
     offset[q] = static_cast<Id>(4 * q);
   }
-  Id firstPoint = 0;
-  for (const MeshedFace& face : meshed)
-  {
+  ags::ForEachItem(meshed.size(), threads, [&](std::size_t, std::size_t f) {
+    const auto firstPoint = static_cast<Id>(starts[f].point);
     unsigned char* cellsAt = cellsAtNode.data() + firstPoint;
-    for (const ags::Quad& quad : face.mesh.quads)
+    Id* faceId = id + 4 * starts[f].quad;
+    for (const ags::Quad& quad : meshed[f].mesh.quads)
     {
       for (std::size_t node : quad)
       {
-        *id++ = firstPoint + static_cast<Id>(node);
+        *faceId++ = firstPoint + static_cast<Id>(node);
         cellsAt[node] += cellsAt[node] < std::numeric_limits<unsigned char>::max() ? 1 : 0;
       }
     }
-    firstPoint += static_cast<Id>(face.mesh.nodes.size());
-  }
+  }, [](std::size_t) {});
   auto cells = vtkSmartPointer<vtkCellArray>::New();
   cells->SetData(offsets, connectivity);
   return cells;
@@ -535,20 +568,6 @@ vtkSmartPointer<vtkCellArray> BoundaryLines(const std::vector<MeshedFace>& meshe
   return lines;
 }
 
-/// The number of boundary edges of the faces' meshes (none found: 0).
-vtkIdType BoundaryEdgeCount(const std::vector<MeshedFace>& meshed)
-{
-  vtkIdType count = 0;
-  for (const MeshedFace& face : meshed)
-  {
-    for (const ags::BoundaryCycle& cycle : face.boundary)
-    {
-      count += static_cast<vtkIdType>(cycle.nodes.size());
-    }
-  }
-  return count;
-}
-
 /// The quads of all faces' meshes left flat or inverted by the smoother.
 std::size_t InvertedQuadCount(const std::vector<MeshedFace>& meshed)
 {
@@ -563,50 +582,47 @@ std::size_t InvertedQuadCount(const std::vector<MeshedFace>& meshed)
 /// VirtualFaceColor of the mesh's cells (the output's active scalars): each quad gets its
 /// virtual face's colour, as stage 3 colours the same virtual faces (ags::ColorNeighbours
 /// of the input's polygons), and a boundary line that of the quad beside it; `cells` cells,
-/// the first `lineCount` of them the boundary lines.
-void AddVirtualFaceColors(const std::vector<MeshedFace>& meshed, vtkIdType lineCount, vtkIdType cells, vtkCellData* cellData)
+/// the first of them the boundary lines; face by face on `threads` threads.
+void AddVirtualFaceColors(const std::vector<MeshedFace>& meshed, const std::vector<FaceStart>& starts,
+  std::size_t threads, vtkCellData* cellData)
 {
-  auto color = agsvtk::NamedArray<vtkIntArray>("VirtualFaceColor", cells);
-  vtkIdType line = 0;
-  vtkIdType cell = lineCount;
-  for (const MeshedFace& face : meshed)
-  {
+  const vtkIdType lineCount = starts.back().line;
+  auto color = agsvtk::NamedArray<vtkIntArray>("VirtualFaceColor", lineCount + starts.back().quad);
+  int* colors = color->GetPointer(0);
+  ags::ForEachItem(meshed.size(), threads, [&](std::size_t, std::size_t f) {
+    const MeshedFace& face = meshed[f];
     const ags::SubmapMesh& mesh = face.mesh;
+    int* line = colors + starts[f].line;
     for (std::size_t c = 0; lineCount > 0 && c < face.boundary.size(); ++c)
     {
       for (std::size_t quad : face.boundary[c].quads)
       {
-        color->SetValue(line++, face.colors[mesh.faceOrigin[PatchOfQuad(mesh, quad)]]);
+        *line++ = face.colors[mesh.faceOrigin[PatchOfQuad(mesh, quad)]];
       }
     }
+    int* cell = colors + lineCount + starts[f].quad;
     for (std::size_t patch = 0, begin = 0; patch < mesh.faceQuadEnd.size(); begin = mesh.faceQuadEnd[patch++])
     {
       const std::size_t quads = mesh.faceQuadEnd[patch] - begin;
-      std::fill_n(color->GetPointer(cell), quads, face.colors[mesh.faceOrigin[patch]]);
-      cell += static_cast<vtkIdType>(quads);
+      cell = std::fill_n(cell, quads, face.colors[mesh.faceOrigin[patch]]);
     }
-  }
+  }, [](std::size_t) {});
   cellData->SetScalars(color);
 }
 
 /// Writes the faces' meshes into the output, each array sized once and filled in place,
-/// with the counts per edge and the mesh's shape (maps, primitives, irregular nodes); with
-/// `boundaryEdges`, the boundary edges as line cells first (cell data: the virtual face of
-/// the quad beside each, its FaceId, Smoothed 0).
-void WriteMesh(const std::vector<MeshedFace>& meshed, bool boundaryEdges, vtkPolyData* output)
+/// face by face on `threads` threads, with the counts per edge and the mesh's shape (maps,
+/// primitives, irregular nodes); with `boundaryEdges`, the boundary edges as line cells
+/// first (cell data: the virtual face of the quad beside each, its FaceId, Smoothed 0).
+void WriteMesh(const std::vector<MeshedFace>& meshed, bool boundaryEdges, std::size_t threads, vtkPolyData* output)
 {
-  std::size_t nodeCount = 0;
-  std::size_t quadCount = 0;
-  std::size_t edgeCount = 0;
-  for (const MeshedFace& face : meshed)
-  {
-    nodeCount += face.mesh.nodes.size();
-    quadCount += face.mesh.quads.size();
-    edgeCount += face.mesh.edges.size();
-  }
+  const std::vector<FaceStart> starts = FaceStarts(meshed, boundaryEdges);
+  const auto nodeCount = static_cast<std::size_t>(starts.back().point);
+  const auto quadCount = static_cast<std::size_t>(starts.back().quad);
   const auto nodes = static_cast<vtkIdType>(nodeCount);
-  const vtkIdType lineCount = boundaryEdges ? BoundaryEdgeCount(meshed) : 0;
+  const vtkIdType lineCount = starts.back().line;
   const vtkIdType cells = lineCount + static_cast<vtkIdType>(quadCount);
+  const vtkIdType edgeCount = starts.back().edge;
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(nodes);
@@ -618,22 +634,14 @@ void WriteMesh(const std::vector<MeshedFace>& meshed, bool boundaryEdges, vtkPol
   auto smoothed = agsvtk::NamedArray<vtkUnsignedCharArray>("Smoothed", cells);
   auto edgeEnds = agsvtk::NamedArray<vtkIdTypeArray>("IntervalEdgeEnds", 0);
   edgeEnds->SetNumberOfComponents(2);
-  edgeEnds->SetNumberOfTuples(static_cast<vtkIdType>(edgeCount));
-  auto counts = agsvtk::NamedArray<vtkIdTypeArray>("IntervalCount", static_cast<vtkIdType>(edgeCount));
-  auto targets = agsvtk::NamedArray<vtkDoubleArray>("IntervalTarget", static_cast<vtkIdType>(edgeCount));
-  auto lengths = agsvtk::NamedArray<vtkDoubleArray>("IntervalEdgeLength", static_cast<vtkIdType>(edgeCount));
-  vtkIdType node = 0;
-  vtkIdType line = 0;
-  vtkIdType cell = lineCount;
-  vtkIdType edge = 0;
-  std::size_t components = 0;
-  std::size_t maps = 0;
-  std::size_t primitives = 0;
-  std::size_t smoothedCount = 0;
-  for (const MeshedFace& face : meshed)
-  {
+  edgeEnds->SetNumberOfTuples(edgeCount);
+  auto counts = agsvtk::NamedArray<vtkIdTypeArray>("IntervalCount", edgeCount);
+  auto targets = agsvtk::NamedArray<vtkDoubleArray>("IntervalTarget", edgeCount);
+  auto lengths = agsvtk::NamedArray<vtkDoubleArray>("IntervalEdgeLength", edgeCount);
+  ags::ForEachItem(meshed.size(), threads, [&](std::size_t, std::size_t f) {
+    const MeshedFace& face = meshed[f];
     const ags::SubmapMesh& mesh = face.mesh;
-    const vtkIdType firstPoint = node;
+    const vtkIdType firstPoint = starts[f].point;
     // The topology's vertices first (a stage 1-3 point keeps its kind), then nodes of no kind.
     std::copy(mesh.onBoundary.begin(), mesh.onBoundary.end(), onBoundary->GetPointer(firstPoint));
     std::fill_n(kind->GetPointer(firstPoint), mesh.nodes.size(), 0);
@@ -645,13 +653,15 @@ void WriteMesh(const std::vector<MeshedFace>& meshed, bool boundaryEdges, vtkPol
         kind->SetValue(firstPoint + static_cast<vtkIdType>(n), face.kinds[static_cast<std::size_t>(source)]);
       }
     }
-    for (std::size_t n = 0; n < mesh.nodes.size(); ++n, ++node)
+    for (std::size_t n = 0; n < mesh.nodes.size(); ++n)
     {
       const ags::Vec3 p = NodePosition(face, n);
-      xyz[3 * node] = p.x;
-      xyz[3 * node + 1] = p.y;
-      xyz[3 * node + 2] = p.z;
+      double* at = xyz + 3 * (firstPoint + static_cast<vtkIdType>(n));
+      at[0] = p.x;
+      at[1] = p.y;
+      at[2] = p.z;
     }
+    vtkIdType line = starts[f].line;
     for (std::size_t c = 0; boundaryEdges && c < face.boundary.size(); ++c)
     {
       for (std::size_t quad : face.boundary[c].quads)
@@ -663,6 +673,7 @@ void WriteMesh(const std::vector<MeshedFace>& meshed, bool boundaryEdges, vtkPol
       }
     }
     // Each patch's quads follow each other: their cell values in runs.
+    const vtkIdType cell = lineCount + starts[f].quad;
     for (std::size_t patch = 0, q = 0; patch < mesh.faceQuadEnd.size(); q = mesh.faceQuadEnd[patch++])
     {
       const std::size_t quads = mesh.faceQuadEnd[patch] - q;
@@ -671,8 +682,7 @@ void WriteMesh(const std::vector<MeshedFace>& meshed, bool boundaryEdges, vtkPol
     }
     std::fill_n(faceId->GetPointer(cell), mesh.quads.size(), face.faceId);
     std::copy(mesh.smoothed.begin(), mesh.smoothed.end(), smoothed->GetPointer(cell));
-    smoothedCount += static_cast<std::size_t>(std::count(mesh.smoothed.begin(), mesh.smoothed.end(), 1));
-    cell += static_cast<vtkIdType>(mesh.quads.size());
+    vtkIdType edge = starts[f].edge;
     for (const ags::SubmapEdgeCount& count : mesh.edges)
     {
       edgeEnds->SetTypedComponent(edge, 0, firstPoint + static_cast<vtkIdType>(count.startNode));
@@ -682,6 +692,15 @@ void WriteMesh(const std::vector<MeshedFace>& meshed, bool boundaryEdges, vtkPol
       lengths->SetValue(edge, count.length);
       ++edge;
     }
+  }, [](std::size_t) {});
+  std::size_t components = 0;
+  std::size_t maps = 0;
+  std::size_t primitives = 0;
+  std::size_t smoothedCount = 0;
+  for (const MeshedFace& face : meshed)
+  {
+    const ags::SubmapMesh& mesh = face.mesh;
+    smoothedCount += static_cast<std::size_t>(std::count(mesh.smoothed.begin(), mesh.smoothed.end(), 1));
     components += mesh.componentCount;
     for (ags::PatchType type : mesh.faceTypes)
     {
@@ -694,14 +713,14 @@ void WriteMesh(const std::vector<MeshedFace>& meshed, bool boundaryEdges, vtkPol
   // Interior nodes with other than four cells: in a conforming quad mesh an interior node
   // has as many edges as cells.
   std::vector<unsigned char> cellsAtNode(nodeCount, 0);
-  output->SetPolys(narrow ? QuadCells<vtkTypeInt32>(meshed, quadCount, cellsAtNode)
-                          : QuadCells<vtkTypeInt64>(meshed, quadCount, cellsAtNode));
+  output->SetPolys(narrow ? QuadCells<vtkTypeInt32>(meshed, starts, threads, cellsAtNode)
+                          : QuadCells<vtkTypeInt64>(meshed, starts, threads, cellsAtNode));
   if (boundaryEdges)
   {
     output->SetLines(BoundaryLines(meshed, lineCount));
   }
   output->GetCellData()->AddArray(virtualFaceId);
-  AddVirtualFaceColors(meshed, lineCount, cells, output->GetCellData());
+  AddVirtualFaceColors(meshed, starts, threads, output->GetCellData());
   output->GetCellData()->AddArray(faceId);
   output->GetCellData()->AddArray(smoothed);
   output->GetPointData()->AddArray(onBoundary);
@@ -1106,7 +1125,7 @@ void vtkSubmapTFIMesher::MeshPartition(vtkPolyData* input, vtkPolyData* output)
   const agsvtk::UserArrays userArrays(input->GetFieldData(), StageThree);
   const std::vector<MeshedFace> meshed =
     MeshFaces(this, input, options, this->OutputBoundaryEdges || userArrays.HasPointArrays());
-  WriteMesh(meshed, this->OutputBoundaryEdges, output);
+  WriteMesh(meshed, this->OutputBoundaryEdges, ags::ThreadCount(static_cast<unsigned>(this->NumberOfThreads), meshed.size(), 1), output);
   if (!userArrays.Empty())
   {
     AddUserArrays(meshed, userArrays, output->GetNumberOfLines(), input, output);

@@ -680,158 +680,150 @@ void vtkNotchDiagramBuilder::BuildDiagram(vtkPolyData* input, vtkPolyData* outpu
                     "rectangle diagrams join holes through chains of lines.");
   }
 
-  // Points: the faces' points one after another, their cells' point ids moved by the
-  // points before. Points, cells and their data are gathered in vectors and copied into
-  // VTK arrays at the end: one InsertNext call per value cost as much as reading the input.
-  std::size_t pointCount = 0;
-  std::size_t lineCount = 0;
+  // The faces' parts one after another, each written on the threads into its place in
+  // the output's arrays, sized once (one InsertNext call per value cost as much as reading
+  // the input): its points, vertex cells on its marked points, its line cells. Cell data
+  // lists the vertex cells of all faces first, then the line cells.
+  struct PartStart
+  {
+    std::size_t point = 0;
+    std::size_t vert = 0;
+    std::size_t line = 0;
+    std::size_t lineId = 0;
+  };
+  std::vector<PartStart> starts(faces.size() + 1);
   std::size_t splitLineCount = 0;
   std::size_t bridgeCount = 0;
   std::size_t partCount = 0;
   std::size_t reflexCount = 0;
   for (std::size_t f = 0; f < faces.size(); ++f)
   {
-    pointCount += parts[f].kinds.size();
-    lineCount += parts[f].lineCells.size();
+    const FaceOutput& part = parts[f];
+    const auto marked = static_cast<std::size_t>(std::count_if(part.kinds.begin(), part.kinds.end(),
+      [](unsigned char k) { return k != static_cast<unsigned char>(ags::VertexKind::Boundary); }));
+    std::size_t lineIds = 0;
+    for (const LineCell& cell : part.lineCells)
+    {
+      lineIds += cell.ids.size();
+    }
+    starts[f + 1] = { starts[f].point + part.kinds.size(), starts[f].vert + marked,
+      starts[f].line + part.lineCells.size(), starts[f].lineId + lineIds };
     splitLineCount += diagrams[f].splitLines.size();
     bridgeCount += diagrams[f].bridges.size();
     partCount += diagrams[f].partCount;
     reflexCount += diagrams[f].reflexCount;
   }
-  std::vector<double> coordinates;
-  std::vector<unsigned char> kinds;
-  std::vector<double> angles;
-  std::vector<vtkIdType> pointLoopIds;
-  std::vector<vtkIdType> pointFaceIds;
-  std::vector<double> pointParameters; // BoundaryParameter; -1 off the loops
-  std::vector<LineCell> lineCells;
-  coordinates.reserve(3 * pointCount);
-  kinds.reserve(pointCount);
-  angles.reserve(pointCount);
-  pointLoopIds.reserve(pointCount);
-  pointFaceIds.reserve(pointCount);
-  pointParameters.reserve(pointCount);
-  lineCells.reserve(lineCount);
-  for (std::size_t f = 0; f < faces.size(); ++f)
-  {
-    FaceOutput& part = parts[f];
-    const auto firstPoint = static_cast<vtkIdType>(kinds.size());
-    coordinates.insert(coordinates.end(), part.coordinates.begin(), part.coordinates.end());
-    kinds.insert(kinds.end(), part.kinds.begin(), part.kinds.end());
-    angles.insert(angles.end(), part.angles.begin(), part.angles.end());
-    pointLoopIds.insert(pointLoopIds.end(), part.loopIds.begin(), part.loopIds.end());
-    pointFaceIds.insert(pointFaceIds.end(), part.kinds.size(), diagrams[f].face.faceId);
-    pointParameters.insert(pointParameters.end(), part.parameters.begin(), part.parameters.end());
-    for (LineCell& cell : part.lineCells)
+  const auto pointCount = static_cast<vtkIdType>(starts.back().point);
+  const auto vertCount = static_cast<vtkIdType>(starts.back().vert);
+  const auto lineCount = static_cast<vtkIdType>(starts.back().line);
+  const vtkIdType cellCount = vertCount + lineCount;
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(pointCount);
+  double* coordinates = vtkDoubleArray::FastDownCast(points->GetData())->GetPointer(0);
+  auto kinds = agsvtk::NamedArray<vtkUnsignedCharArray>("VertexKind", pointCount);
+  auto angles = agsvtk::NamedArray<vtkDoubleArray>("InteriorAngle", pointCount);
+  auto pointLoopIds = agsvtk::NamedArray<vtkIdTypeArray>("LoopId", pointCount);
+  auto pointFaceIds = agsvtk::NamedArray<vtkIdTypeArray>("FaceId", pointCount);
+  auto pointParameters = agsvtk::NamedArray<vtkDoubleArray>("BoundaryParameter", pointCount);
+  auto vertOffsets = agsvtk::NamedArray<vtkIdTypeArray>(nullptr, vertCount + 1);
+  auto vertIds = agsvtk::NamedArray<vtkIdTypeArray>(nullptr, vertCount);
+  auto lineOffsets = agsvtk::NamedArray<vtkIdTypeArray>(nullptr, lineCount + 1);
+  auto lineIds = agsvtk::NamedArray<vtkIdTypeArray>(nullptr, static_cast<vtkIdType>(starts.back().lineId));
+  auto edgeKinds = agsvtk::NamedArray<vtkUnsignedCharArray>("EdgeKind", cellCount);
+  auto factors = agsvtk::NamedArray<vtkDoubleArray>("SplitLineFactor", cellCount);
+  auto cellLoopIds = agsvtk::NamedArray<vtkIdTypeArray>("LoopId", cellCount);
+  auto cellFaceIds = agsvtk::NamedArray<vtkIdTypeArray>("FaceId", cellCount);
+  std::iota(vertOffsets->GetPointer(0), vertOffsets->GetPointer(0) + vertCount + 1, vtkIdType{ 0 });
+  lineOffsets->SetValue(0, 0);
+  ags::ForEachItem(faces.size(), faceThreads, [&](std::size_t, std::size_t f) {
+    const FaceOutput& part = parts[f];
+    const PartStart& start = starts[f];
+    const vtkIdType faceId = diagrams[f].face.faceId;
+    const auto firstPoint = static_cast<vtkIdType>(start.point);
+    std::copy(part.coordinates.begin(), part.coordinates.end(), coordinates + 3 * firstPoint);
+    std::copy(part.kinds.begin(), part.kinds.end(), kinds->GetPointer(firstPoint));
+    std::copy(part.angles.begin(), part.angles.end(), angles->GetPointer(firstPoint));
+    std::copy(part.loopIds.begin(), part.loopIds.end(), pointLoopIds->GetPointer(firstPoint));
+    std::fill_n(pointFaceIds->GetPointer(firstPoint), part.kinds.size(), faceId);
+    std::copy(part.parameters.begin(), part.parameters.end(), pointParameters->GetPointer(firstPoint));
+    auto vert = static_cast<vtkIdType>(start.vert);
+    for (std::size_t i = 0; i < part.kinds.size(); ++i)
     {
-      for (vtkIdType& id : cell.ids)
+      if (part.kinds[i] != static_cast<unsigned char>(ags::VertexKind::Boundary))
       {
-        id += firstPoint;
+        vertIds->SetValue(vert, firstPoint + static_cast<vtkIdType>(i));
+        edgeKinds->SetValue(vert, BoundaryEdge);
+        factors->SetValue(vert, 0.0);
+        cellLoopIds->SetValue(vert, part.loopIds[i]);
+        cellFaceIds->SetValue(vert, faceId);
+        ++vert;
       }
-      lineCells.push_back(std::move(cell));
     }
-    part = FaceOutput(); // freed as it goes: the whole diagram is held twice otherwise
-  }
-
-  // Gathering a diagram of 10^6 points took most of a second, as copying it will.
+    auto line = static_cast<vtkIdType>(start.line);
+    auto lineId = static_cast<vtkIdType>(start.lineId);
+    for (const LineCell& cell : part.lineCells)
+    {
+      for (const vtkIdType id : cell.ids)
+      {
+        lineIds->SetValue(lineId++, firstPoint + id);
+      }
+      lineOffsets->SetValue(line + 1, lineId);
+      const vtkIdType cellId = vertCount + line++;
+      edgeKinds->SetValue(cellId, cell.kind);
+      factors->SetValue(cellId, cell.factor);
+      cellLoopIds->SetValue(cellId, cell.loopId);
+      cellFaceIds->SetValue(cellId, cell.faceId);
+    }
+  }, [](std::size_t) {});
+  parts.clear(); // the diagram is held twice until here
+  // Writing a diagram of 10^6 points (one face, one thread) takes half a second.
   if (this->CheckAbort())
   {
     throw ags::Aborted();
   }
 
-  // Vertex cells on the marked points, then the line cells.
-  const std::size_t vertCount = static_cast<std::size_t>(std::count_if(kinds.begin(), kinds.end(),
-    [](unsigned char k) { return k != static_cast<unsigned char>(ags::VertexKind::Boundary); }));
-  std::vector<vtkIdType> vertIds;
-  vertIds.reserve(vertCount);
-  std::vector<unsigned char> edgeKinds;
-  std::vector<double> factors;
-  std::vector<vtkIdType> cellLoopIds;
-  std::vector<vtkIdType> cellFaceIds;
-  const std::size_t cellCount = vertCount + lineCells.size();
-  edgeKinds.reserve(cellCount);
-  factors.reserve(cellCount);
-  cellLoopIds.reserve(cellCount);
-  cellFaceIds.reserve(cellCount);
-  for (std::size_t id = 0; id < kinds.size(); ++id)
-  {
-    if (kinds[id] != static_cast<unsigned char>(ags::VertexKind::Boundary))
-    {
-      vertIds.push_back(static_cast<vtkIdType>(id));
-      edgeKinds.push_back(BoundaryEdge);
-      factors.push_back(0.0);
-      cellLoopIds.push_back(pointLoopIds[id]);
-      cellFaceIds.push_back(pointFaceIds[id]);
-    }
-  }
-  std::vector<vtkIdType> vertOffsets(vertIds.size() + 1);
-  std::iota(vertOffsets.begin(), vertOffsets.end(), vtkIdType{ 0 });
-  std::vector<vtkIdType> lineOffsets{ 0 };
-  lineOffsets.reserve(lineCells.size() + 1);
-  std::vector<vtkIdType> lineIds;
-  std::size_t lineIdCount = 0;
-  for (const LineCell& cell : lineCells)
-  {
-    lineIdCount += cell.ids.size();
-  }
-  lineIds.reserve(lineIdCount);
-  for (const LineCell& cell : lineCells)
-  {
-    lineIds.insert(lineIds.end(), cell.ids.begin(), cell.ids.end());
-    lineOffsets.push_back(static_cast<vtkIdType>(lineIds.size()));
-    edgeKinds.push_back(cell.kind);
-    factors.push_back(cell.factor);
-    cellLoopIds.push_back(cell.loopId);
-    cellFaceIds.push_back(cell.faceId);
-  }
-
-  vtkNew<vtkPoints> points;
-  points->SetData(agsvtk::ArrayOf<vtkDoubleArray>(nullptr, coordinates, 3));
   output->SetPoints(points);
   vtkNew<vtkCellArray> verts;
-  verts->SetData(agsvtk::ArrayOf<vtkIdTypeArray>(nullptr, vertOffsets),
-    agsvtk::ArrayOf<vtkIdTypeArray>(nullptr, vertIds));
+  verts->SetData(vertOffsets, vertIds);
   output->SetVerts(verts);
   vtkNew<vtkCellArray> lines;
-  lines->SetData(agsvtk::ArrayOf<vtkIdTypeArray>(nullptr, lineOffsets),
-    agsvtk::ArrayOf<vtkIdTypeArray>(nullptr, lineIds));
+  lines->SetData(lineOffsets, lineIds);
   output->SetLines(lines);
-  output->GetPointData()->AddArray(agsvtk::ArrayOf<vtkUnsignedCharArray>("VertexKind", kinds));
-  output->GetPointData()->AddArray(agsvtk::ArrayOf<vtkDoubleArray>("InteriorAngle", angles));
-  output->GetPointData()->AddArray(agsvtk::ArrayOf<vtkIdTypeArray>("LoopId", pointLoopIds));
-  output->GetPointData()->AddArray(agsvtk::ArrayOf<vtkIdTypeArray>("FaceId", pointFaceIds));
+  output->GetPointData()->AddArray(kinds);
+  output->GetPointData()->AddArray(angles);
+  output->GetPointData()->AddArray(pointLoopIds);
+  output->GetPointData()->AddArray(pointFaceIds);
   if (boundary.parameters)
   {
-    output->GetPointData()->AddArray(
-      agsvtk::ArrayOf<vtkDoubleArray>("BoundaryParameter", pointParameters));
+    output->GetPointData()->AddArray(pointParameters);
   }
-  output->GetCellData()->SetScalars(agsvtk::ArrayOf<vtkUnsignedCharArray>("EdgeKind", edgeKinds));
-  output->GetCellData()->AddArray(agsvtk::ArrayOf<vtkDoubleArray>("SplitLineFactor", factors));
-  output->GetCellData()->AddArray(agsvtk::ArrayOf<vtkIdTypeArray>("LoopId", cellLoopIds));
-  output->GetCellData()->AddArray(agsvtk::ArrayOf<vtkIdTypeArray>("FaceId", cellFaceIds));
+  output->GetCellData()->SetScalars(edgeKinds);
+  output->GetCellData()->AddArray(factors);
+  output->GetCellData()->AddArray(cellLoopIds);
+  output->GetCellData()->AddArray(cellFaceIds);
   // The input's own arrays, from stage 1's record: at the points on the loops, on the loops.
   const agsvtk::UserArrays userArrays(inputFields, StageOne);
   if (!userArrays.Empty())
   {
     std::vector<agsvtk::PlacedPoint> placed;
-    for (std::size_t id = 0; id < kinds.size(); ++id)
+    for (vtkIdType id = 0; id < pointCount; ++id)
     {
-      if (pointLoopIds[id] >= 0 && pointParameters[id] >= 0.0)
+      if (pointLoopIds->GetValue(id) >= 0 && pointParameters->GetValue(id) >= 0.0)
       {
-        placed.push_back({ static_cast<vtkIdType>(id), pointLoopIds[id], pointParameters[id] });
+        placed.push_back({ id, pointLoopIds->GetValue(id), pointParameters->GetValue(id) });
       }
     }
-    userArrays.AddPointArrays(output->GetPointData(), static_cast<vtkIdType>(kinds.size()), placed);
+    userArrays.AddPointArrays(output->GetPointData(), pointCount, placed);
     std::vector<agsvtk::CellSource> loopCells;
-    for (std::size_t c = 0; c < lineCells.size(); ++c)
+    for (vtkIdType cell = vertCount; cell < cellCount; ++cell)
     {
-      if (lineCells[c].kind == BoundaryEdge)
+      if (edgeKinds->GetValue(cell) == BoundaryEdge)
       {
-        loopCells.push_back({ static_cast<vtkIdType>(vertCount + c), 1, agsvtk::CellSource::From::Loop,
-          lineCells[c].loopId });
+        loopCells.push_back({ cell, 1, agsvtk::CellSource::From::Loop, cellLoopIds->GetValue(cell) });
       }
     }
-    userArrays.AddCellArrays(output->GetCellData(), static_cast<vtkIdType>(cellCount), loopCells);
+    userArrays.AddCellArrays(output->GetCellData(), cellCount, loopCells);
   }
   vtkFieldData* fieldData = output->GetFieldData();
   agsvtk::AddFieldValue(fieldData, "ElementSize", options.elementSize);

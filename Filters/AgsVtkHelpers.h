@@ -294,6 +294,17 @@ inline long long WholeValue(vtkDataArray* array, vtkIdType id, const char* what)
   return static_cast<long long>(value);
 }
 
+/// `count` points of double coordinates (as stages 1 to 3 output them), sized once;
+/// `coordinates` gets their 3 count values, to be filled in place.
+inline vtkSmartPointer<vtkPoints> DoublePoints(vtkIdType count, double*& coordinates)
+{
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(count);
+  coordinates = vtkDoubleArray::FastDownCast(points->GetData())->GetPointer(0);
+  return points;
+}
+
 /// A named array of `size` values, to be filled with SetValue.
 template <typename ArrayType>
 vtkNew<ArrayType> NamedArray(const char* name, vtkIdType size)

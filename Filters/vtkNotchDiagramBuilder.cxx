@@ -717,15 +717,13 @@ void vtkNotchDiagramBuilder::BuildDiagram(vtkPolyData* input, vtkPolyData* outpu
   const auto vertCount = static_cast<vtkIdType>(starts.back().vert);
   const auto lineCount = static_cast<vtkIdType>(starts.back().line);
   const vtkIdType cellCount = vertCount + lineCount;
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(pointCount);
-  double* coordinates = vtkDoubleArray::FastDownCast(points->GetData())->GetPointer(0);
   auto kinds = agsvtk::NamedArray<vtkUnsignedCharArray>("VertexKind", pointCount);
   auto angles = agsvtk::NamedArray<vtkDoubleArray>("InteriorAngle", pointCount);
   auto pointLoopIds = agsvtk::NamedArray<vtkIdTypeArray>("LoopId", pointCount);
   auto pointFaceIds = agsvtk::NamedArray<vtkIdTypeArray>("FaceId", pointCount);
   auto pointParameters = agsvtk::NamedArray<vtkDoubleArray>("BoundaryParameter", pointCount);
+  double* coordinates = nullptr;
+  const vtkSmartPointer<vtkPoints> points = agsvtk::DoublePoints(pointCount, coordinates);
   auto vertOffsets = agsvtk::NamedArray<vtkIdTypeArray>(nullptr, vertCount + 1);
   auto vertIds = agsvtk::NamedArray<vtkIdTypeArray>(nullptr, vertCount);
   auto lineOffsets = agsvtk::NamedArray<vtkIdTypeArray>(nullptr, lineCount + 1);

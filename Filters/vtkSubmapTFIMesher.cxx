@@ -623,10 +623,8 @@ void WriteMesh(const std::vector<MeshedFace>& meshed, bool boundaryEdges, std::s
   const vtkIdType lineCount = starts.back().line;
   const vtkIdType cells = lineCount + static_cast<vtkIdType>(quadCount);
   const vtkIdType edgeCount = starts.back().edge;
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(nodes);
-  double* xyz = vtkDoubleArray::FastDownCast(points->GetData())->GetPointer(0);
+  double* xyz = nullptr;
+  const vtkSmartPointer<vtkPoints> points = agsvtk::DoublePoints(nodes, xyz);
   auto onBoundary = agsvtk::NamedArray<vtkUnsignedCharArray>("OnBoundary", nodes);
   auto kind = agsvtk::NamedArray<vtkUnsignedCharArray>("VertexKind", nodes);
   auto virtualFaceId = agsvtk::NamedArray<vtkIdTypeArray>("VirtualFaceId", cells);

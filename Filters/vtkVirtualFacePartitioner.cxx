@@ -283,10 +283,8 @@ void vtkVirtualFacePartitioner::Partition(vtkPolyData* input, vtkPolyData* outpu
   // points the check and the next stage see. Copied point by point: DeepCopy converts each
   // coordinate through the generic array interface, which cost a tenth of the filter's time.
   const agsvtk::PointReader pointOf(input->GetPoints());
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(input->GetNumberOfPoints());
-  double* coordinates = vtkDoubleArray::FastDownCast(points->GetData())->GetPointer(0);
+  double* coordinates = nullptr;
+  const vtkSmartPointer<vtkPoints> points = agsvtk::DoublePoints(input->GetNumberOfPoints(), coordinates);
   for (vtkIdType id = 0; id < input->GetNumberOfPoints(); ++id)
   {
     const ags::Vec3 p = pointOf(id);

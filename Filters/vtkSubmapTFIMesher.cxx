@@ -518,12 +518,12 @@ vtkSmartPointer<vtkCellArray> QuadCells(const std::vector<MeshedFace>& meshed, c
   ags::ForEachItem(meshed.size(), threads, [&](std::size_t, std::size_t f) {
     const auto firstPoint = static_cast<Id>(starts[f].point);
     unsigned char* cellsAt = cellsAtNode.data() + firstPoint;
-    Id* faceId = id + 4 * starts[f].quad;
+    Id* faceConnectivity = id + 4 * starts[f].quad;
     for (const ags::Quad& quad : meshed[f].mesh.quads)
     {
       for (std::size_t node : quad)
       {
-        *faceId++ = firstPoint + static_cast<Id>(node);
+        *faceConnectivity++ = firstPoint + static_cast<Id>(node);
         cellsAt[node] += cellsAt[node] < std::numeric_limits<unsigned char>::max() ? 1 : 0;
       }
     }
@@ -581,8 +581,8 @@ std::size_t InvertedQuadCount(const std::vector<MeshedFace>& meshed)
 
 /// VirtualFaceColor of the mesh's cells (the output's active scalars): each quad gets its
 /// virtual face's colour, as stage 3 colours the same virtual faces (ags::ColorNeighbours
-/// of the input's polygons), and a boundary line that of the quad beside it; `cells` cells,
-/// the first of them the boundary lines; face by face on `threads` threads.
+/// of the input's polygons), and a boundary line that of the quad beside it; the boundary
+/// lines first, then the quads (`starts`: FaceStarts); face by face on `threads` threads.
 void AddVirtualFaceColors(const std::vector<MeshedFace>& meshed, const std::vector<FaceStart>& starts,
   std::size_t threads, vtkCellData* cellData)
 {

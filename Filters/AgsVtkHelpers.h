@@ -281,16 +281,28 @@ inline vtkDataArray* RequiredSizedArray(
 
 /// Value `id` of an array of ids or kinds (FaceId, LoopId, EdgeKind, ...) of `what`
 /// ("point" or "input cell"), checked to be a whole number: a cast of NaN or of 1e300 to an
-/// integer is undefined.
+/// integer is undefined. Read by GetComponent, which threads may call at once (GetTuple1
+/// writes to a buffer of the array's own).
 inline long long WholeValue(vtkDataArray* array, vtkIdType id, const char* what)
 {
-  const double value = array->GetTuple1(id);
+  const double value = array->GetComponent(id, 0);
   if (!(value == std::floor(value) && std::fabs(value) <= 1e15))
   {
     throw ags::InputError(std::string(what) + " " + std::to_string(id) + " has " +
       array->GetName() + " " + Number(value) + ", not a whole number");
   }
   return static_cast<long long>(value);
+}
+
+/// `count` points of double coordinates (as stages 1 to 3 output them), sized once;
+/// `coordinates` gets their 3 count values, to be filled in place.
+inline vtkSmartPointer<vtkPoints> DoublePoints(vtkIdType count, double*& coordinates)
+{
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(count);
+  coordinates = vtkDoubleArray::FastDownCast(points->GetData())->GetPointer(0);
+  return points;
 }
 
 /// A named array of `size` values, to be filled with SetValue.

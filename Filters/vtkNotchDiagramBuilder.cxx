@@ -55,6 +55,9 @@ struct InputFace
   std::vector<bool> frozen;       ///< per loop, from the `Frozen` cell data
   /// Per loop, the BoundaryParameter of each node (empty without that point array).
   std::vector<std::vector<double>> parameters;
+  /// Per loop, its input loop's length (InputLoopLength; 0 without BoundaryParameter), read
+  /// here: VTK's GetTuple1 writes to a buffer of the array's own, not for the threads.
+  std::vector<double> loopLengths;
 };
 
 /// What stage 1 recorded of the input boundary (docs/DATA_CONTRACT.md), as far as stage 2
@@ -129,8 +132,12 @@ void MoveToFront(Container& items, std::size_t index)
     items.begin() + static_cast<std::ptrdiff_t>(index) + 1);
 }
 
-/// Reads the closed polylines of a stage-1 output back into faces.
-std::vector<InputFace> ReadFaces(vtkPolyData* input, const InputBoundary& boundary)
+/// Faces each thread takes at least in ReadFaces, so that a few faces are read on one.
+constexpr std::size_t FacesPerReadingThread = 64;
+
+/// Reads the closed polylines of a stage-1 output back into faces, the faces' frames and
+/// orientations on up to `requestedThreads` threads (0: one per core).
+std::vector<InputFace> ReadFaces(vtkPolyData* input, const InputBoundary& boundary, unsigned requestedThreads)
 {
   using agsvtk::Association;
   vtkDataArray* kinds = agsvtk::RequiredSizedArray(input, Association::Points, "VertexKind", StageOne);
@@ -215,12 +222,15 @@ std::vector<InputFace> ReadFaces(vtkPolyData* input, const InputBoundary& bounda
     face.loopIds.push_back(static_cast<vtkIdType>(loopId));
     face.frozen.push_back(frozen && frozen->GetTuple1(cellId) != 0.0);
     face.parameters.push_back(std::move(parameters));
+    face.loopLengths.push_back(boundary.parameters ? boundary.LoopLength(loopId) : 0.0);
     spacePoints[inserted.first->second].push_back({ std::move(loopPoints), -1, -1 });
   }
 
   // The frame comes from the face's largest loop, its outer loop; holes must run clockwise.
-  for (std::size_t f = 0; f < faces.size(); ++f)
-  {
+  // Face by face on the threads (the error reported is that of the first face that has
+  // one, as on one thread): on a model of many faces, reading them is a tenth of the stage.
+  const std::size_t threads = ags::ThreadCount(requestedThreads, faces.size(), FacesPerReadingThread);
+  ags::ForEachItem(faces.size(), threads, [&](std::size_t, std::size_t f) {
     InputFace& face = faces[f];
     std::size_t outer = 0;
     double outerArea = -1.0;
@@ -245,6 +255,7 @@ std::vector<InputFace> ReadFaces(vtkPolyData* input, const InputBoundary& bounda
     MoveToFront(face.loopIds, outer);
     MoveToFront(face.frozen, outer);
     MoveToFront(face.parameters, outer);
+    MoveToFront(face.loopLengths, outer);
     MoveToFront(spacePoints[f], outer);
     for (std::size_t l = 0; l < face.face.loops.size(); ++l)
     {
@@ -264,7 +275,7 @@ std::vector<InputFace> ReadFaces(vtkPolyData* input, const InputBoundary& bounda
           ": the input does not look like the Concavity Marker's output");
       }
     }
-  }
+  }, [](std::size_t) {});
   return faces;
 }
 
@@ -434,6 +445,148 @@ void WarnOfFallbacks(
   }
 }
 
+/// A line cell of the output with its cell data.
+struct LineCell
+{
+  std::vector<vtkIdType> ids;
+  unsigned char kind;
+  double factor;
+  vtkIdType loopId;
+  vtkIdType faceId;
+};
+
+/// One face's part of the output, its point ids counted from the face's first point:
+/// written on the face's thread, then concatenated with the others.
+struct FaceOutput
+{
+  std::vector<double> coordinates; ///< 3 per point
+  std::vector<unsigned char> kinds;
+  std::vector<double> angles;
+  std::vector<vtkIdType> loopIds;
+  std::vector<double> parameters; ///< BoundaryParameter; -1 off the loops
+  std::vector<LineCell> lineCells;
+};
+
+/// The cell that shows the face's loops joined into one (ShowJoinedLoop), from the face's
+/// cells: its loops, split lines, then bridges.
+LineCell JoinedLoopCell(const ags::NotchDiagram& diagram, const std::vector<LineCell>& cells)
+{
+  const std::size_t loopCount = diagram.face.loops.size();
+  std::vector<std::vector<std::size_t>> loops;
+  for (std::size_t l = 0; l < loopCount; ++l)
+  {
+    const auto& ids = cells[l].ids;
+    loops.emplace_back(ids.begin(), ids.end() - 1);
+  }
+  std::vector<ags::LoopJoin> joins;
+  auto join = [&](const ags::SplitLine& line, std::size_t cell) {
+    const auto& ids = cells[cell].ids;
+    joins.push_back({ line.from.loop, line.to.loop, { ids.begin(), ids.end() } });
+  };
+  for (std::size_t i = 0; i < diagram.splitLines.size(); ++i)
+  {
+    const ags::SplitLine& line = diagram.splitLines[i];
+    if (line.endsOnLine == ags::SplitLine::NoLine && line.from.loop != line.to.loop)
+    {
+      join(line, loopCount + i);
+    }
+  }
+  for (std::size_t i = 0; i < diagram.bridges.size(); ++i)
+  {
+    join(diagram.bridges[i], loopCount + diagram.splitLines.size() + i);
+  }
+  const std::vector<std::size_t> joined = ags::JoinedLoop(loops, joins);
+  return LineCell{ { joined.begin(), joined.end() }, JoinedLoopEdge, 0.0, -1, diagram.face.faceId };
+}
+
+/// Face `input`'s part of the output: every loop's nodes with the pair vertices inserted
+/// in order, the loops, split lines, bridges and candidates as cells, with the joined loop
+/// when `joinedLoop`; BoundaryParameter from stage 1's when `hasParameters`. Reads no VTK
+/// array: it runs on the threads.
+FaceOutput WriteFace(const InputFace& input, const ags::NotchDiagram& diagram, double elementSize,
+  bool hasParameters, bool joinedLoop)
+{
+  FaceOutput out;
+  const ags::MarkedFace& face = diagram.face; // with its smooth holes split
+  const ags::DiagramGraph graph = ags::BuildDiagramGraph(diagram, elementSize);
+  // Sized for the nodes and one new point per candidate line.
+  const std::size_t pointEstimate = graph.points.size() + diagram.candidates.size();
+  out.coordinates.reserve(3 * pointEstimate);
+  out.kinds.reserve(pointEstimate);
+  out.angles.reserve(pointEstimate);
+  out.loopIds.reserve(pointEstimate);
+  out.parameters.reserve(pointEstimate);
+  out.lineCells.reserve(face.loops.size() + graph.splitLines.size() + graph.bridges.size() +
+    diagram.candidates.size() + (joinedLoop ? 1 : 0));
+  auto addPoint = [&](ags::Point2 p, ags::VertexKind k, double a, vtkIdType loopId, double parameter) {
+    const ags::Vec3 q = face.frame.ToSpace(p);
+    out.coordinates.insert(out.coordinates.end(), { q.x, q.y, q.z });
+    out.kinds.push_back(static_cast<unsigned char>(k));
+    out.angles.push_back(a);
+    out.loopIds.push_back(loopId);
+    out.parameters.push_back(parameter);
+    return static_cast<vtkIdType>(out.kinds.size() - 1);
+  };
+  auto ids = [](const std::vector<std::size_t>& points) { return std::vector<vtkIdType>(points.begin(), points.end()); };
+  // The BoundaryParameter of every node of the face's loops, from stage 1's.
+  std::vector<std::vector<double>> nodeParameters(face.loops.size());
+  for (std::size_t l = 0; hasParameters && l < face.loops.size(); ++l)
+  {
+    nodeParameters[l] = SplitLoopParameters(input.face.loops[l].nodes, input.parameters[l],
+      face.loops[l].nodes, input.loopLengths[l]);
+  }
+  for (const ags::DiagramPoint& point : graph.points)
+  {
+    const ags::LoopPlace& place = point.place;
+    const vtkIdType loopId = point.OnLoop() ? input.loopIds[place.loop] : -1;
+    double parameter = -1.0;
+    if (point.OnLoop() && hasParameters)
+    {
+      const std::vector<double>& parameters = nodeParameters[place.loop];
+      parameter = place.t > 0.0
+        ? ParameterAlongChord(parameters[place.node], parameters[(place.node + 1) % parameters.size()],
+            place.t, input.loopLengths[place.loop])
+        : parameters[place.node];
+    }
+    addPoint(point.position, point.kind, point.interiorAngle, loopId, parameter);
+  }
+  for (std::size_t l = 0; l < face.loops.size(); ++l)
+  {
+    LineCell cell{ ids(graph.loops[l]), BoundaryEdge, 0.0, input.loopIds[l], face.faceId };
+    cell.ids.push_back(cell.ids.front());
+    out.lineCells.push_back(std::move(cell));
+  }
+  for (std::size_t k = 0; k < graph.splitLines.size(); ++k)
+  {
+    out.lineCells.push_back({ ids(graph.splitLines[k]), SplitLineEdge, diagram.splitLines[k].factor, -1, face.faceId });
+  }
+  for (std::size_t k = 0; k < graph.bridges.size(); ++k)
+  {
+    out.lineCells.push_back({ ids(graph.bridges[k]), BridgeEdge, diagram.bridges[k].factor, -1, face.faceId });
+  }
+  for (const ags::SplitLine& candidate : diagram.candidates)
+  {
+    // A free point, on no loop (LoopId and BoundaryParameter -1): stage 4 checks the place
+    // on the loops of every point that has a LoopId.
+    const vtkIdType to = addPoint(candidate.end, ags::VertexKind::Boundary, 180.0, -1, -1.0);
+    out.lineCells.push_back(
+      { { static_cast<vtkIdType>(graph.nodePoints[candidate.from.loop][candidate.from.node]), to },
+        CandidateEdge, candidate.factor, -1, face.faceId });
+  }
+  if (joinedLoop)
+  {
+    try
+    {
+      out.lineCells.push_back(JoinedLoopCell(diagram, out.lineCells));
+    }
+    catch (const ags::InputError& error)
+    {
+      throw ags::InputError("face " + std::to_string(face.faceId) + ": " + error.what());
+    }
+  }
+  return out;
+}
+
 } // namespace
 
 void vtkNotchDiagramBuilder::AddFrozenEdge(vtkIdType loopId, vtkIdType edge)
@@ -480,7 +633,7 @@ void vtkNotchDiagramBuilder::BuildDiagram(vtkPolyData* input, vtkPolyData* outpu
   const double angleTolerance = agsvtk::RequiredFieldValue(inputFields, "AngleTolerance", StageOne);
   const double featureAngle = agsvtk::RequiredFieldValue(inputFields, "FeatureAngle", StageOne);
   const InputBoundary boundary = ReadInputBoundary(input);
-  std::vector<InputFace> faces = ReadFaces(input, boundary);
+  std::vector<InputFace> faces = ReadFaces(input, boundary, options.threads);
   // The frozen edges read on this thread (GetTuple1 writes to the array's own buffer).
   std::vector<std::vector<ags::FrozenEdge>> frozenEdgesOf(faces.size());
   for (std::size_t f = 0; f < faces.size(); ++f)
@@ -501,291 +654,174 @@ void vtkNotchDiagramBuilder::BuildDiagram(vtkPolyData* input, vtkPolyData* outpu
       FreezeCountedEdges(faces[f], boundary, frozenEdges);
     }
   }
+  const bool joinedLoop = this->ShowJoinedLoop && this->DiagramType == NOTCH;
   // Several faces on the threads, one each (a face's own searches then run on one); a
-  // single face's reflex vertices on the threads.
+  // single face's reflex vertices on the threads. Each face's part of the output is
+  // written there too, then the parts are concatenated: written on the calling thread,
+  // they took a third of the stage on a model of 10,000 faces.
   const std::size_t faceThreads = faces.size() > 1 ? ags::ThreadCount(options.threads, faces.size(), 1) : 1;
   ags::NotchDiagramOptions faceOptions = options;
   faceOptions.threads = faceThreads > 1 ? 1 : options.threads;
   std::vector<ags::NotchDiagram> diagrams(faces.size());
+  std::vector<FaceOutput> parts(faces.size());
   agsvtk::ForEachItemReporting(this, faces.size(), faceThreads,
     [&](std::size_t, std::size_t f, const ags::ProgressCallback& progress) {
       diagrams[f] = ags::BuildNotchDiagram(faces[f].face, faceOptions, faces[f].frozen, frozenEdgesOf[f], progress);
+      parts[f] = WriteFace(faces[f], diagrams[f], options.elementSize, boundary.parameters != nullptr, joinedLoop);
     },
     [](std::size_t) {});
   for (std::size_t f = 0; f < faces.size(); ++f)
   {
     WarnOfFallbacks(this, diagrams[f], faces[f].loopIds);
   }
-
-  // Points: every loop's nodes with the pair vertices inserted in order. Points, cells and
-  // their data are gathered in vectors and copied into VTK arrays at the end: one
-  // InsertNext call per value cost as much as reading the input.
-  std::vector<double> coordinates;
-  std::vector<unsigned char> kinds;
-  std::vector<double> angles;
-  std::vector<vtkIdType> pointLoopIds;
-  std::vector<vtkIdType> pointFaceIds;
-  std::vector<double> pointParameters; // BoundaryParameter; -1 off the loops
-  struct LineCell
-  {
-    std::vector<vtkIdType> ids;
-    unsigned char kind;
-    double factor;
-    vtkIdType loopId;
-    vtkIdType faceId;
-  };
-  std::vector<LineCell> lineCells;
-  // The face's cells from `faceCells` on: its loops, split lines, then bridges.
-  auto joinedLoopCell = [&](const ags::NotchDiagram& diagram, std::size_t faceCells, vtkIdType faceId) {
-    const std::size_t loopCount = diagram.face.loops.size();
-    std::vector<std::vector<std::size_t>> loops;
-    for (std::size_t l = 0; l < loopCount; ++l)
-    {
-      const auto& ids = lineCells[faceCells + l].ids;
-      loops.emplace_back(ids.begin(), ids.end() - 1);
-    }
-    std::vector<ags::LoopJoin> joins;
-    auto join = [&](const ags::SplitLine& line, std::size_t cell) {
-      const auto& ids = lineCells[cell].ids;
-      joins.push_back({ line.from.loop, line.to.loop, { ids.begin(), ids.end() } });
-    };
-    for (std::size_t i = 0; i < diagram.splitLines.size(); ++i)
-    {
-      const ags::SplitLine& line = diagram.splitLines[i];
-      if (line.endsOnLine == ags::SplitLine::NoLine && line.from.loop != line.to.loop)
-      {
-        join(line, faceCells + loopCount + i);
-      }
-    }
-    for (std::size_t i = 0; i < diagram.bridges.size(); ++i)
-    {
-      join(diagram.bridges[i], faceCells + loopCount + diagram.splitLines.size() + i);
-    }
-    const std::vector<std::size_t> joined = ags::JoinedLoop(loops, joins);
-    return LineCell{ { joined.begin(), joined.end() }, JoinedLoopEdge, 0.0, -1, faceId };
-  };
-  std::size_t splitLineCount = 0;
-  std::size_t bridgeCount = 0;
-  std::size_t partCount = 0;
-  std::size_t reflexCount = 0;
-
-  auto addPoint = [&](const ags::PlaneFrame& frame, ags::Point2 p, ags::VertexKind k,
-                    double a, vtkIdType loopId, vtkIdType faceId, double parameter = -1.0) {
-    const ags::Vec3 q = frame.ToSpace(p);
-    coordinates.insert(coordinates.end(), { q.x, q.y, q.z });
-    kinds.push_back(static_cast<unsigned char>(k));
-    angles.push_back(a);
-    pointLoopIds.push_back(loopId);
-    pointFaceIds.push_back(faceId);
-    pointParameters.push_back(parameter);
-    return static_cast<vtkIdType>(kinds.size() - 1);
-  };
-
   if (this->ShowJoinedLoop && this->DiagramType != NOTCH)
   {
     vtkWarningMacro("ShowJoinedLoop applies to the notch diagram only: the dent and "
                     "rectangle diagrams join holes through chains of lines.");
   }
-  // Reserved for the nodes and one new point per line: growing step by step would copy, and
-  // fresh pages are costly (page faults).
-  std::size_t pointEstimate = 0;
-  std::size_t lineEstimate = 0;
-  for (const ags::NotchDiagram& diagram : diagrams)
+
+  // The faces' parts one after another, each written on the threads into its place in
+  // the output's arrays, sized once (one InsertNext call per value cost as much as reading
+  // the input): its points, vertex cells on its marked points, its line cells. Cell data
+  // lists the vertex cells of all faces first, then the line cells.
+  struct PartStart
   {
-    for (const ags::MarkedLoop& loop : diagram.face.loops)
-    {
-      pointEstimate += loop.nodes.size();
-    }
-    const std::size_t lines = diagram.splitLines.size() + diagram.bridges.size() + diagram.candidates.size();
-    pointEstimate += lines;
-    lineEstimate += diagram.face.loops.size() + lines;
-  }
-  coordinates.reserve(3 * pointEstimate);
-  kinds.reserve(pointEstimate);
-  angles.reserve(pointEstimate);
-  pointLoopIds.reserve(pointEstimate);
-  pointFaceIds.reserve(pointEstimate);
-  pointParameters.reserve(pointEstimate);
-  lineCells.reserve(lineEstimate + faces.size());
+    std::size_t point = 0;
+    std::size_t vert = 0;
+    std::size_t line = 0;
+    std::size_t lineId = 0;
+  };
+  std::vector<PartStart> starts(faces.size() + 1);
+  std::size_t splitLineCount = 0;
+  std::size_t bridgeCount = 0;
+  std::size_t partCount = 0;
+  std::size_t reflexCount = 0;
   for (std::size_t f = 0; f < faces.size(); ++f)
   {
-    const std::size_t faceCells = lineCells.size();
-    const ags::NotchDiagram& diagram = diagrams[f];
-    const ags::MarkedFace& face = diagram.face; // with its smooth holes split
-    splitLineCount += diagram.splitLines.size();
-    bridgeCount += diagram.bridges.size();
-    partCount += diagram.partCount;
-    reflexCount += diagram.reflexCount;
-    const ags::DiagramGraph graph = ags::BuildDiagramGraph(diagram, options.elementSize);
-    const auto firstPoint = static_cast<vtkIdType>(kinds.size());
-    auto globalIds = [firstPoint](const std::vector<std::size_t>& ids) {
-      std::vector<vtkIdType> global;
-      global.reserve(ids.size() + 1);
-      for (std::size_t id : ids)
-      {
-        global.push_back(firstPoint + static_cast<vtkIdType>(id));
-      }
-      return global;
-    };
-    // The BoundaryParameter of every node of the face's loops, from stage 1's.
-    std::vector<std::vector<double>> nodeParameters(face.loops.size());
-    for (std::size_t l = 0; boundary.parameters && l < face.loops.size(); ++l)
+    const FaceOutput& part = parts[f];
+    const auto marked = static_cast<std::size_t>(std::count_if(part.kinds.begin(), part.kinds.end(),
+      [](unsigned char k) { return k != static_cast<unsigned char>(ags::VertexKind::Boundary); }));
+    std::size_t lineIds = 0;
+    for (const LineCell& cell : part.lineCells)
     {
-      nodeParameters[l] = SplitLoopParameters(faces[f].face.loops[l].nodes, faces[f].parameters[l],
-        face.loops[l].nodes, boundary.LoopLength(faces[f].loopIds[l]));
+      lineIds += cell.ids.size();
     }
-    for (const ags::DiagramPoint& point : graph.points)
-    {
-      const ags::LoopPlace& place = point.place;
-      const vtkIdType loopId = point.OnLoop() ? faces[f].loopIds[place.loop] : -1;
-      double parameter = -1.0;
-      if (point.OnLoop() && boundary.parameters)
-      {
-        const std::vector<double>& parameters = nodeParameters[place.loop];
-        parameter = place.t > 0.0
-          ? ParameterAlongChord(parameters[place.node], parameters[(place.node + 1) % parameters.size()],
-              place.t, boundary.LoopLength(loopId))
-          : parameters[place.node];
-      }
-      addPoint(face.frame, point.position, point.kind, point.interiorAngle, loopId, face.faceId, parameter);
-    }
-    for (std::size_t l = 0; l < face.loops.size(); ++l)
-    {
-      LineCell cell{ globalIds(graph.loops[l]), BoundaryEdge, 0.0, faces[f].loopIds[l], face.faceId };
-      cell.ids.push_back(cell.ids.front());
-      lineCells.push_back(std::move(cell));
-    }
-    for (std::size_t k = 0; k < graph.splitLines.size(); ++k)
-    {
-      lineCells.push_back({ globalIds(graph.splitLines[k]), SplitLineEdge, diagram.splitLines[k].factor, -1,
-        face.faceId });
-    }
-    for (std::size_t k = 0; k < graph.bridges.size(); ++k)
-    {
-      lineCells.push_back({ globalIds(graph.bridges[k]), BridgeEdge, diagram.bridges[k].factor, -1, face.faceId });
-    }
-    for (const ags::SplitLine& candidate : diagram.candidates)
-    {
-      // A free point, on no loop (LoopId and BoundaryParameter -1): stage 4 checks the place
-      // on the loops of every point that has a LoopId.
-      const vtkIdType to =
-        addPoint(face.frame, candidate.end, ags::VertexKind::Boundary, 180.0, -1, face.faceId);
-      lineCells.push_back(
-        { { firstPoint + static_cast<vtkIdType>(graph.nodePoints[candidate.from.loop][candidate.from.node]), to },
-          CandidateEdge, candidate.factor, -1, face.faceId });
-    }
-    if (this->ShowJoinedLoop && this->DiagramType == NOTCH)
-    {
-      try
-      {
-        lineCells.push_back(joinedLoopCell(diagram, faceCells, face.faceId));
-      }
-      catch (const ags::InputError& error)
-      {
-        throw ags::InputError("face " + std::to_string(face.faceId) + ": " + error.what());
-      }
-    }
+    starts[f + 1] = { starts[f].point + part.kinds.size(), starts[f].vert + marked,
+      starts[f].line + part.lineCells.size(), starts[f].lineId + lineIds };
+    splitLineCount += diagrams[f].splitLines.size();
+    bridgeCount += diagrams[f].bridges.size();
+    partCount += diagrams[f].partCount;
+    reflexCount += diagrams[f].reflexCount;
   }
-
-  // Gathering a diagram of 10^6 points took most of a second, as copying it will.
+  const auto pointCount = static_cast<vtkIdType>(starts.back().point);
+  const auto vertCount = static_cast<vtkIdType>(starts.back().vert);
+  const auto lineCount = static_cast<vtkIdType>(starts.back().line);
+  const vtkIdType cellCount = vertCount + lineCount;
+  auto kinds = agsvtk::NamedArray<vtkUnsignedCharArray>("VertexKind", pointCount);
+  auto angles = agsvtk::NamedArray<vtkDoubleArray>("InteriorAngle", pointCount);
+  auto pointLoopIds = agsvtk::NamedArray<vtkIdTypeArray>("LoopId", pointCount);
+  auto pointFaceIds = agsvtk::NamedArray<vtkIdTypeArray>("FaceId", pointCount);
+  auto pointParameters = agsvtk::NamedArray<vtkDoubleArray>("BoundaryParameter", pointCount);
+  double* coordinates = nullptr;
+  const vtkSmartPointer<vtkPoints> points = agsvtk::DoublePoints(pointCount, coordinates);
+  auto vertOffsets = agsvtk::NamedArray<vtkIdTypeArray>(nullptr, vertCount + 1);
+  auto vertIds = agsvtk::NamedArray<vtkIdTypeArray>(nullptr, vertCount);
+  auto lineOffsets = agsvtk::NamedArray<vtkIdTypeArray>(nullptr, lineCount + 1);
+  auto lineIds = agsvtk::NamedArray<vtkIdTypeArray>(nullptr, static_cast<vtkIdType>(starts.back().lineId));
+  auto edgeKinds = agsvtk::NamedArray<vtkUnsignedCharArray>("EdgeKind", cellCount);
+  auto factors = agsvtk::NamedArray<vtkDoubleArray>("SplitLineFactor", cellCount);
+  auto cellLoopIds = agsvtk::NamedArray<vtkIdTypeArray>("LoopId", cellCount);
+  auto cellFaceIds = agsvtk::NamedArray<vtkIdTypeArray>("FaceId", cellCount);
+  std::iota(vertOffsets->GetPointer(0), vertOffsets->GetPointer(0) + vertCount + 1, vtkIdType{ 0 });
+  lineOffsets->SetValue(0, 0);
+  ags::ForEachItem(faces.size(), faceThreads, [&](std::size_t, std::size_t f) {
+    const FaceOutput& part = parts[f];
+    const PartStart& start = starts[f];
+    const vtkIdType faceId = diagrams[f].face.faceId;
+    const auto firstPoint = static_cast<vtkIdType>(start.point);
+    std::copy(part.coordinates.begin(), part.coordinates.end(), coordinates + 3 * firstPoint);
+    std::copy(part.kinds.begin(), part.kinds.end(), kinds->GetPointer(firstPoint));
+    std::copy(part.angles.begin(), part.angles.end(), angles->GetPointer(firstPoint));
+    std::copy(part.loopIds.begin(), part.loopIds.end(), pointLoopIds->GetPointer(firstPoint));
+    std::fill_n(pointFaceIds->GetPointer(firstPoint), part.kinds.size(), faceId);
+    std::copy(part.parameters.begin(), part.parameters.end(), pointParameters->GetPointer(firstPoint));
+    auto vert = static_cast<vtkIdType>(start.vert);
+    for (std::size_t i = 0; i < part.kinds.size(); ++i)
+    {
+      if (part.kinds[i] != static_cast<unsigned char>(ags::VertexKind::Boundary))
+      {
+        vertIds->SetValue(vert, firstPoint + static_cast<vtkIdType>(i));
+        edgeKinds->SetValue(vert, BoundaryEdge);
+        factors->SetValue(vert, 0.0);
+        cellLoopIds->SetValue(vert, part.loopIds[i]);
+        cellFaceIds->SetValue(vert, faceId);
+        ++vert;
+      }
+    }
+    auto line = static_cast<vtkIdType>(start.line);
+    auto lineId = static_cast<vtkIdType>(start.lineId);
+    for (const LineCell& cell : part.lineCells)
+    {
+      for (const vtkIdType id : cell.ids)
+      {
+        lineIds->SetValue(lineId++, firstPoint + id);
+      }
+      lineOffsets->SetValue(line + 1, lineId);
+      const vtkIdType cellId = vertCount + line++;
+      edgeKinds->SetValue(cellId, cell.kind);
+      factors->SetValue(cellId, cell.factor);
+      cellLoopIds->SetValue(cellId, cell.loopId);
+      cellFaceIds->SetValue(cellId, cell.faceId);
+    }
+  }, [](std::size_t) {});
+  parts.clear(); // the diagram is held twice until here
+  // Writing a diagram of 10^6 points (one face, one thread) takes half a second.
   if (this->CheckAbort())
   {
     throw ags::Aborted();
   }
 
-  // Vertex cells on the marked points, then the line cells.
-  const std::size_t vertCount = static_cast<std::size_t>(std::count_if(kinds.begin(), kinds.end(),
-    [](unsigned char k) { return k != static_cast<unsigned char>(ags::VertexKind::Boundary); }));
-  std::vector<vtkIdType> vertIds;
-  vertIds.reserve(vertCount);
-  std::vector<unsigned char> edgeKinds;
-  std::vector<double> factors;
-  std::vector<vtkIdType> cellLoopIds;
-  std::vector<vtkIdType> cellFaceIds;
-  const std::size_t cellCount = vertCount + lineCells.size();
-  edgeKinds.reserve(cellCount);
-  factors.reserve(cellCount);
-  cellLoopIds.reserve(cellCount);
-  cellFaceIds.reserve(cellCount);
-  for (std::size_t id = 0; id < kinds.size(); ++id)
-  {
-    if (kinds[id] != static_cast<unsigned char>(ags::VertexKind::Boundary))
-    {
-      vertIds.push_back(static_cast<vtkIdType>(id));
-      edgeKinds.push_back(BoundaryEdge);
-      factors.push_back(0.0);
-      cellLoopIds.push_back(pointLoopIds[id]);
-      cellFaceIds.push_back(pointFaceIds[id]);
-    }
-  }
-  std::vector<vtkIdType> vertOffsets(vertIds.size() + 1);
-  std::iota(vertOffsets.begin(), vertOffsets.end(), vtkIdType{ 0 });
-  std::vector<vtkIdType> lineOffsets{ 0 };
-  lineOffsets.reserve(lineCells.size() + 1);
-  std::vector<vtkIdType> lineIds;
-  std::size_t lineIdCount = 0;
-  for (const LineCell& cell : lineCells)
-  {
-    lineIdCount += cell.ids.size();
-  }
-  lineIds.reserve(lineIdCount);
-  for (const LineCell& cell : lineCells)
-  {
-    lineIds.insert(lineIds.end(), cell.ids.begin(), cell.ids.end());
-    lineOffsets.push_back(static_cast<vtkIdType>(lineIds.size()));
-    edgeKinds.push_back(cell.kind);
-    factors.push_back(cell.factor);
-    cellLoopIds.push_back(cell.loopId);
-    cellFaceIds.push_back(cell.faceId);
-  }
-
-  vtkNew<vtkPoints> points;
-  points->SetData(agsvtk::ArrayOf<vtkDoubleArray>(nullptr, coordinates, 3));
   output->SetPoints(points);
   vtkNew<vtkCellArray> verts;
-  verts->SetData(agsvtk::ArrayOf<vtkIdTypeArray>(nullptr, vertOffsets),
-    agsvtk::ArrayOf<vtkIdTypeArray>(nullptr, vertIds));
+  verts->SetData(vertOffsets, vertIds);
   output->SetVerts(verts);
   vtkNew<vtkCellArray> lines;
-  lines->SetData(agsvtk::ArrayOf<vtkIdTypeArray>(nullptr, lineOffsets),
-    agsvtk::ArrayOf<vtkIdTypeArray>(nullptr, lineIds));
+  lines->SetData(lineOffsets, lineIds);
   output->SetLines(lines);
-  output->GetPointData()->AddArray(agsvtk::ArrayOf<vtkUnsignedCharArray>("VertexKind", kinds));
-  output->GetPointData()->AddArray(agsvtk::ArrayOf<vtkDoubleArray>("InteriorAngle", angles));
-  output->GetPointData()->AddArray(agsvtk::ArrayOf<vtkIdTypeArray>("LoopId", pointLoopIds));
-  output->GetPointData()->AddArray(agsvtk::ArrayOf<vtkIdTypeArray>("FaceId", pointFaceIds));
+  output->GetPointData()->AddArray(kinds);
+  output->GetPointData()->AddArray(angles);
+  output->GetPointData()->AddArray(pointLoopIds);
+  output->GetPointData()->AddArray(pointFaceIds);
   if (boundary.parameters)
   {
-    output->GetPointData()->AddArray(
-      agsvtk::ArrayOf<vtkDoubleArray>("BoundaryParameter", pointParameters));
+    output->GetPointData()->AddArray(pointParameters);
   }
-  output->GetCellData()->SetScalars(agsvtk::ArrayOf<vtkUnsignedCharArray>("EdgeKind", edgeKinds));
-  output->GetCellData()->AddArray(agsvtk::ArrayOf<vtkDoubleArray>("SplitLineFactor", factors));
-  output->GetCellData()->AddArray(agsvtk::ArrayOf<vtkIdTypeArray>("LoopId", cellLoopIds));
-  output->GetCellData()->AddArray(agsvtk::ArrayOf<vtkIdTypeArray>("FaceId", cellFaceIds));
+  output->GetCellData()->SetScalars(edgeKinds);
+  output->GetCellData()->AddArray(factors);
+  output->GetCellData()->AddArray(cellLoopIds);
+  output->GetCellData()->AddArray(cellFaceIds);
   // The input's own arrays, from stage 1's record: at the points on the loops, on the loops.
   const agsvtk::UserArrays userArrays(inputFields, StageOne);
   if (!userArrays.Empty())
   {
     std::vector<agsvtk::PlacedPoint> placed;
-    for (std::size_t id = 0; id < kinds.size(); ++id)
+    for (vtkIdType id = 0; id < pointCount; ++id)
     {
-      if (pointLoopIds[id] >= 0 && pointParameters[id] >= 0.0)
+      if (pointLoopIds->GetValue(id) >= 0 && pointParameters->GetValue(id) >= 0.0)
       {
-        placed.push_back({ static_cast<vtkIdType>(id), pointLoopIds[id], pointParameters[id] });
+        placed.push_back({ id, pointLoopIds->GetValue(id), pointParameters->GetValue(id) });
       }
     }
-    userArrays.AddPointArrays(output->GetPointData(), static_cast<vtkIdType>(kinds.size()), placed);
+    userArrays.AddPointArrays(output->GetPointData(), pointCount, placed);
     std::vector<agsvtk::CellSource> loopCells;
-    for (std::size_t c = 0; c < lineCells.size(); ++c)
+    for (vtkIdType cell = vertCount; cell < cellCount; ++cell)
     {
-      if (lineCells[c].kind == BoundaryEdge)
+      if (edgeKinds->GetValue(cell) == BoundaryEdge)
       {
-        loopCells.push_back({ static_cast<vtkIdType>(vertCount + c), 1, agsvtk::CellSource::From::Loop,
-          lineCells[c].loopId });
+        loopCells.push_back({ cell, 1, agsvtk::CellSource::From::Loop, cellLoopIds->GetValue(cell) });
       }
     }
-    userArrays.AddCellArrays(output->GetCellData(), static_cast<vtkIdType>(cellCount), loopCells);
+    userArrays.AddCellArrays(output->GetCellData(), cellCount, loopCells);
   }
   vtkFieldData* fieldData = output->GetFieldData();
   agsvtk::AddFieldValue(fieldData, "ElementSize", options.elementSize);

@@ -26,6 +26,19 @@ constexpr double CostScale = 16777216.0;
 /// More than any count: the capacity of an unbounded arc.
 constexpr long long Unlimited = std::numeric_limits<int>::max();
 
+/// Steps of the network's set-up and reductions between abort checks (a component of
+/// 800,000 counts, a 10^6-vertex skyline's, takes some 0.9 s through them).
+constexpr std::size_t StepsPerCheck = 4096;
+
+/// An abort check every StepsPerCheck steps, at the caller's fraction.
+void CheckAbortAt(const ProgressCallback& progress, std::size_t step)
+{
+  if (step % StepsPerCheck == 0)
+  {
+    ReportProgress(progress, 0.0);
+  }
+}
+
 /// Where a variable appears: up to two (equality, coefficient) pairs.
 struct Appearances
 {
@@ -75,11 +88,11 @@ public:
   /// thousand nodes whether to go on.
   bool Reduce(const ProgressCallback& progress)
   {
-    constexpr std::size_t NodesPerCheck = 4096;
     std::size_t visited = 0;
     std::vector<std::size_t> queue;
     for (std::size_t node = 0; node < this->Supply.size(); ++node)
     {
+      CheckAbortAt(progress, node);
       if (node != this->Ground)
       {
         for (const std::size_t arc : this->AliveArcs(node))
@@ -94,10 +107,7 @@ public:
     }
     while (!queue.empty())
     {
-      if (++visited % NodesPerCheck == 0)
-      {
-        ReportProgress(progress, 0.0); // the caller's fraction: an abort check
-      }
+      CheckAbortAt(progress, ++visited);
       const std::size_t node = queue.back();
       queue.pop_back();
       if (this->Removed[node] || node == this->Ground)
@@ -445,6 +455,7 @@ FlowResult SolveAsFlow(const std::vector<IntervalVariable>& variables,
   std::vector<Appearances> where(componentVariables.size());
   for (std::size_t e = 0; e < equalities.size(); ++e)
   {
+    CheckAbortAt(progress, e);
     for (const FlowTerm& term : equalities[e])
     {
       Appearances& a = where[term.variable];
@@ -474,6 +485,7 @@ FlowResult SolveAsFlow(const std::vector<IntervalVariable>& variables,
   std::vector<std::size_t> queue;
   for (std::size_t start = 0; start < equalities.size(); ++start)
   {
+    CheckAbortAt(progress, start);
     if (sign[start] != 0)
     {
       continue;
@@ -513,6 +525,7 @@ FlowResult SolveAsFlow(const std::vector<IntervalVariable>& variables,
   ReducedNetwork network(std::move(supply), ground);
   for (std::size_t i = 0; i < componentVariables.size(); ++i)
   {
+    CheckAbortAt(progress, i);
     const Appearances& a = where[i];
     std::size_t from = ground;
     std::size_t to = ground;

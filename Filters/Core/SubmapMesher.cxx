@@ -232,14 +232,19 @@ std::string EqualityName(const EqualityOrigin& origin, const ItemNamer& faceName
     "-sided primitive of " + NameOf(faceName, "virtual face", origin.item);
 }
 
-IntervalSetup SetUpIntervals(const SubmapTopology& topology, const std::vector<EdgeDescription>& described)
+IntervalSetup SetUpIntervals(
+  const SubmapTopology& topology, const std::vector<EdgeDescription>& described, const ProgressCallback& progress)
 {
+  // Abort checks only (a 10^6-vertex skyline's set-up takes some 0.2 s).
+  const LoopProgress edgeChecks(progress, topology.edges.size(), 0.0, 0.0, EdgesPerReport);
+  const LoopProgress faceChecks(progress, topology.faces.size(), 0.0, 0.0, EdgesPerReport);
   IntervalSetup setup;
   IntervalProblem& problem = setup.problem;
   std::map<long long, std::vector<std::size_t>> frozenGroups;
   problem.variables.reserve(topology.edges.size());
   for (std::size_t e = 0; e < topology.edges.size(); ++e)
   {
+    edgeChecks(e);
     const EdgeDescription& edge = described[e];
     IntervalVariable variable;
     variable.target = std::max(TargetCount(PolylineLength(edge.curve), edge.startSize, edge.endSize), 1e-3);
@@ -272,6 +277,7 @@ IntervalSetup SetUpIntervals(const SubmapTopology& topology, const std::vector<E
   setup.firstSpoke.assign(topology.faces.size(), 0);
   for (std::size_t f = 0; f < topology.faces.size(); ++f)
   {
+    faceChecks(f);
     const TopologyFace& face = topology.faces[f];
     if (face.type == PatchType::Map)
     {
@@ -856,7 +862,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
   IntervalSolution solution;
   while (true)
   {
-    setup = SetUpIntervals(topology, described);
+    setup = SetUpIntervals(topology, described, PartOf(progress, 0.07, 0.07));
     std::vector<double> targets;
     for (const IntervalVariable& variable : setup.problem.variables)
     {

@@ -852,310 +852,312 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
   std::vector<bool> mapOnly(topology.faces.size(), false);
   // The mesh at the given edge sizes: counts, nodes, fill and smoothing.
   const auto meshAtSizes = [&](const std::vector<EdgeDescription>& described, const ProgressCallback& progress) {
-  // Maps whose opposite sides no integer counts make agree (a ring of maps around a split
-  // bend, whose sides' edges close on themselves) become polygon primitives, whose spokes
-  // give the counts room, until the counts exist or no map is left among the equalities
-  // the error names (found as it names them): then that error is the face's. Counts the
-  // user froze are not worked around: where a frozen edge is among those named, the error
-  // is the user's to see.
-  IntervalSetup setup;
-  IntervalSolution solution;
-  while (true)
-  {
-    setup = SetUpIntervals(topology, described, PartOf(progress, 0.07, 0.07));
-    std::vector<double> targets;
-    for (const IntervalVariable& variable : setup.problem.variables)
+    // Maps whose opposite sides no integer counts make agree (a ring of maps around a split
+    // bend, whose sides' edges close on themselves) become polygon primitives, whose spokes
+    // give the counts room, until the counts exist or no map is left among the equalities
+    // the error names (found as it names them): then that error is the face's. Counts the
+    // user froze are not worked around: where a frozen edge is among those named, the error
+    // is the user's to see.
+    IntervalSetup setup;
+    IntervalSolution solution;
+    while (true)
     {
-      targets.push_back(variable.target);
-    }
-    CheckNodeBudget(MeshNodeCount(topology, setup, targets), options);
-    ReportProgress(progress, 0.08);
-    std::vector<std::size_t> named;
-    bool frozenNamed = false;
-    try
-    {
-      solution = SolveIntervals(setup.problem,
-        [&](std::size_t v) {
-          frozenNamed = frozenNamed || (v < edgeCount && described[v].frozenGroup >= 0);
-          return variableName(v);
-        },
-        [&](std::size_t q) {
-          named.push_back(q);
-          return EqualityName(setup.equalityOrigins[q], splitFaceName);
-        },
-        PartOf(progress, 0.08, 0.2));
-      break;
-    }
-    catch (const ComponentTooLargeForMilp& tooLarge)
-    {
-      // Its primitives of four vertices or more become maps, which leaves the counts a
-      // network where the primitives were all that made them none.
-      bool changed = false;
-      for (std::size_t q : tooLarge.equalities)
+      setup = SetUpIntervals(topology, described, PartOf(progress, 0.07, 0.07));
+      std::vector<double> targets;
+      for (const IntervalVariable& variable : setup.problem.variables)
       {
-        const EqualityOrigin& origin = setup.equalityOrigins[q];
-        if (origin.kind == EqualityOrigin::PrimitiveSide && !noMap[origin.item] && !mapOnly[origin.item] &&
-          topology.faces[origin.item].uses.size() >= 4)
+        targets.push_back(variable.target);
+      }
+      CheckNodeBudget(MeshNodeCount(topology, setup, targets), options);
+      ReportProgress(progress, 0.08);
+      std::vector<std::size_t> named;
+      bool frozenNamed = false;
+      try
+      {
+        solution = SolveIntervals(setup.problem,
+          [&](std::size_t v) {
+            frozenNamed = frozenNamed || (v < edgeCount && described[v].frozenGroup >= 0);
+            return variableName(v);
+          },
+          [&](std::size_t q) {
+            named.push_back(q);
+            return EqualityName(setup.equalityOrigins[q], splitFaceName);
+          },
+          PartOf(progress, 0.08, 0.2));
+        break;
+      }
+      catch (const ComponentTooLargeForMilp& tooLarge)
+      {
+        // Its primitives of four vertices or more become maps, which leaves the counts a
+        // network where the primitives were all that made them none.
+        bool changed = false;
+        for (std::size_t q : tooLarge.equalities)
         {
-          mapOnly[origin.item] = true;
-          changed = true;
+          const EqualityOrigin& origin = setup.equalityOrigins[q];
+          if (origin.kind == EqualityOrigin::PrimitiveSide && !noMap[origin.item] && !mapOnly[origin.item] &&
+            topology.faces[origin.item].uses.size() >= 4)
+          {
+            mapOnly[origin.item] = true;
+            changed = true;
+          }
         }
-      }
-      if (!changed)
-      {
-        throw;
-      }
-      PickCorners(topology, noMap, mapOnly);
-    }
-    catch (const InputError&)
-    {
-      bool changed = false;
-      for (std::size_t q : named)
-      {
-        const EqualityOrigin& origin = setup.equalityOrigins[q];
-        if (!frozenNamed && origin.kind == EqualityOrigin::MapSides && !noMap[origin.item])
+        if (!changed)
         {
-          noMap[origin.item] = true;
-          changed = true;
+          throw;
         }
+        PickCorners(topology, noMap, mapOnly);
       }
-      if (!changed)
+      catch (const InputError&)
       {
-        throw;
+        bool changed = false;
+        for (std::size_t q : named)
+        {
+          const EqualityOrigin& origin = setup.equalityOrigins[q];
+          if (!frozenNamed && origin.kind == EqualityOrigin::MapSides && !noMap[origin.item])
+          {
+            noMap[origin.item] = true;
+            changed = true;
+          }
+        }
+        if (!changed)
+        {
+          throw;
+        }
+        PickCorners(topology, noMap, mapOnly);
       }
-      PickCorners(topology, noMap, mapOnly);
     }
-  }
-  const double nodeCount = MeshNodeCount(topology, setup, solution.counts);
-  CheckNodeBudget(nodeCount, options);
-  ReportProgress(progress, 0.2);
+    const double nodeCount = MeshNodeCount(topology, setup, solution.counts);
+    CheckNodeBudget(nodeCount, options);
+    ReportProgress(progress, 0.2);
 
-  SubmapMesh mesh;
-  mesh.nodes.reserve(static_cast<std::size_t>(nodeCount));
-  mesh.onBoundary.reserve(mesh.nodes.capacity());
-  mesh.quads.reserve(static_cast<std::size_t>(MeshQuadCount(topology, setup, solution.counts)));
-  mesh.componentCount = solution.componentCount;
-  mesh.seconds.check = checkSeconds;
-  mesh.seconds.topology = topologySeconds;
-  mesh.seconds.assignment = clock.Lap();
-  // Slots: one per vertex, then one per interior node of each edge; slots on one grid
-  // line of a chain of maps are united.
-  constexpr std::size_t NoSlot = static_cast<std::size_t>(-1);
-  std::vector<std::size_t> vertexSlot(topology.points.size(), NoSlot);
-  std::vector<std::size_t> vertexOfSlot;
-  for (const TopologyEdge& edge : topology.edges)
-  {
-    for (std::size_t p : { edge.points.front(), edge.points.back() })
+    SubmapMesh mesh;
+    mesh.nodes.reserve(static_cast<std::size_t>(nodeCount));
+    mesh.onBoundary.reserve(mesh.nodes.capacity());
+    mesh.quads.reserve(static_cast<std::size_t>(MeshQuadCount(topology, setup, solution.counts)));
+    mesh.componentCount = solution.componentCount;
+    mesh.seconds.check = checkSeconds;
+    mesh.seconds.topology = topologySeconds;
+    mesh.seconds.assignment = clock.Lap();
+    // Slots: one per vertex, then one per interior node of each edge; slots on one grid
+    // line of a chain of maps are united.
+    constexpr std::size_t NoSlot = static_cast<std::size_t>(-1);
+    std::vector<std::size_t> vertexSlot(topology.points.size(), NoSlot);
+    std::vector<std::size_t> vertexOfSlot;
+    for (const TopologyEdge& edge : topology.edges)
     {
-      if (vertexSlot[p] == NoSlot)
+      for (std::size_t p : { edge.points.front(), edge.points.back() })
       {
-        vertexSlot[p] = vertexOfSlot.size();
-        vertexOfSlot.push_back(p);
-      }
-    }
-  }
-  EdgeNodeIds slots(edgeCount);
-  std::size_t slotCount = vertexOfSlot.size();
-  for (std::size_t e = 0; e < edgeCount; ++e)
-  {
-    const int count = solution.counts[e];
-    std::vector<std::size_t>& ids = slots[e];
-    ids.reserve(static_cast<std::size_t>(count) + 1);
-    ids.push_back(vertexSlot[topology.edges[e].points.front()]);
-    for (int k = 1; k < count; ++k)
-    {
-      ids.push_back(slotCount++);
-    }
-    ids.push_back(vertexSlot[topology.edges[e].points.back()]);
-  }
-  // Interior slots on one grid line are united; a vertex ends lines of both families, so
-  // it is not united but attached to the lines it meets, as their anchor.
-  DisjointSets gridLines(slotCount);
-  std::vector<std::pair<std::size_t, std::size_t>> attached; // (interior slot, vertex point)
-  const std::size_t vertexSlots = vertexOfSlot.size();
-  for (const TopologyFace& face : topology.faces)
-  {
-    if (face.type != PatchType::Map)
-    {
-      continue;
-    }
-    for (std::size_t j = 0; j < 2; ++j)
-    {
-      const std::vector<std::size_t> side = SideIds(slots, SideUses(face, j));
-      const std::vector<std::size_t> opposite = SideIds(slots, SideUses(face, j + 2));
-      for (std::size_t k = 0; k < side.size(); ++k)
-      {
-        const std::size_t a = side[k];
-        const std::size_t b = opposite[opposite.size() - 1 - k];
-        if (a >= vertexSlots && b >= vertexSlots)
+        if (vertexSlot[p] == NoSlot)
         {
-          gridLines.Join(a, b);
-        }
-        else if (a >= vertexSlots || b >= vertexSlots)
-        {
-          attached.emplace_back(std::max(a, b), vertexOfSlot[std::min(a, b)]);
+          vertexSlot[p] = vertexOfSlot.size();
+          vertexOfSlot.push_back(p);
         }
       }
     }
-  }
-  std::unordered_map<std::size_t, std::vector<std::size_t>> verticesOnLine;
-  for (const auto& [slot, vertex] : attached)
-  {
-    std::vector<std::size_t>& vertices = verticesOnLine[gridLines.Find(slot)];
-    if (std::find(vertices.begin(), vertices.end(), vertex) == vertices.end())
+    EdgeNodeIds slots(edgeCount);
+    std::size_t slotCount = vertexOfSlot.size();
+    for (std::size_t e = 0; e < edgeCount; ++e)
     {
-      vertices.push_back(vertex);
+      const int count = solution.counts[e];
+      std::vector<std::size_t>& ids = slots[e];
+      ids.reserve(static_cast<std::size_t>(count) + 1);
+      ids.push_back(vertexSlot[topology.edges[e].points.front()]);
+      for (int k = 1; k < count; ++k)
+      {
+        ids.push_back(slotCount++);
+      }
+      ids.push_back(vertexSlot[topology.edges[e].points.back()]);
     }
-  }
-
-  // Mesh nodes: the vertices, then each edge's interior nodes.
-  for (std::size_t p : vertexOfSlot)
-  {
-    mesh.nodes.push_back(topology.points[p]);
-    mesh.vertexSource.push_back(p < points.size() ? static_cast<long long>(p) : -1);
-    mesh.onBoundary.push_back(0);
-  }
-  EdgeNodeIds edgeNodes(edgeCount);
-  for (std::size_t e = 0; e < edgeCount; ++e)
-  {
-    const Curve curve(described[e].curve);
-    const int count = solution.counts[e];
-    std::vector<std::pair<int, double>> anchors;
-    for (int k = 1; k < count; ++k)
+    // Interior slots on one grid line are united; a vertex ends lines of both families, so
+    // it is not united but attached to the lines it meets, as their anchor.
+    DisjointSets gridLines(slotCount);
+    std::vector<std::pair<std::size_t, std::size_t>> attached; // (interior slot, vertex point)
+    const std::size_t vertexSlots = vertexOfSlot.size();
+    for (const TopologyFace& face : topology.faces)
     {
-      const auto line = verticesOnLine.find(gridLines.Find(slots[e][static_cast<std::size_t>(k)]));
-      if (line == verticesOnLine.end())
+      if (face.type != PatchType::Map)
       {
         continue;
       }
-      double sum = 0.0;
-      for (std::size_t p : line->second)
+      for (std::size_t j = 0; j < 2; ++j)
       {
-        sum += curve.Project(topology.points[p]);
-      }
-      anchors.emplace_back(k, sum / static_cast<double>(line->second.size()));
-    }
-    const std::vector<double> positions = PlaceNodes(curve, count, described[e], anchors);
-    const bool boundary = topology.edges[e].useCount == 1;
-    std::vector<std::size_t>& ids = edgeNodes[e];
-    ids.reserve(static_cast<std::size_t>(count) + 1);
-    ids.push_back(slots[e].front());
-    for (int k = 1; k < count; ++k)
-    {
-      ids.push_back(mesh.nodes.size());
-      mesh.nodes.push_back(curve.Evaluate(positions[static_cast<std::size_t>(k)]));
-      mesh.onBoundary.push_back(boundary ? 1 : 0);
-    }
-    ids.push_back(slots[e].back());
-    if (boundary)
-    {
-      mesh.onBoundary[ids.front()] = 1;
-      mesh.onBoundary[ids.back()] = 1;
-    }
-    mesh.edges.push_back({ ids.front(), ids.back(), curve.Length(), setup.problem.variables[e].target, count });
-  }
-  mesh.seconds.placement = clock.Lap();
-  ReportProgress(progress, 0.3);
-
-  for (std::size_t f = 0; f < topology.faces.size(); ++f)
-  {
-    const TopologyFace& face = topology.faces[f];
-    const std::size_t firstNode = mesh.nodes.size();
-    const std::size_t firstQuad = mesh.quads.size();
-    const std::size_t k = face.corners.size();
-    std::vector<std::vector<std::size_t>> sides(k);
-    for (std::size_t j = 0; j < k; ++j)
-    {
-      sides[j] = SideIds(edgeNodes, SideUses(face, j));
-    }
-    const double faceStart = 0.3 + 0.7 * static_cast<double>(f) / static_cast<double>(topology.faces.size());
-    const ProgressCallback rowProgress =
-      PartOf(progress, faceStart, faceStart + 0.7 / static_cast<double>(topology.faces.size()));
-    // 0 smooths only inverted cells: cells at or below it.
-    bool poor = false;
-    if (face.type == PatchType::Map)
-    {
-      poor = FillPatch({ sides[0], sides[1], sides[2], sides[3] }, mesh.nodes, mesh.quads,
-        options.smoothingThreshold, rowProgress).anyBelow;
-    }
-    else
-    {
-      // Spoke j runs from the node that cuts side j (after s_(j-1) cells) to the centre.
-      std::vector<int> spoke(k);
-      std::vector<std::size_t> cut(k);
-      Point2 centre;
-      for (std::size_t j = 0; j < k; ++j)
-      {
-        spoke[j] = solution.counts[setup.firstSpoke[f] + j];
-      }
-      for (std::size_t j = 0; j < k; ++j)
-      {
-        cut[j] = sides[j][static_cast<std::size_t>(spoke[(j + k - 1) % k])];
-        centre = centre + mesh.nodes[cut[j]];
-      }
-      centre = (1.0 / static_cast<double>(k)) * centre;
-      if (k == 3)
-      {
-        centre = TriangleCentre({ mesh.nodes[sides[0].front()], mesh.nodes[sides[1].front()], mesh.nodes[sides[2].front()] },
-          { mesh.nodes[cut[0]], mesh.nodes[cut[1]], mesh.nodes[cut[2]] }, { spoke[0], spoke[1], spoke[2] });
-      }
-      const std::size_t centreNode = mesh.nodes.size();
-      mesh.nodes.push_back(centre);
-      std::vector<std::vector<std::size_t>> spokes(k);
-      for (std::size_t j = 0; j < k; ++j)
-      {
-        const Point2 from = mesh.nodes[cut[j]];
-        const Point2 to = mesh.nodes[centreNode];
-        spokes[j].push_back(cut[j]);
-        for (int i = 1; i < spoke[j]; ++i)
+        const std::vector<std::size_t> side = SideIds(slots, SideUses(face, j));
+        const std::vector<std::size_t> opposite = SideIds(slots, SideUses(face, j + 2));
+        for (std::size_t k = 0; k < side.size(); ++k)
         {
-          spokes[j].push_back(mesh.nodes.size());
-          mesh.nodes.push_back(from + (static_cast<double>(i) / spoke[j]) * (to - from));
+          const std::size_t a = side[k];
+          const std::size_t b = opposite[opposite.size() - 1 - k];
+          if (a >= vertexSlots && b >= vertexSlots)
+          {
+            gridLines.Join(a, b);
+          }
+          else if (a >= vertexSlots || b >= vertexSlots)
+          {
+            attached.emplace_back(std::max(a, b), vertexOfSlot[std::min(a, b)]);
+          }
         }
-        spokes[j].push_back(centreNode);
       }
+    }
+    std::unordered_map<std::size_t, std::vector<std::size_t>> verticesOnLine;
+    for (const auto& [slot, vertex] : attached)
+    {
+      std::vector<std::size_t>& vertices = verticesOnLine[gridLines.Find(slot)];
+      if (std::find(vertices.begin(), vertices.end(), vertex) == vertices.end())
+      {
+        vertices.push_back(vertex);
+      }
+    }
+
+    // Mesh nodes: the vertices, then each edge's interior nodes.
+    for (std::size_t p : vertexOfSlot)
+    {
+      mesh.nodes.push_back(topology.points[p]);
+      mesh.vertexSource.push_back(p < points.size() ? static_cast<long long>(p) : -1);
+      mesh.onBoundary.push_back(0);
+    }
+    EdgeNodeIds edgeNodes(edgeCount);
+    for (std::size_t e = 0; e < edgeCount; ++e)
+    {
+      const Curve curve(described[e].curve);
+      const int count = solution.counts[e];
+      std::vector<std::pair<int, double>> anchors;
+      for (int k = 1; k < count; ++k)
+      {
+        const auto line = verticesOnLine.find(gridLines.Find(slots[e][static_cast<std::size_t>(k)]));
+        if (line == verticesOnLine.end())
+        {
+          continue;
+        }
+        double sum = 0.0;
+        for (std::size_t p : line->second)
+        {
+          sum += curve.Project(topology.points[p]);
+        }
+        anchors.emplace_back(k, sum / static_cast<double>(line->second.size()));
+      }
+      const std::vector<double> positions = PlaceNodes(curve, count, described[e], anchors);
+      const bool boundary = topology.edges[e].useCount == 1;
+      std::vector<std::size_t>& ids = edgeNodes[e];
+      ids.reserve(static_cast<std::size_t>(count) + 1);
+      ids.push_back(slots[e].front());
+      for (int k = 1; k < count; ++k)
+      {
+        ids.push_back(mesh.nodes.size());
+        mesh.nodes.push_back(curve.Evaluate(positions[static_cast<std::size_t>(k)]));
+        mesh.onBoundary.push_back(boundary ? 1 : 0);
+      }
+      ids.push_back(slots[e].back());
+      if (boundary)
+      {
+        mesh.onBoundary[ids.front()] = 1;
+        mesh.onBoundary[ids.back()] = 1;
+      }
+      mesh.edges.push_back({ ids.front(), ids.back(), curve.Length(), setup.problem.variables[e].target, count });
+    }
+    mesh.seconds.placement = clock.Lap();
+    ReportProgress(progress, 0.3);
+
+    for (std::size_t f = 0; f < topology.faces.size(); ++f)
+    {
+      const TopologyFace& face = topology.faces[f];
+      const std::size_t firstNode = mesh.nodes.size();
+      const std::size_t firstQuad = mesh.quads.size();
+      const std::size_t k = face.corners.size();
+      std::vector<std::vector<std::size_t>> sides(k);
       for (std::size_t j = 0; j < k; ++j)
       {
-        const std::vector<std::size_t>& before = sides[(j + k - 1) % k];
-        const std::size_t cutBefore = static_cast<std::size_t>(spoke[(j + k - 2) % k]);
-        const std::vector<std::size_t>& after = sides[j];
-        const std::size_t cutAfter = static_cast<std::size_t>(spoke[(j + k - 1) % k]);
-        const std::vector<std::size_t>& back = spokes[(j + k - 1) % k];
-        poor = FillPatch({ std::vector<std::size_t>(before.begin() + static_cast<std::ptrdiff_t>(cutBefore), before.end()),
-                           std::vector<std::size_t>(after.begin(), after.begin() + static_cast<std::ptrdiff_t>(cutAfter) + 1),
-                           spokes[j], std::vector<std::size_t>(back.rbegin(), back.rend()) },
-                 mesh.nodes, mesh.quads, options.smoothingThreshold).anyBelow || poor;
+        sides[j] = SideIds(edgeNodes, SideUses(face, j));
+      }
+      const double faceStart = 0.3 + 0.7 * static_cast<double>(f) / static_cast<double>(topology.faces.size());
+      const ProgressCallback rowProgress =
+        PartOf(progress, faceStart, faceStart + 0.7 / static_cast<double>(topology.faces.size()));
+      // 0 smooths only inverted cells: cells at or below it.
+      bool poor = false;
+      if (face.type == PatchType::Map)
+      {
+        poor = FillPatch({ sides[0], sides[1], sides[2], sides[3] }, mesh.nodes, mesh.quads,
+          options.smoothingThreshold, rowProgress).anyBelow;
+      }
+      else
+      {
+        // Spoke j runs from the node that cuts side j (after s_(j-1) cells) to the centre.
+        std::vector<int> spoke(k);
+        std::vector<std::size_t> cut(k);
+        Point2 centre;
+        for (std::size_t j = 0; j < k; ++j)
+        {
+          spoke[j] = solution.counts[setup.firstSpoke[f] + j];
+        }
+        for (std::size_t j = 0; j < k; ++j)
+        {
+          cut[j] = sides[j][static_cast<std::size_t>(spoke[(j + k - 1) % k])];
+          centre = centre + mesh.nodes[cut[j]];
+        }
+        centre = (1.0 / static_cast<double>(k)) * centre;
+        if (k == 3)
+        {
+          centre = TriangleCentre(
+            { mesh.nodes[sides[0].front()], mesh.nodes[sides[1].front()], mesh.nodes[sides[2].front()] },
+            { mesh.nodes[cut[0]], mesh.nodes[cut[1]], mesh.nodes[cut[2]] }, { spoke[0], spoke[1], spoke[2] });
+        }
+        const std::size_t centreNode = mesh.nodes.size();
+        mesh.nodes.push_back(centre);
+        std::vector<std::vector<std::size_t>> spokes(k);
+        for (std::size_t j = 0; j < k; ++j)
+        {
+          const Point2 from = mesh.nodes[cut[j]];
+          const Point2 to = mesh.nodes[centreNode];
+          spokes[j].push_back(cut[j]);
+          for (int i = 1; i < spoke[j]; ++i)
+          {
+            spokes[j].push_back(mesh.nodes.size());
+            mesh.nodes.push_back(from + (static_cast<double>(i) / spoke[j]) * (to - from));
+          }
+          spokes[j].push_back(centreNode);
+        }
+        for (std::size_t j = 0; j < k; ++j)
+        {
+          const std::vector<std::size_t>& before = sides[(j + k - 1) % k];
+          const std::size_t cutBefore = static_cast<std::size_t>(spoke[(j + k - 2) % k]);
+          const std::vector<std::size_t>& after = sides[j];
+          const std::size_t cutAfter = static_cast<std::size_t>(spoke[(j + k - 1) % k]);
+          const std::vector<std::size_t>& back = spokes[(j + k - 1) % k];
+          poor = FillPatch({ std::vector<std::size_t>(before.begin() + static_cast<std::ptrdiff_t>(cutBefore), before.end()),
+                             std::vector<std::size_t>(after.begin(), after.begin() + static_cast<std::ptrdiff_t>(cutAfter) + 1),
+                             spokes[j], std::vector<std::size_t>(back.rbegin(), back.rend()) },
+                   mesh.nodes, mesh.quads, options.smoothingThreshold).anyBelow || poor;
+        }
+      }
+      mesh.onBoundary.resize(mesh.nodes.size(), 0);
+      mesh.faceQuadEnd.push_back(mesh.quads.size());
+      mesh.faceOrigin.push_back(split.origin[f]);
+      mesh.smoothed.resize(mesh.quads.size(), 0);
+      mesh.faceInvertedQuads.push_back(0);
+      if (poor)
+      {
+        std::vector<std::size_t> movable(mesh.nodes.size() - firstNode);
+        std::iota(movable.begin(), movable.end(), firstNode);
+        mesh.faceInvertedQuads.back() = SmoothQuads(mesh, firstQuad, movable, options.smoothingIterations,
+          SmoothingWorkPerPass * static_cast<double>(movable.size()) / std::max(nodeCount, 1.0));
+      }
+      mesh.faceTypes.push_back(face.type);
+      ReportProgress(progress, 0.3 + 0.7 * static_cast<double>(f + 1) / static_cast<double>(topology.faces.size()));
+    }
+    // A face's own smoothing moves only its interior nodes, so a cell pinned by the nodes of
+    // a split line (a fan towards a short side, a sliver at a concave fillet) may stay
+    // tangled: then the nodes around it move, those inside split lines included.
+    if (TotalInvertedQuads(mesh) > 0)
+    {
+      SmoothQuads(
+        mesh, 0, NodesNearInvertedQuads(mesh, TangleRings), options.smoothingIterations, SmoothingWorkPerPass);
+      for (std::size_t f = 0; f < mesh.faceQuadEnd.size(); ++f)
+      {
+        const std::size_t first = f == 0 ? 0 : mesh.faceQuadEnd[f - 1];
+        mesh.faceInvertedQuads[f] = FlatOrInvertedQuads(mesh.nodes, mesh.quads, first, mesh.faceQuadEnd[f]);
       }
     }
-    mesh.onBoundary.resize(mesh.nodes.size(), 0);
-    mesh.faceQuadEnd.push_back(mesh.quads.size());
-    mesh.faceOrigin.push_back(split.origin[f]);
-    mesh.smoothed.resize(mesh.quads.size(), 0);
-    mesh.faceInvertedQuads.push_back(0);
-    if (poor)
-    {
-      std::vector<std::size_t> movable(mesh.nodes.size() - firstNode);
-      std::iota(movable.begin(), movable.end(), firstNode);
-      mesh.faceInvertedQuads.back() = SmoothQuads(mesh, firstQuad, movable, options.smoothingIterations,
-        SmoothingWorkPerPass * static_cast<double>(movable.size()) / std::max(nodeCount, 1.0));
-    }
-    mesh.faceTypes.push_back(face.type);
-    ReportProgress(progress, 0.3 + 0.7 * static_cast<double>(f + 1) / static_cast<double>(topology.faces.size()));
-  }
-  // A face's own smoothing moves only its interior nodes, so a cell pinned by the nodes of
-  // a split line (a fan towards a short side, a sliver at a concave fillet) may stay
-  // tangled: then the nodes around it move, those inside split lines included.
-  if (TotalInvertedQuads(mesh) > 0)
-  {
-    SmoothQuads(mesh, 0, NodesNearInvertedQuads(mesh, TangleRings), options.smoothingIterations, SmoothingWorkPerPass);
-    for (std::size_t f = 0; f < mesh.faceQuadEnd.size(); ++f)
-    {
-      const std::size_t first = f == 0 ? 0 : mesh.faceQuadEnd[f - 1];
-      mesh.faceInvertedQuads[f] = FlatOrInvertedQuads(mesh.nodes, mesh.quads, first, mesh.faceQuadEnd[f]);
-    }
-  }
-  mesh.seconds.fill = clock.Lap();
-  return mesh;
+    mesh.seconds.fill = clock.Lap();
+    return mesh;
   };
   SubmapMesh mesh = meshAtSizes(described, progress);
   // A second making reads the abort flag as the first did, with the bar left at its end.

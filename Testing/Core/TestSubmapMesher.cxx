@@ -90,6 +90,30 @@ struct LShape
   std::vector<std::vector<std::size_t>> cycles{ { 0, 1, 2, 3, 6 }, { 6, 3, 4, 5 } };
 };
 
+/// Between a plate's corner (10, 10) and a quarter of a hole of radius 5 round (0, 0): five
+/// right angles (points 0 to 4, the stage's vertices) and a concave arc of 7 points (5 to
+/// 11) from (0, 5) round to (5, 0), as one virtual face.
+struct QuarterHoleRegion
+{
+  std::vector<Point2> points{ { 5, 0 }, { 10, 0 }, { 10, 10 }, { 0, 10 }, { 0, 5 } };
+  std::vector<bool> vertices;
+  std::vector<std::size_t> cycle;
+
+  QuarterHoleRegion()
+  {
+    for (int k = 7; k >= 1; --k)
+    {
+      const double angle = ags::Pi / 2.0 * (k / 8.0);
+      this->points.push_back({ 5 * std::cos(angle), 5 * std::sin(angle) });
+    }
+    for (std::size_t k = 0; k < this->points.size(); ++k)
+    {
+      this->cycle.push_back(k);
+      this->vertices.push_back(k < 5);
+    }
+  }
+};
+
 /// Edges along their chains at one size, with frozen counts by (start, end) point: the
 /// describer a caller with frozen edges gives MeshSubmap.
 ags::EdgeDescriber FrozenAt(const std::vector<Point2>& points, double size,
@@ -504,26 +528,12 @@ TEST(MeshSubmap, AnisotropicSizesGradeTheSpacing)
 
 TEST(MeshSubmap, TheRegionBesideAQuarterHoleIsSplitAtItsBendIntoMaps)
 {
-  // Between a plate's corner (10, 10) and a quarter of a hole of radius 5 round (0, 0):
-  // five right angles and a concave arc. The arc's middle gets two lines along the
-  // tangents at its ends, and the corner block between them is a square.
-  std::vector<Point2> region{ { 5, 0 }, { 10, 0 }, { 10, 10 }, { 0, 10 }, { 0, 5 } };
-  for (int k = 1; k < 8; ++k)
-  {
-    const double angle = ags::Pi / 2.0 * (k / 8.0);
-    region.push_back({ 5 * std::cos(angle), 5 * std::sin(angle) });
-  }
-  std::reverse(region.begin() + 5, region.end()); // the arc from (0, 5) round to (5, 0)
-  std::vector<bool> vertices(region.size(), false);
-  std::vector<std::size_t> cycle(region.size());
-  for (std::size_t k = 0; k < region.size(); ++k)
-  {
-    cycle[k] = k;
-    vertices[k] = k < 5;
-  }
+  // The arc's middle gets two lines along the tangents at its ends, and the corner block
+  // between them is a square.
+  const QuarterHoleRegion region;
   ags::SubmapOptions options;
   options.elementSize = 1.0;
-  const ags::SubmapMesh mesh = ags::MeshSubmap(region, vertices, { cycle }, options);
+  const ags::SubmapMesh mesh = ags::MeshSubmap(region.points, region.vertices, { region.cycle }, options);
   ASSERT_EQ(mesh.faceTypes.size(), 3u);
   for (ags::PatchType type : mesh.faceTypes)
   {
@@ -542,25 +552,12 @@ TEST(MeshSubmap, TheRegionBesideAQuarterHoleIsSplitAtItsBendIntoMaps)
 
 TEST(MeshSubmap, FrozenCountsThatCannotAgreeNameThePointsTheSplitsAddedByTheirPlace)
 {
-  // The region beside a quarter hole above, its corner block's top and right edges (from
+  // The QuarterHoleRegion, its corner block's top and right edges (from
   // the plate's corner, point 2, to the points the bend's lines added, 12 and 13) frozen at
   // 3 and the two lines themselves (from the arc's middle, point 8) at 4: the block's
   // opposite sides cannot agree, maps or not, and the error names the added points by
   // their place, not by ids past the caller's points.
-  std::vector<Point2> region{ { 5, 0 }, { 10, 0 }, { 10, 10 }, { 0, 10 }, { 0, 5 } };
-  for (int k = 1; k < 8; ++k)
-  {
-    const double angle = ags::Pi / 2.0 * (k / 8.0);
-    region.push_back({ 5 * std::cos(angle), 5 * std::sin(angle) });
-  }
-  std::reverse(region.begin() + 5, region.end());
-  std::vector<bool> vertices(region.size(), false);
-  std::vector<std::size_t> cycle(region.size());
-  for (std::size_t k = 0; k < region.size(); ++k)
-  {
-    cycle[k] = k;
-    vertices[k] = k < 5;
-  }
+  const QuarterHoleRegion region;
   ags::SubmapOptions options;
   options.elementSize = 1.0;
   const ags::EdgeDescriber describe = [&](const std::vector<std::size_t>& chain, const std::vector<Point2>& positions, bool) {
@@ -580,9 +577,9 @@ TEST(MeshSubmap, FrozenCountsThatCannotAgreeNameThePointsTheSplitsAddedByTheirPl
   };
   try
   {
-    ags::MeshSubmap(region, vertices, { cycle }, options, describe, {},
+    ags::MeshSubmap(region.points, region.vertices, { region.cycle }, options, describe, {},
       [&](std::size_t p) -> std::string {
-        EXPECT_LT(p, region.size());
+        EXPECT_LT(p, region.points.size());
         return "input point " + std::to_string(p);
       });
     FAIL() << "no error";

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -400,6 +401,51 @@ void CheckNodeBudget(double nodes, const SubmapOptions& options)
   }
 }
 
+/// The most anchors that can hold together: strictly increasing with their indices, each
+/// inside the edge, with room for the cells between them. A grid line through a chain of
+/// curved or slanted maps can end at vertices far from the edge, whose projections fall out
+/// of order; taking anchors first come first served let one such anchor squeeze a dozen
+/// nodes into a hundredth of the edge (a fan of folded quads beside a fillet).
+std::vector<std::pair<int, double>> ConsistentAnchors(
+  std::vector<std::pair<int, double>> anchors, int count, double length)
+{
+  const double room = 1e-3 * length / count;
+  anchors.erase(std::remove_if(anchors.begin(), anchors.end(),
+                  [&](const std::pair<int, double>& a) { return !(a.second > room && a.second < length - room); }),
+    anchors.end());
+  // Longest chain by patience sorting; within one index the larger position comes first,
+  // so that no chain takes two anchors of one index.
+  std::sort(anchors.begin(), anchors.end(), [](const std::pair<int, double>& a, const std::pair<int, double>& b) {
+    return a.first != b.first ? a.first < b.first : a.second > b.second;
+  });
+  std::vector<std::size_t> tails;                                // per chain length - 1: its last anchor
+  std::vector<std::size_t> previous(anchors.size(), SIZE_MAX); // per anchor: the one before it
+  for (std::size_t a = 0; a < anchors.size(); ++a)
+  {
+    const auto longer = std::partition_point(tails.begin(), tails.end(),
+      [&](std::size_t t) { return anchors[t].second + room < anchors[a].second; });
+    if (longer != tails.begin())
+    {
+      previous[a] = *(longer - 1);
+    }
+    if (longer == tails.end())
+    {
+      tails.push_back(a);
+    }
+    else
+    {
+      *longer = a;
+    }
+  }
+  std::vector<std::pair<int, double>> kept;
+  for (std::size_t a = tails.empty() ? SIZE_MAX : tails.back(); a != SIZE_MAX; a = previous[a])
+  {
+    kept.push_back(anchors[a]);
+  }
+  std::reverse(kept.begin(), kept.end());
+  return kept;
+}
+
 /// Arclength positions of an edge's nodes: graded by its end sizes between anchors, the
 /// positions that line its grid lines up with vertices elsewhere in their chain of maps.
 std::vector<double> PlaceNodes(const Curve& curve, int count, const EdgeDescription& edge,
@@ -407,15 +453,10 @@ std::vector<double> PlaceNodes(const Curve& curve, int count, const EdgeDescript
 {
   const double length = curve.Length();
   auto sizeAt = [&](double s) { return edge.startSize + (edge.endSize - edge.startSize) * s / length; };
-  // Anchors kept: strictly increasing and inside, with room for the cells between them.
   std::vector<std::pair<int, double>> kept{ { 0, 0.0 } };
-  for (const auto& [index, s] : anchors)
+  for (const std::pair<int, double>& anchor : ConsistentAnchors(anchors, count, length))
   {
-    const double room = 1e-3 * length / count;
-    if (index > kept.back().first && s > kept.back().second + room && s < length - room)
-    {
-      kept.emplace_back(index, s);
-    }
+    kept.push_back(anchor);
   }
   kept.emplace_back(count, length);
   std::vector<double> positions(static_cast<std::size_t>(count) + 1, 0.0);
@@ -1028,12 +1069,24 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
         {
           continue;
         }
-        double sum = 0.0;
+        // Vertices that agree (within a quarter cell) anchor the node at their mean; those
+        // that do not are separate candidates, of which PlaceNodes keeps the consistent.
+        std::vector<double> projections;
         for (std::size_t p : line->second)
         {
-          sum += curve.Project(topology.points[p]);
+          projections.push_back(curve.Project(topology.points[p]));
         }
-        anchors.emplace_back(k, sum / static_cast<double>(line->second.size()));
+        const auto [low, high] = std::minmax_element(projections.begin(), projections.end());
+        if (*high - *low <= 0.25 * curve.Length() / count)
+        {
+          anchors.emplace_back(k, std::accumulate(projections.begin(), projections.end(), 0.0) /
+              static_cast<double>(projections.size()));
+          continue;
+        }
+        for (double s : projections)
+        {
+          anchors.emplace_back(k, s);
+        }
       }
       const std::vector<double> positions = PlaceNodes(curve, count, described[e], anchors);
       const bool boundary = topology.edges[e].useCount == 1;

@@ -5,9 +5,10 @@ filter), is at most 0, MinScaledJacobian is their smallest, and stage 4 warns, n
 virtual faces, exactly when the count is not 0 — on every bundled face at faces.json's
 element size, on bracket_fillet at ElementSize 0.25 (it folded: 3,417 quads turned over,
 which vtkMeshQuality's scaled Jacobian, taking each quad's own normal, reads as positive),
-and on Data/Regression/arcs_fan_inverted_quad.vtp and star_inverted_quad.vtp (a filleted
-face and a star of the property test, Python.PropertyFaces, with quads the smoother cannot
-mend yet), while Data/Regression/arcs_inverted_quad.vtp (a filleted one, whose flat quad
+and on Data/Regression/star_inverted_quad.vtp (a star of the property test,
+Python.PropertyFaces, with quads the smoother cannot mend yet), while
+Data/Regression/arcs_fan_inverted_quad.vtp (a filleted one, whose grid line's anchors fell
+out of order), arcs_inverted_quad.vtp (a filleted one, whose flat quad
 was pinned by the nodes of a split line), arcs_turned_over_quad.vtp (a fan at a hole, whose
 quads stayed turned over while the untangling was judged by the scaled Jacobian) and
 star_sliver_untangled.vtp (a star's sliver triangle, the same) have none. And
@@ -70,14 +71,14 @@ class InvertedQuads(unittest.TestCase):
             with self.subTest(face=face["name"]):
                 self.check(face["name"], face["element_size"])
 
-    def test_quads_left_inverted_are_counted_and_named(self):
-        # A filleted face with holes of the property test whose fan at a hole stays folded.
-        counted, warnings = self.check("Regression/arcs_fan_inverted_quad", 0.5)
-        # The case exists to show quads left inverted being counted: once the mesher mends
-        # this face, this test needs another that still folds.
-        self.assertGreater(counted, 0, "arcs_fan_inverted_quad no longer folds: pick another case")
-        self.assertIn("%d quad%s of the mesh %s flat or inverted" % (counted, "" if counted == 1 else "s",
-                                                                    "is" if counted == 1 else "are"), warnings[0])
+    def test_grid_lines_anchored_out_of_order_do_not_fan(self):
+        # A filleted face with holes of the property test: a grid line through its chain of
+        # maps ends at vertices far below a split line, whose projections onto it fell out
+        # of order; the first one taken squeezed 13 of its 17 nodes into 0.1 of its 8.2, and
+        # the quads between it and a hole's arc folded. The most anchors that hold together
+        # are kept.
+        counted, _ = self.check("Regression/arcs_fan_inverted_quad", 0.5)
+        self.assertEqual(counted, 0)
 
     def test_untangling_not_judged_by_the_scaled_jacobian_alone(self):
         # Judged by their cells' smallest scaled Jacobian, the untangling steps left these

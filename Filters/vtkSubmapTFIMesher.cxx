@@ -1003,7 +1003,8 @@ std::vector<MeshedFace> MeshFaces(
                    bool onBoundary) { return onInput.Describe(chain, positions, onBoundary, pointName); };
     }
     out.mesh = ags::MeshSubmapWithSharpTurns(
-      planar, isStageVertex, isSharpTurn, cycles, options, describe, faceName, pointName, faceProgress);
+      planar, isStageVertex, isSharpTurn, cycles, options, describe, faceName, pointName, ags::PlacesOf(out.frame),
+      faceProgress);
     // After the mesher's own check, whose messages say more of overlaps and foldovers.
     if (!loopPoints.empty())
     {

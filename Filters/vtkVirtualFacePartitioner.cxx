@@ -215,7 +215,8 @@ PartitionedFace PartitionOneFace(const DiagramFace& face, const agsvtk::PointRea
   const ags::ItemNamer edgeName = [&face](std::size_t e) {
     return "the split line or bridge in input cell " + std::to_string(face.virtualEdgeCells[e]);
   };
-  auto checkVirtualEdges = [&] { ags::CheckVirtualEdgesInside(planar, loops, virtualEdges, edgeName); };
+  const ags::PlaceNamer placeName = ags::PlacesOf(result.frame);
+  auto checkVirtualEdges = [&] { ags::CheckVirtualEdgesInside(planar, loops, virtualEdges, edgeName, placeName); };
   if (!check.verifyPartition)
   {
     checkVirtualEdges();
@@ -226,7 +227,7 @@ PartitionedFace PartitionOneFace(const DiagramFace& face, const agsvtk::PointRea
   try
   {
     result.topology = ags::BuildVirtualFaces(
-      planar, loops, virtualEdges, check.cornerAngle, check.convexTolerance, edgeName, walkProgress);
+      planar, loops, virtualEdges, check.cornerAngle, check.convexTolerance, edgeName, placeName, walkProgress);
     result.parts.resize(result.topology.faces.size());
     for (std::size_t p = 0; p < result.parts.size(); ++p)
     {

@@ -32,6 +32,7 @@ DiagramBuilder::DiagramBuilder(const MarkedFace& face, const NotchDiagramOptions
   const ProgressCallback& progress)
   : Options(options)
   , Progress(progress)
+  , PlaceName(PlacesOf(face.frame))
   , Edges(face, frozenLoops, frozenEdges, [&progress](double) { ReportProgress(progress, 0.02); })
   , MaxResolvedAngle(180.0 + options.splitAngleTolerance)
   , MinEndDistance(options.minEdgeEndDistance < 0 ? options.elementSize : options.minEdgeEndDistance)

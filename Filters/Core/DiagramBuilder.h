@@ -271,6 +271,8 @@ private:
 
   const NotchDiagramOptions& Options;
   const ProgressCallback& Progress;
+  /// Names places of the face's plane in messages by their (x, y, z).
+  const PlaceNamer PlaceName;
   FaceBoundary Edges;
   double MaxResolvedAngle;
   const double MinEndDistance;

@@ -721,4 +721,9 @@ std::vector<Face> BuildFaces(
   return faces;
 }
 
+PlaceNamer PlacesOf(const PlaneFrame& frame)
+{
+  return [frame](Point2 p) { return Describe(frame.ToSpace(p)); };
+}
+
 } // namespace ags

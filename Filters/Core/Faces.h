@@ -12,6 +12,7 @@
 #define ags_Faces_h
 
 #include "Geometry.h"
+#include "InputError.h"
 #include "Progress.h"
 
 #include <cstddef>
@@ -69,6 +70,9 @@ struct PlaneFrame
   }
   Vec3 ToSpace(const Point2& p) const { return origin + p.x * u + p.y * v; }
 };
+
+/// Names places of the plane of `frame` by their (x, y, z) in space.
+PlaceNamer PlacesOf(const PlaneFrame& frame);
 
 struct FaceLoop
 {

@@ -7,8 +7,11 @@
 #ifndef ags_InputError_h
 #define ags_InputError_h
 
+#include "Geometry.h"
+
 #include <cstddef>
 #include <functional>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -32,6 +35,22 @@ using ItemNamer = std::function<std::string(std::size_t)>;
 inline std::string NameOf(const ItemNamer& namer, const std::string& kind, std::size_t i)
 {
   return namer ? namer(i) : kind + " " + std::to_string(i);
+}
+
+/// Names a place of a face's plane in messages, in the input's own coordinates, e.g.
+/// "(20, 15, 3)": the core works in the plane, users read their (x, y, z).
+using PlaceNamer = std::function<std::string(Point2)>;
+
+/// The name `namer` gives place p, or without a namer its plane coordinates, said to be such.
+inline std::string PlaceOf(const PlaceNamer& namer, Point2 p)
+{
+  if (namer)
+  {
+    return namer(p);
+  }
+  std::ostringstream s;
+  s << "(" << p.x << ", " << p.y << ") in the face's plane";
+  return s.str();
 }
 
 /// Thrown when a progress callback asks the core to stop.

@@ -195,8 +195,8 @@ NotchDiagram BuildNotch(DiagramBuilder& builder)
         const Point2 p = builder.Edges.Position(g);
         std::ostringstream s;
         s << "reflex vertex " << builder.Edges.LocalIndex(g) << " of loop "
-          << builder.Edges.LoopOf(g) << " at (" << p.x << ", " << p.y
-          << ") in the face's plane has no admissible split line (every line that would "
+          << builder.Edges.LoopOf(g) << " at " << builder.PlaceName(p)
+          << " has no admissible split line (every line that would "
              "resolve it leaves the face, crosses the boundary or ends on a constrained edge)";
         throw InputError(s.str());
       }

@@ -24,7 +24,7 @@ constexpr std::size_t NoChord = std::numeric_limits<std::size_t>::max();
 
 /// Throws InputError unless every boundary segment runs along the unit vector `axis` or
 /// across it.
-void CheckRectilinear(const FaceBoundary& edges, Point2 axis)
+void CheckRectilinear(const FaceBoundary& edges, Point2 axis, const PlaceNamer& placeName)
 {
   // CAD coordinates of an orthogonal face are exact to rounding: allow a millionth.
   constexpr double tolerance = 1e-6;
@@ -37,8 +37,7 @@ void CheckRectilinear(const FaceBoundary& edges, Point2 axis)
       const Point2 p = edges.Position(g);
       std::ostringstream s;
       s << "DiagramType MinimumRectangles needs a rectilinear face, but the boundary of loop "
-        << edges.LoopOf(g) << " leaving node " << edges.LocalIndex(g) << " at ("
-        << p.x << ", " << p.y << ") in the face's plane runs at "
+        << edges.LoopOf(g) << " leaving node " << edges.LocalIndex(g) << " at " << placeName(p) << " runs at "
         << Degrees(std::asin(std::min(off, 1.0)))
         << " degrees to the axes of the outer loop's longest segment";
       throw InputError(s.str());
@@ -65,7 +64,7 @@ NotchDiagram BuildMinimumRectangles(DiagramBuilder& builder)
       axis = Unit(along);
     }
   }
-  CheckRectilinear(builder.Edges, axis);
+  CheckRectilinear(builder.Edges, axis, builder.PlaceName);
   NotchDiagram diagram;
   diagram.reflexCount = builder.Reflex.size();
   const std::size_t reflexCount = builder.Reflex.size();
@@ -181,8 +180,8 @@ NotchDiagram BuildMinimumRectangles(DiagramBuilder& builder)
       const Point2 p = builder.Edges.Position(g);
       std::ostringstream s;
       s << "reflex vertex " << builder.Edges.LocalIndex(g) << " of loop " << builder.Edges.LoopOf(g)
-        << " at (" << p.x << ", " << p.y
-        << ") in the face's plane has no cut into rectangles: both extensions of its edges "
+        << " at " << builder.PlaceName(p)
+        << " has no cut into rectangles: both extensions of its edges "
            "end inside frozen edges";
       throw InputError(s.str());
     }

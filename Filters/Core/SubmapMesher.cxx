@@ -744,7 +744,7 @@ std::vector<double> GradedPositions(double length, int count, double startSize, 
 SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>& vertexHint,
   const std::vector<std::vector<std::size_t>>& cycles, const SubmapOptions& options,
   const EdgeDescriber& describe, const ItemNamer& faceName, const ItemNamer& pointName,
-  const ProgressCallback& progress)
+  const PlaceNamer& placeName, const ProgressCallback& progress)
 {
   if (!(options.elementSize > 0.0) || !std::isfinite(options.elementSize))
   {
@@ -867,10 +867,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
     {
       return NameOf(pointName, "point", p);
     }
-    std::ostringstream s;
-    s << "a point stage 4 added at (" << topology.points[p].x << ", " << topology.points[p].y
-      << ") in the face's plane";
-    return s.str();
+    return "a point stage 4 added at " + PlaceOf(placeName, topology.points[p]);
   };
   auto edgeName = [&](std::size_t e) {
     const std::vector<std::size_t>& chain = topology.edges[e].points;

@@ -119,12 +119,12 @@ struct SubmapMesh
 /// options.maximumNodeCount (checked on the targets before the interval assignment, and on
 /// its counts before any node is placed), naming
 /// the virtual faces (by `faceName`, e.g. "virtual face 12") and the edges (by their end
-/// points, through `pointName`, e.g. "input point 40"); Aborted when `progress` asks to
-/// stop.
+/// points, through `pointName`, e.g. "input point 40", or where the mesher added them, by
+/// `placeName`); Aborted when `progress` asks to stop.
 SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>& vertexHint,
   const std::vector<std::vector<std::size_t>>& cycles, const SubmapOptions& options,
   const EdgeDescriber& describe = {}, const ItemNamer& faceName = {},
-  const ItemNamer& pointName = {}, const ProgressCallback& progress = {});
+  const ItemNamer& pointName = {}, const PlaceNamer& placeName = {}, const ProgressCallback& progress = {});
 
 /// Node positions (arclengths) of `count` segments over [0, length], sizes varying
 /// geometrically from startSize to endSize.

@@ -9,7 +9,7 @@ namespace ags
 SubmapMesh MeshSubmapWithSharpTurns(const std::vector<Point2>& points, const std::vector<bool>& stageVertices,
   const std::vector<bool>& sharpTurns, const std::vector<std::vector<std::size_t>>& cycles,
   const SubmapOptions& options, const EdgeDescriber& describe, const ItemNamer& faceName,
-  const ItemNamer& pointName, const ProgressCallback& progress)
+  const ItemNamer& pointName, const PlaceNamer& placeName, const ProgressCallback& progress)
 {
   std::vector<bool> vertices = stageVertices;
   for (std::size_t p = 0; p < vertices.size() && p < sharpTurns.size(); ++p)
@@ -18,7 +18,7 @@ SubmapMesh MeshSubmapWithSharpTurns(const std::vector<Point2>& points, const std
   }
   try
   {
-    return MeshSubmap(points, vertices, cycles, options, describe, faceName, pointName, progress);
+    return MeshSubmap(points, vertices, cycles, options, describe, faceName, pointName, placeName, progress);
   }
   catch (const InputError&)
   {
@@ -26,7 +26,7 @@ SubmapMesh MeshSubmapWithSharpTurns(const std::vector<Point2>& points, const std
     {
       throw;
     }
-    return MeshSubmap(points, stageVertices, cycles, options, describe, faceName, pointName, progress);
+    return MeshSubmap(points, stageVertices, cycles, options, describe, faceName, pointName, placeName, progress);
   }
 }
 

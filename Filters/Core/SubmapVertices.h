@@ -34,7 +34,7 @@ inline bool TurnsSharply(double interiorAngle, double featureAngle)
 SubmapMesh MeshSubmapWithSharpTurns(const std::vector<Point2>& points, const std::vector<bool>& stageVertices,
   const std::vector<bool>& sharpTurns, const std::vector<std::vector<std::size_t>>& cycles,
   const SubmapOptions& options, const EdgeDescriber& describe = {}, const ItemNamer& faceName = {},
-  const ItemNamer& pointName = {}, const ProgressCallback& progress = {});
+  const ItemNamer& pointName = {}, const PlaceNamer& placeName = {}, const ProgressCallback& progress = {});
 
 } // namespace ags
 

@@ -6,7 +6,6 @@
 #include "Wedge.h"
 
 #include <limits>
-#include <sstream>
 #include <utility>
 
 namespace ags
@@ -14,18 +13,12 @@ namespace ags
 namespace
 {
 constexpr std::size_t NotOnBoundary = std::numeric_limits<std::size_t>::max();
-
-std::string At(Point2 p)
-{
-  std::ostringstream s;
-  s << "(" << p.x << ", " << p.y << ")";
-  return s.str();
-}
 }
 
 void CheckVirtualEdgesInside(const std::vector<Point2>& points,
   const std::vector<std::vector<std::size_t>>& loops,
-  const std::vector<std::vector<std::size_t>>& virtualEdges, const ItemNamer& edgeName)
+  const std::vector<std::vector<std::size_t>>& virtualEdges, const ItemNamer& edgeName,
+  const PlaceNamer& placeName)
 {
   // Each boundary node's neighbours along its loop: the face is on the loop's left.
   std::vector<std::pair<std::size_t, std::size_t>> around(points.size(), { NotOnBoundary, NotOnBoundary });
@@ -66,7 +59,7 @@ void CheckVirtualEdgesInside(const std::vector<Point2>& points,
         if (onBoundary(v) &&
           !InsideWedge(points[v], points[around[v].second], points[around[v].first], points[end.second]))
         {
-          fail("at its point " + At(points[v]) + " on the boundary it runs outside the face or along its edge");
+          fail("at its point " + PlaceOf(placeName, points[v]) + " on the boundary it runs outside the face or along its edge");
         }
       }
       const bool touches = boundary.Touches(points[a], points[b], [&](std::size_t s) {
@@ -76,7 +69,7 @@ void CheckVirtualEdgesInside(const std::vector<Point2>& points,
       });
       if (touches)
       {
-        fail("its piece from " + At(points[a]) + " to " + At(points[b]) +
+        fail("its piece from " + PlaceOf(placeName, points[a]) + " to " + PlaceOf(placeName, points[b]) +
           " crosses or touches the boundary");
       }
     }

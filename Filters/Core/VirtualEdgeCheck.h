@@ -20,10 +20,12 @@ namespace ags
 /// Throws InputError naming the first virtual edge that leaves the face: one whose piece
 /// touches the boundary anywhere but at its own ends, or that leaves a boundary node
 /// outside the face (not strictly inside the face's angle there). `loops` and
-/// `virtualEdges` are point ids as for BuildVirtualFaces; `edgeName` names the edges.
+/// `virtualEdges` are point ids as for BuildVirtualFaces; `edgeName` names the edges and
+/// `placeName` places.
 void CheckVirtualEdgesInside(const std::vector<Point2>& points,
   const std::vector<std::vector<std::size_t>>& loops,
-  const std::vector<std::vector<std::size_t>>& virtualEdges, const ItemNamer& edgeName);
+  const std::vector<std::vector<std::size_t>>& virtualEdges, const ItemNamer& edgeName,
+  const PlaceNamer& placeName = {});
 
 } // namespace ags
 

@@ -235,8 +235,8 @@ std::vector<std::size_t> FollowingHalfEdges(
   return following;
 }
 
-Walk WalkFaces(
-  const std::vector<Point2>& at, const std::vector<HalfEdge>& halfEdges, std::size_t boundaryHalfEdges)
+Walk WalkFaces(const std::vector<Point2>& at, const std::vector<HalfEdge>& halfEdges,
+  std::size_t boundaryHalfEdges, const PlaceNamer& placeName)
 {
   Walk walk;
   walk.nextOf = FollowingHalfEdges(at, halfEdges, boundaryHalfEdges);
@@ -267,8 +267,8 @@ Walk WalkFaces(
     if (h != start || walk.nextOf[cycle.back()] != start)
     {
       const Point2 p = at[halfEdges[start].from];
-      throw InputError("the virtual edges do not close into faces near (" + std::to_string(p.x) +
-        ", " + std::to_string(p.y) + "): a split line crosses the boundary or leaves the face");
+      throw InputError("the virtual edges do not close into faces near " + PlaceOf(placeName, p) +
+        ": a split line crosses the boundary or leaves the face");
     }
     polygon.clear();
     for (std::size_t e : cycle)
@@ -277,9 +277,8 @@ Walk WalkFaces(
     }
     if (!(TwiceSignedArea(polygon) > 0.0))
     {
-      throw InputError("a walk of the virtual topology closes clockwise near (" +
-        std::to_string(polygon.front().x) + ", " + std::to_string(polygon.front().y) +
-        "): a hole is not joined to the outer loop, or a virtual edge leaves the face");
+      throw InputError("a walk of the virtual topology closes clockwise near " + PlaceOf(placeName, polygon.front()) +
+        ": a hole is not joined to the outer loop, or a virtual edge leaves the face");
     }
     std::size_t before = cycle.back();
     for (std::size_t e : cycle)
@@ -425,7 +424,7 @@ std::vector<bool> MergeConvexNeighbours(const std::vector<Point2>& at,
 VirtualTopologyResult BuildVirtualFaces(const std::vector<Point2>& points,
   const std::vector<std::vector<std::size_t>>& loops,
   const std::vector<std::vector<std::size_t>>& virtualEdges, double cornerAngle,
-  double convexTolerance, const ItemNamer& namer, const ProgressCallback& progress)
+  double convexTolerance, const ItemNamer& namer, const PlaceNamer& placeName, const ProgressCallback& progress)
 {
   auto edgeName = [&](std::size_t e) { return NameOf(namer, "virtual edge", e); };
   VirtualTopologyResult result;
@@ -497,14 +496,14 @@ VirtualTopologyResult BuildVirtualFaces(const std::vector<Point2>& points,
       {
         if (meetings[v] < 2)
         {
-          throw InputError(edgeName(e) + " dangles at (" + std::to_string(at[v].x) + ", " +
-            std::to_string(at[v].y) + "): its end is on neither a loop nor another virtual edge");
+          throw InputError(edgeName(e) + " dangles at " + PlaceOf(placeName, at[v]) +
+            ": its end is on neither a loop nor another virtual edge");
         }
       }
     }
   }
 
-  Walk walk = WalkFaces(at, halfEdges, boundaryHalfEdges);
+  Walk walk = WalkFaces(at, halfEdges, boundaryHalfEdges, placeName);
   ReportProgress(progress, 0.6);
   const std::vector<bool> removed =
     MergeConvexNeighbours(at, halfEdges, boundaryHalfEdges, 180.0 + convexTolerance, walk);

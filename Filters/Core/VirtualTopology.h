@@ -50,12 +50,14 @@ struct VirtualTopologyResult
 /// interior angle exceeds 180° + `convexTolerance`. Throws InputError for a virtual edge
 /// that dangles (an end on neither a loop nor another virtual edge) or a walk that does not
 /// close into a face.
-/// `edgeName` (optional) names each virtual edge in messages, e.g. "input cell 12".
+/// `edgeName` (optional) names each virtual edge in messages, e.g. "input cell 12", and
+/// `placeName` places, e.g. by their (x, y, z) in space.
 /// Reports progress after each pass; throws Aborted when `progress` asks to stop.
 VirtualTopologyResult BuildVirtualFaces(const std::vector<Point2>& points,
   const std::vector<std::vector<std::size_t>>& loops,
   const std::vector<std::vector<std::size_t>>& virtualEdges, double cornerAngle,
-  double convexTolerance, const ItemNamer& edgeName = {}, const ProgressCallback& progress = {});
+  double convexTolerance, const ItemNamer& edgeName = {}, const PlaceNamer& placeName = {},
+  const ProgressCallback& progress = {});
 
 } // namespace ags
 

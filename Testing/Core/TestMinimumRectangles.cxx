@@ -147,4 +147,19 @@ TEST(MinimumRectangles, RefusesAFaceThatIsNotRectilinear)
   }
 }
 
+TEST(MinimumRectangles, NamesWhereAFaceIsNotRectilinearInTheInputsOwnCoordinates)
+{
+  // The same face in the plane x = 7: the place is the input's (7, y, z), not the plane's.
+  try
+  {
+    Rectangles({ LWithFillet() }, InPlaneX(7.0));
+    FAIL() << "a face with a fillet was cut into rectangles";
+  }
+  catch (const ags::InputError& error)
+  {
+    EXPECT_NE(std::string(error.what()).find("at (7, "), std::string::npos) << error.what();
+    EXPECT_EQ(std::string(error.what()).find("in the face's plane"), std::string::npos) << error.what();
+  }
+}
+
 } // namespace

@@ -581,14 +581,15 @@ TEST(MeshSubmap, FrozenCountsThatCannotAgreeNameThePointsTheSplitsAddedByTheirPl
       [&](std::size_t p) -> std::string {
         EXPECT_LT(p, region.points.size());
         return "input point " + std::to_string(p);
-      });
+      },
+      [](ags::Point2) { return std::string("the caller's place"); });
     FAIL() << "no error";
   }
   catch (const ags::InputError& error)
   {
     const std::string message = error.what();
     EXPECT_NE(message.find("no integer counts"), std::string::npos) << message;
-    EXPECT_NE(message.find("a point stage 4 added at ("), std::string::npos) << message;
+    EXPECT_NE(message.find("a point stage 4 added at the caller's place"), std::string::npos) << message;
   }
 }
 

@@ -380,7 +380,7 @@ int main()
     { "vtkSphereSource output", SphereSurface(), { stageOne } },
     { "minimum rectangles of a face with a slanted edge",
       StageOne({ { { 0, 0 }, { 60, 0 }, { 60, 20 }, { 20, 20 }, { 10, 50 }, { 0, 50 } } }),
-      { "MinimumRectangles", "rectilinear", "loop 0", "(20, 20)" },
+      { "MinimumRectangles", "rectilinear", "loop 0", "(20, 20, 0)" },
       vtkNotchDiagramBuilder::MINIMUM_RECTANGLES },
   };
 

@@ -9,8 +9,9 @@ import sys
 import unittest
 
 from vtkmodules.vtkCommonDataModel import vtkPolyData
+from vtkmodules.vtkCommonTransforms import vtkTransform
 
-from agstest import ErrorLog, read, stages
+from agstest import ErrorLog, read, stages, transformed
 from artgallerysubmap import vtkVirtualFacePartitioner
 from test_notch_diagram import closed_polyline
 
@@ -94,7 +95,19 @@ class BadInput(unittest.TestCase):
         # touching the boundary only at its ends.
         diagram = diagram_of("l_shape", 5.0)
         link = with_extra_link(diagram, self.point_near(diagram, 60, 20), self.point_near(diagram, 20, 50))
-        self.run_case(link, "input cell", "leaves the face", "(60, 20)")
+        self.run_case(link, "input cell", "leaves the face", "(60, 20, 0)")
+
+    def test_places_are_named_in_the_inputs_own_coordinates(self):
+        # The same link on the L turned a quarter about the x axis and raised by 7: the face's
+        # plane is y = 7, its corner (60, 20) is at (60, 7, 20) (the plane's own coordinates
+        # would be other numbers).
+        turn = vtkTransform()
+        turn.Translate(0, 7, 0)
+        turn.RotateX(90)
+        diagram = stages(transformed(read("l_shape"), turn), 5.0)[1]
+        corner = min(range(diagram.GetNumberOfPoints()), key=lambda i: math.dist(diagram.GetPoint(i), (60, 7, 20)))
+        other = min(range(diagram.GetNumberOfPoints()), key=lambda i: math.dist(diagram.GetPoint(i), (20, 7, 50)))
+        self.run_case(with_extra_link(diagram, corner, other), "leaves the face", "(60, 7, 20)")
 
     def test_link_along_the_boundary(self):
         # From the corner (0, 0) along the bottom edge to (40, 0).

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <sstream>
 
 namespace ags
@@ -161,7 +162,12 @@ struct VirtualVertex
 };
 
 /// One virtual reflex vertex per run of consecutive flagged non-corner nodes, at the run's
-/// average arclength, its angle measured at the detection spacing.
+/// average arclength, its angle measured at the detection spacing; or, where the bend the
+/// run lies on (the run and the nodes beside it that turn the same way) turns by 135
+/// degrees or more, one per right angle or so of it, each at the turn-weighted arclength of
+/// its share of the bend. A U-shaped bend, two fillets closer than the detection spacing,
+/// turns by two: with one vertex in its middle, the fillets stayed in the virtual faces as
+/// vertices of 215 to 235 degrees, and their cells folded.
 std::vector<VirtualVertex> VirtualVertices(
   const LoopCurve& curve, const Discretization& detection, const std::vector<bool>& flagged)
 {
@@ -194,25 +200,85 @@ std::vector<VirtualVertex> VirtualVertices(
     }
     return result;
   }
+  auto turnAt = [&](std::size_t i) { return detection.nodes[i].interiorAngle - 180.0; };
+  // A node beside a run is part of its bend while it turns the same way, by a degree or
+  // more, and is neither a corner nor flagged.
+  auto onBend = [&](std::size_t i) {
+    return !flagged[i] && detection.nodes[i].kind == VertexKind::Boundary && turnAt(i) >= 1.0;
+  };
+  auto placeOnBend = [&](const std::vector<double>& runParameters, std::size_t first, std::size_t last) {
+    // The bend's nodes in order, with parameters unwrapped to increase along it. A bend
+    // that holds another run too (a small hole, concave all round but for a few nodes
+    // just below the rule) keeps one vertex per run.
+    std::vector<std::pair<std::size_t, double>> bend;
+    std::size_t i = (first + n - 1) % n;
+    for (; onBend(i) && bend.size() + runParameters.size() < n; i = (i + n - 1) % n)
+    {
+      const std::size_t next = bend.empty() ? first : bend.back().first;
+      const double nextParameter = bend.empty() ? runParameters.front() : bend.back().second;
+      bend.emplace_back(i, nextParameter - std::fmod(detection.parameters[next] - detection.parameters[i] + length, length));
+    }
+    bool holdsAnotherRun = flagged[i] && i != last;
+    std::reverse(bend.begin(), bend.end());
+    for (std::size_t k = 0; k < runParameters.size(); ++k)
+    {
+      bend.emplace_back((first + k) % n, runParameters[k]);
+    }
+    for (i = (last + 1) % n; onBend(i) && bend.size() < n; i = (i + 1) % n)
+    {
+      const auto& [previous, previousParameter] = bend.back();
+      bend.emplace_back(i, previousParameter + std::fmod(detection.parameters[i] - detection.parameters[previous] + length, length));
+    }
+    holdsAnotherRun = holdsAnotherRun || (flagged[i] && i != first);
+    double turn = 0.0;
+    for (const auto& [node, parameter] : bend)
+    {
+      turn += turnAt(node);
+    }
+    const long shares = std::lround(turn / 90.0);
+    if (shares <= 1 || holdsAnotherRun || bend.size() >= n)
+    {
+      place(std::accumulate(runParameters.begin(), runParameters.end(), 0.0) / static_cast<double>(runParameters.size()),
+        spacingAfter(last));
+      return;
+    }
+    // Each node goes to the share its turn's middle falls in.
+    double turned = 0.0;
+    double weighted = 0.0;
+    double shareTurn = 0.0;
+    auto shareOf = [&](double middle) { return std::min(shares - 1, static_cast<long>(shares * middle / turn)); };
+    for (std::size_t k = 0; k < bend.size(); ++k)
+    {
+      const auto& [node, parameter] = bend[k];
+      weighted += turnAt(node) * parameter;
+      shareTurn += turnAt(node);
+      turned += turnAt(node);
+      if (k + 1 == bend.size() || shareOf(turned + 0.5 * turnAt(bend[k + 1].first)) != shareOf(turned - 0.5 * turnAt(node)))
+      {
+        place(weighted / shareTurn, spacingAfter(node));
+        weighted = 0.0;
+        shareTurn = 0.0;
+      }
+    }
+  };
+
   // Scan cyclically from a quiet node, so that no run is cut by the scan's start.
   const std::size_t start = static_cast<std::size_t>(firstQuiet - flagged.begin());
-  double parameterSum = 0.0;
-  std::size_t runLength = 0;
+  std::vector<double> runParameters;
   for (std::size_t step = 1; step <= n; ++step)
   {
     const std::size_t i = (start + step) % n;
     if (flagged[i])
     {
       // Unwrap parameters past the loop's start so that the average stays inside the run.
-      parameterSum += detection.parameters[i] + (i < start ? length : 0.0);
-      ++runLength;
+      runParameters.push_back(detection.parameters[i] + (i < start ? length : 0.0));
       continue;
     }
-    if (runLength > 0)
+    if (!runParameters.empty())
     {
-      place(parameterSum / static_cast<double>(runLength), spacingAfter((i + n - 1) % n));
-      parameterSum = 0.0;
-      runLength = 0;
+      const std::size_t last = (i + n - 1) % n;
+      placeOnBend(runParameters, (last + n + 1 - runParameters.size()) % n, last);
+      runParameters.clear();
     }
   }
   return result;

@@ -182,6 +182,28 @@ TEST(BendConcavity, RunAcrossTheLoopStartGivesOneVirtualVertexAtTheRunMiddle)
   }
 }
 
+TEST(BendConcavity, AUTurnGivesAVirtualVertexOnEachOfItsFillets)
+{
+  // A slot 0.6 wide into a plate's top, its bottom corners rounded by 0.2: at ElementSize
+  // 0.5 (detection spacing 0.35) the flagged run runs round both fillets and turns by 180
+  // degrees. One vertex in its middle left the fillets in the virtual faces as vertices of
+  // 215 to 235 degrees (a filleted face of the property test); a vertex per right angle
+  // puts one on each fillet.
+  const ags::Point2 right{ 5.1, 8.2 };
+  const ags::Point2 left{ 4.9, 8.2 };
+  const Outline slotted = Join({ { { 0, 0 }, { 10, 0 }, { 10, 10 }, { 5.3, 10 } }, Arc(right, 0.2, 0.0, -90.0, 10.0),
+    Arc(left, 0.2, -90.0, -180.0, 10.0), { { 4.7, 10 }, { 0, 10 } } });
+  const ags::ConcavityResult result = Mark({ Loop(slotted) }, 0.5);
+  ASSERT_EQ(result.faces.size(), 1u);
+  const std::vector<BoundaryNode> virtuals = NodesOfKind(result.faces[0], VertexKind::VirtualReflex);
+  ASSERT_EQ(virtuals.size(), 2u);
+  for (const auto& [vertex, centre] : { std::pair{ virtuals[0], right }, std::pair{ virtuals[1], left } })
+  {
+    EXPECT_LT(Distance(InSpace(result.faces[0], vertex), { centre.x, centre.y, 0 }), 0.2 + 1e-9);
+    EXPECT_TRUE(ags::IsReflex(vertex.interiorAngle, 60.0)) << vertex.interiorAngle;
+  }
+}
+
 /// The point of the input loop at a node's InputPlace: counted from the loop's first input
 /// point in the loop's direction, as the adapter's BoundaryParameter is.
 ags::Vec3 AtInputPlace(const ags::InputLoop& input, const MarkedLoop& loop, std::size_t node)

@@ -9,7 +9,8 @@ and on Data/Regression/star_inverted_quad.vtp (a star of the property test,
 Python.PropertyFaces, with quads the smoother cannot mend yet), while
 Data/Regression/arcs_fan_inverted_quad.vtp (a filleted one, whose grid line's anchors fell
 out of order), arcs_inverted_quad.vtp (a filleted one, whose flat quad
-was pinned by the nodes of a split line), arcs_turned_over_quad.vtp (a fan at a hole, whose
+was pinned by the nodes of a split line), arcs_u_bend.vtp (a slot with filleted corners, one
+concave bend that turns by 180 degrees), arcs_turned_over_quad.vtp (a fan at a hole, whose
 quads stayed turned over while the untangling was judged by the scaled Jacobian) and
 star_sliver_untangled.vtp (a star's sliver triangle, the same) have none. And
 Data/Regression/arcs_small_fillets.vtp, whose fillets are smaller than the element size
@@ -78,6 +79,20 @@ class InvertedQuads(unittest.TestCase):
         # the quads between it and a hole's arc folded. The most anchors that hold together
         # are kept.
         counted, _ = self.check("Regression/arcs_fan_inverted_quad", 0.5)
+        self.assertEqual(counted, 0)
+
+    def test_a_u_shaped_bend_gets_a_vertex_on_each_fillet(self):
+        # A filleted face of the property test (arcs:0:1:56488 of seed 1's 10^5): a slot
+        # 0.88 wide whose bottom corners are rounded by 0.2 is one concave bend at
+        # ElementSize 0.5, turning by 180 degrees. Stage 1 gave it one virtual reflex
+        # vertex, in the middle of the slot's bottom; the fillets stayed in a map's side as
+        # vertices of 215 and 235 degrees, and its corner quad was flat.
+        marker = stages(read("Regression/arcs_u_bend"), 0.5)[0]
+        kinds = marker.GetPointData().GetArray("VertexKind")
+        in_slot = [i for i in range(marker.GetNumberOfPoints()) if kinds.GetValue(i) == 3
+                   and 3.5 < marker.GetPoint(i)[0] < 4.4 and 866.6 < marker.GetPoint(i)[1] < 866.85]
+        self.assertEqual(len(in_slot), 2)
+        counted, _ = self.check("Regression/arcs_u_bend", 0.5)
         self.assertEqual(counted, 0)
 
     def test_untangling_not_judged_by_the_scaled_jacobian_alone(self):

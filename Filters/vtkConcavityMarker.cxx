@@ -288,6 +288,11 @@ void vtkConcavityMarker::Mark(vtkPolyData* input, vtkPolyData* output)
   auto parameter = agsvtk::NamedArray<vtkDoubleArray>("BoundaryParameter", nodeCount);
   const InputBoundary boundary =
     RecordInputBoundary(loops, result, inputTargetSizes, inputFrozenCounts);
+  // Marking, recording and writing a 10^6-vertex face take some 0.1-0.2 s each.
+  if (this->CheckAbort())
+  {
+    throw ags::Aborted();
+  }
   // Vertex cells (making corners and reflex vertices visible as points) come first in
   // VTK's cell order, then one closed polyline per loop.
   const vtkIdType cellCount = markedCount + loopCount;

@@ -502,13 +502,15 @@ LineCell JoinedLoopCell(const ags::NotchDiagram& diagram, const std::vector<Line
 /// Face `input`'s part of the output: every loop's nodes with the pair vertices inserted
 /// in order, the loops, split lines, bridges and candidates as cells, with the joined loop
 /// when `joinedLoop`; BoundaryParameter from stage 1's when `hasParameters`. Reads no VTK
-/// array: it runs on the threads.
+/// array: it runs on the threads. Asks `progress` whether to go on between its steps (a
+/// 10^6-vertex face's take some 0.2 s each).
 FaceOutput WriteFace(const InputFace& input, const ags::NotchDiagram& diagram, double elementSize,
-  bool hasParameters, bool joinedLoop)
+  bool hasParameters, bool joinedLoop, const ags::ProgressCallback& progress)
 {
   FaceOutput out;
   const ags::MarkedFace& face = diagram.face; // with its smooth holes split
   const ags::DiagramGraph graph = ags::BuildDiagramGraph(diagram, elementSize);
+  ags::ReportProgress(progress, 1.0);
   // Sized for the nodes and one new point per candidate line.
   const std::size_t pointEstimate = graph.points.size() + diagram.candidates.size();
   out.coordinates.reserve(3 * pointEstimate);
@@ -550,6 +552,7 @@ FaceOutput WriteFace(const InputFace& input, const ags::NotchDiagram& diagram, d
     }
     addPoint(point.position, point.kind, point.interiorAngle, loopId, parameter);
   }
+  ags::ReportProgress(progress, 1.0);
   for (std::size_t l = 0; l < face.loops.size(); ++l)
   {
     LineCell cell{ ids(graph.loops[l]), BoundaryEdge, 0.0, input.loopIds[l], face.faceId };
@@ -667,7 +670,8 @@ void vtkNotchDiagramBuilder::BuildDiagram(vtkPolyData* input, vtkPolyData* outpu
   agsvtk::ForEachItemReporting(this, faces.size(), faceThreads,
     [&](std::size_t, std::size_t f, const ags::ProgressCallback& progress) {
       diagrams[f] = ags::BuildNotchDiagram(faces[f].face, faceOptions, faces[f].frozen, frozenEdgesOf[f], progress);
-      parts[f] = WriteFace(faces[f], diagrams[f], options.elementSize, boundary.parameters != nullptr, joinedLoop);
+      parts[f] =
+        WriteFace(faces[f], diagrams[f], options.elementSize, boundary.parameters != nullptr, joinedLoop, progress);
     },
     [](std::size_t) {});
   for (std::size_t f = 0; f < faces.size(); ++f)
@@ -734,6 +738,10 @@ void vtkNotchDiagramBuilder::BuildDiagram(vtkPolyData* input, vtkPolyData* outpu
   auto cellFaceIds = agsvtk::NamedArray<vtkIdTypeArray>("FaceId", cellCount);
   std::iota(vertOffsets->GetPointer(0), vertOffsets->GetPointer(0) + vertCount + 1, vtkIdType{ 0 });
   lineOffsets->SetValue(0, 0);
+  if (this->CheckAbort())
+  {
+    throw ags::Aborted();
+  }
   ags::ForEachItem(faces.size(), faceThreads, [&](std::size_t, std::size_t f) {
     const FaceOutput& part = parts[f];
     const PartStart& start = starts[f];

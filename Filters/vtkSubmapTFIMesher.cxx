@@ -110,14 +110,22 @@ std::vector<PartitionFace> ReadPartition(vtkPolyData* input)
   return faces;
 }
 
+/// Virtual faces between abort checks while their points are read or indexed (10^5 take a
+/// second).
+constexpr std::size_t PartsPerCheck = 4096;
+
 /// The frame of a face's plane, from its largest virtual face (counter-clockwise around
-/// the face normal, as stage 3 outputs them).
-ags::PlaneFrame FrameOfFace(const PartitionFace& face, const agsvtk::PointReader& pointOf)
+/// the face normal, as stage 3 outputs them). Asks `progress` every few thousand virtual
+/// faces whether to go on.
+ags::PlaneFrame FrameOfFace(
+  const PartitionFace& face, const agsvtk::PointReader& pointOf, const ags::ProgressCallback& progress)
 {
   ags::PlaneFrame frame;
   double largest = -1.0;
+  const ags::LoopProgress checks(progress, face.parts.size(), 0.0, 0.0, PartsPerCheck);
   for (std::size_t p = 0; p < face.parts.size(); ++p)
   {
+    checks(p);
     ags::InputLoop loop;
     for (vtkIdType id : face.parts[p])
     {
@@ -150,8 +158,6 @@ ags::PlaneFrame FrameOfFace(const PartitionFace& face, const agsvtk::PointReader
 
 constexpr double MostFrozenCount = 1e8;
 
-/// Virtual faces between abort checks while their points are indexed (10^5 take a second).
-constexpr std::size_t PartsPerCheck = 4096;
 
 /// Stage 1's record of the input loops, passed on by stages 2 and 3; null when the input
 /// carries none (boundary nodes then go on stage 1's chords).
@@ -854,7 +860,8 @@ std::vector<MeshedFace> MeshFaces(
   vtkSubmapTFIMesher* self, vtkPolyData* input, const ags::SubmapOptions& options, bool findBoundary)
 {
   const agsvtk::PointReader pointOf(input->GetPoints());
-  const std::vector<PartitionFace> faces = ReadPartition(input);
+  std::vector<PartitionFace> faces = ReadPartition(input);
+  const ags::DestroyedApartOnThrow<std::vector<PartitionFace>> facesOnAbort(faces);
   // With 10^5 virtual faces and more, each step here takes tenths of a second or more:
   // reports (and abort checks) between them.
   const ags::ProgressCallback reading = agsvtk::ItemProgress(self, 0, faces.size());
@@ -889,9 +896,12 @@ std::vector<MeshedFace> MeshFaces(
   std::vector<double> parameterOf(boundary ? kindOf.size() : 0);
   const std::size_t readers =
     ags::ThreadCount(self->GetNumberOfThreads(), kindOf.size(), PointsPerReadingThread);
-  ags::ForEachChunk(kindOf.size(), readers, [&](std::size_t, std::size_t first, std::size_t last) {
+  // Abort checks only: a 10^6-vertex skyline's 1.8 million points take some 0.2 s.
+  ags::ChunkProgress readProgress(reading, 0.0, 0.0, PointsPerReadingThread);
+  ags::ForEachChunk(kindOf.size(), readers, [&](std::size_t chunk, std::size_t first, std::size_t last) {
     for (auto id = static_cast<vtkIdType>(first); id < static_cast<vtkIdType>(last); ++id)
     {
+      readProgress.Step(chunk, static_cast<std::size_t>(id) - first, last - first);
       const auto point = static_cast<std::size_t>(id);
       const long long kind = agsvtk::WholeValue(kinds, id, "point");
       if (kind < 0 || kind > 6)
@@ -939,6 +949,7 @@ std::vector<MeshedFace> MeshFaces(
   // calling one, reports progress for all; the others stop when it was told to.
   const std::size_t threads = ags::ThreadCount(self->GetNumberOfThreads(), faces.size(), 1);
   std::vector<MeshedFace> meshed(faces.size());
+  const ags::DestroyedApartOnThrow<std::vector<MeshedFace>> meshedOnAbort(meshed);
   constexpr std::size_t NoLocal = static_cast<std::size_t>(-1);
   std::vector<std::vector<std::size_t>> localOfThread(threads);
   agsvtk::ForEachItemReporting(self, faces.size(), threads, [&](std::size_t thread, std::size_t f,
@@ -948,7 +959,7 @@ std::vector<MeshedFace> MeshFaces(
     out.faceId = face.faceId;
     out.virtualFaceIds = face.virtualFaceIds;
     out.partCells = face.partCells;
-    out.frame = FrameOfFace(face, pointOf);
+    out.frame = FrameOfFace(face, pointOf, faceProgress);
     ags::ReportProgress(faceProgress, 0.0);
     std::vector<std::size_t>& localOf = localOfThread[thread];
     localOf.resize(kindOf.size(), NoLocal);
@@ -958,6 +969,7 @@ std::vector<MeshedFace> MeshFaces(
     std::vector<bool> isSharpTurn;
     BoundaryPlacement onInput(boundary.get(), out.frame, options.elementSize);
     std::vector<std::vector<std::size_t>> cycles(face.parts.size());
+    const ags::DestroyedApartOnThrow<std::vector<std::vector<std::size_t>>> cyclesOnAbort(cycles);
     // Abort checks only: the mesher's progress starts after.
     const ags::LoopProgress indexing(faceProgress, face.parts.size(), 0.0, 0.0, PartsPerCheck);
     for (std::size_t p = 0; p < face.parts.size(); ++p)
@@ -983,7 +995,7 @@ std::vector<MeshedFace> MeshFaces(
         cycles[p].push_back(local);
       }
     }
-    out.colors = ags::ColorNeighbours(cycles);
+    out.colors = ags::ColorNeighbours(cycles, ags::PartOf(faceProgress, 0.0, 0.0));
     for (vtkIdType id : global)
     {
       localOf[static_cast<std::size_t>(id)] = NoLocal; // for the thread's next face

@@ -167,6 +167,8 @@ PartitionedFace PartitionOneFace(const DiagramFace& face, const agsvtk::PointRea
       result.outerCell = face.loopCells[l];
     }
   }
+  // Abort checks between the steps before the walk (0.1 s each on a 10^6-vertex face).
+  ags::ReportProgress(progress, 0.0);
 
   // Local indices for the core, in the order the ids first appear.
   std::size_t idCount = 0; // an upper bound on the face's points, to reserve for
@@ -210,6 +212,7 @@ PartitionedFace PartitionOneFace(const DiagramFace& face, const agsvtk::PointRea
     localOf[static_cast<std::size_t>(id)] = NoLocal; // for the thread's next face
   }
   result.inputPointCount = planar.size();
+  ags::ReportProgress(progress, 0.0);
   // A line that leaves the face fails the partition check, or makes a part that walks
   // an edge both ways, so with the check the line check runs only then.
   const ags::ItemNamer edgeName = [&face](std::size_t e) {
@@ -232,7 +235,7 @@ PartitionedFace PartitionOneFace(const DiagramFace& face, const agsvtk::PointRea
     {
       result.parts[p] = std::move(result.topology.faces[p].vertices);
     }
-    result.colors = ags::ColorNeighbours(result.parts);
+    result.colors = ags::ColorNeighbours(result.parts, ags::PartOf(progress, 0.5, 0.5));
     if (check.verifyPartition)
     {
       result.problem = ags::CheckPartition(result.topology.points, loops, result.parts,
@@ -329,7 +332,15 @@ void vtkVirtualFacePartitioner::Partition(vtkPolyData* input, vtkPolyData* outpu
   std::vector<double> area;
   std::vector<vtkIdType> faceIdOfCell;
   { // the faces read from the input are freed before the output is written
+    if (this->CheckAbort())
+    {
+      throw ags::Aborted(); // after copying the points, as before reading the faces: 0.1 s each at 10^6
+    }
     const std::vector<DiagramFace> faces = ReadDiagram(input, edgeKind, faceIds);
+    if (this->CheckAbort())
+    {
+      throw ags::Aborted();
+    }
     // The faces on the threads, each into its own slot; the output is then written in face
     // order, and the error reported is the first face's, whatever the number of threads.
     std::vector<PartitionedFace> partitioned(faces.size());

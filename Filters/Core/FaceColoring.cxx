@@ -99,9 +99,11 @@ Neighbourhood Neighbours(const std::vector<std::vector<std::size_t>>& polygons)
 
 } // namespace
 
-std::vector<int> ColorNeighbours(const std::vector<std::vector<std::size_t>>& polygons)
+std::vector<int> ColorNeighbours(
+  const std::vector<std::vector<std::size_t>>& polygons, const ProgressCallback& progress)
 {
   const Neighbourhood neighbours = Neighbours(polygons);
+  ReportProgress(progress, 0.5);
   const std::size_t n = polygons.size();
   // Smallest-last order: take away the polygon of fewest remaining neighbours (the lowest
   // index among equals), again and again; a min-heap with stale entries skipped.
@@ -134,6 +136,7 @@ std::vector<int> ColorNeighbours(const std::vector<std::vector<std::size_t>>& po
       }
     }
   }
+  ReportProgress(progress, 0.8);
   // Coloured in the reverse order, each polygon meets at most as many coloured neighbours
   // as it had left when it was taken away: the colour it gets is at most that number.
   std::vector<int> color(n, -1);

@@ -8,6 +8,8 @@
 #ifndef ags_FaceColoring_h
 #define ags_FaceColoring_h
 
+#include "Progress.h"
+
 #include <cstddef>
 #include <vector>
 
@@ -23,8 +25,10 @@ namespace ags
 /// 0). They depend only on which polygons are neighbours, and on their order, not on the
 /// point ids: stage 3 and stage 4 colour a partition alike. The ids should be dense (a
 /// face's local ids): the edges are bucketed by id. O(m + e log n) for m polygon edges and
-/// e neighbour pairs among n polygons.
-std::vector<int> ColorNeighbours(const std::vector<std::vector<std::size_t>>& polygons);
+/// e neighbour pairs among n polygons. Reports to `progress` between its steps (a 10^6-vertex
+/// face's 900,000 virtual faces take some 0.3 s); throws Aborted when it asks to stop.
+std::vector<int> ColorNeighbours(
+  const std::vector<std::vector<std::size_t>>& polygons, const ProgressCallback& progress = {});
 
 } // namespace ags
 

@@ -3,6 +3,7 @@
 
 #include "DisjointSets.h"
 #include "IntervalFlow.h"
+#include "Threads.h"
 
 #include <glpk.h>
 
@@ -51,6 +52,10 @@ constexpr double ProximityReachLimit = 1e6;
 /// A GLPK value closer than this (relative to its size, at least 1) to an integer is that
 /// integer. glp_intopt rounds its integer columns itself; the simplex's are checked so.
 constexpr double IntegralityTolerance = 1e-9;
+
+/// Equalities or counts between abort checks in the passes over a whole problem or component
+/// (a 10^6-vertex skyline's 900,000 equalities take some 0.1 s a pass).
+constexpr std::size_t ItemsPerAbortCheck = 4096;
 
 /// Wide enough for any sum of int coefficient times int count over many terms.
 __extension__ typedef __int128 WideInteger;
@@ -159,13 +164,16 @@ void ValidateVariables(const IntervalProblem& problem, const ItemNamer& variable
   }
 }
 
-Equalities NormalizeEqualities(const IntervalProblem& problem, const ItemNamer& equalityName)
+Equalities NormalizeEqualities(
+  const IntervalProblem& problem, const ItemNamer& equalityName, const ProgressCallback& progress)
 {
   const std::size_t variableCount = problem.variables.size();
   Equalities normalized;
   std::vector<std::pair<std::size_t, long long>> terms;
+  const LoopProgress checks(progress, problem.equalities.size(), 0.0, 0.0, ItemsPerAbortCheck);
   for (std::size_t e = 0; e < problem.equalities.size(); ++e)
   {
+    checks(e);
     const IntervalEquality& equality = problem.equalities[e];
     terms.clear();
     for (const IntervalTerm& term : equality.terms)
@@ -204,11 +212,13 @@ Equalities NormalizeEqualities(const IntervalProblem& problem, const ItemNamer& 
   return normalized;
 }
 
-Components FindComponents(std::size_t variableCount, const Equalities& equalities)
+Components FindComponents(std::size_t variableCount, const Equalities& equalities, const ProgressCallback& progress)
 {
   DisjointSets sets(variableCount);
+  const LoopProgress joinChecks(progress, equalities.Size(), 0.0, 0.0, ItemsPerAbortCheck);
   for (std::size_t e = 0; e < equalities.Size(); ++e)
   {
+    joinChecks(e);
     for (std::size_t t = equalities.start[e] + 1; t < equalities.start[e + 1]; ++t)
     {
       sets.Join(equalities.variable[equalities.start[e]], equalities.variable[t]);
@@ -218,8 +228,10 @@ Components FindComponents(std::size_t variableCount, const Equalities& equalitie
   std::vector<std::size_t> componentOfRoot(variableCount, NoIndex);
   std::vector<std::size_t> componentOf(variableCount);
   std::vector<std::size_t> variableCounts;
+  const LoopProgress variableChecks(progress, variableCount, 0.0, 0.0, ItemsPerAbortCheck);
   for (std::size_t v = 0; v < variableCount; ++v)
   {
+    variableChecks(v);
     std::size_t& component = componentOfRoot[sets.Find(v)];
     if (component == NoIndex)
     {
@@ -833,9 +845,12 @@ private:
   FlowResult SolveByFlow(IndexRange variables, IndexRange equalities, const ProgressCallback& progress)
   {
     std::vector<std::vector<FlowTerm>> rows;
+    const DestroyedApartOnThrow<std::vector<std::vector<FlowTerm>>> rowsOnAbort(rows);
     std::vector<long long> rhs;
+    const LoopProgress checks(progress, equalities.size(), 0.0, 0.0, ItemsPerAbortCheck);
     for (const std::size_t e : equalities)
     {
+      checks(rows.size());
       rows.emplace_back();
       for (std::size_t t = this->Normalized.start[e]; t < this->Normalized.start[e + 1]; ++t)
       {
@@ -1174,8 +1189,8 @@ IntervalSolution Solve(const IntervalProblem& problem, const ItemNamer& variable
   const ItemNamer& equalityName, bool fastPaths, const ProgressCallback& progress)
 {
   ValidateVariables(problem, variableName);
-  const Equalities equalities = NormalizeEqualities(problem, equalityName);
-  const Components components = FindComponents(problem.variables.size(), equalities);
+  const Equalities equalities = NormalizeEqualities(problem, equalityName, progress);
+  const Components components = FindComponents(problem.variables.size(), equalities, progress);
 
   IntervalSolution solution;
   solution.counts.assign(problem.variables.size(), 0);

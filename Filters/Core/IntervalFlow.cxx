@@ -2,6 +2,7 @@
 #include "IntervalFlow.h"
 
 #include "ConvexCost.h"
+#include "Threads.h"
 
 #include <lemon/list_graph.h>
 #include <lemon/network_simplex.h>
@@ -202,12 +203,15 @@ public:
   bool IsRemoved(std::size_t node) const { return this->Removed[node]; }
 
   /// The flows of the original arcs, given those of the arcs still alive (`flow` per arc,
-  /// set for the alive ones): the reductions undone, last first.
-  void Recover(std::vector<long long>& flow) const
+  /// set for the alive ones): the reductions undone, last first. Asks `progress` every few
+  /// thousand steps whether to go on.
+  void Recover(std::vector<long long>& flow, const ProgressCallback& progress) const
   {
     flow.resize(this->Arcs.size(), 0);
+    std::size_t done = 0;
     for (auto step = this->Log.rbegin(); step != this->Log.rend(); ++step)
     {
+      CheckAbortAt(progress, ++done);
       switch (step->kind)
       {
         case Step::Fixed:
@@ -375,7 +379,10 @@ void AddCostArcs(lemon::ListDigraph& graph, lemon::ListDigraph::Node from, lemon
 }
 
 /// What the reductions left, by the network simplex: the flows of the arcs still alive.
-FlowResult SolveRemainder(const ReducedNetwork& network, std::vector<long long>& flow)
+/// Asks `progress` whether to go on while it sets the simplex up and reads its flows; the
+/// simplex itself is not interrupted (the reductions leave nothing of a 10^6-vertex
+/// skyline's component, so it does not run there).
+FlowResult SolveRemainder(const ReducedNetwork& network, std::vector<long long>& flow, const ProgressCallback& progress)
 {
   const std::vector<ReducedNetwork::Arc>& arcs = network.ArcList();
   const std::vector<long long>& supplies = network.Supplies();
@@ -411,6 +418,7 @@ FlowResult SolveRemainder(const ReducedNetwork& network, std::vector<long long>&
   std::vector<std::vector<std::pair<lemon::ListDigraph::Arc, long long>>> simplexArcs(arcs.size());
   for (std::size_t a = 0; a < arcs.size(); ++a)
   {
+    CheckAbortAt(progress, a);
     if (arcs[a].alive)
     {
       AddCostArcs(graph, nodeOf(arcs[a].from), nodeOf(arcs[a].to), arcs[a].cost, lower, upper, cost, simplexArcs[a]);
@@ -438,6 +446,7 @@ FlowResult SolveRemainder(const ReducedNetwork& network, std::vector<long long>&
   }
   for (std::size_t a = 0; a < arcs.size(); ++a)
   {
+    CheckAbortAt(progress, a);
     for (const auto& [arc, direction] : simplexArcs[a])
     {
       flow[a] += direction * simplex.flow(arc);
@@ -471,6 +480,7 @@ FlowResult SolveAsFlow(const std::vector<IntervalVariable>& variables,
   // Signs of the equalities, so that every count shared by two has opposite signs there:
   // a two-colouring, breadth first over the equalities a count joins.
   std::vector<std::vector<std::pair<std::size_t, long long>>> joins(equalities.size());
+  const DestroyedApartOnThrow<std::vector<std::vector<std::pair<std::size_t, long long>>>> joinsOnAbort(joins);
   for (const Appearances& a : where)
   {
     if (a.count == 2)
@@ -523,6 +533,7 @@ FlowResult SolveAsFlow(const std::vector<IntervalVariable>& variables,
     supply[ground] += sign[e] * rhs[e];
   }
   ReducedNetwork network(std::move(supply), ground);
+  const DestroyedApartOnThrow<ReducedNetwork> networkOnAbort(network);
   for (std::size_t i = 0; i < componentVariables.size(); ++i)
   {
     CheckAbortAt(progress, i);
@@ -541,14 +552,15 @@ FlowResult SolveAsFlow(const std::vector<IntervalVariable>& variables,
   }
 
   std::vector<long long> flow(network.ArcList().size(), 0);
-  const FlowResult remainder = SolveRemainder(network, flow);
+  const FlowResult remainder = SolveRemainder(network, flow, progress);
   if (remainder != FlowResult::Solved)
   {
     return remainder;
   }
-  network.Recover(flow);
+  network.Recover(flow, progress);
   for (std::size_t i = 0; i < componentVariables.size(); ++i)
   {
+    CheckAbortAt(progress, i);
     const IntervalVariable& variable = variables[componentVariables[i]];
     if (flow[i] < variable.lower || flow[i] > variable.upper)
     {

@@ -48,8 +48,9 @@ enum class FlowResult
 
 /// Solves the component (its variables and its equalities, each with its terms merged)
 /// when it is a network, setting `counts` of its variables. `progress` is asked every few
-/// thousand reductions whether to go on (throws Aborted when not); the simplex after them
-/// is not interrupted.
+/// thousand steps of the set-up, the reductions, the simplex's set-up and the recovery of
+/// the counts whether to go on (throws Aborted when not); the simplex itself is not
+/// interrupted.
 FlowResult SolveAsFlow(const std::vector<IntervalVariable>& variables,
   const std::vector<std::size_t>& componentVariables, const std::vector<std::vector<FlowTerm>>& equalities,
   const std::vector<long long>& rhs, std::vector<int>& counts, const ProgressCallback& progress = {});

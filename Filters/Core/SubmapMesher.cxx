@@ -5,6 +5,7 @@
 #include "IntervalAssignment.h"
 #include "PartitionCheck.h"
 #include "PatchSplits.h"
+#include "Threads.h"
 
 #include <algorithm>
 #include <array>
@@ -100,7 +101,7 @@ constexpr double SpokeImportance = 1.0;
 
 /// A face with fewer than three corners below this (degrees) becomes an O-grid.
 constexpr double RoundFaceCornerAngle = 150.0;
-/// Edges between progress reports (and abort checks) while they are described.
+/// Edges (or faces) between progress reports (and abort checks) in the loops over them.
 constexpr std::size_t EdgesPerReport = 4096;
 
 /// The number of cells of sizes varying linearly from startSize to endSize that fit.
@@ -239,6 +240,7 @@ IntervalSetup SetUpIntervals(
   const LoopProgress edgeChecks(progress, topology.edges.size(), 0.0, 0.0, EdgesPerReport);
   const LoopProgress faceChecks(progress, topology.faces.size(), 0.0, 0.0, EdgesPerReport);
   IntervalSetup setup;
+  const DestroyedApartOnThrow<IntervalSetup> setupOnAbort(setup);
   IntervalProblem& problem = setup.problem;
   std::map<long long, std::vector<std::size_t>> frozenGroups;
   problem.variables.reserve(topology.edges.size());
@@ -739,6 +741,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
   ReportProgress(progress, 0.01);
   PatchSplit split = SplitConcaveBends(
     points, vertexHint, cycles, options.bendTurn, 0.3 * options.elementSize);
+  const DestroyedApartOnThrow<PatchSplit> splitOnAbort(split);
   MarkConvexBends(split, options.bendTurn);
   ReportProgress(progress, 0.02);
   SplitRoundFaces(split, RoundFaceCornerAngle);
@@ -746,12 +749,15 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
   SubmapTopology topology =
     BuildSubmapTopology(
       split.points, split.vertexHint, split.cycles, options.elementSize, PartOf(progress, 0.025, 0.035));
+  const DestroyedApartOnThrow<SubmapTopology> topologyOnAbort(topology);
   ReportProgress(progress, 0.035);
   PickCorners(topology);
   ReportProgress(progress, 0.04);
   auto nameOfFace = [&](std::size_t f) { return NameOf(faceName, "virtual face", split.origin[f]); };
+  const LoopProgress bothWaysProgress(progress, topology.faces.size(), 0.04, 0.05, EdgesPerReport);
   for (std::size_t f = 0; f < topology.faces.size(); ++f)
   {
+    bothWaysProgress(f);
     std::vector<std::size_t> edges;
     for (const EdgeUse& use : topology.faces[f].uses)
     {
@@ -769,6 +775,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
 
   const std::size_t edgeCount = topology.edges.size();
   std::vector<EdgeDescription> described(edgeCount);
+  const DestroyedApartOnThrow<std::vector<EdgeDescription>> describedOnAbort(described);
   const LoopProgress describeProgress(progress, 2 * edgeCount, 0.05, 0.07, EdgesPerReport);
   // Boundary edges first: a point the splits added on the boundary lies on a chord between
   // two of the caller's points, and moves to where its edges' curves end (on the input
@@ -859,6 +866,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
     // user froze are not worked around: where a frozen edge is among those named, the error
     // is the user's to see.
     IntervalSetup setup;
+    const DestroyedApartOnThrow<IntervalSetup> setupOnAbort(setup);
     IntervalSolution solution;
     while (true)
     {
@@ -955,9 +963,14 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
       }
     }
     EdgeNodeIds slots(edgeCount);
+    const DestroyedApartOnThrow<EdgeNodeIds> slotsOnAbort(slots);
     std::size_t slotCount = vertexOfSlot.size();
+    // The slots, grid lines and nodes of a 10^6-vertex skyline take some 0.6 s: reports
+    // (and abort checks) every few thousand edges and faces.
+    const LoopProgress slotProgress(progress, edgeCount, 0.2, 0.22, EdgesPerReport);
     for (std::size_t e = 0; e < edgeCount; ++e)
     {
+      slotProgress(e);
       const int count = solution.counts[e];
       std::vector<std::size_t>& ids = slots[e];
       ids.reserve(static_cast<std::size_t>(count) + 1);
@@ -973,8 +986,11 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
     DisjointSets gridLines(slotCount);
     std::vector<std::pair<std::size_t, std::size_t>> attached; // (interior slot, vertex point)
     const std::size_t vertexSlots = vertexOfSlot.size();
-    for (const TopologyFace& face : topology.faces)
+    const LoopProgress lineProgress(progress, topology.faces.size(), 0.22, 0.25, EdgesPerReport);
+    for (std::size_t f = 0; f < topology.faces.size(); ++f)
     {
+      lineProgress(f);
+      const TopologyFace& face = topology.faces[f];
       if (face.type != PatchType::Map)
       {
         continue;
@@ -999,8 +1015,12 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
       }
     }
     std::unordered_map<std::size_t, std::vector<std::size_t>> verticesOnLine;
-    for (const auto& [slot, vertex] : attached)
+    const DestroyedApartOnThrow<std::unordered_map<std::size_t, std::vector<std::size_t>>> linesOnAbort(verticesOnLine);
+    const LoopProgress attachedChecks(progress, attached.size(), 0.25, 0.25, EdgesPerReport);
+    for (std::size_t a = 0; a < attached.size(); ++a)
     {
+      attachedChecks(a);
+      const auto& [slot, vertex] = attached[a];
       std::vector<std::size_t>& vertices = verticesOnLine[gridLines.Find(slot)];
       if (std::find(vertices.begin(), vertices.end(), vertex) == vertices.end())
       {
@@ -1016,8 +1036,11 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
       mesh.onBoundary.push_back(0);
     }
     EdgeNodeIds edgeNodes(edgeCount);
+    const DestroyedApartOnThrow<EdgeNodeIds> edgeNodesOnAbort(edgeNodes);
+    const LoopProgress placeProgress(progress, edgeCount, 0.25, 0.3, EdgesPerReport);
     for (std::size_t e = 0; e < edgeCount; ++e)
     {
+      placeProgress(e);
       const Curve curve(described[e].curve);
       const int count = solution.counts[e];
       std::vector<std::pair<int, double>> anchors;

@@ -116,6 +116,42 @@ void ForEachItem(std::size_t count, std::size_t threads, const Work& work, const
   }
 }
 
+/// Hands `object` to a thread of its own, to be destroyed there, when the scope this guard
+/// is declared in (after the object, so that it runs first) is left by an exception: an abort,
+/// mostly. A 10^6-vertex face's topology, edge curves and equalities are millions of small
+/// blocks whose free() took 0.3 s, which a Cancel should not wait for; the moved-from object
+/// is then destroyed at once. A normal exit of the scope frees in place, as before.
+template <typename T>
+class DestroyedApartOnThrow
+{
+public:
+  explicit DestroyedApartOnThrow(T& object)
+    : Object(object)
+    , Exceptions(std::uncaught_exceptions())
+  {
+  }
+  DestroyedApartOnThrow(const DestroyedApartOnThrow&) = delete;
+  DestroyedApartOnThrow& operator=(const DestroyedApartOnThrow&) = delete;
+  ~DestroyedApartOnThrow()
+  {
+    if (std::uncaught_exceptions() > this->Exceptions)
+    {
+      try
+      {
+        std::thread([doomed = std::move(this->Object)] {}).detach();
+      }
+      catch (...)
+      {
+        // No thread to be had: the object was destroyed here after all.
+      }
+    }
+  }
+
+private:
+  T& Object;
+  int Exceptions;
+};
+
 } // namespace ags
 
 #endif

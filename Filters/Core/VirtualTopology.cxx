@@ -453,7 +453,9 @@ VirtualTopologyResult BuildVirtualFaces(const std::vector<Point2>& points,
       }
     }
     std::vector<Point2> crossingPoints;
+    ReportProgress(progress, 0.1);
     const auto pieces = SplitAtCrossings(points, segments, crossingPoints);
+    ReportProgress(progress, 0.3);
     result.points.reserve(points.size() + crossingPoints.size());
     result.points.assign(points.begin(), points.end());
     result.points.insert(result.points.end(), crossingPoints.begin(), crossingPoints.end());

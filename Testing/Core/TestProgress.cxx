@@ -7,11 +7,16 @@
 #include "NotchDiagram.h"
 #include "Progress.h"
 #include "Skyline.h"
+#include "Threads.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstddef>
+#include <future>
+#include <memory>
+#include <thread>
 #include <vector>
 
 namespace
@@ -102,6 +107,48 @@ TEST(Progress, OtherChunksStopOnceTheFirstWasAskedToStop)
   EXPECT_THROW(progress.Step(0, 1, 10), ags::Aborted);
   EXPECT_THROW(progress.Step(1, 1, 10), ags::Aborted);
   EXPECT_THROW(progress.Step(2, 5, 10), ags::Aborted);
+}
+
+/// Tells, on destruction, the thread it was destroyed on.
+struct ReportsItsDestroyingThread
+{
+  std::shared_ptr<std::promise<std::thread::id>> destroyedOn;
+  ~ReportsItsDestroyingThread()
+  {
+    if (this->destroyedOn)
+    {
+      this->destroyedOn->set_value(std::this_thread::get_id());
+    }
+  }
+};
+
+TEST(Progress, AnAbortLeavesLargeStructuresToBeDestroyedOnAnotherThread)
+{
+  auto destroyedOn = std::make_shared<std::promise<std::thread::id>>();
+  std::future<std::thread::id> destroyed = destroyedOn->get_future();
+  std::vector<ReportsItsDestroyingThread> structure(1);
+  structure[0].destroyedOn = destroyedOn;
+  destroyedOn.reset();
+  try
+  {
+    const ags::DestroyedApartOnThrow<std::vector<ReportsItsDestroyingThread>> onAbort(structure);
+    throw ags::Aborted();
+  }
+  catch (const ags::Aborted&)
+  {
+  }
+  EXPECT_TRUE(structure.empty()); // moved away
+  ASSERT_EQ(destroyed.wait_for(std::chrono::seconds(10)), std::future_status::ready);
+  EXPECT_NE(destroyed.get(), std::this_thread::get_id());
+}
+
+TEST(Progress, ANormalExitDestroysInPlace)
+{
+  std::vector<int> structure(3, 1);
+  {
+    const ags::DestroyedApartOnThrow<std::vector<int>> onAbort(structure);
+  }
+  EXPECT_EQ(structure.size(), 3u);
 }
 
 TEST(Progress, NotchDiagramOnSeveralThreadsStopsInsideItsSearch)

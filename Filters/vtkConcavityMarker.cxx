@@ -250,6 +250,7 @@ void vtkConcavityMarker::Mark(vtkPolyData* input, vtkPolyData* output)
   options.angleTolerance = this->AngleTolerance;
   options.featureAngle = this->FeatureAngle;
   options.maximumNodeCount = static_cast<std::size_t>(this->MaximumNodeCount);
+  options.threads = static_cast<unsigned>(this->NumberOfThreads);
 
   vtkDataArray* inputFrozen = input->GetCellData()->GetArray("Frozen");
   vtkDataArray* inputTargetSizes = input->GetCellData()->GetArray("TargetSize");
@@ -445,4 +446,5 @@ void vtkConcavityMarker::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "AngleTolerance: " << this->AngleTolerance << "\n";
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
   os << indent << "MaximumNodeCount: " << this->MaximumNodeCount << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
 }

@@ -89,6 +89,15 @@ public:
   vtkGetMacro(MaximumNodeCount, vtkIdType);
   ///@}
 
+  ///@{
+  /**
+   * Threads for the faces, one face each (default 0: one per core). The output does not
+   * depend on it.
+   */
+  vtkSetClampMacro(NumberOfThreads, int, 0, 256);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
 protected:
   vtkConcavityMarker() = default;
   ~vtkConcavityMarker() override = default;
@@ -103,6 +112,7 @@ protected:
   double AngleTolerance = 60.0;
   double FeatureAngle = 30.0;
   vtkIdType MaximumNodeCount = 10000000;
+  int NumberOfThreads = 0;
 
 private:
   vtkConcavityMarker(const vtkConcavityMarker&) = delete;

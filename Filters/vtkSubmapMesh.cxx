@@ -267,6 +267,7 @@ int vtkSubmapMesh::RequestData(
   marker->SetInputData(faces);
   marker->SetElementSize(this->ElementSize);
   marker->SetAngleTolerance(this->AngleTolerance);
+  marker->SetNumberOfThreads(this->NumberOfThreads);
   vtkNew<vtkNotchDiagramBuilder> diagram;
   diagram->SetInputConnection(marker->GetOutputPort());
   diagram->SetAngleWeight(this->AngleWeight);

@@ -100,7 +100,7 @@ public:
 
   ///@{
   /**
-   * Threads for the faces of the input in stages 2 to 4, or for a single face's search
+   * Threads for the faces of the input in stages 1 to 4, or for a single face's search
    * from its reflex vertices in stage 2 (0–256, default 0: one per core). The output does
    * not depend on it.
    */

@@ -65,6 +65,15 @@
           reported as an error instead of exhausting memory.
         </Documentation>
       </IdTypeVectorProperty>
+      <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads"
+                         number_of_elements="1" default_values="0"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="256"/>
+        <Documentation>
+          Threads for the faces of the input, one face each; 0 (the default) uses one per
+          core. The output does not depend on it.
+        </Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Art Gallery Submap"/>
         <RepresentationType view="RenderView" type="Surface"/>
@@ -456,7 +465,7 @@
                          panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="256"/>
         <Documentation>
-          Threads for the faces of the input in stages 2 to 4 (or for a single face's search
+          Threads for the faces of the input in stages 1 to 4 (or for a single face's search
           from its reflex vertices in stage 2); 0 (the default) uses one per core. The output
           does not depend on it.
         </Documentation>

@@ -2,8 +2,10 @@
 #include "Concavity.h"
 
 #include "InputError.h"
+#include "Threads.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <sstream>
 
@@ -309,25 +311,33 @@ ConcavityResult MarkConcavity(
 {
   CheckOptions(options);
   const double spacing = options.detectionSizeFactor * options.elementSize;
+  // The faces on the threads, each into its own slot, so that the result does not depend
+  // on their number; only the calling thread reports.
+  const std::size_t threads = ThreadCount(options.threads, faces.size(), 1);
 
   // Parametrize every loop and check the node budget before allocating any node.
   std::vector<std::vector<LoopCurve>> curves(faces.size());
+  ForEachItem(faces.size(), threads, [&](std::size_t, std::size_t f) {
+    curves[f].reserve(faces[f].loops.size());
+    for (const FaceLoop& loop : faces[f].loops)
+    {
+      curves[f].emplace_back(loop.points, options.featureAngle, spacing);
+    }
+  }, [](std::size_t) {});
   double total = 0.0;
   double largest = 0.0;
   std::size_t largestLoop = 0;
   std::size_t loopCount = 0;
   for (std::size_t f = 0; f < faces.size(); ++f)
   {
-    curves[f].reserve(faces[f].loops.size());
-    for (const FaceLoop& loop : faces[f].loops)
+    for (std::size_t l = 0; l < faces[f].loops.size(); ++l)
     {
-      curves[f].emplace_back(loop.points, options.featureAngle, spacing);
-      const double count = curves[f].back().DetectionNodeCount();
+      const double count = curves[f][l].DetectionNodeCount();
       total += count;
       if (count > largest)
       {
         largest = count;
-        largestLoop = loop.inputLoop;
+        largestLoop = faces[f].loops[l].inputLoop;
       }
       ++loopCount;
     }
@@ -342,11 +352,13 @@ ConcavityResult MarkConcavity(
     throw InputError(s.str());
   }
 
-  ConcavityResult result;
-  std::size_t loopsDone = 0;
-  for (std::size_t f = 0; f < faces.size(); ++f)
-  {
+  // Each face's marked loops and counts, summed in face order afterwards.
+  std::vector<ConcavityResult> ofFace(faces.size());
+  std::atomic<std::size_t> loopsDone{ 0 };
+  ChunkProgress loopProgress(progress, 0.0, 1.0, 1);
+  ForEachItem(faces.size(), threads, [&](std::size_t thread, std::size_t f) {
     const Face& face = faces[f];
+    ConcavityResult& result = ofFace[f];
     MarkedFace marked{ face.faceId, face.frame, {} };
     for (std::size_t l = 0; l < face.loops.size(); ++l)
     {
@@ -393,9 +405,18 @@ ConcavityResult MarkConcavity(
       markedLoop.nodes = std::move(detection.nodes);
       markedLoop.inputPlaces = std::move(detection.places);
       marked.loops.push_back(std::move(markedLoop));
-      ReportProgress(progress, static_cast<double>(++loopsDone) / static_cast<double>(loopCount));
+      loopProgress.Step(thread, ++loopsDone, loopCount);
     }
     result.faces.push_back(std::move(marked));
+  }, [](std::size_t) {});
+  ConcavityResult result;
+  result.faces.reserve(faces.size());
+  for (ConcavityResult& face : ofFace)
+  {
+    result.faces.push_back(std::move(face.faces.front()));
+    result.cornerCount += face.cornerCount;
+    result.reflexCornerCount += face.reflexCornerCount;
+    result.virtualReflexCount += face.virtualReflexCount;
   }
   return result;
 }

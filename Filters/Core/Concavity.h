@@ -36,6 +36,7 @@ struct ConcavityOptions
   double angleTolerance = 60.0;     ///< θ in degrees: reflex when φ > 270° − θ
   double featureAngle = 30.0;       ///< a point turning more than this (degrees) is a corner
   std::size_t maximumNodeCount = 10000000; ///< refuse discretizations larger than this
+  unsigned threads = 0; ///< faces marked on this many threads at once; 0: one per core
 };
 
 struct BoundaryNode

@@ -1,18 +1,20 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""The faces on several threads (NumberOfThreads) in stages 2, 3 and 4 and in Submap Mesh:
+"""The faces on several threads (NumberOfThreads) in stages 1 to 4 and in Submap Mesh:
 seven bundled faces in one input, in planes of their own, give the same diagram, partition
 and mesh — every point, cell and array — on 1, 2 and 7 threads, and the same error (the
 first face's) when the node budget is past or two faces' diagrams are broken."""
 import unittest
 
 from vtkmodules.numpy_interface import dataset_adapter
+from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonTransforms import vtkTransform
 from vtkmodules.vtkFiltersCore import vtkAppendPolyData
 
 from vtkmodules.vtkCommonDataModel import vtkPolyData
 
 from agstest import ErrorLog, read, stages, transformed
-from artgallerysubmap import vtkNotchDiagramBuilder, vtkSubmapMesh, vtkSubmapTFIMesher, vtkVirtualFacePartitioner
+from artgallerysubmap import (vtkConcavityMarker, vtkNotchDiagramBuilder, vtkSubmapMesh, vtkSubmapTFIMesher,
+                              vtkVirtualFacePartitioner)
 
 import numpy
 
@@ -89,6 +91,8 @@ def arrays(data):
     """Every array of the polydata, by where and name, with its points and cells."""
     wrapped = dataset_adapter.WrapDataObject(data)
     out = {"points": numpy.asarray(wrapped.Points), "polys": numpy.asarray(wrapped.Polygons)}
+    for kind, cells in (("verts", data.GetVerts()), ("lines", data.GetLines())):
+        out[kind] = vtk_to_numpy(cells.GetConnectivityArray())
     for where, attributes in (("point", data.GetPointData()), ("cell", data.GetCellData()),
                               ("field", data.GetFieldData())):
         for k in range(attributes.GetNumberOfArrays()):
@@ -105,7 +109,12 @@ class MesherThreads(unittest.TestCase):
         cls.marked, cls.diagram, cls.partition = stages(cls.faces, ELEMENT_SIZE)
 
     def test_each_stage_does_not_depend_on_the_threads(self):
-        for make, given in ((vtkNotchDiagramBuilder, self.marked), (vtkVirtualFacePartitioner, self.diagram)):
+        def marker():
+            algorithm = vtkConcavityMarker()
+            algorithm.SetElementSize(ELEMENT_SIZE)
+            return algorithm
+        for make, given in ((marker, self.faces), (vtkNotchDiagramBuilder, self.marked),
+                            (vtkVirtualFacePartitioner, self.diagram)):
             expected, errors = run(make(), given, 1)
             self.assertEqual(errors, [])
             self.assertGreater(expected[0].GetNumberOfCells(), len(FACES))

@@ -339,13 +339,16 @@ IntervalSetup SetUpIntervals(
 /// The quads of the mesh the interval counts `counts` (one per variable of `setup`: the
 /// targets before the assignment, its counts after) give: a map face gets the product of its
 /// two side counts, a primitive the products of neighbouring spokes (the patch at a corner
-/// spans the two spokes beside it).
+/// spans the two spokes beside it). Asks `progress` every few thousand faces whether to go on.
 template <typename Count>
-double MeshQuadCount(const SubmapTopology& topology, const IntervalSetup& setup, const std::vector<Count>& counts)
+double MeshQuadCount(const SubmapTopology& topology, const IntervalSetup& setup, const std::vector<Count>& counts,
+  const ProgressCallback& progress)
 {
   double quads = 0.0;
+  const LoopProgress checks(progress, topology.faces.size(), 0.0, 0.0, EdgesPerReport);
   for (std::size_t f = 0; f < topology.faces.size(); ++f)
   {
+    checks(f);
     const TopologyFace& face = topology.faces[f];
     if (face.type == PatchType::Map)
     {
@@ -373,9 +376,10 @@ double MeshQuadCount(const SubmapTopology& topology, const IntervalSetup& setup,
 /// The nodes of that mesh, at most: by Euler's formula a quad mesh of a face without holes
 /// has quads + boundary segments / 2 + 1 nodes (one fewer per hole).
 template <typename Count>
-double MeshNodeCount(const SubmapTopology& topology, const IntervalSetup& setup, const std::vector<Count>& counts)
+double MeshNodeCount(const SubmapTopology& topology, const IntervalSetup& setup, const std::vector<Count>& counts,
+  const ProgressCallback& progress)
 {
-  double nodes = 1.0 + MeshQuadCount(topology, setup, counts);
+  double nodes = 1.0 + MeshQuadCount(topology, setup, counts, progress);
   for (std::size_t e = 0; e < topology.edges.size(); ++e)
   {
     if (topology.edges[e].useCount == 1)
@@ -751,7 +755,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
       split.points, split.vertexHint, split.cycles, options.elementSize, PartOf(progress, 0.025, 0.035));
   const DestroyedApartOnThrow<SubmapTopology> topologyOnAbort(topology);
   ReportProgress(progress, 0.035);
-  PickCorners(topology);
+  PickCorners(topology, {}, {}, PartOf(progress, 0.035, 0.04));
   ReportProgress(progress, 0.04);
   auto nameOfFace = [&](std::size_t f) { return NameOf(faceName, "virtual face", split.origin[f]); };
   const LoopProgress bothWaysProgress(progress, topology.faces.size(), 0.04, 0.05, EdgesPerReport);
@@ -876,7 +880,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
       {
         targets.push_back(variable.target);
       }
-      CheckNodeBudget(MeshNodeCount(topology, setup, targets), options);
+      CheckNodeBudget(MeshNodeCount(topology, setup, targets, PartOf(progress, 0.07, 0.07)), options);
       ReportProgress(progress, 0.08);
       std::vector<std::size_t> named;
       bool frozenNamed = false;
@@ -913,7 +917,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
         {
           throw;
         }
-        PickCorners(topology, noMap, mapOnly);
+        PickCorners(topology, noMap, mapOnly, PartOf(progress, 0.07, 0.07));
       }
       catch (const InputError&)
       {
@@ -931,17 +935,18 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
         {
           throw;
         }
-        PickCorners(topology, noMap, mapOnly);
+        PickCorners(topology, noMap, mapOnly, PartOf(progress, 0.07, 0.07));
       }
     }
-    const double nodeCount = MeshNodeCount(topology, setup, solution.counts);
+    const double nodeCount = MeshNodeCount(topology, setup, solution.counts, PartOf(progress, 0.2, 0.2));
     CheckNodeBudget(nodeCount, options);
     ReportProgress(progress, 0.2);
 
     SubmapMesh mesh;
     mesh.nodes.reserve(static_cast<std::size_t>(nodeCount));
     mesh.onBoundary.reserve(mesh.nodes.capacity());
-    mesh.quads.reserve(static_cast<std::size_t>(MeshQuadCount(topology, setup, solution.counts)));
+    mesh.quads.reserve(
+      static_cast<std::size_t>(MeshQuadCount(topology, setup, solution.counts, PartOf(progress, 0.2, 0.2))));
     mesh.componentCount = solution.componentCount;
     mesh.seconds.check = checkSeconds;
     mesh.seconds.topology = topologySeconds;

@@ -543,10 +543,14 @@ double CellAnglePenalty(double degrees)
   return 1.0 - std::sin(degrees * Pi / 180.0);
 }
 
-void PickCorners(SubmapTopology& topology, const std::vector<bool>& noMap, const std::vector<bool>& mapOnly)
+void PickCorners(SubmapTopology& topology, const std::vector<bool>& noMap, const std::vector<bool>& mapOnly,
+  const ProgressCallback& progress)
 {
+  constexpr std::size_t FacesPerReport = 4096;
+  const LoopProgress faceProgress(progress, topology.faces.size(), 0.0, 1.0, FacesPerReport);
   for (std::size_t f = 0; f < topology.faces.size(); ++f)
   {
+    faceProgress(f);
     TopologyFace& face = topology.faces[f];
     const std::size_t m = face.uses.size();
     // What making vertex i a corner instead of a side vertex saves.

@@ -81,7 +81,10 @@ SubmapTopology BuildSubmapTopology(const std::vector<Point2>& points,
 /// `noMap[f]` set get the cheapest polygon primitive (where maps' counts cannot agree);
 /// faces of four vertices or more with `mapOnly[f]` set, and not `noMap[f]`, get the
 /// cheapest map (where primitives' spokes among chains of maps leave the counts no network).
-void PickCorners(SubmapTopology& topology, const std::vector<bool>& noMap = {}, const std::vector<bool>& mapOnly = {});
+/// Reports to `progress` every few thousand faces (900,000 take some 0.2 s); throws Aborted
+/// when it asks to stop.
+void PickCorners(SubmapTopology& topology, const std::vector<bool>& noMap = {}, const std::vector<bool>& mapOnly = {},
+  const ProgressCallback& progress = {});
 
 /// The cost PickCorners gives one cell angle (degrees): 1 − sin for a convex angle, more
 /// for a reflex one, so that a corner of 180° or a side vertex of 90° are shunned.

@@ -250,6 +250,7 @@ void vtkConcavityMarker::Mark(vtkPolyData* input, vtkPolyData* output)
   options.angleTolerance = this->AngleTolerance;
   options.featureAngle = this->FeatureAngle;
   options.maximumNodeCount = static_cast<std::size_t>(this->MaximumNodeCount);
+  options.threads = static_cast<unsigned>(this->NumberOfThreads);
 
   vtkDataArray* inputFrozen = input->GetCellData()->GetArray("Frozen");
   vtkDataArray* inputTargetSizes = input->GetCellData()->GetArray("TargetSize");
@@ -288,6 +289,11 @@ void vtkConcavityMarker::Mark(vtkPolyData* input, vtkPolyData* output)
   auto parameter = agsvtk::NamedArray<vtkDoubleArray>("BoundaryParameter", nodeCount);
   const InputBoundary boundary =
     RecordInputBoundary(loops, result, inputTargetSizes, inputFrozenCounts);
+  // Marking, recording and writing a 10^6-vertex face take some 0.1-0.2 s each.
+  if (this->CheckAbort())
+  {
+    throw ags::Aborted();
+  }
   // Vertex cells (making corners and reflex vertices visible as points) come first in
   // VTK's cell order, then one closed polyline per loop.
   const vtkIdType cellCount = markedCount + loopCount;
@@ -440,4 +446,5 @@ void vtkConcavityMarker::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "AngleTolerance: " << this->AngleTolerance << "\n";
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
   os << indent << "MaximumNodeCount: " << this->MaximumNodeCount << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
 }

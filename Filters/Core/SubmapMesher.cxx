@@ -5,6 +5,7 @@
 #include "IntervalAssignment.h"
 #include "PartitionCheck.h"
 #include "PatchSplits.h"
+#include "Threads.h"
 
 #include <algorithm>
 #include <array>
@@ -101,7 +102,7 @@ constexpr double SpokeImportance = 1.0;
 
 /// A face with fewer than three corners below this (degrees) becomes an O-grid.
 constexpr double RoundFaceCornerAngle = 150.0;
-/// Edges between progress reports (and abort checks) while they are described.
+/// Edges (or faces) between progress reports (and abort checks) in the loops over them.
 constexpr std::size_t EdgesPerReport = 4096;
 
 /// The number of cells of sizes varying linearly from startSize to endSize that fit.
@@ -240,6 +241,7 @@ IntervalSetup SetUpIntervals(
   const LoopProgress edgeChecks(progress, topology.edges.size(), 0.0, 0.0, EdgesPerReport);
   const LoopProgress faceChecks(progress, topology.faces.size(), 0.0, 0.0, EdgesPerReport);
   IntervalSetup setup;
+  const DestroyedApartOnThrow<IntervalSetup> setupOnAbort(setup);
   IntervalProblem& problem = setup.problem;
   std::map<long long, std::vector<std::size_t>> frozenGroups;
   problem.variables.reserve(topology.edges.size());
@@ -338,13 +340,16 @@ IntervalSetup SetUpIntervals(
 /// The quads of the mesh the interval counts `counts` (one per variable of `setup`: the
 /// targets before the assignment, its counts after) give: a map face gets the product of its
 /// two side counts, a primitive the products of neighbouring spokes (the patch at a corner
-/// spans the two spokes beside it).
+/// spans the two spokes beside it). Asks `progress` every few thousand faces whether to go on.
 template <typename Count>
-double MeshQuadCount(const SubmapTopology& topology, const IntervalSetup& setup, const std::vector<Count>& counts)
+double MeshQuadCount(const SubmapTopology& topology, const IntervalSetup& setup, const std::vector<Count>& counts,
+  const ProgressCallback& progress)
 {
   double quads = 0.0;
+  const LoopProgress checks(progress, topology.faces.size(), 0.0, 0.0, EdgesPerReport);
   for (std::size_t f = 0; f < topology.faces.size(); ++f)
   {
+    checks(f);
     const TopologyFace& face = topology.faces[f];
     if (face.type == PatchType::Map)
     {
@@ -372,9 +377,10 @@ double MeshQuadCount(const SubmapTopology& topology, const IntervalSetup& setup,
 /// The nodes of that mesh, at most: by Euler's formula a quad mesh of a face without holes
 /// has quads + boundary segments / 2 + 1 nodes (one fewer per hole).
 template <typename Count>
-double MeshNodeCount(const SubmapTopology& topology, const IntervalSetup& setup, const std::vector<Count>& counts)
+double MeshNodeCount(const SubmapTopology& topology, const IntervalSetup& setup, const std::vector<Count>& counts,
+  const ProgressCallback& progress)
 {
-  double nodes = 1.0 + MeshQuadCount(topology, setup, counts);
+  double nodes = 1.0 + MeshQuadCount(topology, setup, counts, progress);
   for (std::size_t e = 0; e < topology.edges.size(); ++e)
   {
     if (topology.edges[e].useCount == 1)
@@ -780,6 +786,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
   ReportProgress(progress, 0.01);
   PatchSplit split = SplitConcaveBends(
     points, vertexHint, cycles, options.bendTurn, 0.3 * options.elementSize);
+  const DestroyedApartOnThrow<PatchSplit> splitOnAbort(split);
   MarkConvexBends(split, options.bendTurn);
   ReportProgress(progress, 0.02);
   SplitRoundFaces(split, RoundFaceCornerAngle);
@@ -787,12 +794,15 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
   SubmapTopology topology =
     BuildSubmapTopology(
       split.points, split.vertexHint, split.cycles, options.elementSize, PartOf(progress, 0.025, 0.035));
+  const DestroyedApartOnThrow<SubmapTopology> topologyOnAbort(topology);
   ReportProgress(progress, 0.035);
-  PickCorners(topology);
+  PickCorners(topology, {}, {}, PartOf(progress, 0.035, 0.04));
   ReportProgress(progress, 0.04);
   auto nameOfFace = [&](std::size_t f) { return NameOf(faceName, "virtual face", split.origin[f]); };
+  const LoopProgress bothWaysProgress(progress, topology.faces.size(), 0.04, 0.05, EdgesPerReport);
   for (std::size_t f = 0; f < topology.faces.size(); ++f)
   {
+    bothWaysProgress(f);
     std::vector<std::size_t> edges;
     for (const EdgeUse& use : topology.faces[f].uses)
     {
@@ -810,6 +820,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
 
   const std::size_t edgeCount = topology.edges.size();
   std::vector<EdgeDescription> described(edgeCount);
+  const DestroyedApartOnThrow<std::vector<EdgeDescription>> describedOnAbort(described);
   const LoopProgress describeProgress(progress, 2 * edgeCount, 0.05, 0.07, EdgesPerReport);
   // Boundary edges first: a point the splits added on the boundary lies on a chord between
   // two of the caller's points, and moves to where its edges' curves end (on the input
@@ -897,6 +908,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
     // user froze are not worked around: where a frozen edge is among those named, the error
     // is the user's to see.
     IntervalSetup setup;
+    const DestroyedApartOnThrow<IntervalSetup> setupOnAbort(setup);
     IntervalSolution solution;
     while (true)
     {
@@ -906,7 +918,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
       {
         targets.push_back(variable.target);
       }
-      CheckNodeBudget(MeshNodeCount(topology, setup, targets), options);
+      CheckNodeBudget(MeshNodeCount(topology, setup, targets, PartOf(progress, 0.07, 0.07)), options);
       ReportProgress(progress, 0.08);
       std::vector<std::size_t> named;
       bool frozenNamed = false;
@@ -943,7 +955,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
         {
           throw;
         }
-        PickCorners(topology, noMap, mapOnly);
+        PickCorners(topology, noMap, mapOnly, PartOf(progress, 0.07, 0.07));
       }
       catch (const InputError&)
       {
@@ -961,17 +973,18 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
         {
           throw;
         }
-        PickCorners(topology, noMap, mapOnly);
+        PickCorners(topology, noMap, mapOnly, PartOf(progress, 0.07, 0.07));
       }
     }
-    const double nodeCount = MeshNodeCount(topology, setup, solution.counts);
+    const double nodeCount = MeshNodeCount(topology, setup, solution.counts, PartOf(progress, 0.2, 0.2));
     CheckNodeBudget(nodeCount, options);
     ReportProgress(progress, 0.2);
 
     SubmapMesh mesh;
     mesh.nodes.reserve(static_cast<std::size_t>(nodeCount));
     mesh.onBoundary.reserve(mesh.nodes.capacity());
-    mesh.quads.reserve(static_cast<std::size_t>(MeshQuadCount(topology, setup, solution.counts)));
+    mesh.quads.reserve(
+      static_cast<std::size_t>(MeshQuadCount(topology, setup, solution.counts, PartOf(progress, 0.2, 0.2))));
     mesh.componentCount = solution.componentCount;
     mesh.seconds.check = checkSeconds;
     mesh.seconds.topology = topologySeconds;
@@ -993,9 +1006,14 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
       }
     }
     EdgeNodeIds slots(edgeCount);
+    const DestroyedApartOnThrow<EdgeNodeIds> slotsOnAbort(slots);
     std::size_t slotCount = vertexOfSlot.size();
+    // The slots, grid lines and nodes of a 10^6-vertex skyline take some 0.6 s: reports
+    // (and abort checks) every few thousand edges and faces.
+    const LoopProgress slotProgress(progress, edgeCount, 0.2, 0.22, EdgesPerReport);
     for (std::size_t e = 0; e < edgeCount; ++e)
     {
+      slotProgress(e);
       const int count = solution.counts[e];
       std::vector<std::size_t>& ids = slots[e];
       ids.reserve(static_cast<std::size_t>(count) + 1);
@@ -1011,8 +1029,11 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
     DisjointSets gridLines(slotCount);
     std::vector<std::pair<std::size_t, std::size_t>> attached; // (interior slot, vertex point)
     const std::size_t vertexSlots = vertexOfSlot.size();
-    for (const TopologyFace& face : topology.faces)
+    const LoopProgress lineProgress(progress, topology.faces.size(), 0.22, 0.25, EdgesPerReport);
+    for (std::size_t f = 0; f < topology.faces.size(); ++f)
     {
+      lineProgress(f);
+      const TopologyFace& face = topology.faces[f];
       if (face.type != PatchType::Map)
       {
         continue;
@@ -1037,8 +1058,12 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
       }
     }
     std::unordered_map<std::size_t, std::vector<std::size_t>> verticesOnLine;
-    for (const auto& [slot, vertex] : attached)
+    const DestroyedApartOnThrow<std::unordered_map<std::size_t, std::vector<std::size_t>>> linesOnAbort(verticesOnLine);
+    const LoopProgress attachedChecks(progress, attached.size(), 0.25, 0.25, EdgesPerReport);
+    for (std::size_t a = 0; a < attached.size(); ++a)
     {
+      attachedChecks(a);
+      const auto& [slot, vertex] = attached[a];
       std::vector<std::size_t>& vertices = verticesOnLine[gridLines.Find(slot)];
       if (std::find(vertices.begin(), vertices.end(), vertex) == vertices.end())
       {
@@ -1054,8 +1079,11 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
       mesh.onBoundary.push_back(0);
     }
     EdgeNodeIds edgeNodes(edgeCount);
+    const DestroyedApartOnThrow<EdgeNodeIds> edgeNodesOnAbort(edgeNodes);
+    const LoopProgress placeProgress(progress, edgeCount, 0.25, 0.3, EdgesPerReport);
     for (std::size_t e = 0; e < edgeCount; ++e)
     {
+      placeProgress(e);
       const Curve curve(described[e].curve);
       const int count = solution.counts[e];
       std::vector<std::pair<int, double>> anchors;

@@ -4,6 +4,12 @@ target_include_directories(BenchStages PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(BenchStages PRIVATE
   ArtGallerySubmapCore ArtGallerySubmap::Filters VTK::CommonCore VTK::CommonDataModel)
 
+# Stages 1-3 once each, cold, per-stage wall time and peak: BenchChain skyline <vertices> | holes <holes> [round]
+add_executable(BenchChain BenchChain.cxx)
+target_include_directories(BenchChain PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(BenchChain PRIVATE
+  ArtGallerySubmapCore ArtGallerySubmap::Filters VTK::CommonCore VTK::CommonDataModel)
+
 # Against CGAL's convex partitions: BenchPartitions <Data dir> name:element_size ...
 add_executable(BenchPartitions BenchPartitions.cxx)
 target_include_directories(BenchPartitions PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")

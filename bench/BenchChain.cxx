@@ -1,0 +1,69 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Stages 1 to 3 as VTK filters, run once each on one face (a cold run: the process's first),
+// wall time per stage and the process's peak memory after each: the measure of issue 11's
+// targets at 10^6 vertices (run it under /usr/bin/time -v, perf or callgrind).
+// Usage: BenchChain skyline <vertices> | BenchChain holes <holes> [round]
+#include "Plates.h"
+#include "Skyline.h"
+#include "SkylinePolyData.h"
+
+#include "vtkConcavityMarker.h"
+#include "vtkNew.h"
+#include "vtkNotchDiagramBuilder.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkVirtualFacePartitioner.h"
+
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <vector>
+
+namespace
+{
+double PeakMemoryMiB()
+{
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  if (argc < 3)
+  {
+    std::fprintf(stderr, "Usage: BenchChain skyline <vertices> | BenchChain holes <holes> [round]\n");
+    return 2;
+  }
+  const std::size_t count = std::strtoull(argv[2], nullptr, 10);
+  const bool holes = std::strcmp(argv[1], "holes") == 0;
+  const bool round = holes && argc > 3 && std::strcmp(argv[3], "round") == 0;
+  vtkSmartPointer<vtkPolyData> input = holes
+    ? ags::bench::LoopsPolyData(ags::bench::RoundPlateWithHoles(100000, count, round))
+    : ags::bench::SkylinePolyData(ags::bench::Skyline(count));
+  vtkNew<vtkConcavityMarker> marker;
+  marker->SetInputData(input);
+  marker->SetElementSize(holes ? ags::bench::HoleElementSize(round) : 10.0);
+  vtkNew<vtkNotchDiagramBuilder> builder;
+  builder->SetInputConnection(marker->GetOutputPort());
+  builder->SetSmoothHoleSplits(holes ? ags::bench::HoleSplits(round) : 4);
+  vtkNew<vtkVirtualFacePartitioner> partitioner;
+  partitioner->SetInputConnection(builder->GetOutputPort());
+  vtkAlgorithm* stages[3] = { marker, builder, partitioner };
+  double total = 0.0;
+  for (int s = 0; s < 3; ++s)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    stages[s]->Update();
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    total += seconds;
+    std::printf("stage %d: %.1f ms, peak %.0f MiB\n", s + 1, 1e3 * seconds, PeakMemoryMiB());
+  }
+  std::printf("stages 1-3: %.1f ms\n", 1e3 * total);
+  return 0;
+}

@@ -31,7 +31,6 @@
 #include <cmath>
 #include <exception>
 #include <map>
-#include <numeric>
 #include <set>
 #include <string>
 #include <vector>
@@ -115,6 +114,7 @@ constexpr std::size_t NoLocal = static_cast<std::size_t>(-1);
 /// points), and the partition check's complaint or the error met.
 struct PartitionedFace
 {
+  long long faceId = 0;
   ags::PlaneFrame frame;
   vtkIdType outerCell = -1; ///< the input cell of the face's outer loop
   std::vector<vtkIdType> global;
@@ -279,60 +279,13 @@ void vtkVirtualFacePartitioner::Partition(vtkPolyData* input, vtkPolyData* outpu
   const double reflexCount = agsvtk::RequiredFieldValue(inputFields, "ReflexCount", StageTwo);
   const double elementSize = agsvtk::RequiredFieldValue(inputFields, "ElementSize", StageTwo);
 
-  // Double precision, as stages 1 and 2 output, so that the virtual faces share the exact
-  // points the check and the next stage see. Copied point by point: DeepCopy converts each
-  // coordinate through the generic array interface, which cost a tenth of the filter's time.
   const agsvtk::PointReader pointOf(input->GetPoints());
-  double* coordinates = nullptr;
-  const vtkSmartPointer<vtkPoints> points = agsvtk::DoublePoints(input->GetNumberOfPoints(), coordinates);
-  for (vtkIdType id = 0; id < input->GetNumberOfPoints(); ++id)
-  {
-    const ags::Vec3 p = pointOf(id);
-    coordinates[3 * id] = p.x;
-    coordinates[3 * id + 1] = p.y;
-    coordinates[3 * id + 2] = p.z;
-  }
-  // The input's point data goes on; interior vertices get VertexKind 5, -1 in LoopId and
-  // BoundaryParameter (they are on no loop), and no value in the input's own arrays.
-  output->GetPointData()->DeepCopy(input->GetPointData());
-  vtkPointData* pointData = output->GetPointData();
-  std::vector<double> tuple;
-  auto addInteriorPoint = [&](const ags::Vec3& q, long long faceId) {
-    const vtkIdType id = points->InsertNextPoint(q.x, q.y, q.z);
-    for (int a = 0; a < pointData->GetNumberOfArrays(); ++a)
-    {
-      vtkDataArray* array = pointData->GetArray(a);
-      if (!array)
-      {
-        continue;
-      }
-      const std::string name = array->GetName() ? array->GetName() : "";
-      const double value = name == "VertexKind" ? 5.0
-        : name == "InteriorAngle"             ? 360.0
-        : name == "FaceId"                    ? static_cast<double>(faceId)
-        : name == "LoopId" || name == "BoundaryParameter" ? -1.0
-                                              : agsvtk::UserArrays::NoValue(array);
-      tuple.assign(static_cast<std::size_t>(array->GetNumberOfComponents()), value);
-      array->InsertTuple(id, tuple.data());
-    }
-    return id;
-  };
-  // Each face's polygons take the input's own cell arrays from its outer loop.
-  std::vector<agsvtk::CellSource> faceCells;
-  // The polygons and their cell data, gathered in vectors and copied into VTK arrays at the
-  // end (after the virtual edges' lines, when they are shown).
-  std::vector<vtkIdType> polyOffsets{ 0 };
-  std::vector<vtkIdType> polyIds;
-  std::vector<vtkIdType> logicalSides;
-  std::vector<int> color;
-  std::vector<unsigned char> isConvex;
-  std::vector<double> area;
-  std::vector<vtkIdType> faceIdOfCell;
+  // The faces on the threads, each into its own slot; the output is then written in face
+  // order, and the error reported is the first face's, whatever the number of threads.
+  std::vector<PartitionedFace> partitioned;
   { // the faces read from the input are freed before the output is written
     const std::vector<DiagramFace> faces = ReadDiagram(input, edgeKind, faceIds);
-    // The faces on the threads, each into its own slot; the output is then written in face
-    // order, and the error reported is the first face's, whatever the number of threads.
-    std::vector<PartitionedFace> partitioned(faces.size());
+    partitioned.resize(faces.size());
     const PartitionChecks check{ cornerAngle, convexTolerance, this->VerifyPartition, this->VerifyEveryPair };
     const std::size_t threads = ags::ThreadCount(this->NumberOfThreads, faces.size(), 1);
     // Input point id to the face's local index: the ids are dense, so a vector does.
@@ -349,57 +302,45 @@ void vtkVirtualFacePartitioner::Partition(vtkPolyData* input, vtkPolyData* outpu
         {
           partitioned[f].error = std::current_exception();
         }
+        partitioned[f].faceId = faces[f].faceId;
       },
       [](std::size_t) {});
-    for (std::size_t f = 0; f < faces.size(); ++f)
+  }
+  // The output's sizes first, so that every array is allocated once, at its size: points
+  // inserted one by one past the input's grew the points and each point array to twice
+  // their size (83 MiB of the 10^6 skyline's output).
+  vtkIdType interiorPointCount = 0;
+  vtkIdType partCount = 0;
+  vtkIdType partPointCount = 0;
+  std::set<long long> partitionedFaceIds;
+  for (const PartitionedFace& face : partitioned)
+  {
+    if (face.error)
     {
-      PartitionedFace& face = partitioned[f];
-      if (face.error)
-      {
-        std::rethrow_exception(face.error);
-      }
-      if (!face.problem.empty())
-      {
-        throw ags::InputError("the virtual faces of face " + std::to_string(faces[f].faceId) +
-          " fail the partition check (" + face.problem + "; numbered from VirtualFaceId " +
-          std::to_string(isConvex.size()) + "): please report this input");
-      }
-      const ags::VirtualTopologyResult& topology = face.topology;
-      for (std::size_t p = face.inputPointCount; p < topology.points.size(); ++p)
-      {
-        face.global.push_back(addInteriorPoint(face.frame.ToSpace(topology.points[p]), faces[f].faceId));
-      }
-      faceCells.push_back({ static_cast<vtkIdType>(isConvex.size()), static_cast<vtkIdType>(face.parts.size()),
-        agsvtk::CellSource::From::InputCell, face.outerCell });
-      for (std::size_t p = 0; p < face.parts.size(); ++p)
-      {
-        const ags::VirtualFace& virtualFace = topology.faces[p];
-        for (std::size_t v : face.parts[p])
-        {
-          polyIds.push_back(face.global[v]);
-        }
-        polyOffsets.push_back(static_cast<vtkIdType>(polyIds.size()));
-        logicalSides.push_back(virtualFace.logicalSides);
-        color.push_back(face.colors[p]);
-        isConvex.push_back(virtualFace.convex ? 1 : 0);
-        area.push_back(virtualFace.area);
-        faceIdOfCell.push_back(faces[f].faceId);
-      }
-      face = PartitionedFace(); // freed as soon as written
+      std::rethrow_exception(face.error);
+    }
+    if (!face.problem.empty())
+    {
+      throw ags::InputError("the virtual faces of face " + std::to_string(face.faceId) +
+        " fail the partition check (" + face.problem + "; numbered from VirtualFaceId " +
+        std::to_string(partCount) + "): please report this input");
+    }
+    interiorPointCount += static_cast<vtkIdType>(face.topology.points.size() - face.inputPointCount);
+    partCount += static_cast<vtkIdType>(face.parts.size());
+    for (const std::vector<std::size_t>& part : face.parts)
+    {
+      partPointCount += static_cast<vtkIdType>(part.size());
+    }
+    if (!face.parts.empty())
+    {
+      partitionedFaceIds.insert(face.faceId);
     }
   }
-
-  output->SetPoints(points);
-  const std::size_t virtualFaceCount = isConvex.size();
-  // Eqn (2) bounds the parts of one face: over F faces, r / 2 + F and r + F.
-  const auto faceCount =
-    static_cast<double>(std::set<vtkIdType>(faceIdOfCell.begin(), faceIdOfCell.end()).size());
-  std::vector<vtkIdType> virtualFaceId(virtualFaceCount);
-  std::iota(virtualFaceId.begin(), virtualFaceId.end(), vtkIdType{ 0 });
+  // The input's split lines and bridges as lines, when shown: cell data lists them before
+  // the polygons, with -1 (none) in the polygons' arrays.
+  vtkNew<vtkCellArray> lines;
   if (this->ShowVirtualEdges)
   {
-    // The input's split lines and bridges as lines; their cell data gets the same arrays.
-    vtkNew<vtkCellArray> lines;
     auto it = vtk::TakeSmartPointer(input->GetLines()->NewIterator());
     for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
     {
@@ -413,36 +354,143 @@ void vtkVirtualFacePartitioner::Partition(vtkPolyData* input, vtkPolyData* outpu
         lines->InsertNextCell(size, ids);
       }
     }
-    // Cell data lists lines before polygons: the lines get -1 (none) in front.
     output->SetLines(lines);
-    const auto lineCount = static_cast<std::size_t>(lines->GetNumberOfCells());
-    for (auto* values : { &virtualFaceId, &logicalSides, &faceIdOfCell })
-    {
-      values->insert(values->begin(), lineCount, -1);
-    }
-    color.insert(color.begin(), lineCount, -1);
-    isConvex.insert(isConvex.begin(), lineCount, 0);
-    area.insert(area.begin(), lineCount, -1.0);
-    for (agsvtk::CellSource& cells : faceCells)
-    {
-      cells.first += static_cast<vtkIdType>(lineCount);
-    }
   }
+  const vtkIdType lineCount = lines->GetNumberOfCells();
+
+  // Double precision, as stages 1 and 2 output, so that the virtual faces share the exact
+  // points the check and the next stage see. Copied point by point: DeepCopy converts each
+  // coordinate through the generic array interface, which cost a tenth of the filter's time.
+  const vtkIdType inputPointCount = input->GetNumberOfPoints();
+  double* coordinates = nullptr;
+  const vtkSmartPointer<vtkPoints> points =
+    agsvtk::DoublePoints(inputPointCount + interiorPointCount, coordinates);
+  for (vtkIdType id = 0; id < inputPointCount; ++id)
+  {
+    const ags::Vec3 p = pointOf(id);
+    coordinates[3 * id] = p.x;
+    coordinates[3 * id + 1] = p.y;
+    coordinates[3 * id + 2] = p.z;
+  }
+  // The input's point data goes on; interior vertices get VertexKind 5, -1 in LoopId and
+  // BoundaryParameter (they are on no loop), and no value in the input's own arrays.
+  struct InteriorValue
+  {
+    vtkDataArray* array;
+    double value;
+    bool isFaceId;
+  };
+  std::vector<InteriorValue> interiorValues;
+  vtkPointData* inputPointData = input->GetPointData();
+  vtkPointData* pointData = output->GetPointData();
+  for (int a = 0; a < inputPointData->GetNumberOfArrays(); ++a)
+  {
+    vtkDataArray* source = inputPointData->GetArray(a);
+    if (!source)
+    {
+      pointData->AddArray(inputPointData->GetAbstractArray(a)); // not numbers: passed as it is
+      continue;
+    }
+    auto copy = vtk::TakeSmartPointer(source->NewInstance());
+    copy->SetName(source->GetName());
+    copy->SetNumberOfComponents(source->GetNumberOfComponents());
+    copy->CopyComponentNames(source);
+    copy->SetNumberOfTuples(inputPointCount + interiorPointCount);
+    copy->InsertTuples(0, inputPointCount, 0, source);
+    const int index = pointData->AddArray(copy);
+    const int attribute = inputPointData->IsArrayAnAttribute(a);
+    if (attribute >= 0)
+    {
+      pointData->SetActiveAttribute(index, attribute);
+    }
+    const std::string name = source->GetName() ? source->GetName() : "";
+    interiorValues.push_back({ copy, name == "VertexKind" ? 5.0
+        : name == "InteriorAngle"                        ? 360.0
+        : name == "LoopId" || name == "BoundaryParameter" ? -1.0
+                                                         : agsvtk::UserArrays::NoValue(copy),
+      name == "FaceId" });
+  }
+
+  // The polygons and their cell data, written into arrays of their final size.
+  const vtkIdType cellCount = lineCount + partCount;
+  auto polyOffsets = agsvtk::NamedArray<vtkIdTypeArray>(nullptr, partCount + 1);
+  auto polyIds = agsvtk::NamedArray<vtkIdTypeArray>(nullptr, partPointCount);
+  auto virtualFaceIds = agsvtk::NamedArray<vtkIdTypeArray>("VirtualFaceId", cellCount);
+  auto colors = agsvtk::NamedArray<vtkIntArray>("VirtualFaceColor", cellCount);
+  auto logicalSides = agsvtk::NamedArray<vtkIdTypeArray>("LogicalSides", cellCount);
+  auto isConvex = agsvtk::NamedArray<vtkUnsignedCharArray>("IsConvex", cellCount);
+  auto areas = agsvtk::NamedArray<vtkDoubleArray>("Area", cellCount);
+  auto faceIdOfCell = agsvtk::NamedArray<vtkIdTypeArray>("FaceId", cellCount);
+  std::fill_n(virtualFaceIds->GetPointer(0), lineCount, -1);
+  std::fill_n(colors->GetPointer(0), lineCount, -1);
+  std::fill_n(logicalSides->GetPointer(0), lineCount, -1);
+  std::fill_n(isConvex->GetPointer(0), lineCount, 0);
+  std::fill_n(areas->GetPointer(0), lineCount, -1.0);
+  std::fill_n(faceIdOfCell->GetPointer(0), lineCount, -1);
+  polyOffsets->SetValue(0, 0);
+  // Each face's polygons take the input's own cell arrays from its outer loop.
+  std::vector<agsvtk::CellSource> faceCells;
+  vtkIdType nextPoint = inputPointCount;
+  vtkIdType part = 0; // polygons written so far
+  vtkIdType polyId = 0;
+  std::vector<double> tuple;
+  for (PartitionedFace& face : partitioned)
+  {
+    const ags::VirtualTopologyResult& topology = face.topology;
+    const long long faceId = face.faceId;
+    for (std::size_t p = face.inputPointCount; p < topology.points.size(); ++p)
+    {
+      const ags::Vec3 q = face.frame.ToSpace(topology.points[p]);
+      coordinates[3 * nextPoint] = q.x;
+      coordinates[3 * nextPoint + 1] = q.y;
+      coordinates[3 * nextPoint + 2] = q.z;
+      for (const InteriorValue& interior : interiorValues)
+      {
+        tuple.assign(static_cast<std::size_t>(interior.array->GetNumberOfComponents()),
+          interior.isFaceId ? static_cast<double>(faceId) : interior.value);
+        interior.array->SetTuple(nextPoint, tuple.data());
+      }
+      face.global.push_back(nextPoint++);
+    }
+    faceCells.push_back({ lineCount + part, static_cast<vtkIdType>(face.parts.size()),
+      agsvtk::CellSource::From::InputCell, face.outerCell });
+    for (std::size_t p = 0; p < face.parts.size(); ++p)
+    {
+      const ags::VirtualFace& virtualFace = topology.faces[p];
+      for (std::size_t v : face.parts[p])
+      {
+        polyIds->SetValue(polyId++, face.global[v]);
+      }
+      polyOffsets->SetValue(part + 1, polyId);
+      const vtkIdType cell = lineCount + part;
+      virtualFaceIds->SetValue(cell, part);
+      logicalSides->SetValue(cell, virtualFace.logicalSides);
+      colors->SetValue(cell, face.colors[p]);
+      isConvex->SetValue(cell, virtualFace.convex ? 1 : 0);
+      areas->SetValue(cell, virtualFace.area);
+      faceIdOfCell->SetValue(cell, faceId);
+      ++part;
+    }
+    face = PartitionedFace(); // freed as soon as written
+  }
+
+  output->SetPoints(points);
   vtkNew<vtkCellArray> polys;
-  polys->SetData(agsvtk::ArrayOf<vtkIdTypeArray>(nullptr, polyOffsets),
-    agsvtk::ArrayOf<vtkIdTypeArray>(nullptr, polyIds));
+  polys->SetData(polyOffsets, polyIds);
   output->SetPolys(polys);
   vtkCellData* cellData = output->GetCellData();
   // Shown by the few colours of VirtualFaceColor, neighbours differing, however many
   // virtual faces there are; VirtualFaceId stays the identity to select by.
-  cellData->AddArray(agsvtk::ArrayOf<vtkIdTypeArray>("VirtualFaceId", virtualFaceId));
-  cellData->SetScalars(agsvtk::ArrayOf<vtkIntArray>("VirtualFaceColor", color));
-  cellData->AddArray(agsvtk::ArrayOf<vtkIdTypeArray>("LogicalSides", logicalSides));
-  cellData->AddArray(agsvtk::ArrayOf<vtkUnsignedCharArray>("IsConvex", isConvex));
-  cellData->AddArray(agsvtk::ArrayOf<vtkDoubleArray>("Area", area));
-  cellData->AddArray(agsvtk::ArrayOf<vtkIdTypeArray>("FaceId", faceIdOfCell));
-  agsvtk::UserArrays(inputFields, StageTwo)
-    .AddCellArrays(cellData, static_cast<vtkIdType>(faceIdOfCell.size()), faceCells, input->GetCellData());
+  cellData->AddArray(virtualFaceIds);
+  cellData->SetScalars(colors);
+  cellData->AddArray(logicalSides);
+  cellData->AddArray(isConvex);
+  cellData->AddArray(areas);
+  cellData->AddArray(faceIdOfCell);
+  agsvtk::UserArrays(inputFields, StageTwo).AddCellArrays(cellData, cellCount, faceCells, input->GetCellData());
+  // Eqn (2) bounds the parts of one face: over F faces, r / 2 + F and r + F.
+  const auto faceCount = static_cast<double>(partitionedFaceIds.size());
+  const auto virtualFaceCount = static_cast<std::size_t>(partCount);
   vtkFieldData* fieldData = output->GetFieldData();
   agsvtk::AddFieldValue(fieldData, "ElementSize", elementSize);
   agsvtk::AddFieldValue(fieldData, "VirtualFaceCount", static_cast<double>(virtualFaceCount));

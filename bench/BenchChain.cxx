@@ -14,6 +14,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkVirtualFacePartitioner.h"
 
+#include <malloc.h>
 #include <sys/resource.h>
 
 #include <chrono>
@@ -31,6 +32,13 @@ double PeakMemoryMiB()
   getrusage(RUSAGE_SELF, &usage);
   return static_cast<double>(usage.ru_maxrss) / 1024.0;
 }
+
+/// The heap in use now (what the outputs kept so far hold, and the input).
+double HeapInUseMiB()
+{
+  const struct mallinfo2 info = mallinfo2();
+  return static_cast<double>(info.uordblks + info.hblkhd) / (1024.0 * 1024.0);
+}
 } // namespace
 
 int main(int argc, char* argv[])
@@ -43,6 +51,7 @@ int main(int argc, char* argv[])
   const std::size_t count = std::strtoull(argv[2], nullptr, 10);
   const bool holes = std::strcmp(argv[1], "holes") == 0;
   const bool round = holes && argc > 3 && std::strcmp(argv[3], "round") == 0;
+  std::printf("heap in use before: %.0f MiB\n", HeapInUseMiB());
   vtkSmartPointer<vtkPolyData> input = holes
     ? ags::bench::LoopsPolyData(ags::bench::RoundPlateWithHoles(100000, count, round))
     : ags::bench::SkylinePolyData(ags::bench::Skyline(count));
@@ -62,7 +71,8 @@ int main(int argc, char* argv[])
     stages[s]->Update();
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     total += seconds;
-    std::printf("stage %d: %.1f ms, peak %.0f MiB\n", s + 1, 1e3 * seconds, PeakMemoryMiB());
+    std::printf("stage %d: %.1f ms, peak %.0f MiB, heap in use after it %.0f MiB\n", s + 1, 1e3 * seconds,
+      PeakMemoryMiB(), HeapInUseMiB());
   }
   std::printf("stages 1-3: %.1f ms\n", 1e3 * total);
   return 0;

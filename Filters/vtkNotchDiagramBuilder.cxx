@@ -26,6 +26,7 @@
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <numeric>
@@ -50,7 +51,11 @@ constexpr const char* StageOne = "Concavity Marker (vtkConcavityMarker)";
 /// A stage-1 face read back: the core's MarkedFace plus what the output needs.
 struct InputFace
 {
-  ags::MarkedFace face;
+  ags::MarkedFace face; ///< moved into the core, which makes it the diagram's
+  /// Per loop, where a hole's nodes lay before the core split the smooth holes (the outer
+  /// loop, which it leaves as it is, has none): the inserted points' BoundaryParameter is
+  /// placed from them.
+  std::vector<std::vector<ags::Point2>> holePositions;
   std::vector<vtkIdType> loopIds; ///< LoopId of each of face.loops
   std::vector<bool> frozen;       ///< per loop, from the `Frozen` cell data
   /// Per loop, the BoundaryParameter of each node (empty without that point array).
@@ -292,15 +297,15 @@ double ParameterAlongChord(double from, double to, double t, double loopLength)
 }
 
 /// The BoundaryParameter of every node of a loop of stage 2's face: the stage-1 loop
-/// (`original`, with `parameters`) with the smooth-hole split points inserted, which
-/// SplitSmoothHoles puts on the stage-1 chords, copying the other nodes unchanged.
-std::vector<double> SplitLoopParameters(const std::vector<ags::BoundaryNode>& original,
+/// (its nodes at `original`, with `parameters`) with the smooth-hole split points inserted,
+/// which SplitSmoothHoles puts on the stage-1 chords, copying the other nodes unchanged.
+std::vector<double> SplitLoopParameters(const std::vector<ags::Point2>& original,
   const std::vector<double>& parameters, const std::vector<ags::BoundaryNode>& split,
   double loopLength)
 {
-  if (split.size() == original.size())
+  if (split.size() == parameters.size())
   {
-    return parameters;
+    return parameters; // no point inserted (the outer loop, a hole not split)
   }
   const std::size_t n = original.size();
   std::vector<double> result;
@@ -310,15 +315,15 @@ std::vector<double> SplitLoopParameters(const std::vector<ags::BoundaryNode>& or
   {
     const ags::Point2 p = split[i].position;
     const bool inserted = split.size() - i > n - next &&
-      (next == n || p.x != original[next].position.x || p.y != original[next].position.y);
+      (next == n || p.x != original[next].x || p.y != original[next].y);
     if (!inserted)
     {
       result.push_back(parameters[next++]);
       continue;
     }
     const std::size_t before = (next + n - 1) % n;
-    const ags::Point2 a = original[before].position;
-    const ags::Point2 b = original[next % n].position;
+    const ags::Point2 a = original[before];
+    const ags::Point2 b = original[next % n];
     result.push_back(ParameterAlongChord(parameters[before], parameters[next % n],
       ags::Length(p - a) / ags::Length(b - a), loopLength));
   }
@@ -445,16 +450,6 @@ void WarnOfFallbacks(
   }
 }
 
-/// A line cell of the output with its cell data.
-struct LineCell
-{
-  std::vector<vtkIdType> ids;
-  unsigned char kind;
-  double factor;
-  vtkIdType loopId;
-  vtkIdType faceId;
-};
-
 /// One face's part of the output, its point ids counted from the face's first point:
 /// written on the face's thread, then concatenated with the others.
 struct FaceOutput
@@ -464,24 +459,46 @@ struct FaceOutput
   std::vector<double> angles;
   std::vector<vtkIdType> loopIds;
   std::vector<double> parameters; ///< BoundaryParameter; -1 off the loops
-  std::vector<LineCell> lineCells;
+  /// The line cells' point ids one cell after another, where each cell ends in them, and
+  /// their cell data (FaceId is the face's): flat, not a vector per cell (a 10^6 skyline
+  /// has 445,000 split lines of two or three points).
+  std::vector<vtkIdType> lineIds;
+  std::vector<std::size_t> lineEnds;
+  std::vector<unsigned char> lineKinds;
+  std::vector<double> lineFactors;
+  std::vector<vtkIdType> lineLoopIds;
+
+  template <typename Ids>
+  void AddLine(const Ids& ids, unsigned char kind, double factor, vtkIdType loopId)
+  {
+    this->lineIds.insert(this->lineIds.end(), ids.begin(), ids.end());
+    this->lineEnds.push_back(this->lineIds.size());
+    this->lineKinds.push_back(kind);
+    this->lineFactors.push_back(factor);
+    this->lineLoopIds.push_back(loopId);
+  }
+  std::size_t LineStart(std::size_t cell) const { return cell > 0 ? this->lineEnds[cell - 1] : 0; }
+  std::vector<std::size_t> LineIdsOf(std::size_t cell) const
+  {
+    return { this->lineIds.begin() + static_cast<std::ptrdiff_t>(this->LineStart(cell)),
+      this->lineIds.begin() + static_cast<std::ptrdiff_t>(this->lineEnds[cell]) };
+  }
 };
 
-/// The cell that shows the face's loops joined into one (ShowJoinedLoop), from the face's
-/// cells: its loops, split lines, then bridges.
-LineCell JoinedLoopCell(const ags::NotchDiagram& diagram, const std::vector<LineCell>& cells)
+/// The point ids of the cell that shows the face's loops joined into one (ShowJoinedLoop),
+/// from the face's cells: its loops, split lines, then bridges.
+std::vector<std::size_t> JoinedLoopIds(const ags::NotchDiagram& diagram, const FaceOutput& cells)
 {
   const std::size_t loopCount = diagram.face.loops.size();
   std::vector<std::vector<std::size_t>> loops;
   for (std::size_t l = 0; l < loopCount; ++l)
   {
-    const auto& ids = cells[l].ids;
-    loops.emplace_back(ids.begin(), ids.end() - 1);
+    loops.push_back(cells.LineIdsOf(l));
+    loops.back().pop_back(); // the closing id
   }
   std::vector<ags::LoopJoin> joins;
   auto join = [&](const ags::SplitLine& line, std::size_t cell) {
-    const auto& ids = cells[cell].ids;
-    joins.push_back({ line.from.loop, line.to.loop, { ids.begin(), ids.end() } });
+    joins.push_back({ line.from.loop, line.to.loop, cells.LineIdsOf(cell) });
   };
   for (std::size_t i = 0; i < diagram.splitLines.size(); ++i)
   {
@@ -495,8 +512,7 @@ LineCell JoinedLoopCell(const ags::NotchDiagram& diagram, const std::vector<Line
   {
     join(diagram.bridges[i], loopCount + diagram.splitLines.size() + i);
   }
-  const std::vector<std::size_t> joined = ags::JoinedLoop(loops, joins);
-  return LineCell{ { joined.begin(), joined.end() }, JoinedLoopEdge, 0.0, -1, diagram.face.faceId };
+  return ags::JoinedLoop(loops, joins);
 }
 
 /// Face `input`'s part of the output: every loop's nodes with the pair vertices inserted
@@ -516,8 +532,12 @@ FaceOutput WriteFace(const InputFace& input, const ags::NotchDiagram& diagram, d
   out.angles.reserve(pointEstimate);
   out.loopIds.reserve(pointEstimate);
   out.parameters.reserve(pointEstimate);
-  out.lineCells.reserve(face.loops.size() + graph.splitLines.size() + graph.bridges.size() +
-    diagram.candidates.size() + (joinedLoop ? 1 : 0));
+  const std::size_t lineCount = face.loops.size() + graph.splitLines.size() + graph.bridges.size() +
+    diagram.candidates.size() + (joinedLoop ? 1 : 0);
+  out.lineEnds.reserve(lineCount);
+  out.lineKinds.reserve(lineCount);
+  out.lineFactors.reserve(lineCount);
+  out.lineLoopIds.reserve(lineCount);
   auto addPoint = [&](ags::Point2 p, ags::VertexKind k, double a, vtkIdType loopId, double parameter) {
     const ags::Vec3 q = face.frame.ToSpace(p);
     out.coordinates.insert(out.coordinates.end(), { q.x, q.y, q.z });
@@ -527,12 +547,11 @@ FaceOutput WriteFace(const InputFace& input, const ags::NotchDiagram& diagram, d
     out.parameters.push_back(parameter);
     return static_cast<vtkIdType>(out.kinds.size() - 1);
   };
-  auto ids = [](const std::vector<std::size_t>& points) { return std::vector<vtkIdType>(points.begin(), points.end()); };
   // The BoundaryParameter of every node of the face's loops, from stage 1's.
   std::vector<std::vector<double>> nodeParameters(face.loops.size());
   for (std::size_t l = 0; hasParameters && l < face.loops.size(); ++l)
   {
-    nodeParameters[l] = SplitLoopParameters(input.face.loops[l].nodes, input.parameters[l],
+    nodeParameters[l] = SplitLoopParameters(input.holePositions[l], input.parameters[l],
       face.loops[l].nodes, input.loopLengths[l]);
   }
   for (const ags::DiagramPoint& point : graph.points)
@@ -552,32 +571,32 @@ FaceOutput WriteFace(const InputFace& input, const ags::NotchDiagram& diagram, d
   }
   for (std::size_t l = 0; l < face.loops.size(); ++l)
   {
-    LineCell cell{ ids(graph.loops[l]), BoundaryEdge, 0.0, input.loopIds[l], face.faceId };
-    cell.ids.push_back(cell.ids.front());
-    out.lineCells.push_back(std::move(cell));
+    out.AddLine(graph.loops[l], BoundaryEdge, 0.0, input.loopIds[l]);
+    const vtkIdType first = out.lineIds[out.LineStart(l)];
+    out.lineIds.push_back(first); // closed
+    ++out.lineEnds.back();
   }
   for (std::size_t k = 0; k < graph.splitLines.size(); ++k)
   {
-    out.lineCells.push_back({ ids(graph.splitLines[k]), SplitLineEdge, diagram.splitLines[k].factor, -1, face.faceId });
+    out.AddLine(graph.splitLines[k], SplitLineEdge, diagram.splitLines[k].factor, -1);
   }
   for (std::size_t k = 0; k < graph.bridges.size(); ++k)
   {
-    out.lineCells.push_back({ ids(graph.bridges[k]), BridgeEdge, diagram.bridges[k].factor, -1, face.faceId });
+    out.AddLine(graph.bridges[k], BridgeEdge, diagram.bridges[k].factor, -1);
   }
   for (const ags::SplitLine& candidate : diagram.candidates)
   {
     // A free point, on no loop (LoopId and BoundaryParameter -1): stage 4 checks the place
     // on the loops of every point that has a LoopId.
     const vtkIdType to = addPoint(candidate.end, ags::VertexKind::Boundary, 180.0, -1, -1.0);
-    out.lineCells.push_back(
-      { { static_cast<vtkIdType>(graph.nodePoints[candidate.from.loop][candidate.from.node]), to },
-        CandidateEdge, candidate.factor, -1, face.faceId });
+    const vtkIdType from = static_cast<vtkIdType>(graph.nodePoints[candidate.from.loop][candidate.from.node]);
+    out.AddLine(std::array<vtkIdType, 2>{ from, to }, CandidateEdge, candidate.factor, -1);
   }
   if (joinedLoop)
   {
     try
     {
-      out.lineCells.push_back(JoinedLoopCell(diagram, out.lineCells));
+      out.AddLine(JoinedLoopIds(diagram, out), JoinedLoopEdge, 0.0, -1);
     }
     catch (const ags::InputError& error)
     {
@@ -666,7 +685,16 @@ void vtkNotchDiagramBuilder::BuildDiagram(vtkPolyData* input, vtkPolyData* outpu
   std::vector<FaceOutput> parts(faces.size());
   agsvtk::ForEachItemReporting(this, faces.size(), faceThreads,
     [&](std::size_t, std::size_t f, const ags::ProgressCallback& progress) {
-      diagrams[f] = ags::BuildNotchDiagram(faces[f].face, faceOptions, faces[f].frozen, frozenEdgesOf[f], progress);
+      InputFace& face = faces[f];
+      face.holePositions.resize(face.face.loops.size());
+      for (std::size_t l = 1; boundary.parameters && l < face.face.loops.size(); ++l)
+      {
+        for (const ags::BoundaryNode& node : face.face.loops[l].nodes)
+        {
+          face.holePositions[l].push_back(node.position);
+        }
+      }
+      diagrams[f] = ags::BuildNotchDiagram(std::move(face.face), faceOptions, face.frozen, frozenEdgesOf[f], progress);
       parts[f] = WriteFace(faces[f], diagrams[f], options.elementSize, boundary.parameters != nullptr, joinedLoop);
     },
     [](std::size_t) {});
@@ -701,13 +729,8 @@ void vtkNotchDiagramBuilder::BuildDiagram(vtkPolyData* input, vtkPolyData* outpu
     const FaceOutput& part = parts[f];
     const auto marked = static_cast<std::size_t>(std::count_if(part.kinds.begin(), part.kinds.end(),
       [](unsigned char k) { return k != static_cast<unsigned char>(ags::VertexKind::Boundary); }));
-    std::size_t lineIds = 0;
-    for (const LineCell& cell : part.lineCells)
-    {
-      lineIds += cell.ids.size();
-    }
     starts[f + 1] = { starts[f].point + part.kinds.size(), starts[f].vert + marked,
-      starts[f].line + part.lineCells.size(), starts[f].lineId + lineIds };
+      starts[f].line + part.lineEnds.size(), starts[f].lineId + part.lineIds.size() };
     splitLineCount += diagrams[f].splitLines.size();
     bridgeCount += diagrams[f].bridges.size();
     partCount += diagrams[f].partCount;
@@ -758,20 +781,20 @@ void vtkNotchDiagramBuilder::BuildDiagram(vtkPolyData* input, vtkPolyData* outpu
         ++vert;
       }
     }
-    auto line = static_cast<vtkIdType>(start.line);
-    auto lineId = static_cast<vtkIdType>(start.lineId);
-    for (const LineCell& cell : part.lineCells)
+    const auto firstLineId = static_cast<vtkIdType>(start.lineId);
+    for (std::size_t k = 0; k < part.lineIds.size(); ++k)
     {
-      for (const vtkIdType id : cell.ids)
-      {
-        lineIds->SetValue(lineId++, firstPoint + id);
-      }
-      lineOffsets->SetValue(line + 1, lineId);
-      const vtkIdType cellId = vertCount + line++;
-      edgeKinds->SetValue(cellId, cell.kind);
-      factors->SetValue(cellId, cell.factor);
-      cellLoopIds->SetValue(cellId, cell.loopId);
-      cellFaceIds->SetValue(cellId, cell.faceId);
+      lineIds->SetValue(firstLineId + static_cast<vtkIdType>(k), firstPoint + part.lineIds[k]);
+    }
+    for (std::size_t c = 0; c < part.lineEnds.size(); ++c)
+    {
+      const auto line = static_cast<vtkIdType>(start.line + c);
+      lineOffsets->SetValue(line + 1, firstLineId + static_cast<vtkIdType>(part.lineEnds[c]));
+      const vtkIdType cellId = vertCount + line;
+      edgeKinds->SetValue(cellId, part.lineKinds[c]);
+      factors->SetValue(cellId, part.lineFactors[c]);
+      cellLoopIds->SetValue(cellId, part.lineLoopIds[c]);
+      cellFaceIds->SetValue(cellId, faceId);
     }
   }, [](std::size_t) {});
   parts.clear(); // the diagram is held twice until here

@@ -407,7 +407,7 @@ double SplitLineFactor(Point2 start, Point2 end, const std::pair<Point2, Point2>
     angleWeight, lengthWeight, characteristicLength);
 }
 
-NotchDiagram BuildNotchDiagram(const MarkedFace& face, const NotchDiagramOptions& options,
+NotchDiagram BuildNotchDiagram(MarkedFace face, const NotchDiagramOptions& options,
   const std::vector<bool>& frozenLoops, const std::vector<FrozenEdge>& frozenEdges,
   const ProgressCallback& progress)
 {
@@ -437,15 +437,14 @@ NotchDiagram BuildNotchDiagram(const MarkedFace& face, const NotchDiagramOptions
   {
     refuse("MinEdgeEndDistance", options.minEdgeEndDistance, "[0, inf), or < 0 for ElementSize");
   }
-  MarkedFace split = face;
-  SplitSmoothHoles(split, options.smoothHoleSplits);
+  SplitSmoothHoles(face, options.smoothHoleSplits);
   ReportProgress(progress, 0.02);
-  diagram::DiagramBuilder builder(split, options, frozenLoops, frozenEdges, progress);
+  diagram::DiagramBuilder builder(face, options, frozenLoops, frozenEdges, progress);
   ReportProgress(progress, 0.1);
   NotchDiagram diagram = options.type == DiagramType::Dent ? diagram::BuildDent(builder)
     : options.type == DiagramType::MinimumRectangles      ? diagram::BuildMinimumRectangles(builder)
                                                           : diagram::BuildNotch(builder);
-  diagram.face = std::move(split);
+  diagram.face = std::move(face); // the builder, which refers to it, is done
   ReportProgress(progress, 1.0);
   return diagram;
 }

@@ -114,7 +114,9 @@ struct NotchDiagram
 /// Builds the diagram of one stage-1 face. `frozenLoops[i]` freezes every edge of loop i.
 /// Throws InputError when a reflex vertex has no admissible split line. Reports progress
 /// every few hundred reflex vertices; throws Aborted when `progress` asks to stop.
-NotchDiagram BuildNotchDiagram(const MarkedFace& face, const NotchDiagramOptions& options,
+/// The face becomes the diagram's (its smooth holes split): a caller done with it moves it
+/// in, and no copy is made (at 10^6 vertices a copy is 40 MiB).
+NotchDiagram BuildNotchDiagram(MarkedFace face, const NotchDiagramOptions& options,
   const std::vector<bool>& frozenLoops = {}, const std::vector<FrozenEdge>& frozenEdges = {},
   const ProgressCallback& progress = {});
 

@@ -135,8 +135,9 @@ struct PartitionChecks
 };
 
 /// Walks one face into its virtual faces (and checks them); `localOf` maps input point ids
-/// to local indices, all NoLocal before and after. Throws InputError, ags::Aborted.
-PartitionedFace PartitionOneFace(const DiagramFace& face, const agsvtk::PointReader& pointOf,
+/// to local indices, all NoLocal before and after. The face's lists of input point ids are
+/// freed once read. Throws InputError, ags::Aborted.
+PartitionedFace PartitionOneFace(DiagramFace& face, const agsvtk::PointReader& pointOf,
   std::vector<std::size_t>& localOf, const PartitionChecks& check, const ags::ProgressCallback& progress)
 {
   PartitionedFace result;
@@ -205,6 +206,9 @@ PartitionedFace PartitionOneFace(const DiagramFace& face, const agsvtk::PointRea
   };
   const auto loops = localLists(face.loops);
   const auto virtualEdges = localLists(face.virtualEdges);
+  // Read: freed before the walk, which needs several times their memory.
+  face.loops = {};
+  face.virtualEdges = {};
   for (vtkIdType id : global)
   {
     localOf[static_cast<std::size_t>(id)] = NoLocal; // for the thread's next face
@@ -284,7 +288,7 @@ void vtkVirtualFacePartitioner::Partition(vtkPolyData* input, vtkPolyData* outpu
   // order, and the error reported is the first face's, whatever the number of threads.
   std::vector<PartitionedFace> partitioned;
   { // the faces read from the input are freed before the output is written
-    const std::vector<DiagramFace> faces = ReadDiagram(input, edgeKind, faceIds);
+    std::vector<DiagramFace> faces = ReadDiagram(input, edgeKind, faceIds);
     partitioned.resize(faces.size());
     const PartitionChecks check{ cornerAngle, convexTolerance, this->VerifyPartition, this->VerifyEveryPair };
     const std::size_t threads = ags::ThreadCount(this->NumberOfThreads, faces.size(), 1);

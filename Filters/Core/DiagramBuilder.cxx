@@ -124,16 +124,21 @@ bool DiagramBuilder::MayResolve(std::size_t g, Point2 low, Point2 high) const
   const Point2 v = this->Edges.Position(g);
   // Outside when every corner is beyond one bounding ray's line, by more than a margin
   // (a millionth of a radian, and rounding) that keeps every direction Resolves accepts.
+  const double placeMargin = 1e-12 * (std::fabs(v.x) + std::fabs(v.y));
   bool insideFirst = false;
   bool insideLast = false;
   for (const Point2 corner : { low, high, Point2{ low.x, high.y }, Point2{ high.x, low.y } })
   {
     const Point2 d = corner - v;
-    const double margin = 1e-6 * (std::fabs(d.x) + std::fabs(d.y)) + 1e-12 * (std::fabs(v.x) + std::fabs(v.y));
+    const double margin = 1e-6 * (std::fabs(d.x) + std::fabs(d.y)) + placeMargin;
     insideFirst = insideFirst || Cross(rays.first, d) >= -margin;
     insideLast = insideLast || Cross(d, rays.last) >= -margin;
+    if (insideFirst && insideLast)
+    {
+      return true; // the rest of the corners cannot change it
+    }
   }
-  return insideFirst && insideLast;
+  return false;
 }
 
 SegmentTree::Reach DiagramBuilder::ReachOfSegment(std::size_t s) const

@@ -114,33 +114,6 @@ DiagramBuilder::SectorRays DiagramBuilder::RaysOfSector(std::size_t g) const
   return { { std::cos(first), std::sin(first) }, { std::cos(last), std::sin(last) }, high - low <= 180.0 };
 }
 
-bool DiagramBuilder::MayResolve(std::size_t g, Point2 low, Point2 high) const
-{
-  const SectorRays& rays = this->Rays[this->ReflexSlot[g]];
-  if (!rays.convex)
-  {
-    return true;
-  }
-  const Point2 v = this->Edges.Position(g);
-  // Outside when every corner is beyond one bounding ray's line, by more than a margin
-  // (a millionth of a radian, and rounding) that keeps every direction Resolves accepts.
-  const double placeMargin = 1e-12 * (std::fabs(v.x) + std::fabs(v.y));
-  bool insideFirst = false;
-  bool insideLast = false;
-  for (const Point2 corner : { low, high, Point2{ low.x, high.y }, Point2{ high.x, low.y } })
-  {
-    const Point2 d = corner - v;
-    const double margin = 1e-6 * (std::fabs(d.x) + std::fabs(d.y)) + placeMargin;
-    insideFirst = insideFirst || Cross(rays.first, d) >= -margin;
-    insideLast = insideLast || Cross(d, rays.last) >= -margin;
-    if (insideFirst && insideLast)
-    {
-      return true; // the rest of the corners cannot change it
-    }
-  }
-  return false;
-}
-
 SegmentTree::Reach DiagramBuilder::ReachOfSegment(std::size_t s) const
 {
   SegmentTree::Reach reach;
@@ -252,18 +225,17 @@ bool DiagramBuilder::Visible(std::size_t from, const FarEnd& end) const
   const std::size_t endBefore = end.IsNode() ? this->Edges.Previous(end.segment) : end.segment;
   // Through the tree, not the grid: a staircase's lines run half across the face past a
   // boundary whose grid cells hold hundreds of segments each (cells are sized by the
-  // face's area, the boundary lies along its diagonal).
+  // face's area, the boundary lies along its diagonal). The segments the line meets and
+  // the nodes it passes in one walk down the tree.
   const Segment2 line{ start, stop };
-  if (this->Tree.AnyNearSegment(start, stop, [&](std::size_t s) {
-        return s != from && s != before && s != end.segment && s != endBefore &&
-          SegmentsMeet(line, this->Edges.Segment(s));
-      }))
-  {
-    return false;
-  }
   const double margin = 1e-9 * this->Edges.CharacteristicLength;
   const Point2 d = stop - start;
-  return !this->Tree.AnyInBox({ std::min(start.x, stop.x) - margin, std::min(start.y, stop.y) - margin },
+  return !this->Tree.AnyNearSegmentOrInBox(start, stop,
+    [&](std::size_t s) {
+      return s != from && s != before && s != end.segment && s != endBefore &&
+        SegmentsMeet(line, this->Edges.Segment(s));
+    },
+    { std::min(start.x, stop.x) - margin, std::min(start.y, stop.y) - margin },
     { std::max(start.x, stop.x) + margin, std::max(start.y, stop.y) + margin }, [&](std::size_t s) {
       if (s == from || (end.IsNode() && s == end.segment))
       {
@@ -400,10 +372,11 @@ std::optional<Ranked> DiagramBuilder::NearestCandidate(std::size_t g, double ang
   cursor.Reset(v);
   found.clear();
   std::optional<Ranked> best;
+  const ResolvingSector resolving = this->SectorOf(g);
   // Subtrees whose W bound is clearly above the best's (by more than the 1e-9 at which W
   // are compared) cannot give the winner: skipped once a best is found.
   const auto keep = [&](Point2 low, Point2 high, const SegmentTree::Reach* reach) {
-    return this->MayResolve(g, low, high) &&
+    return resolving.MayResolve(low, high) &&
       (!reach || !best ||
         this->MayBeat(g, angleFloor, low, high, *reach, best->factor + 1e-8 * (1.0 + std::fabs(best->factor))));
   };

@@ -193,9 +193,46 @@ private:
   /// the square of the reach).
   std::optional<Ranked> NearestCandidate(std::size_t g, double angleFloor, SegmentTree::Cursor& cursor,
     std::vector<Found>& found, std::vector<Ranked>& ordered) const;
-  /// Whether a box may hold points in the directions that resolve reflex node g (a
-  /// conservative test: the two half-planes of a sector up to a half-turn, with a margin).
-  bool MayResolve(std::size_t g, Point2 low, Point2 high) const;
+  /// The directions that resolve reflex node g, read once for a search's many box tests.
+  struct ResolvingSector
+  {
+    Point2 apex;
+    Point2 first; ///< the rays bounding the directions, counter-clockwise
+    Point2 last;
+    double placeMargin; ///< the rounding of the apex's place
+    bool convex;        ///< at most a half-turn: only then are boxes pruned
+    /// Whether a box may hold points in the directions that resolve the node (a
+    /// conservative test: the two half-planes of a sector up to a half-turn, with a margin).
+    bool MayResolve(Point2 low, Point2 high) const
+    {
+      if (!this->convex)
+      {
+        return true;
+      }
+      // Outside when every corner is beyond one bounding ray's line, by more than a margin
+      // (a millionth of a radian, and rounding) that keeps every direction Resolves accepts.
+      bool insideFirst = false;
+      bool insideLast = false;
+      for (const Point2 corner : { low, high, Point2{ low.x, high.y }, Point2{ high.x, low.y } })
+      {
+        const Point2 d = corner - this->apex;
+        const double margin = 1e-6 * (std::fabs(d.x) + std::fabs(d.y)) + this->placeMargin;
+        insideFirst = insideFirst || Cross(this->first, d) >= -margin;
+        insideLast = insideLast || Cross(d, this->last) >= -margin;
+        if (insideFirst && insideLast)
+        {
+          return true; // the other corners cannot change it
+        }
+      }
+      return false;
+    }
+  };
+  ResolvingSector SectorOf(std::size_t g) const
+  {
+    const SectorRays& rays = this->Rays[this->ReflexSlot[g]];
+    const Point2 v = this->Edges.Position(g);
+    return { v, rays.first, rays.last, 1e-12 * (std::fabs(v.x) + std::fabs(v.y)), rays.convex };
+  }
   /// Where the far ends that CandidatesOfSegment may take from segment s lie, the least
   /// angle term at the nodes among them, and the direction of the segment's normal (the
   /// line to a foot runs along it).

@@ -308,8 +308,9 @@ NotchDiagram BuildNotch(DiagramBuilder& builder)
         const auto sector = builder.SectorBox(g, radius);
         // The reflex vertices in the sector's box, met through the tree in the resolving
         // directions only (the order does not matter: the pairs are sorted below).
+        const DiagramBuilder::ResolvingSector resolving = builder.SectorOf(g);
         const auto keep = [&](Point2 low, Point2 high, const SegmentTree::Reach*) {
-          return BoxesMeet({ low, high }, sector.first, sector.second) && builder.MayResolve(g, low, high);
+          return BoxesMeet({ low, high }, sector.first, sector.second) && resolving.MayResolve(low, high);
         };
         const double reach = (1.0 + 1e-8) * radius + 1e-12 * (std::fabs(v.x) + std::fabs(v.y));
         cursor.Reset(v);

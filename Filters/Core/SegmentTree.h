@@ -221,35 +221,56 @@ public:
     return this->Any([&](Point2 boxLow, Point2 boxHigh) { return BoxesMeet(boxLow, boxHigh, low, high); }, test);
   }
 
-  /// Whether `test(i)` holds for a segment that may meet the closed segment [a, b]: its
+  /// Whether `nearTest(i)` holds for a segment that may meet the closed segment [a, b] (its
   /// bounding box meets the segment's, and it does not lie wholly on one side of the
-  /// segment's line (with a margin far above rounding). Only the boxes along the segment
-  /// are walked: a long line past a dense boundary (a staircase's) meets a few of them.
-  template <typename Test>
-  bool AnyNearSegment(Point2 a, Point2 b, Test&& test) const
+  /// segment's line, with a margin far above rounding), or `boxTest(i)` for a segment whose
+  /// closed bounding box meets the box [low, high], which holds [a, b]. One walk: down the
+  /// boxes that meet [low, high], testing for the segment only those along it (a long line
+  /// past a dense boundary, a staircase's, meets a few of them). Stops at the first; safe
+  /// to call from several threads at once.
+  template <typename NearTest, typename BoxTest>
+  bool AnyNearSegmentOrInBox(Point2 a, Point2 b, NearTest&& nearTest, Point2 low, Point2 high, BoxTest&& boxTest) const
   {
-    const Point2 low{ std::min(a.x, b.x), std::min(a.y, b.y) };
-    const Point2 high{ std::max(a.x, b.x), std::max(a.y, b.y) };
-    const Point2 d = b - a;
-    const double scale = std::fabs(d.x) + std::fabs(d.y);
-    const auto mayMeet = [&](Point2 boxLow, Point2 boxHigh) {
-      if (!BoxesMeet(boxLow, boxHigh, low, high))
-      {
-        return false;
-      }
-      int below = 0;
-      int above = 0;
-      for (const Point2 corner : { boxLow, boxHigh, Point2{ boxLow.x, boxHigh.y }, Point2{ boxHigh.x, boxLow.y } })
-      {
-        const Point2 off = corner - a;
-        const double side = Cross(d, off);
-        const double margin = 1e-9 * scale * (std::fabs(off.x) + std::fabs(off.y) + scale);
-        below += side < -margin ? 1 : 0;
-        above += side > margin ? 1 : 0;
-      }
-      return below < 4 && above < 4;
+    if (this->Nodes.empty())
+    {
+      return false;
+    }
+    const MayMeetSegment mayMeet(a, b);
+    struct Entry
+    {
+      std::uint32_t node;
+      bool near; ///< every box down to it may meet the segment
     };
-    return this->Any(mayMeet, test);
+    Entry stack[128]; // the depth stays below 48 + 32 (SegmentTree.cxx)
+    std::size_t top = 0;
+    stack[top++] = { 0, true };
+    while (top > 0)
+    {
+      const Entry entry = stack[--top];
+      const Node& node = this->Nodes[entry.node];
+      if (!BoxesMeet(node.low, node.high, low, high))
+      {
+        continue;
+      }
+      const bool near = entry.near && mayMeet(node.low, node.high);
+      if (node.count == 0)
+      {
+        stack[top++] = { node.left, near };
+        stack[top++] = { node.left + 1, near };
+        continue;
+      }
+      for (std::uint32_t k = node.first; k < node.first + node.count; ++k)
+      {
+        const std::uint32_t s = this->Order[k];
+        const Segment2& box = this->Boxes[s];
+        if ((near && mayMeet(box.a, box.b) && nearTest(static_cast<std::size_t>(s))) ||
+          (BoxesMeet(box.a, box.b, low, high) && boxTest(static_cast<std::size_t>(s))))
+        {
+          return true;
+        }
+      }
+    }
+    return false;
   }
 
 private:
@@ -266,6 +287,42 @@ private:
   {
     return highA.x >= lowB.x && lowA.x <= highB.x && highA.y >= lowB.y && lowA.y <= highB.y;
   }
+  /// Whether a box may hold a point of the closed segment [a, b]: it meets the segment's
+  /// box and does not lie wholly on one side of its line.
+  struct MayMeetSegment
+  {
+    MayMeetSegment(Point2 a_, Point2 b_)
+      : a(a_)
+      , low{ std::min(a_.x, b_.x), std::min(a_.y, b_.y) }
+      , high{ std::max(a_.x, b_.x), std::max(a_.y, b_.y) }
+      , d(b_ - a_)
+      , scale(std::fabs(d.x) + std::fabs(d.y))
+    {
+    }
+    bool operator()(Point2 boxLow, Point2 boxHigh) const
+    {
+      if (!BoxesMeet(boxLow, boxHigh, this->low, this->high))
+      {
+        return false;
+      }
+      int below = 0;
+      int above = 0;
+      for (const Point2 corner : { boxLow, boxHigh, Point2{ boxLow.x, boxHigh.y }, Point2{ boxHigh.x, boxLow.y } })
+      {
+        const Point2 off = corner - this->a;
+        const double side = Cross(this->d, off);
+        const double margin = 1e-9 * this->scale * (std::fabs(off.x) + std::fabs(off.y) + this->scale);
+        below += side < -margin ? 1 : 0;
+        above += side > margin ? 1 : 0;
+      }
+      return below < 4 && above < 4;
+    }
+    Point2 a;
+    Point2 low;
+    Point2 high;
+    Point2 d;
+    double scale;
+  };
   /// Depth first through the boxes `enter(low, high)` accepts, to the segments in them.
   template <typename Enter, typename Test>
   bool Any(Enter&& enter, Test&& test) const

@@ -93,7 +93,7 @@ FaceBoundary::FaceBoundary(const MarkedFace& face, const std::vector<bool>& froz
   {
     outer.push_back(node.position);
   }
-  this->CharacteristicLength = ags::CharacteristicLength(outer);
+  this->CharacteristicLength = ags::CharacteristicLengthOfLoop(outer);
   check(0.6);
 
   this->SegmentList.reserve(this->Loop.size());

@@ -501,6 +501,103 @@ std::vector<InputLoop> JoinChains(const std::vector<InputChain>& chains)
   return loops;
 }
 
+namespace
+{
+
+/// The diagonal of the smallest rectangle enclosing `hull`, the convex hull of `points`.
+double MinimumRectangleDiagonal(const std::vector<CgalPoint>& points, const std::vector<CgalPoint>& hull)
+{
+  if (hull.size() < 3)
+  {
+    const auto extremes = std::minmax_element(points.begin(), points.end());
+    return points.empty() ? 0.0 : std::sqrt(CGAL::squared_distance(*extremes.first, *extremes.second));
+  }
+  std::vector<Kernel::Point_2> rectangle;
+  CGAL::min_rectangle_2(hull.begin(), hull.end(), std::back_inserter(rectangle));
+  return std::sqrt(CGAL::squared_distance(rectangle[0], rectangle[2]));
+}
+
+/// Melkman's convex hull of a simple polygon's vertices, in linear time: a deque whose two
+/// ends are the last vertex added, each new vertex outside the hull so far popping the
+/// vertices it hides from both ends. Then, as CGAL::convex_hull_2 gives it: no vertex
+/// collinear with its neighbours, counter-clockwise from the least vertex (by x, then y).
+/// Empty where the polygon's vertices are all collinear.
+std::vector<CgalPoint> HullOfSimplePolygon(const std::vector<CgalPoint>& points)
+{
+  const std::size_t n = points.size();
+  // The first vertex off the line of the first two: those before it lie on that line.
+  std::size_t k = 2;
+  while (k < n && CGAL::orientation(points[0], points[1], points[k]) == CGAL::COLLINEAR)
+  {
+    ++k;
+  }
+  if (k >= n)
+  {
+    return {};
+  }
+  // The deque in a vector of 2n + 1 slots, its bottom at `bottom` and its top at `top`.
+  std::vector<CgalPoint> deque(2 * n + 1);
+  std::size_t bottom = n;
+  std::size_t top = n + 3;
+  const bool leftTurn = CGAL::orientation(points[0], points[k - 1], points[k]) == CGAL::LEFT_TURN;
+  deque[n] = points[k];
+  deque[n + 1] = leftTurn ? points[0] : points[k - 1];
+  deque[n + 2] = leftTurn ? points[k - 1] : points[0];
+  deque[n + 3] = points[k];
+  for (std::size_t i = k + 1; i < n; ++i)
+  {
+    const CgalPoint& p = points[i];
+    if (CGAL::orientation(deque[top - 1], deque[top], p) == CGAL::LEFT_TURN &&
+      CGAL::orientation(deque[bottom], deque[bottom + 1], p) == CGAL::LEFT_TURN)
+    {
+      continue; // inside the hull so far
+    }
+    while (CGAL::orientation(deque[top - 1], deque[top], p) != CGAL::LEFT_TURN)
+    {
+      --top;
+    }
+    deque[++top] = p;
+    while (CGAL::orientation(p, deque[bottom], deque[bottom + 1]) != CGAL::LEFT_TURN)
+    {
+      ++bottom;
+    }
+    deque[--bottom] = p;
+  }
+  // The cycle deque[bottom, top), counter-clockwise, without collinear vertices (the first
+  // vertices, kept from the start, may lie inside an edge of the hull).
+  std::vector<CgalPoint> hull;
+  hull.reserve(top - bottom);
+  for (std::size_t i = bottom; i < top; ++i)
+  {
+    while (hull.size() >= 2 && CGAL::orientation(hull[hull.size() - 2], hull.back(), deque[i]) != CGAL::LEFT_TURN)
+    {
+      hull.pop_back();
+    }
+    hull.push_back(deque[i]);
+  }
+  // Where the cycle closes, its first vertices may be collinear with the last.
+  std::size_t first = 0;
+  for (bool changed = true; changed && hull.size() - first >= 3;)
+  {
+    changed = false;
+    if (CGAL::orientation(hull[hull.size() - 2], hull.back(), hull[first]) != CGAL::LEFT_TURN)
+    {
+      hull.pop_back();
+      changed = true;
+    }
+    else if (CGAL::orientation(hull.back(), hull[first], hull[first + 1]) != CGAL::LEFT_TURN)
+    {
+      ++first;
+      changed = true;
+    }
+  }
+  hull.erase(hull.begin(), hull.begin() + static_cast<std::ptrdiff_t>(first));
+  std::rotate(hull.begin(), std::min_element(hull.begin(), hull.end()), hull.end());
+  return hull;
+}
+
+} // namespace
+
 double CharacteristicLength(const std::vector<Point2>& points)
 {
   std::vector<CgalPoint> cgalPoints;
@@ -508,14 +605,15 @@ double CharacteristicLength(const std::vector<Point2>& points)
   std::transform(points.begin(), points.end(), std::back_inserter(cgalPoints), &ToCgal);
   std::vector<CgalPoint> hull;
   CGAL::convex_hull_2(cgalPoints.begin(), cgalPoints.end(), std::back_inserter(hull));
-  if (hull.size() < 3)
-  {
-    const auto extremes = std::minmax_element(cgalPoints.begin(), cgalPoints.end());
-    return cgalPoints.empty() ? 0.0 : std::sqrt(CGAL::squared_distance(*extremes.first, *extremes.second));
-  }
-  std::vector<Kernel::Point_2> rectangle;
-  CGAL::min_rectangle_2(hull.begin(), hull.end(), std::back_inserter(rectangle));
-  return std::sqrt(CGAL::squared_distance(rectangle[0], rectangle[2]));
+  return MinimumRectangleDiagonal(cgalPoints, hull);
+}
+
+double CharacteristicLengthOfLoop(const std::vector<Point2>& loop)
+{
+  std::vector<CgalPoint> cgalPoints;
+  cgalPoints.reserve(loop.size());
+  std::transform(loop.begin(), loop.end(), std::back_inserter(cgalPoints), &ToCgal);
+  return MinimumRectangleDiagonal(cgalPoints, HullOfSimplePolygon(cgalPoints));
 }
 
 double TwiceSignedArea(const std::vector<Point2>& points)

@@ -100,6 +100,10 @@ PlaneFrame FrameOfLoop(const InputLoop& loop);
 /// min_rectangle_2 on their convex hull). It is the 2D bounding box's diagonal in the face's
 /// own axes, and does not change when the face is rotated in its plane.
 double CharacteristicLength(const std::vector<Point2>& points);
+/// The same for the vertices of a simple polygon (a loop stage 1 has checked), in linear
+/// time: its convex hull by Melkman's algorithm instead of CGAL's sort (at 10^6 vertices, a
+/// fifth of stage 2's set-up).
+double CharacteristicLengthOfLoop(const std::vector<Point2>& loop);
 
 /// Twice the signed area of a 2D loop (positive when counter-clockwise).
 double TwiceSignedArea(const std::vector<Point2>& points);

@@ -4,9 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <ostream>
+#include <random>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -238,6 +241,74 @@ TEST(FaceGrouping, FaceIdsKeepNestedOuterLoopsApart)
   EXPECT_EQ(faces[0].loops.size(), 2u);
   EXPECT_EQ(faces[1].faceId, 2);
   EXPECT_EQ(faces[1].loops.size(), 1u);
+}
+
+TEST(CharacteristicLength, OfALoopEqualsThatOfItsPointsOnSimplePolygons)
+{
+  // The linear hull of a simple polygon (Melkman's) against CGAL's of its points, bit for
+  // bit: star-shaped polygons (no angular gap of a half-turn), with points inserted inside
+  // edges (collinear with their neighbours) and any first point, and rectangles turned.
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> turn(0.0, 2.0 * ags::Pi);
+  std::uniform_real_distribution<double> radius(0.2, 1.0);
+  int compared = 0;
+  while (compared < 2000)
+  {
+    std::vector<double> angles(3 + random() % 40);
+    for (double& angle : angles)
+    {
+      angle = turn(random);
+    }
+    std::sort(angles.begin(), angles.end());
+    bool wide = 2.0 * ags::Pi - angles.back() + angles.front() >= ags::Pi;
+    for (std::size_t i = 1; i < angles.size(); ++i)
+    {
+      wide = wide || angles[i] - angles[i - 1] >= ags::Pi;
+    }
+    if (wide)
+    {
+      continue;
+    }
+    Outline star;
+    for (const double angle : angles)
+    {
+      const double r = radius(random);
+      star.push_back({ r * std::cos(angle), r * std::sin(angle) });
+      if (random() % 3 == 0 && star.size() > 1)
+      {
+        const ags::Point2 a = star[star.size() - 2];
+        const ags::Point2 b = star.back();
+        star.insert(star.end() - 1, { 0.5 * (a.x + b.x), 0.5 * (a.y + b.y) });
+      }
+    }
+    std::rotate(star.begin(), star.begin() + static_cast<std::ptrdiff_t>(random() % star.size()), star.end());
+    EXPECT_EQ(ags::CharacteristicLengthOfLoop(star), ags::CharacteristicLength(star)) << "star " << compared;
+    ++compared;
+  }
+  for (int k = 0; k < 50; ++k)
+  {
+    Outline rectangle; // nodes along the edges, from the middle of one
+    const double c = std::cos(0.3 * k);
+    const double s = std::sin(0.3 * k);
+    for (const ags::Point2& p : Rectangle(0, 0, 1 + k, 2 + k % 7))
+    {
+      rectangle.push_back({ c * p.x - s * p.y + 1e3, s * p.x + c * p.y - 7 });
+    }
+    Outline discretized;
+    for (std::size_t i = 0; i < rectangle.size(); ++i)
+    {
+      const ags::Point2 a = rectangle[i];
+      const ags::Point2 b = rectangle[(i + 1) % rectangle.size()];
+      for (int j = 0; j < 5; ++j)
+      {
+        discretized.push_back({ a.x + 0.2 * j * (b.x - a.x), a.y + 0.2 * j * (b.y - a.y) });
+      }
+    }
+    std::rotate(discretized.begin(), discretized.begin() + k % 20, discretized.end());
+    EXPECT_EQ(ags::CharacteristicLengthOfLoop(discretized), ags::CharacteristicLength(discretized)) << "rectangle " << k;
+  }
+  const Outline collinear{ { 0, 0 }, { 1, 1 }, { 2, 2 } };
+  EXPECT_EQ(ags::CharacteristicLengthOfLoop(collinear), ags::CharacteristicLength(collinear));
 }
 
 } // namespace

@@ -61,38 +61,52 @@ Neighbourhood Neighbours(const std::vector<std::vector<std::size_t>>& polygons)
       edges[fill[std::min(a, b)]++] = { std::max(a, b), p };
     }
   }
-  // Both ways round, then grouped by polygon: one flat list, not a vector per polygon.
-  std::vector<std::pair<std::size_t, std::size_t>> pairs;
-  for (std::size_t i = 0; i < idCount; ++i)
-  {
-    for (std::size_t e = bucketStart[i]; e < bucketStart[i + 1]; ++e)
+  // The pairs of polygons that share an edge, each bucket's pairs visited in turn.
+  const auto visitSharing = [&](auto&& visit) {
+    for (std::size_t i = 0; i < idCount; ++i)
     {
-      for (std::size_t f = e + 1; f < bucketStart[i + 1]; ++f)
+      for (std::size_t e = bucketStart[i]; e < bucketStart[i + 1]; ++e)
       {
-        const std::size_t p = edges[e].second;
-        const std::size_t q = edges[f].second;
-        if (edges[e].first == edges[f].first && p != q)
+        for (std::size_t f = e + 1; f < bucketStart[i + 1]; ++f)
         {
-          pairs.emplace_back(p, q);
-          pairs.emplace_back(q, p);
+          if (edges[e].first == edges[f].first && edges[e].second != edges[f].second)
+          {
+            visit(edges[e].second, edges[f].second);
+          }
         }
       }
     }
+  };
+  // Both ways round, grouped by polygon (counted, then filled): one flat list, not a vector
+  // per polygon. Each polygon's list is then sorted and made unique on its own, so that
+  // nothing below depends on the point ids through the buckets' order: what one sort of
+  // all the pairs gave, without its log factor.
+  const std::size_t n = polygons.size();
+  std::vector<std::size_t> filled(n + 1, 0);
+  visitSharing([&](std::size_t p, std::size_t q) {
+    ++filled[p + 1];
+    ++filled[q + 1];
+  });
+  for (std::size_t p = 0; p < n; ++p)
+  {
+    filled[p + 1] += filled[p];
   }
-  // Sorted, so that nothing below depends on the point ids through the buckets' order.
-  std::sort(pairs.begin(), pairs.end());
-  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  std::vector<std::size_t> all(filled.back());
+  std::vector<std::size_t> groupStart(filled.begin(), filled.end());
+  visitSharing([&](std::size_t p, std::size_t q) {
+    all[filled[p]++] = q;
+    all[filled[q]++] = p;
+  });
   Neighbourhood neighbours;
-  neighbours.start.assign(polygons.size() + 1, 0);
-  neighbours.list.reserve(pairs.size());
-  for (const auto& [p, q] : pairs)
+  neighbours.start.assign(n + 1, 0);
+  neighbours.list.reserve(all.size());
+  for (std::size_t p = 0; p < n; ++p)
   {
-    ++neighbours.start[p + 1];
-    neighbours.list.push_back(q);
-  }
-  for (std::size_t p = 0; p < polygons.size(); ++p)
-  {
-    neighbours.start[p + 1] += neighbours.start[p];
+    const auto first = all.begin() + static_cast<std::ptrdiff_t>(groupStart[p]);
+    const auto last = all.begin() + static_cast<std::ptrdiff_t>(groupStart[p + 1]);
+    std::sort(first, last);
+    neighbours.list.insert(neighbours.list.end(), first, std::unique(first, last));
+    neighbours.start[p + 1] = neighbours.list.size();
   }
   return neighbours;
 }

@@ -509,11 +509,16 @@ VirtualTopologyResult BuildVirtualFaces(const std::vector<Point2>& points,
   const std::vector<bool> removed =
     MergeConvexNeighbours(at, halfEdges, boundaryHalfEdges, 180.0 + convexTolerance, walk);
   ReportProgress(progress, 0.8);
+  // The faces of the walk before the merges are done with: freed before the merged faces
+  // are written out (at 10^6 vertices this is stage 3's peak).
+  const std::size_t walkedFaces = walk.faceStart.size();
+  walk.faceOf = {};
+  walk.faceStart = {};
 
   // The merged faces in walk order: each from its first half-edge, as a walk would find them.
   std::vector<bool> traced(halfEdges.size(), false);
   std::vector<Point2> polygon;
-  result.faces.reserve(walk.faceStart.size());
+  result.faces.reserve(walkedFaces);
   for (std::size_t start = 0; start < halfEdges.size(); ++start)
   {
     if (removed[start] || traced[start])

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Prints the benchmark tables: parts per bundled face; stages 1 to 3 on skylines, once with
 # the default allocator and once with glibc keeping freed memory (no fresh pages per run);
+# stages 1 to 3 once each, cold, on the 10^6 skyline and on 4,000 holes in a 10^5-vertex loop;
 # parts and time against CGAL's convex partitions, the skylines' times again with
 # transparent huge pages, the interval assignment on 45,000 small components, the mesher's
 # transfinite interpolation on 10^6 and 10^7 quads and the four stages on skylines, and the
@@ -24,6 +25,11 @@ echo "## glibc keeping freed memory (mmap and trim thresholds at 4 GiB)"
 echo
 GLIBC_TUNABLES=glibc.malloc.mmap_threshold=4294967296:glibc.malloc.trim_threshold=4294967296 \
   "$build/bin/BenchStages" 1000000 5 100000 10000 16000
+echo
+echo "## Stages 1 to 3 once each, cold: the 10^6 skyline, 4,000 square holes in a 10^5-vertex loop"
+echo
+"$build/bin/BenchChain" skyline 1000000
+"$build/bin/BenchChain" holes 4000
 echo
 echo "## Against CGAL's convex partitions"
 echo

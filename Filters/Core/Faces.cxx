@@ -819,4 +819,9 @@ std::vector<Face> BuildFaces(
   return faces;
 }
 
+PlaceNamer PlacesOf(const PlaneFrame& frame)
+{
+  return [frame](Point2 p) { return Describe(frame.ToSpace(p)); };
+}
+
 } // namespace ags

@@ -203,6 +203,10 @@ std::vector<VirtualVertex> VirtualVertices(
     return result;
   }
   auto turnAt = [&](std::size_t i) { return detection.nodes[i].interiorAngle - 180.0; };
+  // The arclength from node `from` forward to node `to`.
+  auto along = [&](std::size_t from, std::size_t to) {
+    return std::fmod(detection.parameters[to] - detection.parameters[from] + length, length);
+  };
   // A node beside a run is part of its bend while it turns the same way, by a degree or
   // more, and is neither a corner nor flagged.
   auto onBend = [&](std::size_t i) {
@@ -218,7 +222,7 @@ std::vector<VirtualVertex> VirtualVertices(
     {
       const std::size_t next = bend.empty() ? first : bend.back().first;
       const double nextParameter = bend.empty() ? runParameters.front() : bend.back().second;
-      bend.emplace_back(i, nextParameter - std::fmod(detection.parameters[next] - detection.parameters[i] + length, length));
+      bend.emplace_back(i, nextParameter - along(i, next));
     }
     bool holdsAnotherRun = flagged[i] && i != last;
     std::reverse(bend.begin(), bend.end());
@@ -229,7 +233,7 @@ std::vector<VirtualVertex> VirtualVertices(
     for (i = (last + 1) % n; onBend(i) && bend.size() < n; i = (i + 1) % n)
     {
       const auto& [previous, previousParameter] = bend.back();
-      bend.emplace_back(i, previousParameter + std::fmod(detection.parameters[i] - detection.parameters[previous] + length, length));
+      bend.emplace_back(i, previousParameter + along(previous, i));
     }
     holdsAnotherRun = holdsAnotherRun || (flagged[i] && i != first);
     double turn = 0.0;
@@ -240,8 +244,8 @@ std::vector<VirtualVertex> VirtualVertices(
     const long shares = std::lround(turn / 90.0);
     if (shares <= 1 || holdsAnotherRun || bend.size() >= n)
     {
-      place(std::accumulate(runParameters.begin(), runParameters.end(), 0.0) / static_cast<double>(runParameters.size()),
-        spacingAfter(last));
+      const double sum = std::accumulate(runParameters.begin(), runParameters.end(), 0.0);
+      place(sum / static_cast<double>(runParameters.size()), spacingAfter(last));
       return;
     }
     // Each node goes to the share its turn's middle falls in.
@@ -255,7 +259,9 @@ std::vector<VirtualVertex> VirtualVertices(
       weighted += turnAt(node) * parameter;
       shareTurn += turnAt(node);
       turned += turnAt(node);
-      if (k + 1 == bend.size() || shareOf(turned + 0.5 * turnAt(bend[k + 1].first)) != shareOf(turned - 0.5 * turnAt(node)))
+      const bool lastOfShare =
+        k + 1 == bend.size() || shareOf(turned + 0.5 * turnAt(bend[k + 1].first)) != shareOf(turned - 0.5 * turnAt(node));
+      if (lastOfShare)
       {
         place(weighted / shareTurn, spacingAfter(node));
         weighted = 0.0;

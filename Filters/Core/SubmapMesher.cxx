@@ -10,8 +10,8 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <map>
 #include <numeric>
@@ -424,7 +424,7 @@ std::vector<std::pair<int, double>> ConsistentAnchors(
   std::sort(anchors.begin(), anchors.end(), [](const std::pair<int, double>& a, const std::pair<int, double>& b) {
     return a.first != b.first ? a.first < b.first : a.second > b.second;
   });
-  std::vector<std::size_t> tails;                                // per chain length - 1: its last anchor
+  std::vector<std::size_t> tails;                              // per chain length - 1: its last anchor
   std::vector<std::size_t> previous(anchors.size(), SIZE_MAX); // per anchor: the one before it
   for (std::size_t a = 0; a < anchors.size(); ++a)
   {

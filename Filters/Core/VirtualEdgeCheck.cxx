@@ -59,7 +59,8 @@ void CheckVirtualEdgesInside(const std::vector<Point2>& points,
         if (onBoundary(v) &&
           !InsideWedge(points[v], points[around[v].second], points[around[v].first], points[end.second]))
         {
-          fail("at its point " + PlaceOf(placeName, points[v]) + " on the boundary it runs outside the face or along its edge");
+          fail("at its point " + PlaceOf(placeName, points[v]) +
+            " on the boundary it runs outside the face or along its edge");
         }
       }
       const bool touches = boundary.Touches(points[a], points[b], [&](std::size_t s) {

@@ -7,6 +7,7 @@
 #include "Core/Concavity.h"
 #include "Core/Faces.h"
 #include "Core/InputError.h"
+#include "Core/Threads.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
@@ -263,25 +264,35 @@ void vtkConcavityMarker::Mark(vtkPolyData* input, vtkPolyData* output)
     ags::BuildFaces(loops, faceIds != nullptr, agsvtk::ItemProgress(this, 0, 2));
   const ags::ConcavityResult result = ags::MarkConcavity(faces, options, agsvtk::ItemProgress(this, 1, 2));
 
-  vtkIdType nodeCount = 0;
-  vtkIdType markedCount = 0;
-  vtkIdType loopCount = 0;
-  for (const ags::MarkedFace& face : result.faces)
+  // Where each face's points, vertex cells and loops start in the output, so that the
+  // faces are written on the threads, each into its own ranges.
+  struct FaceStart
   {
-    for (const ags::MarkedLoop& loop : face.loops)
+    vtkIdType point = 0;
+    vtkIdType vert = 0;
+    vtkIdType line = 0;
+  };
+  std::vector<FaceStart> starts(result.faces.size() + 1);
+  for (std::size_t f = 0; f < result.faces.size(); ++f)
+  {
+    FaceStart next = starts[f];
+    for (const ags::MarkedLoop& loop : result.faces[f].loops)
     {
-      nodeCount += static_cast<vtkIdType>(loop.nodes.size());
-      markedCount += std::count_if(loop.nodes.begin(), loop.nodes.end(),
+      next.point += static_cast<vtkIdType>(loop.nodes.size());
+      next.vert += std::count_if(loop.nodes.begin(), loop.nodes.end(),
         [](const ags::BoundaryNode& node) { return node.kind != ags::VertexKind::Boundary; });
-      ++loopCount;
+      ++next.line;
     }
+    starts[f + 1] = next;
   }
+  const vtkIdType nodeCount = starts.back().point;
+  const vtkIdType markedCount = starts.back().vert;
+  const vtkIdType loopCount = starts.back().line;
 
   // Everything is sized up front and filled in place: on large faces, growing arrays
   // step by step costs more than the algorithm.
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(nodeCount);
+  double* coordinates = nullptr;
+  const vtkSmartPointer<vtkPoints> points = agsvtk::DoublePoints(nodeCount, coordinates);
   auto kind = agsvtk::NamedArray<vtkUnsignedCharArray>("VertexKind", nodeCount);
   auto angle = agsvtk::NamedArray<vtkDoubleArray>("InteriorAngle", nodeCount);
   auto pointLoopId = agsvtk::NamedArray<vtkIdTypeArray>("LoopId", nodeCount);
@@ -302,9 +313,9 @@ void vtkConcavityMarker::Mark(vtkPolyData* input, vtkPolyData* output)
   // A `Frozen` cell array on the input loops goes on to the loops of the output, where the
   // notch diagram reads it; TargetSize and FrozenCount go on where a loop comes from one
   // input cell (-1 where it joins several: the per-segment field data has them all).
-  std::vector<double> loopFrozen;
-  std::vector<double> loopTargetSizes;
-  std::vector<double> loopFrozenCounts;
+  std::vector<double> loopFrozen(inputFrozen ? static_cast<std::size_t>(loopCount) : 0);
+  std::vector<double> loopTargetSizes(inputTargetSizes ? static_cast<std::size_t>(loopCount) : 0);
+  std::vector<double> loopFrozenCounts(inputFrozenCounts ? static_cast<std::size_t>(loopCount) : 0);
   vtkNew<vtkIdTypeArray> vertOffsets;
   vtkNew<vtkIdTypeArray> vertConnectivity;
   vertOffsets->SetNumberOfValues(markedCount + 1);
@@ -314,59 +325,67 @@ void vtkConcavityMarker::Mark(vtkPolyData* input, vtkPolyData* output)
   lineOffsets->SetNumberOfValues(loopCount + 1);
   lineConnectivity->SetNumberOfValues(nodeCount + loopCount);
 
-  vtkIdType id = 0;
-  vtkIdType vert = 0;
-  vtkIdType line = 0;
-  vtkIdType connectivity = 0;
   vertOffsets->SetValue(0, 0);
   lineOffsets->SetValue(0, 0);
-  for (const ags::MarkedFace& face : result.faces)
-  {
-    for (const ags::MarkedLoop& loop : face.loops)
-    {
-      const vtkIdType first = id;
-      const auto loopId = static_cast<vtkIdType>(loop.inputLoop);
-      for (std::size_t i = 0; i < loop.nodes.size(); ++i)
+  // GetComponent, not GetTuple1, on the input's arrays: GetTuple1 shares a buffer.
+  auto inputValue = [](vtkDataArray* array, vtkIdType cell) { return array->GetComponent(cell, 0); };
+  const std::size_t threads = ags::ThreadCount(options.threads, result.faces.size(), 1);
+  agsvtk::ForEachItemReporting(this, result.faces.size(), threads,
+    [&](std::size_t, std::size_t f, const ags::ProgressCallback&) {
+      const ags::MarkedFace& face = result.faces[f];
+      vtkIdType id = starts[f].point;
+      vtkIdType vert = starts[f].vert;
+      vtkIdType line = starts[f].line;
+      vtkIdType connectivity = id + line; // each loop before takes its nodes and one more
+      for (const ags::MarkedLoop& loop : face.loops)
       {
-        const ags::BoundaryNode& node = loop.nodes[i];
-        const ags::Vec3 p = face.frame.ToSpace(node.position);
-        points->SetPoint(id, p.x, p.y, p.z);
-        kind->SetValue(id, static_cast<unsigned char>(node.kind));
-        angle->SetValue(id, node.interiorAngle);
-        pointLoopId->SetValue(id, loopId);
-        pointFaceId->SetValue(id, face.faceId);
-        parameter->SetValue(id, boundary.ParameterOf(loop, i));
-        if (node.kind != ags::VertexKind::Boundary)
+        const vtkIdType first = id;
+        const auto loopId = static_cast<vtkIdType>(loop.inputLoop);
+        for (std::size_t i = 0; i < loop.nodes.size(); ++i)
         {
-          vertConnectivity->SetValue(vert, id);
-          cellLoopId->SetValue(vert, loopId);
-          cellFaceId->SetValue(vert, face.faceId);
-          ++vert;
-          vertOffsets->SetValue(vert, vert);
+          const ags::BoundaryNode& node = loop.nodes[i];
+          const ags::Vec3 p = face.frame.ToSpace(node.position);
+          coordinates[3 * id] = p.x;
+          coordinates[3 * id + 1] = p.y;
+          coordinates[3 * id + 2] = p.z;
+          kind->SetValue(id, static_cast<unsigned char>(node.kind));
+          angle->SetValue(id, node.interiorAngle);
+          pointLoopId->SetValue(id, loopId);
+          pointFaceId->SetValue(id, face.faceId);
+          parameter->SetValue(id, boundary.ParameterOf(loop, i));
+          if (node.kind != ags::VertexKind::Boundary)
+          {
+            vertConnectivity->SetValue(vert, id);
+            cellLoopId->SetValue(vert, loopId);
+            cellFaceId->SetValue(vert, face.faceId);
+            ++vert;
+            vertOffsets->SetValue(vert, vert);
+          }
+          lineConnectivity->SetValue(connectivity++, id++);
         }
-        lineConnectivity->SetValue(connectivity++, id++);
+        lineConnectivity->SetValue(connectivity++, first);
+        lineOffsets->SetValue(line + 1, connectivity);
+        cellLoopId->SetValue(markedCount + line, loopId);
+        cellFaceId->SetValue(markedCount + line, face.faceId);
+        const ags::InputLoop& inputLoop = loops[loop.inputLoop];
+        const auto at = static_cast<std::size_t>(line);
+        if (inputFrozen)
+        {
+          loopFrozen[at] = inputValue(inputFrozen, inputLoop.sourceCell) != 0.0 ? 1.0 : 0.0;
+        }
+        const long long cell = SingleSourceCell(inputLoop);
+        if (inputTargetSizes)
+        {
+          loopTargetSizes[at] = cell >= 0 ? inputValue(inputTargetSizes, cell) : -1.0;
+        }
+        if (inputFrozenCounts)
+        {
+          loopFrozenCounts[at] = cell >= 0 ? inputValue(inputFrozenCounts, cell) : -1.0;
+        }
+        ++line;
       }
-      lineConnectivity->SetValue(connectivity++, first);
-      lineOffsets->SetValue(++line, connectivity);
-      cellLoopId->SetValue(markedCount + line - 1, loopId);
-      cellFaceId->SetValue(markedCount + line - 1, face.faceId);
-      const ags::InputLoop& inputLoop = loops[loop.inputLoop];
-      if (inputFrozen)
-      {
-        loopFrozen.push_back(inputFrozen->GetTuple1(inputLoop.sourceCell) != 0.0 ? 1.0 : 0.0);
-      }
-      const long long cell = SingleSourceCell(inputLoop);
-      if (inputTargetSizes)
-      {
-        loopTargetSizes.push_back(cell >= 0 ? inputTargetSizes->GetTuple1(cell) : -1.0);
-      }
-      if (inputFrozenCounts)
-      {
-        loopFrozenCounts.push_back(cell >= 0 ? inputFrozenCounts->GetTuple1(cell) : -1.0);
-      }
-    }
-    this->UpdateProgress(1.0);
-  }
+    },
+    [](std::size_t) {});
   vtkNew<vtkCellArray> verts;
   verts->SetData(vertOffsets, vertConnectivity);
   vtkNew<vtkCellArray> lines;

@@ -1087,6 +1087,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
       const Curve curve(described[e].curve);
       const int count = solution.counts[e];
       std::vector<std::pair<int, double>> anchors;
+      std::vector<double> projections; // of the vertices on one node's grid line
       for (int k = 1; k < count; ++k)
       {
         const auto line = verticesOnLine.find(gridLines.Find(slots[e][static_cast<std::size_t>(k)]));
@@ -1096,7 +1097,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
         }
         // Vertices that agree (within a quarter cell) anchor the node at their mean; those
         // that do not are separate candidates, of which PlaceNodes keeps the consistent.
-        std::vector<double> projections;
+        projections.clear();
         for (std::size_t p : line->second)
         {
           projections.push_back(curve.Project(topology.points[p]));

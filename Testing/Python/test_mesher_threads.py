@@ -7,6 +7,7 @@ import unittest
 
 from vtkmodules.numpy_interface import dataset_adapter
 from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkCommonCore import vtkDoubleArray
 from vtkmodules.vtkCommonTransforms import vtkTransform
 from vtkmodules.vtkFiltersCore import vtkAppendPolyData
 
@@ -122,6 +123,29 @@ class MesherThreads(unittest.TestCase):
                 outputs, errors = run(make(), given, threads)
                 self.assertEqual(errors, [], threads)
                 assert_same_arrays(self, outputs, expected, threads)
+
+    def test_the_loops_cell_arrays_do_not_depend_on_the_threads(self):
+        # Stage 1 writes each face's loops on a thread, with the loop cell arrays it carries
+        # on from the input's Frozen, TargetSize and FrozenCount.
+        faces = vtkPolyData()
+        faces.DeepCopy(self.faces)
+        for name, value in (("Frozen", lambda c: c % 2), ("TargetSize", lambda c: 1.0 + c % 5),
+                            ("FrozenCount", lambda c: c % 4)):
+            array = vtkDoubleArray()
+            array.SetName(name)
+            for c in range(faces.GetNumberOfCells()):
+                array.InsertNextValue(value(c))
+            faces.GetCellData().AddArray(array)
+        marker = vtkConcavityMarker()
+        marker.SetElementSize(ELEMENT_SIZE)
+        expected, errors = run(marker, faces, 1)
+        self.assertEqual(errors, [])
+        for name in ("Frozen", "TargetSize", "FrozenCount"):
+            self.assertIsNotNone(expected[0].GetCellData().GetArray(name), name)
+        for threads in (2, 7):
+            outputs, errors = run(marker, faces, threads)
+            self.assertEqual(errors, [], threads)
+            assert_same_arrays(self, outputs, expected, threads)
 
     def test_submap_mesh_does_not_depend_on_the_threads(self):
         def submap():

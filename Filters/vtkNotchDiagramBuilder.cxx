@@ -155,18 +155,19 @@ std::vector<InputFace> ReadFaces(vtkPolyData* input, const InputBoundary& bounda
     throw ags::InputError("the input has no loops (line cells): give the output of the "
                           "Concavity Marker (vtkConcavityMarker)");
   }
-  const agsvtk::PointReader pointOf(input->GetPoints());
+  // Which face each loop cell belongs to, from one pass over the cells that reads only
+  // their first points; the loops' nodes are read face by face on the threads below.
   std::map<long long, std::size_t> faceIndex;
   std::vector<InputFace> faces;
-  std::vector<std::vector<ags::InputLoop>> spacePoints; // per face, per loop
-
-  auto it = vtk::TakeSmartPointer(input->GetLines()->NewIterator());
-  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  std::vector<std::vector<vtkIdType>> cellsOf; // per face, per loop: its index among the lines
+  vtkCellArray* lines = input->GetLines();
+  vtkNew<vtkIdList> cellPoints;
+  for (vtkIdType line = 0; line < lines->GetNumberOfCells(); ++line)
   {
-    const vtkIdType cellId = input->GetNumberOfVerts() + it->GetCurrentCellId();
+    const vtkIdType cellId = input->GetNumberOfVerts() + line;
     vtkIdType size;
     const vtkIdType* ids;
-    it->GetCurrentCell(size, ids);
+    lines->GetCellAtId(line, size, ids, cellPoints);
     agsvtk::CheckPointIds(cellId, size, ids, input->GetNumberOfPoints());
     if (size < 4 || ids[0] != ids[size - 1])
     {
@@ -180,7 +181,7 @@ std::vector<InputFace> ReadFaces(vtkPolyData* input, const InputBoundary& bounda
     {
       faces.emplace_back();
       faces.back().face.faceId = faceId;
-      spacePoints.emplace_back();
+      cellsOf.emplace_back();
     }
     InputFace& face = faces[inserted.first->second];
     const long long loopId = agsvtk::WholeValue(loopIds, ids[0], "point");
@@ -190,61 +191,74 @@ std::vector<InputFace> ReadFaces(vtkPolyData* input, const InputBoundary& bounda
         std::to_string(ids[0]) + ", whose LoopId " + std::to_string(loopId) +
         " is no loop: give the output of the " + StageOne);
     }
-    ags::MarkedLoop loop;
-    loop.inputLoop = static_cast<std::size_t>(loopId);
     if (boundary.parameters && !(loopId < boundary.LoopCount()))
     {
       throw ags::InputError("input cell " + std::to_string(cellId) + " has LoopId " +
         std::to_string(loopId) + ", but the InputLoopLength field data " +
         "has " + std::to_string(boundary.LoopCount()) + " loops");
     }
-    // Sized once: a staircase's loop of 2 10^5 nodes grew each buffer through 18 copies.
-    const auto nodeCount = static_cast<std::size_t>(size - 1);
-    loop.nodes.reserve(nodeCount);
-    std::vector<ags::Vec3> loopPoints;
-    loopPoints.reserve(nodeCount);
-    std::vector<double> parameters;
-    parameters.reserve(boundary.parameters ? nodeCount : 0);
-    for (vtkIdType i = 0; i + 1 < size; ++i)
-    {
-      const double kind = kinds->GetTuple1(ids[i]);
-      if (!(kind >= 0 && kind <= 6))
-      {
-        throw ags::InputError("point " + std::to_string(ids[i]) + " has VertexKind " +
-          std::to_string(kind) + ", not one of 0..6");
-      }
-      ags::BoundaryNode node;
-      node.kind = static_cast<ags::VertexKind>(static_cast<int>(kind));
-      node.interiorAngle = angles->GetTuple1(ids[i]);
-      loop.nodes.push_back(node);
-      loopPoints.push_back(pointOf(ids[i]));
-      if (boundary.parameters)
-      {
-        parameters.push_back(boundary.parameters->GetTuple1(ids[i]));
-      }
-    }
+    ags::MarkedLoop loop;
+    loop.inputLoop = static_cast<std::size_t>(loopId);
     face.face.loops.push_back(std::move(loop));
     face.loopIds.push_back(static_cast<vtkIdType>(loopId));
     face.frozen.push_back(frozen && frozen->GetTuple1(cellId) != 0.0);
-    face.parameters.push_back(std::move(parameters));
     face.loopLengths.push_back(boundary.parameters ? boundary.LoopLength(loopId) : 0.0);
-    spacePoints[inserted.first->second].push_back({ std::move(loopPoints), -1, -1 });
+    cellsOf[inserted.first->second].push_back(line);
   }
 
   // The frame comes from the face's largest loop, its outer loop; holes must run clockwise.
   // Face by face on the threads (the error reported is that of the first face that has
   // one, as on one thread): on a model of many faces, reading them is a tenth of the stage.
   const std::size_t threads = ags::ThreadCount(requestedThreads, faces.size(), FacesPerReadingThread);
-  ags::ForEachItem(faces.size(), threads, [&](std::size_t, std::size_t f) {
+  std::vector<vtkSmartPointer<vtkIdList>> cellPointsOf(threads);
+  const agsvtk::PointReader pointOf(input->GetPoints());
+  ags::ForEachItem(faces.size(), threads, [&](std::size_t thread, std::size_t f) {
     InputFace& face = faces[f];
+    if (!cellPointsOf[thread])
+    {
+      cellPointsOf[thread] = vtkSmartPointer<vtkIdList>::New();
+    }
+    // GetComponent, not GetTuple1, which writes to a buffer of the array's own.
+    std::vector<ags::InputLoop> spacePoints(cellsOf[f].size());
+    face.parameters.resize(cellsOf[f].size());
+    for (std::size_t l = 0; l < cellsOf[f].size(); ++l)
+    {
+      vtkIdType size;
+      const vtkIdType* ids;
+      lines->GetCellAtId(cellsOf[f][l], size, ids, cellPointsOf[thread]);
+      // Sized once: a staircase's loop of 2 10^5 nodes grew each buffer through 18 copies.
+      const auto nodeCount = static_cast<std::size_t>(size - 1);
+      std::vector<ags::BoundaryNode>& nodes = face.face.loops[l].nodes;
+      nodes.reserve(nodeCount);
+      spacePoints[l].points.reserve(nodeCount);
+      face.parameters[l].reserve(boundary.parameters ? nodeCount : 0);
+      for (std::size_t i = 0; i < nodeCount; ++i)
+      {
+        const double kind = kinds->GetComponent(ids[i], 0);
+        if (!(kind >= 0 && kind <= 6))
+        {
+          throw ags::InputError("point " + std::to_string(ids[i]) + " has VertexKind " +
+            agsvtk::Number(kind) + ", not one of 0..6");
+        }
+        ags::BoundaryNode node;
+        node.kind = static_cast<ags::VertexKind>(static_cast<int>(kind));
+        node.interiorAngle = angles->GetComponent(ids[i], 0);
+        nodes.push_back(node);
+        spacePoints[l].points.push_back(pointOf(ids[i]));
+        if (boundary.parameters)
+        {
+          face.parameters[l].push_back(boundary.parameters->GetComponent(ids[i], 0));
+        }
+      }
+    }
     std::size_t outer = 0;
     double outerArea = -1.0;
     std::vector<ags::Point2> planar;
-    for (std::size_t l = 0; l < spacePoints[f].size(); ++l)
+    for (std::size_t l = 0; l < spacePoints.size(); ++l)
     {
-      const ags::PlaneFrame frame = ags::FrameOfLoop(spacePoints[f][l]);
+      const ags::PlaneFrame frame = ags::FrameOfLoop(spacePoints[l]);
       planar.clear();
-      for (const ags::Vec3& p : spacePoints[f][l].points)
+      for (const ags::Vec3& p : spacePoints[l].points)
       {
         planar.push_back(frame.ToPlane(p));
       }
@@ -261,14 +275,14 @@ std::vector<InputFace> ReadFaces(vtkPolyData* input, const InputBoundary& bounda
     MoveToFront(face.frozen, outer);
     MoveToFront(face.parameters, outer);
     MoveToFront(face.loopLengths, outer);
-    MoveToFront(spacePoints[f], outer);
+    MoveToFront(spacePoints, outer);
     for (std::size_t l = 0; l < face.face.loops.size(); ++l)
     {
       ags::MarkedLoop& loop = face.face.loops[l];
       planar.clear();
       for (std::size_t i = 0; i < loop.nodes.size(); ++i)
       {
-        loop.nodes[i].position = face.face.frame.ToPlane(spacePoints[f][l].points[i]);
+        loop.nodes[i].position = face.face.frame.ToPlane(spacePoints[l].points[i]);
         planar.push_back(loop.nodes[i].position);
       }
       loop.isHole = l > 0;
@@ -804,8 +818,12 @@ void vtkNotchDiagramBuilder::BuildDiagram(vtkPolyData* input, vtkPolyData* outpu
       cellLoopIds->SetValue(cellId, part.lineLoopIds[c]);
       cellFaceIds->SetValue(cellId, faceId);
     }
+    // Freed here, on the threads: on the calling thread freeing 10,000 faces' diagrams
+    // and parts took a twentieth of the stage.
+    parts[f] = FaceOutput();
+    diagrams[f] = ags::NotchDiagram();
+    faces[f] = InputFace();
   }, [](std::size_t) {});
-  parts.clear(); // the diagram is held twice until here
   // Writing a diagram of 10^6 points (one face, one thread) takes half a second.
   if (this->CheckAbort())
   {

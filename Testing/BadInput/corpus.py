@@ -475,6 +475,8 @@ CASES = [
          stage=2, words=("LoopId",)),
     Case("stage1_face_id_nan", "stage 1's output with a FaceId of NaN",
          spoiled(1, as_doubles_with("PointData", "FaceId", math.nan)), stage=2, words=("FaceId", "whole number")),
+    Case("stage1_vertex_kind_9", "stage 1's output with a VertexKind of 9",
+         spoiled(1, as_doubles_with("PointData", "VertexKind", 9)), stage=2, words=("VertexKind", "not one of 0..6")),
     Case("stage1_without_element_size", "stage 1's output without the ElementSize field value",
          spoiled(1, remove_field_array("ElementSize")), stage=2, words=("ElementSize",)),
     Case("stage1_element_size_string", "stage 1's output with ElementSize a string array",

@@ -126,6 +126,9 @@ struct PartitionedFace
   std::exception_ptr error;
 };
 
+/// Input points each thread copies at least, so that a small input is copied on one.
+constexpr std::size_t PointsPerCopyingThread = 1 << 16;
+
 struct PartitionChecks
 {
   double cornerAngle = 0.0;
@@ -325,12 +328,23 @@ void vtkVirtualFacePartitioner::Partition(vtkPolyData* input, vtkPolyData* outpu
   // The output's sizes first, so that every array is allocated once, at its size: points
   // inserted one by one past the input's grew the points and each point array to twice
   // their size (83 MiB of the 10^6 skyline's output).
+  // Where each face's interior points, polygons and polygon point ids start in the output,
+  // so that the faces are written on the threads, each into its own ranges.
+  struct FaceStart
+  {
+    vtkIdType interiorPoint = 0;
+    vtkIdType part = 0;
+    vtkIdType polyId = 0;
+  };
+  std::vector<FaceStart> starts(partitioned.size());
   vtkIdType interiorPointCount = 0;
   vtkIdType partCount = 0;
   vtkIdType partPointCount = 0;
   std::set<long long> partitionedFaceIds;
-  for (const PartitionedFace& face : partitioned)
+  for (std::size_t f = 0; f < partitioned.size(); ++f)
   {
+    const PartitionedFace& face = partitioned[f];
+    starts[f] = { interiorPointCount, partCount, partPointCount };
     if (face.error)
     {
       std::rethrow_exception(face.error);
@@ -381,13 +395,18 @@ void vtkVirtualFacePartitioner::Partition(vtkPolyData* input, vtkPolyData* outpu
   double* coordinates = nullptr;
   const vtkSmartPointer<vtkPoints> points =
     agsvtk::DoublePoints(inputPointCount + interiorPointCount, coordinates);
-  for (vtkIdType id = 0; id < inputPointCount; ++id)
-  {
-    const ags::Vec3 p = pointOf(id);
-    coordinates[3 * id] = p.x;
-    coordinates[3 * id + 1] = p.y;
-    coordinates[3 * id + 2] = p.z;
-  }
+  const std::size_t copyingThreads =
+    ags::ThreadCount(this->NumberOfThreads, static_cast<std::size_t>(inputPointCount), PointsPerCopyingThread);
+  ags::ForEachChunk(static_cast<std::size_t>(inputPointCount), copyingThreads,
+    [&](std::size_t, std::size_t first, std::size_t last) {
+      for (auto id = static_cast<vtkIdType>(first); id < static_cast<vtkIdType>(last); ++id)
+      {
+        const ags::Vec3 p = pointOf(id);
+        coordinates[3 * id] = p.x;
+        coordinates[3 * id + 1] = p.y;
+        coordinates[3 * id + 2] = p.z;
+      }
+    });
   // The input's point data goes on; interior vertices get VertexKind 5, -1 in LoopId and
   // BoundaryParameter (they are on no loop), and no value in the input's own arrays.
   struct InteriorValue
@@ -397,6 +416,7 @@ void vtkVirtualFacePartitioner::Partition(vtkPolyData* input, vtkPolyData* outpu
     bool isFaceId;
   };
   std::vector<InteriorValue> interiorValues;
+  std::vector<std::pair<vtkDataArray*, vtkDataArray*>> copies; // each array to its input's
   vtkPointData* inputPointData = input->GetPointData();
   vtkPointData* pointData = output->GetPointData();
   for (int a = 0; a < inputPointData->GetNumberOfArrays(); ++a)
@@ -412,7 +432,7 @@ void vtkVirtualFacePartitioner::Partition(vtkPolyData* input, vtkPolyData* outpu
     copy->SetNumberOfComponents(source->GetNumberOfComponents());
     copy->CopyComponentNames(source);
     copy->SetNumberOfTuples(inputPointCount + interiorPointCount);
-    copy->InsertTuples(0, inputPointCount, 0, source);
+    copies.push_back({ copy, source });
     const int index = pointData->AddArray(copy);
     const int attribute = inputPointData->IsArrayAnAttribute(a);
     if (attribute >= 0)
@@ -426,6 +446,10 @@ void vtkVirtualFacePartitioner::Partition(vtkPolyData* input, vtkPolyData* outpu
                                                          : agsvtk::UserArrays::NoValue(copy),
       name == "FaceId" });
   }
+  // An array a thread: each copy touches only its own array and its source.
+  ags::ForEachItem(copies.size(), std::min(copyingThreads, copies.size()),
+    [&](std::size_t, std::size_t a) { copies[a].first->InsertTuples(0, inputPointCount, 0, copies[a].second); },
+    [](std::size_t) {});
 
   // The polygons and their cell data, written into arrays of their final size.
   const vtkIdType cellCount = lineCount + partCount;
@@ -445,15 +469,15 @@ void vtkVirtualFacePartitioner::Partition(vtkPolyData* input, vtkPolyData* outpu
   std::fill_n(faceIdOfCell->GetPointer(0), lineCount, -1);
   polyOffsets->SetValue(0, 0);
   // Each face's polygons take the input's own cell arrays from its outer loop.
-  std::vector<agsvtk::CellSource> faceCells;
-  vtkIdType nextPoint = inputPointCount;
-  vtkIdType part = 0; // polygons written so far
-  vtkIdType polyId = 0;
-  std::vector<double> tuple;
-  for (PartitionedFace& face : partitioned)
-  {
+  std::vector<agsvtk::CellSource> faceCells(partitioned.size());
+  const std::size_t faceThreads = ags::ThreadCount(this->NumberOfThreads, partitioned.size(), 1);
+  std::vector<std::vector<double>> tupleOf(faceThreads);
+  ags::ForEachItem(partitioned.size(), faceThreads, [&](std::size_t thread, std::size_t f) {
+    PartitionedFace& face = partitioned[f];
     const ags::VirtualTopologyResult& topology = face.topology;
     const long long faceId = face.faceId;
+    std::vector<double>& tuple = tupleOf[thread];
+    vtkIdType nextPoint = inputPointCount + starts[f].interiorPoint;
     for (std::size_t p = face.inputPointCount; p < topology.points.size(); ++p)
     {
       const ags::Vec3 q = face.frame.ToSpace(topology.points[p]);
@@ -464,12 +488,14 @@ void vtkVirtualFacePartitioner::Partition(vtkPolyData* input, vtkPolyData* outpu
       {
         tuple.assign(static_cast<std::size_t>(interior.array->GetNumberOfComponents()),
           interior.isFaceId ? static_cast<double>(faceId) : interior.value);
-        interior.array->SetTuple(nextPoint, tuple.data());
+        interior.array->SetTuple(nextPoint, tuple.data()); // distinct tuples: thread-safe
       }
       face.global.push_back(nextPoint++);
     }
-    faceCells.push_back({ lineCount + part, static_cast<vtkIdType>(face.parts.size()),
-      agsvtk::CellSource::From::InputCell, face.outerCell });
+    vtkIdType part = starts[f].part;
+    faceCells[f] = { lineCount + part, static_cast<vtkIdType>(face.parts.size()),
+      agsvtk::CellSource::From::InputCell, face.outerCell };
+    vtkIdType polyId = starts[f].polyId;
     for (std::size_t p = 0; p < face.parts.size(); ++p)
     {
       const ags::VirtualFace& virtualFace = topology.faces[p];
@@ -488,7 +514,7 @@ void vtkVirtualFacePartitioner::Partition(vtkPolyData* input, vtkPolyData* outpu
       ++part;
     }
     face = PartitionedFace(); // freed as soon as written
-  }
+  }, [](std::size_t) {});
 
   output->SetPoints(points);
   vtkNew<vtkCellArray> polys;

@@ -164,7 +164,8 @@ struct InputBoundary
 };
 
 InputBoundary RecordInputBoundary(const std::vector<ags::InputLoop>& loops,
-  const ags::ConcavityResult& result, vtkDataArray* targetSizes, vtkDataArray* frozenCounts)
+  const ags::ConcavityResult& result, vtkDataArray* targetSizes, vtkDataArray* frozenCounts,
+  std::size_t threads)
 {
   std::vector<const ags::MarkedLoop*> marked(loops.size(), nullptr);
   for (const ags::MarkedFace& face : result.faces)
@@ -174,24 +175,29 @@ InputBoundary RecordInputBoundary(const std::vector<ags::InputLoop>& loops,
       marked[loop.inputLoop] = &loop;
     }
   }
-  std::size_t pointCount = 0;
-  for (const ags::InputLoop& loop : loops)
-  {
-    pointCount += loop.points.size();
-  }
   InputBoundary boundary;
-  boundary.points.reserve(3 * pointCount);
-  boundary.pointIds.reserve(pointCount);
-  boundary.targetSizes.reserve(pointCount);
-  boundary.edgeIds.reserve(pointCount);
-  boundary.frozenCounts.reserve(pointCount);
-  boundary.arclengths.resize(loops.size());
-  std::vector<ags::Vec3> ordered;
+  boundary.offsets.resize(loops.size() + 1, 0);
   for (std::size_t l = 0; l < loops.size(); ++l)
   {
+    boundary.offsets[l + 1] = boundary.offsets[l] + static_cast<vtkIdType>(loops[l].points.size());
+  }
+  const auto pointCount = static_cast<std::size_t>(boundary.offsets.back());
+  boundary.points.resize(3 * pointCount);
+  boundary.pointIds.resize(pointCount);
+  boundary.targetSizes.resize(pointCount);
+  boundary.edgeIds.resize(pointCount);
+  boundary.frozenCounts.resize(pointCount);
+  boundary.arclengths.resize(loops.size());
+  boundary.lengths.resize(loops.size());
+  // Loop by loop on the threads, each into its own range; GetComponent, not GetTuple1,
+  // which writes to a buffer of the array's own.
+  std::vector<std::vector<ags::Vec3>> orderedOf(threads);
+  ags::ForEachItem(loops.size(), threads, [&](std::size_t thread, std::size_t l) {
     const ags::InputLoop& input = loops[l];
     const ags::MarkedLoop& loop = *marked[l]; // BuildFaces puts every loop in a face
     const std::size_t m = input.points.size();
+    const auto first = static_cast<std::size_t>(boundary.offsets[l]);
+    std::vector<ags::Vec3>& ordered = orderedOf[thread];
     ordered.clear();
     for (std::size_t k = 0; k < m; ++k)
     {
@@ -201,18 +207,20 @@ InputBoundary RecordInputBoundary(const std::vector<ags::InputLoop>& loops,
       const std::size_t segment = loop.reversedInput ? (point + m - 1) % m : point;
       const ags::Vec3& p = input.points[point];
       ordered.push_back(p);
-      boundary.points.insert(boundary.points.end(), { p.x, p.y, p.z });
-      boundary.pointIds.push_back(static_cast<vtkIdType>(input.pointIds[point]));
+      const std::size_t at = first + k;
+      boundary.points[3 * at] = p.x;
+      boundary.points[3 * at + 1] = p.y;
+      boundary.points[3 * at + 2] = p.z;
+      boundary.pointIds[at] = static_cast<vtkIdType>(input.pointIds[point]);
       const long long cell = input.SegmentCell(segment);
-      boundary.edgeIds.push_back(static_cast<vtkIdType>(cell));
-      boundary.targetSizes.push_back(targetSizes ? targetSizes->GetTuple1(cell) : 0.0);
-      boundary.frozenCounts.push_back(
-        frozenCounts ? static_cast<vtkIdType>(frozenCounts->GetTuple1(cell)) : 0);
+      boundary.edgeIds[at] = static_cast<vtkIdType>(cell);
+      boundary.targetSizes[at] = targetSizes ? targetSizes->GetComponent(cell, 0) : 0.0;
+      boundary.frozenCounts[at] =
+        frozenCounts ? static_cast<vtkIdType>(frozenCounts->GetComponent(cell, 0)) : 0;
     }
     boundary.arclengths[l] = agsvtk::ClosedArclengths(ordered);
-    boundary.lengths.push_back(boundary.arclengths[l].back());
-    boundary.offsets.push_back(boundary.offsets.back() + static_cast<vtkIdType>(m));
-  }
+    boundary.lengths[l] = boundary.arclengths[l].back();
+  }, [](std::size_t) {});
   return boundary;
 }
 
@@ -258,11 +266,11 @@ void vtkConcavityMarker::Mark(vtkPolyData* input, vtkPolyData* output)
   vtkDataArray* inputFrozenCounts = input->GetCellData()->GetArray("FrozenCount");
   ags::CheckOptions(options);
   vtkDataArray* faceIds = agsvtk::SizedArray(input, agsvtk::Association::Cells, "FaceId");
-  const std::vector<ags::InputLoop> loops = ReadLoops(input, faceIds);
+  std::vector<ags::InputLoop> loops = ReadLoops(input, faceIds);
   // Building the faces (validation) and marking take about as long as each other.
-  const std::vector<ags::Face> faces =
-    ags::BuildFaces(loops, faceIds != nullptr, agsvtk::ItemProgress(this, 0, 2));
-  const ags::ConcavityResult result = ags::MarkConcavity(faces, options, agsvtk::ItemProgress(this, 1, 2));
+  std::vector<ags::Face> faces =
+    ags::BuildFaces(loops, faceIds != nullptr, agsvtk::ItemProgress(this, 0, 2), options.threads);
+  ags::ConcavityResult result = ags::MarkConcavity(faces, options, agsvtk::ItemProgress(this, 1, 2));
 
   // Where each face's points, vertex cells and loops start in the output, so that the
   // faces are written on the threads, each into its own ranges.
@@ -298,8 +306,8 @@ void vtkConcavityMarker::Mark(vtkPolyData* input, vtkPolyData* output)
   auto pointLoopId = agsvtk::NamedArray<vtkIdTypeArray>("LoopId", nodeCount);
   auto pointFaceId = agsvtk::NamedArray<vtkIdTypeArray>("FaceId", nodeCount);
   auto parameter = agsvtk::NamedArray<vtkDoubleArray>("BoundaryParameter", nodeCount);
-  const InputBoundary boundary =
-    RecordInputBoundary(loops, result, inputTargetSizes, inputFrozenCounts);
+  const std::size_t threads = ags::ThreadCount(options.threads, result.faces.size(), 1);
+  InputBoundary boundary = RecordInputBoundary(loops, result, inputTargetSizes, inputFrozenCounts, threads);
   // Marking, recording and writing a 10^6-vertex face take some 0.1-0.2 s each.
   if (this->CheckAbort())
   {
@@ -329,7 +337,6 @@ void vtkConcavityMarker::Mark(vtkPolyData* input, vtkPolyData* output)
   lineOffsets->SetValue(0, 0);
   // GetComponent, not GetTuple1, on the input's arrays: GetTuple1 shares a buffer.
   auto inputValue = [](vtkDataArray* array, vtkIdType cell) { return array->GetComponent(cell, 0); };
-  const std::size_t threads = ags::ThreadCount(options.threads, result.faces.size(), 1);
   agsvtk::ForEachItemReporting(this, result.faces.size(), threads,
     [&](std::size_t, std::size_t f, const ags::ProgressCallback&) {
       const ags::MarkedFace& face = result.faces[f];
@@ -384,6 +391,15 @@ void vtkConcavityMarker::Mark(vtkPolyData* input, vtkPolyData* output)
         }
         ++line;
       }
+      // Freed here, on the threads: on the calling thread freeing 10,000 faces took a
+      // quarter of the stage's serial time.
+      for (const ags::MarkedLoop& loop : face.loops)
+      {
+        loops[loop.inputLoop] = ags::InputLoop();
+        boundary.arclengths[loop.inputLoop] = std::vector<double>();
+      }
+      faces[f] = ags::Face();
+      result.faces[f] = ags::MarkedFace();
     },
     [](std::size_t) {});
   vtkNew<vtkCellArray> verts;

@@ -3,6 +3,7 @@
 
 #include "InputError.h"
 #include "LoopNesting.h"
+#include "Threads.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/box_intersection_d.h>
@@ -39,6 +40,8 @@ constexpr double ParallelTolerance = 1e-6;  // sine of the angle between plane n
 // them squared lengths in the later stages underflow or overflow double precision.
 constexpr double SmallestLoopSize = 1e-100;
 constexpr double LargestLoopSize = 1e100;
+/// Loops each thread takes at least: a few small loops are checked on one.
+constexpr std::size_t LoopsPerThread = 64;
 
 std::string Describe(const Vec3& p)
 {
@@ -627,18 +630,22 @@ double TwiceSignedArea(const std::vector<Point2>& points)
   return twiceArea;
 }
 
-std::vector<Face> BuildFaces(
-  const std::vector<InputLoop>& loops, bool groupByFaceId, const ProgressCallback& progress)
+std::vector<Face> BuildFaces(const std::vector<InputLoop>& loops, bool groupByFaceId,
+  const ProgressCallback& progress, unsigned threads)
 {
   if (loops.empty())
   {
     throw InputError("the input has no loops: give closed polylines or polygon cells");
   }
+  // Each chunk stops at its first bad loop, so the error is the first a loop-by-loop pass meets.
+  const std::size_t loopThreads = ThreadCount(threads, loops.size(), LoopsPerThread);
   std::vector<LoopShape> shapes(loops.size());
-  for (std::size_t i = 0; i < loops.size(); ++i)
-  {
-    shapes[i] = CheckLoop(loops[i], i);
-  }
+  ForEachChunk(loops.size(), loopThreads, [&](std::size_t, std::size_t first, std::size_t last) {
+    for (std::size_t i = first; i < last; ++i)
+    {
+      shapes[i] = CheckLoop(loops[i], i);
+    }
+  });
   ReportProgress(progress, 0.2);
 
   std::vector<std::size_t> bySize(loops.size());
@@ -699,16 +706,19 @@ std::vector<Face> BuildFaces(
     const Cluster& cluster = clusters[c];
     const std::vector<std::size_t>& members = cluster.members;
     std::vector<CGAL::Bbox_2> bounds(members.size());
-    for (std::size_t m = 0; m < members.size(); ++m)
-    {
-      std::vector<Point2>& pts = planar[members[m]];
-      pts.reserve(loops[members[m]].points.size());
-      for (const Vec3& p : loops[members[m]].points)
-      {
-        pts.push_back(cluster.frame.ToPlane(p));
-      }
-      bounds[m] = BoundingBox(pts);
-    }
+    ForEachChunk(members.size(), ThreadCount(threads, members.size(), LoopsPerThread),
+      [&](std::size_t, std::size_t first, std::size_t last) {
+        for (std::size_t m = first; m < last; ++m)
+        {
+          std::vector<Point2>& pts = planar[members[m]];
+          pts.reserve(loops[members[m]].points.size());
+          for (const Vec3& p : loops[members[m]].points)
+          {
+            pts.push_back(cluster.frame.ToPlane(p));
+          }
+          bounds[m] = BoundingBox(pts);
+        }
+      });
     const BoxOverlaps overlaps(bounds);
     CheckCrossings(loops, members, planar, cluster.frame, overlaps);
 
@@ -790,13 +800,12 @@ std::vector<Face> BuildFaces(
   // Faces in the order of their outer loops in the input, holes in input order.
   std::stable_sort(drafts.begin(), drafts.end(),
     [](const FaceDraft& a, const FaceDraft& b) { return a.outer < b.outer; });
-  std::vector<Face> faces;
-  faces.reserve(drafts.size());
-  for (FaceDraft& draft : drafts)
-  {
+  std::vector<Face> faces(drafts.size());
+  ForEachItem(drafts.size(), ThreadCount(threads, drafts.size(), LoopsPerThread), [&](std::size_t, std::size_t d) {
+    FaceDraft& draft = drafts[d];
     std::sort(draft.holes.begin(), draft.holes.end());
-    Face face;
-    face.faceId = groupByFaceId ? loops[draft.outer].faceId : static_cast<long long>(faces.size());
+    Face& face = faces[d];
+    face.faceId = groupByFaceId ? loops[draft.outer].faceId : static_cast<long long>(d);
     face.frame = *draft.frame;
     auto addLoop = [&](std::size_t index, bool isHole) {
       FaceLoop loop{ index, isHole, std::move(planar[index]) };
@@ -814,8 +823,7 @@ std::vector<Face> BuildFaces(
     {
       addLoop(hole, true);
     }
-    faces.push_back(std::move(face));
-  }
+  }, [](std::size_t) {});
   return faces;
 }
 

@@ -92,9 +92,10 @@ struct Face
 
 /// Validates the loops and groups them into faces. When `groupByFaceId` is set, each
 /// InputLoop::faceId names its face (the largest loop of a face is its outer loop);
-/// otherwise faces follow from containment among coplanar loops.
+/// otherwise faces follow from containment among coplanar loops. The loops are checked and
+/// measured on up to `threads` threads (0: one per core); the result does not depend on it.
 std::vector<Face> BuildFaces(const std::vector<InputLoop>& loops, bool groupByFaceId,
-  const ProgressCallback& progress = {});
+  const ProgressCallback& progress = {}, unsigned threads = 1);
 
 /// The frame of one validated loop's plane: the loop runs counter-clockwise around its
 /// normal. Throws InputError as BuildFaces does for a bad loop.

@@ -243,6 +243,71 @@ TEST(FaceGrouping, FaceIdsKeepNestedOuterLoopsApart)
   EXPECT_EQ(faces[1].loops.size(), 1u);
 }
 
+/// 300 plates side by side, every third with a hole, some given clockwise: enough loops
+/// that BuildFaces checks them on several threads.
+std::vector<ags::InputLoop> ManyPlates()
+{
+  std::vector<Outline> outlines;
+  for (int i = 0; i < 300; ++i)
+  {
+    const double x = 20.0 * i;
+    outlines.push_back(i % 2 ? Reversed(Rectangle(x, 0, x + 10, 10)) : Rectangle(x, 0, x + 10, 10));
+    if (i % 3 == 0)
+    {
+      outlines.push_back(Rectangle(x + 2, 2, x + 5, 5));
+    }
+  }
+  return Loops(outlines);
+}
+
+TEST(FaceGrouping, FacesDoNotDependOnTheThreads)
+{
+  const std::vector<ags::InputLoop> loops = ManyPlates();
+  const std::vector<Face> one = ags::BuildFaces(loops, false, {}, 1);
+  ASSERT_EQ(one.size(), 300u);
+  for (unsigned threads : { 2u, 7u })
+  {
+    const std::vector<Face> many = ags::BuildFaces(loops, false, {}, threads);
+    ASSERT_EQ(many.size(), one.size()) << threads << " threads";
+    for (std::size_t f = 0; f < one.size(); ++f)
+    {
+      EXPECT_EQ(many[f].faceId, one[f].faceId);
+      ASSERT_EQ(many[f].loops.size(), one[f].loops.size()) << "face " << f;
+      for (std::size_t l = 0; l < one[f].loops.size(); ++l)
+      {
+        EXPECT_EQ(many[f].loops[l].inputLoop, one[f].loops[l].inputLoop);
+        EXPECT_EQ(many[f].loops[l].reversed, one[f].loops[l].reversed);
+        const std::vector<ags::Point2>& a = many[f].loops[l].points;
+        const std::vector<ags::Point2>& b = one[f].loops[l].points;
+        EXPECT_TRUE(std::equal(a.begin(), a.end(), b.begin(), b.end(),
+          [](ags::Point2 p, ags::Point2 q) { return p.x == q.x && p.y == q.y; }))
+          << "face " << f << ", loop " << l;
+      }
+    }
+  }
+}
+
+TEST(FaceGrouping, TheErrorIsThatOfTheFirstBadLoopOnAnyNumberOfThreads)
+{
+  std::vector<ags::InputLoop> loops = ManyPlates();
+  // Two bad loops far apart (in different threads' chunks): the first is reported.
+  loops[40].points[1] = loops[40].points[0];
+  loops[350].points[2].x = std::nan("");
+  for (unsigned threads : { 1u, 2u, 7u })
+  {
+    try
+    {
+      ags::BuildFaces(loops, false, {}, threads);
+      ADD_FAILURE() << "no error on " << threads << " threads";
+    }
+    catch (const ags::InputError& error)
+    {
+      EXPECT_NE(std::string(error.what()).find("loop 40"), std::string::npos) << error.what();
+      EXPECT_NE(std::string(error.what()).find("duplicate consecutive points"), std::string::npos) << error.what();
+    }
+  }
+}
+
 TEST(CharacteristicLength, OfALoopEqualsThatOfItsPointsOnSimplePolygons)
 {
   // The linear hull of a simple polygon (Melkman's) against CGAL's of its points, bit for

@@ -2,6 +2,7 @@
 #include "PatchSplits.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <optional>
 
@@ -198,28 +199,48 @@ bool IntoFace(const PatchSplit& split, const std::vector<std::size_t>& cycle, st
   return toRay > 1e-6 && toRay < wedge - 1e-6;
 }
 
+/// Where a and b are consecutive in the cycle: the position of the first of them, or n.
+std::size_t SegmentIn(const std::vector<std::size_t>& cycle, std::size_t a, std::size_t b)
+{
+  const std::size_t n = cycle.size();
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    const std::size_t u = cycle[k];
+    const std::size_t v = cycle[(k + 1) % n];
+    if ((u == a && v == b) || (u == b && v == a))
+    {
+      return k;
+    }
+  }
+  return n;
+}
+
 /// Puts point p into every cycle between a and b, where they are consecutive.
 void InsertBetween(PatchSplit& split, std::size_t a, std::size_t b, std::size_t p)
 {
   for (std::vector<std::size_t>& cycle : split.cycles)
   {
-    const std::size_t n = cycle.size();
-    for (std::size_t k = 0; k < n; ++k)
+    const std::size_t k = SegmentIn(cycle, a, b);
+    if (k < cycle.size())
     {
-      const std::size_t u = cycle[k];
-      const std::size_t v = cycle[(k + 1) % n];
-      if ((u == a && v == b) || (u == b && v == a))
-      {
-        cycle.insert(cycle.begin() + static_cast<std::ptrdiff_t>(k) + 1, p);
-        break;
-      }
+      cycle.insert(cycle.begin() + static_cast<std::ptrdiff_t>(k) + 1, p);
     }
   }
 }
 
+/// Whether a cut may end on a segment between its face and another: the other face then
+/// gets the cut's end as a vertex.
+enum class EndsBetweenFaces
+{
+  Allowed,
+  Refused
+};
+
 /// Casts the ray from point `vertex` along `direction` in whichever cycle it enters, and
-/// cuts that cycle in two along it. Returns false where it meets no boundary far enough.
-bool Cut(PatchSplit& split, std::size_t vertex, Point2 direction, double snapDistance)
+/// cuts that cycle in two along it. Returns false where it meets no boundary far enough,
+/// or where it would end between faces and `between` refuses that.
+bool Cut(PatchSplit& split, std::size_t vertex, Point2 direction, double snapDistance,
+  EndsBetweenFaces between = EndsBetweenFaces::Allowed)
 {
   for (std::size_t c = 0; c < split.cycles.size(); ++c)
   {
@@ -253,6 +274,14 @@ bool Cut(PatchSplit& split, std::size_t vertex, Point2 direction, double snapDis
       const double reach = split.vertexHint[p] ? snapDistance : 1e-9 * snapDistance;
       return Length(where - split.points[p]) <= reach;
     };
+    // Refused, the end must be a vertex already where the segment lies between faces.
+    const bool betweenFaces = std::any_of(split.cycles.begin(), split.cycles.end(),
+      [&](const std::vector<std::size_t>& other) { return &other != &cycle && SegmentIn(other, a, b) < other.size(); });
+    if (between == EndsBetweenFaces::Refused && betweenFaces &&
+      !((split.vertexHint[a] && snapsTo(a)) || (split.vertexHint[b] && snapsTo(b))))
+    {
+      return false;
+    }
     std::size_t target;
     if (snapsTo(a))
     {
@@ -504,6 +533,107 @@ PatchSplit SplitConcaveBends(std::vector<Point2> points, std::vector<bool> verte
     Cut(split, vertex, -1.0 * bend->after, snapDistance);
   }
   return split;
+}
+
+void SplitAtKinks(PatchSplit& split, double mildest, double sharpest, double minimumRun, double snapDistance)
+{
+  // Whether the boundary runs straight from position i of the cycle for minimumRun, in
+  // direction `step` (+1 or -1), up to its next vertex; the run's direction.
+  auto straightRun = [&](const std::vector<std::size_t>& cycle, std::size_t i, int step) -> std::optional<Point2> {
+    const std::size_t n = cycle.size();
+    const Point2 from = split.points[cycle[i]];
+    std::size_t k = i;
+    Point2 direction{ 0.0, 0.0 };
+    for (std::size_t walked = 0; walked < n; ++walked)
+    {
+      k = (k + n + static_cast<std::size_t>(step)) % n;
+      const Point2 here = split.points[cycle[k]] - from;
+      if (Length(direction) == 0.0)
+      {
+        direction = here;
+      }
+      else if (std::fabs(Degrees(std::atan2(Cross(direction, here), Dot(direction, here)))) > StraightTolerance)
+      {
+        return std::nullopt;
+      }
+      if (Length(here) >= minimumRun)
+      {
+        return direction;
+      }
+      if (split.vertexHint[cycle[k]])
+      {
+        return std::nullopt;
+      }
+    }
+    return std::nullopt;
+  };
+  // A direction is square to the face where it runs along or across pieces of the cycle,
+  // minimumRun long together, off the lines of the kink's own runs.
+  const double tolerance = std::sin(StraightTolerance * Pi / 180.0);
+  auto squareToFace = [&](const std::vector<std::size_t>& cycle, std::size_t at, Point2 d,
+                        const std::array<Point2, 2>& runs) {
+    const std::size_t n = cycle.size();
+    const Point2 kink = split.points[cycle[at]];
+    auto sine = [](Point2 a, Point2 b) { return std::fabs(Cross(a, b)) / (Length(a) * Length(b)); };
+    double square = 0.0;
+    for (std::size_t k = 0; k < n; ++k)
+    {
+      const Point2 start = split.points[cycle[k]];
+      const Point2 segment = split.points[cycle[(k + 1) % n]] - start;
+      if (Length(segment) == 0.0)
+      {
+        continue;
+      }
+      const bool onARun = std::any_of(runs.begin(), runs.end(), [&](Point2 run) {
+        return sine(run, segment) <= tolerance && std::fabs(Cross(run, start - kink)) <= tolerance * minimumRun * Length(run);
+      });
+      const double cosine = std::fabs(Dot(d, segment)) / (Length(d) * Length(segment));
+      if (!onARun && (sine(d, segment) <= tolerance || cosine <= tolerance))
+      {
+        square += Length(segment);
+      }
+    }
+    return square >= minimumRun;
+  };
+  struct Kink
+  {
+    std::size_t vertex;
+    Point2 direction;
+  };
+  std::vector<Kink> kinks;
+  for (const std::vector<std::size_t>& cycle : split.cycles)
+  {
+    for (std::size_t i = 0; i < cycle.size(); ++i)
+    {
+      const double turn = 180.0 - InteriorAngle(split.points, cycle, i);
+      if (!split.vertexHint[cycle[i]] || turn < mildest || turn > sharpest)
+      {
+        continue;
+      }
+      const std::optional<Point2> back = straightRun(cycle, i, -1);
+      const std::optional<Point2> ahead = straightRun(cycle, i, 1);
+      if (!back || !ahead)
+      {
+        continue;
+      }
+      // Square to the run coming in or to the run going on, into the face (on the left of
+      // the counter-clockwise cycle): whichever is square to the rest of the face.
+      const Point2 in = -1.0 * *back;
+      const Point2 acrossIn{ -in.y, in.x };
+      const Point2 acrossOn{ -ahead->y, ahead->x };
+      const bool alongIn = squareToFace(cycle, i, acrossIn, { in, *ahead });
+      const bool alongOn = squareToFace(cycle, i, acrossOn, { in, *ahead });
+      if (alongIn != alongOn)
+      {
+        kinks.push_back({ cycle[i], alongIn ? acrossIn : acrossOn });
+      }
+    }
+  }
+  for (const Kink& kink : kinks)
+  {
+    // A cut that ended on another face would give it a vertex, and its counts to the chain of maps beside.
+    Cut(split, kink.vertex, kink.direction, snapDistance, EndsBetweenFaces::Refused);
+  }
 }
 
 void MarkConvexBends(PatchSplit& split, double minimumTurn)

@@ -39,6 +39,13 @@ struct PatchSplit
 PatchSplit SplitConcaveBends(std::vector<Point2> points, std::vector<bool> vertexHint,
   std::vector<std::vector<std::size_t>> cycles, double minimumTurn, double snapDistance);
 
+/// Splits faces at their kinks: vertices where the boundary, straight for `minimumRun` on
+/// both sides, turns towards the face by `mildest` to `sharpest` degrees (a map's side
+/// bent there, v_notch's tip). Linear interpolation leans every grid line of a map with a
+/// bent side; cut along the grid line through the kink, square to one of its runs (the one
+/// square to a long straight piece elsewhere in the face, where only one is), the face falls into a
+/// block that stays square and one whose lines a parallel side can keep straight.
+void SplitAtKinks(PatchSplit& split, double mildest, double sharpest, double minimumRun, double snapDistance);
 /// Makes the middle of every convex bend that turns by `minimumTurn` degrees or more a
 /// vertex (and of each half of a bend that turns by twice that, and so on): a fillet that
 /// stage 1 found mild at the element size is a corner of the face at the mesh's scale,

@@ -100,6 +100,10 @@ private:
 /// How much a primitive's spoke count matters beside an edge's.
 constexpr double SpokeImportance = 1.0;
 
+/// Kinks of a map's side that SplitAtKinks cuts (degrees the boundary turns by): milder
+/// ones lean a map's lines by little; sharper ones are corners.
+constexpr double KinkMildest = 12.0;
+constexpr double KinkSharpest = 35.0;
 /// A face with fewer than three corners below this (degrees) becomes an O-grid.
 constexpr double RoundFaceCornerAngle = 150.0;
 /// Edges (or faces) between progress reports (and abort checks) in the loops over them.
@@ -480,6 +484,141 @@ std::vector<double> PlaceNodes(const Curve& curve, int count, const EdgeDescript
   return positions;
 }
 
+/// Grid lines that lean by more than this (degrees) from square to the side they start
+/// from are straightened where a boundary edge lets them.
+constexpr double StraightLineLean = 1.0;
+/// A foot counts as straight across where the line to it is square to the side it starts
+/// from within this (degrees).
+constexpr double SquareFootTolerance = 2.0;
+/// Straightened lines leave every cell of their edge at least this share of its size.
+constexpr double StraightenedCellShare = 0.6;
+
+/// Where a map's side lies parallel to the opposite one, linear interpolation between two
+/// sides of different lengths leans all its grid lines (a trapezoid with one slanted side,
+/// v_notch's upper halves); only the cells beside the slanted side need to. So each
+/// interior node of a boundary edge (free to slide: its own face is the only one it shapes)
+/// whose grid line leans moves to the foot of the line's node on the opposite side, where
+/// that foot is straight across and every cell keeps its share of the edge's size, when
+/// the nodes that can do so follow one another from an end of the edge; the nodes beyond
+/// are spaced by size. Edges with vertex anchors keep their nodes, and so
+/// does a node whose opposite node may slide too (neither side is the one to follow), and
+/// so do sides that are not straight or not parallel. Lines square already (every
+/// rectilinear face's) are not touched.
+void StraightenAcrossParallelSides(const SubmapTopology& topology, const std::vector<int>& counts,
+  const std::vector<EdgeDescription>& described, const std::vector<bool>& anchored,
+  const EdgeNodeIds& edgeNodes, std::vector<Point2>& nodes)
+{
+  // Per node of a side (as SideIds lists them): its edge and its index along the edge.
+  auto placesOf = [&](const std::vector<EdgeUse>& uses) {
+    std::vector<std::pair<std::size_t, int>> places;
+    for (const EdgeUse& use : uses)
+    {
+      const int count = counts[use.edge];
+      for (int i = places.empty() ? 0 : 1; i <= count; ++i)
+      {
+        places.emplace_back(use.edge, use.forward ? i : count - i);
+      }
+    }
+    return places;
+  };
+  auto slides = [&](const std::pair<std::size_t, int>& place) {
+    const auto& [e, i] = place;
+    return topology.edges[e].useCount == 1 && !anchored[e] && i > 0 && i < counts[e];
+  };
+  struct Target
+  {
+    int index;    ///< of the node along its edge
+    Point2 to;    ///< the opposite node on its grid line
+    Point2 along; ///< the opposite side's direction there
+  };
+  std::vector<std::vector<Target>> targets(topology.edges.size());
+  const double leaning = std::sin(StraightLineLean * Pi / 180.0);
+  const double square = std::sin(SquareFootTolerance * Pi / 180.0);
+  auto sineBetween = [](Point2 a, Point2 b) { return std::fabs(Cross(a, b)) / (Length(a) * Length(b)); };
+  // Whether a side's nodes lie on the line through its ends (to rounding).
+  auto straight = [&](const std::vector<std::size_t>& ids) {
+    const Point2 from = nodes[ids.front()];
+    const Point2 chord = nodes[ids.back()] - from;
+    return std::all_of(ids.begin(), ids.end(),
+      [&](std::size_t id) { return std::fabs(Cross(chord, nodes[id] - from)) <= 1e-9 * Dot(chord, chord); });
+  };
+  for (const TopologyFace& face : topology.faces)
+  {
+    if (face.type != PatchType::Map)
+    {
+      continue;
+    }
+    for (std::size_t j = 0; j < 4; ++j)
+    {
+      const std::vector<EdgeUse> uses = SideUses(face, j);
+      const std::vector<EdgeUse> oppositeUses = SideUses(face, (j + 2) % 4);
+      const auto places = placesOf(uses);
+      const auto oppositePlaces = placesOf(oppositeUses);
+      const std::vector<std::size_t> side = SideIds(edgeNodes, uses);
+      const std::vector<std::size_t> opposite = SideIds(edgeNodes, oppositeUses);
+      const std::size_t n = side.size();
+      if (!straight(side) || !straight(opposite) ||
+        sineBetween(nodes[side.back()] - nodes[side.front()], nodes[opposite.front()] - nodes[opposite.back()]) > square)
+      {
+        continue; // only a straight side follows a straight, parallel one
+      }
+      for (std::size_t k = 1; k + 1 < n; ++k)
+      {
+        const std::size_t o = n - 1 - k;
+        if (!slides(places[k]) || slides(oppositePlaces[o]))
+        {
+          continue;
+        }
+        const Point2 across = nodes[side[k]] - nodes[opposite[o]];
+        const Point2 along = nodes[opposite[o - 1]] - nodes[opposite[o + 1]];
+        if (std::fabs(Dot(across, along)) > leaning * Length(across) * Length(along))
+        {
+          targets[places[k].first].push_back({ places[k].second, nodes[opposite[o]], along });
+        }
+      }
+    }
+  }
+  for (std::size_t e = 0; e < targets.size(); ++e)
+  {
+    if (targets[e].empty())
+    {
+      continue;
+    }
+    const Curve curve(described[e].curve);
+    const int count = counts[e];
+    const double length = curve.Length();
+    const double least = StraightenedCellShare * std::min(described[e].startSize, described[e].endSize);
+    std::sort(targets[e].begin(), targets[e].end(), [](const Target& a, const Target& b) { return a.index < b.index; });
+    std::vector<std::pair<int, double>> feet;
+    std::pair<int, double> last{ 0, 0.0 };
+    for (const Target& target : targets[e])
+    {
+      const double s = curve.Project(target.to);
+      const Point2 foot = curve.Evaluate(s) - target.to;
+      const bool straight = std::fabs(Dot(foot, target.along)) <= square * Length(foot) * Length(target.along);
+      if (straight && s - last.second >= (target.index - last.first) * least &&
+        length - s >= (count - target.index) * least)
+      {
+        last = { target.index, s };
+        feet.push_back(last);
+      }
+    }
+    // Lines straight from one end of the edge on, one after another, the leaning ones left
+    // beside the slant; feet here and there would lean the lines between them instead.
+    const bool fromAnEnd = !feet.empty() && feet.back().first - feet.front().first + 1 == static_cast<int>(feet.size()) &&
+      (feet.front().first == 1 || feet.back().first == count - 1);
+    if (!fromAnEnd)
+    {
+      continue;
+    }
+    const std::vector<double> positions = PlaceNodes(curve, count, described[e], feet);
+    for (int k = 1; k < count; ++k)
+    {
+      nodes[edgeNodes[e][static_cast<std::size_t>(k)]] = curve.Evaluate(positions[static_cast<std::size_t>(k)]);
+    }
+  }
+}
+
 /// The centre of the circle inscribed in the triangle abc.
 Point2 Incentre(Point2 a, Point2 b, Point2 c)
 {
@@ -788,6 +927,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
     points, vertexHint, cycles, options.bendTurn, 0.3 * options.elementSize);
   const DestroyedApartOnThrow<PatchSplit> splitOnAbort(split);
   MarkConvexBends(split, options.bendTurn);
+  SplitAtKinks(split, KinkMildest, KinkSharpest, options.elementSize, 0.3 * options.elementSize);
   ReportProgress(progress, 0.02);
   SplitRoundFaces(split, RoundFaceCornerAngle);
   ReportProgress(progress, 0.025);
@@ -1080,6 +1220,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
     }
     EdgeNodeIds edgeNodes(edgeCount);
     const DestroyedApartOnThrow<EdgeNodeIds> edgeNodesOnAbort(edgeNodes);
+    std::vector<bool> anchored(edgeCount, false);
     const LoopProgress placeProgress(progress, edgeCount, 0.25, 0.3, EdgesPerReport);
     for (std::size_t e = 0; e < edgeCount; ++e)
     {
@@ -1114,6 +1255,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
           anchors.emplace_back(k, s);
         }
       }
+      anchored[e] = !anchors.empty();
       const std::vector<double> positions = PlaceNodes(curve, count, described[e], anchors);
       const bool boundary = topology.edges[e].useCount == 1;
       std::vector<std::size_t>& ids = edgeNodes[e];
@@ -1133,6 +1275,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
       }
       mesh.edges.push_back({ ids.front(), ids.back(), curve.Length(), setup.problem.variables[e].target, count });
     }
+    StraightenAcrossParallelSides(topology, solution.counts, described, anchored, edgeNodes, mesh.nodes);
     mesh.seconds.placement = clock.Lap();
     ReportProgress(progress, 0.3);
 

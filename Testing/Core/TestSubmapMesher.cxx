@@ -269,6 +269,81 @@ TEST(MarkConvexBends, AFilletTurningARightAngleGetsAVertexAtItsMiddle)
   EXPECT_EQ(unchanged.vertexHint, vertex);
 }
 
+/// v_notch's left half: a rectangle 40 x 25 under a trapezoid whose right side slants from
+/// the notch's tip (40, 25) to (30, 50): one face, its right side bent at the tip by 21.8
+/// degrees.
+struct BentSideFace
+{
+  std::vector<Point2> points{ { 0, 0 }, { 40, 0 }, { 40, 25 }, { 30, 50 }, { 0, 50 } };
+  std::vector<bool> vertices = std::vector<bool>(5, true);
+  std::vector<std::size_t> cycle{ 0, 1, 2, 3, 4 };
+};
+
+TEST(SplitAtKinks, ABentSideIsCutSquareToTheRunThatIsSquareToTheFace)
+{
+  const BentSideFace face;
+  ags::PatchSplit split{ face.points, face.vertices, { face.cycle }, { 0 } };
+  ags::SplitAtKinks(split, 12.0, 35.0, 5.0, 1.5);
+  // Square to the tip's vertical run (square to the bottom and top), not to the slanted one.
+  ASSERT_EQ(split.cycles.size(), 2u);
+  ASSERT_EQ(split.points.size(), 6u);
+  EXPECT_NEAR(Distance(split.points[5], { 0, 25 }), 0.0, 1e-12);
+  EXPECT_TRUE(split.vertexHint[5]);
+  EXPECT_EQ(split.origin, (std::vector<std::size_t>{ 0, 0 }));
+  // Milder than the kinks asked for: no cut.
+  ags::PatchSplit mild{ face.points, face.vertices, { face.cycle }, { 0 } };
+  ags::SplitAtKinks(mild, 25.0, 35.0, 5.0, 1.5);
+  EXPECT_EQ(mild.cycles.size(), 1u);
+}
+
+TEST(SplitAtKinks, ACutThatWouldEndOnAnotherFaceIsNotMade)
+{
+  // The same face with a neighbour across its left side: a cut to (0, 25) would give the
+  // neighbour a vertex, and its counts to the maps beside it.
+  BentSideFace face;
+  face.points.push_back({ -10, 0 });
+  face.points.push_back({ -10, 50 });
+  face.vertices.resize(7, true);
+  ags::PatchSplit split{ face.points, face.vertices, { face.cycle, { 5, 0, 4, 6 } }, { 0, 1 } };
+  ags::SplitAtKinks(split, 12.0, 35.0, 5.0, 1.5);
+  EXPECT_EQ(split.cycles.size(), 2u);
+  EXPECT_EQ(split.points.size(), 7u);
+}
+
+TEST(MeshSubmap, AMapWithABentSideKeepsItsGridLinesStraightAwayFromTheSlant)
+{
+  const BentSideFace face;
+  ags::SubmapOptions options;
+  options.elementSize = 5.0;
+  const ags::SubmapMesh mesh = ags::MeshSubmap(face.points, face.vertices, { face.cycle }, options);
+  // Interpolated as one map, every column leaned (v_notch: 58 % of its quads within 5
+  // degrees of square). Cut at the tip, the block below is square, and the trapezoid's
+  // top follows the cut's nodes straight up except beside the slant.
+  std::size_t square = 0;
+  std::size_t below = 0;
+  for (const ags::Quad& q : mesh.quads)
+  {
+    double worst = 0.0;
+    bool isBelow = true;
+    for (std::size_t k = 0; k < 4; ++k)
+    {
+      const Point2 corner = mesh.nodes[q[k]];
+      const double angle = ags::CounterClockwiseAngle(mesh.nodes[q[(k + 1) % 4]] - corner, mesh.nodes[q[(k + 3) % 4]] - corner);
+      worst = std::max(worst, std::fabs(angle - 90.0));
+      isBelow = isBelow && corner.y <= 25.0 + 1e-9;
+    }
+    square += worst <= 5.0 ? 1 : 0;
+    if (isBelow)
+    {
+      ++below;
+      EXPECT_LT(worst, 1e-9);
+    }
+  }
+  EXPECT_EQ(below, 8u * 5u);
+  EXPECT_GE(static_cast<double>(square), 0.75 * static_cast<double>(mesh.quads.size()));
+  EXPECT_GT(ags::MinimumScaledJacobian(mesh.nodes, mesh.quads), 0.9);
+}
+
 TEST(BuildSubmapTopology, MeasuresAnglesAtTheMeshScale)
 {
   auto [points, vertex] = RoundedAtTheLowerRight();

@@ -617,6 +617,16 @@ void DiagramBuilder::MergeCloseEnds(std::vector<SplitLine>& lines) const
   }
 }
 
+void DiagramBuilder::FreeSearch()
+{
+  this->Tree = SegmentTree(std::vector<Segment2>());
+  this->ReflexSlot = {};
+  this->Wedges = {};
+  this->UnitEdges = {};
+  this->UnitSectors = {};
+  this->Rays = {};
+}
+
 void DiagramBuilder::CountParts(NotchDiagram& diagram) const
 {
   // Each line adds a part, each crossing of two lines another, and each line that joins

@@ -264,6 +264,10 @@ private:
     return along >= least && this->Edges.EdgeLengthOf(segment) - along >= least;
   }
   void CountParts(NotchDiagram& diagram) const;
+  /// Frees what only the searches read (the tree, the per-node wedges and unit edges, the
+  /// reflex vertices' sectors) once they are done: at 10^6 vertices, about 150 MiB that
+  /// would otherwise set stage 2's peak while the lines are written.
+  void FreeSearch();
   /// Where the extension of an edge from node g in `direction` (a unit vector) first meets
   /// the boundary, within four characteristic lengths; none when it does not enter the face.
   struct Extension

@@ -59,7 +59,7 @@ NotchDiagram BuildNotch(DiagramBuilder& builder)
     }
     // Abort checks inside its build (at 10^6 vertices, 0.1-0.2 s), at the fraction the set-up
     // ended with.
-    const SegmentTree reflexTree(reflexPoints, [&builder](double) { ReportProgress(builder.Progress, 0.1); });
+    SegmentTree reflexTree(reflexPoints, [&builder](double) { ReportProgress(builder.Progress, 0.1); });
     // The reflex vertices whose points lie in a box (any order: the callers sort or take
     // the least).
     const auto visitReflex = [&reflexTree](Point2 low, Point2 high, auto&& visit) {
@@ -348,6 +348,11 @@ NotchDiagram BuildNotch(DiagramBuilder& builder)
     {
       pairs.insert(pairs.end(), found.begin(), found.end());
     }
+    // The searches are done: their memory goes before the lines are written.
+    pairsFound = {};
+    reflexTree = SegmentTree(std::vector<Segment2>());
+    reflexPoints = {};
+    builder.FreeSearch();
     std::sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) {
       return std::make_tuple(-Quantized(x.saving), x.a, x.b) <
         std::make_tuple(-Quantized(y.saving), y.a, y.b);

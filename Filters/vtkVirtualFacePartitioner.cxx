@@ -7,6 +7,7 @@
 #include "Core/Faces.h"
 #include "Core/InputError.h"
 #include "Core/PartitionCheck.h"
+#include "Core/Release.h"
 #include "Core/VirtualEdgeCheck.h"
 #include "Core/VirtualTopology.h"
 
@@ -182,15 +183,12 @@ PartitionedFace PartitionOneFace(DiagramFace& face, const agsvtk::PointReader& p
   }
   std::vector<vtkIdType>& global = result.global;
   global.reserve(idCount);
-  std::vector<ags::Point2> planar;
-  planar.reserve(idCount);
   auto index = [&](vtkIdType id) {
     std::size_t& known = localOf[static_cast<std::size_t>(id)];
     if (known == NoLocal)
     {
       known = global.size();
       global.push_back(id);
-      planar.push_back(result.frame.ToPlane(pointOf(id)));
     }
     return known;
   };
@@ -209,10 +207,15 @@ PartitionedFace PartitionOneFace(DiagramFace& face, const agsvtk::PointReader& p
   const auto loops = localLists(face.loops);
   const auto virtualEdges = localLists(face.virtualEdges);
   // Read: freed before the walk, which needs several times their memory.
-  face.loops = {};
-  face.virtualEdges = {};
+  ags::Release(face.loops);
+  ags::Release(face.virtualEdges);
+  // The points once the ids are known: sized by them, not by idCount (which counts the
+  // points shared by lines and loops again, a third more at 10^6 vertices).
+  std::vector<ags::Point2> planar;
+  planar.reserve(global.size());
   for (vtkIdType id : global)
   {
+    planar.push_back(result.frame.ToPlane(pointOf(id)));
     localOf[static_cast<std::size_t>(id)] = NoLocal; // for the thread's next face
   }
   result.inputPointCount = planar.size();
@@ -223,10 +226,12 @@ PartitionedFace PartitionOneFace(DiagramFace& face, const agsvtk::PointReader& p
     return "the split line or bridge in input cell " + std::to_string(face.virtualEdgeCells[e]);
   };
   const ags::PlaceNamer placeName = ags::PlacesOf(result.frame);
-  auto checkVirtualEdges = [&] { ags::CheckVirtualEdgesInside(planar, loops, virtualEdges, edgeName, placeName); };
+  auto checkVirtualEdges = [&](const std::vector<ags::Point2>& points) {
+    ags::CheckVirtualEdgesInside(points, loops, virtualEdges, edgeName, placeName);
+  };
   if (!check.verifyPartition)
   {
-    checkVirtualEdges();
+    checkVirtualEdges(planar);
   }
   // The walk and the check take about as long as each other.
   const ags::ProgressCallback walkProgress = [&progress](double fraction) { return progress(0.5 * fraction); };
@@ -235,30 +240,31 @@ PartitionedFace PartitionOneFace(DiagramFace& face, const agsvtk::PointReader& p
   {
     result.topology = ags::BuildVirtualFaces(
       planar, loops, virtualEdges, check.cornerAngle, check.convexTolerance, edgeName, placeName, walkProgress);
-    result.parts.resize(result.topology.faces.size());
-    for (std::size_t p = 0; p < result.parts.size(); ++p)
-    {
-      result.parts[p] = std::move(result.topology.faces[p].vertices);
-    }
-    result.colors = ags::ColorNeighbours(result.parts, ags::PartOf(progress, 0.5, 0.5));
-    if (check.verifyPartition)
-    {
-      result.problem = ags::CheckPartition(result.topology.points, loops, result.parts,
-        check.verifyEveryPair ? ags::OverlapTest::EveryPair : ags::OverlapTest::WhereUnproven, checkProgress);
-    }
   }
   catch (const ags::InputError&)
   {
     if (check.verifyPartition)
     {
-      checkVirtualEdges();
+      checkVirtualEdges(planar);
     }
     throw;
+  }
+  ags::Release(planar); // the topology's points begin with them
+  result.parts.resize(result.topology.faces.size());
+  for (std::size_t p = 0; p < result.parts.size(); ++p)
+  {
+    result.parts[p] = std::move(result.topology.faces[p].vertices);
+  }
+  result.colors = ags::ColorNeighbours(result.parts, ags::PartOf(progress, 0.5, 0.5));
+  if (check.verifyPartition)
+  {
+    result.problem = ags::CheckPartition(result.topology.points, loops, result.parts,
+      check.verifyEveryPair ? ags::OverlapTest::EveryPair : ags::OverlapTest::WhereUnproven, checkProgress);
   }
   if (check.verifyPartition &&
     (!result.problem.empty() || std::any_of(result.parts.begin(), result.parts.end(), ags::WalksAnEdgeBothWays)))
   {
-    checkVirtualEdges();
+    checkVirtualEdges(result.topology.points);
   }
   return result;
 }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "DiagramBuilder.h"
 
+#include "Release.h"
 #include "Threads.h"
 
 #include <algorithm>
@@ -620,11 +621,11 @@ void DiagramBuilder::MergeCloseEnds(std::vector<SplitLine>& lines) const
 void DiagramBuilder::FreeSearch()
 {
   this->Tree = SegmentTree(std::vector<Segment2>());
-  this->ReflexSlot = {};
-  this->Wedges = {};
-  this->UnitEdges = {};
-  this->UnitSectors = {};
-  this->Rays = {};
+  Release(this->ReflexSlot);
+  Release(this->Wedges);
+  Release(this->UnitEdges);
+  Release(this->UnitSectors);
+  Release(this->Rays);
 }
 
 void DiagramBuilder::CountParts(NotchDiagram& diagram) const

@@ -2,7 +2,10 @@
 #include "FaceColoring.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <functional>
+#include <limits>
+#include <optional>
 #include <queue>
 #include <utility>
 
@@ -12,31 +15,28 @@ namespace
 {
 
 /// Per polygon, the other polygons it shares an edge with, in increasing order: polygon
-/// p's are list[start[p] .. start[p + 1]).
+/// p's are list[start[p] .. start[p + 1]). Counted in `Index`: 32 bits where every id and
+/// count fits, which halves the memory of the 900,000 virtual faces of a 10^6-vertex face.
+template <typename Index>
 struct Neighbourhood
 {
-  std::vector<std::size_t> start;
-  std::vector<std::size_t> list;
+  std::vector<Index> start;
+  std::vector<Index> list;
 
-  std::size_t Count(std::size_t p) const { return this->start[p + 1] - this->start[p]; }
-  const std::size_t* Begin(std::size_t p) const { return this->list.data() + this->start[p]; }
-  const std::size_t* End(std::size_t p) const { return this->list.data() + this->start[p + 1]; }
+  Index Count(Index p) const { return this->start[p + 1] - this->start[p]; }
+  const Index* Begin(Index p) const { return this->list.data() + this->start[p]; }
+  const Index* End(Index p) const { return this->list.data() + this->start[p + 1]; }
 };
 
-Neighbourhood Neighbours(const std::vector<std::vector<std::size_t>>& polygons)
+/// None when the neighbour pairs do not fit in `Index` (many polygons on one edge).
+template <typename Index>
+std::optional<Neighbourhood<Index>> Neighbours(
+  const std::vector<std::vector<std::size_t>>& polygons, std::size_t idCount)
 {
   // Every edge under its lower point (a counting sort: the ids are a face's dense local
   // ids, and the polygons hold every boundary node, so sorting the edges cost as much as
   // walking the faces); the polygons sharing an edge are then in one short bucket.
-  std::size_t idCount = 0;
-  for (const auto& polygon : polygons)
-  {
-    for (std::size_t id : polygon)
-    {
-      idCount = std::max(idCount, id + 1);
-    }
-  }
-  std::vector<std::size_t> bucketStart(idCount + 1, 0);
+  std::vector<Index> bucketStart(idCount + 1, 0);
   for (const auto& polygon : polygons)
   {
     for (std::size_t k = 0; k < polygon.size(); ++k)
@@ -49,8 +49,8 @@ Neighbourhood Neighbours(const std::vector<std::vector<std::size_t>>& polygons)
     bucketStart[i + 1] += bucketStart[i];
   }
   // (higher point, polygon) per edge, bucket by bucket.
-  std::vector<std::pair<std::size_t, std::size_t>> edges(bucketStart.back());
-  std::vector<std::size_t> fill(bucketStart.begin(), bucketStart.end() - 1);
+  std::vector<std::pair<Index, Index>> edges(bucketStart.back());
+  std::vector<Index> fill(bucketStart.begin(), bucketStart.end() - 1);
   for (std::size_t p = 0; p < polygons.size(); ++p)
   {
     const std::vector<std::size_t>& ids = polygons[p];
@@ -58,16 +58,16 @@ Neighbourhood Neighbours(const std::vector<std::vector<std::size_t>>& polygons)
     {
       const std::size_t a = ids[k];
       const std::size_t b = ids[(k + 1) % ids.size()];
-      edges[fill[std::min(a, b)]++] = { std::max(a, b), p };
+      edges[fill[std::min(a, b)]++] = { static_cast<Index>(std::max(a, b)), static_cast<Index>(p) };
     }
   }
   // The pairs of polygons that share an edge, each bucket's pairs visited in turn.
   const auto visitSharing = [&](auto&& visit) {
     for (std::size_t i = 0; i < idCount; ++i)
     {
-      for (std::size_t e = bucketStart[i]; e < bucketStart[i + 1]; ++e)
+      for (Index e = bucketStart[i]; e < bucketStart[i + 1]; ++e)
       {
-        for (std::size_t f = e + 1; f < bucketStart[i + 1]; ++f)
+        for (Index f = e + 1; f < bucketStart[i + 1]; ++f)
         {
           if (edges[e].first == edges[f].first && edges[e].second != edges[f].second)
           {
@@ -82,22 +82,28 @@ Neighbourhood Neighbours(const std::vector<std::vector<std::size_t>>& polygons)
   // nothing below depends on the point ids through the buckets' order: what one sort of
   // all the pairs gave, without its log factor.
   const std::size_t n = polygons.size();
-  std::vector<std::size_t> filled(n + 1, 0);
-  visitSharing([&](std::size_t p, std::size_t q) {
+  std::vector<Index> filled(n + 1, 0);
+  std::size_t pairs = 0;
+  visitSharing([&](Index p, Index q) {
     ++filled[p + 1];
     ++filled[q + 1];
+    ++pairs;
   });
+  if (pairs >= std::numeric_limits<Index>::max() / 2)
+  {
+    return std::nullopt;
+  }
   for (std::size_t p = 0; p < n; ++p)
   {
     filled[p + 1] += filled[p];
   }
-  std::vector<std::size_t> all(filled.back());
-  std::vector<std::size_t> groupStart(filled.begin(), filled.end());
-  visitSharing([&](std::size_t p, std::size_t q) {
+  std::vector<Index> all(filled.back());
+  std::vector<Index> groupStart(filled.begin(), filled.end());
+  visitSharing([&](Index p, Index q) {
     all[filled[p]++] = q;
     all[filled[q]++] = p;
   });
-  Neighbourhood neighbours;
+  Neighbourhood<Index> neighbours;
   neighbours.start.assign(n + 1, 0);
   neighbours.list.reserve(all.size());
   for (std::size_t p = 0; p < n; ++p)
@@ -111,26 +117,31 @@ Neighbourhood Neighbours(const std::vector<std::vector<std::size_t>>& polygons)
   return neighbours;
 }
 
-} // namespace
-
-std::vector<int> ColorNeighbours(
-  const std::vector<std::vector<std::size_t>>& polygons, const ProgressCallback& progress)
+/// None where Neighbours is.
+template <typename Index>
+std::optional<std::vector<int>> Color(
+  const std::vector<std::vector<std::size_t>>& polygons, std::size_t idCount, const ProgressCallback& progress)
 {
-  const Neighbourhood neighbours = Neighbours(polygons);
+  const std::optional<Neighbourhood<Index>> found = Neighbours<Index>(polygons, idCount);
+  if (!found)
+  {
+    return std::nullopt;
+  }
+  const Neighbourhood<Index>& neighbours = *found;
   ReportProgress(progress, 0.5);
-  const std::size_t n = polygons.size();
+  const auto n = static_cast<Index>(polygons.size());
   // Smallest-last order: take away the polygon of fewest remaining neighbours (the lowest
   // index among equals), again and again; a min-heap with stale entries skipped.
-  std::vector<std::size_t> degree(n);
-  using Entry = std::pair<std::size_t, std::size_t>; // (remaining neighbours, polygon)
+  std::vector<Index> degree(n);
+  using Entry = std::pair<Index, Index>; // (remaining neighbours, polygon)
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
-  for (std::size_t p = 0; p < n; ++p)
+  for (Index p = 0; p < n; ++p)
   {
     degree[p] = neighbours.Count(p);
     heap.emplace(degree[p], p);
   }
   std::vector<bool> removed(n, false);
-  std::vector<std::size_t> order;
+  std::vector<Index> order;
   order.reserve(n);
   while (!heap.empty())
   {
@@ -142,7 +153,7 @@ std::vector<int> ColorNeighbours(
     }
     removed[p] = true;
     order.push_back(p);
-    for (const std::size_t* q = neighbours.Begin(p); q != neighbours.End(p); ++q)
+    for (const Index* q = neighbours.Begin(p); q != neighbours.End(p); ++q)
     {
       if (!removed[*q])
       {
@@ -158,7 +169,7 @@ std::vector<int> ColorNeighbours(
   for (auto it = order.rbegin(); it != order.rend(); ++it)
   {
     used.assign(neighbours.Count(*it) + 1, false);
-    for (const std::size_t* q = neighbours.Begin(*it); q != neighbours.End(*it); ++q)
+    for (const Index* q = neighbours.Begin(*it); q != neighbours.End(*it); ++q)
     {
       if (color[*q] >= 0 && static_cast<std::size_t>(color[*q]) < used.size())
       {
@@ -181,6 +192,33 @@ std::vector<int> ColorNeighbours(
     c = name;
   }
   return color;
+}
+
+} // namespace
+
+std::vector<int> ColorNeighbours(
+  const std::vector<std::vector<std::size_t>>& polygons, const ProgressCallback& progress)
+{
+  std::size_t idCount = 0;
+  std::size_t edgeCount = 0;
+  for (const auto& polygon : polygons)
+  {
+    for (std::size_t id : polygon)
+    {
+      idCount = std::max(idCount, id + 1);
+    }
+    edgeCount += polygon.size();
+  }
+  // Counted in 32 bits where the edges, ids and polygons fit (and, as Neighbours checks,
+  // the neighbour pairs).
+  if (std::max({ edgeCount, idCount, polygons.size() }) < std::numeric_limits<std::uint32_t>::max())
+  {
+    if (auto colors = Color<std::uint32_t>(polygons, idCount, progress))
+    {
+      return *std::move(colors);
+    }
+  }
+  return *Color<std::size_t>(polygons, idCount, progress);
 }
 
 } // namespace ags

@@ -6,6 +6,7 @@
 #include "InputError.h"
 #include "LoopBridging.h"
 #include "RectangleDiagram.h"
+#include "Release.h"
 #include "Threads.h"
 
 #include <algorithm>
@@ -349,9 +350,9 @@ NotchDiagram BuildNotch(DiagramBuilder& builder)
       pairs.insert(pairs.end(), found.begin(), found.end());
     }
     // The searches are done: their memory goes before the lines are written.
-    pairsFound = {};
+    Release(pairsFound);
     reflexTree = SegmentTree(std::vector<Segment2>());
-    reflexPoints = {};
+    Release(reflexPoints);
     builder.FreeSearch();
     std::sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) {
       return std::make_tuple(-Quantized(x.saving), x.a, x.b) <

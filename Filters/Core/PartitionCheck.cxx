@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <sstream>
@@ -228,7 +229,9 @@ std::string Name(std::size_t part)
 
 /// Every check but the overlap test; tells whether a part walks an edge both ways (repeats
 /// a point). A function of its own, so that its memory is freed, and reused, before the
-/// overlap test allocates.
+/// overlap test allocates. Points and edges are counted in `Index`: 32 bits where they fit,
+/// which halves the edge table of a 10^6-vertex face (2.5·10^6 edges, stage 3's peak).
+template <typename Index>
 std::string CheckPartsAndEdges(const std::vector<Point2>& points,
   const std::vector<std::vector<std::size_t>>& loops,
   const std::vector<std::vector<std::size_t>>& polygons, bool& anyWalksBothWays,
@@ -239,11 +242,11 @@ std::string CheckPartsAndEdges(const std::vector<Point2>& points,
   // finding one is a short scan and nothing is allocated per edge.
   struct DirectedEdge
   {
-    std::size_t to;
-    std::size_t owner;
+    Index to;
+    Index owner;
     bool boundary;
   };
-  std::vector<std::size_t> first(points.size() + 1, 0);
+  std::vector<Index> first(points.size() + 1, 0);
   for (const auto& ids : polygons)
   {
     for (std::size_t id : ids)
@@ -256,9 +259,9 @@ std::string CheckPartsAndEdges(const std::vector<Point2>& points,
     first[v + 1] += first[v];
   }
   std::vector<DirectedEdge> edges(first.back());
-  std::vector<std::size_t> filled(first.begin(), first.end() - 1);
+  std::vector<Index> filled(first.begin(), first.end() - 1);
   auto find = [&](std::size_t from, std::size_t to) -> DirectedEdge* {
-    for (std::size_t e = first[from]; e < filled[from]; ++e)
+    for (Index e = first[from]; e < filled[from]; ++e)
     {
       if (edges[e].to == to)
       {
@@ -291,7 +294,7 @@ std::string CheckPartsAndEdges(const std::vector<Point2>& points,
         return Name(p) + " walks its edge from point " + std::to_string(from) + " to point " +
           std::to_string(to) + " the same way as " + Name(known->owner);
       }
-      edges[filled[from]++] = { to, p, false };
+      edges[filled[from]++] = { static_cast<Index>(to), static_cast<Index>(p), false };
     }
     // A part that walks a bridge both ways repeats the bridge's ends; the overlap test
     // still finds any crossing of its edges with another part's.
@@ -322,7 +325,7 @@ std::string CheckPartsAndEdges(const std::vector<Point2>& points,
   for (std::size_t from = 0; from < points.size(); ++from)
   {
     const DirectedEdge* unmatched = nullptr;
-    for (std::size_t e = first[from]; e < filled[from]; ++e)
+    for (Index e = first[from]; e < filled[from]; ++e)
     {
       const DirectedEdge* reverse = edges[e].boundary ? nullptr : find(edges[e].to, from);
       if (!edges[e].boundary && (!reverse || reverse->boundary) &&
@@ -432,8 +435,16 @@ std::string CheckPartition(const std::vector<Point2>& points,
   const ProgressCallback& progress)
 {
   bool anyWalksBothWays = false;
-  std::string problem = CheckPartsAndEdges(
-    points, loops, polygons, anyWalksBothWays, LoopProgress(progress, polygons.size(), 0.0, 0.8, PartsPerReport));
+  std::size_t edgeCount = 0;
+  for (const auto& ids : polygons)
+  {
+    edgeCount += ids.size();
+  }
+  const LoopProgress partProgress(progress, polygons.size(), 0.0, 0.8, PartsPerReport);
+  std::string problem =
+    std::max({ points.size(), edgeCount, polygons.size() }) < std::numeric_limits<std::uint32_t>::max()
+    ? CheckPartsAndEdges<std::uint32_t>(points, loops, polygons, anyWalksBothWays, partProgress)
+    : CheckPartsAndEdges<std::size_t>(points, loops, polygons, anyWalksBothWays, partProgress);
   ReportProgress(progress, 0.8);
   if (!problem.empty() || (overlapTest == OverlapTest::WhereUnproven && !anyWalksBothWays))
   {

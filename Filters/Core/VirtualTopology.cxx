@@ -3,11 +3,14 @@
 
 #include "Faces.h"
 #include "InputError.h"
+#include "Release.h"
 #include "SegmentGrid.h"
 #include "Wedge.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <map>
 #include <string>
 
@@ -16,10 +19,15 @@ namespace ags
 namespace
 {
 
+/// Point and half-edge ids of the walk, in 32 bits: its per-half-edge arrays are stage 3's
+/// peak (2.5·10^6 half-edges at 10^6 vertices); BuildVirtualFaces refuses larger faces.
+using Id = std::uint32_t;
+constexpr Id None = std::numeric_limits<Id>::max();
+
 struct HalfEdge
 {
-  std::size_t from;
-  std::size_t to;
+  Id from;
+  Id to;
 };
 
 /// Splits crossing virtual segments at their crossings; returns the pieces. The crossings
@@ -116,10 +124,8 @@ std::vector<std::pair<std::size_t, std::size_t>> SplitAtCrossings(const std::vec
   return pieces;
 }
 
-constexpr std::size_t None = static_cast<std::size_t>(-1);
-
 /// The other half of a virtual edge piece: pieces follow the sub-edges, two half-edges each.
-std::size_t TwinOf(std::size_t h, std::size_t boundaryHalfEdges)
+Id TwinOf(Id h, std::size_t boundaryHalfEdges)
 {
   return (h - boundaryHalfEdges) % 2 == 0 ? h + 1 : h - 1;
 }
@@ -129,10 +135,10 @@ std::size_t TwinOf(std::size_t h, std::size_t boundaryHalfEdges)
 /// half-edge.
 struct Walk
 {
-  std::vector<std::size_t> nextOf;
-  std::vector<std::size_t> faceOf;
+  std::vector<Id> nextOf;
+  std::vector<Id> faceOf;
   std::vector<double> angleAtStart;
-  std::vector<std::size_t> faceStart;
+  std::vector<Id> faceStart;
 };
 
 /// The interior angle at the start of half-edge `h` of a face that arrives by `before`.
@@ -146,13 +152,13 @@ double AngleAtStart(const std::vector<Point2>& at, const std::vector<HalfEdge>& 
 /// For each half-edge, the one that follows it round its face, or None where no edge
 /// leaves. Arriving at v from u, the walk leaves by the first edge clockwise from the way
 /// back, among v's edges sorted by angle: every edge once, leaving or (sub-edges) arriving.
-std::vector<std::size_t> FollowingHalfEdges(
+std::vector<Id> FollowingHalfEdges(
   const std::vector<Point2>& at, const std::vector<HalfEdge>& halfEdges, std::size_t boundaryHalfEdges)
 {
   // The half-edges at each vertex in one flat array, vertex by vertex, in half-edge order
   // (counted, then filled from the back): no allocation per vertex.
   const std::size_t vertexCount = at.size();
-  std::vector<std::size_t> first(vertexCount + 1, 0);
+  std::vector<Id> first(vertexCount + 1, 0);
   for (std::size_t h = 0; h < halfEdges.size(); ++h)
   {
     ++first[halfEdges[h].from];
@@ -166,8 +172,8 @@ std::vector<std::size_t> FollowingHalfEdges(
     first[v] += first[v - 1];
   }
   first[vertexCount] = vertexCount > 0 ? first[vertexCount - 1] : 0;
-  std::vector<std::size_t> incident(first[vertexCount]);
-  for (std::size_t h = halfEdges.size(); h-- > 0;)
+  std::vector<Id> incident(first[vertexCount]);
+  for (Id h = static_cast<Id>(halfEdges.size()); h-- > 0;)
   {
     incident[--first[halfEdges[h].from]] = h;
     if (h < boundaryHalfEdges)
@@ -179,22 +185,22 @@ std::vector<std::size_t> FollowingHalfEdges(
   struct Direction
   {
     Point2 toward; ///< the far end
-    std::size_t other;
-    std::size_t leave;  ///< the half-edge from the vertex along it, or None for a sub-edge arriving
-    std::size_t arrive; ///< the half-edge to the vertex along it, or None
+    Id other;
+    Id leave;  ///< the half-edge from the vertex along it, or None for a sub-edge arriving
+    Id arrive; ///< the half-edge to the vertex along it, or None
   };
   std::vector<Direction> around; // reused for every vertex
-  std::vector<std::size_t> following(halfEdges.size(), None);
+  std::vector<Id> following(halfEdges.size(), None);
   for (std::size_t v = 0; v < vertexCount; ++v)
   {
     around.clear();
-    for (std::size_t i = first[v]; i < first[v + 1]; ++i)
+    for (Id i = first[v]; i < first[v + 1]; ++i)
     {
-      const std::size_t h = incident[i];
+      const Id h = incident[i];
       const HalfEdge& edge = halfEdges[h];
       if (edge.from == v)
       {
-        const std::size_t twin = h < boundaryHalfEdges ? None : TwinOf(h, boundaryHalfEdges);
+        const Id twin = h < boundaryHalfEdges ? None : TwinOf(h, boundaryHalfEdges);
         around.push_back({ at[edge.to], edge.to, h, twin });
       }
       else
@@ -214,7 +220,7 @@ std::vector<std::size_t> FollowingHalfEdges(
       {
         continue;
       }
-      const std::size_t u = halfEdges[arrival.arrive].from;
+      const Id u = halfEdges[arrival.arrive].from;
       std::size_t index = 0;
       while (index < count &&
         !(around[index].other == u && (around[index].leave == None || halfEdges[around[index].leave].to == u)))
@@ -243,17 +249,17 @@ Walk WalkFaces(const std::vector<Point2>& at, const std::vector<HalfEdge>& halfE
   walk.faceOf.assign(halfEdges.size(), None);
   walk.angleAtStart.assign(halfEdges.size(), 0.0);
   // Reused for every face: allocation per face is what the walk would spend its time on.
-  std::vector<std::size_t> cycle;
+  std::vector<Id> cycle;
   std::vector<Point2> polygon;
-  for (std::size_t start = 0; start < halfEdges.size(); ++start)
+  for (Id start = 0; start < halfEdges.size(); ++start)
   {
     if (walk.faceOf[start] != None)
     {
       continue;
     }
-    const std::size_t face = walk.faceStart.size();
+    const auto face = static_cast<Id>(walk.faceStart.size());
     cycle.clear();
-    std::size_t h = start;
+    Id h = start;
     for (std::size_t guard = 0; guard <= halfEdges.size() && walk.faceOf[h] == None; ++guard)
     {
       walk.faceOf[h] = face;
@@ -271,7 +277,7 @@ Walk WalkFaces(const std::vector<Point2>& at, const std::vector<HalfEdge>& halfE
         ": a split line crosses the boundary or leaves the face");
     }
     polygon.clear();
-    for (std::size_t e : cycle)
+    for (Id e : cycle)
     {
       polygon.push_back(at[halfEdges[e].from]);
     }
@@ -280,8 +286,8 @@ Walk WalkFaces(const std::vector<Point2>& at, const std::vector<HalfEdge>& halfE
       throw InputError("a walk of the virtual topology closes clockwise near " + PlaceOf(placeName, polygon.front()) +
         ": a hole is not joined to the outer loop, or a virtual edge leaves the face");
     }
-    std::size_t before = cycle.back();
-    for (std::size_t e : cycle)
+    Id before = cycle.back();
+    for (Id e : cycle)
     {
       walk.angleAtStart[e] = AngleAtStart(at, halfEdges, before, e);
       before = e;
@@ -301,22 +307,22 @@ Walk WalkFaces(const std::vector<Point2>& at, const std::vector<HalfEdge>& halfE
 std::vector<bool> MergeConvexNeighbours(const std::vector<Point2>& at,
   const std::vector<HalfEdge>& halfEdges, std::size_t boundaryHalfEdges, double limit, Walk& walk)
 {
-  const std::size_t edgeCount = halfEdges.size();
-  std::vector<std::size_t>& nextOf = walk.nextOf;
+  const auto edgeCount = static_cast<Id>(halfEdges.size());
+  std::vector<Id>& nextOf = walk.nextOf;
   std::vector<double>& angleAtStart = walk.angleAtStart;
-  std::vector<std::size_t> previousOf(edgeCount);
-  for (std::size_t h = 0; h < edgeCount; ++h)
+  std::vector<Id> previousOf(edgeCount);
+  for (Id h = 0; h < edgeCount; ++h)
   {
     previousOf[nextOf[h]] = h;
   }
   // Merged faces by union-find; each root knows a half-edge on its cycle.
-  const std::size_t faceCount = walk.faceStart.size();
-  std::vector<std::size_t> parent(faceCount);
-  for (std::size_t f = 0; f < faceCount; ++f)
+  const auto faceCount = static_cast<Id>(walk.faceStart.size());
+  std::vector<Id> parent(faceCount);
+  for (Id f = 0; f < faceCount; ++f)
   {
     parent[f] = f;
   }
-  auto root = [&](std::size_t f) {
+  auto root = [&](Id f) {
     while (parent[f] != f)
     {
       parent[f] = parent[parent[f]];
@@ -324,7 +330,7 @@ std::vector<bool> MergeConvexNeighbours(const std::vector<Point2>& at,
     }
     return f;
   };
-  std::vector<std::size_t>& startOf = walk.faceStart;
+  std::vector<Id>& startOf = walk.faceStart;
   std::vector<bool> convex(faceCount, true);
   for (std::size_t h = 0; h < edgeCount; ++h)
   {
@@ -333,9 +339,9 @@ std::vector<bool> MergeConvexNeighbours(const std::vector<Point2>& at,
   // Whether faces p and q share exactly one piece and no vertex but its two ends (any
   // other common vertex would pinch their union). Vertices count with multiplicity.
   std::vector<unsigned> uses(at.size(), 0);
-  auto meetAtOnePiece = [&](std::size_t p, std::size_t q) {
+  auto meetAtOnePiece = [&](Id p, Id q) {
     std::size_t shared = 0;
-    std::size_t h = startOf[p];
+    Id h = startOf[p];
     do
     {
       ++uses[halfEdges[h].from];
@@ -362,20 +368,20 @@ std::vector<bool> MergeConvexNeighbours(const std::vector<Point2>& at,
 
   std::vector<bool> removed(edgeCount, false);
   std::vector<bool> merged(faceCount, false);
-  std::vector<std::size_t> mergedRoots;
-  std::vector<std::size_t> pieces; // to look at in this round, by their first half-edge
-  for (std::size_t h = boundaryHalfEdges; h < edgeCount; h += 2)
+  std::vector<Id> mergedRoots;
+  std::vector<Id> pieces; // to look at in this round, by their first half-edge
+  for (auto h = static_cast<Id>(boundaryHalfEdges); h < edgeCount; h += 2)
   {
     pieces.push_back(h);
   }
   while (!pieces.empty())
   {
     mergedRoots.clear();
-    for (std::size_t h : pieces)
+    for (Id h : pieces)
     {
-      const std::size_t twin = h + 1;
-      const std::size_t p = root(walk.faceOf[h]);
-      const std::size_t q = root(walk.faceOf[twin]);
+      const Id twin = h + 1;
+      const Id p = root(walk.faceOf[h]);
+      const Id q = root(walk.faceOf[twin]);
       if (p == q || merged[p] || merged[q] || !convex[p] || !convex[q] ||
         !(angleAtStart[h] + angleAtStart[nextOf[twin]] <= limit &&
           angleAtStart[twin] + angleAtStart[nextOf[h]] <= limit) ||
@@ -384,10 +390,10 @@ std::vector<bool> MergeConvexNeighbours(const std::vector<Point2>& at,
         continue;
       }
       removed[h] = removed[twin] = true;
-      const std::size_t intoH = previousOf[h];
-      const std::size_t afterH = nextOf[h];
-      const std::size_t intoTwin = previousOf[twin];
-      const std::size_t afterTwin = nextOf[twin];
+      const Id intoH = previousOf[h];
+      const Id afterH = nextOf[h];
+      const Id intoTwin = previousOf[twin];
+      const Id afterTwin = nextOf[twin];
       nextOf[intoH] = afterTwin;
       previousOf[afterTwin] = intoH;
       nextOf[intoTwin] = afterH;
@@ -400,10 +406,10 @@ std::vector<bool> MergeConvexNeighbours(const std::vector<Point2>& at,
       mergedRoots.push_back(p);
     }
     pieces.clear();
-    for (std::size_t p : mergedRoots)
+    for (Id p : mergedRoots)
     {
       merged[p] = false;
-      std::size_t h = startOf[p];
+      Id h = startOf[p];
       do
       {
         if (h >= boundaryHalfEdges)
@@ -455,24 +461,33 @@ VirtualTopologyResult BuildVirtualFaces(const std::vector<Point2>& points,
     ReportProgress(progress, 0.1);
     const auto pieces = SplitAtCrossings(points, segments, crossingPoints);
     ReportProgress(progress, 0.3);
+    const std::size_t halfEdgeCount = boundaryHalfEdges + 2 * pieces.size();
+    if (points.size() + crossingPoints.size() >= None || halfEdgeCount >= None)
+    {
+      throw InputError("the face has " + std::to_string(points.size() + crossingPoints.size()) + " points and " +
+        std::to_string(halfEdgeCount) + " half-edges; the virtual topology takes at most " + std::to_string(None - 1) +
+        " of each: split the face");
+    }
     result.points.reserve(points.size() + crossingPoints.size());
     result.points.assign(points.begin(), points.end());
     result.points.insert(result.points.end(), crossingPoints.begin(), crossingPoints.end());
     result.interiorVertexCount = crossingPoints.size();
-    halfEdges.reserve(boundaryHalfEdges + 2 * pieces.size());
+    halfEdges.reserve(halfEdgeCount);
     // Sub-edges: once, in loop order, which keeps the face on their left.
     for (const std::vector<std::size_t>& loop : loops)
     {
       for (std::size_t k = 0; k < loop.size(); ++k)
       {
-        halfEdges.push_back({ loop[k], loop[(k + 1) % loop.size()] });
+        halfEdges.push_back({ static_cast<Id>(loop[k]), static_cast<Id>(loop[(k + 1) % loop.size()]) });
       }
     }
     for (const auto& piece : pieces)
     {
       // Virtual edges: once from each side.
-      halfEdges.push_back({ piece.first, piece.second });
-      halfEdges.push_back({ piece.second, piece.first });
+      const auto a = static_cast<Id>(piece.first);
+      const auto b = static_cast<Id>(piece.second);
+      halfEdges.push_back({ a, b });
+      halfEdges.push_back({ b, a });
     }
   }
 
@@ -511,15 +526,17 @@ VirtualTopologyResult BuildVirtualFaces(const std::vector<Point2>& points,
     MergeConvexNeighbours(at, halfEdges, boundaryHalfEdges, 180.0 + convexTolerance, walk);
   ReportProgress(progress, 0.8);
   // The faces of the walk before the merges are done with: freed before the merged faces
-  // are written out (at 10^6 vertices this is stage 3's peak).
-  const std::size_t walkedFaces = walk.faceStart.size();
-  walk.faceOf = {};
-  walk.faceStart = {};
+  // are written out (at 10^6 vertices this is stage 3's peak). Each merge removed two
+  // half-edges and one face.
+  const std::size_t mergedFaces =
+    walk.faceStart.size() - static_cast<std::size_t>(std::count(removed.begin(), removed.end(), true)) / 2;
+  Release(walk.faceOf);
+  Release(walk.faceStart);
 
   // The merged faces in walk order: each from its first half-edge, as a walk would find them.
   std::vector<bool> traced(halfEdges.size(), false);
   std::vector<Point2> polygon;
-  result.faces.reserve(walkedFaces);
+  result.faces.reserve(mergedFaces);
   for (std::size_t start = 0; start < halfEdges.size(); ++start)
   {
     if (removed[start] || traced[start])

@@ -123,6 +123,15 @@ struct PartitionedFace
   ags::VirtualTopologyResult topology;
   std::vector<std::vector<std::size_t>> parts;
   std::vector<int> colors; ///< per part, its VirtualFaceColor
+  /// Per part, what is written of its ags::VirtualFace (the topology's faces are freed once
+  /// their vertices are in `parts`: 48 bytes each, 900,000 at 10^6 vertices).
+  struct PartValues
+  {
+    double area;
+    int logicalSides;
+    bool convex;
+  };
+  std::vector<PartValues> values;
   std::string problem;
   std::exception_ptr error;
 };
@@ -251,10 +260,14 @@ PartitionedFace PartitionOneFace(DiagramFace& face, const agsvtk::PointReader& p
   }
   ags::Release(planar); // the topology's points begin with them
   result.parts.resize(result.topology.faces.size());
+  result.values.reserve(result.parts.size());
   for (std::size_t p = 0; p < result.parts.size(); ++p)
   {
-    result.parts[p] = std::move(result.topology.faces[p].vertices);
+    ags::VirtualFace& virtualFace = result.topology.faces[p];
+    result.parts[p] = std::move(virtualFace.vertices);
+    result.values.push_back({ virtualFace.area, virtualFace.logicalSides, virtualFace.convex });
   }
+  ags::Release(result.topology.faces);
   result.colors = ags::ColorNeighbours(result.parts, ags::PartOf(progress, 0.5, 0.5));
   if (check.verifyPartition)
   {
@@ -380,10 +393,65 @@ void vtkVirtualFacePartitioner::Partition(vtkPolyData* input, vtkPolyData* outpu
   }
   const vtkIdType lineCount = lines->GetNumberOfCells();
 
+  // The polygons and their cell data, written into arrays of their final size.
+  const vtkIdType inputPointCount = input->GetNumberOfPoints();
+  const vtkIdType cellCount = lineCount + partCount;
+  auto polyOffsets = agsvtk::NamedArray<vtkIdTypeArray>(nullptr, partCount + 1);
+  auto polyIds = agsvtk::NamedArray<vtkIdTypeArray>(nullptr, partPointCount);
+  auto virtualFaceIds = agsvtk::NamedArray<vtkIdTypeArray>("VirtualFaceId", cellCount);
+  auto colors = agsvtk::NamedArray<vtkIntArray>("VirtualFaceColor", cellCount);
+  auto logicalSides = agsvtk::NamedArray<vtkIdTypeArray>("LogicalSides", cellCount);
+  auto isConvex = agsvtk::NamedArray<vtkUnsignedCharArray>("IsConvex", cellCount);
+  auto areas = agsvtk::NamedArray<vtkDoubleArray>("Area", cellCount);
+  auto faceIdOfCell = agsvtk::NamedArray<vtkIdTypeArray>("FaceId", cellCount);
+  std::fill_n(virtualFaceIds->GetPointer(0), lineCount, -1);
+  std::fill_n(colors->GetPointer(0), lineCount, -1);
+  std::fill_n(logicalSides->GetPointer(0), lineCount, -1);
+  std::fill_n(isConvex->GetPointer(0), lineCount, 0);
+  std::fill_n(areas->GetPointer(0), lineCount, -1.0);
+  std::fill_n(faceIdOfCell->GetPointer(0), lineCount, -1);
+  polyOffsets->SetValue(0, 0);
+  // Each face's polygons take the input's own cell arrays from its outer loop.
+  std::vector<agsvtk::CellSource> faceCells;
+  vtkIdType nextPoint = inputPointCount;
+  vtkIdType part = 0; // polygons written so far
+  vtkIdType polyId = 0;
+  // First the polygons, whose vertex lists (900,000 at 10^6 vertices) are then freed before
+  // the points and point data are allocated: the interior vertices' ids are known already.
+  for (PartitionedFace& face : partitioned)
+  {
+    const long long faceId = face.faceId;
+    for (std::size_t p = face.inputPointCount; p < face.topology.points.size(); ++p)
+    {
+      face.global.push_back(nextPoint++);
+    }
+    faceCells.push_back({ lineCount + part, static_cast<vtkIdType>(face.parts.size()),
+      agsvtk::CellSource::From::InputCell, face.outerCell });
+    for (std::size_t p = 0; p < face.parts.size(); ++p)
+    {
+      const PartitionedFace::PartValues& values = face.values[p];
+      for (std::size_t v : face.parts[p])
+      {
+        polyIds->SetValue(polyId++, face.global[v]);
+      }
+      polyOffsets->SetValue(part + 1, polyId);
+      const vtkIdType cell = lineCount + part;
+      virtualFaceIds->SetValue(cell, part);
+      logicalSides->SetValue(cell, values.logicalSides);
+      colors->SetValue(cell, face.colors[p]);
+      isConvex->SetValue(cell, values.convex ? 1 : 0);
+      areas->SetValue(cell, values.area);
+      faceIdOfCell->SetValue(cell, faceId);
+      ++part;
+    }
+    ags::Release(face.parts);
+    ags::Release(face.values);
+    ags::Release(face.colors);
+  }
+
   // Double precision, as stages 1 and 2 output, so that the virtual faces share the exact
   // points the check and the next stage see. Copied point by point: DeepCopy converts each
   // coordinate through the generic array interface, which cost a tenth of the filter's time.
-  const vtkIdType inputPointCount = input->GetNumberOfPoints();
   double* coordinates = nullptr;
   const vtkSmartPointer<vtkPoints> points =
     agsvtk::DoublePoints(inputPointCount + interiorPointCount, coordinates);
@@ -433,65 +501,23 @@ void vtkVirtualFacePartitioner::Partition(vtkPolyData* input, vtkPolyData* outpu
       name == "FaceId" });
   }
 
-  // The polygons and their cell data, written into arrays of their final size.
-  const vtkIdType cellCount = lineCount + partCount;
-  auto polyOffsets = agsvtk::NamedArray<vtkIdTypeArray>(nullptr, partCount + 1);
-  auto polyIds = agsvtk::NamedArray<vtkIdTypeArray>(nullptr, partPointCount);
-  auto virtualFaceIds = agsvtk::NamedArray<vtkIdTypeArray>("VirtualFaceId", cellCount);
-  auto colors = agsvtk::NamedArray<vtkIntArray>("VirtualFaceColor", cellCount);
-  auto logicalSides = agsvtk::NamedArray<vtkIdTypeArray>("LogicalSides", cellCount);
-  auto isConvex = agsvtk::NamedArray<vtkUnsignedCharArray>("IsConvex", cellCount);
-  auto areas = agsvtk::NamedArray<vtkDoubleArray>("Area", cellCount);
-  auto faceIdOfCell = agsvtk::NamedArray<vtkIdTypeArray>("FaceId", cellCount);
-  std::fill_n(virtualFaceIds->GetPointer(0), lineCount, -1);
-  std::fill_n(colors->GetPointer(0), lineCount, -1);
-  std::fill_n(logicalSides->GetPointer(0), lineCount, -1);
-  std::fill_n(isConvex->GetPointer(0), lineCount, 0);
-  std::fill_n(areas->GetPointer(0), lineCount, -1.0);
-  std::fill_n(faceIdOfCell->GetPointer(0), lineCount, -1);
-  polyOffsets->SetValue(0, 0);
-  // Each face's polygons take the input's own cell arrays from its outer loop.
-  std::vector<agsvtk::CellSource> faceCells;
-  vtkIdType nextPoint = inputPointCount;
-  vtkIdType part = 0; // polygons written so far
-  vtkIdType polyId = 0;
   std::vector<double> tuple;
   for (PartitionedFace& face : partitioned)
   {
     const ags::VirtualTopologyResult& topology = face.topology;
-    const long long faceId = face.faceId;
     for (std::size_t p = face.inputPointCount; p < topology.points.size(); ++p)
     {
+      const vtkIdType id = face.global[p];
       const ags::Vec3 q = face.frame.ToSpace(topology.points[p]);
-      coordinates[3 * nextPoint] = q.x;
-      coordinates[3 * nextPoint + 1] = q.y;
-      coordinates[3 * nextPoint + 2] = q.z;
+      coordinates[3 * id] = q.x;
+      coordinates[3 * id + 1] = q.y;
+      coordinates[3 * id + 2] = q.z;
       for (const InteriorValue& interior : interiorValues)
       {
         tuple.assign(static_cast<std::size_t>(interior.array->GetNumberOfComponents()),
-          interior.isFaceId ? static_cast<double>(faceId) : interior.value);
-        interior.array->SetTuple(nextPoint, tuple.data());
+          interior.isFaceId ? static_cast<double>(face.faceId) : interior.value);
+        interior.array->SetTuple(id, tuple.data());
       }
-      face.global.push_back(nextPoint++);
-    }
-    faceCells.push_back({ lineCount + part, static_cast<vtkIdType>(face.parts.size()),
-      agsvtk::CellSource::From::InputCell, face.outerCell });
-    for (std::size_t p = 0; p < face.parts.size(); ++p)
-    {
-      const ags::VirtualFace& virtualFace = topology.faces[p];
-      for (std::size_t v : face.parts[p])
-      {
-        polyIds->SetValue(polyId++, face.global[v]);
-      }
-      polyOffsets->SetValue(part + 1, polyId);
-      const vtkIdType cell = lineCount + part;
-      virtualFaceIds->SetValue(cell, part);
-      logicalSides->SetValue(cell, virtualFace.logicalSides);
-      colors->SetValue(cell, face.colors[p]);
-      isConvex->SetValue(cell, virtualFace.convex ? 1 : 0);
-      areas->SetValue(cell, virtualFace.area);
-      faceIdOfCell->SetValue(cell, faceId);
-      ++part;
     }
     face = PartitionedFace(); // freed as soon as written
   }

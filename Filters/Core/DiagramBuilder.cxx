@@ -371,7 +371,7 @@ std::optional<Ranked> DiagramBuilder::NearestCandidate(std::size_t g, double ang
   const Point2 v = this->Edges.Position(g);
   const double lc = this->Edges.CharacteristicLength;
   const double lengthWeight = std::max(this->Options.lengthWeight, 1e-12);
-  cursor.Reset(v);
+  cursor.Reset(v, g); // segment g starts at v
   found.clear();
   std::optional<Ranked> best;
   const ResolvingSector resolving = this->SectorOf(g);

@@ -298,7 +298,6 @@ NotchDiagram BuildNotch(DiagramBuilder& builder)
     std::vector<std::vector<Pair>> pairsFound(threads);
     ChunkProgress pairProgress(builder.Progress, 0.7, 0.9, ReflexPerReport);
     ForEachChunk(builder.Reflex.size(), threads, [&](std::size_t chunk, std::size_t first, std::size_t last) {
-      SegmentTree::Cursor cursor(reflexTree);
       std::vector<Pair> found;
       for (std::size_t r = first; r < last; ++r)
       {
@@ -308,21 +307,20 @@ NotchDiagram BuildNotch(DiagramBuilder& builder)
         const double radius = pairRadius(r);
         const auto sector = builder.SectorBox(g, radius);
         // The reflex vertices in the sector's box, met through the tree in the resolving
-        // directions only (the order does not matter: the pairs are sorted below).
+        // directions only, depth first: the order does not matter (each pair is met from
+        // one side only, and the pairs are sorted below), and a nearest-first walk paid for
+        // its heap (a fifth of the notch diagram's instructions on skylines).
         const DiagramBuilder::ResolvingSector resolving = builder.SectorOf(g);
-        const auto keep = [&](Point2 low, Point2 high, const SegmentTree::Reach*) {
+        const auto enter = [&](Point2 low, Point2 high) {
           return BoxesMeet({ low, high }, sector.first, sector.second) && resolving.MayResolve(low, high);
         };
-        const double reach = (1.0 + 1e-8) * radius + 1e-12 * (std::fabs(v.x) + std::fabs(v.y));
-        cursor.Reset(v);
-        for (std::size_t q; (q = cursor.Next(reach, keep)) != SegmentTree::NoSegment;)
-        {
+        reflexTree.Any(enter, [&](std::size_t q) {
           // Within the radius, not just within the sector's box: the box reaches farther in
           // some directions than in others, and the pairs found would turn with the face.
           const double distance = Length(reflexPoints[q].a - v);
           if (!WithinReach(distance, radius) || (q <= r && WithinReach(distance, pairRadius(q))))
           {
-            continue; // out of reach, or evaluated from q's side
+            return false; // out of reach, or evaluated from q's side
           }
           const std::size_t h = builder.Reflex[q];
           const Point2 w = builder.Edges.Position(h);
@@ -330,7 +328,7 @@ NotchDiagram BuildNotch(DiagramBuilder& builder)
           if (q == r || !builder.Resolves(g, w - v) || !builder.Resolves(h, v - w) ||
             !(nearOwnLines(r, w) || nearOwnLines(q, v)))
           {
-            continue;
+            return false;
           }
           const double factor = builder.Factor(g, end);
           // Where one line only ties with two, two lines it is: the tie must not depend on
@@ -340,7 +338,8 @@ NotchDiagram BuildNotch(DiagramBuilder& builder)
           {
             found.push_back({ std::min(r, q), std::max(r, q), factor, saving });
           }
-        }
+          return false;
+        });
       }
       pairsFound[chunk] = std::move(found);
     });

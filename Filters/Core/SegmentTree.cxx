@@ -35,6 +35,11 @@ SegmentTree::SegmentTree(const std::vector<Segment2>& segments, const Checkpoint
   this->Nodes.reserve(2 * segments.size() / LeafSize + 2);
   this->Nodes.emplace_back();
   this->Build(0, 0, static_cast<std::uint32_t>(segments.size()), 0, checkpoint);
+  this->PlaceOf.resize(segments.size());
+  for (std::uint32_t k = 0; k < this->Order.size(); ++k)
+  {
+    this->PlaceOf[this->Order[k]] = k;
+  }
 }
 
 void SegmentTree::Build(std::uint32_t node, std::uint32_t first, std::uint32_t last, std::uint32_t depth,
@@ -50,9 +55,9 @@ void SegmentTree::Build(std::uint32_t node, std::uint32_t first, std::uint32_t l
   }
   this->Nodes[node].low = low;
   this->Nodes[node].high = high;
+  this->Nodes[node].first = first;
   if (last - first <= LeafSize)
   {
-    this->Nodes[node].first = first;
     this->Nodes[node].count = last - first;
     return;
   }

@@ -128,6 +128,12 @@ public:
   /// the subtree's Reach, null for a segment or a tree without them). A later call may
   /// reach farther, and after Narrow, subtrees accepted before are tested again when met.
   /// One cursor per thread; Reset reuses its memory.
+  ///
+  /// The walk starts at the leaf of a segment whose box holds the point: the subtrees on
+  /// the way down hold it too, at distance 0, and would be met first; they are entered
+  /// without `keep`, which must accept every box holding the point until the first Narrow
+  /// (a search from a reflex vertex at its own segment: 16 levels at 10^6 segments that a
+  /// walk from the root tested one by one, most of the cursor's work).
   class Cursor
   {
   public:
@@ -135,15 +141,27 @@ public:
       : Tree(tree)
     {
     }
-    void Reset(Point2 from)
+    void Reset(Point2 from, std::size_t segment)
     {
       this->From = from;
       this->Heap.clear();
       this->Epoch = 1;
-      if (!this->Tree.Nodes.empty())
+      if (this->Tree.Nodes.empty())
       {
-        this->Push(0, 0);
+        return;
       }
+      // Down to the leaf that holds the segment, each other child left in the heap for
+      // `keep` to test when met (keptAt 0: untested).
+      const std::uint32_t place = this->Tree.PlaceOf[segment];
+      std::uint32_t node = 0;
+      while (this->Tree.Nodes[node].count == 0)
+      {
+        const std::uint32_t right = this->Tree.Nodes[node].left + 1;
+        const bool goRight = place >= this->Tree.Nodes[right].first;
+        this->Push(goRight ? right - 1 : right, 0);
+        node = goRight ? right : right - 1;
+      }
+      this->Push(node, 0);
     }
     /// `keep` has become stricter (the search found a better line).
     void Narrow() { ++this->Epoch; }
@@ -219,6 +237,44 @@ public:
   bool AnyInBox(Point2 low, Point2 high, Test&& test) const
   {
     return this->Any([&](Point2 boxLow, Point2 boxHigh) { return BoxesMeet(boxLow, boxHigh, low, high); }, test);
+  }
+
+  /// Whether `test(i)` holds for a segment whose bounding box `enter(low, high)` accepts,
+  /// as it accepts the box of every subtree down to it; depth first, in no particular order,
+  /// stopping at the first. Safe to call from several threads at once.
+  template <typename Enter, typename Test>
+  bool Any(Enter&& enter, Test&& test) const
+  {
+    if (this->Nodes.empty())
+    {
+      return false;
+    }
+    std::uint32_t stack[128]; // the depth stays below 48 + 32 (SegmentTree.cxx)
+    std::size_t top = 0;
+    stack[top++] = 0;
+    while (top > 0)
+    {
+      const Node& node = this->Nodes[stack[--top]];
+      if (!enter(node.low, node.high))
+      {
+        continue;
+      }
+      if (node.count == 0)
+      {
+        stack[top++] = node.left;
+        stack[top++] = node.left + 1;
+        continue;
+      }
+      for (std::uint32_t k = node.first; k < node.first + node.count; ++k)
+      {
+        const std::uint32_t s = this->Order[k];
+        if (enter(this->Boxes[s].a, this->Boxes[s].b) && test(static_cast<std::size_t>(s)))
+        {
+          return true;
+        }
+      }
+    }
+    return false;
   }
 
   /// Whether `nearTest(i)` holds for a segment that may meet the closed segment [a, b] (its
@@ -323,47 +379,13 @@ private:
     Point2 d;
     double scale;
   };
-  /// Depth first through the boxes `enter(low, high)` accepts, to the segments in them.
-  template <typename Enter, typename Test>
-  bool Any(Enter&& enter, Test&& test) const
-  {
-    if (this->Nodes.empty())
-    {
-      return false;
-    }
-    std::uint32_t stack[128]; // the depth stays below 48 + 32 (SegmentTree.cxx)
-    std::size_t top = 0;
-    stack[top++] = 0;
-    while (top > 0)
-    {
-      const Node& node = this->Nodes[stack[--top]];
-      if (!enter(node.low, node.high))
-      {
-        continue;
-      }
-      if (node.count == 0)
-      {
-        stack[top++] = node.left;
-        stack[top++] = node.left + 1;
-        continue;
-      }
-      for (std::uint32_t k = node.first; k < node.first + node.count; ++k)
-      {
-        const std::uint32_t s = this->Order[k];
-        if (enter(this->Boxes[s].a, this->Boxes[s].b) && test(static_cast<std::size_t>(s)))
-        {
-          return true;
-        }
-      }
-    }
-    return false;
-  }
+
 
   struct Node
   {
     Point2 low;
     Point2 high;
-    std::uint32_t first = 0; ///< leaves: their segments are Order[first, first + count)
+    std::uint32_t first = 0; ///< their segments are Order[first, ...), leaves: Order[first, first + count)
     std::uint32_t count = 0; ///< 0 for inner nodes, whose children are left and left + 1
     std::uint32_t left = 0;
   };
@@ -371,6 +393,7 @@ private:
     const Checkpoint& checkpoint);
   std::vector<Segment2> Boxes; ///< each segment's bounding box, from corner a to corner b
   std::vector<std::uint32_t> Order;
+  std::vector<std::uint32_t> PlaceOf; ///< each segment's index in Order
   std::vector<Node> Nodes;
   std::vector<Reach> Reaches; ///< per node, where the tree was built with them
 };

@@ -65,8 +65,11 @@ TEST(SegmentTree, TheWalkMeetsEverySegmentWithinReachNearestFirst)
   const SegmentTree tree(segments);
   SegmentTree::Cursor cursor(tree);
   const auto all = [](Point2, Point2, const SegmentTree::Reach*) { return true; };
-  for (const Point2 from : { Point2{ 50, 50 }, Point2{ 1e3, 1e3 }, Point2{ -10, 120 } })
+  // From the start of a segment, at whose leaf the walk begins: in the spread, and in the
+  // far cluster (its last segment).
+  for (const std::size_t start : { std::size_t{ 0 }, std::size_t{ 1234 }, segments.size() - 1 })
   {
+    const Point2 from = segments[start].a;
     const double reach = 30.0;
     std::vector<std::size_t> expected;
     for (std::size_t s = 0; s < segments.size(); ++s)
@@ -79,7 +82,7 @@ TEST(SegmentTree, TheWalkMeetsEverySegmentWithinReachNearestFirst)
         expected.push_back(s);
       }
     }
-    cursor.Reset(from);
+    cursor.Reset(from, start);
     std::vector<std::size_t> met;
     double last = 0.0;
     for (std::size_t s; (s = cursor.Next(reach, all)) != SegmentTree::NoSegment;)

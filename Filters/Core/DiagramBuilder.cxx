@@ -246,7 +246,8 @@ bool DiagramBuilder::Visible(std::size_t from, const FarEnd& end) const
       const Point2 node = this->Edges.Position(s);
       const double t = std::clamp(Dot(node - start, d) / Dot(d, d), 0.0, 1.0);
       return Length(node - (start + t * d)) <= margin;
-    });
+    },
+    from); // segment `from` starts at the line's start
 }
 
 std::optional<FarEnd> DiagramBuilder::OrthogonalFoot(std::size_t g, std::size_t s) const

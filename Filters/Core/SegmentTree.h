@@ -282,10 +282,14 @@ public:
   /// segment's line, with a margin far above rounding), or `boxTest(i)` for a segment whose
   /// closed bounding box meets the box [low, high], which holds [a, b]. One walk: down the
   /// boxes that meet [low, high], testing for the segment only those along it (a long line
-  /// past a dense boundary, a staircase's, meets a few of them). Stops at the first; safe
-  /// to call from several threads at once.
+  /// past a dense boundary, a staircase's, meets a few of them). It starts at the leaf of
+  /// segment `start`, whose box holds a: the boxes above it hold a too, so they pass both
+  /// tests, and only their other children are walked (16 levels of tests at 10^6
+  /// segments, once per line tested). Stops at the first; safe to call from several threads
+  /// at once.
   template <typename NearTest, typename BoxTest>
-  bool AnyNearSegmentOrInBox(Point2 a, Point2 b, NearTest&& nearTest, Point2 low, Point2 high, BoxTest&& boxTest) const
+  bool AnyNearSegmentOrInBox(Point2 a, Point2 b, NearTest&& nearTest, Point2 low, Point2 high, BoxTest&& boxTest,
+    std::size_t start) const
   {
     if (this->Nodes.empty())
     {
@@ -297,9 +301,22 @@ public:
       std::uint32_t node;
       bool near; ///< every box down to it may meet the segment
     };
-    Entry stack[128]; // the depth stays below 48 + 32 (SegmentTree.cxx)
+    // Every entry on the stack is the other child of a box above the walk's place: as deep
+    // as the tree (below 48 + 32, SegmentTree.cxx) and one more.
+    Entry stack[128];
     std::size_t top = 0;
-    stack[top++] = { 0, true };
+    for (std::uint32_t node = 0;;)
+    {
+      if (this->Nodes[node].count != 0)
+      {
+        stack[top++] = { node, true };
+        break;
+      }
+      const std::uint32_t right = this->Nodes[node].left + 1;
+      const bool goRight = this->PlaceOf[start] >= this->Nodes[right].first;
+      stack[top++] = { goRight ? right - 1 : right, true };
+      node = goRight ? right : right - 1;
+    }
     while (top > 0)
     {
       const Entry entry = stack[--top];

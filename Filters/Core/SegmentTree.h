@@ -133,7 +133,7 @@ public:
   /// the way down hold it too, at distance 0, and would be met first; they are entered
   /// without `keep`, which must accept every box holding the point until the first Narrow
   /// (a search from a reflex vertex at its own segment: 16 levels at 10^6 segments that a
-  /// walk from the root tested one by one, most of the cursor's work).
+  /// walk from the root tested one by one, a third of the cursor's work).
   class Cursor
   {
   public:
@@ -150,18 +150,8 @@ public:
       {
         return;
       }
-      // Down to the leaf that holds the segment, each other child left in the heap for
-      // `keep` to test when met (keptAt 0: untested).
-      const std::uint32_t place = this->Tree.PlaceOf[segment];
-      std::uint32_t node = 0;
-      while (this->Tree.Nodes[node].count == 0)
-      {
-        const std::uint32_t right = this->Tree.Nodes[node].left + 1;
-        const bool goRight = place >= this->Tree.Nodes[right].first;
-        this->Push(goRight ? right - 1 : right, 0);
-        node = goRight ? right : right - 1;
-      }
-      this->Push(node, 0);
+      // Left in the heap for `keep` to test when met (keptAt 0: untested).
+      this->Tree.BesidePath(segment, [this](std::uint32_t node) { this->Push(node, 0); });
     }
     /// `keep` has become stricter (the search found a better line).
     void Narrow() { ++this->Epoch; }
@@ -301,22 +291,11 @@ public:
       std::uint32_t node;
       bool near; ///< every box down to it may meet the segment
     };
-    // Every entry on the stack is the other child of a box above the walk's place: as deep
-    // as the tree (below 48 + 32, SegmentTree.cxx) and one more.
+    // One entry a level and one more (the depth stays below 48 + 32, SegmentTree.cxx): the
+    // other children along the path, then those below the box being walked.
     Entry stack[128];
     std::size_t top = 0;
-    for (std::uint32_t node = 0;;)
-    {
-      if (this->Nodes[node].count != 0)
-      {
-        stack[top++] = { node, true };
-        break;
-      }
-      const std::uint32_t right = this->Nodes[node].left + 1;
-      const bool goRight = this->PlaceOf[start] >= this->Nodes[right].first;
-      stack[top++] = { goRight ? right - 1 : right, true };
-      node = goRight ? right : right - 1;
-    }
+    this->BesidePath(start, [&](std::uint32_t node) { stack[top++] = { node, true }; });
     while (top > 0)
     {
       const Entry entry = stack[--top];
@@ -352,6 +331,22 @@ private:
   /// A pseudo-angle in [0, 4) as the direction of a line, in [0, 2).
   static double HalfTurnOf(double pseudoAngle) { return pseudoAngle >= 2.0 ? pseudoAngle - 2.0 : pseudoAngle; }
   static int SectorOf(double halfTurn) { return std::min(63, static_cast<int>(halfTurn * 32.0)); }
+  /// From the root down to the leaf that holds segment s: `visit` is given the other child
+  /// at each level, then the leaf.
+  template <typename Visit>
+  void BesidePath(std::size_t s, Visit&& visit) const
+  {
+    const std::uint32_t place = this->PlaceOf[s];
+    std::uint32_t node = 0;
+    while (this->Nodes[node].count == 0)
+    {
+      const std::uint32_t right = this->Nodes[node].left + 1;
+      const bool goRight = place >= this->Nodes[right].first;
+      visit(goRight ? right - 1 : right);
+      node = goRight ? right : right - 1;
+    }
+    visit(node);
+  }
   const Reach* ReachOf(std::uint32_t node) const
   {
     return this->Reaches.empty() ? nullptr : &this->Reaches[node];

@@ -7,6 +7,7 @@
 #include "Core/Faces.h"
 #include "Core/InputError.h"
 #include "Core/PartitionCheck.h"
+#include "Core/Release.h"
 #include "Core/VirtualEdgeCheck.h"
 #include "Core/VirtualTopology.h"
 
@@ -122,6 +123,15 @@ struct PartitionedFace
   ags::VirtualTopologyResult topology;
   std::vector<std::vector<std::size_t>> parts;
   std::vector<int> colors; ///< per part, its VirtualFaceColor
+  /// Per part, what is written of its ags::VirtualFace (the topology's faces are freed once
+  /// their vertices are in `parts`: 48 bytes each, 900,000 at 10^6 vertices).
+  struct PartValues
+  {
+    double area;
+    int logicalSides;
+    bool convex;
+  };
+  std::vector<PartValues> values;
   std::string problem;
   std::exception_ptr error;
 };
@@ -185,15 +195,12 @@ PartitionedFace PartitionOneFace(DiagramFace& face, const agsvtk::PointReader& p
   }
   std::vector<vtkIdType>& global = result.global;
   global.reserve(idCount);
-  std::vector<ags::Point2> planar;
-  planar.reserve(idCount);
   auto index = [&](vtkIdType id) {
     std::size_t& known = localOf[static_cast<std::size_t>(id)];
     if (known == NoLocal)
     {
       known = global.size();
       global.push_back(id);
-      planar.push_back(result.frame.ToPlane(pointOf(id)));
     }
     return known;
   };
@@ -212,10 +219,15 @@ PartitionedFace PartitionOneFace(DiagramFace& face, const agsvtk::PointReader& p
   const auto loops = localLists(face.loops);
   const auto virtualEdges = localLists(face.virtualEdges);
   // Read: freed before the walk, which needs several times their memory.
-  face.loops = {};
-  face.virtualEdges = {};
+  ags::Release(face.loops);
+  ags::Release(face.virtualEdges);
+  // The points once the ids are known: sized by them, not by idCount (which counts the
+  // points shared by lines and loops again, a third more at 10^6 vertices).
+  std::vector<ags::Point2> planar;
+  planar.reserve(global.size());
   for (vtkIdType id : global)
   {
+    planar.push_back(result.frame.ToPlane(pointOf(id)));
     localOf[static_cast<std::size_t>(id)] = NoLocal; // for the thread's next face
   }
   result.inputPointCount = planar.size();
@@ -226,10 +238,12 @@ PartitionedFace PartitionOneFace(DiagramFace& face, const agsvtk::PointReader& p
     return "the split line or bridge in input cell " + std::to_string(face.virtualEdgeCells[e]);
   };
   const ags::PlaceNamer placeName = ags::PlacesOf(result.frame);
-  auto checkVirtualEdges = [&] { ags::CheckVirtualEdgesInside(planar, loops, virtualEdges, edgeName, placeName); };
+  auto checkVirtualEdges = [&](const std::vector<ags::Point2>& points) {
+    ags::CheckVirtualEdgesInside(points, loops, virtualEdges, edgeName, placeName);
+  };
   if (!check.verifyPartition)
   {
-    checkVirtualEdges();
+    checkVirtualEdges(planar);
   }
   // The walk and the check take about as long as each other.
   const ags::ProgressCallback walkProgress = [&progress](double fraction) { return progress(0.5 * fraction); };
@@ -238,30 +252,35 @@ PartitionedFace PartitionOneFace(DiagramFace& face, const agsvtk::PointReader& p
   {
     result.topology = ags::BuildVirtualFaces(
       planar, loops, virtualEdges, check.cornerAngle, check.convexTolerance, edgeName, placeName, walkProgress);
-    result.parts.resize(result.topology.faces.size());
-    for (std::size_t p = 0; p < result.parts.size(); ++p)
-    {
-      result.parts[p] = std::move(result.topology.faces[p].vertices);
-    }
-    result.colors = ags::ColorNeighbours(result.parts, ags::PartOf(progress, 0.5, 0.5));
-    if (check.verifyPartition)
-    {
-      result.problem = ags::CheckPartition(result.topology.points, loops, result.parts,
-        check.verifyEveryPair ? ags::OverlapTest::EveryPair : ags::OverlapTest::WhereUnproven, checkProgress);
-    }
   }
   catch (const ags::InputError&)
   {
     if (check.verifyPartition)
     {
-      checkVirtualEdges();
+      checkVirtualEdges(planar);
     }
     throw;
+  }
+  ags::Release(planar); // the topology's points begin with them
+  result.parts.resize(result.topology.faces.size());
+  result.values.reserve(result.parts.size());
+  for (std::size_t p = 0; p < result.parts.size(); ++p)
+  {
+    ags::VirtualFace& virtualFace = result.topology.faces[p];
+    result.parts[p] = std::move(virtualFace.vertices);
+    result.values.push_back({ virtualFace.area, virtualFace.logicalSides, virtualFace.convex });
+  }
+  ags::Release(result.topology.faces);
+  result.colors = ags::ColorNeighbours(result.parts, ags::PartOf(progress, 0.5, 0.5));
+  if (check.verifyPartition)
+  {
+    result.problem = ags::CheckPartition(result.topology.points, loops, result.parts,
+      check.verifyEveryPair ? ags::OverlapTest::EveryPair : ags::OverlapTest::WhereUnproven, checkProgress);
   }
   if (check.verifyPartition &&
     (!result.problem.empty() || std::any_of(result.parts.begin(), result.parts.end(), ags::WalksAnEdgeBothWays)))
   {
-    checkVirtualEdges();
+    checkVirtualEdges(result.topology.points);
   }
   return result;
 }
@@ -388,10 +407,67 @@ void vtkVirtualFacePartitioner::Partition(vtkPolyData* input, vtkPolyData* outpu
   }
   const vtkIdType lineCount = lines->GetNumberOfCells();
 
+  // The polygons and their cell data, written into arrays of their final size.
+  const vtkIdType inputPointCount = input->GetNumberOfPoints();
+  const vtkIdType cellCount = lineCount + partCount;
+  auto polyOffsets = agsvtk::NamedArray<vtkIdTypeArray>(nullptr, partCount + 1);
+  auto polyIds = agsvtk::NamedArray<vtkIdTypeArray>(nullptr, partPointCount);
+  auto virtualFaceIds = agsvtk::NamedArray<vtkIdTypeArray>("VirtualFaceId", cellCount);
+  auto colors = agsvtk::NamedArray<vtkIntArray>("VirtualFaceColor", cellCount);
+  auto logicalSides = agsvtk::NamedArray<vtkIdTypeArray>("LogicalSides", cellCount);
+  auto isConvex = agsvtk::NamedArray<vtkUnsignedCharArray>("IsConvex", cellCount);
+  auto areas = agsvtk::NamedArray<vtkDoubleArray>("Area", cellCount);
+  auto faceIdOfCell = agsvtk::NamedArray<vtkIdTypeArray>("FaceId", cellCount);
+  std::fill_n(virtualFaceIds->GetPointer(0), lineCount, -1);
+  std::fill_n(colors->GetPointer(0), lineCount, -1);
+  std::fill_n(logicalSides->GetPointer(0), lineCount, -1);
+  std::fill_n(isConvex->GetPointer(0), lineCount, 0);
+  std::fill_n(areas->GetPointer(0), lineCount, -1.0);
+  std::fill_n(faceIdOfCell->GetPointer(0), lineCount, -1);
+  polyOffsets->SetValue(0, 0);
+  // Each face's polygons take the input's own cell arrays from its outer loop.
+  std::vector<agsvtk::CellSource> faceCells(partitioned.size());
+  const std::size_t faceThreads = ags::ThreadCount(this->NumberOfThreads, partitioned.size(), 1);
+  // First the polygons, face by face on the threads, each into its own ranges; their vertex
+  // lists (900,000 at 10^6 vertices) are then freed before the points and point data are
+  // allocated: the interior vertices' ids are known already.
+  ags::ForEachItem(partitioned.size(), faceThreads, [&](std::size_t, std::size_t f) {
+    PartitionedFace& face = partitioned[f];
+    const long long faceId = face.faceId;
+    vtkIdType nextPoint = inputPointCount + starts[f].interiorPoint;
+    for (std::size_t p = face.inputPointCount; p < face.topology.points.size(); ++p)
+    {
+      face.global.push_back(nextPoint++);
+    }
+    vtkIdType part = starts[f].part;
+    faceCells[f] = { lineCount + part, static_cast<vtkIdType>(face.parts.size()),
+      agsvtk::CellSource::From::InputCell, face.outerCell };
+    vtkIdType polyId = starts[f].polyId;
+    for (std::size_t p = 0; p < face.parts.size(); ++p)
+    {
+      const PartitionedFace::PartValues& values = face.values[p];
+      for (std::size_t v : face.parts[p])
+      {
+        polyIds->SetValue(polyId++, face.global[v]);
+      }
+      polyOffsets->SetValue(part + 1, polyId);
+      const vtkIdType cell = lineCount + part;
+      virtualFaceIds->SetValue(cell, part);
+      logicalSides->SetValue(cell, values.logicalSides);
+      colors->SetValue(cell, face.colors[p]);
+      isConvex->SetValue(cell, values.convex ? 1 : 0);
+      areas->SetValue(cell, values.area);
+      faceIdOfCell->SetValue(cell, faceId);
+      ++part;
+    }
+    ags::Release(face.parts);
+    ags::Release(face.values);
+    ags::Release(face.colors);
+  }, [](std::size_t) {});
+
   // Double precision, as stages 1 and 2 output, so that the virtual faces share the exact
   // points the check and the next stage see. Copied point by point: DeepCopy converts each
   // coordinate through the generic array interface, which cost a tenth of the filter's time.
-  const vtkIdType inputPointCount = input->GetNumberOfPoints();
   double* coordinates = nullptr;
   const vtkSmartPointer<vtkPoints> points =
     agsvtk::DoublePoints(inputPointCount + interiorPointCount, coordinates);
@@ -451,67 +527,25 @@ void vtkVirtualFacePartitioner::Partition(vtkPolyData* input, vtkPolyData* outpu
     [&](std::size_t, std::size_t a) { copies[a].first->InsertTuples(0, inputPointCount, 0, copies[a].second); },
     [](std::size_t) {});
 
-  // The polygons and their cell data, written into arrays of their final size.
-  const vtkIdType cellCount = lineCount + partCount;
-  auto polyOffsets = agsvtk::NamedArray<vtkIdTypeArray>(nullptr, partCount + 1);
-  auto polyIds = agsvtk::NamedArray<vtkIdTypeArray>(nullptr, partPointCount);
-  auto virtualFaceIds = agsvtk::NamedArray<vtkIdTypeArray>("VirtualFaceId", cellCount);
-  auto colors = agsvtk::NamedArray<vtkIntArray>("VirtualFaceColor", cellCount);
-  auto logicalSides = agsvtk::NamedArray<vtkIdTypeArray>("LogicalSides", cellCount);
-  auto isConvex = agsvtk::NamedArray<vtkUnsignedCharArray>("IsConvex", cellCount);
-  auto areas = agsvtk::NamedArray<vtkDoubleArray>("Area", cellCount);
-  auto faceIdOfCell = agsvtk::NamedArray<vtkIdTypeArray>("FaceId", cellCount);
-  std::fill_n(virtualFaceIds->GetPointer(0), lineCount, -1);
-  std::fill_n(colors->GetPointer(0), lineCount, -1);
-  std::fill_n(logicalSides->GetPointer(0), lineCount, -1);
-  std::fill_n(isConvex->GetPointer(0), lineCount, 0);
-  std::fill_n(areas->GetPointer(0), lineCount, -1.0);
-  std::fill_n(faceIdOfCell->GetPointer(0), lineCount, -1);
-  polyOffsets->SetValue(0, 0);
-  // Each face's polygons take the input's own cell arrays from its outer loop.
-  std::vector<agsvtk::CellSource> faceCells(partitioned.size());
-  const std::size_t faceThreads = ags::ThreadCount(this->NumberOfThreads, partitioned.size(), 1);
+  // Then each face's interior points, on the threads (distinct tuples: SetTuple is safe).
   std::vector<std::vector<double>> tupleOf(faceThreads);
   ags::ForEachItem(partitioned.size(), faceThreads, [&](std::size_t thread, std::size_t f) {
     PartitionedFace& face = partitioned[f];
     const ags::VirtualTopologyResult& topology = face.topology;
-    const long long faceId = face.faceId;
     std::vector<double>& tuple = tupleOf[thread];
-    vtkIdType nextPoint = inputPointCount + starts[f].interiorPoint;
     for (std::size_t p = face.inputPointCount; p < topology.points.size(); ++p)
     {
+      const vtkIdType id = face.global[p];
       const ags::Vec3 q = face.frame.ToSpace(topology.points[p]);
-      coordinates[3 * nextPoint] = q.x;
-      coordinates[3 * nextPoint + 1] = q.y;
-      coordinates[3 * nextPoint + 2] = q.z;
+      coordinates[3 * id] = q.x;
+      coordinates[3 * id + 1] = q.y;
+      coordinates[3 * id + 2] = q.z;
       for (const InteriorValue& interior : interiorValues)
       {
         tuple.assign(static_cast<std::size_t>(interior.array->GetNumberOfComponents()),
-          interior.isFaceId ? static_cast<double>(faceId) : interior.value);
-        interior.array->SetTuple(nextPoint, tuple.data()); // distinct tuples: thread-safe
+          interior.isFaceId ? static_cast<double>(face.faceId) : interior.value);
+        interior.array->SetTuple(id, tuple.data());
       }
-      face.global.push_back(nextPoint++);
-    }
-    vtkIdType part = starts[f].part;
-    faceCells[f] = { lineCount + part, static_cast<vtkIdType>(face.parts.size()),
-      agsvtk::CellSource::From::InputCell, face.outerCell };
-    vtkIdType polyId = starts[f].polyId;
-    for (std::size_t p = 0; p < face.parts.size(); ++p)
-    {
-      const ags::VirtualFace& virtualFace = topology.faces[p];
-      for (std::size_t v : face.parts[p])
-      {
-        polyIds->SetValue(polyId++, face.global[v]);
-      }
-      polyOffsets->SetValue(part + 1, polyId);
-      const vtkIdType cell = lineCount + part;
-      virtualFaceIds->SetValue(cell, part);
-      logicalSides->SetValue(cell, virtualFace.logicalSides);
-      colors->SetValue(cell, face.colors[p]);
-      isConvex->SetValue(cell, virtualFace.convex ? 1 : 0);
-      areas->SetValue(cell, virtualFace.area);
-      faceIdOfCell->SetValue(cell, faceId);
-      ++part;
     }
     face = PartitionedFace(); // freed as soon as written
   }, [](std::size_t) {});

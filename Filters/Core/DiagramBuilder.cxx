@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "DiagramBuilder.h"
 
+#include "Release.h"
 #include "Threads.h"
 
 #include <algorithm>
@@ -245,7 +246,8 @@ bool DiagramBuilder::Visible(std::size_t from, const FarEnd& end) const
       const Point2 node = this->Edges.Position(s);
       const double t = std::clamp(Dot(node - start, d) / Dot(d, d), 0.0, 1.0);
       return Length(node - (start + t * d)) <= margin;
-    });
+    },
+    from); // segment `from` starts at the line's start
 }
 
 std::optional<FarEnd> DiagramBuilder::OrthogonalFoot(std::size_t g, std::size_t s) const
@@ -370,7 +372,7 @@ std::optional<Ranked> DiagramBuilder::NearestCandidate(std::size_t g, double ang
   const Point2 v = this->Edges.Position(g);
   const double lc = this->Edges.CharacteristicLength;
   const double lengthWeight = std::max(this->Options.lengthWeight, 1e-12);
-  cursor.Reset(v);
+  cursor.Reset(v, g); // segment g starts at v
   found.clear();
   std::optional<Ranked> best;
   const ResolvingSector resolving = this->SectorOf(g);
@@ -615,6 +617,16 @@ void DiagramBuilder::MergeCloseEnds(std::vector<SplitLine>& lines) const
       line.end = previous.end;
     }
   }
+}
+
+void DiagramBuilder::FreeSearch()
+{
+  this->Tree = SegmentTree(std::vector<Segment2>());
+  Release(this->ReflexSlot);
+  Release(this->Wedges);
+  Release(this->UnitEdges);
+  Release(this->UnitSectors);
+  Release(this->Rays);
 }
 
 void DiagramBuilder::CountParts(NotchDiagram& diagram) const

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "PatchSplits.h"
 
+#include "SegmentGrid.h"
+
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -217,6 +219,23 @@ void InsertBetween(PatchSplit& split, std::size_t a, std::size_t b, std::size_t 
   }
 }
 
+/// Whether the segment from point p to point q of the cycle meets a segment of it that
+/// has neither end (crosses or touches the boundary elsewhere).
+bool MeetsCycle(const PatchSplit& split, const std::vector<std::size_t>& cycle, std::size_t p, std::size_t q)
+{
+  const Segment2 line{ split.points[p], split.points[q] };
+  for (std::size_t k = 0; k < cycle.size(); ++k)
+  {
+    const std::size_t a = cycle[k];
+    const std::size_t b = cycle[(k + 1) % cycle.size()];
+    if (a != p && a != q && b != p && b != q && SegmentsMeet(line, { split.points[a], split.points[b] }))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
 /// Casts the ray from point `vertex` along `direction` in whichever cycle it enters, and
 /// cuts that cycle in two along it. Returns false where it meets no boundary far enough.
 bool Cut(PatchSplit& split, std::size_t vertex, Point2 direction, double snapDistance)
@@ -253,18 +272,16 @@ bool Cut(PatchSplit& split, std::size_t vertex, Point2 direction, double snapDis
       const double reach = split.vertexHint[p] ? snapDistance : 1e-9 * snapDistance;
       return Length(where - split.points[p]) <= reach;
     };
-    std::size_t target;
-    if (snapsTo(a))
+    const std::size_t added = split.points.size();
+    const std::size_t target = snapsTo(a) ? a : snapsTo(b) ? b : added;
+    // The snap tilts the ray: one that ran close along the boundary can then cross it, and
+    // the part beside it would cross itself (its quads folded). No cut, as for a sliver.
+    if (target != added && MeetsCycle(split, cycle, vertex, target))
     {
-      target = a;
+      return false;
     }
-    else if (snapsTo(b))
+    if (target == added)
     {
-      target = b;
-    }
-    else
-    {
-      target = split.points.size();
       split.points.push_back(where);
       split.vertexHint.push_back(true);
       InsertBetween(split, a, b, target);

@@ -34,7 +34,8 @@ struct PatchSplit
 };
 
 /// Splits the cycles at every concave bend that turns by `minimumTurn` degrees or more.
-/// A continuation that meets the boundary within `snapDistance` of a vertex ends there;
+/// A continuation that meets the boundary within `snapDistance` of a vertex ends there
+/// (and is not cut where the line to that vertex would meet the boundary elsewhere);
 /// otherwise a point is inserted where it meets it, in every cycle along that segment.
 PatchSplit SplitConcaveBends(std::vector<Point2> points, std::vector<bool> vertexHint,
   std::vector<std::vector<std::size_t>> cycles, double minimumTurn, double snapDistance);

@@ -269,6 +269,54 @@ TEST(MarkConvexBends, AFilletTurningARightAngleGetsAVertexAtItsMiddle)
   EXPECT_EQ(unchanged.vertexHint, vertex);
 }
 
+/// Whether two segments of the cycle that share no point meet.
+bool CrossesItself(const std::vector<Point2>& points, const std::vector<std::size_t>& cycle)
+{
+  const std::size_t n = cycle.size();
+  auto side = [&](std::size_t a, std::size_t b, std::size_t c) {
+    return ags::Cross(points[b] - points[a], points[c] - points[a]);
+  };
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    for (std::size_t j = i + 1; j < n; ++j)
+    {
+      const std::size_t a = cycle[i], b = cycle[(i + 1) % n], c = cycle[j], d = cycle[(j + 1) % n];
+      if (a == c || a == d || b == c || b == d)
+      {
+        continue;
+      }
+      if (side(a, b, c) * side(a, b, d) <= 0.0 && side(c, d, a) * side(c, d, b) <= 0.0)
+      {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+TEST(SplitConcaveBends, ACutWhoseSnappedEndWouldLeaveTheFaceIsNotMade)
+{
+  // A fillet (points 3 to 6) turning from leftwards to up by some 90 degrees. The ray from
+  // its middle (4) along its entering chord runs left, 0.04 down per unit, just below the
+  // straight piece from 10 to 11, and meets the left side 0.05 below the corner 11: within
+  // the snap distance (0.3), but the line to that corner passes above point 10 and crosses
+  // the boundary between 9 and 10 (a filleted face with holes of the property test,
+  // arcs:1:1:15009 of seed 1, folded so). The ray down is cut; the one left is not.
+  const std::vector<Point2> points{ { 0, 0 }, { 12, 0 }, { 12, 4 }, { 11.5, 3.98 }, { 11.2, 4.1 }, { 11.05, 4.4 },
+    { 11, 4.8 }, { 11, 5.5 }, { 11, 7 }, { 1.3, 3.952 }, { 1, 3.702 }, { 0, 3.702 } };
+  std::vector<bool> vertex(points.size(), false);
+  vertex[0] = vertex[1] = vertex[2] = vertex[8] = vertex[9] = vertex[11] = true;
+  std::vector<std::size_t> cycle(points.size());
+  std::iota(cycle.begin(), cycle.end(), std::size_t{ 0 });
+  const ags::PatchSplit split = ags::SplitConcaveBends(points, vertex, { cycle }, 60.0, 0.3);
+  ASSERT_EQ(split.cycles.size(), 2u);
+  for (const std::vector<std::size_t>& part : split.cycles)
+  {
+    EXPECT_FALSE(CrossesItself(split.points, part));
+  }
+  EXPECT_TRUE(split.vertexHint[4]);
+}
+
 TEST(BuildSubmapTopology, MeasuresAnglesAtTheMeshScale)
 {
   auto [points, vertex] = RoundedAtTheLowerRight();

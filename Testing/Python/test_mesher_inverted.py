@@ -11,8 +11,10 @@ Data/Regression/arcs_fan_inverted_quad.vtp (a filleted one, whose grid line's an
 out of order), arcs_inverted_quad.vtp (a filleted one, whose flat quad
 was pinned by the nodes of a split line), arcs_u_bend.vtp (a slot with filleted corners, one
 concave bend that turns by 180 degrees), arcs_turned_over_quad.vtp (a fan at a hole, whose
-quads stayed turned over while the untangling was judged by the scaled Jacobian) and
-star_sliver_untangled.vtp (a star's sliver triangle, the same) have none. And
+quads stayed turned over while the untangling was judged by the scaled Jacobian),
+star_sliver_untangled.vtp (a star's sliver triangle, the same) and
+arcs_bend_cut_across_boundary.vtp (a filleted one, whose bend's cut, snapped to a corner,
+crossed the boundary) have none. And
 Data/Regression/arcs_small_fillets.vtp, whose fillets are smaller than the element size
 (no input point turns by more than the FeatureAngle, but the nodes of their
 discretization do), has no flat quad: those nodes are the mesher's corners, as stage 3
@@ -93,6 +95,15 @@ class InvertedQuads(unittest.TestCase):
                    and 3.5 < marker.GetPoint(i)[0] < 4.4 and 866.6 < marker.GetPoint(i)[1] < 866.85]
         self.assertEqual(len(in_slot), 2)
         counted, _ = self.check("Regression/arcs_u_bend", 0.5)
+        self.assertEqual(counted, 0)
+
+    def test_a_bend_cut_that_would_cross_the_boundary_is_not_made(self):
+        # A filleted face with holes of the property test (arcs:1:1:15009 of seed 1's 10^5):
+        # the ray from a concave fillet's middle ran just below a straight piece of the
+        # boundary and met the next side 0.01 below its corner; snapped to the corner, the
+        # split line crossed the boundary, and the part above it, a polygon crossing itself,
+        # had a quad turned over. Such a cut is not made (the ray down from the fillet is).
+        counted, _ = self.check("Regression/arcs_bend_cut_across_boundary", 0.5)
         self.assertEqual(counted, 0)
 
     def test_untangling_not_judged_by_the_scaled_jacobian_alone(self):

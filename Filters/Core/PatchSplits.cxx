@@ -266,17 +266,33 @@ bool Cut(PatchSplit& split, std::size_t vertex, Point2 direction, double snapDis
     {
       return false; // the bend's corner block would be a sliver
     }
-    // A vertex near the hit takes the ray (no sliver beside it); a plain boundary node only
-    // where the ray meets it, since moving the end would tilt the ray.
-    auto snapsTo = [&](std::size_t p) {
-      const double reach = split.vertexHint[p] ? snapDistance : 1e-9 * snapDistance;
-      return Length(where - split.points[p]) <= reach;
-    };
+    // A vertex near the hit takes the ray (no sliver beside it), the nearest first; a plain
+    // boundary node only where the ray meets it, since moving the end would tilt the ray.
+    // The snap tilts it even so: a ray that ran close along the boundary can then cross it,
+    // and the part beside it would cross itself (its quads folded). A vertex whose line
+    // meets the boundary elsewhere does not take it; where none near does, there is no cut,
+    // as for a sliver.
+    std::vector<std::pair<double, std::size_t>> near;
+    for (std::size_t p : cycle)
+    {
+      const double distance = Length(where - split.points[p]);
+      if (p != vertex && distance <= (split.vertexHint[p] ? snapDistance : 1e-9 * snapDistance))
+      {
+        near.emplace_back(distance, p);
+      }
+    }
+    std::sort(near.begin(), near.end());
     const std::size_t added = split.points.size();
-    const std::size_t target = snapsTo(a) ? a : snapsTo(b) ? b : added;
-    // The snap tilts the ray: one that ran close along the boundary can then cross it, and
-    // the part beside it would cross itself (its quads folded). No cut, as for a sliver.
-    if (target != added && MeetsCycle(split, cycle, vertex, target))
+    std::size_t target = added;
+    for (const auto& [distance, p] : near)
+    {
+      if (!MeetsCycle(split, cycle, vertex, p))
+      {
+        target = p;
+        break;
+      }
+    }
+    if (target == added && !near.empty())
     {
       return false;
     }

@@ -317,6 +317,31 @@ TEST(SplitConcaveBends, ACutWhoseSnappedEndWouldLeaveTheFaceIsNotMade)
   EXPECT_TRUE(split.vertexHint[4]);
 }
 
+TEST(SplitConcaveBends, ACutEndsAtTheNearestVertexWhoseLineStaysInTheFace)
+{
+  // The face above with a plain point (12) and a vertex (13) 0.1 and 0.2 below the hit on
+  // the left side: the corner 11, nearest, would take the line across the boundary, and the
+  // segment the ray met ends at a plain point; vertex 13 takes it (a hole's vertex just
+  // past the segment the ray met did so on the property test's arcs:1:1:9481).
+  std::vector<Point2> points{ { 0, 0 }, { 12, 0 }, { 12, 4 }, { 11.5, 3.98 }, { 11.2, 4.1 }, { 11.05, 4.4 },
+    { 11, 4.8 }, { 11, 5.5 }, { 11, 7 }, { 1.3, 3.952 }, { 1, 3.702 }, { 0, 3.702 }, { 0, 3.55 }, { 0, 3.45 } };
+  std::vector<bool> vertex(points.size(), false);
+  vertex[0] = vertex[1] = vertex[2] = vertex[8] = vertex[9] = vertex[11] = vertex[13] = true;
+  std::vector<std::size_t> cycle(points.size());
+  std::iota(cycle.begin(), cycle.end(), std::size_t{ 0 });
+  const ags::PatchSplit split = ags::SplitConcaveBends(points, vertex, { cycle }, 60.0, 0.3);
+  ASSERT_EQ(split.cycles.size(), 3u);
+  std::size_t withTheLine = 0;
+  for (const std::vector<std::size_t>& part : split.cycles)
+  {
+    EXPECT_FALSE(CrossesItself(split.points, part));
+    const auto at = std::find(part.begin(), part.end(), std::size_t{ 4 });
+    withTheLine += at != part.end() && (*(at + 1 == part.end() ? part.begin() : at + 1) == 13 ||
+                                         *(at == part.begin() ? part.end() - 1 : at - 1) == 13);
+  }
+  EXPECT_EQ(withTheLine, 2u);
+}
+
 TEST(BuildSubmapTopology, MeasuresAnglesAtTheMeshScale)
 {
   auto [points, vertex] = RoundedAtTheLowerRight();

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "PatchSplits.h"
 
+#include "SegmentGrid.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -228,6 +230,23 @@ void InsertBetween(PatchSplit& split, std::size_t a, std::size_t b, std::size_t 
   }
 }
 
+/// Whether the segment from point p to point q of the cycle meets a segment of it that
+/// has neither end (crosses or touches the boundary elsewhere).
+bool MeetsCycle(const PatchSplit& split, const std::vector<std::size_t>& cycle, std::size_t p, std::size_t q)
+{
+  const Segment2 line{ split.points[p], split.points[q] };
+  for (std::size_t k = 0; k < cycle.size(); ++k)
+  {
+    const std::size_t a = cycle[k];
+    const std::size_t b = cycle[(k + 1) % cycle.size()];
+    if (a != p && a != q && b != p && b != q && SegmentsMeet(line, { split.points[a], split.points[b] }))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
 /// Whether a cut may end on a segment between its face and another: the other face then
 /// gets the cut's end as a vertex.
 enum class EndsBetweenFaces
@@ -268,32 +287,50 @@ bool Cut(PatchSplit& split, std::size_t vertex, Point2 direction, double snapDis
     {
       return false; // the bend's corner block would be a sliver
     }
-    // A vertex near the hit takes the ray (no sliver beside it); a plain boundary node only
-    // where the ray meets it, since moving the end would tilt the ray.
-    auto snapsTo = [&](std::size_t p) {
-      const double reach = split.vertexHint[p] ? snapDistance : 1e-9 * snapDistance;
-      return Length(where - split.points[p]) <= reach;
-    };
-    // Refused, the end must be a vertex already where the segment lies between faces.
-    const bool betweenFaces = std::any_of(split.cycles.begin(), split.cycles.end(),
-      [&](const std::vector<std::size_t>& other) { return &other != &cycle && SegmentIn(other, a, b) < other.size(); });
-    if (between == EndsBetweenFaces::Refused && betweenFaces &&
-      !((split.vertexHint[a] && snapsTo(a)) || (split.vertexHint[b] && snapsTo(b))))
+    // A vertex near the hit takes the ray (no sliver beside it), the nearest first; a plain
+    // boundary node only where the ray meets it, since moving the end would tilt the ray.
+    // The snap tilts it even so: a ray that ran close along the boundary can then cross it,
+    // and the part beside it would cross itself (its quads folded). A vertex whose line
+    // meets the boundary elsewhere does not take it; where none near does, there is no cut,
+    // as for a sliver.
+    std::vector<std::pair<double, std::size_t>> near;
+    for (std::size_t p : cycle)
+    {
+      const double distance = Length(where - split.points[p]);
+      if (p != vertex && distance <= (split.vertexHint[p] ? snapDistance : 1e-9 * snapDistance))
+      {
+        near.emplace_back(distance, p);
+      }
+    }
+    std::sort(near.begin(), near.end());
+    const std::size_t added = split.points.size();
+    std::size_t target = added;
+    for (const auto& [distance, p] : near)
+    {
+      if (!MeetsCycle(split, cycle, vertex, p))
+      {
+        target = p;
+        break;
+      }
+    }
+    if (target == added && !near.empty())
     {
       return false;
     }
-    std::size_t target;
-    if (snapsTo(a))
+    // Refused, the end must not give another face a vertex: a new point on a segment it
+    // shares, or a plain point of its boundary.
+    const bool givesAnotherFaceAVertex = std::any_of(split.cycles.begin(), split.cycles.end(),
+      [&](const std::vector<std::size_t>& other) {
+        return &other != &cycle &&
+          (target == added ? SegmentIn(other, a, b) < other.size()
+                           : !split.vertexHint[target] && std::find(other.begin(), other.end(), target) != other.end());
+      });
+    if (between == EndsBetweenFaces::Refused && givesAnotherFaceAVertex)
     {
-      target = a;
+      return false;
     }
-    else if (snapsTo(b))
+    if (target == added)
     {
-      target = b;
-    }
-    else
-    {
-      target = split.points.size();
       split.points.push_back(where);
       split.vertexHint.push_back(true);
       InsertBetween(split, a, b, target);

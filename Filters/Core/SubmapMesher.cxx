@@ -551,9 +551,11 @@ void StraightenAcrossParallelSides(const SubmapTopology& topology, const std::ve
     for (std::size_t j = 0; j < 4; ++j)
     {
       const std::vector<EdgeUse> uses = SideUses(face, j);
+      if (std::none_of(uses.begin(), uses.end(), [&](const EdgeUse& use) { return slides({ use.edge, 1 }); }))
+      {
+        continue; // no edge of the side may slide (most sides: the check costs little)
+      }
       const std::vector<EdgeUse> oppositeUses = SideUses(face, (j + 2) % 4);
-      const auto places = placesOf(uses);
-      const auto oppositePlaces = placesOf(oppositeUses);
       const std::vector<std::size_t> side = SideIds(edgeNodes, uses);
       const std::vector<std::size_t> opposite = SideIds(edgeNodes, oppositeUses);
       const std::size_t n = side.size();
@@ -562,6 +564,8 @@ void StraightenAcrossParallelSides(const SubmapTopology& topology, const std::ve
       {
         continue; // only a straight side follows a straight, parallel one
       }
+      const auto places = placesOf(uses);
+      const auto oppositePlaces = placesOf(oppositeUses);
       for (std::size_t k = 1; k + 1 < n; ++k)
       {
         const std::size_t o = n - 1 - k;

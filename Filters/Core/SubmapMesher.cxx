@@ -500,10 +500,10 @@ constexpr double StraightenedCellShare = 0.6;
 /// whose grid line leans moves to the foot of the line's node on the opposite side, where
 /// that foot is straight across and every cell keeps its share of the edge's size, when
 /// the nodes that can do so follow one another from an end of the edge; the nodes beyond
-/// are spaced by size. Edges with vertex anchors keep their nodes, and so
-/// does a node whose opposite node may slide too (neither side is the one to follow), and
-/// so do sides that are not straight or not parallel. Lines square already (every
-/// rectilinear face's) are not touched.
+/// are spaced by size. Edges with vertex anchors or a size of the user's own keep their
+/// nodes, and so does a node whose opposite node may slide too (neither side is the one to
+/// follow), and so do sides that are not straight or not parallel. Lines square already
+/// (every rectilinear face's) are not touched.
 void StraightenAcrossParallelSides(const SubmapTopology& topology, const std::vector<int>& counts,
   const std::vector<EdgeDescription>& described, const std::vector<bool>& anchored,
   const EdgeNodeIds& edgeNodes, std::vector<Point2>& nodes)
@@ -521,9 +521,12 @@ void StraightenAcrossParallelSides(const SubmapTopology& topology, const std::ve
     }
     return places;
   };
+  // Not an edge with a size of the user's own (more important than the global size): that
+  // size holds along its whole length.
   auto slides = [&](const std::pair<std::size_t, int>& place) {
     const auto& [e, i] = place;
-    return topology.edges[e].useCount == 1 && !anchored[e] && i > 0 && i < counts[e];
+    return topology.edges[e].useCount == 1 && !anchored[e] && described[e].importance <= 1.0 && i > 0 &&
+      i < counts[e];
   };
   struct Target
   {

@@ -521,12 +521,14 @@ void StraightenAcrossParallelSides(const SubmapTopology& topology, const std::ve
     }
     return places;
   };
-  // Not an edge with a size of the user's own (more important than the global size): that
-  // size holds along its whole length.
   auto slides = [&](const std::pair<std::size_t, int>& place) {
     const auto& [e, i] = place;
-    return topology.edges[e].useCount == 1 && !anchored[e] && described[e].importance <= 1.0 && i > 0 &&
-      i < counts[e];
+    return topology.edges[e].useCount == 1 && !anchored[e] && i > 0 && i < counts[e];
+  };
+  // Moved only where it has no size of the user's own (more important than the global
+  // size), which holds along its whole length.
+  auto moves = [&](const std::pair<std::size_t, int>& place) {
+    return slides(place) && described[place.first].importance <= 1.0;
   };
   struct Target
   {
@@ -554,7 +556,7 @@ void StraightenAcrossParallelSides(const SubmapTopology& topology, const std::ve
     for (std::size_t j = 0; j < 4; ++j)
     {
       const std::vector<EdgeUse> uses = SideUses(face, j);
-      if (std::none_of(uses.begin(), uses.end(), [&](const EdgeUse& use) { return slides({ use.edge, 1 }); }))
+      if (std::none_of(uses.begin(), uses.end(), [&](const EdgeUse& use) { return moves({ use.edge, 1 }); }))
       {
         continue; // no edge of the side may slide (most sides: the check costs little)
       }
@@ -572,7 +574,7 @@ void StraightenAcrossParallelSides(const SubmapTopology& topology, const std::ve
       for (std::size_t k = 1; k + 1 < n; ++k)
       {
         const std::size_t o = n - 1 - k;
-        if (!slides(places[k]) || slides(oppositePlaces[o]))
+        if (!moves(places[k]) || slides(oppositePlaces[o]))
         {
           continue;
         }

@@ -472,7 +472,8 @@ void vtkVirtualFacePartitioner::Partition(vtkPolyData* input, vtkPolyData* outpu
   const vtkSmartPointer<vtkPoints> points =
     agsvtk::DoublePoints(inputPointCount + interiorPointCount, coordinates);
   const std::size_t copyingThreads =
-    ags::ThreadCount(this->NumberOfThreads, static_cast<std::size_t>(inputPointCount), PointsPerCopyingThread);
+    ags::ThreadCount(this->NumberOfThreads, static_cast<std::size_t>(inputPointCount),
+      PointsPerCopyingThread);
   ags::ForEachChunk(static_cast<std::size_t>(inputPointCount), copyingThreads,
     [&](std::size_t, std::size_t first, std::size_t last) {
       for (auto id = static_cast<vtkIdType>(first); id < static_cast<vtkIdType>(last); ++id)
@@ -524,7 +525,9 @@ void vtkVirtualFacePartitioner::Partition(vtkPolyData* input, vtkPolyData* outpu
   }
   // An array a thread: each copy touches only its own array and its source.
   ags::ForEachItem(copies.size(), std::min(copyingThreads, copies.size()),
-    [&](std::size_t, std::size_t a) { copies[a].first->InsertTuples(0, inputPointCount, 0, copies[a].second); },
+    [&](std::size_t, std::size_t a) {
+      copies[a].first->InsertTuples(0, inputPointCount, 0, copies[a].second);
+    },
     [](std::size_t) {});
 
   // Then each face's interior points, on the threads (distinct tuples: SetTuple is safe).

@@ -801,7 +801,8 @@ std::vector<Face> BuildFaces(const std::vector<InputLoop>& loops, bool groupByFa
   std::stable_sort(drafts.begin(), drafts.end(),
     [](const FaceDraft& a, const FaceDraft& b) { return a.outer < b.outer; });
   std::vector<Face> faces(drafts.size());
-  ForEachItem(drafts.size(), ThreadCount(threads, drafts.size(), LoopsPerThread), [&](std::size_t, std::size_t d) {
+  const std::size_t draftThreads = ThreadCount(threads, drafts.size(), LoopsPerThread);
+  ForEachItem(drafts.size(), draftThreads, [&](std::size_t, std::size_t d) {
     FaceDraft& draft = drafts[d];
     std::sort(draft.holes.begin(), draft.holes.end());
     Face& face = faces[d];

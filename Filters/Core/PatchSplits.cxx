@@ -323,7 +323,8 @@ bool Cut(PatchSplit& split, std::size_t vertex, Point2 direction, double snapDis
       [&](const std::vector<std::size_t>& other) {
         return &other != &cycle &&
           (target == added ? SegmentIn(other, a, b) < other.size()
-                           : !split.vertexHint[target] && std::find(other.begin(), other.end(), target) != other.end());
+                           : !split.vertexHint[target] &&
+               std::find(other.begin(), other.end(), target) != other.end());
       });
     if (between == EndsBetweenFaces::Refused && givesAnotherFaceAVertex)
     {
@@ -576,7 +577,8 @@ void SplitAtKinks(PatchSplit& split, double mildest, double sharpest, double min
 {
   // Whether the boundary runs straight from position i of the cycle for minimumRun, in
   // direction `step` (+1 or -1), up to its next vertex; the run's direction.
-  auto straightRun = [&](const std::vector<std::size_t>& cycle, std::size_t i, int step) -> std::optional<Point2> {
+  auto straightRun = [&](const std::vector<std::size_t>& cycle, std::size_t i,
+                       int step) -> std::optional<Point2> {
     const std::size_t n = cycle.size();
     const Point2 from = split.points[cycle[i]];
     std::size_t k = i;
@@ -589,7 +591,8 @@ void SplitAtKinks(PatchSplit& split, double mildest, double sharpest, double min
       {
         direction = here;
       }
-      else if (std::fabs(Degrees(std::atan2(Cross(direction, here), Dot(direction, here)))) > StraightTolerance)
+      else if (std::fabs(Degrees(std::atan2(Cross(direction, here), Dot(direction, here)))) >
+        StraightTolerance)
       {
         return std::nullopt;
       }
@@ -622,7 +625,8 @@ void SplitAtKinks(PatchSplit& split, double mildest, double sharpest, double min
         continue;
       }
       const bool onARun = std::any_of(runs.begin(), runs.end(), [&](Point2 run) {
-        return sine(run, segment) <= tolerance && std::fabs(Cross(run, start - kink)) <= tolerance * minimumRun * Length(run);
+        return sine(run, segment) <= tolerance &&
+          std::fabs(Cross(run, start - kink)) <= tolerance * minimumRun * Length(run);
       });
       const double cosine = std::fabs(Dot(d, segment)) / (Length(d) * Length(segment));
       if (!onARun && (sine(d, segment) <= tolerance || cosine <= tolerance))
@@ -668,7 +672,8 @@ void SplitAtKinks(PatchSplit& split, double mildest, double sharpest, double min
   }
   for (const Kink& kink : kinks)
   {
-    // A cut that ended on another face would give it a vertex, and its counts to the chain of maps beside.
+    // A cut that ended on another face would give it a vertex, and its counts to the chain
+    // of maps beside.
     Cut(split, kink.vertex, kink.direction, snapDistance, EndsBetweenFaces::Refused);
   }
 }

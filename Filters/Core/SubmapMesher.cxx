@@ -565,7 +565,8 @@ void StraightenAcrossParallelSides(const SubmapTopology& topology, const std::ve
       const std::vector<std::size_t> opposite = SideIds(edgeNodes, oppositeUses);
       const std::size_t n = side.size();
       if (!straight(side) || !straight(opposite) ||
-        sineBetween(nodes[side.back()] - nodes[side.front()], nodes[opposite.front()] - nodes[opposite.back()]) > square)
+        sineBetween(nodes[side.back()] - nodes[side.front()],
+          nodes[opposite.front()] - nodes[opposite.back()]) > square)
       {
         continue; // only a straight side follows a straight, parallel one
       }
@@ -597,14 +598,16 @@ void StraightenAcrossParallelSides(const SubmapTopology& topology, const std::ve
     const int count = counts[e];
     const double length = curve.Length();
     const double least = StraightenedCellShare * std::min(described[e].startSize, described[e].endSize);
-    std::sort(targets[e].begin(), targets[e].end(), [](const Target& a, const Target& b) { return a.index < b.index; });
+    std::sort(targets[e].begin(), targets[e].end(),
+      [](const Target& a, const Target& b) { return a.index < b.index; });
     std::vector<std::pair<int, double>> feet;
     std::pair<int, double> last{ 0, 0.0 };
     for (const Target& target : targets[e])
     {
       const double s = curve.Project(target.to);
       const Point2 foot = curve.Evaluate(s) - target.to;
-      const bool straight = std::fabs(Dot(foot, target.along)) <= square * Length(foot) * Length(target.along);
+      const bool straight =
+        std::fabs(Dot(foot, target.along)) <= square * Length(foot) * Length(target.along);
       if (straight && s - last.second >= (target.index - last.first) * least &&
         length - s >= (count - target.index) * least)
       {
@@ -614,7 +617,8 @@ void StraightenAcrossParallelSides(const SubmapTopology& topology, const std::ve
     }
     // Lines straight from one end of the edge on, one after another, the leaning ones left
     // beside the slant; feet here and there would lean the lines between them instead.
-    const bool fromAnEnd = !feet.empty() && feet.back().first - feet.front().first + 1 == static_cast<int>(feet.size()) &&
+    const bool fromAnEnd = !feet.empty() &&
+      feet.back().first - feet.front().first + 1 == static_cast<int>(feet.size()) &&
       (feet.front().first == 1 || feet.back().first == count - 1);
     if (!fromAnEnd)
     {
@@ -623,7 +627,8 @@ void StraightenAcrossParallelSides(const SubmapTopology& topology, const std::ve
     const std::vector<double> positions = PlaceNodes(curve, count, described[e], feet);
     for (int k = 1; k < count; ++k)
     {
-      nodes[edgeNodes[e][static_cast<std::size_t>(k)]] = curve.Evaluate(positions[static_cast<std::size_t>(k)]);
+      const auto at = static_cast<std::size_t>(k);
+      nodes[edgeNodes[e][at]] = curve.Evaluate(positions[at]);
     }
   }
 }

@@ -303,7 +303,8 @@ TEST(FaceGrouping, TheErrorIsThatOfTheFirstBadLoopOnAnyNumberOfThreads)
     catch (const ags::InputError& error)
     {
       EXPECT_NE(std::string(error.what()).find("loop 40"), std::string::npos) << error.what();
-      EXPECT_NE(std::string(error.what()).find("duplicate consecutive points"), std::string::npos) << error.what();
+      EXPECT_NE(std::string(error.what()).find("duplicate consecutive points"), std::string::npos)
+        << error.what();
     }
   }
 }

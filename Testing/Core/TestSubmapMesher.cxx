@@ -328,7 +328,8 @@ TEST(MeshSubmap, AMapWithABentSideKeepsItsGridLinesStraightAwayFromTheSlant)
     for (std::size_t k = 0; k < 4; ++k)
     {
       const Point2 corner = mesh.nodes[q[k]];
-      const double angle = ags::CounterClockwiseAngle(mesh.nodes[q[(k + 1) % 4]] - corner, mesh.nodes[q[(k + 3) % 4]] - corner);
+      const double angle = ags::CounterClockwiseAngle(
+        mesh.nodes[q[(k + 1) % 4]] - corner, mesh.nodes[q[(k + 3) % 4]] - corner);
       worst = std::max(worst, std::fabs(angle - 90.0));
       isBelow = isBelow && corner.y <= 25.0 + 1e-9;
     }

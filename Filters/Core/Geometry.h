@@ -31,6 +31,9 @@ inline double Dot(Point2 a, Point2 b) { return a.x * b.x + a.y * b.y; }
 inline double Cross(Point2 a, Point2 b) { return a.x * b.y - a.y * b.x; }
 // sqrt rather than std::hypot: hypot's overflow guard costs more than it is worth here.
 inline double Length(Point2 a) { return std::sqrt(a.x * a.x + a.y * a.y); }
+/// |sin| and |cos| of the angle between two non-zero directions (either way round).
+inline double SineBetween(Point2 a, Point2 b) { return std::fabs(Cross(a, b)) / (Length(a) * Length(b)); }
+inline double CosineBetween(Point2 a, Point2 b) { return std::fabs(Dot(a, b)) / (Length(a) * Length(b)); }
 
 inline Vec3 operator+(Vec3 a, Vec3 b) { return { a.x + b.x, a.y + b.y, a.z + b.z }; }
 inline Vec3 operator-(Vec3 a, Vec3 b) { return { a.x - b.x, a.y - b.y, a.z - b.z }; }

@@ -614,7 +614,6 @@ void SplitAtKinks(PatchSplit& split, double mildest, double sharpest, double min
                         const std::array<Point2, 2>& runs) {
     const std::size_t n = cycle.size();
     const Point2 kink = split.points[cycle[at]];
-    auto sine = [](Point2 a, Point2 b) { return std::fabs(Cross(a, b)) / (Length(a) * Length(b)); };
     double square = 0.0;
     for (std::size_t k = 0; k < n; ++k)
     {
@@ -625,11 +624,10 @@ void SplitAtKinks(PatchSplit& split, double mildest, double sharpest, double min
         continue;
       }
       const bool onARun = std::any_of(runs.begin(), runs.end(), [&](Point2 run) {
-        return sine(run, segment) <= tolerance &&
+        return SineBetween(run, segment) <= tolerance &&
           std::fabs(Cross(run, start - kink)) <= tolerance * minimumRun * Length(run);
       });
-      const double cosine = std::fabs(Dot(d, segment)) / (Length(d) * Length(segment));
-      if (!onARun && (sine(d, segment) <= tolerance || cosine <= tolerance))
+      if (!onARun && (SineBetween(d, segment) <= tolerance || CosineBetween(d, segment) <= tolerance))
       {
         square += Length(segment);
       }

@@ -539,7 +539,6 @@ void StraightenAcrossParallelSides(const SubmapTopology& topology, const std::ve
   std::vector<std::vector<Target>> targets(topology.edges.size());
   const double leaning = std::sin(StraightLineLean * Pi / 180.0);
   const double square = std::sin(SquareFootTolerance * Pi / 180.0);
-  auto sineBetween = [](Point2 a, Point2 b) { return std::fabs(Cross(a, b)) / (Length(a) * Length(b)); };
   // Whether a side's nodes lie on the line through its ends (to rounding).
   auto straight = [&](const std::vector<std::size_t>& ids) {
     const Point2 from = nodes[ids.front()];
@@ -565,7 +564,7 @@ void StraightenAcrossParallelSides(const SubmapTopology& topology, const std::ve
       const std::vector<std::size_t> opposite = SideIds(edgeNodes, oppositeUses);
       const std::size_t n = side.size();
       if (!straight(side) || !straight(opposite) ||
-        sineBetween(nodes[side.back()] - nodes[side.front()],
+        SineBetween(nodes[side.back()] - nodes[side.front()],
           nodes[opposite.front()] - nodes[opposite.back()]) > square)
       {
         continue; // only a straight side follows a straight, parallel one

@@ -475,6 +475,89 @@ std::vector<std::size_t> OGridCorners(
   return result;
 }
 
+/// Splits cycle c if it is a right triangle with long enough legs (SplitRightTriangles);
+/// returns whether it was cut, its first part then in its place.
+bool SplitRightTriangle(PatchSplit& split, std::size_t c, double cornerAngle, double rightTolerance,
+  double minimumLeg, double snapDistance)
+{
+  const std::vector<std::size_t>& cycle = split.cycles[c];
+  const std::size_t n = cycle.size();
+  std::vector<std::size_t> corners;
+  bool straight = true;
+  for (std::size_t i = 0; i < n && straight; ++i)
+  {
+    const double angle = InteriorAngle(split.points, cycle, i);
+    if (split.vertexHint[cycle[i]] && angle < cornerAngle)
+    {
+      corners.push_back(i);
+    }
+    else
+    {
+      straight = std::fabs(angle - 180.0) <= StraightTolerance;
+    }
+  }
+  if (!straight || corners.size() != 3)
+  {
+    return false;
+  }
+  std::size_t right = 3;
+  for (std::size_t k = 0; k < 3; ++k)
+  {
+    if (std::fabs(InteriorAngle(split.points, cycle, corners[k]) - 90.0) <= rightTolerance)
+    {
+      right = right == 3 ? k : 4; // two near-right corners: neither is taken
+    }
+  }
+  if (right >= 3)
+  {
+    return false;
+  }
+  const Point2 corner = split.points[cycle[corners[right]]];
+  const std::size_t after = corners[(right + 1) % 3];
+  const std::size_t before = corners[(right + 2) % 3];
+  const Point2 legAfter = split.points[cycle[after]] - corner;
+  const Point2 legBefore = split.points[cycle[before]] - corner;
+  if (Length(legAfter) < minimumLeg || Length(legBefore) < minimumLeg)
+  {
+    return false;
+  }
+  // The long side's middle: a point of it within snapDistance, or one inserted.
+  const Point2 middle = split.points[cycle[corners[right]]] + 0.5 * (legAfter + legBefore);
+  std::size_t segment = after;
+  std::size_t nearest = cycle[after];
+  for (std::size_t k = after; k != before; k = (k + 1) % n)
+  {
+    const Point2 a = split.points[cycle[k]];
+    const Point2 b = split.points[cycle[(k + 1) % n]];
+    if (Dot(middle - a, b - a) >= 0.0 && Dot(middle - b, a - b) >= 0.0)
+    {
+      segment = k;
+    }
+    if (Length(split.points[cycle[(k + 1) % n]] - middle) < Length(split.points[nearest] - middle))
+    {
+      nearest = cycle[(k + 1) % n];
+    }
+  }
+  std::size_t from = nearest;
+  if (Length(split.points[nearest] - middle) > snapDistance)
+  {
+    from = split.points.size();
+    split.points.push_back(middle);
+    split.vertexHint.push_back(true);
+    InsertBetween(split, cycle[segment], cycle[(segment + 1) % n], from);
+  }
+  split.vertexHint[from] = true;
+  // Square to each leg, to its foot.
+  const Point2 start = split.points[from];
+  bool cut = false;
+  for (const Point2 leg : { legAfter, legBefore })
+  {
+    const Point2 foot = corner + (Dot(start - corner, leg) / Dot(leg, leg)) * leg;
+    cut = Cut(split, from, foot - start, snapDistance) || cut;
+  }
+  return cut;
+}
+
 } // namespace
 
 void SplitRoundFaces(PatchSplit& split, double cornerAngle)
@@ -673,6 +756,20 @@ void SplitAtKinks(PatchSplit& split, double mildest, double sharpest, double min
     // A cut that ended on another face would give it a vertex, and its counts to the chain
     // of maps beside.
     Cut(split, kink.vertex, kink.direction, snapDistance, EndsBetweenFaces::Refused);
+  }
+}
+
+void SplitRightTriangles(PatchSplit& split, double cornerAngle, double rightTolerance, double minimumLeg,
+  double snapDistance)
+{
+  // A cut leaves its first part in place of the cycle and adds the others at the end, all
+  // triangles like their parent: each is looked at in turn.
+  for (std::size_t c = 0; c < split.cycles.size();)
+  {
+    if (!SplitRightTriangle(split, c, cornerAngle, rightTolerance, minimumLeg, snapDistance))
+    {
+      ++c;
+    }
   }
 }
 

@@ -47,6 +47,14 @@ PatchSplit SplitConcaveBends(std::vector<Point2> points, std::vector<bool> verte
 /// square to a long straight piece elsewhere in the face, where only one is), the face falls into a
 /// block that stays square and one whose lines a parallel side can keep straight.
 void SplitAtKinks(PatchSplit& split, double mildest, double sharpest, double minimumRun, double snapDistance);
+/// Splits each triangle with a right corner (three corners below `cornerAngle` degrees,
+/// one within `rightTolerance` of 90, straight sides, legs at least `minimumLeg` long): from
+/// the middle of its long side, square to each leg, into a block at the right corner whose
+/// lines run along the legs and two triangles like it, each right-cornered where a cut
+/// meets a leg, split again while their legs are long enough. A triangle primitive leans
+/// every quad of a right triangle; so split, only the cells at its sharp corners lean.
+void SplitRightTriangles(PatchSplit& split, double cornerAngle, double rightTolerance, double minimumLeg,
+  double snapDistance);
 /// Makes the middle of every convex bend that turns by `minimumTurn` degrees or more a
 /// vertex (and of each half of a bend that turns by twice that, and so on): a fillet that
 /// stage 1 found mild at the element size is a corner of the face at the mesh's scale,

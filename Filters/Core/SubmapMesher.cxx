@@ -106,6 +106,10 @@ constexpr double KinkMildest = 12.0;
 constexpr double KinkSharpest = 35.0;
 /// A face with fewer than three corners below this (degrees) becomes an O-grid.
 constexpr double RoundFaceCornerAngle = 150.0;
+/// A triangle's corner this close to 90 degrees is right (SplitRightTriangles), and its
+/// legs at least this many element sizes long are split.
+constexpr double RightCornerTolerance = 10.0;
+constexpr double RightTriangleShortestLeg = 6.0;
 /// Edges (or faces) between progress reports (and abort checks) in the loops over them.
 constexpr std::size_t EdgesPerReport = 4096;
 
@@ -941,6 +945,8 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
   const DestroyedApartOnThrow<PatchSplit> splitOnAbort(split);
   MarkConvexBends(split, options.bendTurn);
   SplitAtKinks(split, KinkMildest, KinkSharpest, options.elementSize, 0.3 * options.elementSize);
+  SplitRightTriangles(split, RoundFaceCornerAngle, RightCornerTolerance,
+    RightTriangleShortestLeg * options.elementSize, 0.3 * options.elementSize);
   ReportProgress(progress, 0.02);
   SplitRoundFaces(split, RoundFaceCornerAngle);
   ReportProgress(progress, 0.025);

@@ -345,6 +345,68 @@ TEST(MeshSubmap, AMapWithABentSideKeepsItsGridLinesStraightAwayFromTheSlant)
   EXPECT_GT(ags::MinimumScaledJacobian(mesh.nodes, mesh.quads), 0.9);
 }
 
+/// The head of the bundled arrow: a right isosceles triangle with its right corner at
+/// (90, 30) and its long side on x = 60, where the shaft meets it from y = 15 to 45.
+struct ArrowHead
+{
+  std::vector<Point2> points{ { 60, 0 }, { 90, 30 }, { 60, 60 }, { 60, 45 }, { 60, 15 } };
+  std::vector<bool> vertices = std::vector<bool>(5, true);
+  std::vector<std::size_t> cycle{ 0, 1, 2, 3, 4 };
+};
+
+TEST(SplitRightTriangles, ARightTriangleFallsIntoABlockAtItsRightCornerAndTwoLikeIt)
+{
+  const ArrowHead head;
+  ags::PatchSplit split{ head.points, head.vertices, { head.cycle }, { 0 } };
+  // Legs of 42.4: split once at 30 (the halves' legs of 21.2 are too short to split again).
+  ags::SplitRightTriangles(split, 150.0, 10.0, 30.0, 1.5);
+  ASSERT_EQ(split.cycles.size(), 3u);
+  ASSERT_EQ(split.points.size(), 8u); // the long side's middle, and the feet on the legs
+  EXPECT_NEAR(Distance(split.points[5], { 60, 30 }), 0.0, 1e-12);
+  EXPECT_NEAR(Distance(split.points[6], { 75, 45 }), 0.0, 1e-12);
+  EXPECT_NEAR(Distance(split.points[7], { 75, 15 }), 0.0, 1e-12);
+  std::vector<std::size_t> sizes;
+  for (const auto& cycle : split.cycles)
+  {
+    sizes.push_back(cycle.size());
+  }
+  std::sort(sizes.begin(), sizes.end());
+  EXPECT_EQ(sizes, (std::vector<std::size_t>{ 4, 4, 4 })); // the block; each triangle with a side vertex
+  EXPECT_EQ(split.origin, (std::vector<std::size_t>{ 0, 0, 0 }));
+  // Shorter legs than asked for, or no right corner: no cut.
+  ags::PatchSplit shortLegs{ head.points, head.vertices, { head.cycle }, { 0 } };
+  ags::SplitRightTriangles(shortLegs, 150.0, 10.0, 50.0, 1.5);
+  EXPECT_EQ(shortLegs.cycles.size(), 1u);
+  ags::PatchSplit acute{ { { 60, 0 }, { 110, 30 }, { 60, 60 } }, { true, true, true }, { { 0, 1, 2 } }, { 0 } };
+  ags::SplitRightTriangles(acute, 150.0, 10.0, 5.0, 1.5);
+  EXPECT_EQ(acute.cycles.size(), 1u);
+}
+
+TEST(MeshSubmap, ARightTriangleIsSquareButAtItsSharpCorners)
+{
+  const ArrowHead head;
+  ags::SubmapOptions options;
+  options.elementSize = 5.0;
+  const ags::SubmapMesh mesh = ags::MeshSubmap(head.points, head.vertices, { head.cycle }, options);
+  // As one triangle primitive, no quad was within 5 degrees of square; now the block at the
+  // right corner, half the area, is: 16 of the mesh's quads.
+  std::size_t square = 0;
+  for (const ags::Quad& q : mesh.quads)
+  {
+    double worst = 0.0;
+    for (std::size_t k = 0; k < 4; ++k)
+    {
+      const Point2 corner = mesh.nodes[q[k]];
+      worst = std::max(worst, std::fabs(ags::CounterClockwiseAngle(mesh.nodes[q[(k + 1) % 4]] - corner,
+                                  mesh.nodes[q[(k + 3) % 4]] - corner) - 90.0));
+    }
+    square += worst <= 5.0 ? 1 : 0;
+  }
+  EXPECT_GE(square, 16u);
+  EXPECT_GE(static_cast<double>(square), 0.35 * static_cast<double>(mesh.quads.size()));
+  EXPECT_GT(ags::MinimumScaledJacobian(mesh.nodes, mesh.quads), 0.5);
+}
+
 /// Whether two segments of the cycle that share no point meet.
 bool CrossesItself(const std::vector<Point2>& points, const std::vector<std::size_t>& cycle)
 {
@@ -557,15 +619,18 @@ TEST(MeshSubmap, ARightAngledTipsTriangleHasConvexPatchesWithoutSmoothing)
   // The arrow's head: its counts (9 a leg, 12 the base) give the tip's patch 6 cells a side
   // and the base corners' 3, far from the incircle's tangent points. With the centre at the
   // incentre the tip's patch was a dart: its TFI folded (min scaled Jacobian -0.33 with no
-  // smoothing) and the smoothing left 0.55 at ElementSize 5, 0.17 at 0.625.
+  // smoothing) and the smoothing left 0.55 at ElementSize 5, 0.17 at 0.625. Right triangles
+  // are cut since (SplitRightTriangles) unless their legs are shorter than 6 sizes, as at
+  // 7.5; at the finer sizes the primitives are the pieces in the sharp corners.
   const std::vector<Point2> points{ { 60, 0 }, { 90, 30 }, { 60, 60 } };
-  for (double elementSize : { 5.0, 2.5, 0.625 })
+  for (double elementSize : { 7.5, 5.0, 2.5, 0.625 })
   {
     ags::SubmapOptions options;
     options.elementSize = elementSize;
     options.smoothingThreshold = 0.0; // only inverted cells would be smoothed
     const ags::SubmapMesh mesh = ags::MeshSubmap(points, std::vector<bool>(3, true), { { 0, 1, 2 } }, options);
     ASSERT_EQ(mesh.faceTypes[0], ags::PatchType::Polygon);
+    EXPECT_EQ(mesh.faceTypes.size() == 1, elementSize == 7.5) << elementSize;
     EXPECT_EQ(std::count(mesh.smoothed.begin(), mesh.smoothed.end(), 1), 0) << elementSize;
     EXPECT_GT(ags::MinimumScaledJacobian(mesh.nodes, mesh.quads), 0.55) << elementSize;
     EXPECT_NEAR(MeshArea(mesh), 900.0, 1e-9);

@@ -851,6 +851,39 @@ void WarnOfInvertedQuads(vtkSubmapTFIMesher* self, const std::vector<MeshedFace>
                                   << (oneFace ? "this face" : "these faces") << " a mesh.");
 }
 
+/// Moves each point off the boundary (a stage-3 crossing) that lies next to a boundary
+/// point, and closer to it than twice what that point moved onto the input boundary, by as
+/// much: their short edge keeps its direction. A crossing 0.016 from a hole's vertex that
+/// moved 0.018 onto the hole's arc was left behind, and the virtual face between them folded.
+void FollowMovedBoundaryVertices(const std::vector<std::vector<std::size_t>>& cycles,
+  const BoundaryPlacement& onInput, const std::vector<vtkIdType>& global, const agsvtk::PointReader& pointOf,
+  const ags::PlaneFrame& frame, std::vector<ags::Vec3>& positions, std::vector<ags::Point2>& planar)
+{
+  std::vector<bool> followed(positions.size(), false);
+  for (const std::vector<std::size_t>& cycle : cycles)
+  {
+    for (std::size_t k = 0; k < cycle.size(); ++k)
+    {
+      for (const auto& [moved, follower] : { std::pair(cycle[k], cycle[(k + 1) % cycle.size()]),
+             std::pair(cycle[(k + 1) % cycle.size()], cycle[k]) })
+      {
+        if (!onInput.OnBoundary(moved) || onInput.OnBoundary(follower) || followed[follower])
+        {
+          continue;
+        }
+        const ags::Vec3 from = pointOf(global[moved]);
+        const ags::Vec3 shift = positions[moved] - from;
+        if (ags::Length(positions[follower] - from) < 2.0 * ags::Length(shift))
+        {
+          positions[follower] = positions[follower] + shift;
+          planar[follower] = frame.ToPlane(positions[follower]);
+          followed[follower] = true;
+        }
+      }
+    }
+  }
+}
+
 /// Points each thread reads at least, so that a small input is read on one.
 constexpr std::size_t PointsPerReadingThread = 4096;
 
@@ -995,6 +1028,7 @@ std::vector<MeshedFace> MeshFaces(
         cycles[p].push_back(local);
       }
     }
+    FollowMovedBoundaryVertices(cycles, onInput, global, pointOf, out.frame, out.positions, planar);
     out.colors = ags::ColorNeighbours(cycles, ags::PartOf(faceProgress, 0.0, 0.0));
     for (vtkIdType id : global)
     {

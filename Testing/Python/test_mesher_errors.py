@@ -133,6 +133,22 @@ class CountsThatCannotAgree(unittest.TestCase):
                 self.assertEqual(fields.GetArray("InvertedQuadCount").GetValue(0), 0)
 
 
+class BoundaryVerticesMovedOntoTheInput(unittest.TestCase):
+    def test_a_crossing_beside_a_moved_vertex_moves_with_it(self):
+        # The property test's star:1:1:24831 (bug 2 of docs/ROBUSTNESS.md): a pair line
+        # passed a hole's virtual reflex vertex by 0.016, crossing that vertex's own line
+        # there. Stage 4 moved the vertex 0.018 onto the hole's arc, past the crossing, and
+        # the virtual face between them was no longer a simple polygon. The crossing moves
+        # with it now, and the face meshes.
+        mesher = vtkSubmapTFIMesher()
+        errors = ErrorLog(mesher)
+        mesher.SetInputData(stages(read("Regression/star_crossing_beside_a_moved_vertex"), 0.5)[2])
+        mesher.Update()
+        self.assertEqual(errors.messages, [])
+        self.assertGreater(mesher.GetOutput().GetNumberOfCells(), 0)
+        self.assertEqual(mesher.GetOutput().GetFieldData().GetArray("InvertedQuadCount").GetValue(0), 0)
+
+
 class Parameters(unittest.TestCase):
     def test_ranges_are_clamped(self):
         mesher = vtkSubmapTFIMesher()

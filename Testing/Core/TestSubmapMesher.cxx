@@ -269,15 +269,53 @@ TEST(MarkConvexBends, AFilletTurningARightAngleGetsAVertexAtItsMiddle)
   EXPECT_EQ(unchanged.vertexHint, vertex);
 }
 
+/// One face whose points are all vertices, counter-clockwise.
+struct VertexCycle
+{
+  explicit VertexCycle(std::vector<Point2> corners)
+    : points(std::move(corners))
+    , vertices(points.size(), true)
+    , cycle(points.size())
+  {
+    std::iota(cycle.begin(), cycle.end(), std::size_t{ 0 });
+  }
+  std::vector<Point2> points;
+  std::vector<bool> vertices;
+  std::vector<std::size_t> cycle;
+};
+
 /// v_notch's left half: a rectangle 40 x 25 under a trapezoid whose right side slants from
 /// the notch's tip (40, 25) to (30, 50): one face, its right side bent at the tip by 21.8
 /// degrees.
-struct BentSideFace
+struct BentSideFace : VertexCycle
 {
-  std::vector<Point2> points{ { 0, 0 }, { 40, 0 }, { 40, 25 }, { 30, 50 }, { 0, 50 } };
-  std::vector<bool> vertices = std::vector<bool>(5, true);
-  std::vector<std::size_t> cycle{ 0, 1, 2, 3, 4 };
+  BentSideFace()
+    : VertexCycle({ { 0, 0 }, { 40, 0 }, { 40, 25 }, { 30, 50 }, { 0, 50 } })
+  {
+  }
 };
+
+/// The face meshed at the element size, with the mesher's defaults otherwise.
+ags::SubmapMesh MeshOf(const VertexCycle& face, double elementSize)
+{
+  ags::SubmapOptions options;
+  options.elementSize = elementSize;
+  return ags::MeshSubmap(face.points, face.vertices, { face.cycle }, options);
+}
+
+/// How far a quad's corner angles stray from 90 degrees, at most.
+double WorstRightAngleDeviation(const ags::SubmapMesh& mesh, const ags::Quad& q)
+{
+  double worst = 0.0;
+  for (std::size_t k = 0; k < 4; ++k)
+  {
+    const Point2 corner = mesh.nodes[q[k]];
+    const double angle =
+      ags::CounterClockwiseAngle(mesh.nodes[q[(k + 1) % 4]] - corner, mesh.nodes[q[(k + 3) % 4]] - corner);
+    worst = std::max(worst, std::fabs(angle - 90.0));
+  }
+  return worst;
+}
 
 TEST(SplitAtKinks, ABentSideIsCutSquareToTheRunThatIsSquareToTheFace)
 {
@@ -312,10 +350,7 @@ TEST(SplitAtKinks, ACutThatWouldEndOnAnotherFaceIsNotMade)
 
 TEST(MeshSubmap, AMapWithABentSideKeepsItsGridLinesStraightAwayFromTheSlant)
 {
-  const BentSideFace face;
-  ags::SubmapOptions options;
-  options.elementSize = 5.0;
-  const ags::SubmapMesh mesh = ags::MeshSubmap(face.points, face.vertices, { face.cycle }, options);
+  const ags::SubmapMesh mesh = MeshOf(BentSideFace(), 5.0);
   // Interpolated as one map, every column leaned (v_notch: 58 % of its quads within 5
   // degrees of square). Cut at the tip, the block below is square, and the trapezoid's
   // top follows the cut's nodes straight up except beside the slant.
@@ -323,16 +358,9 @@ TEST(MeshSubmap, AMapWithABentSideKeepsItsGridLinesStraightAwayFromTheSlant)
   std::size_t below = 0;
   for (const ags::Quad& q : mesh.quads)
   {
-    double worst = 0.0;
-    bool isBelow = true;
-    for (std::size_t k = 0; k < 4; ++k)
-    {
-      const Point2 corner = mesh.nodes[q[k]];
-      const double angle = ags::CounterClockwiseAngle(
-        mesh.nodes[q[(k + 1) % 4]] - corner, mesh.nodes[q[(k + 3) % 4]] - corner);
-      worst = std::max(worst, std::fabs(angle - 90.0));
-      isBelow = isBelow && corner.y <= 25.0 + 1e-9;
-    }
+    const double worst = WorstRightAngleDeviation(mesh, q);
+    const bool isBelow =
+      std::all_of(q.begin(), q.end(), [&](auto n) { return mesh.nodes[n].y <= 25.0 + 1e-9; });
     square += worst <= 5.0 ? 1 : 0;
     if (isBelow)
     {
@@ -347,11 +375,12 @@ TEST(MeshSubmap, AMapWithABentSideKeepsItsGridLinesStraightAwayFromTheSlant)
 
 /// The head of the bundled arrow: a right isosceles triangle with its right corner at
 /// (90, 30) and its long side on x = 60, where the shaft meets it from y = 15 to 45.
-struct ArrowHead
+struct ArrowHead : VertexCycle
 {
-  std::vector<Point2> points{ { 60, 0 }, { 90, 30 }, { 60, 60 }, { 60, 45 }, { 60, 15 } };
-  std::vector<bool> vertices = std::vector<bool>(5, true);
-  std::vector<std::size_t> cycle{ 0, 1, 2, 3, 4 };
+  ArrowHead()
+    : VertexCycle({ { 60, 0 }, { 90, 30 }, { 60, 60 }, { 60, 45 }, { 60, 15 } })
+  {
+  }
 };
 
 TEST(SplitRightTriangles, ARightTriangleFallsIntoABlockAtItsRightCornerAndTwoLikeIt)
@@ -384,24 +413,11 @@ TEST(SplitRightTriangles, ARightTriangleFallsIntoABlockAtItsRightCornerAndTwoLik
 
 TEST(MeshSubmap, ARightTriangleIsSquareButAtItsSharpCorners)
 {
-  const ArrowHead head;
-  ags::SubmapOptions options;
-  options.elementSize = 5.0;
-  const ags::SubmapMesh mesh = ags::MeshSubmap(head.points, head.vertices, { head.cycle }, options);
+  const ags::SubmapMesh mesh = MeshOf(ArrowHead(), 5.0);
   // As one triangle primitive, no quad was within 5 degrees of square; now the block at the
   // right corner, half the area, is: 16 of the mesh's quads.
-  std::size_t square = 0;
-  for (const ags::Quad& q : mesh.quads)
-  {
-    double worst = 0.0;
-    for (std::size_t k = 0; k < 4; ++k)
-    {
-      const Point2 corner = mesh.nodes[q[k]];
-      worst = std::max(worst, std::fabs(ags::CounterClockwiseAngle(mesh.nodes[q[(k + 1) % 4]] - corner,
-                                  mesh.nodes[q[(k + 3) % 4]] - corner) - 90.0));
-    }
-    square += worst <= 5.0 ? 1 : 0;
-  }
+  const auto square = static_cast<std::size_t>(std::count_if(mesh.quads.begin(), mesh.quads.end(),
+    [&](const ags::Quad& q) { return WorstRightAngleDeviation(mesh, q) <= 5.0; }));
   EXPECT_GE(square, 16u);
   EXPECT_GE(static_cast<double>(square), 0.35 * static_cast<double>(mesh.quads.size()));
   EXPECT_GT(ags::MinimumScaledJacobian(mesh.nodes, mesh.quads), 0.5);

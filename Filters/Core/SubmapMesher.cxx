@@ -242,8 +242,9 @@ std::string EqualityName(const EqualityOrigin& origin, const ItemNamer& faceName
     "-sided primitive of " + NameOf(faceName, "virtual face", origin.item);
 }
 
-IntervalSetup SetUpIntervals(
-  const SubmapTopology& topology, const std::vector<EdgeDescription>& described, const ProgressCallback& progress)
+/// `fewest`: per edge, the fewest cells it may have (empty: one).
+IntervalSetup SetUpIntervals(const SubmapTopology& topology, const std::vector<EdgeDescription>& described,
+  const std::vector<int>& fewest, const ProgressCallback& progress)
 {
   // Abort checks only (a 10^6-vertex skyline's set-up takes some 0.2 s).
   const LoopProgress edgeChecks(progress, topology.edges.size(), 0.0, 0.0, EdgesPerReport);
@@ -261,6 +262,7 @@ IntervalSetup SetUpIntervals(
     variable.target = std::max(TargetCount(PolylineLength(edge.curve), edge.startSize, edge.endSize), 1e-3);
     // Relative deviations, so that long edges give way.
     variable.weight = edge.importance / variable.target;
+    variable.lower = fewest.empty() ? 1 : fewest[e];
     problem.variables.push_back(variable);
     if (edge.frozenGroup >= 0)
     {
@@ -1059,7 +1061,8 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
   std::vector<bool> noMap(topology.faces.size(), false);
   std::vector<bool> mapOnly(topology.faces.size(), false);
   // The mesh at the given edge sizes: counts, nodes, fill and smoothing.
-  const auto meshAtSizes = [&](const std::vector<EdgeDescription>& described, const ProgressCallback& progress) {
+  const auto meshAtSizes = [&](const std::vector<EdgeDescription>& described, const std::vector<int>& fewest,
+                              const ProgressCallback& progress) {
     // Maps whose opposite sides no integer counts make agree (a ring of maps around a split
     // bend, whose sides' edges close on themselves) become polygon primitives, whose spokes
     // give the counts room, until the counts exist or no map is left among the equalities
@@ -1071,7 +1074,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
     IntervalSolution solution;
     while (true)
     {
-      setup = SetUpIntervals(topology, described, PartOf(progress, 0.07, 0.07));
+      setup = SetUpIntervals(topology, described, fewest, PartOf(progress, 0.07, 0.07));
       std::vector<double> targets;
       for (const IntervalVariable& variable : setup.problem.variables)
       {
@@ -1400,7 +1403,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
     mesh.seconds.fill = clock.Lap();
     return mesh;
   };
-  SubmapMesh mesh = meshAtSizes(described, progress);
+  SubmapMesh mesh = meshAtSizes(described, {}, progress);
   // A second making reads the abort flag as the first did, with the bar left at its end.
   const ProgressCallback heldAtEnd = progress ? ProgressCallback([&](double) { return progress(1.0); }) : ProgressCallback{};
   // Quads the smoother leaves tangled are most often in faces too thin for their cells: a
@@ -1409,7 +1412,12 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
   // on the split lines pin the tangle) are halved, those their counts chain to follow, and
   // the mesh is made again while that leaves fewer such quads (on the property test's 10^5
   // faces: 117 with an inverted quad, 79 with the tangled faces alone, 68 with their
-  // neighbours, 65 with the whole face halved).
+  // neighbours, 65 with the whole face halved). Halved sizes alone leave the counts where
+  // the chain of maps holds them: a strip of one cell across a length of 5 sizes stayed one
+  // cell (arcs:1:0:8105), since the cheapest counts of a chain whose sides hold short edges
+  // keep long edges far below their targets. So a tangled face's edges also get at least
+  // half their targets at the new sizes.
+  std::vector<int> fewest(described.size(), 1);
   for (int round = 0; round < RefiningRounds && TotalInvertedQuads(mesh) > 0; ++round)
   {
     std::vector<bool> ofTangledFace(described.size(), false);
@@ -1436,10 +1444,19 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
         }
       }
     }
+    std::vector<int> fewestRefined = fewest;
+    for (std::size_t e = 0; e < refined.size(); ++e)
+    {
+      if (ofTangledFace[e] && refined[e].frozenGroup < 0)
+      {
+        const double target = TargetCount(PolylineLength(refined[e].curve), refined[e].startSize, refined[e].endSize);
+        fewestRefined[e] = std::max(fewestRefined[e], static_cast<int>(std::floor(0.5 * target)));
+      }
+    }
     SubmapMesh finer;
     try
     {
-      finer = meshAtSizes(refined, heldAtEnd);
+      finer = meshAtSizes(refined, fewestRefined, heldAtEnd);
     }
     catch (const InputError&)
     {
@@ -1451,6 +1468,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
     }
     mesh = std::move(finer);
     described = std::move(refined);
+    fewest = std::move(fewestRefined);
   }
   return mesh;
 }

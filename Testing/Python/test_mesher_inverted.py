@@ -151,6 +151,14 @@ class InvertedQuads(unittest.TestCase):
         counted, _ = self.check("Regression/arcs_thin_map_refined", 0.5)
         self.assertEqual(counted, 0)
 
+    def test_a_strip_its_chain_of_maps_holds_to_one_cell_is_meshed_finer(self):
+        # arcs:1:0:8105 of the property test's 10,000: a strip below a fillet's split, 5 sizes
+        # long, was one cell across at any size, since the cheapest counts of its chain of
+        # maps (whose sides hold short fillet edges) kept its long edges at one cell. Meshed
+        # again, a tangled face's edges get at least half their targets.
+        counted, _ = self.check("Regression/arcs_strip_held_by_its_chain", 0.5)
+        self.assertEqual(counted, 0)
+
     def test_a_face_the_smoother_cannot_untangle_yet(self):
         counted, warnings = self.check("Regression/star_inverted_quad", 0.5)
         self.assertGreater(counted, 0, "star_inverted_quad meshes cleanly now: pick another case for the warning")

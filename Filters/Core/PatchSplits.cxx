@@ -522,7 +522,7 @@ bool SplitRightTriangle(PatchSplit& split, std::size_t c, double cornerAngle, do
     return false;
   }
   // The long side's middle: a point of it within snapDistance, or one inserted.
-  const Point2 middle = split.points[cycle[corners[right]]] + 0.5 * (legAfter + legBefore);
+  const Point2 middle = corner + 0.5 * (legAfter + legBefore);
   std::size_t segment = after;
   std::size_t nearest = cycle[after];
   for (std::size_t k = after; k != before; k = (k + 1) % n)

@@ -1449,7 +1449,8 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
     {
       if (ofTangledFace[e] && refined[e].frozenGroup < 0)
       {
-        const double target = TargetCount(PolylineLength(refined[e].curve), refined[e].startSize, refined[e].endSize);
+        const EdgeDescription& edge = refined[e];
+        const double target = TargetCount(PolylineLength(edge.curve), edge.startSize, edge.endSize);
         fewestRefined[e] = std::max(fewestRefined[e], static_cast<int>(std::floor(0.5 * target)));
       }
     }

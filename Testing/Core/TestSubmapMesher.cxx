@@ -406,7 +406,8 @@ TEST(SplitRightTriangles, ARightTriangleFallsIntoABlockAtItsRightCornerAndTwoLik
   ags::PatchSplit shortLegs{ head.points, head.vertices, { head.cycle }, { 0 } };
   ags::SplitRightTriangles(shortLegs, 150.0, 10.0, 50.0, 1.5);
   EXPECT_EQ(shortLegs.cycles.size(), 1u);
-  ags::PatchSplit acute{ { { 60, 0 }, { 110, 30 }, { 60, 60 } }, { true, true, true }, { { 0, 1, 2 } }, { 0 } };
+  const VertexCycle sharp({ { 60, 0 }, { 110, 30 }, { 60, 60 } });
+  ags::PatchSplit acute{ sharp.points, sharp.vertices, { sharp.cycle }, { 0 } };
   ags::SplitRightTriangles(acute, 150.0, 10.0, 5.0, 1.5);
   EXPECT_EQ(acute.cycles.size(), 1u);
 }

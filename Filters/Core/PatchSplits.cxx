@@ -521,18 +521,30 @@ bool SplitRightTriangle(PatchSplit& split, std::size_t c, double cornerAngle, do
   {
     return false;
   }
-  // The long side's middle: a point of it within snapDistance, or one inserted.
-  const Point2 middle = corner + 0.5 * (legAfter + legBefore);
+  // The long side's middle by arclength (on the boundary, which may bend by a little at
+  // each point): a point of it within snapDistance, or one inserted.
+  double sideLength = 0.0;
+  for (std::size_t k = after; k != before; k = (k + 1) % n)
+  {
+    sideLength += Length(split.points[cycle[(k + 1) % n]] - split.points[cycle[k]]);
+  }
   std::size_t segment = after;
+  Point2 middle = split.points[cycle[after]];
+  for (double walked = 0.0;; segment = (segment + 1) % n)
+  {
+    const Point2 a = split.points[cycle[segment]];
+    const Point2 b = split.points[cycle[(segment + 1) % n]];
+    const double length = Length(b - a);
+    if (walked + length >= 0.5 * sideLength || (segment + 1) % n == before)
+    {
+      middle = a + (length > 0.0 ? std::clamp((0.5 * sideLength - walked) / length, 0.0, 1.0) : 0.0) * (b - a);
+      break;
+    }
+    walked += length;
+  }
   std::size_t nearest = cycle[after];
   for (std::size_t k = after; k != before; k = (k + 1) % n)
   {
-    const Point2 a = split.points[cycle[k]];
-    const Point2 b = split.points[cycle[(k + 1) % n]];
-    if (Dot(middle - a, b - a) >= 0.0 && Dot(middle - b, a - b) >= 0.0)
-    {
-      segment = k;
-    }
     if (Length(split.points[cycle[(k + 1) % n]] - middle) < Length(split.points[nearest] - middle))
     {
       nearest = cycle[(k + 1) % n];

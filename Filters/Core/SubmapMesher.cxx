@@ -15,6 +15,7 @@
 #include <limits>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <tuple>
@@ -1454,22 +1455,39 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
         fewestRefined[e] = std::max(fewestRefined[e], static_cast<int>(std::floor(0.5 * target)));
       }
     }
-    SubmapMesh finer;
-    try
+    // Halved sizes alone first, as before the bounds (which left a fuzzer's spike with a flat
+    // quad that halving alone mends); with the bounds too where that leaves no fewer tangled
+    // quads (a second making on every round doubled the time of large tangled faces).
+    std::optional<SubmapMesh> finer;
+    std::vector<int> finerFewest;
+    for (const std::vector<int>* bounds : { &fewest, &fewestRefined })
     {
-      finer = meshAtSizes(refined, fewestRefined, heldAtEnd);
+      if ((finer && TotalInvertedQuads(*finer) < TotalInvertedQuads(mesh)) ||
+        (bounds != &fewest && fewestRefined == fewest))
+      {
+        break;
+      }
+      try
+      {
+        SubmapMesh candidate = meshAtSizes(refined, *bounds, heldAtEnd);
+        if (!finer || TotalInvertedQuads(candidate) < TotalInvertedQuads(*finer))
+        {
+          finer = std::move(candidate);
+          finerFewest = *bounds;
+        }
+      }
+      catch (const InputError&)
+      {
+        // Past the node budget, say, or bounds no counts meet: not this candidate.
+      }
     }
-    catch (const InputError&)
+    if (!finer || TotalInvertedQuads(*finer) >= TotalInvertedQuads(mesh))
     {
-      break; // past the node budget, say: the coarser mesh stands, with its warning
+      break; // the coarser mesh stands, with its warning
     }
-    if (TotalInvertedQuads(finer) >= TotalInvertedQuads(mesh))
-    {
-      break;
-    }
-    mesh = std::move(finer);
+    mesh = std::move(*finer);
     described = std::move(refined);
-    fewest = std::move(fewestRefined);
+    fewest = std::move(finerFewest);
   }
   return mesh;
 }

@@ -1,27 +1,35 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Stages 1 to 3 as VTK filters, run once each on one face (a cold run: the process's first),
 // wall time per stage and the process's peak memory after each: the measure of issue 11's
-// targets at 10^6 vertices (run it under /usr/bin/time -v, perf or callgrind).
+// targets at 10^6 vertices (run it under /usr/bin/time -v, perf or callgrind). With
+// BENCH_TRACE set, each progress event more than 15 ms after the last is printed with the
+// wall and calling-thread CPU time between them (what of a stage runs on one thread); with
+// BENCH_WRITE=<folder>, the three outputs are written there as ASCII .vtp, to compare builds.
 // Usage: BenchChain skyline <vertices> | BenchChain holes <holes> [round]
 #include "Plates.h"
 #include "Skyline.h"
 #include "SkylinePolyData.h"
 
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
 #include "vtkConcavityMarker.h"
 #include "vtkNew.h"
 #include "vtkNotchDiagramBuilder.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkVirtualFacePartitioner.h"
+#include "vtkXMLPolyDataWriter.h"
 
 #include <malloc.h>
 #include <sys/resource.h>
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <string>
 #include <vector>
 
 namespace
@@ -39,6 +47,41 @@ double HeapInUseMiB()
   const struct mallinfo2 info = mallinfo2();
   return static_cast<double>(info.uordblks + info.hblkhd) / (1024.0 * 1024.0);
 }
+
+/// CPU time of the calling thread: what a stage spends on it, not on its workers.
+double ThreadSeconds()
+{
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
+double WallSeconds()
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+/// The clocks at the last progress event printed.
+struct TraceMark
+{
+  double wall;
+  double cpu;
+};
+
+/// BENCH_TRACE's observer of a stage's ProgressEvent; the client data is a TraceMark.
+void PrintProgress(vtkObject* caller, unsigned long, void* client, void* data)
+{
+  auto* last = static_cast<TraceMark*>(client);
+  const double wall = WallSeconds();
+  const double cpu = ThreadSeconds();
+  if (wall - last->wall > 0.015)
+  {
+    std::printf("  %-28s %.3f  +%.1f ms wall  +%.1f ms cpu  heap %.0f MiB\n", caller->GetClassName(),
+      *static_cast<double*>(data), 1e3 * (wall - last->wall), 1e3 * (cpu - last->cpu), HeapInUseMiB());
+    *last = { wall, cpu };
+  }
+}
+
 } // namespace
 
 int main(int argc, char* argv[])
@@ -65,8 +108,20 @@ int main(int argc, char* argv[])
   partitioner->SetInputConnection(builder->GetOutputPort());
   vtkAlgorithm* stages[3] = { marker, builder, partitioner };
   double total = 0.0;
+  TraceMark last{ WallSeconds(), ThreadSeconds() };
+  if (std::getenv("BENCH_TRACE"))
+  {
+    for (vtkAlgorithm* stage : stages)
+    {
+      vtkNew<vtkCallbackCommand> command;
+      command->SetCallback(PrintProgress);
+      command->SetClientData(&last);
+      stage->AddObserver(vtkCommand::ProgressEvent, command);
+    }
+  }
   for (int s = 0; s < 3; ++s)
   {
+    last = { WallSeconds(), ThreadSeconds() };
     const auto start = std::chrono::steady_clock::now();
     stages[s]->Update();
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -75,5 +130,16 @@ int main(int argc, char* argv[])
       PeakMemoryMiB(), HeapInUseMiB());
   }
   std::printf("stages 1-3: %.1f ms\n", 1e3 * total);
+  if (const char* folder = std::getenv("BENCH_WRITE"))
+  {
+    for (int s = 0; s < 3; ++s)
+    {
+      vtkNew<vtkXMLPolyDataWriter> writer;
+      writer->SetInputConnection(stages[s]->GetOutputPort());
+      writer->SetDataModeToAscii();
+      writer->SetFileName((std::string(folder) + "/stage" + std::to_string(s + 1) + ".vtp").c_str());
+      writer->Write();
+    }
+  }
   return 0;
 }

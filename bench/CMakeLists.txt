@@ -8,7 +8,7 @@ target_link_libraries(BenchStages PRIVATE
 add_executable(BenchChain BenchChain.cxx)
 target_include_directories(BenchChain PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(BenchChain PRIVATE
-  ArtGallerySubmapCore ArtGallerySubmap::Filters VTK::CommonCore VTK::CommonDataModel)
+  ArtGallerySubmapCore ArtGallerySubmap::Filters VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 
 # Against CGAL's convex partitions: BenchPartitions <Data dir> name:element_size ...
 add_executable(BenchPartitions BenchPartitions.cxx)

@@ -23,6 +23,8 @@ double AbsCos(Point2 u, Point2 v)
 
 // Nodes per thread at least for the set-up: a node's takes far less than a search.
 constexpr std::size_t NodesPerThread = 4096;
+// Segments per thread at least for the segment tree's reaches (a few ms of work).
+constexpr std::size_t SegmentsPerThread = 1 << 15;
 // Nodes between progress reports (and abort checks) of the set-up: a few ms.
 constexpr std::size_t NodesPerReport = 1 << 15;
 
@@ -38,7 +40,8 @@ DiagramBuilder::DiagramBuilder(const MarkedFace& face, const NotchDiagramOptions
   , MaxResolvedAngle(180.0 + options.splitAngleTolerance)
   , MinEndDistance(options.minEdgeEndDistance < 0 ? options.elementSize : options.minEdgeEndDistance)
   , Tree(this->Edges.AllSegments(), [this](std::size_t s) { return this->ReachOfSegment(s); },
-      [&progress](double built) { ReportProgress(progress, 0.02 + 0.05 * built); })
+      [&progress](double built) { ReportProgress(progress, 0.02 + 0.05 * built); },
+      ThreadCount(options.threads, this->Edges.NodeCount(), SegmentsPerThread))
 {
   ReportProgress(progress, 0.07);
   const std::size_t nodes = this->Edges.NodeCount();

@@ -73,19 +73,23 @@ NotchDiagram BuildNotch(DiagramBuilder& builder)
     std::vector<std::vector<Ranked>> allCandidates(builder.Options.keepCandidates ? builder.Reflex.size() : 0);
     std::vector<bool> resolved(builder.Reflex.size(), false);
     // The search from each reflex vertex only reads the builder and writes its own entries:
-    // contiguous ranges of reflex vertices go to threads, each with a cursor of its own.
+    // blocks of reflex vertices go to whichever thread is free, each with a cursor of its
+    // own (in equal halves, one thread waited 0.15 s for the other at 10^6 vertices).
     const std::size_t searchThreads =
       ThreadCount(builder.Options.threads, builder.Reflex.size(), SearchesPerThread);
     ChunkProgress searchProgress(builder.Progress, 0.1, 0.7, ReflexPerReport);
-    ForEachChunk(builder.Reflex.size(), searchThreads, [&](std::size_t chunk, std::size_t first, std::size_t last) {
+    const auto searchReport = [&](std::size_t thread, std::size_t done) {
+      searchProgress.Step(thread, done, builder.Reflex.size());
+    };
+    ForEachBlock(builder.Reflex.size(), searchThreads, ReflexPerReport,
+      [&](std::size_t, std::size_t first, std::size_t last) {
       SegmentTree::Cursor cursor(builder.Tree);
-      std::vector<Ranked> candidates; // buffers reused for every vertex
+      std::vector<Ranked> candidates; // buffers reused for every vertex of the block
       std::vector<FarEnd> ends;
       std::vector<Ranked> ordered;
       std::vector<DiagramBuilder::Found> found;
       for (std::size_t r = first; r < last; ++r)
       {
-        searchProgress.Step(chunk, r - first, last - first);
         const std::size_t g = builder.Reflex[r];
         const double angleFloor = builder.Options.angleWeight * builder.MinimumAngleTerm(g);
         const Point2 v = builder.Edges.Position(g);
@@ -260,7 +264,7 @@ NotchDiagram BuildNotch(DiagramBuilder& builder)
           allCandidates[r] = candidates;
         }
       }
-    });
+    }, searchReport);
 
     // Lines between two reflex vertices that resolve both (eqn 6), where one line is cheaper
     // than the two it replaces; matched greedily by the W they save.
@@ -292,16 +296,20 @@ NotchDiagram BuildNotch(DiagramBuilder& builder)
         std::fabs(Cross(builder.UnitEdges[g].first, offset)) <= near ||
         std::fabs(Cross(builder.UnitEdges[g].second, offset)) <= near;
     };
-    // Found per thread, then joined in reflex order: the same list as one thread finds.
+    // Found per block, then joined in reflex order: the same list as one thread finds.
     const std::size_t threads =
       ThreadCount(builder.Options.threads, builder.Reflex.size(), PairSearchesPerThread);
-    std::vector<std::vector<Pair>> pairsFound(threads);
+    std::vector<std::vector<Pair>> pairsFound(
+      (builder.Reflex.size() + ReflexPerReport - 1) / ReflexPerReport);
     ChunkProgress pairProgress(builder.Progress, 0.7, 0.9, ReflexPerReport);
-    ForEachChunk(builder.Reflex.size(), threads, [&](std::size_t chunk, std::size_t first, std::size_t last) {
+    const auto pairReport = [&](std::size_t thread, std::size_t done) {
+      pairProgress.Step(thread, done, builder.Reflex.size());
+    };
+    ForEachBlock(builder.Reflex.size(), threads, ReflexPerReport,
+      [&](std::size_t, std::size_t first, std::size_t last) {
       std::vector<Pair> found;
       for (std::size_t r = first; r < last; ++r)
       {
-        pairProgress.Step(chunk, r - first, last - first);
         const std::size_t g = builder.Reflex[r];
         const Point2 v = builder.Edges.Position(g);
         const double radius = pairRadius(r);
@@ -341,8 +349,8 @@ NotchDiagram BuildNotch(DiagramBuilder& builder)
           return false;
         });
       }
-      pairsFound[chunk] = std::move(found);
-    });
+      pairsFound[first / ReflexPerReport] = std::move(found);
+    }, pairReport);
     std::vector<Pair> pairs;
     for (const std::vector<Pair>& found : pairsFound)
     {

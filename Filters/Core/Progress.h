@@ -79,6 +79,8 @@ private:
 /// Progress through a loop split into equal chunks, chunk 0 on the calling thread and the
 /// others on threads of their own: chunk 0 reports (a callback into VTK must run on the
 /// calling thread) for all, and every chunk stops, throwing Aborted, once it was asked to.
+/// For blocks taken by whichever thread is free (ForEachBlock), `chunk` is the thread and
+/// the step the items of the blocks finished, of all the items.
 class ChunkProgress
 {
 public:

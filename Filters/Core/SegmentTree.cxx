@@ -45,13 +45,20 @@ SegmentTree::SegmentTree(const std::vector<Segment2>& segments, const Checkpoint
 void SegmentTree::Build(std::uint32_t node, std::uint32_t first, std::uint32_t last, std::uint32_t depth,
   const Checkpoint& checkpoint)
 {
+  // The box, and the extent of the box centres that the cut below needs, in one pass (the
+  // boxes are read through Order, out of place: the pass costs its memory reads).
   Point2 low{ HUGE_VAL, HUGE_VAL };
   Point2 high{ -HUGE_VAL, -HUGE_VAL };
+  Point2 centreLow{ HUGE_VAL, HUGE_VAL };
+  Point2 centreHigh{ -HUGE_VAL, -HUGE_VAL };
   for (std::uint32_t k = first; k < last; ++k)
   {
     const Segment2& box = this->Boxes[this->Order[k]];
     low = { std::min(low.x, box.a.x), std::min(low.y, box.a.y) };
     high = { std::max(high.x, box.b.x), std::max(high.y, box.b.y) };
+    const Point2 centre{ box.a.x + box.b.x, box.a.y + box.b.y }; // doubled, as compared below
+    centreLow = { std::min(centreLow.x, centre.x), std::min(centreLow.y, centre.y) };
+    centreHigh = { std::max(centreHigh.x, centre.x), std::max(centreHigh.y, centre.y) };
   }
   this->Nodes[node].low = low;
   this->Nodes[node].high = high;
@@ -67,15 +74,6 @@ void SegmentTree::Build(std::uint32_t node, std::uint32_t first, std::uint32_t l
   // large as the plate for many levels. The median stays the fallback where the middle
   // would leave a side empty, and deep down (a tiny feature far from the rest may need
   // many middle cuts).
-  Point2 centreLow{ HUGE_VAL, HUGE_VAL };
-  Point2 centreHigh{ -HUGE_VAL, -HUGE_VAL };
-  for (std::uint32_t k = first; k < last; ++k)
-  {
-    const Segment2& box = this->Boxes[this->Order[k]];
-    const Point2 centre{ box.a.x + box.b.x, box.a.y + box.b.y }; // doubled, as compared below
-    centreLow = { std::min(centreLow.x, centre.x), std::min(centreLow.y, centre.y) };
-    centreHigh = { std::max(centreHigh.x, centre.x), std::max(centreHigh.y, centre.y) };
-  }
   const bool alongX = centreHigh.x - centreLow.x >= centreHigh.y - centreLow.y;
   const auto doubledCentre = [&](std::uint32_t i) {
     const Segment2& box = this->Boxes[i];

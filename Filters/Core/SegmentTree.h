@@ -10,6 +10,7 @@
 
 #include "Progress.h"
 #include "SegmentGrid.h"
+#include "Threads.h"
 
 #include <algorithm>
 #include <cmath>
@@ -47,30 +48,40 @@ public:
   /// `checkpoint` (optional) is called with the fraction of the segments placed, after every
   /// few 10^4 of them.
   explicit SegmentTree(const std::vector<Segment2>& segments, const Checkpoint& checkpoint = {});
-  /// With each subtree's Reach merged from `reachOf(s)` of its segments.
+  /// With each subtree's Reach merged from `reachOf(s)` of its segments, the leaves' on
+  /// `threads` threads (reachOf is called from all of them; `checkpoint` from the calling
+  /// one). Building the subtrees side by side too was tried: the nodes of one of them, a
+  /// temporary copy, left a hole in the heap that raised the peak of stages 2 and 3 by
+  /// 4-7 MiB at 10^6 vertices.
   template <typename ReachOf>
-  SegmentTree(const std::vector<Segment2>& segments, ReachOf&& reachOf, const Checkpoint& checkpoint)
+  SegmentTree(const std::vector<Segment2>& segments, ReachOf&& reachOf, const Checkpoint& checkpoint,
+    std::size_t threads)
     : SegmentTree(segments, checkpoint)
   {
     this->Reaches.resize(this->Nodes.size());
-    // Children come after their parent: merged from the last node back.
+    // The leaves' on the threads (the segments' reaches are most of the work), then the
+    // inner nodes': children come after their parent, so merged from the last node back.
+    ForEachChunk(this->Nodes.size(), threads, [&](std::size_t chunk, std::size_t first, std::size_t last) {
+      for (std::size_t n = first; n < last; ++n)
+      {
+        if (chunk == 0 && checkpoint && n % CheckpointNodes == 0)
+        {
+          checkpoint(1.0);
+        }
+        const Node& node = this->Nodes[n];
+        for (std::uint32_t k = node.first; k < node.first + node.count; ++k)
+        {
+          this->Reaches[n].Merge(reachOf(static_cast<std::size_t>(this->Order[k])));
+        }
+      }
+    });
     for (std::size_t n = this->Nodes.size(); n-- > 0;)
     {
-      if (checkpoint && n % CheckpointNodes == 0)
-      {
-        checkpoint(1.0);
-      }
       const Node& node = this->Nodes[n];
-      Reach& reach = this->Reaches[n];
       if (node.count == 0)
       {
-        reach = this->Reaches[node.left];
-        reach.Merge(this->Reaches[node.left + 1]);
-        continue;
-      }
-      for (std::uint32_t k = node.first; k < node.first + node.count; ++k)
-      {
-        reach.Merge(reachOf(static_cast<std::size_t>(this->Order[k])));
+        this->Reaches[n] = this->Reaches[node.left];
+        this->Reaches[n].Merge(this->Reaches[node.left + 1]);
       }
     }
   }

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cstddef>
 #include <exception>
 #include <system_error>
@@ -113,6 +114,70 @@ void ForEachItem(std::size_t count, std::size_t threads, const Work& work, const
     {
       std::rethrow_exception(error);
     }
+  }
+}
+
+/// Calls work(thread, first, last) on the blocks [first, last) of `block` items that make
+/// up [0, count), each taken in turn by whichever of `threads` threads is free (thread 0 is
+/// the calling one), and waits for all: items of uneven cost (the searches from one face's
+/// reflex vertices, denser in some parts of the face) so keep every thread busy to the end,
+/// where equal chunks left one waiting for another. Each thread calls report(thread, done)
+/// before each of its blocks, with the items of the blocks finished so far, and thread 0
+/// goes on calling it every millisecond once it has no block left, until all are finished:
+/// a report that throws on thread 0 (ChunkProgress's Aborted) so reaches the others at
+/// their next block, and no block starts after a report threw. The error rule is
+/// ForEachItem's: a block that stops at its first error reports the error a single thread
+/// would have met first; then a report's error.
+template <typename Work, typename Report>
+void ForEachBlock(
+  std::size_t count, std::size_t threads, std::size_t block, const Work& work, const Report& report)
+{
+  std::atomic<std::size_t> done{ 0 };
+  std::atomic<bool> stopped{ false };
+  std::exception_ptr reportError;
+  ForEachItem((count + block - 1) / block, threads,
+    [&](std::size_t thread, std::size_t b) {
+      const std::size_t first = b * block;
+      const std::size_t last = std::min(count, first + block);
+      // Counted however the block ends (an error throws), for thread 0's wait.
+      struct Counted
+      {
+        std::atomic<std::size_t>& done;
+        std::size_t items;
+        ~Counted() { this->done += this->items; }
+      } counted{ done, last - first };
+      if (stopped.load())
+      {
+        return; // taken after a report threw: later than the block that holds its error
+      }
+      try
+      {
+        report(thread, done.load());
+      }
+      catch (...)
+      {
+        stopped = true;
+        throw;
+      }
+      work(thread, first, last);
+    },
+    [&](std::size_t thread) {
+      try
+      {
+        while (thread == 0 && !stopped.load() && done.load() < count)
+        {
+          std::this_thread::sleep_for(std::chrono::milliseconds(1));
+          report(thread, done.load());
+        }
+      }
+      catch (...)
+      {
+        reportError = std::current_exception();
+      }
+    });
+  if (reportError)
+  {
+    std::rethrow_exception(reportError);
   }
 }
 

@@ -16,6 +16,8 @@
 #include <cstddef>
 #include <future>
 #include <memory>
+#include <mutex>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -109,6 +111,55 @@ TEST(Progress, OtherChunksStopOnceTheFirstWasAskedToStop)
   EXPECT_THROW(progress.Step(2, 5, 10), ags::Aborted);
 }
 
+TEST(Progress, BlocksOnSeveralThreadsTakeEveryItemOnceAndReportTheFirstBlocksError)
+{
+  constexpr std::size_t Count = 1000;
+  constexpr std::size_t Block = 64;
+  for (const std::size_t threads : { 1, 2, 3, 7 })
+  {
+    std::vector<int> taken(Count, 0);
+    std::vector<std::size_t> blockStarts;
+    std::mutex mutex;
+    std::vector<std::size_t> reported; // on thread 0
+    ags::ForEachBlock(Count, threads, Block, [&](std::size_t, std::size_t first, std::size_t last) {
+      EXPECT_EQ(first % Block, 0u);
+      EXPECT_EQ(last, std::min(Count, first + Block));
+      for (std::size_t i = first; i < last; ++i)
+      {
+        ++taken[i]; // each item in one block only: no two threads write one
+      }
+      const std::lock_guard<std::mutex> lock(mutex);
+      blockStarts.push_back(first);
+    }, [&](std::size_t thread, std::size_t done) {
+      if (thread == 0)
+      {
+        reported.push_back(done);
+      }
+    });
+    EXPECT_TRUE(std::is_sorted(reported.begin(), reported.end())) << threads;
+    EXPECT_EQ(std::count(taken.begin(), taken.end(), 1), static_cast<long>(Count)) << threads;
+    EXPECT_EQ(blockStarts.size(), (Count + Block - 1) / Block) << threads;
+    // Items 300 and 700 fail: the first is reported, as one thread meets it first.
+    try
+    {
+      ags::ForEachBlock(Count, threads, Block, [](std::size_t, std::size_t first, std::size_t last) {
+        for (std::size_t i = first; i < last; ++i)
+        {
+          if (i == 300 || i == 700)
+          {
+            throw ags::InputError("item " + std::to_string(i));
+          }
+        }
+      }, [](std::size_t, std::size_t) {});
+      ADD_FAILURE() << "no error on " << threads << " threads";
+    }
+    catch (const ags::InputError& error)
+    {
+      EXPECT_STREQ(error.what(), "item 300") << threads;
+    }
+  }
+}
+
 /// Tells, on destruction, the thread it was destroyed on.
 struct ReportsItsDestroyingThread
 {
@@ -153,7 +204,9 @@ TEST(Progress, ANormalExitDestroysInPlace)
 
 TEST(Progress, NotchDiagramOnSeveralThreadsStopsInsideItsSearch)
 {
-  const auto marked = Mark({ Loop(ags::bench::Skyline(20000)) }, 5.0);
+  // Blocks of reflex vertices go to whichever thread is free, the calling thread reporting:
+  // enough of them (100) that it takes some past the stop however the threads are scheduled.
+  const auto marked = Mark({ Loop(ags::bench::Skyline(100000)) }, 5.0);
   for (const unsigned threads : { 1u, 2u, 7u })
   {
     ags::NotchDiagramOptions options;
@@ -171,7 +224,7 @@ TEST(Progress, NotchDiagramOnSeveralThreadsStopsInsideItsSearch)
     Recorder stopping(0.4);
     EXPECT_THROW(ags::BuildNotchDiagram(marked.faces.at(0), options, {}, {}, stopping.Callback()), ags::Aborted)
       << threads << " threads";
-    EXPECT_LT(stopping.Reported.back(), 0.7);
+    EXPECT_LT(stopping.Reported.back(), 0.7) << threads << " threads";
   }
 }
 

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <random>
 #include <vector>
 
@@ -17,6 +18,21 @@ namespace
 using ags::Point2;
 using ags::Segment2;
 using ags::SegmentTree;
+
+/// 3,000 segments from random points of a square 100 across, each up to `length` along x
+/// and y.
+std::vector<Segment2> RandomSegments(std::mt19937& random, double length)
+{
+  std::uniform_real_distribution<double> coordinate(0.0, 100.0);
+  std::uniform_real_distribution<double> fraction(0.0, 1.0);
+  std::vector<Segment2> segments;
+  for (int i = 0; i < 3000; ++i)
+  {
+    const Point2 a{ coordinate(random), coordinate(random) };
+    segments.push_back({ a, { a.x + length * fraction(random), a.y + length * fraction(random) } });
+  }
+  return segments;
+}
 
 TEST(SegmentTree, TheSectorsTowardABoxHoldTheDirectionOfEveryPointInIt)
 {
@@ -50,12 +66,7 @@ TEST(SegmentTree, TheWalkMeetsEverySegmentWithinReachNearestFirst)
 {
   std::mt19937 random(11);
   std::uniform_real_distribution<double> coordinate(0.0, 100.0);
-  std::vector<Segment2> segments;
-  for (int i = 0; i < 3000; ++i)
-  {
-    const Point2 a{ coordinate(random), coordinate(random) };
-    segments.push_back({ a, { a.x + 0.01 * coordinate(random), a.y + 0.01 * coordinate(random) } });
-  }
+  std::vector<Segment2> segments = RandomSegments(random, 1.0);
   // A cluster a millionth of the spread across, far from the rest: many middle cuts deep.
   for (int i = 0; i < 200; ++i)
   {
@@ -98,6 +109,47 @@ TEST(SegmentTree, TheWalkMeetsEverySegmentWithinReachNearestFirst)
     std::sort(met.begin(), met.end());
     EXPECT_EQ(met, expected);
     EXPECT_FALSE(expected.empty());
+  }
+}
+
+TEST(SegmentTree, TheReachesAreTheSameOnAnyNumberOfThreads)
+{
+  std::mt19937 random(13);
+  const std::vector<Segment2> segments = RandomSegments(random, 5.0);
+  // Each segment's reach its own box, with a floor and a normal bit of its index.
+  const auto reachOf = [&segments](std::size_t s) {
+    SegmentTree::Reach reach;
+    reach.low = { std::min(segments[s].a.x, segments[s].b.x), std::min(segments[s].a.y, segments[s].b.y) };
+    reach.high = { std::max(segments[s].a.x, segments[s].b.x), std::max(segments[s].a.y, segments[s].b.y) };
+    reach.endTermFloor = static_cast<double>(s % 97);
+    reach.normals = std::uint64_t{ 1 } << (s % 64);
+    return reach;
+  };
+  // What a walk meets, and every reach it is shown, in order.
+  const auto walk = [&](std::size_t threads) {
+    const SegmentTree tree(segments, reachOf, {}, threads);
+    SegmentTree::Cursor cursor(tree);
+    std::vector<double> seen;
+    const auto keep = [&seen](Point2, Point2, const SegmentTree::Reach* reach) {
+      if (reach)
+      {
+        seen.insert(seen.end(), { reach->low.x, reach->low.y, reach->high.x, reach->high.y,
+          reach->endTermFloor, static_cast<double>(reach->normals % 1000003) });
+      }
+      return !reach || reach->endTermFloor < 90.0;
+    };
+    cursor.Reset(segments[17].a, 17);
+    for (std::size_t s; (s = cursor.Next(40.0, keep)) != SegmentTree::NoSegment;)
+    {
+      seen.push_back(static_cast<double>(s));
+    }
+    return seen;
+  };
+  const std::vector<double> single = walk(1);
+  EXPECT_GT(single.size(), 1000u);
+  for (const std::size_t threads : { 2, 3, 7 })
+  {
+    EXPECT_EQ(walk(threads), single) << threads << " threads";
   }
 }
 

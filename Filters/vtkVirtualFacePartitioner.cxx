@@ -145,6 +145,10 @@ struct PartitionChecks
   double convexTolerance = 0.0;
   bool verifyPartition = true;
   bool verifyEveryPair = false;
+  /// Threads for one face's own walk (1 where the faces share the threads). The colouring
+  /// beside the check, on a thread of its own, would save 0.1 s at 10^6 vertices but raised
+  /// the peak from 594 to 636 MiB: their working sets add up.
+  unsigned faceThreads = 1;
 };
 
 /// Walks one face into its virtual faces (and checks them); `localOf` maps input point ids
@@ -250,8 +254,8 @@ PartitionedFace PartitionOneFace(DiagramFace& face, const agsvtk::PointReader& p
   const ags::ProgressCallback checkProgress = [&progress](double fraction) { return progress(0.5 + 0.5 * fraction); };
   try
   {
-    result.topology = ags::BuildVirtualFaces(
-      planar, loops, virtualEdges, check.cornerAngle, check.convexTolerance, edgeName, placeName, walkProgress);
+    result.topology = ags::BuildVirtualFaces(planar, loops, virtualEdges, check.cornerAngle,
+      check.convexTolerance, edgeName, placeName, walkProgress, check.faceThreads);
   }
   catch (const ags::InputError&)
   {
@@ -324,8 +328,10 @@ void vtkVirtualFacePartitioner::Partition(vtkPolyData* input, vtkPolyData* outpu
       throw ags::Aborted();
     }
     partitioned.resize(faces.size());
-    const PartitionChecks check{ cornerAngle, convexTolerance, this->VerifyPartition, this->VerifyEveryPair };
     const std::size_t threads = ags::ThreadCount(this->NumberOfThreads, faces.size(), 1);
+    // A face alone has the threads for its own steps; several share them, one face each.
+    const PartitionChecks check{ cornerAngle, convexTolerance, this->VerifyPartition, this->VerifyEveryPair,
+      threads > 1 ? 1u : static_cast<unsigned>(this->NumberOfThreads) };
     // Input point id to the face's local index: the ids are dense, so a vector does.
     std::vector<std::vector<std::size_t>> localOfThread(threads);
     agsvtk::ForEachItemReporting(this, faces.size(), threads,

@@ -5,6 +5,7 @@
 #include "InputError.h"
 #include "Release.h"
 #include "SegmentGrid.h"
+#include "Threads.h"
 #include "Wedge.h"
 
 #include <algorithm>
@@ -23,6 +24,9 @@ namespace
 /// peak (2.5·10^6 half-edges at 10^6 vertices); BuildVirtualFaces refuses larger faces.
 using Id = std::uint32_t;
 constexpr Id None = std::numeric_limits<Id>::max();
+
+/// Vertices (or half-edges) per thread at least for the walk's passes over them.
+constexpr std::size_t VerticesPerThread = 1 << 15;
 
 struct HalfEdge
 {
@@ -152,8 +156,8 @@ double AngleAtStart(const std::vector<Point2>& at, const std::vector<HalfEdge>& 
 /// For each half-edge, the one that follows it round its face, or None where no edge
 /// leaves. Arriving at v from u, the walk leaves by the first edge clockwise from the way
 /// back, among v's edges sorted by angle: every edge once, leaving or (sub-edges) arriving.
-std::vector<Id> FollowingHalfEdges(
-  const std::vector<Point2>& at, const std::vector<HalfEdge>& halfEdges, std::size_t boundaryHalfEdges)
+std::vector<Id> FollowingHalfEdges(const std::vector<Point2>& at, const std::vector<HalfEdge>& halfEdges,
+  std::size_t boundaryHalfEdges, unsigned threads)
 {
   // The half-edges at each vertex in one flat array, vertex by vertex, in half-edge order
   // (counted, then filled from the back): no allocation per vertex.
@@ -189,63 +193,69 @@ std::vector<Id> FollowingHalfEdges(
     Id leave;  ///< the half-edge from the vertex along it, or None for a sub-edge arriving
     Id arrive; ///< the half-edge to the vertex along it, or None
   };
-  std::vector<Direction> around; // reused for every vertex
+  // Each vertex on its own, on the threads: it writes the following half-edge of the
+  // half-edges arriving at it only.
   std::vector<Id> following(halfEdges.size(), None);
-  for (std::size_t v = 0; v < vertexCount; ++v)
-  {
-    around.clear();
-    for (Id i = first[v]; i < first[v + 1]; ++i)
-    {
-      const Id h = incident[i];
-      const HalfEdge& edge = halfEdges[h];
-      if (edge.from == v)
+  ForEachChunk(vertexCount, ThreadCount(threads, vertexCount, VerticesPerThread),
+    [&](std::size_t, std::size_t firstVertex, std::size_t lastVertex) {
+      std::vector<Direction> around; // reused for every vertex of the chunk
+      for (std::size_t v = firstVertex; v < lastVertex; ++v)
       {
-        const Id twin = h < boundaryHalfEdges ? None : TwinOf(h, boundaryHalfEdges);
-        around.push_back({ at[edge.to], edge.to, h, twin });
-      }
-      else
-      {
-        around.push_back({ at[edge.from], edge.from, None, h });
-      }
-    }
-    // The order of the edges around the vertex decides every turn of the walk: by exact
-    // predicates, so that nearly parallel edges are never swapped by rounding.
-    std::sort(around.begin(), around.end(), [&](const Direction& a, const Direction& b) {
-      return CounterClockwiseBefore(at[v], a.toward, b.toward);
-    });
-    const std::size_t count = around.size();
-    for (const Direction& arrival : around)
-    {
-      if (arrival.arrive == None)
-      {
-        continue;
-      }
-      const Id u = halfEdges[arrival.arrive].from;
-      std::size_t index = 0;
-      while (index < count &&
-        !(around[index].other == u && (around[index].leave == None || halfEdges[around[index].leave].to == u)))
-      {
-        ++index;
-      }
-      for (std::size_t step = 0; step < count; ++step)
-      {
-        index = (index + count - 1) % count;
-        if (around[index].leave != None)
+        around.clear();
+        for (Id i = first[v]; i < first[v + 1]; ++i)
         {
-          following[arrival.arrive] = around[index].leave;
-          break;
+          const Id h = incident[i];
+          const HalfEdge& edge = halfEdges[h];
+          if (edge.from == v)
+          {
+            const Id twin = h < boundaryHalfEdges ? None : TwinOf(h, boundaryHalfEdges);
+            around.push_back({ at[edge.to], edge.to, h, twin });
+          }
+          else
+          {
+            around.push_back({ at[edge.from], edge.from, None, h });
+          }
+        }
+        // The order of the edges around the vertex decides every turn of the walk: by exact
+        // predicates, so that nearly parallel edges are never swapped by rounding.
+        std::sort(around.begin(), around.end(), [&](const Direction& a, const Direction& b) {
+          return CounterClockwiseBefore(at[v], a.toward, b.toward);
+        });
+        const std::size_t count = around.size();
+        for (const Direction& arrival : around)
+        {
+          if (arrival.arrive == None)
+          {
+            continue;
+          }
+          const Id u = halfEdges[arrival.arrive].from;
+          std::size_t index = 0;
+          while (index < count &&
+            !(around[index].other == u &&
+              (around[index].leave == None || halfEdges[around[index].leave].to == u)))
+          {
+            ++index;
+          }
+          for (std::size_t step = 0; step < count; ++step)
+          {
+            index = (index + count - 1) % count;
+            if (around[index].leave != None)
+            {
+              following[arrival.arrive] = around[index].leave;
+              break;
+            }
+          }
         }
       }
-    }
-  }
+    });
   return following;
 }
 
 Walk WalkFaces(const std::vector<Point2>& at, const std::vector<HalfEdge>& halfEdges,
-  std::size_t boundaryHalfEdges, const PlaceNamer& placeName)
+  std::size_t boundaryHalfEdges, const PlaceNamer& placeName, unsigned threads)
 {
   Walk walk;
-  walk.nextOf = FollowingHalfEdges(at, halfEdges, boundaryHalfEdges);
+  walk.nextOf = FollowingHalfEdges(at, halfEdges, boundaryHalfEdges, threads);
   walk.faceOf.assign(halfEdges.size(), None);
   walk.angleAtStart.assign(halfEdges.size(), 0.0);
   // Reused for every face: allocation per face is what the walk would spend its time on.
@@ -286,14 +296,17 @@ Walk WalkFaces(const std::vector<Point2>& at, const std::vector<HalfEdge>& halfE
       throw InputError("a walk of the virtual topology closes clockwise near " + PlaceOf(placeName, polygon.front()) +
         ": a hole is not joined to the outer loop, or a virtual edge leaves the face");
     }
-    Id before = cycle.back();
-    for (Id e : cycle)
-    {
-      walk.angleAtStart[e] = AngleAtStart(at, halfEdges, before, e);
-      before = e;
-    }
     walk.faceStart.push_back(start);
   }
+  // Every half-edge is on a cycle now, after the one before it: the angles, on the threads.
+  ForEachChunk(halfEdges.size(), ThreadCount(threads, halfEdges.size(), VerticesPerThread),
+    [&](std::size_t, std::size_t first, std::size_t last) {
+      for (std::size_t before = first; before < last; ++before)
+      {
+        const Id h = walk.nextOf[before];
+        walk.angleAtStart[h] = AngleAtStart(at, halfEdges, before, h);
+      }
+    });
   return walk;
 }
 
@@ -430,7 +443,8 @@ std::vector<bool> MergeConvexNeighbours(const std::vector<Point2>& at,
 VirtualTopologyResult BuildVirtualFaces(const std::vector<Point2>& points,
   const std::vector<std::vector<std::size_t>>& loops,
   const std::vector<std::vector<std::size_t>>& virtualEdges, double cornerAngle,
-  double convexTolerance, const ItemNamer& namer, const PlaceNamer& placeName, const ProgressCallback& progress)
+  double convexTolerance, const ItemNamer& namer, const PlaceNamer& placeName,
+  const ProgressCallback& progress, unsigned threads)
 {
   auto edgeName = [&](std::size_t e) { return NameOf(namer, "virtual edge", e); };
   VirtualTopologyResult result;
@@ -520,7 +534,7 @@ VirtualTopologyResult BuildVirtualFaces(const std::vector<Point2>& points,
     }
   }
 
-  Walk walk = WalkFaces(at, halfEdges, boundaryHalfEdges, placeName);
+  Walk walk = WalkFaces(at, halfEdges, boundaryHalfEdges, placeName, threads);
   ReportProgress(progress, 0.6);
   const std::vector<bool> removed =
     MergeConvexNeighbours(at, halfEdges, boundaryHalfEdges, 180.0 + convexTolerance, walk);

@@ -52,12 +52,14 @@ struct VirtualTopologyResult
 /// close into a face.
 /// `edgeName` (optional) names each virtual edge in messages, e.g. "input cell 12", and
 /// `placeName` places, e.g. by their (x, y, z) in space.
-/// Reports progress after each pass; throws Aborted when `progress` asks to stop.
+/// Reports progress after each pass; throws Aborted when `progress` asks to stop. The
+/// edges' order around each vertex and the faces' angles are found on `threads` threads (0:
+/// one per core); the result does not depend on their number.
 VirtualTopologyResult BuildVirtualFaces(const std::vector<Point2>& points,
   const std::vector<std::vector<std::size_t>>& loops,
   const std::vector<std::vector<std::size_t>>& virtualEdges, double cornerAngle,
   double convexTolerance, const ItemNamer& edgeName = {}, const PlaceNamer& placeName = {},
-  const ProgressCallback& progress = {});
+  const ProgressCallback& progress = {}, unsigned threads = 1);
 
 } // namespace ags
 

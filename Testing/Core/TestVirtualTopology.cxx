@@ -1,7 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Stage 3's BuildVirtualFaces (paper 6): virtual edges split where they cross, with crossings
-// told apart relative to the face's own size wherever the face lies.
+// told apart relative to the face's own size wherever the face lies; the same faces on any
+// number of threads.
+#include "CoreTestShapes.h"
+#include "DiagramGraph.h"
+#include "NotchDiagram.h"
 #include "PartitionCheck.h"
+#include "Skyline.h"
 #include "VirtualTopology.h"
 
 #include <gtest/gtest.h>
@@ -52,6 +57,39 @@ TEST(BuildVirtualFaces, TellsCrossingsApartRelativeToTheFaceNotToTheOrigin)
     }
     EXPECT_EQ(ags::CheckPartition(result.points, square.loops, parts, ags::OverlapTest::EveryPair), "")
       << "a square of " << size << " at " << corner.x;
+  }
+}
+
+TEST(BuildVirtualFaces, TheFacesAreTheSameOnAnyNumberOfThreads)
+{
+  // Enough vertices (some 90,000) for the walk's passes to take two threads.
+  constexpr double ElementSize = 5.0;
+  const auto marked = agstest::Mark({ agstest::Loop(ags::bench::Skyline(70000)) }, ElementSize);
+  ags::NotchDiagramOptions options;
+  options.elementSize = ElementSize;
+  const ags::DiagramGraph graph =
+    ags::BuildDiagramGraph(ags::BuildNotchDiagram(marked.faces.at(0), options), ElementSize);
+  const auto walk = [&](unsigned threads) {
+    return ags::BuildVirtualFaces(
+      graph.Positions(), graph.loops, graph.VirtualEdges(), 30.0, 5.0, {}, {}, {}, threads);
+  };
+  const ags::VirtualTopologyResult single = walk(1);
+  ASSERT_GT(single.points.size(), 80000u);
+  for (const unsigned threads : { 2u, 3u })
+  {
+    const ags::VirtualTopologyResult parallel = walk(threads);
+    ASSERT_EQ(parallel.faces.size(), single.faces.size()) << threads << " threads";
+    EXPECT_EQ(parallel.interiorVertexCount, single.interiorVertexCount);
+    for (std::size_t f = 0; f < single.faces.size(); ++f)
+    {
+      const ags::VirtualFace& a = single.faces[f];
+      const ags::VirtualFace& b = parallel.faces[f];
+      ASSERT_EQ(a.vertices, b.vertices) << threads << " threads, face " << f;
+      EXPECT_EQ(a.area, b.area) << f;
+      EXPECT_EQ(a.logicalSides, b.logicalSides) << f;
+      EXPECT_EQ(a.convex, b.convex) << f;
+      EXPECT_EQ(a.maxInteriorAngle, b.maxInteriorAngle) << f;
+    }
   }
 }
 

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Stages 1 to 3 as VTK filters, run once each on one face (a cold run: the process's first),
 // wall time per stage and the process's peak memory after each: the measure of issue 11's
-// targets at 10^6 vertices (run it under /usr/bin/time -v, perf or callgrind). With
+// targets at 10^6 vertices (run it under /usr/bin/time -v, perf or callgrind), with the CPU
+// time of the calling thread (on two free cores, about the wall time; on a loaded machine,
+// the measure to compare builds by, as it leaves out waits for a core). With
 // BENCH_TRACE set, each progress event more than 15 ms after the last is printed with the
 // wall and calling-thread CPU time between them (what of a stage runs on one thread); with
 // BENCH_WRITE=<folder>, the three outputs are written there as ASCII .vtp, to compare builds.
@@ -122,12 +124,12 @@ int main(int argc, char* argv[])
   for (int s = 0; s < 3; ++s)
   {
     last = { WallSeconds(), ThreadSeconds() };
-    const auto start = std::chrono::steady_clock::now();
+    const TraceMark start = last;
     stages[s]->Update();
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double seconds = WallSeconds() - start.wall;
     total += seconds;
-    std::printf("stage %d: %.1f ms, peak %.0f MiB, heap in use after it %.0f MiB\n", s + 1, 1e3 * seconds,
-      PeakMemoryMiB(), HeapInUseMiB());
+    std::printf("stage %d: %.1f ms, calling thread %.1f ms CPU, peak %.0f MiB, heap in use after it %.0f MiB\n",
+      s + 1, 1e3 * seconds, 1e3 * (ThreadSeconds() - start.cpu), PeakMemoryMiB(), HeapInUseMiB());
   }
   std::printf("stages 1-3: %.1f ms\n", 1e3 * total);
   if (const char* folder = std::getenv("BENCH_WRITE"))

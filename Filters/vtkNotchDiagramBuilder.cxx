@@ -9,6 +9,7 @@
 #include "Core/InputError.h"
 #include "Core/JoinedLoop.h"
 #include "Core/NotchDiagram.h"
+#include "Core/Threads.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
@@ -136,6 +137,10 @@ void MoveToFront(Container& items, std::size_t index)
   std::rotate(items.begin(), items.begin() + static_cast<std::ptrdiff_t>(index),
     items.begin() + static_cast<std::ptrdiff_t>(index) + 1);
 }
+
+/// Nodes a face alone has at least for its parts to be counted on a thread of their own
+/// (a thread takes about 60 µs to start).
+constexpr std::size_t NodesForPartCountThread = 1 << 14;
 
 /// Faces each thread takes at least in ReadFaces, so that a few faces are read on one.
 constexpr std::size_t FacesPerReadingThread = 64;
@@ -698,6 +703,18 @@ void vtkNotchDiagramBuilder::BuildDiagram(vtkPolyData* input, vtkPolyData* outpu
   const std::size_t faceThreads = faces.size() > 1 ? ags::ThreadCount(options.threads, faces.size(), 1) : 1;
   ags::NotchDiagramOptions faceOptions = options;
   faceOptions.threads = faceThreads > 1 ? 1 : options.threads;
+  // A large face alone counts its parts beside writing its output, on a thread of its own:
+  // both only read the diagram (at 10^6 vertices 0.1 s and 0.3 s on one thread).
+  std::size_t nodeCount = 0;
+  for (const InputFace& face : faces)
+  {
+    for (const ags::MarkedLoop& loop : face.face.loops)
+    {
+      nodeCount += loop.nodes.size();
+    }
+  }
+  faceOptions.countParts = !(faces.size() == 1 && nodeCount >= NodesForPartCountThread &&
+    ags::ThreadCount(options.threads, 2, 1) > 1);
   std::vector<ags::NotchDiagram> diagrams(faces.size());
   std::vector<FaceOutput> parts(faces.size());
   agsvtk::ForEachItemReporting(this, faces.size(), faceThreads,
@@ -712,8 +729,27 @@ void vtkNotchDiagramBuilder::BuildDiagram(vtkPolyData* input, vtkPolyData* outpu
         }
       }
       diagrams[f] = ags::BuildNotchDiagram(std::move(face.face), faceOptions, face.frozen, frozenEdgesOf[f], progress);
-      parts[f] =
-        WriteFace(faces[f], diagrams[f], options.elementSize, boundary.parameters != nullptr, joinedLoop, progress);
+      const auto write = [&] {
+        parts[f] = WriteFace(
+          faces[f], diagrams[f], options.elementSize, boundary.parameters != nullptr, joinedLoop, progress);
+      };
+      if (faceOptions.countParts)
+      {
+        write();
+        return;
+      }
+      std::size_t partCount = 0;
+      ags::ForEachChunk(2, 2, [&](std::size_t step, std::size_t, std::size_t) {
+        if (step == 0)
+        {
+          write(); // on the calling thread, which reports progress
+        }
+        else
+        {
+          partCount = ags::CountDiagramParts(diagrams[f]);
+        }
+      });
+      diagrams[f].partCount = partCount;
     },
     [](std::size_t) {});
   for (std::size_t f = 0; f < faces.size(); ++f)

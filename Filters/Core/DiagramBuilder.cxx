@@ -634,9 +634,16 @@ void DiagramBuilder::FreeSearch()
 
 void DiagramBuilder::CountParts(NotchDiagram& diagram) const
 {
+  if (this->Options.countParts)
+  {
+    diagram.partCount = PartsOf(diagram, this->Edges.LoopCount());
+  }
+}
+
+std::size_t PartsOf(const NotchDiagram& diagram, std::size_t loops)
+{
   // Each line adds a part, each crossing of two lines another, and each line that joins
   // two boundary components (a hole to the rest) adds none.
-  const std::size_t loops = this->Edges.LoopCount();
   const std::size_t lines = diagram.splitLines.size();
   std::vector<std::size_t> parent(loops + lines + diagram.bridges.size());
   std::iota(parent.begin(), parent.end(), 0);
@@ -683,8 +690,14 @@ void DiagramBuilder::CountParts(NotchDiagram& diagram) const
     components.insert(find(l));
   }
   const std::size_t joins = loops - components.size();
-  diagram.partCount = 1 + lines + diagram.bridges.size() + crossings - joins;
+  return 1 + lines + diagram.bridges.size() + crossings - joins;
 }
 
 } // namespace diagram
+
+std::size_t CountDiagramParts(const NotchDiagram& diagram)
+{
+  return diagram::PartsOf(diagram, diagram.face.loops.size());
+}
+
 } // namespace ags

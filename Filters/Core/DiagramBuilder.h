@@ -97,6 +97,9 @@ inline bool BoxesMeet(const Segment2& box, Point2 low, Point2 high)
   return box.b.x >= low.x && box.a.x <= high.x && box.b.y >= low.y && box.a.y <= high.y;
 }
 
+/// The parts the diagram's lines and bridges cut a face of `loops` loops into.
+std::size_t PartsOf(const NotchDiagram& diagram, std::size_t loops);
+
 /// One face's boundary made ready for the search (per node: wedges, resolving sectors, unit
 /// edge directions; the segments in a tree for the nearest-first search), with the search
 /// and the steps that the three diagrams share.
@@ -263,6 +266,7 @@ private:
     const double least = minEndDistance - 1e-9 * this->Options.elementSize;
     return along >= least && this->Edges.EdgeLengthOf(segment) - along >= least;
   }
+  /// The diagram's partCount, where the options ask for it.
   void CountParts(NotchDiagram& diagram) const;
   /// Frees what only the searches read (the tree, the per-node wedges and unit edges, the
   /// reflex vertices' sectors) once they are done: at 10^6 vertices, about 150 MiB that

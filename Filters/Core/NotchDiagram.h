@@ -50,6 +50,9 @@ struct NotchDiagramOptions
   /// Threads for the search from the reflex vertices; 0: one per core. The diagram does not
   /// depend on it; faces of fewer than a few hundred reflex vertices use one.
   unsigned threads = 0;
+  /// Whether the diagram's partCount is counted; without it, 0, for the caller to count
+  /// (CountDiagramParts) beside work of its own.
+  bool countParts = true;
 };
 
 /// A place on a loop: a node of the stage-1 loop, or a point inside its segment
@@ -119,6 +122,9 @@ struct NotchDiagram
 NotchDiagram BuildNotchDiagram(MarkedFace face, const NotchDiagramOptions& options,
   const std::vector<bool>& frozenLoops = {}, const std::vector<FrozenEdge>& frozenEdges = {},
   const ProgressCallback& progress = {});
+
+/// The parts the diagram's split lines and bridges cut its face into (its partCount).
+std::size_t CountDiagramParts(const NotchDiagram& diagram);
 
 /// The split-line factor of eqn (5) for a line from `start` to `end`, given the directions
 /// of the two boundary edges leaving each end (for an end inside an edge: the edge's two

@@ -162,4 +162,27 @@ TEST(MinimumRectangles, NamesWhereAFaceIsNotRectilinearInTheInputsOwnCoordinates
   }
 }
 
+TEST(MinimumRectangles, PartsCountedApartAreTheDiagramsOwnCount)
+{
+  // Stage 2 counts a large face's parts beside writing its output (countParts off): the
+  // count must be the diagram's, crossings and holes joined included, in every diagram.
+  for (const std::vector<Outline>& outlines : { std::vector<Outline>{ NotchedSquare() }, PlateWithSlots() })
+  {
+    const ags::ConcavityResult marked = Mark(Loops(outlines), ElementSize);
+    using ags::DiagramType;
+    for (const auto type : { DiagramType::Notch, DiagramType::Dent, DiagramType::MinimumRectangles })
+    {
+      ags::NotchDiagramOptions options;
+      options.elementSize = ElementSize;
+      options.type = type;
+      const ags::NotchDiagram counted = ags::BuildNotchDiagram(marked.faces.at(0), options);
+      options.countParts = false;
+      const ags::NotchDiagram uncounted = ags::BuildNotchDiagram(marked.faces.at(0), options);
+      EXPECT_GT(counted.partCount, 1u);
+      EXPECT_EQ(uncounted.partCount, 0u);
+      EXPECT_EQ(ags::CountDiagramParts(uncounted), counted.partCount) << static_cast<int>(type);
+    }
+  }
+}
+
 } // namespace

@@ -2,16 +2,18 @@
 """The faces on several threads (NumberOfThreads) in stages 1 to 4 and in Submap Mesh:
 seven bundled faces in one input, in planes of their own, give the same diagram, partition
 and mesh — every point, cell and array — on 1, 2 and 7 threads, and the same error (the
-first face's) when the node budget is past or two faces' diagrams are broken."""
+first face's) when the node budget is past or two faces' diagrams are broken; so do stages
+2 and 3 on one large face, whose own steps take the threads."""
+import random
 import unittest
 
 from vtkmodules.numpy_interface import dataset_adapter
 from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkCommonCore import vtkDoubleArray
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIdList, vtkPoints
 from vtkmodules.vtkCommonTransforms import vtkTransform
 from vtkmodules.vtkFiltersCore import vtkAppendPolyData
 
-from vtkmodules.vtkCommonDataModel import vtkPolyData
+from vtkmodules.vtkCommonDataModel import VTK_POLY_LINE, vtkCellArray, vtkPolyData
 
 from agstest import ErrorLog, read, stages, transformed
 from artgallerysubmap import (vtkConcavityMarker, vtkNotchDiagramBuilder, vtkSubmapMesh, vtkSubmapTFIMesher,
@@ -34,6 +36,29 @@ def seven_faces():
         append.AddInputData(transformed(read(name), move))
     append.Update()
     return append.GetOutput()
+
+
+def skyline(bars):
+    """One face: `bars` bars 10 wide of random heights 10-90, no two neighbours alike, on a
+    common base, as one closed polyline (the benchmarks' skylines, scaled)."""
+    generator = random.Random(7)
+    heights = [generator.randint(1, 9)]
+    while len(heights) < bars:
+        heights.append(generator.choice([h for h in range(1, 10) if h != heights[-1]]))
+    outline = [(0.0, 0.0)]
+    for k, height in enumerate(heights):
+        outline += [(10.0 * k, 10.0 * height), (10.0 * (k + 1), 10.0 * height)]
+    outline.append((10.0 * bars, 0.0))
+    points = vtkPoints()
+    line = vtkIdList()
+    for x, y in outline:
+        line.InsertNextId(points.InsertNextPoint(x, y, 0.0))
+    line.InsertNextId(0)
+    face = vtkPolyData()
+    face.SetPoints(points)
+    face.SetLines(vtkCellArray())
+    face.InsertNextCell(VTK_POLY_LINE, line)
+    return face
 
 
 def mesh(partition, threads, maximum_nodes=None):
@@ -146,6 +171,23 @@ class MesherThreads(unittest.TestCase):
             outputs, errors = run(marker, faces, threads)
             self.assertEqual(errors, [], threads)
             assert_same_arrays(self, outputs, expected, threads)
+
+    def test_one_large_face_does_not_depend_on_the_threads(self):
+        # Within one face: stage 2's searches, pair search and part count (beside its
+        # output), stage 3's walk (some 80,000 vertices: two threads).
+        marker = vtkConcavityMarker()
+        marker.SetElementSize(ELEMENT_SIZE)
+        (marked,), errors = run(marker, skyline(35000), 1)
+        self.assertEqual(errors, [])
+        given = marked
+        for make in (vtkNotchDiagramBuilder, vtkVirtualFacePartitioner):
+            expected, errors = run(make(), given, 1)
+            self.assertEqual(errors, [])
+            outputs, errors = run(make(), given, 2)
+            self.assertEqual(errors, [])
+            assert_same_arrays(self, outputs, expected, 2)
+            given = expected[0]
+        self.assertGreater(given.GetNumberOfPoints(), 80000)
 
     def test_submap_mesh_does_not_depend_on_the_threads(self):
         def submap():

@@ -261,9 +261,10 @@
                          panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="256"/>
         <Documentation>
-          Threads for the faces of the input, each face walked and checked whole on one; 0
-          (the default) uses one per core, and never more threads than faces. The output
-          does not depend on it.
+          Threads for the faces of the input, each face walked and checked whole on one, or
+          for a single face's walk (the order of the edges around each vertex and the faces'
+          angles; a face of fewer than some 65,000 vertices uses one); 0 (the default) uses
+          one per core. The output does not depend on it.
         </Documentation>
       </IntVectorProperty>
       <Hints>
@@ -466,8 +467,8 @@
         <IntRangeDomain name="range" min="0" max="256"/>
         <Documentation>
           Threads for the faces of the input in stages 1 to 4 (or for a single face's search
-          from its reflex vertices in stage 2); 0 (the default) uses one per core. The output
-          does not depend on it.
+          from its reflex vertices in stage 2 and its walk in stage 3); 0 (the default) uses
+          one per core. The output does not depend on it.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="ComputeQuality" command="SetComputeQuality"

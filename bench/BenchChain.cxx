@@ -128,7 +128,8 @@ int main(int argc, char* argv[])
     stages[s]->Update();
     const double seconds = WallSeconds() - start.wall;
     total += seconds;
-    std::printf("stage %d: %.1f ms, calling thread %.1f ms CPU, peak %.0f MiB, heap in use after it %.0f MiB\n",
+    std::printf("stage %d: %.1f ms, calling thread %.1f ms CPU, peak %.0f MiB, "
+                "heap in use after it %.0f MiB\n",
       s + 1, 1e3 * seconds, 1e3 * (ThreadSeconds() - start.cpu), PeakMemoryMiB(), HeapInUseMiB());
   }
   std::printf("stages 1-3: %.1f ms\n", 1e3 * total);

@@ -23,6 +23,8 @@ double AbsCos(Point2 u, Point2 v)
 
 // Nodes per thread at least for the set-up: a node's takes far less than a search.
 constexpr std::size_t NodesPerThread = 4096;
+// Segments per thread at least for the segment tree's reaches (a few ms of work).
+constexpr std::size_t SegmentsPerThread = 1 << 15;
 // Nodes between progress reports (and abort checks) of the set-up: a few ms.
 constexpr std::size_t NodesPerReport = 1 << 15;
 
@@ -38,7 +40,8 @@ DiagramBuilder::DiagramBuilder(const MarkedFace& face, const NotchDiagramOptions
   , MaxResolvedAngle(180.0 + options.splitAngleTolerance)
   , MinEndDistance(options.minEdgeEndDistance < 0 ? options.elementSize : options.minEdgeEndDistance)
   , Tree(this->Edges.AllSegments(), [this](std::size_t s) { return this->ReachOfSegment(s); },
-      [&progress](double built) { ReportProgress(progress, 0.02 + 0.05 * built); })
+      [&progress](double built) { ReportProgress(progress, 0.02 + 0.05 * built); },
+      ThreadCount(options.threads, this->Edges.NodeCount(), SegmentsPerThread))
 {
   ReportProgress(progress, 0.07);
   const std::size_t nodes = this->Edges.NodeCount();
@@ -631,9 +634,16 @@ void DiagramBuilder::FreeSearch()
 
 void DiagramBuilder::CountParts(NotchDiagram& diagram) const
 {
+  if (this->Options.countParts)
+  {
+    diagram.partCount = PartsOf(diagram, this->Edges.LoopCount());
+  }
+}
+
+std::size_t PartsOf(const NotchDiagram& diagram, std::size_t loops)
+{
   // Each line adds a part, each crossing of two lines another, and each line that joins
   // two boundary components (a hole to the rest) adds none.
-  const std::size_t loops = this->Edges.LoopCount();
   const std::size_t lines = diagram.splitLines.size();
   std::vector<std::size_t> parent(loops + lines + diagram.bridges.size());
   std::iota(parent.begin(), parent.end(), 0);
@@ -680,8 +690,14 @@ void DiagramBuilder::CountParts(NotchDiagram& diagram) const
     components.insert(find(l));
   }
   const std::size_t joins = loops - components.size();
-  diagram.partCount = 1 + lines + diagram.bridges.size() + crossings - joins;
+  return 1 + lines + diagram.bridges.size() + crossings - joins;
 }
 
 } // namespace diagram
+
+std::size_t CountDiagramParts(const NotchDiagram& diagram)
+{
+  return diagram::PartsOf(diagram, diagram.face.loops.size());
+}
+
 } // namespace ags

@@ -676,6 +676,50 @@ void SplitAtKinks(PatchSplit& split, double mildest, double sharpest, double min
   }
 }
 
+void SplitThinReflexVertices(PatchSplit& split, double largestAngle, double maximumWidth)
+{
+  struct Across
+  {
+    std::size_t vertex;
+    Point2 direction;
+    double width;
+  };
+  std::vector<Across> cuts;
+  for (const std::vector<std::size_t>& cycle : split.cycles)
+  {
+    const std::size_t n = cycle.size();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const double angle = InteriorAngle(split.points, cycle, i);
+      if (!split.vertexHint[cycle[i]] || angle <= 180.0 + StraightTolerance || angle > largestAngle)
+      {
+        continue;
+      }
+      const Point2 next = split.points[cycle[(i + 1) % n]] - split.points[cycle[i]];
+      const double half = 0.5 * angle * Pi / 180.0;
+      const Point2 bisector{ std::cos(half) * next.x - std::sin(half) * next.y,
+        std::sin(half) * next.x + std::cos(half) * next.y };
+      const auto hit = FirstHit(split, cycle, i, bisector);
+      if (!hit)
+      {
+        continue;
+      }
+      const Point2 a = split.points[cycle[hit->first]];
+      const Point2 where = a + hit->second * (split.points[cycle[(hit->first + 1) % n]] - a);
+      const double width = Length(where - split.points[cycle[i]]);
+      if (width < maximumWidth)
+      {
+        cuts.push_back({ cycle[i], bisector, width });
+      }
+    }
+  }
+  for (const Across& across : cuts)
+  {
+    // Snapped within a third of the width, the cut tilts by less than 18 degrees.
+    Cut(split, across.vertex, across.direction, 0.3 * across.width);
+  }
+}
+
 void MarkConvexBends(PatchSplit& split, double minimumTurn)
 {
   while (const std::optional<Bend> bend = FindBend(split, minimumTurn, BendSide::Convex))

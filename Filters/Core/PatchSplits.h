@@ -2,7 +2,8 @@
 /**
  * @file PatchSplits.h
  * @brief Splits of virtual faces that no map or primitive meshes well, before meshing:
- * at concave bends and kinks, and round faces into an O-grid; vertices at convex bends.
+ * at concave bends, kinks and thin reflex vertices, and round faces into an O-grid; vertices
+ * at convex bends.
  *
  * A concave bend is a run of boundary points, none a vertex, each turning away from the
  * face by less than the reflex rule of stage 1 but together by a right angle or so: a
@@ -47,6 +48,13 @@ PatchSplit SplitConcaveBends(std::vector<Point2> points, std::vector<bool> verte
 /// square to a long straight piece elsewhere in the face, where only one is), the face falls into a
 /// block that stays square and one whose lines a parallel side can keep straight.
 void SplitAtKinks(PatchSplit& split, double mildest, double sharpest, double minimumRun, double snapDistance);
+/// Splits faces across their vertices of 180 to `largestAngle` degrees (the reflex vertices
+/// stage 3's splits leave a few degrees past 180) where the face is thinner than
+/// `maximumWidth` along the vertex's bisector (a spike's needle bent at the star's reflex
+/// vertex): a node across so thin a strip would have to lie in the vertex's narrow wedge and
+/// beyond the cells of the other side at once, and the quads there folded. Cut along the
+/// bisector, the strip falls into two needles whose corners are all convex.
+void SplitThinReflexVertices(PatchSplit& split, double largestAngle, double maximumWidth);
 /// Makes the middle of every convex bend that turns by `minimumTurn` degrees or more a
 /// vertex (and of each half of a bend that turns by twice that, and so on): a fillet that
 /// stage 1 found mild at the element size is a corner of the face at the mesh's scale,

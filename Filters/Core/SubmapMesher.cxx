@@ -104,6 +104,11 @@ constexpr double SpokeImportance = 1.0;
 /// ones lean a map's lines by little; sharper ones are corners.
 constexpr double KinkMildest = 12.0;
 constexpr double KinkSharpest = 35.0;
+/// The largest vertex angle that SplitThinReflexVertices cuts across (degrees): stage 3
+/// leaves reflex vertices up to 180 + SplitAngleTolerance (5 by default); larger ones are
+/// facets of holes and fillets, whose cuts across thin places made other faces fold
+/// (arcs:1:0:1857 of the property test).
+constexpr double ThinReflexLargest = 190.0;
 /// A face with fewer than three corners below this (degrees) becomes an O-grid.
 constexpr double RoundFaceCornerAngle = 150.0;
 /// Edges (or faces) between progress reports (and abort checks) in the loops over them.
@@ -941,6 +946,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
   const DestroyedApartOnThrow<PatchSplit> splitOnAbort(split);
   MarkConvexBends(split, options.bendTurn);
   SplitAtKinks(split, KinkMildest, KinkSharpest, options.elementSize, 0.3 * options.elementSize);
+  SplitThinReflexVertices(split, ThinReflexLargest, options.elementSize);
   ReportProgress(progress, 0.02);
   SplitRoundFaces(split, RoundFaceCornerAngle);
   ReportProgress(progress, 0.025);

@@ -310,6 +310,52 @@ TEST(SplitAtKinks, ACutThatWouldEndOnAnotherFaceIsNotMade)
   EXPECT_EQ(split.points.size(), 7u);
 }
 
+/// A star's spike bent at the star's reflex vertex (star:0:0:3150 of the property test, its
+/// virtual face between two split lines, from the reflex vertex's right): tips of 1.1 and
+/// 1.9 degrees at the ends, the reflex vertex of 184.1 degrees on one side and a vertex of
+/// 172.9 on the other, 0.17 apart across the bend.
+struct BentNeedle
+{
+  std::vector<Point2> points{ { 3.307196, 3.832069 }, { 9.672415, 10.219355 }, { 3.199582, 3.964944 },
+    { 1.556561, 1.928900 }, { 0.0, 0.0 }, { 1.605069, 1.859804 } };
+  std::vector<bool> vertices = std::vector<bool>(6, true);
+  std::vector<std::size_t> cycle{ 0, 1, 2, 3, 4, 5 };
+};
+
+TEST(SplitThinReflexVertices, ABentNeedleIsCutAcrossAtItsReflexVertex)
+{
+  const BentNeedle needle;
+  ags::PatchSplit split{ needle.points, needle.vertices, { needle.cycle }, { 0 } };
+  ags::SplitThinReflexVertices(split, 190.0, 0.5);
+  // From the reflex vertex to the vertex across, 0.17 away: within a third of the width of
+  // the bisector's end, the cut snaps to it.
+  ASSERT_EQ(split.cycles.size(), 2u);
+  EXPECT_EQ(split.points.size(), 6u);
+  for (const auto& cycle : split.cycles)
+  {
+    EXPECT_NE(std::find(cycle.begin(), cycle.end(), 0), cycle.end());
+    EXPECT_NE(std::find(cycle.begin(), cycle.end(), 2), cycle.end());
+  }
+  // Wider than asked for, or past the angles asked for: no cut.
+  for (const auto& [largest, width] : { std::pair(190.0, 0.1), std::pair(184.0, 0.5) })
+  {
+    ags::PatchSplit uncut{ needle.points, needle.vertices, { needle.cycle }, { 0 } };
+    ags::SplitThinReflexVertices(uncut, largest, width);
+    EXPECT_EQ(uncut.cycles.size(), 1u);
+  }
+}
+
+TEST(MeshSubmap, ABentNeedleHasNoFlatOrInvertedQuad)
+{
+  // As one face, no node across the bend lies both in the reflex vertex's wedge of 4.1
+  // degrees and beyond the cells of the other side.
+  const BentNeedle needle;
+  ags::SubmapOptions options;
+  options.elementSize = 0.5;
+  const ags::SubmapMesh mesh = ags::MeshSubmap(needle.points, needle.vertices, { needle.cycle }, options);
+  EXPECT_EQ(ags::FlatOrInvertedQuads(mesh.nodes, mesh.quads, 0, mesh.quads.size()), 0u);
+}
+
 TEST(MeshSubmap, AMapWithABentSideKeepsItsGridLinesStraightAwayFromTheSlant)
 {
   const BentSideFace face;

@@ -5,8 +5,10 @@ filter), is at most 0, MinScaledJacobian is their smallest, and stage 4 warns, n
 virtual faces, exactly when the count is not 0 — on every bundled face at faces.json's
 element size, on bracket_fillet at ElementSize 0.25 (it folded: 3,417 quads turned over,
 which vtkMeshQuality's scaled Jacobian, taking each quad's own normal, reads as positive),
-and on Data/Regression/star_inverted_quad.vtp (a star of the property test,
+and on Data/Regression/star_thin_triangle.vtp (a star of the property test,
 Python.PropertyFaces, with quads the smoother cannot mend yet), while
+Data/Regression/star_bent_needle.vtp and star_bent_needle_beside_faces.vtp (stars whose
+spike's needle is bent at the star's reflex vertex, cut across it now),
 Data/Regression/arcs_fan_inverted_quad.vtp (a filleted one, whose grid line's anchors fell
 out of order), arcs_inverted_quad.vtp (a filleted one, whose flat quad
 was pinned by the nodes of a split line), arcs_u_bend.vtp (a slot with filleted corners, one
@@ -151,9 +153,23 @@ class InvertedQuads(unittest.TestCase):
         counted, _ = self.check("Regression/arcs_thin_map_refined", 0.5)
         self.assertEqual(counted, 0)
 
+    def test_a_needle_bent_at_a_reflex_vertex_is_cut_across_it(self):
+        # Stars of the property test (star:0:0:3150 and star:1:0:3567 of CI's 10,000): a
+        # spike's needle between two split lines, bent at the star's reflex vertex (184
+        # degrees, 0.17 and 0.25 across at ElementSize 0.5). No node across the bend lay both
+        # in the vertex's wedge and beyond the cells of the other side: 3 and 1 quads folded.
+        # The second cut ends on a split line, giving the face beside a vertex.
+        for name in ("Regression/star_bent_needle", "Regression/star_bent_needle_beside_faces"):
+            with self.subTest(face=name):
+                counted, _ = self.check(name, 0.5)
+                self.assertEqual(counted, 0)
+
     def test_a_face_the_smoother_cannot_untangle_yet(self):
-        counted, warnings = self.check("Regression/star_inverted_quad", 0.5)
-        self.assertGreater(counted, 0, "star_inverted_quad meshes cleanly now: pick another case for the warning")
+        # star:1:0:3767 of CI's 10,000: a triangle of 5, 11 and 154 degrees between split
+        # lines, whose cuts by the spokes' counts lie clockwise.
+        counted, warnings = self.check("Regression/star_thin_triangle", 0.5)
+        self.assertGreater(counted, 0,
+                           "star_thin_triangle meshes cleanly now: pick another case for the warning")
         self.assertIn("%d quad%s of the mesh %s flat or inverted" % (counted, "" if counted == 1 else "s",
                                                                     "is" if counted == 1 else "are"), warnings[0])
         self.assertIn("in virtual face", warnings[0])

@@ -477,23 +477,33 @@ std::vector<std::size_t> OGridCorners(
 
 } // namespace
 
-void SplitRoundFaces(PatchSplit& split, double cornerAngle)
+std::size_t SplitRoundFaces(
+  PatchSplit& split, double cornerAngle, double sharpestCorner, SharpRoundFaces sharpOnes)
 {
+  std::size_t sharpCount = 0;
   const std::size_t count = split.cycles.size();
   for (std::size_t c = 0; c < count; ++c)
   {
     const std::vector<std::size_t> cycle = split.cycles[c];
     const std::size_t n = cycle.size();
     std::vector<std::size_t> corners;
+    bool sharp = false;
     for (std::size_t i = 0; i < n; ++i)
     {
-      if (split.vertexHint[cycle[i]] && InteriorAngle(split.points, cycle, i) < cornerAngle)
+      const double angle = InteriorAngle(split.points, cycle, i);
+      if (split.vertexHint[cycle[i]] && angle < cornerAngle)
       {
         corners.push_back(i);
+        sharp = sharp || angle < sharpestCorner;
       }
     }
     constexpr std::size_t FewestPoints = 8; // fewer: too coarse a loop for a ring of maps
     if (corners.size() >= 3 || n < FewestPoints)
+    {
+      continue;
+    }
+    sharpCount += sharp ? 1 : 0;
+    if (sharp && sharpOnes == SharpRoundFaces::Left)
     {
       continue;
     }
@@ -547,6 +557,7 @@ void SplitRoundFaces(PatchSplit& split, double cornerAngle)
       split.origin.push_back(split.origin[c]);
     }
   }
+  return sharpCount;
 }
 
 PatchSplit SplitConcaveBends(std::vector<Point2> points, std::vector<bool> vertexHint,

@@ -66,8 +66,16 @@ void MarkConvexBends(PatchSplit& split, double minimumTurn);
 /// `cornerAngle` degrees at its vertices: a disk, an oval, a stadium, a half-disk) into an
 /// O-grid: an inner quadrilateral half-way to the boundary and four maps around it, from
 /// four boundary points spread evenly by arclength (its corners among them). A face whose
-/// inner quadrilateral would leave it is left alone.
-void SplitRoundFaces(PatchSplit& split, double cornerAngle);
+/// inner quadrilateral would leave it is left alone, and so, if `sharpOnes` says so, is one
+/// with a corner below `sharpestCorner` degrees (a thin triangle whose third corner is
+/// blunt, whose O-grid's maps may fold at its tips). Returns the number of such sharp ones.
+enum class SharpRoundFaces
+{
+  Split,
+  Left
+};
+std::size_t SplitRoundFaces(
+  PatchSplit& split, double cornerAngle, double sharpestCorner, SharpRoundFaces sharpOnes);
 
 } // namespace ags
 

@@ -111,6 +111,9 @@ constexpr double KinkSharpest = 35.0;
 constexpr double ThinReflexLargest = 190.0;
 /// A face with fewer than three corners below this (degrees) becomes an O-grid.
 constexpr double RoundFaceCornerAngle = 150.0;
+/// ... or, where the O-grids leave quads tangled, none of them sharper than this (degrees):
+/// a thin triangle of 5, 11 and 154 degrees is no oval (MeshSubmap).
+constexpr double RoundFaceSharpestCorner = 45.0;
 /// Edges (or faces) between progress reports (and abort checks) in the loops over them.
 constexpr std::size_t EdgesPerReport = 4096;
 
@@ -904,10 +907,16 @@ std::vector<double> GradedPositions(double length, int count, double startSize, 
   return positions;
 }
 
-SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>& vertexHint,
+namespace
+{
+
+/// MeshSubmap with round faces that have a corner below RoundFaceSharpestCorner made O-grids
+/// or left to PickCorners, as `sharpOnes` says; counts such faces in `sharpRoundFaces`.
+SubmapMesh MeshSubmapWithRoundFaces(const std::vector<Point2>& points, const std::vector<bool>& vertexHint,
   const std::vector<std::vector<std::size_t>>& cycles, const SubmapOptions& options,
-  const EdgeDescriber& describe, const ItemNamer& faceName, const ItemNamer& pointName,
-  const PlaceNamer& placeName, const ProgressCallback& progress)
+  SharpRoundFaces sharpOnes, std::size_t& sharpRoundFaces, const EdgeDescriber& describe,
+  const ItemNamer& faceName, const ItemNamer& pointName, const PlaceNamer& placeName,
+  const ProgressCallback& progress)
 {
   if (!(options.elementSize > 0.0) || !std::isfinite(options.elementSize))
   {
@@ -948,7 +957,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
   SplitAtKinks(split, KinkMildest, KinkSharpest, options.elementSize, 0.3 * options.elementSize);
   SplitThinReflexVertices(split, ThinReflexLargest, options.elementSize);
   ReportProgress(progress, 0.02);
-  SplitRoundFaces(split, RoundFaceCornerAngle);
+  sharpRoundFaces = SplitRoundFaces(split, RoundFaceCornerAngle, RoundFaceSharpestCorner, sharpOnes);
   ReportProgress(progress, 0.025);
   SubmapTopology topology =
     BuildSubmapTopology(
@@ -1453,6 +1462,42 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
     described = std::move(refined);
   }
   return mesh;
+}
+
+} // namespace
+
+SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>& vertexHint,
+  const std::vector<std::vector<std::size_t>>& cycles, const SubmapOptions& options,
+  const EdgeDescriber& describe, const ItemNamer& faceName, const ItemNamer& pointName,
+  const PlaceNamer& placeName, const ProgressCallback& progress)
+{
+  std::size_t sharpRoundFaces = 0;
+  SubmapMesh mesh = MeshSubmapWithRoundFaces(points, vertexHint, cycles, options, SharpRoundFaces::Split,
+    sharpRoundFaces, describe, faceName, pointName, placeName, progress);
+  if (TotalInvertedQuads(mesh) == 0 || sharpRoundFaces == 0)
+  {
+    return mesh;
+  }
+  // A thin triangle with a blunt third corner has two corners below RoundFaceCornerAngle, as
+  // an oval has: its O-grid's maps folded at the tips of a star's sliver (star:1:0:3767 of
+  // the property test), where a triangle primitive does not, but a triangle primitive
+  // folded where its O-grid did not (the fuzzer's thin_triangle_inverted_quad). Where
+  // quads stay tangled, the face is meshed again with such faces primitives, and the mesh
+  // with fewer tangled quads is kept (other faces, without such a face, are meshed once).
+  SubmapOptions checked = options;
+  checked.verifyInput = false; // the first making checked the partition
+  const ProgressCallback heldAtEnd =
+    progress ? ProgressCallback([&](double) { return progress(1.0); }) : ProgressCallback{};
+  try
+  {
+    SubmapMesh sharpNotRound = MeshSubmapWithRoundFaces(points, vertexHint, cycles, checked,
+      SharpRoundFaces::Left, sharpRoundFaces, describe, faceName, pointName, placeName, heldAtEnd);
+    return TotalInvertedQuads(sharpNotRound) < TotalInvertedQuads(mesh) ? sharpNotRound : mesh;
+  }
+  catch (const InputError&)
+  {
+    return mesh; // no counts for the primitives, say: the O-grids stand, with their warning
+  }
 }
 
 } // namespace ags

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <map>
@@ -343,6 +344,33 @@ TEST(SplitThinReflexVertices, ABentNeedleIsCutAcrossAtItsReflexVertex)
     ags::SplitThinReflexVertices(uncut, largest, width);
     EXPECT_EQ(uncut.cycles.size(), 1u);
   }
+}
+
+TEST(SplitRoundFaces, AThinTriangleIsNoRoundFace)
+{
+  // Corners of 5.2, 11.1 and 163.7 degrees, its sides in points a unit apart: two corners
+  // below 150 degrees, as an oval has, but sharp ones.
+  std::vector<Point2> points;
+  const std::array<Point2, 3> corners{ Point2{ 0.0, 0.0 }, Point2{ 8.0, 0.0 }, Point2{ 5.0, 0.45 } };
+  const std::array<int, 3> steps{ 8, 3, 5 };
+  for (std::size_t j = 0; j < 3; ++j)
+  {
+    for (int i = 0; i < steps[j]; ++i)
+    {
+      const Point2 along = corners[(j + 1) % 3] - corners[j];
+      points.push_back(corners[j] + (static_cast<double>(i) / steps[j]) * along);
+    }
+  }
+  std::vector<bool> vertices(points.size(), false);
+  vertices[0] = vertices[8] = vertices[11] = true;
+  std::vector<std::size_t> cycle(points.size());
+  std::iota(cycle.begin(), cycle.end(), std::size_t{ 0 });
+  ags::PatchSplit split{ points, vertices, { cycle }, { 0 } };
+  EXPECT_EQ(ags::SplitRoundFaces(split, 150.0, 45.0, ags::SharpRoundFaces::Left), 1u);
+  EXPECT_EQ(split.cycles.size(), 1u);
+  // Its corners above the sharpest asked for, an O-grid: the inner quadrilateral and four maps.
+  EXPECT_EQ(ags::SplitRoundFaces(split, 150.0, 4.0, ags::SharpRoundFaces::Left), 0u);
+  EXPECT_EQ(split.cycles.size(), 5u);
 }
 
 TEST(MeshSubmap, ABentNeedleHasNoFlatOrInvertedQuad)

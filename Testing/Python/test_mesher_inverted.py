@@ -5,10 +5,11 @@ filter), is at most 0, MinScaledJacobian is their smallest, and stage 4 warns, n
 virtual faces, exactly when the count is not 0 — on every bundled face at faces.json's
 element size, on bracket_fillet at ElementSize 0.25 (it folded: 3,417 quads turned over,
 which vtkMeshQuality's scaled Jacobian, taking each quad's own normal, reads as positive),
-and on Data/Regression/star_thin_triangle.vtp (a star of the property test,
-Python.PropertyFaces, with quads the smoother cannot mend yet), while
+and on Data/Regression/arcs_fold_over_small_hole.vtp (a filleted face of the property
+test, Python.PropertyFaces, with quads the smoother cannot mend yet), while
 Data/Regression/star_bent_needle.vtp and star_bent_needle_beside_faces.vtp (stars whose
-spike's needle is bent at the star's reflex vertex, cut across it now),
+spike's needle is bent at the star's reflex vertex, cut across it now), star_thin_triangle.vtp
+(a star's thin triangle, whose O-grid folded),
 Data/Regression/arcs_fan_inverted_quad.vtp (a filleted one, whose grid line's anchors fell
 out of order), arcs_inverted_quad.vtp (a filleted one, whose flat quad
 was pinned by the nodes of a split line), arcs_u_bend.vtp (a slot with filleted corners, one
@@ -71,6 +72,12 @@ class InvertedQuads(unittest.TestCase):
         self.assertEqual(len(inverted_warnings), 1 if counted else 0, (name, warnings.messages))
         return counted, inverted_warnings
 
+    def assert_untangled(self, *names):
+        for name in names:
+            with self.subTest(face=name):
+                counted, _ = self.check(name, 0.5)
+                self.assertEqual(counted, 0)
+
     def test_bundled_faces(self):
         for face in FACES:
             with self.subTest(face=face["name"]):
@@ -112,10 +119,7 @@ class InvertedQuads(unittest.TestCase):
         # Judged by their cells' smallest scaled Jacobian, the untangling steps left these
         # quads turned over (a fan at a hole; a star's sliver triangle, 3 quads): an
         # unjudged try from the same start mends them.
-        for name in ("Regression/arcs_turned_over_quad", "Regression/star_sliver_untangled"):
-            with self.subTest(face=name):
-                counted, _ = self.check(name, 0.5)
-                self.assertEqual(counted, 0)
+        self.assert_untangled("Regression/arcs_turned_over_quad", "Regression/star_sliver_untangled")
 
     def test_a_faceted_fillet_is_split_at_fine_sizes(self):
         # Its nodes on one facet run straight: the bend goes on through them (it stopped
@@ -159,17 +163,23 @@ class InvertedQuads(unittest.TestCase):
         # degrees, 0.17 and 0.25 across at ElementSize 0.5). No node across the bend lay both
         # in the vertex's wedge and beyond the cells of the other side: 3 and 1 quads folded.
         # The second cut ends on a split line, giving the face beside a vertex.
-        for name in ("Regression/star_bent_needle", "Regression/star_bent_needle_beside_faces"):
-            with self.subTest(face=name):
-                counted, _ = self.check(name, 0.5)
-                self.assertEqual(counted, 0)
+        self.assert_untangled("Regression/star_bent_needle", "Regression/star_bent_needle_beside_faces")
+
+    def test_a_thin_triangle_is_no_round_face(self):
+        # A star of the property test (star:1:0:3767 of CI's 10,000): a triangle of 5, 11 and
+        # 154 degrees between split lines has fewer than three corners below 150 degrees, and
+        # became an O-grid, whose maps at the tips folded (3 quads). Tangled so, the face is
+        # meshed again with its round faces that have a corner below 45 degrees as primitives.
+        counted, _ = self.check("Regression/star_thin_triangle", 0.5)
+        self.assertEqual(counted, 0)
 
     def test_a_face_the_smoother_cannot_untangle_yet(self):
-        # star:1:0:3767 of CI's 10,000: a triangle of 5, 11 and 154 degrees between split
-        # lines, whose cuts by the spokes' counts lie clockwise.
-        counted, warnings = self.check("Regression/star_thin_triangle", 0.5)
+        # arcs:1:1:42409 of the 10^5 run (seed 1): a virtual face wraps a 12-gon hole smaller
+        # than the element size, and its quads fold into the hole (docs/MESHER.md, "Slivers
+        # and strips").
+        counted, warnings = self.check("Regression/arcs_fold_over_small_hole", 0.5)
         self.assertGreater(counted, 0,
-                           "star_thin_triangle meshes cleanly now: pick another case for the warning")
+                           "arcs_fold_over_small_hole meshes cleanly now: pick another case for the warning")
         self.assertIn("%d quad%s of the mesh %s flat or inverted" % (counted, "" if counted == 1 else "s",
                                                                     "is" if counted == 1 else "are"), warnings[0])
         self.assertIn("in virtual face", warnings[0])

@@ -218,6 +218,9 @@ std::size_t PointAtDistance(const SubmapTopology& topology, const EdgeUse& use, 
   return PointAlong(topology, use, steps);
 }
 
+/// Degrees off 180 within which the boundary runs straight through a vertex.
+constexpr double StraightThrough = 1e-6;
+
 void ComputeAngles(const SubmapTopology& topology, TopologyFace& face, double angleScale)
 {
   const std::size_t m = face.uses.size();
@@ -225,11 +228,21 @@ void ComputeAngles(const SubmapTopology& topology, TopologyFace& face, double an
   for (std::size_t i = 0; i < m; ++i)
   {
     const EdgeUse& in = face.uses[(i + m - 1) % m];
+    const EdgeUse back{ in.edge, !in.forward };
     const std::size_t vertex = PointAlong(topology, face.uses[i], 0);
-    const std::size_t before = PointAtDistance(topology, EdgeUse{ in.edge, !in.forward }, angleScale);
+    // Where the boundary runs straight through the vertex (a pair vertex on a segment),
+    // a bend further along that the mesh's scale sees may lie past the first node: a corner
+    // there made its quad flat (its nodes on the straight piece, star:0:1:56702).
+    const double straight = CounterClockwiseAngle(
+      Direction(topology, vertex, PointAlong(topology, face.uses[i], 1)),
+      Direction(topology, vertex, PointAlong(topology, back, 1)));
+    if (std::fabs(straight - 180.0) <= StraightThrough)
+    {
+      continue;
+    }
     face.angles[i] = CounterClockwiseAngle(
       Direction(topology, vertex, PointAtDistance(topology, face.uses[i], angleScale)),
-      Direction(topology, vertex, before));
+      Direction(topology, vertex, PointAtDistance(topology, back, angleScale)));
   }
 }
 

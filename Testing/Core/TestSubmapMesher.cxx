@@ -521,6 +521,26 @@ TEST(BuildSubmapTopology, MeasuresAnglesAtTheMeshScale)
   EXPECT_EQ(topology.faces[0].corners.size(), 4u);
 }
 
+TEST(BuildSubmapTopology, AVertexTheBoundaryRunsStraightThroughIsNoCorner)
+{
+  // Vertex 1 lies on a straight piece of the boundary; 0.1 on, the boundary bends by 14
+  // degrees. At the mesh's scale the vertex turns by as much, but a node 0.1 along or less
+  // lies on the straight piece: a corner there would make its quad flat.
+  const std::vector<Point2> points{
+    { 0, 0 }, { 2, 0 }, { 2.1, 0 }, { 2.5, 0.1 }, { 4, 0.5 }, { 4, 3 }, { 0, 3 } };
+  std::vector<bool> vertex(points.size(), true);
+  vertex[2] = vertex[3] = false;
+  const ags::SubmapTopology topology =
+    ags::BuildSubmapTopology(points, vertex, { { 0, 1, 2, 3, 4, 5, 6 } }, 1.0);
+  const ags::TopologyFace& face = topology.faces[0];
+  ASSERT_EQ(face.uses.size(), 5u);
+  EXPECT_EQ(ags::PointsOfUse(topology, face.uses[1]).front(), 1u);
+  EXPECT_EQ(face.angles[1], 180.0);
+  // Where the boundary turns at the vertex itself, the mesh's scale still measures it
+  // (towards the point an element size back, not the one before it).
+  EXPECT_NEAR(face.angles[2], 90.0 + ags::Degrees(std::atan2(0.4, 1.5)), 1e-9);
+}
+
 TEST(MeshSubmap, AnLShapeGetsStraightRightAnglesAndConformingCells)
 {
   const LShape shape;

@@ -9,7 +9,8 @@ and on Data/Regression/arcs_fold_over_small_hole.vtp (a filleted face of the pro
 test, Python.PropertyFaces, with quads the smoother cannot mend yet), while
 Data/Regression/star_bent_needle.vtp and star_bent_needle_beside_faces.vtp (stars whose
 spike's needle is bent at the star's reflex vertex, cut across it now), star_thin_triangle.vtp
-(a star's thin triangle, whose O-grid folded),
+(a star's thin triangle, whose O-grid folded), star_corner_on_straight.vtp (a star's pair
+vertex on a straight piece of the boundary, a corner at the mesh's scale),
 Data/Regression/arcs_fan_inverted_quad.vtp (a filleted one, whose grid line's anchors fell
 out of order), arcs_inverted_quad.vtp (a filleted one, whose flat quad
 was pinned by the nodes of a split line), arcs_u_bend.vtp (a slot with filleted corners, one
@@ -172,6 +173,13 @@ class InvertedQuads(unittest.TestCase):
         # meshed again with its round faces that have a corner below 45 degrees as primitives.
         counted, _ = self.check("Regression/star_thin_triangle", 0.5)
         self.assertEqual(counted, 0)
+
+    def test_a_vertex_the_boundary_runs_straight_through_is_no_corner(self):
+        # A star of the property test (star:0:1:56702 of seed 1's 10^5): a pair vertex on a
+        # straight piece of the boundary, 0.2 before an input point turning by 15 degrees
+        # (below the FeatureAngle), was a corner of 165 degrees at the mesh's scale; the first
+        # node along its edge lay on the straight piece, and the quad at the corner was flat.
+        self.assert_untangled("Regression/star_corner_on_straight")
 
     def test_a_face_the_smoother_cannot_untangle_yet(self):
         # arcs:1:1:42409 of the 10^5 run (seed 1): a virtual face wraps a 12-gon hole smaller

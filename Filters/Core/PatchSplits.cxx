@@ -14,6 +14,8 @@ namespace
 {
 
 constexpr double StraightTolerance = 0.5; ///< degrees: a point turning less runs straight on
+/// The shortest cut across a thin reflex vertex, as a fraction of the widest.
+constexpr double ThinnestCutAcross = 0.05;
 /// Straight points in a row that a bend may hold (the nodes on one facet of a faceted arc).
 constexpr std::size_t MostStraightInABend = 8;
 
@@ -718,7 +720,10 @@ void SplitThinReflexVertices(PatchSplit& split, double largestAngle, double maxi
       const Point2 a = split.points[cycle[hit->first]];
       const Point2 where = a + hit->second * (split.points[cycle[(hit->first + 1) % n]] - a);
       const double width = Length(where - split.points[cycle[i]]);
-      if (width < maximumWidth)
+      // Far thinner, the cut would be an edge of cells far below the element size (a
+      // vertex 10^-4 from the boundary across, beside a virtual reflex vertex on
+      // arcs:1:1:57609 of the property test: the quads there folded).
+      if (width < maximumWidth && width >= ThinnestCutAcross * maximumWidth)
       {
         cuts.push_back({ cycle[i], bisector, width });
       }

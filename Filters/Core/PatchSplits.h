@@ -50,10 +50,11 @@ PatchSplit SplitConcaveBends(std::vector<Point2> points, std::vector<bool> verte
 void SplitAtKinks(PatchSplit& split, double mildest, double sharpest, double minimumRun, double snapDistance);
 /// Splits faces across their vertices of 180 to `largestAngle` degrees (the reflex vertices
 /// stage 3's splits leave a few degrees past 180) where the face is thinner than
-/// `maximumWidth` along the vertex's bisector (a spike's needle bent at the star's reflex
-/// vertex): a node across so thin a strip would have to lie in the vertex's narrow wedge and
-/// beyond the cells of the other side at once, and the quads there folded. Cut along the
-/// bisector, the strip falls into two needles whose corners are all convex.
+/// `maximumWidth` along the vertex's bisector, but not 20 times thinner (a spike's needle
+/// bent at the star's reflex vertex): a node across so thin a strip would have to lie in
+/// the vertex's narrow wedge and beyond the cells of the other side at once, and the quads
+/// there folded. Cut along the bisector, the strip falls into two needles whose corners are
+/// all convex.
 void SplitThinReflexVertices(PatchSplit& split, double largestAngle, double maximumWidth);
 /// Makes the middle of every convex bend that turns by `minimumTurn` degrees or more a
 /// vertex (and of each half of a bend that turns by twice that, and so on): a fillet that

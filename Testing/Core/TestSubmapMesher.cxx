@@ -337,8 +337,8 @@ TEST(SplitThinReflexVertices, ABentNeedleIsCutAcrossAtItsReflexVertex)
     EXPECT_NE(std::find(cycle.begin(), cycle.end(), 0), cycle.end());
     EXPECT_NE(std::find(cycle.begin(), cycle.end(), 2), cycle.end());
   }
-  // Wider than asked for, or past the angles asked for: no cut.
-  for (const auto& [largest, width] : { std::pair(190.0, 0.1), std::pair(184.0, 0.5) })
+  // Wider than asked for, 20 times thinner, or past the angles asked for: no cut.
+  for (const auto& [largest, width] : { std::pair(190.0, 0.1), std::pair(190.0, 4.0), std::pair(184.0, 0.5) })
   {
     ags::PatchSplit uncut{ needle.points, needle.vertices, { needle.cycle }, { 0 } };
     ags::SplitThinReflexVertices(uncut, largest, width);

@@ -14,6 +14,8 @@ namespace
 {
 
 constexpr double StraightTolerance = 0.5; ///< degrees: a point turning less runs straight on
+/// The shortest cut across a thin reflex vertex, as a fraction of the widest.
+constexpr double ThinnestCutAcross = 0.05;
 /// Straight points in a row that a bend may hold (the nodes on one facet of a faceted arc).
 constexpr std::size_t MostStraightInABend = 8;
 
@@ -572,23 +574,33 @@ bool SplitRightTriangle(PatchSplit& split, std::size_t c, double cornerAngle, do
 
 } // namespace
 
-void SplitRoundFaces(PatchSplit& split, double cornerAngle)
+std::size_t SplitRoundFaces(
+  PatchSplit& split, double cornerAngle, double sharpestCorner, SharpRoundFaces sharpOnes)
 {
+  std::size_t sharpCount = 0;
   const std::size_t count = split.cycles.size();
   for (std::size_t c = 0; c < count; ++c)
   {
     const std::vector<std::size_t> cycle = split.cycles[c];
     const std::size_t n = cycle.size();
     std::vector<std::size_t> corners;
+    bool sharp = false;
     for (std::size_t i = 0; i < n; ++i)
     {
-      if (split.vertexHint[cycle[i]] && InteriorAngle(split.points, cycle, i) < cornerAngle)
+      const double angle = InteriorAngle(split.points, cycle, i);
+      if (split.vertexHint[cycle[i]] && angle < cornerAngle)
       {
         corners.push_back(i);
+        sharp = sharp || angle < sharpestCorner;
       }
     }
     constexpr std::size_t FewestPoints = 8; // fewer: too coarse a loop for a ring of maps
     if (corners.size() >= 3 || n < FewestPoints)
+    {
+      continue;
+    }
+    sharpCount += sharp ? 1 : 0;
+    if (sharp && sharpOnes == SharpRoundFaces::Left)
     {
       continue;
     }
@@ -642,6 +654,7 @@ void SplitRoundFaces(PatchSplit& split, double cornerAngle)
       split.origin.push_back(split.origin[c]);
     }
   }
+  return sharpCount;
 }
 
 PatchSplit SplitConcaveBends(std::vector<Point2> points, std::vector<bool> vertexHint,
@@ -782,6 +795,53 @@ void SplitRightTriangles(PatchSplit& split, double cornerAngle, double rightTole
     {
       ++c;
     }
+  }
+}
+
+void SplitThinReflexVertices(PatchSplit& split, double largestAngle, double maximumWidth)
+{
+  struct Across
+  {
+    std::size_t vertex;
+    Point2 direction;
+    double width;
+  };
+  std::vector<Across> cuts;
+  for (const std::vector<std::size_t>& cycle : split.cycles)
+  {
+    const std::size_t n = cycle.size();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const double angle = InteriorAngle(split.points, cycle, i);
+      if (!split.vertexHint[cycle[i]] || angle <= 180.0 + StraightTolerance || angle > largestAngle)
+      {
+        continue;
+      }
+      const Point2 next = split.points[cycle[(i + 1) % n]] - split.points[cycle[i]];
+      const double half = 0.5 * angle * Pi / 180.0;
+      const Point2 bisector{ std::cos(half) * next.x - std::sin(half) * next.y,
+        std::sin(half) * next.x + std::cos(half) * next.y };
+      const auto hit = FirstHit(split, cycle, i, bisector);
+      if (!hit)
+      {
+        continue;
+      }
+      const Point2 a = split.points[cycle[hit->first]];
+      const Point2 where = a + hit->second * (split.points[cycle[(hit->first + 1) % n]] - a);
+      const double width = Length(where - split.points[cycle[i]]);
+      // Far thinner, the cut would be an edge of cells far below the element size (a
+      // vertex 10^-4 from the boundary across, beside a virtual reflex vertex on
+      // arcs:1:1:57609 of the property test: the quads there folded).
+      if (width < maximumWidth && width >= ThinnestCutAcross * maximumWidth)
+      {
+        cuts.push_back({ cycle[i], bisector, width });
+      }
+    }
+  }
+  for (const Across& across : cuts)
+  {
+    // Snapped within a third of the width, the cut tilts by less than 18 degrees.
+    Cut(split, across.vertex, across.direction, 0.3 * across.width);
   }
 }
 

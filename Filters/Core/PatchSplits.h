@@ -2,7 +2,8 @@
 /**
  * @file PatchSplits.h
  * @brief Splits of virtual faces that no map or primitive meshes well, before meshing:
- * at concave bends and kinks, and round faces into an O-grid; vertices at convex bends.
+ * at concave bends, kinks and thin reflex vertices, and round faces into an O-grid; vertices
+ * at convex bends.
  *
  * A concave bend is a run of boundary points, none a vertex, each turning away from the
  * face by less than the reflex rule of stage 1 but together by a right angle or so: a
@@ -55,6 +56,14 @@ void SplitAtKinks(PatchSplit& split, double mildest, double sharpest, double min
 /// every quad of a right triangle; so split, only the cells at its sharp corners lean.
 void SplitRightTriangles(PatchSplit& split, double cornerAngle, double rightTolerance, double minimumLeg,
   double snapDistance);
+/// Splits faces across their vertices of 180 to `largestAngle` degrees (the reflex vertices
+/// stage 3's splits leave a few degrees past 180) where the face is thinner than
+/// `maximumWidth` along the vertex's bisector, but not 20 times thinner (a spike's needle
+/// bent at the star's reflex vertex): a node across so thin a strip would have to lie in
+/// the vertex's narrow wedge and beyond the cells of the other side at once, and the quads
+/// there folded. Cut along the bisector, the strip falls into two needles whose corners are
+/// all convex.
+void SplitThinReflexVertices(PatchSplit& split, double largestAngle, double maximumWidth);
 /// Makes the middle of every convex bend that turns by `minimumTurn` degrees or more a
 /// vertex (and of each half of a bend that turns by twice that, and so on): a fillet that
 /// stage 1 found mild at the element size is a corner of the face at the mesh's scale,
@@ -66,8 +75,16 @@ void MarkConvexBends(PatchSplit& split, double minimumTurn);
 /// `cornerAngle` degrees at its vertices: a disk, an oval, a stadium, a half-disk) into an
 /// O-grid: an inner quadrilateral half-way to the boundary and four maps around it, from
 /// four boundary points spread evenly by arclength (its corners among them). A face whose
-/// inner quadrilateral would leave it is left alone.
-void SplitRoundFaces(PatchSplit& split, double cornerAngle);
+/// inner quadrilateral would leave it is left alone, and so, if `sharpOnes` says so, is one
+/// with a corner below `sharpestCorner` degrees (a thin triangle whose third corner is
+/// blunt, whose O-grid's maps may fold at its tips). Returns the number of such sharp ones.
+enum class SharpRoundFaces
+{
+  Split,
+  Left
+};
+std::size_t SplitRoundFaces(
+  PatchSplit& split, double cornerAngle, double sharpestCorner, SharpRoundFaces sharpOnes);
 
 } // namespace ags
 

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <map>
@@ -348,6 +349,79 @@ TEST(SplitAtKinks, ACutThatWouldEndOnAnotherFaceIsNotMade)
   EXPECT_EQ(split.points.size(), 7u);
 }
 
+/// A star's spike bent at the star's reflex vertex (star:0:0:3150 of the property test, its
+/// virtual face between two split lines, from the reflex vertex's right): tips of 1.1 and
+/// 1.9 degrees at the ends, the reflex vertex of 184.1 degrees on one side and a vertex of
+/// 172.9 on the other, 0.17 apart across the bend.
+struct BentNeedle
+{
+  std::vector<Point2> points{ { 3.307196, 3.832069 }, { 9.672415, 10.219355 }, { 3.199582, 3.964944 },
+    { 1.556561, 1.928900 }, { 0.0, 0.0 }, { 1.605069, 1.859804 } };
+  std::vector<bool> vertices = std::vector<bool>(6, true);
+  std::vector<std::size_t> cycle{ 0, 1, 2, 3, 4, 5 };
+};
+
+TEST(SplitThinReflexVertices, ABentNeedleIsCutAcrossAtItsReflexVertex)
+{
+  const BentNeedle needle;
+  ags::PatchSplit split{ needle.points, needle.vertices, { needle.cycle }, { 0 } };
+  ags::SplitThinReflexVertices(split, 190.0, 0.5);
+  // From the reflex vertex to the vertex across, 0.17 away: within a third of the width of
+  // the bisector's end, the cut snaps to it.
+  ASSERT_EQ(split.cycles.size(), 2u);
+  EXPECT_EQ(split.points.size(), 6u);
+  for (const auto& cycle : split.cycles)
+  {
+    EXPECT_NE(std::find(cycle.begin(), cycle.end(), 0), cycle.end());
+    EXPECT_NE(std::find(cycle.begin(), cycle.end(), 2), cycle.end());
+  }
+  // Wider than asked for, 20 times thinner, or past the angles asked for: no cut.
+  for (const auto& [largest, width] : { std::pair(190.0, 0.1), std::pair(190.0, 4.0), std::pair(184.0, 0.5) })
+  {
+    ags::PatchSplit uncut{ needle.points, needle.vertices, { needle.cycle }, { 0 } };
+    ags::SplitThinReflexVertices(uncut, largest, width);
+    EXPECT_EQ(uncut.cycles.size(), 1u);
+  }
+}
+
+TEST(SplitRoundFaces, AThinTriangleIsNoRoundFace)
+{
+  // Corners of 5.2, 11.1 and 163.7 degrees, its sides in points a unit apart: two corners
+  // below 150 degrees, as an oval has, but sharp ones.
+  std::vector<Point2> points;
+  const std::array<Point2, 3> corners{ Point2{ 0.0, 0.0 }, Point2{ 8.0, 0.0 }, Point2{ 5.0, 0.45 } };
+  const std::array<int, 3> steps{ 8, 3, 5 };
+  for (std::size_t j = 0; j < 3; ++j)
+  {
+    for (int i = 0; i < steps[j]; ++i)
+    {
+      const Point2 along = corners[(j + 1) % 3] - corners[j];
+      points.push_back(corners[j] + (static_cast<double>(i) / steps[j]) * along);
+    }
+  }
+  std::vector<bool> vertices(points.size(), false);
+  vertices[0] = vertices[8] = vertices[11] = true;
+  std::vector<std::size_t> cycle(points.size());
+  std::iota(cycle.begin(), cycle.end(), std::size_t{ 0 });
+  ags::PatchSplit split{ points, vertices, { cycle }, { 0 } };
+  EXPECT_EQ(ags::SplitRoundFaces(split, 150.0, 45.0, ags::SharpRoundFaces::Left), 1u);
+  EXPECT_EQ(split.cycles.size(), 1u);
+  // Its corners above the sharpest asked for, an O-grid: the inner quadrilateral and four maps.
+  EXPECT_EQ(ags::SplitRoundFaces(split, 150.0, 4.0, ags::SharpRoundFaces::Left), 0u);
+  EXPECT_EQ(split.cycles.size(), 5u);
+}
+
+TEST(MeshSubmap, ABentNeedleHasNoFlatOrInvertedQuad)
+{
+  // As one face, no node across the bend lies both in the reflex vertex's wedge of 4.1
+  // degrees and beyond the cells of the other side.
+  const BentNeedle needle;
+  ags::SubmapOptions options;
+  options.elementSize = 0.5;
+  const ags::SubmapMesh mesh = ags::MeshSubmap(needle.points, needle.vertices, { needle.cycle }, options);
+  EXPECT_EQ(ags::FlatOrInvertedQuads(mesh.nodes, mesh.quads, 0, mesh.quads.size()), 0u);
+}
+
 TEST(MeshSubmap, AMapWithABentSideKeepsItsGridLinesStraightAwayFromTheSlant)
 {
   const ags::SubmapMesh mesh = MeshOf(BentSideFace(), 5.0);
@@ -524,6 +598,26 @@ TEST(BuildSubmapTopology, MeasuresAnglesAtTheMeshScale)
   ags::PickCorners(topology);
   EXPECT_EQ(topology.faces[0].type, ags::PatchType::Map);
   EXPECT_EQ(topology.faces[0].corners.size(), 4u);
+}
+
+TEST(BuildSubmapTopology, AVertexTheBoundaryRunsStraightThroughIsNoCorner)
+{
+  // Vertex 1 lies on a straight piece of the boundary; 0.1 on, the boundary bends by 14
+  // degrees. At the mesh's scale the vertex turns by as much, but a node 0.1 along or less
+  // lies on the straight piece: a corner there would make its quad flat.
+  const std::vector<Point2> points{
+    { 0, 0 }, { 2, 0 }, { 2.1, 0 }, { 2.5, 0.1 }, { 4, 0.5 }, { 4, 3 }, { 0, 3 } };
+  std::vector<bool> vertex(points.size(), true);
+  vertex[2] = vertex[3] = false;
+  const ags::SubmapTopology topology =
+    ags::BuildSubmapTopology(points, vertex, { { 0, 1, 2, 3, 4, 5, 6 } }, 1.0);
+  const ags::TopologyFace& face = topology.faces[0];
+  ASSERT_EQ(face.uses.size(), 5u);
+  EXPECT_EQ(ags::PointsOfUse(topology, face.uses[1]).front(), 1u);
+  EXPECT_EQ(face.angles[1], 180.0);
+  // Where the boundary turns at the vertex itself, the mesh's scale still measures it
+  // (towards the point an element size back, not the one before it).
+  EXPECT_NEAR(face.angles[2], 90.0 + ags::Degrees(std::atan2(0.4, 1.5)), 1e-9);
 }
 
 TEST(MeshSubmap, AnLShapeGetsStraightRightAnglesAndConformingCells)

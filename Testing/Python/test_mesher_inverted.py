@@ -5,8 +5,12 @@ filter), is at most 0, MinScaledJacobian is their smallest, and stage 4 warns, n
 virtual faces, exactly when the count is not 0 — on every bundled face at faces.json's
 element size, on bracket_fillet at ElementSize 0.25 (it folded: 3,417 quads turned over,
 which vtkMeshQuality's scaled Jacobian, taking each quad's own normal, reads as positive),
-and on Data/Regression/star_inverted_quad.vtp (a star of the property test,
-Python.PropertyFaces, with quads the smoother cannot mend yet), while
+and on Data/Regression/arcs_fold_over_small_hole.vtp (a filleted face of the property
+test, Python.PropertyFaces, with quads the smoother cannot mend yet), while
+Data/Regression/star_bent_needle.vtp and star_bent_needle_beside_faces.vtp (stars whose
+spike's needle is bent at the star's reflex vertex, cut across it now), star_thin_triangle.vtp
+(a star's thin triangle, whose O-grid folded), star_corner_on_straight.vtp (a star's pair
+vertex on a straight piece of the boundary, a corner at the mesh's scale),
 Data/Regression/arcs_fan_inverted_quad.vtp (a filleted one, whose grid line's anchors fell
 out of order), arcs_inverted_quad.vtp (a filleted one, whose flat quad
 was pinned by the nodes of a split line), arcs_u_bend.vtp (a slot with filleted corners, one
@@ -69,6 +73,12 @@ class InvertedQuads(unittest.TestCase):
         self.assertEqual(len(inverted_warnings), 1 if counted else 0, (name, warnings.messages))
         return counted, inverted_warnings
 
+    def assert_untangled(self, *names):
+        for name in names:
+            with self.subTest(face=name):
+                counted, _ = self.check(name, 0.5)
+                self.assertEqual(counted, 0)
+
     def test_bundled_faces(self):
         for face in FACES:
             with self.subTest(face=face["name"]):
@@ -110,10 +120,7 @@ class InvertedQuads(unittest.TestCase):
         # Judged by their cells' smallest scaled Jacobian, the untangling steps left these
         # quads turned over (a fan at a hole; a star's sliver triangle, 3 quads): an
         # unjudged try from the same start mends them.
-        for name in ("Regression/arcs_turned_over_quad", "Regression/star_sliver_untangled"):
-            with self.subTest(face=name):
-                counted, _ = self.check(name, 0.5)
-                self.assertEqual(counted, 0)
+        self.assert_untangled("Regression/arcs_turned_over_quad", "Regression/star_sliver_untangled")
 
     def test_a_faceted_fillet_is_split_at_fine_sizes(self):
         # Its nodes on one facet run straight: the bend goes on through them (it stopped
@@ -159,9 +166,36 @@ class InvertedQuads(unittest.TestCase):
         counted, _ = self.check("Regression/arcs_strip_held_by_its_chain", 0.5)
         self.assertEqual(counted, 0)
 
+    def test_a_needle_bent_at_a_reflex_vertex_is_cut_across_it(self):
+        # Stars of the property test (star:0:0:3150 and star:1:0:3567 of CI's 10,000): a
+        # spike's needle between two split lines, bent at the star's reflex vertex (184
+        # degrees, 0.17 and 0.25 across at ElementSize 0.5). No node across the bend lay both
+        # in the vertex's wedge and beyond the cells of the other side: 3 and 1 quads folded.
+        # The second cut ends on a split line, giving the face beside a vertex.
+        self.assert_untangled("Regression/star_bent_needle", "Regression/star_bent_needle_beside_faces")
+
+    def test_a_thin_triangle_is_no_round_face(self):
+        # A star of the property test (star:1:0:3767 of CI's 10,000): a triangle of 5, 11 and
+        # 154 degrees between split lines has fewer than three corners below 150 degrees, and
+        # became an O-grid, whose maps at the tips folded (3 quads). Tangled so, the face is
+        # meshed again with its round faces that have a corner below 45 degrees as primitives.
+        counted, _ = self.check("Regression/star_thin_triangle", 0.5)
+        self.assertEqual(counted, 0)
+
+    def test_a_vertex_the_boundary_runs_straight_through_is_no_corner(self):
+        # A star of the property test (star:0:1:56702 of seed 1's 10^5): a pair vertex on a
+        # straight piece of the boundary, 0.2 before an input point turning by 15 degrees
+        # (below the FeatureAngle), was a corner of 165 degrees at the mesh's scale; the first
+        # node along its edge lay on the straight piece, and the quad at the corner was flat.
+        self.assert_untangled("Regression/star_corner_on_straight")
+
     def test_a_face_the_smoother_cannot_untangle_yet(self):
-        counted, warnings = self.check("Regression/star_inverted_quad", 0.5)
-        self.assertGreater(counted, 0, "star_inverted_quad meshes cleanly now: pick another case for the warning")
+        # arcs:1:1:42409 of the 10^5 run (seed 1): a virtual face wraps a 12-gon hole smaller
+        # than the element size, and its quads fold into the hole (docs/MESHER.md, "Slivers
+        # and strips").
+        counted, warnings = self.check("Regression/arcs_fold_over_small_hole", 0.5)
+        self.assertGreater(counted, 0,
+                           "arcs_fold_over_small_hole meshes cleanly now: pick another case for the warning")
         self.assertIn("%d quad%s of the mesh %s flat or inverted" % (counted, "" if counted == 1 else "s",
                                                                     "is" if counted == 1 else "are"), warnings[0])
         self.assertIn("in virtual face", warnings[0])

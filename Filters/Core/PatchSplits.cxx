@@ -539,7 +539,8 @@ bool SplitRightTriangle(PatchSplit& split, std::size_t c, double cornerAngle, do
     const double length = Length(b - a);
     if (walked + length >= 0.5 * sideLength || (segment + 1) % n == before)
     {
-      middle = a + (length > 0.0 ? std::clamp((0.5 * sideLength - walked) / length, 0.0, 1.0) : 0.0) * (b - a);
+      const double t = length > 0.0 ? std::clamp((0.5 * sideLength - walked) / length, 0.0, 1.0) : 0.0;
+      middle = a + t * (b - a);
       break;
     }
     walked += length;

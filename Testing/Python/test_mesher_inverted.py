@@ -163,8 +163,7 @@ class InvertedQuads(unittest.TestCase):
         # long, was one cell across at any size, since the cheapest counts of its chain of
         # maps (whose sides hold short fillet edges) kept its long edges at one cell. Meshed
         # again, a tangled face's edges get at least half their targets.
-        counted, _ = self.check("Regression/arcs_strip_held_by_its_chain", 0.5)
-        self.assertEqual(counted, 0)
+        self.assert_untangled("Regression/arcs_strip_held_by_its_chain")
 
     def test_a_needle_bent_at_a_reflex_vertex_is_cut_across_it(self):
         # Stars of the property test (star:0:0:3150 and star:1:0:3567 of CI's 10,000): a

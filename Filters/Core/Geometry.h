@@ -32,6 +32,13 @@ inline double Cross(Point2 a, Point2 b) { return a.x * b.y - a.y * b.x; }
 // sqrt rather than std::hypot: hypot's overflow guard costs more than it is worth here.
 inline double Length(Point2 a) { return std::sqrt(a.x * a.x + a.y * a.y); }
 /// |sin| and |cos| of the angle between two non-zero directions (either way round).
+/// v turned counter-clockwise by `radians`.
+inline Point2 Rotated(Point2 v, double radians)
+{
+  const double c = std::cos(radians);
+  const double s = std::sin(radians);
+  return { c * v.x - s * v.y, s * v.x + c * v.y };
+}
 inline double SineBetween(Point2 a, Point2 b) { return std::fabs(Cross(a, b)) / (Length(a) * Length(b)); }
 inline double CosineBetween(Point2 a, Point2 b) { return std::fabs(Dot(a, b)) / (Length(a) * Length(b)); }
 

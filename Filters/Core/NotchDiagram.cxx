@@ -188,8 +188,7 @@ NotchDiagram BuildNotch(DiagramBuilder& builder)
           const double middle = 0.5 * (std::max(0.0, phi - builder.MaxResolvedAngle) +
             std::min(phi, builder.MaxResolvedAngle)) * Pi / 180.0;
           const Point2 next = Unit(builder.Edges.EdgesAt(g).second);
-          const Point2 direction{ std::cos(middle) * next.x - std::sin(middle) * next.y,
-            std::sin(middle) * next.x + std::cos(middle) * next.y };
+          const Point2 direction = Rotated(next, middle);
           const auto hit = builder.Extend(g, direction);
           if (hit && !(hit->end.t > 0.0 && builder.Edges.EdgeFrozenAt(hit->end.segment)))
           {

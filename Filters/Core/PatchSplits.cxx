@@ -819,9 +819,7 @@ void SplitThinReflexVertices(PatchSplit& split, double largestAngle, double maxi
         continue;
       }
       const Point2 next = split.points[cycle[(i + 1) % n]] - split.points[cycle[i]];
-      const double half = 0.5 * angle * Pi / 180.0;
-      const Point2 bisector{ std::cos(half) * next.x - std::sin(half) * next.y,
-        std::sin(half) * next.x + std::cos(half) * next.y };
+      const Point2 bisector = Rotated(next, 0.5 * angle * Pi / 180.0);
       const auto hit = FirstHit(split, cycle, i, bisector);
       if (!hit)
       {

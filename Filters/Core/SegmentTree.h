@@ -289,8 +289,8 @@ public:
   /// segments, once per line tested). Stops at the first; safe to call from several threads
   /// at once.
   template <typename NearTest, typename BoxTest>
-  bool AnyNearSegmentOrInBox(Point2 a, Point2 b, NearTest&& nearTest, Point2 low, Point2 high, BoxTest&& boxTest,
-    std::size_t start) const
+  bool AnyNearSegmentOrInBox(
+    Point2 a, Point2 b, NearTest&& nearTest, Point2 low, Point2 high, BoxTest&& boxTest, std::size_t start) const
   {
     if (this->Nodes.empty())
     {

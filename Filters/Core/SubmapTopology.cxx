@@ -221,6 +221,10 @@ std::size_t PointAtDistance(const SubmapTopology& topology, const EdgeUse& use, 
 /// Degrees off 180 within which the boundary runs straight through a vertex.
 constexpr double StraightThrough = 1e-6;
 
+/// A chain is straight where no point lies farther than this, relative to the longest edge,
+/// from the segment between its ends.
+constexpr double StraightChainTolerance = 1e-6;
+
 void ComputeAngles(const SubmapTopology& topology, TopologyFace& face, double angleScale)
 {
   const std::size_t m = face.uses.size();
@@ -312,15 +316,50 @@ std::size_t LongestEdge(const SubmapTopology& topology, const std::vector<std::s
     [&](std::size_t a, std::size_t b) { return topology.edges[a].length < topology.edges[b].length; });
 }
 
-/// Gives a face with fewer than three vertices one more, at the middle of its longest edge.
+/// The distance of `p` from the segment from `a` to `b`.
+double DistanceFromSegment(Point2 p, Point2 a, Point2 b)
+{
+  const Point2 ab = b - a;
+  const double squared = Dot(ab, ab);
+  const double t = squared > 0.0 ? std::clamp(Dot(p - a, ab) / squared, 0.0, 1.0) : 0.0;
+  return Length(p - (a + t * ab));
+}
+
+/// Gives a face with fewer than three vertices one more: at the chain point farthest from
+/// the segment between its edge's ends, where the boundary bends away from it (a sliver
+/// with two sharp corners gets its third at its blunt bend; the middle of a straight edge
+/// made a corner of 180 degrees and its quads folded), else at the middle of the longest edge.
 void AddVertex(SubmapTopology& topology, TopologyFace& face)
 {
   std::vector<std::size_t> edges;
+  double farthest = 0.0;
+  std::size_t bentEdge = 0;
+  std::size_t bend = 0;
   for (const EdgeUse& use : face.uses)
   {
     edges.push_back(use.edge);
+    const std::vector<std::size_t>& chain = topology.edges[use.edge].points;
+    for (std::size_t k = 1; k + 1 < chain.size(); ++k)
+    {
+      const double distance = DistanceFromSegment(
+        topology.points[chain[k]], topology.points[chain.front()], topology.points[chain.back()]);
+      if (distance > farthest)
+      {
+        farthest = distance;
+        bentEdge = use.edge;
+        bend = k;
+      }
+    }
   }
-  SplitAtMiddle(topology, LongestEdge(topology, edges));
+  const std::size_t longest = LongestEdge(topology, edges);
+  if (farthest > StraightChainTolerance * topology.edges[longest].length)
+  {
+    SplitEdge(topology, bentEdge, bend);
+  }
+  else
+  {
+    SplitAtMiddle(topology, longest);
+  }
 }
 
 /// Gives every loop of the face's boundary (edges used once) with fewer than three edges

@@ -1042,6 +1042,21 @@ bool IsVertex(const ags::SubmapMesh& mesh, long long point)
   return std::find(mesh.vertexSource.begin(), mesh.vertexSource.end(), point) != mesh.vertexSource.end();
 }
 
+TEST(MeshSubmap, ASliverWithTwoCornersGetsItsThirdAtItsBend)
+{
+  // Two sharp corners (5 and 9 degrees), a straight side between them and a longer side
+  // bent by 13 degrees at (14.2, 9.2): a triangle primitive cornered at the middle of the
+  // longer side, a corner of 180 degrees, turned all three quads over (a fuzz input).
+  const std::vector<Point2> points{ { 0, 0 }, { 22.0 / 3.0, 4 }, { 44.0 / 3.0, 8 }, { 22, 12 }, { 14.2, 9.2 },
+    { 7.1, 4.6 } };
+  ags::SubmapOptions options;
+  options.elementSize = 12.75;
+  const ags::SubmapMesh mesh = ags::MeshSubmap(
+    points, { true, false, false, true, false, false }, { { 0, 1, 2, 3, 4, 5 } }, options);
+  EXPECT_EQ(ags::FlatOrInvertedQuads(mesh.nodes, mesh.quads, 0, mesh.quads.size()), 0u);
+  EXPECT_TRUE(IsVertex(mesh, 4));
+}
+
 TEST(MeshSubmapWithSharpTurns, APointTurningSharplyIsAVertex)
 {
   const RectangleWithBottomMiddle face;

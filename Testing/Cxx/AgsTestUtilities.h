@@ -56,15 +56,17 @@ inline vtkSmartPointer<vtkSubmapTFIMesher> MeshPipeline(vtkPolyData* face, doubl
   return mesher;
 }
 
-/// The stage-1 marker at the head of a pipeline that MeshPipeline made.
-inline vtkConcavityMarker* MarkerOf(vtkSubmapTFIMesher* mesher)
+/// The stage of type Stage (vtkConcavityMarker, vtkNotchDiagramBuilder, ...) in a pipeline
+/// that MeshPipeline made.
+template <typename Stage>
+Stage* StageOf(vtkSubmapTFIMesher* mesher)
 {
   vtkAlgorithm* stage = mesher;
-  while (!vtkConcavityMarker::SafeDownCast(stage))
+  while (!Stage::SafeDownCast(stage))
   {
     stage = stage->GetInputAlgorithm();
   }
-  return vtkConcavityMarker::SafeDownCast(stage);
+  return Stage::SafeDownCast(stage);
 }
 
 /// Records every error and warning an algorithm emits, so that expected errors do not

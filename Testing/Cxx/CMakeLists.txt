@@ -42,7 +42,7 @@ foreach (face_size IN ITEMS "bracket_fillet:4" "plate_two_slots:5" "l_fillet:12"
   set_tests_properties(ConcavityMarker.Image.${face} PROPERTIES FAIL_REGULAR_EXPRESSION "${ags_vtk_error_regex}" LABELS render)
 endforeach ()
 
-# Data regression on every bundled face, at faces.json's element size.
+# Data regressions on every bundled face, at faces.json's element size: stages 1, 2 and 3.
 foreach (face_size IN ITEMS
     "l_shape:5" "t_shape:5" "u_shape:5" "plus:5" "h_shape:5" "staircase_5:5" "ortho_mixed:5"
     "comb_6:5" "bracket_fillet:4" "l_fillet:12" "plate_circle_hole:5" "plate_two_slots:5"
@@ -54,7 +54,15 @@ foreach (face_size IN ITEMS
   add_test(NAME ConcavityMarker.Baseline.${face}
     COMMAND TestStageBaseline "${ags_data}/${face}.vtp" ${size}
             "${ags_baseline}/ConcavityMarker_${face}.vtp" "${ags_temp}")
-  set_tests_properties(ConcavityMarker.Baseline.${face} PROPERTIES FAIL_REGULAR_EXPRESSION "${ags_vtk_error_regex}")
+  # Stages 2 and 3 with their defaults (the notch diagram) on the same face.
+  add_test(NAME NotchDiagram.Baseline.${face}
+    COMMAND TestStageBaseline "${ags_data}/${face}.vtp" ${size}
+            "${ags_baseline}/NotchDiagram_${face}.vtp" "${ags_temp}" diagram)
+  add_test(NAME VirtualFaces.Baseline.${face}
+    COMMAND TestStageBaseline "${ags_data}/${face}.vtp" ${size}
+            "${ags_baseline}/VirtualFaces_${face}.vtp" "${ags_temp}" partition)
+  set_tests_properties(ConcavityMarker.Baseline.${face} NotchDiagram.Baseline.${face}
+    VirtualFaces.Baseline.${face} PROPERTIES FAIL_REGULAR_EXPRESSION "${ags_vtk_error_regex}")
 endforeach ()
 
 # Notch diagrams of three faces and one dent diagram, for the paper's comparison.

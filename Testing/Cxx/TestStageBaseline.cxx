@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Data regression of a stage's output against a baseline .vtp (points, cells, point, cell
-// and field arrays, with a tolerance): stage 1 (vtkConcavityMarker) alone, or, with "mesh",
-// all four stages up to vtkSubmapTFIMesher. Without a baseline, the output is written to
-// the temporary directory for inspection and the test fails.
-// Usage: TestStageBaseline <face.vtp> <element size> <baseline.vtp> <temp dir> [mesh]
+// and field arrays, with a tolerance): the stages with their defaults up to stage 1
+// (vtkConcavityMarker, the default), "diagram" (vtkNotchDiagramBuilder), "partition"
+// (vtkVirtualFacePartitioner) or "mesh" (vtkSubmapTFIMesher). Without a baseline, the
+// output is written to the temporary directory for inspection and the test fails.
+// Usage: TestStageBaseline <face.vtp> <element size> <baseline.vtp> <temp dir>
+//        [diagram|partition|mesh]
 #include "AgsTestUtilities.h"
 
 #include "vtkNew.h"
@@ -18,14 +20,35 @@ int main(int argc, char* argv[])
 {
   if (argc < 5)
   {
-    std::cerr << "usage: " << argv[0] << " face.vtp element_size baseline.vtp temp_dir [mesh]\n";
+    std::cerr << "usage: " << argv[0]
+              << " face.vtp element_size baseline.vtp temp_dir [diagram|partition|mesh]\n";
     return EXIT_FAILURE;
   }
   const vtkSmartPointer<vtkSubmapTFIMesher> mesher =
     agstest::MeshPipeline(agstest::ReadPolyData(argv[1]), std::atof(argv[2]));
-  vtkAlgorithm* last = argc > 5 && std::string(argv[5]) == "mesh"
-    ? static_cast<vtkAlgorithm*>(mesher)
-    : static_cast<vtkAlgorithm*>(agstest::MarkerOf(mesher));
+  const std::string stage = argc > 5 ? argv[5] : "marker";
+  vtkAlgorithm* last = nullptr;
+  if (stage == "marker")
+  {
+    last = agstest::StageOf<vtkConcavityMarker>(mesher);
+  }
+  else if (stage == "diagram")
+  {
+    last = agstest::StageOf<vtkNotchDiagramBuilder>(mesher);
+  }
+  else if (stage == "partition")
+  {
+    last = agstest::StageOf<vtkVirtualFacePartitioner>(mesher);
+  }
+  else if (stage == "mesh")
+  {
+    last = mesher;
+  }
+  else
+  {
+    std::cerr << "no stage " << stage << ": give diagram, partition or mesh\n";
+    return EXIT_FAILURE;
+  }
   last->Update();
   vtkPolyData* output = vtkPolyData::SafeDownCast(last->GetOutputDataObject(0));
   if (output->GetNumberOfPoints() == 0)

@@ -9,6 +9,7 @@
 #include "Core/InputError.h"
 #include "Core/IntervalAssignment.h"
 #include "Core/MeshBoundary.h"
+#include "Core/MovedBoundary.h"
 #include "Core/SubmapMesher.h"
 #include "Core/SubmapVertices.h"
 #include "Core/Threads.h"
@@ -884,6 +885,36 @@ void FollowMovedBoundaryVertices(const std::vector<std::vector<std::size_t>>& cy
   }
 }
 
+/// Moves onto the input boundary shorter than this many element sizes are rounding.
+constexpr double LeastMove = 1e-6;
+
+/// Bends the split lines beside the boundary points that moved onto the input boundary
+/// (ags::BendSharedSegmentsBesideMovedPoints); the bends are points of no kind.
+void BendSplitLinesBesideMovedPoints(std::vector<std::vector<std::size_t>>& cycles,
+  BoundaryPlacement& onInput, const std::vector<vtkIdType>& global, const agsvtk::PointReader& pointOf,
+  double elementSize, MeshedFace& out, std::vector<ags::Point2>& planar, std::vector<bool>& isStageVertex,
+  std::vector<bool>& isSharpTurn)
+{
+  std::vector<ags::MovedPoint> moved;
+  for (std::size_t p = 0; p < global.size(); ++p)
+  {
+    const ags::Point2 from = out.frame.ToPlane(pointOf(global[p]));
+    if (onInput.OnBoundary(p) && ags::Length(planar[p] - from) > LeastMove * elementSize)
+    {
+      moved.push_back({ p, from });
+    }
+  }
+  const std::size_t bends = ags::BendSharedSegmentsBesideMovedPoints(planar, cycles, moved);
+  for (std::size_t p = planar.size() - bends; p < planar.size(); ++p)
+  {
+    out.positions.push_back(out.frame.ToSpace(planar[p]));
+    out.kinds.push_back(0);
+    isStageVertex.push_back(false);
+    isSharpTurn.push_back(false);
+    onInput.Add(-1, -1.0);
+  }
+}
+
 /// Points each thread reads at least, so that a small input is read on one.
 constexpr std::size_t PointsPerReadingThread = 4096;
 
@@ -1029,6 +1060,8 @@ std::vector<MeshedFace> MeshFaces(
       }
     }
     FollowMovedBoundaryVertices(cycles, onInput, global, pointOf, out.frame, out.positions, planar);
+    BendSplitLinesBesideMovedPoints(
+      cycles, onInput, global, pointOf, options.elementSize, out, planar, isStageVertex, isSharpTurn);
     out.colors = ags::ColorNeighbours(cycles, ags::PartOf(faceProgress, 0.0, 0.0));
     for (vtkIdType id : global)
     {

@@ -17,6 +17,7 @@ set(ags_core_sources
   LoopBridging.cxx
   LoopNesting.cxx
   MeshBoundary.cxx
+  MovedBoundary.cxx
   NotchDiagram.cxx
   PartitionCheck.cxx
   PatchSplits.cxx

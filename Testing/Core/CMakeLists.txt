@@ -17,6 +17,7 @@ set(core_test_sources
   TestLoopBridging.cxx
   TestLoopNesting.cxx
   TestMeshBoundary.cxx
+  TestMovedBoundary.cxx
   TestMinimumRectangles.cxx
   TestNotchDiagram.cxx
   TestNotchDiagramThreads.cxx

@@ -148,6 +148,20 @@ class BoundaryVerticesMovedOntoTheInput(unittest.TestCase):
         self.assertGreater(mesher.GetOutput().GetNumberOfCells(), 0)
         self.assertEqual(mesher.GetOutput().GetFieldData().GetArray("InvertedQuadCount").GetValue(0), 0)
 
+    def test_a_split_line_beside_a_moved_vertex_bends_with_it(self):
+        # The property test's star:1:1:71903: a pair line from a hole's virtual reflex
+        # vertex passed another hole's by 0.010, along the chords of its arc. Stage 4 moved
+        # that vertex 0.021 onto the arc, across the line, and the sliver between the line
+        # and the vertex's own line was no simple polygon. The line bends with the vertex now
+        # (ags::BendSharedSegmentsBesideMovedPoints), and the face meshes.
+        mesher = vtkSubmapTFIMesher()
+        errors = ErrorLog(mesher)
+        mesher.SetInputData(stages(read("Regression/star_line_beside_a_moved_vertex"), 0.5)[2])
+        mesher.Update()
+        self.assertEqual(errors.messages, [])
+        self.assertGreater(mesher.GetOutput().GetNumberOfCells(), 0)
+        self.assertEqual(mesher.GetOutput().GetFieldData().GetArray("InvertedQuadCount").GetValue(0), 0)
+
 
 class Parameters(unittest.TestCase):
     def test_ranges_are_clamped(self):

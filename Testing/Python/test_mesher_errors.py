@@ -134,19 +134,23 @@ class CountsThatCannotAgree(unittest.TestCase):
 
 
 class BoundaryVerticesMovedOntoTheInput(unittest.TestCase):
+    def assert_meshes_cleanly(self, name):
+        """The face `name` meshes at ElementSize 0.5 without an error or an inverted quad."""
+        mesher = vtkSubmapTFIMesher()
+        errors = ErrorLog(mesher)
+        mesher.SetInputData(stages(read(name), 0.5)[2])
+        mesher.Update()
+        self.assertEqual(errors.messages, [])
+        self.assertGreater(mesher.GetOutput().GetNumberOfCells(), 0)
+        self.assertEqual(mesher.GetOutput().GetFieldData().GetArray("InvertedQuadCount").GetValue(0), 0)
+
     def test_a_crossing_beside_a_moved_vertex_moves_with_it(self):
         # The property test's star:1:1:24831 (bug 2 of docs/ROBUSTNESS.md): a pair line
         # passed a hole's virtual reflex vertex by 0.016, crossing that vertex's own line
         # there. Stage 4 moved the vertex 0.018 onto the hole's arc, past the crossing, and
         # the virtual face between them was no longer a simple polygon. The crossing moves
         # with it now, and the face meshes.
-        mesher = vtkSubmapTFIMesher()
-        errors = ErrorLog(mesher)
-        mesher.SetInputData(stages(read("Regression/star_crossing_beside_a_moved_vertex"), 0.5)[2])
-        mesher.Update()
-        self.assertEqual(errors.messages, [])
-        self.assertGreater(mesher.GetOutput().GetNumberOfCells(), 0)
-        self.assertEqual(mesher.GetOutput().GetFieldData().GetArray("InvertedQuadCount").GetValue(0), 0)
+        self.assert_meshes_cleanly("Regression/star_crossing_beside_a_moved_vertex")
 
     def test_a_split_line_beside_a_moved_vertex_bends_with_it(self):
         # The property test's star:1:1:71903: a pair line from a hole's virtual reflex
@@ -154,13 +158,7 @@ class BoundaryVerticesMovedOntoTheInput(unittest.TestCase):
         # that vertex 0.021 onto the arc, across the line, and the sliver between the line
         # and the vertex's own line was no simple polygon. The line bends with the vertex now
         # (ags::BendSharedSegmentsBesideMovedPoints), and the face meshes.
-        mesher = vtkSubmapTFIMesher()
-        errors = ErrorLog(mesher)
-        mesher.SetInputData(stages(read("Regression/star_line_beside_a_moved_vertex"), 0.5)[2])
-        mesher.Update()
-        self.assertEqual(errors.messages, [])
-        self.assertGreater(mesher.GetOutput().GetNumberOfCells(), 0)
-        self.assertEqual(mesher.GetOutput().GetFieldData().GetArray("InvertedQuadCount").GetValue(0), 0)
+        self.assert_meshes_cleanly("Regression/star_line_beside_a_moved_vertex")
 
 
 class Parameters(unittest.TestCase):

@@ -1,18 +1,20 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Stages 1 to 3 on rectilinear skylines: the concavity marker on 10^3 .. 10^6 vertices, the
 // notch diagram and the virtual face partitioner on 10^3 .. 10^5; stages 1 and 2 on plates
-// with 10^2 .. 10^4 holes; stages 1 to 3 on staircases of 10^3 .. 1.6 10^4 steps and on a
-// round plate of 10^5 vertices with 10^2 .. 10^4 holes. Prints
+// with 10^2 .. 10^4 holes; stages 1 to 3 on staircases of 10^3 .. 1.6 10^4 steps, on a
+// round plate of 10^5 vertices with 10^2 .. 10^4 holes, and on sawtooths and stars of
+// 10^3 .. 10^5 vertices (slanted edges and lines). Prints
 // Markdown tables: the core's steps, the whole VTK filter, time per vertex and the process's
 // peak memory.
 // Usage: BenchStages [max_vertices_stage_1] [repetitions] [max_vertices_stage_2] [max_holes]
-//   [max_staircase_steps]
+//   [max_staircase_steps] [max_slanted_vertices]
 #include "Concavity.h"
 #include "Faces.h"
 #include "NotchDiagram.h"
 #include "BenchTiming.h"
 #include "Skyline.h"
 #include "Plates.h"
+#include "Slanted.h"
 #include "Staircase.h"
 #include "SkylinePolyData.h"
 
@@ -225,6 +227,36 @@ void BenchStaircases(std::size_t maxSteps, int repetitions)
   }
 }
 
+/// Stages 1 to 3 (the VTK filters) on faces whose edges and lines are slanted: sawtooths of
+/// 10^3 .. `maxVertices` vertices and stars of up to a tenth of that, with the growth of the
+/// time per vertex. A star's notch lines run across its core and cross each other: its
+/// output grows with the square of the spikes (a star of 10^4 vertices takes some 40 s).
+void BenchSlanted(std::size_t maxVertices, int repetitions)
+{
+  std::printf("\nStages 1 to 3 (the filters) on sawtooths and stars, teeth and spikes 20 wide, ElementSize %g, median of %d runs; stage 2 on every core\n\n",
+    ElementSize, repetitions);
+  std::printf("| face | vertices | reflex | split lines | stage 3 points | stage 1 ms | stage 2 ms | stage 3 ms | stages 1-3 ms | ns/vertex | growth from a tenth |\n");
+  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  for (const bool star : { false, true })
+  {
+    std::vector<std::pair<std::size_t, double>> perVertex; // vertices, ns per vertex
+    for (std::size_t n = 1000; n <= (star ? maxVertices / 10 : maxVertices); n *= 10)
+    {
+      const std::vector<ags::Point2> outline = star ? ags::bench::Star(n / 2) : ags::bench::Sawtooth(n / 2);
+      const TimedStages run(ags::bench::SkylinePolyData(outline), ElementSize, 4, repetitions);
+      const double ns = 1e9 * run.Total() / static_cast<double>(outline.size());
+      const std::string growth = GrowthFromATenth(perVertex, n, ns);
+      perVertex.emplace_back(n, ns);
+      const auto partition = vtkPolyData::SafeDownCast(run.partitioner->GetOutputDataObject(0));
+      std::printf("| %s | %zu | %.0f | %.0f | %lld | %.1f | %.1f | %.1f | %.1f | %.0f | %s |\n",
+        star ? "star" : "sawtooth", outline.size(), TimedStages::Field(run.marker, "ReflexCount"),
+        TimedStages::Field(run.builder, "SplitLineCount"), static_cast<long long>(partition->GetNumberOfPoints()),
+        1e3 * run.seconds[0], 1e3 * run.seconds[1], 1e3 * run.seconds[2], 1e3 * run.Total(), ns, growth.c_str());
+      std::fflush(stdout);
+    }
+  }
+}
+
 /// Stages 1 to 3 (the VTK filters) on a round plate of 10^5 vertices with 10^2 .. 10^4
 /// holes: the containment of holes must not cost holes x vertices. BuildFaces (the core's
 /// grouping of loops into faces, where containment is decided) is timed on its own too.
@@ -316,5 +348,6 @@ int main(int argc, char* argv[])
   BenchHoles(maxHoles, repetitions);
   BenchHolesInALargeLoop(maxHoles, repetitions);
   BenchStaircases(argc > 5 ? std::strtoull(argv[5], nullptr, 10) : 16000, repetitions);
+  BenchSlanted(argc > 6 ? std::strtoull(argv[6], nullptr, 10) : 100000, repetitions);
   return 0;
 }

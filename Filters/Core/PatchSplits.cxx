@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "PatchSplits.h"
 
+#include "NotchDiagram.h"
 #include "SegmentGrid.h"
 
 #include <algorithm>
@@ -232,21 +233,67 @@ void InsertBetween(PatchSplit& split, std::size_t a, std::size_t b, std::size_t 
   }
 }
 
-/// Whether the segment from point p to point q of the cycle meets a segment of it that
-/// has neither end (crosses or touches the boundary elsewhere).
-bool MeetsCycle(const PatchSplit& split, const std::vector<std::size_t>& cycle, std::size_t p, std::size_t q)
+/// Whether `line` meets (crosses or touches, exactly) a segment of the cycle that `skip`
+/// does not pass over: skip(a, b) for the segment from point a to point b.
+template <class Skip>
+bool LineMeetsCycle(const PatchSplit& split, const std::vector<std::size_t>& cycle, Segment2 line, Skip skip)
 {
-  const Segment2 line{ split.points[p], split.points[q] };
   for (std::size_t k = 0; k < cycle.size(); ++k)
   {
     const std::size_t a = cycle[k];
     const std::size_t b = cycle[(k + 1) % cycle.size()];
-    if (a != p && a != q && b != p && b != q && SegmentsMeet(line, { split.points[a], split.points[b] }))
+    if (!skip(a, b) && SegmentsMeet(line, { split.points[a], split.points[b] }))
     {
       return true;
     }
   }
   return false;
+}
+
+/// Whether the segment from point p to point q of the cycle meets a segment of it that
+/// has neither end (crosses or touches the boundary elsewhere).
+bool MeetsCycle(const PatchSplit& split, const std::vector<std::size_t>& cycle, std::size_t p, std::size_t q)
+{
+  return LineMeetsCycle(split, cycle, { split.points[p], split.points[q] },
+    [&](std::size_t a, std::size_t b) { return a == p || a == q || b == p || b == q; });
+}
+
+/// Cuts cycle c in two along the straight line between its points `vertex` and `target`:
+/// the part from `vertex` on to `target` in its place, the other added. Returns false where
+/// the two are not both in it or are neighbours in it.
+bool SplitCycleAt(PatchSplit& split, std::size_t c, std::size_t vertex, std::size_t target)
+{
+  const std::vector<std::size_t>& cut = split.cycles[c];
+  const std::size_t m = cut.size();
+  const std::size_t i = static_cast<std::size_t>(std::find(cut.begin(), cut.end(), vertex) - cut.begin());
+  const std::size_t j = static_cast<std::size_t>(std::find(cut.begin(), cut.end(), target) - cut.begin());
+  if (i == m || j == m || (i + 1) % m == j || (j + 1) % m == i)
+  {
+    return false;
+  }
+  std::vector<std::size_t> first;
+  std::vector<std::size_t> second;
+  for (std::size_t k = i;; k = (k + 1) % m)
+  {
+    first.push_back(cut[k]);
+    if (k == j)
+    {
+      break;
+    }
+  }
+  for (std::size_t k = j;; k = (k + 1) % m)
+  {
+    second.push_back(cut[k]);
+    if (k == i)
+    {
+      break;
+    }
+  }
+  const std::size_t origin = split.origin[c];
+  split.cycles[c] = std::move(first);
+  split.cycles.push_back(std::move(second));
+  split.origin.push_back(origin);
+  return true;
 }
 
 /// Whether a cut may end on a segment between its face and another: the other face then
@@ -339,38 +386,8 @@ bool Cut(PatchSplit& split, std::size_t vertex, Point2 direction, double snapDis
       InsertBetween(split, a, b, target);
     }
     split.vertexHint[target] = true;
-    // Cut this cycle (it may have grown by the insertion) at the vertex and the target.
-    std::vector<std::size_t>& cut = split.cycles[c];
-    const std::size_t m = cut.size();
-    const std::size_t i = static_cast<std::size_t>(std::find(cut.begin(), cut.end(), vertex) - cut.begin());
-    const std::size_t j = static_cast<std::size_t>(std::find(cut.begin(), cut.end(), target) - cut.begin());
-    if (j == m || (i + 1) % m == j || (j + 1) % m == i)
-    {
-      return false; // the ray ran along a segment at the vertex
-    }
-    std::vector<std::size_t> first;
-    std::vector<std::size_t> second;
-    for (std::size_t k = i;; k = (k + 1) % m)
-    {
-      first.push_back(cut[k]);
-      if (k == j)
-      {
-        break;
-      }
-    }
-    for (std::size_t k = j;; k = (k + 1) % m)
-    {
-      second.push_back(cut[k]);
-      if (k == i)
-      {
-        break;
-      }
-    }
-    const std::size_t origin = split.origin[c];
-    split.cycles[c] = std::move(first);
-    split.cycles.push_back(std::move(second));
-    split.origin.push_back(origin);
-    return true;
+    // (the ray may have run along a segment at the vertex)
+    return SplitCycleAt(split, c, vertex, target);
   }
   return false;
 }
@@ -571,6 +588,133 @@ bool SplitRightTriangle(PatchSplit& split, std::size_t c, double cornerAngle, do
     cut = Cut(split, from, foot - start, snapDistance) || cut;
   }
   return cut;
+}
+
+/// The end of a cut from a reflex vertex: a point of its cycle, or the vertex's foot on a
+/// segment of it (`point` then the segment's start), with eqn (5)'s factor.
+struct ReflexCutEnd
+{
+  std::size_t point;
+  bool foot;
+  Point2 where;
+  double factor;
+};
+
+/// The ends of straight cuts from the reflex vertex at position i of cycle c that stay
+/// inside the face and leave it at most `largestAngle` degrees on both sides: its feet on
+/// the cycle's segments (the paper's notch projections) and the cycle's points it sees.
+std::vector<ReflexCutEnd> ReflexCutEnds(
+  const PatchSplit& split, std::size_t c, std::size_t i, double largestAngle)
+{
+  const std::vector<std::size_t>& cycle = split.cycles[c];
+  const std::size_t n = cycle.size();
+  const std::size_t vertex = cycle[i];
+  const Point2 v = split.points[vertex];
+  const Point2 next = split.points[cycle[(i + 1) % n]] - v;
+  const Point2 previous = split.points[cycle[(i + n - 1) % n]] - v;
+  const double angle = CounterClockwiseAngle(next, previous);
+  auto resolves = [&](Point2 d) {
+    const double turn = CounterClockwiseAngle(next, d);
+    return Length(d) > 0.0 && turn >= angle - largestAngle && turn <= largestAngle;
+  };
+  Point2 low = v;
+  Point2 high = v;
+  for (std::size_t p : cycle)
+  {
+    low = { std::min(low.x, split.points[p].x), std::min(low.y, split.points[p].y) };
+    high = { std::max(high.x, split.points[p].x), std::max(high.y, split.points[p].y) };
+  }
+  const double characteristicLength = Length(high - low);
+  auto factor = [&](Point2 end, Point2 endEdge, Point2 otherEndEdge) {
+    const NotchDiagramOptions weights;
+    return SplitLineFactor(v, end, { next, previous }, { endEdge, otherEndEdge }, weights.angleWeight,
+      weights.lengthWeight, characteristicLength);
+  };
+  std::vector<ReflexCutEnd> ends;
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    if (k == i || (k + 1) % n == i)
+    {
+      continue; // the starts of the vertex's own segments: itself and the point before it
+    }
+    const std::size_t a = cycle[k];
+    const std::size_t b = cycle[(k + 1) % n];
+    const Point2 here = split.points[a];
+    const Point2 after = split.points[b] - here;
+    const Point2 before = split.points[cycle[(k + n - 1) % n]] - here;
+    // A line to the point arrives from inside the face there (it may not pass through the
+    // point's outside onto a segment at it, which MeetsCycle passes over).
+    if ((i + 1) % n != k && resolves(here - v) && IntoFace(split, cycle, k, v - here) &&
+      !MeetsCycle(split, cycle, vertex, a))
+    {
+      ends.push_back({ a, false, here, factor(here, after, before) });
+    }
+    const double t = Dot(v - here, after) / Dot(after, after);
+    const Point2 foot = here + t * after;
+    // Strictly inside the segment (its ends are points above), on its inner side.
+    if (t > 1e-9 && t < 1.0 - 1e-9 && Cross(after, v - here) > 0.0 && resolves(foot - v) &&
+      !LineMeetsCycle(split, cycle, { v, foot }, [&](std::size_t p, std::size_t q) {
+        return p == vertex || q == vertex || (p == a && q == b);
+      }))
+    {
+      ends.push_back({ a, true, foot, factor(foot, after, -1.0 * after) });
+    }
+  }
+  return ends;
+}
+
+/// Cuts cycle c at its reflex vertex at position i (SplitReflexVertices); returns whether
+/// it was cut.
+bool CutReflexVertex(PatchSplit& split, std::size_t c, std::size_t i, double largestAngle,
+  double resolvedAngle, double snapDistance)
+{
+  // Convex parts within resolvedAngle where a cut leaves them, else within largestAngle.
+  std::vector<ReflexCutEnd> ends = ReflexCutEnds(split, c, i, resolvedAngle);
+  if (ends.empty())
+  {
+    ends = ReflexCutEnds(split, c, i, largestAngle);
+  }
+  const std::vector<std::size_t>& cycle = split.cycles[c];
+  const std::size_t vertex = cycle[i];
+  if (ends.empty())
+  {
+    // Nothing seen in the sector that resolves it: its middle, to whatever it meets.
+    const std::size_t n = cycle.size();
+    const Point2 v = split.points[vertex];
+    const Point2 next = split.points[cycle[(i + 1) % n]] - v;
+    const double angle = CounterClockwiseAngle(next, split.points[cycle[(i + n - 1) % n]] - v);
+    return Cut(split, vertex, Rotated(next, 0.5 * angle * Pi / 180.0), snapDistance);
+  }
+  const ReflexCutEnd* best = &*std::min_element(ends.begin(), ends.end(),
+    [](const ReflexCutEnd& x, const ReflexCutEnd& y) { return x.factor < y.factor; });
+  // A point near the foot takes the cut (no sliver beside it), the nearest first.
+  if (best->foot)
+  {
+    const Point2 foot = best->where;
+    double nearest = snapDistance;
+    for (const ReflexCutEnd& end : ends)
+    {
+      const double distance = Length(end.where - foot);
+      if (!end.foot && distance <= nearest)
+      {
+        nearest = distance;
+        best = &end;
+      }
+    }
+  }
+  std::size_t target = best->point;
+  if (best->foot)
+  {
+    const std::size_t a = best->point;
+    const auto at = std::find(cycle.begin(), cycle.end(), a) - cycle.begin();
+    const std::size_t b = cycle[(static_cast<std::size_t>(at) + 1) % cycle.size()];
+    target = split.points.size();
+    split.points.push_back(best->where);
+    split.vertexHint.push_back(true);
+    InsertBetween(split, a, b, target);
+  }
+  split.vertexHint[target] = true;
+  return SplitCycleAt(split, c, vertex, target);
 }
 
 } // namespace
@@ -841,6 +985,43 @@ void SplitThinReflexVertices(PatchSplit& split, double largestAngle, double maxi
   {
     // Snapped within a third of the width, the cut tilts by less than 18 degrees.
     Cut(split, across.vertex, across.direction, 0.3 * across.width);
+  }
+}
+
+void SplitReflexVertices(PatchSplit& split, double largestAngle, double resolvedAngle, double snapDistance)
+{
+  // The sharpest reflex vertex first, until none is left past largestAngle (each cut leaves
+  // its vertex within it, and its far end convex); a vertex no cut resolves is left.
+  std::vector<bool> left(split.points.size(), false);
+  for (;;)
+  {
+    std::size_t cycleOfSharpest = split.cycles.size();
+    std::size_t sharpest = 0;
+    double sharpestAngle = largestAngle;
+    for (std::size_t c = 0; c < split.cycles.size(); ++c)
+    {
+      const std::vector<std::size_t>& cycle = split.cycles[c];
+      for (std::size_t i = 0; i < cycle.size(); ++i)
+      {
+        const double angle = InteriorAngle(split.points, cycle, i);
+        if (split.vertexHint[cycle[i]] && !left[cycle[i]] && angle > sharpestAngle)
+        {
+          cycleOfSharpest = c;
+          sharpest = i;
+          sharpestAngle = angle;
+        }
+      }
+    }
+    if (cycleOfSharpest == split.cycles.size())
+    {
+      return;
+    }
+    const std::size_t vertex = split.cycles[cycleOfSharpest][sharpest];
+    if (!CutReflexVertex(split, cycleOfSharpest, sharpest, largestAngle, resolvedAngle, snapDistance))
+    {
+      left[vertex] = true;
+    }
+    left.resize(split.points.size(), false);
   }
 }
 

@@ -64,6 +64,13 @@ void SplitRightTriangles(PatchSplit& split, double cornerAngle, double rightTole
 /// there folded. Cut along the bisector, the strip falls into two needles whose corners are
 /// all convex.
 void SplitThinReflexVertices(PatchSplit& split, double largestAngle, double maximumWidth);
+/// Splits faces at their reflex vertices past `largestAngle` degrees (a partition the user
+/// drew, the fuzzer's chords), which no map or primitive meshes without folding: each, the
+/// sharpest first, is cut by the paper's notch projection, to its foot on a segment of its
+/// face or to a point the face's boundary has, whichever eqn (5) ranks first among the
+/// straight cuts that stay inside the face and leave at most `resolvedAngle` on both sides
+/// (where none does, `largestAngle`; a point within `snapDistance` of the foot takes it).
+void SplitReflexVertices(PatchSplit& split, double largestAngle, double resolvedAngle, double snapDistance);
 /// Makes the middle of every convex bend that turns by `minimumTurn` degrees or more a
 /// vertex (and of each half of a bend that turns by twice that, and so on): a fillet that
 /// stage 1 found mild at the element size is a corner of the face at the mesh's scale,

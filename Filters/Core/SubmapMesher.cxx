@@ -110,6 +110,12 @@ constexpr double KinkSharpest = 35.0;
 /// facets of holes and fillets, whose cuts across thin places made other faces fold
 /// (arcs:1:0:1857 of the property test).
 constexpr double ThinReflexLargest = 190.0;
+/// The reflex vertices SplitReflexVertices cuts (degrees): stage 3's virtual faces keep
+/// vertices up to 228 where split lines meet the facets of holes, whose cuts made filleted
+/// faces fold (from 200 up: 3 of the property test's 10,000 faces; from 215: 1). Its cuts
+/// leave both sides within stage 2's split-line tolerance where one does.
+constexpr double ReflexCutLargest = 230.0;
+constexpr double ReflexCutResolved = 185.0;
 /// A face with fewer than three corners below this (degrees) becomes an O-grid.
 constexpr double RoundFaceCornerAngle = 150.0;
 /// ... or, where the O-grids leave quads tangled, none of them sharper than this (degrees):
@@ -961,6 +967,7 @@ SubmapMesh MeshSubmapWithRoundFaces(const std::vector<Point2>& points, const std
     points, vertexHint, cycles, options.bendTurn, 0.3 * options.elementSize);
   const DestroyedApartOnThrow<PatchSplit> splitOnAbort(split);
   MarkConvexBends(split, options.bendTurn);
+  SplitReflexVertices(split, ReflexCutLargest, ReflexCutResolved, 0.3 * options.elementSize);
   SplitAtKinks(split, KinkMildest, KinkSharpest, options.elementSize, 0.3 * options.elementSize);
   SplitThinReflexVertices(split, ThinReflexLargest, options.elementSize);
   SplitRightTriangles(split, RoundFaceCornerAngle, RightCornerTolerance,

@@ -384,6 +384,94 @@ TEST(SplitThinReflexVertices, ABentNeedleIsCutAcrossAtItsReflexVertex)
   }
 }
 
+/// The largest interior angle of the cycle, in degrees.
+double LargestAngle(const std::vector<Point2>& points, const std::vector<std::size_t>& cycle)
+{
+  double largest = 0.0;
+  for (std::size_t i = 0; i < cycle.size(); ++i)
+  {
+    const Point2 here = points[cycle[i]];
+    largest = std::max(largest, ags::CounterClockwiseAngle(points[cycle[(i + 1) % cycle.size()]] - here,
+                                  points[cycle[(i + cycle.size() - 1) % cycle.size()]] - here));
+  }
+  return largest;
+}
+
+/// An L of four by four, its arm one wide below and two wide on the left: the reflex vertex
+/// (2, 1) is nearer the bottom than the left side.
+struct LFace
+{
+  std::vector<Point2> points{ { 0.0, 0.0 }, { 4.0, 0.0 }, { 4.0, 1.0 }, { 2.0, 1.0 }, { 2.0, 4.0 }, { 0.0, 4.0 } };
+  std::vector<bool> vertices = std::vector<bool>(6, true);
+  std::vector<std::size_t> cycle{ 0, 1, 2, 3, 4, 5 };
+};
+
+TEST(SplitReflexVertices, AReflexVertexIsCutByItsShortestNotchProjection)
+{
+  const LFace l;
+  ags::PatchSplit split{ l.points, l.vertices, { l.cycle }, { 0 } };
+  ags::SplitReflexVertices(split, 230.0, 185.0, 0.3);
+  // Square down to the bottom (1 long; square to the left side, 2): a new vertex at its foot,
+  // and two rectangles, the reflex vertex on the left one's side.
+  ASSERT_EQ(split.cycles.size(), 2u);
+  ASSERT_EQ(split.points.size(), 7u);
+  EXPECT_EQ(split.points[6].x, 2.0);
+  EXPECT_EQ(split.points[6].y, 0.0);
+  EXPECT_TRUE(split.vertexHint[6]);
+  EXPECT_EQ(split.cycles[0], (std::vector<std::size_t>{ 3, 4, 5, 0, 6 }));
+  EXPECT_EQ(split.cycles[1], (std::vector<std::size_t>{ 6, 1, 2, 3 }));
+  EXPECT_NEAR(LargestAngle(split.points, split.cycles[0]), 180.0, 1e-9);
+  EXPECT_NEAR(LargestAngle(split.points, split.cycles[1]), 90.0, 1e-9);
+  // Past the angles asked for: no cut.
+  ags::PatchSplit uncut{ l.points, l.vertices, { l.cycle }, { 0 } };
+  ags::SplitReflexVertices(uncut, 270.0, 185.0, 0.3);
+  EXPECT_EQ(uncut.cycles.size(), 1u);
+}
+
+TEST(SplitReflexVertices, APointNearTheFootTakesTheCutAndAFootOnASharedSegmentIsTheNeighboursVertex)
+{
+  // A point of the bottom 0.1 from the foot takes the cut (no sliver beside it).
+  LFace l;
+  l.points.push_back({ 1.9, 0.0 });
+  l.vertices.push_back(false);
+  l.cycle.insert(l.cycle.begin() + 1, 6);
+  ags::PatchSplit snapped{ l.points, l.vertices, { l.cycle }, { 0 } };
+  ags::SplitReflexVertices(snapped, 230.0, 185.0, 0.3);
+  ASSERT_EQ(snapped.cycles.size(), 2u);
+  EXPECT_EQ(snapped.points.size(), 7u);
+  EXPECT_TRUE(snapped.vertexHint[6]);
+  // With a face below sharing the bottom, the foot goes into its cycle too.
+  const LFace plain;
+  const std::vector<Point2> points = [&] {
+    std::vector<Point2> all = plain.points;
+    all.insert(all.end(), { { 0.0, -1.0 }, { 4.0, -1.0 } });
+    return all;
+  }();
+  ags::PatchSplit shared{ points, std::vector<bool>(8, true), { plain.cycle, { 6, 7, 1, 0 } }, { 0, 1 } };
+  ags::SplitReflexVertices(shared, 230.0, 185.0, 0.3);
+  ASSERT_EQ(shared.cycles.size(), 3u);
+  ASSERT_EQ(shared.points.size(), 9u);
+  EXPECT_EQ(shared.cycles[1], (std::vector<std::size_t>{ 6, 7, 1, 8, 0 }));
+}
+
+TEST(MeshSubmap, AConcaveFaceGivenAsOneVirtualFaceHasNoFlatOrInvertedQuad)
+{
+  // The fuzzer's face (its chords none), every point a vertex: a block with a notch cut
+  // down from its top, a fillet at the notch's right bottom corner, reflex vertices of 270
+  // and 225 degrees. Mapped whole on four corners, it folded.
+  const std::vector<Point2> points{ { 0, 0 }, { 255, 0 }, { 255, 64 }, { 212, 106 }, { 212, 170 },
+    { 149, 170 }, { 149, 106 }, { 148, 101 }, { 146, 96 }, { 143, 91 }, { 138, 88 }, { 133, 86 }, { 128, 85 },
+    { 64, 85 }, { 64, 170 }, { 0, 170 } };
+  std::vector<std::size_t> cycle(points.size());
+  std::iota(cycle.begin(), cycle.end(), std::size_t{ 0 });
+  ags::SubmapOptions options;
+  options.elementSize = 8.5;
+  const ags::SubmapMesh mesh =
+    ags::MeshSubmap(points, std::vector<bool>(points.size(), true), { cycle }, options);
+  EXPECT_GT(mesh.quads.size(), 0u);
+  EXPECT_EQ(ags::FlatOrInvertedQuads(mesh.nodes, mesh.quads, 0, mesh.quads.size()), 0u);
+}
+
 TEST(SplitRoundFaces, AThinTriangleIsNoRoundFace)
 {
   // Corners of 5.2, 11.1 and 163.7 degrees, its sides in points a unit apart: two corners

@@ -2,8 +2,8 @@
 /**
  * @file PatchSplits.h
  * @brief Splits of virtual faces that no map or primitive meshes well, before meshing:
- * at concave bends, kinks and thin reflex vertices, and round faces into an O-grid; vertices
- * at convex bends.
+ * at reflex vertices, concave bends, kinks and thin reflex vertices, and round faces into an
+ * O-grid; vertices at convex bends.
  *
  * A concave bend is a run of boundary points, none a vertex, each turning away from the
  * face by less than the reflex rule of stage 1 but together by a right angle or so: a

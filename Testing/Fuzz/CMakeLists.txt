@@ -40,8 +40,10 @@ set_tests_properties(Core.FuzzSeeds PROPERTIES FIXTURES_SETUP fuzz_seeds)
 # 30 s (the fuzzing build runs some 5 times slower than the plugin's: the smoother's sweeps
 # over a large tangled patch take 8 s there); the corpus it grows stays in the build folder
 # for the next run, a crashing input beside it. Inverted quads go unreported here until
-# stage 4 stops making them (docs/ROBUSTNESS.md, bug 1: without the skip this run finds one
-# within two minutes).
+# stage 4 stops making them (docs/ROBUSTNESS.md, bug 1: since virtual faces are cut at their
+# reflex vertices, 300 s of scripts/fuzz.sh -a find one input, not 28 in 150 s on two
+# workers, but without the skip this run finds a needle triangle within 10 s,
+# Known/thin_needle_triangle_inverted_quad).
 set(regressions "${CMAKE_CURRENT_SOURCE_DIR}/Regressions")
 add_test(NAME Core.Fuzz
   COMMAND "${fuzz_build}/FuzzCore" -max_total_time=60 -seed=1 -timeout=30 -rss_limit_mb=2048

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numeric>
 #include <optional>
 
 namespace ags
@@ -591,25 +592,26 @@ bool SplitRightTriangle(PatchSplit& split, std::size_t c, double cornerAngle, do
 }
 
 /// The end of a cut from a reflex vertex: a point of its cycle, or the vertex's foot on a
-/// segment of it (`point` then the segment's start), with eqn (5)'s factor.
+/// segment of it (from `point` to `segmentEnd`), with eqn (5)'s factor.
 struct ReflexCutEnd
 {
   std::size_t point;
   bool foot;
+  std::size_t segmentEnd;
   Point2 where;
   double factor;
 };
 
-/// The ends of straight cuts from the reflex vertex at position i of cycle c that stay
-/// inside the face and leave it at most `largestAngle` degrees on both sides: its feet on
-/// the cycle's segments (the paper's notch projections) and the cycle's points it sees.
+/// The ends of straight cuts from the reflex vertex at position i of cycle c that leave it
+/// at most `largestAngle` degrees on both sides, into the face at both ends: its feet on the
+/// cycle's segments (the paper's notch projections) and the cycle's points, in cycle order.
+/// Whether the face sees them (SeesCutEnd) is left to the caller.
 std::vector<ReflexCutEnd> ReflexCutEnds(
   const PatchSplit& split, std::size_t c, std::size_t i, double largestAngle)
 {
   const std::vector<std::size_t>& cycle = split.cycles[c];
   const std::size_t n = cycle.size();
-  const std::size_t vertex = cycle[i];
-  const Point2 v = split.points[vertex];
+  const Point2 v = split.points[cycle[i]];
   const Point2 next = split.points[cycle[(i + 1) % n]] - v;
   const Point2 previous = split.points[cycle[(i + n - 1) % n]] - v;
   const double angle = CounterClockwiseAngle(next, previous);
@@ -644,23 +646,34 @@ std::vector<ReflexCutEnd> ReflexCutEnds(
     const Point2 before = split.points[cycle[(k + n - 1) % n]] - here;
     // A line to the point arrives from inside the face there (it may not pass through the
     // point's outside onto a segment at it, which MeetsCycle passes over).
-    if ((i + 1) % n != k && resolves(here - v) && IntoFace(split, cycle, k, v - here) &&
-      !MeetsCycle(split, cycle, vertex, a))
+    if ((i + 1) % n != k && resolves(here - v) && IntoFace(split, cycle, k, v - here))
     {
-      ends.push_back({ a, false, here, factor(here, after, before) });
+      ends.push_back({ a, false, a, here, factor(here, after, before) });
     }
     const double t = Dot(v - here, after) / Dot(after, after);
     const Point2 foot = here + t * after;
     // Strictly inside the segment (its ends are points above), on its inner side.
-    if (t > 1e-9 && t < 1.0 - 1e-9 && Cross(after, v - here) > 0.0 && resolves(foot - v) &&
-      !LineMeetsCycle(split, cycle, { v, foot }, [&](std::size_t p, std::size_t q) {
-        return p == vertex || q == vertex || (p == a && q == b);
-      }))
+    if (t > 1e-9 && t < 1.0 - 1e-9 && Cross(after, v - here) > 0.0 && resolves(foot - v))
     {
-      ends.push_back({ a, true, foot, factor(foot, after, -1.0 * after) });
+      ends.push_back({ a, true, b, foot, factor(foot, after, -1.0 * after) });
     }
   }
   return ends;
+}
+
+/// Whether the cut from point `vertex` of cycle c to `end` stays inside the face: it meets
+/// no segment of the cycle but those at its ends (exactly).
+bool SeesCutEnd(const PatchSplit& split, std::size_t c, std::size_t vertex, const ReflexCutEnd& end)
+{
+  const std::vector<std::size_t>& cycle = split.cycles[c];
+  if (!end.foot)
+  {
+    return !MeetsCycle(split, cycle, vertex, end.point);
+  }
+  const Segment2 line{ split.points[vertex], end.where };
+  return !LineMeetsCycle(split, cycle, line, [&](std::size_t p, std::size_t q) {
+    return p == vertex || q == vertex || (p == end.point && q == end.segmentEnd);
+  });
 }
 
 /// Cuts cycle c at its reflex vertex at position i (SplitReflexVertices); returns whether
@@ -668,26 +681,39 @@ std::vector<ReflexCutEnd> ReflexCutEnds(
 bool CutReflexVertex(PatchSplit& split, std::size_t c, std::size_t i, double largestAngle,
   double resolvedAngle, double snapDistance)
 {
-  // Convex parts within resolvedAngle where a cut leaves them, else within largestAngle.
-  std::vector<ReflexCutEnd> ends = ReflexCutEnds(split, c, i, resolvedAngle);
-  if (ends.empty())
+  const std::size_t vertex = split.cycles[c][i];
+  // Convex parts within resolvedAngle where a cut leaves them, else within largestAngle:
+  // the first end the face sees by eqn (5) (ties in cycle order). Visibility costs a pass
+  // over the cycle, so it is tested in that order, not for every end.
+  std::vector<ReflexCutEnd> ends;
+  std::optional<ReflexCutEnd> best;
+  for (const double within : { resolvedAngle, largestAngle })
   {
-    ends = ReflexCutEnds(split, c, i, largestAngle);
+    ends = ReflexCutEnds(split, c, i, within);
+    std::vector<std::size_t> ranked(ends.size());
+    std::iota(ranked.begin(), ranked.end(), std::size_t{ 0 });
+    std::stable_sort(ranked.begin(), ranked.end(),
+      [&](std::size_t x, std::size_t y) { return ends[x].factor < ends[y].factor; });
+    const auto seen = std::find_if(
+      ranked.begin(), ranked.end(), [&](std::size_t e) { return SeesCutEnd(split, c, vertex, ends[e]); });
+    if (seen != ranked.end())
+    {
+      best = ends[*seen];
+      break;
+    }
   }
-  const std::vector<std::size_t>& cycle = split.cycles[c];
-  const std::size_t vertex = cycle[i];
-  if (ends.empty())
+  if (!best)
   {
     // Nothing seen in the sector that resolves it: its middle, to whatever it meets.
+    const std::vector<std::size_t>& cycle = split.cycles[c];
     const std::size_t n = cycle.size();
     const Point2 v = split.points[vertex];
     const Point2 next = split.points[cycle[(i + 1) % n]] - v;
     const double angle = CounterClockwiseAngle(next, split.points[cycle[(i + n - 1) % n]] - v);
     return Cut(split, vertex, Rotated(next, 0.5 * angle * Pi / 180.0), snapDistance);
   }
-  const ReflexCutEnd* best = &*std::min_element(ends.begin(), ends.end(),
-    [](const ReflexCutEnd& x, const ReflexCutEnd& y) { return x.factor < y.factor; });
-  // A point near the foot takes the cut (no sliver beside it), the nearest first.
+  // A point near the foot that the face sees takes the cut (no sliver beside it), the
+  // nearest first.
   if (best->foot)
   {
     const Point2 foot = best->where;
@@ -695,23 +721,20 @@ bool CutReflexVertex(PatchSplit& split, std::size_t c, std::size_t i, double lar
     for (const ReflexCutEnd& end : ends)
     {
       const double distance = Length(end.where - foot);
-      if (!end.foot && distance <= nearest)
+      if (!end.foot && distance <= nearest && SeesCutEnd(split, c, vertex, end))
       {
         nearest = distance;
-        best = &end;
+        best = end;
       }
     }
   }
   std::size_t target = best->point;
   if (best->foot)
   {
-    const std::size_t a = best->point;
-    const auto at = std::find(cycle.begin(), cycle.end(), a) - cycle.begin();
-    const std::size_t b = cycle[(static_cast<std::size_t>(at) + 1) % cycle.size()];
     target = split.points.size();
     split.points.push_back(best->where);
     split.vertexHint.push_back(true);
-    InsertBetween(split, a, b, target);
+    InsertBetween(split, best->point, best->segmentEnd, target);
   }
   split.vertexHint[target] = true;
   return SplitCycleAt(split, c, vertex, target);
@@ -990,38 +1013,44 @@ void SplitThinReflexVertices(PatchSplit& split, double largestAngle, double maxi
 
 void SplitReflexVertices(PatchSplit& split, double largestAngle, double resolvedAngle, double snapDistance)
 {
-  // The sharpest reflex vertex first, until none is left past largestAngle (each cut leaves
-  // its vertex within it, and its far end convex); a vertex no cut resolves is left.
-  std::vector<bool> left(split.points.size(), false);
-  for (;;)
+  // Each cycle's sharpest reflex vertex first, until none is left past largestAngle (each
+  // cut leaves its vertex within it and its far end convex); the part cut off comes last,
+  // to be looked at in its turn. A cycle that visits a point twice (a bridge walked both
+  // ways) is no simple polygon: it is left for the mesher to refuse.
+  for (std::size_t c = 0; c < split.cycles.size(); ++c)
   {
-    std::size_t cycleOfSharpest = split.cycles.size();
-    std::size_t sharpest = 0;
-    double sharpestAngle = largestAngle;
-    for (std::size_t c = 0; c < split.cycles.size(); ++c)
+    std::vector<std::size_t> sorted = split.cycles[c];
+    std::sort(sorted.begin(), sorted.end());
+    if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+    {
+      continue;
+    }
+    std::vector<std::size_t> left; // its vertices that no cut resolves
+    for (;;)
     {
       const std::vector<std::size_t>& cycle = split.cycles[c];
+      std::size_t sharpest = cycle.size();
+      double sharpestAngle = largestAngle;
       for (std::size_t i = 0; i < cycle.size(); ++i)
       {
         const double angle = InteriorAngle(split.points, cycle, i);
-        if (split.vertexHint[cycle[i]] && !left[cycle[i]] && angle > sharpestAngle)
+        if (split.vertexHint[cycle[i]] && angle > sharpestAngle &&
+          std::find(left.begin(), left.end(), cycle[i]) == left.end())
         {
-          cycleOfSharpest = c;
           sharpest = i;
           sharpestAngle = angle;
         }
       }
+      if (sharpest == cycle.size())
+      {
+        break;
+      }
+      const std::size_t vertex = cycle[sharpest];
+      if (!CutReflexVertex(split, c, sharpest, largestAngle, resolvedAngle, snapDistance))
+      {
+        left.push_back(vertex);
+      }
     }
-    if (cycleOfSharpest == split.cycles.size())
-    {
-      return;
-    }
-    const std::size_t vertex = split.cycles[cycleOfSharpest][sharpest];
-    if (!CutReflexVertex(split, cycleOfSharpest, sharpest, largestAngle, resolvedAngle, snapDistance))
-    {
-      left[vertex] = true;
-    }
-    left.resize(split.points.size(), false);
   }
 }
 

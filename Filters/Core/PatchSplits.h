@@ -70,6 +70,7 @@ void SplitThinReflexVertices(PatchSplit& split, double largestAngle, double maxi
 /// face or to a point the face's boundary has, whichever eqn (5) ranks first among the
 /// straight cuts that stay inside the face and leave at most `resolvedAngle` on both sides
 /// (where none does, `largestAngle`; a point within `snapDistance` of the foot takes it).
+/// A face that visits a point twice is left as it is.
 void SplitReflexVertices(PatchSplit& split, double largestAngle, double resolvedAngle, double snapDistance);
 /// Makes the middle of every convex bend that turns by `minimumTurn` degrees or more a
 /// vertex (and of each half of a bend that turns by twice that, and so on): a fillet that

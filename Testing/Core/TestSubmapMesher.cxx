@@ -401,7 +401,8 @@ double LargestAngle(const std::vector<Point2>& points, const std::vector<std::si
 /// (2, 1) is nearer the bottom than the left side.
 struct LFace
 {
-  std::vector<Point2> points{ { 0.0, 0.0 }, { 4.0, 0.0 }, { 4.0, 1.0 }, { 2.0, 1.0 }, { 2.0, 4.0 }, { 0.0, 4.0 } };
+  std::vector<Point2> points{ { 0.0, 0.0 }, { 4.0, 0.0 }, { 4.0, 1.0 }, { 2.0, 1.0 }, { 2.0, 4.0 },
+    { 0.0, 4.0 } };
   std::vector<bool> vertices = std::vector<bool>(6, true);
   std::vector<std::size_t> cycle{ 0, 1, 2, 3, 4, 5 };
 };
@@ -452,6 +453,18 @@ TEST(SplitReflexVertices, APointNearTheFootTakesTheCutAndAFootOnASharedSegmentIs
   ASSERT_EQ(shared.cycles.size(), 3u);
   ASSERT_EQ(shared.points.size(), 9u);
   EXPECT_EQ(shared.cycles[1], (std::vector<std::size_t>{ 6, 7, 1, 8, 0 }));
+}
+
+TEST(SplitReflexVertices, AFaceWalkingABridgeBothWaysIsLeftForTheMesherToRefuse)
+{
+  // A square around a square hole, joined by a bridge from corner to corner: the hole's
+  // corners are of 270 degrees, but the face is no simple polygon.
+  const std::vector<Point2> points{ { 0, 0 }, { 4, 0 }, { 4, 4 }, { 0, 4 }, { 1, 1 }, { 1, 3 }, { 3, 3 },
+    { 3, 1 } };
+  ags::PatchSplit split{ points, std::vector<bool>(8, true), { { 0, 1, 2, 3, 0, 4, 5, 6, 7, 4 } }, { 0 } };
+  ags::SplitReflexVertices(split, 230.0, 185.0, 0.3);
+  EXPECT_EQ(split.cycles.size(), 1u);
+  EXPECT_EQ(split.points.size(), 8u);
 }
 
 TEST(MeshSubmap, AConcaveFaceGivenAsOneVirtualFaceHasNoFlatOrInvertedQuad)

@@ -65,8 +65,8 @@ void SplitRightTriangles(PatchSplit& split, double cornerAngle, double rightTole
 /// all convex.
 void SplitThinReflexVertices(PatchSplit& split, double largestAngle, double maximumWidth);
 /// Splits faces at their reflex vertices past `largestAngle` degrees (a partition the user
-/// drew, the fuzzer's chords), which no map or primitive meshes without folding: each, the
-/// sharpest first, is cut by the paper's notch projection, to its foot on a segment of its
+/// drew, the fuzzer's chords), which no map or primitive meshes without folding: each (a
+/// face's sharpest first) is cut by the paper's notch projection, to its foot on a segment of its
 /// face or to a point the face's boundary has, whichever eqn (5) ranks first among the
 /// straight cuts that stay inside the face and leave at most `resolvedAngle` on both sides
 /// (where none does, `largestAngle`; a point within `snapDistance` of the foot takes it).

@@ -41,8 +41,8 @@ set_tests_properties(Core.FuzzSeeds PROPERTIES FIXTURES_SETUP fuzz_seeds)
 # over a large tangled patch take 8 s there); the corpus it grows stays in the build folder
 # for the next run, a crashing input beside it. Inverted quads go unreported here until
 # stage 4 stops making them (docs/ROBUSTNESS.md, bug 1: since virtual faces are cut at their
-# reflex vertices, 300 s of scripts/fuzz.sh -a find one input, not 28 in 150 s on two
-# workers, but without the skip this run finds a needle triangle within 10 s,
+# reflex vertices, 300 s of scripts/fuzz.sh -a find one or two inputs, not 28 in 150 s on
+# two workers, but without the skip this run finds a needle triangle within 10 s,
 # Known/thin_needle_triangle_inverted_quad).
 set(regressions "${CMAKE_CURRENT_SOURCE_DIR}/Regressions")
 add_test(NAME Core.Fuzz

@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "PatchSplits.h"
 
+#include "NotchDiagram.h"
 #include "SegmentGrid.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numeric>
 #include <optional>
 
 namespace ags
@@ -232,21 +234,67 @@ void InsertBetween(PatchSplit& split, std::size_t a, std::size_t b, std::size_t 
   }
 }
 
-/// Whether the segment from point p to point q of the cycle meets a segment of it that
-/// has neither end (crosses or touches the boundary elsewhere).
-bool MeetsCycle(const PatchSplit& split, const std::vector<std::size_t>& cycle, std::size_t p, std::size_t q)
+/// Whether `line` meets (crosses or touches, exactly) a segment of the cycle that `skip`
+/// does not pass over: skip(a, b) for the segment from point a to point b.
+template <class Skip>
+bool LineMeetsCycle(const PatchSplit& split, const std::vector<std::size_t>& cycle, Segment2 line, Skip skip)
 {
-  const Segment2 line{ split.points[p], split.points[q] };
   for (std::size_t k = 0; k < cycle.size(); ++k)
   {
     const std::size_t a = cycle[k];
     const std::size_t b = cycle[(k + 1) % cycle.size()];
-    if (a != p && a != q && b != p && b != q && SegmentsMeet(line, { split.points[a], split.points[b] }))
+    if (!skip(a, b) && SegmentsMeet(line, { split.points[a], split.points[b] }))
     {
       return true;
     }
   }
   return false;
+}
+
+/// Whether the segment from point p to point q of the cycle meets a segment of it that
+/// has neither end (crosses or touches the boundary elsewhere).
+bool MeetsCycle(const PatchSplit& split, const std::vector<std::size_t>& cycle, std::size_t p, std::size_t q)
+{
+  return LineMeetsCycle(split, cycle, { split.points[p], split.points[q] },
+    [&](std::size_t a, std::size_t b) { return a == p || a == q || b == p || b == q; });
+}
+
+/// Cuts cycle c in two along the straight line between its points `vertex` and `target`:
+/// the part from `vertex` on to `target` in its place, the other added. Returns false where
+/// the two are not both in it or are neighbours in it.
+bool SplitCycleAt(PatchSplit& split, std::size_t c, std::size_t vertex, std::size_t target)
+{
+  const std::vector<std::size_t>& cut = split.cycles[c];
+  const std::size_t m = cut.size();
+  const std::size_t i = static_cast<std::size_t>(std::find(cut.begin(), cut.end(), vertex) - cut.begin());
+  const std::size_t j = static_cast<std::size_t>(std::find(cut.begin(), cut.end(), target) - cut.begin());
+  if (i == m || j == m || (i + 1) % m == j || (j + 1) % m == i)
+  {
+    return false;
+  }
+  std::vector<std::size_t> first;
+  std::vector<std::size_t> second;
+  for (std::size_t k = i;; k = (k + 1) % m)
+  {
+    first.push_back(cut[k]);
+    if (k == j)
+    {
+      break;
+    }
+  }
+  for (std::size_t k = j;; k = (k + 1) % m)
+  {
+    second.push_back(cut[k]);
+    if (k == i)
+    {
+      break;
+    }
+  }
+  const std::size_t origin = split.origin[c];
+  split.cycles[c] = std::move(first);
+  split.cycles.push_back(std::move(second));
+  split.origin.push_back(origin);
+  return true;
 }
 
 /// Whether a cut may end on a segment between its face and another: the other face then
@@ -339,38 +387,8 @@ bool Cut(PatchSplit& split, std::size_t vertex, Point2 direction, double snapDis
       InsertBetween(split, a, b, target);
     }
     split.vertexHint[target] = true;
-    // Cut this cycle (it may have grown by the insertion) at the vertex and the target.
-    std::vector<std::size_t>& cut = split.cycles[c];
-    const std::size_t m = cut.size();
-    const std::size_t i = static_cast<std::size_t>(std::find(cut.begin(), cut.end(), vertex) - cut.begin());
-    const std::size_t j = static_cast<std::size_t>(std::find(cut.begin(), cut.end(), target) - cut.begin());
-    if (j == m || (i + 1) % m == j || (j + 1) % m == i)
-    {
-      return false; // the ray ran along a segment at the vertex
-    }
-    std::vector<std::size_t> first;
-    std::vector<std::size_t> second;
-    for (std::size_t k = i;; k = (k + 1) % m)
-    {
-      first.push_back(cut[k]);
-      if (k == j)
-      {
-        break;
-      }
-    }
-    for (std::size_t k = j;; k = (k + 1) % m)
-    {
-      second.push_back(cut[k]);
-      if (k == i)
-      {
-        break;
-      }
-    }
-    const std::size_t origin = split.origin[c];
-    split.cycles[c] = std::move(first);
-    split.cycles.push_back(std::move(second));
-    split.origin.push_back(origin);
-    return true;
+    // (the ray may have run along a segment at the vertex)
+    return SplitCycleAt(split, c, vertex, target);
   }
   return false;
 }
@@ -571,6 +589,155 @@ bool SplitRightTriangle(PatchSplit& split, std::size_t c, double cornerAngle, do
     cut = Cut(split, from, foot - start, snapDistance) || cut;
   }
   return cut;
+}
+
+/// The end of a cut from a reflex vertex: a point of its cycle, or the vertex's foot on a
+/// segment of it (from `point` to `segmentEnd`), with eqn (5)'s factor.
+struct ReflexCutEnd
+{
+  std::size_t point;
+  bool foot;
+  std::size_t segmentEnd;
+  Point2 where;
+  double factor;
+};
+
+/// The ends of straight cuts from the reflex vertex at position i of cycle c that leave it
+/// at most `largestAngle` degrees on both sides, into the face at both ends: its feet on the
+/// cycle's segments (the paper's notch projections) and the cycle's points, in cycle order.
+/// Whether the face sees them (SeesCutEnd) is left to the caller.
+std::vector<ReflexCutEnd> ReflexCutEnds(
+  const PatchSplit& split, std::size_t c, std::size_t i, double largestAngle)
+{
+  const std::vector<std::size_t>& cycle = split.cycles[c];
+  const std::size_t n = cycle.size();
+  const Point2 v = split.points[cycle[i]];
+  const Point2 next = split.points[cycle[(i + 1) % n]] - v;
+  const Point2 previous = split.points[cycle[(i + n - 1) % n]] - v;
+  const double angle = CounterClockwiseAngle(next, previous);
+  auto resolves = [&](Point2 d) {
+    const double turn = CounterClockwiseAngle(next, d);
+    return Length(d) > 0.0 && turn >= angle - largestAngle && turn <= largestAngle;
+  };
+  Point2 low = v;
+  Point2 high = v;
+  for (std::size_t p : cycle)
+  {
+    low = { std::min(low.x, split.points[p].x), std::min(low.y, split.points[p].y) };
+    high = { std::max(high.x, split.points[p].x), std::max(high.y, split.points[p].y) };
+  }
+  const double characteristicLength = Length(high - low);
+  auto factor = [&](Point2 end, Point2 endEdge, Point2 otherEndEdge) {
+    const NotchDiagramOptions weights;
+    return SplitLineFactor(v, end, { next, previous }, { endEdge, otherEndEdge }, weights.angleWeight,
+      weights.lengthWeight, characteristicLength);
+  };
+  std::vector<ReflexCutEnd> ends;
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    if (k == i || (k + 1) % n == i)
+    {
+      continue; // the starts of the vertex's own segments: itself and the point before it
+    }
+    const std::size_t a = cycle[k];
+    const std::size_t b = cycle[(k + 1) % n];
+    const Point2 here = split.points[a];
+    const Point2 after = split.points[b] - here;
+    const Point2 before = split.points[cycle[(k + n - 1) % n]] - here;
+    // A line to the point arrives from inside the face there (it may not pass through the
+    // point's outside onto a segment at it, which MeetsCycle passes over).
+    if ((i + 1) % n != k && resolves(here - v) && IntoFace(split, cycle, k, v - here))
+    {
+      ends.push_back({ a, false, a, here, factor(here, after, before) });
+    }
+    const double t = Dot(v - here, after) / Dot(after, after);
+    const Point2 foot = here + t * after;
+    // Strictly inside the segment (its ends are points above), on its inner side.
+    if (t > 1e-9 && t < 1.0 - 1e-9 && Cross(after, v - here) > 0.0 && resolves(foot - v))
+    {
+      ends.push_back({ a, true, b, foot, factor(foot, after, -1.0 * after) });
+    }
+  }
+  return ends;
+}
+
+/// Whether the cut from point `vertex` of cycle c to `end` stays inside the face: it meets
+/// no segment of the cycle but those at its ends (exactly).
+bool SeesCutEnd(const PatchSplit& split, std::size_t c, std::size_t vertex, const ReflexCutEnd& end)
+{
+  const std::vector<std::size_t>& cycle = split.cycles[c];
+  if (!end.foot)
+  {
+    return !MeetsCycle(split, cycle, vertex, end.point);
+  }
+  const Segment2 line{ split.points[vertex], end.where };
+  return !LineMeetsCycle(split, cycle, line, [&](std::size_t p, std::size_t q) {
+    return p == vertex || q == vertex || (p == end.point && q == end.segmentEnd);
+  });
+}
+
+/// Cuts cycle c at its reflex vertex at position i (SplitReflexVertices); returns whether
+/// it was cut.
+bool CutReflexVertex(PatchSplit& split, std::size_t c, std::size_t i, double largestAngle,
+  double resolvedAngle, double snapDistance)
+{
+  const std::size_t vertex = split.cycles[c][i];
+  // Convex parts within resolvedAngle where a cut leaves them, else within largestAngle:
+  // the first end the face sees by eqn (5) (ties in cycle order). Visibility costs a pass
+  // over the cycle, so it is tested in that order, not for every end.
+  std::vector<ReflexCutEnd> ends;
+  std::optional<ReflexCutEnd> best;
+  for (const double within : { resolvedAngle, largestAngle })
+  {
+    ends = ReflexCutEnds(split, c, i, within);
+    std::vector<std::size_t> ranked(ends.size());
+    std::iota(ranked.begin(), ranked.end(), std::size_t{ 0 });
+    std::stable_sort(ranked.begin(), ranked.end(),
+      [&](std::size_t x, std::size_t y) { return ends[x].factor < ends[y].factor; });
+    const auto seen = std::find_if(
+      ranked.begin(), ranked.end(), [&](std::size_t e) { return SeesCutEnd(split, c, vertex, ends[e]); });
+    if (seen != ranked.end())
+    {
+      best = ends[*seen];
+      break;
+    }
+  }
+  if (!best)
+  {
+    // Nothing seen in the sector that resolves it: its middle, to whatever it meets.
+    const std::vector<std::size_t>& cycle = split.cycles[c];
+    const std::size_t n = cycle.size();
+    const Point2 v = split.points[vertex];
+    const Point2 next = split.points[cycle[(i + 1) % n]] - v;
+    const double angle = CounterClockwiseAngle(next, split.points[cycle[(i + n - 1) % n]] - v);
+    return Cut(split, vertex, Rotated(next, 0.5 * angle * Pi / 180.0), snapDistance);
+  }
+  // A point near the foot that the face sees takes the cut (no sliver beside it), the
+  // nearest first.
+  if (best->foot)
+  {
+    const Point2 foot = best->where;
+    double nearest = snapDistance;
+    for (const ReflexCutEnd& end : ends)
+    {
+      const double distance = Length(end.where - foot);
+      if (!end.foot && distance <= nearest && SeesCutEnd(split, c, vertex, end))
+      {
+        nearest = distance;
+        best = end;
+      }
+    }
+  }
+  std::size_t target = best->point;
+  if (best->foot)
+  {
+    target = split.points.size();
+    split.points.push_back(best->where);
+    split.vertexHint.push_back(true);
+    InsertBetween(split, best->point, best->segmentEnd, target);
+  }
+  split.vertexHint[target] = true;
+  return SplitCycleAt(split, c, vertex, target);
 }
 
 } // namespace
@@ -841,6 +1008,49 @@ void SplitThinReflexVertices(PatchSplit& split, double largestAngle, double maxi
   {
     // Snapped within a third of the width, the cut tilts by less than 18 degrees.
     Cut(split, across.vertex, across.direction, 0.3 * across.width);
+  }
+}
+
+void SplitReflexVertices(PatchSplit& split, double largestAngle, double resolvedAngle, double snapDistance)
+{
+  // Each cycle's sharpest reflex vertex first, until none is left past largestAngle (each
+  // cut leaves its vertex within it and its far end convex); the part cut off comes last,
+  // to be looked at in its turn. A cycle that visits a point twice (a bridge walked both
+  // ways) is no simple polygon: it is left for the mesher to refuse.
+  for (std::size_t c = 0; c < split.cycles.size(); ++c)
+  {
+    std::vector<std::size_t> sorted = split.cycles[c];
+    std::sort(sorted.begin(), sorted.end());
+    if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+    {
+      continue;
+    }
+    std::vector<std::size_t> left; // its vertices that no cut resolves
+    for (;;)
+    {
+      const std::vector<std::size_t>& cycle = split.cycles[c];
+      std::size_t sharpest = cycle.size();
+      double sharpestAngle = largestAngle;
+      for (std::size_t i = 0; i < cycle.size(); ++i)
+      {
+        const double angle = InteriorAngle(split.points, cycle, i);
+        if (split.vertexHint[cycle[i]] && angle > sharpestAngle &&
+          std::find(left.begin(), left.end(), cycle[i]) == left.end())
+        {
+          sharpest = i;
+          sharpestAngle = angle;
+        }
+      }
+      if (sharpest == cycle.size())
+      {
+        break;
+      }
+      const std::size_t vertex = cycle[sharpest];
+      if (!CutReflexVertex(split, c, sharpest, largestAngle, resolvedAngle, snapDistance))
+      {
+        left.push_back(vertex);
+      }
+    }
   }
 }
 

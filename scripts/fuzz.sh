@@ -10,8 +10,9 @@
 #   -j JOBS     fork-mode workers (default: the number of cores)
 #   -o DIR      the run's folder (default BUILD_DIR/Testing/Fuzz/long): DIR/corpus grows from
 #               run to run, DIR/crashes receives the crash-*, timeout-* and oom-* inputs
-#   -a          check every invariant: inverted and flat quads too, which stage 4 still makes
-#               on some valid faces and which Core.Fuzz leaves unreported (bug 1)
+#   -a          check every invariant: no inverted or flat quad at all, where Core.Fuzz
+#               asks only that the mesh count them (stage 4 still folds some faces with
+#               vertices of 190-230 degrees, bug 1)
 #   BUILD_DIR   the build with the fuzz target (default build; bash scripts/build.sh makes it)
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -42,7 +43,7 @@ if [ ! -d "$seeds" ]; then
 fi
 mkdir -p "$out/corpus" "$out/crashes"
 if [ "$every_invariant" = 0 ]; then
-  export AGS_FUZZ_SKIP_INVERTED_QUADS=1
+  export AGS_FUZZ_COUNT_INVERSIONS=1
 fi
 ls "$out/crashes" | sort > "$out/crashes_before.txt"
 # Each input within 30 s and 2 GB, as in Core.Fuzz; new inputs go to the first folder. The

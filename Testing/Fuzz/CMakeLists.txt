@@ -39,17 +39,15 @@ set_tests_properties(Core.FuzzSeeds PROPERTIES FIXTURES_SETUP fuzz_seeds)
 # 60 s of fuzzing from the seeds and the regressions with a fixed seed, each input within
 # 30 s (the fuzzing build runs some 5 times slower than the plugin's: the smoother's sweeps
 # over a large tangled patch take 8 s there); the corpus it grows stays in the build folder
-# for the next run, a crashing input beside it. Inverted quads go unreported here until
-# stage 4 stops making them (docs/ROBUSTNESS.md, bug 1: since virtual faces are cut at their
-# reflex vertices, 300 s of scripts/fuzz.sh -a find one or two inputs, not 28 in 150 s on
-# two workers, but without the skip this run finds a needle triangle within 10 s,
-# Known/thin_needle_triangle_inverted_quad).
+# for the next run, a crashing input beside it. Inverted quads need only be counted by the
+# mesh, never fewer than there are, until stage 4 stops making them on faces with vertices
+# of 190-230 degrees (docs/ROBUSTNESS.md, bug 1, Known/).
 set(regressions "${CMAKE_CURRENT_SOURCE_DIR}/Regressions")
 add_test(NAME Core.Fuzz
   COMMAND "${fuzz_build}/FuzzCore" -max_total_time=60 -seed=1 -timeout=30 -rss_limit_mb=2048
           "-artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/" "${corpus}" "${seeds}" "${regressions}")
 set_tests_properties(Core.Fuzz PROPERTIES FIXTURES_REQUIRED fuzz_seeds TIMEOUT 300
-  ENVIRONMENT "AGS_FUZZ_SKIP_INVERTED_QUADS=1")
+  ENVIRONMENT "AGS_FUZZ_COUNT_INVERSIONS=1")
 # Every input that once crashed or broke an invariant, run once with every invariant checked.
 add_test(NAME Core.FuzzRegressions COMMAND "${fuzz_build}/FuzzCore" -runs=0 "${regressions}")
 set_tests_properties(Core.FuzzRegressions PROPERTIES TIMEOUT 120)

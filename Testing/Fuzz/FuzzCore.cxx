@@ -11,7 +11,9 @@
 // - the virtual faces tile the face (CheckPartition, CGAL's exact predicates);
 // - the mesh: finite nodes; conforming (no edge in more than two quads, none walked the same
 //   way by two, the edges of one quad walking each loop of the face exactly once with their
-//   ends on it); no inverted quad (every corner's scaled Jacobian > 0); every vertex of the
+//   ends on it); no inverted quad (every corner's scaled Jacobian > 0; with
+//   AGS_FUZZ_COUNT_INVERSIONS, each such quad counted by the mesh, never fewer); every
+//   vertex of the
 //   loops a node; the quads' areas summing to the face's (up to what the chords between
 //   boundary nodes cut off the loops, bounded by the perimeter times the loop points' largest
 //   distance from the mesh's boundary).
@@ -37,6 +39,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <map>
+#include <numeric>
 #include <set>
 #include <utility>
 #include <vector>
@@ -62,10 +65,11 @@ private:
   std::size_t At = 0;
 };
 
-/// With AGS_FUZZ_SKIP_INVERTED_QUADS set, inverted and flat quads go unreported: stage 4
-/// makes them on some valid faces (docs/ROBUSTNESS.md, Testing/Fuzz/Known/), and CI's bounded
-/// run looks for the other failures until that is fixed.
-const bool SkipInvertedQuads = std::getenv("AGS_FUZZ_SKIP_INVERTED_QUADS") != nullptr;
+/// With AGS_FUZZ_COUNT_INVERSIONS set, inverted and flat quads need only be counted by the
+/// mesh (its InvertedQuadCount and warning: never fewer than there are). Stage 4 still folds
+/// some faces with vertices of 190-230 degrees, which no stage cuts (docs/ROBUSTNESS.md,
+/// Testing/Fuzz/Known/), and CI's bounded run looks for the other failures until that is fixed.
+const bool CountInversions = std::getenv("AGS_FUZZ_COUNT_INVERSIONS") != nullptr;
 
 /// With AGS_FUZZ_PRINT_INPUT set, each input is printed as the face it decodes to, for
 /// turning a crash into a core test (docs/ROBUSTNESS.md).
@@ -196,8 +200,10 @@ void CheckMesh(const std::vector<ags::Point2>& points, const std::vector<std::ve
   std::map<std::pair<std::size_t, std::size_t>, int> uses; // (low, high) -> +1 per use low to high, -1 high to low
   std::map<std::pair<std::size_t, std::size_t>, int> counts;
   double quadArea = 0.0;
+  std::size_t inverted = 0;
   for (const ags::Quad& quad : mesh.quads)
   {
+    bool flatOrInverted = false;
     for (std::size_t k = 0; k < 4; ++k)
     {
       const ags::Point2 p = mesh.nodes[quad[k]];
@@ -207,15 +213,21 @@ void CheckMesh(const std::vector<ags::Point2>& points, const std::vector<std::ve
       {
         Broken("a mesh node is not finite");
       }
-      if (!(ags::Cross(next - p, previous - p) > 0.0) && !SkipInvertedQuads)
-      {
-        Broken("a quad is inverted or flat (a corner's scaled Jacobian <= 0)");
-      }
+      flatOrInverted = flatOrInverted || !(ags::Cross(next - p, previous - p) > 0.0);
       quadArea += 0.5 * ags::Cross(p, next);
       const auto key = std::minmax(quad[k], quad[(k + 1) % 4]);
       uses[key] += quad[k] < quad[(k + 1) % 4] ? 1 : -1;
       ++counts[key];
     }
+    inverted += flatOrInverted ? 1 : 0;
+  }
+  if (inverted > 0 && !CountInversions)
+  {
+    Broken("a quad is inverted or flat (a corner's scaled Jacobian <= 0)");
+  }
+  if (inverted > std::accumulate(mesh.faceInvertedQuads.begin(), mesh.faceInvertedQuads.end(), std::size_t{ 0 }))
+  {
+    Broken("the mesh counts fewer inverted or flat quads than it has");
   }
   std::vector<double> walked(loops.size(), 0.0);
   std::vector<std::pair<ags::Point2, ags::Point2>> boundary;

@@ -3,10 +3,51 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <utility>
 
 namespace ags
 {
+namespace
+{
+
+/// The far ends of the split lines on one loop, grouped by node: node i's are
+/// ends[first[i] .. first[i + 1]), in order of t, each with its point id.
+struct FarEnds
+{
+  using Ends = std::vector<std::pair<double, std::size_t>>;
+  std::vector<std::size_t> first;
+  Ends ends;
+
+  /// The first end past those at the same place as `end`, or `last`.
+  static Ends::iterator NextPlace(Ends::iterator end, Ends::iterator last)
+  {
+    const double t = end->first;
+    while (end != last && end->first == t)
+    {
+      ++end;
+    }
+    return end;
+  }
+
+  /// The point id of the first end at or after (node, t) along the loop.
+  std::size_t IdAtOrAfter(std::size_t node, double t) const
+  {
+    for (std::size_t i = node; i + 1 < this->first.size(); ++i)
+    {
+      for (std::size_t k = this->first[i]; k < this->first[i + 1]; ++k)
+      {
+        if (i > node || this->ends[k].first >= t)
+        {
+          return this->ends[k].second;
+        }
+      }
+    }
+    return 0; // none: every line's end is among them
+  }
+};
+
+} // namespace
 
 std::vector<Point2> DiagramGraph::Positions() const
 {
@@ -65,50 +106,84 @@ DiagramGraph BuildDiagramGraph(const NotchDiagram& diagram, double elementSize)
     bridgeEnd[bridge.from.loop][bridge.from.node] = true;
     bridgeEnd[bridge.to.loop][bridge.to.node] = true;
   }
-  // The split lines' far ends on the loops, by loop in loop order (node, then t), each
-  // with its point id once it has one.
-  using Place = std::pair<std::size_t, double>;
-  std::vector<std::vector<std::pair<Place, std::size_t>>> placeIds(face.loops.size());
+  // The split lines' far ends on the loops, by loop and node (a counting sort, in linear
+  // time, and found again by node rather than by a binary search: 445,000 of them on the
+  // 10^6 skyline), each node's by t, with its point id once it has one; ends at the same
+  // place share one.
+  std::vector<FarEnds> farEndsOf(face.loops.size());
+  for (std::size_t l = 0; l < face.loops.size(); ++l)
+  {
+    farEndsOf[l].first.assign(face.loops[l].nodes.size() + 1, 0);
+  }
   for (const SplitLine& line : diagram.splitLines)
   {
     if (line.endsOnLine == SplitLine::NoLine)
     {
-      placeIds[line.to.loop].push_back({ { line.to.node, line.to.t }, 0 });
+      ++farEndsOf[line.to.loop].first[line.to.node + 1];
     }
   }
-  for (auto& places : placeIds)
+  for (FarEnds& ends : farEndsOf)
   {
-    std::sort(places.begin(), places.end());
-    places.erase(std::unique(places.begin(), places.end(),
-                   [](const auto& a, const auto& b) { return a.first == b.first; }),
-      places.end());
+    std::partial_sum(ends.first.begin(), ends.first.end(), ends.first.begin());
+    ends.ends.resize(ends.first.back());
+  }
+  {
+    std::vector<std::vector<std::size_t>> filled(face.loops.size());
+    for (std::size_t l = 0; l < face.loops.size(); ++l)
+    {
+      filled[l].assign(farEndsOf[l].first.begin(), farEndsOf[l].first.end() - 1);
+    }
+    for (const SplitLine& line : diagram.splitLines)
+    {
+      if (line.endsOnLine == SplitLine::NoLine)
+      {
+        farEndsOf[line.to.loop].ends[filled[line.to.loop][line.to.node]++] = { line.to.t, 0 };
+      }
+    }
+  }
+  for (FarEnds& ends : farEndsOf)
+  {
+    for (std::size_t i = 0; i + 1 < ends.first.size(); ++i)
+    {
+      std::sort(ends.ends.begin() + static_cast<std::ptrdiff_t>(ends.first[i]),
+        ends.ends.begin() + static_cast<std::ptrdiff_t>(ends.first[i + 1]));
+    }
   }
   graph.loops.resize(face.loops.size());
   graph.nodePoints.resize(face.loops.size());
   for (std::size_t l = 0; l < face.loops.size(); ++l)
   {
     const std::vector<BoundaryNode>& nodes = face.loops[l].nodes;
-    auto place = placeIds[l].begin();
+    FarEnds& ends = farEndsOf[l];
+    graph.nodePoints[l].reserve(nodes.size());
+    graph.loops[l].reserve(nodes.size() + ends.ends.size());
     for (std::size_t i = 0; i < nodes.size(); ++i)
     {
       const BoundaryNode& node = nodes[i];
       VertexKind kind = bridgeEnd[l][i] ? VertexKind::Bridge : node.kind;
-      if (place != placeIds[l].end() && place->first == Place{ i, 0.0 })
+      auto end = ends.ends.begin() + static_cast<std::ptrdiff_t>(ends.first[i]);
+      const auto last = ends.ends.begin() + static_cast<std::ptrdiff_t>(ends.first[i + 1]);
+      if (end != last && end->first == 0.0)
       {
         if (kind == VertexKind::Boundary)
         {
           kind = VertexKind::Pair;
         }
-        ++place;
+        end = FarEnds::NextPlace(end, last);
       }
       graph.nodePoints[l].push_back(add(node.position, kind, node.interiorAngle, { l, i, 0.0 }));
       graph.loops[l].push_back(graph.nodePoints[l].back());
       const Point2 next = nodes[(i + 1) % nodes.size()].position;
-      for (; place != placeIds[l].end() && place->first.first == i; ++place)
+      for (; end != last; end = FarEnds::NextPlace(end, last))
       {
-        const double t = place->first.second;
-        place->second = add(node.position + t * (next - node.position), VertexKind::Pair, 180.0, { l, i, t });
-        graph.loops[l].push_back(place->second);
+        const double t = end->first;
+        const std::size_t id =
+          add(node.position + t * (next - node.position), VertexKind::Pair, 180.0, { l, i, t });
+        for (auto same = end; same != last && same->first == t; ++same)
+        {
+          same->second = id;
+        }
+        graph.loops[l].push_back(id);
       }
     }
   }
@@ -117,10 +192,7 @@ DiagramGraph BuildDiagramGraph(const NotchDiagram& diagram, double elementSize)
     {
       return graph.nodePoints[p.loop][p.node];
     }
-    const auto& places = placeIds[p.loop];
-    const Place key{ p.node, p.t };
-    return std::lower_bound(places.begin(), places.end(), key,
-      [](const auto& entry, const Place& k) { return entry.first < k; })->second;
+    return farEndsOf[p.loop].IdAtOrAfter(p.node, p.t);
   };
 
   // Dent lines may end on an earlier line: an interior vertex on it, shared by the lines
@@ -149,10 +221,13 @@ DiagramGraph BuildDiagramGraph(const NotchDiagram& diagram, double elementSize)
       onHit.emplace_back(along, farEnds.back());
     }
   }
+  graph.splitLines.reserve(diagram.splitLines.size());
   for (std::size_t k = 0; k < diagram.splitLines.size(); ++k)
   {
     std::sort(interior[k].begin(), interior[k].end());
-    std::vector<std::size_t> line{ idOf(diagram.splitLines[k].from) };
+    std::vector<std::size_t> line;
+    line.reserve(interior[k].size() + 2); // one allocation (a vector of one grew on the next)
+    line.push_back(idOf(diagram.splitLines[k].from));
     for (const auto& onLine : interior[k])
     {
       line.push_back(onLine.second);

@@ -153,11 +153,9 @@ void RecordAttributes(vtkPolyData* input, Association where, const char* prefix,
   vtkDataSetAttributes* attributes =
     points ? static_cast<vtkDataSetAttributes*>(input->GetPointData()) : input->GetCellData();
   std::map<std::string, std::vector<std::string>> skippedFor; // names, by why
+  // A run per loop point, made for the first array recorded: most inputs have none, and a
+  // 10^6-vertex face's runs took a tenth of stage 1.
   std::vector<TupleRun> runs;
-  for (std::size_t i = 0; i < sourceIds.size(); ++i)
-  {
-    runs.push_back({ static_cast<vtkIdType>(i), 1, sourceIds[i] });
-  }
   for (int a = 0; a < attributes->GetNumberOfArrays(); ++a)
   {
     vtkAbstractArray* array = attributes->GetAbstractArray(a);
@@ -174,6 +172,14 @@ void RecordAttributes(vtkPolyData* input, Association where, const char* prefix,
     {
       skippedFor[reason].push_back(name.empty() ? "#" + std::to_string(a) : name);
       continue;
+    }
+    if (runs.empty())
+    {
+      runs.reserve(sourceIds.size());
+      for (std::size_t i = 0; i < sourceIds.size(); ++i)
+      {
+        runs.push_back({ static_cast<vtkIdType>(i), 1, sourceIds[i] });
+      }
     }
     vtkDataArray* values = SizedArray(input, where, name.c_str());
     vtkSmartPointer<vtkDataArray> record =

@@ -36,7 +36,8 @@ DiagramBuilder::DiagramBuilder(const MarkedFace& face, const NotchDiagramOptions
   : Options(options)
   , Progress(progress)
   , PlaceName(PlacesOf(face.frame))
-  , Edges(face, frozenLoops, frozenEdges, [&progress](double) { ReportProgress(progress, 0.02); })
+  , Edges(face, frozenLoops, frozenEdges, [&progress](double) { ReportProgress(progress, 0.02); },
+      options.threads)
   , MaxResolvedAngle(180.0 + options.splitAngleTolerance)
   , MinEndDistance(options.minEdgeEndDistance < 0 ? options.elementSize : options.minEdgeEndDistance)
   , Tree(this->Edges.AllSegments(), [this](std::size_t s) { return this->ReachOfSegment(s); },

@@ -2,14 +2,20 @@
 #include "FaceBoundary.h"
 
 #include "Faces.h"
+#include "Threads.h"
 
 #include <algorithm>
 
 namespace ags
 {
+namespace
+{
+/// Nodes each thread takes at least, so that a small face is measured on one.
+constexpr std::size_t NodesPerThread = 1 << 14;
+} // namespace
 
 FaceBoundary::FaceBoundary(const MarkedFace& face, const std::vector<bool>& frozenLoops,
-  const std::vector<FrozenEdge>& frozenEdges, const Checkpoint& checkpoint)
+  const std::vector<FrozenEdge>& frozenEdges, const Checkpoint& checkpoint, unsigned threads)
   : Face(face)
 {
   // Each step takes up to 0.1 s at 10^6 nodes.
@@ -25,22 +31,22 @@ FaceBoundary::FaceBoundary(const MarkedFace& face, const std::vector<bool>& froz
     nodeCount += loop.nodes.size();
   }
   // Sized once: growing would copy, and fresh pages are costly (page faults).
-  this->Loop.reserve(nodeCount);
-  this->Edge.reserve(nodeCount);
-  this->Along.reserve(nodeCount);
-  this->SegmentLength.reserve(nodeCount);
-  this->Angle.reserve(nodeCount);
+  this->Loop.resize(nodeCount);
+  this->Edge.resize(nodeCount);
+  this->Along.resize(nodeCount);
+  this->SegmentList.resize(nodeCount);
+  this->SegmentLength.resize(nodeCount);
+  this->Angle.resize(nodeCount);
+  std::size_t first = 0; // the loop's first node
   for (std::size_t l = 0; l < face.loops.size(); ++l)
   {
     const std::vector<BoundaryNode>& nodes = face.loops[l].nodes;
-    this->LoopStart.push_back(this->Loop.size());
+    this->LoopStart.push_back(first);
     // Edges run between vertex nodes; a loop without any is one closed edge.
     const auto firstVertex = std::find_if(nodes.begin(), nodes.end(),
       [](const BoundaryNode& n) { return IsVertexKind(n.kind); });
     const std::size_t start =
       firstVertex == nodes.end() ? 0 : static_cast<std::size_t>(firstVertex - nodes.begin());
-    std::vector<std::size_t> edgeOf(nodes.size());
-    std::vector<double> along(nodes.size());
     std::size_t edge = 0;
     double arclength = 0.0;
     const std::size_t edgeBase = this->EdgeLength.size();
@@ -58,16 +64,17 @@ FaceBoundary::FaceBoundary(const MarkedFace& face, const std::vector<bool>& froz
       {
         edgeStartNode.push_back(i);
       }
-      edgeOf[i] = edgeBase + edge;
-      along[i] = arclength;
+      this->Loop[first + i] = l;
+      this->Edge[first + i] = edgeBase + edge;
+      this->Along[first + i] = arclength;
       arclength += Length(nodes[(i + 1) % nodes.size()].position - nodes[i].position);
     }
     this->EdgeLength.push_back(arclength);
     for (std::size_t e = edgeBase; e < this->EdgeLength.size(); ++e)
     {
       const std::size_t next = e + 1 < this->EdgeLength.size() ? e + 1 : edgeBase;
-      this->EdgeFirst.push_back(this->Loop.size() + edgeStartNode[e - edgeBase]);
-      this->EdgeLast.push_back(this->Loop.size() + edgeStartNode[next - edgeBase]);
+      this->EdgeFirst.push_back(first + edgeStartNode[e - edgeBase]);
+      this->EdgeLast.push_back(first + edgeStartNode[next - edgeBase]);
     }
     this->EdgeHasEnds.resize(this->EdgeLength.size(), firstVertex != nodes.end());
     this->EdgeFrozen.resize(this->EdgeLength.size(), l < frozenLoops.size() && frozenLoops[l]);
@@ -78,14 +85,9 @@ FaceBoundary::FaceBoundary(const MarkedFace& face, const std::vector<bool>& froz
         this->EdgeFrozen[edgeBase + frozen.edge] = true;
       }
     }
-    for (std::size_t i = 0; i < nodes.size(); ++i)
-    {
-      this->Loop.push_back(l);
-      this->Edge.push_back(edgeOf[i]);
-      this->Along.push_back(along[i]);
-    }
+    first += nodes.size();
   }
-  this->LoopStart.push_back(this->Loop.size());
+  this->LoopStart.push_back(first);
   check(0.3);
   std::vector<Point2> outer;
   outer.reserve(face.loops.front().nodes.size());
@@ -96,14 +98,17 @@ FaceBoundary::FaceBoundary(const MarkedFace& face, const std::vector<bool>& froz
   this->CharacteristicLength = ags::CharacteristicLengthOfLoop(outer);
   check(0.6);
 
-  this->SegmentList.reserve(this->Loop.size());
-  for (std::size_t g = 0; g < this->Loop.size(); ++g)
-  {
-    this->SegmentList.push_back({ this->Position(g), this->Position(this->Next(g)) });
-    this->SegmentLength.push_back(Length(this->SegmentList.back().b - this->SegmentList.back().a));
-    const auto edges = this->EdgesAt(g);
-    this->Angle.push_back(CounterClockwiseAngle(edges.second, edges.first));
-  }
+  // Each segment on its own, on the threads (an atan2 per node).
+  ForEachChunk(nodeCount, ThreadCount(threads, nodeCount, NodesPerThread),
+    [this](std::size_t, std::size_t from, std::size_t to) {
+      for (std::size_t g = from; g < to; ++g)
+      {
+        this->SegmentList[g] = { this->Position(g), this->Position(this->Next(g)) };
+        this->SegmentLength[g] = Length(this->SegmentList[g].b - this->SegmentList[g].a);
+        const auto edges = this->EdgesAt(g);
+        this->Angle[g] = CounterClockwiseAngle(edges.second, edges.first);
+      }
+    });
 }
 
 std::pair<std::size_t, double> FaceBoundary::Locate(std::size_t s, double along) const

@@ -42,9 +42,10 @@ class FaceBoundary
 {
 public:
   /// `frozenLoops[l]` freezes every edge of loop l; `frozenEdges` freezes single edges;
-  /// `checkpoint` (optional) is called between the steps of the build.
+  /// `checkpoint` (optional) is called between the steps of the build, which runs on up to
+  /// `threads` threads (0: one per core).
   FaceBoundary(const MarkedFace& face, const std::vector<bool>& frozenLoops,
-    const std::vector<FrozenEdge>& frozenEdges, const Checkpoint& checkpoint = {});
+    const std::vector<FrozenEdge>& frozenEdges, const Checkpoint& checkpoint = {}, unsigned threads = 1);
 
   std::size_t NodeCount() const { return this->Loop.size(); }
   /// The nodes of loop l are [first, second).

@@ -145,6 +145,9 @@ constexpr std::size_t NodesForPartCountThread = 1 << 14;
 /// Faces each thread takes at least in ReadFaces, so that a few faces are read on one.
 constexpr std::size_t FacesPerReadingThread = 64;
 
+/// Nodes each thread takes at least where ReadFaces reads one face's loop on several.
+constexpr std::size_t NodesPerReadingThread = 1 << 15;
+
 /// Reads the closed polylines of a stage-1 output back into faces, the faces' frames and
 /// orientations on up to `requestedThreads` threads (0: one per core).
 std::vector<InputFace> ReadFaces(vtkPolyData* input, const InputBoundary& boundary, unsigned requestedThreads)
@@ -234,27 +237,31 @@ std::vector<InputFace> ReadFaces(vtkPolyData* input, const InputBoundary& bounda
       // Sized once: a staircase's loop of 2 10^5 nodes grew each buffer through 18 copies.
       const auto nodeCount = static_cast<std::size_t>(size - 1);
       std::vector<ags::BoundaryNode>& nodes = face.face.loops[l].nodes;
-      nodes.reserve(nodeCount);
-      spacePoints[l].points.reserve(nodeCount);
-      face.parameters[l].reserve(boundary.parameters ? nodeCount : 0);
-      for (std::size_t i = 0; i < nodeCount; ++i)
-      {
-        const double kind = kinds->GetComponent(ids[i], 0);
-        if (!(kind >= 0 && kind <= 6))
+      nodes.resize(nodeCount);
+      spacePoints[l].points.resize(nodeCount);
+      face.parameters[l].resize(boundary.parameters ? nodeCount : 0);
+      // A large loop of a face read alone in chunks on the threads (the error reported is
+      // the first node's that has one, as on one thread).
+      const std::size_t nodeThreads =
+        threads > 1 ? 1 : ags::ThreadCount(requestedThreads, nodeCount, NodesPerReadingThread);
+      ags::ForEachChunk(nodeCount, nodeThreads, [&](std::size_t, std::size_t first, std::size_t last) {
+        for (std::size_t i = first; i < last; ++i)
         {
-          throw ags::InputError("point " + std::to_string(ids[i]) + " has VertexKind " +
-            agsvtk::Number(kind) + ", not one of 0..6");
+          const double kind = kinds->GetComponent(ids[i], 0);
+          if (!(kind >= 0 && kind <= 6))
+          {
+            throw ags::InputError("point " + std::to_string(ids[i]) + " has VertexKind " +
+              agsvtk::Number(kind) + ", not one of 0..6");
+          }
+          nodes[i].kind = static_cast<ags::VertexKind>(static_cast<int>(kind));
+          nodes[i].interiorAngle = angles->GetComponent(ids[i], 0);
+          spacePoints[l].points[i] = pointOf(ids[i]);
+          if (boundary.parameters)
+          {
+            face.parameters[l][i] = boundary.parameters->GetComponent(ids[i], 0);
+          }
         }
-        ags::BoundaryNode node;
-        node.kind = static_cast<ags::VertexKind>(static_cast<int>(kind));
-        node.interiorAngle = angles->GetComponent(ids[i], 0);
-        nodes.push_back(node);
-        spacePoints[l].points.push_back(pointOf(ids[i]));
-        if (boundary.parameters)
-        {
-          face.parameters[l].push_back(boundary.parameters->GetComponent(ids[i], 0));
-        }
-      }
+      });
     }
     std::size_t outer = 0;
     double outerArea = -1.0;

@@ -28,6 +28,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -163,9 +164,12 @@ struct InputBoundary
   }
 };
 
+/// Nodes each thread takes at least where one face's loop is recorded or written on several.
+constexpr std::size_t NodesPerWritingThread = 1 << 15;
+
 InputBoundary RecordInputBoundary(const std::vector<ags::InputLoop>& loops,
   const ags::ConcavityResult& result, vtkDataArray* targetSizes, vtkDataArray* frozenCounts,
-  std::size_t threads)
+  std::size_t threads, unsigned requestedThreads)
 {
   std::vector<const ags::MarkedLoop*> marked(loops.size(), nullptr);
   for (const ags::MarkedFace& face : result.faces)
@@ -198,26 +202,30 @@ InputBoundary RecordInputBoundary(const std::vector<ags::InputLoop>& loops,
     const std::size_t m = input.points.size();
     const auto first = static_cast<std::size_t>(boundary.offsets[l]);
     std::vector<ags::Vec3>& ordered = orderedOf[thread];
-    ordered.clear();
-    for (std::size_t k = 0; k < m; ++k)
-    {
-      // Point k, and segment k from it to point k + 1, in the loop's direction.
-      const std::size_t point =
-        loop.reversedInput ? (loop.firstInputPoint + m - k) % m : (loop.firstInputPoint + k) % m;
-      const std::size_t segment = loop.reversedInput ? (point + m - 1) % m : point;
-      const ags::Vec3& p = input.points[point];
-      ordered.push_back(p);
-      const std::size_t at = first + k;
-      boundary.points[3 * at] = p.x;
-      boundary.points[3 * at + 1] = p.y;
-      boundary.points[3 * at + 2] = p.z;
-      boundary.pointIds[at] = static_cast<vtkIdType>(input.pointIds[point]);
-      const long long cell = input.SegmentCell(segment);
-      boundary.edgeIds[at] = static_cast<vtkIdType>(cell);
-      boundary.targetSizes[at] = targetSizes ? targetSizes->GetComponent(cell, 0) : 0.0;
-      boundary.frozenCounts[at] =
-        frozenCounts ? static_cast<vtkIdType>(frozenCounts->GetComponent(cell, 0)) : 0;
-    }
+    ordered.resize(m);
+    // A large loop recorded alone in chunks on the threads.
+    const std::size_t chunks = threads > 1 ? 1 : ags::ThreadCount(requestedThreads, m, NodesPerWritingThread);
+    ags::ForEachChunk(m, chunks, [&](std::size_t, std::size_t from, std::size_t to) {
+      for (std::size_t k = from; k < to; ++k)
+      {
+        // Point k, and segment k from it to point k + 1, in the loop's direction.
+        const std::size_t point =
+          loop.reversedInput ? (loop.firstInputPoint + m - k) % m : (loop.firstInputPoint + k) % m;
+        const std::size_t segment = loop.reversedInput ? (point + m - 1) % m : point;
+        const ags::Vec3& p = input.points[point];
+        ordered[k] = p;
+        const std::size_t at = first + k;
+        boundary.points[3 * at] = p.x;
+        boundary.points[3 * at + 1] = p.y;
+        boundary.points[3 * at + 2] = p.z;
+        boundary.pointIds[at] = static_cast<vtkIdType>(input.pointIds[point]);
+        const long long cell = input.SegmentCell(segment);
+        boundary.edgeIds[at] = static_cast<vtkIdType>(cell);
+        boundary.targetSizes[at] = targetSizes ? targetSizes->GetComponent(cell, 0) : 0.0;
+        boundary.frozenCounts[at] =
+          frozenCounts ? static_cast<vtkIdType>(frozenCounts->GetComponent(cell, 0)) : 0;
+      }
+    });
     boundary.arclengths[l] = agsvtk::ClosedArclengths(ordered);
     boundary.lengths[l] = boundary.arclengths[l].back();
   }, [](std::size_t) {});
@@ -307,7 +315,8 @@ void vtkConcavityMarker::Mark(vtkPolyData* input, vtkPolyData* output)
   auto pointFaceId = agsvtk::NamedArray<vtkIdTypeArray>("FaceId", nodeCount);
   auto parameter = agsvtk::NamedArray<vtkDoubleArray>("BoundaryParameter", nodeCount);
   const std::size_t threads = ags::ThreadCount(options.threads, result.faces.size(), 1);
-  InputBoundary boundary = RecordInputBoundary(loops, result, inputTargetSizes, inputFrozenCounts, threads);
+  InputBoundary boundary =
+    RecordInputBoundary(loops, result, inputTargetSizes, inputFrozenCounts, threads, options.threads);
   // Marking, recording and writing a 10^6-vertex face take some 0.1-0.2 s each.
   if (this->CheckAbort())
   {
@@ -348,28 +357,47 @@ void vtkConcavityMarker::Mark(vtkPolyData* input, vtkPolyData* output)
       {
         const vtkIdType first = id;
         const auto loopId = static_cast<vtkIdType>(loop.inputLoop);
-        for (std::size_t i = 0; i < loop.nodes.size(); ++i)
-        {
-          const ags::BoundaryNode& node = loop.nodes[i];
-          const ags::Vec3 p = face.frame.ToSpace(node.position);
-          coordinates[3 * id] = p.x;
-          coordinates[3 * id + 1] = p.y;
-          coordinates[3 * id + 2] = p.z;
-          kind->SetValue(id, static_cast<unsigned char>(node.kind));
-          angle->SetValue(id, node.interiorAngle);
-          pointLoopId->SetValue(id, loopId);
-          pointFaceId->SetValue(id, face.faceId);
-          parameter->SetValue(id, boundary.ParameterOf(loop, i));
-          if (node.kind != ags::VertexKind::Boundary)
+        // A large loop of a face written alone in chunks on the threads, each from the
+        // vertex cells of the chunks before it.
+        const std::size_t n = loop.nodes.size();
+        const std::size_t chunks =
+          threads > 1 ? 1 : ags::ThreadCount(options.threads, n, NodesPerWritingThread);
+        std::vector<vtkIdType> chunkVert(chunks + 1, vert);
+        ags::ForEachChunk(n, chunks, [&](std::size_t chunk, std::size_t from, std::size_t to) {
+          chunkVert[chunk + 1] = std::count_if(loop.nodes.begin() + static_cast<std::ptrdiff_t>(from),
+            loop.nodes.begin() + static_cast<std::ptrdiff_t>(to),
+            [](const ags::BoundaryNode& node) { return node.kind != ags::VertexKind::Boundary; });
+        });
+        std::partial_sum(chunkVert.begin(), chunkVert.end(), chunkVert.begin());
+        ags::ForEachChunk(n, chunks, [&](std::size_t chunk, std::size_t from, std::size_t to) {
+          vtkIdType chunkVertex = chunkVert[chunk];
+          for (std::size_t i = from; i < to; ++i)
           {
-            vertConnectivity->SetValue(vert, id);
-            cellLoopId->SetValue(vert, loopId);
-            cellFaceId->SetValue(vert, face.faceId);
-            ++vert;
-            vertOffsets->SetValue(vert, vert);
+            const ags::BoundaryNode& node = loop.nodes[i];
+            const vtkIdType nodeId = first + static_cast<vtkIdType>(i);
+            const ags::Vec3 p = face.frame.ToSpace(node.position);
+            coordinates[3 * nodeId] = p.x;
+            coordinates[3 * nodeId + 1] = p.y;
+            coordinates[3 * nodeId + 2] = p.z;
+            kind->SetValue(nodeId, static_cast<unsigned char>(node.kind));
+            angle->SetValue(nodeId, node.interiorAngle);
+            pointLoopId->SetValue(nodeId, loopId);
+            pointFaceId->SetValue(nodeId, face.faceId);
+            parameter->SetValue(nodeId, boundary.ParameterOf(loop, i));
+            if (node.kind != ags::VertexKind::Boundary)
+            {
+              vertConnectivity->SetValue(chunkVertex, nodeId);
+              cellLoopId->SetValue(chunkVertex, loopId);
+              cellFaceId->SetValue(chunkVertex, face.faceId);
+              ++chunkVertex;
+              vertOffsets->SetValue(chunkVertex, chunkVertex);
+            }
+            lineConnectivity->SetValue(connectivity + static_cast<vtkIdType>(i), nodeId);
           }
-          lineConnectivity->SetValue(connectivity++, id++);
-        }
+        });
+        id += static_cast<vtkIdType>(n);
+        vert = chunkVert.back();
+        connectivity += static_cast<vtkIdType>(n);
         lineConnectivity->SetValue(connectivity++, first);
         lineOffsets->SetValue(line + 1, connectivity);
         cellLoopId->SetValue(markedCount + line, loopId);

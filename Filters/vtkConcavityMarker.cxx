@@ -275,230 +275,238 @@ void vtkConcavityMarker::Mark(vtkPolyData* input, vtkPolyData* output)
   ags::CheckOptions(options);
   vtkDataArray* faceIds = agsvtk::SizedArray(input, agsvtk::Association::Cells, "FaceId");
   std::vector<ags::InputLoop> loops = ReadLoops(input, faceIds);
-  // Building the faces (validation) and marking take about as long as each other.
-  std::vector<ags::Face> faces =
-    ags::BuildFaces(loops, faceIds != nullptr, agsvtk::ItemProgress(this, 0, 2), options.threads);
-  ags::ConcavityResult result = ags::MarkConcavity(faces, options, agsvtk::ItemProgress(this, 1, 2));
+  // Building the faces (validation) and marking take about as long as each other. The
+  // loops alone in their plane are checked for simplicity beside the marking and the output
+  // (a third of BuildFaces on a loop of 10^6 points); their error comes first, as from
+  // BuildFaces.
+  ags::SimplicityChecks deferred;
+  std::vector<ags::Face> faces = ags::BuildFaces(
+    loops, faceIds != nullptr, agsvtk::ItemProgress(this, 0, 2), options.threads, &deferred);
+  const std::size_t checkThreads = deferred.pending.empty() ? 1 : ags::ThreadCount(options.threads, 2, 1);
+  ags::WorkBesideCheck(checkThreads, [&] {
+    ags::ConcavityResult result = ags::MarkConcavity(faces, options, agsvtk::ItemProgress(this, 1, 2));
 
-  // Where each face's points, vertex cells and loops start in the output, so that the
-  // faces are written on the threads, each into its own ranges.
-  struct FaceStart
-  {
-    vtkIdType point = 0;
-    vtkIdType vert = 0;
-    vtkIdType line = 0;
-  };
-  std::vector<FaceStart> starts(result.faces.size() + 1);
-  for (std::size_t f = 0; f < result.faces.size(); ++f)
-  {
-    FaceStart next = starts[f];
-    for (const ags::MarkedLoop& loop : result.faces[f].loops)
+    // Where each face's points, vertex cells and loops start in the output, so that the
+    // faces are written on the threads, each into its own ranges.
+    struct FaceStart
     {
-      next.point += static_cast<vtkIdType>(loop.nodes.size());
-      next.vert += std::count_if(loop.nodes.begin(), loop.nodes.end(),
-        [](const ags::BoundaryNode& node) { return node.kind != ags::VertexKind::Boundary; });
-      ++next.line;
-    }
-    starts[f + 1] = next;
-  }
-  const vtkIdType nodeCount = starts.back().point;
-  const vtkIdType markedCount = starts.back().vert;
-  const vtkIdType loopCount = starts.back().line;
-
-  // Everything is sized up front and filled in place: on large faces, growing arrays
-  // step by step costs more than the algorithm.
-  double* coordinates = nullptr;
-  const vtkSmartPointer<vtkPoints> points = agsvtk::DoublePoints(nodeCount, coordinates);
-  auto kind = agsvtk::NamedArray<vtkUnsignedCharArray>("VertexKind", nodeCount);
-  auto angle = agsvtk::NamedArray<vtkDoubleArray>("InteriorAngle", nodeCount);
-  auto pointLoopId = agsvtk::NamedArray<vtkIdTypeArray>("LoopId", nodeCount);
-  auto pointFaceId = agsvtk::NamedArray<vtkIdTypeArray>("FaceId", nodeCount);
-  auto parameter = agsvtk::NamedArray<vtkDoubleArray>("BoundaryParameter", nodeCount);
-  const std::size_t threads = ags::ThreadCount(options.threads, result.faces.size(), 1);
-  InputBoundary boundary =
-    RecordInputBoundary(loops, result, inputTargetSizes, inputFrozenCounts, threads, options.threads);
-  // Marking, recording and writing a 10^6-vertex face take some 0.1-0.2 s each.
-  if (this->CheckAbort())
-  {
-    throw ags::Aborted();
-  }
-  // Vertex cells (making corners and reflex vertices visible as points) come first in
-  // VTK's cell order, then one closed polyline per loop.
-  const vtkIdType cellCount = markedCount + loopCount;
-  auto cellLoopId = agsvtk::NamedArray<vtkIdTypeArray>("LoopId", cellCount);
-  auto cellFaceId = agsvtk::NamedArray<vtkIdTypeArray>("FaceId", cellCount);
-  // A `Frozen` cell array on the input loops goes on to the loops of the output, where the
-  // notch diagram reads it; TargetSize and FrozenCount go on where a loop comes from one
-  // input cell (-1 where it joins several: the per-segment field data has them all).
-  std::vector<double> loopFrozen(inputFrozen ? static_cast<std::size_t>(loopCount) : 0);
-  std::vector<double> loopTargetSizes(inputTargetSizes ? static_cast<std::size_t>(loopCount) : 0);
-  std::vector<double> loopFrozenCounts(inputFrozenCounts ? static_cast<std::size_t>(loopCount) : 0);
-  vtkNew<vtkIdTypeArray> vertOffsets;
-  vtkNew<vtkIdTypeArray> vertConnectivity;
-  vertOffsets->SetNumberOfValues(markedCount + 1);
-  vertConnectivity->SetNumberOfValues(markedCount);
-  vtkNew<vtkIdTypeArray> lineOffsets;
-  vtkNew<vtkIdTypeArray> lineConnectivity;
-  lineOffsets->SetNumberOfValues(loopCount + 1);
-  lineConnectivity->SetNumberOfValues(nodeCount + loopCount);
-
-  vertOffsets->SetValue(0, 0);
-  lineOffsets->SetValue(0, 0);
-  // GetComponent, not GetTuple1, on the input's arrays: GetTuple1 shares a buffer.
-  auto inputValue = [](vtkDataArray* array, vtkIdType cell) { return array->GetComponent(cell, 0); };
-  agsvtk::ForEachItemReporting(this, result.faces.size(), threads,
-    [&](std::size_t, std::size_t f, const ags::ProgressCallback&) {
-      const ags::MarkedFace& face = result.faces[f];
-      vtkIdType id = starts[f].point;
-      vtkIdType vert = starts[f].vert;
-      vtkIdType line = starts[f].line;
-      vtkIdType connectivity = id + line; // each loop before takes its nodes and one more
-      for (const ags::MarkedLoop& loop : face.loops)
+      vtkIdType point = 0;
+      vtkIdType vert = 0;
+      vtkIdType line = 0;
+    };
+    std::vector<FaceStart> starts(result.faces.size() + 1);
+    for (std::size_t f = 0; f < result.faces.size(); ++f)
+    {
+      FaceStart next = starts[f];
+      for (const ags::MarkedLoop& loop : result.faces[f].loops)
       {
-        const vtkIdType first = id;
-        const auto loopId = static_cast<vtkIdType>(loop.inputLoop);
-        // A large loop of a face written alone in chunks on the threads, each from the
-        // vertex cells of the chunks before it.
-        const std::size_t n = loop.nodes.size();
-        const std::size_t chunks =
-          threads > 1 ? 1 : ags::ThreadCount(options.threads, n, NodesPerWritingThread);
-        std::vector<vtkIdType> chunkVert(chunks + 1, vert);
-        ags::ForEachChunk(n, chunks, [&](std::size_t chunk, std::size_t from, std::size_t to) {
-          chunkVert[chunk + 1] = std::count_if(loop.nodes.begin() + static_cast<std::ptrdiff_t>(from),
-            loop.nodes.begin() + static_cast<std::ptrdiff_t>(to),
-            [](const ags::BoundaryNode& node) { return node.kind != ags::VertexKind::Boundary; });
-        });
-        std::partial_sum(chunkVert.begin(), chunkVert.end(), chunkVert.begin());
-        ags::ForEachChunk(n, chunks, [&](std::size_t chunk, std::size_t from, std::size_t to) {
-          vtkIdType chunkVertex = chunkVert[chunk];
-          for (std::size_t i = from; i < to; ++i)
-          {
-            const ags::BoundaryNode& node = loop.nodes[i];
-            const vtkIdType nodeId = first + static_cast<vtkIdType>(i);
-            const ags::Vec3 p = face.frame.ToSpace(node.position);
-            coordinates[3 * nodeId] = p.x;
-            coordinates[3 * nodeId + 1] = p.y;
-            coordinates[3 * nodeId + 2] = p.z;
-            kind->SetValue(nodeId, static_cast<unsigned char>(node.kind));
-            angle->SetValue(nodeId, node.interiorAngle);
-            pointLoopId->SetValue(nodeId, loopId);
-            pointFaceId->SetValue(nodeId, face.faceId);
-            parameter->SetValue(nodeId, boundary.ParameterOf(loop, i));
-            if (node.kind != ags::VertexKind::Boundary)
+        next.point += static_cast<vtkIdType>(loop.nodes.size());
+        next.vert += std::count_if(loop.nodes.begin(), loop.nodes.end(),
+          [](const ags::BoundaryNode& node) { return node.kind != ags::VertexKind::Boundary; });
+        ++next.line;
+      }
+      starts[f + 1] = next;
+    }
+    const vtkIdType nodeCount = starts.back().point;
+    const vtkIdType markedCount = starts.back().vert;
+    const vtkIdType loopCount = starts.back().line;
+
+    // Everything is sized up front and filled in place: on large faces, growing arrays
+    // step by step costs more than the algorithm.
+    double* coordinates = nullptr;
+    const vtkSmartPointer<vtkPoints> points = agsvtk::DoublePoints(nodeCount, coordinates);
+    auto kind = agsvtk::NamedArray<vtkUnsignedCharArray>("VertexKind", nodeCount);
+    auto angle = agsvtk::NamedArray<vtkDoubleArray>("InteriorAngle", nodeCount);
+    auto pointLoopId = agsvtk::NamedArray<vtkIdTypeArray>("LoopId", nodeCount);
+    auto pointFaceId = agsvtk::NamedArray<vtkIdTypeArray>("FaceId", nodeCount);
+    auto parameter = agsvtk::NamedArray<vtkDoubleArray>("BoundaryParameter", nodeCount);
+    const std::size_t threads = ags::ThreadCount(options.threads, result.faces.size(), 1);
+    InputBoundary boundary =
+      RecordInputBoundary(loops, result, inputTargetSizes, inputFrozenCounts, threads, options.threads);
+    // Marking, recording and writing a 10^6-vertex face take some 0.1-0.2 s each.
+    if (this->CheckAbort())
+    {
+      throw ags::Aborted();
+    }
+    // Vertex cells (making corners and reflex vertices visible as points) come first in
+    // VTK's cell order, then one closed polyline per loop.
+    const vtkIdType cellCount = markedCount + loopCount;
+    auto cellLoopId = agsvtk::NamedArray<vtkIdTypeArray>("LoopId", cellCount);
+    auto cellFaceId = agsvtk::NamedArray<vtkIdTypeArray>("FaceId", cellCount);
+    // A `Frozen` cell array on the input loops goes on to the loops of the output, where the
+    // notch diagram reads it; TargetSize and FrozenCount go on where a loop comes from one
+    // input cell (-1 where it joins several: the per-segment field data has them all).
+    std::vector<double> loopFrozen(inputFrozen ? static_cast<std::size_t>(loopCount) : 0);
+    std::vector<double> loopTargetSizes(inputTargetSizes ? static_cast<std::size_t>(loopCount) : 0);
+    std::vector<double> loopFrozenCounts(inputFrozenCounts ? static_cast<std::size_t>(loopCount) : 0);
+    vtkNew<vtkIdTypeArray> vertOffsets;
+    vtkNew<vtkIdTypeArray> vertConnectivity;
+    vertOffsets->SetNumberOfValues(markedCount + 1);
+    vertConnectivity->SetNumberOfValues(markedCount);
+    vtkNew<vtkIdTypeArray> lineOffsets;
+    vtkNew<vtkIdTypeArray> lineConnectivity;
+    lineOffsets->SetNumberOfValues(loopCount + 1);
+    lineConnectivity->SetNumberOfValues(nodeCount + loopCount);
+
+    vertOffsets->SetValue(0, 0);
+    lineOffsets->SetValue(0, 0);
+    // GetComponent, not GetTuple1, on the input's arrays: GetTuple1 shares a buffer.
+    auto inputValue = [](vtkDataArray* array, vtkIdType cell) { return array->GetComponent(cell, 0); };
+    agsvtk::ForEachItemReporting(this, result.faces.size(), threads,
+      [&](std::size_t, std::size_t f, const ags::ProgressCallback&) {
+        const ags::MarkedFace& face = result.faces[f];
+        vtkIdType id = starts[f].point;
+        vtkIdType vert = starts[f].vert;
+        vtkIdType line = starts[f].line;
+        vtkIdType connectivity = id + line; // each loop before takes its nodes and one more
+        for (const ags::MarkedLoop& loop : face.loops)
+        {
+          const vtkIdType first = id;
+          const auto loopId = static_cast<vtkIdType>(loop.inputLoop);
+          // A large loop of a face written alone in chunks on the threads, each from the
+          // vertex cells of the chunks before it.
+          const std::size_t n = loop.nodes.size();
+          const std::size_t chunks =
+            threads > 1 ? 1 : ags::ThreadCount(options.threads, n, NodesPerWritingThread);
+          std::vector<vtkIdType> chunkVert(chunks + 1, vert);
+          ags::ForEachChunk(n, chunks, [&](std::size_t chunk, std::size_t from, std::size_t to) {
+            chunkVert[chunk + 1] = std::count_if(loop.nodes.begin() + static_cast<std::ptrdiff_t>(from),
+              loop.nodes.begin() + static_cast<std::ptrdiff_t>(to),
+              [](const ags::BoundaryNode& node) { return node.kind != ags::VertexKind::Boundary; });
+          });
+          std::partial_sum(chunkVert.begin(), chunkVert.end(), chunkVert.begin());
+          ags::ForEachChunk(n, chunks, [&](std::size_t chunk, std::size_t from, std::size_t to) {
+            vtkIdType chunkVertex = chunkVert[chunk];
+            for (std::size_t i = from; i < to; ++i)
             {
-              vertConnectivity->SetValue(chunkVertex, nodeId);
-              cellLoopId->SetValue(chunkVertex, loopId);
-              cellFaceId->SetValue(chunkVertex, face.faceId);
-              ++chunkVertex;
-              vertOffsets->SetValue(chunkVertex, chunkVertex);
+              const ags::BoundaryNode& node = loop.nodes[i];
+              const vtkIdType nodeId = first + static_cast<vtkIdType>(i);
+              const ags::Vec3 p = face.frame.ToSpace(node.position);
+              coordinates[3 * nodeId] = p.x;
+              coordinates[3 * nodeId + 1] = p.y;
+              coordinates[3 * nodeId + 2] = p.z;
+              kind->SetValue(nodeId, static_cast<unsigned char>(node.kind));
+              angle->SetValue(nodeId, node.interiorAngle);
+              pointLoopId->SetValue(nodeId, loopId);
+              pointFaceId->SetValue(nodeId, face.faceId);
+              parameter->SetValue(nodeId, boundary.ParameterOf(loop, i));
+              if (node.kind != ags::VertexKind::Boundary)
+              {
+                vertConnectivity->SetValue(chunkVertex, nodeId);
+                cellLoopId->SetValue(chunkVertex, loopId);
+                cellFaceId->SetValue(chunkVertex, face.faceId);
+                ++chunkVertex;
+                vertOffsets->SetValue(chunkVertex, chunkVertex);
+              }
+              lineConnectivity->SetValue(connectivity + static_cast<vtkIdType>(i), nodeId);
             }
-            lineConnectivity->SetValue(connectivity + static_cast<vtkIdType>(i), nodeId);
+          });
+          id += static_cast<vtkIdType>(n);
+          vert = chunkVert.back();
+          connectivity += static_cast<vtkIdType>(n);
+          lineConnectivity->SetValue(connectivity++, first);
+          lineOffsets->SetValue(line + 1, connectivity);
+          cellLoopId->SetValue(markedCount + line, loopId);
+          cellFaceId->SetValue(markedCount + line, face.faceId);
+          const ags::InputLoop& inputLoop = loops[loop.inputLoop];
+          const auto at = static_cast<std::size_t>(line);
+          if (inputFrozen)
+          {
+            loopFrozen[at] = inputValue(inputFrozen, inputLoop.sourceCell) != 0.0 ? 1.0 : 0.0;
           }
-        });
-        id += static_cast<vtkIdType>(n);
-        vert = chunkVert.back();
-        connectivity += static_cast<vtkIdType>(n);
-        lineConnectivity->SetValue(connectivity++, first);
-        lineOffsets->SetValue(line + 1, connectivity);
-        cellLoopId->SetValue(markedCount + line, loopId);
-        cellFaceId->SetValue(markedCount + line, face.faceId);
-        const ags::InputLoop& inputLoop = loops[loop.inputLoop];
-        const auto at = static_cast<std::size_t>(line);
-        if (inputFrozen)
-        {
-          loopFrozen[at] = inputValue(inputFrozen, inputLoop.sourceCell) != 0.0 ? 1.0 : 0.0;
+          const long long cell = SingleSourceCell(inputLoop);
+          if (inputTargetSizes)
+          {
+            loopTargetSizes[at] = cell >= 0 ? inputValue(inputTargetSizes, cell) : -1.0;
+          }
+          if (inputFrozenCounts)
+          {
+            loopFrozenCounts[at] = cell >= 0 ? inputValue(inputFrozenCounts, cell) : -1.0;
+          }
+          ++line;
         }
-        const long long cell = SingleSourceCell(inputLoop);
-        if (inputTargetSizes)
+        // Freed here, on the threads: on the calling thread freeing 10,000 faces took a
+        // quarter of the stage's serial time.
+        for (const ags::MarkedLoop& loop : face.loops)
         {
-          loopTargetSizes[at] = cell >= 0 ? inputValue(inputTargetSizes, cell) : -1.0;
+          loops[loop.inputLoop] = ags::InputLoop();
+          boundary.arclengths[loop.inputLoop] = std::vector<double>();
         }
-        if (inputFrozenCounts)
-        {
-          loopFrozenCounts[at] = cell >= 0 ? inputValue(inputFrozenCounts, cell) : -1.0;
-        }
-        ++line;
-      }
-      // Freed here, on the threads: on the calling thread freeing 10,000 faces took a
-      // quarter of the stage's serial time.
-      for (const ags::MarkedLoop& loop : face.loops)
+        faces[f] = ags::Face();
+        result.faces[f] = ags::MarkedFace();
+      },
+      [](std::size_t) {});
+    vtkNew<vtkCellArray> verts;
+    verts->SetData(vertOffsets, vertConnectivity);
+    vtkNew<vtkCellArray> lines;
+    lines->SetData(lineOffsets, lineConnectivity);
+
+    output->SetPoints(points);
+    output->SetVerts(verts);
+    output->SetLines(lines);
+    output->GetPointData()->SetScalars(kind);
+    output->GetPointData()->AddArray(angle);
+    output->GetPointData()->AddArray(pointLoopId);
+    output->GetPointData()->AddArray(pointFaceId);
+    output->GetPointData()->AddArray(parameter);
+    output->GetCellData()->AddArray(cellLoopId);
+    output->GetCellData()->AddArray(cellFaceId);
+    if (inputFrozen)
+    {
+      output->GetCellData()->AddArray(
+        LoopCellArray<vtkUnsignedCharArray>("Frozen", markedCount, loopFrozen));
+    }
+    if (inputTargetSizes)
+    {
+      output->GetCellData()->AddArray(
+        LoopCellArray<vtkDoubleArray>("TargetSize", markedCount, loopTargetSizes));
+    }
+    if (inputFrozenCounts)
+    {
+      output->GetCellData()->AddArray(
+        LoopCellArray<vtkIdTypeArray>("FrozenCount", markedCount, loopFrozenCounts));
+    }
+
+    vtkFieldData* fieldData = output->GetFieldData();
+    agsvtk::AddFieldValue(fieldData, "ElementSize", this->ElementSize);
+    agsvtk::AddFieldValue(fieldData, "AngleTolerance", this->AngleTolerance);
+    agsvtk::AddFieldValue(fieldData, "DetectionSizeFactor", this->DetectionSizeFactor);
+    agsvtk::AddFieldValue(fieldData, "FeatureAngle", this->FeatureAngle);
+    agsvtk::AddFieldValue(fieldData, "ReflexCount", static_cast<double>(result.ReflexCount()));
+    agsvtk::AddFieldValue(fieldData, "ReflexCornerCount", static_cast<double>(result.reflexCornerCount));
+    agsvtk::AddFieldValue(fieldData, "VirtualReflexCount", static_cast<double>(result.virtualReflexCount));
+    agsvtk::AddFieldValue(fieldData, "CornerCount", static_cast<double>(result.cornerCount));
+    agsvtk::AddFieldValue(fieldData, "FaceCount", static_cast<double>(result.faces.size()));
+    fieldData->AddArray(agsvtk::ArrayOf<vtkDoubleArray>("InputLoopPoints", boundary.points, 3));
+    fieldData->AddArray(agsvtk::ArrayOf<vtkIdTypeArray>("InputLoopOffsets", boundary.offsets));
+    fieldData->AddArray(agsvtk::ArrayOf<vtkDoubleArray>("InputLoopLength", boundary.lengths));
+    fieldData->AddArray(
+      agsvtk::ArrayOf<vtkDoubleArray>("InputSegmentTargetSize", boundary.targetSizes));
+    fieldData->AddArray(agsvtk::ArrayOf<vtkIdTypeArray>("InputSegmentEdgeId", boundary.edgeIds));
+    fieldData->AddArray(
+      agsvtk::ArrayOf<vtkIdTypeArray>("InputSegmentFrozenCount", boundary.frozenCounts));
+
+    // The input's own arrays: recorded on the input boundary, then read back from the record
+    // as every later stage does, at the nodes and on the loop cells.
+    agsvtk::RecordUserArrays(this, input, boundary.pointIds, boundary.edgeIds, fieldData);
+    const agsvtk::UserArrays userArrays(fieldData, "Concavity Marker");
+    if (!userArrays.Empty())
+    {
+      std::vector<agsvtk::PlacedPoint> placed(static_cast<std::size_t>(nodeCount));
+      for (vtkIdType i = 0; i < nodeCount; ++i)
       {
-        loops[loop.inputLoop] = ags::InputLoop();
-        boundary.arclengths[loop.inputLoop] = std::vector<double>();
+        placed[static_cast<std::size_t>(i)] = { i, pointLoopId->GetValue(i), parameter->GetValue(i) };
       }
-      faces[f] = ags::Face();
-      result.faces[f] = ags::MarkedFace();
-    },
-    [](std::size_t) {});
-  vtkNew<vtkCellArray> verts;
-  verts->SetData(vertOffsets, vertConnectivity);
-  vtkNew<vtkCellArray> lines;
-  lines->SetData(lineOffsets, lineConnectivity);
-
-  output->SetPoints(points);
-  output->SetVerts(verts);
-  output->SetLines(lines);
-  output->GetPointData()->SetScalars(kind);
-  output->GetPointData()->AddArray(angle);
-  output->GetPointData()->AddArray(pointLoopId);
-  output->GetPointData()->AddArray(pointFaceId);
-  output->GetPointData()->AddArray(parameter);
-  output->GetCellData()->AddArray(cellLoopId);
-  output->GetCellData()->AddArray(cellFaceId);
-  if (inputFrozen)
-  {
-    output->GetCellData()->AddArray(
-      LoopCellArray<vtkUnsignedCharArray>("Frozen", markedCount, loopFrozen));
-  }
-  if (inputTargetSizes)
-  {
-    output->GetCellData()->AddArray(
-      LoopCellArray<vtkDoubleArray>("TargetSize", markedCount, loopTargetSizes));
-  }
-  if (inputFrozenCounts)
-  {
-    output->GetCellData()->AddArray(
-      LoopCellArray<vtkIdTypeArray>("FrozenCount", markedCount, loopFrozenCounts));
-  }
-
-  vtkFieldData* fieldData = output->GetFieldData();
-  agsvtk::AddFieldValue(fieldData, "ElementSize", this->ElementSize);
-  agsvtk::AddFieldValue(fieldData, "AngleTolerance", this->AngleTolerance);
-  agsvtk::AddFieldValue(fieldData, "DetectionSizeFactor", this->DetectionSizeFactor);
-  agsvtk::AddFieldValue(fieldData, "FeatureAngle", this->FeatureAngle);
-  agsvtk::AddFieldValue(fieldData, "ReflexCount", static_cast<double>(result.ReflexCount()));
-  agsvtk::AddFieldValue(fieldData, "ReflexCornerCount", static_cast<double>(result.reflexCornerCount));
-  agsvtk::AddFieldValue(fieldData, "VirtualReflexCount", static_cast<double>(result.virtualReflexCount));
-  agsvtk::AddFieldValue(fieldData, "CornerCount", static_cast<double>(result.cornerCount));
-  agsvtk::AddFieldValue(fieldData, "FaceCount", static_cast<double>(result.faces.size()));
-  fieldData->AddArray(agsvtk::ArrayOf<vtkDoubleArray>("InputLoopPoints", boundary.points, 3));
-  fieldData->AddArray(agsvtk::ArrayOf<vtkIdTypeArray>("InputLoopOffsets", boundary.offsets));
-  fieldData->AddArray(agsvtk::ArrayOf<vtkDoubleArray>("InputLoopLength", boundary.lengths));
-  fieldData->AddArray(
-    agsvtk::ArrayOf<vtkDoubleArray>("InputSegmentTargetSize", boundary.targetSizes));
-  fieldData->AddArray(agsvtk::ArrayOf<vtkIdTypeArray>("InputSegmentEdgeId", boundary.edgeIds));
-  fieldData->AddArray(
-    agsvtk::ArrayOf<vtkIdTypeArray>("InputSegmentFrozenCount", boundary.frozenCounts));
-
-  // The input's own arrays: recorded on the input boundary, then read back from the record
-  // as every later stage does, at the nodes and on the loop cells.
-  agsvtk::RecordUserArrays(this, input, boundary.pointIds, boundary.edgeIds, fieldData);
-  const agsvtk::UserArrays userArrays(fieldData, "Concavity Marker");
-  if (!userArrays.Empty())
-  {
-    std::vector<agsvtk::PlacedPoint> placed(static_cast<std::size_t>(nodeCount));
-    for (vtkIdType i = 0; i < nodeCount; ++i)
-    {
-      placed[static_cast<std::size_t>(i)] = { i, pointLoopId->GetValue(i), parameter->GetValue(i) };
+      userArrays.AddPointArrays(output->GetPointData(), nodeCount, placed);
+      std::vector<agsvtk::CellSource> loopCells;
+      for (vtkIdType l = 0; l < loopCount; ++l)
+      {
+        loopCells.push_back(
+          { markedCount + l, 1, agsvtk::CellSource::From::Loop, cellLoopId->GetValue(markedCount + l) });
+      }
+      userArrays.AddCellArrays(output->GetCellData(), cellCount, loopCells);
     }
-    userArrays.AddPointArrays(output->GetPointData(), nodeCount, placed);
-    std::vector<agsvtk::CellSource> loopCells;
-    for (vtkIdType l = 0; l < loopCount; ++l)
-    {
-      loopCells.push_back({ markedCount + l, 1, agsvtk::CellSource::From::Loop, cellLoopId->GetValue(markedCount + l) });
-    }
-    userArrays.AddCellArrays(output->GetCellData(), cellCount, loopCells);
-  }
+  }, [&deferred] { deferred.Run(); });
 }
 
 void vtkConcavityMarker::PrintSelf(ostream& os, vtkIndent indent)

@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <array>
+#include <functional>
 #include <cmath>
 #include <iterator>
 #include <map>
@@ -223,7 +224,7 @@ CGAL::Bbox_2 BoundingBox(const std::vector<Point2>& points)
 /// axes turn with the loops: a clockwise face's run the other way up). Consecutive segments
 /// of one loop share a vertex: there only a fold-back counts. With `acrossLoopsOnly`, pairs
 /// within one loop are skipped (those loops are known simple).
-void ReportCrossing(const std::vector<InputLoop>& loops, const std::vector<std::size_t>& members,
+void ReportCrossing(const std::function<std::string(std::size_t)>& loopName,
   const std::vector<const std::vector<Point2>*>& polygons, const PlaneFrame& frame, bool acrossLoopsOnly)
 {
   // A box's info is a segment's global index; `firstSegment` maps it back to its loop.
@@ -276,13 +277,13 @@ void ReportCrossing(const std::vector<InputLoop>& loops, const std::vector<std::
     std::ostringstream place;
     place << "at (" << meeting.x << ", " << meeting.y << ", " << meeting.z << ")";
     const std::string where = place.str();
-    const std::string first = LoopName(loops, members[s.member]);
+    const std::string first = loopName(s.member);
     if (s.member == t.member)
     {
       throw InputError(first + " intersects itself: its edges " + std::to_string(s.start) +
         " and " + std::to_string(t.start) + " touch or cross " + where);
     }
-    throw InputError(first + " and " + LoopName(loops, members[t.member]) +
+    throw InputError(first + " and " + loopName(t.member) +
       " touch or cross (edge " + std::to_string(s.start) + " and edge " + std::to_string(t.start) +
       ") " + where);
   };
@@ -357,25 +358,39 @@ struct BoxOverlaps
   }
 };
 
-/// Throws when a loop of the cluster is not simple or two of its loops touch or cross.
-void CheckCrossings(const std::vector<InputLoop>& loops, const std::vector<std::size_t>& members,
-  const std::vector<std::vector<Point2>>& planar, const PlaneFrame& frame, const BoxOverlaps& overlaps)
+/// Throws when a loop, at `poly` in `frame`'s plane, is not simple; name() names it (asked
+/// then only: most loops are simple).
+template <typename Name>
+void CheckSimple(const Name& name, const std::vector<Point2>& poly, const PlaneFrame& frame)
 {
   // CGAL's sweep decides simplicity with little memory; the box search that names the
   // offending edges runs only when a loop is not simple.
+  // A random-access copy made in one allocation: is_simple_2 copies its input, and would
+  // grow that copy step by step from a transforming iterator.
+  std::vector<CgalPoint> points;
+  points.reserve(poly.size());
+  std::transform(poly.begin(), poly.end(), std::back_inserter(points), &ToCgal);
+  if (!CGAL::is_simple_2(points.begin(), points.end(), Kernel()))
+  {
+    ReportCrossing([&name](std::size_t) { return name(); }, { &poly }, frame, false);
+    throw InputError(name() + " is not a simple polygon");
+  }
+}
+
+/// Throws when a loop of the cluster is not simple or two of its loops touch or cross; a
+/// loop alone in its cluster goes to `deferred` instead of being checked, where given.
+void CheckCrossings(const std::vector<InputLoop>& loops, const std::vector<std::size_t>& members,
+  const std::vector<std::vector<Point2>>& planar, const PlaneFrame& frame, const BoxOverlaps& overlaps,
+  SimplicityChecks* deferred)
+{
+  if (deferred && members.size() == 1)
+  {
+    deferred->pending.push_back({ LoopName(loops, members[0]), frame, planar[members[0]] });
+    return;
+  }
   for (std::size_t m = 0; m < members.size(); ++m)
   {
-    const std::vector<Point2>& poly = planar[members[m]];
-    // A random-access copy made in one allocation: is_simple_2 copies its input, and would
-    // grow that copy step by step from a transforming iterator.
-    std::vector<CgalPoint> points;
-    points.reserve(poly.size());
-    std::transform(poly.begin(), poly.end(), std::back_inserter(points), &ToCgal);
-    if (!CGAL::is_simple_2(points.begin(), points.end(), Kernel()))
-    {
-      ReportCrossing(loops, { members[m] }, { &poly }, frame, false);
-      throw InputError(LoopName(loops, members[m]) + " is not a simple polygon");
-    }
+    CheckSimple([&] { return LoopName(loops, members[m]); }, planar[members[m]], frame);
   }
   // Across loops: only loops whose bounding boxes overlap another's can touch.
   std::vector<std::size_t> candidates;
@@ -390,7 +405,7 @@ void CheckCrossings(const std::vector<InputLoop>& loops, const std::vector<std::
   }
   if (!candidates.empty())
   {
-    ReportCrossing(loops, candidates, polygons, frame, true);
+    ReportCrossing([&](std::size_t m) { return LoopName(loops, candidates[m]); }, polygons, frame, true);
   }
 }
 
@@ -410,6 +425,14 @@ void AppendPiece(std::vector<Value>& loop, const std::vector<Value>& piece, bool
 }
 
 } // namespace
+
+void SimplicityChecks::Run() const
+{
+  for (const Loop& loop : this->pending)
+  {
+    CheckSimple([&loop] { return loop.name; }, loop.points, loop.frame);
+  }
+}
 
 PlaneFrame FrameOfLoop(const InputLoop& loop)
 {
@@ -631,8 +654,12 @@ double TwiceSignedArea(const std::vector<Point2>& points)
 }
 
 std::vector<Face> BuildFaces(const std::vector<InputLoop>& loops, bool groupByFaceId,
-  const ProgressCallback& progress, unsigned threads)
+  const ProgressCallback& progress, unsigned threads, SimplicityChecks* deferred)
 {
+  if (deferred)
+  {
+    deferred->pending.clear();
+  }
   if (loops.empty())
   {
     throw InputError("the input has no loops: give closed polylines or polygon cells");
@@ -701,100 +728,113 @@ std::vector<Face> BuildFaces(const std::vector<InputLoop>& loops, bool groupByFa
   std::vector<FaceDraft> drafts;
   std::vector<std::vector<Point2>> planar(loops.size());
 
-  for (std::size_t c = 0; c < clusters.size(); ++c)
+  // A deferred loop's error comes before what the clusters after it throw, as without
+  // deferring.
+  try
   {
-    const Cluster& cluster = clusters[c];
-    const std::vector<std::size_t>& members = cluster.members;
-    std::vector<CGAL::Bbox_2> bounds(members.size());
-    ForEachChunk(members.size(), ThreadCount(threads, members.size(), LoopsPerThread),
-      [&](std::size_t, std::size_t first, std::size_t last) {
-        for (std::size_t m = first; m < last; ++m)
-        {
-          std::vector<Point2>& pts = planar[members[m]];
-          pts.reserve(loops[members[m]].points.size());
-          for (const Vec3& p : loops[members[m]].points)
+    for (std::size_t c = 0; c < clusters.size(); ++c)
+    {
+      const Cluster& cluster = clusters[c];
+      const std::vector<std::size_t>& members = cluster.members;
+      std::vector<CGAL::Bbox_2> bounds(members.size());
+      ForEachChunk(members.size(), ThreadCount(threads, members.size(), LoopsPerThread),
+        [&](std::size_t, std::size_t first, std::size_t last) {
+          for (std::size_t m = first; m < last; ++m)
           {
-            pts.push_back(cluster.frame.ToPlane(p));
+            std::vector<Point2>& pts = planar[members[m]];
+            pts.reserve(loops[members[m]].points.size());
+            for (const Vec3& p : loops[members[m]].points)
+            {
+              pts.push_back(cluster.frame.ToPlane(p));
+            }
+            bounds[m] = BoundingBox(pts);
           }
-          bounds[m] = BoundingBox(pts);
-        }
-      });
-    const BoxOverlaps overlaps(bounds);
-    CheckCrossings(loops, members, planar, cluster.frame, overlaps);
+        });
+      const BoxOverlaps overlaps(bounds);
+      CheckCrossings(loops, members, planar, cluster.frame, overlaps, deferred);
 
-    // Containment, among the loops whose bounding box holds or lies in another's: the
-    // innermost loop around each (`enclosing`, members' indices), from one sweep.
-    std::vector<std::size_t> sweptMembers;
-    std::vector<const std::vector<Point2>*> sweptLoops;
-    for (std::size_t m = 0; m < members.size(); ++m)
-    {
-      if (overlaps.nestable[m])
+      // Containment, among the loops whose bounding box holds or lies in another's: the
+      // innermost loop around each (`enclosing`, members' indices), from one sweep.
+      std::vector<std::size_t> sweptMembers;
+      std::vector<const std::vector<Point2>*> sweptLoops;
+      for (std::size_t m = 0; m < members.size(); ++m)
       {
-        sweptMembers.push_back(m);
-        sweptLoops.push_back(&planar[members[m]]);
+        if (overlaps.nestable[m])
+        {
+          sweptMembers.push_back(m);
+          sweptLoops.push_back(&planar[members[m]]);
+        }
       }
-    }
-    std::vector<std::size_t> enclosing(members.size(), NoEnclosingLoop);
-    std::vector<std::size_t> depth(members.size(), 0);
-    const LoopNesting nesting = NestLoops(sweptLoops);
-    for (std::size_t i = 0; i < sweptMembers.size(); ++i)
-    {
-      if (nesting.enclosing[i] != NoEnclosingLoop)
+      std::vector<std::size_t> enclosing(members.size(), NoEnclosingLoop);
+      std::vector<std::size_t> depth(members.size(), 0);
+      const LoopNesting nesting = NestLoops(sweptLoops);
+      for (std::size_t i = 0; i < sweptMembers.size(); ++i)
       {
-        enclosing[sweptMembers[i]] = sweptMembers[nesting.enclosing[i]];
-        depth[sweptMembers[i]] = nesting.depth[i];
+        if (nesting.enclosing[i] != NoEnclosingLoop)
+        {
+          enclosing[sweptMembers[i]] = sweptMembers[nesting.enclosing[i]];
+          depth[sweptMembers[i]] = nesting.depth[i];
+        }
       }
-    }
 
-    if (groupByFaceId)
-    {
-      // members[0] is the largest loop: the outer loop; all others must be its holes.
-      FaceDraft draft{ members[0], {}, &cluster.frame };
-      for (std::size_t m = 1; m < members.size(); ++m)
+      if (groupByFaceId)
       {
-        const std::string face = " of face " + std::to_string(loops[members[m]].faceId);
-        // The outer loop is the largest, so no hole encloses it: a loop lies inside it
-        // exactly when it is among the loop's enclosing loops.
-        std::size_t around = enclosing[m];
-        while (around != NoEnclosingLoop && around != 0)
+        // members[0] is the largest loop: the outer loop; all others must be its holes.
+        FaceDraft draft{ members[0], {}, &cluster.frame };
+        for (std::size_t m = 1; m < members.size(); ++m)
         {
-          around = enclosing[around];
+          const std::string face = " of face " + std::to_string(loops[members[m]].faceId);
+          // The outer loop is the largest, so no hole encloses it: a loop lies inside it
+          // exactly when it is among the loop's enclosing loops.
+          std::size_t around = enclosing[m];
+          while (around != NoEnclosingLoop && around != 0)
+          {
+            around = enclosing[around];
+          }
+          if (around == NoEnclosingLoop)
+          {
+            throw InputError(LoopName(loops, members[m]) + face +
+              " is a hole outside every outer loop: it lies outside the face's outer " +
+              LoopName(loops, members[0]));
+          }
+          if (enclosing[m] != 0)
+          {
+            throw InputError(LoopName(loops, members[m]) + face + " lies inside the hole " +
+              LoopName(loops, members[enclosing[m]]) + ": an island needs a FaceId of its own");
+          }
+          draft.holes.push_back(members[m]);
         }
-        if (around == NoEnclosingLoop)
-        {
-          throw InputError(LoopName(loops, members[m]) + face +
-            " is a hole outside every outer loop: it lies outside the face's outer " +
-            LoopName(loops, members[0]));
-        }
-        if (enclosing[m] != 0)
-        {
-          throw InputError(LoopName(loops, members[m]) + face + " lies inside the hole " +
-            LoopName(loops, members[enclosing[m]]) + ": an island needs a FaceId of its own");
-        }
-        draft.holes.push_back(members[m]);
+        drafts.push_back(draft);
       }
-      drafts.push_back(draft);
-    }
-    else
-    {
-      // Even nesting depth: an outer loop; odd: a hole of its enclosing loop.
-      std::vector<std::size_t> draftOf(members.size(), 0);
-      std::vector<std::size_t> order(members.size());
-      std::iota(order.begin(), order.end(), 0);
-      std::stable_sort(
-        order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return depth[a] < depth[b]; });
-      for (std::size_t m : order)
+      else
       {
-        if (depth[m] % 2 == 0)
+        // Even nesting depth: an outer loop; odd: a hole of its enclosing loop.
+        std::vector<std::size_t> draftOf(members.size(), 0);
+        std::vector<std::size_t> order(members.size());
+        std::iota(order.begin(), order.end(), 0);
+        std::stable_sort(
+          order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return depth[a] < depth[b]; });
+        for (std::size_t m : order)
         {
-          draftOf[m] = drafts.size();
-          drafts.push_back({ members[m], {}, &cluster.frame });
-          continue;
+          if (depth[m] % 2 == 0)
+          {
+            draftOf[m] = drafts.size();
+            drafts.push_back({ members[m], {}, &cluster.frame });
+            continue;
+          }
+          drafts[draftOf[enclosing[m]]].holes.push_back(members[m]);
         }
-        drafts[draftOf[enclosing[m]]].holes.push_back(members[m]);
       }
+      ReportProgress(progress, 0.2 + 0.8 * static_cast<double>(c + 1) / clusters.size());
     }
-    ReportProgress(progress, 0.2 + 0.8 * static_cast<double>(c + 1) / clusters.size());
+  }
+  catch (...)
+  {
+    if (deferred)
+    {
+      deferred->Run();
+    }
+    throw;
   }
 
   // Faces in the order of their outer loops in the input, holes in input order.

@@ -16,6 +16,7 @@
 #include "Progress.h"
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 namespace ags
@@ -90,12 +91,32 @@ struct Face
   std::vector<FaceLoop> loops; ///< loops[0] is the outer loop
 };
 
+/// The checks that loops alone in their plane are simple polygons, left by BuildFaces to
+/// its caller when asked: nothing BuildFaces does after them needs them, and on a loop of
+/// 10^6 points they take a third of its time, which can then pass beside the marking.
+struct SimplicityChecks
+{
+  struct Loop
+  {
+    std::string name; ///< for messages (the input loops may be gone when they run)
+    PlaneFrame frame;
+    std::vector<Point2> points; ///< in the input's order
+  };
+  std::vector<Loop> pending;
+
+  /// Throws the InputError BuildFaces would have thrown, for the first loop not simple.
+  void Run() const;
+};
+
 /// Validates the loops and groups them into faces. When `groupByFaceId` is set, each
 /// InputLoop::faceId names its face (the largest loop of a face is its outer loop);
 /// otherwise faces follow from containment among coplanar loops. The loops are checked and
 /// measured on up to `threads` threads (0: one per core); the result does not depend on it.
+/// With `deferred`, the simplicity of the loops alone in their plane is not checked but
+/// left there (BuildFaces runs them itself before any error of its own that a loop-by-loop
+/// pass would have met after them).
 std::vector<Face> BuildFaces(const std::vector<InputLoop>& loops, bool groupByFaceId,
-  const ProgressCallback& progress = {}, unsigned threads = 1);
+  const ProgressCallback& progress = {}, unsigned threads = 1, SimplicityChecks* deferred = nullptr);
 
 /// The frame of one validated loop's plane: the loop runs counter-clockwise around its
 /// normal. Throws InputError as BuildFaces does for a bad loop.

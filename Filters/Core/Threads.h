@@ -83,6 +83,39 @@ void ForEachChunk(std::size_t count, std::size_t threads, const Work& work)
   }
 }
 
+/// Runs work() on the calling thread and check() beside it on a thread of its own (both on
+/// this one, the check first, for fewer than 2 threads or where no thread is to be had),
+/// and waits for both. Rethrows the check's exception, else the work's: a check run beside
+/// work that needs its verdict reports its error as if it had run before.
+template <typename Work, typename Check>
+void WorkBesideCheck(std::size_t threads, const Work& work, const Check& check)
+{
+  if (threads < 2)
+  {
+    check();
+    work();
+    return;
+  }
+  std::exception_ptr errors[2];
+  OnThreads(2, [&](std::size_t thread) {
+    try
+    {
+      thread == 0 ? work() : check();
+    }
+    catch (...)
+    {
+      errors[thread] = std::current_exception();
+    }
+  });
+  for (const std::exception_ptr& error : { errors[1], errors[0] })
+  {
+    if (error)
+    {
+      std::rethrow_exception(error);
+    }
+  }
+}
+
 /// Calls work(thread, item) for every item of [0, count), items taken in turn by whichever
 /// of `threads` threads is free (thread 0 is the calling one: the one to report progress
 /// from), then finish(thread) on each thread after its last item, and waits for all. Items

@@ -3,6 +3,7 @@
 // what is wrong and names the loop.
 #include "CoreTestShapes.h"
 
+#include "Faces.h"
 #include "InputError.h"
 
 #include <gtest/gtest.h>
@@ -130,6 +131,41 @@ TEST(BadLoopMessage, SaysWhereEdgesCrossInTheInputsCoordinates)
     BuildFacesError({ Loop({ { 0, 0 }, { 0, 20 }, { 10, 0 }, { 10, 10 } }, Rotated({ 0, 0, 1 }, 0.0, { 0, 0, 3 })) });
   EXPECT_TRUE(Contains(message, "intersects itself")) << message;
   EXPECT_TRUE(Contains(message, "at (6.66667, 6.66667, 3)")) << message;
+}
+
+TEST(BadLoopMessage, DeferredSimplicityChecksThrowWhatBuildFacesWould)
+{
+  // The bow-tie alone in its plane is left to the checks; the square in another plane is
+  // simple. Deferred, a later error of BuildFaces (the crossing squares, smaller, in a third
+  // plane: their plane is grouped after the bow-tie's) still comes after the bow-tie's.
+  const InputLoop bowTie =
+    Loop({ { 0, 0 }, { 0, 20 }, { 10, 0 }, { 10, 10 } }, Rotated({ 0, 0, 1 }, 0.0, { 0, 0, 3 }));
+  const InputLoop square = Loop(Rectangle(0, 0, 10, 10), Rotated({ 0, 0, 1 }, 0.0, { 0, 0, 5 }));
+  const std::string expected = BuildFacesError({ bowTie, square });
+  ags::SimplicityChecks deferred;
+  EXPECT_EQ(ags::BuildFaces({ bowTie, square }, false, {}, 1, &deferred).size(), 2u);
+  ASSERT_EQ(deferred.pending.size(), 2u);
+  try
+  {
+    deferred.Run();
+    ADD_FAILURE() << "the deferred checks accepted the bow-tie";
+  }
+  catch (const ags::InputError& error)
+  {
+    EXPECT_EQ(std::string(error.what()), expected);
+  }
+  const InputLoop crossing = Loop(Rectangle(4, 4, 10, 10), Rotated({ 0, 0, 1 }, 0.0, { 0, 0, 7 }));
+  const InputLoop crossed = Loop(Rectangle(0, 0, 6, 6), Rotated({ 0, 0, 1 }, 0.0, { 0, 0, 7 }));
+  try
+  {
+    ags::BuildFaces({ bowTie, crossing, crossed }, false, {}, 1, &deferred);
+    ADD_FAILURE() << "BuildFaces accepted the crossing squares";
+  }
+  catch (const ags::InputError& error)
+  {
+    EXPECT_EQ(std::string(error.what()), BuildFacesError({ bowTie, crossing, crossed }));
+    EXPECT_TRUE(Contains(error.what(), "intersects itself")) << error.what();
+  }
 }
 
 TEST(LoopSizes, LoopsAsSmallOrAsLargeAsTheRangeAllowsAreMeasuredWithoutUnderflow)

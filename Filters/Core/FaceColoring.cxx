@@ -28,6 +28,73 @@ struct Neighbourhood
   const Index* End(Index p) const { return this->list.data() + this->start[p + 1]; }
 };
 
+/// Remaining neighbour counts below which polygons wait in bitsets for the smallest-last
+/// order.
+constexpr std::size_t FewNeighbours = 64;
+
+/// A set of polygons, as bits in three levels (each bit of a level says whether a word of
+/// the level below has one), so that the lowest is found in a few steps; its words are
+/// allocated at the first insertion, for `n` polygons.
+class PolygonSet
+{
+public:
+  bool Empty() const { return this->Count == 0; }
+
+  void Insert(std::size_t p, std::size_t n)
+  {
+    if (this->Levels[0].empty())
+    {
+      for (std::size_t level = 0; level < 3; ++level)
+      {
+        n = (n + 63) / 64;
+        this->Levels[level].assign(n, 0);
+      }
+    }
+    for (std::size_t level = 0; level < 3; ++level, p /= 64)
+    {
+      std::uint64_t& word = this->Levels[level][p / 64];
+      const bool wasEmpty = word == 0;
+      word |= std::uint64_t{ 1 } << (p % 64);
+      if (!wasEmpty)
+      {
+        break;
+      }
+    }
+    ++this->Count;
+  }
+
+  void Erase(std::size_t p)
+  {
+    for (std::size_t level = 0; level < 3; ++level, p /= 64)
+    {
+      std::uint64_t& word = this->Levels[level][p / 64];
+      word &= ~(std::uint64_t{ 1 } << (p % 64));
+      if (word != 0)
+      {
+        break;
+      }
+    }
+    --this->Count;
+  }
+
+  /// The lowest polygon of a set that is not empty.
+  std::size_t Lowest() const
+  {
+    const std::vector<std::uint64_t>& top = this->Levels[2];
+    std::size_t at = static_cast<std::size_t>(
+      std::find_if(top.begin(), top.end(), [](std::uint64_t word) { return word != 0; }) - top.begin());
+    for (std::size_t level = 3; level-- > 0;)
+    {
+      at = 64 * at + static_cast<std::size_t>(__builtin_ctzll(this->Levels[level][at]));
+    }
+    return at;
+  }
+
+private:
+  std::vector<std::uint64_t> Levels[3]; ///< [0]: a bit per polygon
+  std::size_t Count = 0;
+};
+
 /// None when the neighbour pairs do not fit in `Index` (many polygons on one edge).
 template <typename Index>
 std::optional<Neighbourhood<Index>> Neighbours(
@@ -131,25 +198,51 @@ std::optional<std::vector<int>> Color(
   ReportProgress(progress, 0.5);
   const auto n = static_cast<Index>(polygons.size());
   // Smallest-last order: take away the polygon of fewest remaining neighbours (the lowest
-  // index among equals), again and again; a min-heap with stale entries skipped.
+  // index among equals), again and again. The polygons of fewer than FewNeighbours wait in
+  // a bitset per count (a min-heap of all of them cost 0.1 s at 10^6 vertices), the others
+  // in a min-heap with stale entries skipped.
   std::vector<Index> degree(n);
+  std::vector<PolygonSet> few(FewNeighbours);
   using Entry = std::pair<Index, Index>; // (remaining neighbours, polygon)
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> many;
+  auto wait = [&](Index p) {
+    if (degree[p] < FewNeighbours)
+    {
+      few[degree[p]].Insert(p, n);
+    }
+    else
+    {
+      many.emplace(degree[p], p);
+    }
+  };
   for (Index p = 0; p < n; ++p)
   {
     degree[p] = neighbours.Count(p);
-    heap.emplace(degree[p], p);
+    wait(p);
   }
   std::vector<bool> removed(n, false);
   std::vector<Index> order;
   order.reserve(n);
-  while (!heap.empty())
+  std::size_t fewest = 0; // no polygon waits in few[] below it
+  while (order.size() < n)
   {
-    const auto [d, p] = heap.top();
-    heap.pop();
-    if (removed[p] || d != degree[p])
+    while (fewest < FewNeighbours && few[fewest].Empty())
     {
-      continue;
+      ++fewest;
+    }
+    Index p;
+    if (fewest < FewNeighbours)
+    {
+      p = static_cast<Index>(few[fewest].Lowest());
+      few[fewest].Erase(p);
+    }
+    else
+    {
+      for (p = many.top().second; removed[p] || many.top().first != degree[p]; p = many.top().second)
+      {
+        many.pop();
+      }
+      many.pop();
     }
     removed[p] = true;
     order.push_back(p);
@@ -157,7 +250,13 @@ std::optional<std::vector<int>> Color(
     {
       if (!removed[*q])
       {
-        heap.emplace(--degree[*q], *q);
+        if (degree[*q] < FewNeighbours)
+        {
+          few[degree[*q]].Erase(*q);
+        }
+        --degree[*q];
+        wait(*q);
+        fewest = std::min<std::size_t>(fewest, degree[*q]);
       }
     }
   }

@@ -148,6 +148,9 @@ constexpr std::size_t FacesPerReadingThread = 64;
 /// Nodes each thread takes at least where ReadFaces reads one face's loop on several.
 constexpr std::size_t NodesPerReadingThread = 1 << 15;
 
+/// Points each thread takes at least where one face's output is written on several.
+constexpr std::size_t PointsPerWritingThread = 1 << 15;
+
 /// Reads the closed polylines of a stage-1 output back into faces, the faces' frames and
 /// orientations on up to `requestedThreads` threads (0: one per core).
 std::vector<InputFace> ReadFaces(vtkPolyData* input, const InputBoundary& boundary, unsigned requestedThreads)
@@ -827,40 +830,60 @@ void vtkNotchDiagramBuilder::BuildDiagram(vtkPolyData* input, vtkPolyData* outpu
     const PartStart& start = starts[f];
     const vtkIdType faceId = diagrams[f].face.faceId;
     const auto firstPoint = static_cast<vtkIdType>(start.point);
-    std::copy(part.coordinates.begin(), part.coordinates.end(), coordinates + 3 * firstPoint);
-    std::copy(part.kinds.begin(), part.kinds.end(), kinds->GetPointer(firstPoint));
-    std::copy(part.angles.begin(), part.angles.end(), angles->GetPointer(firstPoint));
-    std::copy(part.loopIds.begin(), part.loopIds.end(), pointLoopIds->GetPointer(firstPoint));
-    std::fill_n(pointFaceIds->GetPointer(firstPoint), part.kinds.size(), faceId);
-    std::copy(part.parameters.begin(), part.parameters.end(), pointParameters->GetPointer(firstPoint));
-    auto vert = static_cast<vtkIdType>(start.vert);
-    for (std::size_t i = 0; i < part.kinds.size(); ++i)
-    {
-      if (part.kinds[i] != static_cast<unsigned char>(ags::VertexKind::Boundary))
-      {
-        vertIds->SetValue(vert, firstPoint + static_cast<vtkIdType>(i));
-        edgeKinds->SetValue(vert, BoundaryEdge);
-        factors->SetValue(vert, 0.0);
-        cellLoopIds->SetValue(vert, part.loopIds[i]);
-        cellFaceIds->SetValue(vert, faceId);
-        ++vert;
-      }
-    }
     const auto firstLineId = static_cast<vtkIdType>(start.lineId);
-    for (std::size_t k = 0; k < part.lineIds.size(); ++k)
-    {
-      lineIds->SetValue(firstLineId + static_cast<vtkIdType>(k), firstPoint + part.lineIds[k]);
-    }
-    for (std::size_t c = 0; c < part.lineEnds.size(); ++c)
-    {
-      const auto line = static_cast<vtkIdType>(start.line + c);
-      lineOffsets->SetValue(line + 1, firstLineId + static_cast<vtkIdType>(part.lineEnds[c]));
-      const vtkIdType cellId = vertCount + line;
-      edgeKinds->SetValue(cellId, part.lineKinds[c]);
-      factors->SetValue(cellId, part.lineFactors[c]);
-      cellLoopIds->SetValue(cellId, part.lineLoopIds[c]);
-      cellFaceIds->SetValue(cellId, faceId);
-    }
+    // A face written alone in chunks on the threads: its points, then its vertex cells (each
+    // chunk's after those the chunks before it counted), its lines' ids and its lines.
+    const std::size_t pointCount = part.kinds.size();
+    const std::size_t chunks =
+      faceThreads > 1 ? 1 : ags::ThreadCount(options.threads, pointCount, PointsPerWritingThread);
+    std::vector<vtkIdType> chunkVert(chunks + 1, static_cast<vtkIdType>(start.vert));
+    ags::ForEachChunk(pointCount, chunks, [&](std::size_t chunk, std::size_t from, std::size_t to) {
+      const auto first = static_cast<std::ptrdiff_t>(from);
+      const auto last = static_cast<std::ptrdiff_t>(to);
+      const vtkIdType at = firstPoint + first;
+      std::copy(
+        part.coordinates.begin() + 3 * first, part.coordinates.begin() + 3 * last, coordinates + 3 * at);
+      std::copy(part.kinds.begin() + first, part.kinds.begin() + last, kinds->GetPointer(at));
+      std::copy(part.angles.begin() + first, part.angles.begin() + last, angles->GetPointer(at));
+      std::copy(part.loopIds.begin() + first, part.loopIds.begin() + last, pointLoopIds->GetPointer(at));
+      std::fill_n(pointFaceIds->GetPointer(at), last - first, faceId);
+      std::copy(
+        part.parameters.begin() + first, part.parameters.begin() + last, pointParameters->GetPointer(at));
+      chunkVert[chunk + 1] = std::count_if(part.kinds.begin() + first, part.kinds.begin() + last,
+        [](unsigned char k) { return k != static_cast<unsigned char>(ags::VertexKind::Boundary); });
+    });
+    std::partial_sum(chunkVert.begin(), chunkVert.end(), chunkVert.begin());
+    ags::ForEachChunk(pointCount, chunks, [&](std::size_t chunk, std::size_t from, std::size_t to) {
+      vtkIdType vert = chunkVert[chunk];
+      for (std::size_t i = from; i < to; ++i)
+      {
+        if (part.kinds[i] != static_cast<unsigned char>(ags::VertexKind::Boundary))
+        {
+          vertIds->SetValue(vert, firstPoint + static_cast<vtkIdType>(i));
+          edgeKinds->SetValue(vert, BoundaryEdge);
+          factors->SetValue(vert, 0.0);
+          cellLoopIds->SetValue(vert, part.loopIds[i]);
+          cellFaceIds->SetValue(vert, faceId);
+          ++vert;
+        }
+      }
+      const std::size_t ids = part.lineIds.size();
+      for (std::size_t k = ids * chunk / chunks; k < ids * (chunk + 1) / chunks; ++k)
+      {
+        lineIds->SetValue(firstLineId + static_cast<vtkIdType>(k), firstPoint + part.lineIds[k]);
+      }
+      const std::size_t cells = part.lineEnds.size();
+      for (std::size_t c = cells * chunk / chunks; c < cells * (chunk + 1) / chunks; ++c)
+      {
+        const auto line = static_cast<vtkIdType>(start.line + c);
+        lineOffsets->SetValue(line + 1, firstLineId + static_cast<vtkIdType>(part.lineEnds[c]));
+        const vtkIdType cellId = vertCount + line;
+        edgeKinds->SetValue(cellId, part.lineKinds[c]);
+        factors->SetValue(cellId, part.lineFactors[c]);
+        cellLoopIds->SetValue(cellId, part.lineLoopIds[c]);
+        cellFaceIds->SetValue(cellId, faceId);
+      }
+    });
     // Freed here, on the threads: on the calling thread freeing 10,000 faces' diagrams
     // and parts took a twentieth of the stage.
     parts[f] = FaceOutput();

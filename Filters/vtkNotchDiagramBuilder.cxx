@@ -272,12 +272,17 @@ std::vector<InputFace> ReadFaces(vtkPolyData* input, const InputBoundary& bounda
     for (std::size_t l = 0; l < spacePoints.size(); ++l)
     {
       const ags::PlaneFrame frame = ags::FrameOfLoop(spacePoints[l]);
-      planar.clear();
-      for (const ags::Vec3& p : spacePoints[l].points)
+      // A loop alone is the outer loop: its area is not measured.
+      double area = 0.0;
+      if (spacePoints.size() > 1)
       {
-        planar.push_back(frame.ToPlane(p));
+        planar.clear();
+        for (const ags::Vec3& p : spacePoints[l].points)
+        {
+          planar.push_back(frame.ToPlane(p));
+        }
+        area = std::fabs(ags::TwiceSignedArea(planar));
       }
-      const double area = std::fabs(ags::TwiceSignedArea(planar));
       if (area > outerArea)
       {
         outer = l;

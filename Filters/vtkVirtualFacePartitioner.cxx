@@ -171,13 +171,18 @@ PartitionedFace PartitionOneFace(DiagramFace& face, const agsvtk::PointReader& p
       loop.points.push_back(pointOf(id));
     }
     const ags::PlaneFrame loopFrame = ags::FrameOfLoop(loop);
-    std::vector<ags::Point2> planar;
-    planar.reserve(loop.points.size());
-    for (const ags::Vec3& p : loop.points)
+    // A loop alone is the largest: its area is not measured (a 10^6-vertex loop's took 20 ms).
+    double size = 0.0;
+    if (face.loops.size() > 1)
     {
-      planar.push_back(loopFrame.ToPlane(p));
+      std::vector<ags::Point2> planar;
+      planar.reserve(loop.points.size());
+      for (const ags::Vec3& p : loop.points)
+      {
+        planar.push_back(loopFrame.ToPlane(p));
+      }
+      size = std::fabs(ags::TwiceSignedArea(planar));
     }
-    const double size = std::fabs(ags::TwiceSignedArea(planar));
     if (size > largest)
     {
       largest = size;

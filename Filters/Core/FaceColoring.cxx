@@ -32,25 +32,28 @@ struct Neighbourhood
 /// order.
 constexpr std::size_t FewNeighbours = 64;
 
-/// A set of polygons, as bits in three levels (each bit of a level says whether a word of
-/// the level below has one), so that the lowest is found in a few steps; its words are
-/// allocated at the first insertion, for `n` polygons.
+/// A set of polygons, as bits in four levels (each bit of a level says whether a word of
+/// the level below has one), so that the lowest is found in a few steps (the top level has
+/// a word per 2^24 polygons); its words are allocated at the first insertion, for `n`
+/// polygons.
 class PolygonSet
 {
 public:
+  static constexpr std::size_t LevelCount = 4;
+
   bool Empty() const { return this->Count == 0; }
 
   void Insert(std::size_t p, std::size_t n)
   {
     if (this->Levels[0].empty())
     {
-      for (std::size_t level = 0; level < 3; ++level)
+      for (std::size_t level = 0; level < LevelCount; ++level)
       {
         n = (n + 63) / 64;
         this->Levels[level].assign(n, 0);
       }
     }
-    for (std::size_t level = 0; level < 3; ++level, p /= 64)
+    for (std::size_t level = 0; level < LevelCount; ++level, p /= 64)
     {
       std::uint64_t& word = this->Levels[level][p / 64];
       const bool wasEmpty = word == 0;
@@ -65,7 +68,7 @@ public:
 
   void Erase(std::size_t p)
   {
-    for (std::size_t level = 0; level < 3; ++level, p /= 64)
+    for (std::size_t level = 0; level < LevelCount; ++level, p /= 64)
     {
       std::uint64_t& word = this->Levels[level][p / 64];
       word &= ~(std::uint64_t{ 1 } << (p % 64));
@@ -80,10 +83,10 @@ public:
   /// The lowest polygon of a set that is not empty.
   std::size_t Lowest() const
   {
-    const std::vector<std::uint64_t>& top = this->Levels[2];
+    const std::vector<std::uint64_t>& top = this->Levels[LevelCount - 1];
     std::size_t at = static_cast<std::size_t>(
       std::find_if(top.begin(), top.end(), [](std::uint64_t word) { return word != 0; }) - top.begin());
-    for (std::size_t level = 3; level-- > 0;)
+    for (std::size_t level = LevelCount; level-- > 0;)
     {
       at = 64 * at + static_cast<std::size_t>(__builtin_ctzll(this->Levels[level][at]));
     }
@@ -91,7 +94,7 @@ public:
   }
 
 private:
-  std::vector<std::uint64_t> Levels[3]; ///< [0]: a bit per polygon
+  std::vector<std::uint64_t> Levels[LevelCount]; ///< [0]: a bit per polygon
   std::size_t Count = 0;
 };
 
@@ -199,8 +202,8 @@ std::optional<std::vector<int>> Color(
   const auto n = static_cast<Index>(polygons.size());
   // Smallest-last order: take away the polygon of fewest remaining neighbours (the lowest
   // index among equals), again and again. The polygons of fewer than FewNeighbours wait in
-  // a bitset per count (a min-heap of all of them cost 0.1 s at 10^6 vertices), the others
-  // in a min-heap with stale entries skipped.
+  // a bitset per count (a min-heap of all of them, 900,000 at 10^6 vertices, took log-time
+  // steps that miss the cache), the others in a min-heap with stale entries skipped.
   std::vector<Index> degree(n);
   std::vector<PolygonSet> few(FewNeighbours);
   using Entry = std::pair<Index, Index>; // (remaining neighbours, polygon)

@@ -230,7 +230,7 @@ void BenchStaircases(std::size_t maxSteps, int repetitions)
 /// Stages 1 to 3 (the VTK filters) on faces whose edges and lines are slanted: sawtooths of
 /// 10^3 .. `maxVertices` vertices and stars of up to a tenth of that, with the growth of the
 /// time per vertex. A star's notch lines run across its core and cross each other: its
-/// output grows with the square of the spikes (a star of 10^4 vertices takes some 40 s).
+/// output grows with the square of the spikes (a star of 10^4 vertices takes 18-38 s).
 void BenchSlanted(std::size_t maxVertices, int repetitions)
 {
   std::printf("\nStages 1 to 3 (the filters) on sawtooths and stars, teeth and spikes 20 wide, ElementSize %g, median of %d runs; stage 2 on every core\n\n",

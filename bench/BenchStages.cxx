@@ -250,8 +250,9 @@ void BenchSlanted(std::size_t maxVertices, int repetitions)
       const auto partition = vtkPolyData::SafeDownCast(run.partitioner->GetOutputDataObject(0));
       std::printf("| %s | %zu | %.0f | %.0f | %lld | %.1f | %.1f | %.1f | %.1f | %.0f | %s |\n",
         star ? "star" : "sawtooth", outline.size(), TimedStages::Field(run.marker, "ReflexCount"),
-        TimedStages::Field(run.builder, "SplitLineCount"), static_cast<long long>(partition->GetNumberOfPoints()),
-        1e3 * run.seconds[0], 1e3 * run.seconds[1], 1e3 * run.seconds[2], 1e3 * run.Total(), ns, growth.c_str());
+        TimedStages::Field(run.builder, "SplitLineCount"),
+        static_cast<long long>(partition->GetNumberOfPoints()), 1e3 * run.seconds[0], 1e3 * run.seconds[1],
+        1e3 * run.seconds[2], 1e3 * run.Total(), ns, growth.c_str());
       std::fflush(stdout);
     }
   }

@@ -225,7 +225,9 @@ void CheckMesh(const std::vector<ags::Point2>& points, const std::vector<std::ve
   {
     Broken("a quad is inverted or flat (a corner's scaled Jacobian <= 0)");
   }
-  if (inverted > std::accumulate(mesh.faceInvertedQuads.begin(), mesh.faceInvertedQuads.end(), std::size_t{ 0 }))
+  const std::size_t counted =
+    std::accumulate(mesh.faceInvertedQuads.begin(), mesh.faceInvertedQuads.end(), std::size_t{ 0 });
+  if (inverted > counted)
   {
     Broken("the mesh counts fewer inverted or flat quads than it has");
   }

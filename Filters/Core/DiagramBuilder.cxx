@@ -248,6 +248,13 @@ bool DiagramBuilder::Visible(std::size_t from, const FarEnd& end) const
         return false;
       }
       const Point2 node = this->Edges.Position(s);
+      // A foot within the margin of an end of its own segment ends there: on a face 10^6
+      // long a node 0.00035 from a foot, 1e-9 l_c being 0.0004, refused the projection.
+      if (!end.IsNode() && (s == end.segment || s == this->Edges.Next(end.segment)) &&
+        Length(node - stop) <= margin)
+      {
+        return false;
+      }
       const double t = std::clamp(Dot(node - start, d) / Dot(d, d), 0.0, 1.0);
       return Length(node - (start + t * d)) <= margin;
     },

@@ -155,7 +155,8 @@ private:
   /// Whether the line from node `from` to `end` stays inside the face: it enters the face
   /// at both ends, touches no boundary segment but those at its ends, and passes no boundary
   /// node within 1e-9 l_c (a line through a node, tilted by the rounding of a node's place
-  /// on an edge, misses it and may run along the edge after it). Safe on several threads.
+  /// on an edge, misses it and may run along the edge after it) but the ends of a foot's own
+  /// segment at the foot. Safe on several threads.
   bool Visible(std::size_t from, const FarEnd& end) const;
   SplitLine MakeLine(std::size_t from, const FarEnd& end, double factor, bool both) const
   {

@@ -239,6 +239,32 @@ TEST(LShapeNotchDiagram, HasOneAxisAlignedSplitLineToAnOrthogonalProjection)
   EXPECT_NEAR(line.factor, 0.25 + 2.0 * 20.0 / std::hypot(60.0, 50.0), FactorTolerance);
 }
 
+TEST(SawtoothNotchDiagram, EveryValleyFindsItsLineStraightDownOnALongBase)
+{
+  // A strip 400,000 long with 20,000 teeth 20 wide on top: stage 1 spaces the base's nodes
+  // 6.99996 apart, so that the feet below the valleys at x = 140 and 399,860 lie 0.00035
+  // from a node, within the visibility test's 1e-9 l_c (0.0004). The projections were
+  // refused there, and the lines ran along their sectors' middles (a fallback, warned of).
+  // Now each valley's line is its projection, or ends at the node beside it.
+  constexpr std::size_t Teeth = 20000;
+  constexpr double Width = 20.0;
+  Outline sawtooth{ { 0, 0 }, { Teeth * Width, 0 } };
+  for (std::size_t i = 0; i < Teeth; ++i)
+  {
+    const double x = static_cast<double>(Teeth - i) * Width;
+    sawtooth.push_back({ x, Width });
+    sawtooth.push_back({ x - 0.5 * Width, 1.5 * Width });
+  }
+  sawtooth.push_back({ 0, Width });
+  const Diagrammed d = BuildDiagram({ sawtooth }, Options(10.0));
+  ASSERT_EQ(d.diagram.splitLines.size(), Teeth - 1);
+  for (const SplitLine& line : d.diagram.splitLines)
+  {
+    ASSERT_EQ(line.fallback, ags::SplitLineFallback::None) << "the valley at x = " << line.start.x;
+    ASSERT_NEAR(line.end.x, line.start.x, 0.001) << "the valley at x = " << line.start.x;
+  }
+}
+
 TEST(TShapeNotchDiagram, OneSplitLineResolvesBothReflexVertices)
 {
   const Diagrammed d = BuildDiagram({ TShape() });

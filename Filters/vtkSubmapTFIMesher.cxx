@@ -898,8 +898,12 @@ void BendSplitLinesBesideMovedPoints(std::vector<std::vector<std::size_t>>& cycl
   std::vector<ags::MovedPoint> moved;
   for (std::size_t p = 0; p < global.size(); ++p)
   {
+    if (!onInput.OnBoundary(p))
+    {
+      continue;
+    }
     const ags::Point2 from = out.frame.ToPlane(pointOf(global[p]));
-    if (onInput.OnBoundary(p) && ags::Length(planar[p] - from) > LeastMove * elementSize)
+    if (ags::Length(planar[p] - from) > LeastMove * elementSize)
     {
       moved.push_back({ p, from });
     }

@@ -28,6 +28,13 @@ double InteriorAngle(const std::vector<Point2>& points, const std::vector<std::s
   return CounterClockwiseAngle(points[cycle[(i + 1) % n]] - here, points[cycle[(i + n - 1) % n]] - here);
 }
 
+/// The direction from point i of the cycle that halves its interior angle.
+Point2 Bisector(const std::vector<Point2>& points, const std::vector<std::size_t>& cycle, std::size_t i)
+{
+  const Point2 next = points[cycle[(i + 1) % cycle.size()]] - points[cycle[i]];
+  return Rotated(next, 0.5 * InteriorAngle(points, cycle, i) * Pi / 180.0);
+}
+
 /// The centre of the circle through three points, unless they are (nearly) collinear.
 std::optional<Point2> Circumcentre(Point2 a, Point2 b, Point2 c)
 {
@@ -705,12 +712,7 @@ bool CutReflexVertex(PatchSplit& split, std::size_t c, std::size_t i, double lar
   if (!best)
   {
     // Nothing seen in the sector that resolves it: its middle, to whatever it meets.
-    const std::vector<std::size_t>& cycle = split.cycles[c];
-    const std::size_t n = cycle.size();
-    const Point2 v = split.points[vertex];
-    const Point2 next = split.points[cycle[(i + 1) % n]] - v;
-    const double angle = CounterClockwiseAngle(next, split.points[cycle[(i + n - 1) % n]] - v);
-    return Cut(split, vertex, Rotated(next, 0.5 * angle * Pi / 180.0), snapDistance);
+    return Cut(split, vertex, Bisector(split.points, split.cycles[c], i), snapDistance);
   }
   // A point near the foot that the face sees takes the cut (no sliver beside it), the
   // nearest first.
@@ -985,8 +987,7 @@ void SplitThinReflexVertices(PatchSplit& split, double largestAngle, double maxi
       {
         continue;
       }
-      const Point2 next = split.points[cycle[(i + 1) % n]] - split.points[cycle[i]];
-      const Point2 bisector = Rotated(next, 0.5 * angle * Pi / 180.0);
+      const Point2 bisector = Bisector(split.points, cycle, i);
       const auto hit = FirstHit(split, cycle, i, bisector);
       if (!hit)
       {

@@ -49,7 +49,7 @@ ls "$out/crashes" | sort > "$out/crashes_before.txt"
 # Each input within 30 s and 2 GB, as in Core.Fuzz; new inputs go to the first folder. The
 # workers' own logs stay in the full log; the terminal gets libFuzzer's progress lines.
 "$fuzzer" -fork="$jobs" -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1 \
-  -max_total_time="$seconds" -timeout=30 -rss_limit_mb=2048 \
+  -max_total_time="$seconds" -timeout=60 -rss_limit_mb=2048 \
   -artifact_prefix="$out/crashes/" \
   "$out/corpus" "$seeds" "$here/Testing/Fuzz/Regressions" > "$out/last_run.log" 2>&1 &
 fuzzing=$!
@@ -66,7 +66,7 @@ echo "fuzz.sh: ${seconds} s on $jobs workers; corpus $(ls "$out/corpus" | wc -l)
 # sanitizer's or libFuzzer's report.
 if [ "${#new_inputs[@]}" -gt 0 ]; then
   for input in "${new_inputs[@]:0:100}"; do
-    report="$("$fuzzer" -timeout=30 -rss_limit_mb=2048 "$out/crashes/$input" 2>&1 || true)"
+    report="$("$fuzzer" -timeout=60 -rss_limit_mb=2048 "$out/crashes/$input" 2>&1 || true)"
     grep -m 1 -E 'invariant broken|ERROR: (AddressSanitizer|UndefinedBehaviorSanitizer|libFuzzer)|runtime error' \
       <<< "$report" || echo "passes when replayed alone"
   done | sed -E 's/==[0-9]+==//' | sort | uniq -c | sort -rn

@@ -37,14 +37,16 @@ add_test(NAME Core.FuzzSeeds
   COMMAND ${AGS_PVPYTHON} "${CMAKE_CURRENT_SOURCE_DIR}/make_seeds.py" "${PROJECT_SOURCE_DIR}/Data" "${seeds}")
 set_tests_properties(Core.FuzzSeeds PROPERTIES FIXTURES_SETUP fuzz_seeds)
 # 60 s of fuzzing from the seeds and the regressions with a fixed seed, each input within
-# 30 s (the fuzzing build runs some 5 times slower than the plugin's: the smoother's sweeps
-# over a large tangled patch take 8 s there); the corpus it grows stays in the build folder
+# 60 s: the fuzzing build runs some 10 times slower than the plugin's, and an input's
+# tangled meshes may smooth for their whole budget (two passes in each of a mesh's three
+# makings): Known/jagged_side_208_degrees takes 1.6 s in the plugin, 18 s here, and 36 s
+# with two builds beside it (a timeout at 30 s); the corpus it grows stays in the build folder
 # for the next run, a crashing input beside it. Inverted quads need only be counted by the
 # mesh, never fewer than there are, until stage 4 stops making them on faces with vertices
 # of 190-230 degrees (docs/ROBUSTNESS.md, bug 1, Known/).
 set(regressions "${CMAKE_CURRENT_SOURCE_DIR}/Regressions")
 add_test(NAME Core.Fuzz
-  COMMAND "${fuzz_build}/FuzzCore" -max_total_time=60 -seed=1 -timeout=30 -rss_limit_mb=2048
+  COMMAND "${fuzz_build}/FuzzCore" -max_total_time=60 -seed=1 -timeout=60 -rss_limit_mb=2048
           "-artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/" "${corpus}" "${seeds}" "${regressions}")
 set_tests_properties(Core.Fuzz PROPERTIES FIXTURES_REQUIRED fuzz_seeds TIMEOUT 300
   ENVIRONMENT "AGS_FUZZ_COUNT_INVERSIONS=1")

@@ -491,40 +491,63 @@ std::optional<DiagramBuilder::Extension> DiagramBuilder::Extend(std::size_t g, P
   const Point2 v = this->Edges.Position(g);
   const double reach = 4.0 * this->Edges.CharacteristicLength;
   Extension nearest{ { 0, 0.0 }, HUGE_VAL };
-  // March out in boxes of doubling length, so that a short extension costs little.
+  // March out in doubling lengths, so that a short extension costs little, down the
+  // segment tree's boxes that may hold a point within the hit's snap of the extension:
+  // those along it, not all in its bounding box, which for a slanted extension holds a part
+  // of the boundary growing with its square (a star's extensions run across its core: stage
+  // 2 of the dent diagram grew fivefold from 2,000 to 4,000 vertices). Which segment is
+  // nearest does not depend on the order of the visits.
+  const double margin = 2e-9 * this->Edges.CharacteristicLength; // beyond the snap below
   for (double length = this->Options.elementSize; nearest.length == HUGE_VAL && length < 2.0 * reach;
        length *= 2.0)
   {
     const Point2 far = v + length * direction;
-    this->Edges.Segments().VisitBox({ std::min(v.x, far.x), std::min(v.y, far.y) },
-      { std::max(v.x, far.x), std::max(v.y, far.y) }, [&](std::size_t s) {
-        if (s == g || s == this->Edges.Previous(g))
-        {
-          return;
-        }
-        const Point2 p = this->Edges.Position(s);
-        const Point2 d = this->Edges.Position(this->Edges.Next(s)) - p;
-        // Segments along the extension are no hit; nearly along it (within rounding of the
-        // face's placement), their crossing would be noise.
-        const double denominator = Cross(direction, d);
-        if (std::fabs(denominator) < 1e-9 * Length(d))
-        {
-          return;
-        }
-        const double along = Cross(p - v, d) / denominator;
-        double t = Cross(p - v, direction) / denominator;
-        // Within rounding of the face's placement (1e-9 l_c: a small face far from the
-        // origin has its points moved by 1e-8 of a segment) the segment's ends are hit.
-        const double snap = 1e-9 * this->Edges.CharacteristicLength / Length(d);
-        if (along <= 0.0 || along > length || t < -snap || t > 1.0 + snap || along >= nearest.length)
-        {
-          return;
-        }
-        t = std::clamp(t, 0.0, 1.0);
-        nearest.length = along;
-        nearest.end = t >= 1.0 - snap ? FarEnd{ this->Edges.Next(s), 0.0 }
-                                      : FarEnd{ s, t <= snap ? 0.0 : t };
-      });
+    const Point2 low{ std::min(v.x, far.x) - margin, std::min(v.y, far.y) - margin };
+    const Point2 high{ std::max(v.x, far.x) + margin, std::max(v.y, far.y) + margin };
+    auto mayHold = [&](Point2 boxLow, Point2 boxHigh) {
+      if (boxHigh.x < low.x || boxLow.x > high.x || boxHigh.y < low.y || boxLow.y > high.y)
+      {
+        return false;
+      }
+      int below = 0;
+      int above = 0;
+      for (const Point2 corner : { boxLow, boxHigh, Point2{ boxLow.x, boxHigh.y }, Point2{ boxHigh.x, boxLow.y } })
+      {
+        const double side = Cross(direction, corner - v); // direction is a unit vector
+        below += side < -margin ? 1 : 0;
+        above += side > margin ? 1 : 0;
+      }
+      return below < 4 && above < 4;
+    };
+    this->Tree.Any(mayHold, [&](std::size_t s) {
+      if (s == g || s == this->Edges.Previous(g))
+      {
+        return false;
+      }
+      const Point2 p = this->Edges.Position(s);
+      const Point2 d = this->Edges.Position(this->Edges.Next(s)) - p;
+      // Segments along the extension are no hit; nearly along it (within rounding of the
+      // face's placement), their crossing would be noise.
+      const double denominator = Cross(direction, d);
+      if (std::fabs(denominator) < 1e-9 * Length(d))
+      {
+        return false;
+      }
+      const double along = Cross(p - v, d) / denominator;
+      double t = Cross(p - v, direction) / denominator;
+      // Within rounding of the face's placement (1e-9 l_c: a small face far from the
+      // origin has its points moved by 1e-8 of a segment) the segment's ends are hit.
+      const double snap = 1e-9 * this->Edges.CharacteristicLength / Length(d);
+      if (along <= 0.0 || along > length || t < -snap || t > 1.0 + snap || along >= nearest.length)
+      {
+        return false;
+      }
+      t = std::clamp(t, 0.0, 1.0);
+      nearest.length = along;
+      nearest.end = t >= 1.0 - snap ? FarEnd{ this->Edges.Next(s), 0.0 }
+                                    : FarEnd{ s, t <= snap ? 0.0 : t };
+      return false; // every segment that may be hit is seen
+    });
   }
   if (nearest.length == HUGE_VAL)
   {

@@ -2,8 +2,8 @@
 // Stages 1 to 3 on rectilinear skylines: the concavity marker on 10^3 .. 10^6 vertices, the
 // notch diagram and the virtual face partitioner on 10^3 .. 10^5; stages 1 and 2 on plates
 // with 10^2 .. 10^4 holes; stages 1 to 3 on staircases of 10^3 .. 1.6 10^4 steps, on a
-// round plate of 10^5 vertices with 10^2 .. 10^4 holes, and on sawtooths and stars of
-// 10^3 .. 10^5 vertices (slanted edges and lines). Prints
+// round plate of 10^5 vertices with 10^2 .. 10^4 holes, and on sawtooths and stars (in the
+// notch and the dent diagram) of 10^3 .. 10^5 vertices (slanted edges and lines). Prints
 // Markdown tables: the core's steps, the whole VTK filter, time per vertex and the process's
 // peak memory.
 // Usage: BenchStages [max_vertices_stage_1] [repetitions] [max_vertices_stage_2] [max_holes]
@@ -176,12 +176,14 @@ struct TimedStages
   vtkNew<vtkVirtualFacePartitioner> partitioner;
   double seconds[3] = { 0, 0, 0 };
 
-  TimedStages(vtkPolyData* input, double elementSize, int smoothHoleSplits, int repetitions)
+  TimedStages(vtkPolyData* input, double elementSize, int smoothHoleSplits, int repetitions,
+    int diagramType = vtkNotchDiagramBuilder::NOTCH)
   {
     this->marker->SetInputData(input);
     this->marker->SetElementSize(elementSize);
     this->builder->SetInputConnection(this->marker->GetOutputPort());
     this->builder->SetSmoothHoleSplits(smoothHoleSplits);
+    this->builder->SetDiagramType(diagramType);
     this->partitioner->SetInputConnection(this->builder->GetOutputPort());
     vtkAlgorithm* stages[3] = { this->marker, this->builder, this->partitioner };
     for (int s = 0; s < 3; ++s)
@@ -228,28 +230,37 @@ void BenchStaircases(std::size_t maxSteps, int repetitions)
 }
 
 /// Stages 1 to 3 (the VTK filters) on faces whose edges and lines are slanted: sawtooths of
-/// 10^3 .. `maxVertices` vertices and stars of up to a tenth of that, with the growth of the
-/// time per vertex. A star's notch lines run across its core and cross each other: its
-/// output grows with the square of the spikes (a star of 10^4 vertices takes 18-38 s).
+/// 10^3 .. `maxVertices` vertices and stars of up to a tenth of that, in the notch diagram
+/// and in the dent diagram, with the growth of the time per vertex. A star's notch lines run
+/// across its core and cross each other: its output grows with the square of the spikes (a
+/// star of 10^4 vertices takes 18-38 s); its dent lines stop at earlier ones.
 void BenchSlanted(std::size_t maxVertices, int repetitions)
 {
   std::printf("\nStages 1 to 3 (the filters) on sawtooths and stars, teeth and spikes 20 wide, ElementSize %g, median of %d runs; stage 2 on every core\n\n",
     ElementSize, repetitions);
   std::printf("| face | vertices | reflex | split lines | stage 3 points | stage 1 ms | stage 2 ms | stage 3 ms | stages 1-3 ms | ns/vertex | growth from a tenth |\n");
   std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
-  for (const bool star : { false, true })
+  struct Family
   {
+    const char* name;
+    bool star;
+    int diagramType;
+  };
+  for (const Family family : { Family{ "sawtooth", false, vtkNotchDiagramBuilder::NOTCH },
+         Family{ "star", true, vtkNotchDiagramBuilder::NOTCH }, Family{ "star, dent", true, vtkNotchDiagramBuilder::DENT } })
+  {
+    const bool star = family.star;
     std::vector<std::pair<std::size_t, double>> perVertex; // vertices, ns per vertex
     for (std::size_t n = 1000; n <= (star ? maxVertices / 10 : maxVertices); n *= 10)
     {
       const std::vector<ags::Point2> outline = star ? ags::bench::Star(n / 2) : ags::bench::Sawtooth(n / 2);
-      const TimedStages run(ags::bench::SkylinePolyData(outline), ElementSize, 4, repetitions);
+      const TimedStages run(ags::bench::SkylinePolyData(outline), ElementSize, 4, repetitions, family.diagramType);
       const double ns = 1e9 * run.Total() / static_cast<double>(outline.size());
       const std::string growth = GrowthFromATenth(perVertex, n, ns);
       perVertex.emplace_back(n, ns);
       const auto partition = vtkPolyData::SafeDownCast(run.partitioner->GetOutputDataObject(0));
       std::printf("| %s | %zu | %.0f | %.0f | %lld | %.1f | %.1f | %.1f | %.1f | %.0f | %s |\n",
-        star ? "star" : "sawtooth", outline.size(), TimedStages::Field(run.marker, "ReflexCount"),
+        family.name, outline.size(), TimedStages::Field(run.marker, "ReflexCount"),
         TimedStages::Field(run.builder, "SplitLineCount"),
         static_cast<long long>(partition->GetNumberOfPoints()), 1e3 * run.seconds[0], 1e3 * run.seconds[1],
         1e3 * run.seconds[2], 1e3 * run.Total(), ns, growth.c_str());

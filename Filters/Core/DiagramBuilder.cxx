@@ -491,38 +491,22 @@ std::optional<DiagramBuilder::Extension> DiagramBuilder::Extend(std::size_t g, P
   const Point2 v = this->Edges.Position(g);
   const double reach = 4.0 * this->Edges.CharacteristicLength;
   Extension nearest{ { 0, 0.0 }, HUGE_VAL };
-  // March out in doubling lengths, so that a short extension costs little, down the
-  // segment tree's boxes that may hold a point within the hit's snap of the extension:
-  // those along it, not all in its bounding box, which for a slanted extension holds a part
-  // of the boundary growing with its square (a star's extensions run across its core: stage
-  // 2 of the dent diagram grew fivefold from 2,000 to 4,000 vertices). Which segment is
-  // nearest does not depend on the order of the visits.
+  // March out in doubling lengths, so that a short extension costs little. An extension
+  // along an axis is its own bounding box, and the grid's cells in it are the quickest to
+  // walk; a slanted one's box holds a part of the boundary that grows with its square (a
+  // star's extensions run across its core: stage 2 of the dent diagram grew fivefold from
+  // 2,000 to 4,000 vertices), and it walks down the segment tree's boxes that may hold a
+  // point of it instead. Which segment is nearest does not depend on the order of the
+  // visits, so both find the same.
+  const bool alongAnAxis = std::min(std::fabs(direction.x), std::fabs(direction.y)) < 1e-6;
   const double margin = 2e-9 * this->Edges.CharacteristicLength; // beyond the snap below
   for (double length = this->Options.elementSize; nearest.length == HUGE_VAL && length < 2.0 * reach;
        length *= 2.0)
   {
-    const Point2 far = v + length * direction;
-    const Point2 low{ std::min(v.x, far.x) - margin, std::min(v.y, far.y) - margin };
-    const Point2 high{ std::max(v.x, far.x) + margin, std::max(v.y, far.y) + margin };
-    auto mayHold = [&](Point2 boxLow, Point2 boxHigh) {
-      if (boxHigh.x < low.x || boxLow.x > high.x || boxHigh.y < low.y || boxLow.y > high.y)
-      {
-        return false;
-      }
-      int below = 0;
-      int above = 0;
-      for (const Point2 corner : { boxLow, boxHigh, Point2{ boxLow.x, boxHigh.y }, Point2{ boxHigh.x, boxLow.y } })
-      {
-        const double side = Cross(direction, corner - v); // direction is a unit vector
-        below += side < -margin ? 1 : 0;
-        above += side > margin ? 1 : 0;
-      }
-      return below < 4 && above < 4;
-    };
-    this->Tree.Any(mayHold, [&](std::size_t s) {
+    auto consider = [&](std::size_t s) {
       if (s == g || s == this->Edges.Previous(g))
       {
-        return false;
+        return;
       }
       const Point2 p = this->Edges.Position(s);
       const Point2 d = this->Edges.Position(this->Edges.Next(s)) - p;
@@ -531,7 +515,7 @@ std::optional<DiagramBuilder::Extension> DiagramBuilder::Extend(std::size_t g, P
       const double denominator = Cross(direction, d);
       if (std::fabs(denominator) < 1e-9 * Length(d))
       {
-        return false;
+        return;
       }
       const double along = Cross(p - v, d) / denominator;
       double t = Cross(p - v, direction) / denominator;
@@ -540,14 +524,44 @@ std::optional<DiagramBuilder::Extension> DiagramBuilder::Extend(std::size_t g, P
       const double snap = 1e-9 * this->Edges.CharacteristicLength / Length(d);
       if (along <= 0.0 || along > length || t < -snap || t > 1.0 + snap || along >= nearest.length)
       {
-        return false;
+        return;
       }
       t = std::clamp(t, 0.0, 1.0);
       nearest.length = along;
       nearest.end = t >= 1.0 - snap ? FarEnd{ this->Edges.Next(s), 0.0 }
                                     : FarEnd{ s, t <= snap ? 0.0 : t };
-      return false; // every segment that may be hit is seen
-    });
+    };
+    const Point2 far = v + length * direction;
+    const Point2 low{ std::min(v.x, far.x), std::min(v.y, far.y) };
+    const Point2 high{ std::max(v.x, far.x), std::max(v.y, far.y) };
+    if (alongAnAxis)
+    {
+      this->Edges.Segments().VisitBox(low, high, consider);
+      continue;
+    }
+    const Point2 widenedLow{ low.x - margin, low.y - margin };
+    const Point2 widenedHigh{ high.x + margin, high.y + margin };
+    this->Tree.Any(
+      [&](Point2 boxLow, Point2 boxHigh) {
+        if (boxHigh.x < widenedLow.x || boxLow.x > widenedHigh.x || boxHigh.y < widenedLow.y ||
+          boxLow.y > widenedHigh.y)
+        {
+          return false;
+        }
+        int below = 0;
+        int above = 0;
+        for (const Point2 corner : { boxLow, boxHigh, Point2{ boxLow.x, boxHigh.y }, Point2{ boxHigh.x, boxLow.y } })
+        {
+          const double side = Cross(direction, corner - v); // direction is a unit vector
+          below += side < -margin ? 1 : 0;
+          above += side > margin ? 1 : 0;
+        }
+        return below < 4 && above < 4;
+      },
+      [&](std::size_t s) {
+        consider(s);
+        return false; // every segment that may be hit is seen
+      });
   }
   if (nearest.length == HUGE_VAL)
   {

@@ -280,14 +280,40 @@ PartitionedFace PartitionOneFace(DiagramFace& face, const agsvtk::PointReader& p
     result.values.push_back({ virtualFace.area, virtualFace.logicalSides, virtualFace.convex });
   }
   ags::Release(result.topology.faces);
-  result.colors = ags::ColorNeighbours(result.parts, ags::PartOf(progress, 0.5, 0.5));
-  if (check.verifyPartition)
-  {
-    result.problem = ags::CheckPartition(result.topology.points, loops, result.parts,
-      check.verifyEveryPair ? ags::OverlapTest::EveryPair : ags::OverlapTest::WhereUnproven, checkProgress);
-  }
+  auto colourAndCheck = [&] {
+    result.colors = ags::ColorNeighbours(result.parts, ags::PartOf(progress, 0.5, 0.5));
+    if (check.verifyPartition)
+    {
+      result.problem = ags::CheckPartition(result.topology.points, loops, result.parts,
+        check.verifyEveryPair ? ags::OverlapTest::EveryPair : ags::OverlapTest::WhereUnproven, checkProgress);
+    }
+  };
+  // A part that walks an edge both ways (each bridge makes one) takes the line check
+  // whatever the partition check finds: it then runs beside the colouring and that check
+  // (on a face of 4,000 bridged holes about as long as the check), its error after theirs
+  // (an abort), as when it ran after them.
   if (check.verifyPartition &&
-    (!result.problem.empty() || std::any_of(result.parts.begin(), result.parts.end(), ags::WalksAnEdgeBothWays)))
+    std::any_of(result.parts.begin(), result.parts.end(), ags::WalksAnEdgeBothWays))
+  {
+    std::exception_ptr lineError;
+    ags::WorkBesideCheck(ags::ThreadCount(check.faceThreads, 2, 1), colourAndCheck, [&] {
+      try
+      {
+        checkVirtualEdges(result.topology.points);
+      }
+      catch (...)
+      {
+        lineError = std::current_exception();
+      }
+    });
+    if (lineError)
+    {
+      std::rethrow_exception(lineError);
+    }
+    return result;
+  }
+  colourAndCheck();
+  if (check.verifyPartition && !result.problem.empty())
   {
     checkVirtualEdges(result.topology.points);
   }

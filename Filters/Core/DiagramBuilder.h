@@ -91,12 +91,6 @@ struct Ranked
   }
 };
 
-/// Whether two boxes, each from its low corner a to its high corner b, meet.
-inline bool BoxesMeet(const Segment2& box, Point2 low, Point2 high)
-{
-  return box.b.x >= low.x && box.a.x <= high.x && box.b.y >= low.y && box.a.y <= high.y;
-}
-
 /// The parts the diagram's lines and bridges cut a face of `loops` loops into.
 std::size_t PartsOf(const NotchDiagram& diagram, std::size_t loops);
 

@@ -381,17 +381,19 @@ void CheckSimple(const Name& name, const std::vector<Point2>& poly, const PlaneF
 /// loop alone in its cluster goes to `deferred` instead of being checked, where given.
 void CheckCrossings(const std::vector<InputLoop>& loops, const std::vector<std::size_t>& members,
   const std::vector<std::vector<Point2>>& planar, const PlaneFrame& frame, const BoxOverlaps& overlaps,
-  SimplicityChecks* deferred)
+  SimplicityChecks* deferred, unsigned threads)
 {
   if (deferred && members.size() == 1)
   {
     deferred->pending.push_back({ LoopName(loops, members[0]), frame, planar[members[0]] });
     return;
   }
-  for (std::size_t m = 0; m < members.size(); ++m)
-  {
-    CheckSimple([&] { return LoopName(loops, members[m]); }, planar[members[m]], frame);
-  }
+  auto eachLoopSimple = [&] {
+    for (std::size_t m = 0; m < members.size(); ++m)
+    {
+      CheckSimple([&] { return LoopName(loops, members[m]); }, planar[members[m]], frame);
+    }
+  };
   // Across loops: only loops whose bounding boxes overlap another's can touch.
   std::vector<std::size_t> candidates;
   std::vector<const std::vector<Point2>*> polygons;
@@ -403,10 +405,18 @@ void CheckCrossings(const std::vector<InputLoop>& loops, const std::vector<std::
       polygons.push_back(&planar[members[m]]);
     }
   }
-  if (!candidates.empty())
+  if (candidates.empty())
   {
-    ReportCrossing([&](std::size_t m) { return LoopName(loops, candidates[m]); }, polygons, frame, true);
+    eachLoopSimple();
+    return;
   }
+  // The search across loops does not need the loops simple: it runs beside their checks
+  // (about as long as it on a plate of many holes), whose error still comes first.
+  WorkBesideCheck(ThreadCount(threads, 2, 1),
+    [&] {
+      ReportCrossing([&](std::size_t m) { return LoopName(loops, candidates[m]); }, polygons, frame, true);
+    },
+    eachLoopSimple);
 }
 
 /// Appends a chain's values after its first, which repeats the loop's last (backwards:
@@ -751,7 +761,7 @@ std::vector<Face> BuildFaces(const std::vector<InputLoop>& loops, bool groupByFa
           }
         });
       const BoxOverlaps overlaps(bounds);
-      CheckCrossings(loops, members, planar, cluster.frame, overlaps, deferred);
+      CheckCrossings(loops, members, planar, cluster.frame, overlaps, deferred, threads);
 
       // Containment, among the loops whose bounding box holds or lies in another's: the
       // innermost loop around each (`enclosing`, members' indices), from one sweep.

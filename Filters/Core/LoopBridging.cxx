@@ -3,12 +3,16 @@
 
 #include "Faces.h"
 #include "InputError.h"
+#include "Release.h"
 #include "SegmentGrid.h"
+#include "Threads.h"
 #include "Wedge.h"
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numeric>
+#include <optional>
 #include <sstream>
 #include <tuple>
 #include <unordered_map>
@@ -19,6 +23,8 @@ namespace
 {
 
 constexpr std::size_t CandidatesPerHole = 8;
+/// Holes searched for bridges per block of a thread's work (a few ms).
+constexpr std::size_t HolesPerBlock = 64;
 
 bool EntersFaceAt(const FaceBoundary& boundary, std::size_t g, Point2 u)
 {
@@ -40,31 +46,62 @@ struct Candidate
   }
 };
 
+/// A node of another loop near a hole, with its place and loop at hand.
+struct NearNode
+{
+  Point2 position;
+  std::size_t node;
+  std::size_t loop;
+};
+
+/// The nearest node of one other loop to a node of the hole so far.
+struct Nearest
+{
+  std::size_t node;
+  std::size_t loop;
+  double distance;
+};
+
 class Bridger
 {
 public:
   Bridger(const FaceBoundary& boundary, const NotchDiagramOptions& options)
     : Boundary(boundary)
     , Options(options)
-    , Nodes(NodePoints(boundary))
+    , Nodes(NodeGrid(boundary, options.threads))
   {
   }
 
   std::vector<SplitLine> Join(const std::vector<SplitLine>& splitLines);
 
 private:
-  static std::vector<Segment2> NodePoints(const FaceBoundary& boundary)
+  /// The grid of the boundary's nodes, built beside the grid of its segments that the
+  /// admissibility tests need (each about 15 ms at 2·10^5 nodes).
+  static SegmentGrid NodeGrid(const FaceBoundary& boundary, unsigned threads)
   {
     std::vector<Segment2> points;
+    points.reserve(boundary.NodeCount());
     for (std::size_t g = 0; g < boundary.NodeCount(); ++g)
     {
       points.push_back({ boundary.Position(g), boundary.Position(g) });
     }
-    return points;
+    std::optional<SegmentGrid> grid;
+    OnThreads(ThreadCount(threads, 2, 1), [&](std::size_t thread) {
+      if (thread == 0)
+      {
+        grid.emplace(std::move(points));
+      }
+      else
+      {
+        boundary.Segments();
+      }
+    });
+    return std::move(*grid);
   }
 
-  /// Whether the straight line between two nodes of different loops can be a bridge.
-  bool Admissible(std::size_t a, std::size_t b) const
+  /// Whether the straight line between two nodes of different loops can be a bridge;
+  /// `scratch`, for the boundary's grid, belongs to the calling thread.
+  bool Admissible(std::size_t a, std::size_t b, SegmentGrid::Scratch& scratch) const
   {
     const Point2 p = this->Boundary.Position(a);
     const Point2 q = this->Boundary.Position(b);
@@ -74,25 +111,29 @@ private:
     }
     const std::size_t aBefore = this->Boundary.Previous(a);
     const std::size_t bBefore = this->Boundary.Previous(b);
-    return !this->Boundary.Segments().Touches(p, q,
+    return !this->Boundary.Segments().Touches(p, q, scratch,
       [&](std::size_t s) { return s == a || s == aBefore || s == b || s == bBefore; });
   }
 
   /// The best admissible bridges from one hole to other loops, searching out from the hole
   /// in boxes of doubling size until some are found.
-  void HoleCandidates(std::size_t loop, double startRadius, std::vector<Candidate>& out) const;
+  void HoleCandidates(std::size_t loop, double startRadius, SegmentGrid::Scratch& scratch,
+    std::vector<Candidate>& out) const;
+  /// HoleCandidates of each hole of `holes`, in their order, on the threads.
+  std::vector<Candidate> EachHoleCandidates(const std::vector<std::size_t>& holes, double startRadius) const;
 
   const FaceBoundary& Boundary;
   const NotchDiagramOptions& Options;
   SegmentGrid Nodes;
 };
 
-void Bridger::HoleCandidates(std::size_t loop, double startRadius, std::vector<Candidate>& out) const
+void Bridger::HoleCandidates(
+  std::size_t loop, double startRadius, SegmentGrid::Scratch& scratch, std::vector<Candidate>& out) const
 {
   const auto members = this->Boundary.LoopRange(loop);
   const double lc = this->Boundary.CharacteristicLength;
   std::vector<Candidate> found;
-  std::vector<std::pair<std::size_t, std::size_t>> nearest; // (node of the hole, node elsewhere)
+  std::vector<Nearest> nearest;
   // Bridges start at the hole's vertices and at its extreme nodes in eight directions:
   // where orthogonal bridges leave a hole, without trying every node of a fine one.
   std::vector<std::size_t> starts;
@@ -131,40 +172,65 @@ void Bridger::HoleCandidates(std::size_t loop, double startRadius, std::vector<C
       break;
     }
   }
+  std::vector<NearNode> near;
   for (double radius = startRadius; radius < 4.0 * lc + startRadius; radius *= 2.0)
   {
+    // The other loops' nodes in the box of every start's box, gathered once in the grid's
+    // order: each start's own box then picks its nodes from them in the order its own walk
+    // of the grid would meet them (the first of equally near nodes wins).
+    Point2 low{ HUGE_VAL, HUGE_VAL };
+    Point2 high{ -HUGE_VAL, -HUGE_VAL };
+    for (std::size_t a : starts)
+    {
+      const Point2 p = this->Boundary.Position(a);
+      low = { std::min(low.x, p.x - radius), std::min(low.y, p.y - radius) };
+      high = { std::max(high.x, p.x + radius), std::max(high.y, p.y + radius) };
+    }
+    near.clear();
+    this->Nodes.VisitBox(low, high, [&](std::size_t b) {
+      const std::size_t other = this->Boundary.LoopOf(b);
+      if (other != loop)
+      {
+        near.push_back({ this->Nodes[b].a, b, other });
+      }
+    });
     found.clear();
     for (std::size_t a : starts)
     {
       // The nearest node of each other loop in reach: a bridge from a to a farther node of
       // the same loop is longer and rarely better.
       const Point2 p = this->Boundary.Position(a);
+      const Point2 boxLow{ p.x - radius, p.y - radius };
+      const Point2 boxHigh{ p.x + radius, p.y + radius };
       nearest.clear();
-      this->Nodes.VisitBox({ p.x - radius, p.y - radius }, { p.x + radius, p.y + radius },
-        [&](std::size_t b) {
-          const std::size_t other = this->Boundary.LoopOf(b);
-          const double distance = Length(this->Boundary.Position(b) - p);
-          if (other == loop || distance > radius)
-          {
-            return;
-          }
-          const auto at = std::find_if(nearest.begin(), nearest.end(),
-            [&](const std::pair<std::size_t, std::size_t>& n) { return this->Boundary.LoopOf(n.second) == other; });
-          if (at == nearest.end())
-          {
-            nearest.emplace_back(a, b);
-          }
-          else if (distance < Length(this->Boundary.Position(at->second) - p))
-          {
-            at->second = b;
-          }
-        });
-      for (const auto& pair : nearest)
+      for (const NearNode& node : near)
       {
-        const Point2 q = this->Boundary.Position(pair.second);
+        if (!BoxesMeet({ node.position, node.position }, boxLow, boxHigh))
+        {
+          continue;
+        }
+        const double distance = Length(node.position - p);
+        if (distance > radius)
+        {
+          continue;
+        }
+        const auto at = std::find_if(nearest.begin(), nearest.end(),
+          [&](const Nearest& n) { return n.loop == node.loop; });
+        if (at == nearest.end())
+        {
+          nearest.push_back({ node.node, node.loop, distance });
+        }
+        else if (distance < at->distance)
+        {
+          *at = { node.node, node.loop, distance };
+        }
+      }
+      for (const Nearest& pick : nearest)
+      {
+        const Point2 q = this->Boundary.Position(pick.node);
         const double factor = SplitLineFactor(p, q, this->Boundary.EdgesAt(a),
-          this->Boundary.EdgesAt(pair.second), this->Options.angleWeight, this->Options.lengthWeight, lc);
-        found.push_back({ factor, a, pair.second, std::llround(factor * 1e9) });
+          this->Boundary.EdgesAt(pick.node), this->Options.angleWeight, this->Options.lengthWeight, lc);
+        found.push_back({ factor, a, pick.node, std::llround(factor * 1e9) });
       }
     }
     std::sort(found.begin(), found.end());
@@ -175,7 +241,7 @@ void Bridger::HoleCandidates(std::size_t loop, double startRadius, std::vector<C
       {
         break;
       }
-      if (this->Admissible(candidate.hole, candidate.other))
+      if (this->Admissible(candidate.hole, candidate.other, scratch))
       {
         out.push_back(candidate);
         ++kept;
@@ -186,6 +252,36 @@ void Bridger::HoleCandidates(std::size_t loop, double startRadius, std::vector<C
       return;
     }
   }
+}
+
+std::vector<Candidate> Bridger::EachHoleCandidates(
+  const std::vector<std::size_t>& holes, double startRadius) const
+{
+  // Each hole's search reads only the boundary: blocks of holes go to whichever thread is
+  // free, each block's candidates into a slot of its own, joined in block order (the list
+  // one thread finds).
+  const std::size_t blocks = (holes.size() + HolesPerBlock - 1) / HolesPerBlock;
+  std::vector<std::vector<Candidate>> slots(blocks);
+  const std::size_t threads = ThreadCount(this->Options.threads, holes.size(), 2 * HolesPerBlock);
+  std::vector<std::unique_ptr<SegmentGrid::Scratch>> scratches(threads);
+  ForEachItem(blocks, threads, [&](std::size_t thread, std::size_t b) {
+    if (!scratches[thread])
+    {
+      scratches[thread] = std::make_unique<SegmentGrid::Scratch>(this->Boundary.Segments());
+    }
+    const std::size_t last = std::min(holes.size(), (b + 1) * HolesPerBlock);
+    for (std::size_t h = b * HolesPerBlock; h < last; ++h)
+    {
+      this->HoleCandidates(holes[h], startRadius, *scratches[thread], slots[b]);
+    }
+  }, [](std::size_t) {});
+  std::vector<Candidate> candidates;
+  for (std::vector<Candidate>& slot : slots)
+  {
+    candidates.insert(candidates.end(), slot.begin(), slot.end());
+    Release(slot);
+  }
+  return candidates;
 }
 
 std::vector<SplitLine> Bridger::Join(const std::vector<SplitLine>& splitLines)
@@ -219,14 +315,15 @@ std::vector<SplitLine> Bridger::Join(const std::vector<SplitLine>& splitLines)
   double radius = this->Options.elementSize;
   for (int round = 0; round < 4; ++round, radius *= 8.0)
   {
-    std::vector<Candidate> candidates;
+    std::vector<std::size_t> apart;
     for (std::size_t l = 1; l < loops; ++l)
     {
       if (find(l) != find(0))
       {
-        this->HoleCandidates(l, radius, candidates);
+        apart.push_back(l);
       }
     }
+    std::vector<Candidate> candidates = this->EachHoleCandidates(apart, radius);
     std::sort(candidates.begin(), candidates.end());
     const SegmentGrid existing(placed);
     // Bridges placed in this round, bucketed by cell so that each test looks at few.

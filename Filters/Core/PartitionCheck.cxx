@@ -69,6 +69,8 @@ struct TwiceArea
   }
 };
 
+constexpr std::size_t LargePart = 64;
+
 /// A part as CGAL points (a range of one array for all parts) with its bounding box, and
 /// for a large part a grid of its edges: a long part beside many small ones would otherwise
 /// make the pairwise test quadratic.
@@ -79,6 +81,24 @@ struct Part
   CGAL::Bbox_2 box;
   std::unique_ptr<SegmentGrid> edges; ///< edge k from vertex k to k + 1; parts over LargePart
   std::size_t size() const { return this->count; }
+  /// Builds the grid of a large part's edges, once: only for parts whose box meets another
+  /// part's (a face left whole, one part of every bridge walked both ways, needs none).
+  void GridEdges()
+  {
+    if (this->count <= LargePart || this->edges)
+    {
+      return;
+    }
+    std::vector<Segment2> segments;
+    segments.reserve(this->count);
+    for (std::size_t k = 0; k < this->count; ++k)
+    {
+      const Point& a = this->At(k);
+      const Point& b = this->At(k + 1);
+      segments.push_back({ { a.x(), a.y() }, { b.x(), b.y() } });
+    }
+    this->edges = std::make_unique<SegmentGrid>(std::move(segments));
+  }
   /// Vertex k, for k < 2 * count (indices go round at most once: no division).
   const Point& At(std::size_t k) const { return this->points[k < this->count ? k : k - this->count]; }
   const Point& Before(std::size_t k) const { return this->At(k + this->count - 1); }
@@ -100,7 +120,6 @@ struct Part
     }
   }
 };
-constexpr std::size_t LargePart = 64;
 
 /// Whether the interiors of two parts share a point. Where the boundaries meet, the parts
 /// overlap exactly when their interior wedges overlap at a vertex of either, or when two
@@ -384,25 +403,19 @@ std::pair<std::size_t, std::size_t> FirstOverlap(const std::vector<Point2>& poin
   {
     const std::size_t count = polygons[p].size();
     parts.push_back({ begin, count, CGAL::bbox_2(begin, begin + count), nullptr });
-    if (count > LargePart)
-    {
-      std::vector<Segment2> edges;
-      edges.reserve(count);
-      for (std::size_t k = 0; k < count; ++k)
-      {
-        const Point& a = parts.back().At(k);
-        const Point& b = parts.back().At(k + 1);
-        edges.push_back({ { a.x(), a.y() }, { b.x(), b.y() } });
-      }
-      parts.back().edges = std::make_unique<SegmentGrid>(std::move(edges));
-    }
     boxes.emplace_back(parts.back().box, p);
     begin += count;
   }
   std::pair<std::size_t, std::size_t> first{ NoPart, NoPart };
   CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), [&](const Box& a, const Box& b) {
     const std::pair<std::size_t, std::size_t> pair = std::minmax(a.info(), b.info());
-    if (pair < first && Overlap(parts[pair.first], parts[pair.second]))
+    if (pair >= first)
+    {
+      return;
+    }
+    parts[pair.first].GridEdges();
+    parts[pair.second].GridEdges();
+    if (Overlap(parts[pair.first], parts[pair.second]))
     {
       first = pair;
     }
@@ -421,6 +434,25 @@ bool WalksAnEdgeBothWays(const std::vector<std::size_t>& polygon)
       {
         return true;
       }
+    }
+    return false;
+  }
+  // Where the ids lie close together, a mark per id instead of a sorted copy: a face left
+  // whole by its bridges is one part of all its points (2·10^5 on a plate of 4,000 round
+  // holes), sorted twice per stage 3.
+  const auto range = std::minmax_element(polygon.begin(), polygon.end());
+  const std::size_t low = *range.first;
+  const std::size_t span = *range.second - low + 1;
+  if (span / 64 < polygon.size())
+  {
+    std::vector<bool> seen(span, false);
+    for (std::size_t id : polygon)
+    {
+      if (seen[id - low])
+      {
+        return true;
+      }
+      seen[id - low] = true;
     }
     return false;
   }

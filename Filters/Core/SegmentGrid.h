@@ -26,6 +26,12 @@ struct Segment2
   Point2 b;
 };
 
+/// Whether two boxes, each from its low corner a to its high corner b, meet.
+inline bool BoxesMeet(const Segment2& box, Point2 low, Point2 high)
+{
+  return box.b.x >= low.x && box.a.x <= high.x && box.b.y >= low.y && box.a.y <= high.y;
+}
+
 /// Whether two closed segments (either may be a point) meet, by CGAL's exact predicates:
 /// collinear segments meet only where they overlap or touch.
 bool SegmentsMeet(const Segment2& s, const Segment2& t);
@@ -112,7 +118,7 @@ public:
             continue;
           }
           const Segment2& box = this->Boxes[entry.segment];
-          if (box.b.x >= low.x && box.a.x <= high.x && box.b.y >= low.y && box.a.y <= high.y)
+          if (BoxesMeet(box, low, high))
           {
             visit(static_cast<std::size_t>(entry.segment));
           }
@@ -171,12 +177,17 @@ bool SegmentGrid::Touches(Point2 a, Point2 b, Scratch& scratch, Ignore&& ignore)
 {
   scratch.NextQuery();
   const Segment2 query{ a, b };
+  // Segments whose boxes miss the query's cannot meet it: most of those in the cells beside
+  // the walk, each of which would otherwise cost an exact test.
+  const Point2 low{ std::min(a.x, b.x), std::min(a.y, b.y) };
+  const Point2 high{ std::max(a.x, b.x), std::max(a.y, b.y) };
   auto cellTouches = [&](std::size_t x, std::size_t y) {
     const std::size_t c = this->CellIndex(x, y);
     for (std::size_t e = this->CellStart[c]; e < this->CellStart[c + 1]; ++e)
     {
       const std::size_t i = this->Entries[e].segment;
-      if (scratch.FirstVisit(i) && !ignore(i) && SegmentsMeet(query, this->Segments[i]))
+      if (scratch.FirstVisit(i) && BoxesMeet(this->Boxes[i], low, high) && !ignore(i) &&
+        SegmentsMeet(query, this->Segments[i]))
       {
         return true;
       }

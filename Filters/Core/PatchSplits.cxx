@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <optional>
 
@@ -683,9 +684,9 @@ bool SeesCutEnd(const PatchSplit& split, std::size_t c, std::size_t vertex, cons
   });
 }
 
-/// Cuts cycle c at its reflex vertex at position i (SplitReflexVertices); returns whether
-/// it was cut.
-bool CutReflexVertex(PatchSplit& split, std::size_t c, std::size_t i, double largestAngle,
+/// Cuts cycle c at its reflex vertex at position i (SplitReflexVertices); returns the cut's
+/// eqn (5) factor (infinite for the sector's middle), nothing where it was not cut.
+std::optional<double> CutReflexVertex(PatchSplit& split, std::size_t c, std::size_t i, double largestAngle,
   double resolvedAngle, double snapDistance)
 {
   const std::size_t vertex = split.cycles[c][i];
@@ -712,7 +713,11 @@ bool CutReflexVertex(PatchSplit& split, std::size_t c, std::size_t i, double lar
   if (!best)
   {
     // Nothing seen in the sector that resolves it: its middle, to whatever it meets.
-    return Cut(split, vertex, Bisector(split.points, split.cycles[c], i), snapDistance);
+    if (!Cut(split, vertex, Bisector(split.points, split.cycles[c], i), snapDistance))
+    {
+      return std::nullopt;
+    }
+    return std::numeric_limits<double>::infinity();
   }
   // A point near the foot that the face sees takes the cut (no sliver beside it), the
   // nearest first.
@@ -739,7 +744,19 @@ bool CutReflexVertex(PatchSplit& split, std::size_t c, std::size_t i, double lar
     InsertBetween(split, best->point, best->segmentEnd, target);
   }
   split.vertexHint[target] = true;
-  return SplitCycleAt(split, c, vertex, target);
+  if (!SplitCycleAt(split, c, vertex, target))
+  {
+    return std::nullopt;
+  }
+  return best->factor;
+}
+
+/// Whether the cycle visits a point twice (a bridge walked both ways): no simple polygon,
+/// which the mesher refuses.
+bool VisitsAPointTwice(std::vector<std::size_t> cycle)
+{
+  std::sort(cycle.begin(), cycle.end());
+  return std::adjacent_find(cycle.begin(), cycle.end()) != cycle.end();
 }
 
 } // namespace
@@ -1020,9 +1037,7 @@ void SplitReflexVertices(PatchSplit& split, double largestAngle, double resolved
   // ways) is no simple polygon: it is left for the mesher to refuse.
   for (std::size_t c = 0; c < split.cycles.size(); ++c)
   {
-    std::vector<std::size_t> sorted = split.cycles[c];
-    std::sort(sorted.begin(), sorted.end());
-    if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+    if (VisitsAPointTwice(split.cycles[c]))
     {
       continue;
     }
@@ -1053,6 +1068,55 @@ void SplitReflexVertices(PatchSplit& split, double largestAngle, double resolved
       }
     }
   }
+}
+
+std::size_t CutReflexCandidate(PatchSplit& split, const std::vector<Point2>& tangled, double reach,
+  double smallestAngle, double largestAngle, double resolvedAngle, double snapDistance, std::size_t candidate,
+  std::optional<double>& factor)
+{
+  struct Candidate
+  {
+    std::size_t cycle;
+    std::size_t position;
+    double distance;
+  };
+  std::vector<Candidate> candidates;
+  for (std::size_t c = 0; c < split.cycles.size(); ++c)
+  {
+    if (VisitsAPointTwice(split.cycles[c]))
+    {
+      continue;
+    }
+    for (std::size_t i = 0; i < split.cycles[c].size(); ++i)
+    {
+      const double angle = InteriorAngle(split.points, split.cycles[c], i);
+      if (angle <= smallestAngle || angle > largestAngle)
+      {
+        continue;
+      }
+      double distance = reach;
+      for (const Point2 node : tangled)
+      {
+        distance = std::min(distance, Length(node - split.points[split.cycles[c][i]]));
+      }
+      if (distance < reach)
+      {
+        candidates.push_back({ c, i, distance });
+      }
+    }
+  }
+  std::stable_sort(candidates.begin(), candidates.end(),
+    [](const Candidate& a, const Candidate& b) { return a.distance < b.distance; });
+  factor.reset();
+  if (candidate < candidates.size())
+  {
+    const Candidate& cut = candidates[candidate];
+    const std::size_t vertex = split.cycles[cut.cycle][cut.position];
+    factor = CutReflexVertex(split, cut.cycle, cut.position, largestAngle, resolvedAngle, snapDistance);
+    // A bend's point that was none (turning by less than the FeatureAngle) is one now.
+    split.vertexHint[vertex] = split.vertexHint[vertex] || factor.has_value();
+  }
+  return candidates.size();
 }
 
 void MarkConvexBends(PatchSplit& split, double minimumTurn)

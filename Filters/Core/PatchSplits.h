@@ -2,8 +2,8 @@
 /**
  * @file PatchSplits.h
  * @brief Splits of virtual faces that no map or primitive meshes well, before meshing:
- * at reflex vertices, concave bends, kinks and thin reflex vertices, and round faces into an
- * O-grid; vertices at convex bends.
+ * at reflex vertices, concave bends, kinks and thin reflex vertices, at a vertex near the
+ * folded quads of a face that folds, and round faces into an O-grid; vertices at convex bends.
  *
  * A concave bend is a run of boundary points, none a vertex, each turning away from the
  * face by less than the reflex rule of stage 1 but together by a right angle or so: a
@@ -20,6 +20,7 @@
 #include "Geometry.h"
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 namespace ags
@@ -72,6 +73,15 @@ void SplitThinReflexVertices(PatchSplit& split, double largestAngle, double maxi
 /// (where none does, `largestAngle`; a point within `snapDistance` of the foot takes it).
 /// A face that visits a point twice is left as it is.
 void SplitReflexVertices(PatchSplit& split, double largestAngle, double resolvedAngle, double snapDistance);
+/// Cuts one point (vertex or not) with an interior angle above `smallestAngle` and at most
+/// `largestAngle` degrees (those SplitReflexVertices leaves) closer than `reach` to one of
+/// the `tangled` points (the nodes of a mesh's folded quads), as SplitReflexVertices cuts a
+/// reflex vertex: the `candidate`-th of them, the nearest first. Returns how many such points
+/// there were; `factor` is the cut's eqn (5) factor (infinite for the sector's middle),
+/// nothing where none was cut.
+std::size_t CutReflexCandidate(PatchSplit& split, const std::vector<Point2>& tangled, double reach,
+  double smallestAngle, double largestAngle, double resolvedAngle, double snapDistance, std::size_t candidate,
+  std::optional<double>& factor);
 /// Makes the middle of every convex bend that turns by `minimumTurn` degrees or more a
 /// vertex (and of each half of a bend that turns by twice that, and so on): a fillet that
 /// stage 1 found mild at the element size is a corner of the face at the mesh's scale,

@@ -116,6 +116,10 @@ constexpr double ThinReflexLargest = 190.0;
 /// leave both sides within stage 2's split-line tolerance where one does.
 constexpr double ReflexCutLargest = 230.0;
 constexpr double ReflexCutResolved = 185.0;
+/// Where a face folds, its points of ThinReflexLargest to ReflexCutLargest closer than this
+/// many element sizes to a folded quad are cut in turn (MeshSubmap), the nearest this many.
+constexpr double FoldCutReach = 2.0;
+constexpr std::size_t FoldCutCandidates = 8;
 /// A face with fewer than three corners below this (degrees) becomes an O-grid.
 constexpr double RoundFaceCornerAngle = 150.0;
 /// ... or, where the O-grids leave quads tangled, none of them sharper than this (degrees):
@@ -923,11 +927,28 @@ std::vector<double> GradedPositions(double length, int count, double startSize, 
 namespace
 {
 
+/// A cut at a vertex of ThinReflexLargest to ReflexCutLargest where a face folded
+/// (MeshSubmap): the nodes of its folded quads, and which of the points near them to cut
+/// (CutReflexCandidate), if any.
+struct FoldCut
+{
+  std::vector<Point2> tangled;
+  std::optional<std::size_t> candidate;
+};
+
+/// What a FoldCut found: the candidates there were, and the eqn (5) factor of its cut
+/// (nothing where it was not cut).
+struct FoldCutMade
+{
+  std::size_t candidates = 0;
+  std::optional<double> factor;
+};
+
 /// MeshSubmap with round faces that have a corner below RoundFaceSharpestCorner made O-grids
 /// or left to PickCorners, as `sharpOnes` says; counts such faces in `sharpRoundFaces`.
 SubmapMesh MeshSubmapWithRoundFaces(const std::vector<Point2>& points, const std::vector<bool>& vertexHint,
-  const std::vector<std::vector<std::size_t>>& cycles, const SubmapOptions& options,
-  SharpRoundFaces sharpOnes, std::size_t& sharpRoundFaces, const EdgeDescriber& describe,
+  const std::vector<std::vector<std::size_t>>& cycles, const SubmapOptions& options, const FoldCut& foldCut,
+  FoldCutMade& foldCutMade, SharpRoundFaces sharpOnes, std::size_t& sharpRoundFaces, const EdgeDescriber& describe,
   const ItemNamer& faceName, const ItemNamer& pointName, const PlaceNamer& placeName,
   const ProgressCallback& progress)
 {
@@ -968,6 +989,12 @@ SubmapMesh MeshSubmapWithRoundFaces(const std::vector<Point2>& points, const std
   const DestroyedApartOnThrow<PatchSplit> splitOnAbort(split);
   MarkConvexBends(split, options.bendTurn);
   SplitReflexVertices(split, ReflexCutLargest, ReflexCutResolved, 0.3 * options.elementSize);
+  if (foldCut.candidate)
+  {
+    foldCutMade.candidates = CutReflexCandidate(split, foldCut.tangled, FoldCutReach * options.elementSize,
+      ThinReflexLargest, ReflexCutLargest, ReflexCutResolved, 0.3 * options.elementSize, *foldCut.candidate,
+      foldCutMade.factor);
+  }
   SplitAtKinks(split, KinkMildest, KinkSharpest, options.elementSize, 0.3 * options.elementSize);
   SplitThinReflexVertices(split, ThinReflexLargest, options.elementSize);
   SplitRightTriangles(split, RoundFaceCornerAngle, RightCornerTolerance,
@@ -1441,7 +1468,10 @@ SubmapMesh MeshSubmapWithRoundFaces(const std::vector<Point2>& points, const std
   // keep long edges far below their targets. So a tangled face's edges also get at least
   // half their targets at the new sizes.
   std::vector<int> fewest(described.size(), 1);
-  for (int round = 0; round < RefiningRounds && TotalInvertedQuads(mesh) > 0; ++round)
+  // A fold cut's making is judged at the face's sizes: halved, each candidate that does not
+  // mend would cost as much as the face's first making.
+  const int refiningRounds = foldCut.candidate ? 0 : RefiningRounds;
+  for (int round = 0; round < refiningRounds && TotalInvertedQuads(mesh) > 0; ++round)
   {
     std::vector<bool> ofTangledFace(described.size(), false);
     for (std::size_t f = 0; f < mesh.faceInvertedQuads.size(); ++f)
@@ -1514,16 +1544,16 @@ SubmapMesh MeshSubmapWithRoundFaces(const std::vector<Point2>& points, const std
   return mesh;
 }
 
-} // namespace
-
-SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>& vertexHint,
-  const std::vector<std::vector<std::size_t>>& cycles, const SubmapOptions& options,
-  const EdgeDescriber& describe, const ItemNamer& faceName, const ItemNamer& pointName,
+/// MeshSubmapWithRoundFaces, its round faces judged by the mesh: O-grids first, and where
+/// quads stay tangled, again with the sharp ones primitives.
+SubmapMesh MeshSubmapJudgingRoundFaces(const std::vector<Point2>& points, const std::vector<bool>& vertexHint,
+  const std::vector<std::vector<std::size_t>>& cycles, const SubmapOptions& options, const FoldCut& foldCut,
+  FoldCutMade& foldCutMade, const EdgeDescriber& describe, const ItemNamer& faceName, const ItemNamer& pointName,
   const PlaceNamer& placeName, const ProgressCallback& progress)
 {
   std::size_t sharpRoundFaces = 0;
-  SubmapMesh mesh = MeshSubmapWithRoundFaces(points, vertexHint, cycles, options, SharpRoundFaces::Split,
-    sharpRoundFaces, describe, faceName, pointName, placeName, progress);
+  SubmapMesh mesh = MeshSubmapWithRoundFaces(points, vertexHint, cycles, options, foldCut, foldCutMade,
+    SharpRoundFaces::Split, sharpRoundFaces, describe, faceName, pointName, placeName, progress);
   if (TotalInvertedQuads(mesh) == 0 || sharpRoundFaces == 0)
   {
     return mesh;
@@ -1540,7 +1570,7 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
     progress ? ProgressCallback([&](double) { return progress(1.0); }) : ProgressCallback{};
   try
   {
-    SubmapMesh sharpNotRound = MeshSubmapWithRoundFaces(points, vertexHint, cycles, checked,
+    SubmapMesh sharpNotRound = MeshSubmapWithRoundFaces(points, vertexHint, cycles, checked, foldCut, foldCutMade,
       SharpRoundFaces::Left, sharpRoundFaces, describe, faceName, pointName, placeName, heldAtEnd);
     return TotalInvertedQuads(sharpNotRound) < TotalInvertedQuads(mesh) ? sharpNotRound : mesh;
   }
@@ -1548,6 +1578,73 @@ SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>
   {
     return mesh; // no counts for the primitives, say: the O-grids stand, with their warning
   }
+}
+
+} // namespace
+
+SubmapMesh MeshSubmap(const std::vector<Point2>& points, const std::vector<bool>& vertexHint,
+  const std::vector<std::vector<std::size_t>>& cycles, const SubmapOptions& options,
+  const EdgeDescriber& describe, const ItemNamer& faceName, const ItemNamer& pointName,
+  const PlaceNamer& placeName, const ProgressCallback& progress)
+{
+  FoldCut foldCut;
+  FoldCutMade foldCutMade;
+  SubmapMesh mesh = MeshSubmapJudgingRoundFaces(
+    points, vertexHint, cycles, options, foldCut, foldCutMade, describe, faceName, pointName, placeName, progress);
+  if (TotalInvertedQuads(mesh) == 0)
+  {
+    return mesh;
+  }
+  // Vertices of ThinReflexLargest to ReflexCutLargest that no split takes (where split lines
+  // meet the facets of holes and fillets; cut at every face, they made faces fold that mesh
+  // cleanly without) can fold the map or primitive whose side they are (a thin dart of
+  // 197 degrees, a 12-gon hole's 210-degree corners). So where quads stay tangled, each such
+  // point near them (vertex or not), the nearest first, is cut in turn as SplitReflexVertices
+  // would, the face meshed again, and the cut whose mesh has the fewest tangled quads (then
+  // the best by eqn 5) kept where that is fewer. Faces meshed cleanly are meshed once.
+  for (const Quad& quad : mesh.quads)
+  {
+    if (IsFlatOrInverted(mesh.nodes, quad))
+    {
+      for (const auto node : quad)
+      {
+        foldCut.tangled.push_back(mesh.nodes[node]);
+      }
+    }
+  }
+  SubmapOptions checked = options;
+  checked.verifyInput = false; // the first making checked the partition
+  const ProgressCallback heldAtEnd =
+    progress ? ProgressCallback([&](double) { return progress(1.0); }) : ProgressCallback{};
+  std::optional<SubmapMesh> best;
+  double bestFactor = 0.0;
+  // The first making counts the candidates.
+  for (std::size_t candidate = 0, count = 1; candidate < std::min(count, FoldCutCandidates); ++candidate)
+  {
+    foldCut.candidate = candidate;
+    try
+    {
+      SubmapMesh cut = MeshSubmapJudgingRoundFaces(
+        points, vertexHint, cycles, checked, foldCut, foldCutMade, describe, faceName, pointName, placeName, heldAtEnd);
+      if (foldCutMade.factor &&
+        (!best || TotalInvertedQuads(cut) < TotalInvertedQuads(*best) ||
+          (TotalInvertedQuads(cut) == TotalInvertedQuads(*best) && *foldCutMade.factor < bestFactor)))
+      {
+        best = std::move(cut);
+        bestFactor = *foldCutMade.factor;
+      }
+    }
+    catch (const InputError&)
+    {
+      // No counts for the faces so cut, say: not this candidate.
+    }
+    count = foldCutMade.candidates;
+  }
+  if (best && TotalInvertedQuads(*best) < TotalInvertedQuads(mesh))
+  {
+    return std::move(*best);
+  }
+  return mesh; // with its warning
 }
 
 } // namespace ags

@@ -12,7 +12,8 @@
  * the lines of rectilinear blocks are straight; each map is filled by transfinite
  * interpolation (a linear Coons patch), each primitive by one patch per corner. Patches
  * whose cells come out poor are improved by a constrained smoother that moves only their
- * interior nodes. Virtual faces with a concave bend are split at it first, round faces into an O-grid (PatchSplits).
+ * interior nodes. Virtual faces with a concave bend are split at it first, round faces into an O-grid (PatchSplits);
+ * a face that still folds is meshed again cut at a vertex of 190-230 degrees near the fold.
  */
 #ifndef ags_SubmapMesher_h
 #define ags_SubmapMesher_h

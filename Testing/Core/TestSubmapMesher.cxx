@@ -18,6 +18,7 @@
 #include <cstddef>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <set>
 #include <string>
 #include <utility>
@@ -483,6 +484,65 @@ TEST(MeshSubmap, AConcaveFaceGivenAsOneVirtualFaceHasNoFlatOrInvertedQuad)
     ags::MeshSubmap(points, std::vector<bool>(points.size(), true), { cycle }, options);
   EXPECT_GT(mesh.quads.size(), 0u);
   EXPECT_EQ(ags::FlatOrInvertedQuads(mesh.nodes, mesh.quads, 0, mesh.quads.size()), 0u);
+}
+
+/// Meshes one face given as one virtual face, `corners` its vertices, and counts its flat
+/// and inverted quads.
+std::size_t FlatOrInvertedQuadsOfOneFace(
+  const std::vector<Point2>& points, const std::vector<bool>& corners, double elementSize)
+{
+  std::vector<std::size_t> cycle(points.size());
+  std::iota(cycle.begin(), cycle.end(), std::size_t{ 0 });
+  ags::SubmapOptions options;
+  options.elementSize = elementSize;
+  const ags::SubmapMesh mesh = ags::MeshSubmap(points, corners, { cycle }, options);
+  EXPECT_GT(mesh.quads.size(), 0u);
+  return ags::FlatOrInvertedQuads(mesh.nodes, mesh.quads, 0, mesh.quads.size());
+}
+
+TEST(CutReflexCandidate, CutsThePointsNearTheFoldedQuadsInTurn)
+{
+  // A thin dart (the fuzzer's chord_thin_dart_197_degrees): one point of 197.3 degrees, a
+  // candidate whether a vertex or not, where a folded quad's node lies near it; past the
+  // candidates, nothing is cut.
+  const std::vector<Point2> points{ { 0, 179 }, { 39, 116 }, { 69, 0 }, { 116, 0 } };
+  ags::PatchSplit split{ points, { true, false, true, true }, { { 0, 1, 2, 3 } }, { 0 } };
+  std::optional<double> factor;
+  EXPECT_EQ(ags::CutReflexCandidate(split, { { 30, 100 } }, 3.0, 190.0, 230.0, 185.0, 0.45, 0, factor), 0u);
+  EXPECT_FALSE(factor);
+  const std::vector<Point2> tangled{ { 38, 115 }, { 40, 118 } };
+  EXPECT_EQ(ags::CutReflexCandidate(split, tangled, 3.0, 190.0, 230.0, 185.0, 0.45, 1, factor), 1u);
+  EXPECT_FALSE(factor);
+  EXPECT_EQ(split.cycles.size(), 1u);
+  EXPECT_EQ(ags::CutReflexCandidate(split, tangled, 3.0, 190.0, 230.0, 185.0, 0.45, 0, factor), 1u);
+  ASSERT_TRUE(factor);
+  EXPECT_TRUE(std::isfinite(*factor));
+  ASSERT_EQ(split.cycles.size(), 2u);
+  EXPECT_TRUE(split.vertexHint[1]); // the cut's start is a vertex now
+  for (const std::vector<std::size_t>& cycle : split.cycles)
+  {
+    EXPECT_NE(std::find(cycle.begin(), cycle.end(), std::size_t{ 1 }), cycle.end());
+  }
+  // Both parts convex at the cut's start: it is no candidate any more.
+  EXPECT_EQ(ags::CutReflexCandidate(split, tangled, 3.0, 190.0, 230.0, 185.0, 0.45, 0, factor), 0u);
+}
+
+TEST(MeshSubmap, AFaceThatFoldsAtAVertexOf190To230DegreesIsCutThere)
+{
+  // The fuzzer's Known/ reproducers, each one virtual face whose vertex of 190-230 degrees
+  // no split took: a thin dart (197.3 degrees, 1.8 from the side across, at ElementSize 1.5;
+  // 4 quads folded), a sliver 2 across (193.6 degrees, at 16.75; 2) and a dart whose
+  // 202-degree point is no vertex (it turns by 22 degrees, less than the FeatureAngle), a
+  // side of a triangle primitive (at 1; 64). Meshed again with the cut there, none folds.
+  EXPECT_EQ(FlatOrInvertedQuadsOfOneFace(
+              { { 0, 179 }, { 39, 116 }, { 69, 0 }, { 116, 0 } }, { true, true, true, true }, 1.5),
+    0u);
+  EXPECT_EQ(FlatOrInvertedQuadsOfOneFace(
+              { { 0, 40 }, { 123, 39 }, { 127, 38 }, { 132, 39 } }, { true, true, true, true }, 16.75),
+    0u);
+  EXPECT_EQ(FlatOrInvertedQuadsOfOneFace(
+              { { 255, 85 }, { 28, 255 }, { 85, 212 }, { 212, 0 } }, { true, true, false, true }, 1.0),
+    0u);
 }
 
 TEST(SplitRoundFaces, AThinTriangleIsNoRoundFace)

@@ -40,8 +40,8 @@ set_tests_properties(Core.FuzzSeeds PROPERTIES FIXTURES_SETUP fuzz_seeds)
 # 30 s (the fuzzing build runs some 5 times slower than the plugin's: the smoother's sweeps
 # over a large tangled patch take 8 s there); the corpus it grows stays in the build folder
 # for the next run, a crashing input beside it. Inverted quads need only be counted by the
-# mesh, never fewer than there are, until stage 4 stops making them on faces with vertices
-# of 190-230 degrees (docs/ROBUSTNESS.md, bug 1, Known/).
+# mesh, never fewer than there are (docs/ROBUSTNESS.md, bug 1: stage 4 cuts faces that fold
+# at vertices of 190-230 degrees now, but a cut that mends is not proven for every face).
 set(regressions "${CMAKE_CURRENT_SOURCE_DIR}/Regressions")
 add_test(NAME Core.Fuzz
   COMMAND "${fuzz_build}/FuzzCore" -max_total_time=60 -seed=1 -timeout=30 -rss_limit_mb=2048
@@ -51,6 +51,12 @@ set_tests_properties(Core.Fuzz PROPERTIES FIXTURES_REQUIRED fuzz_seeds TIMEOUT 3
 # Every input that once crashed or broke an invariant, run once with every invariant checked.
 add_test(NAME Core.FuzzRegressions COMMAND "${fuzz_build}/FuzzCore" -runs=0 "${regressions}")
 set_tests_properties(Core.FuzzRegressions PROPERTIES TIMEOUT 120)
+# ... and those too slow to be Core.Fuzz's seeds (past 30 s an input at load: faces that
+# fold before stage 4 cuts them, whose untangling at halved sizes takes 15-90 s in the fuzzing
+# build), run once apart.
+add_test(NAME Core.FuzzSlowRegressions COMMAND "${fuzz_build}/FuzzCore" -runs=0
+  "${CMAKE_CURRENT_SOURCE_DIR}/SlowRegressions")
+set_tests_properties(Core.FuzzSlowRegressions PROPERTIES TIMEOUT 400)
 # The reproducers of open bugs must still fail; one that passes is fixed, and goes to
 # Regressions/.
 file(GLOB known_failures "${CMAKE_CURRENT_SOURCE_DIR}/Known/*")

@@ -5,10 +5,13 @@ filter), is at most 0, MinScaledJacobian is their smallest, and stage 4 warns, n
 virtual faces, exactly when the count is not 0 — on every bundled face at faces.json's
 element size, on bracket_fillet at ElementSize 0.25 (it folded: 3,417 quads turned over,
 which vtkMeshQuality's scaled Jacobian, taking each quad's own normal, reads as positive),
-and on Data/Regression/arcs_fold_over_small_hole.vtp (a filleted face of the property
-test, Python.PropertyFaces, with quads the smoother cannot mend yet), while
-Data/Regression/star_bent_needle.vtp and star_bent_needle_beside_faces.vtp (stars whose
-spike's needle is bent at the star's reflex vertex, cut across it now), star_thin_triangle.vtp
+and on Data/Regression/star_sliver_untangled.vtp with the smoother off (its sliver's quads
+stay turned over), while Data/Regression/arcs_fold_over_small_hole.vtp,
+arcs_fold_over_a_12_gon_hole.vtp, arcs_fold_beside_a_kink_cut.vtp and
+arcs_narrow_spike_fan.vtp (filleted faces of the property test, Python.PropertyFaces, that
+folded at vertices of 190-230 degrees, cut there now), star_bent_needle.vtp and
+star_bent_needle_beside_faces.vtp (stars whose spike's needle is bent at the star's reflex
+vertex, cut across it now), star_thin_triangle.vtp
 (a star's thin triangle, whose O-grid folded), star_corner_on_straight.vtp (a star's pair
 vertex on a straight piece of the boundary, a corner at the mesh's scale),
 Data/Regression/arcs_fan_inverted_quad.vtp (a filleted one, whose grid line's anchors fell
@@ -56,9 +59,11 @@ def scaled_jacobians(mesh):
 
 
 class InvertedQuads(unittest.TestCase):
-    def check(self, name, element_size):
+    def check(self, name, element_size, smoothing_iterations=None):
         mesher = vtkSubmapTFIMesher()
         mesher.SetNumberOfThreads(2)
+        if smoothing_iterations is not None:
+            mesher.SetSmoothingIterations(smoothing_iterations)
         mesher.SetInputData(stages(read(name), element_size)[2])
         warnings = Warnings(mesher)
         mesher.Update()
@@ -188,13 +193,24 @@ class InvertedQuads(unittest.TestCase):
         # node along its edge lay on the straight piece, and the quad at the corner was flat.
         self.assert_untangled("Regression/star_corner_on_straight")
 
-    def test_a_face_the_smoother_cannot_untangle_yet(self):
-        # arcs:1:1:42409 of the 10^5 run (seed 1): a virtual face wraps a 12-gon hole smaller
-        # than the element size, and its quads fold into the hole (docs/MESHER.md, "Slivers
-        # and strips").
-        counted, warnings = self.check("Regression/arcs_fold_over_small_hole", 0.5)
+    def test_a_face_folding_at_a_vertex_of_190_to_230_degrees_is_cut_there(self):
+        # The last faces of the property test's 10^5 run (seed 1) with quads folded, all
+        # filleted with holes: virtual faces wrapping a 12-gon hole smaller than the element
+        # size, whose corners lie on the reflex rule's 210 degrees (arcs:1:1:42409 and 577:
+        # 37 and 34 quads folded into the hole), one beside a kink's cut (56561: 1) and a
+        # narrow spike meshed as a fan of one primitive (98665: 2). No split takes vertices
+        # of 190-230 degrees; where a face folds, each is cut in turn, and the mesh that
+        # does not fold is kept (docs/MESHER.md, section 1).
+        self.assert_untangled("Regression/arcs_fold_over_small_hole", "Regression/arcs_fold_over_a_12_gon_hole",
+                              "Regression/arcs_fold_beside_a_kink_cut", "Regression/arcs_narrow_spike_fan")
+
+    def test_a_face_the_smoother_does_not_untangle(self):
+        # With the smoother off, star_sliver_untangled's sliver triangle keeps quads turned
+        # over: the count and the warning name them (no face of the property test's runs
+        # folds with it on now).
+        counted, warnings = self.check("Regression/star_sliver_untangled", 0.5, smoothing_iterations=0)
         self.assertGreater(counted, 0,
-                           "arcs_fold_over_small_hole meshes cleanly now: pick another case for the warning")
+                           "star_sliver_untangled meshes cleanly unsmoothed now: pick another case for the warning")
         self.assertIn("%d quad%s of the mesh %s flat or inverted" % (counted, "" if counted == 1 else "s",
                                                                     "is" if counted == 1 else "are"), warnings[0])
         self.assertIn("in virtual face", warnings[0])

@@ -263,12 +263,13 @@ private:
   }
   /// The diagram's partCount, where the options ask for it.
   void CountParts(NotchDiagram& diagram) const;
-  /// Frees what only the searches read (the tree, the per-node wedges and unit edges, the
-  /// reflex vertices' sectors) once they are done: at 10^6 vertices, about 150 MiB that
-  /// would otherwise set stage 2's peak while the lines are written.
+  /// Frees what only the searches and Extend read (the tree, the per-node wedges and unit
+  /// edges, the reflex vertices' sectors) once they are done: at 10^6 vertices, about 150
+  /// MiB that would otherwise set stage 2's peak while the lines are written.
   void FreeSearch();
   /// Where the extension of an edge from node g in `direction` (a unit vector) first meets
   /// the boundary, within four characteristic lengths; none when it does not enter the face.
+  /// A slanted one walks the segment tree: not after FreeSearch.
   struct Extension
   {
     FarEnd end;

@@ -247,7 +247,8 @@ void BenchSlanted(std::size_t maxVertices, int repetitions)
     int diagramType;
   };
   for (const Family family : { Family{ "sawtooth", false, vtkNotchDiagramBuilder::NOTCH },
-         Family{ "star", true, vtkNotchDiagramBuilder::NOTCH }, Family{ "star, dent", true, vtkNotchDiagramBuilder::DENT } })
+         Family{ "star", true, vtkNotchDiagramBuilder::NOTCH },
+         Family{ "star, dent", true, vtkNotchDiagramBuilder::DENT } })
   {
     const bool star = family.star;
     std::vector<std::pair<std::size_t, double>> perVertex; // vertices, ns per vertex

@@ -40,11 +40,8 @@ DiagramBuilder::DiagramBuilder(const MarkedFace& face, const NotchDiagramOptions
       options.threads)
   , MaxResolvedAngle(180.0 + options.splitAngleTolerance)
   , MinEndDistance(options.minEdgeEndDistance < 0 ? options.elementSize : options.minEdgeEndDistance)
-  , Tree(this->Edges.AllSegments(), [this](std::size_t s) { return this->ReachOfSegment(s); },
-      [&progress](double built) { ReportProgress(progress, 0.02 + 0.05 * built); },
-      ThreadCount(options.threads, this->Edges.NodeCount(), SegmentsPerThread))
+  , Tree(std::vector<Segment2>())
 {
-  ReportProgress(progress, 0.07);
   const std::size_t nodes = this->Edges.NodeCount();
   this->ReflexSlot.resize(nodes);
   for (std::size_t g = 0; g < nodes; ++g)
@@ -59,13 +56,21 @@ DiagramBuilder::DiagramBuilder(const MarkedFace& face, const NotchDiagramOptions
   this->Rays.resize(this->Reflex.size());
   this->UnitEdges.resize(nodes);
   this->Wedges.resize(nodes);
-  // Each node on its own, on the threads the search will use (trigonometry per node).
+  // Each node on its own (trigonometry per node), in blocks taken by the threads the search
+  // will use. The segment tree's build is serial: the calling thread builds it before its
+  // first block, while the others take blocks (at 10^6 vertices each takes about 0.1 s). It
+  // is built where the calling thread reports, so that an abort in it starts no more blocks.
+  bool treeBuilt = false;
+  const auto buildTree = [&] {
+    this->Tree = SegmentTree(
+      this->Edges.AllSegments(), [&progress](double built) { ReportProgress(progress, 0.02 + 0.05 * built); });
+    treeBuilt = true;
+  };
   ChunkProgress nodeProgress(progress, 0.07, 0.09, NodesPerReport);
-  ForEachChunk(nodes, ThreadCount(options.threads, nodes, NodesPerThread),
-    [this, &nodeProgress](std::size_t chunk, std::size_t first, std::size_t last) {
+  ForEachBlock(nodes, ThreadCount(options.threads, nodes, NodesPerThread), NodesPerReport,
+    [this](std::size_t, std::size_t first, std::size_t last) {
       for (std::size_t g = first; g < last; ++g)
       {
-        nodeProgress.Step(chunk, g - first, last - first);
         if (IsReflexKind(this->Edges.Node(g).kind))
         {
           this->UnitSectors[this->ReflexSlot[g]] = this->UnitSector(g);
@@ -80,7 +85,21 @@ DiagramBuilder::DiagramBuilder(const MarkedFace& face, const NotchDiagramOptions
           phi > this->MaxResolvedAngle ? PseudoAngleOfDegrees(phi - this->MaxResolvedAngle) : 0.0,
           PseudoAngleOfDegrees(std::min(phi, this->MaxResolvedAngle)) };
       }
+    },
+    [&](std::size_t thread, std::size_t done) {
+      if (thread == 0 && !treeBuilt)
+      {
+        buildTree();
+      }
+      nodeProgress.Step(thread, done, nodes);
     });
+  if (!treeBuilt)
+  {
+    buildTree(); // the other threads finished every block before the calling one reported
+  }
+  this->Tree.AddReaches([this](std::size_t s) { return this->ReachOfSegment(s); },
+    [&progress](double) { ReportProgress(progress, 0.09); },
+    ThreadCount(options.threads, nodes, SegmentsPerThread));
 }
 
 std::pair<Point2, Point2> DiagramBuilder::UnitSector(std::size_t g) const
@@ -89,12 +108,12 @@ std::pair<Point2, Point2> DiagramBuilder::UnitSector(std::size_t g) const
   const double low = std::max(0.0, phi - this->MaxResolvedAngle);
   const double high = std::min(phi, this->MaxResolvedAngle);
   const Point2 next = this->Edges.EdgesAt(g).second;
-  const double base = Degrees(std::atan2(next.y, next.x));
+  const double base = Degrees(Atan2(next.y, next.x));
   Point2 boxLow{ 0.0, 0.0 };
   Point2 boxHigh{ 0.0, 0.0 };
   auto include = [&](double degrees) {
     const double r = degrees * Pi / 180.0;
-    const Point2 p{ std::cos(r), std::sin(r) };
+    const Point2 p = CosSin(r);
     boxLow = { std::min(boxLow.x, p.x), std::min(boxLow.y, p.y) };
     boxHigh = { std::max(boxHigh.x, p.x), std::max(boxHigh.y, p.y) };
   };
@@ -114,10 +133,10 @@ DiagramBuilder::SectorRays DiagramBuilder::RaysOfSector(std::size_t g) const
   const double low = std::max(0.0, phi - this->MaxResolvedAngle);
   const double high = std::min(phi, this->MaxResolvedAngle);
   const Point2 next = this->Edges.EdgesAt(g).second;
-  const double base = std::atan2(next.y, next.x);
+  const double base = Atan2(next.y, next.x);
   const double first = base + low * Pi / 180.0;
   const double last = base + high * Pi / 180.0;
-  return { { std::cos(first), std::sin(first) }, { std::cos(last), std::sin(last) }, high - low <= 180.0 };
+  return { CosSin(first), CosSin(last), high - low <= 180.0 };
 }
 
 SegmentTree::Reach DiagramBuilder::ReachOfSegment(std::size_t s) const
@@ -187,7 +206,7 @@ double DiagramBuilder::MinimumAngleTerm(std::size_t g) const
   const double phi = CounterClockwiseAngle(edges.second, edges.first);
   const double low = std::max(0.0, phi - this->MaxResolvedAngle);
   const double high = std::min(phi, this->MaxResolvedAngle);
-  const double base = Degrees(std::atan2(edges.second.y, edges.second.x));
+  const double base = Degrees(Atan2(edges.second.y, edges.second.x));
   // |cos| sums are concave between their zeros: the minimum is at the ends of the range or
   // where one term vanishes.
   std::array<double, 8> angles{ low, high };
@@ -209,7 +228,7 @@ double DiagramBuilder::MinimumAngleTerm(std::size_t g) const
   {
     const double a = angles[i];
     const double r = (base + a) * Pi / 180.0;
-    const Point2 u{ std::cos(r), std::sin(r) };
+    const Point2 u = CosSin(r);
     minimum = std::min(minimum, AbsCos(u, edges.first) + AbsCos(u, edges.second));
   }
   return low < high ? minimum : HUGE_VAL;

@@ -48,15 +48,13 @@ public:
   /// `checkpoint` (optional) is called with the fraction of the segments placed, after every
   /// few 10^4 of them.
   explicit SegmentTree(const std::vector<Segment2>& segments, const Checkpoint& checkpoint = {});
-  /// With each subtree's Reach merged from `reachOf(s)` of its segments, the leaves' on
-  /// `threads` threads (reachOf is called from all of them; `checkpoint` from the calling
-  /// one). Building the subtrees side by side too was tried: the nodes of one of them, a
+  /// Merges each subtree's Reach from `reachOf(s)` of its segments, the leaves' on `threads`
+  /// threads (reachOf is called from all of them; `checkpoint` from the calling one).
+  /// Building the subtrees side by side too was tried: the nodes of one of them, a
   /// temporary copy, left a hole in the heap that raised the peak of stages 2 and 3 by
   /// 4-7 MiB at 10^6 vertices.
   template <typename ReachOf>
-  SegmentTree(const std::vector<Segment2>& segments, ReachOf&& reachOf, const Checkpoint& checkpoint,
-    std::size_t threads)
-    : SegmentTree(segments, checkpoint)
+  void AddReaches(ReachOf&& reachOf, const Checkpoint& checkpoint, std::size_t threads)
   {
     this->Reaches.resize(this->Nodes.size());
     // The leaves' on the threads (the segments' reaches are most of the work), then the

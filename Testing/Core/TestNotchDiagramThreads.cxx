@@ -99,6 +99,14 @@ TEST(NotchDiagramThreads, LargeSkylineIsTheSameForAnyThreadCount)
   ExpectSameForAnyThreadCount(marked.faces.at(0), options);
 }
 
+TEST(NotchDiagramThreads, SkylineWhoseSetUpRunsOnThreadsIsTheSameForAnyThreadCount)
+{
+  // Enough nodes (8,192 at least) that the nodes' set-up runs in blocks on the threads while
+  // the calling thread builds the segment tree.
+  const auto marked = Mark({ Loop(ags::bench::Skyline(40000)) }, ElementSize);
+  ExpectSameForAnyThreadCount(marked.faces.at(0), WithThreads(1));
+}
+
 TEST(NotchDiagramThreads, PolygonWithHolesIsTheSameForAnyThreadCount)
 {
   const Outline outline = JitteredSkyline(5000);

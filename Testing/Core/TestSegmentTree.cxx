@@ -127,7 +127,8 @@ TEST(SegmentTree, TheReachesAreTheSameOnAnyNumberOfThreads)
   };
   // What a walk meets, and every reach it is shown, in order.
   const auto walk = [&](std::size_t threads) {
-    const SegmentTree tree(segments, reachOf, {}, threads);
+    SegmentTree tree(segments);
+    tree.AddReaches(reachOf, {}, threads);
     SegmentTree::Cursor cursor(tree);
     std::vector<double> seen;
     const auto keep = [&seen](Point2, Point2, const SegmentTree::Reach* reach) {

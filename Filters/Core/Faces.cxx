@@ -21,6 +21,7 @@
 #include <iterator>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -219,13 +220,32 @@ CGAL::Bbox_2 BoundingBox(const std::vector<Point2>& points)
   return CGAL::bbox_2(CgalBegin(points), CgalEnd(points));
 }
 
-/// Finds two touching segments among the given loops (in `frame`'s plane) and throws
-/// InputError naming them and where they meet, in the input's own coordinates (the plane's
-/// axes turn with the loops: a clockwise face's run the other way up). Consecutive segments
-/// of one loop share a vertex: there only a fold-back counts. With `acrossLoopsOnly`, pairs
-/// within one loop are skipped (those loops are known simple).
-void ReportCrossing(const std::function<std::string(std::size_t)>& loopName,
-  const std::vector<const std::vector<Point2>*>& polygons, const PlaneFrame& frame, bool acrossLoopsOnly)
+/// Segment i of a loop: from its point i to the next.
+Kernel::Segment_2 SegmentOf(const std::vector<Point2>& loop, std::size_t i)
+{
+  return { ToCgal(loop[i]), ToCgal(loop[(i + 1) % loop.size()]) };
+}
+
+CGAL::Bbox_2 SegmentBox(const std::vector<Point2>& loop, std::size_t i)
+{
+  return ToCgal(loop[i]).bbox() + ToCgal(loop[(i + 1) % loop.size()]).bbox();
+}
+
+/// A segment of one of the loops searched for crossings: the loop's place among them, and
+/// the segment's first vertex.
+struct SegmentRef
+{
+  std::size_t member;
+  std::size_t start;
+};
+
+/// The first two touching segments CGAL's box search meets among the given loops' segments
+/// (of each loop only those whose box meets its `reaches` box, where given), or none.
+/// Consecutive segments of one loop share a vertex: there only a fold-back counts. With
+/// `acrossLoopsOnly`, pairs within one loop are skipped (those loops are known simple).
+std::optional<std::pair<SegmentRef, SegmentRef>> FirstCrossing(
+  const std::vector<const std::vector<Point2>*>& polygons, bool acrossLoopsOnly,
+  const std::vector<CGAL::Bbox_2>* reaches)
 {
   // A box's info is a segment's global index; `firstSegment` maps it back to its loop.
   std::vector<std::size_t> firstSegment{ 0 };
@@ -233,59 +253,35 @@ void ReportCrossing(const std::function<std::string(std::size_t)>& loopName,
   {
     firstSegment.push_back(firstSegment.back() + poly->size());
   }
-  struct SegmentRef
-  {
-    std::size_t member;
-    std::size_t start;
-  };
   auto segmentRef = [&](std::size_t global) {
     const auto next = std::upper_bound(firstSegment.begin(), firstSegment.end(), global);
     const std::size_t member = static_cast<std::size_t>(next - firstSegment.begin()) - 1;
     return SegmentRef{ member, global - firstSegment[member] };
   };
-  auto vertex = [&](std::size_t member, std::size_t index) {
-    const std::vector<Point2>& poly = *polygons[member];
-    return ToCgal(poly[index % poly.size()]);
-  };
   std::vector<IndexBox> boxes;
-  boxes.reserve(firstSegment.back());
+  boxes.reserve(reaches ? 0 : firstSegment.back());
   for (std::size_t m = 0; m < polygons.size(); ++m)
   {
-    for (std::size_t i = 0; i < polygons[m]->size(); ++i)
+    const std::vector<Point2>& poly = *polygons[m];
+    if (reaches && (*reaches)[m] == CGAL::Bbox_2())
     {
-      boxes.emplace_back(vertex(m, i).bbox() + vertex(m, i + 1).bbox(), firstSegment[m] + i);
+      continue; // an empty reach: none of its segments can meet another loop's
+    }
+    for (std::size_t i = 0; i < poly.size(); ++i)
+    {
+      const CGAL::Bbox_2 box = SegmentBox(poly, i);
+      if (!reaches || CGAL::do_overlap(box, (*reaches)[m]))
+      {
+        boxes.emplace_back(box, firstSegment[m] + i);
+      }
     }
   }
 
-  auto report = [&](const SegmentRef& s, const SegmentRef& t) {
-    // Where they meet (where an overlap starts), not where one of them starts.
-    const Kernel::Segment_2 a(vertex(s.member, s.start), vertex(s.member, s.start + 1));
-    const Kernel::Segment_2 b(vertex(t.member, t.start), vertex(t.member, t.start + 1));
-    CgalPoint at = a.source();
-    if (const auto meeting = CGAL::intersection(a, b))
-    {
-      if (const auto* point = boost::get<CgalPoint>(&*meeting))
-      {
-        at = *point;
-      }
-      else if (const auto* overlap = boost::get<Kernel::Segment_2>(&*meeting))
-      {
-        at = overlap->source();
-      }
-    }
-    const Vec3 meeting = frame.ToSpace({ at.x(), at.y() });
-    std::ostringstream place;
-    place << "at (" << meeting.x << ", " << meeting.y << ", " << meeting.z << ")";
-    const std::string where = place.str();
-    const std::string first = loopName(s.member);
-    if (s.member == t.member)
-    {
-      throw InputError(first + " intersects itself: its edges " + std::to_string(s.start) +
-        " and " + std::to_string(t.start) + " touch or cross " + where);
-    }
-    throw InputError(first + " and " + loopName(t.member) +
-      " touch or cross (edge " + std::to_string(s.start) + " and edge " + std::to_string(t.start) +
-      ") " + where);
+  // Thrown to end the search at the first crossing.
+  struct Found
+  {
+    SegmentRef s;
+    SegmentRef t;
   };
   auto check = [&](const IndexBox& boxA, const IndexBox& boxB) {
     SegmentRef s = segmentRef(boxA.info());
@@ -296,7 +292,8 @@ void ReportCrossing(const std::function<std::string(std::size_t)>& loopName,
       {
         return;
       }
-      const std::size_t n = polygons[s.member]->size();
+      const std::vector<Point2>& poly = *polygons[s.member];
+      const std::size_t n = poly.size();
       if (t.start < s.start)
       {
         std::swap(s, t);
@@ -307,36 +304,87 @@ void ReportCrossing(const std::function<std::string(std::size_t)>& loopName,
       {
         // Consecutive edges p-q, q-r share q: an error only when r folds back onto p-q.
         const std::size_t pi = wrapping ? n - 1 : s.start;
-        const CgalPoint p = vertex(s.member, pi);
-        const CgalPoint q = vertex(s.member, pi + 1);
-        const CgalPoint r = vertex(s.member, pi + 2);
+        const CgalPoint p = ToCgal(poly[pi]);
+        const CgalPoint q = ToCgal(poly[(pi + 1) % n]);
+        const CgalPoint r = ToCgal(poly[(pi + 2) % n]);
         if (CGAL::collinear(p, q, r) && !CGAL::collinear_are_ordered_along_line(p, q, r))
         {
-          report(s, t);
+          throw Found{ s, t };
         }
         return;
       }
     }
-    const Kernel::Segment_2 a(vertex(s.member, s.start), vertex(s.member, s.start + 1));
-    const Kernel::Segment_2 b(vertex(t.member, t.start), vertex(t.member, t.start + 1));
-    if (CGAL::do_intersect(a, b))
+    if (CGAL::do_intersect(SegmentOf(*polygons[s.member], s.start), SegmentOf(*polygons[t.member], t.start)))
     {
-      report(s, t);
+      throw Found{ s, t };
     }
   };
-  CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), check);
+  try
+  {
+    CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), check);
+  }
+  catch (const Found& found)
+  {
+    return std::make_pair(found.s, found.t);
+  }
+  return std::nullopt;
 }
 
-/// Which loops' bounding boxes overlap another loop's, and which of them hold or lie in
-/// another's (the loops that may nest).
+/// Throws InputError naming FirstCrossing's two segments among the given loops (in
+/// `frame`'s plane), if any, and where they meet, in the input's own coordinates (the
+/// plane's axes turn with the loops: a clockwise face's run the other way up).
+void ReportCrossing(const std::function<std::string(std::size_t)>& loopName,
+  const std::vector<const std::vector<Point2>*>& polygons, const PlaneFrame& frame, bool acrossLoopsOnly)
+{
+  const auto crossing = FirstCrossing(polygons, acrossLoopsOnly, nullptr);
+  if (!crossing)
+  {
+    return;
+  }
+  const auto [s, t] = *crossing;
+  // Where they meet (where an overlap starts), not where one of them starts.
+  const Kernel::Segment_2 a = SegmentOf(*polygons[s.member], s.start);
+  const Kernel::Segment_2 b = SegmentOf(*polygons[t.member], t.start);
+  CgalPoint at = a.source();
+  if (const auto meeting = CGAL::intersection(a, b))
+  {
+    if (const auto* point = boost::get<CgalPoint>(&*meeting))
+    {
+      at = *point;
+    }
+    else if (const auto* overlap = boost::get<Kernel::Segment_2>(&*meeting))
+    {
+      at = overlap->source();
+    }
+  }
+  const Vec3 meeting = frame.ToSpace({ at.x(), at.y() });
+  std::ostringstream place;
+  place << "at (" << meeting.x << ", " << meeting.y << ", " << meeting.z << ")";
+  const std::string where = place.str();
+  const std::string first = loopName(s.member);
+  if (s.member == t.member)
+  {
+    throw InputError(first + " intersects itself: its edges " + std::to_string(s.start) + " and " +
+      std::to_string(t.start) + " touch or cross " + where);
+  }
+  throw InputError(first + " and " + loopName(t.member) + " touch or cross (edge " +
+    std::to_string(s.start) + " and edge " + std::to_string(t.start) + ") " + where);
+}
+
+/// Which loops' bounding boxes overlap another loop's (the pairs, by index), which of them
+/// hold or lie in another's (the loops that may nest), and which hold another's (the loops
+/// that may enclose).
 struct BoxOverlaps
 {
   std::vector<bool> overlapping;
   std::vector<bool> nestable;
+  std::vector<bool> holding;
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
 
   explicit BoxOverlaps(const std::vector<CGAL::Bbox_2>& bounds)
     : overlapping(bounds.size(), false)
     , nestable(bounds.size(), false)
+    , holding(bounds.size(), false)
   {
     std::vector<IndexBox> loopBoxes;
     loopBoxes.reserve(bounds.size());
@@ -348,11 +396,14 @@ struct BoxOverlaps
       loopBoxes.begin(), loopBoxes.end(), [&](const IndexBox& a, const IndexBox& b) {
         this->overlapping[a.info()] = true;
         this->overlapping[b.info()] = true;
+        this->pairs.emplace_back(a.info(), b.info());
         const CGAL::Bbox_2 both = a.bbox() + b.bbox();
         if (both == a.bbox() || both == b.bbox())
         {
           this->nestable[a.info()] = true;
           this->nestable[b.info()] = true;
+          this->holding[a.info()] = this->holding[a.info()] || both == a.bbox();
+          this->holding[b.info()] = this->holding[b.info()] || both == b.bbox();
         }
       });
   }
@@ -377,46 +428,103 @@ void CheckSimple(const Name& name, const std::vector<Point2>& poly, const PlaneF
   }
 }
 
+/// Per loop of the cluster, a box that holds every segment of it that can meet a segment
+/// of another loop (empty where none can): the union of its box's common parts with the
+/// boxes of the loops whose boxes overlap it, then the same of the boxes around the
+/// segments those hold, once more. A plate's rim far from every hole so drops out of the
+/// search for crossings, and then so do the holes near no other hole.
+std::vector<CGAL::Bbox_2> CrossingReaches(const std::vector<std::size_t>& members,
+  const std::vector<std::vector<Point2>>& planar, const std::vector<CGAL::Bbox_2>& bounds,
+  const BoxOverlaps& overlaps)
+{
+  std::vector<CGAL::Bbox_2> around = bounds;
+  std::vector<CGAL::Bbox_2> reaches(members.size());
+  for (int round = 0; round < 2; ++round)
+  {
+    std::fill(reaches.begin(), reaches.end(), CGAL::Bbox_2());
+    for (const auto& [a, b] : overlaps.pairs)
+    {
+      if (CGAL::do_overlap(around[a], around[b]))
+      {
+        const CGAL::Bbox_2 common(std::max(around[a].xmin(), around[b].xmin()),
+          std::max(around[a].ymin(), around[b].ymin()), std::min(around[a].xmax(), around[b].xmax()),
+          std::min(around[a].ymax(), around[b].ymax()));
+        reaches[a] += common;
+        reaches[b] += common;
+      }
+    }
+    for (std::size_t m = 0; m < members.size(); ++m)
+    {
+      around[m] = CGAL::Bbox_2();
+      if (reaches[m] == CGAL::Bbox_2())
+      {
+        continue;
+      }
+      const std::vector<Point2>& poly = planar[members[m]];
+      for (std::size_t i = 0; i < poly.size(); ++i)
+      {
+        const CGAL::Bbox_2 box = SegmentBox(poly, i);
+        if (CGAL::do_overlap(box, reaches[m]))
+        {
+          around[m] += box;
+        }
+      }
+    }
+  }
+  return reaches;
+}
+
 /// Throws when a loop of the cluster is not simple or two of its loops touch or cross; a
 /// loop alone in its cluster goes to `deferred` instead of being checked, where given.
 void CheckCrossings(const std::vector<InputLoop>& loops, const std::vector<std::size_t>& members,
-  const std::vector<std::vector<Point2>>& planar, const PlaneFrame& frame, const BoxOverlaps& overlaps,
-  SimplicityChecks* deferred, unsigned threads)
+  const std::vector<std::vector<Point2>>& planar, const PlaneFrame& frame,
+  const std::vector<CGAL::Bbox_2>& bounds, const BoxOverlaps& overlaps, SimplicityChecks* deferred,
+  unsigned threads)
 {
   if (deferred && members.size() == 1)
   {
     deferred->pending.push_back({ LoopName(loops, members[0]), frame, planar[members[0]] });
     return;
   }
-  auto eachLoopSimple = [&] {
-    for (std::size_t m = 0; m < members.size(); ++m)
-    {
-      CheckSimple([&] { return LoopName(loops, members[m]); }, planar[members[m]], frame);
-    }
-  };
-  // Across loops: only loops whose bounding boxes overlap another's can touch.
+  // Across loops: only loops whose bounding boxes overlap another's can touch, and only
+  // with their segments in their reaches.
   std::vector<std::size_t> candidates;
   std::vector<const std::vector<Point2>*> polygons;
-  for (std::size_t m = 0; m < members.size(); ++m)
+  std::vector<CGAL::Bbox_2> candidateReaches;
+  if (!overlaps.pairs.empty())
   {
-    if (overlaps.overlapping[m])
+    const std::vector<CGAL::Bbox_2> reaches = CrossingReaches(members, planar, bounds, overlaps);
+    for (std::size_t m = 0; m < members.size(); ++m)
     {
-      candidates.push_back(members[m]);
-      polygons.push_back(&planar[members[m]]);
+      if (overlaps.overlapping[m])
+      {
+        candidates.push_back(members[m]);
+        polygons.push_back(&planar[members[m]]);
+        candidateReaches.push_back(reaches[m]);
+      }
     }
   }
-  if (candidates.empty())
+  // Item 0 looks for a crossing in the reaches, the others check one loop each for
+  // simplicity (the search does not need the loops simple): the lowest item's error, the
+  // first loop not simple, comes first. The search takes a thread beside the checks as
+  // long as it may be long (as long as theirs on a plate of many holes near one another).
+  bool loopsTouch = false;
+  const std::size_t threadCount = std::max(ThreadCount(threads, members.size(), LoopsPerThread),
+    candidates.empty() ? std::size_t{ 1 } : ThreadCount(threads, 2, 1));
+  ForEachItem(members.size() + 1, threadCount, [&](std::size_t, std::size_t item) {
+    if (item == 0)
+    {
+      loopsTouch = !candidates.empty() && FirstCrossing(polygons, true, &candidateReaches).has_value();
+      return;
+    }
+    const std::size_t m = item - 1;
+    CheckSimple([&] { return LoopName(loops, members[m]); }, planar[members[m]], frame);
+  }, [](std::size_t) {});
+  if (loopsTouch)
   {
-    eachLoopSimple();
-    return;
+    // Named from the search over all their segments: the crossing it has always named.
+    ReportCrossing([&](std::size_t m) { return LoopName(loops, candidates[m]); }, polygons, frame, true);
   }
-  // The search across loops does not need the loops simple: it runs beside their checks
-  // (about as long as it on a plate of many holes), whose error still comes first.
-  WorkBesideCheck(ThreadCount(threads, 2, 1),
-    [&] {
-      ReportCrossing([&](std::size_t m) { return LoopName(loops, candidates[m]); }, polygons, frame, true);
-    },
-    eachLoopSimple);
 }
 
 /// Appends a chain's values after its first, which repeats the loop's last (backwards:
@@ -761,23 +869,25 @@ std::vector<Face> BuildFaces(const std::vector<InputLoop>& loops, bool groupByFa
           }
         });
       const BoxOverlaps overlaps(bounds);
-      CheckCrossings(loops, members, planar, cluster.frame, overlaps, deferred, threads);
+      CheckCrossings(loops, members, planar, cluster.frame, bounds, overlaps, deferred, threads);
 
       // Containment, among the loops whose bounding box holds or lies in another's: the
       // innermost loop around each (`enclosing`, members' indices), from one sweep.
       std::vector<std::size_t> sweptMembers;
       std::vector<const std::vector<Point2>*> sweptLoops;
+      std::vector<bool> mayEnclose;
       for (std::size_t m = 0; m < members.size(); ++m)
       {
         if (overlaps.nestable[m])
         {
           sweptMembers.push_back(m);
           sweptLoops.push_back(&planar[members[m]]);
+          mayEnclose.push_back(overlaps.holding[m]);
         }
       }
       std::vector<std::size_t> enclosing(members.size(), NoEnclosingLoop);
       std::vector<std::size_t> depth(members.size(), 0);
-      const LoopNesting nesting = NestLoops(sweptLoops);
+      const LoopNesting nesting = NestLoops(sweptLoops, mayEnclose);
       for (std::size_t i = 0; i < sweptMembers.size(); ++i)
       {
         if (nesting.enclosing[i] != NoEnclosingLoop)

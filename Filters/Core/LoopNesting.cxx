@@ -103,14 +103,31 @@ struct BelowAtSweepLine
 
 } // namespace
 
-LoopNesting NestLoops(const std::vector<const std::vector<Point2>*>& loops)
+LoopNesting NestLoops(
+  const std::vector<const std::vector<Point2>*>& loops, const std::vector<bool>& mayEnclose)
 {
   const FlatLoops flat(loops);
   const std::size_t vertexCount = flat.points.size();
-  std::vector<std::size_t> events(vertexCount);
-  for (std::size_t g = 0; g < vertexCount; ++g)
+  // A loop that encloses none adds no edge the others need: its first vertex alone tells
+  // its place.
+  std::vector<std::size_t> events;
+  for (std::size_t l = 0; l < loops.size(); ++l)
   {
-    events[g] = g;
+    const std::size_t first = flat.firstVertex[l];
+    const std::size_t end = flat.firstVertex[l + 1];
+    if (mayEnclose[l])
+    {
+      for (std::size_t g = first; g < end; ++g)
+      {
+        events.push_back(g);
+      }
+    }
+    else
+    {
+      events.push_back(static_cast<std::size_t>(
+        std::min_element(flat.points.begin() + first, flat.points.begin() + end, LexicographicallyLess) -
+        flat.points.begin()));
+    }
   }
   std::sort(events.begin(), events.end(), [&](std::size_t a, std::size_t b) {
     return LexicographicallyLess(flat.points[a], flat.points[b]);
@@ -157,7 +174,7 @@ LoopNesting NestLoops(const std::vector<const std::vector<Point2>*>& loops)
     }
     for (const std::size_t edge : incident)
     {
-      if (&flat.Left(edge) == &p)
+      if (mayEnclose[loop] && &flat.Left(edge) == &p)
       {
         // Counter-clockwise, the interior lies left of an edge's direction: below it
         // where the edge runs right to left.

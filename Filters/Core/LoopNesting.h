@@ -26,9 +26,12 @@ struct LoopNesting
 };
 
 /// How the loops nest. They must be simple polygons that neither touch nor cross one
-/// another (BuildFaces checks that first), in either orientation. O(n log n) in the total
-/// number of vertices.
-LoopNesting NestLoops(const std::vector<const std::vector<Point2>*>& loops);
+/// another (BuildFaces checks that first), in either orientation. mayEnclose[l] tells
+/// whether loop l's bounding box holds another loop's: only those loops' edges are swept,
+/// the others' first vertices only located (a plate's many holes then cost little beside
+/// its rim). O(n log n) in the number of vertices swept.
+LoopNesting NestLoops(
+  const std::vector<const std::vector<Point2>*>& loops, const std::vector<bool>& mayEnclose);
 
 } // namespace ags
 

@@ -196,6 +196,43 @@ TEST(BadLoops, TwoCrossingLoopsAreRejectedNamingBoth)
   EXPECT_TRUE(Contains(message, "loop 2"));
 }
 
+/// A 400-gon plate of radius 100 with 13 x 13 24-gon holes 10 apart; with a hole that
+/// crosses the rim (loop 170) and one that crosses hole 126 (loop 170 or 171).
+std::vector<InputLoop> PlateWithCrossings(bool rimCrossed, bool holesCrossed)
+{
+  std::vector<Outline> loops{ Circle({ 0, 0 }, 100, 400) };
+  for (int i = -6; i <= 6; ++i)
+  {
+    for (int j = -6; j <= 6; ++j)
+    {
+      loops.push_back(Circle({ 10.0 * i, 10.0 * j }, 2, 24));
+    }
+  }
+  if (rimCrossed)
+  {
+    loops.push_back(Circle({ 99, 5 }, 3, 24));
+  }
+  if (holesCrossed)
+  {
+    loops.push_back(Circle({ 33, 21 }, 2, 24));
+  }
+  return Loops(loops);
+}
+
+TEST(BadLoops, CrossingsOnAPlateOfHolesAreNamedAsByTheSearchOverAllEdges)
+{
+  // The search across loops looks only at the edges that may meet another loop's (here
+  // none of the rim's far from the crossing hole); the error names the crossing the search
+  // over every edge met first, as it did before (these messages are that search's).
+  EXPECT_NO_THROW(ags::BuildFaces(PlateWithCrossings(false, false), false));
+  EXPECT_EQ(BuildFacesError(PlateWithCrossings(true, false)),
+    "loop 170 and loop 0 touch or cross (edge 19 and edge 1) at (99.9732, 2.18372, 0)");
+  EXPECT_EQ(BuildFacesError(PlateWithCrossings(false, true)),
+    "loop 170 and loop 126 touch or cross (edge 15 and edge 22) at (31.8809, 19.3593, 0)");
+  EXPECT_EQ(BuildFacesError(PlateWithCrossings(true, true)),
+    "loop 170 and loop 0 touch or cross (edge 19 and edge 1) at (99.9732, 2.18372, 0)");
+}
+
 TEST(BadLoops, LoopsTouchingAtAVertexAreRejected)
 {
   const std::string message = BuildFacesError(

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -18,14 +19,49 @@ using agstest::Rectangle;
 using agstest::Reversed;
 using ags::NoEnclosingLoop;
 
+struct Box
+{
+  ags::Point2 low{ HUGE_VAL, HUGE_VAL };
+  ags::Point2 high{ -HUGE_VAL, -HUGE_VAL };
+};
+
+Box BoxOf(const Outline& loop)
+{
+  Box box;
+  for (const ags::Point2& p : loop)
+  {
+    box.low = { std::min(box.low.x, p.x), std::min(box.low.y, p.y) };
+    box.high = { std::max(box.high.x, p.x), std::max(box.high.y, p.y) };
+  }
+  return box;
+}
+
+/// The nesting from a sweep of the loops whose boxes hold another's (as BuildFaces sweeps),
+/// checked against the sweep of every loop's edges.
 ags::LoopNesting Nest(const std::vector<Outline>& loops)
 {
   std::vector<const Outline*> pointers;
+  std::vector<Box> boxes;
   for (const Outline& loop : loops)
   {
     pointers.push_back(&loop);
+    boxes.push_back(BoxOf(loop));
   }
-  return ags::NestLoops(pointers);
+  std::vector<bool> holding(loops.size(), false);
+  for (std::size_t a = 0; a < loops.size(); ++a)
+  {
+    for (std::size_t b = 0; b < loops.size(); ++b)
+    {
+      holding[a] = holding[a] ||
+        (b != a && boxes[a].low.x <= boxes[b].low.x && boxes[a].low.y <= boxes[b].low.y &&
+          boxes[b].high.x <= boxes[a].high.x && boxes[b].high.y <= boxes[a].high.y);
+    }
+  }
+  const ags::LoopNesting nesting = ags::NestLoops(pointers, holding);
+  const ags::LoopNesting everyEdge = ags::NestLoops(pointers, std::vector<bool>(loops.size(), true));
+  EXPECT_EQ(nesting.enclosing, everyEdge.enclosing);
+  EXPECT_EQ(nesting.depth, everyEdge.depth);
+  return nesting;
 }
 
 /// Whether p lies inside `loop`, by counting crossings of the ray to its right; exact on

@@ -4,6 +4,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <set>
 
@@ -108,25 +109,46 @@ LoopNesting NestLoops(
 {
   const FlatLoops flat(loops);
   const std::size_t vertexCount = flat.points.size();
-  // A loop that encloses none adds no edge the others need: its first vertex alone tells
-  // its place.
+  // Each loop's lexicographically first vertex, where the sweep asks what lies above it.
+  std::vector<Point2> queries;
   std::vector<std::size_t> events;
   for (std::size_t l = 0; l < loops.size(); ++l)
   {
-    const std::size_t first = flat.firstVertex[l];
-    const std::size_t end = flat.firstVertex[l + 1];
-    if (mayEnclose[l])
+    const auto loopBegin = flat.points.begin() + static_cast<std::ptrdiff_t>(flat.firstVertex[l]);
+    const auto loopEnd = flat.points.begin() + static_cast<std::ptrdiff_t>(flat.firstVertex[l + 1]);
+    const auto first = std::min_element(loopBegin, loopEnd, LexicographicallyLess);
+    queries.push_back(*first);
+    events.push_back(static_cast<std::size_t>(first - flat.points.begin()));
+  }
+  std::sort(queries.begin(), queries.end(), LexicographicallyLess);
+  // Only an edge the sweep line holds at some query can answer one: an edge of a loop that
+  // may enclose, with a query strictly between its ends. A plate's rim so adds a few edges
+  // around each hole's first vertex, not all of its own.
+  std::vector<bool> answers(vertexCount, false);
+  std::vector<bool> isEvent(vertexCount, false);
+  for (const std::size_t g : events)
+  {
+    isEvent[g] = true;
+  }
+  for (std::size_t edge = 0; edge < vertexCount; ++edge)
+  {
+    if (!mayEnclose[flat.loopOf[edge]])
     {
-      for (std::size_t g = first; g < end; ++g)
-      {
-        events.push_back(g);
-      }
+      continue;
     }
-    else
+    const auto next =
+      std::upper_bound(queries.begin(), queries.end(), flat.Left(edge), LexicographicallyLess);
+    if (next != queries.end() && LexicographicallyLess(*next, flat.Right(edge)))
     {
-      events.push_back(static_cast<std::size_t>(
-        std::min_element(flat.points.begin() + first, flat.points.begin() + end, LexicographicallyLess) -
-        flat.points.begin()));
+      answers[edge] = true;
+      for (const std::size_t end : { edge, flat.Next(edge) })
+      {
+        if (!isEvent[end])
+        {
+          isEvent[end] = true;
+          events.push_back(end);
+        }
+      }
     }
   }
   std::sort(events.begin(), events.end(), [&](std::size_t a, std::size_t b) {
@@ -174,7 +196,7 @@ LoopNesting NestLoops(
     }
     for (const std::size_t edge : incident)
     {
-      if (mayEnclose[loop] && &flat.Left(edge) == &p)
+      if (answers[edge] && &flat.Left(edge) == &p)
       {
         // Counter-clockwise, the interior lies left of an edge's direction: below it
         // where the edge runs right to left.

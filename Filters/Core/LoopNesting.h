@@ -28,8 +28,8 @@ struct LoopNesting
 /// How the loops nest. They must be simple polygons that neither touch nor cross one
 /// another (BuildFaces checks that first), in either orientation. mayEnclose[l] tells
 /// whether loop l's bounding box holds another loop's: only those loops' edges are swept,
-/// the others' first vertices only located (a plate's many holes then cost little beside
-/// its rim). O(n log n) in the number of vertices swept.
+/// and of them only those that pass a loop's first vertex (a plate's many holes and its
+/// large rim so cost little). O(n log n) in the number of vertices.
 LoopNesting NestLoops(
   const std::vector<const std::vector<Point2>*>& loops, const std::vector<bool>& mayEnclose);
 

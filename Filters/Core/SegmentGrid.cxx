@@ -25,19 +25,24 @@ SegmentGrid::SegmentGrid(std::vector<Segment2> segments)
   , OwnScratch(*this)
 {
   const std::size_t n = std::max<std::size_t>(this->Segments.size(), 1);
+  Point2 low{ HUGE_VAL, HUGE_VAL };
   Point2 high{ -HUGE_VAL, -HUGE_VAL };
-  this->Low = { HUGE_VAL, HUGE_VAL };
   double lengthSum = 0.0;
+  this->Boxes.reserve(this->Segments.size());
   for (const Segment2& s : this->Segments)
   {
-    this->Low = { std::min({ this->Low.x, s.a.x, s.b.x }), std::min({ this->Low.y, s.a.y, s.b.y }) };
-    high = { std::max({ high.x, s.a.x, s.b.x }), std::max({ high.y, s.a.y, s.b.y }) };
+    const Segment2 box{ { std::min(s.a.x, s.b.x), std::min(s.a.y, s.b.y) },
+      { std::max(s.a.x, s.b.x), std::max(s.a.y, s.b.y) } };
+    this->Boxes.push_back(box);
+    low = { std::min(low.x, box.a.x), std::min(low.y, box.a.y) };
+    high = { std::max(high.x, box.b.x), std::max(high.y, box.b.y) };
     lengthSum += Length(s.b - s.a);
   }
   if (this->Segments.empty())
   {
-    this->Low = high = { 0.0, 0.0 };
+    low = high = { 0.0, 0.0 };
   }
+  this->Low = low;
   const double width = std::max(high.x - this->Low.x, 0.0);
   const double height = std::max(high.y - this->Low.y, 0.0);
   // About one segment per cell, cells no smaller than the mean segment.
@@ -50,24 +55,37 @@ SegmentGrid::SegmentGrid(std::vector<Segment2> segments)
   this->NX = static_cast<std::size_t>(width / this->CellSize) + 1;
   this->NY = static_cast<std::size_t>(height / this->CellSize) + 1;
 
-  // Two passes (count, fill) into one flat array: no per-cell vectors.
+  // Each segment's columns and rows, found once for the two passes (count, fill) into one
+  // flat array: no per-cell vectors. (At most 4n + 1 along an axis: 32 bits, as the
+  // segments' indices.)
+  struct CellSpan
+  {
+    std::uint32_t x0;
+    std::uint32_t x1;
+    std::uint32_t y0;
+    std::uint32_t y1;
+  };
+  std::vector<CellSpan> spans;
+  spans.reserve(this->Boxes.size());
+  for (const Segment2& box : this->Boxes)
+  {
+    spans.push_back({ static_cast<std::uint32_t>(this->Column(box.a.x)),
+      static_cast<std::uint32_t>(this->Column(box.b.x)), static_cast<std::uint32_t>(this->Row(box.a.y)),
+      static_cast<std::uint32_t>(this->Row(box.b.y)) });
+  }
   std::vector<std::size_t> counts(this->NX * this->NY + 1, 0);
-  auto forCells = [this](const Segment2& s, auto&& visit) {
-    const std::size_t x0 = this->Column(std::min(s.a.x, s.b.x));
-    const std::size_t x1 = this->Column(std::max(s.a.x, s.b.x));
-    const std::size_t y0 = this->Row(std::min(s.a.y, s.b.y));
-    const std::size_t y1 = this->Row(std::max(s.a.y, s.b.y));
-    for (std::size_t y = y0; y <= y1; ++y)
+  auto forCells = [this](const CellSpan& span, auto&& visit) {
+    for (std::size_t y = span.y0; y <= span.y1; ++y)
     {
-      for (std::size_t x = x0; x <= x1; ++x)
+      for (std::size_t x = span.x0; x <= span.x1; ++x)
       {
-        visit(this->CellIndex(x, y), x == x0, y == y0);
+        visit(this->CellIndex(x, y), x == span.x0, y == span.y0);
       }
     }
   };
-  for (const Segment2& s : this->Segments)
+  for (const CellSpan& span : spans)
   {
-    forCells(s, [&](std::size_t c, bool, bool) { ++counts[c + 1]; });
+    forCells(span, [&](std::size_t c, bool, bool) { ++counts[c + 1]; });
   }
   for (std::size_t c = 1; c < counts.size(); ++c)
   {
@@ -75,17 +93,11 @@ SegmentGrid::SegmentGrid(std::vector<Segment2> segments)
   }
   this->CellStart = counts;
   this->Entries.resize(counts.back());
-  for (std::size_t i = 0; i < this->Segments.size(); ++i)
+  for (std::size_t i = 0; i < spans.size(); ++i)
   {
-    forCells(this->Segments[i], [&](std::size_t c, bool firstColumn, bool firstRow) {
+    forCells(spans[i], [&](std::size_t c, bool firstColumn, bool firstRow) {
       this->Entries[counts[c]++] = { static_cast<std::uint32_t>(i), firstColumn, firstRow };
     });
-  }
-  this->Boxes.reserve(this->Segments.size());
-  for (const Segment2& s : this->Segments)
-  {
-    this->Boxes.push_back({ { std::min(s.a.x, s.b.x), std::min(s.a.y, s.b.y) },
-      { std::max(s.a.x, s.b.x), std::max(s.a.y, s.b.y) } });
   }
 }
 

@@ -10,10 +10,12 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <string>
 #include <vector>
 
 namespace
 {
+using agstest::Circle;
 using agstest::Outline;
 using agstest::Rectangle;
 using agstest::Reversed;
@@ -84,6 +86,34 @@ bool Inside(const ags::Point2& p, const Outline& loop)
     }
   }
   return inside;
+}
+
+/// Expects Nest's depth and innermost enclosing loop of each loop to agree with crossing
+/// counts of its first point against every other loop.
+void ExpectCrossingCountNesting(const std::vector<Outline>& loops, const std::string& label)
+{
+  const ags::LoopNesting nesting = Nest(loops);
+  for (std::size_t l = 0; l < loops.size(); ++l)
+  {
+    std::size_t depth = 0;
+    for (std::size_t other = 0; other < loops.size(); ++other)
+    {
+      depth += other != l && Inside(loops[l].front(), loops[other]);
+    }
+    ASSERT_EQ(nesting.depth[l], depth) << label << ", loop " << l;
+    if (depth > 0)
+    {
+      // The innermost enclosing loop: the one inside depth - 1 others.
+      const std::size_t around = nesting.enclosing[l];
+      ASSERT_NE(around, NoEnclosingLoop) << label << ", loop " << l;
+      EXPECT_TRUE(Inside(loops[l].front(), loops[around])) << label << ", loop " << l;
+      EXPECT_EQ(nesting.depth[around], depth - 1) << label << ", loop " << l;
+    }
+    else
+    {
+      EXPECT_EQ(nesting.enclosing[l], NoEnclosingLoop) << label << ", loop " << l;
+    }
+  }
 }
 
 TEST(LoopNesting, NestedSquaresInEitherOrientation)
@@ -198,29 +228,28 @@ TEST(LoopNesting, RandomLatticeNestsAgreeWithCrossingCounts)
     }
     std::shuffle(loops.begin(), loops.end(), random);
     ASSERT_NO_THROW(ags::BuildFaces(agstest::Loops(loops), false)) << "trial " << trial;
-    const ags::LoopNesting nesting = Nest(loops);
-    for (std::size_t l = 0; l < loops.size(); ++l)
+    ExpectCrossingCountNesting(loops, "trial " + std::to_string(trial));
+  }
+}
+
+TEST(LoopNesting, HolesAndIslandsInARimOfManyVertices)
+{
+  // A rim of 2,000 vertices (only its edges passing a loop's first vertex are swept), 13 x
+  // 13 holes, an island in every fourth hole, either orientation.
+  std::vector<Outline> loops{ Circle({ 0, 0 }, 100, 2000) };
+  for (int i = -6; i <= 6; ++i)
+  {
+    for (int j = -6; j <= 6; ++j)
     {
-      std::size_t depth = 0;
-      for (std::size_t other = 0; other < loops.size(); ++other)
+      const Outline hole = Circle({ 10.0 * i, 10.0 * j + 0.5 * i }, 3, 24);
+      loops.push_back((i + j) % 2 == 0 ? hole : Reversed(hole));
+      if ((i + 2 * j) % 4 == 0)
       {
-        depth += other != l && Inside(loops[l].front(), loops[other]);
-      }
-      ASSERT_EQ(nesting.depth[l], depth) << "trial " << trial << ", loop " << l;
-      if (depth > 0)
-      {
-        // The innermost enclosing loop: the one inside depth - 1 others.
-        const std::size_t around = nesting.enclosing[l];
-        ASSERT_NE(around, NoEnclosingLoop) << "trial " << trial << ", loop " << l;
-        EXPECT_TRUE(Inside(loops[l].front(), loops[around])) << "trial " << trial << ", loop " << l;
-        EXPECT_EQ(nesting.depth[around], depth - 1) << "trial " << trial << ", loop " << l;
-      }
-      else
-      {
-        EXPECT_EQ(nesting.enclosing[l], NoEnclosingLoop) << "trial " << trial << ", loop " << l;
+        loops.push_back(Circle({ 10.0 * i + 0.3, 10.0 * j + 0.5 * i }, 1, 8));
       }
     }
   }
+  ExpectCrossingCountNesting(loops, "plate");
 }
 
 } // namespace

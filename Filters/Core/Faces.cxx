@@ -314,7 +314,8 @@ std::optional<std::pair<SegmentRef, SegmentRef>> FirstCrossing(
         return;
       }
     }
-    if (CGAL::do_intersect(SegmentOf(*polygons[s.member], s.start), SegmentOf(*polygons[t.member], t.start)))
+    const Kernel::Segment_2 a = SegmentOf(*polygons[s.member], s.start);
+    if (CGAL::do_intersect(a, SegmentOf(*polygons[t.member], t.start)))
     {
       throw Found{ s, t };
     }
@@ -506,8 +507,9 @@ void CheckCrossings(const std::vector<InputLoop>& loops, const std::vector<std::
   }
   // Item 0 looks for a crossing in the reaches, the others check one loop each for
   // simplicity (the search does not need the loops simple): the lowest item's error, the
-  // first loop not simple, comes first. The search takes a thread beside the checks as
-  // long as it may be long (as long as theirs on a plate of many holes near one another).
+  // first loop not simple, comes first. Where loops may touch, the search has a thread
+  // beside the checks even for few loops: it can take as long as they do (loops that
+  // crowd one another).
   bool loopsTouch = false;
   const std::size_t threadCount = std::max(ThreadCount(threads, members.size(), LoopsPerThread),
     candidates.empty() ? std::size_t{ 1 } : ThreadCount(threads, 2, 1));

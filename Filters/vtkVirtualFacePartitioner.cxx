@@ -34,6 +34,7 @@
 #include <map>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 vtkStandardNewMacro(vtkVirtualFacePartitioner);
@@ -77,7 +78,7 @@ std::vector<DiagramFace> ReadDiagram(vtkPolyData* input, vtkDataArray* edgeKind,
     it->GetCurrentCell(size, ids);
     agsvtk::CheckPointIds(cellId, size, ids, input->GetNumberOfPoints());
     const long long faceId = agsvtk::WholeValue(faceIds, cellId, "input cell");
-    const auto inserted = faceIndex.emplace(faceId, faces.size());
+    const auto inserted = faceIndex.try_emplace(faceId, faces.size()); // no node made when known
     if (inserted.second)
     {
       faces.emplace_back();
@@ -139,6 +140,9 @@ struct PartitionedFace
 /// Input points each thread copies at least, so that a small input is copied on one.
 constexpr std::size_t PointsPerCopyingThread = 1 << 16;
 
+/// Point ids a face lists at least for its frame to be found on a thread of its own.
+constexpr std::size_t PointsForFrameThread = 1 << 16;
+
 struct PartitionChecks
 {
   double cornerAngle = 0.0;
@@ -160,38 +164,38 @@ PartitionedFace PartitionOneFace(DiagramFace& face, const agsvtk::PointReader& p
   PartitionedFace result;
   // The face's 2D frame: from its largest loop, its outer loop, which runs
   // counter-clockwise around it.
-  double largest = -1.0;
-  for (std::size_t l = 0; l < face.loops.size(); ++l)
-  {
-    const std::vector<vtkIdType>& ids = face.loops[l];
-    ags::InputLoop loop;
-    loop.points.reserve(ids.size());
-    for (vtkIdType id : ids)
+  auto findFrame = [&] {
+    double largest = -1.0;
+    for (std::size_t l = 0; l < face.loops.size(); ++l)
     {
-      loop.points.push_back(pointOf(id));
-    }
-    const ags::PlaneFrame loopFrame = ags::FrameOfLoop(loop);
-    // A loop alone is the largest: its area is not measured (a 10^6-vertex loop's took 20 ms).
-    double size = 0.0;
-    if (face.loops.size() > 1)
-    {
-      std::vector<ags::Point2> planar;
-      planar.reserve(loop.points.size());
-      for (const ags::Vec3& p : loop.points)
+      const std::vector<vtkIdType>& ids = face.loops[l];
+      ags::InputLoop loop;
+      loop.points.reserve(ids.size());
+      for (vtkIdType id : ids)
       {
-        planar.push_back(loopFrame.ToPlane(p));
+        loop.points.push_back(pointOf(id));
       }
-      size = std::fabs(ags::TwiceSignedArea(planar));
+      const ags::PlaneFrame loopFrame = ags::FrameOfLoop(loop);
+      // A loop alone is the largest: its area is not measured (a 10^6-vertex loop's took 20 ms).
+      double size = 0.0;
+      if (face.loops.size() > 1)
+      {
+        std::vector<ags::Point2> planar;
+        planar.reserve(loop.points.size());
+        for (const ags::Vec3& p : loop.points)
+        {
+          planar.push_back(loopFrame.ToPlane(p));
+        }
+        size = std::fabs(ags::TwiceSignedArea(planar));
+      }
+      if (size > largest)
+      {
+        largest = size;
+        result.frame = loopFrame;
+        result.outerCell = face.loopCells[l];
+      }
     }
-    if (size > largest)
-    {
-      largest = size;
-      result.frame = loopFrame;
-      result.outerCell = face.loopCells[l];
-    }
-  }
-  // Abort checks between the steps before the walk (0.1 s each on a 10^6-vertex face).
-  ags::ReportProgress(progress, 0.0);
+  };
 
   // Local indices for the core, in the order the ids first appear.
   std::size_t idCount = 0; // an upper bound on the face's points, to reserve for
@@ -203,7 +207,6 @@ PartitionedFace PartitionOneFace(DiagramFace& face, const agsvtk::PointReader& p
     }
   }
   std::vector<vtkIdType>& global = result.global;
-  global.reserve(idCount);
   auto index = [&](vtkIdType id) {
     std::size_t& known = localOf[static_cast<std::size_t>(id)];
     if (known == NoLocal)
@@ -225,20 +228,39 @@ PartitionedFace PartitionOneFace(DiagramFace& face, const agsvtk::PointReader& p
     }
     return localIds;
   };
-  const auto loops = localLists(face.loops);
-  const auto virtualEdges = localLists(face.virtualEdges);
+  std::vector<std::vector<std::size_t>> loops;
+  std::vector<std::vector<std::size_t>> virtualEdges;
+  // The frame beside the local indices (each 0.1 s on a 10^6-vertex face): both only read
+  // the face's lists, and the frame's error (a loop that is not planar) comes first, as
+  // when it was found first.
+  ags::WorkBesideCheck(idCount >= PointsForFrameThread ? ags::ThreadCount(check.faceThreads, 2, 1) : 1,
+    [&] {
+      global.reserve(idCount);
+      loops = localLists(face.loops);
+      virtualEdges = localLists(face.virtualEdges);
+    },
+    findFrame);
   // Read: freed before the walk, which needs several times their memory.
   ags::Release(face.loops);
   ags::Release(face.virtualEdges);
-  // The points once the ids are known: sized by them, not by idCount (which counts the
-  // points shared by lines and loops again, a third more at 10^6 vertices).
-  std::vector<ags::Point2> planar;
-  planar.reserve(global.size());
   for (vtkIdType id : global)
   {
-    planar.push_back(result.frame.ToPlane(pointOf(id)));
     localOf[static_cast<std::size_t>(id)] = NoLocal; // for the thread's next face
   }
+  // Abort checks between the steps before the walk.
+  ags::ReportProgress(progress, 0.0);
+  // The points once the ids are known: sized by them, not by idCount (which counts the
+  // points shared by lines and loops again, a third more at 10^6 vertices).
+  auto planarPoints = [&] {
+    std::vector<ags::Point2> planar;
+    planar.reserve(global.size());
+    for (vtkIdType id : global)
+    {
+      planar.push_back(result.frame.ToPlane(pointOf(id)));
+    }
+    return planar;
+  };
+  std::vector<ags::Point2> planar = planarPoints();
   result.inputPointCount = planar.size();
   ags::ReportProgress(progress, 0.0);
   // A line that leaves the face fails the partition check, or makes a part that walks
@@ -259,18 +281,18 @@ PartitionedFace PartitionOneFace(DiagramFace& face, const agsvtk::PointReader& p
   const ags::ProgressCallback checkProgress = [&progress](double fraction) { return progress(0.5 + 0.5 * fraction); };
   try
   {
-    result.topology = ags::BuildVirtualFaces(planar, loops, virtualEdges, check.cornerAngle,
+    // The points become the topology's first: not copied, and not held beside the walk.
+    result.topology = ags::BuildVirtualFaces(std::move(planar), loops, virtualEdges, check.cornerAngle,
       check.convexTolerance, edgeName, placeName, walkProgress, check.faceThreads);
   }
   catch (const ags::InputError&)
   {
     if (check.verifyPartition)
     {
-      checkVirtualEdges(planar);
+      checkVirtualEdges(planarPoints());
     }
     throw;
   }
-  ags::Release(planar); // the topology's points begin with them
   result.parts.resize(result.topology.faces.size());
   result.values.reserve(result.parts.size());
   for (std::size_t p = 0; p < result.parts.size(); ++p)
@@ -285,7 +307,8 @@ PartitionedFace PartitionOneFace(DiagramFace& face, const agsvtk::PointReader& p
     if (check.verifyPartition)
     {
       result.problem = ags::CheckPartition(result.topology.points, loops, result.parts,
-        check.verifyEveryPair ? ags::OverlapTest::EveryPair : ags::OverlapTest::WhereUnproven, checkProgress);
+        check.verifyEveryPair ? ags::OverlapTest::EveryPair : ags::OverlapTest::WhereUnproven, checkProgress,
+        check.faceThreads);
     }
   };
   // A part that walks an edge both ways (each bridge makes one) takes the line check

@@ -3,6 +3,7 @@
 
 #include "ExactWedge.h"
 #include "SegmentGrid.h"
+#include "Threads.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Exact_rational.h>
@@ -246,16 +247,71 @@ std::string Name(std::size_t part)
   return "virtual face " + std::to_string(part);
 }
 
+/// Parts per thread at least for the checks of each part on its own.
+constexpr std::size_t PartsPerThread = 1 << 13;
+
+/// What the checks of a part on its own find, in the order CheckPartsAndEdges reports them.
+enum class PartShape : unsigned char
+{
+  NotCounterClockwise,
+  WalksAnEdgeBothWays, ///< simple but for that edge at best: not tested further
+  NotSimple,
+  Simple,
+};
+
+struct ShapeOfPart
+{
+  double twiceArea;
+  PartShape shape;
+};
+
+/// Each part's area and shape, on `threads` threads (each part on its own: two thirds of the
+/// check's work at 10^6 vertices), from `from` to `to` of `progress`.
+std::vector<ShapeOfPart> ShapesOfParts(const std::vector<Point2>& points,
+  const std::vector<std::vector<std::size_t>>& polygons, unsigned threads, const ProgressCallback& progress,
+  double from, double to)
+{
+  std::vector<ShapeOfPart> shapes(polygons.size());
+  ChunkProgress partProgress(progress, from, to, PartsPerReport);
+  ForEachChunk(polygons.size(), ThreadCount(threads, polygons.size(), PartsPerThread),
+    [&](std::size_t chunk, std::size_t first, std::size_t last) {
+      std::vector<Point> corners; // reused for every part of the chunk
+      for (std::size_t p = first; p < last; ++p)
+      {
+        partProgress.Step(chunk, p - first, last - first);
+        const auto& ids = polygons[p];
+        const TwiceArea area(points, ids);
+        PartShape shape = PartShape::NotCounterClockwise;
+        if (area.sign == CGAL::POSITIVE)
+        {
+          corners.clear();
+          for (std::size_t id : ids)
+          {
+            corners.emplace_back(points[id].x, points[id].y);
+          }
+          shape = WalksAnEdgeBothWays(ids) ? PartShape::WalksAnEdgeBothWays
+            : IsSimple(corners)            ? PartShape::Simple
+                                           : PartShape::NotSimple;
+        }
+        shapes[p] = { area.value, shape };
+      }
+    });
+  return shapes;
+}
+
 /// Every check but the overlap test; tells whether a part walks an edge both ways (repeats
 /// a point). A function of its own, so that its memory is freed, and reused, before the
 /// overlap test allocates. Points and edges are counted in `Index`: 32 bits where they fit,
-/// which halves the edge table of a 10^6-vertex face (2.5·10^6 edges, stage 3's peak).
+/// which halves the edge table of a 10^6-vertex face (2.5·10^6 edges, stage 3's peak). The
+/// parts' own checks run first, on the threads; the edges are then matched part by part,
+/// and the first problem is reported as one pass over the parts would meet it.
 template <typename Index>
 std::string CheckPartsAndEdges(const std::vector<Point2>& points,
   const std::vector<std::vector<std::size_t>>& loops,
   const std::vector<std::vector<std::size_t>>& polygons, bool& anyWalksBothWays,
-  const LoopProgress& progress)
+  const ProgressCallback& progress, unsigned threads)
 {
+  const std::vector<ShapeOfPart> shapes = ShapesOfParts(points, polygons, threads, progress, 0.0, 0.5);
   // Each directed edge once; boundary sub-edges in the face's direction, others both ways.
   // The edges are kept by their start point (counted, then filled), a few per point, so that
   // finding one is a short scan and nothing is allocated per edge.
@@ -291,23 +347,20 @@ std::string CheckPartsAndEdges(const std::vector<Point2>& points,
   };
 
   double partsArea = 0.0;
-  std::vector<Point> corners;
+  const LoopProgress edgeProgress(progress, polygons.size(), 0.5, 0.8, PartsPerReport);
   for (std::size_t p = 0; p < polygons.size(); ++p)
   {
-    progress(p);
+    edgeProgress(p);
     const auto& ids = polygons[p];
-    const TwiceArea area(points, ids);
-    if (area.sign != CGAL::POSITIVE)
+    if (shapes[p].shape == PartShape::NotCounterClockwise)
     {
       return Name(p) + " is not a counter-clockwise polygon of positive area";
     }
-    partsArea += area.value;
-    corners.clear();
+    partsArea += shapes[p].twiceArea;
     for (std::size_t k = 0; k < ids.size(); ++k)
     {
       const std::size_t from = ids[k];
       const std::size_t to = ids[(k + 1) % ids.size()];
-      corners.emplace_back(points[from].x, points[from].y);
       if (const DirectedEdge* known = find(from, to))
       {
         return Name(p) + " walks its edge from point " + std::to_string(from) + " to point " +
@@ -317,9 +370,8 @@ std::string CheckPartsAndEdges(const std::vector<Point2>& points,
     }
     // A part that walks a bridge both ways repeats the bridge's ends; the overlap test
     // still finds any crossing of its edges with another part's.
-    const bool repeats = WalksAnEdgeBothWays(ids);
-    anyWalksBothWays = anyWalksBothWays || repeats;
-    if (!repeats && !IsSimple(corners))
+    anyWalksBothWays = anyWalksBothWays || shapes[p].shape == PartShape::WalksAnEdgeBothWays;
+    if (shapes[p].shape == PartShape::NotSimple)
     {
       return Name(p) + " is not a simple polygon";
     }
@@ -464,7 +516,7 @@ bool WalksAnEdgeBothWays(const std::vector<std::size_t>& polygon)
 std::string CheckPartition(const std::vector<Point2>& points,
   const std::vector<std::vector<std::size_t>>& loops,
   const std::vector<std::vector<std::size_t>>& polygons, OverlapTest overlapTest,
-  const ProgressCallback& progress)
+  const ProgressCallback& progress, unsigned threads)
 {
   bool anyWalksBothWays = false;
   std::size_t edgeCount = 0;
@@ -472,11 +524,10 @@ std::string CheckPartition(const std::vector<Point2>& points,
   {
     edgeCount += ids.size();
   }
-  const LoopProgress partProgress(progress, polygons.size(), 0.0, 0.8, PartsPerReport);
   std::string problem =
     std::max({ points.size(), edgeCount, polygons.size() }) < std::numeric_limits<std::uint32_t>::max()
-    ? CheckPartsAndEdges<std::uint32_t>(points, loops, polygons, anyWalksBothWays, partProgress)
-    : CheckPartsAndEdges<std::size_t>(points, loops, polygons, anyWalksBothWays, partProgress);
+    ? CheckPartsAndEdges<std::uint32_t>(points, loops, polygons, anyWalksBothWays, progress, threads)
+    : CheckPartsAndEdges<std::size_t>(points, loops, polygons, anyWalksBothWays, progress, threads);
   ReportProgress(progress, 0.8);
   if (!problem.empty() || (overlapTest == OverlapTest::WhereUnproven && !anyWalksBothWays))
   {

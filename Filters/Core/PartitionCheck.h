@@ -35,10 +35,13 @@ enum class OverlapTest
 /// edge both ways (a bridge to a hole inside it); it is then simple but for that edge.
 /// Returns the first problem found, naming the parts by index, or an empty string.
 /// Reports progress every few thousand parts; throws Aborted when `progress` asks to stop.
+/// Each part's own checks (orientation, simplicity) run on `threads` threads (0: one per
+/// core); the problem reported does not depend on their number.
 std::string CheckPartition(const std::vector<Point2>& points,
   const std::vector<std::vector<std::size_t>>& loops,
   const std::vector<std::vector<std::size_t>>& polygons,
-  OverlapTest overlapTest = OverlapTest::WhereUnproven, const ProgressCallback& progress = {});
+  OverlapTest overlapTest = OverlapTest::WhereUnproven, const ProgressCallback& progress = {},
+  unsigned threads = 1);
 
 /// Whether a polygon repeats a point: it walks an edge both ways (a bridge), and is simple
 /// but for that edge at best. CheckPartition does not test such a part's edges against each

@@ -440,7 +440,7 @@ std::vector<bool> MergeConvexNeighbours(const std::vector<Point2>& at,
 
 } // namespace
 
-VirtualTopologyResult BuildVirtualFaces(const std::vector<Point2>& points,
+VirtualTopologyResult BuildVirtualFaces(std::vector<Point2> points,
   const std::vector<std::vector<std::size_t>>& loops,
   const std::vector<std::vector<std::size_t>>& virtualEdges, double cornerAngle,
   double convexTolerance, const ItemNamer& namer, const PlaceNamer& placeName,
@@ -482,10 +482,10 @@ VirtualTopologyResult BuildVirtualFaces(const std::vector<Point2>& points,
         std::to_string(halfEdgeCount) + " half-edges; the virtual topology takes at most " + std::to_string(None - 1) +
         " of each: split the face");
     }
-    result.points.reserve(points.size() + crossingPoints.size());
-    result.points.assign(points.begin(), points.end());
-    result.points.insert(result.points.end(), crossingPoints.begin(), crossingPoints.end());
     result.interiorVertexCount = crossingPoints.size();
+    points.reserve(points.size() + crossingPoints.size()); // exactly: insert would double it
+    points.insert(points.end(), crossingPoints.begin(), crossingPoints.end());
+    result.points = std::move(points);
     halfEdges.reserve(halfEdgeCount);
     // Sub-edges: once, in loop order, which keeps the face on their left.
     for (const std::vector<std::size_t>& loop : loops)

@@ -21,6 +21,7 @@
 
 #include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace ags
@@ -42,7 +43,9 @@ struct VirtualTopologyResult
   std::size_t interiorVertexCount = 0;
 };
 
-/// Walks the virtual faces of one face. `loops` lists each loop's point ids in loop order
+/// Walks the virtual faces of one face. `points` become the result's first points (moved
+/// there: a caller done with them passes them by std::move, and holds no copy beside the
+/// walk). `loops` lists each loop's point ids in loop order
 /// (outer counter-clockwise, holes clockwise, the closing id not repeated); `virtualEdges`
 /// lists each split line or bridge as a polyline of point ids. Crossing virtual edges are
 /// split where they cross. A face's corner is where its boundary turns by more than
@@ -55,7 +58,7 @@ struct VirtualTopologyResult
 /// Reports progress after each pass; throws Aborted when `progress` asks to stop. The
 /// edges' order around each vertex and the faces' angles are found on `threads` threads (0:
 /// one per core); the result does not depend on their number.
-VirtualTopologyResult BuildVirtualFaces(const std::vector<Point2>& points,
+VirtualTopologyResult BuildVirtualFaces(std::vector<Point2> points,
   const std::vector<std::vector<std::size_t>>& loops,
   const std::vector<std::vector<std::size_t>>& virtualEdges, double cornerAngle,
   double convexTolerance, const ItemNamer& edgeName = {}, const PlaceNamer& placeName = {},

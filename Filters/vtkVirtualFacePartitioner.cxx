@@ -49,13 +49,31 @@ constexpr int BridgeEdge = 2;
 /// The stage whose output this filter reads, for messages.
 constexpr const char* StageTwo = "Notch Diagram Builder (vtkNotchDiagramBuilder)";
 
+/// Lists of input point ids in one array (a vector per list made 900,000 allocations at
+/// 10^6 vertices): list k is ids[start[k] .. start[k + 1]).
+struct IdLists
+{
+  std::vector<vtkIdType> ids;
+  std::vector<std::size_t> start{ 0 };
+
+  std::size_t size() const { return this->start.size() - 1; }
+  const vtkIdType* begin(std::size_t k) const { return this->ids.data() + this->start[k]; }
+  const vtkIdType* end(std::size_t k) const { return this->ids.data() + this->start[k + 1]; }
+  std::size_t Length(std::size_t k) const { return this->start[k + 1] - this->start[k]; }
+  void Append(const vtkIdType* first, const vtkIdType* last)
+  {
+    this->ids.insert(this->ids.end(), first, last);
+    this->start.push_back(this->ids.size());
+  }
+};
+
 /// One face of a stage-2 output: its loops and virtual edges as point ids of the input.
 struct DiagramFace
 {
   long long faceId = 0;
-  std::vector<std::vector<vtkIdType>> loops;
+  IdLists loops;
   std::vector<vtkIdType> loopCells; ///< each loop's input cell
-  std::vector<std::vector<vtkIdType>> virtualEdges;
+  IdLists virtualEdges;
   std::vector<vtkIdType> virtualEdgeCells; ///< each virtual edge's input cell, for messages
 };
 
@@ -92,12 +110,12 @@ std::vector<DiagramFace> ReadDiagram(vtkPolyData* input, vtkDataArray* edgeKind,
         throw ags::InputError("input cell " + std::to_string(cellId) +
           " is a boundary cell but not a closed loop: give the output of the Notch Diagram Builder");
       }
-      face.loops.emplace_back(ids, ids + size - 1);
+      face.loops.Append(ids, ids + size - 1);
       face.loopCells.push_back(cellId);
     }
     else
     {
-      face.virtualEdges.emplace_back(ids, ids + size);
+      face.virtualEdges.Append(ids, ids + size);
       face.virtualEdgeCells.push_back(cellId);
     }
   }
@@ -168,12 +186,11 @@ PartitionedFace PartitionOneFace(DiagramFace& face, const agsvtk::PointReader& p
     double largest = -1.0;
     for (std::size_t l = 0; l < face.loops.size(); ++l)
     {
-      const std::vector<vtkIdType>& ids = face.loops[l];
       ags::InputLoop loop;
-      loop.points.reserve(ids.size());
-      for (vtkIdType id : ids)
+      loop.points.reserve(face.loops.Length(l));
+      for (const vtkIdType* id = face.loops.begin(l); id != face.loops.end(l); ++id)
       {
-        loop.points.push_back(pointOf(id));
+        loop.points.push_back(pointOf(*id));
       }
       const ags::PlaneFrame loopFrame = ags::FrameOfLoop(loop);
       // A loop alone is the largest: its area is not measured (a 10^6-vertex loop's took 20 ms).
@@ -197,15 +214,9 @@ PartitionedFace PartitionOneFace(DiagramFace& face, const agsvtk::PointReader& p
     }
   };
 
-  // Local indices for the core, in the order the ids first appear.
-  std::size_t idCount = 0; // an upper bound on the face's points, to reserve for
-  for (const auto* lists : { &face.loops, &face.virtualEdges })
-  {
-    for (const auto& ids : *lists)
-    {
-      idCount += ids.size();
-    }
-  }
+  // Local indices for the core, in the order the ids first appear; idCount bounds the
+  // face's points, to reserve for.
+  const std::size_t idCount = face.loops.ids.size() + face.virtualEdges.ids.size();
   std::vector<vtkIdType>& global = result.global;
   auto index = [&](vtkIdType id) {
     std::size_t& known = localOf[static_cast<std::size_t>(id)];
@@ -216,23 +227,23 @@ PartitionedFace PartitionOneFace(DiagramFace& face, const agsvtk::PointReader& p
     }
     return known;
   };
-  auto localLists = [&](const std::vector<std::vector<vtkIdType>>& lists) {
+  auto localLists = [&](const IdLists& lists) {
     std::vector<std::vector<std::size_t>> localIds(lists.size());
     for (std::size_t l = 0; l < lists.size(); ++l)
     {
-      localIds[l].reserve(lists[l].size());
-      for (vtkIdType id : lists[l])
+      localIds[l].reserve(lists.Length(l));
+      for (const vtkIdType* id = lists.begin(l); id != lists.end(l); ++id)
       {
-        localIds[l].push_back(index(id));
+        localIds[l].push_back(index(*id));
       }
     }
     return localIds;
   };
   std::vector<std::vector<std::size_t>> loops;
   std::vector<std::vector<std::size_t>> virtualEdges;
-  // The frame beside the local indices (each 0.1 s on a 10^6-vertex face): both only read
-  // the face's lists, and the frame's error (a loop that is not planar) comes first, as
-  // when it was found first.
+  // The frame beside the local indices (80 and 30 ms on a 10^6-vertex face): both only read
+  // the face's lists, and the frame's error (a loop that is not planar, say) comes first,
+  // as when it was found first.
   ags::WorkBesideCheck(idCount >= PointsForFrameThread ? ags::ThreadCount(check.faceThreads, 2, 1) : 1,
     [&] {
       global.reserve(idCount);
@@ -241,8 +252,8 @@ PartitionedFace PartitionOneFace(DiagramFace& face, const agsvtk::PointReader& p
     },
     findFrame);
   // Read: freed before the walk, which needs several times their memory.
-  ags::Release(face.loops);
-  ags::Release(face.virtualEdges);
+  face.loops = IdLists();
+  face.virtualEdges = IdLists();
   for (vtkIdType id : global)
   {
     localOf[static_cast<std::size_t>(id)] = NoLocal; // for the thread's next face

@@ -258,55 +258,69 @@ Walk WalkFaces(const std::vector<Point2>& at, const std::vector<HalfEdge>& halfE
   walk.nextOf = FollowingHalfEdges(at, halfEdges, boundaryHalfEdges, threads);
   walk.faceOf.assign(halfEdges.size(), None);
   walk.angleAtStart.assign(halfEdges.size(), 0.0);
-  // Reused for every face: allocation per face is what the walk would spend its time on.
-  std::vector<Id> cycle;
-  std::vector<Point2> polygon;
-  for (Id start = 0; start < halfEdges.size(); ++start)
-  {
-    if (walk.faceOf[start] != None)
+  auto walkCycles = [&] {
+    // Reused for every face: allocation per face is what the walk would spend its time on.
+    std::vector<Id> cycle;
+    std::vector<Point2> polygon;
+    for (Id start = 0; start < halfEdges.size(); ++start)
     {
-      continue;
-    }
-    const auto face = static_cast<Id>(walk.faceStart.size());
-    cycle.clear();
-    Id h = start;
-    for (std::size_t guard = 0; guard <= halfEdges.size() && walk.faceOf[h] == None; ++guard)
-    {
-      walk.faceOf[h] = face;
-      cycle.push_back(h);
-      if (walk.nextOf[h] == None)
+      if (walk.faceOf[start] != None)
       {
-        break;
+        continue;
       }
-      h = walk.nextOf[h];
-    }
-    if (h != start || walk.nextOf[cycle.back()] != start)
-    {
-      const Point2 p = at[halfEdges[start].from];
-      throw InputError("the virtual edges do not close into faces near " + PlaceOf(placeName, p) +
-        ": a split line crosses the boundary or leaves the face");
-    }
-    polygon.clear();
-    for (Id e : cycle)
-    {
-      polygon.push_back(at[halfEdges[e].from]);
-    }
-    if (!(TwiceSignedArea(polygon) > 0.0))
-    {
-      throw InputError("a walk of the virtual topology closes clockwise near " + PlaceOf(placeName, polygon.front()) +
-        ": a hole is not joined to the outer loop, or a virtual edge leaves the face");
-    }
-    walk.faceStart.push_back(start);
-  }
-  // Every half-edge is on a cycle now, after the one before it: the angles, on the threads.
-  ForEachChunk(halfEdges.size(), ThreadCount(threads, halfEdges.size(), VerticesPerThread),
-    [&](std::size_t, std::size_t first, std::size_t last) {
-      for (std::size_t before = first; before < last; ++before)
+      const auto face = static_cast<Id>(walk.faceStart.size());
+      cycle.clear();
+      Id h = start;
+      for (std::size_t guard = 0; guard <= halfEdges.size() && walk.faceOf[h] == None; ++guard)
       {
-        const Id h = walk.nextOf[before];
+        walk.faceOf[h] = face;
+        cycle.push_back(h);
+        if (walk.nextOf[h] == None)
+        {
+          break;
+        }
+        h = walk.nextOf[h];
+      }
+      if (h != start || walk.nextOf[cycle.back()] != start)
+      {
+        const Point2 p = at[halfEdges[start].from];
+        throw InputError("the virtual edges do not close into faces near " + PlaceOf(placeName, p) +
+          ": a split line crosses the boundary or leaves the face");
+      }
+      polygon.clear();
+      for (Id e : cycle)
+      {
+        polygon.push_back(at[halfEdges[e].from]);
+      }
+      if (!(TwiceSignedArea(polygon) > 0.0))
+      {
+        throw InputError("a walk of the virtual topology closes clockwise near " +
+          PlaceOf(placeName, polygon.front()) +
+          ": a hole is not joined to the outer loop, or a virtual edge leaves the face");
+      }
+      walk.faceStart.push_back(start);
+    }
+  };
+  // The interior angle at each half-edge's start, from the half-edge before it: each is
+  // written once where the walk closes (a half-edge with none before it, or several, makes
+  // the walk throw, and the angles are not read).
+  auto angles = [&](std::size_t first, std::size_t last) {
+    for (std::size_t before = first; before < last; ++before)
+    {
+      const Id h = walk.nextOf[before];
+      if (h != None)
+      {
         walk.angleAtStart[h] = AngleAtStart(at, halfEdges, before, h);
       }
-    });
+    }
+  };
+  // The walk, serial, on the calling thread beside the angles on the others: they need only
+  // the following half-edges, and throw nothing (the walk's error is the one reported).
+  const std::size_t threadCount = ThreadCount(threads, halfEdges.size(), VerticesPerThread);
+  WorkBesideCheck(threadCount, walkCycles, [&] {
+    ForEachChunk(halfEdges.size(), std::max<std::size_t>(threadCount - 1, 1),
+      [&](std::size_t, std::size_t first, std::size_t last) { angles(first, last); });
+  });
   return walk;
 }
 
@@ -507,18 +521,20 @@ VirtualTopologyResult BuildVirtualFaces(std::vector<Point2> points,
 
   ReportProgress(progress, 0.4);
   const std::vector<Point2>& at = result.points;
-  // An end of a virtual edge that nothing else meets dangles.
+  // An end of a virtual edge that nothing else meets dangles. The meetings are counted up
+  // to 2 only, in a byte per vertex: a count per vertex of 8 bytes missed the cache.
   {
-    std::vector<std::size_t> meetings(at.size(), 0);
+    std::vector<std::uint8_t> meetings(at.size(), 0);
+    auto meet = [&](std::size_t v) { meetings[v] += meetings[v] < 2 ? 1 : 0; };
     for (const HalfEdge& h : halfEdges)
     {
-      ++meetings[h.from];
+      meet(h.from);
     }
     for (const std::vector<std::size_t>& loop : loops)
     {
       for (std::size_t v : loop)
       {
-        ++meetings[v];
+        meet(v);
       }
     }
     for (std::size_t e = 0; e < virtualEdges.size(); ++e)
@@ -550,6 +566,7 @@ VirtualTopologyResult BuildVirtualFaces(std::vector<Point2> points,
   // The merged faces in walk order: each from its first half-edge, as a walk would find them.
   std::vector<bool> traced(halfEdges.size(), false);
   std::vector<Point2> polygon;
+  std::vector<std::size_t> vertices; // reused: each face's is then allocated once, at its size
   result.faces.reserve(mergedFaces);
   for (std::size_t start = 0; start < halfEdges.size(); ++start)
   {
@@ -558,19 +575,13 @@ VirtualTopologyResult BuildVirtualFaces(std::vector<Point2> points,
       continue;
     }
     VirtualFace face;
-    std::size_t size = 0;
     std::size_t h = start;
-    do
-    {
-      ++size;
-      h = walk.nextOf[h];
-    } while (h != start);
-    face.vertices.reserve(size); // one allocation per face
+    vertices.clear();
     polygon.clear();
     do
     {
       traced[h] = true;
-      face.vertices.push_back(halfEdges[h].from);
+      vertices.push_back(halfEdges[h].from);
       polygon.push_back(at[halfEdges[h].from]);
       // The interior angle, as the walk and the merges left it for this cycle.
       const double phi = walk.angleAtStart[h];
@@ -579,6 +590,7 @@ VirtualTopologyResult BuildVirtualFaces(std::vector<Point2> points,
       face.logicalSides += std::fabs(180.0 - phi) > cornerAngle ? 1 : 0;
       h = walk.nextOf[h];
     } while (h != start);
+    face.vertices.assign(vertices.begin(), vertices.end());
     face.area = 0.5 * TwiceSignedArea(polygon);
     result.faces.push_back(std::move(face));
   }

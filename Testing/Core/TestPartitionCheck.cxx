@@ -9,6 +9,7 @@
 #include <CGAL/Polygon_2_algorithms.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <random>
@@ -255,6 +256,64 @@ TEST(CheckPartition, PassesABridgedPartAroundASliverInBothModes)
   for (auto mode : { ags::OverlapTest::WhereUnproven, ags::OverlapTest::EveryPair })
   {
     EXPECT_EQ(Check(parts, loops, points, mode), "");
+  }
+}
+
+TEST(CheckPartition, FindsTheSameFirstProblemOnAnyNumberOfThreads)
+{
+  // The square [0, 150]^2 cut into unit squares, row by row: 22,500 parts, enough for the
+  // parts' own checks to take three threads.
+  constexpr std::size_t n = 150;
+  std::vector<Point2> points;
+  for (std::size_t y = 0; y <= n; ++y)
+  {
+    for (std::size_t x = 0; x <= n; ++x)
+    {
+      points.push_back({ static_cast<double>(x), static_cast<double>(y) });
+    }
+  }
+  auto at = [&](std::size_t x, std::size_t y) { return y * (n + 1) + x; };
+  Ids boundary;
+  for (std::size_t x = 0; x < n; ++x)
+  {
+    boundary.push_back(at(x, 0));
+  }
+  for (std::size_t y = 0; y < n; ++y)
+  {
+    boundary.push_back(at(n, y));
+  }
+  for (std::size_t x = n; x > 0; --x)
+  {
+    boundary.push_back(at(x, n));
+  }
+  for (std::size_t y = n; y > 0; --y)
+  {
+    boundary.push_back(at(0, y));
+  }
+  std::vector<Ids> squares;
+  for (std::size_t y = 0; y < n; ++y)
+  {
+    for (std::size_t x = 0; x < n; ++x)
+    {
+      squares.push_back({ at(x, y), at(x + 1, y), at(x + 1, y + 1), at(x, y + 1) });
+    }
+  }
+  auto check = [&](const std::vector<Ids>& parts, unsigned threads) {
+    return ags::CheckPartition(points, { boundary }, parts, ags::OverlapTest::WhereUnproven, {}, threads);
+  };
+  // A clockwise part late in the list, found by another thread than the first; then, before
+  // it, a part on top of its predecessor, found only when the edges are matched.
+  std::vector<Ids> clockwise = squares;
+  std::reverse(clockwise[20000].begin(), clockwise[20000].end());
+  std::vector<Ids> twice = clockwise;
+  twice[3000] = twice[2999];
+  for (const unsigned threads : { 1u, 2u, 3u })
+  {
+    EXPECT_EQ(check(squares, threads), "") << threads << " threads";
+    EXPECT_EQ(check(clockwise, threads), "virtual face 20000 is not a counter-clockwise polygon of positive area")
+      << threads << " threads";
+    const std::string problem = check(twice, threads);
+    EXPECT_EQ(problem.rfind("virtual face 3000 walks its edge", 0), 0u) << threads << " threads: " << problem;
   }
 }
 

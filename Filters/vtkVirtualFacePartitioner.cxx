@@ -30,6 +30,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <exception>
 #include <map>
 #include <set>
@@ -123,6 +124,16 @@ std::vector<DiagramFace> ReadDiagram(vtkPolyData* input, vtkDataArray* edgeKind,
   {
     throw ags::InputError("the input has no loops: give the output of the Notch Diagram Builder");
   }
+  // Grown by doubling, the lists are copied to their size: the spare capacity of a 10^6-vertex
+  // face's raised stage 3's peak by 8 MiB.
+  for (DiagramFace& face : faces)
+  {
+    for (IdLists* lists : { &face.loops, &face.virtualEdges })
+    {
+      lists->ids.shrink_to_fit();
+      lists->start.shrink_to_fit();
+    }
+  }
   return faces;
 }
 
@@ -172,6 +183,21 @@ struct PartitionChecks
   /// the peak from 594 to 636 MiB: their working sets add up.
   unsigned faceThreads = 1;
 };
+
+/// Parts each thread looks at least for one that walks an edge both ways.
+constexpr std::size_t PartsPerThread = 1 << 14;
+
+/// Whether a part walks an edge both ways (a bridge), the parts shared out among `threads`.
+bool AnyWalksAnEdgeBothWays(const std::vector<std::vector<std::size_t>>& parts, unsigned threads)
+{
+  const std::size_t chunks = ags::ThreadCount(threads, parts.size(), PartsPerThread);
+  std::vector<char> found(chunks, 0);
+  ags::ForEachChunk(parts.size(), chunks, [&](std::size_t chunk, std::size_t first, std::size_t last) {
+    found[chunk] = std::any_of(parts.begin() + static_cast<std::ptrdiff_t>(first),
+      parts.begin() + static_cast<std::ptrdiff_t>(last), ags::WalksAnEdgeBothWays);
+  });
+  return std::find(found.begin(), found.end(), 1) != found.end();
+}
 
 /// Walks one face into its virtual faces (and checks them); `localOf` maps input point ids
 /// to local indices, all NoLocal before and after. The face's lists of input point ids are
@@ -326,8 +352,7 @@ PartitionedFace PartitionOneFace(DiagramFace& face, const agsvtk::PointReader& p
   // whatever the partition check finds: it then runs beside the colouring and that check
   // (on a face of 4,000 bridged holes about as long as the check), its error after theirs
   // (an abort), as when it ran after them.
-  if (check.verifyPartition &&
-    std::any_of(result.parts.begin(), result.parts.end(), ags::WalksAnEdgeBothWays))
+  if (check.verifyPartition && AnyWalksAnEdgeBothWays(result.parts, check.faceThreads))
   {
     std::exception_ptr lineError;
     ags::WorkBesideCheck(ags::ThreadCount(check.faceThreads, 2, 1), colourAndCheck, [&] {

@@ -266,19 +266,25 @@ std::optional<std::vector<int>> Color(
   ReportProgress(progress, 0.8);
   // Coloured in the reverse order, each polygon meets at most as many coloured neighbours
   // as it had left when it was taken away: the colour it gets is at most that number.
+  // The colours used around it as bits, 64 to a word (one word for all but the polygons of
+  // 64 neighbours or more): the lowest unused one is the first word's lowest clear bit.
   std::vector<int> color(n, -1);
-  std::vector<bool> used;
+  std::vector<std::uint64_t> used;
   for (auto it = order.rbegin(); it != order.rend(); ++it)
   {
-    used.assign(neighbours.Count(*it) + 1, false);
+    const std::size_t candidates = neighbours.Count(*it) + 1;
+    used.assign((candidates + 63) / 64, 0);
     for (const Index* q = neighbours.Begin(*it); q != neighbours.End(*it); ++q)
     {
-      if (color[*q] >= 0 && static_cast<std::size_t>(color[*q]) < used.size())
+      const auto c = static_cast<std::size_t>(color[*q]);
+      if (color[*q] >= 0 && c < candidates)
       {
-        used[static_cast<std::size_t>(color[*q])] = true;
+        used[c / 64] |= std::uint64_t{ 1 } << (c % 64);
       }
     }
-    color[*it] = static_cast<int>(std::find(used.begin(), used.end(), false) - used.begin());
+    const auto word = static_cast<std::size_t>(
+      std::find_if(used.begin(), used.end(), [](std::uint64_t bits) { return ~bits != 0; }) - used.begin());
+    color[*it] = static_cast<int>(64 * word + static_cast<std::size_t>(__builtin_ctzll(~used[word])));
   }
   // Renamed in the order the polygons first use them, so that polygon 0 has colour 0 and
   // a few faces that all meet have the colours of their ids.

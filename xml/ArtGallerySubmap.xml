@@ -263,8 +263,9 @@
         <Documentation>
           Threads for the faces of the input, each face walked and checked whole on one, or
           for a single face's walk (the order of the edges around each vertex and the faces'
-          angles; a face of fewer than some 65,000 vertices uses one); 0 (the default) uses
-          one per core. The output does not depend on it.
+          angles) and check (each virtual face's own tests); a face of fewer than some 40,000
+          to 65,000 vertices uses one; 0 (the default) uses one per core. The output does not
+          depend on it.
         </Documentation>
       </IntVectorProperty>
       <Hints>

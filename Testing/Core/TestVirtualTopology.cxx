@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Stage 3's BuildVirtualFaces (paper 6): virtual edges split where they cross, with crossings
 // told apart relative to the face's own size wherever the face lies; the same faces on any
-// number of threads.
+// number of threads, and the same error.
 #include "CoreTestShapes.h"
 #include "DiagramGraph.h"
 #include "NotchDiagram.h"
@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 namespace
@@ -90,6 +91,39 @@ TEST(BuildVirtualFaces, TheFacesAreTheSameOnAnyNumberOfThreads)
       EXPECT_EQ(a.convex, b.convex) << f;
       EXPECT_EQ(a.maxInteriorAngle, b.maxInteriorAngle) << f;
     }
+  }
+}
+
+TEST(BuildVirtualFaces, ReportsTheSameWalkErrorOnAnyNumberOfThreads)
+{
+  // The face above with a chord between two of its boundary points far apart, which leaves
+  // the face: the walk fails, with the same error whether the faces' angles are found
+  // beside it or after it.
+  constexpr double ElementSize = 5.0;
+  const auto marked = agstest::Mark({ agstest::Loop(ags::bench::Skyline(70000)) }, ElementSize);
+  ags::NotchDiagramOptions options;
+  options.elementSize = ElementSize;
+  const ags::DiagramGraph graph =
+    ags::BuildDiagramGraph(ags::BuildNotchDiagram(marked.faces.at(0), options), ElementSize);
+  std::vector<std::vector<std::size_t>> virtualEdges = graph.VirtualEdges();
+  const std::vector<std::size_t>& loop = graph.loops.at(0);
+  virtualEdges.push_back({ loop[10], loop[loop.size() / 2] });
+  const auto walkError = [&](unsigned threads) -> std::string {
+    try
+    {
+      ags::BuildVirtualFaces(graph.Positions(), graph.loops, virtualEdges, 30.0, 5.0, {}, {}, {}, threads);
+    }
+    catch (const ags::InputError& error)
+    {
+      return error.what();
+    }
+    return "";
+  };
+  const std::string single = walkError(1);
+  EXPECT_NE(single.find("virtual"), std::string::npos) << single;
+  for (const unsigned threads : { 2u, 3u })
+  {
+    EXPECT_EQ(walkError(threads), single) << threads << " threads";
   }
 }
 

@@ -50,8 +50,8 @@ constexpr int BridgeEdge = 2;
 /// The stage whose output this filter reads, for messages.
 constexpr const char* StageTwo = "Notch Diagram Builder (vtkNotchDiagramBuilder)";
 
-/// Lists of input point ids in one array (a vector per list made 900,000 allocations at
-/// 10^6 vertices): list k is ids[start[k] .. start[k + 1]).
+/// Lists of input point ids in one array (a vector per list was 445,000 allocations at 10^6
+/// vertices): list k is ids[start[k] .. start[k + 1]).
 struct IdLists
 {
   std::vector<vtkIdType> ids;
@@ -124,8 +124,8 @@ std::vector<DiagramFace> ReadDiagram(vtkPolyData* input, vtkDataArray* edgeKind,
   {
     throw ags::InputError("the input has no loops: give the output of the Notch Diagram Builder");
   }
-  // Grown by doubling, the lists are copied to their size: the spare capacity of a 10^6-vertex
-  // face's raised stage 3's peak by 8 MiB.
+  // Grown by doubling, the lists are copied to their size: at 10^6 vertices their spare
+  // capacity raised stage 3's peak by 8 MiB.
   for (DiagramFace& face : faces)
   {
     for (IdLists* lists : { &face.loops, &face.virtualEdges })

@@ -30,10 +30,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <exception>
 #include <map>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 vtkStandardNewMacro(vtkVirtualFacePartitioner);
@@ -48,13 +50,31 @@ constexpr int BridgeEdge = 2;
 /// The stage whose output this filter reads, for messages.
 constexpr const char* StageTwo = "Notch Diagram Builder (vtkNotchDiagramBuilder)";
 
+/// Lists of input point ids in one array (a vector per list was 445,000 allocations at 10^6
+/// vertices): list k is ids[start[k] .. start[k + 1]).
+struct IdLists
+{
+  std::vector<vtkIdType> ids;
+  std::vector<std::size_t> start{ 0 };
+
+  std::size_t size() const { return this->start.size() - 1; }
+  const vtkIdType* begin(std::size_t k) const { return this->ids.data() + this->start[k]; }
+  const vtkIdType* end(std::size_t k) const { return this->ids.data() + this->start[k + 1]; }
+  std::size_t Length(std::size_t k) const { return this->start[k + 1] - this->start[k]; }
+  void Append(const vtkIdType* first, const vtkIdType* last)
+  {
+    this->ids.insert(this->ids.end(), first, last);
+    this->start.push_back(this->ids.size());
+  }
+};
+
 /// One face of a stage-2 output: its loops and virtual edges as point ids of the input.
 struct DiagramFace
 {
   long long faceId = 0;
-  std::vector<std::vector<vtkIdType>> loops;
+  IdLists loops;
   std::vector<vtkIdType> loopCells; ///< each loop's input cell
-  std::vector<std::vector<vtkIdType>> virtualEdges;
+  IdLists virtualEdges;
   std::vector<vtkIdType> virtualEdgeCells; ///< each virtual edge's input cell, for messages
 };
 
@@ -77,7 +97,7 @@ std::vector<DiagramFace> ReadDiagram(vtkPolyData* input, vtkDataArray* edgeKind,
     it->GetCurrentCell(size, ids);
     agsvtk::CheckPointIds(cellId, size, ids, input->GetNumberOfPoints());
     const long long faceId = agsvtk::WholeValue(faceIds, cellId, "input cell");
-    const auto inserted = faceIndex.emplace(faceId, faces.size());
+    const auto inserted = faceIndex.try_emplace(faceId, faces.size()); // no node made when known
     if (inserted.second)
     {
       faces.emplace_back();
@@ -91,18 +111,28 @@ std::vector<DiagramFace> ReadDiagram(vtkPolyData* input, vtkDataArray* edgeKind,
         throw ags::InputError("input cell " + std::to_string(cellId) +
           " is a boundary cell but not a closed loop: give the output of the Notch Diagram Builder");
       }
-      face.loops.emplace_back(ids, ids + size - 1);
+      face.loops.Append(ids, ids + size - 1);
       face.loopCells.push_back(cellId);
     }
     else
     {
-      face.virtualEdges.emplace_back(ids, ids + size);
+      face.virtualEdges.Append(ids, ids + size);
       face.virtualEdgeCells.push_back(cellId);
     }
   }
   if (faces.empty())
   {
     throw ags::InputError("the input has no loops: give the output of the Notch Diagram Builder");
+  }
+  // Grown by doubling, the lists are copied to their size: at 10^6 vertices their spare
+  // capacity raised stage 3's peak by 8 MiB.
+  for (DiagramFace& face : faces)
+  {
+    for (IdLists* lists : { &face.loops, &face.virtualEdges })
+    {
+      lists->ids.shrink_to_fit();
+      lists->start.shrink_to_fit();
+    }
   }
   return faces;
 }
@@ -139,6 +169,9 @@ struct PartitionedFace
 /// Input points each thread copies at least, so that a small input is copied on one.
 constexpr std::size_t PointsPerCopyingThread = 1 << 16;
 
+/// Point ids a face lists at least for its frame to be found on a thread of its own.
+constexpr std::size_t PointsForFrameThread = 1 << 16;
+
 struct PartitionChecks
 {
   double cornerAngle = 0.0;
@@ -151,6 +184,21 @@ struct PartitionChecks
   unsigned faceThreads = 1;
 };
 
+/// Parts each thread looks at least for one that walks an edge both ways.
+constexpr std::size_t PartsPerThread = 1 << 14;
+
+/// Whether a part walks an edge both ways (a bridge), the parts shared out among `threads`.
+bool AnyWalksAnEdgeBothWays(const std::vector<std::vector<std::size_t>>& parts, unsigned threads)
+{
+  const std::size_t chunks = ags::ThreadCount(threads, parts.size(), PartsPerThread);
+  std::vector<char> found(chunks, 0);
+  ags::ForEachChunk(parts.size(), chunks, [&](std::size_t chunk, std::size_t first, std::size_t last) {
+    found[chunk] = std::any_of(parts.begin() + static_cast<std::ptrdiff_t>(first),
+      parts.begin() + static_cast<std::ptrdiff_t>(last), ags::WalksAnEdgeBothWays);
+  });
+  return std::find(found.begin(), found.end(), 1) != found.end();
+}
+
 /// Walks one face into its virtual faces (and checks them); `localOf` maps input point ids
 /// to local indices, all NoLocal before and after. The face's lists of input point ids are
 /// freed once read. Throws InputError, ags::Aborted.
@@ -160,50 +208,42 @@ PartitionedFace PartitionOneFace(DiagramFace& face, const agsvtk::PointReader& p
   PartitionedFace result;
   // The face's 2D frame: from its largest loop, its outer loop, which runs
   // counter-clockwise around it.
-  double largest = -1.0;
-  for (std::size_t l = 0; l < face.loops.size(); ++l)
-  {
-    const std::vector<vtkIdType>& ids = face.loops[l];
-    ags::InputLoop loop;
-    loop.points.reserve(ids.size());
-    for (vtkIdType id : ids)
+  auto findFrame = [&] {
+    double largest = -1.0;
+    for (std::size_t l = 0; l < face.loops.size(); ++l)
     {
-      loop.points.push_back(pointOf(id));
-    }
-    const ags::PlaneFrame loopFrame = ags::FrameOfLoop(loop);
-    // A loop alone is the largest: its area is not measured (a 10^6-vertex loop's took 20 ms).
-    double size = 0.0;
-    if (face.loops.size() > 1)
-    {
-      std::vector<ags::Point2> planar;
-      planar.reserve(loop.points.size());
-      for (const ags::Vec3& p : loop.points)
+      ags::InputLoop loop;
+      loop.points.reserve(face.loops.Length(l));
+      for (const vtkIdType* id = face.loops.begin(l); id != face.loops.end(l); ++id)
       {
-        planar.push_back(loopFrame.ToPlane(p));
+        loop.points.push_back(pointOf(*id));
       }
-      size = std::fabs(ags::TwiceSignedArea(planar));
+      const ags::PlaneFrame loopFrame = ags::FrameOfLoop(loop);
+      // A loop alone is the largest: its area is not measured (a 10^6-vertex loop's took 20 ms).
+      double size = 0.0;
+      if (face.loops.size() > 1)
+      {
+        std::vector<ags::Point2> planar;
+        planar.reserve(loop.points.size());
+        for (const ags::Vec3& p : loop.points)
+        {
+          planar.push_back(loopFrame.ToPlane(p));
+        }
+        size = std::fabs(ags::TwiceSignedArea(planar));
+      }
+      if (size > largest)
+      {
+        largest = size;
+        result.frame = loopFrame;
+        result.outerCell = face.loopCells[l];
+      }
     }
-    if (size > largest)
-    {
-      largest = size;
-      result.frame = loopFrame;
-      result.outerCell = face.loopCells[l];
-    }
-  }
-  // Abort checks between the steps before the walk (0.1 s each on a 10^6-vertex face).
-  ags::ReportProgress(progress, 0.0);
+  };
 
-  // Local indices for the core, in the order the ids first appear.
-  std::size_t idCount = 0; // an upper bound on the face's points, to reserve for
-  for (const auto* lists : { &face.loops, &face.virtualEdges })
-  {
-    for (const auto& ids : *lists)
-    {
-      idCount += ids.size();
-    }
-  }
+  // Local indices for the core, in the order the ids first appear; idCount bounds the
+  // face's points, to reserve for.
+  const std::size_t idCount = face.loops.ids.size() + face.virtualEdges.ids.size();
   std::vector<vtkIdType>& global = result.global;
-  global.reserve(idCount);
   auto index = [&](vtkIdType id) {
     std::size_t& known = localOf[static_cast<std::size_t>(id)];
     if (known == NoLocal)
@@ -213,32 +253,51 @@ PartitionedFace PartitionOneFace(DiagramFace& face, const agsvtk::PointReader& p
     }
     return known;
   };
-  auto localLists = [&](const std::vector<std::vector<vtkIdType>>& lists) {
+  auto localLists = [&](const IdLists& lists) {
     std::vector<std::vector<std::size_t>> localIds(lists.size());
     for (std::size_t l = 0; l < lists.size(); ++l)
     {
-      localIds[l].reserve(lists[l].size());
-      for (vtkIdType id : lists[l])
+      localIds[l].reserve(lists.Length(l));
+      for (const vtkIdType* id = lists.begin(l); id != lists.end(l); ++id)
       {
-        localIds[l].push_back(index(id));
+        localIds[l].push_back(index(*id));
       }
     }
     return localIds;
   };
-  const auto loops = localLists(face.loops);
-  const auto virtualEdges = localLists(face.virtualEdges);
+  std::vector<std::vector<std::size_t>> loops;
+  std::vector<std::vector<std::size_t>> virtualEdges;
+  // The frame beside the local indices (80 and 30 ms on a 10^6-vertex face): both only read
+  // the face's lists, and the frame's error (a loop that is not planar, say) comes first,
+  // as when it was found first.
+  ags::WorkBesideCheck(idCount >= PointsForFrameThread ? ags::ThreadCount(check.faceThreads, 2, 1) : 1,
+    [&] {
+      global.reserve(idCount);
+      loops = localLists(face.loops);
+      virtualEdges = localLists(face.virtualEdges);
+    },
+    findFrame);
   // Read: freed before the walk, which needs several times their memory.
-  ags::Release(face.loops);
-  ags::Release(face.virtualEdges);
-  // The points once the ids are known: sized by them, not by idCount (which counts the
-  // points shared by lines and loops again, a third more at 10^6 vertices).
-  std::vector<ags::Point2> planar;
-  planar.reserve(global.size());
+  face.loops = IdLists();
+  face.virtualEdges = IdLists();
   for (vtkIdType id : global)
   {
-    planar.push_back(result.frame.ToPlane(pointOf(id)));
     localOf[static_cast<std::size_t>(id)] = NoLocal; // for the thread's next face
   }
+  // Abort checks between the steps before the walk.
+  ags::ReportProgress(progress, 0.0);
+  // The points once the ids are known: sized by them, not by idCount (which counts the
+  // points shared by lines and loops again, a third more at 10^6 vertices).
+  auto planarPoints = [&] {
+    std::vector<ags::Point2> planar;
+    planar.reserve(global.size());
+    for (vtkIdType id : global)
+    {
+      planar.push_back(result.frame.ToPlane(pointOf(id)));
+    }
+    return planar;
+  };
+  std::vector<ags::Point2> planar = planarPoints();
   result.inputPointCount = planar.size();
   ags::ReportProgress(progress, 0.0);
   // A line that leaves the face fails the partition check, or makes a part that walks
@@ -259,18 +318,18 @@ PartitionedFace PartitionOneFace(DiagramFace& face, const agsvtk::PointReader& p
   const ags::ProgressCallback checkProgress = [&progress](double fraction) { return progress(0.5 + 0.5 * fraction); };
   try
   {
-    result.topology = ags::BuildVirtualFaces(planar, loops, virtualEdges, check.cornerAngle,
+    // The points become the topology's first: not copied, and not held beside the walk.
+    result.topology = ags::BuildVirtualFaces(std::move(planar), loops, virtualEdges, check.cornerAngle,
       check.convexTolerance, edgeName, placeName, walkProgress, check.faceThreads);
   }
   catch (const ags::InputError&)
   {
     if (check.verifyPartition)
     {
-      checkVirtualEdges(planar);
+      checkVirtualEdges(planarPoints());
     }
     throw;
   }
-  ags::Release(planar); // the topology's points begin with them
   result.parts.resize(result.topology.faces.size());
   result.values.reserve(result.parts.size());
   for (std::size_t p = 0; p < result.parts.size(); ++p)
@@ -285,15 +344,15 @@ PartitionedFace PartitionOneFace(DiagramFace& face, const agsvtk::PointReader& p
     if (check.verifyPartition)
     {
       result.problem = ags::CheckPartition(result.topology.points, loops, result.parts,
-        check.verifyEveryPair ? ags::OverlapTest::EveryPair : ags::OverlapTest::WhereUnproven, checkProgress);
+        check.verifyEveryPair ? ags::OverlapTest::EveryPair : ags::OverlapTest::WhereUnproven, checkProgress,
+        check.faceThreads);
     }
   };
   // A part that walks an edge both ways (each bridge makes one) takes the line check
   // whatever the partition check finds: it then runs beside the colouring and that check
   // (on a face of 4,000 bridged holes about as long as the check), its error after theirs
   // (an abort), as when it ran after them.
-  if (check.verifyPartition &&
-    std::any_of(result.parts.begin(), result.parts.end(), ags::WalksAnEdgeBothWays))
+  if (check.verifyPartition && AnyWalksAnEdgeBothWays(result.parts, check.faceThreads))
   {
     std::exception_ptr lineError;
     ags::WorkBesideCheck(ags::ThreadCount(check.faceThreads, 2, 1), colourAndCheck, [&] {

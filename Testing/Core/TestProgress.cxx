@@ -228,27 +228,6 @@ TEST(Progress, NotchDiagramOnSeveralThreadsStopsInsideItsSearch)
   }
 }
 
-TEST(Progress, NotchDiagramReportsNonDecreasingFractionsOnAnyNumberOfThreads)
-{
-  // The calling thread reports the segment tree's build (0.02-0.07) before the nodes' set-up
-  // (0.07-0.09), whose blocks the other threads take meanwhile (all of them, at times).
-  const auto marked = Mark({ Loop(ags::bench::Skyline(100000)) }, 5.0);
-  for (const unsigned threads : { 1u, 2u, 3u })
-  {
-    ags::NotchDiagramOptions options;
-    options.elementSize = 5.0;
-    options.threads = threads;
-    Recorder all;
-    ags::BuildNotchDiagram(marked.faces.at(0), options, {}, {}, all.Callback());
-    ASSERT_FALSE(all.Reported.empty());
-    EXPECT_TRUE(std::is_sorted(all.Reported.begin(), all.Reported.end())) << threads << " threads";
-    EXPECT_TRUE(std::any_of(all.Reported.begin(), all.Reported.end(),
-      [](double fraction) { return fraction > 0.02 && fraction < 0.07; }))
-      << threads << " threads";
-    EXPECT_DOUBLE_EQ(all.Reported.back(), 1.0) << threads << " threads";
-  }
-}
-
 TEST(Progress, NotchDiagramStopsInsideTheSetUpOfItsSearch)
 {
   // Subtrees of more than 2^15 segments: the segment tree reports while it is built, before

@@ -61,15 +61,20 @@ TEST(BuildVirtualFaces, TellsCrossingsApartRelativeToTheFaceNotToTheOrigin)
   }
 }
 
-TEST(BuildVirtualFaces, TheFacesAreTheSameOnAnyNumberOfThreads)
+/// The notch diagram of a skyline with enough vertices (some 90,000) for the walk's passes
+/// to take two threads.
+ags::DiagramGraph LargeSkylineGraph()
 {
-  // Enough vertices (some 90,000) for the walk's passes to take two threads.
   constexpr double ElementSize = 5.0;
   const auto marked = agstest::Mark({ agstest::Loop(ags::bench::Skyline(70000)) }, ElementSize);
   ags::NotchDiagramOptions options;
   options.elementSize = ElementSize;
-  const ags::DiagramGraph graph =
-    ags::BuildDiagramGraph(ags::BuildNotchDiagram(marked.faces.at(0), options), ElementSize);
+  return ags::BuildDiagramGraph(ags::BuildNotchDiagram(marked.faces.at(0), options), ElementSize);
+}
+
+TEST(BuildVirtualFaces, TheFacesAreTheSameOnAnyNumberOfThreads)
+{
+  const ags::DiagramGraph graph = LargeSkylineGraph();
   const auto walk = [&](unsigned threads) {
     return ags::BuildVirtualFaces(
       graph.Positions(), graph.loops, graph.VirtualEdges(), 30.0, 5.0, {}, {}, {}, threads);
@@ -99,12 +104,7 @@ TEST(BuildVirtualFaces, ReportsTheSameWalkErrorOnAnyNumberOfThreads)
   // The face above with a chord between two of its boundary points far apart, which leaves
   // the face: the walk fails, with the same error whether the faces' angles are found
   // beside it or after it.
-  constexpr double ElementSize = 5.0;
-  const auto marked = agstest::Mark({ agstest::Loop(ags::bench::Skyline(70000)) }, ElementSize);
-  ags::NotchDiagramOptions options;
-  options.elementSize = ElementSize;
-  const ags::DiagramGraph graph =
-    ags::BuildDiagramGraph(ags::BuildNotchDiagram(marked.faces.at(0), options), ElementSize);
+  const ags::DiagramGraph graph = LargeSkylineGraph();
   std::vector<std::vector<std::size_t>> virtualEdges = graph.VirtualEdges();
   const std::vector<std::size_t>& loop = graph.loops.at(0);
   virtualEdges.push_back({ loop[10], loop[loop.size() / 2] });

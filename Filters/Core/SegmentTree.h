@@ -46,13 +46,12 @@ public:
   };
 
   /// `checkpoint` (optional) is called with the fraction of the segments placed, after every
-  /// few 10^4 of them.
+  /// few 10^4 of them. The build is serial: building the subtrees side by side was tried,
+  /// and the nodes of one of them, a temporary copy, left a hole in the heap that raised the
+  /// peak of stages 2 and 3 by 4-7 MiB at 10^6 vertices.
   explicit SegmentTree(const std::vector<Segment2>& segments, const Checkpoint& checkpoint = {});
   /// Merges each subtree's Reach from `reachOf(s)` of its segments, the leaves' on `threads`
   /// threads (reachOf is called from all of them; `checkpoint` from the calling one).
-  /// Building the subtrees side by side too was tried: the nodes of one of them, a
-  /// temporary copy, left a hole in the heap that raised the peak of stages 2 and 3 by
-  /// 4-7 MiB at 10^6 vertices.
   template <typename ReachOf>
   void AddReaches(ReachOf&& reachOf, const Checkpoint& checkpoint, std::size_t threads)
   {

@@ -6,6 +6,7 @@
 #ifndef AgsVtkHelpers_h
 #define AgsVtkHelpers_h
 
+#include "Core/Faces.h"
 #include "Core/Geometry.h"
 #include "Core/InputError.h"
 #include "Core/Progress.h"
@@ -21,6 +22,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
+#include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMultiProcessController.h"
@@ -38,6 +40,7 @@
 #include <condition_variable>
 #include <cstddef>
 #include <exception>
+#include <map>
 #include <mutex>
 #include <new>
 #include <sstream>
@@ -367,6 +370,114 @@ inline double RequiredFieldValue(vtkFieldData* fieldData, const char* name, cons
   }
   return value;
 }
+
+/// Stage 1's record of its faces' frames, which the later stages read their points with
+/// (ags::PlaneReader) instead of finding each face's frame again: the field arrays
+/// `FaceFrameFaceId` (vtkIdType, one FaceId per face) and `FaceFrame` (double, 12
+/// components per face: origin, u, v, normal).
+class FaceFrames
+{
+public:
+  static constexpr const char* IdsName = "FaceFrameFaceId";
+  static constexpr const char* FramesName = "FaceFrame";
+  /// Names the record in messages.
+  static constexpr const char* RecordName = "the FaceFrame field data (the Concavity Marker's record)";
+
+  /// Writes the frames of faces `faceIds` (in that order) into `fields`.
+  static void Write(vtkFieldData* fields, const std::vector<vtkIdType>& faceIds,
+    const std::vector<ags::PlaneFrame>& frames)
+  {
+    std::vector<double> values;
+    values.reserve(12 * frames.size());
+    for (const ags::PlaneFrame& frame : frames)
+    {
+      for (const ags::Vec3& v : { frame.origin, frame.u, frame.v, frame.normal })
+      {
+        values.insert(values.end(), { v.x, v.y, v.z });
+      }
+    }
+    fields->AddArray(ArrayOf<vtkIdTypeArray>(IdsName, faceIds));
+    fields->AddArray(ArrayOf<vtkDoubleArray>(FramesName, values, 12));
+  }
+
+  /// The record in `fields`, empty when it has none (a stage-1 output made by hand: each
+  /// stage then finds the frames itself). Throws InputError naming the arrays when one is
+  /// there without the other, they do not agree, a face id repeats, or a frame is not a
+  /// right-handed orthonormal one.
+  explicit FaceFrames(vtkFieldData* fields)
+  {
+    vtkAbstractArray* ids = fields ? fields->GetAbstractArray(IdsName) : nullptr;
+    vtkAbstractArray* frames = fields ? fields->GetAbstractArray(FramesName) : nullptr;
+    if (!ids && !frames)
+    {
+      return;
+    }
+    auto refuse = [](const std::string& what) {
+      throw ags::InputError(std::string("the field arrays ") + IdsName + " and " + FramesName +
+        " (the Concavity Marker's record of the face frames) " + what);
+    };
+    auto idNumbers = vtkDataArray::SafeDownCast(ids);
+    auto frameNumbers = vtkDataArray::SafeDownCast(frames);
+    if (!idNumbers || !frameNumbers)
+    {
+      refuse("must both be there, as numbers");
+    }
+    if (idNumbers->GetNumberOfComponents() != 1 || frameNumbers->GetNumberOfComponents() != 12 ||
+      idNumbers->GetNumberOfTuples() != frameNumbers->GetNumberOfTuples())
+    {
+      refuse("must hold one id and 12 frame components per face, got " +
+        std::to_string(idNumbers->GetNumberOfValues()) + " ids and " +
+        std::to_string(frameNumbers->GetNumberOfValues()) + " frame values");
+    }
+    this->Recorded = true;
+    for (vtkIdType f = 0; f < idNumbers->GetNumberOfTuples(); ++f)
+    {
+      double c[12];
+      frameNumbers->GetTuple(f, c);
+      const ags::PlaneFrame frame{ { c[0], c[1], c[2] }, { c[3], c[4], c[5] }, { c[6], c[7], c[8] },
+        { c[9], c[10], c[11] } };
+      const double tolerance = 1e-9;
+      auto unit = [&](const ags::Vec3& a) { return std::fabs(ags::Length(a) - 1.0) <= tolerance; };
+      const bool finite = std::all_of(c, c + 12, [](double x) { return std::isfinite(x); });
+      if (!finite || !unit(frame.u) || !unit(frame.v) || !unit(frame.normal) ||
+        !(ags::Length(ags::Cross(frame.u, frame.v) - frame.normal) <= tolerance))
+      {
+        refuse("give for face " + Number(idNumbers->GetComponent(f, 0)) +
+          " a frame that is not a right-handed orthonormal one");
+      }
+      const double id = idNumbers->GetComponent(f, 0);
+      if (!(id == std::floor(id) && std::fabs(id) <= 1e15))
+      {
+        refuse("give face id " + Number(id) + ", not a whole number");
+      }
+      if (!this->Frames.emplace(static_cast<long long>(id), frame).second)
+      {
+        refuse("give face " + Number(id) + " twice");
+      }
+    }
+  }
+
+  /// The frame recorded for face `faceId`, or null when there is no record. Throws
+  /// InputError when the record has none for that face.
+  const ags::PlaneFrame* Find(long long faceId) const
+  {
+    if (!this->Recorded)
+    {
+      return nullptr;
+    }
+    const auto found = this->Frames.find(faceId);
+    if (found == this->Frames.end())
+    {
+      throw ags::InputError(std::string(RecordName) + " has no frame for face " +
+        std::to_string(faceId) + ": give the faces the Concavity Marker wrote, with their FaceId");
+    }
+    return &found->second;
+  }
+
+private:
+  std::map<long long, ags::PlaneFrame> Frames;
+  bool Recorded = false;
+};
 
 /// Runs a filter's work, turning every exception it lets out into one error message of
 /// `self` and an empty output: no stale arrays the next stage would misread, which then

@@ -295,8 +295,13 @@ void vtkConcavityMarker::Mark(vtkPolyData* input, vtkPolyData* output)
       vtkIdType line = 0;
     };
     std::vector<FaceStart> starts(result.faces.size() + 1);
+    // Each face's frame, for the later stages (freed with the face once written).
+    std::vector<vtkIdType> frameFaceIds(result.faces.size());
+    std::vector<ags::PlaneFrame> frames(result.faces.size());
     for (std::size_t f = 0; f < result.faces.size(); ++f)
     {
+      frameFaceIds[f] = static_cast<vtkIdType>(result.faces[f].faceId);
+      frames[f] = result.faces[f].frame;
       FaceStart next = starts[f];
       for (const ags::MarkedLoop& loop : result.faces[f].loops)
       {
@@ -485,6 +490,7 @@ void vtkConcavityMarker::Mark(vtkPolyData* input, vtkPolyData* output)
     fieldData->AddArray(agsvtk::ArrayOf<vtkIdTypeArray>("InputSegmentEdgeId", boundary.edgeIds));
     fieldData->AddArray(
       agsvtk::ArrayOf<vtkIdTypeArray>("InputSegmentFrozenCount", boundary.frozenCounts));
+    agsvtk::FaceFrames::Write(fieldData, frameFaceIds, frames);
 
     // The input's own arrays: recorded on the input boundary, then read back from the record
     // as every later stage does, at the nodes and on the loop cells.

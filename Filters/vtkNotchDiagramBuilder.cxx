@@ -6,6 +6,7 @@
 #include "Core/DiagramGraph.h"
 #include "Core/FaceBoundary.h"
 #include "Core/Faces.h"
+#include "Core/FrameReading.h"
 #include "Core/InputError.h"
 #include "Core/JoinedLoop.h"
 #include "Core/NotchDiagram.h"
@@ -217,20 +218,26 @@ std::vector<InputFace> ReadFaces(vtkPolyData* input, const InputBoundary& bounda
     cellsOf[inserted.first->second].push_back(line);
   }
 
-  // The frame comes from the face's largest loop, its outer loop; holes must run clockwise.
-  // Face by face on the threads (the error reported is that of the first face that has
-  // one, as on one thread): on a model of many faces, reading them is a tenth of the stage.
+  // The frame is stage 1's record (or, without one, found from the face's largest loop);
+  // the outer loop is the largest; holes must run clockwise. Face by face on the threads
+  // (the error reported is that of the first face that has one, as on one thread): on a
+  // model of many faces, reading them is a tenth of the stage.
+  const agsvtk::FaceFrames recordedFrames(input->GetFieldData());
   const std::size_t threads = ags::ThreadCount(requestedThreads, faces.size(), FacesPerReadingThread);
   std::vector<vtkSmartPointer<vtkIdList>> cellPointsOf(threads);
   const agsvtk::PointReader pointOf(input->GetPoints());
   ags::ForEachItem(faces.size(), threads, [&](std::size_t thread, std::size_t f) {
     InputFace& face = faces[f];
+    const ags::PlaneFrame* recorded = recordedFrames.Find(face.face.faceId);
+    auto loopName = [&](std::size_t l) {
+      return "loop " + std::to_string(face.loopIds[l]) + " of face " + std::to_string(face.face.faceId);
+    };
     if (!cellPointsOf[thread])
     {
       cellPointsOf[thread] = vtkSmartPointer<vtkIdList>::New();
     }
-    // GetComponent, not GetTuple1, which writes to a buffer of the array's own.
-    std::vector<ags::InputLoop> spacePoints(cellsOf[f].size());
+    // Without a record, the points in space, to find the frame from.
+    std::vector<ags::InputLoop> spacePoints(recorded ? 0 : cellsOf[f].size());
     face.parameters.resize(cellsOf[f].size());
     for (std::size_t l = 0; l < cellsOf[f].size(); ++l)
     {
@@ -241,13 +248,18 @@ std::vector<InputFace> ReadFaces(vtkPolyData* input, const InputBoundary& bounda
       const auto nodeCount = static_cast<std::size_t>(size - 1);
       std::vector<ags::BoundaryNode>& nodes = face.face.loops[l].nodes;
       nodes.resize(nodeCount);
-      spacePoints[l].points.resize(nodeCount);
+      if (!recorded)
+      {
+        spacePoints[l].points.resize(nodeCount);
+      }
       face.parameters[l].resize(boundary.parameters ? nodeCount : 0);
       // A large loop of a face read alone in chunks on the threads (the error reported is
       // the first node's that has one, as on one thread).
       const std::size_t nodeThreads =
         threads > 1 ? 1 : ags::ThreadCount(requestedThreads, nodeCount, NodesPerReadingThread);
-      ags::ForEachChunk(nodeCount, nodeThreads, [&](std::size_t, std::size_t first, std::size_t last) {
+      std::vector<ags::PlaneReader> readers(nodeThreads, ags::PlaneReader(recorded ? *recorded : ags::PlaneFrame()));
+      // GetComponent, not GetTuple1, which writes to a buffer of the array's own.
+      ags::ForEachChunk(nodeCount, nodeThreads, [&](std::size_t chunk, std::size_t first, std::size_t last) {
         for (std::size_t i = first; i < last; ++i)
         {
           const double kind = kinds->GetComponent(ids[i], 0);
@@ -258,36 +270,84 @@ std::vector<InputFace> ReadFaces(vtkPolyData* input, const InputBoundary& bounda
           }
           nodes[i].kind = static_cast<ags::VertexKind>(static_cast<int>(kind));
           nodes[i].interiorAngle = angles->GetComponent(ids[i], 0);
-          spacePoints[l].points[i] = pointOf(ids[i]);
+          if (recorded)
+          {
+            nodes[i].position = readers[chunk](pointOf(ids[i]));
+          }
+          else
+          {
+            spacePoints[l].points[i] = pointOf(ids[i]);
+          }
           if (boundary.parameters)
           {
             face.parameters[l][i] = boundary.parameters->GetComponent(ids[i], 0);
           }
         }
       });
+      if (recorded)
+      {
+        for (std::size_t chunk = 1; chunk < readers.size(); ++chunk)
+        {
+          readers[0].Merge(readers[chunk]);
+        }
+        readers[0].Check(loopName(l), agsvtk::FaceFrames::RecordName);
+      }
     }
+    std::vector<ags::Point2> planar;
+    auto positionsOf = [&planar](const ags::MarkedLoop& loop) -> const std::vector<ags::Point2>& {
+      planar.clear();
+      for (const ags::BoundaryNode& node : loop.nodes)
+      {
+        planar.push_back(node.position);
+      }
+      return planar;
+    };
+    // A loop alone is the outer loop: its area is not measured.
+    const bool severalLoops = face.face.loops.size() > 1;
     std::size_t outer = 0;
     double outerArea = -1.0;
-    std::vector<ags::Point2> planar;
-    for (std::size_t l = 0; l < spacePoints.size(); ++l)
+    if (recorded)
     {
-      const ags::PlaneFrame frame = ags::FrameOfLoop(spacePoints[l]);
-      // A loop alone is the outer loop: its area is not measured.
-      double area = 0.0;
-      if (spacePoints.size() > 1)
+      face.face.frame = *recorded;
+      for (std::size_t l = 0; l < face.face.loops.size() && severalLoops; ++l)
       {
-        planar.clear();
-        for (const ags::Vec3& p : spacePoints[l].points)
+        const double area = std::fabs(ags::TwiceSignedArea(positionsOf(face.face.loops[l])));
+        if (area > outerArea)
         {
-          planar.push_back(frame.ToPlane(p));
+          outer = l;
+          outerArea = area;
         }
-        area = std::fabs(ags::TwiceSignedArea(planar));
       }
-      if (area > outerArea)
+    }
+    else
+    {
+      for (std::size_t l = 0; l < spacePoints.size(); ++l)
       {
-        outer = l;
-        outerArea = area;
-        face.face.frame = frame;
+        const ags::PlaneFrame frame = ags::FrameOfLoop(spacePoints[l]);
+        double area = 0.0;
+        if (severalLoops)
+        {
+          planar.clear();
+          for (const ags::Vec3& p : spacePoints[l].points)
+          {
+            planar.push_back(frame.ToPlane(p));
+          }
+          area = std::fabs(ags::TwiceSignedArea(planar));
+        }
+        if (area > outerArea)
+        {
+          outer = l;
+          outerArea = area;
+          face.face.frame = frame;
+        }
+      }
+      for (std::size_t l = 0; l < spacePoints.size(); ++l)
+      {
+        std::vector<ags::BoundaryNode>& nodes = face.face.loops[l].nodes;
+        for (std::size_t i = 0; i < nodes.size(); ++i)
+        {
+          nodes[i].position = face.face.frame.ToPlane(spacePoints[l].points[i]);
+        }
       }
     }
     MoveToFront(face.face.loops, outer);
@@ -295,24 +355,19 @@ std::vector<InputFace> ReadFaces(vtkPolyData* input, const InputBoundary& bounda
     MoveToFront(face.frozen, outer);
     MoveToFront(face.parameters, outer);
     MoveToFront(face.loopLengths, outer);
-    MoveToFront(spacePoints, outer);
+    const ags::PlaceNamer placeName = ags::PlacesOf(face.face.frame);
     for (std::size_t l = 0; l < face.face.loops.size(); ++l)
     {
       ags::MarkedLoop& loop = face.face.loops[l];
-      planar.clear();
-      for (std::size_t i = 0; i < loop.nodes.size(); ++i)
-      {
-        loop.nodes[i].position = face.face.frame.ToPlane(spacePoints[l].points[i]);
-        planar.push_back(loop.nodes[i].position);
-      }
+      const std::vector<ags::Point2>& positions = positionsOf(loop);
       loop.isHole = l > 0;
-      if ((ags::TwiceSignedArea(planar) > 0.0) == loop.isHole)
+      if ((ags::TwiceSignedArea(positions) > 0.0) == loop.isHole)
       {
-        throw ags::InputError("loop " + std::to_string(face.loopIds[l]) + " of face " +
-          std::to_string(face.face.faceId) + (loop.isHole ? " is a hole but runs counter-clockwise"
+        throw ags::InputError(loopName(l) + (loop.isHole ? " is a hole but runs counter-clockwise"
                                                           : " runs clockwise") +
           ": the input does not look like the Concavity Marker's output");
       }
+      ags::CheckNoDuplicatePoints(loopName(l), positions, placeName);
     }
   }, [](std::size_t) {});
   return faces;

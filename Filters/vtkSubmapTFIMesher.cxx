@@ -5,6 +5,7 @@
 #include "AgsVtkHelpers.h"
 #include "Core/FaceColoring.h"
 #include "Core/Faces.h"
+#include "Core/FrameReading.h"
 #include "Core/InputBoundary.h"
 #include "Core/InputError.h"
 #include "Core/IntervalAssignment.h"
@@ -115,11 +116,12 @@ std::vector<PartitionFace> ReadPartition(vtkPolyData* input)
 /// second).
 constexpr std::size_t PartsPerCheck = 4096;
 
-/// The frame of a face's plane, from its largest virtual face (counter-clockwise around
-/// the face normal, as stage 3 outputs them). Asks `progress` every few thousand virtual
-/// faces whether to go on.
-ags::PlaneFrame FrameOfFace(
-  const PartitionFace& face, const agsvtk::PointReader& pointOf, const ags::ProgressCallback& progress)
+/// The frame of a face's plane: stage 1's record `recorded`, or else that of its largest
+/// virtual face (counter-clockwise around the face normal, as stage 3 outputs them). Throws
+/// InputError naming a virtual face that is not a simple planar polygon. Asks `progress`
+/// every few thousand virtual faces whether to go on.
+ags::PlaneFrame FrameOfFace(const PartitionFace& face, const ags::PlaneFrame* recorded,
+  const agsvtk::PointReader& pointOf, const ags::ProgressCallback& progress)
 {
   ags::PlaneFrame frame;
   double largest = -1.0;
@@ -142,6 +144,10 @@ ags::PlaneFrame FrameOfFace(
       throw ags::InputError("virtual face " + std::to_string(face.virtualFaceIds[p]) + " (input cell " +
         std::to_string(face.partCells[p]) + ") is not a simple polygon: " + error.what());
     }
+    if (recorded)
+    {
+      continue;
+    }
     std::vector<ags::Point2> planar;
     for (const ags::Vec3& p : loop.points)
     {
@@ -154,7 +160,7 @@ ags::PlaneFrame FrameOfFace(
       frame = partFrame;
     }
   }
-  return frame;
+  return recorded ? *recorded : frame;
 }
 
 constexpr double MostFrozenCount = 1e8;
@@ -936,6 +942,7 @@ std::vector<MeshedFace> MeshFaces(
   ags::ReportProgress(reading, 0.0);
   vtkDataArray* kinds = input->GetPointData()->GetArray("VertexKind");
   const std::unique_ptr<ags::InputBoundary> boundary = ReadInputBoundary(input->GetFieldData());
+  const agsvtk::FaceFrames recordedFrames(input->GetFieldData());
   ags::ReportProgress(reading, 0.0);
   vtkDataArray* parameters = agsvtk::SizedArray(input, agsvtk::Association::Points, "BoundaryParameter");
   vtkDataArray* loopIds = agsvtk::SizedArray(input, agsvtk::Association::Points, "LoopId");
@@ -1027,7 +1034,8 @@ std::vector<MeshedFace> MeshFaces(
     out.faceId = face.faceId;
     out.virtualFaceIds = face.virtualFaceIds;
     out.partCells = face.partCells;
-    out.frame = FrameOfFace(face, pointOf, faceProgress);
+    const ags::PlaneFrame* recorded = recordedFrames.Find(face.faceId);
+    out.frame = FrameOfFace(face, recorded, pointOf, faceProgress);
     ags::ReportProgress(faceProgress, 0.0);
     std::vector<std::size_t>& localOf = localOfThread[thread];
     localOf.resize(kindOf.size(), NoLocal);
@@ -1035,6 +1043,7 @@ std::vector<MeshedFace> MeshFaces(
     std::vector<ags::Point2> planar;
     std::vector<bool> isStageVertex;
     std::vector<bool> isSharpTurn;
+    ags::PlaneReader inRecordedPlane(out.frame);
     BoundaryPlacement onInput(boundary.get(), out.frame, options.elementSize);
     std::vector<std::vector<std::size_t>> cycles(face.parts.size());
     const ags::DestroyedApartOnThrow<std::vector<std::vector<std::size_t>>> cyclesOnAbort(cycles);
@@ -1057,11 +1066,19 @@ std::vector<MeshedFace> MeshFaces(
           out.positions.push_back(onInput.OnBoundary(local) ? onInput.Position(local) : pointOf(id));
           out.kinds.push_back(kindOf[point]);
           planar.push_back(out.frame.ToPlane(out.positions.back()));
+          if (recorded)
+          {
+            inRecordedPlane(pointOf(id)); // the input's own point, where a move would show
+          }
           isStageVertex.push_back(out.kinds.back() != 0);
           isSharpTurn.push_back(turnsSharply[point]);
         }
         cycles[p].push_back(local);
       }
+    }
+    if (recorded)
+    {
+      inRecordedPlane.Check("face " + std::to_string(face.faceId), agsvtk::FaceFrames::RecordName);
     }
     FollowMovedBoundaryVertices(cycles, onInput, global, pointOf, out.frame, out.positions, planar);
     BendSplitLinesBesideMovedPoints(

@@ -5,6 +5,7 @@
 #include "AgsVtkHelpers.h"
 #include "Core/FaceColoring.h"
 #include "Core/Faces.h"
+#include "Core/FrameReading.h"
 #include "Core/InputError.h"
 #include "Core/PartitionCheck.h"
 #include "Core/Release.h"
@@ -202,13 +203,22 @@ bool AnyWalksAnEdgeBothWays(const std::vector<std::vector<std::size_t>>& parts, 
 /// Walks one face into its virtual faces (and checks them); `localOf` maps input point ids
 /// to local indices, all NoLocal before and after. The face's lists of input point ids are
 /// freed once read. Throws InputError, ags::Aborted.
-PartitionedFace PartitionOneFace(DiagramFace& face, const agsvtk::PointReader& pointOf,
-  std::vector<std::size_t>& localOf, const PartitionChecks& check, const ags::ProgressCallback& progress)
+PartitionedFace PartitionOneFace(DiagramFace& face, const ags::PlaneFrame* recordedFrame,
+  const agsvtk::PointReader& pointOf, std::vector<std::size_t>& localOf, const PartitionChecks& check,
+  const ags::ProgressCallback& progress)
 {
   PartitionedFace result;
-  // The face's 2D frame: from its largest loop, its outer loop, which runs
-  // counter-clockwise around it.
+  // The face's 2D frame: stage 1's record, or else that of its largest loop, its outer
+  // loop, which runs counter-clockwise around it; the outer loop is the largest.
   auto findFrame = [&] {
+    // A loop alone is the largest: its area is not measured (a 10^6-vertex loop's took 20 ms).
+    const bool severalLoops = face.loops.size() > 1;
+    if (recordedFrame && !severalLoops)
+    {
+      result.frame = *recordedFrame;
+      result.outerCell = face.loopCells.front();
+      return;
+    }
     double largest = -1.0;
     for (std::size_t l = 0; l < face.loops.size(); ++l)
     {
@@ -218,10 +228,9 @@ PartitionedFace PartitionOneFace(DiagramFace& face, const agsvtk::PointReader& p
       {
         loop.points.push_back(pointOf(*id));
       }
-      const ags::PlaneFrame loopFrame = ags::FrameOfLoop(loop);
-      // A loop alone is the largest: its area is not measured (a 10^6-vertex loop's took 20 ms).
+      const ags::PlaneFrame loopFrame = recordedFrame ? *recordedFrame : ags::FrameOfLoop(loop);
       double size = 0.0;
-      if (face.loops.size() > 1)
+      if (severalLoops)
       {
         std::vector<ags::Point2> planar;
         planar.reserve(loop.points.size());
@@ -267,7 +276,8 @@ PartitionedFace PartitionOneFace(DiagramFace& face, const agsvtk::PointReader& p
   };
   std::vector<std::vector<std::size_t>> loops;
   std::vector<std::vector<std::size_t>> virtualEdges;
-  // The frame beside the local indices (80 and 30 ms on a 10^6-vertex face): both only read
+  // The frame beside the local indices (80 and 30 ms on a 10^6-vertex face without stage 1's
+  // record of the frame, which leaves only the outer loop to find among holes): both only read
   // the face's lists, and the frame's error (a loop that is not planar, say) comes first,
   // as when it was found first.
   ags::WorkBesideCheck(idCount >= PointsForFrameThread ? ags::ThreadCount(check.faceThreads, 2, 1) : 1,
@@ -291,9 +301,14 @@ PartitionedFace PartitionOneFace(DiagramFace& face, const agsvtk::PointReader& p
   auto planarPoints = [&] {
     std::vector<ags::Point2> planar;
     planar.reserve(global.size());
+    ags::PlaneReader toPlane(result.frame);
     for (vtkIdType id : global)
     {
-      planar.push_back(result.frame.ToPlane(pointOf(id)));
+      planar.push_back(toPlane(pointOf(id)));
+    }
+    if (recordedFrame)
+    {
+      toPlane.Check("face " + std::to_string(face.faceId), agsvtk::FaceFrames::RecordName);
     }
     return planar;
   };
@@ -403,6 +418,7 @@ void vtkVirtualFacePartitioner::Partition(vtkPolyData* input, vtkPolyData* outpu
   const double reflexCount = agsvtk::RequiredFieldValue(inputFields, "ReflexCount", StageTwo);
   const double elementSize = agsvtk::RequiredFieldValue(inputFields, "ElementSize", StageTwo);
 
+  const agsvtk::FaceFrames recordedFrames(inputFields);
   const agsvtk::PointReader pointOf(input->GetPoints());
   // The faces on the threads, each into its own slot; the output is then written in face
   // order, and the error reported is the first face's, whatever the number of threads.
@@ -430,7 +446,8 @@ void vtkVirtualFacePartitioner::Partition(vtkPolyData* input, vtkPolyData* outpu
         localOf.resize(static_cast<std::size_t>(input->GetNumberOfPoints()), NoLocal);
         try
         {
-          partitioned[f] = PartitionOneFace(faces[f], pointOf, localOf, check, progress);
+          partitioned[f] = PartitionOneFace(
+            faces[f], recordedFrames.Find(faces[f].faceId), pointOf, localOf, check, progress);
         }
         catch (...)
         {

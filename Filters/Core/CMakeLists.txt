@@ -10,6 +10,7 @@ set(ags_core_sources
   FaceColoring.cxx
   FaceBoundary.cxx
   Faces.cxx
+  FrameReading.cxx
   InputBoundary.cxx
   IntervalAssignment.cxx
   IntervalFlow.cxx

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "Faces.h"
 
+#include "FrameReading.h"
 #include "InputError.h"
 #include "LoopNesting.h"
 #include "Threads.h"
@@ -33,9 +34,8 @@ using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using CgalPoint = Kernel::Point_2;
 using IndexBox = CGAL::Box_intersection_d::Box_with_info_d<double, 2, std::size_t>;
 
-// Relative tolerances, as fractions of a loop's bounding-box diagonal.
-constexpr double DuplicateTolerance = 1e-12;
-constexpr double PlanarityTolerance = 1e-6;
+// Relative tolerances, as fractions of a loop's bounding-box diagonal (with those of
+// FrameReading.h, which the later stages share).
 constexpr double ZeroAreaTolerance = 1e-10; // of the squared diagonal
 constexpr double ParallelTolerance = 1e-6;  // sine of the angle between plane normals
 // The loop sizes (bounding-box diagonals) the four stages mesh, checked at both ends: past
@@ -74,6 +74,10 @@ struct LoopShape
 {
   Vec3 unitNormal;
   Vec3 centroid;
+  /// The loop's first point, on its plane, which the frame's origin is found from: a face
+  /// in an axis-aligned plane has one coordinate the same at every point, exactly, which
+  /// the centroid (rounded) may not have.
+  Vec3 firstPoint;
   double area = 0.0;
   double diagonal = 0.0;
 };
@@ -111,6 +115,7 @@ LoopShape CheckLoop(const InputLoop& loop, std::size_t index)
   const double unit = extent > 0.0 ? 1.0 / extent : 1.0;
   shape.diagonal = extent * Length(unit * box);
   shape.centroid = (1.0 / static_cast<double>(pts.size())) * sum;
+  shape.firstPoint = pts[0];
 
   Vec3 newell;
   for (std::size_t i = 0; i < pts.size(); ++i)
@@ -125,8 +130,9 @@ LoopShape CheckLoop(const InputLoop& loop, std::size_t index)
         << " of the loop's size " << shape.diagonal;
       throw InputError(s.str());
     }
-    // Newell's method, relative to the centroid for accuracy far from the origin.
-    newell = newell + Cross(unit * (pts[i] - shape.centroid), unit * (pts[next] - shape.centroid));
+    // Newell's method, relative to a point of the loop for accuracy far from the origin
+    // (the first: along an axis-aligned normal the other components are then exactly 0).
+    newell = newell + Cross(unit * (pts[i] - pts[0]), unit * (pts[next] - pts[0]));
   }
   if (!(shape.diagonal >= SmallestLoopSize && shape.diagonal <= LargestLoopSize))
   {
@@ -143,7 +149,11 @@ LoopShape CheckLoop(const InputLoop& loop, std::size_t index)
     throw InputError(name + " encloses zero area: its points are collinear, it folds back "
                             "on itself, or it crosses itself so that its lobes cancel (a bow-tie)");
   }
-  shape.unitNormal = (1.0 / Length(newell)) * newell;
+  // Divided, not multiplied by the reciprocal: a normal along an axis is then exactly a
+  // unit vector (c / |c| is 1, c * (1 / |c|) may be 1 - 2^-53), so that a face in an
+  // axis-aligned plane keeps its coordinates exactly in every stage.
+  const double newellLength = Length(newell);
+  shape.unitNormal = { newell.x / newellLength, newell.y / newellLength, newell.z / newellLength };
   for (std::size_t i = 0; i < pts.size(); ++i)
   {
     const double offset = std::fabs(Dot(pts[i] - shape.centroid, shape.unitNormal));
@@ -164,7 +174,7 @@ PlaneFrame MakeFrame(const LoopShape& reference)
   frame.normal = reference.unitNormal;
   // The foot of the world origin on the plane: for axis-aligned planes the round trip
   // 3D -> 2D -> 3D is then exact.
-  frame.origin = Dot(reference.centroid, frame.normal) * frame.normal;
+  frame.origin = Dot(reference.firstPoint, frame.normal) * frame.normal;
   // u: the world axis least aligned with the normal, projected into the plane, so that a
   // face in the xy-plane keeps x and y as its 2D axes.
   const double ax = std::fabs(frame.normal.x);

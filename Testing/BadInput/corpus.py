@@ -160,8 +160,9 @@ def string_array(*values):
     return array
 
 
-def double_array(*values):
+def double_array(*values, components=1):
     array = vtkDoubleArray()
+    array.SetNumberOfComponents(components)
     for value in values:
         array.InsertNextValue(value)
     return array
@@ -330,6 +331,18 @@ def turn_over_first_virtual_face(data):
     data.GetPolys().GetCellAtId(0, ids)
     reversed_ids = [ids.GetId(k) for k in range(ids.GetNumberOfIds())][::-1]
     data.GetPolys().ReplaceCellAtId(0, len(reversed_ids), reversed_ids)
+
+
+def moved_off_the_plane(turn_degrees=0.0, lift=0.0):
+    """Moves the data's points out of the xy-plane (turned about the x-axis, then lifted along
+    z), leaving stage 1's record of the face frame as it was."""
+    def spoil(data):
+        cosine, sine = math.cos(math.radians(turn_degrees)), math.sin(math.radians(turn_degrees))
+        points = data.GetPoints()
+        for p in range(points.GetNumberOfPoints()):
+            x, y, z = points.GetPoint(p)
+            points.SetPoint(p, x, cosine * y - sine * z, sine * y + cosine * z + lift)
+    return spoil
 
 
 def stage_output_with_field(stage, name, array):
@@ -549,6 +562,23 @@ CASES = [
          spoiled(3, keep_virtual_faces([0, 1, 1])), stage=4, words=("belongs to 3 virtual faces",)),
     Case("stage3_virtual_face_turned_over", "stage 3's output with its first virtual face walked clockwise",
          spoiled(3, turn_over_first_virtual_face), stage=4, words=("turned over",)),
+    # Stage 1's record of the face frames, and points moved off it after stage 1.
+    Case("stage1_lifted_off_its_frame", "stage 1's output moved 1 along the face normal (its FaceFrame record kept)",
+         spoiled(1, moved_off_the_plane(lift=1.0)), stage=2,
+         words=("loop 0 of face 0", "lies off the plane of its frame", "FaceFrame")),
+    Case("stage2_turned_off_its_frame", "stage 2's output turned 10 degrees out of its plane (its FaceFrame record kept)",
+         spoiled(2, moved_off_the_plane(turn_degrees=10.0)), stage=3,
+         words=("face 0", "lies off the plane of its frame", "FaceFrame")),
+    Case("stage3_lifted_off_its_frame", "stage 3's output moved 1 along the face normal (its FaceFrame record kept)",
+         spoiled(3, moved_off_the_plane(lift=1.0)), stage=4,
+         words=("face 0", "lies off the plane of its frame", "FaceFrame")),
+    Case("stage1_frame_without_face_ids", "stage 1's output without FaceFrameFaceId (FaceFrame kept)",
+         spoiled(1, remove_field_array("FaceFrameFaceId")), stage=2, words=("FaceFrameFaceId", "must both be there")),
+    Case("stage2_frame_of_another_face", "stage 2's output whose FaceFrame record is for face 7",
+         stage_output_with_field(2, "FaceFrameFaceId", double_array(7)), stage=3, words=("no frame for face 0",)),
+    Case("stage3_frame_not_orthonormal", "stage 3's output whose FaceFrame has u twice as long",
+         stage_output_with_field(3, "FaceFrame", double_array(0, 0, 0, 2, 0, 0, 0, 1, 0, 0, 0, 1, components=12)), stage=4,
+         words=("FaceFrame", "orthonormal")),
     # A stage fed another stage's output, out of order.
     Case("stage1_output_to_stage3", "stage 1's output fed to stage 3", lambda: stage_output(1), stage=3,
          words=("EdgeKind",)),

@@ -10,6 +10,7 @@ set(core_test_sources
   TestDiagramGraph.cxx
   TestFaceColoring.cxx
   TestFaceBuilding.cxx
+  TestFrameReading.cxx
   TestGeometry.cxx
   TestInputErrors.cxx
   TestIntervalAssignment.cxx

@@ -42,6 +42,7 @@
 #include <map>
 #include <memory>
 #include <numeric>
+#include <sstream>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -925,6 +926,35 @@ void BendSplitLinesBesideMovedPoints(std::vector<std::vector<std::size_t>>& cycl
   }
 }
 
+/// How far a stage-3 point on the boundary may lie from the point of the input boundary its
+/// BoundaryParameter names: it lies on a stage-1 chord, whose ends are on the input and at
+/// most a detection spacing apart along it, and the spacing is at most stage 1's ElementSize
+/// (the field value; the mesher's own when there is none). Twice that allows both.
+double FarthestFromBoundaryPlace(vtkFieldData* fields, double elementSize)
+{
+  vtkDataArray* stageOneSize = fields->GetArray("ElementSize");
+  const double size = stageOneSize && stageOneSize->GetNumberOfValues() == 1 ? stageOneSize->GetComponent(0, 0) : 0.0;
+  return 2.0 * (std::isfinite(size) && size > 0.0 ? size : elementSize);
+}
+
+/// Throws InputError unless input point `id`, at `point`, lies within `farthest` of `place`,
+/// where its BoundaryParameter puts it on the input boundary: points moved after stage 1
+/// (in their plane: off it, the frame's check refuses them) would be meshed on the boundary
+/// stage 1 recorded, where they no longer are.
+void CheckNearItsPlace(vtkIdType id, const ags::Vec3& point, const ags::Vec3& place, double farthest)
+{
+  const double distance = ags::Length(point - place);
+  if (!(distance <= farthest))
+  {
+    std::ostringstream s;
+    s << "point " << id << " lies " << distance << " from the point of the input boundary its "
+      << "LoopId and BoundaryParameter name, (" << place.x << ", " << place.y << ", " << place.z
+      << "), farther than " << farthest << ", twice stage 1's ElementSize: were the points "
+      << "moved after the Concavity Marker? Move its input instead";
+    throw ags::InputError(s.str());
+  }
+}
+
 /// Points each thread reads at least, so that a small input is read on one.
 constexpr std::size_t PointsPerReadingThread = 4096;
 
@@ -943,6 +973,7 @@ std::vector<MeshedFace> MeshFaces(
   vtkDataArray* kinds = input->GetPointData()->GetArray("VertexKind");
   const std::unique_ptr<ags::InputBoundary> boundary = ReadInputBoundary(input->GetFieldData());
   const agsvtk::FaceFrames recordedFrames(input->GetFieldData());
+  const double farthestFromPlace = FarthestFromBoundaryPlace(input->GetFieldData(), options.elementSize);
   ags::ReportProgress(reading, 0.0);
   vtkDataArray* parameters = agsvtk::SizedArray(input, agsvtk::Association::Points, "BoundaryParameter");
   vtkDataArray* loopIds = agsvtk::SizedArray(input, agsvtk::Association::Points, "LoopId");
@@ -1064,6 +1095,10 @@ std::vector<MeshedFace> MeshFaces(
           // Stage 1–3 points keep their coordinates exactly, or, on the boundary, take the
           // point of the input boundary they stand for.
           out.positions.push_back(onInput.OnBoundary(local) ? onInput.Position(local) : pointOf(id));
+          if (onInput.OnBoundary(local))
+          {
+            CheckNearItsPlace(id, pointOf(id), out.positions.back(), farthestFromPlace);
+          }
           out.kinds.push_back(kindOf[point]);
           planar.push_back(out.frame.ToPlane(out.positions.back()));
           if (recorded)

@@ -333,15 +333,15 @@ def turn_over_first_virtual_face(data):
     data.GetPolys().ReplaceCellAtId(0, len(reversed_ids), reversed_ids)
 
 
-def moved_off_the_plane(turn_degrees=0.0, lift=0.0):
-    """Moves the data's points out of the xy-plane (turned about the x-axis, then lifted along
-    z), leaving stage 1's record of the face frame as it was."""
+def points_moved(turn_degrees=0.0, lift=0.0, slide=0.0):
+    """Moves the data's points (turned about the x-axis, then lifted along z and slid along
+    x), leaving stage 1's records of the face frame and of the input boundary as they were."""
     def spoil(data):
         cosine, sine = math.cos(math.radians(turn_degrees)), math.sin(math.radians(turn_degrees))
         points = data.GetPoints()
         for p in range(points.GetNumberOfPoints()):
             x, y, z = points.GetPoint(p)
-            points.SetPoint(p, x, cosine * y - sine * z, sine * y + cosine * z + lift)
+            points.SetPoint(p, x + slide, cosine * y - sine * z, sine * y + cosine * z + lift)
     return spoil
 
 
@@ -564,14 +564,17 @@ CASES = [
          spoiled(3, turn_over_first_virtual_face), stage=4, words=("turned over",)),
     # Stage 1's record of the face frames, and points moved off it after stage 1.
     Case("stage1_lifted_off_its_frame", "stage 1's output moved 1 along the face normal (its FaceFrame record kept)",
-         spoiled(1, moved_off_the_plane(lift=1.0)), stage=2,
+         spoiled(1, points_moved(lift=1.0)), stage=2,
          words=("loop 0 of face 0", "lies off the plane of its frame", "FaceFrame")),
     Case("stage2_turned_off_its_frame", "stage 2's output turned 10 degrees out of its plane (its FaceFrame record kept)",
-         spoiled(2, moved_off_the_plane(turn_degrees=10.0)), stage=3,
+         spoiled(2, points_moved(turn_degrees=10.0)), stage=3,
          words=("face 0", "lies off the plane of its frame", "FaceFrame")),
     Case("stage3_lifted_off_its_frame", "stage 3's output moved 1 along the face normal (its FaceFrame record kept)",
-         spoiled(3, moved_off_the_plane(lift=1.0)), stage=4,
+         spoiled(3, points_moved(lift=1.0)), stage=4,
          words=("face 0", "lies off the plane of its frame", "FaceFrame")),
+    Case("stage3_slid_in_its_plane", "stage 3's output moved 30 along x, in its plane (stage 1's record of the "
+         "input boundary kept)", spoiled(3, points_moved(slide=30.0)), stage=4,
+         words=("point 0 lies 30 from the point of the input boundary", "twice stage 1's ElementSize")),
     Case("stage1_frame_without_face_ids", "stage 1's output without FaceFrameFaceId (FaceFrame kept)",
          spoiled(1, remove_field_array("FaceFrameFaceId")), stage=2, words=("FaceFrameFaceId", "must both be there")),
     Case("stage2_frame_of_another_face", "stage 2's output whose FaceFrame record is for face 7",

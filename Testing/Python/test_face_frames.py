@@ -142,7 +142,7 @@ class AxisAlignedFaces(unittest.TestCase):
 
 
 class MovedPoints(unittest.TestCase):
-    def test_points_moved_off_the_recorded_plane_are_refused(self):
+    def test_points_moved_after_stage_one_are_refused(self):
         lift = vtkTransform()
         lift.Translate(0.0, 0.0, 1.0)
         turn = vtkTransform()
@@ -155,8 +155,13 @@ class MovedPoints(unittest.TestCase):
                 moved = transformed(outputs[fed_by], move)
                 out, errors = run(make(), moved)
                 self.assertEqual(len(errors), 1, (make, move.GetPosition(), errors))
-                self.assertIn("lies off the plane of its frame in the FaceFrame field data", errors[0])
-                self.assertIn("face 0", errors[0])
+                if make is mesher and move is turn:
+                    # Turned by 10 degrees, the points lie farther from where stage 1's
+                    # record of the input boundary puts them than two element sizes.
+                    self.assertIn("from the point of the input boundary its LoopId", errors[0])
+                else:
+                    self.assertIn("lies off the plane of its frame in the FaceFrame field data", errors[0])
+                    self.assertIn("face 0", errors[0])
                 self.assertEqual(out.GetNumberOfPoints(), 0)
                 self.assertEqual(out.GetFieldData().GetNumberOfArrays(), 0)
                 if make is mesher:
@@ -165,9 +170,17 @@ class MovedPoints(unittest.TestCase):
                 out, errors = run(make(), without_record(moved))
                 self.assertEqual(errors, [])
                 self.assertGreater(out.GetNumberOfCells(), 0)
-            if make is not mesher:
-                # Moved within the plane, the points stay in the recorded plane.
-                out, errors = run(make(), transformed(outputs[fed_by], slide))
+            # Moved within the plane, the points stay in the recorded plane; the mesher,
+            # which puts boundary nodes where stage 1's record of the input boundary says,
+            # refuses points that lie far from there.
+            out, errors = run(make(), transformed(outputs[fed_by], slide))
+            if make is mesher:
+                self.assertEqual(len(errors), 1, errors)
+                self.assertIn("lies 36.0555 from the point of the input boundary its LoopId and "
+                              "BoundaryParameter name", errors[0])
+                self.assertIn("farther than 10, twice stage 1's ElementSize", errors[0])
+                self.assertEqual(out.GetNumberOfPoints(), 0)
+            else:
                 self.assertEqual(errors, [])
                 self.assertGreater(out.GetNumberOfCells(), 0)
 

@@ -7,10 +7,12 @@
 // BENCH_TRACE set, each progress event more than 15 ms after the last is printed with the
 // wall and calling-thread CPU time between them (what of a stage runs on one thread); with
 // BENCH_WRITE=<folder>, the three outputs are written there as ASCII .vtp, to compare builds.
-// Usage: BenchChain skyline <vertices> | BenchChain holes <holes> [round]
+// Usage: BenchChain skyline <vertices> [dent] | BenchChain holes <holes> [round] |
+// BenchChain star <vertices> (bench/Slanted.h's star, in the dent diagram)
 #include "Plates.h"
 #include "Skyline.h"
 #include "SkylinePolyData.h"
+#include "Slanted.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
@@ -90,22 +92,26 @@ int main(int argc, char* argv[])
 {
   if (argc < 3)
   {
-    std::fprintf(stderr, "Usage: BenchChain skyline <vertices> | BenchChain holes <holes> [round]\n");
+    std::fprintf(stderr,
+      "Usage: BenchChain skyline <vertices> [dent] | BenchChain holes <holes> [round] | BenchChain star <vertices>\n");
     return 2;
   }
   const std::size_t count = std::strtoull(argv[2], nullptr, 10);
   const bool holes = std::strcmp(argv[1], "holes") == 0;
   const bool round = holes && argc > 3 && std::strcmp(argv[3], "round") == 0;
+  const bool star = std::strcmp(argv[1], "star") == 0;
+  const bool dent = star || (argc > 3 && std::strcmp(argv[3], "dent") == 0);
   std::printf("heap in use before: %.0f MiB\n", HeapInUseMiB());
   vtkSmartPointer<vtkPolyData> input = holes
     ? ags::bench::LoopsPolyData(ags::bench::RoundPlateWithHoles(100000, count, round))
-    : ags::bench::SkylinePolyData(ags::bench::Skyline(count));
+    : ags::bench::SkylinePolyData(star ? ags::bench::Star(count / 2) : ags::bench::Skyline(count));
   vtkNew<vtkConcavityMarker> marker;
   marker->SetInputData(input);
   marker->SetElementSize(holes ? ags::bench::HoleElementSize(round) : 10.0);
   vtkNew<vtkNotchDiagramBuilder> builder;
   builder->SetInputConnection(marker->GetOutputPort());
   builder->SetSmoothHoleSplits(holes ? ags::bench::HoleSplits(round) : 4);
+  builder->SetDiagramType(dent ? vtkNotchDiagramBuilder::DENT : vtkNotchDiagramBuilder::NOTCH);
   vtkNew<vtkVirtualFacePartitioner> partitioner;
   partitioner->SetInputConnection(builder->GetOutputPort());
   vtkAlgorithm* stages[3] = { marker, builder, partitioner };

@@ -24,6 +24,7 @@ set(ags_core_sources
   RectangleDiagram.cxx
   SegmentGrid.cxx
   SegmentTree.cxx
+  StoppedLines.cxx
   SubmapMesher.cxx
   SubmapTopology.cxx
   SubmapVertices.cxx

@@ -2,6 +2,7 @@
 #include "DiagramBuilder.h"
 
 #include "Release.h"
+#include "StoppedLines.h"
 #include "Threads.h"
 
 #include <algorithm>
@@ -598,54 +599,32 @@ void DiagramBuilder::EndExtensions(NotchDiagram& diagram) const
 
 void DiagramBuilder::StopAtEarlierLines(std::vector<SplitLine>& lines) const
 {
-  // Lines only get shorter, so a grid of the full extensions finds every candidate.
-  std::vector<Segment2> full;
-  full.reserve(lines.size());
+  std::vector<Segment2> segments;
+  std::vector<std::size_t> origins;
+  segments.reserve(lines.size());
+  origins.reserve(lines.size());
   for (const SplitLine& line : lines)
   {
-    full.push_back({ line.start, line.end });
+    segments.push_back({ line.start, line.end });
+    origins.push_back(this->Edges.Global(line.from));
   }
-  const SegmentGrid grid(full);
   // Crossings within rounding of a line's end (relative to the face) are the line reaching
   // that end: a cut there would leave a sliver of a segment.
-  const double tolerance = 1e-9 * this->Edges.CharacteristicLength;
+  const std::vector<LineStop> stops =
+    ags::StopAtEarlierLines(segments, origins, 1e-9 * this->Edges.CharacteristicLength);
   for (std::size_t i = 0; i < lines.size(); ++i)
   {
-    SplitLine& line = lines[i];
-    const Point2 d = line.end - line.start;
-    const double alongTolerance = tolerance / Length(d); // as a fraction of the line
-    double nearest = 1.0; // the first crossing, as a fraction of the line
-    std::size_t hitLine = SplitLine::NoLine;
-    grid.VisitBox({ std::min(line.start.x, line.end.x), std::min(line.start.y, line.end.y) },
-      { std::max(line.start.x, line.end.x), std::max(line.start.y, line.end.y) },
-      [&](std::size_t j) {
-        // Only earlier lines, and not the other extension of the same vertex; strictly
-        // inside both (exactly): lines that merely share an end do not stop each other.
-        if (j >= i || lines[j].from == line.from ||
-          !SegmentsCross({ line.start, line.end }, { lines[j].start, lines[j].end }))
-        {
-          return;
-        }
-        const Point2 e = lines[j].end - lines[j].start;
-        const double acrossTolerance = tolerance / Length(e);
-        const double denominator = Cross(d, e);
-        const double along = Cross(lines[j].start - line.start, e) / denominator;
-        const double across = Cross(lines[j].start - line.start, d) / denominator;
-        if (along > alongTolerance && along < nearest - alongTolerance && across > acrossTolerance &&
-          across < 1.0 - acrossTolerance)
-        {
-          nearest = along;
-          hitLine = j;
-        }
-      });
-    if (hitLine != SplitLine::NoLine)
+    if (stops[i].line == LineStop::NoLine)
     {
-      line.end = line.start + nearest * d;
-      line.endsOnLine = hitLine;
-      line.factor = SplitLineFactor(line.start, line.end, this->Edges.EdgesAt(this->Edges.Global(line.from)),
-        { lines[hitLine].start - line.end, lines[hitLine].end - line.end }, this->Options.angleWeight,
-        this->Options.lengthWeight, this->Edges.CharacteristicLength);
+      continue;
     }
+    SplitLine& line = lines[i];
+    const SplitLine& hit = lines[stops[i].line];
+    line.end = line.start + stops[i].fraction * (line.end - line.start);
+    line.endsOnLine = stops[i].line;
+    line.factor = SplitLineFactor(line.start, line.end, this->Edges.EdgesAt(this->Edges.Global(line.from)),
+      { hit.start - line.end, hit.end - line.end }, this->Options.angleWeight, this->Options.lengthWeight,
+      this->Edges.CharacteristicLength);
   }
 }
 

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -125,6 +126,15 @@ public:
         }
       }
     }
+  }
+
+  /// The place of segment i in the order in which VisitBox(low, high, ...) reports the
+  /// segments whose boxes meet its box [low, high]: it reports them in the order of these
+  /// (row, column, segment), the first cell of the overlap of its cells with the query's.
+  std::tuple<std::size_t, std::size_t, std::size_t> VisitRank(std::size_t i, Point2 low) const
+  {
+    const Segment2& box = this->Boxes[i];
+    return { this->Row(std::max(box.a.y, low.y)), this->Column(std::max(box.a.x, low.x)), i };
   }
 
   /// Whether the closed segment [a, b] touches a segment for which `ignore(i)` is false,

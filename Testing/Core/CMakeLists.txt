@@ -26,6 +26,7 @@ set(core_test_sources
   TestProgress.cxx
   TestSegmentTree.cxx
   TestSmoothHoleSplits.cxx
+  TestStoppedLines.cxx
   TestSubmapMesher.cxx
   TestVirtualEdgeCheck.cxx
   TestVirtualTopology.cxx

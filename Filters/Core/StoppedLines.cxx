@@ -1,0 +1,269 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "StoppedLines.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <tuple>
+
+namespace ags
+{
+namespace
+{
+
+/// A uniform grid of the lines stopped so far, filled as they stop, each listed in every
+/// cell its stopped part passes through. Stopped lines do not cross each other, so those
+/// listed in the cells along a line are about the lines near it, not every line whose box
+/// meets its box (on a star, whose extensions all cross its core, every earlier line).
+class StoppedLineGrid
+{
+public:
+  /// Cells for `lines`, the full lines (their stopped parts lie inside their box): about
+  /// one cell per line, over their box.
+  explicit StoppedLineGrid(const std::vector<Segment2>& lines)
+  {
+    const std::size_t n = std::max<std::size_t>(lines.size(), 1);
+    Point2 high{ -HUGE_VAL, -HUGE_VAL };
+    this->Low = { HUGE_VAL, HUGE_VAL };
+    for (const Segment2& s : lines)
+    {
+      this->Low = { std::min({ this->Low.x, s.a.x, s.b.x }), std::min({ this->Low.y, s.a.y, s.b.y }) };
+      high = { std::max({ high.x, s.a.x, s.b.x }), std::max({ high.y, s.a.y, s.b.y }) };
+    }
+    if (lines.empty())
+    {
+      this->Low = high = { 0.0, 0.0 };
+    }
+    const double width = high.x - this->Low.x;
+    const double height = high.y - this->Low.y;
+    const double extent = std::max({ width, height, 1e-300 });
+    // At most 4n cells along each axis (a thin box).
+    const double cap = 4.0 * static_cast<double>(n);
+    this->CellSize = std::max({ std::sqrt(width * height / static_cast<double>(n)), 1e-12 * extent,
+      width / cap, height / cap });
+    this->NX = static_cast<std::size_t>(width / this->CellSize) + 1;
+    this->NY = static_cast<std::size_t>(height / this->CellSize) + 1;
+    this->Head.assign(this->NX * this->NY, NoEntry);
+    // Far above the rounding of a point on a line or of a cell's border, far below a cell.
+    this->Margin = 1e-9 *
+      std::max({ extent, std::fabs(this->Low.x), std::fabs(this->Low.y), std::fabs(high.x), std::fabs(high.y) });
+  }
+
+  /// Lists line `line`, whose stopped part is s, in the cells s passes through.
+  void Insert(std::size_t line, const Segment2& s)
+  {
+    this->WalkCells(
+      s, [] { return HUGE_VAL; },
+      [&](std::size_t cell) {
+        this->Entries.push_back({ static_cast<std::uint32_t>(line), this->Head[cell] });
+        this->Head[cell] = static_cast<std::uint32_t>(this->Entries.size() - 1);
+      });
+  }
+
+  /// Calls visit(line) for each line listed in the cells along s that s enters no later
+  /// than bound() (a fraction of s, asked again at each cell), in their order along s; a
+  /// line that passes through several of them is visited once for each.
+  template <typename Bound, typename Visit>
+  void VisitAlong(const Segment2& s, Bound&& bound, Visit&& visit) const
+  {
+    this->WalkCells(s, bound, [&](std::size_t cell) {
+      for (std::uint32_t e = this->Head[cell]; e != NoEntry; e = this->Entries[e].next)
+      {
+        visit(static_cast<std::size_t>(this->Entries[e].line));
+      }
+    });
+  }
+
+private:
+  static constexpr std::uint32_t NoEntry = ~std::uint32_t{ 0 };
+  /// A line listed in a cell, and the cell's entry listed before it.
+  struct Entry
+  {
+    std::uint32_t line;
+    std::uint32_t next;
+  };
+
+  long long Column(double x) const
+  {
+    return static_cast<long long>(
+      std::clamp(std::floor((x - this->Low.x) / this->CellSize), 0.0, static_cast<double>(this->NX - 1)));
+  }
+  long long Row(double y) const
+  {
+    return static_cast<long long>(
+      std::clamp(std::floor((y - this->Low.y) / this->CellSize), 0.0, static_cast<double>(this->NY - 1)));
+  }
+
+  /// Calls visitCell(cell) for each cell that s, widened by the margin, passes through, in
+  /// the order of the fraction of s at which it enters them (each cell's widened by the
+  /// margin), until that passes bound(): column by column, and in each column row by row.
+  /// A point of s lies in one of the cells of the walk of every segment through it, though
+  /// the walks round differently.
+  template <typename Bound, typename VisitCell>
+  void WalkCells(const Segment2& s, Bound&& bound, VisitCell&& visitCell) const
+  {
+    const Point2 d = s.b - s.a;
+    const long long stepX = d.x < 0.0 ? -1 : 1;
+    const long long stepY = d.y < 0.0 ? -1 : 1;
+    // The fraction of s at which its coordinate (from `start`, changing by `delta` along s)
+    // reaches `value`; `atRest` if it does not change.
+    auto fractionAt = [](double value, double start, double delta, double atRest) {
+      return delta != 0.0 ? std::clamp((value - start) / delta, 0.0, 1.0) : atRest;
+    };
+    // A cell's border that s crosses first (entering) or last (leaving), widened.
+    auto border = [this](long long cell, long long step, bool entering, double low) {
+      const bool upper = (step > 0) != entering;
+      return low + this->CellSize * static_cast<double>(cell + (upper ? 1 : 0)) +
+        (entering ? -1.0 : 1.0) * static_cast<double>(step) * this->Margin;
+    };
+    const long long lastColumn = this->Column(s.b.x + static_cast<double>(stepX) * this->Margin);
+    for (long long x = this->Column(s.a.x - static_cast<double>(stepX) * this->Margin);; x += stepX)
+    {
+      const double enter = fractionAt(border(x, stepX, true, this->Low.x), s.a.x, d.x, 0.0);
+      if (enter > bound())
+      {
+        return;
+      }
+      const double leave = fractionAt(border(x, stepX, false, this->Low.x), s.a.x, d.x, 1.0);
+      const double yEnter = s.a.y + enter * d.y;
+      const double yLeave = s.a.y + leave * d.y;
+      const long long lastRow = this->Row(yLeave + static_cast<double>(stepY) * this->Margin);
+      for (long long y = this->Row(yEnter - static_cast<double>(stepY) * this->Margin);; y += stepY)
+      {
+        if (std::max(enter, fractionAt(border(y, stepY, true, this->Low.y), s.a.y, d.y, 0.0)) > bound())
+        {
+          break;
+        }
+        visitCell(static_cast<std::size_t>(y) * this->NX + static_cast<std::size_t>(x));
+        if (y == lastRow)
+        {
+          break;
+        }
+      }
+      if (x == lastColumn)
+      {
+        return;
+      }
+    }
+  }
+
+  Point2 Low;
+  double CellSize = 1.0;
+  double Margin = 0.0;
+  std::size_t NX = 1;
+  std::size_t NY = 1;
+  std::vector<std::uint32_t> Head; ///< each cell's last entry, else NoEntry
+  std::vector<Entry> Entries;
+};
+
+/// A crossing of a line with an earlier one, at `along` (a fraction of the line).
+struct Crossing
+{
+  double along;
+  std::size_t line;
+};
+
+} // namespace
+
+std::vector<LineStop> StopAtEarlierLines(
+  const std::vector<Segment2>& lines, const std::vector<std::size_t>& origins, double tolerance)
+{
+  std::vector<LineStop> stops(lines.size());
+  std::vector<Segment2> stopped; // the lines so far, as stopped
+  stopped.reserve(lines.size());
+  StoppedLineGrid grid(lines);
+  std::vector<std::size_t> seen(lines.size(), 0); // the walk that last tested each line
+  std::size_t walk = 0;
+  // The grid of the full lines whose visit order the rule keeps among crossings within the
+  // tolerance of each other; built at the first such tie.
+  std::optional<SegmentGrid> fullLines;
+  std::vector<Crossing> crossings;
+  for (std::size_t i = 0; i < lines.size(); ++i)
+  {
+    const Segment2& line = lines[i];
+    const Point2 d = line.b - line.a;
+    const double alongTolerance = tolerance / Length(d); // as a fraction of the line
+    // The crossings that decide the stop: the nearest, and those that chain from it, each
+    // within twice the tolerance of the last (the visit order decides among them; any
+    // other lies more than the tolerance past them all, and loses to each). The walk
+    // looks that far past the nearest so far; a longer chain walks again, farther.
+    double reach = 8.0 * alongTolerance;
+    std::size_t chain = 0;
+    for (;;)
+    {
+      ++walk;
+      crossings.clear();
+      double nearest = HUGE_VAL;
+      grid.VisitAlong(
+        line, [&] { return nearest + reach; },
+        [&](std::size_t j) {
+          if (seen[j] == walk)
+          {
+            return;
+          }
+          seen[j] = walk;
+          if (origins[j] == origins[i] || !SegmentsCross(line, stopped[j]))
+          {
+            return;
+          }
+          const Point2 e = stopped[j].b - stopped[j].a;
+          const double acrossTolerance = tolerance / Length(e);
+          const double denominator = Cross(d, e);
+          const double along = Cross(stopped[j].a - line.a, e) / denominator;
+          const double across = Cross(stopped[j].a - line.a, d) / denominator;
+          if (along > alongTolerance && along < 1.0 - alongTolerance && across > acrossTolerance &&
+            across < 1.0 - acrossTolerance)
+          {
+            crossings.push_back({ along, j });
+            nearest = std::min(nearest, along);
+          }
+        });
+      crossings.erase(std::remove_if(crossings.begin(), crossings.end(),
+                        [&](const Crossing& c) { return c.along > nearest + reach; }),
+        crossings.end());
+      std::sort(crossings.begin(), crossings.end(),
+        [](const Crossing& a, const Crossing& b) { return std::tie(a.along, a.line) < std::tie(b.along, b.line); });
+      chain = crossings.empty() ? 0 : 1;
+      while (chain < crossings.size() && crossings[chain].along - crossings[chain - 1].along <= 2.0 * alongTolerance)
+      {
+        ++chain;
+      }
+      if (chain == 0 || crossings[chain - 1].along + 4.0 * alongTolerance <= nearest + reach)
+      {
+        break;
+      }
+      reach = crossings[chain - 1].along - nearest + 8.0 * alongTolerance;
+    }
+    LineStop& stop = stops[i];
+    if (chain == 1)
+    {
+      stop = { crossings.front().along, crossings.front().line };
+    }
+    else if (chain > 1)
+    {
+      if (!fullLines)
+      {
+        fullLines.emplace(lines);
+      }
+      const Point2 low{ std::min(line.a.x, line.b.x), std::min(line.a.y, line.b.y) };
+      std::sort(crossings.begin(), crossings.begin() + static_cast<std::ptrdiff_t>(chain),
+        [&](const Crossing& a, const Crossing& b) {
+          return fullLines->VisitRank(a.line, low) < fullLines->VisitRank(b.line, low);
+        });
+      for (std::size_t k = 0; k < chain; ++k)
+      {
+        if (crossings[k].along < stop.fraction - alongTolerance)
+        {
+          stop = { crossings[k].along, crossings[k].line };
+        }
+      }
+    }
+    stopped.push_back({ line.a, stop.line == LineStop::NoLine ? line.b : line.a + stop.fraction * d });
+    grid.Insert(i, stopped.back());
+  }
+  return stops;
+}
+
+} // namespace ags

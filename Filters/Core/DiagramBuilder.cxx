@@ -713,7 +713,7 @@ std::size_t PartsOf(const NotchDiagram& diagram, std::size_t loops)
     join(loops + lines + i, diagram.bridges[i].to.loop);
   }
   std::size_t crossings = 0;
-  for (const auto& [i, j] : BoxPairs(segments))
+  for (const auto& [i, j] : MeetingPairs(segments))
   {
     const auto& split = diagram.splitLines;
     if (split[i].endsOnLine == j || split[j].endsOnLine == i)

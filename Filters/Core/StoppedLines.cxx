@@ -7,22 +7,23 @@
 #include <cstdint>
 #include <optional>
 #include <tuple>
+#include <utility>
 
 namespace ags
 {
 namespace
 {
 
-/// A uniform grid of the lines stopped so far, filled as they stop, each listed in every
-/// cell its stopped part passes through. Stopped lines do not cross each other, so those
-/// listed in the cells along a line are about the lines near it, not every line whose box
-/// meets its box (on a star, whose extensions all cross its core, every earlier line).
-class StoppedLineGrid
+/// A uniform grid of lines, filled one at a time, each listed in every cell it passes
+/// through, and walked along a line. For lines that seldom cross (stopped lines do not),
+/// those listed in the cells along a line are lines near it, not every line whose box
+/// meets its box (on a star, whose extensions all cross its core, most lines).
+class LineGrid
 {
 public:
-  /// Cells for `lines`, the full lines (their stopped parts lie inside their box): about
-  /// one cell per line, over their box.
-  explicit StoppedLineGrid(const std::vector<Segment2>& lines)
+  /// Cells over the box of `lines` (for stopped lines, the full ones: their stopped parts
+  /// lie inside it), about one per line.
+  explicit LineGrid(const std::vector<Segment2>& lines)
   {
     const std::size_t n = std::max<std::size_t>(lines.size(), 1);
     Point2 high{ -HUGE_VAL, -HUGE_VAL };
@@ -51,7 +52,7 @@ public:
       std::max({ extent, std::fabs(this->Low.x), std::fabs(this->Low.y), std::fabs(high.x), std::fabs(high.y) });
   }
 
-  /// Lists line `line`, whose stopped part is s, in the cells s passes through.
+  /// Lists line `line`, s (a line's stopped part), in the cells s passes through.
   void Insert(std::size_t line, const Segment2& s)
   {
     this->WalkCells(
@@ -75,6 +76,10 @@ public:
       }
     });
   }
+
+  /// Far above the rounding of a point on a line, far below a cell: lines that meet lie
+  /// within it of each other, and those that come no closer are no concern of the callers.
+  double NearDistance() const { return 1e3 * this->Margin; }
 
 private:
   static constexpr std::uint32_t NoEntry = ~std::uint32_t{ 0 };
@@ -158,6 +163,30 @@ private:
   std::vector<Entry> Entries;
 };
 
+/// The distance from p to segment s.
+double DistanceToSegment(Point2 p, const Segment2& s)
+{
+  const Point2 d = s.b - s.a;
+  const double squared = Dot(d, d);
+  const double t = squared > 0.0 ? std::clamp(Dot(p - s.a, d) / squared, 0.0, 1.0) : 0.0;
+  return Length(p - (s.a + t * d));
+}
+
+/// Whether two segments cross (by rounded orientations) or come within `distance`: where
+/// rounding gets an orientation wrong, an end lies within rounding of the other segment.
+bool Near(const Segment2& s, const Segment2& t, double distance)
+{
+  const Point2 d = s.b - s.a;
+  const Point2 e = t.b - t.a;
+  if ((Cross(d, t.a - s.a) < 0.0) != (Cross(d, t.b - s.a) < 0.0) &&
+    (Cross(e, s.a - t.a) < 0.0) != (Cross(e, s.b - t.a) < 0.0))
+  {
+    return true;
+  }
+  return std::min({ DistanceToSegment(s.a, t), DistanceToSegment(s.b, t), DistanceToSegment(t.a, s),
+           DistanceToSegment(t.b, s) }) <= distance;
+}
+
 /// A crossing of a line with an earlier one, at `along` (a fraction of the line).
 struct Crossing
 {
@@ -173,7 +202,7 @@ std::vector<LineStop> StopAtEarlierLines(
   std::vector<LineStop> stops(lines.size());
   std::vector<Segment2> stopped; // the lines so far, as stopped
   stopped.reserve(lines.size());
-  StoppedLineGrid grid(lines);
+  LineGrid grid(lines);
   std::vector<std::size_t> seen(lines.size(), 0); // the walk that last tested each line
   std::size_t walk = 0;
   // The grid of the full lines whose visit order the rule keeps among crossings within the
@@ -264,6 +293,44 @@ std::vector<LineStop> StopAtEarlierLines(
     grid.Insert(i, stopped.back());
   }
   return stops;
+}
+
+std::vector<std::pair<std::size_t, std::size_t>> MeetingPairs(const std::vector<Segment2>& segments)
+{
+  const bool alongAxes = std::all_of(segments.begin(), segments.end(),
+    [](const Segment2& s) { return s.a.x == s.b.x || s.a.y == s.b.y; });
+  if (alongAxes)
+  {
+    return BoxPairs(segments); // each box is its segment: the pairs whose boxes meet meet
+  }
+  LineGrid grid(segments);
+  std::vector<std::size_t> seen(segments.size(), 0); // the segment whose walk last met each
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  for (std::size_t i = 0; i < segments.size(); ++i)
+  {
+    const Segment2& s = segments[i];
+    const Point2 low{ std::min(s.a.x, s.b.x), std::min(s.a.y, s.b.y) };
+    const Point2 high{ std::max(s.a.x, s.b.x), std::max(s.a.y, s.b.y) };
+    grid.VisitAlong(
+      s, [] { return HUGE_VAL; },
+      [&](std::size_t j) {
+        if (seen[j] == i + 1)
+        {
+          return;
+        }
+        seen[j] = i + 1;
+        const Segment2& t = segments[j];
+        const Segment2 box{ { std::min(t.a.x, t.b.x), std::min(t.a.y, t.b.y) },
+          { std::max(t.a.x, t.b.x), std::max(t.a.y, t.b.y) } };
+        if (BoxesMeet(box, low, high) && Near(s, t, grid.NearDistance()))
+        {
+          pairs.emplace_back(j, i);
+        }
+      });
+    grid.Insert(i, s);
+  }
+  std::sort(pairs.begin(), pairs.end());
+  return pairs;
 }
 
 } // namespace ags

@@ -3,7 +3,7 @@
  * @file StoppedLines.h
  * @brief Lines stopped, in order, at their first crossing with an earlier line as already
  * stopped: the dent and minimum-rectangle diagrams' edge extensions (paper 4.2: extensions
- * stop where they meet the boundary or each other).
+ * stop where they meet the boundary or each other); and the pairs of such lines that meet.
  */
 #ifndef ags_StoppedLines_h
 #define ags_StoppedLines_h
@@ -11,6 +11,7 @@
 #include "SegmentGrid.h"
 
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 namespace ags
@@ -36,6 +37,14 @@ struct LineStop
 /// listed there; on a star, whose extensions all run across its core, not every pair.
 std::vector<LineStop> StopAtEarlierLines(
   const std::vector<Segment2>& lines, const std::vector<std::size_t>& origins, double tolerance);
+
+/// Every pair (i, j), i < j, of segments that meet or come within rounding of each other
+/// (and whose closed boxes meet), in increasing order: of BoxPairs' pairs, those that may
+/// meet. For lines that seldom cross, such as stopped ones, slanted: the boxes of a star's
+/// lines, which run across its core, meet for most pairs; a grid of the cells each passes
+/// through meets a line's neighbours only. Where every segment runs along an axis, each
+/// box is its segment: BoxPairs.
+std::vector<std::pair<std::size_t, std::size_t>> MeetingPairs(const std::vector<Segment2>& segments);
 
 } // namespace ags
 

@@ -5,6 +5,7 @@
 #include "InputError.h"
 #include "Release.h"
 #include "SegmentGrid.h"
+#include "StoppedLines.h"
 #include "Threads.h"
 #include "Wedge.h"
 
@@ -60,7 +61,7 @@ std::vector<std::pair<std::size_t, std::size_t>> SplitAtCrossings(const std::vec
   }
   const double snap = 1e-10 * std::max({ high.x - low.x, high.y - low.y, 1e-300 });
   // The pairs in increasing order, so that crossings are numbered by their first pair.
-  for (const auto& [i, j] : BoxPairs(geometry))
+  for (const auto& [i, j] : MeetingPairs(geometry))
   {
     const auto& a = segments[i];
     const auto& b = segments[j];

@@ -3,7 +3,8 @@
 // crossing with an earlier line as stopped, no stop where lines share an end or cross
 // within the tolerance of an end or come from the same vertex, ties kept as the grid of the
 // full lines visited them, and a large star's extensions as the rule that visits every
-// earlier line whose box meets the line's.
+// earlier line whose box meets the line's; the pairs of lines that meet (MeetingPairs), as
+// the pairs of boxes that meet but for pairs that do not.
 #include "StoppedLines.h"
 
 #include <gtest/gtest.h>
@@ -11,6 +12,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <random>
+#include <utility>
 #include <vector>
 
 namespace
@@ -167,17 +170,15 @@ TEST(StoppedLines, CrossingsWithinTheToleranceOfEachOtherKeepTheFullGridsOrder)
   ExpectSameStops(stops, EveryEarlierLine(collinear, OwnOrigins(3), Tolerance));
 }
 
-TEST(StoppedLines, AStarsExtensionsStopAsWhenEveryEarlierLineIsVisited)
+/// The dent diagram's extensions of bench/Slanted.h's star: the edges at each foot (reflex)
+/// extended across the core to the circle of the feet, two of each foot (its origin).
+std::vector<Segment2> StarExtensions(std::size_t spikes, std::vector<std::size_t>& origins)
 {
-  // The dent diagram of bench/Slanted.h's star of 3,000 spikes: the edges at each foot
-  // (reflex) extended across the core to the circle of the feet.
-  constexpr std::size_t Spikes = 3000;
   constexpr double Width = 20.0;
-  const double n = static_cast<double>(Spikes);
+  const double n = static_cast<double>(spikes);
   const double inner = n * Width / (2.0 * ags::Pi);
   std::vector<Segment2> lines;
-  std::vector<std::size_t> origins;
-  for (std::size_t i = 0; i < Spikes; ++i)
+  for (std::size_t i = 0; i < spikes; ++i)
   {
     const double foot = 2.0 * ags::Pi * static_cast<double>(i) / n;
     const Point2 p{ inner * std::cos(foot), inner * std::sin(foot) };
@@ -189,7 +190,14 @@ TEST(StoppedLines, AStarsExtensionsStopAsWhenEveryEarlierLineIsVisited)
       origins.push_back(i);
     }
   }
-  const double tolerance = 1e-9 * 2.0 * inner;
+  return lines;
+}
+
+TEST(StoppedLines, AStarsExtensionsStopAsWhenEveryEarlierLineIsVisited)
+{
+  std::vector<std::size_t> origins;
+  const std::vector<Segment2> lines = StarExtensions(3000, origins);
+  const double tolerance = 1e-9 * ags::Length(lines.front().b - lines.front().a);
   const std::vector<LineStop> expected = EveryEarlierLine(lines, origins, tolerance);
   std::size_t stoppedLines = 0;
   for (const LineStop& stop : expected)
@@ -198,6 +206,52 @@ TEST(StoppedLines, AStarsExtensionsStopAsWhenEveryEarlierLineIsVisited)
   }
   EXPECT_GT(stoppedLines, lines.size() / 2);
   ExpectSameStops(ags::StopAtEarlierLines(lines, origins, tolerance), expected);
+}
+
+/// The pairs of `pairs` whose segments meet (exactly).
+std::vector<std::pair<std::size_t, std::size_t>> Meeting(
+  const std::vector<Segment2>& segments, const std::vector<std::pair<std::size_t, std::size_t>>& pairs)
+{
+  std::vector<std::pair<std::size_t, std::size_t>> meeting;
+  for (const auto& [i, j] : pairs)
+  {
+    if (ags::SegmentsMeet(segments[i], segments[j]))
+    {
+      meeting.emplace_back(i, j);
+    }
+  }
+  return meeting;
+}
+
+TEST(MeetingPairs, AreThePairsOfBoxesThatMeetWhoseSegmentsMayMeet)
+{
+  // A star's extensions as stopped (ends on earlier lines, shared ends, within rounding),
+  // and random slanted segments that cross.
+  std::vector<std::size_t> origins;
+  std::vector<Segment2> stopped = StarExtensions(500, origins);
+  const double tolerance = 1e-9 * ags::Length(stopped.front().b - stopped.front().a);
+  const std::vector<LineStop> stops = ags::StopAtEarlierLines(stopped, origins, tolerance);
+  for (std::size_t i = 0; i < stopped.size(); ++i)
+  {
+    stopped[i].b = stopped[i].a + stops[i].fraction * (stopped[i].b - stopped[i].a);
+  }
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> coordinate(0.0, 100.0);
+  std::vector<Segment2> crossing;
+  for (int k = 0; k < 500; ++k)
+  {
+    crossing.push_back({ { coordinate(random), coordinate(random) }, { coordinate(random), coordinate(random) } });
+  }
+  for (const std::vector<Segment2>& segments : { stopped, crossing })
+  {
+    const auto boxPairs = ags::BoxPairs(segments);
+    const auto meetingPairs = ags::MeetingPairs(segments);
+    EXPECT_TRUE(std::includes(boxPairs.begin(), boxPairs.end(), meetingPairs.begin(), meetingPairs.end()));
+    EXPECT_LT(meetingPairs.size(), boxPairs.size());
+    const auto meeting = Meeting(segments, boxPairs);
+    EXPECT_GT(meeting.size(), segments.size() / 2);
+    EXPECT_EQ(Meeting(segments, meetingPairs), meeting);
+  }
 }
 
 } // namespace

@@ -8,7 +8,7 @@
 // wall and calling-thread CPU time between them (what of a stage runs on one thread); with
 // BENCH_WRITE=<folder>, the three outputs are written there as ASCII .vtp, to compare builds.
 // Usage: BenchChain skyline <vertices> [dent] | BenchChain holes <holes> [round] |
-// BenchChain star <vertices> (bench/Slanted.h's star, in the dent diagram)
+// BenchChain star <vertices> [notch] (bench/Slanted.h's star, by default in the dent diagram)
 #include "Plates.h"
 #include "Skyline.h"
 #include "SkylinePolyData.h"
@@ -93,14 +93,15 @@ int main(int argc, char* argv[])
   if (argc < 3)
   {
     std::fprintf(stderr,
-      "Usage: BenchChain skyline <vertices> [dent] | BenchChain holes <holes> [round] | BenchChain star <vertices>\n");
+      "Usage: BenchChain skyline <vertices> [dent] | BenchChain holes <holes> [round] | BenchChain star <vertices> [notch]\n");
     return 2;
   }
   const std::size_t count = std::strtoull(argv[2], nullptr, 10);
   const bool holes = std::strcmp(argv[1], "holes") == 0;
   const bool round = holes && argc > 3 && std::strcmp(argv[3], "round") == 0;
   const bool star = std::strcmp(argv[1], "star") == 0;
-  const bool dent = star || (argc > 3 && std::strcmp(argv[3], "dent") == 0);
+  const char* const option = argc > 3 ? argv[3] : "";
+  const bool dent = star ? std::strcmp(option, "notch") != 0 : std::strcmp(option, "dent") == 0;
   std::printf("heap in use before: %.0f MiB\n", HeapInUseMiB());
   vtkSmartPointer<vtkPolyData> input = holes
     ? ags::bench::LoopsPolyData(ags::bench::RoundPlateWithHoles(100000, count, round))

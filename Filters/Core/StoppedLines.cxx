@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <tuple>
 #include <utility>
@@ -44,6 +45,7 @@ public:
     const double cap = 4.0 * static_cast<double>(n);
     this->CellSize = std::max({ std::sqrt(width * height / static_cast<double>(n)), 1e-12 * extent,
       width / cap, height / cap });
+    this->PerCell = 1.0 / this->CellSize;
     this->NX = static_cast<std::size_t>(width / this->CellSize) + 1;
     this->NY = static_cast<std::size_t>(height / this->CellSize) + 1;
     this->Head.assign(this->NX * this->NY, NoEntry);
@@ -52,29 +54,39 @@ public:
       std::max({ extent, std::fabs(this->Low.x), std::fabs(this->Low.y), std::fabs(high.x), std::fabs(high.y) });
   }
 
-  /// Lists line `line`, s (a line's stopped part), in the cells s passes through.
-  void Insert(std::size_t line, const Segment2& s)
-  {
-    this->WalkCells(
-      s, [] { return HUGE_VAL; },
-      [&](std::size_t cell) {
-        this->Entries.push_back({ static_cast<std::uint32_t>(line), this->Head[cell] });
-        this->Head[cell] = static_cast<std::uint32_t>(this->Entries.size() - 1);
-      });
-  }
+  /// Room for `entries` cell entries of lines, before lines are listed.
+  void Reserve(std::size_t entries) { this->Entries.reserve(entries); }
 
   /// Calls visit(line) for each line listed in the cells along s that s enters no later
   /// than bound() (a fraction of s, asked again at each cell), in their order along s; a
-  /// line that passes through several of them is visited once for each.
+  /// line that passes through several of them is visited once for each. Keeps the cells
+  /// for ListInWalkedCells.
   template <typename Bound, typename Visit>
-  void VisitAlong(const Segment2& s, Bound&& bound, Visit&& visit) const
+  void VisitAlong(const Segment2& s, Bound&& bound, Visit&& visit)
   {
-    this->WalkCells(s, bound, [&](std::size_t cell) {
+    this->Walked.clear();
+    this->WalkCells(s, bound, [&](std::size_t cell, double enter) {
+      this->Walked.push_back({ cell, enter });
       for (std::uint32_t e = this->Head[cell]; e != NoEntry; e = this->Entries[e].next)
       {
         visit(static_cast<std::size_t>(this->Entries[e].line));
       }
     });
+  }
+
+  /// Lists `line` in the cells of the last walk that the walk entered no later than `upTo`
+  /// (a fraction of the walked segment): the cells the segment's part up to there passes
+  /// through, without a walk of their own.
+  void ListInWalkedCells(std::size_t line, double upTo)
+  {
+    for (const WalkedCell& walked : this->Walked)
+    {
+      if (walked.enter <= upTo)
+      {
+        this->Entries.push_back({ static_cast<std::uint32_t>(line), this->Head[walked.cell] });
+        this->Head[walked.cell] = static_cast<std::uint32_t>(this->Entries.size() - 1);
+      }
+    }
   }
 
   /// Far above the rounding of a point on a line, far below a cell: lines that meet lie
@@ -89,19 +101,25 @@ private:
     std::uint32_t line;
     std::uint32_t next;
   };
+  /// A cell of the last walk, and the fraction of its segment at which the walk entered it.
+  struct WalkedCell
+  {
+    std::size_t cell;
+    double enter;
+  };
 
   long long Column(double x) const
   {
     return static_cast<long long>(
-      std::clamp(std::floor((x - this->Low.x) / this->CellSize), 0.0, static_cast<double>(this->NX - 1)));
+      std::clamp(std::floor((x - this->Low.x) * this->PerCell), 0.0, static_cast<double>(this->NX - 1)));
   }
   long long Row(double y) const
   {
     return static_cast<long long>(
-      std::clamp(std::floor((y - this->Low.y) / this->CellSize), 0.0, static_cast<double>(this->NY - 1)));
+      std::clamp(std::floor((y - this->Low.y) * this->PerCell), 0.0, static_cast<double>(this->NY - 1)));
   }
 
-  /// Calls visitCell(cell) for each cell that s, widened by the margin, passes through, in
+  /// Calls visitCell(cell, enter) for each cell that s, widened by the margin, passes through, in
   /// the order of the fraction of s at which it enters them (each cell's widened by the
   /// margin), until that passes bound(): column by column, and in each column row by row.
   /// A point of s lies in one of the cells of the walk of every segment through it, though
@@ -110,38 +128,42 @@ private:
   void WalkCells(const Segment2& s, Bound&& bound, VisitCell&& visitCell) const
   {
     const Point2 d = s.b - s.a;
-    const long long stepX = d.x < 0.0 ? -1 : 1;
-    const long long stepY = d.y < 0.0 ? -1 : 1;
-    // The fraction of s at which its coordinate (from `start`, changing by `delta` along s)
-    // reaches `value`; `atRest` if it does not change.
-    auto fractionAt = [](double value, double start, double delta, double atRest) {
-      return delta != 0.0 ? std::clamp((value - start) / delta, 0.0, 1.0) : atRest;
+    const double stepX = d.x < 0.0 ? -1.0 : 1.0;
+    const double stepY = d.y < 0.0 ? -1.0 : 1.0;
+    const double perX = d.x != 0.0 ? 1.0 / d.x : 0.0;
+    const double perY = d.y != 0.0 ? 1.0 / d.y : 0.0;
+    // The fraction of s at which it reaches the border of cell `cell` that it crosses first
+    // (entering, widened back by the margin) or last along an axis (from `start`, changing
+    // by 1 / `per` along s); `atRest` if the coordinate does not change.
+    auto fractionAt = [this](long long cell, double step, bool entering, double low, double start, double per,
+                        double atRest) {
+      if (per == 0.0)
+      {
+        return atRest;
+      }
+      const bool upper = (step > 0.0) != entering;
+      const double border = low + this->CellSize * static_cast<double>(cell + (upper ? 1 : 0)) +
+        (entering ? -step : step) * this->Margin;
+      return std::clamp((border - start) * per, 0.0, 1.0);
     };
-    // A cell's border that s crosses first (entering) or last (leaving), widened.
-    auto border = [this](long long cell, long long step, bool entering, double low) {
-      const bool upper = (step > 0) != entering;
-      return low + this->CellSize * static_cast<double>(cell + (upper ? 1 : 0)) +
-        (entering ? -1.0 : 1.0) * static_cast<double>(step) * this->Margin;
-    };
-    const long long lastColumn = this->Column(s.b.x + static_cast<double>(stepX) * this->Margin);
-    for (long long x = this->Column(s.a.x - static_cast<double>(stepX) * this->Margin);; x += stepX)
+    const long long lastColumn = this->Column(s.b.x + stepX * this->Margin);
+    for (long long x = this->Column(s.a.x - stepX * this->Margin);; x += static_cast<long long>(stepX))
     {
-      const double enter = fractionAt(border(x, stepX, true, this->Low.x), s.a.x, d.x, 0.0);
+      const double enter = fractionAt(x, stepX, true, this->Low.x, s.a.x, perX, 0.0);
       if (enter > bound())
       {
         return;
       }
-      const double leave = fractionAt(border(x, stepX, false, this->Low.x), s.a.x, d.x, 1.0);
-      const double yEnter = s.a.y + enter * d.y;
-      const double yLeave = s.a.y + leave * d.y;
-      const long long lastRow = this->Row(yLeave + static_cast<double>(stepY) * this->Margin);
-      for (long long y = this->Row(yEnter - static_cast<double>(stepY) * this->Margin);; y += stepY)
+      const double leave = fractionAt(x, stepX, false, this->Low.x, s.a.x, perX, 1.0);
+      const long long lastRow = this->Row(s.a.y + leave * d.y + stepY * this->Margin);
+      for (long long y = this->Row(s.a.y + enter * d.y - stepY * this->Margin);; y += static_cast<long long>(stepY))
       {
-        if (std::max(enter, fractionAt(border(y, stepY, true, this->Low.y), s.a.y, d.y, 0.0)) > bound())
+        const double enterCell = std::max(enter, fractionAt(y, stepY, true, this->Low.y, s.a.y, perY, 0.0));
+        if (enterCell > bound())
         {
           break;
         }
-        visitCell(static_cast<std::size_t>(y) * this->NX + static_cast<std::size_t>(x));
+        visitCell(static_cast<std::size_t>(y) * this->NX + static_cast<std::size_t>(x), enterCell);
         if (y == lastRow)
         {
           break;
@@ -156,12 +178,20 @@ private:
 
   Point2 Low;
   double CellSize = 1.0;
+  double PerCell = 1.0; ///< 1 / CellSize
   double Margin = 0.0;
   std::size_t NX = 1;
   std::size_t NY = 1;
   std::vector<std::uint32_t> Head; ///< each cell's last entry, else NoEntry
   std::vector<Entry> Entries;
+  std::vector<WalkedCell> Walked;
 };
+
+/// The bounding box of s, from its low corner a to its high corner b.
+Segment2 BoxOf(const Segment2& s)
+{
+  return { { std::min(s.a.x, s.b.x), std::min(s.a.y, s.b.y) }, { std::max(s.a.x, s.b.x), std::max(s.a.y, s.b.y) } };
+}
 
 /// The distance from p to segment s.
 double DistanceToSegment(Point2 p, const Segment2& s)
@@ -203,6 +233,7 @@ std::vector<LineStop> StopAtEarlierLines(
   std::vector<Segment2> stopped; // the lines so far, as stopped
   stopped.reserve(lines.size());
   LineGrid grid(lines);
+  grid.Reserve(2 * lines.size());
   std::vector<std::size_t> seen(lines.size(), 0); // the walk that last tested each line
   std::size_t walk = 0;
   // The grid of the full lines whose visit order the rule keeps among crossings within the
@@ -214,6 +245,7 @@ std::vector<LineStop> StopAtEarlierLines(
     const Segment2& line = lines[i];
     const Point2 d = line.b - line.a;
     const double alongTolerance = tolerance / Length(d); // as a fraction of the line
+    const Segment2 box = BoxOf(line);
     // The crossings that decide the stop: the nearest, and those that chain from it, each
     // within twice the tolerance of the last (the visit order decides among them; any
     // other lies more than the tolerance past them all, and loses to each). The walk
@@ -233,7 +265,8 @@ std::vector<LineStop> StopAtEarlierLines(
             return;
           }
           seen[j] = walk;
-          if (origins[j] == origins[i] || !SegmentsCross(line, stopped[j]))
+          if (origins[j] == origins[i] || !BoxesMeet(BoxOf(stopped[j]), box.a, box.b) ||
+            !SegmentsCross(line, stopped[j]))
           {
             return;
           }
@@ -276,10 +309,9 @@ std::vector<LineStop> StopAtEarlierLines(
       {
         fullLines.emplace(lines);
       }
-      const Point2 low{ std::min(line.a.x, line.b.x), std::min(line.a.y, line.b.y) };
       std::sort(crossings.begin(), crossings.begin() + static_cast<std::ptrdiff_t>(chain),
         [&](const Crossing& a, const Crossing& b) {
-          return fullLines->VisitRank(a.line, low) < fullLines->VisitRank(b.line, low);
+          return fullLines->VisitRank(a.line, box.a) < fullLines->VisitRank(b.line, box.a);
         });
       for (std::size_t k = 0; k < chain; ++k)
       {
@@ -290,7 +322,7 @@ std::vector<LineStop> StopAtEarlierLines(
       }
     }
     stopped.push_back({ line.a, stop.line == LineStop::NoLine ? line.b : line.a + stop.fraction * d });
-    grid.Insert(i, stopped.back());
+    grid.ListInWalkedCells(i, stop.fraction);
   }
   return stops;
 }
@@ -304,32 +336,34 @@ std::vector<std::pair<std::size_t, std::size_t>> MeetingPairs(const std::vector<
     return BoxPairs(segments); // each box is its segment: the pairs whose boxes meet meet
   }
   LineGrid grid(segments);
-  std::vector<std::size_t> seen(segments.size(), 0); // the segment whose walk last met each
+  grid.Reserve(2 * segments.size());
+  std::vector<std::size_t> seen(segments.size(), segments.size()); // the last walk to meet each
+  // Walked last to first, each segment meets the later ones: the pairs come by their first
+  // segment, from the last, and only each one's pairs need sorting (all of them: 45 % of
+  // the time on a star of crossing notch lines).
   std::vector<std::pair<std::size_t, std::size_t>> pairs;
-  for (std::size_t i = 0; i < segments.size(); ++i)
+  for (std::size_t i = segments.size(); i-- > 0;)
   {
     const Segment2& s = segments[i];
-    const Point2 low{ std::min(s.a.x, s.b.x), std::min(s.a.y, s.b.y) };
-    const Point2 high{ std::max(s.a.x, s.b.x), std::max(s.a.y, s.b.y) };
+    const Segment2 box = BoxOf(s);
+    const std::size_t first = pairs.size();
     grid.VisitAlong(
       s, [] { return HUGE_VAL; },
       [&](std::size_t j) {
-        if (seen[j] == i + 1)
+        if (seen[j] == i)
         {
           return;
         }
-        seen[j] = i + 1;
-        const Segment2& t = segments[j];
-        const Segment2 box{ { std::min(t.a.x, t.b.x), std::min(t.a.y, t.b.y) },
-          { std::max(t.a.x, t.b.x), std::max(t.a.y, t.b.y) } };
-        if (BoxesMeet(box, low, high) && Near(s, t, grid.NearDistance()))
+        seen[j] = i;
+        if (BoxesMeet(BoxOf(segments[j]), box.a, box.b) && Near(s, segments[j], grid.NearDistance()))
         {
-          pairs.emplace_back(j, i);
+          pairs.emplace_back(i, j);
         }
       });
-    grid.Insert(i, s);
+    std::sort(pairs.begin() + static_cast<std::ptrdiff_t>(first), pairs.end(), std::greater<>());
+    grid.ListInWalkedCells(i, 1.0);
   }
-  std::sort(pairs.begin(), pairs.end());
+  std::reverse(pairs.begin(), pairs.end());
   return pairs;
 }
 

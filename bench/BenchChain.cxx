@@ -8,11 +8,13 @@
 // wall and calling-thread CPU time between them (what of a stage runs on one thread); with
 // BENCH_WRITE=<folder>, the three outputs are written there as ASCII .vtp, to compare builds.
 // Usage: BenchChain skyline <vertices> [dent] | BenchChain holes <holes> [round] |
-// BenchChain star <vertices> [notch] (bench/Slanted.h's star, by default in the dent diagram)
+// BenchChain star <vertices> [notch] (bench/Slanted.h's star, by default in the dent diagram) |
+// BenchChain staircase <vertices> [dent]
 #include "Plates.h"
 #include "Skyline.h"
 #include "SkylinePolyData.h"
 #include "Slanted.h"
+#include "Staircase.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
@@ -93,7 +95,8 @@ int main(int argc, char* argv[])
   if (argc < 3)
   {
     std::fprintf(stderr,
-      "Usage: BenchChain skyline <vertices> [dent] | BenchChain holes <holes> [round] | BenchChain star <vertices> [notch]\n");
+      "Usage: BenchChain skyline <vertices> [dent] | BenchChain holes <holes> [round] | BenchChain star <vertices> [notch] | "
+      "BenchChain staircase <vertices> [dent]\n");
     return 2;
   }
   const std::size_t count = std::strtoull(argv[2], nullptr, 10);
@@ -105,7 +108,9 @@ int main(int argc, char* argv[])
   std::printf("heap in use before: %.0f MiB\n", HeapInUseMiB());
   vtkSmartPointer<vtkPolyData> input = holes
     ? ags::bench::LoopsPolyData(ags::bench::RoundPlateWithHoles(100000, count, round))
-    : ags::bench::SkylinePolyData(star ? ags::bench::Star(count / 2) : ags::bench::Skyline(count));
+    : ags::bench::SkylinePolyData(star ? ags::bench::Star(count / 2)
+        : std::strcmp(argv[1], "staircase") == 0 ? ags::bench::Staircase(count / 2)
+                                                  : ags::bench::Skyline(count));
   vtkNew<vtkConcavityMarker> marker;
   marker->SetInputData(input);
   marker->SetElementSize(holes ? ags::bench::HoleElementSize(round) : 10.0);

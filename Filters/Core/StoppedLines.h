@@ -42,9 +42,9 @@ std::vector<LineStop> StopAtEarlierLines(
 /// (and whose closed boxes meet), in increasing order: of BoxPairs' pairs, those that may
 /// meet. For lines that seldom cross, such as stopped ones, slanted: the boxes of a star's
 /// lines, which run across its core, meet for most pairs; a grid of the cells each passes
-/// through meets a line's neighbours only. Where most segments (three in four) run along
-/// an axis (within 1e-6 of their length: a rectilinear face's, rounded by its placement),
-/// their boxes are about their segments: BoxPairs.
+/// through meets a line's neighbours only. Where most segments (three in four of every
+/// 16th) run along an axis (within 1e-6 of their length: a rectilinear face's, rounded by
+/// its placement), their boxes are about their segments: BoxPairs.
 std::vector<std::pair<std::size_t, std::size_t>> MeetingPairs(const std::vector<Segment2>& segments);
 
 } // namespace ags

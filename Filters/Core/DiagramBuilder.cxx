@@ -144,8 +144,9 @@ SegmentTree::Reach DiagramBuilder::ReachOfSegment(std::size_t s) const
 {
   SegmentTree::Reach reach;
   const Segment2& segment = this->Edges.Segment(s);
-  reach.low = { std::min(segment.a.x, segment.b.x), std::min(segment.a.y, segment.b.y) };
-  reach.high = { std::max(segment.a.x, segment.b.x), std::max(segment.a.y, segment.b.y) };
+  const Segment2 box = BoxOf(segment);
+  reach.low = box.a;
+  reach.high = box.b;
   // At a node far end, |cos| to its two edges sums to at least |sin| of the angle between
   // them, whatever the line's direction (with a margin over rounding).
   const auto addNode = [&](std::size_t node) {
@@ -358,8 +359,7 @@ void DiagramBuilder::CandidatesOfSegment(std::size_t g, std::size_t s, std::vect
 {
   const Point2 v = this->Edges.Position(g);
   const Segment2& segment = this->Edges.Segment(s);
-  const Segment2 box{ { std::min(segment.a.x, segment.b.x), std::min(segment.a.y, segment.b.y) },
-    { std::max(segment.a.x, segment.b.x), std::max(segment.a.y, segment.b.y) } };
+  const Segment2 box = BoxOf(segment);
   // As Candidates does, but the radius left for later: each end with the distance it
   // must be within.
   auto consider = [&](FarEnd end, double beyond) {
@@ -552,8 +552,9 @@ std::optional<DiagramBuilder::Extension> DiagramBuilder::Extend(std::size_t g, P
                                     : FarEnd{ s, t <= snap ? 0.0 : t };
     };
     const Point2 far = v + length * direction;
-    const Point2 low{ std::min(v.x, far.x), std::min(v.y, far.y) };
-    const Point2 high{ std::max(v.x, far.x), std::max(v.y, far.y) };
+    const Segment2 box = BoxOf({ v, far });
+    const Point2 low = box.a;
+    const Point2 high = box.b;
     if (alongAnAxis)
     {
       this->Edges.Segments().VisitBox(low, high, consider);

@@ -331,10 +331,11 @@ std::vector<SplitLine> Bridger::Join(const std::vector<SplitLine>& splitLines)
     std::unordered_map<long long, std::vector<std::size_t>> addedCells;
     std::vector<Segment2> added;
     auto forCells = [&](const Segment2& s, auto&& visit) {
-      const auto lowX = static_cast<long long>(std::floor(std::min(s.a.x, s.b.x) / cell));
-      const auto highX = static_cast<long long>(std::floor(std::max(s.a.x, s.b.x) / cell));
-      const auto lowY = static_cast<long long>(std::floor(std::min(s.a.y, s.b.y) / cell));
-      const auto highY = static_cast<long long>(std::floor(std::max(s.a.y, s.b.y) / cell));
+      const Segment2 box = BoxOf(s);
+      const auto lowX = static_cast<long long>(std::floor(box.a.x / cell));
+      const auto highX = static_cast<long long>(std::floor(box.b.x / cell));
+      const auto lowY = static_cast<long long>(std::floor(box.a.y / cell));
+      const auto highY = static_cast<long long>(std::floor(box.b.y / cell));
       for (long long x = lowX; x <= highX; ++x)
       {
         for (long long y = lowY; y <= highY; ++y)
@@ -366,9 +367,8 @@ std::vector<SplitLine> Bridger::Join(const std::vector<SplitLine>& splitLines)
           }
         }
       });
-      existing.VisitBox({ std::min(line.a.x, line.b.x), std::min(line.a.y, line.b.y) },
-        { std::max(line.a.x, line.b.x), std::max(line.a.y, line.b.y) },
-        [&](std::size_t s) { blocked = blocked || crosses(existing[s]); });
+      const Segment2 lineBox = BoxOf(line);
+      existing.VisitBox(lineBox.a, lineBox.b, [&](std::size_t s) { blocked = blocked || crosses(existing[s]); });
       if (blocked)
       {
         continue;

@@ -127,15 +127,15 @@ NotchDiagram BuildMinimumRectangles(DiagramBuilder& builder)
   for (std::size_t v = 0; v < chords[1].size(); ++v)
   {
     const Segment2 s = segment(chords[1][v]);
-    horizontalGrid.VisitBox({ std::min(s.a.x, s.b.x), std::min(s.a.y, s.b.y) },
-      { std::max(s.a.x, s.b.x), std::max(s.a.y, s.b.y) }, [&](std::size_t h) {
-        // A chord's ends are boundary vertices, which lie on no other chord: meeting
-        // elsewhere is crossing.
-        if (SegmentsCross(s, horizontal[h]))
-        {
-          meetings.emplace_back(h, v);
-        }
-      });
+    const Segment2 box = BoxOf(s);
+    horizontalGrid.VisitBox(box.a, box.b, [&](std::size_t h) {
+      // A chord's ends are boundary vertices, which lie on no other chord: meeting
+      // elsewhere is crossing.
+      if (SegmentsCross(s, horizontal[h]))
+      {
+        meetings.emplace_back(h, v);
+      }
+    });
   }
   const std::vector<bool> chosen = LargestDisjointChords(chords[0].size(), chords[1].size(), meetings);
 

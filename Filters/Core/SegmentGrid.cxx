@@ -31,8 +31,7 @@ SegmentGrid::SegmentGrid(std::vector<Segment2> segments)
   this->Boxes.reserve(this->Segments.size());
   for (const Segment2& s : this->Segments)
   {
-    const Segment2 box{ { std::min(s.a.x, s.b.x), std::min(s.a.y, s.b.y) },
-      { std::max(s.a.x, s.b.x), std::max(s.a.y, s.b.y) } };
+    const Segment2 box = BoxOf(s);
     this->Boxes.push_back(box);
     low = { std::min(low.x, box.a.x), std::min(low.y, box.a.y) };
     high = { std::max(high.x, box.b.x), std::max(high.y, box.b.y) };
@@ -140,8 +139,8 @@ std::vector<std::pair<std::size_t, std::size_t>> BoxPairs(const std::vector<Segm
   for (std::size_t i = 0; i < segments.size(); ++i)
   {
     const Segment2& s = segments[i];
-    const CGAL::Bbox_2 box(
-      std::min(s.a.x, s.b.x), std::min(s.a.y, s.b.y), std::max(s.a.x, s.b.x), std::max(s.a.y, s.b.y));
+    const Segment2 bounds = BoxOf(s);
+    const CGAL::Bbox_2 box(bounds.a.x, bounds.a.y, bounds.b.x, bounds.b.y);
     boxes.emplace_back(box, i);
   }
   std::vector<std::pair<std::size_t, std::size_t>> pairs;

@@ -27,6 +27,12 @@ struct Segment2
   Point2 b;
 };
 
+/// The bounding box of s, from its low corner a to its high corner b.
+inline Segment2 BoxOf(const Segment2& s)
+{
+  return { { std::min(s.a.x, s.b.x), std::min(s.a.y, s.b.y) }, { std::max(s.a.x, s.b.x), std::max(s.a.y, s.b.y) } };
+}
+
 /// Whether two boxes, each from its low corner a to its high corner b, meet.
 inline bool BoxesMeet(const Segment2& box, Point2 low, Point2 high)
 {
@@ -189,14 +195,13 @@ bool SegmentGrid::Touches(Point2 a, Point2 b, Scratch& scratch, Ignore&& ignore)
   const Segment2 query{ a, b };
   // Segments whose boxes miss the query's cannot meet it: most of those in the cells beside
   // the walk, each of which would otherwise cost an exact test.
-  const Point2 low{ std::min(a.x, b.x), std::min(a.y, b.y) };
-  const Point2 high{ std::max(a.x, b.x), std::max(a.y, b.y) };
+  const Segment2 box = BoxOf(query);
   auto cellTouches = [&](std::size_t x, std::size_t y) {
     const std::size_t c = this->CellIndex(x, y);
     for (std::size_t e = this->CellStart[c]; e < this->CellStart[c + 1]; ++e)
     {
       const std::size_t i = this->Entries[e].segment;
-      if (scratch.FirstVisit(i) && BoxesMeet(this->Boxes[i], low, high) && !ignore(i) &&
+      if (scratch.FirstVisit(i) && BoxesMeet(this->Boxes[i], box.a, box.b) && !ignore(i) &&
         SegmentsMeet(query, this->Segments[i]))
       {
         return true;

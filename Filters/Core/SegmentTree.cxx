@@ -23,8 +23,7 @@ SegmentTree::SegmentTree(const std::vector<Segment2>& segments, const Checkpoint
   this->Boxes.reserve(segments.size());
   for (const Segment2& s : segments)
   {
-    this->Boxes.push_back({ { std::min(s.a.x, s.b.x), std::min(s.a.y, s.b.y) },
-      { std::max(s.a.x, s.b.x), std::max(s.a.y, s.b.y) } });
+    this->Boxes.push_back(BoxOf(s));
   }
   this->Order.resize(segments.size());
   std::iota(this->Order.begin(), this->Order.end(), 0u);

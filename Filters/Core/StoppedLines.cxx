@@ -187,12 +187,6 @@ private:
   std::vector<WalkedCell> Walked;
 };
 
-/// The bounding box of s, from its low corner a to its high corner b.
-Segment2 BoxOf(const Segment2& s)
-{
-  return { { std::min(s.a.x, s.b.x), std::min(s.a.y, s.b.y) }, { std::max(s.a.x, s.b.x), std::max(s.a.y, s.b.y) } };
-}
-
 /// The distance from p to segment s.
 double DistanceToSegment(Point2 p, const Segment2& s)
 {

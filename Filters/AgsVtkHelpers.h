@@ -432,6 +432,7 @@ public:
     this->Recorded = true;
     for (vtkIdType f = 0; f < idNumbers->GetNumberOfTuples(); ++f)
     {
+      const double id = idNumbers->GetComponent(f, 0);
       double c[12];
       frameNumbers->GetTuple(f, c);
       const ags::PlaneFrame frame{ { c[0], c[1], c[2] }, { c[3], c[4], c[5] }, { c[6], c[7], c[8] },
@@ -442,10 +443,8 @@ public:
       if (!finite || !unit(frame.u) || !unit(frame.v) || !unit(frame.normal) ||
         !(ags::Length(ags::Cross(frame.u, frame.v) - frame.normal) <= tolerance))
       {
-        refuse("give for face " + Number(idNumbers->GetComponent(f, 0)) +
-          " a frame that is not a right-handed orthonormal one");
+        refuse("give for face " + Number(id) + " a frame that is not a right-handed orthonormal one");
       }
-      const double id = idNumbers->GetComponent(f, 0);
       if (!(id == std::floor(id) && std::fabs(id) <= 1e15))
       {
         refuse("give face id " + Number(id) + ", not a whole number");

@@ -1094,16 +1094,17 @@ std::vector<MeshedFace> MeshFaces(
           onInput.Add(boundary ? loopOf[point] : -1, boundary ? parameterOf[point] : -1.0);
           // Stage 1–3 points keep their coordinates exactly, or, on the boundary, take the
           // point of the input boundary they stand for.
-          out.positions.push_back(onInput.OnBoundary(local) ? onInput.Position(local) : pointOf(id));
+          const ags::Vec3 given = pointOf(id);
+          out.positions.push_back(onInput.OnBoundary(local) ? onInput.Position(local) : given);
           if (onInput.OnBoundary(local))
           {
-            CheckNearItsPlace(id, pointOf(id), out.positions.back(), farthestFromPlace);
+            CheckNearItsPlace(id, given, out.positions.back(), farthestFromPlace);
           }
           out.kinds.push_back(kindOf[point]);
           planar.push_back(out.frame.ToPlane(out.positions.back()));
           if (recorded)
           {
-            inRecordedPlane(pointOf(id)); // the input's own point, where a move would show
+            inRecordedPlane(given); // the input's own point, where a move would show
           }
           isStageVertex.push_back(out.kinds.back() != 0);
           isSharpTurn.push_back(turnsSharply[point]);

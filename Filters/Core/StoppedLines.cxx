@@ -202,10 +202,24 @@ bool Near(const Segment2& s, const Segment2& t, double distance)
 {
   const Point2 d = s.b - s.a;
   const Point2 e = t.b - t.a;
-  if ((Cross(d, t.a - s.a) < 0.0) != (Cross(d, t.b - s.a) < 0.0) &&
-    (Cross(e, s.a - t.a) < 0.0) != (Cross(e, s.b - t.a) < 0.0))
+  const double tFromS[2] = { Cross(d, t.a - s.a), Cross(d, t.b - s.a) };
+  const double sFromT[2] = { Cross(e, s.a - t.a), Cross(e, s.b - t.a) };
+  const bool tAcrossS = (tFromS[0] < 0.0) != (tFromS[1] < 0.0);
+  const bool sAcrossT = (sFromT[0] < 0.0) != (sFromT[1] < 0.0);
+  if (tAcrossS && sAcrossT)
   {
     return true;
+  }
+  // A segment wholly on one side of the other's line, more than twice the distance from
+  // it, comes no nearer (the factor far above rounding): most pairs of a star's
+  // neighbouring lines, without the four distances' square roots.
+  const auto apart = [distance](const double (&cross)[2], Point2 direction, bool across) {
+    const double least = std::min(std::fabs(cross[0]), std::fabs(cross[1]));
+    return !across && least * least > 4.0 * distance * distance * Dot(direction, direction);
+  };
+  if (apart(tFromS, d, tAcrossS) || apart(sFromT, e, sAcrossT))
+  {
+    return false;
   }
   return std::min({ DistanceToSegment(s.a, t), DistanceToSegment(s.b, t), DistanceToSegment(t.a, s),
            DistanceToSegment(t.b, s) }) <= distance;

@@ -54,6 +54,16 @@ struct NearNode
   std::size_t loop;
 };
 
+/// Where a round's holes look for bridges: out from `startRadius`, doubling while under
+/// `stopRadius` and under 4 l_c past where the search starts, at the nodes of the loops
+/// outside the hole's group (`groupOf`: each loop's group, the loops already joined).
+struct SearchBand
+{
+  double startRadius;
+  double stopRadius;
+  const std::vector<std::size_t>& groupOf;
+};
+
 /// The nearest node of one other loop to a node of the hole so far.
 struct Nearest
 {
@@ -115,12 +125,12 @@ private:
       [&](std::size_t s) { return s == a || s == aBefore || s == b || s == bBefore; });
   }
 
-  /// The best admissible bridges from one hole to other loops, searching out from the hole
-  /// in boxes of doubling size until some are found.
-  void HoleCandidates(std::size_t loop, double startRadius, SegmentGrid::Scratch& scratch,
+  /// The best admissible bridges from one hole to loops of other groups, searching out from
+  /// the hole in boxes of doubling size, within the band, until some are found.
+  void HoleCandidates(std::size_t loop, const SearchBand& band, SegmentGrid::Scratch& scratch,
     std::vector<Candidate>& out) const;
   /// HoleCandidates of each hole of `holes`, in their order, on the threads.
-  std::vector<Candidate> EachHoleCandidates(const std::vector<std::size_t>& holes, double startRadius) const;
+  std::vector<Candidate> EachHoleCandidates(const std::vector<std::size_t>& holes, const SearchBand& band) const;
 
   const FaceBoundary& Boundary;
   const NotchDiagramOptions& Options;
@@ -128,8 +138,10 @@ private:
 };
 
 void Bridger::HoleCandidates(
-  std::size_t loop, double startRadius, SegmentGrid::Scratch& scratch, std::vector<Candidate>& out) const
+  std::size_t loop, const SearchBand& band, SegmentGrid::Scratch& scratch, std::vector<Candidate>& out) const
 {
+  const std::size_t group = band.groupOf[loop];
+  const auto outside = [&](std::size_t node) { return band.groupOf[this->Boundary.LoopOf(node)] != group; };
   const auto members = this->Boundary.LoopRange(loop);
   const double lc = this->Boundary.CharacteristicLength;
   std::vector<Candidate> found;
@@ -161,11 +173,12 @@ void Bridger::HoleCandidates(
   starts.erase(std::unique(starts.begin(), starts.end()), starts.end());
   // Start where the nearest node of another loop is, found from one node of the hole.
   const Point2 probe = this->Boundary.Position(members.first);
-  for (double reach = startRadius; reach < 4.0 * lc + startRadius; reach *= 2.0)
+  double startRadius = band.startRadius;
+  for (double reach = startRadius; reach < std::min(band.stopRadius, 4.0 * lc + band.startRadius); reach *= 2.0)
   {
     bool any = false;
     this->Nodes.VisitBox({ probe.x - reach, probe.y - reach }, { probe.x + reach, probe.y + reach },
-      [&](std::size_t b) { any = any || this->Boundary.LoopOf(b) != loop; });
+      [&](std::size_t b) { any = any || outside(b); });
     if (any)
     {
       startRadius = std::max(startRadius, reach);
@@ -173,7 +186,7 @@ void Bridger::HoleCandidates(
     }
   }
   std::vector<NearNode> near;
-  for (double radius = startRadius; radius < 4.0 * lc + startRadius; radius *= 2.0)
+  for (double radius = startRadius; radius < std::min(band.stopRadius, 4.0 * lc + startRadius); radius *= 2.0)
   {
     // The other loops' nodes in the box of every start's box, gathered once in the grid's
     // order: each start's own box then picks its nodes from them in the order its own walk
@@ -188,10 +201,9 @@ void Bridger::HoleCandidates(
     }
     near.clear();
     this->Nodes.VisitBox(low, high, [&](std::size_t b) {
-      const std::size_t other = this->Boundary.LoopOf(b);
-      if (other != loop)
+      if (outside(b))
       {
-        near.push_back({ this->Nodes[b].a, b, other });
+        near.push_back({ this->Nodes[b].a, b, this->Boundary.LoopOf(b) });
       }
     });
     found.clear();
@@ -255,7 +267,7 @@ void Bridger::HoleCandidates(
 }
 
 std::vector<Candidate> Bridger::EachHoleCandidates(
-  const std::vector<std::size_t>& holes, double startRadius) const
+  const std::vector<std::size_t>& holes, const SearchBand& band) const
 {
   // Each hole's search reads only the boundary: blocks of holes go to whichever thread is
   // free, each block's candidates into a slot of its own, joined in block order (the list
@@ -272,7 +284,7 @@ std::vector<Candidate> Bridger::EachHoleCandidates(
     const std::size_t last = std::min(holes.size(), (b + 1) * HolesPerBlock);
     for (std::size_t h = b * HolesPerBlock; h < last; ++h)
     {
-      this->HoleCandidates(holes[h], startRadius, *scratches[thread], slots[b]);
+      this->HoleCandidates(holes[h], band, *scratches[thread], slots[b]);
     }
   }, [](std::size_t) {});
   std::vector<Candidate> candidates;
@@ -311,19 +323,28 @@ std::vector<SplitLine> Bridger::Join(const std::vector<SplitLine>& splitLines)
 
   // Kruskal over the candidates of all holes: the cheapest bridges that join two groups of
   // loops, cross no bridge already placed and share no node with one. Holes left apart
-  // search again, farther.
+  // search again, farther, at the loops outside their own group only: a block of holes
+  // joined to each other far from the outer loop found only each other, and could not be
+  // joined. Each later round searches a band of radii up to 8 times its start, the last
+  // one unbounded: the holes deep inside a block of 10^4 searched out to the block's edge
+  // (1.8 s), though its outer holes reach the outer loop at 8 element sizes.
+  constexpr int Rounds = 4;
   double radius = this->Options.elementSize;
-  for (int round = 0; round < 4; ++round, radius *= 8.0)
+  std::vector<std::size_t> groupOf(loops);
+  for (int round = 0; round < Rounds; ++round, radius *= 8.0)
   {
     std::vector<std::size_t> apart;
-    for (std::size_t l = 1; l < loops; ++l)
+    for (std::size_t l = 0; l < loops; ++l)
     {
-      if (find(l) != find(0))
+      groupOf[l] = find(l);
+      if (l > 0 && groupOf[l] != groupOf[0])
       {
         apart.push_back(l);
       }
     }
-    std::vector<Candidate> candidates = this->EachHoleCandidates(apart, radius);
+    const bool bounded = round > 0 && round + 1 < Rounds;
+    std::vector<Candidate> candidates =
+      this->EachHoleCandidates(apart, { radius, bounded ? 8.0 * radius : HUGE_VAL, groupOf });
     std::sort(candidates.begin(), candidates.end());
     const SegmentGrid existing(placed);
     // Bridges placed in this round, bucketed by cell so that each test looks at few.

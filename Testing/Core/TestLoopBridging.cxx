@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <utility>
 #include <vector>
 
@@ -38,6 +39,22 @@ ags::MarkedLoop LoopThrough(const Outline& nodes, bool isHole, const std::vector
   return loop;
 }
 
+/// The outer loop [0, side]^2, counter-clockwise, with a node at every whole number.
+ags::MarkedLoop Square(int side)
+{
+  Outline outer;
+  for (int k = 0; k < 4 * side; ++k)
+  {
+    const int edge = k / side;
+    const double s = k % side;
+    outer.push_back(edge == 0 ? Point2{ s, 0 } : edge == 1 ? Point2{ 1.0 * side, s }
+        : edge == 2                                  ? Point2{ side - s, 1.0 * side }
+                                                     : Point2{ 0, side - s });
+  }
+  const std::size_t n = static_cast<std::size_t>(side);
+  return LoopThrough(outer, false, { 0, n, 2 * n, 3 * n });
+}
+
 /// A clockwise octagon-like round hole from its lowest node (x, low) to its highest (x, high).
 Outline RoundHole(double x, double low, double high)
 {
@@ -54,17 +71,8 @@ TEST(JoinLoops, BridgesCollinearButApartDoNotBlockEachOther)
   // the other on x = 20: the lower one's best bridge runs down to (20, 0), the best bridge
   // between them from (20, 3) up to (20, 3.5), on the same line and in the same cells of
   // the bridge search (4 element sizes), but 1 apart.
-  Outline outer;
-  for (int k = 0; k < 160; ++k)
-  {
-    const int side = k / 40;
-    const double s = k % 40;
-    outer.push_back(side == 0 ? Point2{ s, 0 } : side == 1 ? Point2{ 40, s }
-        : side == 2                                  ? Point2{ 40 - s, 40 }
-                                                     : Point2{ 0, 40 - s });
-  }
   ags::MarkedFace face;
-  face.loops = { LoopThrough(outer, false, { 0, 40, 80, 120 }), LoopThrough(RoundHole(20, 2, 3), true),
+  face.loops = { Square(40), LoopThrough(RoundHole(20, 2, 3), true),
     LoopThrough(RoundHole(20, 3.5, 5), true) };
   ags::NotchDiagramOptions options;
   options.elementSize = 1.0;
@@ -80,6 +88,48 @@ TEST(JoinLoops, BridgesCollinearButApartDoNotBlockEachOther)
   }
   std::sort(spans.begin(), spans.end());
   EXPECT_EQ(spans, (std::vector<std::pair<double, double>>{ { 0.0, 2.0 }, { 3.0, 3.5 } }));
+}
+
+TEST(JoinLoops, AGroupOfHolesFarFromTheOuterLoopReachesIt)
+{
+  // A 3 x 3 block of small round holes 10 apart in the middle of the square [0, 200]^2:
+  // the first round joins them to each other, and a later one must look past the block's
+  // own holes, which are all nearer than the outer loop (about 85 away) and would be every
+  // candidate a hole kept.
+  ags::MarkedFace face;
+  face.loops = { Square(200) };
+  for (const double x : { 90.0, 100.0, 110.0 })
+  {
+    for (const double y : { 90.0, 100.0, 110.0 })
+    {
+      face.loops.push_back(LoopThrough(RoundHole(x, y - 2.0, y + 2.0), true));
+    }
+  }
+  ags::NotchDiagramOptions options;
+  options.elementSize = 1.0;
+  const ags::FaceBoundary boundary(face, {}, {});
+  const std::vector<ags::SplitLine> bridges = ags::JoinLoops(boundary, options, {});
+  ASSERT_EQ(bridges.size(), 9u);
+  std::vector<std::size_t> group(face.loops.size());
+  std::iota(group.begin(), group.end(), 0);
+  const auto find = [&](std::size_t l) {
+    while (group[l] != l)
+    {
+      l = group[l];
+    }
+    return l;
+  };
+  std::size_t toOuter = 0;
+  for (const ags::SplitLine& bridge : bridges)
+  {
+    group[find(bridge.from.loop)] = find(bridge.to.loop);
+    toOuter += bridge.from.loop == 0 || bridge.to.loop == 0 ? 1 : 0;
+  }
+  for (std::size_t l = 1; l < face.loops.size(); ++l)
+  {
+    EXPECT_EQ(find(l), find(0)) << "hole loop " << l;
+  }
+  EXPECT_EQ(toOuter, 1u);
 }
 
 } // namespace

@@ -44,6 +44,29 @@ def plate_with_hole_grid(count, pitch, hole):
     return plate
 
 
+def plate_with_round_hole_block(count, pitch, radius, side, sides=24):
+    """A square plate `side` wide with a count x count block of round holes (regular
+    polygons of `sides`), `pitch` apart, in its middle."""
+    points = vtkPoints()
+    cells = vtkCellArray()
+
+    def add_loop(corners):
+        ids = [points.InsertNextPoint(x, y, 0.0) for x, y in corners]
+        cells.InsertNextCell(len(ids) + 1, ids + ids[:1])
+
+    add_loop([(0, 0), (side, 0), (side, side), (0, side)])
+    first = side / 2 - pitch * (count - 1) / 2
+    for i in range(count):
+        for j in range(count):
+            x, y = first + pitch * i, first + pitch * j
+            add_loop([(x + radius * math.cos(-2 * math.pi * k / sides), y + radius * math.sin(-2 * math.pi * k / sides))
+                      for k in range(sides)])  # clockwise
+    plate = vtkPolyData()
+    plate.SetPoints(points)
+    plate.SetLines(cells)
+    return plate
+
+
 class Joined:
     """The loops, split lines and bridges of a one-face diagram output."""
 
@@ -221,6 +244,19 @@ class MultiloopFaces(unittest.TestCase):
         self.assertEqual(run.errors.messages, [])
         self.assertEqual(run.diagram.field("ReflexCount"), 4)
         self.assertEqual(run.partition.GetOutput().GetNumberOfPolys(), 4)
+
+    def test_a_block_of_bridged_holes_far_from_the_outer_loop_reaches_it(self):
+        # A bolt pattern of 3 x 3 holes in the middle of a plate: the first round of bridges
+        # joins the holes to each other, and the next must look past the block's own holes,
+        # all nearer than the plate's edge (a pitch of 10 against 85).
+        run = Pipeline(plate_with_round_hole_block(3, 10.0, 2.0, 200.0), 1.0, smooth_hole_splits=0)
+        self.assertEqual(run.errors.messages, [])
+        self.assertEqual(run.diagram.field("BridgeCount"), 9)
+        self.assertEqual(run.diagram.loop_groups(), 1)
+        self.assertEqual(run.diagram.crossing_lines(), [])
+        to_outer = [ids for ids in run.diagram.bridge_cells if 0 in (run.diagram.loop_of(ids[0]), run.diagram.loop_of(ids[-1]))]
+        self.assertEqual(len(to_outer), 1)
+        self.assertEqual(run.partition.GetOutput().GetNumberOfPolys(), 1)
 
     def test_no_split_leaves_smooth_holes_alone(self):
         marker = vtkConcavityMarker()

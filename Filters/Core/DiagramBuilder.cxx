@@ -594,11 +594,12 @@ std::optional<DiagramBuilder::Extension> DiagramBuilder::Extend(std::size_t g, P
 void DiagramBuilder::EndExtensions(NotchDiagram& diagram) const
 {
   this->MergeCloseEnds(diagram.splitLines);
-  this->StopAtEarlierLines(diagram.splitLines);
+  diagram.meetingLines = this->StopAtEarlierLines(diagram.splitLines);
   this->CountParts(diagram);
 }
 
-void DiagramBuilder::StopAtEarlierLines(std::vector<SplitLine>& lines) const
+std::vector<std::pair<std::size_t, std::size_t>> DiagramBuilder::StopAtEarlierLines(
+  std::vector<SplitLine>& lines) const
 {
   std::vector<Segment2> segments;
   std::vector<std::size_t> origins;
@@ -611,8 +612,9 @@ void DiagramBuilder::StopAtEarlierLines(std::vector<SplitLine>& lines) const
   }
   // Crossings within rounding of a line's end (relative to the face) are the line reaching
   // that end: a cut there would leave a sliver of a segment.
+  std::vector<std::pair<std::size_t, std::size_t>> meeting;
   const std::vector<LineStop> stops =
-    ags::StopAtEarlierLines(segments, origins, 1e-9 * this->Edges.CharacteristicLength);
+    ags::StopAtEarlierLines(segments, origins, 1e-9 * this->Edges.CharacteristicLength, &meeting);
   for (std::size_t i = 0; i < lines.size(); ++i)
   {
     if (stops[i].line == LineStop::NoLine)
@@ -627,6 +629,7 @@ void DiagramBuilder::StopAtEarlierLines(std::vector<SplitLine>& lines) const
       { hit.start - line.end, hit.end - line.end }, this->Options.angleWeight, this->Options.lengthWeight,
       this->Edges.CharacteristicLength);
   }
+  return meeting;
 }
 
 void DiagramBuilder::MergeCloseEnds(std::vector<SplitLine>& lines) const
@@ -714,7 +717,11 @@ std::size_t PartsOf(const NotchDiagram& diagram, std::size_t loops)
     join(loops + lines + i, diagram.bridges[i].to.loop);
   }
   std::size_t crossings = 0;
-  for (const auto& [i, j] : MeetingPairs(segments))
+  // The dent and minimum-rectangle diagrams found the pairs of their stopped lines that may
+  // meet on the way; the notch diagram's are found here.
+  const auto found =
+    diagram.meetingLines ? std::vector<std::pair<std::size_t, std::size_t>>() : MeetingPairs(segments);
+  for (const auto& [i, j] : diagram.meetingLines ? *diagram.meetingLines : found)
   {
     const auto& split = diagram.splitLines;
     if (split[i].endsOnLine == j || split[j].endsOnLine == i)

@@ -294,8 +294,9 @@ private:
   /// and the parts counted.
   void EndExtensions(NotchDiagram& diagram) const;
   /// Cuts each dent line at the first earlier line it crosses (paper 4.2: extensions stop
-  /// where they meet the boundary or each other).
-  void StopAtEarlierLines(std::vector<SplitLine>& lines) const;
+  /// where they meet the boundary or each other); returns the pairs of lines, as cut, that
+  /// may meet (NotchDiagram::meetingLines).
+  std::vector<std::pair<std::size_t, std::size_t>> StopAtEarlierLines(std::vector<SplitLine>& lines) const;
   /// Gives the boundary ends of lines that lie within rounding of each other one place,
   /// and moves an end within rounding of a node onto the node: two lines that reach one
   /// boundary point along different paths (a dent line and a hole edge's extension) arrive

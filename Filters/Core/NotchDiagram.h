@@ -16,6 +16,7 @@
 #include "Progress.h"
 
 #include <cstddef>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -112,6 +113,10 @@ struct NotchDiagram
   /// Parts the diagram cuts the face into: 1 + lines + crossings − lines that join a hole
   /// to the rest, bridges included (a planar-graph count; stage 3 builds the parts).
   std::size_t partCount = 0;
+  /// The pairs of split lines that cross or come within rounding of each other, where the
+  /// search found them on the way (the dent and minimum-rectangle diagrams' lines, stopped
+  /// at earlier ones), for the part count; else unset, and the part count finds them.
+  std::optional<std::vector<std::pair<std::size_t, std::size_t>>> meetingLines;
 };
 
 /// Builds the diagram of one stage-1 face. `frozenLoops[i]` freezes every edge of loop i.

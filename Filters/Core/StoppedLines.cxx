@@ -234,8 +234,9 @@ struct Crossing
 
 } // namespace
 
-std::vector<LineStop> StopAtEarlierLines(
-  const std::vector<Segment2>& lines, const std::vector<std::size_t>& origins, double tolerance)
+std::vector<LineStop> StopAtEarlierLines(const std::vector<Segment2>& lines,
+  const std::vector<std::size_t>& origins, double tolerance,
+  std::vector<std::pair<std::size_t, std::size_t>>* meetingPairs)
 {
   std::vector<LineStop> stops(lines.size());
   std::vector<Segment2> stopped; // the lines so far, as stopped
@@ -248,6 +249,7 @@ std::vector<LineStop> StopAtEarlierLines(
   // tolerance of each other; built at the first such tie.
   std::optional<SegmentGrid> fullLines;
   std::vector<Crossing> crossings;
+  std::vector<std::size_t> walked; // the earlier lines the last walk met, for meetingPairs
   for (std::size_t i = 0; i < lines.size(); ++i)
   {
     const Segment2& line = lines[i];
@@ -264,6 +266,7 @@ std::vector<LineStop> StopAtEarlierLines(
     {
       ++walk;
       crossings.clear();
+      walked.clear();
       double nearest = HUGE_VAL;
       grid.VisitAlong(
         line, [&] { return nearest + reach; },
@@ -273,6 +276,10 @@ std::vector<LineStop> StopAtEarlierLines(
             return;
           }
           seen[j] = walk;
+          if (meetingPairs)
+          {
+            walked.push_back(j);
+          }
           if (origins[j] == origins[i] || !BoxesMeet(BoxOf(stopped[j]), box.a, box.b) ||
             !SegmentsCross(line, stopped[j]))
           {
@@ -331,6 +338,18 @@ std::vector<LineStop> StopAtEarlierLines(
     }
     stopped.push_back({ line.a, stop.line == LineStop::NoLine ? line.b : line.a + stop.fraction * d });
     grid.ListInWalkedCells(i, stop.fraction);
+    if (meetingPairs)
+    {
+      // The last walk went past the stop: every cell of the stopped part.
+      std::sort(walked.begin(), walked.end());
+      for (const std::size_t j : walked)
+      {
+        if (Near(stopped[i], stopped[j], grid.NearDistance()))
+        {
+          meetingPairs->emplace_back(j, i);
+        }
+      }
+    }
   }
   return stops;
 }

@@ -35,8 +35,13 @@ struct LineStop
 /// crossing when it lies more than the tolerance before the one taken so far.
 /// Cost: the grid cells each line's stopped part passes through and the stopped lines
 /// listed there; on a star, whose extensions all run across its core, not every pair.
-std::vector<LineStop> StopAtEarlierLines(
-  const std::vector<Segment2>& lines, const std::vector<std::size_t>& origins, double tolerance);
+/// With `meetingPairs`, also every pair (j, i), j < i, of the lines as stopped that cross
+/// or come within rounding of each other (as MeetingPairs keeps them), by i and then j:
+/// each line's walk passes every earlier line its stopped part meets, so the part count
+/// needs no search of its own.
+std::vector<LineStop> StopAtEarlierLines(const std::vector<Segment2>& lines,
+  const std::vector<std::size_t>& origins, double tolerance,
+  std::vector<std::pair<std::size_t, std::size_t>>* meetingPairs = nullptr);
 
 /// Every pair (i, j), i < j, of segments that meet or come within rounding of each other
 /// (and whose closed boxes meet), in increasing order: of BoxPairs' pairs, those that may

@@ -165,7 +165,8 @@ TEST(MinimumRectangles, NamesWhereAFaceIsNotRectilinearInTheInputsOwnCoordinates
 TEST(MinimumRectangles, PartsCountedApartAreTheDiagramsOwnCount)
 {
   // Stage 2 counts a large face's parts beside writing its output (countParts off): the
-  // count must be the diagram's, crossings and holes joined included, in every diagram.
+  // count must be the diagram's, crossings and holes joined included, in every diagram,
+  // with the pairs of lines the dent and rectangle searches found or without.
   for (const std::vector<Outline>& outlines : { std::vector<Outline>{ NotchedSquare() }, PlateWithSlots() })
   {
     const ags::ConcavityResult marked = Mark(Loops(outlines), ElementSize);
@@ -181,6 +182,11 @@ TEST(MinimumRectangles, PartsCountedApartAreTheDiagramsOwnCount)
       EXPECT_GT(counted.partCount, 1u);
       EXPECT_EQ(uncounted.partCount, 0u);
       EXPECT_EQ(ags::CountDiagramParts(uncounted), counted.partCount) << static_cast<int>(type);
+      // The stopped lines' pairs, found on the way, count as the count's own search does.
+      EXPECT_EQ(uncounted.meetingLines.has_value(), type != DiagramType::Notch);
+      ags::NotchDiagram searched = uncounted;
+      searched.meetingLines.reset();
+      EXPECT_EQ(ags::CountDiagramParts(searched), counted.partCount) << static_cast<int>(type);
     }
   }
 }

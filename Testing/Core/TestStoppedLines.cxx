@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstddef>
 #include <random>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -221,6 +222,70 @@ std::vector<std::pair<std::size_t, std::size_t>> Meeting(
     }
   }
   return meeting;
+}
+
+TEST(StoppedLines, PairTheLinesAsStoppedThatMeetOnTheWay)
+{
+  // A star's extensions (shared starts, ends on earlier lines), and random segments with a
+  // tolerance that leaves crossings near their ends in place: every pair of lines that
+  // meet as stopped is among the pairs, once, earlier line first, by later line.
+  std::vector<std::size_t> starOrigins;
+  const std::vector<Segment2> star = StarExtensions(500, starOrigins);
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> coordinate(0.0, 100.0);
+  std::vector<Segment2> crossing;
+  for (int k = 0; k < 300; ++k)
+  {
+    crossing.push_back({ { coordinate(random), coordinate(random) }, { coordinate(random), coordinate(random) } });
+  }
+  const struct
+  {
+    const std::vector<Segment2>& lines;
+    std::vector<std::size_t> origins;
+    double tolerance;
+  } cases[] = { { star, starOrigins, 1e-9 * ags::Length(star.front().b - star.front().a) },
+    { crossing, OwnOrigins(crossing.size()), 3.0 } };
+  for (const auto& c : cases)
+  {
+    std::vector<std::pair<std::size_t, std::size_t>> pairs;
+    const std::vector<LineStop> stops = ags::StopAtEarlierLines(c.lines, c.origins, c.tolerance, &pairs);
+    std::vector<Segment2> stopped = c.lines;
+    for (std::size_t i = 0; i < stopped.size(); ++i)
+    {
+      stopped[i].b = stopped[i].a + stops[i].fraction * (stopped[i].b - stopped[i].a);
+    }
+    std::vector<std::pair<std::size_t, std::size_t>> meeting;
+    std::size_t crossings = 0;
+    for (std::size_t i = 0; i < stopped.size(); ++i)
+    {
+      for (std::size_t j = 0; j < i; ++j)
+      {
+        if (ags::SegmentsMeet(stopped[i], stopped[j]))
+        {
+          meeting.emplace_back(j, i);
+          crossings += ags::SegmentsCross(stopped[i], stopped[j]) ? 1 : 0;
+        }
+      }
+    }
+    EXPECT_GT(meeting.size(), stopped.size() / 2);
+    EXPECT_TRUE(std::is_sorted(pairs.begin(), pairs.end(),
+      [](const auto& a, const auto& b) { return std::tie(a.second, a.first) < std::tie(b.second, b.first); }));
+    EXPECT_EQ(std::adjacent_find(pairs.begin(), pairs.end()), pairs.end());
+    std::vector<std::pair<std::size_t, std::size_t>> pairsThatMeet;
+    for (const auto& [j, i] : pairs)
+    {
+      EXPECT_LT(j, i);
+      if (ags::SegmentsMeet(stopped[i], stopped[j]))
+      {
+        pairsThatMeet.emplace_back(j, i);
+      }
+    }
+    EXPECT_EQ(pairsThatMeet, meeting);
+    if (&c.lines == &crossing)
+    {
+      EXPECT_GT(crossings, 10u); // crossings near the ends are kept
+    }
+  }
 }
 
 TEST(MeetingPairs, AreThePairsOfBoxesThatMeetWhoseSegmentsMayMeet)

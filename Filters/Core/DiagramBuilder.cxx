@@ -683,11 +683,11 @@ void DiagramBuilder::CountParts(NotchDiagram& diagram) const
 {
   if (this->Options.countParts)
   {
-    diagram.partCount = PartsOf(diagram, this->Edges.LoopCount());
+    diagram.partCount = PartsOf(diagram, this->Edges.LoopCount(), this->Options.threads);
   }
 }
 
-std::size_t PartsOf(const NotchDiagram& diagram, std::size_t loops)
+std::size_t PartsOf(const NotchDiagram& diagram, std::size_t loops, unsigned threads)
 {
   // Each line adds a part, each crossing of two lines another, and each line that joins
   // two boundary components (a hole to the rest) adds none.
@@ -720,7 +720,7 @@ std::size_t PartsOf(const NotchDiagram& diagram, std::size_t loops)
   // The dent and minimum-rectangle diagrams found the pairs of their stopped lines that may
   // meet on the way; the notch diagram's are found here.
   const auto found =
-    diagram.meetingLines ? std::vector<std::pair<std::size_t, std::size_t>>() : MeetingPairs(segments);
+    diagram.meetingLines ? std::vector<std::pair<std::size_t, std::size_t>>() : MeetingPairs(segments, threads);
   for (const auto& [i, j] : diagram.meetingLines ? *diagram.meetingLines : found)
   {
     const auto& split = diagram.splitLines;
@@ -748,7 +748,7 @@ std::size_t PartsOf(const NotchDiagram& diagram, std::size_t loops)
 
 std::size_t CountDiagramParts(const NotchDiagram& diagram)
 {
-  return diagram::PartsOf(diagram, diagram.face.loops.size());
+  return diagram::PartsOf(diagram, diagram.face.loops.size(), 1);
 }
 
 } // namespace ags

@@ -91,8 +91,9 @@ struct Ranked
   }
 };
 
-/// The parts the diagram's lines and bridges cut a face of `loops` loops into.
-std::size_t PartsOf(const NotchDiagram& diagram, std::size_t loops);
+/// The parts the diagram's lines and bridges cut a face of `loops` loops into, on `threads`
+/// threads (NotchDiagramOptions::threads).
+std::size_t PartsOf(const NotchDiagram& diagram, std::size_t loops, unsigned threads);
 
 /// One face's boundary made ready for the search (per node: wedges, resolving sectors, unit
 /// edge directions; the segments in a tree for the nearest-first search), with the search

@@ -128,7 +128,8 @@ NotchDiagram BuildNotchDiagram(MarkedFace face, const NotchDiagramOptions& optio
   const std::vector<bool>& frozenLoops = {}, const std::vector<FrozenEdge>& frozenEdges = {},
   const ProgressCallback& progress = {});
 
-/// The parts the diagram's split lines and bridges cut its face into (its partCount).
+/// The parts the diagram's split lines and bridges cut its face into (its partCount), on
+/// one thread: it runs beside work of the caller's own.
 std::size_t CountDiagramParts(const NotchDiagram& diagram);
 
 /// The split-line factor of eqn (5) for a line from `start` to `end`, given the directions

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "StoppedLines.h"
 
+#include "Threads.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -15,16 +17,18 @@ namespace ags
 namespace
 {
 
-/// A uniform grid of lines, filled one at a time, each listed in every cell it passes
-/// through, and walked along a line. For lines that seldom cross (stopped lines do not),
-/// those listed in the cells along a line are lines near it, not every line whose box
-/// meets its box (on a star, whose extensions all cross its core, most lines).
-class LineGrid
+// MeetingPairs' segments per block of work, and at least per thread.
+constexpr std::size_t PairBlock = 256;
+constexpr std::size_t SegmentsPerThread = 4096;
+
+/// The cells of a uniform grid over a set of lines, about one per line, and the walk of a
+/// line through them.
+class GridCells
 {
 public:
   /// Cells over the box of `lines` (for stopped lines, the full ones: their stopped parts
   /// lie inside it), about one per line.
-  explicit LineGrid(const std::vector<Segment2>& lines)
+  explicit GridCells(const std::vector<Segment2>& lines)
   {
     const std::size_t n = std::max<std::size_t>(lines.size(), 1);
     Point2 high{ -HUGE_VAL, -HUGE_VAL };
@@ -48,76 +52,16 @@ public:
     this->PerCell = 1.0 / this->CellSize;
     this->NX = static_cast<std::size_t>(width / this->CellSize) + 1;
     this->NY = static_cast<std::size_t>(height / this->CellSize) + 1;
-    this->Head.assign(this->NX * this->NY, NoEntry);
     // Far above the rounding of a point on a line or of a cell's border, far below a cell.
     this->Margin = 1e-9 *
       std::max({ extent, std::fabs(this->Low.x), std::fabs(this->Low.y), std::fabs(high.x), std::fabs(high.y) });
   }
 
-  /// Room for `entries` cell entries of lines, before lines are listed.
-  void Reserve(std::size_t entries) { this->Entries.reserve(entries); }
-
-  /// Calls visit(line) for each line listed in the cells along s that s enters no later
-  /// than bound() (a fraction of s, asked again at each cell), in their order along s; a
-  /// line that passes through several of them is visited once for each. Keeps the cells
-  /// for ListInWalkedCells.
-  template <typename Bound, typename Visit>
-  void VisitAlong(const Segment2& s, Bound&& bound, Visit&& visit)
-  {
-    this->Walked.clear();
-    this->WalkCells(s, bound, [&](std::size_t cell, double enter) {
-      this->Walked.push_back({ cell, enter });
-      for (std::uint32_t e = this->Head[cell]; e != NoEntry; e = this->Entries[e].next)
-      {
-        visit(static_cast<std::size_t>(this->Entries[e].line));
-      }
-    });
-  }
-
-  /// Lists `line` in the cells of the last walk that the walk entered no later than `upTo`
-  /// (a fraction of the walked segment): the cells the segment's part up to there passes
-  /// through, without a walk of their own.
-  void ListInWalkedCells(std::size_t line, double upTo)
-  {
-    for (const WalkedCell& walked : this->Walked)
-    {
-      if (walked.enter <= upTo)
-      {
-        this->Entries.push_back({ static_cast<std::uint32_t>(line), this->Head[walked.cell] });
-        this->Head[walked.cell] = static_cast<std::uint32_t>(this->Entries.size() - 1);
-      }
-    }
-  }
+  std::size_t Count() const { return this->NX * this->NY; }
 
   /// Far above the rounding of a point on a line, far below a cell: lines that meet lie
   /// within it of each other, and those that come no closer are no concern of the callers.
   double NearDistance() const { return 1e3 * this->Margin; }
-
-private:
-  static constexpr std::uint32_t NoEntry = ~std::uint32_t{ 0 };
-  /// A line listed in a cell, and the cell's entry listed before it.
-  struct Entry
-  {
-    std::uint32_t line;
-    std::uint32_t next;
-  };
-  /// A cell of the last walk, and the fraction of its segment at which the walk entered it.
-  struct WalkedCell
-  {
-    std::size_t cell;
-    double enter;
-  };
-
-  long long Column(double x) const
-  {
-    return static_cast<long long>(
-      std::clamp(std::floor((x - this->Low.x) * this->PerCell), 0.0, static_cast<double>(this->NX - 1)));
-  }
-  long long Row(double y) const
-  {
-    return static_cast<long long>(
-      std::clamp(std::floor((y - this->Low.y) * this->PerCell), 0.0, static_cast<double>(this->NY - 1)));
-  }
 
   /// Calls visitCell(cell, enter) for each cell that s, widened by the margin, passes through, in
   /// the order of the fraction of s at which it enters them (each cell's widened by the
@@ -125,7 +69,7 @@ private:
   /// A point of s lies in one of the cells of the walk of every segment through it, though
   /// the walks round differently.
   template <typename Bound, typename VisitCell>
-  void WalkCells(const Segment2& s, Bound&& bound, VisitCell&& visitCell) const
+  void Walk(const Segment2& s, Bound&& bound, VisitCell&& visitCell) const
   {
     const Point2 d = s.b - s.a;
     const double stepX = d.x < 0.0 ? -1.0 : 1.0;
@@ -176,12 +120,125 @@ private:
     }
   }
 
+  /// The walk of the whole of s.
+  template <typename VisitCell>
+  void Walk(const Segment2& s, VisitCell&& visitCell) const
+  {
+    this->Walk(s, [] { return HUGE_VAL; }, visitCell);
+  }
+
+private:
+  long long Column(double x) const
+  {
+    return static_cast<long long>(
+      std::clamp(std::floor((x - this->Low.x) * this->PerCell), 0.0, static_cast<double>(this->NX - 1)));
+  }
+  long long Row(double y) const
+  {
+    return static_cast<long long>(
+      std::clamp(std::floor((y - this->Low.y) * this->PerCell), 0.0, static_cast<double>(this->NY - 1)));
+  }
+
   Point2 Low;
   double CellSize = 1.0;
   double PerCell = 1.0; ///< 1 / CellSize
   double Margin = 0.0;
   std::size_t NX = 1;
   std::size_t NY = 1;
+};
+
+/// A uniform grid of lines, filled one at a time, each listed in every cell it passes
+/// through, and walked along a line. For lines that seldom cross (stopped lines do not),
+/// those listed in the cells along a line are lines near it, not every line whose box
+/// meets its box (on a star, whose extensions all cross its core, most lines).
+class LineGrid
+{
+public:
+  explicit LineGrid(const std::vector<Segment2>& lines)
+    : Cells(lines)
+    , Head(this->Cells.Count(), NoEntry)
+  {
+  }
+
+  /// Room for `entries` cell entries of lines, before lines are listed.
+  void Reserve(std::size_t entries) { this->Entries.reserve(entries); }
+
+  /// Calls visit(line) for each line listed in the cells along s that s enters no later
+  /// than bound() (a fraction of s, asked again at each cell), in their order along s; a
+  /// line that passes through several of them is visited once for each. Keeps the cells
+  /// for ListInWalkedCells.
+  template <typename Bound, typename Visit>
+  void VisitAlong(const Segment2& s, Bound&& bound, Visit&& visit)
+  {
+    this->Walked.clear();
+    this->Cells.Walk(s, bound, [&](std::size_t cell, double enter) {
+      this->Walked.push_back({ cell, enter });
+      for (std::uint32_t e = this->Head[cell]; e != NoEntry; e = this->Entries[e].next)
+      {
+        visit(static_cast<std::size_t>(this->Entries[e].line));
+      }
+    });
+  }
+
+  /// Lists `line`, later than every line listed so far, in every cell that s passes through.
+  void ListAlong(std::size_t line, const Segment2& s)
+  {
+    this->Cells.Walk(s, [&](std::size_t cell, double) { this->List(line, cell); });
+  }
+
+  /// Calls visit(line) for each line listed in the cells along s that is later than
+  /// `after`, where every line was listed by ListAlong in increasing order (a cell's lines
+  /// come latest first); once for each such cell. Reads only: threads may call it at once.
+  template <typename Visit>
+  void VisitListedAfter(const Segment2& s, std::size_t after, Visit&& visit) const
+  {
+    this->Cells.Walk(s, [&](std::size_t cell, double) {
+      for (std::uint32_t e = this->Head[cell]; e != NoEntry && this->Entries[e].line > after; e = this->Entries[e].next)
+      {
+        visit(static_cast<std::size_t>(this->Entries[e].line));
+      }
+    });
+  }
+
+  /// Lists `line` in the cells of the last walk that the walk entered no later than `upTo`
+  /// (a fraction of the walked segment): the cells the segment's part up to there passes
+  /// through, without a walk of their own.
+  void ListInWalkedCells(std::size_t line, double upTo)
+  {
+    for (const WalkedCell& walked : this->Walked)
+    {
+      if (walked.enter <= upTo)
+      {
+        this->List(line, walked.cell);
+      }
+    }
+  }
+
+  /// Far above the rounding of a point on a line, far below a cell (GridCells).
+  double NearDistance() const { return this->Cells.NearDistance(); }
+
+private:
+  static constexpr std::uint32_t NoEntry = ~std::uint32_t{ 0 };
+  /// A line listed in a cell, and the cell's entry listed before it.
+  struct Entry
+  {
+    std::uint32_t line;
+    std::uint32_t next;
+  };
+  /// A cell of the last walk, and the fraction of its segment at which the walk entered it.
+  struct WalkedCell
+  {
+    std::size_t cell;
+    double enter;
+  };
+
+  void List(std::size_t line, std::size_t cell)
+  {
+    this->Entries.push_back({ static_cast<std::uint32_t>(line), this->Head[cell] });
+    this->Head[cell] = static_cast<std::uint32_t>(this->Entries.size() - 1);
+  }
+
+  GridCells Cells;
   std::vector<std::uint32_t> Head; ///< each cell's last entry, else NoEntry
   std::vector<Entry> Entries;
   std::vector<WalkedCell> Walked;
@@ -354,7 +411,7 @@ std::vector<LineStop> StopAtEarlierLines(const std::vector<Segment2>& lines,
   return stops;
 }
 
-std::vector<std::pair<std::size_t, std::size_t>> MeetingPairs(const std::vector<Segment2>& segments)
+std::vector<std::pair<std::size_t, std::size_t>> MeetingPairs(const std::vector<Segment2>& segments, unsigned threads)
 {
   // Every 16th line decides: the choice is one of speed, and a look at each line would
   // cost a skyline's part count 2 %.
@@ -372,35 +429,54 @@ std::vector<std::pair<std::size_t, std::size_t>> MeetingPairs(const std::vector<
     // about those that meet, and BoxPairs takes less memory than the grid's entries.
     return BoxPairs(segments);
   }
+  // Every segment listed first, so that the segments' pairs can be found on the threads,
+  // each with the later segments it meets, in blocks taken by whichever thread is free
+  // (the earlier segments meet more), joined in block order.
   LineGrid grid(segments);
   grid.Reserve(2 * segments.size());
-  std::vector<std::size_t> seen(segments.size(), segments.size()); // the last walk to meet each
-  // Walked last to first, each segment meets the later ones: the pairs come by their first
-  // segment, from the last, and only each one's pairs need sorting (all of them: 45 % of
-  // the time on a star of crossing notch lines).
-  std::vector<std::pair<std::size_t, std::size_t>> pairs;
-  for (std::size_t i = segments.size(); i-- > 0;)
+  for (std::size_t i = 0; i < segments.size(); ++i)
   {
-    const Segment2& s = segments[i];
-    const Segment2 box = BoxOf(s);
-    const std::size_t first = pairs.size();
-    grid.VisitAlong(
-      s, [] { return HUGE_VAL; },
-      [&](std::size_t j) {
-        if (seen[j] == i)
-        {
-          return;
-        }
-        seen[j] = i;
-        if (BoxesMeet(BoxOf(segments[j]), box.a, box.b) && Near(s, segments[j], grid.NearDistance()))
-        {
-          pairs.emplace_back(i, j);
-        }
-      });
-    std::sort(pairs.begin() + static_cast<std::ptrdiff_t>(first), pairs.end(), std::greater<>());
-    grid.ListInWalkedCells(i, 1.0);
+    grid.ListAlong(i, segments[i]);
   }
-  std::reverse(pairs.begin(), pairs.end());
+  const std::size_t threadCount = ThreadCount(threads, segments.size(), SegmentsPerThread);
+  const std::size_t blockCount = (segments.size() + PairBlock - 1) / PairBlock;
+  std::vector<std::vector<std::pair<std::size_t, std::size_t>>> blockPairs(blockCount);
+  std::vector<std::vector<std::size_t>> seen(threadCount); // per thread, the last walk to meet each
+  ForEachItem(blockCount, threadCount, [&](std::size_t thread, std::size_t block) {
+      std::vector<std::size_t>& met = seen[thread];
+      met.resize(segments.size(), segments.size());
+      std::vector<std::pair<std::size_t, std::size_t>>& pairs = blockPairs[block];
+      for (std::size_t i = block * PairBlock; i < std::min(segments.size(), (block + 1) * PairBlock); ++i)
+      {
+        const Segment2& s = segments[i];
+        const Segment2 box = BoxOf(s);
+        const std::size_t found = pairs.size();
+        grid.VisitListedAfter(s, i, [&](std::size_t j) {
+          if (met[j] == i)
+          {
+            return;
+          }
+          met[j] = i;
+          if (BoxesMeet(BoxOf(segments[j]), box.a, box.b) && Near(s, segments[j], grid.NearDistance()))
+          {
+            pairs.emplace_back(i, j);
+          }
+        });
+        std::sort(pairs.begin() + static_cast<std::ptrdiff_t>(found), pairs.end());
+      }
+    },
+    [](std::size_t) {});
+  std::size_t total = 0;
+  for (const auto& pairs : blockPairs)
+  {
+    total += pairs.size();
+  }
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  pairs.reserve(total);
+  for (const auto& block : blockPairs)
+  {
+    pairs.insert(pairs.end(), block.begin(), block.end());
+  }
   return pairs;
 }
 

@@ -50,7 +50,10 @@ std::vector<LineStop> StopAtEarlierLines(const std::vector<Segment2>& lines,
 /// through meets a line's neighbours only. Where most segments (three in four of every
 /// 16th) run along an axis (within 1e-6 of their length: a rectilinear face's, rounded by
 /// its placement), their boxes are about their segments: BoxPairs.
-std::vector<std::pair<std::size_t, std::size_t>> MeetingPairs(const std::vector<Segment2>& segments);
+/// On `threads` threads (0: one per core; a few thousand segments each at least); the pairs
+/// do not depend on it.
+std::vector<std::pair<std::size_t, std::size_t>> MeetingPairs(
+  const std::vector<Segment2>& segments, unsigned threads);
 
 } // namespace ags
 

@@ -36,9 +36,11 @@ struct HalfEdge
 };
 
 /// Splits crossing virtual segments at their crossings; returns the pieces. The crossings
-/// are new points, numbered after `points`, and go into `crossingPoints`.
+/// are new points, numbered after `points`, and go into `crossingPoints`. The pairs that
+/// may cross are found on `threads` threads.
 std::vector<std::pair<std::size_t, std::size_t>> SplitAtCrossings(const std::vector<Point2>& points,
-  const std::vector<std::pair<std::size_t, std::size_t>>& segments, std::vector<Point2>& crossingPoints)
+  const std::vector<std::pair<std::size_t, std::size_t>>& segments, std::vector<Point2>& crossingPoints,
+  unsigned threads)
 {
   std::vector<Segment2> geometry;
   geometry.reserve(segments.size());
@@ -61,7 +63,7 @@ std::vector<std::pair<std::size_t, std::size_t>> SplitAtCrossings(const std::vec
   }
   const double snap = 1e-10 * std::max({ high.x - low.x, high.y - low.y, 1e-300 });
   // The pairs in increasing order, so that crossings are numbered by their first pair.
-  for (const auto& [i, j] : MeetingPairs(geometry))
+  for (const auto& [i, j] : MeetingPairs(geometry, threads))
   {
     const auto& a = segments[i];
     const auto& b = segments[j];
@@ -488,7 +490,7 @@ VirtualTopologyResult BuildVirtualFaces(std::vector<Point2> points,
     }
     std::vector<Point2> crossingPoints;
     ReportProgress(progress, 0.1);
-    const auto pieces = SplitAtCrossings(points, segments, crossingPoints);
+    const auto pieces = SplitAtCrossings(points, segments, crossingPoints, threads);
     ReportProgress(progress, 0.3);
     const std::size_t halfEdgeCount = boundaryHalfEdges + 2 * pieces.size();
     if (points.size() + crossingPoints.size() >= None || halfEdgeCount >= None)

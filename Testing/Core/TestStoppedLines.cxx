@@ -310,13 +310,29 @@ TEST(MeetingPairs, AreThePairsOfBoxesThatMeetWhoseSegmentsMayMeet)
   for (const std::vector<Segment2>& segments : { stopped, crossing })
   {
     const auto boxPairs = ags::BoxPairs(segments);
-    const auto meetingPairs = ags::MeetingPairs(segments);
+    const auto meetingPairs = ags::MeetingPairs(segments, 1);
     EXPECT_TRUE(std::includes(boxPairs.begin(), boxPairs.end(), meetingPairs.begin(), meetingPairs.end()));
     EXPECT_LT(meetingPairs.size(), boxPairs.size());
     const auto meeting = Meeting(segments, boxPairs);
     EXPECT_GT(meeting.size(), segments.size() / 2);
     EXPECT_EQ(Meeting(segments, meetingPairs), meeting);
   }
+}
+
+TEST(MeetingPairs, DoNotDependOnTheThreads)
+{
+  // Enough segments for three threads (a few thousand each): a star's stopped extensions.
+  std::vector<std::size_t> origins;
+  std::vector<Segment2> stopped = StarExtensions(7000, origins);
+  const std::vector<LineStop> stops =
+    ags::StopAtEarlierLines(stopped, origins, 1e-9 * ags::Length(stopped.front().b - stopped.front().a));
+  for (std::size_t i = 0; i < stopped.size(); ++i)
+  {
+    stopped[i].b = stopped[i].a + stops[i].fraction * (stopped[i].b - stopped[i].a);
+  }
+  const auto onOne = ags::MeetingPairs(stopped, 1);
+  EXPECT_GT(onOne.size(), stopped.size() / 2);
+  EXPECT_EQ(ags::MeetingPairs(stopped, 3), onOne);
 }
 
 } // namespace

@@ -5,7 +5,8 @@
 # parts and time against CGAL's convex partitions, the skylines' times again with
 # transparent huge pages, the interval assignment on 45,000 small components, the mesher's
 # transfinite interpolation on 10^6 and 10^7 quads and the four stages on skylines, and the
-# quad meshes of the bundled faces against Gmsh's; and how soon Submap Mesh stops after an
+# quad meshes of the bundled faces against Gmsh's; whether the mesh keeps the element size on
+# plates with holes; and how soon Submap Mesh stops after an
 # abort request on skylines of 10^5 and 10^6 vertices.
 # Usage: bash bench/run_benchmarks.sh [build dir]
 set -euo pipefail
@@ -68,6 +69,10 @@ echo
 # Gmsh (python3-gmsh, installed by scripts/setup.sh) runs in pvpython's process; every mesh
 # is judged by Testing/Python/meshcheck.py.
 PYTHONPATH="$build/python" pvpython "$here/bench/compare_gmsh.py" --data "$here/Data"
+echo
+echo "## The element size kept on plates with holes"
+echo
+PYTHONPATH="$build/python" pvpython "$here/bench/plate_sizes.py"
 echo
 echo "## Many faces in one call: threads, then MPI ranks"
 echo

@@ -826,6 +826,13 @@ constexpr int TangleRings = 3;
 /// Times a mesh with tangled quads is made again, its tangled faces' sizes halved.
 constexpr int RefiningRounds = 2;
 
+/// An edge whose count the chain of maps holds below this share of its target (of at least
+/// HeldDownTarget cells) is held down; the mesh is made again, such edges given at least
+/// half their targets, at most HeldDownRounds times.
+constexpr double HeldDownShare = 0.25;
+constexpr double HeldDownTarget = 4.0;
+constexpr int HeldDownRounds = 3;
+
 std::size_t TotalInvertedQuads(const SubmapMesh& mesh)
 {
   return std::accumulate(mesh.faceInvertedQuads.begin(), mesh.faceInvertedQuads.end(), std::size_t{ 0 });
@@ -1456,6 +1463,42 @@ SubmapMesh MeshSubmapWithRoundFaces(const std::vector<Point2>& points, const std
   SubmapMesh mesh = meshAtSizes(described, {}, progress);
   // A second making reads the abort flag as the first did, with the bar left at its end.
   const ProgressCallback heldAtEnd = progress ? ProgressCallback([&](double) { return progress(1.0); }) : ProgressCallback{};
+  // The cheapest counts of a chain of maps whose sides hold short edges (a hole's arcs
+  // between its split points) keep long edges far below their targets: a plate's corner
+  // face 90 x 83 beside a bolt circle got 10 quads at ElementSize 2. Such edges get at least
+  // half their targets, and the mesh is made again while that leaves no more tangled quads
+  // and bounds the counts can meet.
+  std::vector<int> fewest(described.size(), 1);
+  for (int round = 0; round < HeldDownRounds; ++round)
+  {
+    std::vector<int> raised = fewest;
+    for (std::size_t e = 0; e < described.size(); ++e)
+    {
+      const SubmapEdgeCount& edge = mesh.edges[e];
+      if (described[e].frozenGroup < 0 && edge.target >= HeldDownTarget && edge.count < HeldDownShare * edge.target)
+      {
+        raised[e] = std::max(raised[e], static_cast<int>(std::floor(0.5 * edge.target)));
+      }
+    }
+    if (raised == fewest)
+    {
+      break;
+    }
+    try
+    {
+      SubmapMesh candidate = meshAtSizes(described, raised, heldAtEnd);
+      if (TotalInvertedQuads(candidate) > TotalInvertedQuads(mesh))
+      {
+        break;
+      }
+      mesh = std::move(candidate);
+      fewest = std::move(raised);
+    }
+    catch (const InputError&)
+    {
+      break; // past the node budget, or bounds no counts meet: the mesh stands
+    }
+  }
   // Quads the smoother leaves tangled are most often in faces too thin for their cells: a
   // map one cell across between two arcs, every node on the boundary, where nothing may
   // move. The edges' sizes of the tangled faces and of the faces beside them (whose nodes
@@ -1467,7 +1510,6 @@ SubmapMesh MeshSubmapWithRoundFaces(const std::vector<Point2>& points, const std
   // cell (arcs:1:0:8105), since the cheapest counts of a chain whose sides hold short edges
   // keep long edges far below their targets. So a tangled face's edges also get at least
   // half their targets at the new sizes.
-  std::vector<int> fewest(described.size(), 1);
   // A fold cut's making is judged at the face's sizes: halved, each candidate that does not
   // mend would cost as much as the face's first making.
   const int refiningRounds = foldCut.candidate ? 0 : RefiningRounds;

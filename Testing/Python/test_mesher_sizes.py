@@ -2,11 +2,16 @@
 """Per-edge sizes and frozen counts through the four stages (paper Fig. 14): the plus given as
 one input cell per side, four of them with a TargetSize of their own beside the global size,
 each in a chain of maps of its own; a square with a side frozen at 7 segments; frozen counts
-that contradict each other.
+that contradict each other; a plate with a bolt circle, whose chains of maps hold long edges
+to the holes' short arcs.
 
 Run with pvpython, the build's python folder on PYTHONPATH and AGS_DATA naming Data/."""
 import math
 import unittest
+
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkCommonCore import vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 
 import meshcheck
 from test_input_boundary import polyline_face
@@ -87,6 +92,52 @@ class Sizes(unittest.TestCase):
         self.assertEqual(len(errors), 1, errors)
         self.assertIn("input cell 0 has a FrozenCount", errors[0])
         self.assertEqual(mesh.GetNumberOfCells(), 0)
+
+
+def bolt_circle_plate(holes=6, circle=20.0, radius=3.0, side=200.0):
+    """A square plate with `holes` round holes (24-gons) on a circle around one of radius 8."""
+    points, cells = vtkPoints(), vtkCellArray()
+
+    def add_loop(corners):
+        ids = [points.InsertNextPoint(x, y, 0.0) for x, y in corners]
+        cells.InsertNextCell(len(ids) + 1, ids + ids[:1])
+
+    def hole(cx, cy, r):  # clockwise
+        return [(cx + r * math.cos(-2 * math.pi * k / 24), cy + r * math.sin(-2 * math.pi * k / 24)) for k in range(24)]
+
+    add_loop([(0, 0), (side, 0), (side, side), (0, side)])
+    c = side / 2
+    for i in range(holes):
+        add_loop(hole(c + circle * math.cos(2 * math.pi * i / holes), c + circle * math.sin(2 * math.pi * i / holes), radius))
+    add_loop(hole(c, c, 8.0))
+    plate = vtkPolyData()
+    plate.SetPoints(points)
+    plate.SetLines(cells)
+    return plate
+
+
+class HeldDownEdges(unittest.TestCase):
+    def test_the_faces_beside_a_bolt_circle_keep_a_share_of_their_quads(self):
+        # The corner faces of the plate (90 x 83, a hole's quarter arc at one corner) are in
+        # chains of maps with the holes' arcs; their long edges got 2 to 6 cells at size 2
+        # (10 to 26 quads each, 426 in all where some 9,900 are due) before their counts were
+        # held to at least half their targets.
+        element_size = 2.0
+        mesh, errors = mesh_of(bolt_circle_plate(), element_size)
+        self.assertEqual(errors, [])
+        summary = meshcheck.summary(mesh)
+        self.assertTrue(summary["conforming"])
+        self.assertGreater(summary["min_scaled_jacobian"], 0.0)
+        faces = vtk_to_numpy(mesh.GetCellData().GetArray("VirtualFaceId"))
+        areas = {}
+        for c in range(mesh.GetNumberOfCells()):
+            corners = [mesh.GetPoint(mesh.GetCell(c).GetPointId(k)) for k in range(4)]
+            area = 0.5 * abs(sum(a[0] * b[1] - b[0] * a[1] for a, b in zip(corners, corners[1:] + corners[:1])))
+            areas.setdefault(int(faces[c]), []).append(area)
+        shares = {f: len(a) / (sum(a) / element_size ** 2) for f, a in areas.items()}
+        self.assertGreater(mesh.GetNumberOfCells() / (sum(map(sum, areas.values())) / element_size ** 2), 0.3)
+        for f, share in shares.items():
+            self.assertGreater(share, 0.25, "virtual face %d" % f)
 
 
 if __name__ == "__main__":

@@ -51,9 +51,10 @@ def cases():
                        [circle(first + pitch * i, first + pitch * j, r) for i in range(n) for j in range(n)])
     for k in (4, 6, 8, 12):
         for radius in (20.0, 40.0):
+            angles = [2 * math.pi * i / k for i in range(k)]
             yield ("bolt circle of %d, R %g" % (k, radius),
-                   [circle(100 + radius * math.cos(2 * math.pi * i / k), 100 + radius * math.sin(2 * math.pi * i / k), 3.0)
-                    for i in range(k)] + [circle(100, 100, 8.0)])
+                   [circle(100 + radius * math.cos(a), 100 + radius * math.sin(a), 3.0) for a in angles]
+                   + [circle(100, 100, 8.0)])
     yield "row near an edge", [circle(10 + 15 * i, 8.0, 2.0) for i in range(12)]
     yield "block of square holes", [square(90 + 10 * i, 90 + 10 * j, 4.0) for i in range(3) for j in range(3)]
     yield "mixed", [square(60, 60, 6), circle(75, 60, 3), square(90, 60, 6), circle(140, 140, 5)]

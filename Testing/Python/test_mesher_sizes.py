@@ -103,12 +103,14 @@ def bolt_circle_plate(holes=6, circle=20.0, radius=3.0, side=200.0):
         cells.InsertNextCell(len(ids) + 1, ids + ids[:1])
 
     def hole(cx, cy, r):  # clockwise
-        return [(cx + r * math.cos(-2 * math.pi * k / 24), cy + r * math.sin(-2 * math.pi * k / 24)) for k in range(24)]
+        turns = [-2 * math.pi * k / 24 for k in range(24)]
+        return [(cx + r * math.cos(a), cy + r * math.sin(a)) for a in turns]
 
     add_loop([(0, 0), (side, 0), (side, side), (0, side)])
     c = side / 2
     for i in range(holes):
-        add_loop(hole(c + circle * math.cos(2 * math.pi * i / holes), c + circle * math.sin(2 * math.pi * i / holes), radius))
+        angle = 2 * math.pi * i / holes
+        add_loop(hole(c + circle * math.cos(angle), c + circle * math.sin(angle), radius))
     add_loop(hole(c, c, 8.0))
     plate = vtkPolyData()
     plate.SetPoints(points)

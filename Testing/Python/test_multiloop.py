@@ -59,8 +59,8 @@ def plate_with_round_hole_block(count, pitch, radius, side, sides=24):
     for i in range(count):
         for j in range(count):
             x, y = first + pitch * i, first + pitch * j
-            add_loop([(x + radius * math.cos(-2 * math.pi * k / sides), y + radius * math.sin(-2 * math.pi * k / sides))
-                      for k in range(sides)])  # clockwise
+            turns = [-2 * math.pi * k / sides for k in range(sides)]  # clockwise
+            add_loop([(x + radius * math.cos(a), y + radius * math.sin(a)) for a in turns])
     plate = vtkPolyData()
     plate.SetPoints(points)
     plate.SetLines(cells)
@@ -254,7 +254,8 @@ class MultiloopFaces(unittest.TestCase):
         self.assertEqual(run.diagram.field("BridgeCount"), 9)
         self.assertEqual(run.diagram.loop_groups(), 1)
         self.assertEqual(run.diagram.crossing_lines(), [])
-        to_outer = [ids for ids in run.diagram.bridge_cells if 0 in (run.diagram.loop_of(ids[0]), run.diagram.loop_of(ids[-1]))]
+        loop_of = run.diagram.loop_of
+        to_outer = [ids for ids in run.diagram.bridge_cells if 0 in (loop_of(ids[0]), loop_of(ids[-1]))]
         self.assertEqual(len(to_outer), 1)
         self.assertEqual(run.partition.GetOutput().GetNumberOfPolys(), 1)
 

@@ -151,6 +151,12 @@ def is_rectangle(polydata, polygon, tolerance=1e-6):
     return all(min(abs(a - 90.0), abs(a - 180.0)) < tolerance for a in angles)
 
 
+def clockwise_circle(cx, cy, radius, sides=24):
+    """A round hole: the regular polygon of `sides` around (cx, cy), clockwise."""
+    turns = [-2 * math.pi * k / sides for k in range(sides)]
+    return [(cx + radius * math.cos(a), cy + radius * math.sin(a)) for a in turns]
+
+
 def skyline(vertex_count, seed=1):
     """A rectilinear skyline of about `vertex_count` vertices as one closed polyline, as
     bench/Skyline.h makes them: unit-width bars of random heights 1-9 on a common base, each

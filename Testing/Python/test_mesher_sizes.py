@@ -10,10 +10,10 @@ import math
 import unittest
 
 from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkCommonCore import vtkPoints
-from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 
 import meshcheck
+from agstest import clockwise_circle
+from random_rectilinear import loops_polydata
 from test_input_boundary import polyline_face
 from test_mesher import Pipeline
 
@@ -95,27 +95,12 @@ class Sizes(unittest.TestCase):
 
 
 def bolt_circle_plate(holes=6, circle=20.0, radius=3.0, side=200.0):
-    """A square plate with `holes` round holes (24-gons) on a circle around one of radius 8."""
-    points, cells = vtkPoints(), vtkCellArray()
-
-    def add_loop(corners):
-        ids = [points.InsertNextPoint(x, y, 0.0) for x, y in corners]
-        cells.InsertNextCell(len(ids) + 1, ids + ids[:1])
-
-    def hole(cx, cy, r):  # clockwise
-        turns = [-2 * math.pi * k / 24 for k in range(24)]
-        return [(cx + r * math.cos(a), cy + r * math.sin(a)) for a in turns]
-
-    add_loop([(0, 0), (side, 0), (side, side), (0, side)])
+    """A square plate with `holes` round holes on a circle around one of radius 8."""
     c = side / 2
-    for i in range(holes):
-        angle = 2 * math.pi * i / holes
-        add_loop(hole(c + circle * math.cos(angle), c + circle * math.sin(angle), radius))
-    add_loop(hole(c, c, 8.0))
-    plate = vtkPolyData()
-    plate.SetPoints(points)
-    plate.SetLines(cells)
-    return plate
+    angles = [2 * math.pi * i / holes for i in range(holes)]
+    return loops_polydata([[(0, 0), (side, 0), (side, side), (0, side)]] +
+                          [clockwise_circle(c + circle * math.cos(a), c + circle * math.sin(a), radius)
+                           for a in angles] + [clockwise_circle(c, c, 8.0)])
 
 
 class HeldDownEdges(unittest.TestCase):

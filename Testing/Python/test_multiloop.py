@@ -15,8 +15,9 @@ import unittest
 from vtkmodules.vtkCommonCore import vtkIdList, vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 
-from agstest import ErrorLog, polygons, read, transformed
+from agstest import ErrorLog, clockwise_circle, polygons, read, transformed
 from artgallerysubmap import vtkConcavityMarker, vtkNotchDiagramBuilder, vtkVirtualFacePartitioner
+from random_rectilinear import loops_polydata
 from test_notch_diagram import Face, boundary_problem, build_diagram, cross, sub
 
 SPLIT_LINE, BRIDGE, JOINED_LOOP = 1, 2, 4  # EdgeKind
@@ -44,27 +45,13 @@ def plate_with_hole_grid(count, pitch, hole):
     return plate
 
 
-def plate_with_round_hole_block(count, pitch, radius, side, sides=24):
-    """A square plate `side` wide with a count x count block of round holes (regular
-    polygons of `sides`), `pitch` apart, in its middle."""
-    points = vtkPoints()
-    cells = vtkCellArray()
-
-    def add_loop(corners):
-        ids = [points.InsertNextPoint(x, y, 0.0) for x, y in corners]
-        cells.InsertNextCell(len(ids) + 1, ids + ids[:1])
-
-    add_loop([(0, 0), (side, 0), (side, side), (0, side)])
+def plate_with_round_hole_block(count, pitch, radius, side):
+    """A square plate `side` wide with a count x count block of round holes, `pitch` apart,
+    in its middle."""
     first = side / 2 - pitch * (count - 1) / 2
-    for i in range(count):
-        for j in range(count):
-            x, y = first + pitch * i, first + pitch * j
-            turns = [-2 * math.pi * k / sides for k in range(sides)]  # clockwise
-            add_loop([(x + radius * math.cos(a), y + radius * math.sin(a)) for a in turns])
-    plate = vtkPolyData()
-    plate.SetPoints(points)
-    plate.SetLines(cells)
-    return plate
+    return loops_polydata([[(0, 0), (side, 0), (side, side), (0, side)]] +
+                          [clockwise_circle(first + pitch * i, first + pitch * j, radius)
+                           for i in range(count) for j in range(count)])
 
 
 class Joined:
